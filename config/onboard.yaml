@@ -1,0 +1,58 @@
+# snbv onboard service. Every key has a default in code; this file states the ones a
+# deployment is expected to look at. `snbv_onboard --describe-config` lists every key
+# with its unit and range; `snbv_onboard --config FILE --print-config` shows the result.
+
+perception:
+  camera:                 # RealSense D435-like (paper, Table 1)
+    depth_width_px: 848
+    depth_height_px: 480
+    depth_hfov_deg: 87.0
+    depth_vfov_deg: 58.0
+    rgb_hfov_deg: 68.0
+    rgb_vfov_deg: 42.0
+    max_range_m: 5.0
+  min_mask_score: 0.5
+
+mapping:
+  voxel_size_m: 0.10
+  block_voxels: 8
+  pool_blocks: 32768
+  truncation_voxels: 3.0
+
+planning:
+  rrt:
+    max_nodes: 300
+    max_time_s: 0.5
+    vehicle_radius_m: 0.3
+  gain:
+    lambda_1: 1.0
+    lambda_2: 1.0
+    eta_tgt: 5.0
+    n_exp: 8.0
+    lambda_o: 1.0
+    lambda_l: 1.0
+  termination:
+    rho: 10.0
+    c_thre: 3
+    min_label_confidence: 0.5
+  limits:                 # paper, Table 1
+    max_velocity_mps: 0.8
+    max_acceleration_mps2: 0.8
+    max_yaw_rate_radps: 0.7853981633974483
+
+link:
+  transport: socketcan
+  interface: can0
+  node_id: 42
+  autopilot_node_id: 10
+  setpoint_rate_hz: 20.0
+  autopilot_timeout_s: 0.5
+
+service:
+  threads:
+    ingest:    {period_s: 0.0,  budget_s: 0.030}
+    planning:  {period_s: 0.0,  budget_s: 0.500}
+    control:   {period_s: 0.02, budget_s: 0.002}
+    telemetry: {period_s: 0.1,  budget_s: 0.010}
+  frame_queue_depth: 4
+  log_level: info

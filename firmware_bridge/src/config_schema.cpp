@@ -1,0 +1,31 @@
+#include "snbv/firmware_bridge/config_schema.hpp"
+
+namespace snbv {
+
+const config::TypedSection<LinkConfig>& linkSchema() {
+  static const auto schema = [] {
+    config::TypedSection<LinkConfig> s("link", "Autopilot link over CAN (DroneCAN + MAVLink 2)");
+    s.addChoice("transport", &LinkConfig::transport,
+                {{"socketcan", CanTransport::kSocketCan}, {"emulated", CanTransport::kEmulated}})
+        .doc("SocketCAN on the vehicle; the emulated bus where the kernel has no AF_CAN");
+    s.add("interface", &LinkConfig::interface).items(1, 15).doc("SocketCAN interface name");
+    s.add("emulated_bus", &LinkConfig::emulated_bus).items(1, 107).doc("Emulated bus hub socket path");
+    s.add("node_id", &LinkConfig::node_id).range(1, 127).doc("Our DroneCAN node id");
+    s.add("autopilot_node_id", &LinkConfig::autopilot_node_id).range(1, 127).doc("The autopilot's DroneCAN node id");
+    s.add("serial_id", &LinkConfig::serial_id).range(-1, 127).doc("uavcan.tunnel.Targetted serial_id (-1: any)");
+    s.add("setpoint_rate_hz", &LinkConfig::setpoint_rate_hz).range(5.0, 100.0).unit("Hz")
+        .doc("Setpoint stream rate while in control (never below 5 Hz)");
+    s.add("node_status_rate_hz", &LinkConfig::node_status_rate_hz).range(1.0, 10.0).unit("Hz")
+        .doc("Our NodeStatus heartbeat rate");
+    s.add("autopilot_timeout_s", &LinkConfig::autopilot_timeout_s).range(0.1, 5.0).unit("s")
+        .doc("Autopilot silent this long: link down, no new goals");
+    s.addCheck("autopilot_node_id", "a node id other than node_id", [](const LinkConfig& c) {
+      return c.node_id != c.autopilot_node_id ? std::string()
+                                              : std::string("the autopilot cannot share our node id");
+    });
+    return s;
+  }();
+  return schema;
+}
+
+}  // namespace snbv

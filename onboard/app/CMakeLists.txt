@@ -1,0 +1,1 @@
+snbv_executable(snbv_onboard SOURCES main.cpp DEPS snbv::service)

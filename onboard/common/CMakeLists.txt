@@ -1,0 +1,3 @@
+snbv_module(common
+  SOURCES src/status.cpp src/clock.cpp src/logger.cpp
+  PUBLIC_DEPS Threads::Threads)

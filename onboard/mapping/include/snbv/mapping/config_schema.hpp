@@ -1,0 +1,7 @@
+#pragma once
+#include "snbv/config/schema.hpp"
+#include "snbv/mapping/config.hpp"
+
+namespace snbv {
+[[nodiscard]] const config::TypedSection<MappingConfig>& mappingSchema();
+}  // namespace snbv

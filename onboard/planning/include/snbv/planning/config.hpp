@@ -1,0 +1,47 @@
+#pragma once
+/// Planner parameters, named after the paper's symbols (§3.3, eqs. 1–7, Algorithm 1),
+/// and the vehicle limits of its Table 1. Plain data; schema in config_schema.hpp.
+
+#include <cstdint>
+
+namespace snbv {
+
+struct RrtConfig {
+  std::int64_t max_nodes = 300;      ///< tree size bound per plan
+  double max_time_s = 0.5;           ///< time bound per plan (anytime: best so far)
+  double max_edge_m = 1.0;           ///< RRT* steering distance
+  double rewire_radius_m = 1.5;      ///< RRT* neighbourhood radius
+  double vehicle_radius_m = 0.3;     ///< clearance kept in observed free space
+};
+
+struct GainConfig {
+  double lambda_1 = 1.0;             ///< λ1: discount on UNKNOWN voxels by c1(d) (eq. 5)
+  double lambda_2 = 1.0;             ///< λ2: discount on non-target OCCUPIED voxels by c2(d)
+  double eta_tgt = 5.0;              ///< η_tgt: weight of OCCUPIED target voxels (eq. 5)
+  double n_exp = 8.0;                ///< N_exp: expected rays through a voxel (eq. 6)
+  double lambda_o = 1.0;             ///< λ_o: f_o(δ) = 1/(λ_o·δ) (eq. 7)
+  double lambda_l = 1.0;             ///< λ_l: f_l(δ) = 1/(λ_l·δ)
+  double min_edge_m = 0.1;           ///< δ is clamped to at least this (guards δ → 0)
+};
+
+struct TerminationConfig {
+  double rho = 10.0;                 ///< "far greater": S_surround > ρ·(S_unknown + S_refine)
+  int c_thre = 3;                    ///< consecutive plans for which it must hold
+  double min_label_confidence = 0.5; ///< voxels enter L_tgt above this label confidence
+};
+
+struct LimitsConfig {
+  double max_velocity_mps = 0.8;        ///< paper, Table 1
+  double max_acceleration_mps2 = 0.8;   ///< paper, Table 1
+  double max_yaw_rate_radps = 0.7853981633974483;  ///< π/4, paper, Table 1
+};
+
+struct PlanningConfig {
+  RrtConfig rrt;
+  GainConfig gain;
+  TerminationConfig termination;
+  LimitsConfig limits;
+  double setpoint_rate_hz = 50.0;    ///< trajectory sampling rate for the control loop
+};
+
+}  // namespace snbv

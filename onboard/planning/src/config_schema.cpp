@@ -1,0 +1,75 @@
+#include "snbv/planning/config_schema.hpp"
+
+namespace snbv {
+
+namespace {
+
+const config::TypedSection<RrtConfig>& rrtSchema() {
+  static const auto schema = [] {
+    config::TypedSection<RrtConfig> s("rrt", "RRT* candidate tree in observed free space");
+    s.add("max_nodes", &RrtConfig::max_nodes).range(2, 100000).unit("nodes").doc("Tree size bound per plan");
+    s.add("max_time_s", &RrtConfig::max_time_s).range(0.001, 30.0).unit("s").doc("Time bound per plan");
+    s.add("max_edge_m", &RrtConfig::max_edge_m).range(0.05, 10.0).unit("m").doc("RRT* steering distance");
+    s.add("rewire_radius_m", &RrtConfig::rewire_radius_m).range(0.05, 20.0).unit("m").doc("RRT* rewiring radius");
+    s.add("vehicle_radius_m", &RrtConfig::vehicle_radius_m).range(0.05, 2.0).unit("m")
+        .doc("Clearance kept from anything not observed free");
+    return s;
+  }();
+  return schema;
+}
+
+const config::TypedSection<GainConfig>& gainSchema() {
+  static const auto schema = [] {
+    config::TypedSection<GainConfig> s("gain", "Visibility and semantic gains (paper eqs. 1-7)");
+    s.add("lambda_1", &GainConfig::lambda_1).range(0.0, 100.0).unit("1/m").doc("lambda_1 in exp(-lambda_1 c1(d)) for UNKNOWN voxels");
+    s.add("lambda_2", &GainConfig::lambda_2).range(0.0, 100.0).unit("1/m").doc("lambda_2 in exp(-lambda_2 c2(d)) for non-target OCCUPIED voxels");
+    s.add("eta_tgt", &GainConfig::eta_tgt).range(0.0, 1000.0).doc("eta_tgt: weight of OCCUPIED target-class voxels");
+    s.add("n_exp", &GainConfig::n_exp).range(0.0, 10000.0).unit("rays").doc("N_exp: expected rays through a voxel (eq. 6)");
+    s.add("lambda_o", &GainConfig::lambda_o).range(0.001, 1000.0).unit("1/m").doc("lambda_o in f_o(delta) = 1/(lambda_o delta)");
+    s.add("lambda_l", &GainConfig::lambda_l).range(0.001, 1000.0).unit("1/m").doc("lambda_l in f_l(delta) = 1/(lambda_l delta)");
+    s.add("min_edge_m", &GainConfig::min_edge_m).range(0.001, 10.0).unit("m").doc("delta is clamped to at least this");
+    return s;
+  }();
+  return schema;
+}
+
+const config::TypedSection<TerminationConfig>& terminationSchema() {
+  static const auto schema = [] {
+    config::TypedSection<TerminationConfig> s("termination", "Acquisition termination (Algorithm 1)");
+    s.add("rho", &TerminationConfig::rho).range(1.0, 1e6).doc("'Far greater': S_surround > rho (S_unknown + S_refine)");
+    s.add("c_thre", &TerminationConfig::c_thre).range(1, 1000).unit("plans").doc("c_thre: consecutive plans the criterion must hold");
+    s.add("min_label_confidence", &TerminationConfig::min_label_confidence).range(0.0, 1.0)
+        .doc("Label confidence a voxel needs to enter L_tgt");
+    return s;
+  }();
+  return schema;
+}
+
+const config::TypedSection<LimitsConfig>& limitsSchema() {
+  static const auto schema = [] {
+    config::TypedSection<LimitsConfig> s("limits", "Vehicle limits (paper, Table 1)");
+    s.add("max_velocity_mps", &LimitsConfig::max_velocity_mps).range(0.05, 10.0).unit("m/s").doc("Speed limit");
+    s.add("max_acceleration_mps2", &LimitsConfig::max_acceleration_mps2).range(0.05, 20.0).unit("m/s^2").doc("Acceleration limit");
+    s.add("max_yaw_rate_radps", &LimitsConfig::max_yaw_rate_radps).range(0.01, 6.3).unit("rad/s").doc("Yaw-rate limit");
+    return s;
+  }();
+  return schema;
+}
+
+}  // namespace
+
+const config::TypedSection<PlanningConfig>& planningSchema() {
+  static const auto schema = [] {
+    config::TypedSection<PlanningConfig> s("planning", "Semantic-aware NBV planner");
+    s.addSection("rrt", &PlanningConfig::rrt, rrtSchema());
+    s.addSection("gain", &PlanningConfig::gain, gainSchema());
+    s.addSection("termination", &PlanningConfig::termination, terminationSchema());
+    s.addSection("limits", &PlanningConfig::limits, limitsSchema());
+    s.add("setpoint_rate_hz", &PlanningConfig::setpoint_rate_hz).range(5.0, 1000.0).unit("Hz")
+        .doc("Rate at which the trajectory is sampled into setpoints");
+    return s;
+  }();
+  return schema;
+}
+
+}  // namespace snbv

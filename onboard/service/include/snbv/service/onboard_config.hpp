@@ -1,0 +1,20 @@
+#pragma once
+/// The whole onboard configuration: one section per module, as in config/onboard.yaml.
+
+#include "snbv/firmware_bridge/config.hpp"
+#include "snbv/mapping/config.hpp"
+#include "snbv/perception/config.hpp"
+#include "snbv/planning/config.hpp"
+#include "snbv/service/config.hpp"
+
+namespace snbv {
+
+struct OnboardConfig {
+  PerceptionConfig perception;
+  MappingConfig mapping;
+  PlanningConfig planning;
+  LinkConfig link;
+  ServiceConfig service;
+};
+
+}  // namespace snbv

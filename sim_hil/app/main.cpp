@@ -1,0 +1,129 @@
+// snbv_sil: software-in-the-loop runs.
+//
+// Today `snbv_sil mission` loads and validates a mission file and the onboard
+// configuration it flies, and prints the run it would make. The simulated world (scenes,
+// camera, dynamics, emulated autopilot) is not built yet, so nothing flies and it says
+// so; a bad file stops it with one message and exit status 2.
+
+#include <cstdio>
+#include <filesystem>
+#include <string>
+#include <string_view>
+
+#include "snbv/config/loader.hpp"
+#include "snbv/service/config_schema.hpp"
+#include "snbv/sim_hil/mission_schema.hpp"
+
+namespace {
+
+constexpr int kExitBadConfig = 2;
+constexpr int kExitUsage = 64;  // EX_USAGE
+
+void printHelp() {
+  std::printf(
+      "Usage: snbv_sil mission --mission FILE [--planner snbv|rhnbv|frontier] [--seed N] [--out DIR]\n"
+      "       snbv_sil describe-mission\n"
+      "\n"
+      "Software-in-the-loop runs of the snbv onboard stack.\n"
+      "\n"
+      "  mission             validate FILE and the onboard config it names, print the run\n"
+      "    --mission FILE    mission file (YAML), e.g. config/missions/collapsed_room.yaml\n"
+      "    --planner NAME    override the mission's planner\n"
+      "    --seed N          override the mission's seed\n"
+      "    --out DIR         where results would go\n"
+      "  describe-mission    print every mission key with its type, range and default\n"
+      "  --help              this text\n"
+      "\n"
+      "Exit status: 0 success, 2 invalid mission or configuration, 64 bad command line.\n"
+      "This build validates and prints the run; the simulated world is not built yet, so\n"
+      "no mission is flown.\n");
+}
+
+int usage(const char* what) {
+  std::fprintf(stderr, "snbv_sil: %s (try --help)\n", what);
+  return kExitUsage;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  if (argc < 2) return usage("missing command");
+  const std::string_view command = argv[1];
+  if (command == "--help" || command == "-h" || command == "help") {
+    printHelp();
+    return 0;
+  }
+  if (command == "describe-mission") {
+    const snbv::sim::MissionConfig defaults{};
+    std::fputs(snbv::config::describeMarkdown(snbv::sim::missionSchema(), &defaults).c_str(), stdout);
+    return 0;
+  }
+  if (command != "mission") return usage("unknown command");
+
+  std::string mission_path;
+  std::string planner;
+  std::string seed;
+  std::string out_dir = "results";
+  for (int i = 2; i < argc; ++i) {
+    const std::string_view arg = argv[i];
+    const bool has_value = i + 1 < argc;
+    if (arg == "--help" || arg == "-h") {
+      printHelp();
+      return 0;
+    } else if (arg == "--mission" && has_value) {
+      mission_path = argv[++i];
+    } else if (arg == "--planner" && has_value) {
+      planner = argv[++i];
+    } else if (arg == "--seed" && has_value) {
+      seed = argv[++i];
+    } else if (arg == "--out" && has_value) {
+      out_dir = argv[++i];
+    } else {
+      return usage(("unknown or incomplete argument '" + std::string(arg) + "'").c_str());
+    }
+  }
+  if (mission_path.empty()) return usage("mission needs --mission FILE");
+
+  auto mission = snbv::config::loadFile(mission_path, snbv::sim::missionSchema());
+  if (!mission) {
+    std::fprintf(stderr, "snbv_sil: invalid mission: %s\n", mission.error().message().c_str());
+    return kExitBadConfig;
+  }
+  snbv::sim::MissionConfig& m = mission.value();
+  // Command-line overrides go through the same schema as the file, so they are checked
+  // exactly like it.
+  std::string overrides;
+  if (!planner.empty()) overrides += "planner: " + planner + "\n";
+  if (!seed.empty()) overrides += "seed: " + seed + "\n";
+  if (!overrides.empty()) {
+    auto r = snbv::config::loadTextInto(overrides, "command line", snbv::sim::missionSchema(), &m);
+    if (!r) {
+      std::fprintf(stderr, "snbv_sil: invalid override: %s\n", r.error().message().c_str());
+      return kExitUsage;
+    }
+  }
+
+  const std::filesystem::path onboard_path =
+      std::filesystem::path(mission_path).parent_path() / m.onboard_config;
+  auto onboard = snbv::config::loadFile(onboard_path.lexically_normal().string(), snbv::onboardSchema());
+  if (!onboard) {
+    std::fprintf(stderr, "snbv_sil: invalid onboard configuration: %s\n", onboard.error().message().c_str());
+    return kExitBadConfig;
+  }
+
+  std::string targets;
+  for (const auto& t : m.targets) targets += (targets.empty() ? "" : " -> ") + t;
+  std::printf("snbv_sil: mission '%s' valid (%s)\n\n", m.name.c_str(), mission_path.c_str());
+  std::printf("would run:\n");
+  std::printf("  scene     %s\n", m.scene.c_str());
+  std::printf("  targets   %s\n", targets.c_str());
+  std::printf("  planner   %s\n", snbv::sim::toString(m.planner));
+  std::printf("  duration  %.0f s simulated, seed %lld, compute time x%.2f\n", m.duration_s,
+              static_cast<long long>(m.seed), m.compute_time_scale);
+  std::printf("  onboard   %s (voxel %.3f m, RRT* <= %lld nodes)\n", onboard_path.lexically_normal().c_str(),
+              onboard.value().mapping.voxel_size_m,
+              static_cast<long long>(onboard.value().planning.rrt.max_nodes));
+  std::printf("  results   %s/\n", out_dir.c_str());
+  std::printf("\nnot run: the simulated world (scenes, camera, dynamics, autopilot) is not built yet.\n");
+  return 0;
+}

@@ -1,0 +1,55 @@
+include(GoogleTest)
+
+# Test-only support: the heap-allocation counter (interposes the C allocator, so it is an
+# OBJECT library: every test binary links its object file whole).
+add_library(snbv_testing OBJECT support/allocation_counter.cpp)
+target_include_directories(snbv_testing PUBLIC support/include)
+target_link_libraries(snbv_testing PRIVATE snbv_warnings)
+add_library(snbv::testing ALIAS snbv_testing)
+
+# snbv_test(<name> SOURCES ... DEPS ...): one GoogleTest binary, tests registered with CTest.
+function(snbv_test name)
+  cmake_parse_arguments(T "" "" "SOURCES;DEPS" ${ARGN})
+  add_executable(${name} ${T_SOURCES})
+  target_link_libraries(${name} PRIVATE snbv_warnings snbv::testing ${T_DEPS} GTest::gtest GTest::gtest_main)
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
+endfunction()
+
+# snbv_benchmark(<name> SOURCES ... DEPS ...): a Google Benchmark binary (not a CTest test:
+# speed is measured by benchmarks that print figures, never by timed tests).
+function(snbv_benchmark name)
+  if(NOT SNBV_BUILD_BENCHMARKS)
+    return()
+  endif()
+  cmake_parse_arguments(B "" "" "SOURCES;DEPS" ${ARGN})
+  find_package(benchmark REQUIRED)
+  add_executable(${name} ${B_SOURCES})
+  target_link_libraries(${name} PRIVATE snbv_warnings ${B_DEPS} benchmark::benchmark)
+endfunction()
+
+snbv_test(common_test
+  SOURCES common/allocation_counter_test.cpp common/status_test.cpp common/clock_test.cpp
+          common/fixed_pool_test.cpp common/spsc_ring_test.cpp common/logger_test.cpp
+  DEPS snbv::common)
+
+snbv_test(config_test
+  SOURCES config/loader_test.cpp
+  DEPS snbv::config snbv::service)
+
+snbv_test(cli_test SOURCES apps/cli_test.cpp)
+add_dependencies(cli_test snbv_onboard snbv_sil)
+target_compile_definitions(cli_test PRIVATE
+  SNBV_ONBOARD_EXE="$<TARGET_FILE:snbv_onboard>"
+  SNBV_SIL_EXE="$<TARGET_FILE:snbv_sil>"
+  SNBV_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+# Layering rules from STYLE.md, checked on every run: only the config loader includes
+# YAML, algorithms include no middleware, nobody includes another module's src/.
+add_test(NAME layering COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/check_layering.sh ${PROJECT_SOURCE_DIR})
+
+# One folder per module, each with its own CMakeLists.txt (tests mirror the modules).
+foreach(module_dir mapping perception planning service firmware_bridge sim_hil)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${module_dir}/CMakeLists.txt)
+    add_subdirectory(${module_dir})
+  endif()
+endforeach()

@@ -1,0 +1,178 @@
+// Runs the real executables the way a user does and checks what they print and return.
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+
+#include <array>
+#include <cstdio>
+#include <string>
+
+namespace {
+
+struct Run {
+  int status = -1;
+  std::string out;  // stdout and stderr together
+};
+
+Run run(const std::string& command) {
+  Run r;
+  FILE* p = ::popen((command + " 2>&1").c_str(), "r");
+  if (p == nullptr) return r;
+  std::array<char, 4096> buf{};
+  while (std::fgets(buf.data(), static_cast<int>(buf.size()), p) != nullptr) r.out += buf.data();
+  const int raw = ::pclose(p);
+  r.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
+  return r;
+}
+
+const std::string kOnboard = SNBV_ONBOARD_EXE;
+const std::string kSil = SNBV_SIL_EXE;
+const std::string kSource = SNBV_SOURCE_DIR;
+const std::string kBad = kSource + "/tests/data/bad_config/";
+
+Run onboardWith(const std::string& file) { return run(kOnboard + " --config " + file); }
+
+}  // namespace
+
+TEST(SnbvOnboard, HelpExitsZero) {
+  const auto r = run(kOnboard + " --help");
+  EXPECT_EQ(r.status, 0);
+  EXPECT_NE(r.out.find("Usage: snbv_onboard"), std::string::npos);
+}
+
+TEST(SnbvOnboard, ShippedConfigIsValidAndItSaysWhatItWouldRun) {
+  const auto r = onboardWith(kSource + "/config/onboard.yaml");
+  EXPECT_EQ(r.status, 0) << r.out;
+  EXPECT_NE(r.out.find("configuration valid"), std::string::npos);
+  EXPECT_NE(r.out.find("control"), std::string::npos);
+  EXPECT_NE(r.out.find("not run:"), std::string::npos);  // honest: it does not fly yet
+}
+
+TEST(SnbvOnboard, SilConfigIsValid) {
+  EXPECT_EQ(run(kOnboard + " --check --config " + kSource + "/config/sil_onboard.yaml").status, 0);
+}
+
+TEST(SnbvOnboard, BadCommandLine) { EXPECT_EQ(run(kOnboard + " --frobnicate").status, 64); }
+
+TEST(SnbvOnboard, UnknownKey) {
+  const auto r = onboardWith(kBad + "unknown_key.yaml");
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.out.find("unknown_key.yaml:3: mapping.voxle_size_m: unknown key (did you mean 'voxel_size_m'?); "
+                       "allowed: keys of 'mapping': voxel_size_m,"),
+            std::string::npos)
+      << r.out;
+}
+
+TEST(SnbvOnboard, WrongType) {
+  const auto r = onboardWith(kBad + "wrong_type.yaml");
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.out.find("wrong_type.yaml:4: planning.rrt.max_nodes: 'many' is not an integer; "
+                       "allowed: an integer in [2, 100000] nodes"),
+            std::string::npos)
+      << r.out;
+}
+
+TEST(SnbvOnboard, FractionalInteger) {
+  const auto r = onboardWith(kBad + "fractional_int.yaml");
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.out.find("fractional_int.yaml:3: planning.termination.c_thre: '2.5' is not an integer"),
+            std::string::npos)
+      << r.out;
+}
+
+TEST(SnbvOnboard, OutOfRange) {
+  const auto r = onboardWith(kBad + "out_of_range.yaml");
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.out.find("out_of_range.yaml:3: mapping.voxel_size_m: 5.0 is out of range; "
+                       "allowed: a number in [0.01, 1] m"),
+            std::string::npos)
+      << r.out;
+}
+
+TEST(SnbvOnboard, DuplicateKey) {
+  const auto r = onboardWith(kBad + "duplicate_key.yaml");
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.out.find("duplicate_key.yaml:4: link.node_id: duplicate key (first given at line 2)"),
+            std::string::npos)
+      << r.out;
+}
+
+TEST(SnbvOnboard, BadChoice) {
+  const auto r = onboardWith(kBad + "bad_choice.yaml");
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.out.find("bad_choice.yaml:2: link.transport: 'ethernet' is not a known choice; "
+                       "allowed: one of: socketcan, emulated"),
+            std::string::npos)
+      << r.out;
+}
+
+TEST(SnbvOnboard, CrossKeyRule) {
+  const auto r = onboardWith(kBad + "same_node_ids.yaml");
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.out.find("same_node_ids.yaml:3: link.autopilot_node_id: the autopilot cannot share our node id"),
+            std::string::npos)
+      << r.out;
+}
+
+TEST(SnbvOnboard, SyntaxError) {
+  const auto r = onboardWith(kBad + "syntax_error.yaml");
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.out.find("syntax_error.yaml:"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("YAML syntax error"), std::string::npos) << r.out;
+}
+
+TEST(SnbvOnboard, MissingFile) {
+  const auto r = onboardWith(kBad + "does_not_exist.yaml");
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.out.find("does_not_exist.yaml: cannot open config file (No such file or directory)"),
+            std::string::npos)
+      << r.out;
+}
+
+TEST(SnbvOnboard, PrintConfigIsLoadableYaml) {
+  const auto dump = run(kOnboard + " --print-config --config " + kSource + "/config/onboard.yaml");
+  ASSERT_EQ(dump.status, 0);
+  EXPECT_NE(dump.out.find("voxel_size_m: 0.1"), std::string::npos);
+  const std::string tmp = ::testing::TempDir() + "/printed.yaml";
+  FILE* f = std::fopen(tmp.c_str(), "w");
+  ASSERT_NE(f, nullptr);
+  std::fputs(dump.out.c_str(), f);
+  std::fclose(f);
+  EXPECT_EQ(run(kOnboard + " --check --config " + tmp).status, 0);
+}
+
+TEST(SnbvSil, ShippedMissionsAreValid) {
+  for (const char* m : {"collapsed_room", "kitchen_dining", "kitchen_dining_multi"}) {
+    const auto r = run(kSil + " mission --mission " + kSource + "/config/missions/" + m + ".yaml");
+    EXPECT_EQ(r.status, 0) << m << "\n" << r.out;
+    EXPECT_NE(r.out.find("not run:"), std::string::npos) << m;  // honest until the SIL world exists
+  }
+}
+
+TEST(SnbvSil, OverridesAreValidatedLikeTheFile) {
+  const std::string mission = kSource + "/config/missions/collapsed_room.yaml";
+  const auto ok = run(kSil + " mission --mission " + mission + " --planner rhnbv --seed 7");
+  EXPECT_EQ(ok.status, 0) << ok.out;
+  EXPECT_NE(ok.out.find("planner   rhnbv"), std::string::npos) << ok.out;
+  const auto bad = run(kSil + " mission --mission " + mission + " --planner random");
+  EXPECT_EQ(bad.status, 64);
+  EXPECT_NE(bad.out.find("planner: 'random' is not a known choice; allowed: one of: snbv, rhnbv, frontier"),
+            std::string::npos)
+      << bad.out;
+}
+
+TEST(SnbvSil, TargetMustBeACocoClass) {
+  const std::string tmp = ::testing::TempDir() + "/bad_mission.yaml";
+  FILE* f = std::fopen(tmp.c_str(), "w");
+  ASSERT_NE(f, nullptr);
+  std::fputs("name: x\nscene: collapsed_room\ntargets: [person, fridge]\n", f);
+  std::fclose(f);
+  const auto r = run(kSil + " mission --mission " + tmp);
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.out.find("bad_mission.yaml:3: targets[1]: 'fridge' is not a known choice"), std::string::npos)
+      << r.out;
+}
+
+TEST(SnbvSil, NeedsACommand) {
+  EXPECT_EQ(run(kSil).status, 64);
+  EXPECT_EQ(run(kSil + " --help").status, 0);
+}
