@@ -1,6 +1,7 @@
 add_subdirectory(common)
 add_subdirectory(config)
 add_subdirectory(perception)
+add_subdirectory(msgs)
 add_subdirectory(mapping)
 add_subdirectory(planning)
 add_subdirectory(service)
