@@ -31,6 +31,8 @@ inline void noteAllocation(std::size_t size) noexcept {
   g_bytes.fetch_add(size, std::memory_order_relaxed);
 }
 
+std::uint64_t threadBytes() noexcept { return *static_cast<volatile std::uint64_t*>(&t_bytes); }
+
 }  // namespace
 
 #if SNBV_SANITIZER_HOOKS
@@ -93,29 +95,31 @@ namespace snbv::testing {
 AllocationCounter::AllocationCounter(CountScope scope) noexcept
     : scope_(scope),
       start_count_(scope == CountScope::kThisThread ? threadAllocations() : processAllocations()),
-      start_bytes_(scope == CountScope::kThisThread ? t_bytes : g_bytes.load(std::memory_order_relaxed)) {}
+      start_bytes_(scope == CountScope::kThisThread ? threadBytes() : g_bytes.load(std::memory_order_relaxed)) {}
 
 std::uint64_t AllocationCounter::count() const noexcept {
   return (scope_ == CountScope::kThisThread ? threadAllocations() : processAllocations()) - start_count_;
 }
 
 std::uint64_t AllocationCounter::bytes() const noexcept {
-  return (scope_ == CountScope::kThisThread ? t_bytes : g_bytes.load(std::memory_order_relaxed)) - start_bytes_;
+  return (scope_ == CountScope::kThisThread ? threadBytes() : g_bytes.load(std::memory_order_relaxed)) - start_bytes_;
 }
 
 void AllocationCounter::reset() noexcept {
   start_count_ = scope_ == CountScope::kThisThread ? threadAllocations() : processAllocations();
-  start_bytes_ = scope_ == CountScope::kThisThread ? t_bytes : g_bytes.load(std::memory_order_relaxed);
+  start_bytes_ = scope_ == CountScope::kThisThread ? threadBytes() : g_bytes.load(std::memory_order_relaxed);
 }
 
-std::uint64_t threadAllocations() noexcept { return t_count; }
+// Volatile reads: compilers assume malloc touches no user memory, and would otherwise fold
+// a count read before and after an allocation in the same function into one value.
+std::uint64_t threadAllocations() noexcept { return *static_cast<volatile std::uint64_t*>(&t_count); }
 std::uint64_t processAllocations() noexcept { return g_count.load(std::memory_order_relaxed); }
 
 bool countingActive() noexcept {
-  const std::uint64_t before = t_count;
+  const std::uint64_t before = threadAllocations();
   void* volatile p = std::malloc(16);
   std::free(p);
-  return t_count != before;
+  return threadAllocations() != before;
 }
 
 }  // namespace snbv::testing
