@@ -1,3 +1,3 @@
 snbv_module(planning
-  SOURCES src/config_schema.cpp
-  PUBLIC_DEPS snbv::common snbv::config)
+  SOURCES src/config_schema.cpp src/adaptive_strategy.cpp src/trajectory.cpp
+  PUBLIC_DEPS snbv::common snbv::config snbv::perception snbv::msgs Eigen3::Eigen)

@@ -23,6 +23,10 @@ const config::TypedSection<GainConfig>& gainSchema() {
     config::TypedSection<GainConfig> s("gain", "Visibility and semantic gains (paper eqs. 1-7)");
     s.add("lambda_1", &GainConfig::lambda_1).range(0.0, 100.0).unit("1/m").doc("lambda_1 in exp(-lambda_1 c1(d)) for UNKNOWN voxels");
     s.add("lambda_2", &GainConfig::lambda_2).range(0.0, 100.0).unit("1/m").doc("lambda_2 in exp(-lambda_2 c2(d)) for non-target OCCUPIED voxels");
+    s.addChoice("c_1", &GainConfig::c_1, {{"linear", DiscountCost::kLinear}, {"quadratic", DiscountCost::kQuadratic}})
+        .doc("c1(d) of eq. 5: d or d^2");
+    s.addChoice("c_2", &GainConfig::c_2, {{"linear", DiscountCost::kLinear}, {"quadratic", DiscountCost::kQuadratic}})
+        .doc("c2(d) of eq. 5: d or d^2");
     s.add("eta_tgt", &GainConfig::eta_tgt).range(0.0, 1000.0).doc("eta_tgt: weight of OCCUPIED target-class voxels");
     s.add("n_exp", &GainConfig::n_exp).range(0.0, 10000.0).unit("rays").doc("N_exp: expected rays through a voxel (eq. 6)");
     s.add("lambda_o", &GainConfig::lambda_o).range(0.001, 1000.0).unit("1/m").doc("lambda_o in f_o(delta) = 1/(lambda_o delta)");
@@ -40,6 +44,8 @@ const config::TypedSection<TerminationConfig>& terminationSchema() {
     s.add("c_thre", &TerminationConfig::c_thre).range(1, 1000).unit("plans").doc("c_thre: consecutive plans the criterion must hold");
     s.add("min_label_confidence", &TerminationConfig::min_label_confidence).range(0.0, 1.0)
         .doc("Label confidence a voxel needs to enter L_tgt");
+    s.add("max_target_extent_m", &TerminationConfig::max_target_extent_m).range(0.1, 50.0).unit("m")
+        .doc("L_tgt is kept one compact cluster: no voxel farther than this from its first voxel");
     return s;
   }();
   return schema;

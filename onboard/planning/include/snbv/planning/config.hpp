@@ -14,9 +14,14 @@ struct RrtConfig {
   double vehicle_radius_m = 0.3;     ///< clearance kept in observed free space
 };
 
+/// Discount cost c(d) of eq. 5 over the distance d from a voxel to L_tgt.
+enum class DiscountCost { kLinear, kQuadratic };  ///< c(d) = d, or c(d) = d²
+
 struct GainConfig {
   double lambda_1 = 1.0;             ///< λ1: discount on UNKNOWN voxels by c1(d) (eq. 5)
   double lambda_2 = 1.0;             ///< λ2: discount on non-target OCCUPIED voxels by c2(d)
+  DiscountCost c_1 = DiscountCost::kLinear;  ///< c1 of eq. 5
+  DiscountCost c_2 = DiscountCost::kLinear;  ///< c2 of eq. 5
   double eta_tgt = 5.0;              ///< η_tgt: weight of OCCUPIED target voxels (eq. 5)
   double n_exp = 8.0;                ///< N_exp: expected rays through a voxel (eq. 6)
   double lambda_o = 1.0;             ///< λ_o: f_o(δ) = 1/(λ_o·δ) (eq. 7)
@@ -28,6 +33,7 @@ struct TerminationConfig {
   double rho = 10.0;                 ///< "far greater": S_surround > ρ·(S_unknown + S_refine)
   int c_thre = 3;                    ///< consecutive plans for which it must hold
   double min_label_confidence = 0.5; ///< voxels enter L_tgt above this label confidence
+  double max_target_extent_m = 4.0;  ///< L_tgt stays within this distance of its seed (compact)
 };
 
 struct LimitsConfig {

@@ -1,0 +1,165 @@
+#include "snbv/planning/trajectory.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+namespace snbv::planning {
+
+double wrapAngle(double a_rad) noexcept {
+  double a = std::fmod(a_rad + std::numbers::pi, 2.0 * std::numbers::pi);
+  if (a <= 0.0) a += 2.0 * std::numbers::pi;
+  return a - std::numbers::pi;
+}
+
+namespace {
+
+/// Shortest time to fly `length` from rest to rest with |v| ≤ v, |a| ≤ a.
+double minTranslationTime(double length, double v, double a) {
+  if (length <= 0.0) return 0.0;
+  if (length >= v * v / a) return length / v + v / a;  // trapezoid: reaches v
+  return 2.0 * std::sqrt(length / a);                  // triangle
+}
+
+}  // namespace
+
+Status Trajectory::build(std::span<const Viewpoint> viewpoints, const LimitsConfig& limits,
+                         const SafetyCheck& is_safe, double check_step_m) noexcept {
+  count_ = 0;
+  total_s_ = 0.0;
+  if (viewpoints.empty() || viewpoints.size() > kMaxViewpoints) {
+    return {StatusCode::kInvalidArgument, "trajectory needs 1 to kMaxViewpoints viewpoints"};
+  }
+  for (const Viewpoint& vp : viewpoints) {
+    if (!vp.p_W.allFinite() || !std::isfinite(vp.yaw_rad)) {
+      return {StatusCode::kInvalidArgument, "non-finite viewpoint"};
+    }
+  }
+  const double v_max = limits.max_velocity_mps;
+  const double a_max = limits.max_acceleration_mps2;
+  const double yaw_rate_max = limits.max_yaw_rate_radps;
+  const double step = check_step_m > 0.0 ? check_step_m : 0.05;
+
+  double t = 0.0;
+  for (std::size_t i = 0; i + 1 < viewpoints.size(); ++i) {
+    const Viewpoint& a = viewpoints[i];
+    const Viewpoint& b = viewpoints[i + 1];
+    Segment& s = segments_[i];
+    s = Segment{};
+    s.start_s = t;
+    const Eigen::Vector3d d = b.p_W - a.p_W;
+    s.length_m = d.norm();
+    s.dir = s.length_m > 0.0 ? Eigen::Vector3d(d / s.length_m) : Eigen::Vector3d::Zero();
+    s.yaw_change_rad = wrapAngle(b.yaw_rad - a.yaw_rad);
+
+    const double t_translate = minTranslationTime(s.length_m, v_max, a_max);
+    const double t_yaw = std::fabs(s.yaw_change_rad) / yaw_rate_max;
+    s.duration_s = std::max(t_translate, t_yaw);
+    if (s.length_m > 0.0) {
+      // Trapezoid of duration T over length L with acceleration a: the cruise speed v
+      // solves v²/a − vT + L = 0; the smaller root keeps v ≤ v_max since T ≥ T_min.
+      // Near-equal T and T_min can make the discriminant slightly negative by rounding.
+      const double T = s.duration_s;
+      const double disc = std::max(0.0, a_max * a_max * T * T - 4.0 * a_max * s.length_m);
+      s.v_peak_mps = std::min(v_max, (a_max * T - std::sqrt(disc)) / 2.0);
+      s.a_mps2 = a_max;
+      s.accel_s = s.v_peak_mps / a_max;
+      // Rounding of v_peak may leave the profile a hair short of L; stretching the
+      // cruise keeps the segment's length exact (duration changes by rounding only).
+      s.duration_s = s.length_m / s.v_peak_mps + s.accel_s;
+      s.duration_s = std::max(s.duration_s, t_yaw);
+    }
+    // Collision check along the straight segment, endpoints included.
+    const auto samples = static_cast<int>(std::ceil(s.length_m / step));
+    for (int k = 0; k <= samples; ++k) {
+      const double f = samples > 0 ? static_cast<double>(k) / samples : 0.0;
+      if (!is_safe(a.p_W + f * d)) {
+        count_ = 0;
+        total_s_ = 0.0;
+        return {StatusCode::kUnavailable, "trajectory passes through space not observed free"};
+      }
+    }
+    t += s.duration_s;
+  }
+  if (viewpoints.size() == 1 && !is_safe(viewpoints[0].p_W)) {
+    return {StatusCode::kUnavailable, "viewpoint is not in observed free space"};
+  }
+  std::copy(viewpoints.begin(), viewpoints.end(), points_.begin());
+  count_ = viewpoints.size();
+  total_s_ = t;
+  return Status::ok();
+}
+
+double Trajectory::length_m() const noexcept {
+  double l = 0.0;
+  for (std::size_t i = 0; i + 1 < count_; ++i) l += segments_[i].length_m;
+  return l;
+}
+
+void Trajectory::profile(const Segment& s, double t, double& dist_m, double& speed_mps) noexcept {
+  if (s.length_m <= 0.0 || t <= 0.0) {
+    dist_m = 0.0;
+    speed_mps = 0.0;
+    return;
+  }
+  // Cruise time from the (possibly yaw-stretched) duration; the profile is symmetric.
+  const double ta = s.accel_s;
+  const double cruise_s = s.duration_s - 2.0 * ta;
+  const double a = s.a_mps2;
+  const double v = s.v_peak_mps;
+  if (t < ta) {
+    dist_m = 0.5 * a * t * t;
+    speed_mps = a * t;
+  } else if (t < ta + cruise_s) {
+    dist_m = 0.5 * a * ta * ta + v * (t - ta);
+    speed_mps = v;
+  } else if (t < s.duration_s) {
+    const double tr = s.duration_s - t;
+    dist_m = s.length_m - 0.5 * a * tr * tr;
+    speed_mps = a * tr;
+  } else {
+    dist_m = s.length_m;
+    speed_mps = 0.0;
+  }
+  dist_m = std::clamp(dist_m, 0.0, s.length_m);
+}
+
+Setpoint Trajectory::sample(double t_s, TimePoint stamp) const noexcept {
+  Setpoint sp;
+  sp.stamp = stamp;
+  const double t = std::clamp(t_s, 0.0, total_s_);
+  // Find the segment (few segments: linear scan).
+  std::size_t i = 0;
+  while (i + 2 < count_ && t >= segments_[i].start_s + segments_[i].duration_s) ++i;
+  if (count_ < 2) {
+    sp.p_W = points_[0].p_W;
+    sp.yaw_rad = wrapAngle(points_[0].yaw_rad);
+    return sp;
+  }
+  const Segment& s = segments_[i];
+  const double local = std::clamp(t - s.start_s, 0.0, s.duration_s);
+  double dist = 0.0;
+  double speed = 0.0;
+  profile(s, local, dist, speed);
+  sp.p_W = points_[i].p_W + dist * s.dir;
+  sp.v_W = speed * s.dir;
+  const double yaw_rate = s.duration_s > 0.0 ? s.yaw_change_rad / s.duration_s : 0.0;
+  const bool moving = local < s.duration_s;
+  sp.yaw_rad = wrapAngle(points_[i].yaw_rad + yaw_rate * local);
+  sp.yaw_rate_radps = moving ? yaw_rate : 0.0;
+  return sp;
+}
+
+std::size_t Trajectory::sampleInto(double rate_hz, std::span<Setpoint> out) const noexcept {
+  if (count_ == 0 || rate_hz <= 0.0) return 0;
+  const double dt = 1.0 / rate_hz;
+  std::size_t n = 0;
+  for (; n < out.size(); ++n) {
+    const double t = static_cast<double>(n) * dt;
+    if (t > total_s_ + 1e-12) break;
+    out[n] = sample(t);
+  }
+  return n;
+}
+
+}  // namespace snbv::planning

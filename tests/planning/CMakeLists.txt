@@ -1,0 +1,3 @@
+snbv_test(planning_test
+  SOURCES gain_test.cpp adaptive_strategy_test.cpp trajectory_test.cpp
+  DEPS snbv::planning)

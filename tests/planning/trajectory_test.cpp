@@ -1,0 +1,120 @@
+#include "snbv/planning/trajectory.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+#include <random>
+#include <vector>
+
+#include "snbv/testing/allocation_counter.hpp"
+
+using namespace snbv::planning;
+
+namespace {
+
+snbv::LimitsConfig paperLimits() { return {}; }  // 0.8 m/s, 0.8 m/s², π/4 rad/s
+
+const SafetyCheck kEverywhereSafe = [](const Eigen::Vector3d&) { return true; };
+
+}  // namespace
+
+TEST(WrapAngle, IntoMinusPiPi) {
+  EXPECT_NEAR(wrapAngle(3.0 * std::numbers::pi), std::numbers::pi, 1e-12);
+  EXPECT_NEAR(wrapAngle(-3.0 * std::numbers::pi / 2.0), std::numbers::pi / 2.0, 1e-12);
+  EXPECT_NEAR(wrapAngle(0.1), 0.1, 1e-15);
+}
+
+TEST(Trajectory, TrapezoidDurationKnownAnswer) {
+  Trajectory traj;
+  const Viewpoint vps[] = {{{0, 0, 1}, 0.0}, {{4, 0, 1}, 0.0}};
+  ASSERT_TRUE(traj.build(vps, paperLimits(), kEverywhereSafe, 0.05).isOk());
+  // 4 m at 0.8 m/s with 0.8 m/s²: 1 s up, 1 s down (0.8 m), 3.2 m cruise = 4 s → 6 s.
+  EXPECT_NEAR(traj.duration_s(), 6.0, 1e-9);
+  EXPECT_NEAR(traj.length_m(), 4.0, 1e-12);
+  const auto mid = traj.sample(3.0);
+  EXPECT_NEAR(mid.p_W.x(), 2.0, 1e-9);
+  EXPECT_NEAR(mid.v_W.x(), 0.8, 1e-9);
+  const auto end = traj.sample(100.0);
+  EXPECT_NEAR(end.p_W.x(), 4.0, 1e-9);
+  EXPECT_NEAR(end.v_W.norm(), 0.0, 1e-12);
+}
+
+TEST(Trajectory, ShortSegmentIsTriangular) {
+  Trajectory traj;
+  const Viewpoint vps[] = {{{0, 0, 1}, 0.0}, {{0.2, 0, 1}, 0.0}};
+  ASSERT_TRUE(traj.build(vps, paperLimits(), kEverywhereSafe, 0.05).isOk());
+  EXPECT_NEAR(traj.duration_s(), 2.0 * std::sqrt(0.2 / 0.8), 1e-9);
+}
+
+TEST(Trajectory, YawOnlyTurnRespectsYawRate) {
+  Trajectory traj;
+  const Viewpoint vps[] = {{{1, 1, 1}, 0.0}, {{1, 1, 1}, std::numbers::pi / 2.0}};
+  ASSERT_TRUE(traj.build(vps, paperLimits(), kEverywhereSafe, 0.05).isOk());
+  EXPECT_NEAR(traj.duration_s(), 2.0, 1e-9);  // π/2 at π/4 rad/s
+  EXPECT_NEAR(traj.sample(1.0).yaw_rad, std::numbers::pi / 4.0, 1e-9);
+  EXPECT_NEAR(traj.sample(1.0).yaw_rate_radps, std::numbers::pi / 4.0, 1e-9);
+}
+
+TEST(Trajectory, TurnsTheShortWayRound) {
+  Trajectory traj;
+  const Viewpoint vps[] = {{{0, 0, 1}, 3.0}, {{0, 0, 1}, -3.0}};  // 0.28 rad through ±π
+  ASSERT_TRUE(traj.build(vps, paperLimits(), kEverywhereSafe, 0.05).isOk());
+  EXPECT_LT(traj.duration_s(), 0.4);
+}
+
+TEST(Trajectory, RejectsUnsafeSegmentsAndBadInput) {
+  Trajectory traj;
+  const SafetyCheck wall = [](const Eigen::Vector3d& p) { return p.x() < 1.0 || p.x() > 1.1; };
+  const Viewpoint through[] = {{{0, 0, 1}, 0.0}, {{2, 0, 1}, 0.0}};
+  EXPECT_EQ(traj.build(through, paperLimits(), wall, 0.05).code(), snbv::StatusCode::kUnavailable);
+  EXPECT_TRUE(traj.empty());
+  const Viewpoint nan[] = {{{0, 0, NAN}, 0.0}, {{2, 0, 1}, 0.0}};
+  EXPECT_EQ(traj.build(nan, paperLimits(), kEverywhereSafe, 0.05).code(), snbv::StatusCode::kInvalidArgument);
+  EXPECT_EQ(traj.build({}, paperLimits(), kEverywhereSafe, 0.05).code(), snbv::StatusCode::kInvalidArgument);
+}
+
+// Property: over random branches, sampled finely, speed, acceleration and yaw rate stay
+// within the limits, the path is continuous and it ends at the last viewpoint.
+TEST(Trajectory, RandomBranchesNeverExceedLimits) {
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> pos(-5.0, 5.0);
+  std::uniform_real_distribution<double> yaw(-std::numbers::pi, std::numbers::pi);
+  std::uniform_int_distribution<int> count(2, 8);
+  const auto limits = paperLimits();
+  const double dt = 0.002;
+  for (int trial = 0; trial < 200; ++trial) {
+    std::vector<Viewpoint> vps(static_cast<std::size_t>(count(rng)));
+    for (auto& vp : vps) vp = {{pos(rng), pos(rng), 1.0 + 0.2 * pos(rng)}, yaw(rng)};
+    Trajectory traj;
+    ASSERT_TRUE(traj.build(vps, limits, kEverywhereSafe, 0.05).isOk());
+    auto prev = traj.sample(0.0);
+    EXPECT_NEAR((prev.p_W - vps.front().p_W).norm(), 0.0, 1e-9);
+    for (double t = dt; t <= traj.duration_s(); t += dt) {
+      const auto sp = traj.sample(t);
+      ASSERT_LE(sp.v_W.norm(), limits.max_velocity_mps + 1e-9) << "trial " << trial << " t " << t;
+      ASSERT_LE(std::fabs(sp.yaw_rate_radps), limits.max_yaw_rate_radps + 1e-9);
+      const double accel = (sp.v_W - prev.v_W).norm() / dt;
+      ASSERT_LE(accel, limits.max_acceleration_mps2 + 1e-6) << "trial " << trial << " t " << t;
+      ASSERT_LE((sp.p_W - prev.p_W).norm(), limits.max_velocity_mps * dt + 1e-9);  // continuous
+      ASSERT_LE(std::fabs(wrapAngle(sp.yaw_rad - prev.yaw_rad)), limits.max_yaw_rate_radps * dt + 1e-9);
+      prev = sp;
+    }
+    const auto end = traj.sample(traj.duration_s());
+    EXPECT_NEAR((end.p_W - vps.back().p_W).norm(), 0.0, 1e-6);
+    EXPECT_NEAR(wrapAngle(end.yaw_rad - vps.back().yaw_rad), 0.0, 1e-6);
+  }
+}
+
+TEST(Trajectory, SamplingDoesNotAllocate) {
+  Trajectory traj;
+  const Viewpoint vps[] = {{{0, 0, 1}, 0.0}, {{3, 1, 1.5}, 1.0}, {{1, 2, 1}, -2.0}};
+  ASSERT_TRUE(traj.build(vps, paperLimits(), kEverywhereSafe, 0.05).isOk());
+  std::vector<snbv::Setpoint> out(2000);
+  snbv::testing::AllocationCounter heap;
+  const std::size_t n = traj.sampleInto(50.0, out);
+  const auto allocations = heap.count();
+  EXPECT_GT(n, 100u);
+  EXPECT_NEAR(static_cast<double>(n - 1) / 50.0, traj.duration_s(), 0.02 + 1e-9);
+  EXPECT_EQ(allocations, 0u);
+}
