@@ -1,0 +1,105 @@
+#pragma once
+/// L_tgt: the listed voxels of the target instance being acquired (paper §3.3), and the
+/// shortest distance d from any voxel to them, which eqs. 5's discounts use.
+///
+/// Voxels are named by their integer grid index (VoxelKey: global voxel coordinates,
+/// voxel centre = (key + 0.5)·voxel_size). L_tgt holds OCCUPIED voxels of the target
+/// class whose label confidence passed the threshold, kept as ONE 26-connected, compact
+/// cluster: on first sight the largest connected component is taken; afterwards only
+/// components touching the current list join, and nothing farther than
+/// max_target_extent_m from the list's first centroid (its seed) is admitted. So a second
+/// instance of the same class elsewhere in the room never merges into the one being
+/// acquired. Capacity fixed at construction; overflow is counted.
+
+#include <cstddef>
+#include <cstdint>
+#include <span>
+#include <vector>
+
+#include <Eigen/Core>
+
+namespace snbv::planning {
+
+using VoxelKey = Eigen::Vector3i;
+
+struct TargetListStats {
+  std::uint64_t updates = 0;
+  std::uint64_t overflow = 0;           ///< candidates refused because the list was full
+  std::uint64_t rejected_far = 0;       ///< candidates outside the compact extent
+  std::uint64_t rejected_detached = 0;  ///< candidates in components not touching the list
+};
+
+class TargetList {
+ public:
+  /// Reserves room for `capacity` voxels (and as many candidates); the only allocations.
+  TargetList(std::size_t capacity, double voxel_size_m, double max_extent_m);
+
+  /// Maintains L_tgt from this plan's candidates (target class, OCCUPIED, confident).
+  /// Returns the new size. Planner thread; allocation-free; O(n log n) in the candidates.
+  std::size_t update(std::span<const VoxelKey> candidates) noexcept;
+  void clear() noexcept;
+
+  [[nodiscard]] std::size_t size() const noexcept { return voxels_.size(); }
+  [[nodiscard]] bool empty() const noexcept { return voxels_.empty(); }
+  [[nodiscard]] std::span<const VoxelKey> voxels() const noexcept { return voxels_; }
+  /// Centroid of the seed component [m, W]; meaningful when !empty().
+  [[nodiscard]] const Eigen::Vector3d& seed_W() const noexcept { return seed_W_; }
+  [[nodiscard]] const TargetListStats& stats() const noexcept { return stats_; }
+
+ private:
+  [[nodiscard]] bool contains(const std::vector<VoxelKey>& sorted, const VoxelKey& k) const noexcept;
+
+  std::size_t capacity_;
+  double voxel_size_m_;
+  double max_extent_m_;
+  std::vector<VoxelKey> voxels_;      ///< L_tgt, sorted
+  std::vector<VoxelKey> candidates_;  ///< scratch: sorted candidates
+  std::vector<std::uint32_t> component_;  ///< scratch: component id per candidate
+  std::vector<std::uint32_t> queue_;      ///< scratch: BFS queue
+  std::vector<VoxelKey> merged_;          ///< scratch: next L_tgt
+  Eigen::Vector3d seed_W_ = Eigen::Vector3d::Zero();
+  TargetListStats stats_;
+};
+
+/// Exact Euclidean distance from voxel centres to the nearest L_tgt voxel centre, over a
+/// fixed box of the grid (the mission bounds), by the separable distance transform of
+/// Felzenszwalb & Huttenlocher (2012): O(cells) per rebuild. Queries outside the box (or
+/// any query while a target lies outside it) fall back to a brute-force minimum over
+/// L_tgt: exact, slower.
+class TargetDistanceField {
+ public:
+  /// Box of voxel keys [min_key, max_key] (inclusive), for up to `max_targets` target
+  /// voxels (L_tgt's capacity); allocates once.
+  TargetDistanceField(const VoxelKey& min_key, const VoxelKey& max_key, double voxel_size_m,
+                      std::size_t max_targets);
+
+  /// Recomputes from `targets`. Planner thread, allocation-free.
+  void rebuild(std::span<const VoxelKey> targets) noexcept;
+
+  /// d [m] from the centre of voxel `key` to the nearest target voxel centre;
+  /// +∞ when there are no targets.
+  [[nodiscard]] double distance_m(const VoxelKey& key) const noexcept;
+  /// Plain reference: brute-force minimum (for tests and for keys outside the box).
+  [[nodiscard]] double bruteForceDistance_m(const VoxelKey& key) const noexcept;
+
+ private:
+  [[nodiscard]] std::size_t index(int x, int y, int z) const noexcept {
+    return (static_cast<std::size_t>(z) * static_cast<std::size_t>(dims_.y()) + static_cast<std::size_t>(y)) *
+               static_cast<std::size_t>(dims_.x()) +
+           static_cast<std::size_t>(x);
+  }
+  void transform1d(std::size_t start, std::size_t stride, int n) noexcept;
+
+  VoxelKey min_key_;
+  Eigen::Vector3i dims_;
+  double voxel_size_m_;
+  std::vector<float> dist2_;  ///< squared distance in voxel units per cell
+  std::vector<float> f_;      ///< scratch for the 1-D transform
+  std::vector<float> z_;
+  std::vector<int> v_;
+  std::span<const VoxelKey> targets_;
+  bool all_inside_ = true;
+  std::vector<VoxelKey> target_copy_;  ///< owned copy for the brute-force fallback
+};
+
+}  // namespace snbv::planning
