@@ -13,6 +13,24 @@ const config::TypedSection<RrtConfig>& rrtSchema() {
     s.add("rewire_radius_m", &RrtConfig::rewire_radius_m).range(0.05, 20.0).unit("m").doc("RRT* rewiring radius");
     s.add("vehicle_radius_m", &RrtConfig::vehicle_radius_m).range(0.05, 2.0).unit("m")
         .doc("Clearance kept from anything not observed free");
+    s.add("rewire", &RrtConfig::rewire).doc("RRT* rewiring (true) or a plain RRT as in RH-NBV (false)");
+    s.add("seed", &RrtConfig::seed).range(0, 4294967295.0).doc("Sampler seed: same seed, same tree");
+    return s;
+  }();
+  return schema;
+}
+
+const config::TypedSection<BoundsConfig>& boundsSchema() {
+  static const auto schema = [] {
+    config::TypedSection<BoundsConfig> s("bounds", "Flight volume the planner may use (W, ENU)");
+    s.add("min_m", &BoundsConfig::min_m).range(-1000.0, 1000.0).unit("m").doc("Lower corner [x, y, z]");
+    s.add("max_m", &BoundsConfig::max_m).range(-1000.0, 1000.0).unit("m").doc("Upper corner [x, y, z]");
+    s.addCheck("max_m", "max_m above min_m on every axis", [](const BoundsConfig& b) {
+      for (int i = 0; i < 3; ++i) {
+        if (!(b.max_m[static_cast<std::size_t>(i)] > b.min_m[static_cast<std::size_t>(i)])) return std::string("empty flight volume");
+      }
+      return std::string();
+    });
     return s;
   }();
   return schema;
@@ -67,6 +85,7 @@ const config::TypedSection<LimitsConfig>& limitsSchema() {
 const config::TypedSection<PlanningConfig>& planningSchema() {
   static const auto schema = [] {
     config::TypedSection<PlanningConfig> s("planning", "Semantic-aware NBV planner");
+    s.addSection("bounds", &PlanningConfig::bounds, boundsSchema());
     s.addSection("rrt", &PlanningConfig::rrt, rrtSchema());
     s.addSection("gain", &PlanningConfig::gain, gainSchema());
     s.addSection("termination", &PlanningConfig::termination, terminationSchema());

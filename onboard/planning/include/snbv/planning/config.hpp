@@ -2,6 +2,7 @@
 /// Planner parameters, named after the paper's symbols (§3.3, eqs. 1–7, Algorithm 1),
 /// and the vehicle limits of its Table 1. Plain data; schema in config_schema.hpp.
 
+#include <array>
 #include <cstdint>
 
 namespace snbv {
@@ -12,6 +13,14 @@ struct RrtConfig {
   double max_edge_m = 1.0;           ///< RRT* steering distance
   double rewire_radius_m = 1.5;      ///< RRT* neighbourhood radius
   double vehicle_radius_m = 0.3;     ///< clearance kept in observed free space
+  bool rewire = true;                ///< RRT* (true) or plain RRT (RH-NBV's tree)
+  std::int64_t seed = 1;             ///< sampler seed (same seed, same tree)
+};
+
+/// The flight volume the tree may use (W, ENU). Given to the vehicle with the mission.
+struct BoundsConfig {
+  std::array<double, 3> min_m{-5.0, -5.0, 0.3};  ///< lower corner
+  std::array<double, 3> max_m{5.0, 5.0, 2.2};    ///< upper corner
 };
 
 /// Discount cost c(d) of eq. 5 over the distance d from a voxel to L_tgt.
@@ -43,6 +52,7 @@ struct LimitsConfig {
 };
 
 struct PlanningConfig {
+  BoundsConfig bounds;
   RrtConfig rrt;
   GainConfig gain;
   TerminationConfig termination;
