@@ -1,5 +1,7 @@
 #include "snbv/mapping/config_schema.hpp"
 
+#include <string>
+
 namespace snbv {
 
 const config::TypedSection<MappingConfig>& mappingSchema() {
@@ -20,6 +22,26 @@ const config::TypedSection<MappingConfig>& mappingSchema() {
     s.add("max_weight", &MappingConfig::max_weight).range(1.0, 1e6).doc("Cap on the TSDF weight");
     s.add("evict_distance_m", &MappingConfig::evict_distance_m).range(1.0, 1000.0).unit("m")
         .doc("When the pool is full, blocks farther than this from the vehicle and outside every protected region may be evicted");
+    s.add("evict_batch_blocks", &MappingConfig::evict_batch_blocks).range(1, 65536).unit("blocks")
+        .doc("When the pool is full, at most this many of the farthest evictable blocks are freed per pass");
+    s.add("min_range_m", &MappingConfig::min_range_m).range(0.0, 10.0).unit("m")
+        .doc("Depth readings closer than this are skipped and counted");
+    s.add("max_range_m", &MappingConfig::max_range_m).range(0.1, 100.0).unit("m")
+        .doc("Depth readings farther than this are skipped and counted (the paper's ray length, 5 m)");
+    s.add("use_weight_dropoff", &MappingConfig::use_weight_dropoff)
+        .doc("voxblox weight drop-off behind the surface (linear from -1 voxel to -tau)");
+    s.add("max_image_width_px", &MappingConfig::max_image_width_px).range(16, 8192).unit("px")
+        .doc("Widest depth frame accepted; scratch memory is sized for it at start-up");
+    s.add("max_image_height_px", &MappingConfig::max_image_height_px).range(16, 8192).unit("px")
+        .doc("Tallest depth frame accepted");
+    s.addCheck("max_range_m", "max_range_m > min_range_m", [](const MappingConfig& c) {
+      return c.max_range_m > c.min_range_m ? std::string() : std::string("max_range_m must exceed min_range_m");
+    });
+    s.addCheck("occupied_band_voxels", "occupied_band_voxels <= truncation_voxels", [](const MappingConfig& c) {
+      return c.occupied_band_voxels <= c.truncation_voxels
+                 ? std::string()
+                 : std::string("the occupied band must lie inside the truncation band");
+    });
     return s;
   }();
   return schema;

@@ -1,0 +1,284 @@
+// The fast integrator: projective over the frustum's blocks (nvblox's scheme, on one
+// CPU core). Per frame: one pass over the pixels (counts + per-tile maximum depth), then
+// for every block in the frustum's bounding box a cheap cull (frustum planes, then "the
+// whole block lies more than τ behind every reading it projects to"), then every voxel
+// centre of a surviving block is projected and updated from its pixel.
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "integration_common.hpp"
+
+namespace snbv::mapping {
+
+namespace {
+constexpr int kTileShift = 4;  // 16 × 16 pixel tiles
+constexpr int kTile = 1 << kTileShift;
+}  // namespace
+
+struct DepthIntegrator::Scratch {
+  int tiles_x_max = 0;
+  int tiles_y_max = 0;
+  std::unique_ptr<float[]> tile_max_m;  // max usable depth per tile, −1 when none
+};
+
+Result<std::unique_ptr<DepthIntegrator>> DepthIntegrator::create(SemanticTsdfMap& map) {
+  std::unique_ptr<DepthIntegrator> integrator(new DepthIntegrator(map));
+  return integrator;
+}
+
+DepthIntegrator::DepthIntegrator(SemanticTsdfMap& map) : map_(map), scratch_(std::make_unique<Scratch>()) {
+  const MappingConfig& c = map.config();
+  scratch_->tiles_x_max = (c.max_image_width_px + kTile - 1) / kTile;
+  scratch_->tiles_y_max = (c.max_image_height_px + kTile - 1) / kTile;
+  scratch_->tile_max_m = std::make_unique<float[]>(static_cast<std::size_t>(scratch_->tiles_x_max) *
+                                                   static_cast<std::size_t>(scratch_->tiles_y_max));
+}
+
+DepthIntegrator::~DepthIntegrator() = default;
+
+namespace {
+
+struct Frame {
+  const float* depth;
+  const LabelImage* labels;
+  int width;
+  int height;
+  float fx, fy, cx, cy;
+  float u_max, v_max;  // projected centre must be < these (after +0.5) to hit a pixel
+};
+
+// Integrates the voxels of one block. p0: first voxel centre in C; dx/dy/dz: one voxel
+// step along W's axes, in C. Returns the number of TSDF updates.
+template <int N>
+std::uint64_t integrateBlock(const Frame& f, const detail::UpdateParams& p, const float* p0, const float* dx,
+                             const float* dy, const float* dz, TsdfVoxel* tsdf, LabelVoxel* lab, BlockHeader& h,
+                             FrameReport& report) noexcept {
+  std::uint64_t updates = 0;
+  constexpr float kMinZ = 1e-4f;
+  const float tau = p.tau;
+  for (int k = 0; k < N; ++k) {
+    for (int j = 0; j < N; ++j) {
+      float x = p0[0] + static_cast<float>(j) * dy[0] + static_cast<float>(k) * dz[0];
+      float y = p0[1] + static_cast<float>(j) * dy[1] + static_cast<float>(k) * dz[1];
+      float z = p0[2] + static_cast<float>(j) * dy[2] + static_cast<float>(k) * dz[2];
+      const int row = N * (j + N * k);
+      for (int i = 0; i < N; ++i, x += dx[0], y += dx[1], z += dx[2]) {
+        if (!(z > kMinZ)) continue;
+        const float inv_z = 1.0f / z;
+        const float xn = x * inv_z;
+        const float yn = y * inv_z;
+        const float uf = f.fx * xn + f.cx + 0.5f;
+        const float vf = f.fy * yn + f.cy + 0.5f;
+        if (!(uf >= 0.0f && vf >= 0.0f && uf < f.u_max && vf < f.v_max)) continue;
+        const std::size_t pixel =
+            static_cast<std::size_t>(static_cast<int>(vf)) * static_cast<std::size_t>(f.width) +
+            static_cast<std::size_t>(static_cast<int>(uf));
+        const float d = f.depth[pixel];
+        if (!detail::depthUsable(d, p)) continue;
+        // Distance along this voxel's viewing ray: (z_surface − z_voxel) · |p| / z.
+        const float sdf = (d - z) * std::sqrt(1.0f + xn * xn + yn * yn);
+        if (sdf < -tau) continue;
+        TsdfVoxel& v = tsdf[row + i];
+        if (!detail::updateTsdf(v, sdf, 1.0f / (d * d), p)) continue;
+        ++updates;
+        if (f.labels != nullptr && sdf < tau) {
+          std::uint16_t instance = 0;
+          ClassId cls = kBackgroundClass;
+          if (detail::pixelLabel(f.labels, pixel, instance, cls, report)) {
+            detail::updateLabel(lab[row + i], h, instance, cls);
+            ++report.label_updates;
+          }
+        }
+      }
+    }
+  }
+  return updates;
+}
+
+}  // namespace
+
+Status DepthIntegrator::integrate(const DepthImage& depth, const LabelImage* labels) noexcept {
+  const detail::FrameCheck check = detail::checkFrame(depth, labels, map_.config());
+  if (check.reject != detail::Reject::kNone) {
+    detail::countRejection(counters_, check.reject);
+    return check.status;
+  }
+  last_ = {};
+  map_.beginFrame();
+  const std::uint32_t frame_no = map_.frameCounter();
+  const detail::UpdateParams p = detail::makeParams(map_);
+  const detail::CameraPose pose = detail::makePose(depth.T_W_C);
+  const PinholeIntrinsics& k = depth.intrinsics;
+  Frame f{};
+  f.depth = depth.depth_m;
+  f.labels = labels;
+  f.width = k.width_px;
+  f.height = k.height_px;
+  f.fx = static_cast<float>(k.fx_px);
+  f.fy = static_cast<float>(k.fy_px);
+  f.cx = static_cast<float>(k.cx_px);
+  f.cy = static_cast<float>(k.cy_px);
+  f.u_max = static_cast<float>(k.width_px);
+  f.v_max = static_cast<float>(k.height_px);
+
+  // Pass 1: pixel counts and the maximum usable depth per tile.
+  const int tiles_x = (f.width + kTile - 1) / kTile;
+  const int tiles_y = (f.height + kTile - 1) / kTile;
+  float* tile_max = scratch_->tile_max_m.get();
+  std::fill_n(tile_max, tiles_x * tiles_y, -1.0f);
+  float frame_max = -1.0f;
+  for (int v = 0; v < f.height; ++v) {
+    const float* row = f.depth + static_cast<std::size_t>(v) * static_cast<std::size_t>(f.width);
+    float* trow = tile_max + (v >> kTileShift) * tiles_x;
+    for (int u = 0; u < f.width; ++u) {
+      const float d = row[u];
+      if (detail::depthUsable(d, p)) {
+        ++last_.pixels_used;
+        float& t = trow[u >> kTileShift];
+        if (d > t) t = d;
+      } else {
+        detail::countPixel(d, p, last_);
+      }
+    }
+  }
+  for (int t = 0; t < tiles_x * tiles_y; ++t) frame_max = std::max(frame_max, tile_max[t]);
+
+  Status result = Status::ok();
+  if (frame_max > 0.0f) {
+    const float* R = pose.R_CW;
+    const float* t_CW = pose.t_CW;
+    const float vs = map_.voxelSize();
+    const float bs = map_.blockSize();
+    const int n = map_.blockVoxels();
+    const float tau = p.tau;
+    // Frustum side planes through the camera centre, inward normals, for the image edges
+    // u = −0.5, u = W − 0.5, v = −0.5, v = H − 0.5.
+    const float a_l = (-0.5f - f.cx) / f.fx, a_r = (f.u_max - 0.5f - f.cx) / f.fx;
+    const float b_t = (-0.5f - f.cy) / f.fy, b_b = (f.v_max - 0.5f - f.cy) / f.fy;
+    float planes[4][3] = {{1.0f, 0.0f, -a_l}, {-1.0f, 0.0f, a_r}, {0.0f, 1.0f, -b_t}, {0.0f, -1.0f, b_b}};
+    for (auto& pl : planes) {
+      const float norm = std::sqrt(pl[0] * pl[0] + pl[1] * pl[1] + pl[2] * pl[2]);
+      for (float& c : pl) c /= norm;
+    }
+    // World AABB of the frustum cut at the farthest reading + τ.
+    const float z_far = frame_max + tau;
+    Eigen::Vector3f lo = pose.origin_W, hi = pose.origin_W;
+    const float corner_x[2] = {a_l, a_r}, corner_y[2] = {b_t, b_b};
+    for (float cxn : corner_x) {
+      for (float cyn : corner_y) {
+        // Points with z ≤ z_far along this edge ray, stretched by τ sideways for safety.
+        const Eigen::Vector3f c_W = pose.R_WC * Eigen::Vector3f(cxn * z_far, cyn * z_far, z_far) + pose.origin_W;
+        lo = lo.cwiseMin(c_W);
+        hi = hi.cwiseMax(c_W);
+      }
+    }
+    lo.array() -= tau;
+    hi.array() += tau;
+    const auto blockFloor = [bs](float x) { return static_cast<int>(std::floor(x / bs)); };
+    const int bx0 = blockFloor(lo.x()), bx1 = blockFloor(hi.x());
+    const int by0 = blockFloor(lo.y()), by1 = blockFloor(hi.y());
+    const int bz0 = blockFloor(lo.z()), bz1 = blockFloor(hi.z());
+    // Voxel centres of a block lie within this radius of the block centre.
+    const float r_centres = 0.5f * (bs - vs) * std::sqrt(3.0f) + 1e-4f;
+    const float step_x[3] = {R[0] * vs, R[3] * vs, R[6] * vs};
+    const float step_y[3] = {R[1] * vs, R[4] * vs, R[7] * vs};
+    const float step_z[3] = {R[2] * vs, R[5] * vs, R[8] * vs};
+    const float span = static_cast<float>(n - 1);
+
+    for (int bz = bz0; bz <= bz1; ++bz) {
+      for (int by = by0; by <= by1; ++by) {
+        for (int bx = bx0; bx <= bx1; ++bx) {
+          // First voxel centre of the block, in C.
+          const float wx = static_cast<float>(bx) * bs + 0.5f * vs;
+          const float wy = static_cast<float>(by) * bs + 0.5f * vs;
+          const float wz = static_cast<float>(bz) * bs + 0.5f * vs;
+          const float p0[3] = {R[0] * wx + R[1] * wy + R[2] * wz + t_CW[0],
+                               R[3] * wx + R[4] * wy + R[5] * wz + t_CW[1],
+                               R[6] * wx + R[7] * wy + R[8] * wz + t_CW[2]};
+          const float half = 0.5f * span;
+          const float c[3] = {p0[0] + half * (step_x[0] + step_y[0] + step_z[0]),
+                              p0[1] + half * (step_x[1] + step_y[1] + step_z[1]),
+                              p0[2] + half * (step_x[2] + step_y[2] + step_z[2])};
+          if (c[2] + r_centres <= 0.0f) continue;
+          if (c[2] - r_centres > z_far) continue;
+          bool outside = false;
+          for (const auto& pl : planes) {
+            if (pl[0] * c[0] + pl[1] * c[1] + pl[2] * c[2] < -r_centres) {
+              outside = true;
+              break;
+            }
+          }
+          if (outside) continue;
+          // Depth cull over the pixels the voxel centres can project to.
+          float z_min = std::numeric_limits<float>::infinity();
+          float u_lo = std::numeric_limits<float>::infinity(), u_hi = -u_lo, v_lo = u_lo, v_hi = -u_lo;
+          bool all_in_front = true;
+          for (int corner = 0; corner < 8; ++corner) {
+            const float sx = (corner & 1) ? span : 0.0f;
+            const float sy = (corner & 2) ? span : 0.0f;
+            const float sz = (corner & 4) ? span : 0.0f;
+            const float px = p0[0] + sx * step_x[0] + sy * step_y[0] + sz * step_z[0];
+            const float py = p0[1] + sx * step_x[1] + sy * step_y[1] + sz * step_z[1];
+            const float pz = p0[2] + sx * step_x[2] + sy * step_y[2] + sz * step_z[2];
+            z_min = std::min(z_min, pz);
+            if (pz <= 1e-4f) {
+              all_in_front = false;
+              continue;
+            }
+            const float u = f.fx * px / pz + f.cx, v = f.fy * py / pz + f.cy;
+            u_lo = std::min(u_lo, u);
+            u_hi = std::max(u_hi, u);
+            v_lo = std::min(v_lo, v);
+            v_hi = std::max(v_hi, v);
+          }
+          float d_max = frame_max;
+          if (all_in_front) {
+            const int iu0 = std::max(0, static_cast<int>(std::floor(u_lo + 0.5f)) - 1);
+            const int iu1 = std::min(f.width - 1, static_cast<int>(std::floor(u_hi + 0.5f)) + 1);
+            const int iv0 = std::max(0, static_cast<int>(std::floor(v_lo + 0.5f)) - 1);
+            const int iv1 = std::min(f.height - 1, static_cast<int>(std::floor(v_hi + 0.5f)) + 1);
+            if (iu0 > iu1 || iv0 > iv1) continue;
+            d_max = -1.0f;
+            for (int ty = iv0 >> kTileShift; ty <= (iv1 >> kTileShift); ++ty) {
+              for (int tx = iu0 >> kTileShift; tx <= (iu1 >> kTileShift); ++tx) {
+                d_max = std::max(d_max, tile_max[ty * tiles_x + tx]);
+              }
+            }
+          }
+          if (d_max < 0.0f || z_min > d_max + tau) continue;
+
+          bool created = false;
+          const std::uint32_t slot = map_.allocateBlock({bx, by, bz}, pose.origin_W, &created);
+          if (slot == kNoSlot) {
+            ++last_.blocks_refused;
+            continue;
+          }
+          BlockHeader& h = map_.header(slot);
+          const std::uint64_t updates =
+              n == 16 ? integrateBlock<16>(f, p, p0, step_x, step_y, step_z, map_.tsdfBlock(slot),
+                                           map_.labelBlock(slot), h, last_)
+                      : integrateBlock<8>(f, p, p0, step_x, step_y, step_z, map_.tsdfBlock(slot),
+                                          map_.labelBlock(slot), h, last_);
+          if (updates == 0) {
+            // Culling is conservative; a new block that got nothing is given back.
+            if (created) map_.releaseBlock(slot);
+            continue;
+          }
+          h.last_update_frame = frame_no;
+          last_.voxel_updates += updates;
+          ++last_.blocks_touched;
+        }
+      }
+    }
+  }
+  ++counters_.frames_integrated;
+  detail::accumulate(counters_.pixels, last_);
+  if (last_.blocks_refused > 0) {
+    ++counters_.frames_partial;
+    result = {StatusCode::kResourceExhausted, "mapping: block pool full, part of the frame not integrated"};
+  }
+  return result;
+}
+
+}  // namespace snbv::mapping
