@@ -49,6 +49,10 @@ const config::TypedSection<GainConfig>& gainSchema() {
     s.add("n_exp", &GainConfig::n_exp).range(0.0, 10000.0).unit("rays").doc("N_exp: expected rays through a voxel (eq. 6)");
     s.add("lambda_o", &GainConfig::lambda_o).range(0.001, 1000.0).unit("1/m").doc("lambda_o in f_o(delta) = 1/(lambda_o delta)");
     s.add("lambda_l", &GainConfig::lambda_l).range(0.001, 1000.0).unit("1/m").doc("lambda_l in f_l(delta) = 1/(lambda_l delta)");
+    s.add("ray_columns", &GainConfig::ray_columns).range(2, 2000).unit("rays")
+        .doc("Rays cast across the depth frustum's width from each candidate view");
+    s.add("ray_rows", &GainConfig::ray_rows).range(2, 2000).unit("rays")
+        .doc("Rays cast across the depth frustum's height from each candidate view");
     s.add("min_edge_m", &GainConfig::min_edge_m).range(0.001, 10.0).unit("m").doc("delta is clamped to at least this");
     return s;
   }();

@@ -145,78 +145,22 @@ std::size_t TargetList::update(std::span<const VoxelKey> candidates) noexcept {
 
 TargetDistanceField::TargetDistanceField(const VoxelKey& min_key, const VoxelKey& max_key,
                                          double voxel_size_m, std::size_t max_targets)
-    : min_key_(min_key), dims_((max_key - min_key).array() + 1), voxel_size_m_(voxel_size_m) {
-  const auto cells = static_cast<std::size_t>(dims_.x()) * static_cast<std::size_t>(dims_.y()) *
-                     static_cast<std::size_t>(dims_.z());
-  dist2_.assign(cells, std::numeric_limits<float>::infinity());
-  const auto longest = static_cast<std::size_t>(dims_.maxCoeff());
-  f_.resize(longest);
-  z_.resize(longest + 1);
-  v_.resize(longest);
+    : field_(min_key, max_key), voxel_size_m_(voxel_size_m) {
   target_copy_.reserve(max_targets);
 }
 
-void TargetDistanceField::transform1d(std::size_t start, std::size_t stride, int n) noexcept {
-  // Lower envelope of the parabolas f(q) + (p − q)² (Felzenszwalb & Huttenlocher), along
-  // one line of cells, in place. Indices are small non-negative ints; u() converts.
-  constexpr float kInf = std::numeric_limits<float>::infinity();
-  const auto u = [](int i) { return static_cast<std::size_t>(i); };
-  float* f = f_.data();
-  float* z = z_.data();
-  int* v = v_.data();
-  for (int q = 0; q < n; ++q) f[q] = dist2_[start + u(q) * stride];
-  // Intersection abscissa of the parabolas rooted at q and p.
-  const auto meet = [f](int q, int p) {
-    return ((f[q] + static_cast<float>(q * q)) - (f[p] + static_cast<float>(p * p))) /
-           static_cast<float>(2 * (q - p));
-  };
-  int k = -1;
-  for (int q = 0; q < n; ++q) {
-    if (f[q] == kInf) continue;
-    while (k >= 0 && meet(q, v[k]) <= z[k]) --k;
-    ++k;
-    v[k] = q;
-    z[k] = k == 0 ? -kInf : meet(q, v[k - 1]);
-    z[k + 1] = kInf;
-  }
-  if (k < 0) return;  // no target on this line: it stays infinitely far
-  int j = 0;
-  for (int q = 0; q < n; ++q) {
-    while (z[j + 1] < static_cast<float>(q)) ++j;
-    const float d = static_cast<float>(q - v[j]);
-    dist2_[start + u(q) * stride] = d * d + f[v[j]];
-  }
-}
-
 void TargetDistanceField::rebuild(std::span<const VoxelKey> targets) noexcept {
-  std::fill(dist2_.begin(), dist2_.end(), std::numeric_limits<float>::infinity());
+  field_.reset();
   target_copy_.clear();
   all_inside_ = true;
   for (const VoxelKey& t : targets) {
     if (target_copy_.size() == target_copy_.capacity()) break;  // caller's list is bounded the same
     target_copy_.push_back(t);
-    const VoxelKey local = t - min_key_;
-    if ((local.array() < 0).any() || (local.array() >= dims_.array()).any()) {
-      all_inside_ = false;  // the field would miss it: answer every query exactly instead
-      continue;
-    }
-    dist2_[index(local.x(), local.y(), local.z())] = 0.0f;
+    // A target outside the box would be missed by the field: answer every query exactly.
+    if (!field_.markSeed(t)) all_inside_ = false;
   }
   targets_ = target_copy_;
-  const int nx = dims_.x();
-  const int ny = dims_.y();
-  const int nz = dims_.z();
-  const auto sx = static_cast<std::size_t>(nx);
-  const auto sxy = sx * static_cast<std::size_t>(ny);
-  for (int z = 0; z < nz; ++z) {
-    for (int y = 0; y < ny; ++y) transform1d(index(0, y, z), 1, nx);
-  }
-  for (int z = 0; z < nz; ++z) {
-    for (int x = 0; x < nx; ++x) transform1d(index(x, 0, z), sx, ny);
-  }
-  for (int y = 0; y < ny; ++y) {
-    for (int x = 0; x < nx; ++x) transform1d(index(x, y, 0), sxy, nz);
-  }
+  field_.transform();
 }
 
 double TargetDistanceField::bruteForceDistance_m(const VoxelKey& key) const noexcept {
@@ -233,11 +177,8 @@ double TargetDistanceField::bruteForceDistance_m(const VoxelKey& key) const noex
 
 double TargetDistanceField::distance_m(const VoxelKey& key) const noexcept {
   if (targets_.empty()) return std::numeric_limits<double>::infinity();
-  const VoxelKey local = key - min_key_;
-  if (!all_inside_ || (local.array() < 0).any() || (local.array() >= dims_.array()).any()) {
-    return bruteForceDistance_m(key);
-  }
-  return std::sqrt(static_cast<double>(dist2_[index(local.x(), local.y(), local.z())])) * voxel_size_m_;
+  if (!all_inside_ || !field_.contains(key)) return bruteForceDistance_m(key);
+  return std::sqrt(static_cast<double>(field_.distance2Voxels(key))) * voxel_size_m_;
 }
 
 }  // namespace snbv::planning

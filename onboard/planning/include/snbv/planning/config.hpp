@@ -36,6 +36,8 @@ struct GainConfig {
   double lambda_o = 1.0;             ///< λ_o: f_o(δ) = 1/(λ_o·δ) (eq. 7)
   double lambda_l = 1.0;             ///< λ_l: f_l(δ) = 1/(λ_l·δ)
   double min_edge_m = 0.1;           ///< δ is clamped to at least this (guards δ → 0)
+  int ray_columns = 64;              ///< rays across the depth frustum's width per node
+  int ray_rows = 40;                 ///< rays across its height
 };
 
 struct TerminationConfig {

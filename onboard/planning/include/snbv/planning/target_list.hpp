@@ -18,6 +18,8 @@
 
 #include <Eigen/Core>
 
+#include "snbv/planning/distance_field.hpp"
+
 namespace snbv::planning {
 
 using VoxelKey = Eigen::Vector3i;
@@ -83,20 +85,8 @@ class TargetDistanceField {
   [[nodiscard]] double bruteForceDistance_m(const VoxelKey& key) const noexcept;
 
  private:
-  [[nodiscard]] std::size_t index(int x, int y, int z) const noexcept {
-    return (static_cast<std::size_t>(z) * static_cast<std::size_t>(dims_.y()) + static_cast<std::size_t>(y)) *
-               static_cast<std::size_t>(dims_.x()) +
-           static_cast<std::size_t>(x);
-  }
-  void transform1d(std::size_t start, std::size_t stride, int n) noexcept;
-
-  VoxelKey min_key_;
-  Eigen::Vector3i dims_;
+  DenseDistanceField field_;
   double voxel_size_m_;
-  std::vector<float> dist2_;  ///< squared distance in voxel units per cell
-  std::vector<float> f_;      ///< scratch for the 1-D transform
-  std::vector<float> z_;
-  std::vector<int> v_;
   std::span<const VoxelKey> targets_;
   bool all_inside_ = true;
   std::vector<VoxelKey> target_copy_;  ///< owned copy for the brute-force fallback

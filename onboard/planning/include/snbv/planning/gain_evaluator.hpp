@@ -1,0 +1,79 @@
+#pragma once
+/// Gains of one candidate view b_j on the maps (paper §3.3):
+///   Visible(M_o, b_j): UNKNOWN voxels seen through the depth frustum (87°×58°, 5 m);
+///   Semantic(M_l, b_j): eq. 5 over the voxels seen through the RGB frustum (68°×42°),
+///   split into S_unknown, S_refine, S_surround.
+/// A voxel is "seen" when a ray from the view reaches it; rays stop at the first OCCUPIED
+/// voxel (which is seen). Rays form a pinhole grid (ray_columns × ray_rows) over the depth
+/// frustum; those inside the RGB frustum also carry labels. N_rays(m) is the number of RGB
+/// rays reaching m. The camera looks along the body x axis of a level vehicle at yaw ψ.
+///
+/// `GainEvaluator` is the fast one: per-view scratch in a dense stamped grid around the
+/// view (no clearing, no allocation). `referenceGain` is the plain one (std::map), used by
+/// the tests to prove the fast one equal.
+
+#include <cstdint>
+#include <memory>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "snbv/mapping/map.hpp"
+#include "snbv/perception/config.hpp"
+#include "snbv/planning/config.hpp"
+#include "snbv/planning/gain.hpp"
+#include "snbv/planning/target_list.hpp"
+#include "snbv/planning/trajectory.hpp"
+
+namespace snbv::planning {
+
+/// What a view's gain is computed against.
+struct GainContext {
+  const mapping::SemanticTsdfMap* map = nullptr;
+  ClassId target_class = kBackgroundClass;        ///< c_tgt-k
+  const TargetDistanceField* distance = nullptr;  ///< d to L_tgt (null or empty: d = ∞)
+  bool semantic = true;                           ///< compute Semantic (skip in pure search)
+};
+
+/// The ray grid shared by both evaluators: unit directions in the body frame (FLU).
+struct RayGrid {
+  std::vector<Eigen::Vector3f> dirs_B;
+  std::vector<std::uint8_t> in_rgb;  ///< 1 where the ray lies inside the RGB frustum
+  float max_range_m = 5.0f;
+  static RayGrid make(const CameraConfig& camera, const GainConfig& gain);
+};
+
+class GainEvaluator {
+ public:
+  /// Allocates the ray grid and a scratch grid covering the ray length around a view.
+  GainEvaluator(const CameraConfig& camera, const GainConfig& gain, double voxel_size_m);
+
+  /// Gains of the view at `vp`. Planner thread; allocation-free; O(rays × voxels per ray).
+  [[nodiscard]] NodeGain evaluate(const GainContext& ctx, const Viewpoint& vp) noexcept;
+
+  [[nodiscard]] const RayGrid& rays() const noexcept { return rays_; }
+  [[nodiscard]] std::uint64_t voxelsVisited() const noexcept { return voxels_visited_; }
+
+ private:
+  struct Seen {
+    mapping::GridIndex key;
+    std::uint32_t cell;
+    mapping::VoxelView view;
+  };
+
+  RayGrid rays_;
+  GainConfig gain_;
+  int half_;   ///< scratch half-extent in voxels
+  int side_;
+  std::vector<std::uint32_t> stamp_;
+  std::vector<std::uint16_t> rgb_rays_;
+  std::vector<Seen> rgb_seen_;
+  std::uint32_t current_stamp_ = 0;
+  std::uint64_t voxels_visited_ = 0;
+};
+
+/// Plain reference of GainEvaluator::evaluate (same rays, std::map bookkeeping).
+[[nodiscard]] NodeGain referenceGain(const GainContext& ctx, const RayGrid& rays, const GainConfig& gain,
+                                     const Viewpoint& vp);
+
+}  // namespace snbv::planning

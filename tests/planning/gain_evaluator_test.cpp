@@ -1,0 +1,145 @@
+#include "snbv/planning/gain_evaluator.hpp"
+
+#include <gtest/gtest.h>
+
+#include <random>
+
+#include "snbv/testing/allocation_counter.hpp"
+#include "support/map_builder.hpp"
+
+using namespace snbv::planning;
+using snbv::testing::Fill;
+using snbv::testing::fillBox;
+
+namespace {
+
+constexpr snbv::ClassId kPerson = 1;
+constexpr snbv::ClassId kChair = 57;
+
+snbv::GainConfig smallGrid() {
+  snbv::GainConfig g;
+  g.ray_columns = 24;
+  g.ray_rows = 16;
+  g.lambda_1 = 0.7;
+  g.lambda_2 = 1.3;
+  return g;
+}
+
+void expectSame(const NodeGain& fast, const NodeGain& ref) {
+  EXPECT_EQ(fast.visible, ref.visible);
+  EXPECT_NEAR(fast.semantic.unknown, ref.semantic.unknown, 1e-9);
+  EXPECT_NEAR(fast.semantic.refine, ref.semantic.refine, 1e-9);
+  EXPECT_NEAR(fast.semantic.surround, ref.semantic.surround, 1e-9);
+}
+
+}  // namespace
+
+TEST(RayGrid, RgbRaysAreTheCentralSubset) {
+  const auto grid = RayGrid::make(snbv::CameraConfig{}, smallGrid());
+  ASSERT_EQ(grid.dirs_B.size(), 24u * 16u);
+  std::size_t rgb = 0;
+  for (std::size_t i = 0; i < grid.dirs_B.size(); ++i) {
+    EXPECT_NEAR(grid.dirs_B[i].norm(), 1.0f, 1e-6f);
+    EXPECT_GT(grid.dirs_B[i].x(), 0.0f);  // all forward
+    rgb += grid.in_rgb[i];
+  }
+  // tan(34°)/tan(43.5°) ≈ 0.71 of the columns, tan(21°)/tan(29°) ≈ 0.69 of the rows.
+  EXPECT_GT(rgb, grid.dirs_B.size() * 4 / 10);
+  EXPECT_LT(rgb, grid.dirs_B.size() * 6 / 10);
+}
+
+TEST(GainEvaluator, FreeSpaceUpToAWallSeesNothingUnknown) {
+  auto map = snbv::testing::makeMap();
+  ASSERT_NE(map, nullptr);
+  // Free box around the view, a wall 2 m ahead (x = 20 in voxels) filling the frustum.
+  fillBox(*map, {-10, -30, -20}, {19, 30, 30}, Fill::kFree);
+  fillBox(*map, {20, -30, -20}, {20, 30, 30}, Fill::kOccupied, kChair);
+  GainEvaluator eval(snbv::CameraConfig{}, smallGrid(), 0.1);
+  GainContext ctx{map.get(), kPerson, nullptr, true};
+  const Viewpoint vp{{0.05, 0.05, 0.55}, 0.0};
+  const NodeGain g = eval.evaluate(ctx, vp);
+  EXPECT_EQ(g.visible, 0.0);
+  // Chair voxels are surroundings, but with L_tgt empty their discount is exp(−∞) = 0.
+  EXPECT_EQ(g.semantic.total(), 0.0);
+  // Turned around (yaw π) it looks into the unknown beyond x = −10 voxels.
+  const NodeGain back = eval.evaluate(ctx, {{0.05, 0.05, 0.55}, 3.14159});
+  EXPECT_GT(back.visible, 0.0);
+  expectSame(back, referenceGain(ctx, eval.rays(), smallGrid(), {{0.05, 0.05, 0.55}, 3.14159}));
+}
+
+TEST(GainEvaluator, TargetVoxelsAreRefinedAndSurroundingsDiscounted) {
+  auto map = snbv::testing::makeMap();
+  ASSERT_NE(map, nullptr);
+  fillBox(*map, {-5, -30, -20}, {19, 30, 30}, Fill::kFree);
+  fillBox(*map, {20, -30, -20}, {20, 30, 30}, Fill::kOccupied, kChair);  // wall of chairs
+  fillBox(*map, {20, -2, 3}, {20, 2, 7}, Fill::kOccupied, kPerson);     // a person patch on it
+  TargetDistanceField field({0, -40, -20}, {40, 40, 40}, 0.1, 100);
+  std::vector<VoxelKey> targets;
+  for (int y = -2; y <= 2; ++y)
+    for (int z = 3; z <= 7; ++z) targets.emplace_back(20, y, z);
+  field.rebuild(targets);
+  GainEvaluator eval(snbv::CameraConfig{}, smallGrid(), 0.1);
+  GainContext ctx{map.get(), kPerson, &field, true};
+  const Viewpoint vp{{0.05, 0.05, 0.55}, 0.0};
+  const NodeGain g = eval.evaluate(ctx, vp);
+  EXPECT_GT(g.semantic.refine, 0.0);
+  EXPECT_GT(g.semantic.surround, 0.0);
+  EXPECT_EQ(g.semantic.unknown, 0.0);  // nothing unknown in view
+  expectSame(g, referenceGain(ctx, eval.rays(), smallGrid(), vp));
+  // Without semantics only the visibility gain is computed.
+  GainContext search = ctx;
+  search.semantic = false;
+  EXPECT_EQ(eval.evaluate(search, vp).semantic.total(), 0.0);
+}
+
+TEST(GainEvaluator, EqualsReferenceOnRandomMaps) {
+  std::mt19937 rng(11);
+  std::uniform_int_distribution<int> coord(-25, 25);
+  std::uniform_int_distribution<int> kind(0, 9);
+  for (int trial = 0; trial < 4; ++trial) {
+    auto map = snbv::testing::makeMap();
+    ASSERT_NE(map, nullptr);
+    // Mostly free space with random occupied voxels of three classes and unknown holes.
+    fillBox(*map, {-25, -25, -8}, {25, 25, 12}, Fill::kFree);
+    for (int i = 0; i < 4000; ++i) {
+      const snbv::mapping::GridIndex v{coord(rng), coord(rng), coord(rng) % 10};
+      const int k = kind(rng);
+      if (k < 2) {
+        snbv::testing::setVoxel(*map, v, Fill::kOccupied, kPerson);
+      } else if (k < 4) {
+        snbv::testing::setVoxel(*map, v, Fill::kOccupied, kChair);
+      } else if (k < 6) {
+        snbv::testing::setVoxel(*map, v, Fill::kOccupied, snbv::kBackgroundClass);
+      } else {
+        snbv::testing::setVoxel(*map, v, Fill::kFree, snbv::kBackgroundClass, 0.0f);  // weight 0: UNKNOWN
+      }
+    }
+    TargetDistanceField field({-30, -30, -10}, {30, 30, 15}, 0.1, 1000);
+    std::vector<VoxelKey> targets;
+    for (int i = 0; i < 30; ++i) targets.emplace_back(coord(rng), coord(rng), coord(rng) % 10);
+    field.rebuild(targets);
+    GainEvaluator eval(snbv::CameraConfig{}, smallGrid(), 0.1);
+    GainContext ctx{map.get(), kPerson, &field, true};
+    std::uniform_real_distribution<double> pos(-1.5, 1.5);
+    std::uniform_real_distribution<double> yaw(-3.14, 3.14);
+    for (int v = 0; v < 8; ++v) {
+      const Viewpoint vp{{pos(rng), pos(rng), 0.5 + 0.3 * pos(rng)}, yaw(rng)};
+      expectSame(eval.evaluate(ctx, vp), referenceGain(ctx, eval.rays(), smallGrid(), vp));
+    }
+  }
+}
+
+TEST(GainEvaluator, EvaluateDoesNotAllocate) {
+  auto map = snbv::testing::makeMap();
+  ASSERT_NE(map, nullptr);
+  fillBox(*map, {-10, -10, -5}, {10, 10, 10}, Fill::kFree);
+  GainEvaluator eval(snbv::CameraConfig{}, snbv::GainConfig{}, 0.1);
+  GainContext ctx{map.get(), kPerson, nullptr, true};
+  (void)eval.evaluate(ctx, {{0, 0, 0.5}, 0.0});  // warm-up
+  snbv::testing::AllocationCounter heap;
+  double sum = 0.0;
+  for (int i = 0; i < 10; ++i) sum += eval.evaluate(ctx, {{0, 0, 0.5}, 0.3 * i}).visible;
+  const auto allocations = heap.count();
+  EXPECT_GT(sum, 0.0);
+  EXPECT_EQ(allocations, 0u);
+}
