@@ -1,0 +1,126 @@
+#include "snbv/planning/semantic_nbv_planner.hpp"
+
+#include <gtest/gtest.h>
+
+#include "support/map_builder.hpp"
+
+using namespace snbv::planning;
+using snbv::testing::Fill;
+using snbv::testing::fillBox;
+
+namespace {
+
+constexpr snbv::ClassId kPerson = 1;
+constexpr snbv::ClassId kChair = 57;
+
+snbv::PlanningConfig roomConfig() {
+  snbv::PlanningConfig c;
+  c.bounds.min_m = {-4.0, -4.0, 0.3};
+  c.bounds.max_m = {4.0, 4.0, 2.0};
+  c.rrt.max_nodes = 150;
+  c.gain.ray_columns = 32;
+  c.gain.ray_rows = 20;
+  return c;
+}
+
+// A room: observed free space in x, y ∈ [−2, 2] m, everything else unknown.
+std::unique_ptr<snbv::mapping::SemanticTsdfMap> knownCore() {
+  auto map = snbv::testing::makeMap(0.1, 8192);
+  fillBox(*map, {-20, -20, 0}, {19, 19, 22}, Fill::kFree);
+  return map;
+}
+
+}  // namespace
+
+TEST(SemanticNbvPlanner, SearchesTowardsTheUnknown) {
+  auto map = knownCore();
+  snbv::ManualClock clock;
+  const snbv::ClassId targets[] = {kPerson};
+  auto planner = SemanticNbvPlanner::create(roomConfig(), snbv::CameraConfig{}, 0.1, targets, clock);
+  ASSERT_TRUE(planner);
+  const Viewpoint start{{0.0, 0.0, 1.0}, 0.0};
+  const PlanResult& r = (*planner)->plan(*map, start, snbv::Deadline::never());
+  ASSERT_TRUE(r.status.isOk()) << r.status.message();
+  EXPECT_EQ(r.mode, Mode::kSearch);
+  EXPECT_TRUE(r.search_mode);
+  EXPECT_GE(r.evaluated_nodes, 100u);
+  EXPECT_GT(r.best_gain, 0.0);
+  EXPECT_FALSE(r.trajectory.empty());
+  EXPECT_GT(r.trajectory.duration_s(), 0.0);
+  // The goal is a node of the tree inside the known free core (the tree stays in it).
+  EXPECT_LE(r.goal.p_W.cwiseAbs().maxCoeff(), 2.0);
+  // Every sample of the trajectory is within the speed limit.
+  for (double tt = 0.0; tt <= r.trajectory.duration_s(); tt += 0.01) {
+    EXPECT_LE(r.trajectory.sample(tt).v_W.norm(), 0.8 + 1e-9);
+  }
+}
+
+TEST(SemanticNbvPlanner, FindsTheTargetThenAcquires) {
+  auto map = knownCore();
+  // A person standing at x = 1.5 m with chairs next to it.
+  fillBox(*map, {15, -2, 0}, {16, 2, 17}, Fill::kOccupied, kPerson);
+  fillBox(*map, {15, 4, 0}, {17, 7, 4}, Fill::kOccupied, kChair);
+  snbv::ManualClock clock;
+  const snbv::ClassId targets[] = {kPerson};
+  auto planner = SemanticNbvPlanner::create(roomConfig(), snbv::CameraConfig{}, 0.1, targets, clock);
+  ASSERT_TRUE(planner);
+  const PlanResult& r = (*planner)->plan(*map, {{0.0, 0.0, 1.0}, 0.0}, snbv::Deadline::never());
+  EXPECT_EQ(r.event, StrategyEvent::kTargetFound);
+  EXPECT_EQ(r.mode, Mode::kAcquisition);
+  EXPECT_FALSE(r.search_mode);
+  EXPECT_EQ(r.target_voxels, 2u * 5u * 18u);
+  EXPECT_GT(r.best_terms.total(), 0.0);
+  EXPECT_EQ((*planner)->targetVoxels().size(), r.target_voxels);
+}
+
+TEST(SemanticNbvPlanner, AcquisitionTerminatesWhenSurroundingsDominate) {
+  // A closed, fully observed room (walls, floor, ceiling: background), the target fully
+  // refined (high weight): only its surroundings still gain.
+  auto map = snbv::testing::makeMap(0.1, 16384);
+  fillBox(*map, {-60, -60, -1}, {59, 59, 23}, Fill::kOccupied);
+  fillBox(*map, {-59, -59, 0}, {58, 58, 22}, Fill::kFree);
+  for (int z = 0; z <= 17; ++z)
+    for (int y = -2; y <= 2; ++y)
+      for (int x = 15; x <= 16; ++x) snbv::testing::setVoxel(*map, {x, y, z}, Fill::kOccupied, kPerson, 1000.0f);
+  fillBox(*map, {10, -15, 0}, {25, -3, 10}, Fill::kOccupied, kChair);
+  fillBox(*map, {10, 3, 0}, {25, 15, 10}, Fill::kOccupied, kChair);
+  snbv::ManualClock clock;
+  auto cfg = roomConfig();
+  cfg.termination.rho = 2.0;
+  cfg.termination.c_thre = 2;
+  const snbv::ClassId targets[] = {kPerson};
+  auto planner = SemanticNbvPlanner::create(cfg, snbv::CameraConfig{}, 0.1, targets, clock);
+  ASSERT_TRUE(planner);
+  StrategyEvent last = StrategyEvent::kNone;
+  for (int i = 0; i < 6 && last != StrategyEvent::kMissionDone; ++i) {
+    last = (*planner)->plan(*map, {{0.0, 0.0, 1.0}, 0.0}, snbv::Deadline::never()).event;
+  }
+  EXPECT_EQ(last, StrategyEvent::kMissionDone);
+  EXPECT_EQ((*planner)->last().mode, Mode::kDone);
+  EXPECT_TRUE((*planner)->last().trajectory.duration_s() == 0.0);  // holds
+}
+
+TEST(SemanticNbvPlanner, DeadlineGivesBestSoFarAndCountsTheOverrun) {
+  auto map = knownCore();
+  snbv::ManualClock clock;
+  const snbv::ClassId targets[] = {kPerson};
+  auto planner = SemanticNbvPlanner::create(roomConfig(), snbv::CameraConfig{}, 0.1, targets, clock);
+  ASSERT_TRUE(planner);
+  const PlanResult& r = (*planner)->plan(*map, {{0.0, 0.0, 1.0}, 0.0}, snbv::Deadline(clock, clock.now()));
+  EXPECT_TRUE(r.overrun);
+  EXPECT_EQ((*planner)->stats().overruns, 1u);
+  EXPECT_EQ(r.evaluated_nodes, 0u);
+  EXPECT_EQ(r.goal.p_W, Eigen::Vector3d(0.0, 0.0, 1.0));  // nothing better known: hold
+}
+
+TEST(SemanticNbvPlanner, HoldsWhenNotInObservedFreeSpace) {
+  auto map = snbv::testing::makeMap(0.1, 1024);  // all unknown
+  snbv::ManualClock clock;
+  const snbv::ClassId targets[] = {kPerson};
+  auto planner = SemanticNbvPlanner::create(roomConfig(), snbv::CameraConfig{}, 0.1, targets, clock);
+  ASSERT_TRUE(planner);
+  const PlanResult& r = (*planner)->plan(*map, {{0.0, 0.0, 1.0}, 0.0}, snbv::Deadline::never());
+  EXPECT_EQ(r.status.code(), snbv::StatusCode::kUnavailable);
+  EXPECT_EQ(r.trajectory.duration_s(), 0.0);
+  EXPECT_EQ((*planner)->stats().holds, 1u);
+}
