@@ -25,6 +25,16 @@ snbv::GainConfig smallGrid() {
   return g;
 }
 
+// A snapshot over ±2 m around the origin plus the ray length, as the planner makes it.
+PlanningVolume volumeFor(const snbv::mapping::SemanticTsdfMap& map, snbv::ClassId target) {
+  snbv::BoundsConfig b;
+  b.min_m = {-2.0, -2.0, -0.5};
+  b.max_m = {2.0, 2.0, 1.5};
+  PlanningVolume v(b, 0.1, 5.0 + 0.2);
+  v.rebuild(map, target);
+  return v;
+}
+
 void expectSame(const NodeGain& fast, const NodeGain& ref) {
   EXPECT_EQ(fast.visible, ref.visible);
   EXPECT_NEAR(fast.semantic.unknown, ref.semantic.unknown, 1e-9);
@@ -54,8 +64,9 @@ TEST(GainEvaluator, FreeSpaceUpToAWallSeesNothingUnknown) {
   // Free box around the view, a wall 2 m ahead (x = 20 in voxels) filling the frustum.
   fillBox(*map, {-10, -30, -20}, {19, 30, 30}, Fill::kFree);
   fillBox(*map, {20, -30, -20}, {20, 30, 30}, Fill::kOccupied, kChair);
-  GainEvaluator eval(snbv::CameraConfig{}, smallGrid(), 0.1);
-  GainContext ctx{map.get(), kPerson, nullptr, true};
+  const PlanningVolume vol = volumeFor(*map, kPerson);
+  GainEvaluator eval(snbv::CameraConfig{}, smallGrid(), vol.cellCount());
+  GainContext ctx{map.get(), &vol, kPerson, nullptr, true};
   const Viewpoint vp{{0.05, 0.05, 0.55}, 0.0};
   const NodeGain g = eval.evaluate(ctx, vp);
   EXPECT_EQ(g.visible, 0.0);
@@ -78,8 +89,9 @@ TEST(GainEvaluator, TargetVoxelsAreRefinedAndSurroundingsDiscounted) {
   for (int y = -2; y <= 2; ++y)
     for (int z = 3; z <= 7; ++z) targets.emplace_back(20, y, z);
   field.rebuild(targets);
-  GainEvaluator eval(snbv::CameraConfig{}, smallGrid(), 0.1);
-  GainContext ctx{map.get(), kPerson, &field, true};
+  const PlanningVolume vol = volumeFor(*map, kPerson);
+  GainEvaluator eval(snbv::CameraConfig{}, smallGrid(), vol.cellCount());
+  GainContext ctx{map.get(), &vol, kPerson, &field, true};
   const Viewpoint vp{{0.05, 0.05, 0.55}, 0.0};
   const NodeGain g = eval.evaluate(ctx, vp);
   EXPECT_GT(g.semantic.refine, 0.0);
@@ -118,8 +130,9 @@ TEST(GainEvaluator, EqualsReferenceOnRandomMaps) {
     std::vector<VoxelKey> targets;
     for (int i = 0; i < 30; ++i) targets.emplace_back(coord(rng), coord(rng), coord(rng) % 10);
     field.rebuild(targets);
-    GainEvaluator eval(snbv::CameraConfig{}, smallGrid(), 0.1);
-    GainContext ctx{map.get(), kPerson, &field, true};
+    const PlanningVolume vol = volumeFor(*map, kPerson);
+    GainEvaluator eval(snbv::CameraConfig{}, smallGrid(), vol.cellCount());
+    GainContext ctx{map.get(), &vol, kPerson, &field, true};
     std::uniform_real_distribution<double> pos(-1.5, 1.5);
     std::uniform_real_distribution<double> yaw(-3.14, 3.14);
     for (int v = 0; v < 8; ++v) {
@@ -133,8 +146,9 @@ TEST(GainEvaluator, EvaluateDoesNotAllocate) {
   auto map = snbv::testing::makeMap();
   ASSERT_NE(map, nullptr);
   fillBox(*map, {-10, -10, -5}, {10, 10, 10}, Fill::kFree);
-  GainEvaluator eval(snbv::CameraConfig{}, snbv::GainConfig{}, 0.1);
-  GainContext ctx{map.get(), kPerson, nullptr, true};
+  const PlanningVolume vol = volumeFor(*map, kPerson);
+  GainEvaluator eval(snbv::CameraConfig{}, snbv::GainConfig{}, vol.cellCount());
+  GainContext ctx{map.get(), &vol, kPerson, nullptr, true};
   (void)eval.evaluate(ctx, {{0, 0, 0.5}, 0.0});  // warm-up
   snbv::testing::AllocationCounter heap;
   double sum = 0.0;

@@ -113,8 +113,21 @@ TEST(SemanticNbvPlanner, DeadlineGivesBestSoFarAndCountsTheOverrun) {
   EXPECT_EQ(r.goal.p_W, Eigen::Vector3d(0.0, 0.0, 1.0));  // nothing better known: hold
 }
 
-TEST(SemanticNbvPlanner, HoldsWhenNotInObservedFreeSpace) {
-  auto map = snbv::testing::makeMap(0.1, 1024);  // all unknown
+TEST(SemanticNbvPlanner, NothingObservedYetTurnsInPlace) {
+  auto map = snbv::testing::makeMap(0.1, 1024);  // all unknown: only the body's own space is free
+  snbv::ManualClock clock;
+  const snbv::ClassId targets[] = {kPerson};
+  auto planner = SemanticNbvPlanner::create(roomConfig(), snbv::CameraConfig{}, 0.1, targets, clock);
+  ASSERT_TRUE(planner);
+  const PlanResult& r = (*planner)->plan(*map, {{0.0, 0.0, 1.0}, 0.0}, snbv::Deadline::never());
+  ASSERT_TRUE(r.status.isOk()) << r.status.message();
+  EXPECT_LT((r.goal.p_W - Eigen::Vector3d(0.0, 0.0, 1.0)).norm(), 0.5);
+  EXPECT_GT(r.trajectory.duration_s(), 0.0);
+}
+
+TEST(SemanticNbvPlanner, HoldsWhenBoxedIn) {
+  auto map = snbv::testing::makeMap(0.1, 1024);
+  fillBox(*map, {-3, -3, 7}, {2, 2, 12}, Fill::kOccupied);  // the vehicle is inside rubble
   snbv::ManualClock clock;
   const snbv::ClassId targets[] = {kPerson};
   auto planner = SemanticNbvPlanner::create(roomConfig(), snbv::CameraConfig{}, 0.1, targets, clock);

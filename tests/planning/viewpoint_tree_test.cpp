@@ -16,6 +16,7 @@ snbv::RrtConfig treeConfig(std::int64_t nodes, bool rewire, std::int64_t seed = 
   c.rewire_radius_m = 1.5;
   c.rewire = rewire;
   c.seed = seed;
+  c.turn_candidates = 0;
   return c;
 }
 
@@ -159,6 +160,20 @@ TEST(ViewpointTree, RootNotFreeIsReported) {
   const Viewpoint in_wall{{1.2, 3.0, 1.0}, 0.0};
   EXPECT_EQ((*tree)->grow(in_wall, {}, wallWorld(), snbv::Deadline::never()).code(),
             snbv::StatusCode::kUnavailable);
+}
+
+TEST(ViewpointTree, TurnCandidatesAtTheRoot) {
+  auto cfg = treeConfig(50, true);
+  cfg.turn_candidates = 3;
+  auto tree = ViewpointTree::create(cfg, box());
+  ASSERT_TRUE(tree);
+  ASSERT_TRUE((*tree)->grow(kRoot, {}, wallWorld(), snbv::Deadline::never()).isOk());
+  const auto nodes = (*tree)->nodes();
+  for (std::size_t k = 1; k <= 3; ++k) {
+    EXPECT_EQ(nodes[k].viewpoint.p_W, kRoot.p_W);
+    EXPECT_EQ(nodes[k].parent, 0u);
+    EXPECT_NEAR(std::fabs(wrapAngle(nodes[k].viewpoint.yaw_rad - kRoot.yaw_rad)), k == 2 ? 3.14159265 : 1.5707963, 1e-6);
+  }
 }
 
 TEST(ViewpointTree, RejectsBadConfig) {

@@ -21,34 +21,24 @@ ClearanceMap::ClearanceMap(const BoundsConfig& bounds, double voxel_size_m, doub
       field_(floorKey(min_W_, voxel_size_m) - Eigen::Vector3i::Constant(static_cast<int>(std::ceil(vehicle_radius_m / voxel_size_m)) + 1),
              floorKey(max_W_, voxel_size_m) + Eigen::Vector3i::Constant(static_cast<int>(std::ceil(vehicle_radius_m / voxel_size_m)) + 1)) {}
 
-void ClearanceMap::rebuild(const mapping::SemanticTsdfMap& map) noexcept {
+void ClearanceMap::rebuild(const PlanningVolume& volume, const Eigen::Vector3d& vehicle_W,
+                           double body_clear_m) noexcept {
   field_.reset();
   const Eigen::Vector3i lo = field_.minKey();
   const Eigen::Vector3i dims = field_.dims();
-  const int n = map.blockVoxels();
-  // Walk the box block by block: one hash lookup per block, then its voxels.
-  const mapping::GridIndex b_lo = map.blockOfVoxel({lo.x(), lo.y(), lo.z()});
-  const mapping::GridIndex b_hi = map.blockOfVoxel({lo.x() + dims.x() - 1, lo.y() + dims.y() - 1, lo.z() + dims.z() - 1});
-  for (int bz = b_lo.z; bz <= b_hi.z; ++bz) {
-    for (int by = b_lo.y; by <= b_hi.y; ++by) {
-      for (int bx = b_lo.x; bx <= b_hi.x; ++bx) {
-        const std::uint32_t slot = map.findBlock({bx, by, bz});
-        const mapping::TsdfVoxel* voxels = slot == mapping::kNoSlot ? nullptr : map.tsdfBlock(slot);
-        for (int z = 0; z < n; ++z) {
-          const int kz = bz * n + z - lo.z();
-          if (kz < 0 || kz >= dims.z()) continue;
-          for (int y = 0; y < n; ++y) {
-            const int ky = by * n + y - lo.y();
-            if (ky < 0 || ky >= dims.y()) continue;
-            for (int x = 0; x < n; ++x) {
-              const int kx = bx * n + x - lo.x();
-              if (kx < 0 || kx >= dims.x()) continue;
-              const bool free = voxels != nullptr &&
-                                map.stateOf(voxels[x + n * (y + n * z)]) == mapping::VoxelState::kFree;
-              if (!free) field_.markSeedLocal(kx, ky, kz);
-            }
-          }
+  const Eigen::Vector3d body = vehicle_W / voxel_size_m_ - Eigen::Vector3d::Constant(0.5);  // voxel-centre units
+  const double body2 = std::pow(body_clear_m / voxel_size_m_, 2.0);
+  for (int z = 0; z < dims.z(); ++z) {
+    for (int y = 0; y < dims.y(); ++y) {
+      for (int x = 0; x < dims.x(); ++x) {
+        const mapping::GridIndex v{lo.x() + x, lo.y() + y, lo.z() + z};
+        const mapping::VoxelState state = volume.contains(v) ? PlanningVolume::stateOf(volume.cell(volume.index(v)))
+                                                             : mapping::VoxelState::kUnknown;
+        bool free = state == mapping::VoxelState::kFree;
+        if (state == mapping::VoxelState::kUnknown) {
+          free = (Eigen::Vector3d(v.x, v.y, v.z) - body).squaredNorm() <= body2;
         }
+        if (!free) field_.markSeedLocal(x, y, z);
       }
     }
   }

@@ -14,6 +14,8 @@ const config::TypedSection<RrtConfig>& rrtSchema() {
     s.add("vehicle_radius_m", &RrtConfig::vehicle_radius_m).range(0.05, 2.0).unit("m")
         .doc("Clearance kept from anything not observed free");
     s.add("rewire", &RrtConfig::rewire).doc("RRT* rewiring (true) or a plain RRT as in RH-NBV (false)");
+    s.add("turn_candidates", &RrtConfig::turn_candidates).range(0, 16).unit("views")
+        .doc("Candidate views at the current position with evenly spaced other yaws (turning in place)");
     s.add("seed", &RrtConfig::seed).range(0, 4294967295.0).doc("Sampler seed: same seed, same tree");
     return s;
   }();

@@ -1,6 +1,8 @@
 #include "snbv/planning/gain_evaluator.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <limits>
 #include <map>
 #include <numbers>
 #include <tuple>
@@ -30,6 +32,25 @@ double distanceOf(const GainContext& ctx, const mapping::GridIndex& key) noexcep
 
 }  // namespace
 
+double GainEvaluator::discountAt(const GainContext& ctx, const mapping::GridIndex& key, DiscountCost cost,
+                                 double lambda, std::vector<double>& memo) noexcept {
+  if (ctx.distance == nullptr || ctx.distance->empty()) return 0.0;  // d = ∞
+  const float d2 = ctx.distance->distance2Voxels(toKey(key));
+  // exp(−λ·c(d)) depends on d only, and d² is a whole number of voxel² in the field: memoise
+  // it per d² (the table is reset whenever L_tgt changes; see resetDiscounts()).
+  const auto k = static_cast<std::size_t>(d2);
+  if (d2 >= 0.0f && k < memo.size() && static_cast<float>(k) == d2) {
+    if (std::isnan(memo[k])) memo[k] = discount(cost, lambda, ctx.distance->distance_m(toKey(key)));
+    return memo[k];
+  }
+  return discount(cost, lambda, ctx.distance->distance_m(toKey(key)));
+}
+
+void GainEvaluator::resetDiscounts() noexcept {
+  std::fill(discount_1_.begin(), discount_1_.end(), std::numeric_limits<double>::quiet_NaN());
+  std::fill(discount_2_.begin(), discount_2_.end(), std::numeric_limits<double>::quiet_NaN());
+}
+
 RayGrid RayGrid::make(const CameraConfig& camera, const GainConfig& gain) {
   RayGrid g;
   g.max_range_m = static_cast<float>(camera.max_range_m);
@@ -53,61 +74,133 @@ RayGrid RayGrid::make(const CameraConfig& camera, const GainConfig& gain) {
   return g;
 }
 
-GainEvaluator::GainEvaluator(const CameraConfig& camera, const GainConfig& gain, double voxel_size_m)
+GainEvaluator::GainEvaluator(const CameraConfig& camera, const GainConfig& gain, std::size_t volume_cells)
     : rays_(RayGrid::make(camera, gain)), gain_(gain) {
-  half_ = static_cast<int>(std::ceil(camera.max_range_m / voxel_size_m)) + 2;
-  side_ = 2 * half_ + 1;
-  const auto cells = static_cast<std::size_t>(side_) * static_cast<std::size_t>(side_) * static_cast<std::size_t>(side_);
-  stamp_.assign(cells, 0u);
-  rgb_rays_.assign(cells, 0u);
-  // Each RGB ray adds at most one new voxel per step: bound by rays × steps along a ray.
-  rgb_seen_.reserve(std::min<std::size_t>(cells, rays_.dirs_B.size() * static_cast<std::size_t>(2 * side_)));
+  seen_.assign((volume_cells + 63) / 64, 0u);
+  seen_rgb_.assign((volume_cells + 63) / 64, 0u);
+  target_hits_.reserve(rays_.dirs_B.size());
+  discount_1_.assign(1u << 17, std::numeric_limits<double>::quiet_NaN());
+  discount_2_.assign(1u << 17, std::numeric_limits<double>::quiet_NaN());
 }
 
 NodeGain GainEvaluator::evaluate(const GainContext& ctx, const Viewpoint& vp) noexcept {
   NodeGain out;
   const mapping::SemanticTsdfMap& map = *ctx.map;
-  if (++current_stamp_ == 0) {  // wrapped after 2³² views: start the stamps afresh
-    std::fill(stamp_.begin(), stamp_.end(), 0u);
-    current_stamp_ = 1;
-  }
-  const std::uint32_t stamp = current_stamp_;
+  const PlanningVolume& vol = *ctx.volume;
+  std::fill(seen_.begin(), seen_.end(), 0u);
+  if (ctx.semantic) std::fill(seen_rgb_.begin(), seen_rgb_.end(), 0u);
+  target_hits_.clear();
   const Eigen::Vector3f origin = vp.p_W.cast<float>();
-  const mapping::GridIndex centre = map.voxelIndexOf(origin);
   const auto c = static_cast<float>(std::cos(vp.yaw_rad));
   const auto s = static_cast<float>(std::sin(vp.yaw_rad));
-  const auto side = static_cast<std::uint32_t>(side_);
-  rgb_seen_.clear();
   std::uint64_t visible = 0;
+  std::uint64_t visited = 0;
+  const float voxel = map.voxelSize();
+  const float range = rays_.max_range_m;
+
+  // Fast path needs every voxel within the ray length (+1 voxel) of the origin inside the
+  // snapshot; views outside the flight volume take the checked path.
+  const mapping::GridIndex o = map.voxelIndexOf(origin);
+  const int reach = static_cast<int>(std::ceil(range / voxel)) + 1;
+  const bool unchecked = vol.contains({o.x - reach, o.y - reach, o.z - reach}) &&
+                         vol.contains({o.x + reach, o.y + reach, o.z + reach});
+
+  // Visits one voxel (volume-local coordinates x, y, z); false where the ray stops (OCCUPIED).
+  const Eigen::Vector3i lo = vol.minKey();
+  const auto visit = [&](int x, int y, int z, bool rgb) {
+    const std::size_t i = vol.localIndex(x, y, z);
+    ++visited;
+    const std::uint8_t cell = vol.cell(i);
+    const mapping::VoxelState state = PlanningVolume::stateOf(cell);
+    const std::uint64_t bit = std::uint64_t{1} << (i & 63);
+    std::uint64_t& word = seen_[i >> 6];
+    if ((word & bit) == 0) {
+      word |= bit;
+      if (state == mapping::VoxelState::kUnknown) ++visible;
+    }
+    if (rgb) {
+      std::uint64_t& rgb_word = seen_rgb_[i >> 6];
+      const bool first_rgb = (rgb_word & bit) == 0;
+      rgb_word |= bit;
+      if (state == mapping::VoxelState::kUnknown) {
+        if (first_rgb) {
+          out.semantic.unknown += discountAt(ctx, {x + lo.x(), y + lo.y(), z + lo.z()}, gain_.c_1, gain_.lambda_1, discount_1_);
+        }
+      } else if (state == mapping::VoxelState::kOccupied) {
+        if ((cell & PlanningVolume::kTargetClass) != 0) {
+          target_hits_.push_back(static_cast<std::uint32_t>(i));  // N_rays: one per RGB ray ending here
+        } else if (first_rgb && (cell & PlanningVolume::kOtherClass) != 0) {
+          out.semantic.surround += discountAt(ctx, {x + lo.x(), y + lo.y(), z + lo.z()}, gain_.c_2, gain_.lambda_2, discount_2_);
+        }
+      }
+    }
+    return state != mapping::VoxelState::kOccupied;
+  };
 
   for (std::size_t r = 0; r < rays_.dirs_B.size(); ++r) {
     const bool rgb = ctx.semantic && rays_.in_rgb[r] != 0;
     const Eigen::Vector3f dir = rotateYaw(rays_.dirs_B[r], c, s);
-    const auto result = map.castRay(origin, dir, rays_.max_range_m, [&](const mapping::GridIndex& v, const mapping::VoxelView& view) {
-      const auto lx = static_cast<std::uint32_t>(v.x - centre.x + half_);
-      const auto ly = static_cast<std::uint32_t>(v.y - centre.y + half_);
-      const auto lz = static_cast<std::uint32_t>(v.z - centre.z + half_);
-      const std::uint32_t cell = (lz * side + ly) * side + lx;  // always inside: range < half_
-      if (stamp_[cell] != stamp) {
-        stamp_[cell] = stamp;
-        rgb_rays_[cell] = 0;
-        if (view.state == mapping::VoxelState::kUnknown) ++visible;
+    if (!unchecked) {
+      map.walkRay(origin, dir, range, [&](const mapping::GridIndex& v, float) {
+        return vol.contains(v) && visit(v.x - lo.x(), v.y - lo.y(), v.z - lo.z(), rgb);
+      });
+      continue;
+    }
+    // Amanatides–Woo on the dense snapshot: the same float arithmetic and tie-breaking as
+    // SemanticTsdfMap::walkRay (so the same voxels), with scalar state in local coordinates.
+    const int idx[3] = {o.x, o.y, o.z};
+    int step[3];
+    float t_max[3];
+    float t_delta[3];
+    for (int a = 0; a < 3; ++a) {
+      const float d = dir[a];
+      if (d > 0.0f) {
+        step[a] = 1;
+        t_max[a] = ((static_cast<float>(idx[a]) + 1.0f) * voxel - origin[a]) / d;
+        t_delta[a] = voxel / d;
+      } else if (d < 0.0f) {
+        step[a] = -1;
+        t_max[a] = (static_cast<float>(idx[a]) * voxel - origin[a]) / d;
+        t_delta[a] = -voxel / d;
+      } else {
+        step[a] = 0;
+        t_max[a] = INFINITY;
+        t_delta[a] = INFINITY;
       }
-      if (rgb) {
-        if (rgb_rays_[cell] == 0) rgb_seen_.push_back({v, cell, view});
-        if (rgb_rays_[cell] < 0xFFFF) ++rgb_rays_[cell];
+    }
+    float tx = t_max[0], ty = t_max[1], tz = t_max[2];
+    int x = o.x - lo.x(), y = o.y - lo.y(), z = o.z - lo.z();
+    for (;;) {
+      if (!visit(x, y, z, rgb)) break;
+      float t;
+      if (ty < tx) {
+        if (tz < ty) {
+          t = tz; tz += t_delta[2]; z += step[2];
+        } else {
+          t = ty; ty += t_delta[1]; y += step[1];
+        }
+      } else if (tz < tx) {
+        t = tz; tz += t_delta[2]; z += step[2];
+      } else {
+        t = tx; tx += t_delta[0]; x += step[0];
       }
-      return true;
-    });
-    voxels_visited_ += result.voxels_visited;
+      if (!(t <= range)) break;
+    }
   }
+
   out.visible = static_cast<double>(visible);
-  for (const Seen& seen : rgb_seen_) {
-    const SemanticCase kind = caseOf(seen.view, ctx.target_class);
-    if (kind == SemanticCase::kNone) continue;
-    const double d = kind == SemanticCase::kRefine ? 0.0 : distanceOf(ctx, seen.key);
-    const double weight = seen.view.tsdf != nullptr ? seen.view.tsdf->weight : 0.0;
-    addSemanticGain(kind, d, rgb_rays_[seen.cell], weight, gain_, out.semantic);
+  voxels_visited_ += visited;
+
+  // S_refine: η_tgt·f(m) per target voxel, with N_rays(m) = RGB rays that ended in it.
+  std::sort(target_hits_.begin(), target_hits_.end());
+  for (std::size_t a = 0; a < target_hits_.size();) {
+    std::size_t b = a;
+    while (b < target_hits_.size() && target_hits_[b] == target_hits_[a]) ++b;
+    const mapping::GridIndex key = vol.keyOf(target_hits_[a]);
+    const mapping::VoxelView view = map.voxel(key);
+    const double weight = view.tsdf != nullptr ? view.tsdf->weight : 0.0;
+    out.semantic.refine += gain_.eta_tgt * refineFactor(static_cast<double>(b - a), gain_.n_exp, weight);
+    a = b;
   }
   return out;
 }

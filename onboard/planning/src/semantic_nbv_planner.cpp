@@ -22,7 +22,9 @@ struct SemanticNbvPlanner::Impl {
         distance(keyOf(c.bounds.min_m, voxel_size_m, -1), keyOf(c.bounds.max_m, voxel_size_m, 1), voxel_size_m,
                  kTargetCapacity),
         clearance(c.bounds, voxel_size_m, c.rrt.vehicle_radius_m),
-        evaluator(camera, c.gain, voxel_size_m),
+        // Rays from anywhere in the flight volume stay inside: margin = ray length + 2 voxels.
+        volume(c.bounds, voxel_size_m, camera.max_range_m + 2.0 * voxel_size_m),
+        evaluator(camera, c.gain, volume.cellCount()),
         tree(std::move(tr)) {
     const auto n = static_cast<std::size_t>(c.rrt.max_nodes);
     candidates.reserve(kTargetCapacity);
@@ -84,6 +86,7 @@ struct SemanticNbvPlanner::Impl {
   TargetList target_list;
   TargetDistanceField distance;
   ClearanceMap clearance;
+  PlanningVolume volume;
   GainEvaluator evaluator;
   std::unique_ptr<ViewpointTree> tree;
   std::vector<VoxelKey> candidates;
@@ -156,13 +159,18 @@ const PlanResult& SemanticNbvPlanner::plan(const mapping::SemanticTsdfMap& map, 
   const std::size_t size = m.target_list.update(m.candidates);
   const bool search = m.strategy.beginPlan(size);
   r.event = m.strategy.lastBeginEvent();
-  if (size != before || size == 0) m.distance.rebuild(m.target_list.voxels());
+  if (size != before || size == 0) {
+    m.distance.rebuild(m.target_list.voxels());
+    m.evaluator.resetDiscounts();
+  }
   r.target_voxels = size;
   r.timings.targets_s = m.elapsed(t);
 
   // 2. Free space and the tree.
   t = m.clock.now();
-  m.clearance.rebuild(map);
+  // The body's own space counts as free: radius plus two voxels, so the start is safe.
+  m.volume.rebuild(map, target);
+  m.clearance.rebuild(m.volume, current.p_W, m.config.rrt.vehicle_radius_m + 2.0 * m.voxel_size);
   r.timings.clearance_s = m.elapsed(t);
   t = m.clock.now();
   FreeSpace fs;
@@ -178,7 +186,7 @@ const PlanResult& SemanticNbvPlanner::plan(const mapping::SemanticTsdfMap& map, 
 
   // 3. Gains at every node (anytime: stop at the deadline).
   t = m.clock.now();
-  GainContext ctx{&map, target, &m.distance, !search};
+  GainContext ctx{&map, &m.volume, target, &m.distance, !search};
   std::fill(m.evaluated.begin(), m.evaluated.end(), std::uint8_t{0});
   m.evaluated[0] = 1;
   for (std::size_t i = 1; i < nodes.size(); ++i) {

@@ -184,8 +184,16 @@ Status ViewpointTree::grow(const Viewpoint& root, std::span<const Viewpoint> see
     }
     const auto max_nodes = static_cast<std::size_t>(m.config.max_nodes);
 
+    // Turning in place: the current position with evenly spaced other yaws, so a vehicle
+    // with little observed free space around it can still look around.
+    const int turns = m.config.turn_candidates;
+    for (int k = 1; k <= turns && m.nodes.size() < max_nodes; ++k) {
+      const double yaw = wrapAngle(root.yaw_rad + 2.0 * std::numbers::pi * k / (turns + 1));
+      (void)m.add({root.p_W, yaw}, 0);
+    }
+
     // Receding horizon: the rest of the previous best branch, as long as it stays free.
-    std::uint32_t last = 0;
+    std::uint32_t last = 0;  // the chain starts at the root
     for (const Viewpoint& vp : seed_branch) {
       if (m.nodes.size() >= max_nodes) break;
       if (!free_space.point_free(vp.p_W) || !free_space.segment_free(m.nodes[last].viewpoint.p_W, vp.p_W)) break;

@@ -14,6 +14,7 @@
 #include "snbv/mapping/map.hpp"
 #include "snbv/planning/config.hpp"
 #include "snbv/planning/distance_field.hpp"
+#include "snbv/planning/planning_volume.hpp"
 
 namespace snbv::planning {
 
@@ -21,8 +22,12 @@ class ClearanceMap {
  public:
   ClearanceMap(const BoundsConfig& bounds, double voxel_size_m, double vehicle_radius_m);
 
-  /// Re-reads the map over the flight volume. O(cells). Allocation-free.
-  void rebuild(const mapping::SemanticTsdfMap& map) noexcept;
+  /// Re-reads this plan's volume snapshot over the flight volume. O(cells). Allocation-free.
+  /// UNKNOWN voxels within `body_clear_m` of `vehicle_W` count as free: the vehicle is
+  /// there, so that space is physically empty even where the camera has not looked
+  /// (behind it, at start-up). OCCUPIED voxels there still count.
+  /// `volume` must cover the flight volume plus the radius (the planner's does).
+  void rebuild(const PlanningVolume& volume, const Eigen::Vector3d& vehicle_W, double body_clear_m) noexcept;
 
   [[nodiscard]] bool isSafe(const Eigen::Vector3d& p_W) const noexcept;
   /// Every point of the segment, sampled at half a voxel, is safe.

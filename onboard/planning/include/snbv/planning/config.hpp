@@ -14,6 +14,7 @@ struct RrtConfig {
   double rewire_radius_m = 1.5;      ///< RRT* neighbourhood radius
   double vehicle_radius_m = 0.3;     ///< clearance kept in observed free space
   bool rewire = true;                ///< RRT* (true) or plain RRT (RH-NBV's tree)
+  int turn_candidates = 3;           ///< views at the current position with other yaws (turn in place)
   std::int64_t seed = 1;             ///< sampler seed (same seed, same tree)
 };
 

@@ -8,9 +8,11 @@
 /// frustum; those inside the RGB frustum also carry labels. N_rays(m) is the number of RGB
 /// rays reaching m. The camera looks along the body x axis of a level vehicle at yaw ψ.
 ///
-/// `GainEvaluator` is the fast one: per-view scratch in a dense stamped grid around the
-/// view (no clearing, no allocation). `referenceGain` is the plain one (std::map), used by
-/// the tests to prove the fast one equal.
+/// `GainEvaluator` is the fast one: it walks the rays through the per-plan PlanningVolume
+/// (one byte per voxel, no hashing), dedupes with bitsets over the same cells, and counts
+/// N_rays only for the target voxels where rays end. `referenceGain` is the plain one: it
+/// casts the same rays through the map itself and keeps a std::map of what it saw; the
+/// tests prove the two equal.
 
 #include <cstdint>
 #include <memory>
@@ -22,6 +24,7 @@
 #include "snbv/perception/config.hpp"
 #include "snbv/planning/config.hpp"
 #include "snbv/planning/gain.hpp"
+#include "snbv/planning/planning_volume.hpp"
 #include "snbv/planning/target_list.hpp"
 #include "snbv/planning/trajectory.hpp"
 
@@ -29,7 +32,8 @@ namespace snbv::planning {
 
 /// What a view's gain is computed against.
 struct GainContext {
-  const mapping::SemanticTsdfMap* map = nullptr;
+  const mapping::SemanticTsdfMap* map = nullptr;  ///< for the weights of target voxels
+  const PlanningVolume* volume = nullptr;         ///< this plan's snapshot (fast evaluator)
   ClassId target_class = kBackgroundClass;        ///< c_tgt-k
   const TargetDistanceField* distance = nullptr;  ///< d to L_tgt (null or empty: d = ∞)
   bool semantic = true;                           ///< compute Semantic (skip in pure search)
@@ -45,31 +49,30 @@ struct RayGrid {
 
 class GainEvaluator {
  public:
-  /// Allocates the ray grid and a scratch grid covering the ray length around a view.
-  GainEvaluator(const CameraConfig& camera, const GainConfig& gain, double voxel_size_m);
+  /// Allocates the ray grid and bitsets for `volume_cells` cells (PlanningVolume::cellCount).
+  GainEvaluator(const CameraConfig& camera, const GainConfig& gain, std::size_t volume_cells);
 
   /// Gains of the view at `vp`. Planner thread; allocation-free; O(rays × voxels per ray).
   [[nodiscard]] NodeGain evaluate(const GainContext& ctx, const Viewpoint& vp) noexcept;
+
+  /// Forget memoised discounts; call whenever L_tgt (and so d) changed.
+  void resetDiscounts() noexcept;
 
   [[nodiscard]] const RayGrid& rays() const noexcept { return rays_; }
   [[nodiscard]] std::uint64_t voxelsVisited() const noexcept { return voxels_visited_; }
 
  private:
-  struct Seen {
-    mapping::GridIndex key;
-    std::uint32_t cell;
-    mapping::VoxelView view;
-  };
-
   RayGrid rays_;
   GainConfig gain_;
-  int half_;   ///< scratch half-extent in voxels
-  int side_;
-  std::vector<std::uint32_t> stamp_;
-  std::vector<std::uint16_t> rgb_rays_;
-  std::vector<Seen> rgb_seen_;
-  std::uint32_t current_stamp_ = 0;
+  std::vector<std::uint64_t> seen_;      ///< bit per volume cell: reached by any ray
+  std::vector<std::uint64_t> seen_rgb_;  ///< bit per volume cell: reached by an RGB ray
+  std::vector<std::uint32_t> target_hits_;  ///< volume cells of target voxels where RGB rays ended
+  std::vector<double> discount_1_;  ///< exp(−λ1·c1(d)) memoised by d² (voxel²); NaN = not yet
+  std::vector<double> discount_2_;  ///< exp(−λ2·c2(d))
   std::uint64_t voxels_visited_ = 0;
+
+  static double discountAt(const GainContext& ctx, const mapping::GridIndex& key, DiscountCost cost, double lambda,
+                           std::vector<double>& memo) noexcept;
 };
 
 /// Plain reference of GainEvaluator::evaluate (same rays, std::map bookkeeping).

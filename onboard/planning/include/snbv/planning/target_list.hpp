@@ -81,6 +81,11 @@ class TargetDistanceField {
   /// d [m] from the centre of voxel `key` to the nearest target voxel centre;
   /// +∞ when there are no targets.
   [[nodiscard]] double distance_m(const VoxelKey& key) const noexcept;
+  /// d² in voxel² (a whole number) where the field answers exactly, else −1.
+  [[nodiscard]] float distance2Voxels(const VoxelKey& key) const noexcept {
+    return all_inside_ && !targets_.empty() && field_.contains(key) ? field_.distance2Voxels(key) : -1.0f;
+  }
+  [[nodiscard]] bool empty() const noexcept { return targets_.empty(); }
   /// Plain reference: brute-force minimum (for tests and for keys outside the box).
   [[nodiscard]] double bruteForceDistance_m(const VoxelKey& key) const noexcept;
 

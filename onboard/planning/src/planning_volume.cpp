@@ -1,0 +1,62 @@
+#include "snbv/planning/planning_volume.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+
+namespace snbv::planning {
+
+PlanningVolume::PlanningVolume(const BoundsConfig& bounds, double voxel_size_m, double margin_m) {
+  for (int a = 0; a < 3; ++a) {
+    const auto i = static_cast<std::size_t>(a);
+    const int lo = static_cast<int>(std::floor((bounds.min_m[i] - margin_m) / voxel_size_m));
+    const int hi = static_cast<int>(std::floor((bounds.max_m[i] + margin_m) / voxel_size_m));
+    min_[a] = lo;
+    dims_[a] = (hi - lo + 1 + 3) / 4 * 4;  // whole bricks
+  }
+  bricks_x_ = static_cast<std::size_t>(dims_.x() / 4);
+  bricks_y_ = static_cast<std::size_t>(dims_.y() / 4);
+  cells_.assign(static_cast<std::size_t>(dims_.x()) * static_cast<std::size_t>(dims_.y()) *
+                    static_cast<std::size_t>(dims_.z()),
+                std::uint8_t{0});
+}
+
+void PlanningVolume::rebuild(const mapping::SemanticTsdfMap& map, ClassId target) noexcept {
+  static_assert(static_cast<int>(mapping::VoxelState::kUnknown) == 0);
+  std::memset(cells_.data(), 0, cells_.size());  // UNKNOWN, background
+  const int n = map.blockVoxels();
+  const mapping::GridIndex b_lo = map.blockOfVoxel({min_.x(), min_.y(), min_.z()});
+  const mapping::GridIndex b_hi =
+      map.blockOfVoxel({min_.x() + dims_.x() - 1, min_.y() + dims_.y() - 1, min_.z() + dims_.z() - 1});
+  for (int bz = b_lo.z; bz <= b_hi.z; ++bz) {
+    for (int by = b_lo.y; by <= b_hi.y; ++by) {
+      for (int bx = b_lo.x; bx <= b_hi.x; ++bx) {
+        const std::uint32_t slot = map.findBlock({bx, by, bz});
+        if (slot == mapping::kNoSlot) continue;  // never observed: stays UNKNOWN
+        const mapping::TsdfVoxel* tsdf = map.tsdfBlock(slot);
+        const mapping::LabelVoxel* labels = map.labelBlock(slot);
+        // Clip the block to the volume.
+        const int x0 = std::max(0, min_.x() - bx * n), x1 = std::min(n, min_.x() + dims_.x() - bx * n);
+        const int y0 = std::max(0, min_.y() - by * n), y1 = std::min(n, min_.y() + dims_.y() - by * n);
+        const int z0 = std::max(0, min_.z() - bz * n), z1 = std::min(n, min_.z() + dims_.z() - bz * n);
+        for (int z = z0; z < z1; ++z) {
+          for (int y = y0; y < y1; ++y) {
+            for (int x = x0; x < x1; ++x) {
+              const int i = x + n * (y + n * z);
+              auto c = static_cast<std::uint8_t>(map.stateOf(tsdf[i]));
+              const ClassId cls = labels[i].class_id;
+              if (cls == target) {
+                c |= kTargetClass;
+              } else if (cls != kBackgroundClass) {
+                c |= kOtherClass;
+              }
+              cells_[localIndex(bx * n + x - min_.x(), by * n + y - min_.y(), bz * n + z - min_.z())] = c;
+            }
+          }
+        }
+      }
+    }
+  }
+}
+
+}  // namespace snbv::planning
