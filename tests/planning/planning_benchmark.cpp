@@ -16,7 +16,7 @@
 #include "snbv/mapping/integrator.hpp"
 #include "snbv/mapping/map.hpp"
 #include "snbv/planning/gain_evaluator.hpp"
-#include "snbv/planning/semantic_nbv_planner.hpp"
+#include "snbv/planning/nbv_planner.hpp"
 #include "synthetic_scene.hpp"
 
 namespace {
@@ -61,7 +61,7 @@ int main(int argc, char** argv) {
   pc.rrt.max_time_s = 10.0;
   snbv::SteadyClock clock;
   const snbv::ClassId targets[] = {1};  // person
-  auto planner = snbv::planning::SemanticNbvPlanner::create(pc, snbv::CameraConfig{}, mc.voxel_size_m, targets, clock);
+  auto planner = snbv::planning::NbvPlanner::create(pc, snbv::CameraConfig{}, mc.voxel_size_m, targets, clock);
   if (!planner) return 1;
 
   const Eigen::Isometry3d& T = path[29];

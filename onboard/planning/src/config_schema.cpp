@@ -86,16 +86,44 @@ const config::TypedSection<LimitsConfig>& limitsSchema() {
   return schema;
 }
 
+const config::TypedSection<RhNbvConfig>& rhnbvSchema() {
+  static const auto schema = [] {
+    config::TypedSection<RhNbvConfig> s("rhnbv", "RH-NBV baseline (Bircher et al. 2016)");
+    s.add("lambda", &RhNbvConfig::lambda).range(0.0, 100.0).unit("1/m")
+        .doc("lambda in Gain(n_k) = Gain(n_k-1) + Visible exp(-lambda c(n_k)), c the path length");
+    s.add("gain_zero", &RhNbvConfig::gain_zero).range(0.0, 1e9).doc("Exploration ends when no branch gains more");
+    return s;
+  }();
+  return schema;
+}
+
+const config::TypedSection<FrontierConfig>& frontierSchema() {
+  static const auto schema = [] {
+    config::TypedSection<FrontierConfig> s("frontier", "Frontier baseline (Yoder & Scherer 2016)");
+    s.add("min_cluster_voxels", &FrontierConfig::min_cluster_voxels).range(1, 100000).unit("voxels")
+        .doc("Frontier clusters smaller than this are ignored");
+    s.add("view_distance_m", &FrontierConfig::view_distance_m).range(0.1, 10.0).unit("m")
+        .doc("A view sees a frontier cluster from at most this distance");
+    return s;
+  }();
+  return schema;
+}
+
 }  // namespace
 
 const config::TypedSection<PlanningConfig>& planningSchema() {
   static const auto schema = [] {
     config::TypedSection<PlanningConfig> s("planning", "Semantic-aware NBV planner");
+    s.addChoice("kind", &PlanningConfig::kind,
+                {{"snbv", PlannerKind::kSnbv}, {"rhnbv", PlannerKind::kRhNbv}, {"frontier", PlannerKind::kFrontier}})
+        .doc("Planner: semantic NBV (the paper), RH-NBV or frontier baseline");
     s.addSection("bounds", &PlanningConfig::bounds, boundsSchema());
     s.addSection("rrt", &PlanningConfig::rrt, rrtSchema());
     s.addSection("gain", &PlanningConfig::gain, gainSchema());
     s.addSection("termination", &PlanningConfig::termination, terminationSchema());
     s.addSection("limits", &PlanningConfig::limits, limitsSchema());
+    s.addSection("rhnbv", &PlanningConfig::rhnbv, rhnbvSchema());
+    s.addSection("frontier", &PlanningConfig::frontier, frontierSchema());
     s.add("setpoint_rate_hz", &PlanningConfig::setpoint_rate_hz).range(5.0, 1000.0).unit("Hz")
         .doc("Rate at which the trajectory is sampled into setpoints");
     return s;

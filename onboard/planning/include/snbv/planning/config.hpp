@@ -54,12 +54,33 @@ struct LimitsConfig {
   double max_yaw_rate_radps = 0.7853981633974483;  ///< π/4, paper, Table 1
 };
 
+/// Which planner flies: the paper's, or one of the two baselines it is compared with.
+enum class PlannerKind { kSnbv, kRhNbv, kFrontier };
+
+/// RH-NBV (Bircher et al. 2016): RRT of views, Gain(n_k) = Gain(n_{k−1}) +
+/// Visible(ξ_k)·exp(−λ·c(n_k)), c the path length from the root; first edge executed, the
+/// best branch kept for the next tree.
+struct RhNbvConfig {
+  double lambda = 0.5;      ///< λ, the degressive coefficient on path length [1/m]
+  double gain_zero = 0.0;   ///< exploration is done when the best branch gain is not above this
+};
+
+/// Frontier-based exploration (Yoder & Scherer 2016): frontier voxels (observed FREE next
+/// to UNKNOWN) clustered; the nearest reachable view of a large-enough cluster is flown to.
+struct FrontierConfig {
+  int min_cluster_voxels = 8;     ///< smaller clusters are noise
+  double view_distance_m = 1.5;   ///< a view sees a cluster from at most this far
+};
+
 struct PlanningConfig {
+  PlannerKind kind = PlannerKind::kSnbv;
   BoundsConfig bounds;
   RrtConfig rrt;
   GainConfig gain;
   TerminationConfig termination;
   LimitsConfig limits;
+  RhNbvConfig rhnbv;
+  FrontierConfig frontier;
   double setpoint_rate_hz = 50.0;    ///< trajectory sampling rate for the control loop
 };
 

@@ -1,4 +1,4 @@
-#include "snbv/planning/semantic_nbv_planner.hpp"
+#include "snbv/planning/nbv_planner.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -14,7 +14,7 @@ namespace {
 constexpr std::size_t kTargetCapacity = 20000;
 }
 
-struct SemanticNbvPlanner::Impl {
+struct NbvPlanner::Impl {
   Impl(const PlanningConfig& c, const CameraConfig& camera, double voxel_size_m, std::span<const ClassId> t,
        const Clock& clk, std::unique_ptr<ViewpointTree> tr)
       : config(c), voxel_size(voxel_size_m), targets(t.begin(), t.end()), clock(clk), strategy(c.termination, t.size()),
@@ -35,6 +35,123 @@ struct SemanticNbvPlanner::Impl {
     evaluated.resize(n);
     path.resize(n);
     seed_branch.reserve(n);
+    if (c.kind == PlannerKind::kFrontier) {
+      frontier_label.resize(volume.cellCount());
+      frontier_queue.reserve(1 << 16);
+      clusters.reserve(1 << 12);
+    }
+  }
+
+  /// RH-NBV's branch gain: Gain(n) = Gain(parent) + Visible(n)·exp(−λ·c(n)), c the path
+  /// length from the root (Bircher et al. 2016); the best node of the tree.
+  std::uint32_t selectRhNbv() {
+    const auto nodes = tree->nodes();
+    std::uint32_t best = kNoParent;
+    double best_gain = 0.0;
+    for (const std::uint32_t i : order) {
+      if (i == 0) {
+        branch_gain[0] = 0.0;
+        continue;
+      }
+      const TreeNode& n = nodes[i];
+      if (!evaluated[i] || !evaluated[n.parent]) {
+        evaluated[i] = 0;
+        continue;
+      }
+      branch_gain[i] = branch_gain[n.parent] + gains[i].visible * std::exp(-config.rhnbv.lambda * n.cost_m);
+      branch_terms[i] = {};
+      if (branch_gain[i] > best_gain) {
+        best_gain = branch_gain[i];
+        best = i;
+      }
+    }
+    return best;
+  }
+
+  /// Frontier selection (Yoder & Scherer 2016): the tree node that reaches a large-enough
+  /// frontier cluster at least cost, cost = path length + distance beyond the view
+  /// distance to the cluster's centroid. `face_yaw` gets the yaw towards that cluster.
+  std::uint32_t selectFrontier(double& face_yaw) {
+    const auto nodes = tree->nodes();
+    std::uint32_t best = kNoParent;
+    double best_cost = INFINITY;
+    for (const Cluster& c : clusters) {
+      if (c.size < static_cast<std::size_t>(config.frontier.min_cluster_voxels)) continue;
+      for (std::size_t i = 1; i < nodes.size(); ++i) {
+        const double dist = (nodes[i].viewpoint.p_W - c.centroid_W).norm();
+        const double cost = nodes[i].cost_m + std::max(0.0, dist - config.frontier.view_distance_m);
+        if (cost < best_cost) {
+          best_cost = cost;
+          best = static_cast<std::uint32_t>(i);
+          const Eigen::Vector3d d = c.centroid_W - nodes[i].viewpoint.p_W;
+          face_yaw = std::atan2(d.y(), d.x());
+        }
+      }
+    }
+    if (best != kNoParent) branch_gain[best] = 1.0 / (1.0 + best_cost);
+    return best;
+  }
+
+  /// Frontier clusters of the flight volume: observed FREE cells with an UNKNOWN face
+  /// neighbour, grouped by 26-connectivity. Returns how many are large enough.
+  std::size_t findFrontiers() {
+    constexpr std::uint32_t kNone = 0xFFFFFFFFu, kFrontier = 0xFFFFFFFEu;
+    std::fill(frontier_label.begin(), frontier_label.end(), kNone);
+    clusters.clear();
+    const Eigen::Vector3i lo = volume.minKey();
+    const auto toKey = [&](const std::array<double, 3>& p, int k) {
+      return static_cast<int>(std::floor(p[static_cast<std::size_t>(k)] / voxel_size));
+    };
+    const mapping::GridIndex a{toKey(config.bounds.min_m, 0), toKey(config.bounds.min_m, 1), toKey(config.bounds.min_m, 2)};
+    const mapping::GridIndex b{toKey(config.bounds.max_m, 0), toKey(config.bounds.max_m, 1), toKey(config.bounds.max_m, 2)};
+    const auto state = [&](int x, int y, int z) {
+      const mapping::GridIndex v{x, y, z};
+      return volume.contains(v) ? PlanningVolume::stateOf(volume.cell(volume.index(v))) : mapping::VoxelState::kUnknown;
+    };
+    for (int z = a.z; z <= b.z; ++z)
+      for (int y = a.y; y <= b.y; ++y)
+        for (int x = a.x; x <= b.x; ++x) {
+          if (state(x, y, z) != mapping::VoxelState::kFree) continue;
+          const bool frontier = state(x + 1, y, z) == mapping::VoxelState::kUnknown ||
+                                state(x - 1, y, z) == mapping::VoxelState::kUnknown ||
+                                state(x, y + 1, z) == mapping::VoxelState::kUnknown ||
+                                state(x, y - 1, z) == mapping::VoxelState::kUnknown ||
+                                state(x, y, z + 1) == mapping::VoxelState::kUnknown ||
+                                state(x, y, z - 1) == mapping::VoxelState::kUnknown;
+          if (frontier) frontier_label[volume.index({x, y, z})] = kFrontier;
+        }
+    std::size_t large = 0;
+    for (int z = a.z; z <= b.z; ++z)
+      for (int y = a.y; y <= b.y; ++y)
+        for (int x = a.x; x <= b.x; ++x) {
+          const std::size_t seed = volume.index({x, y, z});
+          if (frontier_label[seed] != kFrontier || clusters.size() == clusters.capacity()) continue;
+          const auto id = static_cast<std::uint32_t>(clusters.size());
+          Cluster cluster;
+          frontier_queue.clear();
+          frontier_queue.push_back(static_cast<std::uint32_t>(seed));
+          frontier_label[seed] = id;
+          for (std::size_t head = 0; head < frontier_queue.size(); ++head) {
+            const mapping::GridIndex v = volume.keyOf(frontier_queue[head]);
+            cluster.centroid_W += Eigen::Vector3d(v.x + 0.5, v.y + 0.5, v.z + 0.5) * voxel_size;
+            ++cluster.size;
+            for (int dz = -1; dz <= 1; ++dz)
+              for (int dy = -1; dy <= 1; ++dy)
+                for (int dx = -1; dx <= 1; ++dx) {
+                  const mapping::GridIndex nb{v.x + dx, v.y + dy, v.z + dz};
+                  if (!volume.contains(nb)) continue;
+                  const std::size_t j = volume.index(nb);
+                  if (frontier_label[j] != kFrontier) continue;
+                  frontier_label[j] = id;
+                  if (frontier_queue.size() < frontier_queue.capacity()) frontier_queue.push_back(static_cast<std::uint32_t>(j));
+                }
+          }
+          cluster.centroid_W /= static_cast<double>(cluster.size);
+          if (cluster.size >= static_cast<std::size_t>(config.frontier.min_cluster_voxels)) ++large;
+          clusters.push_back(cluster);
+        }
+    (void)lo;
+    return large;
   }
 
   static VoxelKey keyOf(const std::array<double, 3>& p, double v, int pad) {
@@ -97,31 +214,41 @@ struct SemanticNbvPlanner::Impl {
   std::vector<std::uint8_t> evaluated;
   std::vector<std::uint32_t> path;
   std::vector<Viewpoint> seed_branch;
+  // Frontier planner scratch: cluster label per flight-volume cell, BFS queue, clusters.
+  struct Cluster {
+    Eigen::Vector3d centroid_W = Eigen::Vector3d::Zero();
+    std::size_t size = 0;
+  };
+  std::vector<std::uint32_t> frontier_label;
+  std::vector<std::uint32_t> frontier_queue;
+  std::vector<Cluster> clusters;
   PlanResult result;
   PlannerStats stats;
 };
 
-SemanticNbvPlanner::SemanticNbvPlanner(std::unique_ptr<Impl> impl) : impl_(std::move(impl)) {}
-SemanticNbvPlanner::~SemanticNbvPlanner() = default;
+NbvPlanner::NbvPlanner(std::unique_ptr<Impl> impl) : impl_(std::move(impl)) {}
+NbvPlanner::~NbvPlanner() = default;
 
-Result<std::unique_ptr<SemanticNbvPlanner>> SemanticNbvPlanner::create(const PlanningConfig& config,
+Result<std::unique_ptr<NbvPlanner>> NbvPlanner::create(const PlanningConfig& config,
                                                                        const CameraConfig& camera, double voxel_size_m,
                                                                        std::span<const ClassId> targets,
                                                                        const Clock& clock) {
   if (targets.empty()) return Err{Status(StatusCode::kInvalidArgument, "the planner needs at least one target")};
   if (!(voxel_size_m > 0.0)) return Err{Status(StatusCode::kInvalidArgument, "voxel size must be positive")};
-  auto tree = ViewpointTree::create(config.rrt, config.bounds);
+  RrtConfig rrt = config.rrt;
+  if (config.kind == PlannerKind::kRhNbv) rrt.rewire = false;  // RH-NBV grows a plain RRT
+  auto tree = ViewpointTree::create(rrt, config.bounds);
   if (!tree) return Err{tree.error()};
   auto impl = std::make_unique<Impl>(config, camera, voxel_size_m, targets, clock, std::move(tree).value());
-  return std::unique_ptr<SemanticNbvPlanner>(new SemanticNbvPlanner(std::move(impl)));
+  return std::unique_ptr<NbvPlanner>(new NbvPlanner(std::move(impl)));
 }
 
-const PlanResult& SemanticNbvPlanner::last() const noexcept { return impl_->result; }
-const PlannerStats& SemanticNbvPlanner::stats() const noexcept { return impl_->stats; }
-const AdaptiveStrategy& SemanticNbvPlanner::strategy() const noexcept { return impl_->strategy; }
-std::span<const Eigen::Vector3i> SemanticNbvPlanner::targetVoxels() const noexcept { return impl_->target_list.voxels(); }
+const PlanResult& NbvPlanner::last() const noexcept { return impl_->result; }
+const PlannerStats& NbvPlanner::stats() const noexcept { return impl_->stats; }
+const AdaptiveStrategy& NbvPlanner::strategy() const noexcept { return impl_->strategy; }
+std::span<const Eigen::Vector3i> NbvPlanner::targetVoxels() const noexcept { return impl_->target_list.voxels(); }
 
-const PlanResult& SemanticNbvPlanner::plan(const mapping::SemanticTsdfMap& map, const Viewpoint& current,
+const PlanResult& NbvPlanner::plan(const mapping::SemanticTsdfMap& map, const Viewpoint& current,
                                            Deadline deadline) noexcept {
   Impl& m = *impl_;
   PlanResult& r = m.result;
@@ -157,8 +284,10 @@ const PlanResult& SemanticNbvPlanner::plan(const mapping::SemanticTsdfMap& map, 
   });
   const std::size_t before = m.target_list.size();
   const std::size_t size = m.target_list.update(m.candidates);
-  const bool search = m.strategy.beginPlan(size);
-  r.event = m.strategy.lastBeginEvent();
+  const PlannerKind kind = m.config.kind;
+  // Only S-NBV switches on L_tgt; the baselines explore (K = 1 throughout).
+  const bool search = kind == PlannerKind::kSnbv ? m.strategy.beginPlan(size) : true;
+  r.event = kind == PlannerKind::kSnbv ? m.strategy.lastBeginEvent() : StrategyEvent::kNone;
   if (size != before || size == 0) {
     m.distance.rebuild(m.target_list.voxels());
     m.evaluator.resetDiscounts();
@@ -190,6 +319,10 @@ const PlanResult& SemanticNbvPlanner::plan(const mapping::SemanticTsdfMap& map, 
   std::fill(m.evaluated.begin(), m.evaluated.end(), std::uint8_t{0});
   m.evaluated[0] = 1;
   for (std::size_t i = 1; i < nodes.size(); ++i) {
+    if (kind == PlannerKind::kFrontier) {  // the frontier planner scores no views
+      m.evaluated[i] = 1;
+      continue;
+    }
     if (deadline.expired()) break;
     m.gains[i] = m.evaluator.evaluate(ctx, nodes[i].viewpoint);
     m.evaluated[i] = 1;
@@ -203,21 +336,36 @@ const PlanResult& SemanticNbvPlanner::plan(const mapping::SemanticTsdfMap& map, 
   for (std::size_t i = 0; i < nodes.size(); ++i) m.order[i] = static_cast<std::uint32_t>(i);
   std::stable_sort(m.order.begin(), m.order.end(),
                    [&](std::uint32_t a, std::uint32_t b) { return nodes[a].depth < nodes[b].depth; });
-  std::uint32_t best = m.select(search);
+  std::uint32_t best = kNoParent;
   bool used_search = search;
-  if (best != kNoParent) {
-    const StrategyEvent end_event = m.strategy.endPlan(m.branch_terms[best]);
-    if (end_event != StrategyEvent::kNone) r.event = end_event;
-    if (m.strategy.mode() == Mode::kDone) {
-      best = kNoParent;
-    } else if (m.strategy.searchMode() != search) {
-      used_search = m.strategy.searchMode();
-      best = m.select(used_search);
+  double face_yaw = NAN;  // frontier: the goal looks at the chosen cluster
+  if (kind == PlannerKind::kSnbv) {
+    best = m.select(search);
+    if (best != kNoParent) {
+      const StrategyEvent end_event = m.strategy.endPlan(m.branch_terms[best]);
+      if (end_event != StrategyEvent::kNone) r.event = end_event;
+      if (m.strategy.mode() == Mode::kDone) {
+        best = kNoParent;
+      } else if (m.strategy.searchMode() != search) {
+        used_search = m.strategy.searchMode();
+        best = m.select(used_search);
+      }
     }
+    r.mode = m.strategy.mode();
+    r.target_index = m.strategy.targetIndex();
+  } else if (kind == PlannerKind::kRhNbv) {
+    best = m.selectRhNbv();
+    r.mode = Mode::kSearch;
+    if (best == kNoParent || m.branch_gain[best] <= m.config.rhnbv.gain_zero) {
+      if (grown.isOk() && r.evaluated_nodes + 1 == nodes.size()) r.mode = Mode::kDone;  // nothing left to see
+      best = kNoParent;
+    }
+  } else {
+    r.frontier_clusters = m.findFrontiers();
+    best = m.selectFrontier(face_yaw);
+    r.mode = r.frontier_clusters == 0 && grown.isOk() ? Mode::kDone : Mode::kSearch;
   }
-  r.mode = m.strategy.mode();
   r.search_mode = used_search;
-  r.target_index = m.strategy.targetIndex();
   r.timings.selection_s = m.elapsed(t);
 
   // 5. Receding horizon: fly to b_1, keep b_2.. for the next tree.
@@ -232,6 +380,7 @@ const PlanResult& SemanticNbvPlanner::plan(const mapping::SemanticTsdfMap& map, 
     r.best_gain = m.branch_gain[best];
     r.best_terms = m.branch_terms[best];
     r.goal = nodes[m.path[1]].viewpoint;
+    if (!std::isnan(face_yaw)) r.goal.yaw_rad = face_yaw;
     for (std::size_t i = 2; i < len; ++i) m.seed_branch.push_back(nodes[m.path[i]].viewpoint);
     const Viewpoint leg[2] = {current, r.goal};
     const Status built = r.trajectory.build(leg, m.config.limits,

@@ -1,6 +1,11 @@
 #pragma once
-/// The semantic-aware NBV planner (paper §3.3, Algorithm 1), one planning iteration per
-/// plan() call on the planner thread:
+/// The next-best-view planners on one set of parts (config `kind`):
+///  - kSnbv: the semantic-aware NBV planner of the paper (§3.3, Algorithm 1);
+///  - kRhNbv: RH-NBV (Bircher et al. 2016), the paper's first baseline;
+///  - kFrontier: frontier-based exploration (Yoder & Scherer 2016), the second.
+/// The baselines use the same maps, tree, free space and trajectory; they differ only in
+/// how a view is scored, as in their papers. One planning iteration per plan() call on the
+/// planner thread, for kSnbv:
 ///   1. maintain L_tgt (TargetList) from the map's confident, OCCUPIED target-class voxels;
 ///      Algorithm 1 sets K (AdaptiveStrategy::beginPlan);
 ///   2. grow the RRT* of viewpoints from the current pose in observed free space, reseeded
@@ -9,6 +14,8 @@
 ///   4. pick the branch of largest eq.-7 gain; feed its S terms to the termination
 ///      criterion (AdaptiveStrategy::endPlan), re-pick if K changed;
 ///   5. receding horizon: a trajectory to the branch's first node b_1 within the limits.
+/// RH-NBV skips 1 and scores branches by Σ Visible·exp(−λ·path length) on a plain RRT;
+/// frontier skips 1 and 3 and flies towards the nearest view of a frontier cluster.
 /// Anytime: `deadline` bounds the iteration; past it the best answer so far is returned
 /// and the overrun counted. Allocations: OMPL's nearest-neighbour structure while the
 /// tree grows (bounded by rrt.max_nodes); everything else is sized at creation.
@@ -50,7 +57,8 @@ struct PlanResult {
   SemanticTerms best_terms;        ///< its S_unknown, S_refine, S_surround
   std::size_t tree_nodes = 0;
   std::size_t evaluated_nodes = 0; ///< views whose gains were computed
-  std::size_t target_voxels = 0;   ///< |L_tgt|
+  std::size_t target_voxels = 0;   ///< |L_tgt| (tracked by every planner, used by S-NBV)
+  std::size_t frontier_clusters = 0;  ///< frontier planner: clusters large enough to visit
   bool overrun = false;            ///< the deadline passed during this plan
   PlanTimings timings;
   Trajectory trajectory;           ///< current pose → goal (empty when holding)
@@ -62,13 +70,13 @@ struct PlannerStats {
   std::uint64_t holds = 0;  ///< plans that found nothing worth flying to
 };
 
-class SemanticNbvPlanner {
+class NbvPlanner {
  public:
   /// `targets`: COCO classes to acquire, in order (at least one). `clock` times the plan.
-  [[nodiscard]] static Result<std::unique_ptr<SemanticNbvPlanner>> create(
+  [[nodiscard]] static Result<std::unique_ptr<NbvPlanner>> create(
       const PlanningConfig& config, const CameraConfig& camera, double voxel_size_m,
       std::span<const ClassId> targets, const Clock& clock);
-  ~SemanticNbvPlanner();
+  ~NbvPlanner();
 
   /// One planning iteration (see above). The map must not change during the call.
   const PlanResult& plan(const mapping::SemanticTsdfMap& map, const Viewpoint& current, Deadline deadline) noexcept;
@@ -81,7 +89,7 @@ class SemanticNbvPlanner {
 
  private:
   struct Impl;
-  explicit SemanticNbvPlanner(std::unique_ptr<Impl> impl);
+  explicit NbvPlanner(std::unique_ptr<Impl> impl);
   std::unique_ptr<Impl> impl_;
 };
 

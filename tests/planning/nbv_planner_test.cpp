@@ -1,4 +1,4 @@
-#include "snbv/planning/semantic_nbv_planner.hpp"
+#include "snbv/planning/nbv_planner.hpp"
 
 #include <gtest/gtest.h>
 
@@ -32,11 +32,11 @@ std::unique_ptr<snbv::mapping::SemanticTsdfMap> knownCore() {
 
 }  // namespace
 
-TEST(SemanticNbvPlanner, SearchesTowardsTheUnknown) {
+TEST(NbvPlanner, SearchesTowardsTheUnknown) {
   auto map = knownCore();
   snbv::ManualClock clock;
   const snbv::ClassId targets[] = {kPerson};
-  auto planner = SemanticNbvPlanner::create(roomConfig(), snbv::CameraConfig{}, 0.1, targets, clock);
+  auto planner = NbvPlanner::create(roomConfig(), snbv::CameraConfig{}, 0.1, targets, clock);
   ASSERT_TRUE(planner);
   const Viewpoint start{{0.0, 0.0, 1.0}, 0.0};
   const PlanResult& r = (*planner)->plan(*map, start, snbv::Deadline::never());
@@ -55,14 +55,14 @@ TEST(SemanticNbvPlanner, SearchesTowardsTheUnknown) {
   }
 }
 
-TEST(SemanticNbvPlanner, FindsTheTargetThenAcquires) {
+TEST(NbvPlanner, FindsTheTargetThenAcquires) {
   auto map = knownCore();
   // A person standing at x = 1.5 m with chairs next to it.
   fillBox(*map, {15, -2, 0}, {16, 2, 17}, Fill::kOccupied, kPerson);
   fillBox(*map, {15, 4, 0}, {17, 7, 4}, Fill::kOccupied, kChair);
   snbv::ManualClock clock;
   const snbv::ClassId targets[] = {kPerson};
-  auto planner = SemanticNbvPlanner::create(roomConfig(), snbv::CameraConfig{}, 0.1, targets, clock);
+  auto planner = NbvPlanner::create(roomConfig(), snbv::CameraConfig{}, 0.1, targets, clock);
   ASSERT_TRUE(planner);
   const PlanResult& r = (*planner)->plan(*map, {{0.0, 0.0, 1.0}, 0.0}, snbv::Deadline::never());
   EXPECT_EQ(r.event, StrategyEvent::kTargetFound);
@@ -73,7 +73,7 @@ TEST(SemanticNbvPlanner, FindsTheTargetThenAcquires) {
   EXPECT_EQ((*planner)->targetVoxels().size(), r.target_voxels);
 }
 
-TEST(SemanticNbvPlanner, AcquisitionTerminatesWhenSurroundingsDominate) {
+TEST(NbvPlanner, AcquisitionTerminatesWhenSurroundingsDominate) {
   // A closed, fully observed room (walls, floor, ceiling: background), the target fully
   // refined (high weight): only its surroundings still gain.
   auto map = snbv::testing::makeMap(0.1, 16384);
@@ -89,7 +89,7 @@ TEST(SemanticNbvPlanner, AcquisitionTerminatesWhenSurroundingsDominate) {
   cfg.termination.rho = 2.0;
   cfg.termination.c_thre = 2;
   const snbv::ClassId targets[] = {kPerson};
-  auto planner = SemanticNbvPlanner::create(cfg, snbv::CameraConfig{}, 0.1, targets, clock);
+  auto planner = NbvPlanner::create(cfg, snbv::CameraConfig{}, 0.1, targets, clock);
   ASSERT_TRUE(planner);
   StrategyEvent last = StrategyEvent::kNone;
   for (int i = 0; i < 6 && last != StrategyEvent::kMissionDone; ++i) {
@@ -100,11 +100,11 @@ TEST(SemanticNbvPlanner, AcquisitionTerminatesWhenSurroundingsDominate) {
   EXPECT_TRUE((*planner)->last().trajectory.duration_s() == 0.0);  // holds
 }
 
-TEST(SemanticNbvPlanner, DeadlineGivesBestSoFarAndCountsTheOverrun) {
+TEST(NbvPlanner, DeadlineGivesBestSoFarAndCountsTheOverrun) {
   auto map = knownCore();
   snbv::ManualClock clock;
   const snbv::ClassId targets[] = {kPerson};
-  auto planner = SemanticNbvPlanner::create(roomConfig(), snbv::CameraConfig{}, 0.1, targets, clock);
+  auto planner = NbvPlanner::create(roomConfig(), snbv::CameraConfig{}, 0.1, targets, clock);
   ASSERT_TRUE(planner);
   const PlanResult& r = (*planner)->plan(*map, {{0.0, 0.0, 1.0}, 0.0}, snbv::Deadline(clock, clock.now()));
   EXPECT_TRUE(r.overrun);
@@ -113,11 +113,11 @@ TEST(SemanticNbvPlanner, DeadlineGivesBestSoFarAndCountsTheOverrun) {
   EXPECT_EQ(r.goal.p_W, Eigen::Vector3d(0.0, 0.0, 1.0));  // nothing better known: hold
 }
 
-TEST(SemanticNbvPlanner, NothingObservedYetTurnsInPlace) {
+TEST(NbvPlanner, NothingObservedYetTurnsInPlace) {
   auto map = snbv::testing::makeMap(0.1, 1024);  // all unknown: only the body's own space is free
   snbv::ManualClock clock;
   const snbv::ClassId targets[] = {kPerson};
-  auto planner = SemanticNbvPlanner::create(roomConfig(), snbv::CameraConfig{}, 0.1, targets, clock);
+  auto planner = NbvPlanner::create(roomConfig(), snbv::CameraConfig{}, 0.1, targets, clock);
   ASSERT_TRUE(planner);
   const PlanResult& r = (*planner)->plan(*map, {{0.0, 0.0, 1.0}, 0.0}, snbv::Deadline::never());
   ASSERT_TRUE(r.status.isOk()) << r.status.message();
@@ -125,15 +125,79 @@ TEST(SemanticNbvPlanner, NothingObservedYetTurnsInPlace) {
   EXPECT_GT(r.trajectory.duration_s(), 0.0);
 }
 
-TEST(SemanticNbvPlanner, HoldsWhenBoxedIn) {
+TEST(NbvPlanner, HoldsWhenBoxedIn) {
   auto map = snbv::testing::makeMap(0.1, 1024);
   fillBox(*map, {-3, -3, 7}, {2, 2, 12}, Fill::kOccupied);  // the vehicle is inside rubble
   snbv::ManualClock clock;
   const snbv::ClassId targets[] = {kPerson};
-  auto planner = SemanticNbvPlanner::create(roomConfig(), snbv::CameraConfig{}, 0.1, targets, clock);
+  auto planner = NbvPlanner::create(roomConfig(), snbv::CameraConfig{}, 0.1, targets, clock);
   ASSERT_TRUE(planner);
   const PlanResult& r = (*planner)->plan(*map, {{0.0, 0.0, 1.0}, 0.0}, snbv::Deadline::never());
   EXPECT_EQ(r.status.code(), snbv::StatusCode::kUnavailable);
   EXPECT_EQ(r.trajectory.duration_s(), 0.0);
   EXPECT_EQ((*planner)->stats().holds, 1u);
+}
+
+namespace {
+
+std::unique_ptr<snbv::mapping::SemanticTsdfMap> closedObservedRoom() {
+  auto map = snbv::testing::makeMap(0.1, 16384);
+  fillBox(*map, {-60, -60, -1}, {59, 59, 23}, Fill::kOccupied);
+  fillBox(*map, {-59, -59, 0}, {58, 58, 22}, Fill::kFree);
+  return map;
+}
+
+std::unique_ptr<NbvPlanner> baseline(snbv::PlannerKind kind, snbv::ManualClock& clock) {
+  auto cfg = roomConfig();
+  cfg.kind = kind;
+  const snbv::ClassId targets[] = {kPerson};
+  auto p = NbvPlanner::create(cfg, snbv::CameraConfig{}, 0.1, targets, clock);
+  return p ? std::move(p).value() : nullptr;
+}
+
+}  // namespace
+
+TEST(RhNbvBaseline, ExploresTheUnknownAndStopsWhenNothingIsLeft) {
+  snbv::ManualClock clock;
+  auto planner = baseline(snbv::PlannerKind::kRhNbv, clock);
+  ASSERT_NE(planner, nullptr);
+  auto map = knownCore();
+  const PlanResult& r = planner->plan(*map, {{0.0, 0.0, 1.0}, 0.0}, snbv::Deadline::never());
+  ASSERT_TRUE(r.status.isOk()) << r.status.message();
+  EXPECT_EQ(r.mode, Mode::kSearch);
+  EXPECT_GT(r.best_gain, 0.0);
+  EXPECT_GE(r.evaluated_nodes, 100u);
+  auto room = closedObservedRoom();
+  auto fresh = baseline(snbv::PlannerKind::kRhNbv, clock);
+  EXPECT_EQ(fresh->plan(*room, {{0.0, 0.0, 1.0}, 0.0}, snbv::Deadline::never()).mode, Mode::kDone);
+}
+
+TEST(RhNbvBaseline, IgnoresTheTarget) {
+  snbv::ManualClock clock;
+  auto planner = baseline(snbv::PlannerKind::kRhNbv, clock);
+  ASSERT_NE(planner, nullptr);
+  auto map = knownCore();
+  fillBox(*map, {15, -2, 0}, {16, 2, 17}, Fill::kOccupied, kPerson);
+  const PlanResult& r = planner->plan(*map, {{0.0, 0.0, 1.0}, 0.0}, snbv::Deadline::never());
+  EXPECT_GT(r.target_voxels, 0u);          // tracked for the record
+  EXPECT_TRUE(r.search_mode);              // but it never switches to acquisition
+  EXPECT_EQ(r.event, StrategyEvent::kNone);
+}
+
+TEST(FrontierBaseline, FliesTowardsTheNearestFrontierAndLooksAtIt) {
+  snbv::ManualClock clock;
+  auto planner = baseline(snbv::PlannerKind::kFrontier, clock);
+  ASSERT_NE(planner, nullptr);
+  auto map = knownCore();
+  const PlanResult& r = planner->plan(*map, {{0.0, 0.0, 1.0}, 0.0}, snbv::Deadline::never());
+  ASSERT_TRUE(r.status.isOk()) << r.status.message();
+  EXPECT_GT(r.frontier_clusters, 0u);
+  EXPECT_EQ(r.evaluated_nodes, 0u);  // no view scoring
+  EXPECT_EQ(r.mode, Mode::kSearch);
+  EXPECT_FALSE(r.trajectory.empty());
+  auto room = closedObservedRoom();
+  auto fresh = baseline(snbv::PlannerKind::kFrontier, clock);
+  const PlanResult& done = fresh->plan(*room, {{0.0, 0.0, 1.0}, 0.0}, snbv::Deadline::never());
+  EXPECT_EQ(done.frontier_clusters, 0u);
+  EXPECT_EQ(done.mode, Mode::kDone);
 }
