@@ -1,7 +1,7 @@
 # Test support: the analytic synthetic-scene ray caster (boxes, cylinders, a room).
-add_library(snbv_mapping_testsupport STATIC support/synthetic_scene.cpp)
+add_library(snbv_mapping_testsupport STATIC support/synthetic_scene.cpp support/map_compare.cpp)
 target_include_directories(snbv_mapping_testsupport PUBLIC support)
-target_link_libraries(snbv_mapping_testsupport PUBLIC snbv::msgs PRIVATE snbv_warnings)
+target_link_libraries(snbv_mapping_testsupport PUBLIC snbv::mapping PRIVATE snbv_warnings)
 
 snbv_test(mapping_test
   SOURCES map_test.cpp integrator_test.cpp

@@ -142,7 +142,9 @@ bool SemanticTsdfMap::evictFor(const Eigen::Vector3f& vehicle_W) noexcept {
                             static_cast<float>(h.index.y) * block_size_m_ + half,
                             static_cast<float>(h.index.z) * block_size_m_ + half);
     const float d_sq = (c - vehicle_W).squaredNorm();
-    if (d_sq <= min_d_sq || isProtected(h.index)) continue;
+    // Never a block this frame has already written (its update would be lost).
+    const bool written_now = h.last_update_frame != 0 && h.last_update_frame == frame_counter_;
+    if (d_sq <= min_d_sq || written_now || isProtected(h.index)) continue;
     evict_scratch_[count++] = {d_sq, s};
   }
   if (count == 0) {

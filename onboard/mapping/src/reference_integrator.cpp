@@ -17,6 +17,7 @@ Status ReferenceIntegrator::integrate(const DepthImage& depth, const LabelImage*
   const float fx = static_cast<float>(k.fx_px), fy = static_cast<float>(k.fy_px);
   const float cx = static_cast<float>(k.cx_px), cy = static_cast<float>(k.cy_px);
   const std::uint32_t frame = map_.frameCounter();
+  const bool own_pixel = mode_ == Mode::kOwnPixel;
 
   for (int v = 0; v < k.height_px; ++v) {
     for (int u = 0; u < k.width_px; ++u) {
@@ -38,8 +39,17 @@ Status ReferenceIntegrator::integrate(const DepthImage& depth, const LabelImage*
       GridIndex cached{INT32_MIN, INT32_MIN, INT32_MIN};
       std::uint32_t slot = kNoSlot;
       map_.walkRay(pose.origin_W, dir_W, range + p.tau, [&](const GridIndex& vox, float) {
-        const float sdf = range - (map_.voxelCenter(vox) - pose.origin_W).dot(dir_W);
+        const Eigen::Vector3f center_W = map_.voxelCenter(vox);
+        const float sdf = range - (center_W - pose.origin_W).dot(dir_W);
         if (sdf < -p.tau) return true;
+        if (own_pixel) {
+          // Only the ray of the pixel this voxel's centre projects to may update it.
+          const Eigen::Vector3f c_C = pose.R_WC.transpose() * (center_W - pose.origin_W);
+          if (!(c_C.z() > 1e-4f)) return true;
+          const float uf = fx * c_C.x() / c_C.z() + cx + 0.5f;
+          const float vf = fy * c_C.y() / c_C.z() + cy + 0.5f;
+          if (!(uf >= 0.0f && vf >= 0.0f) || static_cast<int>(uf) != u || static_cast<int>(vf) != v) return true;
+        }
         const GridIndex b = map_.blockOfVoxel(vox);
         if (!(b == cached)) {
           cached = b;

@@ -96,11 +96,22 @@ class DepthIntegrator {
 };
 
 /// Reference integrator: per valid pixel, one ray from the camera centre through the
-/// voxels up to the surface + τ, each voxel on it updated. Obviously correct, slow
+/// voxels (Amanatides–Woo) up to the surface + τ. Obviously correct, slow
 /// (O(pixels · range / voxel)); for tests and offline checks. No heap allocation.
+///
+/// Two modes:
+///  - kEveryRay: every ray updates every voxel it crosses (voxblox's exact "simple"
+///    integrator: no ray dropped; a voxel crossed by k rays gets k updates per frame,
+///    sdf = range − (centre − origin)·dir of each ray).
+///  - kOwnPixel: a voxel crossed by rays is updated once per frame, by the ray of the
+///    pixel its centre projects to (the projective estimator, with the set of observed
+///    voxels decided by ray casting). This is the same estimator as DepthIntegrator,
+///    computed the slow way: the check that the fast one is implemented right.
 class ReferenceIntegrator {
  public:
-  explicit ReferenceIntegrator(SemanticTsdfMap& map) noexcept : map_(map) {}
+  enum class Mode : std::uint8_t { kEveryRay, kOwnPixel };
+  explicit ReferenceIntegrator(SemanticTsdfMap& map, Mode mode = Mode::kEveryRay) noexcept
+      : map_(map), mode_(mode) {}
   /// Same contract as DepthIntegrator::integrate.
   [[nodiscard]] Status integrate(const DepthImage& depth, const LabelImage* labels) noexcept;
   [[nodiscard]] const FrameReport& lastFrame() const noexcept { return last_; }
@@ -108,6 +119,7 @@ class ReferenceIntegrator {
 
  private:
   SemanticTsdfMap& map_;
+  Mode mode_;
   FrameReport last_;
   IntegrationCounters counters_;
 };

@@ -9,8 +9,9 @@
 ///
 /// Pool-full policy: when a block is needed and the pool is full, one eviction pass frees
 /// up to evict_batch_blocks of the blocks farthest from the vehicle, among those whose
-/// centre is farther than evict_distance_m and outside every protected region
-/// (setProtectedRegions, e.g. targets' surroundings). Evicted blocks become UNKNOWN.
+/// centre is farther than evict_distance_m, that the current frame has not written, and
+/// that lie outside every protected region (setProtectedRegions, e.g. targets'
+/// surroundings). Evicted blocks become UNKNOWN.
 /// If nothing is evictable, the block is refused (counted) and the caller skips it.
 ///
 /// Threading: one owner thread (the mapping thread); queries are const and may run on
