@@ -6,3 +6,12 @@ target_link_libraries(snbv_mapping_testsupport PUBLIC snbv::mapping PRIVATE snbv
 snbv_test(mapping_test
   SOURCES map_test.cpp integrator_test.cpp
   DEPS snbv::mapping snbv_mapping_testsupport)
+
+# The speed comparison with OctoMap (prints a table; not a CTest test).
+if(SNBV_BUILD_BENCHMARKS)
+  find_package(octomap REQUIRED)
+  snbv_benchmark(mapping_benchmark
+    SOURCES mapping_benchmark.cpp
+    DEPS snbv::mapping snbv_mapping_testsupport ${OCTOMAP_LIBRARIES})
+  target_include_directories(mapping_benchmark SYSTEM PRIVATE ${OCTOMAP_INCLUDE_DIRS})
+endif()

@@ -48,22 +48,24 @@ struct Frame {
   float u_max, v_max;  // projected centre must be < these (after +0.5) to hit a pixel
 };
 
-// Integrates the voxels of one block. p0: first voxel centre in C; dx/dy/dz: one voxel
-// step along W's axes, in C. Returns the number of TSDF updates.
-template <int N>
-std::uint64_t integrateBlock(const Frame& f, const detail::UpdateParams& p, const float* p0, const float* dx,
-                             const float* dy, const float* dz, TsdfVoxel* tsdf, LabelVoxel* lab, BlockHeader& h,
-                             FrameReport& report) noexcept {
+// Integrates the voxels [i0, i0+S)×[j0, j0+S)×[k0, k0+S) of one block of N³ voxels.
+// p0: first voxel centre of the block in C; dx/dy/dz: one voxel step along W's axes, in
+// C. Returns the number of TSDF updates.
+template <int N, int S>
+std::uint64_t integrateCube(const Frame& f, const detail::UpdateParams& p, const float* p0, const float* dx,
+                            const float* dy, const float* dz, int i0, int j0, int k0, TsdfVoxel* tsdf,
+                            LabelVoxel* lab, BlockHeader& h, FrameReport& report) noexcept {
   std::uint64_t updates = 0;
   constexpr float kMinZ = 1e-4f;
   const float tau = p.tau;
-  for (int k = 0; k < N; ++k) {
-    for (int j = 0; j < N; ++j) {
-      float x = p0[0] + static_cast<float>(j) * dy[0] + static_cast<float>(k) * dz[0];
-      float y = p0[1] + static_cast<float>(j) * dy[1] + static_cast<float>(k) * dz[1];
-      float z = p0[2] + static_cast<float>(j) * dy[2] + static_cast<float>(k) * dz[2];
+  for (int k = k0; k < k0 + S; ++k) {
+    for (int j = j0; j < j0 + S; ++j) {
+      const float fi = static_cast<float>(i0), fj = static_cast<float>(j), fk = static_cast<float>(k);
+      float x = p0[0] + fi * dx[0] + fj * dy[0] + fk * dz[0];
+      float y = p0[1] + fi * dx[1] + fj * dy[1] + fk * dz[1];
+      float z = p0[2] + fi * dx[2] + fj * dy[2] + fk * dz[2];
       const int row = N * (j + N * k);
-      for (int i = 0; i < N; ++i, x += dx[0], y += dx[1], z += dx[2]) {
+      for (int i = i0; i < i0 + S; ++i, x += dx[0], y += dx[1], z += dx[2]) {
         if (!(z > kMinZ)) continue;
         const float inv_z = 1.0f / z;
         const float xn = x * inv_z;
@@ -76,8 +78,10 @@ std::uint64_t integrateBlock(const Frame& f, const detail::UpdateParams& p, cons
             static_cast<std::size_t>(static_cast<int>(uf));
         const float d = f.depth[pixel];
         if (!detail::depthUsable(d, p)) continue;
-        // Distance along this voxel's viewing ray: (z_surface − z_voxel) · |p| / z.
-        const float sdf = (d - z) * std::sqrt(1.0f + xn * xn + yn * yn);
+        const float dz_m = d - z;
+        // Distance along this voxel's viewing ray: (z_surface − z_voxel) · |p| / z. Where
+        // the z gap alone reaches τ the ray distance (≥ the gap) is clamped to τ anyway.
+        const float sdf = dz_m >= tau ? tau : dz_m * std::sqrt(1.0f + xn * xn + yn * yn);
         if (sdf < -tau) continue;
         TsdfVoxel& v = tsdf[row + i];
         if (!detail::updateTsdf(v, sdf, 1.0f / (d * d), p)) continue;
@@ -90,6 +94,90 @@ std::uint64_t integrateBlock(const Frame& f, const detail::UpdateParams& p, cons
             ++report.label_updates;
           }
         }
+      }
+    }
+  }
+  return updates;
+}
+
+// Conservative test: can any voxel centre of the box p_first + [0, span]·(sx, sy, sz)
+// receive an update? False when the box is outside the frustum, or lies more than τ
+// behind every reading of the pixels it projects to.
+struct Culler {
+  const Frame* f;
+  const float* tile_max;
+  int tiles_x;
+  float frame_max;
+  float tau;
+  float z_far;
+  float planes[4][3];
+
+  bool mayUpdate(const float* p_first, const float* sx, const float* sy, const float* sz, float span) const noexcept {
+    const float half = 0.5f * span;
+    const float c[3] = {p_first[0] + half * (sx[0] + sy[0] + sz[0]), p_first[1] + half * (sx[1] + sy[1] + sz[1]),
+                        p_first[2] + half * (sx[2] + sy[2] + sz[2])};
+    const float step = std::sqrt(sx[0] * sx[0] + sx[1] * sx[1] + sx[2] * sx[2]);
+    const float r = half * step * std::sqrt(3.0f) + 1e-4f;
+    if (c[2] + r <= 0.0f || c[2] - r > z_far) return false;
+    for (const auto& pl : planes) {
+      if (pl[0] * c[0] + pl[1] * c[1] + pl[2] * c[2] < -r) return false;
+    }
+    float z_min = std::numeric_limits<float>::infinity();
+    float u_lo = std::numeric_limits<float>::infinity(), u_hi = -u_lo, v_lo = u_lo, v_hi = -u_lo;
+    bool all_in_front = true;
+    for (int corner = 0; corner < 8; ++corner) {
+      const float ax = (corner & 1) ? span : 0.0f;
+      const float ay = (corner & 2) ? span : 0.0f;
+      const float az = (corner & 4) ? span : 0.0f;
+      const float px = p_first[0] + ax * sx[0] + ay * sy[0] + az * sz[0];
+      const float py = p_first[1] + ax * sx[1] + ay * sy[1] + az * sz[1];
+      const float pz = p_first[2] + ax * sx[2] + ay * sy[2] + az * sz[2];
+      z_min = std::min(z_min, pz);
+      if (pz <= 1e-4f) {
+        all_in_front = false;
+        continue;
+      }
+      const float u = f->fx * px / pz + f->cx, v = f->fy * py / pz + f->cy;
+      u_lo = std::min(u_lo, u);
+      u_hi = std::max(u_hi, u);
+      v_lo = std::min(v_lo, v);
+      v_hi = std::max(v_hi, v);
+    }
+    float d_max = frame_max;
+    if (all_in_front) {
+      // Centres project inside the corners' hull; ±1 pixel covers the rounding.
+      const int iu0 = std::max(0, static_cast<int>(std::floor(u_lo + 0.5f)) - 1);
+      const int iu1 = std::min(f->width - 1, static_cast<int>(std::floor(u_hi + 0.5f)) + 1);
+      const int iv0 = std::max(0, static_cast<int>(std::floor(v_lo + 0.5f)) - 1);
+      const int iv1 = std::min(f->height - 1, static_cast<int>(std::floor(v_hi + 0.5f)) + 1);
+      if (iu0 > iu1 || iv0 > iv1) return false;
+      d_max = -1.0f;
+      for (int ty = iv0 >> kTileShift; ty <= (iv1 >> kTileShift); ++ty) {
+        for (int tx = iu0 >> kTileShift; tx <= (iu1 >> kTileShift); ++tx) {
+          d_max = std::max(d_max, tile_max[ty * tiles_x + tx]);
+        }
+      }
+    }
+    // sdf = (d − z)·|p|/z with |p|/z ≥ 1: z − d > τ implies sdf < −τ.
+    return d_max >= 0.0f && z_min <= d_max + tau;
+  }
+};
+
+// A block as cubes of 4³ voxels, each culled on its own.
+template <int N>
+std::uint64_t integrateBlock(const Frame& f, const Culler& cull, const detail::UpdateParams& p, const float* p0,
+                             const float* dx, const float* dy, const float* dz, TsdfVoxel* tsdf, LabelVoxel* lab,
+                             BlockHeader& h, FrameReport& report) noexcept {
+  constexpr int kSub = 4;
+  std::uint64_t updates = 0;
+  for (int k0 = 0; k0 < N; k0 += kSub) {
+    for (int j0 = 0; j0 < N; j0 += kSub) {
+      for (int i0 = 0; i0 < N; i0 += kSub) {
+        const float fi = static_cast<float>(i0), fj = static_cast<float>(j0), fk = static_cast<float>(k0);
+        const float q0[3] = {p0[0] + fi * dx[0] + fj * dy[0] + fk * dz[0], p0[1] + fi * dx[1] + fj * dy[1] + fk * dz[1],
+                             p0[2] + fi * dx[2] + fj * dy[2] + fk * dz[2]};
+        if (!cull.mayUpdate(q0, dx, dy, dz, static_cast<float>(kSub - 1))) continue;
+        updates += integrateCube<N, kSub>(f, p, p0, dx, dy, dz, i0, j0, k0, tsdf, lab, h, report);
       }
     }
   }
@@ -128,20 +216,31 @@ Status DepthIntegrator::integrate(const DepthImage& depth, const LabelImage* lab
   float* tile_max = scratch_->tile_max_m.get();
   std::fill_n(tile_max, tiles_x * tiles_y, -1.0f);
   float frame_max = -1.0f;
+  std::uint64_t used = 0;
   for (int v = 0; v < f.height; ++v) {
     const float* row = f.depth + static_cast<std::size_t>(v) * static_cast<std::size_t>(f.width);
     float* trow = tile_max + (v >> kTileShift) * tiles_x;
-    for (int u = 0; u < f.width; ++u) {
-      const float d = row[u];
-      if (detail::depthUsable(d, p)) {
-        ++last_.pixels_used;
-        float& t = trow[u >> kTileShift];
-        if (d > t) t = d;
-      } else {
-        detail::countPixel(d, p, last_);
+    for (int u0 = 0; u0 < f.width; u0 += kTile) {
+      const int u1 = std::min(f.width, u0 + kTile);
+      float m = trow[u0 >> kTileShift];
+      int valid_here = 0;
+      // Branch-free: NaN fails both comparisons.
+      for (int u = u0; u < u1; ++u) {
+        const float d = row[u];
+        const bool ok = d >= p.min_range_m && d <= p.max_range_m;
+        valid_here += ok;
+        m = std::max(m, ok ? d : -1.0f);
+      }
+      trow[u0 >> kTileShift] = m;
+      used += static_cast<std::uint64_t>(valid_here);
+      if (valid_here != u1 - u0) {
+        for (int u = u0; u < u1; ++u) {
+          if (!detail::depthUsable(row[u], p)) detail::countPixel(row[u], p, last_);
+        }
       }
     }
   }
+  last_.pixels_used = used;
   for (int t = 0; t < tiles_x * tiles_y; ++t) frame_max = std::max(frame_max, tile_max[t]);
 
   Status result = Status::ok();
@@ -156,13 +255,15 @@ Status DepthIntegrator::integrate(const DepthImage& depth, const LabelImage* lab
     // u = −0.5, u = W − 0.5, v = −0.5, v = H − 0.5.
     const float a_l = (-0.5f - f.cx) / f.fx, a_r = (f.u_max - 0.5f - f.cx) / f.fx;
     const float b_t = (-0.5f - f.cy) / f.fy, b_b = (f.v_max - 0.5f - f.cy) / f.fy;
-    float planes[4][3] = {{1.0f, 0.0f, -a_l}, {-1.0f, 0.0f, a_r}, {0.0f, 1.0f, -b_t}, {0.0f, -1.0f, b_b}};
-    for (auto& pl : planes) {
+    Culler cull{&f, tile_max, tiles_x, frame_max, tau, 0.0f,
+                {{1.0f, 0.0f, -a_l}, {-1.0f, 0.0f, a_r}, {0.0f, 1.0f, -b_t}, {0.0f, -1.0f, b_b}}};
+    for (auto& pl : cull.planes) {
       const float norm = std::sqrt(pl[0] * pl[0] + pl[1] * pl[1] + pl[2] * pl[2]);
       for (float& c : pl) c /= norm;
     }
     // World AABB of the frustum cut at the farthest reading + τ.
     const float z_far = frame_max + tau;
+    cull.z_far = z_far;
     Eigen::Vector3f lo = pose.origin_W, hi = pose.origin_W;
     const float corner_x[2] = {a_l, a_r}, corner_y[2] = {b_t, b_b};
     for (float cxn : corner_x) {
@@ -179,8 +280,6 @@ Status DepthIntegrator::integrate(const DepthImage& depth, const LabelImage* lab
     const int bx0 = blockFloor(lo.x()), bx1 = blockFloor(hi.x());
     const int by0 = blockFloor(lo.y()), by1 = blockFloor(hi.y());
     const int bz0 = blockFloor(lo.z()), bz1 = blockFloor(hi.z());
-    // Voxel centres of a block lie within this radius of the block centre.
-    const float r_centres = 0.5f * (bs - vs) * std::sqrt(3.0f) + 1e-4f;
     const float step_x[3] = {R[0] * vs, R[3] * vs, R[6] * vs};
     const float step_y[3] = {R[1] * vs, R[4] * vs, R[7] * vs};
     const float step_z[3] = {R[2] * vs, R[5] * vs, R[8] * vs};
@@ -196,57 +295,7 @@ Status DepthIntegrator::integrate(const DepthImage& depth, const LabelImage* lab
           const float p0[3] = {R[0] * wx + R[1] * wy + R[2] * wz + t_CW[0],
                                R[3] * wx + R[4] * wy + R[5] * wz + t_CW[1],
                                R[6] * wx + R[7] * wy + R[8] * wz + t_CW[2]};
-          const float half = 0.5f * span;
-          const float c[3] = {p0[0] + half * (step_x[0] + step_y[0] + step_z[0]),
-                              p0[1] + half * (step_x[1] + step_y[1] + step_z[1]),
-                              p0[2] + half * (step_x[2] + step_y[2] + step_z[2])};
-          if (c[2] + r_centres <= 0.0f) continue;
-          if (c[2] - r_centres > z_far) continue;
-          bool outside = false;
-          for (const auto& pl : planes) {
-            if (pl[0] * c[0] + pl[1] * c[1] + pl[2] * c[2] < -r_centres) {
-              outside = true;
-              break;
-            }
-          }
-          if (outside) continue;
-          // Depth cull over the pixels the voxel centres can project to.
-          float z_min = std::numeric_limits<float>::infinity();
-          float u_lo = std::numeric_limits<float>::infinity(), u_hi = -u_lo, v_lo = u_lo, v_hi = -u_lo;
-          bool all_in_front = true;
-          for (int corner = 0; corner < 8; ++corner) {
-            const float sx = (corner & 1) ? span : 0.0f;
-            const float sy = (corner & 2) ? span : 0.0f;
-            const float sz = (corner & 4) ? span : 0.0f;
-            const float px = p0[0] + sx * step_x[0] + sy * step_y[0] + sz * step_z[0];
-            const float py = p0[1] + sx * step_x[1] + sy * step_y[1] + sz * step_z[1];
-            const float pz = p0[2] + sx * step_x[2] + sy * step_y[2] + sz * step_z[2];
-            z_min = std::min(z_min, pz);
-            if (pz <= 1e-4f) {
-              all_in_front = false;
-              continue;
-            }
-            const float u = f.fx * px / pz + f.cx, v = f.fy * py / pz + f.cy;
-            u_lo = std::min(u_lo, u);
-            u_hi = std::max(u_hi, u);
-            v_lo = std::min(v_lo, v);
-            v_hi = std::max(v_hi, v);
-          }
-          float d_max = frame_max;
-          if (all_in_front) {
-            const int iu0 = std::max(0, static_cast<int>(std::floor(u_lo + 0.5f)) - 1);
-            const int iu1 = std::min(f.width - 1, static_cast<int>(std::floor(u_hi + 0.5f)) + 1);
-            const int iv0 = std::max(0, static_cast<int>(std::floor(v_lo + 0.5f)) - 1);
-            const int iv1 = std::min(f.height - 1, static_cast<int>(std::floor(v_hi + 0.5f)) + 1);
-            if (iu0 > iu1 || iv0 > iv1) continue;
-            d_max = -1.0f;
-            for (int ty = iv0 >> kTileShift; ty <= (iv1 >> kTileShift); ++ty) {
-              for (int tx = iu0 >> kTileShift; tx <= (iu1 >> kTileShift); ++tx) {
-                d_max = std::max(d_max, tile_max[ty * tiles_x + tx]);
-              }
-            }
-          }
-          if (d_max < 0.0f || z_min > d_max + tau) continue;
+          if (!cull.mayUpdate(p0, step_x, step_y, step_z, span)) continue;
 
           bool created = false;
           const std::uint32_t slot = map_.allocateBlock({bx, by, bz}, pose.origin_W, &created);
@@ -255,10 +304,11 @@ Status DepthIntegrator::integrate(const DepthImage& depth, const LabelImage* lab
             continue;
           }
           BlockHeader& h = map_.header(slot);
+          ++last_.blocks_visited;
           const std::uint64_t updates =
-              n == 16 ? integrateBlock<16>(f, p, p0, step_x, step_y, step_z, map_.tsdfBlock(slot),
+              n == 16 ? integrateBlock<16>(f, cull, p, p0, step_x, step_y, step_z, map_.tsdfBlock(slot),
                                            map_.labelBlock(slot), h, last_)
-                      : integrateBlock<8>(f, p, p0, step_x, step_y, step_z, map_.tsdfBlock(slot),
+                      : integrateBlock<8>(f, cull, p, p0, step_x, step_y, step_z, map_.tsdfBlock(slot),
                                           map_.labelBlock(slot), h, last_);
           if (updates == 0) {
             // Culling is conservative; a new block that got nothing is given back.

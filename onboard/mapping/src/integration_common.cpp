@@ -54,6 +54,7 @@ void accumulate(FrameReport& t, const FrameReport& f) noexcept {
   t.voxel_updates += f.voxel_updates;
   t.label_updates += f.label_updates;
   t.label_bad_class += f.label_bad_class;
+  t.blocks_visited += f.blocks_visited;
   t.blocks_touched += f.blocks_touched;
   t.blocks_refused += f.blocks_refused;
 }

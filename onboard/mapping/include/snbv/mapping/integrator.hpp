@@ -43,6 +43,7 @@ struct FrameReport {
   std::uint64_t voxel_updates = 0;      ///< TSDF voxel updates made
   std::uint64_t label_updates = 0;      ///< label-voxel updates made
   std::uint64_t label_bad_class = 0;    ///< label pixels with a class id outside COCO → background
+  std::uint64_t blocks_visited = 0;     ///< blocks whose voxels were projected (fast integrator)
   std::uint64_t blocks_touched = 0;     ///< blocks with at least one update
   std::uint64_t blocks_refused = 0;     ///< blocks the pool could not give (frame partial)
   [[nodiscard]] std::uint64_t pixelsSkipped() const noexcept {

@@ -1,0 +1,197 @@
+// Mapping benchmark (a harness, not a timed test): integrates the same synthetic frames of
+// a RealSense-D435-like camera (87° × 58°, 5 m) in the furnished 10 × 10 × 2.5 m room,
+// 100 poses along a path, into our map (TSDF + labels, one call per frame, one thread)
+// and into OctoMap (insertPointCloud, same resolution, with and without discretize), and
+// prints per-frame median and p95 in ms and the ratio ours / OctoMap.
+//
+//   mapping_benchmark [--frames N] [--octomap-raw-frames M] [--sizes 848x480,424x240]
+//                     [--voxels 0.10,0.05] [--block 8]
+// Run on an idle core for stable figures, e.g. `taskset -c 1 mapping_benchmark`.
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <ctime>
+#include <string>
+#include <vector>
+
+#include <octomap/OcTree.h>
+
+#include "snbv/mapping/integrator.hpp"
+#include "synthetic_scene.hpp"
+
+namespace {
+
+using namespace snbv;
+using namespace snbv::mapping;
+using namespace snbv::mapping::testing;
+using WallClock = std::chrono::steady_clock;
+
+struct Figures {
+  double median_ms = 0.0;
+  double p95_ms = 0.0;
+  std::size_t frames = 0;
+};
+
+Figures summarize(std::vector<double> ms) {
+  Figures f;
+  f.frames = ms.size();
+  if (ms.empty()) return f;
+  std::sort(ms.begin(), ms.end());
+  const auto at = [&](double q) {
+    const std::size_t i = std::min(ms.size() - 1, static_cast<std::size_t>(q * static_cast<double>(ms.size() - 1) + 0.5));
+    return ms[i];
+  };
+  f.median_ms = at(0.5);
+  f.p95_ms = at(0.95);
+  return f;
+}
+
+double msSince(WallClock::time_point t0) {
+  return std::chrono::duration<double, std::milli>(WallClock::now() - t0).count();
+}
+
+// CPU time of this thread: unaffected by time spent descheduled (the machine is shared).
+double threadCpuMs() {
+  timespec ts{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  return static_cast<double>(ts.tv_sec) * 1e3 + static_cast<double>(ts.tv_nsec) * 1e-6;
+}
+
+octomap::Pointcloud toCloud(const RenderedFrame& f, float max_range_m) {
+  octomap::Pointcloud cloud;
+  const PinholeIntrinsics& k = f.intrinsics;
+  cloud.reserve(f.depth_m.size());
+  for (int v = 0; v < k.height_px; ++v) {
+    for (int u = 0; u < k.width_px; ++u) {
+      const float z = f.depth_m[static_cast<std::size_t>(v * k.width_px + u)];
+      if (!(z >= 0.1f && z <= max_range_m)) continue;  // the same pixels our integrator uses
+      const Eigen::Vector3d p_C((u - k.cx_px) / k.fx_px * z, (v - k.cy_px) / k.fy_px * z, z);
+      const Eigen::Vector3d p_W = f.T_W_C * p_C;
+      cloud.push_back(static_cast<float>(p_W.x()), static_cast<float>(p_W.y()), static_cast<float>(p_W.z()));
+    }
+  }
+  return cloud;
+}
+
+std::vector<std::string> split(const std::string& s) {
+  std::vector<std::string> out;
+  std::size_t start = 0;
+  while (start <= s.size()) {
+    const std::size_t comma = s.find(',', start);
+    out.push_back(s.substr(start, comma == std::string::npos ? std::string::npos : comma - start));
+    if (comma == std::string::npos) break;
+    start = comma + 1;
+  }
+  return out;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  int frames_n = 100;
+  int raw_frames = 10;
+  int block = 8;
+  bool octomap_on = true;
+  std::string sizes = "848x480,424x240";
+  std::string voxels = "0.10,0.05";
+  for (int i = 1; i + 1 < argc; i += 2) {
+    const std::string a = argv[i];
+    if (a == "--frames") frames_n = std::atoi(argv[i + 1]);
+    else if (a == "--octomap-raw-frames") raw_frames = std::atoi(argv[i + 1]);
+    else if (a == "--sizes") sizes = argv[i + 1];
+    else if (a == "--voxels") voxels = argv[i + 1];
+    else if (a == "--block") block = std::atoi(argv[i + 1]);
+    else if (a == "--octomap") octomap_on = std::atoi(argv[i + 1]) != 0;
+    else {
+      std::fprintf(stderr, "unknown option %s\n", a.c_str());
+      return 2;
+    }
+  }
+  const Scene scene = furnishedRoom();
+  const auto poses = roomPath(frames_n);
+  std::printf("mapping benchmark: furnished 10x10x2.5 m room, %d poses, D435-like 87x58 deg, 5 m, block %d^3\n",
+              frames_n, block);
+  std::printf("ours = DepthIntegrator::integrate (TSDF + labels, one call per frame, one thread);\n"
+              "OctoMap = OcTree::insertPointCloud of the same in-range points (cloud building not timed);\n"
+              "OctoMap without discretize runs on the first %d frames only (it is slow).\n"
+              "Times are the calling thread's CPU time per frame (the machine is shared); wall clock below.\n\n",
+              raw_frames);
+  std::printf("%-8s %-7s | %-17s | %-17s | %-22s | %-9s %-9s\n", "image", "voxel", "ours med/p95 ms",
+              "octo-disc med/p95", "octo-raw med/p95 (n)", "ours/disc", "ours/raw");
+
+  for (const std::string& size : split(sizes)) {
+    const int w = std::atoi(size.c_str());
+    const int h = std::atoi(size.c_str() + size.find('x') + 1);
+    const PinholeIntrinsics k = d435Intrinsics(w, h);
+    std::vector<RenderedFrame> frames;
+    frames.reserve(poses.size());
+    for (const auto& T : poses) frames.push_back(render(scene, k, T));
+    for (const std::string& vs : split(voxels)) {
+      const double voxel_m = std::atof(vs.c_str());
+      MappingConfig c;
+      c.voxel_size_m = voxel_m;
+      c.block_voxels = block;
+      c.pool_blocks = voxel_m < 0.075 ? 16384 : 4096;
+      c.max_image_width_px = w;
+      c.max_image_height_px = h;
+      auto map_r = SemanticTsdfMap::create(c);
+      if (!map_r) {
+        std::fprintf(stderr, "map: %s\n", std::string(map_r.error().message()).c_str());
+        return 1;
+      }
+      auto map = std::move(map_r).value();
+      auto integrator = std::move(DepthIntegrator::create(*map)).value();
+      std::vector<double> ours, ours_cpu;
+      std::uint64_t updates = 0, visited = 0;
+      for (const RenderedFrame& f : frames) {
+        const DepthImage d = f.depth();
+        const LabelImage l = f.labels();
+        const double c0 = threadCpuMs();
+        const auto t0 = WallClock::now();
+        const Status s = integrator->integrate(d, &l);
+        ours.push_back(msSince(t0));
+        ours_cpu.push_back(threadCpuMs() - c0);
+        updates += integrator->lastFrame().voxel_updates;
+        visited += integrator->lastFrame().blocks_visited;
+        if (!s.isOk()) std::fprintf(stderr, "integrate: %s\n", std::string(s.message()).c_str());
+      }
+      std::vector<double> disc, raw;
+      if (octomap_on) {
+        octomap::OcTree tree(voxel_m);
+        for (const RenderedFrame& f : frames) {
+          const octomap::Pointcloud cloud = toCloud(f, 5.0f);
+          const Eigen::Vector3d o = f.T_W_C.translation();
+          const double c0 = threadCpuMs();
+          tree.insertPointCloud(cloud, octomap::point3d(float(o.x()), float(o.y()), float(o.z())), 5.0, false, true);
+          disc.push_back(threadCpuMs() - c0);
+        }
+      }
+      if (octomap_on) {
+        octomap::OcTree tree(voxel_m);
+        for (int i = 0; i < raw_frames && i < static_cast<int>(frames.size()); ++i) {
+          const RenderedFrame& f = frames[static_cast<std::size_t>(i)];
+          const octomap::Pointcloud cloud = toCloud(f, 5.0f);
+          const Eigen::Vector3d o = f.T_W_C.translation();
+          const double c0 = threadCpuMs();
+          tree.insertPointCloud(cloud, octomap::point3d(float(o.x()), float(o.y()), float(o.z())), 5.0, false, false);
+          raw.push_back(threadCpuMs() - c0);
+        }
+      }
+      const Figures a = summarize(ours_cpu), aw = summarize(ours), b = summarize(disc), r = summarize(raw);
+      char raw_col[64];
+      std::snprintf(raw_col, sizeof raw_col, "%7.2f / %7.2f (%zu)", r.median_ms, r.p95_ms, r.frames);
+      std::printf("%-8s %-7.2f | %7.2f / %7.2f | %7.2f / %7.2f | %-22s | %9.3f %9.4f\n", size.c_str(), voxel_m,
+                  a.median_ms, a.p95_ms, b.median_ms, b.p95_ms, raw_col, b.frames ? a.median_ms / b.median_ms : 0.0,
+                  r.frames ? a.median_ms / r.median_ms : 0.0);
+      const MapStats st = map->stats();
+      std::printf("         ours wall clock: %.2f / %.2f ms;", aw.median_ms, aw.p95_ms);
+      std::printf(" map: %zu blocks in use (pool %zu), %.3f M voxel updates/frame, %.0f blocks projected/frame, %llu refused\n",
+                  st.blocks_in_use, st.blocks_capacity, static_cast<double>(updates) / 1e6 / double(frames.size()),
+                  static_cast<double>(visited) / double(frames.size()),
+                  static_cast<unsigned long long>(st.blocks_refused));
+    }
+  }
+  return 0;
+}
