@@ -4,6 +4,7 @@
 // whole block lies more than τ behind every reading it projects to"), then every voxel
 // centre of a surviving block is projected and updated from its pixel.
 #include <algorithm>
+#include <bit>
 #include <cmath>
 #include <limits>
 
@@ -19,7 +20,8 @@ constexpr int kTile = 1 << kTileShift;
 struct DepthIntegrator::Scratch {
   int tiles_x_max = 0;
   int tiles_y_max = 0;
-  std::unique_ptr<float[]> tile_max_m;  // max usable depth per tile, −1 when none
+  std::unique_ptr<float[]> tile_max_m;         // max usable depth per tile, −1 when none
+  std::unique_ptr<std::int32_t[]> tile_bits;   // the same as float bit patterns, 0 when none
 };
 
 Result<std::unique_ptr<DepthIntegrator>> DepthIntegrator::create(SemanticTsdfMap& map) {
@@ -31,8 +33,10 @@ DepthIntegrator::DepthIntegrator(SemanticTsdfMap& map) : map_(map), scratch_(std
   const MappingConfig& c = map.config();
   scratch_->tiles_x_max = (c.max_image_width_px + kTile - 1) / kTile;
   scratch_->tiles_y_max = (c.max_image_height_px + kTile - 1) / kTile;
-  scratch_->tile_max_m = std::make_unique<float[]>(static_cast<std::size_t>(scratch_->tiles_x_max) *
-                                                   static_cast<std::size_t>(scratch_->tiles_y_max));
+  const std::size_t tiles = static_cast<std::size_t>(scratch_->tiles_x_max) *
+                            static_cast<std::size_t>(scratch_->tiles_y_max);
+  scratch_->tile_max_m = std::make_unique<float[]>(tiles);
+  scratch_->tile_bits = std::make_unique<std::int32_t[]>(tiles);
 }
 
 DepthIntegrator::~DepthIntegrator() = default;
@@ -48,24 +52,36 @@ struct Frame {
   float u_max, v_max;  // projected centre must be < these (after +0.5) to hit a pixel
 };
 
-// Integrates the voxels [i0, i0+S)×[j0, j0+S)×[k0, k0+S) of one block of N³ voxels.
-// p0: first voxel centre of the block in C; dx/dy/dz: one voxel step along W's axes, in
-// C. Returns the number of TSDF updates.
+// Order in which a cube's voxels are visited: the innermost loop runs along the world
+// axis closest to the optical axis, so consecutive voxels project to nearly the same
+// pixel and the depth/label reads hit the same cache lines.
+struct AxisOrder {
+  int outer = 2, mid = 1, inner = 0;
+};
+
+// Integrates the S³ voxels of a cube inside a block of N³ voxels. q0: the cube's first
+// voxel centre in C; steps[a]: one voxel step along W's axis a, in C; base: linear index
+// (x fastest) of the cube's first voxel in the block. Returns the number of TSDF updates.
 template <int N, int S>
-std::uint64_t integrateCube(const Frame& f, const detail::UpdateParams& p, const float* p0, const float* dx,
-                            const float* dy, const float* dz, int i0, int j0, int k0, TsdfVoxel* tsdf,
+std::uint64_t integrateCube(const Frame& f, const detail::UpdateParams& p, const float* q0,
+                            const float* const* steps, int base, const AxisOrder& order, TsdfVoxel* tsdf,
                             LabelVoxel* lab, BlockHeader& h, FrameReport& report) noexcept {
+  constexpr int kStride[3] = {1, N, N * N};
+  const float* so = steps[order.outer];
+  const float* sm = steps[order.mid];
+  const float* si = steps[order.inner];
+  const int io = kStride[order.outer], im = kStride[order.mid], ii = kStride[order.inner];
   std::uint64_t updates = 0;
   constexpr float kMinZ = 1e-4f;
   const float tau = p.tau;
-  for (int k = k0; k < k0 + S; ++k) {
-    for (int j = j0; j < j0 + S; ++j) {
-      const float fi = static_cast<float>(i0), fj = static_cast<float>(j), fk = static_cast<float>(k);
-      float x = p0[0] + fi * dx[0] + fj * dy[0] + fk * dz[0];
-      float y = p0[1] + fi * dx[1] + fj * dy[1] + fk * dz[1];
-      float z = p0[2] + fi * dx[2] + fj * dy[2] + fk * dz[2];
-      const int row = N * (j + N * k);
-      for (int i = i0; i < i0 + S; ++i, x += dx[0], y += dx[1], z += dx[2]) {
+  for (int a = 0; a < S; ++a) {
+    for (int b = 0; b < S; ++b) {
+      const float fa = static_cast<float>(a), fb = static_cast<float>(b);
+      float x = q0[0] + fa * so[0] + fb * sm[0];
+      float y = q0[1] + fa * so[1] + fb * sm[1];
+      float z = q0[2] + fa * so[2] + fb * sm[2];
+      int index = base + a * io + b * im;
+      for (int c = 0; c < S; ++c, x += si[0], y += si[1], z += si[2], index += ii) {
         if (!(z > kMinZ)) continue;
         const float inv_z = 1.0f / z;
         const float xn = x * inv_z;
@@ -83,14 +99,14 @@ std::uint64_t integrateCube(const Frame& f, const detail::UpdateParams& p, const
         // the z gap alone reaches τ the ray distance (≥ the gap) is clamped to τ anyway.
         const float sdf = dz_m >= tau ? tau : dz_m * std::sqrt(1.0f + xn * xn + yn * yn);
         if (sdf < -tau) continue;
-        TsdfVoxel& v = tsdf[row + i];
+        TsdfVoxel& v = tsdf[index];
         if (!detail::updateTsdf(v, sdf, 1.0f / (d * d), p)) continue;
         ++updates;
         if (f.labels != nullptr && sdf < tau) {
           std::uint16_t instance = 0;
           ClassId cls = kBackgroundClass;
           if (detail::pixelLabel(f.labels, pixel, instance, cls, report)) {
-            detail::updateLabel(lab[row + i], h, instance, cls);
+            detail::updateLabel(lab[index], h, instance, cls);
             ++report.label_updates;
           }
         }
@@ -166,9 +182,12 @@ struct Culler {
 // A block as cubes of 4³ voxels, each culled on its own.
 template <int N>
 std::uint64_t integrateBlock(const Frame& f, const Culler& cull, const detail::UpdateParams& p, const float* p0,
-                             const float* dx, const float* dy, const float* dz, TsdfVoxel* tsdf, LabelVoxel* lab,
+                             const float* const* steps, const AxisOrder& order, TsdfVoxel* tsdf, LabelVoxel* lab,
                              BlockHeader& h, FrameReport& report) noexcept {
   constexpr int kSub = 4;
+  const float* dx = steps[0];
+  const float* dy = steps[1];
+  const float* dz = steps[2];
   std::uint64_t updates = 0;
   for (int k0 = 0; k0 < N; k0 += kSub) {
     for (int j0 = 0; j0 < N; j0 += kSub) {
@@ -177,7 +196,7 @@ std::uint64_t integrateBlock(const Frame& f, const Culler& cull, const detail::U
         const float q0[3] = {p0[0] + fi * dx[0] + fj * dy[0] + fk * dz[0], p0[1] + fi * dx[1] + fj * dy[1] + fk * dz[1],
                              p0[2] + fi * dx[2] + fj * dy[2] + fk * dz[2]};
         if (!cull.mayUpdate(q0, dx, dy, dz, static_cast<float>(kSub - 1))) continue;
-        updates += integrateCube<N, kSub>(f, p, p0, dx, dy, dz, i0, j0, k0, tsdf, lab, h, report);
+        updates += integrateCube<N, kSub>(f, p, q0, steps, i0 + N * (j0 + N * k0), order, tsdf, lab, h, report);
       }
     }
   }
@@ -214,31 +233,48 @@ Status DepthIntegrator::integrate(const DepthImage& depth, const LabelImage* lab
   const int tiles_x = (f.width + kTile - 1) / kTile;
   const int tiles_y = (f.height + kTile - 1) / kTile;
   float* tile_max = scratch_->tile_max_m.get();
-  std::fill_n(tile_max, tiles_x * tiles_y, -1.0f);
   float frame_max = -1.0f;
   std::uint64_t used = 0;
+  // Usable depths are positive finite floats, whose bit patterns order like the values:
+  // the per-tile maximum is an integer maximum (0 = no usable pixel), which vectorises.
+  std::int32_t* tile_bits = scratch_->tile_bits.get();
+  std::fill_n(tile_bits, tiles_x * tiles_y, 0);
+  const float d_lo = p.min_range_m, d_hi = p.max_range_m;
   for (int v = 0; v < f.height; ++v) {
     const float* row = f.depth + static_cast<std::size_t>(v) * static_cast<std::size_t>(f.width);
-    float* trow = tile_max + (v >> kTileShift) * tiles_x;
+    std::int32_t* trow = tile_bits + (v >> kTileShift) * tiles_x;
     for (int u0 = 0; u0 < f.width; u0 += kTile) {
-      const int u1 = std::min(f.width, u0 + kTile);
-      float m = trow[u0 >> kTileShift];
+      const int count = std::min(kTile, f.width - u0);
+      std::int32_t m = 0;
       int valid_here = 0;
-      // Branch-free: NaN fails both comparisons.
-      for (int u = u0; u < u1; ++u) {
-        const float d = row[u];
-        const bool ok = d >= p.min_range_m && d <= p.max_range_m;
-        valid_here += ok;
-        m = std::max(m, ok ? d : -1.0f);
+      if (count == kTile) {
+        for (int t = 0; t < kTile; ++t) {
+          const float d = row[u0 + t];
+          const int ok = static_cast<int>(d >= d_lo) & static_cast<int>(d <= d_hi);
+          const std::int32_t bits = std::bit_cast<std::int32_t>(d);
+          m = std::max(m, ok ? bits : 0);
+          valid_here += ok;
+        }
+      } else {
+        for (int t = 0; t < count; ++t) {
+          const float d = row[u0 + t];
+          const int ok = static_cast<int>(d >= d_lo) & static_cast<int>(d <= d_hi);
+          m = std::max(m, ok ? std::bit_cast<std::int32_t>(d) : 0);
+          valid_here += ok;
+        }
       }
-      trow[u0 >> kTileShift] = m;
+      std::int32_t& t_bits = trow[u0 >> kTileShift];
+      t_bits = std::max(t_bits, m);
       used += static_cast<std::uint64_t>(valid_here);
-      if (valid_here != u1 - u0) {
-        for (int u = u0; u < u1; ++u) {
+      if (valid_here != count) {
+        for (int u = u0; u < u0 + count; ++u) {
           if (!detail::depthUsable(row[u], p)) detail::countPixel(row[u], p, last_);
         }
       }
     }
+  }
+  for (int t = 0; t < tiles_x * tiles_y; ++t) {
+    tile_max[t] = tile_bits[t] == 0 ? -1.0f : std::bit_cast<float>(tile_bits[t]);
   }
   last_.pixels_used = used;
   for (int t = 0; t < tiles_x * tiles_y; ++t) frame_max = std::max(frame_max, tile_max[t]);
@@ -284,6 +320,18 @@ Status DepthIntegrator::integrate(const DepthImage& depth, const LabelImage* lab
     const float step_y[3] = {R[1] * vs, R[4] * vs, R[7] * vs};
     const float step_z[3] = {R[2] * vs, R[5] * vs, R[8] * vs};
     const float span = static_cast<float>(n - 1);
+    const float* const steps[3] = {step_x, step_y, step_z};
+    // Innermost loop along the world axis closest to the optical axis (row 2 of R_CW).
+    AxisOrder order;
+    {
+      int best = 0;
+      for (int a = 1; a < 3; ++a) {
+        if (std::abs(R[6 + a]) > std::abs(R[6 + best])) best = a;
+      }
+      order.inner = best;
+      order.mid = best == 0 ? 1 : 0;
+      order.outer = 3 - best - order.mid;
+    }
 
     for (int bz = bz0; bz <= bz1; ++bz) {
       for (int by = by0; by <= by1; ++by) {
@@ -306,9 +354,9 @@ Status DepthIntegrator::integrate(const DepthImage& depth, const LabelImage* lab
           BlockHeader& h = map_.header(slot);
           ++last_.blocks_visited;
           const std::uint64_t updates =
-              n == 16 ? integrateBlock<16>(f, cull, p, p0, step_x, step_y, step_z, map_.tsdfBlock(slot),
+              n == 16 ? integrateBlock<16>(f, cull, p, p0, steps, order, map_.tsdfBlock(slot),
                                            map_.labelBlock(slot), h, last_)
-                      : integrateBlock<8>(f, cull, p, p0, step_x, step_y, step_z, map_.tsdfBlock(slot),
+                      : integrateBlock<8>(f, cull, p, p0, steps, order, map_.tsdfBlock(slot),
                                           map_.labelBlock(slot), h, last_);
           if (updates == 0) {
             // Culling is conservative; a new block that got nothing is given back.
