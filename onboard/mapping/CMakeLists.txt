@@ -1,6 +1,6 @@
 snbv_module(mapping
   SOURCES src/config_schema.cpp src/block_hash.cpp src/map.cpp src/integration_common.cpp
-          src/reference_integrator.cpp src/depth_integrator.cpp
+          src/reference_integrator.cpp src/depth_integrator.cpp src/mesh.cpp src/snapshot.cpp
   PUBLIC_DEPS snbv::common snbv::config snbv::msgs Eigen3::Eigen)
 # The inner loops are float-heavy; keep them optimised even in RelWithDebInfo.
 set_source_files_properties(src/depth_integrator.cpp PROPERTIES COMPILE_OPTIONS "-O3")

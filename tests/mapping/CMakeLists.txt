@@ -4,7 +4,7 @@ target_include_directories(snbv_mapping_testsupport PUBLIC support)
 target_link_libraries(snbv_mapping_testsupport PUBLIC snbv::mapping PRIVATE snbv_warnings)
 
 snbv_test(mapping_test
-  SOURCES map_test.cpp integrator_test.cpp
+  SOURCES map_test.cpp integrator_test.cpp mesh_snapshot_test.cpp
   DEPS snbv::mapping snbv_mapping_testsupport)
 
 # The speed comparison with OctoMap (prints a table; not a CTest test).
