@@ -197,7 +197,8 @@ TEST(Integrate, MalformedFramesAreRejectedBeforeTheMapIsTouched) {
   const std::uint64_t before = mapChecksum(*map);
   const std::size_t blocks = map->stats().blocks_in_use;
 
-  std::vector<DepthImage> bad(9, good);
+  std::vector<DepthImage> bad(10, good);
+  bad[9].intrinsics.fx_px = 1e-3;  // a 180° field of view
   bad[0].intrinsics.width_px = 0;
   bad[1].intrinsics.height_px = 100000;
   bad[2].intrinsics.fx_px = std::numeric_limits<double>::quiet_NaN();
@@ -216,9 +217,9 @@ TEST(Integrate, MalformedFramesAreRejectedBeforeTheMapIsTouched) {
   wrong.width_px = 10;
   EXPECT_EQ(fast->integrate(good, &wrong).code(), StatusCode::kInvalidArgument);
   const IntegrationCounters& c = fast->counters();
-  EXPECT_EQ(c.frames_rejected, 10u);
+  EXPECT_EQ(c.frames_rejected, 11u);
   EXPECT_EQ(c.rejected_size, 2u);
-  EXPECT_EQ(c.rejected_intrinsics, 2u);
+  EXPECT_EQ(c.rejected_intrinsics, 3u);
   EXPECT_EQ(c.rejected_buffer, 2u);
   EXPECT_EQ(c.rejected_pose, 4u);
   EXPECT_EQ(c.frames_integrated, 1u);

@@ -14,6 +14,18 @@ FrameCheck checkFrame(const DepthImage& depth, const LabelImage* labels, const M
   if (!(std::isfinite(k.fx_px) && k.fx_px > 0.0) || !(std::isfinite(k.fy_px) && k.fy_px > 0.0) ||
       !std::isfinite(k.cx_px) || !std::isfinite(k.cy_px))
     return {Reject::kIntrinsics, {StatusCode::kInvalidArgument, "depth frame: intrinsics not finite and positive"}};
+  {
+    // Each image edge within 85° of the optical axis, principal point within one image
+    // size of the image: bounds the frustum the fast integrator walks.
+    const double kMaxTan = 11.43;  // tan(85°)
+    const double edges[4] = {(-0.5 - k.cx_px) / k.fx_px, (k.width_px - 0.5 - k.cx_px) / k.fx_px,
+                             (-0.5 - k.cy_px) / k.fy_px, (k.height_px - 0.5 - k.cy_px) / k.fy_px};
+    for (double e : edges) {
+      if (!(std::abs(e) <= kMaxTan))
+        return {Reject::kIntrinsics,
+                {StatusCode::kInvalidArgument, "depth frame: intrinsics give a field of view beyond 170 degrees"}};
+    }
+  }
   if (depth.depth_m == nullptr)
     return {Reject::kBuffer, {StatusCode::kInvalidArgument, "depth frame: null depth buffer"}};
   if (labels != nullptr &&

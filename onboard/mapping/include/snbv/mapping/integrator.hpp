@@ -19,7 +19,8 @@
 /// l_i keeps a net vote count (agree +1, disagree −1, replaced at 0) and observations+1;
 /// l_ci = count / observations.
 ///
-/// Bad input: a frame of the wrong size, bad intrinsics, a null buffer, a non-finite or
+/// Bad input: a frame of the wrong size, bad intrinsics (incl. a field of view beyond
+/// 170°), a null buffer, a non-finite or
 /// non-orthonormal rotation (or non-finite translation) is rejected before the map is
 /// touched (kInvalidArgument, counted). Pixels that are NaN/Inf, ≤ 0, closer than
 /// min_range_m or beyond max_range_m are skipped and counted.
@@ -42,7 +43,7 @@ struct FrameReport {
   std::uint64_t pixels_over_range = 0;  ///< beyond max_range_m
   std::uint64_t voxel_updates = 0;      ///< TSDF voxel updates made
   std::uint64_t label_updates = 0;      ///< label-voxel updates made
-  std::uint64_t label_bad_class = 0;    ///< label pixels with a class id outside COCO → background
+  std::uint64_t label_bad_class = 0;    ///< label updates whose pixel had a class id outside COCO (→ background)
   std::uint64_t blocks_visited = 0;     ///< blocks whose voxels were projected (fast integrator)
   std::uint64_t blocks_touched = 0;     ///< blocks with at least one update
   std::uint64_t blocks_refused = 0;     ///< blocks the pool could not give (frame partial)
@@ -56,7 +57,7 @@ struct IntegrationCounters {
   std::uint64_t frames_partial = 0;            ///< integrated, but some blocks were refused
   std::uint64_t frames_rejected = 0;           ///< all reasons below
   std::uint64_t rejected_size = 0;             ///< width/height ≤ 0 or above the configured maximum
-  std::uint64_t rejected_intrinsics = 0;       ///< fx, fy not finite positive, or cx, cy not finite
+  std::uint64_t rejected_intrinsics = 0;       ///< fx, fy not finite positive, cx, cy not finite, FOV > 170°
   std::uint64_t rejected_buffer = 0;           ///< null depth buffer, or label image of another size / null
   std::uint64_t rejected_pose = 0;             ///< NaN/Inf in T_W_C or rotation not orthonormal
   FrameReport pixels;                          ///< sums over all integrated frames
