@@ -1,8 +1,17 @@
 # Test support: the analytic synthetic-scene ray caster (boxes, cylinders, a room).
-add_library(snbv_mapping_testsupport STATIC support/synthetic_scene.cpp)
+add_library(snbv_mapping_testsupport STATIC support/synthetic_scene.cpp support/map_compare.cpp)
 target_include_directories(snbv_mapping_testsupport PUBLIC support)
-target_link_libraries(snbv_mapping_testsupport PUBLIC snbv::msgs PRIVATE snbv_warnings)
+target_link_libraries(snbv_mapping_testsupport PUBLIC snbv::mapping PRIVATE snbv_warnings)
 
 snbv_test(mapping_test
-  SOURCES map_test.cpp integrator_test.cpp
+  SOURCES map_test.cpp integrator_test.cpp mesh_snapshot_test.cpp
   DEPS snbv::mapping snbv_mapping_testsupport)
+
+# The speed comparison with OctoMap (prints a table; not a CTest test).
+if(SNBV_BUILD_BENCHMARKS)
+  find_package(octomap REQUIRED)
+  snbv_benchmark(mapping_benchmark
+    SOURCES mapping_benchmark.cpp
+    DEPS snbv::mapping snbv_mapping_testsupport ${OCTOMAP_LIBRARIES})
+  target_include_directories(mapping_benchmark SYSTEM PRIVATE ${OCTOMAP_INCLUDE_DIRS})
+endif()

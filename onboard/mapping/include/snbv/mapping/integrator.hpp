@@ -19,7 +19,8 @@
 /// l_i keeps a net vote count (agree +1, disagree −1, replaced at 0) and observations+1;
 /// l_ci = count / observations.
 ///
-/// Bad input: a frame of the wrong size, bad intrinsics, a null buffer, a non-finite or
+/// Bad input: a frame of the wrong size, bad intrinsics (incl. a field of view beyond
+/// 170°), a null buffer, a non-finite or
 /// non-orthonormal rotation (or non-finite translation) is rejected before the map is
 /// touched (kInvalidArgument, counted). Pixels that are NaN/Inf, ≤ 0, closer than
 /// min_range_m or beyond max_range_m are skipped and counted.
@@ -42,7 +43,8 @@ struct FrameReport {
   std::uint64_t pixels_over_range = 0;  ///< beyond max_range_m
   std::uint64_t voxel_updates = 0;      ///< TSDF voxel updates made
   std::uint64_t label_updates = 0;      ///< label-voxel updates made
-  std::uint64_t label_bad_class = 0;    ///< label pixels with a class id outside COCO → background
+  std::uint64_t label_bad_class = 0;    ///< label updates whose pixel had a class id outside COCO (→ background)
+  std::uint64_t blocks_visited = 0;     ///< blocks whose voxels were projected (fast integrator)
   std::uint64_t blocks_touched = 0;     ///< blocks with at least one update
   std::uint64_t blocks_refused = 0;     ///< blocks the pool could not give (frame partial)
   [[nodiscard]] std::uint64_t pixelsSkipped() const noexcept {
@@ -55,7 +57,7 @@ struct IntegrationCounters {
   std::uint64_t frames_partial = 0;            ///< integrated, but some blocks were refused
   std::uint64_t frames_rejected = 0;           ///< all reasons below
   std::uint64_t rejected_size = 0;             ///< width/height ≤ 0 or above the configured maximum
-  std::uint64_t rejected_intrinsics = 0;       ///< fx, fy not finite positive, or cx, cy not finite
+  std::uint64_t rejected_intrinsics = 0;       ///< fx, fy not finite positive, cx, cy not finite, FOV > 170°
   std::uint64_t rejected_buffer = 0;           ///< null depth buffer, or label image of another size / null
   std::uint64_t rejected_pose = 0;             ///< NaN/Inf in T_W_C or rotation not orthonormal
   FrameReport pixels;                          ///< sums over all integrated frames
@@ -96,11 +98,22 @@ class DepthIntegrator {
 };
 
 /// Reference integrator: per valid pixel, one ray from the camera centre through the
-/// voxels up to the surface + τ, each voxel on it updated. Obviously correct, slow
+/// voxels (Amanatides–Woo) up to the surface + τ. Obviously correct, slow
 /// (O(pixels · range / voxel)); for tests and offline checks. No heap allocation.
+///
+/// Two modes:
+///  - kEveryRay: every ray updates every voxel it crosses (voxblox's exact "simple"
+///    integrator: no ray dropped; a voxel crossed by k rays gets k updates per frame,
+///    sdf = range − (centre − origin)·dir of each ray).
+///  - kOwnPixel: a voxel crossed by rays is updated once per frame, by the ray of the
+///    pixel its centre projects to (the projective estimator, with the set of observed
+///    voxels decided by ray casting). This is the same estimator as DepthIntegrator,
+///    computed the slow way: the check that the fast one is implemented right.
 class ReferenceIntegrator {
  public:
-  explicit ReferenceIntegrator(SemanticTsdfMap& map) noexcept : map_(map) {}
+  enum class Mode : std::uint8_t { kEveryRay, kOwnPixel };
+  explicit ReferenceIntegrator(SemanticTsdfMap& map, Mode mode = Mode::kEveryRay) noexcept
+      : map_(map), mode_(mode) {}
   /// Same contract as DepthIntegrator::integrate.
   [[nodiscard]] Status integrate(const DepthImage& depth, const LabelImage* labels) noexcept;
   [[nodiscard]] const FrameReport& lastFrame() const noexcept { return last_; }
@@ -108,6 +121,7 @@ class ReferenceIntegrator {
 
  private:
   SemanticTsdfMap& map_;
+  Mode mode_;
   FrameReport last_;
   IntegrationCounters counters_;
 };
