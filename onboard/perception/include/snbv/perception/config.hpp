@@ -1,7 +1,8 @@
 #pragma once
 /// Camera geometry shared by perception, mapping and planning (paper, Table 1:
-/// depth FOV 87°×58°, RGB FOV 68°×42°, ray length 5 m). Plain data; schema in
-/// config_schema.hpp.
+/// depth FOV 87°×58°, RGB FOV 68°×42°, ray length 5 m), and the parameters of the
+/// image-side semantics (paper §3.2: depth segments overlapped with instance masks, as in
+/// Grinvald et al. 2019 / Furrer et al. 2018). Plain data; schema in config_schema.hpp.
 
 namespace snbv {
 
@@ -16,9 +17,49 @@ struct CameraConfig {
   double max_range_m = 5.0;       ///< ray length: readings beyond are discarded
 };
 
+/// Depth segmentation into convex segments (Furrer et al. 2018, voxblox++): edges are depth
+/// discontinuities and concave folds; segments are the connected regions between edges.
+struct DepthSegmentationConfig {
+  /// Neighbouring pixels i, j (8-neighbourhood) are split by a depth edge when
+  /// |z_i − z_j| > ratio · min(z_i, z_j). Dimensionless.
+  double depth_discontinuity_ratio = 0.03;
+  /// Normals from central differences of the back-projected points at ±step pixels.
+  int normal_step_px = 2;
+  /// Box window (odd, pixels) over which normals are averaged before the convexity test;
+  /// 1 = no smoothing.
+  int normal_smoothing_px = 5;
+  /// Convexity test compares a pixel with its 8 neighbours at this distance (pixels).
+  int convexity_step_px = 2;
+  /// A concave fold whose normals turn by more than this angle is a segment edge (deg).
+  double concave_edge_angle_deg = 15.0;
+  /// Concavity tolerance: the fold between i and j counts as concave when
+  /// (n_j − n_i)·(p_j − p_i) < −tolerance · |n_j − n_i| · |p_j − p_i|. Dimensionless.
+  double concavity_tolerance = 0.05;
+  /// Segments smaller than this many pixels are dropped (their pixels get no segment).
+  int min_segment_px = 20;
+  /// At most this many segments per frame; further ones are dropped and counted.
+  int max_segments = 1024;
+  /// Passes that grow segments into unsegmented edge pixels of consistent depth.
+  int edge_growth_passes = 4;
+};
+
+/// Mask ↔ segment association and the global instance table (Grinvald et al. 2019).
+struct SemanticAssociationConfig {
+  /// A depth segment takes the mask covering the largest share of its RGB-seen pixels if
+  /// that share is at least this fraction. Dimensionless, (0, 1].
+  double min_overlap_fraction = 0.5;
+  /// A frame's mask continues a global instance when at least this fraction of its
+  /// segments' pixels predict that instance from the map (caller-supplied prediction).
+  double min_map_overlap_fraction = 0.2;
+  /// Global instances the table can hold (ids 1..capacity); exhaustion is counted.
+  int instance_capacity = 1024;
+};
+
 struct PerceptionConfig {
   CameraConfig camera;
   double min_mask_score = 0.5;    ///< instance masks scoring below are ignored
+  DepthSegmentationConfig segmentation;
+  SemanticAssociationConfig association;
 };
 
 }  // namespace snbv
