@@ -1,3 +1,3 @@
 snbv_test(perception_test
-  SOURCES segmenter_test.cpp
+  SOURCES segmenter_test.cpp labeler_test.cpp instance_table_test.cpp allocation_test.cpp config_test.cpp
   DEPS snbv::perception snbv::config)

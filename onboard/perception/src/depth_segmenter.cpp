@@ -398,6 +398,16 @@ void DepthSegmenter::Impl::run(const DepthImage& depth) {
   frame.segments = static_cast<std::uint32_t>(segment_count);
 }
 
+int setOpenCvThreads(int threads) noexcept {
+  try {
+    const int previous = cv::getNumThreads();
+    cv::setNumThreads(threads);
+    return previous;
+  } catch (...) {
+    return -1;
+  }
+}
+
 DepthSegmenter::DepthSegmenter(const CameraConfig& camera, const DepthSegmentationConfig& config)
     : impl_(std::make_unique<Impl>(camera, config)) {}
 

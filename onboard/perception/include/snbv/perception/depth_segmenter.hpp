@@ -13,9 +13,9 @@
 /// The implementation (OpenCV core + imgproc) stays behind this header.
 ///
 /// Memory: all buffers (about 60 bytes per pixel, 24 MB at 848×480) are allocated once in
-/// the constructor for the configured image size. Per frame, OpenCV's box filter and
-/// connected-components allocate internally (a bounded handful of blocks; see README and
-/// the test that bounds it); nothing else does. One thread at a time.
+/// the constructor for the configured image size. Per frame, only OpenCV's connected
+/// components allocates, inside the call: its label-equivalence table (≈ 2 bytes per pixel)
+/// and a few small blocks — see README and the test that bounds it. One thread at a time.
 
 #include <cstdint>
 #include <memory>
@@ -58,6 +58,13 @@ struct SegmentationStats {
   std::uint64_t invalid_depth_px = 0;
   std::uint64_t segments_over_capacity = 0;
 };
+
+/// Process-wide: the number of threads OpenCV's parallel loops may use (cv::setNumThreads;
+/// 1 = run on the calling thread only, 0 or less = OpenCV's default, one per core).
+/// OpenCV's connected components otherwise starts a worker thread that competes with the
+/// planner for the cores. Call once at start-up, where the threads are created, before any
+/// frame is segmented; not thread-safe. Returns the previous setting.
+int setOpenCvThreads(int threads) noexcept;
 
 class DepthSegmenter {
  public:
