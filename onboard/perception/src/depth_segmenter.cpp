@@ -58,6 +58,10 @@ struct DepthSegmenter::Impl {
         // A 4-connected labelling of w×h pixels has at most ⌈w·h/2⌉ components + background.
         area(static_cast<std::size_t>(w) * static_cast<std::size_t>(h) / 2 + 2, 0),
         remap(area.size(), 0),
+        pending(static_cast<std::size_t>(w) * static_cast<std::size_t>(h), 0u),
+        scratch_index(pending.size(), 0u),
+        line_prefix(3 * (static_cast<std::size_t>(std::max(w, h)) + 1), 0.0f),
+        line_run_start(static_cast<std::size_t>(std::max(w, h)), 0),
         ray_x(static_cast<std::size_t>(w), 0.0f),
         ray_y(static_cast<std::size_t>(h), 0.0f),
         cos_concave(static_cast<float>(std::cos(seg_config.concave_edge_angle_deg * std::numbers::pi / 180.0))) {
@@ -94,6 +98,10 @@ struct DepthSegmenter::Impl {
   cv::Mat segment;     // CV_32S, final segment ids
   std::vector<std::int32_t> area;
   std::vector<std::int32_t> remap;
+  std::vector<std::uint32_t> pending;        // grow(): valid pixels still without a segment
+  std::vector<std::uint32_t> scratch_index;  // grow(): pixels taken in the current pass
+  std::vector<float> line_prefix;            // smoothNormals(): prefix sums along one line
+  std::vector<std::int32_t> line_run_start;  // smoothNormals(): first pixel of each one's run
   std::vector<float> ray_x;
   std::vector<float> ray_y;
   float cos_concave;
@@ -215,36 +223,51 @@ void DepthSegmenter::Impl::smoothNormals() {
     final_normals = normals.ptr<float>();
     return;
   }
-  // Separable box average that never mixes surfaces: a neighbour at distance d counts only
-  // when it lies on the same surface as the centre (no depth jump at step d). A plain box
-  // filter would blend normals across depth edges and fake concave folds beside them.
+  // Separable box average that never mixes surfaces: along each row, then each column,
+  // the window is clipped to the run of valid pixels without a depth jump between
+  // neighbours, and summed from prefix sums (O(1) per pixel). A plain box filter would
+  // blend normals across depth edges and fake concave folds beside them.
   const int radius = k / 2;
   const auto* zp = z.ptr<float>();
   const auto r = static_cast<float>(config.depth_discontinuity_ratio);
-  auto pass = [&](const float* src, float* dst, int step_u, int step_v) {
-    for (int v = 0; v < h; ++v) {
-      for (int u = 0; u < w; ++u) {
-        const std::size_t i = idx(u, v);
-        float* di = dst + 3 * i;
-        di[0] = di[1] = di[2] = 0.0f;
+  auto pass = [&](const float* src, float* dst, std::ptrdiff_t stride, int lines, int len, std::ptrdiff_t line_step) {
+    float* prefix = line_prefix.data();
+    std::int32_t* run_start = line_run_start.data();
+    for (int line = 0; line < lines; ++line) {
+      const std::ptrdiff_t base = line * line_step;
+      prefix[0] = prefix[1] = prefix[2] = 0.0f;
+      float prev_z = 0.0f;
+      for (int a = 0; a < len; ++a) {
+        const std::ptrdiff_t i = base + a * stride;
         const float zi = zp[i];
-        if (zi == 0.0f) continue;
-        for (int d = -radius; d <= radius; ++d) {
-          const int uj = u + d * step_u;
-          const int vj = v + d * step_v;
-          if (uj < 0 || uj >= w || vj < 0 || vj >= h) continue;
-          const std::size_t j = idx(uj, vj);
-          const float zj = zp[j];
-          if (zj == 0.0f || depthJump(zi, zj, r * static_cast<float>(std::abs(d)))) continue;
-          di[0] += src[3 * j + 0];
-          di[1] += src[3 * j + 1];
-          di[2] += src[3 * j + 2];
+        const bool joins = a > 0 && zi != 0.0f && prev_z != 0.0f && !depthJump(zi, prev_z, r);
+        run_start[a] = joins ? run_start[a - 1] : a;
+        prev_z = zi;
+        const auto pa = static_cast<std::size_t>(3 * a);
+        prefix[pa + 3] = prefix[pa + 0] + src[3 * i + 0];
+        prefix[pa + 4] = prefix[pa + 1] + src[3 * i + 1];
+        prefix[pa + 5] = prefix[pa + 2] + src[3 * i + 2];
+      }
+      // Walk backwards so each pixel knows where its run ends.
+      int run_end = len - 1;
+      for (int a = len - 1; a >= 0; --a) {
+        if (a + 1 < len && run_start[a + 1] != run_start[a]) run_end = a;
+        const std::ptrdiff_t i = base + a * stride;
+        float* di = dst + 3 * i;
+        if (zp[i] == 0.0f) {
+          di[0] = di[1] = di[2] = 0.0f;
+          continue;
         }
+        const auto lo = static_cast<std::size_t>(3 * std::max(a - radius, static_cast<int>(run_start[a])));
+        const auto hi = static_cast<std::size_t>(3 * (std::min(a + radius, run_end) + 1));
+        di[0] = prefix[hi + 0] - prefix[lo + 0];
+        di[1] = prefix[hi + 1] - prefix[lo + 1];
+        di[2] = prefix[hi + 2] - prefix[lo + 2];
       }
     }
   };
-  pass(normals.ptr<float>(), scratch.ptr<float>(), 1, 0);
-  pass(scratch.ptr<float>(), smoothed.ptr<float>(), 0, 1);
+  pass(normals.ptr<float>(), scratch.ptr<float>(), 1, h, w, w);
+  pass(scratch.ptr<float>(), smoothed.ptr<float>(), w, w, h, 1);
   const auto* raw = normals.ptr<float>();
   auto* sm = smoothed.ptr<float>();
   for (std::size_t i = 0; i < idx(0, h); ++i) {
@@ -268,27 +291,33 @@ void DepthSegmenter::Impl::markConcaveEdges() {
   const int s = config.convexity_step_px;
   const float r = static_cast<float>(config.depth_discontinuity_ratio) * static_cast<float>(s);
   const auto tol = static_cast<float>(config.concavity_tolerance);
-  constexpr int kDu[8] = {1, 1, 0, -1, -1, -1, 0, 1};
-  constexpr int kDv[8] = {0, 1, 1, 1, 0, -1, -1, -1};
-  std::uint32_t count = 0;
-  for (int v = 0; v < h; ++v) {
-    for (int u = 0; u < w; ++u) {
-      const std::size_t i = idx(u, v);
-      const float zi = zp[i];
-      if (zi == 0.0f || e[i] != 0) continue;
-      const float* ni = n + 3 * i;
-      if (ni[0] == 0.0f && ni[1] == 0.0f && ni[2] == 0.0f) continue;
-      const float* pi = p + 3 * i;
-      for (int k = 0; k < 8; ++k) {
-        const int uj = u + s * kDu[k];
-        const int vj = v + s * kDv[k];
-        if (uj < 0 || uj >= w || vj < 0 || vj >= h) continue;
-        const std::size_t j = idx(uj, vj);
+  // The test is symmetric in i and j, so each unordered pair of the 8-neighbourhood at
+  // distance s is visited once (right, down, down-right, down-left) and both get marked.
+  const int kDu[4] = {s, 0, s, -s};
+  const int kDv[4] = {0, s, s, s};
+  for (int k = 0; k < 4; ++k) {
+    const int du = kDu[k];
+    const int dv = kDv[k];
+    const std::ptrdiff_t offset = static_cast<std::ptrdiff_t>(dv) * w + du;
+    const int u0 = std::max(0, -du);
+    const int u1 = std::min(w, w - du);
+    for (int v = 0; v + dv < h; ++v) {
+      for (int u = u0; u < u1; ++u) {
+        const std::size_t i = idx(u, v);
+        const auto j = static_cast<std::size_t>(static_cast<std::ptrdiff_t>(i) + offset);
+        const float zi = zp[i];
         const float zj = zp[j];
-        if (zj == 0.0f || depthJump(zi, zj, r)) continue;
+        if (zi == 0.0f || zj == 0.0f) continue;
+        const float* ni = n + 3 * i;
         const float* nj = n + 3 * j;
-        if (nj[0] == 0.0f && nj[1] == 0.0f && nj[2] == 0.0f) continue;
-        const Vec3 d = sub(p + 3 * j, pi);
+        // Cheapest rejection first: on smooth surfaces the normals agree.
+        if (!(dot3(ni, nj) < cos_concave)) continue;
+        if ((ni[0] == 0.0f && ni[1] == 0.0f && ni[2] == 0.0f) || (nj[0] == 0.0f && nj[1] == 0.0f && nj[2] == 0.0f)) {
+          continue;
+        }
+        if ((e[i] | e[j]) & kDepthEdge) continue;
+        if (depthJump(zi, zj, r)) continue;
+        const Vec3 d = sub(p + 3 * j, p + 3 * i);
         const Vec3 dn = sub(Vec3{nj[0], nj[1], nj[2]}, ni);
         const float d_len = std::sqrt(d.x * d.x + d.y * d.y + d.z * d.z);
         const float dn_len = std::sqrt(dn.x * dn.x + dn.y * dn.y + dn.z * dn.z);
@@ -296,14 +325,15 @@ void DepthSegmenter::Impl::markConcaveEdges() {
         // is concave when the normals turn towards each other, (n_j − n_i)·(p_j − p_i) < 0;
         // there the normals' agreement n_i·n_j is the convexity measure. This form is
         // symmetric in i, j and keeps its sign when smoothing blends normals across a fold.
-        if (dot(dn, d.x, d.y, d.z) < -tol * d_len * dn_len && dot3(ni, nj) < cos_concave) {
+        if (dot(dn, d.x, d.y, d.z) < -tol * d_len * dn_len) {
           e[i] = kConcaveEdge;
-          ++count;
-          break;
+          e[j] = kConcaveEdge;
         }
       }
     }
   }
+  std::uint32_t count = 0;
+  for (std::size_t i = 0; i < idx(0, h); ++i) count += e[i] == kConcaveEdge ? 1u : 0u;
   frame.concave_edge_px = count;
 }
 
@@ -344,45 +374,52 @@ void DepthSegmenter::Impl::grow() {
   auto* s = segment.ptr<std::int32_t>();
   const auto r = static_cast<float>(config.depth_discontinuity_ratio);
   const std::size_t n = idx(0, h);
+  // Only valid pixels without a segment take part: list them once.
+  std::size_t count = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    if (zp[i] != 0.0f && s[i] == kNoSegment) pending[count++] = static_cast<std::uint32_t>(i);
+  }
   std::uint32_t grown = 0;
-  for (int pass = 0; pass < config.edge_growth_passes; ++pass) {
-    std::uint32_t changed = 0;
+  for (int pass = 0; pass < config.edge_growth_passes && count > 0; ++pass) {
     // Pixels taken in this pass are stored negated, so growth advances one pixel per pass
     // from every side alike (no bias towards the scan direction).
-    for (int v = 0; v < h; ++v) {
-      for (int u = 0; u < w; ++u) {
-        const std::size_t i = idx(u, v);
-        const float zi = zp[i];
-        if (zi == 0.0f || s[i] != kNoSegment) continue;
-        std::int32_t best = kNoSegment;
-        float best_dz = std::numeric_limits<float>::infinity();
-        auto consider = [&](std::size_t j) {
-          if (s[j] <= kNoSegment) return;
-          const float zj = zp[j];
-          const float dz = std::abs(zi - zj);
-          if (!depthJump(zi, zj, r) && dz < best_dz) {
-            best_dz = dz;
-            best = s[j];
-          }
-        };
-        if (u > 0) consider(i - 1);
-        if (u + 1 < w) consider(i + 1);
-        if (v > 0) consider(i - static_cast<std::size_t>(w));
-        if (v + 1 < h) consider(i + static_cast<std::size_t>(w));
-        if (best != kNoSegment) {
-          s[i] = -best;
-          ++changed;
+    std::size_t kept = 0;
+    std::size_t taken = count;
+    for (std::size_t k = 0; k < count; ++k) {
+      const std::size_t i = pending[k];
+      const int u = static_cast<int>(i % static_cast<std::size_t>(w));
+      const int v = static_cast<int>(i / static_cast<std::size_t>(w));
+      const float zi = zp[i];
+      std::int32_t best = kNoSegment;
+      float best_dz = std::numeric_limits<float>::infinity();
+      auto consider = [&](std::size_t j) {
+        if (s[j] <= kNoSegment) return;
+        const float zj = zp[j];
+        const float dz = std::abs(zi - zj);
+        if (!depthJump(zi, zj, r) && dz < best_dz) {
+          best_dz = dz;
+          best = s[j];
         }
+      };
+      if (u > 0) consider(i - 1);
+      if (u + 1 < w) consider(i + 1);
+      if (v > 0) consider(i - static_cast<std::size_t>(w));
+      if (v + 1 < h) consider(i + static_cast<std::size_t>(w));
+      if (best != kNoSegment) {
+        s[i] = -best;
+        // Taken pixels collect at the end of the list, the rest stay at the front.
+        scratch_index[--taken] = static_cast<std::uint32_t>(i);
+      } else {
+        pending[kept++] = static_cast<std::uint32_t>(i);
       }
     }
-    if (changed == 0) break;
-    for (std::size_t i = 0; i < n; ++i) s[i] = s[i] < 0 ? -s[i] : s[i];
-    grown += changed;
+    if (taken == count) break;
+    for (std::size_t k = taken; k < count; ++k) s[scratch_index[k]] = -s[scratch_index[k]];
+    grown += static_cast<std::uint32_t>(count - taken);
+    count = kept;
   }
-  std::uint32_t unsegmented = 0;
-  for (std::size_t i = 0; i < n; ++i) unsegmented += (zp[i] != 0.0f && s[i] == kNoSegment) ? 1u : 0u;
   frame.grown_px = grown;
-  frame.unsegmented_valid_px = unsegmented;
+  frame.unsegmented_valid_px = static_cast<std::uint32_t>(count);
 }
 
 void DepthSegmenter::Impl::run(const DepthImage& depth) {
