@@ -96,6 +96,7 @@ void label(benchmark::State& state) {
   }
   state.counters["labelled_px_per_frame"] = static_cast<double>(labelled) / static_cast<double>(state.iterations());
   state.counters["instances"] = labeler.instances().size();
+  state.counters["buffer_MB"] = static_cast<double>(labeler.bufferBytes()) / 1e6;
   setOpenCvThreads(previous);
 }
 

@@ -486,6 +486,20 @@ const SegmentationStats& DepthSegmenter::stats() const noexcept { return impl_->
 const float* DepthSegmenter::normals() const noexcept {
   return impl_->final_normals != nullptr ? impl_->final_normals : impl_->normals.ptr<float>();
 }
+std::size_t DepthSegmenter::bufferBytes() const noexcept {
+  const Impl& m = *impl_;
+  std::size_t bytes = 0;
+  for (const cv::Mat* mat : {&m.z, &m.points, &m.normals, &m.smoothed, &m.scratch, &m.edges, &m.free_mask,
+                             &m.components, &m.segment}) {
+    bytes += mat->total() * mat->elemSize();
+  }
+  bytes += (m.area.size() + m.remap.size()) * sizeof(std::int32_t);
+  bytes += (m.pending.size() + m.scratch_index.size()) * sizeof(std::uint32_t);
+  bytes += m.line_prefix.size() * sizeof(float) + m.line_run_start.size() * sizeof(std::int32_t);
+  bytes += (m.ray_x.size() + m.ray_y.size()) * sizeof(float);
+  return bytes;
+}
+
 int DepthSegmenter::widthPx() const noexcept { return impl_->w; }
 int DepthSegmenter::heightPx() const noexcept { return impl_->h; }
 

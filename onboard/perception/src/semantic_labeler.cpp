@@ -33,6 +33,13 @@ SemanticLabeler::SemanticLabeler(const PerceptionConfig& config)
   mask_instance_.fill(kNoInstance);
 }
 
+std::size_t SemanticLabeler::bufferBytes() const noexcept {
+  return segmenter_.bufferBytes() + table_.bufferBytes() + pixel_mask_.size() +
+         overlap_.size() * sizeof(std::uint32_t) + segment_px_.size() * sizeof(std::uint32_t) +
+         segment_rgb_px_.size() * sizeof(std::uint32_t) + segment_mask_.size() * sizeof(std::int16_t) +
+         instance_taken_.size() * sizeof(std::uint32_t) + sizeof(candidates_);
+}
+
 int SemanticLabeler::segmentMask(int segment) const noexcept {
   if (segment < 1 || segment > segment_count_) return -1;
   return segment_mask_[static_cast<std::size_t>(segment)];

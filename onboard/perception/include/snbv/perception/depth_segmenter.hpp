@@ -17,6 +17,7 @@
 /// components allocates, inside the call: its label-equivalence table (≈ 2 bytes per pixel)
 /// and a few small blocks — see README and the test that bounds it. One thread at a time.
 
+#include <cstddef>
 #include <cstdint>
 #include <memory>
 
@@ -88,6 +89,9 @@ class DepthSegmenter {
   /// Per-pixel camera-facing unit normals (x, y, z interleaved) of the last frame, zero
   /// where undefined. For tests and debugging images.
   [[nodiscard]] const float* normals() const noexcept;
+
+  /// Bytes of the buffers allocated in the constructor (the module's fixed footprint).
+  [[nodiscard]] std::size_t bufferBytes() const noexcept;
 
   [[nodiscard]] int widthPx() const noexcept;
   [[nodiscard]] int heightPx() const noexcept;

@@ -47,6 +47,9 @@ class InstanceTable {
   [[nodiscard]] int size() const noexcept { return size_; }
   [[nodiscard]] int capacity() const noexcept { return capacity_; }
   [[nodiscard]] const InstanceTableStats& stats() const noexcept { return stats_; }
+  [[nodiscard]] std::size_t bufferBytes() const noexcept {
+    return votes_.size() * sizeof(std::uint32_t) + total_.size() * sizeof(std::uint32_t) + class_.size();
+  }
   /// Forgets every instance (ids restart at 1); counters stay.
   void clear() noexcept;
 

@@ -124,6 +124,8 @@ class SemanticLabeler {
   [[nodiscard]] const SemanticStats& stats() const noexcept { return stats_; }
   [[nodiscard]] const InstanceTable& instances() const noexcept { return table_; }
   [[nodiscard]] const DepthSegmenter& segmenter() const noexcept { return segmenter_; }
+  /// Bytes allocated in the constructor: segmenter, instance table and association buffers.
+  [[nodiscard]] std::size_t bufferBytes() const noexcept;
   /// Per segment of the last frame: the mask index that labelled it, or -1.
   [[nodiscard]] int segmentMask(int segment) const noexcept;
   /// Per mask of the last frame: the global instance it was associated with, or kNoInstance.
