@@ -75,6 +75,7 @@ struct DepthSegmenter::Impl {
   void markDepthEdges();
   void computeNormals();
   void smoothNormals();
+  void verticalPass(int radius);
   void markConcaveEdges();
   void label();
   void grow();
@@ -267,7 +268,7 @@ void DepthSegmenter::Impl::smoothNormals() {
     }
   };
   pass(normals.ptr<float>(), scratch.ptr<float>(), 1, h, w, w);
-  pass(scratch.ptr<float>(), smoothed.ptr<float>(), w, w, h, 1);
+  verticalPass(radius);
   const auto* raw = normals.ptr<float>();
   auto* sm = smoothed.ptr<float>();
   for (std::size_t i = 0; i < idx(0, h); ++i) {
@@ -281,6 +282,58 @@ void DepthSegmenter::Impl::smoothNormals() {
     si[2] *= inv;
   }
   final_normals = sm;
+}
+
+void DepthSegmenter::Impl::verticalPass(int radius) {
+  // The column pass of smoothNormals(), in row order (cache-friendly): `scratch` is turned
+  // into per-column prefix sums in place, `components` (free until label()) holds each
+  // pixel's run start, a line buffer each column's run end.
+  const auto* zp = z.ptr<float>();
+  const auto r = static_cast<float>(config.depth_discontinuity_ratio);
+  float* prefix = scratch.ptr<float>();
+  auto* run_start = components.ptr<std::int32_t>();
+  const auto W = static_cast<std::size_t>(w);
+  for (int v = 0; v < h; ++v) {
+    const std::size_t row = idx(0, v);
+    for (std::size_t u = 0; u < W; ++u) {
+      const std::size_t i = row + u;
+      const float zi = zp[i];
+      const bool joins = v > 0 && zi != 0.0f && zp[i - W] != 0.0f && !depthJump(zi, zp[i - W], r);
+      run_start[i] = joins ? run_start[i - W] : v;
+      if (v > 0) {
+        prefix[3 * i + 0] += prefix[3 * (i - W) + 0];
+        prefix[3 * i + 1] += prefix[3 * (i - W) + 1];
+        prefix[3 * i + 2] += prefix[3 * (i - W) + 2];
+      }
+    }
+  }
+  std::int32_t* run_end = line_run_start.data();  // reused: one entry per column
+  float* out = smoothed.ptr<float>();
+  for (int v = h - 1; v >= 0; --v) {
+    const std::size_t row = idx(0, v);
+    for (std::size_t u = 0; u < W; ++u) {
+      const std::size_t i = row + u;
+      if (v == h - 1 || run_start[i + W] != run_start[i]) run_end[u] = v;
+      float* di = out + 3 * i;
+      if (zp[i] == 0.0f) {
+        di[0] = di[1] = di[2] = 0.0f;
+        continue;
+      }
+      const int lo = std::max(v - radius, static_cast<int>(run_start[i]));
+      const int hi = std::min(v + radius, static_cast<int>(run_end[u]));
+      const float* ph = prefix + 3 * (idx(0, hi) + u);
+      if (lo == 0) {
+        di[0] = ph[0];
+        di[1] = ph[1];
+        di[2] = ph[2];
+      } else {
+        const float* pl = prefix + 3 * (idx(0, lo - 1) + u);
+        di[0] = ph[0] - pl[0];
+        di[1] = ph[1] - pl[1];
+        di[2] = ph[2] - pl[2];
+      }
+    }
+  }
 }
 
 void DepthSegmenter::Impl::markConcaveEdges() {
