@@ -31,3 +31,8 @@ snbv_module(perception
           src/depth_segmenter.cpp src/semantic_labeler.cpp
   PUBLIC_DEPS snbv::common snbv::config snbv::msgs
   PRIVATE_DEPS ${SNBV_OPENCV_LIBS})
+
+# The segmentation's full-image passes are written to vectorise; GCC does that at -O3 only
+# (the 8-direction depth-edge pass runs ≈ 4× fewer instructions). Debug builds stay -O0.
+set_source_files_properties(src/depth_segmenter.cpp PROPERTIES
+  COMPILE_OPTIONS "$<$<NOT:$<CONFIG:Debug>>:-O3>")

@@ -15,9 +15,12 @@
 
 namespace snbv {
 
+// Hot loops mark their buffer pointers __restrict (GCC/Clang): the buffers never overlap,
+// and without it every uint8_t store would force the compiler to reload the float inputs.
+
 namespace {
 
-constexpr std::uint8_t kDepthEdge = 1;
+constexpr std::uint8_t kDepthEdge = 1;  // markDepthEdges() relies on the value 1
 constexpr std::uint8_t kConcaveEdge = 2;
 
 /// Neighbouring readings belong to different surfaces (Furrer et al. 2018's depth
@@ -149,46 +152,52 @@ void DepthSegmenter::Impl::backProject(const PinholeIntrinsics& k) {
 void DepthSegmenter::Impl::markDepthEdges() {
   const auto* zp = z.ptr<float>();
   auto* e = edges.ptr<std::uint8_t>();
-  std::fill(e, e + idx(0, h), std::uint8_t{0});
+  const std::size_t n = idx(0, h);
+  std::fill(e, e + n, std::uint8_t{0});
   const auto r = static_cast<float>(config.depth_discontinuity_ratio);
-  // Each unordered pair once: right, down-left, down, down-right; both sides get marked.
-  constexpr int kDu[4] = {1, -1, 0, 1};
-  constexpr int kDv[4] = {0, 1, 1, 1};
-  for (int v = 0; v < h; ++v) {
-    for (int u = 0; u < w; ++u) {
-      const std::size_t i = idx(u, v);
-      const float zi = zp[i];
-      if (zi == 0.0f) continue;
-      for (int k = 0; k < 4; ++k) {
-        const int uj = u + kDu[k];
-        const int vj = v + kDv[k];
-        if (uj < 0 || uj >= w || vj >= h) continue;
-        const std::size_t j = idx(uj, vj);
-        const float zj = zp[j];
-        if (zj != 0.0f && depthJump(zi, zj, r)) {
-          e[i] = kDepthEdge;
-          e[j] = kDepthEdge;
-        }
+  // One pass per direction of the 8-neighbourhood over the range where the neighbour
+  // exists; each pass marks only the centre, so iterations are independent and the
+  // branch-free body vectorises.
+  const int kDu[8] = {1, -1, 0, 0, 1, -1, 1, -1};
+  const int kDv[8] = {0, 0, 1, -1, 1, 1, -1, -1};
+  for (int k = 0; k < 8; ++k) {
+    const std::ptrdiff_t offset = static_cast<std::ptrdiff_t>(kDv[k]) * w + kDu[k];
+    const int u0 = std::max(0, -kDu[k]);
+    const int u1 = std::min(w, w - kDu[k]);
+    const int v0 = std::max(0, -kDv[k]);
+    const int v1 = std::min(h, h - kDv[k]);
+    for (int v = v0; v < v1; ++v) {
+      const float* __restrict zr = zp + idx(0, v);
+      const float* __restrict zn = zr + offset;
+      std::uint8_t* __restrict er = e + idx(0, v);
+      for (int u = u0; u < u1; ++u) {
+        const float zi = zr[u];
+        const float zj = zn[u];
+        const bool jump = (zi != 0.0f) & (zj != 0.0f) & (std::abs(zi - zj) > r * std::min(zi, zj));
+        er[u] |= static_cast<std::uint8_t>(jump);  // kDepthEdge == 1
       }
     }
   }
   std::uint32_t count = 0;
-  for (std::size_t i = 0; i < idx(0, h); ++i) count += e[i] != 0 ? 1u : 0u;
+  for (std::size_t i = 0; i < n; ++i) count += e[i];  // kDepthEdge == 1
   frame.depth_edge_px = count;
 }
 
 void DepthSegmenter::Impl::computeNormals() {
-  const auto* zp = z.ptr<float>();
-  const auto* p = points.ptr<float>();
-  auto* n = normals.ptr<float>();
+  const float* __restrict zp = z.ptr<float>();
+  const float* __restrict p = points.ptr<float>();
+  float* __restrict n = normals.ptr<float>();
   const int s = config.normal_step_px;
   const float r = static_cast<float>(config.depth_discontinuity_ratio) * static_cast<float>(s);
-  auto usable = [&](int u, int v, float zi) {
-    if (u < 0 || u >= w || v < 0 || v >= h) return false;
-    const float zj = zp[idx(u, v)];
+  const auto row = static_cast<std::ptrdiff_t>(w) * s;
+  // Neighbour at `offset` is on the centre's surface (caller checked it is in the image).
+  auto same = [&](std::size_t i, std::ptrdiff_t offset, float zi) {
+    const float zj = zp[static_cast<std::ptrdiff_t>(i) + offset];
     return zj != 0.0f && !depthJump(zi, zj, r);
   };
   for (int v = 0; v < h; ++v) {
+    const bool has_up = v >= s;
+    const bool has_down = v + s < h;
     for (int u = 0; u < w; ++u) {
       const std::size_t i = idx(u, v);
       float* ni = n + 3 * i;
@@ -196,24 +205,26 @@ void DepthSegmenter::Impl::computeNormals() {
       const float zi = zp[i];
       if (zi == 0.0f) continue;
       // Central differences where both sides lie on the same surface, one-sided at edges.
-      const bool right = usable(u + s, v, zi);
-      const bool left = usable(u - s, v, zi);
-      const bool down = usable(u, v + s, zi);
-      const bool up = usable(u, v - s, zi);
+      const bool right = u + s < w && same(i, s, zi);
+      const bool left = u >= s && same(i, -s, zi);
+      const bool down = has_down && same(i, row, zi);
+      const bool up = has_up && same(i, -row, zi);
       if (!(right || left) || !(down || up)) continue;
-      const float* pr = p + 3 * (right ? idx(u + s, v) : i);
-      const float* pl = p + 3 * (left ? idx(u - s, v) : i);
-      const float* pd = p + 3 * (down ? idx(u, v + s) : i);
-      const float* pu = p + 3 * (up ? idx(u, v - s) : i);
+      const float* pi = p + 3 * i;
+      const float* pr = right ? pi + 3 * s : pi;
+      const float* pl = left ? pi - 3 * s : pi;
+      const float* pd = down ? pi + 3 * row : pi;
+      const float* pu = up ? pi - 3 * row : pi;
       const Vec3 du = sub(pr, pl);
       const Vec3 dv = sub(pd, pu);
-      Vec3 c = cross(dv, du);  // points towards the camera for x right, y down, z forward
-      const float len = std::sqrt(c.x * c.x + c.y * c.y + c.z * c.z);
-      if (!(len > 0.0f)) continue;
-      const float sign = dot(c, p + 3 * i) > 0.0f ? -1.0f : 1.0f;
-      ni[0] = sign * c.x / len;
-      ni[1] = sign * c.y / len;
-      ni[2] = sign * c.z / len;
+      const Vec3 c = cross(dv, du);  // points towards the camera for x right, y down, z forward
+      const float len2 = c.x * c.x + c.y * c.y + c.z * c.z;
+      if (!(len2 > 0.0f)) continue;
+      // Orient towards the camera: n·p < 0.
+      const float inv = (dot(c, pi) > 0.0f ? -1.0f : 1.0f) / std::sqrt(len2);
+      ni[0] = c.x * inv;
+      ni[1] = c.y * inv;
+      ni[2] = c.z * inv;
     }
   }
 }
@@ -337,10 +348,10 @@ void DepthSegmenter::Impl::verticalPass(int radius) {
 }
 
 void DepthSegmenter::Impl::markConcaveEdges() {
-  const auto* zp = z.ptr<float>();
-  const auto* p = points.ptr<float>();
-  const float* n = final_normals;
-  auto* e = edges.ptr<std::uint8_t>();
+  const float* __restrict zp = z.ptr<float>();
+  const float* __restrict p = points.ptr<float>();
+  const float* __restrict n = final_normals;
+  std::uint8_t* __restrict e = edges.ptr<std::uint8_t>();
   const int s = config.convexity_step_px;
   const float r = static_cast<float>(config.depth_discontinuity_ratio) * static_cast<float>(s);
   const auto tol = static_cast<float>(config.concavity_tolerance);

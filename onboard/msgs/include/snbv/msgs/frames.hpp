@@ -35,7 +35,7 @@ struct DepthImage {
 /// Instance label per depth pixel, produced by perception from the RGB frame's instance
 /// masks and the depth segments (already registered to the depth image).
 inline constexpr std::uint16_t kNoInstance = 0;       ///< seen by RGB, no instance (background)
-inline constexpr std::uint16_t kNotSeenByRgb = 0xFFFF; ///< outside the RGB frustum: no label evidence
+inline constexpr std::uint16_t kNotSeenByRgb = 0xFFFF; ///< no label evidence: outside the RGB frustum, or no depth segment (invalid depth)
 
 struct LabelImage {
   int width_px = 0;                        ///< same as the depth image
