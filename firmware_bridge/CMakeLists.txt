@@ -1,3 +1,3 @@
 snbv_module(firmware_bridge
-  SOURCES src/config_schema.cpp
+  SOURCES src/config_schema.cpp src/crc.cpp src/can_frame.cpp src/dronecan.cpp src/dronecan_types.cpp
   PUBLIC_DEPS snbv::common snbv::config)
