@@ -1,0 +1,110 @@
+#pragma once
+/// The emulated CAN bus for machines without AF_CAN (CAN.md "Transports"): AF_UNIX
+/// SOCK_DGRAM datagrams that carry the exact 16-byte `struct can_frame` (72-byte
+/// `canfd_frame`) bytes. A hub socket fans every frame out to every other peer; each port
+/// filters in user space with SocketCAN's id/mask rule.
+///
+/// Protocol: a port binds its own socket path, connects to the hub path and announces
+/// itself with an empty datagram; the hub learns peers from the source addresses of the
+/// datagrams it receives and forgets a peer whose socket is gone.
+///
+/// The hub runs either on its own thread (start()/stop(), separate processes) or, in
+/// lockstep SIL and tests, inside the caller's thread: a port given the hub with
+/// setLockstepHub() pumps it before every read and when the hub's queue is full, so
+/// delivery is deterministic without any thread or sleep.
+
+#include <atomic>
+#include <cstddef>
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <thread>
+
+#include "snbv/firmware_bridge/can_bus.hpp"
+
+namespace snbv {
+
+struct HubStats {
+  std::uint64_t datagrams = 0;     ///< frames received by the hub
+  std::uint64_t forwarded = 0;     ///< copies sent to peers
+  std::uint64_t malformed = 0;     ///< datagrams that are no CAN frame (not forwarded)
+  std::uint64_t peer_full = 0;     ///< copies dropped: the peer's queue was full
+  std::uint64_t peers_joined = 0;
+  std::uint64_t peers_left = 0;
+  std::uint64_t peers_refused = 0; ///< no free peer slot, or an unbound sender
+};
+
+class EmulatedBusHub {
+ public:
+  static constexpr std::size_t kMaxPeers = 16;
+
+  /// `path`: the hub's socket path (at most 107 bytes); an old socket file there is replaced.
+  explicit EmulatedBusHub(std::string path);
+  ~EmulatedBusHub();
+  EmulatedBusHub(const EmulatedBusHub&) = delete;
+  EmulatedBusHub& operator=(const EmulatedBusHub&) = delete;
+
+  /// Creates and binds the socket. kIoError with errno text logged by the caller.
+  [[nodiscard]] Status open() noexcept;
+  /// Forwards every datagram waiting at the hub; returns how many. Non-blocking,
+  /// allocation-free. In lockstep mode, call from the one simulation thread only.
+  std::size_t pump() noexcept;
+  /// Runs pump() on a thread of its own (poll(2) wakes it) until stop().
+  [[nodiscard]] Status start();
+  void stop() noexcept;
+
+  [[nodiscard]] const std::string& path() const noexcept { return path_; }
+  [[nodiscard]] std::size_t peerCount() const noexcept;
+  /// Counters; exact when the hub thread is stopped or in lockstep mode.
+  [[nodiscard]] HubStats stats() const noexcept { return stats_; }
+
+ private:
+  struct PeerTable;
+  void forward(const std::uint8_t* data, std::size_t size, std::size_t from) noexcept;
+
+  std::string path_;
+  int fd_ = -1;
+  std::unique_ptr<PeerTable> peers_;  // fixed table, allocated in the constructor
+  HubStats stats_{};
+  std::atomic<bool> running_{false};
+  std::thread thread_;
+};
+
+struct EmulatedBusOptions : RingCanBusOptions {
+  bool fd = false;  ///< send CAN FD frames as 72-byte canfd_frame datagrams
+};
+
+class EmulatedBusPort final : public RingCanBus {
+ public:
+  /// `hub_path`: the hub's socket; `port_path`: this port's socket (at most 107 bytes; an
+  /// old socket file there is replaced).
+  EmulatedBusPort(const Clock& clock, std::string hub_path, std::string port_path,
+                  const EmulatedBusOptions& options = {});
+  ~EmulatedBusPort() override;
+  EmulatedBusPort(const EmulatedBusPort&) = delete;
+  EmulatedBusPort& operator=(const EmulatedBusPort&) = delete;
+
+  /// Binds, connects to the hub and announces the port. kUnavailable when there is no hub.
+  [[nodiscard]] Status open() noexcept;
+  /// In-process lockstep: pump `hub` before reads and when its queue is full.
+  void setLockstepHub(EmulatedBusHub* hub) noexcept { lockstep_hub_ = hub; }
+
+  bool waitReadable(Duration timeout) noexcept override;
+  [[nodiscard]] Status setFilters(const CanFilter* filters, std::size_t count) noexcept override;
+
+ protected:
+  WriteResult writeOne(const CanFrame& frame) noexcept override;
+  ReadResult readOne(CanFrame& out) noexcept override;
+  void beforeRead() noexcept override;
+
+ private:
+  std::string hub_path_;
+  std::string port_path_;
+  bool fd_frames_;
+  int fd_ = -1;
+  EmulatedBusHub* lockstep_hub_ = nullptr;
+  CanFilter filters_[kMaxFilters] = {};
+  std::size_t filter_count_ = 0;
+};
+
+}  // namespace snbv

@@ -1,0 +1,245 @@
+#include "snbv/firmware_bridge/emulated_bus.hpp"
+
+#include <poll.h>
+#include <sys/socket.h>
+#include <sys/un.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <cerrno>
+#include <cstddef>
+#include <cstring>
+
+namespace snbv {
+namespace {
+
+bool makeAddress(const std::string& path, sockaddr_un& addr, socklen_t& len) noexcept {
+  if (path.empty() || path.size() >= sizeof(addr.sun_path)) return false;
+  std::memset(&addr, 0, sizeof addr);
+  addr.sun_family = AF_UNIX;
+  std::memcpy(addr.sun_path, path.c_str(), path.size() + 1);
+  len = static_cast<socklen_t>(offsetof(sockaddr_un, sun_path) + path.size() + 1);
+  return true;
+}
+
+int openDatagramSocket(const std::string& path) noexcept {
+  sockaddr_un addr;
+  socklen_t len = 0;
+  if (!makeAddress(path, addr, len)) return -1;
+  const int fd = ::socket(AF_UNIX, SOCK_DGRAM | SOCK_NONBLOCK | SOCK_CLOEXEC, 0);
+  if (fd < 0) return -1;
+  ::unlink(path.c_str());
+  if (::bind(fd, reinterpret_cast<const sockaddr*>(&addr), len) != 0) {
+    ::close(fd);
+    return -1;
+  }
+  return fd;
+}
+
+}  // namespace
+
+struct EmulatedBusHub::PeerTable {
+  struct Peer {
+    bool used = false;
+    sockaddr_un addr{};
+    socklen_t len = 0;
+  };
+  Peer peers[kMaxPeers];
+};
+
+EmulatedBusHub::EmulatedBusHub(std::string path)
+    : path_(std::move(path)), peers_(std::make_unique<PeerTable>()) {}
+
+EmulatedBusHub::~EmulatedBusHub() {
+  stop();
+  if (fd_ >= 0) {
+    ::close(fd_);
+    ::unlink(path_.c_str());
+  }
+}
+
+Status EmulatedBusHub::open() noexcept {
+  if (fd_ >= 0) return Status::ok();
+  fd_ = openDatagramSocket(path_);
+  if (fd_ < 0) return {StatusCode::kIoError, "emulated bus hub: cannot bind its socket path"};
+  // The hub sends one copy per peer: give it room for bursts (the kernel caps this).
+  const int sndbuf = 4 << 20;
+  (void)::setsockopt(fd_, SOL_SOCKET, SO_SNDBUF, &sndbuf, sizeof sndbuf);
+  return Status::ok();
+}
+
+std::size_t EmulatedBusHub::peerCount() const noexcept {
+  std::size_t n = 0;
+  for (const auto& p : peers_->peers) n += p.used ? 1 : 0;
+  return n;
+}
+
+void EmulatedBusHub::forward(const std::uint8_t* data, std::size_t size, std::size_t from) noexcept {
+  for (std::size_t i = 0; i < kMaxPeers; ++i) {
+    auto& p = peers_->peers[i];
+    if (!p.used || i == from) continue;
+    const ssize_t n = ::sendto(fd_, data, size, MSG_DONTWAIT | MSG_NOSIGNAL,
+                               reinterpret_cast<const sockaddr*>(&p.addr), p.len);
+    if (n == static_cast<ssize_t>(size)) {
+      ++stats_.forwarded;
+    } else if (errno == EAGAIN || errno == ENOBUFS) {
+      ++stats_.peer_full;
+    } else {
+      p.used = false;  // ECONNREFUSED / ENOENT: the peer is gone
+      ++stats_.peers_left;
+    }
+  }
+}
+
+std::size_t EmulatedBusHub::pump() noexcept {
+  if (fd_ < 0) return 0;
+  std::size_t count = 0;
+  alignas(8) std::uint8_t buf[kWireFdSize + 8];
+  while (true) {
+    sockaddr_un from{};
+    socklen_t from_len = sizeof from;
+    const ssize_t n = ::recvfrom(fd_, buf, sizeof buf, MSG_DONTWAIT, reinterpret_cast<sockaddr*>(&from), &from_len);
+    if (n < 0) break;  // EAGAIN: nothing more
+    if (from_len <= offsetof(sockaddr_un, sun_path) || from.sun_path[0] == '\0') {
+      ++stats_.peers_refused;  // an unbound (or abstract) sender cannot receive: ignore it
+      continue;
+    }
+    std::size_t idx = kMaxPeers;
+    std::size_t free_slot = kMaxPeers;
+    for (std::size_t i = 0; i < kMaxPeers; ++i) {
+      const auto& p = peers_->peers[i];
+      if (p.used && p.len == from_len && std::memcmp(&p.addr, &from, from_len) == 0) {
+        idx = i;
+        break;
+      }
+      if (!p.used && free_slot == kMaxPeers) free_slot = i;
+    }
+    if (idx == kMaxPeers) {
+      if (free_slot == kMaxPeers) {
+        ++stats_.peers_refused;
+        continue;
+      }
+      idx = free_slot;
+      auto& p = peers_->peers[idx];
+      p.used = true;
+      p.addr = from;
+      p.len = from_len;
+      ++stats_.peers_joined;
+    }
+    if (n == 0) continue;  // hello
+    const auto size = static_cast<std::size_t>(n);
+    if (size != kWireClassicSize && size != kWireFdSize) {
+      ++stats_.malformed;
+      continue;
+    }
+    ++stats_.datagrams;
+    ++count;
+    forward(buf, size, idx);
+  }
+  return count;
+}
+
+Status EmulatedBusHub::start() {
+  if (fd_ < 0) return {StatusCode::kUnavailable, "emulated bus hub not open"};
+  if (running_.exchange(true)) return Status::ok();
+  thread_ = std::thread([this] {
+    while (running_.load(std::memory_order_relaxed)) {
+      pollfd p{fd_, POLLIN, 0};
+      if (::poll(&p, 1, 20) > 0) (void)pump();
+    }
+  });
+  return Status::ok();
+}
+
+void EmulatedBusHub::stop() noexcept {
+  if (!running_.exchange(false)) return;
+  if (thread_.joinable()) thread_.join();
+}
+
+EmulatedBusPort::EmulatedBusPort(const Clock& clock, std::string hub_path, std::string port_path,
+                                 const EmulatedBusOptions& options)
+    : RingCanBus(clock, options), hub_path_(std::move(hub_path)), port_path_(std::move(port_path)),
+      fd_frames_(options.fd) {}
+
+EmulatedBusPort::~EmulatedBusPort() {
+  if (fd_ >= 0) {
+    ::close(fd_);
+    ::unlink(port_path_.c_str());
+  }
+}
+
+Status EmulatedBusPort::open() noexcept {
+  if (fd_ >= 0) return Status::ok();
+  fd_ = openDatagramSocket(port_path_);
+  if (fd_ < 0) return {StatusCode::kIoError, "emulated bus port: cannot bind its socket path"};
+  sockaddr_un hub;
+  socklen_t len = 0;
+  if (!makeAddress(hub_path_, hub, len) || ::connect(fd_, reinterpret_cast<const sockaddr*>(&hub), len) != 0 ||
+      ::send(fd_, nullptr, 0, MSG_DONTWAIT | MSG_NOSIGNAL) != 0) {
+    ::close(fd_);
+    ::unlink(port_path_.c_str());
+    fd_ = -1;
+    return {StatusCode::kUnavailable, "emulated bus port: no hub at the configured path"};
+  }
+  return Status::ok();
+}
+
+RingCanBus::WriteResult EmulatedBusPort::writeOne(const CanFrame& frame) noexcept {
+  if (fd_ < 0) return WriteResult::kError;
+  CanFrame f = frame;
+  if (fd_frames_ && !f.fd() && f.len > kCanClassicMaxLen) f.flags |= CanFrame::kFd;
+  if (!fd_frames_ && f.fd()) return WriteResult::kError;  // FD not enabled on this port
+  std::uint8_t wire[kWireFdSize];
+  const std::size_t size = toWire(f, wire);
+  for (int attempt = 0; attempt < 2; ++attempt) {
+    const ssize_t n = ::send(fd_, wire, size, MSG_DONTWAIT | MSG_NOSIGNAL);
+    if (n == static_cast<ssize_t>(size)) return WriteResult::kOk;
+    if (errno != EAGAIN && errno != ENOBUFS) return WriteResult::kError;
+    if (lockstep_hub_ == nullptr) return WriteResult::kBusy;
+    (void)lockstep_hub_->pump();  // the hub's queue is full: drain it in this thread, retry once
+  }
+  return WriteResult::kBusy;
+}
+
+void EmulatedBusPort::beforeRead() noexcept {
+  if (lockstep_hub_ != nullptr) (void)lockstep_hub_->pump();
+}
+
+RingCanBus::ReadResult EmulatedBusPort::readOne(CanFrame& out) noexcept {
+  if (fd_ < 0) return ReadResult::kError;
+  alignas(8) std::uint8_t buf[kWireFdSize + 8];
+  const ssize_t n = ::recv(fd_, buf, sizeof buf, MSG_DONTWAIT);
+  if (n < 0) return (errno == EAGAIN || errno == EWOULDBLOCK) ? ReadResult::kNone : ReadResult::kError;
+  CanFrame f;
+  if (!fromWire(buf, static_cast<std::size_t>(n), f) || (f.fd() && !fd_frames_)) {
+    ++stats_.rx_malformed;
+    return ReadResult::kSkipped;
+  }
+  if ((f.flags & CanFrame::kError) != 0) {
+    ++stats_.rx_error_frames;
+    return ReadResult::kSkipped;
+  }
+  if (!passesFilters(f, filters_, filter_count_)) {
+    ++stats_.rx_filtered;
+    return ReadResult::kSkipped;
+  }
+  f.stamp = clock_.now();
+  out = f;
+  return ReadResult::kFrame;
+}
+
+bool EmulatedBusPort::waitReadable(Duration timeout) noexcept {
+  if (fd_ < 0) return false;
+  pollfd p{fd_, POLLIN, 0};
+  const auto ms = std::chrono::duration_cast<std::chrono::milliseconds>(timeout).count();
+  return ::poll(&p, 1, static_cast<int>(std::min<std::int64_t>(ms, 60000))) > 0;
+}
+
+Status EmulatedBusPort::setFilters(const CanFilter* filters, std::size_t count) noexcept {
+  if (count > kMaxFilters) return {StatusCode::kOutOfRange, "too many CAN filters"};
+  for (std::size_t i = 0; i < count; ++i) filters_[i] = filters[i];
+  filter_count_ = count;
+  return Status::ok();
+}
+
+}  // namespace snbv
