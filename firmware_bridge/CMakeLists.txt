@@ -1,5 +1,6 @@
 snbv_module(firmware_bridge
   SOURCES src/config_schema.cpp src/crc.cpp src/can_frame.cpp src/dronecan.cpp src/dronecan_types.cpp
           src/mavlink.cpp src/ned.cpp src/can_bus.cpp src/emulated_bus.cpp src/socketcan.cpp
+          src/dronecan_node.cpp src/autopilot_link.cpp
   PUBLIC_DEPS snbv::common snbv::config snbv::msgs
   PRIVATE_DEPS Threads::Threads)
