@@ -268,20 +268,12 @@ Reassembler::Outcome Reassembler::accept(const CanFrame& frame, Transfer& out) n
   }
 
   if (tail.start) {
-    if (s->active) {
-      if (s->transfer_id == meta.transfer_id) {
-        ++stats_.duplicate;
-        s->last = now;
-        return Outcome::kDropped;
-      }
-      ++stats_.incomplete;
-      s->active = false;
-    }
+    // Replays and stale start frames are refused before they can disturb a transfer in
+    // progress.
     if (s->has_completed) {
       const auto distance = static_cast<std::uint8_t>((meta.transfer_id - s->last_completed) & kTransferIdMask);
       if (distance == 0) {
         ++stats_.duplicate;
-        s->last = now;
         return Outcome::kDropped;
       }
       if (distance > 16) {
@@ -291,6 +283,14 @@ Reassembler::Outcome Reassembler::accept(const CanFrame& frame, Transfer& out) n
         }
         ++stats_.resync;
       }
+    }
+    if (s->active) {
+      if (s->transfer_id == meta.transfer_id) {
+        ++stats_.duplicate;
+        return Outcome::kDropped;
+      }
+      ++stats_.incomplete;
+      s->active = false;
     }
     s->out_of_order_streak = 0;
     s->last = now;

@@ -1,3 +1,7 @@
 snbv_test(firmware_bridge_test
   SOURCES dronecan_test.cpp mavlink_test.cpp transport_test.cpp link_test.cpp
   DEPS snbv::firmware_bridge)
+
+snbv_test(sim_autopilot_test
+  SOURCES autopilot_sil_test.cpp
+  DEPS snbv::sim_autopilot snbv::firmware_bridge)

@@ -83,6 +83,9 @@ class AutopilotLink {
   /// The goal to stream from now on. kUnavailable (counted) while the link is down or
   /// holding; kInvalidArgument for non-finite values.
   [[nodiscard]] Status setSetpoint(const Setpoint& sp) noexcept;
+  /// Stops the setpoint stream (heartbeats go on). The autopilot then applies its own
+  /// timeouts: velocity targets expire (GUID_TIMEOUT), or its setpoint-loss failsafe.
+  void clearSetpoint() noexcept { has_goal_ = false; }
   /// The planner has replanned from the current state: accept goals again after a recovery.
   void resumeAfterRecovery() noexcept;
   [[nodiscard]] bool goalsAllowed() const noexcept { return state_ == LinkState::kUp; }

@@ -1,0 +1,380 @@
+#include "snbv/sim_autopilot/emulated_autopilot.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+
+#include "snbv/firmware_bridge/ned.hpp"
+
+namespace snbv::sim {
+namespace {
+
+constexpr std::uint8_t kMavTypeQuadrotor = 2;
+constexpr std::uint8_t kMavAutopilotArdupilot = 3;
+constexpr float kForceDisarmMagic = 21196.0f;
+
+Duration periodOf(double hz) noexcept { return fromSeconds(1.0 / std::max(hz, 1e-3)); }
+
+void advance(TimePoint& next, TimePoint now, Duration period) noexcept {
+  next += period;
+  if (next <= now) next = now + period;
+}
+
+double yawOf(const Eigen::Quaterniond& q) noexcept {
+  const Eigen::Matrix3d R = q.toRotationMatrix();
+  return std::atan2(R(1, 0), R(0, 0));
+}
+
+bool finiteTarget(const mavlink::SetPositionTargetLocalNed& m) noexcept {
+  const float v[] = {m.x, m.y, m.z, m.vx, m.vy, m.vz, m.yaw, m.yaw_rate};
+  for (std::size_t i = 0; i < 8; ++i) {
+    const bool ignored = (i < 3 && (m.type_mask & (mavlink::kIgnorePx << i)) != 0) ||
+                         (i >= 3 && i < 6 && (m.type_mask & (mavlink::kIgnoreVx << (i - 3))) != 0) ||
+                         (i == 6 && (m.type_mask & mavlink::kIgnoreYaw) != 0) ||
+                         (i == 7 && (m.type_mask & mavlink::kIgnoreYawRate) != 0);
+    if (!ignored && !std::isfinite(v[i])) return false;
+  }
+  return true;
+}
+
+}  // namespace
+
+EmulatedAutopilot::EmulatedAutopilot(const AutopilotConfig& config, CanBus& bus, const Clock& clock,
+                                     VehiclePort& vehicle) noexcept
+    : config_(config),
+      clock_(clock),
+      vehicle_(vehicle),
+      node_(bus, static_cast<std::uint8_t>(config.node_id)),
+      tx_(static_cast<std::uint8_t>(config.sysid), static_cast<std::uint8_t>(config.compid)) {
+  dronecan::GetNodeInfoResponse info;
+  info.software.major = 4;
+  info.software.minor = 5;
+  constexpr char kName[] = "org.snbv.sim.autopilot";
+  info.name_len = sizeof kName - 1;
+  std::copy(kName, kName + info.name_len, info.name.begin());
+  node_.setNodeInfo(info);
+}
+
+std::uint32_t EmulatedAutopilot::bootMs(TimePoint now) const noexcept {
+  return static_cast<std::uint32_t>(std::chrono::duration_cast<std::chrono::milliseconds>(now - start_).count());
+}
+
+template <typename M>
+void EmulatedAutopilot::send(const M& m) noexcept {
+  std::uint8_t buf[mavlink::kMaxFrame];
+  const std::size_t n = tx_.write(m, buf, sizeof buf);
+  (void)node_.sendTunnel(static_cast<std::uint8_t>(config_.companion_node_id),
+                         static_cast<std::int8_t>(config_.serial_id), buf, n);
+}
+
+void EmulatedAutopilot::text(std::uint8_t severity, const char* message) noexcept {
+  mavlink::StatusText st;
+  st.severity = severity;
+  // NUL-padded, not necessarily NUL-terminated (MAVLink STATUSTEXT).
+  const std::size_t n = std::min(std::strlen(message), st.text.size());
+  std::memcpy(st.text.data(), message, n);
+  send(st);
+}
+
+void EmulatedAutopilot::ack(const mavlink::CommandLong& c, std::uint8_t result) noexcept {
+  mavlink::CommandAck a;
+  a.command = c.command;
+  a.result = result;
+  a.target_system = static_cast<std::uint8_t>(config_.companion_sysid);
+  a.target_component = static_cast<std::uint8_t>(config_.companion_compid);
+  if (result != mavlink::kResultAccepted) ++stats_.commands_denied;
+  send(a);
+}
+
+Setpoint EmulatedAutopilot::holdHere(const VehicleState& s) const noexcept {
+  Setpoint sp;
+  sp.stamp = clock_.now();
+  sp.p_W = s.p_W_B;
+  sp.yaw_rad = yawOf(s.q_W_B);
+  return sp;
+}
+
+bool EmulatedAutopilot::onGround(const VehicleState& s) const noexcept {
+  return s.p_W_B.z() <= config_.ground_z_m + config_.landed_tolerance_m && std::abs(s.v_W.z()) < 0.2;
+}
+
+void EmulatedAutopilot::setMode(CopterMode m, TimePoint now) noexcept {
+  if (m == mode_) return;
+  mode_ = m;
+  const VehicleState s = vehicle_.state();
+  if (m == CopterMode::kBrake) hold_ = holdHere(s);
+  if (m == CopterMode::kGuided) {
+    failsafe_ = Failsafe::kNone;  // the companion took control back
+    has_target_ = false;
+    hold_ = holdHere(s);
+    streaming_ = false;
+    last_companion_hb_ = std::max(last_companion_hb_, now - fromSeconds(config_.companion_timeout_s) / 2);
+  }
+  if (m == CopterMode::kLand) {
+    hold_ = holdHere(s);
+  }
+}
+
+void EmulatedAutopilot::spinOnce() noexcept {
+  const TimePoint now = clock_.now();
+  if (!started_) {
+    started_ = true;
+    start_ = now;
+    next_telemetry_ = next_status_ = next_reject_text_ = now;
+  }
+  dronecan::Transfer t;
+  while (node_.poll(t)) {
+    if (t.meta.source != config_.companion_node_id) continue;
+    if (t.meta.kind == dronecan::TransferKind::kResponse && t.meta.type_id == dronecan::GetNodeInfoResponse::kTypeId) {
+      dronecan::GetNodeInfoResponse info;
+      companion_identified_ = decode(t.payload, t.size, info);
+      continue;
+    }
+    if (t.meta.kind != dronecan::TransferKind::kMessage) continue;
+    if (t.meta.type_id == dronecan::NodeStatus::kTypeId) {
+      companion_seen_ = true;
+      if (!node_info_requested_) node_info_requested_ = node_.requestNodeInfo(t.meta.source).isOk();
+      continue;
+    }
+    dronecan::Targetted tunnel;
+    if (!node_.tunnelFor(t, tunnel)) continue;
+    parser_.push(tunnel.buffer.data(), tunnel.buffer_len);
+    mavlink::Frame f;
+    while (parser_.poll(f)) handleMavlink(f, now);
+  }
+  control(now);
+  report(now);
+}
+
+void EmulatedAutopilot::handleMavlink(const mavlink::Frame& f, TimePoint now) noexcept {
+  if (f.header.sysid != config_.companion_sysid || f.header.compid != config_.companion_compid) {
+    ++stats_.mavlink_foreign;
+    return;
+  }
+  // Any valid message from the companion proves it alive (its heartbeat, setpoints, commands).
+  companion_hb_seen_ = true;
+  last_companion_hb_ = now;
+  switch (f.header.msgid) {
+    case mavlink::Heartbeat::kId:
+      ++stats_.companion_heartbeats;
+      break;
+    case mavlink::CommandLong::kId: {
+      mavlink::CommandLong c;
+      (void)unpack(f, c);
+      if (c.target_system == config_.sysid && (c.target_component == config_.compid || c.target_component == 0)) {
+        handleCommand(c, now);
+      }
+      break;
+    }
+    case mavlink::SetPositionTargetLocalNed::kId: {
+      mavlink::SetPositionTargetLocalNed m;
+      (void)unpack(f, m);
+      handleSetpoint(m, now);
+      break;
+    }
+    default: break;
+  }
+}
+
+void EmulatedAutopilot::handleCommand(const mavlink::CommandLong& c, TimePoint now) noexcept {
+  ++stats_.commands;
+  const VehicleState s = vehicle_.state();
+  switch (c.command) {
+    case mavlink::kCmdDoSetMode: {
+      const auto m = static_cast<std::uint32_t>(c.param[1]);
+      if (m != 0 && m != 4 && m != 9 && m != 17) {
+        ack(c, mavlink::kResultUnsupported);
+        return;
+      }
+      setMode(static_cast<CopterMode>(m), now);
+      ack(c, mavlink::kResultAccepted);
+      return;
+    }
+    case mavlink::kCmdComponentArmDisarm:
+      if (c.param[0] >= 0.5f) {
+        if (armed_) {
+          ack(c, mavlink::kResultAccepted);
+        } else if (mode_ != CopterMode::kGuided || !vehicle_.setArmed(true)) {
+          ack(c, mavlink::kResultDenied);
+        } else {
+          armed_ = true;
+          armed_at_ = now;
+          failsafe_ = Failsafe::kNone;
+          streaming_ = false;
+          has_target_ = false;
+          hold_ = holdHere(s);
+          text(mavlink::kSevInfo, "Arming motors");
+          ack(c, mavlink::kResultAccepted);
+        }
+      } else {
+        if (!armed_) {
+          ack(c, mavlink::kResultAccepted);
+        } else if (!onGround(s) && c.param[1] != kForceDisarmMagic) {
+          ack(c, mavlink::kResultDenied);
+        } else {
+          armed_ = !vehicle_.setArmed(false);
+          ack(c, armed_ ? mavlink::kResultFailed : mavlink::kResultAccepted);
+        }
+      }
+      return;
+    case mavlink::kCmdNavTakeoff: {
+      if (!armed_ || mode_ != CopterMode::kGuided || !onGround(s) || !std::isfinite(c.param[6]) || c.param[6] <= 0) {
+        ack(c, mavlink::kResultTemporarilyRejected);
+        return;
+      }
+      target_ = Target{};
+      target_.sp = holdHere(s);
+      target_.sp.p_W.z() = config_.ground_z_m + static_cast<double>(c.param[6]);
+      target_.use_position = true;
+      target_.use_yaw = true;
+      has_target_ = true;
+      ack(c, mavlink::kResultAccepted);
+      return;
+    }
+    case mavlink::kCmdNavLand:
+      setMode(CopterMode::kLand, now);
+      ack(c, mavlink::kResultAccepted);
+      return;
+    default:
+      ack(c, mavlink::kResultUnsupported);
+      return;
+  }
+}
+
+void EmulatedAutopilot::handleSetpoint(const mavlink::SetPositionTargetLocalNed& m, TimePoint now) noexcept {
+  if (m.target_system != config_.sysid || (m.target_component != config_.compid && m.target_component != 0) ||
+      m.coordinate_frame != mavlink::kFrameLocalNed || !finiteTarget(m)) {
+    ++stats_.setpoints_invalid;
+    return;
+  }
+  if (!armed_) {
+    ++stats_.setpoints_rejected_disarmed;
+    if (now >= next_reject_text_) {
+      text(mavlink::kSevWarning, "Setpoint rejected: disarmed");
+      next_reject_text_ = now + std::chrono::seconds(1);
+    }
+    return;
+  }
+  if (mode_ != CopterMode::kGuided) {
+    ++stats_.setpoints_rejected_mode;
+    return;
+  }
+  const VehicleState s = vehicle_.state();
+  Target t;
+  t.sp = ned::fromMavlink(m);
+  t.sp.stamp = now;
+  t.use_position = (m.type_mask & mavlink::kIgnorePosition) == 0;
+  t.use_velocity = (m.type_mask & mavlink::kIgnoreVelocity) == 0;
+  t.use_yaw = (m.type_mask & mavlink::kIgnoreYaw) == 0;
+  if (!t.use_position) t.sp.p_W = s.p_W_B;  // velocity control: track from where we are
+  if (!t.use_yaw) t.sp.yaw_rad = yawOf(s.q_W_B);
+  target_ = t;
+  has_target_ = true;
+  streaming_ = true;
+  last_setpoint_ = now;
+  ++stats_.setpoints_accepted;
+}
+
+void EmulatedAutopilot::enterFailsafe(TimePoint now) noexcept {
+  ++stats_.failsafes;
+  setMode(CopterMode::kBrake, now);
+  failsafe_ = Failsafe::kHold;
+  failsafe_since_ = now;
+  text(mavlink::kSevCritical, "Failsafe: companion lost, holding");
+}
+
+void EmulatedAutopilot::control(TimePoint now) noexcept {
+  if (!armed_) return;
+  const VehicleState s = vehicle_.state();
+  const Duration companion_timeout = fromSeconds(config_.companion_timeout_s);
+  if (mode_ == CopterMode::kGuided && failsafe_ == Failsafe::kNone) {
+    const TimePoint hb_ref = companion_hb_seen_ ? std::max(last_companion_hb_, armed_at_) : armed_at_;
+    const bool hb_lost = now - hb_ref >= companion_timeout;
+    const bool sp_lost = config_.setpoint_failsafe && streaming_ && now - last_setpoint_ >= companion_timeout;
+    if (hb_lost || sp_lost) enterFailsafe(now);
+  }
+  if (failsafe_ == Failsafe::kHold && now - failsafe_since_ >= fromSeconds(config_.failsafe_hold_s)) {
+    setMode(CopterMode::kLand, now);
+    failsafe_ = Failsafe::kLand;
+    text(mavlink::kSevCritical, "Failsafe: landing");
+  }
+
+  Setpoint cmd = hold_;
+  switch (mode_) {
+    case CopterMode::kGuided:
+      if (has_target_) {
+        if (streaming_ && !target_.timed_out && target_.use_velocity &&
+            now - last_setpoint_ >= fromSeconds(config_.guided_timeout_s)) {
+          // GUID_TIMEOUT: an old velocity target no longer drives the vehicle.
+          target_.timed_out = true;
+          target_.sp.v_W.setZero();
+          target_.sp.yaw_rate_radps = 0.0;
+          if (!target_.use_position) target_.sp.p_W = s.p_W_B;
+          ++stats_.velocity_timeouts;
+        }
+        cmd = target_.sp;
+        if (target_.use_velocity && !target_.use_position && !target_.timed_out) cmd.p_W = s.p_W_B;
+      }
+      break;
+    case CopterMode::kLand:
+      cmd = hold_;
+      cmd.p_W.z() = config_.ground_z_m;
+      cmd.v_W = Eigen::Vector3d(0, 0, -config_.land_speed_mps);
+      if (onGround(s)) {
+        armed_ = !vehicle_.setArmed(false);
+        if (!armed_) text(mavlink::kSevInfo, "Landed: disarmed");
+        return;
+      }
+      break;
+    case CopterMode::kBrake:
+    case CopterMode::kStabilize:
+    default:
+      cmd = hold_;
+      break;
+  }
+  cmd.stamp = now;
+  vehicle_.command(cmd);
+  ++stats_.vehicle_commands;
+}
+
+void EmulatedAutopilot::report(TimePoint now) noexcept {
+  const VehicleState s = vehicle_.state();
+  if (now >= next_telemetry_) {
+    auto pos = ned::localPositionFromState(s);
+    pos.time_boot_ms = bootMs(now);
+    auto att = ned::attitudeFromState(s);
+    att.time_boot_ms = pos.time_boot_ms;
+    send(att);
+    send(pos);
+    ++stats_.telemetry_sent;
+    advance(next_telemetry_, now, periodOf(config_.telemetry_rate_hz));
+  }
+  if (now >= next_status_) {
+    mavlink::Heartbeat hb;
+    hb.type = kMavTypeQuadrotor;
+    hb.autopilot = kMavAutopilotArdupilot;
+    hb.custom_mode = static_cast<std::uint32_t>(mode_);
+    hb.base_mode = static_cast<std::uint8_t>(mavlink::kModeFlagCustomModeEnabled |
+                                             (mode_ == CopterMode::kGuided ? mavlink::kModeFlagGuidedEnabled : 0) |
+                                             (armed_ ? mavlink::kModeFlagSafetyArmed : 0));
+    hb.system_status = failsafe_ != Failsafe::kNone ? mavlink::kStateCritical
+                       : armed_                     ? mavlink::kStateActive
+                                                    : mavlink::kStateStandby;
+    send(hb);
+    mavlink::SysStatus ss;
+    ss.voltage_battery_mv = 16000;
+    ss.battery_remaining = 100;
+    ss.drop_rate_comm = static_cast<std::uint16_t>(std::min<std::uint64_t>(parser_.stats().bad_crc, 10000));
+    send(ss);
+    dronecan::NodeStatus ns;
+    ns.uptime_sec = static_cast<std::uint32_t>(std::chrono::duration_cast<std::chrono::seconds>(now - start_).count());
+    ns.health = failsafe_ != Failsafe::kNone ? dronecan::NodeStatus::kWarning : dronecan::NodeStatus::kOk;
+    (void)node_.sendNodeStatus(ns);
+    dronecan::ArmingStatus as;
+    as.status = armed_ ? dronecan::ArmingStatus::kFullyArmed : dronecan::ArmingStatus::kDisarmed;
+    (void)node_.sendArmingStatus(as);
+    advance(next_status_, now, periodOf(config_.status_rate_hz));
+  }
+}
+
+}  // namespace snbv::sim
