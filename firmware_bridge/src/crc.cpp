@@ -6,8 +6,9 @@ std::uint16_t crc16CcittFalse(const std::uint8_t* data, std::size_t size, std::u
   for (std::size_t i = 0; i < size; ++i) {
     crc = static_cast<std::uint16_t>(crc ^ (static_cast<std::uint16_t>(data[i]) << 8));
     for (int bit = 0; bit < 8; ++bit) {
-      crc = (crc & 0x8000u) != 0 ? static_cast<std::uint16_t>((crc << 1) ^ 0x1021u)
-                                 : static_cast<std::uint16_t>(crc << 1);
+      const unsigned wide = crc;
+      crc = (wide & 0x8000u) != 0 ? static_cast<std::uint16_t>((wide << 1) ^ 0x1021u)
+                                  : static_cast<std::uint16_t>(wide << 1);
     }
   }
   return crc;

@@ -238,11 +238,11 @@ Reassembler::Outcome Reassembler::accept(const CanFrame& frame, Transfer& out) n
     ++stats_.unknown_type;
     return Outcome::kDropped;
   }
-  if (service && meta.destination != local_node_) {
+  if (service && local_node_ != 0 && meta.destination != local_node_) {
     ++stats_.not_for_us;
     return Outcome::kDropped;
   }
-  if (meta.source == local_node_) {
+  if (local_node_ != 0 && meta.source == local_node_) {
     ++stats_.own_source;
     return Outcome::kDropped;
   }

@@ -183,7 +183,8 @@ class Reassembler {
 
   enum class Outcome : std::uint8_t { kComplete, kPending, kDropped };
 
-  /// `local_node`: our node id (service transfers to others are dropped); `types`: the
+  /// `local_node`: our node id (service transfers to others are dropped); 0 makes a
+  /// passive monitor that accepts every destination (snbv_candump). `types`: the
   /// accepted data types (at most kMaxTypes are kept).
   Reassembler(std::uint8_t local_node, const TypeEntry* types, std::size_t type_count,
               Duration timeout = std::chrono::seconds(2)) noexcept;

@@ -1,0 +1,45 @@
+// snbv_candump: decode a can-utils `candump -L` log (stdin) into one JSON object per
+// DroneCAN transfer and per MAVLink message inside tunnels (stdout). Bad lines are
+// reported on stderr with their line number and counted; they never stop the tool.
+//   candump -L can0 | snbv_candump
+//   snbv_candump < flight.log > flight.jsonl
+#include <cstdio>
+#include <cstring>
+#include <iostream>
+#include <string>
+
+#include "snbv/firmware_bridge/candump.hpp"
+
+int main(int argc, char** argv) {
+  bool quiet = false;
+  for (int i = 1; i < argc; ++i) {
+    if (std::strcmp(argv[i], "--quiet") == 0) {
+      quiet = true;
+    } else if (std::strcmp(argv[i], "--help") == 0 || std::strcmp(argv[i], "-h") == 0) {
+      std::printf("usage: snbv_candump [--quiet] < candump-L.log\n"
+                  "Decodes DroneCAN transfers and tunnelled MAVLink 2 to JSON lines on stdout;\n"
+                  "bad lines go to stderr (--quiet: only the final summary).\n");
+      return 0;
+    } else {
+      std::fprintf(stderr, "snbv_candump: unknown argument '%s' (try --help)\n", argv[i]);
+      return 2;
+    }
+  }
+  snbv::CandumpDecoder decoder;
+  std::string line;
+  std::string out;
+  std::string error;
+  std::uint64_t number = 0;
+  while (std::getline(std::cin, line)) {
+    ++number;
+    out.clear();
+    if (!decoder.feed(line, out, error) && !quiet) {
+      std::fprintf(stderr, "line %llu: %s: %s\n", static_cast<unsigned long long>(number), error.c_str(),
+                   line.substr(0, 120).c_str());
+    }
+    std::fwrite(out.data(), 1, out.size(), stdout);
+  }
+  std::fflush(stdout);
+  std::fprintf(stderr, "snbv_candump: %s\n", decoder.summary().c_str());
+  return 0;
+}

@@ -1,0 +1,62 @@
+#pragma once
+/// Decoder behind `snbv_candump`: reads can-utils `candump -L` lines
+///   (1700000000.123456) can0 1401552A#D20400000000EFBEC3
+///   (1700000000.223456) can0 123##1<hex data>        (CAN FD, flags nibble)
+/// reassembles DroneCAN transfers (a passive monitor: every source and destination) and
+/// writes each decoded transfer — and each MAVLink message carried in tunnel transfers —
+/// as one JSON object per line. A bad line gives an error message (counted) and never
+/// stops the decoder. A debugging tool: it allocates (std::string), it is not a hot path.
+
+#include <array>
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <string_view>
+
+#include "snbv/firmware_bridge/can_frame.hpp"
+#include "snbv/firmware_bridge/dronecan.hpp"
+#include "snbv/firmware_bridge/mavlink.hpp"
+
+namespace snbv {
+
+struct CandumpStats {
+  std::uint64_t lines = 0;
+  std::uint64_t bad_lines = 0;
+  std::uint64_t frames = 0;
+  std::uint64_t transfers = 0;
+  std::uint64_t mavlink = 0;
+  std::uint64_t unknown_types = 0;   ///< start frames of DroneCAN types we cannot decode
+  std::uint64_t frames_dropped = 0;  ///< by the reassembler (see dronecan::RxStats)
+};
+
+/// Parses one candump -L line into a frame and its time stamp text; false with `error`
+/// set for a malformed line.
+[[nodiscard]] bool parseCandumpLine(std::string_view line, CanFrame& frame, std::string& stamp_text,
+                                    std::string& iface, std::string& error);
+
+class CandumpDecoder {
+ public:
+  CandumpDecoder();
+  /// Decodes one line; appends zero or more JSON lines (each ending in '\n') to `out`.
+  /// Returns false (and sets `error`) for a bad line; empty lines are ignored.
+  bool feed(std::string_view line, std::string& out, std::string& error);
+  [[nodiscard]] const CandumpStats& stats() const noexcept { return stats_; }
+  [[nodiscard]] const dronecan::RxStats& rxStats() const noexcept { return rx_.stats(); }
+  /// One JSON object summing up the counters.
+  [[nodiscard]] std::string summary() const;
+
+ private:
+  struct Stream {
+    bool used = false;
+    std::uint8_t from = 0;
+    std::uint8_t to = 0;
+    mavlink::Parser parser;
+  };
+  mavlink::Parser& streamFor(std::uint8_t from, std::uint8_t to);
+
+  dronecan::Reassembler rx_;
+  std::unique_ptr<std::array<Stream, 32>> streams_;
+  CandumpStats stats_{};
+};
+
+}  // namespace snbv

@@ -1,0 +1,183 @@
+// snbv_candump: the executable on a small log file, the decoder on generated traffic,
+// and random/mutated lines (never fatal, never out of bounds).
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <fstream>
+#include <random>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "snbv/firmware_bridge/candump.hpp"
+#include "snbv/firmware_bridge/dronecan_types.hpp"
+#include "snbv/firmware_bridge/mavlink.hpp"
+#include "temp_dir.hpp"
+
+namespace snbv {
+namespace {
+
+std::vector<std::string> lines(const std::string& text) {
+  std::vector<std::string> out;
+  std::istringstream in(text);
+  std::string l;
+  while (std::getline(in, l)) out.push_back(l);
+  return out;
+}
+
+std::string readFile(const std::string& path) {
+  std::ifstream in(path);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+// Structural JSON check for our one-line objects: balanced braces outside strings,
+// properly closed strings, no NaN/inf tokens.
+bool looksLikeJsonObject(const std::string& l) {
+  if (l.empty() || l.front() != '{' || l.back() != '}') return false;
+  int depth = 0;
+  bool in_string = false;
+  for (std::size_t i = 0; i < l.size(); ++i) {
+    const char c = l[i];
+    if (in_string) {
+      if (c == '\\') ++i;
+      else if (c == '"') in_string = false;
+      continue;
+    }
+    if (c == '"') in_string = true;
+    else if (c == '{') ++depth;
+    else if (c == '}') --depth;
+    if (depth < 0) return false;
+  }
+  return depth == 0 && !in_string && l.find("nan") == std::string::npos && l.find("inf") == std::string::npos;
+}
+
+TEST(Candump, ExecutableDecodesTheSampleLogAndReportsBadLines) {
+  testing::TempDir dir;
+  const std::string err = dir.file("stderr.txt");
+  const std::string cmd = std::string(SNBV_CANDUMP_EXE) + " < " + SNBV_SOURCE_DIR +
+                          "/tests/firmware_bridge/data/candump_sample.log 2> " + err;
+  FILE* p = ::popen(cmd.c_str(), "r");
+  ASSERT_NE(p, nullptr);
+  std::string out;
+  char buf[4096];
+  std::size_t n = 0;
+  while ((n = std::fread(buf, 1, sizeof buf, p)) > 0) out.append(buf, n);
+  const int rc = ::pclose(p);
+  EXPECT_EQ(rc, 0);  // bad lines are never fatal
+  const auto got = lines(out);
+  for (const auto& l : got) EXPECT_TRUE(looksLikeJsonObject(l)) << l;
+  ASSERT_EQ(got.size(), 4u) << out;  // NodeStatus, Targetted, GetNodeInfo request, unknown type
+  EXPECT_NE(got[0].find("\"type\":\"uavcan.protocol.NodeStatus\""), std::string::npos);
+  EXPECT_NE(got[0].find("\"source\":42"), std::string::npos);
+  EXPECT_NE(got[0].find("\"uptime_sec\":1234"), std::string::npos);
+  EXPECT_NE(got[0].find("\"vendor_specific_status_code\":48879"), std::string::npos);
+  EXPECT_NE(got[0].find("\"t\":1700000000.100000"), std::string::npos);
+  // The Targetted vector of CAN.md, reassembled despite a bad line and a stray frame.
+  EXPECT_NE(got[1].find("\"type\":\"uavcan.tunnel.Targetted\""), std::string::npos);
+  EXPECT_NE(got[1].find("\"target_node\":10"), std::string::npos);
+  EXPECT_NE(got[1].find("\"serial_id\":-1"), std::string::npos);
+  EXPECT_NE(got[1].find("\"buffer_len\":12"), std::string::npos);
+  EXPECT_NE(got[1].find("\"transfer_id\":7"), std::string::npos);
+  EXPECT_NE(got[2].find("\"kind\":\"request\""), std::string::npos);
+  EXPECT_NE(got[2].find("\"destination\":42"), std::string::npos);
+  EXPECT_NE(got[3].find("\"type\":null"), std::string::npos);  // ESC command: unknown to us
+  EXPECT_NE(got[3].find("\"type_id\":1030"), std::string::npos);
+  const std::string e = readFile(err);
+  EXPECT_NE(e.find("line 3:"), std::string::npos) << e;
+  EXPECT_NE(e.find("line 4:"), std::string::npos) << e;
+  EXPECT_NE(e.find("line 9:"), std::string::npos) << e;
+  EXPECT_NE(e.find("line 10:"), std::string::npos) << e;
+  EXPECT_NE(e.find("line 12:"), std::string::npos) << e;
+  EXPECT_NE(e.find("\"bad_lines\":5"), std::string::npos) << e;  // the error frame (line 13) is no transfer
+}
+
+std::string toCandump(const CanFrame& f, double t) {
+  char head[64];
+  std::snprintf(head, sizeof head, "(%.6f) can0 %08X#", t, f.id);
+  std::string s = head;
+  for (std::size_t i = 0; i < f.len; ++i) {
+    char b[3];
+    std::snprintf(b, sizeof b, "%02X", f.data[i]);
+    s += b;
+  }
+  return s;
+}
+
+TEST(Candump, MavlinkInsideTunnelsIsDecoded) {
+  // A SET_POSITION_TARGET_LOCAL_NED from node 42 to node 10, split in two tunnel transfers
+  // (the parser reassembles the stream across them).
+  mavlink::Sender tx(1, 191);
+  mavlink::SetPositionTargetLocalNed sp;
+  sp.x = 12.5f;
+  sp.z = -3.0f;
+  sp.target_system = 1;
+  sp.target_component = 1;
+  std::uint8_t bytes[mavlink::kMaxFrame];
+  const std::size_t n = tx.write(sp, bytes, sizeof bytes);
+  std::vector<std::string> log;
+  std::size_t pos = 0;
+  std::uint8_t tid = 0;
+  double t = 1.0;
+  for (std::size_t chunk : {std::size_t{20}, n - 20}) {
+    dronecan::Targetted tg;
+    tg.target_node = 10;
+    tg.buffer_len = static_cast<std::uint8_t>(chunk);
+    std::copy(bytes + pos, bytes + pos + chunk, tg.buffer.begin());
+    pos += chunk;
+    std::uint8_t payload[dronecan::Targetted::kMaxSize];
+    const std::size_t pn = encode(tg, payload, sizeof payload);
+    CanFrame frames[32];
+    const std::size_t k = dronecan::encodeTransfer({dronecan::TransferKind::kMessage, 24, 3001, 42, 0, tid++, 0},
+                                                   dronecan::Targetted::kSignature, payload, pn, frames, 32);
+    for (std::size_t i = 0; i < k; ++i) log.push_back(toCandump(frames[i], t += 0.0001));
+  }
+  CandumpDecoder d;
+  std::string out;
+  std::string error;
+  for (const auto& l : log) ASSERT_TRUE(d.feed(l, out, error)) << error;
+  const auto got = lines(out);
+  ASSERT_EQ(got.size(), 3u) << out;  // two transfers, one MAVLink message
+  for (const auto& l : got) EXPECT_TRUE(looksLikeJsonObject(l)) << l;
+  EXPECT_NE(got[2].find("\"mavlink\":\"SET_POSITION_TARGET_LOCAL_NED\""), std::string::npos) << got[2];
+  EXPECT_NE(got[2].find("\"x\":12.5"), std::string::npos);
+  EXPECT_NE(got[2].find("\"z\":-3"), std::string::npos);
+  EXPECT_NE(got[2].find("\"compid\":191"), std::string::npos);
+  EXPECT_NE(got[2].find("\"from_node\":42"), std::string::npos);
+  EXPECT_EQ(d.stats().mavlink, 1u);
+}
+
+TEST(CandumpFuzz, RandomAndMutatedLinesNeverCrash) {
+  std::mt19937 rng(77);
+  const std::string base[] = {"(1700000000.100000) can0 1401552A#D20400000000EFBEC3",
+                              "(1700000000.110000) can0 180BB92A#18080115F0000087",
+                              "(1700000000.110100) can0 180BB92A#0000010203040527",
+                              "(1700000000.110200) can0 180BB92A#060708090A0B47",
+                              "(1.5) vcan0 123##1" + std::string(128, 'A'), "(2.0) can0 7FF#R"};
+  const char alphabet[] = "0123456789ABCDEFabcdef#(). Rrxz-\t";
+  CandumpDecoder d;
+  std::string out;
+  std::string error;
+  std::uint64_t ok = 0;
+  for (int i = 0; i < 20000; ++i) {
+    std::string l = base[rng() % std::size(base)];
+    const int edits = static_cast<int>(rng() % 4);
+    for (int e = 0; e < edits && !l.empty(); ++e) {
+      const std::size_t at = rng() % l.size();
+      switch (rng() % 3) {
+        case 0: l[at] = alphabet[rng() % (sizeof alphabet - 1)]; break;
+        case 1: l.erase(at, 1 + rng() % 5); break;
+        default: l.insert(at, 1, static_cast<char>(rng() % 256)); break;
+      }
+    }
+    out.clear();
+    if (d.feed(l, out, error)) ++ok;
+    for (const auto& j : lines(out)) ASSERT_TRUE(looksLikeJsonObject(j)) << j;
+  }
+  EXPECT_GT(ok, 0u);
+  EXPECT_GT(d.stats().bad_lines, 0u);
+}
+
+}  // namespace
+}  // namespace snbv
