@@ -170,13 +170,13 @@ bool parseCandumpLine(std::string_view line, CanFrame& frame, std::string& stamp
   std::int64_t frac_ns = 0;
   std::size_t i = 0;
   for (; i < num.size() && num[i] != '.'; ++i) {
-    if (num[i] < '0' || num[i] > '9' || i > 12) {
+    if (num[i] < '0' || num[i] > '9' || i >= 10) {  // 10 digits: fits int64 nanoseconds
       error = "bad time stamp";
       return false;
     }
     sec = sec * 10 + (num[i] - '0');
   }
-  if (i == 0 || i == num.size() || i + 1 == num.size()) {
+  if (i == 0 || i == num.size() || i + 1 == num.size() || sec > 9'000'000'000) {
     error = "bad time stamp";
     return false;
   }

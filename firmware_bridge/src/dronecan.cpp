@@ -58,7 +58,7 @@ void BitWriter::put(std::uint64_t value, unsigned bits) noexcept {
     storage[bits / 8] = static_cast<std::uint8_t>(storage[bits / 8] << (8 - bits % 8));
   }
   for (unsigned i = 0; i < bits; ++i) {
-    const bool set = ((storage[i / 8] >> (7 - i % 8)) & 1u) != 0;
+    const bool set = ((static_cast<unsigned>(storage[i / 8]) >> (7 - i % 8)) & 1u) != 0;
     const std::size_t dst = bit_ + i;
     const auto mask = static_cast<std::uint8_t>(1u << (7 - dst % 8));
     if (set) {
@@ -79,7 +79,7 @@ std::uint64_t BitReader::get(unsigned bits) noexcept {
   std::uint8_t storage[8] = {};
   for (unsigned i = 0; i < bits; ++i) {
     const std::size_t src = bit_ + i;
-    if (((data_[src / 8] >> (7 - src % 8)) & 1u) != 0) {
+    if (((static_cast<unsigned>(data_[src / 8]) >> (7 - src % 8)) & 1u) != 0) {
       storage[i / 8] = static_cast<std::uint8_t>(storage[i / 8] | (1u << (7 - i % 8)));
     }
   }

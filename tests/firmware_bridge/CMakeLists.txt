@@ -13,3 +13,34 @@ add_dependencies(candump_test snbv_candump)
 target_compile_definitions(candump_test PRIVATE
   SNBV_CANDUMP_EXE="$<TARGET_FILE:snbv_candump>"
   SNBV_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+# libFuzzer targets for the decoders (built with clang next to the gcc build, only in the
+# plain presets; the asan preset runs the gcc-built random/mutation tests instead). Each
+# runs for a bounded number of inputs as a CTest test.
+find_program(SNBV_CLANGXX NAMES clang++ clang++-14)
+if(SNBV_CLANGXX AND NOT SNBV_SANITIZE)
+  set(fb ${PROJECT_SOURCE_DIR}/firmware_bridge)
+  set(fuzz_common_sources ${fb}/src/crc.cpp ${fb}/src/can_frame.cpp ${fb}/src/dronecan.cpp
+      ${fb}/src/dronecan_types.cpp ${fb}/src/mavlink.cpp)
+  set(fuzz_flags -std=c++20 -O1 -g -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=all
+      -I${fb}/include -I${PROJECT_SOURCE_DIR}/onboard/common/include)
+  foreach(name reassembler mavlink_parser candump)
+    set(extra)
+    if(name STREQUAL "candump")
+      set(extra ${fb}/src/candump.cpp)
+    endif()
+    set(exe ${CMAKE_CURRENT_BINARY_DIR}/fuzz_${name})
+    add_custom_command(OUTPUT ${exe}
+      COMMAND ${SNBV_CLANGXX} ${fuzz_flags} ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/fuzz_${name}.cpp
+              ${fuzz_common_sources} ${extra} -o ${exe}
+      DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/fuzz_${name}.cpp ${fuzz_common_sources} ${extra}
+      COMMENT "libFuzzer target fuzz_${name} (clang)" VERBATIM)
+    add_custom_target(fuzz_${name}_build ALL DEPENDS ${exe})
+    set(corpus ${CMAKE_CURRENT_BINARY_DIR}/fuzz_corpus_${name})
+    file(MAKE_DIRECTORY ${corpus})
+    file(GLOB seeds ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/corpus/*${name}*/*)
+    file(COPY ${seeds} DESTINATION ${corpus})
+    add_test(NAME fuzz.${name} COMMAND ${exe} -runs=50000 -max_total_time=20 -seed=1 -max_len=1024 ${corpus})
+    set_tests_properties(fuzz.${name} PROPERTIES TIMEOUT 120)
+  endforeach()
+endif()

@@ -1,0 +1,32 @@
+// libFuzzer target: an arbitrary byte stream, split in arbitrary chunks, into the MAVLink 2
+// parser, and every frame it accepts into every message decoder.
+#include <cstddef>
+#include <cstdint>
+
+#include "snbv/firmware_bridge/mavlink.hpp"
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+  using namespace snbv::mavlink;
+  Parser p;
+  std::size_t pos = 0;
+  while (pos < size) {
+    const std::size_t chunk = std::min<std::size_t>(1 + data[pos] % 128, size - pos);
+    p.push(data + pos, chunk);
+    pos += chunk;
+    Frame f;
+    while (p.poll(f)) {
+      Heartbeat a;
+      SysStatus b;
+      CommandLong c;
+      CommandAck d;
+      LocalPositionNed e;
+      AttitudeQuaternion g;
+      SetPositionTargetLocalNed h;
+      PositionTargetLocalNed i;
+      StatusText j;
+      (void)(unpack(f, a) || unpack(f, b) || unpack(f, c) || unpack(f, d) || unpack(f, e) || unpack(f, g) ||
+             unpack(f, h) || unpack(f, i) || unpack(f, j));
+    }
+  }
+  return 0;
+}
