@@ -1,6 +1,25 @@
+# The SIL world: scenes, ground-truth voxels, the ray-cast camera, multirotor dynamics,
+# lockstep time and the collision monitor. Embree and OpenCV stay private (src/ only).
+find_package(embree 3 REQUIRED)
+# Debian ships OpenCV's CMake package only with the full libopencv-dev; the component
+# packages we install (core, imgcodecs) have headers and libraries, so find those.
+find_package(OpenCV QUIET COMPONENTS core imgcodecs)
+if(NOT OpenCV_FOUND AND NOT TARGET snbv_opencv_png)
+  find_path(SNBV_OPENCV_INCLUDE opencv2/imgcodecs.hpp PATH_SUFFIXES opencv4 REQUIRED)
+  find_library(SNBV_OPENCV_CORE opencv_core REQUIRED)
+  find_library(SNBV_OPENCV_IMGCODECS opencv_imgcodecs REQUIRED)
+  add_library(snbv_opencv_png INTERFACE)
+  target_include_directories(snbv_opencv_png SYSTEM INTERFACE ${SNBV_OPENCV_INCLUDE})
+  target_link_libraries(snbv_opencv_png INTERFACE ${SNBV_OPENCV_IMGCODECS} ${SNBV_OPENCV_CORE})
+elseif(NOT TARGET snbv_opencv_png)
+  add_library(snbv_opencv_png INTERFACE)
+  target_link_libraries(snbv_opencv_png INTERFACE opencv_core opencv_imgcodecs)
+endif()
+
 snbv_module(sim_hil
-  SOURCES src/mission_schema.cpp
-  PUBLIC_DEPS snbv::common snbv::config snbv::perception)
+  SOURCES src/mission_schema.cpp src/scene_schema.cpp src/scene.cpp
+  PUBLIC_DEPS snbv::common snbv::config snbv::perception snbv::msgs snbv::planning Eigen3::Eigen
+  PRIVATE_DEPS embree snbv_opencv_png)
 snbv_executable(snbv_sil SOURCES app/main.cpp DEPS snbv::sim_hil snbv::service)
 
 # The emulated autopilot (speaks the CAN protocol of firmware_bridge to the SIL vehicle).
