@@ -17,10 +17,11 @@ elseif(NOT TARGET snbv_opencv_png)
 endif()
 
 snbv_module(sim_hil
-  SOURCES src/mission_schema.cpp src/scene_schema.cpp src/scene.cpp
+  SOURCES src/mission_schema.cpp src/scene_schema.cpp src/scene.cpp src/ground_truth.cpp src/camera.cpp
+          src/images.cpp src/png.cpp
   PUBLIC_DEPS snbv::common snbv::config snbv::perception snbv::msgs snbv::planning Eigen3::Eigen
   PRIVATE_DEPS embree snbv_opencv_png)
-snbv_executable(snbv_sil SOURCES app/main.cpp DEPS snbv::sim_hil snbv::service)
+snbv_executable(snbv_sil SOURCES app/main.cpp app/render.cpp DEPS snbv::sim_hil snbv::service)
 
 # The emulated autopilot (speaks the CAN protocol of firmware_bridge to the SIL vehicle).
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/autopilot/CMakeLists.txt)

@@ -1,9 +1,10 @@
 // snbv_sil: software-in-the-loop runs.
 //
-// Today `snbv_sil mission` loads and validates a mission file and the onboard
-// configuration it flies, and prints the run it would make. The simulated world (scenes,
-// camera, dynamics, emulated autopilot) is not built yet, so nothing flies and it says
-// so; a bad file stops it with one message and exit status 2.
+// `snbv_sil mission` loads and validates a mission file, the onboard configuration it
+// flies and the scene it names (config/scenes/<scene>.yaml, next to the missions folder),
+// and prints the run it would make; the onboard stack is not wired into the SIL loop yet,
+// so nothing flies and it says so. A bad file stops it with one message and exit status 2.
+// `snbv_sil render` writes PNG pictures of scenes (overview and camera frames).
 
 #include <cstdio>
 #include <filesystem>
@@ -13,6 +14,8 @@
 #include "snbv/config/loader.hpp"
 #include "snbv/service/config_schema.hpp"
 #include "snbv/sim_hil/mission_schema.hpp"
+#include "snbv/sim_hil/scene.hpp"
+#include "render.hpp"
 
 namespace {
 
@@ -22,6 +25,7 @@ constexpr int kExitUsage = 64;  // EX_USAGE
 void printHelp() {
   std::printf(
       "Usage: snbv_sil mission --mission FILE [--planner snbv|rhnbv|frontier] [--seed N] [--out DIR]\n"
+      "       snbv_sil render [--scene NAME|all] [--scenes DIR] [--out DIR] [--m-per-px M]\n"
       "       snbv_sil describe-mission\n"
       "\n"
       "Software-in-the-loop runs of the snbv onboard stack.\n"
@@ -31,12 +35,19 @@ void printHelp() {
       "    --planner NAME    override the mission's planner\n"
       "    --seed N          override the mission's seed\n"
       "    --out DIR         where results would go\n"
+      "  render              write PNG pictures of scenes: <out>/<scene>_overview.png (top down,\n"
+      "                      start pose white, target ROIs red) and, from the start pose and\n"
+      "                      looking at the first target, _depth.png, _labels.png, _masks.png\n"
+      "    --scene NAME      a scene of --scenes, or 'all' (default)\n"
+      "    --scenes DIR      scene folder (default config/scenes)\n"
+      "    --out DIR         output folder (default renders)\n"
+      "    --m-per-px M      overview scale (default 0.02)\n"
       "  describe-mission    print every mission key with its type, range and default\n"
       "  --help              this text\n"
       "\n"
       "Exit status: 0 success, 2 invalid mission or configuration, 64 bad command line.\n"
-      "This build validates and prints the run; the simulated world is not built yet, so\n"
-      "no mission is flown.\n");
+      "This build validates and prints the run; the onboard stack is not wired into the\n"
+      "SIL loop yet, so no mission is flown.\n");
 }
 
 int usage(const char* what) {
@@ -58,6 +69,7 @@ int main(int argc, char** argv) {
     std::fputs(snbv::config::describeMarkdown(snbv::sim::missionSchema(), &defaults).c_str(), stdout);
     return 0;
   }
+  if (command == "render") return renderCommand(argc, argv);
   if (command != "mission") return usage("unknown command");
 
   std::string mission_path;
@@ -111,11 +123,28 @@ int main(int argc, char** argv) {
     return kExitBadConfig;
   }
 
+  const std::filesystem::path scene_path =
+      std::filesystem::path(mission_path).parent_path() / ".." / "scenes" / (m.scene + ".yaml");
+  auto scene = snbv::sim::loadScene(scene_path.lexically_normal().string());
+  if (!scene) {
+    std::fprintf(stderr, "snbv_sil: invalid scene: %s\n", scene.error().c_str());
+    return kExitBadConfig;
+  }
   std::string targets;
   for (const auto& t : m.targets) targets += (targets.empty() ? "" : " -> ") + t;
+  std::string scene_targets;
+  for (const auto c : scene.value().target_classes) {
+    scene_targets += (scene_targets.empty() ? "" : " -> ") + std::string(snbv::className(c));
+  }
+  if (scene_targets != targets) {
+    std::fprintf(stderr, "snbv_sil: invalid mission: targets '%s' differ from the scene's targets '%s' (%s)\n",
+                 targets.c_str(), scene_targets.c_str(), scene_path.lexically_normal().c_str());
+    return kExitBadConfig;
+  }
   std::printf("snbv_sil: mission '%s' valid (%s)\n\n", m.name.c_str(), mission_path.c_str());
   std::printf("would run:\n");
-  std::printf("  scene     %s\n", m.scene.c_str());
+  std::printf("  scene     %s (%s: %zu objects, %zu triangles)\n", m.scene.c_str(),
+              scene_path.lexically_normal().c_str(), scene.value().objects.size(), scene.value().triangles.size());
   std::printf("  targets   %s\n", targets.c_str());
   std::printf("  planner   %s\n", snbv::sim::toString(m.planner));
   std::printf("  duration  %.0f s simulated, seed %lld, compute time x%.2f\n", m.duration_s,
@@ -124,6 +153,6 @@ int main(int argc, char** argv) {
               onboard.value().mapping.voxel_size_m,
               static_cast<long long>(onboard.value().planning.rrt.max_nodes));
   std::printf("  results   %s/\n", out_dir.c_str());
-  std::printf("\nnot run: the simulated world (scenes, camera, dynamics, autopilot) is not built yet.\n");
+  std::printf("\nnot run: the onboard stack is not wired into the SIL loop yet.\n");
   return 0;
 }

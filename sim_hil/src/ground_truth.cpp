@@ -1,0 +1,152 @@
+#include "snbv/sim_hil/ground_truth.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace snbv::sim {
+
+bool triangleBoxOverlap(const Eigen::Vector3d& centre, const Eigen::Vector3d& half, const Eigen::Vector3d& a,
+                        const Eigen::Vector3d& b, const Eigen::Vector3d& c) noexcept {
+  const Eigen::Vector3d v0 = a - centre, v1 = b - centre, v2 = c - centre;
+  const Eigen::Vector3d e[3] = {v1 - v0, v2 - v1, v0 - v2};
+  // 9 axes: box edges × triangle edges.
+  for (int i = 0; i < 3; ++i) {
+    for (int k = 0; k < 3; ++k) {
+      const Eigen::Vector3d axis = Eigen::Vector3d::Unit(i).cross(e[k]);
+      const double p0 = axis.dot(v0), p1 = axis.dot(v1), p2 = axis.dot(v2);
+      const double r = half.dot(axis.cwiseAbs());
+      if (std::min({p0, p1, p2}) > r || std::max({p0, p1, p2}) < -r) return false;
+    }
+  }
+  // 3 axes: the box's faces.
+  for (int i = 0; i < 3; ++i) {
+    if (std::min({v0[i], v1[i], v2[i]}) > half[i] || std::max({v0[i], v1[i], v2[i]}) < -half[i]) return false;
+  }
+  // The triangle's plane.
+  const Eigen::Vector3d n = e[0].cross(e[1]);
+  const double d = n.dot(v0);
+  const double r = half.dot(n.cwiseAbs());
+  return std::abs(d) <= r;
+}
+
+bool GroundTruthVoxels::voxelOf(const Eigen::Vector3d& p_W, Eigen::Vector3i* v) const noexcept {
+  const Eigen::Vector3d q = (p_W - origin_W) / voxel_size_m;
+  for (int i = 0; i < 3; ++i) {
+    const double f = std::floor(q[i]);
+    if (!(f >= 0.0 && f < dims[i])) return false;
+    (*v)[i] = static_cast<int>(f);
+  }
+  return true;
+}
+
+Result<GroundTruthVoxels, std::string> voxelise(const Scene& scene, double voxel_size_m, std::size_t max_voxels) {
+  if (!(voxel_size_m > 0.0)) return Err{std::string("voxel size must be > 0")};
+  if (scene.truth.size() > GroundTruthVoxels::kMaxTargets) return Err{std::string("more than 8 targets")};
+  GroundTruthVoxels g;
+  g.voxel_size_m = voxel_size_m;
+  g.origin_W = scene.room_W.min();
+  const Eigen::Vector3d n = (scene.room_W.sizes() / voxel_size_m).array().ceil();
+  if (n.prod() > static_cast<double>(max_voxels)) return Err{std::string("grid too large for the voxel size")};
+  g.dims = n.cast<int>().cwiseMax(1);
+  const auto count = static_cast<std::size_t>(g.dims.prod());
+  g.state.assign(count, VoxelTruth::kFree);
+  g.instance.assign(count, 0);
+  g.class_id.assign(count, kBackgroundClass);
+  g.roi_bits.assign(count, 0);
+  g.roi.assign(scene.truth.size(), {});
+
+  const Eigen::Vector3d half = Eigen::Vector3d::Constant(0.5 * voxel_size_m * (1.0 + 1e-6));
+  auto clampIndex = [&](double w, int axis) {
+    return std::clamp(static_cast<int>(std::floor((w - g.origin_W[axis]) / voxel_size_m)), 0, g.dims[axis] - 1);
+  };
+  auto inGrid = [&](const Eigen::AlignedBox3d& box) {
+    for (int i = 0; i < 3; ++i) {
+      if (box.max()[i] < g.origin_W[i] - voxel_size_m || box.min()[i] > g.origin_W[i] + (g.dims[i] + 1) * voxel_size_m) {
+        return false;
+      }
+    }
+    return true;
+  };
+
+  // Surfaces.
+  for (std::size_t t = 0; t < scene.triangles.size(); ++t) {
+    const auto& tri = scene.triangles[t];
+    const Eigen::Vector3d a = scene.vertices_W[tri[0]].cast<double>();
+    const Eigen::Vector3d b = scene.vertices_W[tri[1]].cast<double>();
+    const Eigen::Vector3d c = scene.vertices_W[tri[2]].cast<double>();
+    Eigen::AlignedBox3d box(a);
+    box.extend(b);
+    box.extend(c);
+    if (!inGrid(box)) continue;
+    const SceneObject& obj = scene.objects[scene.triangle_object[t]];
+    const Eigen::Vector3i lo(clampIndex(box.min().x() - half.x(), 0), clampIndex(box.min().y() - half.y(), 1),
+                             clampIndex(box.min().z() - half.z(), 2));
+    const Eigen::Vector3i hi(clampIndex(box.max().x() + half.x(), 0), clampIndex(box.max().y() + half.y(), 1),
+                             clampIndex(box.max().z() + half.z(), 2));
+    for (int z = lo.z(); z <= hi.z(); ++z) {
+      for (int y = lo.y(); y <= hi.y(); ++y) {
+        for (int x = lo.x(); x <= hi.x(); ++x) {
+          if (!triangleBoxOverlap(g.centre(x, y, z), half, a, b, c)) continue;
+          const std::size_t i = g.index(x, y, z);
+          // A voxel shared by an object and the background belongs to the object.
+          if (g.state[i] != VoxelTruth::kSurface || (g.instance[i] == 0 && obj.instance_id != 0)) {
+            g.state[i] = VoxelTruth::kSurface;
+            g.instance[i] = obj.instance_id;
+            g.class_id[i] = obj.class_id;
+          }
+        }
+      }
+    }
+  }
+
+  // Interiors of primitives.
+  for (const auto& prim : scene.primitives) {
+    const Eigen::Vector3d e = prim.T_W_P.linear().cwiseAbs() *
+                              (prim.part.shape == Shape::kBox
+                                   ? 0.5 * Eigen::Vector3d(prim.part.size_m[0], prim.part.size_m[1], prim.part.size_m[2])
+                                   : Eigen::Vector3d(prim.part.radius_m, prim.part.radius_m,
+                                                     0.5 * prim.part.length_m + prim.part.radius_m));
+    const Eigen::AlignedBox3d box(prim.T_W_P.translation() - e, prim.T_W_P.translation() + e);
+    if (!inGrid(box)) continue;
+    for (int z = clampIndex(box.min().z(), 2); z <= clampIndex(box.max().z(), 2); ++z) {
+      for (int y = clampIndex(box.min().y(), 1); y <= clampIndex(box.max().y(), 1); ++y) {
+        for (int x = clampIndex(box.min().x(), 0); x <= clampIndex(box.max().x(), 0); ++x) {
+          const std::size_t i = g.index(x, y, z);
+          if (g.state[i] != VoxelTruth::kFree) continue;
+          if (signedDistance(prim, g.centre(x, y, z)) < 0.0) g.state[i] = VoxelTruth::kInterior;
+        }
+      }
+    }
+  }
+
+  // ROI membership and counts.
+  for (int z = 0; z < g.dims.z(); ++z) {
+    for (int y = 0; y < g.dims.y(); ++y) {
+      for (int x = 0; x < g.dims.x(); ++x) {
+        const std::size_t i = g.index(x, y, z);
+        const Eigen::Vector3d p = g.centre(x, y, z);
+        switch (g.state[i]) {
+          case VoxelTruth::kFree: ++g.free_count; break;
+          case VoxelTruth::kSurface: ++g.surface_count; break;
+          case VoxelTruth::kInterior: ++g.interior_count; break;
+        }
+        for (std::size_t k = 0; k < scene.truth.size(); ++k) {
+          if (!scene.truth[k].roi_W.contains(p)) continue;
+          g.roi_bits[i] = static_cast<std::uint8_t>(g.roi_bits[i] | (1u << k));
+          RoiVoxelCounts& r = g.roi[k];
+          switch (g.state[i]) {
+            case VoxelTruth::kFree: ++r.free; break;
+            case VoxelTruth::kSurface:
+              ++r.surface;
+              if (g.instance[i] == scene.truth[k].instance_id) ++r.target_surface;
+              break;
+            case VoxelTruth::kInterior: ++r.interior; break;
+          }
+        }
+      }
+    }
+  }
+  return g;
+}
+
+}  // namespace snbv::sim
