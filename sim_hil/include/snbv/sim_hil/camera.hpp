@@ -22,6 +22,7 @@
 #include "snbv/common/status.hpp"
 #include "snbv/msgs/frames.hpp"
 #include "snbv/perception/config.hpp"
+#include "snbv/sim_hil/camera_mount.hpp"
 #include "snbv/sim_hil/mission_config.hpp"
 #include "snbv/sim_hil/scene.hpp"
 
@@ -121,10 +122,6 @@ class SimCamera {
 /// full fields of view (degrees).
 [[nodiscard]] PinholeIntrinsics intrinsicsFromFov(int width_px, int height_px, double hfov_deg,
                                                   double vfov_deg) noexcept;
-
-/// Pose of the depth camera's optical frame C in the body frame B (FLU): looking along B's
-/// x axis, mounted at p_B_C [m], tilted down by pitch_down_deg about B's y axis.
-[[nodiscard]] Eigen::Isometry3d cameraMount(const Eigen::Vector3d& p_B_C, double pitch_down_deg) noexcept;
 
 /// Counter-based random numbers: uniform in [0, 1) from (seed, stream, index). Pure.
 [[nodiscard]] double hashUniform(std::uint64_t seed, std::uint64_t stream, std::uint64_t index) noexcept;
