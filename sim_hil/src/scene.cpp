@@ -217,8 +217,10 @@ Result<Scene, std::string> buildScene(const SceneConfig& config, const std::stri
         }
         case Shape::kMesh: {
           const std::string path = (std::filesystem::path(base_dir) / part.mesh).string();
+          const auto first = static_cast<std::uint32_t>(scene.triangles.size());
           auto r = loadObj(path, T_W_P, part.scale, soup, scene);
           if (!r) return Err{"object '" + o.name + "': " + r.error()};
+          for (auto t = first; t < scene.triangles.size(); ++t) scene.mesh_triangles.push_back(t);
           break;
         }
       }

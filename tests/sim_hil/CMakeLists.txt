@@ -1,5 +1,5 @@
 snbv_test(sim_hil_test
-  SOURCES scene_test.cpp camera_test.cpp dynamics_test.cpp
+  SOURCES scene_test.cpp camera_test.cpp dynamics_test.cpp lockstep_test.cpp
   DEPS snbv::sim_hil snbv::config)
 target_compile_definitions(sim_hil_test PRIVATE SNBV_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 

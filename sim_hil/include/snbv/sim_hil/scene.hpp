@@ -56,6 +56,7 @@ struct Scene {
   std::vector<Eigen::Vector3f> vertices_W;                ///< [m]
   std::vector<std::array<std::uint32_t, 3>> triangles;    ///< CCW seen from outside
   std::vector<std::uint32_t> triangle_object;             ///< index into objects, per triangle
+  std::vector<std::uint32_t> mesh_triangles;  ///< triangles of mesh parts (no primitive covers them)
 
   std::vector<TargetTruth> truth;  ///< privileged: never handed to the onboard side
 };

@@ -1,0 +1,174 @@
+#include "snbv/sim_hil/lockstep.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cstring>
+#include <string>
+#include <vector>
+
+#include "snbv/sim_hil/scene.hpp"
+
+namespace {
+
+using namespace snbv::sim;
+using snbv::VehicleState;
+
+const std::string kScenes = std::string(SNBV_SOURCE_DIR) + "/config/scenes";
+
+std::uint64_t fnv(std::uint64_t h, const void* data, std::size_t n) {
+  const auto* p = static_cast<const unsigned char*>(data);
+  for (std::size_t i = 0; i < n; ++i) h = (h ^ p[i]) * 0x100000001B3ull;
+  return h;
+}
+
+// A scripted onboard side: a list of waypoints, one per plan; it hashes every frame and
+// state it sees and checks that its clock reads the frame's time (lockstep).
+class Scripted final : public OnboardSide {
+ public:
+  Scripted(const snbv::Clock& clock, std::vector<Eigen::Vector3d> waypoints)
+      : clock_(clock), waypoints_(std::move(waypoints)) {}
+
+  void onFrame(const SimFrame& f, const VehicleState& s) override {
+    EXPECT_EQ(clock_.now(), f.depth.stamp);
+    EXPECT_EQ(clock_.now(), s.stamp);
+    hash = fnv(hash, f.depth_m.data(), f.depth_m.size() * sizeof(float));
+    hash = fnv(hash, f.mask_index.data(), f.mask_index.size());
+    ++frames;
+  }
+  snbv::Setpoint onControl(const VehicleState& s) override {
+    hash = fnv(hash, s.p_W_B.data(), 3 * sizeof(double));
+    hash = fnv(hash, s.q_W_B.coeffs().data(), 4 * sizeof(double));
+    snbv::Setpoint sp;
+    sp.stamp = clock_.now();
+    sp.p_W = active_ < 0 ? s.p_W_B : waypoints_[static_cast<std::size_t>(active_)];
+    if (active_ < 0 && !holding_) {
+      hold_ = s.p_W_B;
+      holding_ = true;
+    }
+    if (active_ < 0) sp.p_W = hold_;
+    sp.yaw_rad = yaw_;
+    return sp;
+  }
+  bool planDue(snbv::TimePoint) override { return next_ < waypoints_.size(); }
+  void plan(snbv::TimePoint) override { planned_ = static_cast<int>(next_++); }
+  void planReady(snbv::TimePoint now) override {
+    active_ = planned_;
+    ready_times.push_back(now);
+  }
+
+  std::uint64_t hash = 0xCBF29CE484222325ull;
+  int frames = 0;
+  std::vector<snbv::TimePoint> ready_times;
+  double yaw_ = 0.0;
+
+ private:
+  const snbv::Clock& clock_;
+  std::vector<Eigen::Vector3d> waypoints_;
+  std::size_t next_ = 0;
+  int planned_ = -1, active_ = -1;
+  bool holding_ = false;
+  Eigen::Vector3d hold_ = Eigen::Vector3d::Zero();
+};
+
+struct Flight {
+  std::uint64_t hash = 0;
+  VehicleState final_state;
+  std::size_t collisions = 0;
+  LockstepStats stats;
+  std::vector<snbv::TimePoint> ready_times;
+  Eigen::Vector3d p_at_3s = Eigen::Vector3d::Zero();
+};
+
+Flight fly(const Scene& scene, std::uint64_t seed, snbv::Duration plan_cost, double scale,
+        std::vector<Eigen::Vector3d> waypoints, double seconds) {
+  SimCameraConfig cc;
+  cc.seed = seed;
+  cc.noise.segmentation = SegmentationNoise::kRealistic;
+  cc.geometry.depth_width_px = 212;  // a quarter of the resolution: same code, faster tests
+  cc.geometry.depth_height_px = 120;
+  cc.rgb_width_px = 160;
+  cc.rgb_height_px = 90;
+  auto camera = SimCamera::create(scene, cc);
+  EXPECT_TRUE(camera);
+  snbv::ManualClock clock;
+  VehicleDynamics vehicle(DynamicsConfig{}, scene.start_p_W, scene.start_yaw_rad);
+  CollisionMonitor collisions(scene, 0.3);
+  FixedCostTimer timer(plan_cost);
+  LockstepConfig lc;
+  lc.compute_time_scale = scale;
+  lc.duration_s = seconds;
+  LockstepLoop loop(lc, clock, vehicle, *camera.value(), collisions, timer);
+  Scripted onboard(clock, std::move(waypoints));
+  onboard.yaw_ = scene.start_yaw_rad;
+  loop.runFor(onboard, snbv::fromSeconds(3.0));
+  Flight r;
+  r.p_at_3s = vehicle.state().p_W_B;
+  loop.run(onboard);
+  r.hash = onboard.hash;
+  r.final_state = vehicle.state();
+  r.collisions = collisions.eventCount();
+  r.stats = loop.stats();
+  r.ready_times = onboard.ready_times;
+  EXPECT_EQ(clock.now(), vehicle.state().stamp);
+  return r;
+}
+
+}  // namespace
+
+TEST(Lockstep, SameSeedGivesBitIdenticalRunsOtherSeedDoesNot) {
+  auto scene = loadScene(scenePath(kScenes, "kitchen_dining"));
+  ASSERT_TRUE(scene) << scene.error();
+  const std::vector<Eigen::Vector3d> wps{{3.0, 2.5, 1.3}, {4.0, 4.0, 1.5}, {6.0, 4.0, 1.5}};
+  const Flight a = fly(scene.value(), 7, std::chrono::milliseconds(300), 1.0, wps, 8.0);
+  const Flight b = fly(scene.value(), 7, std::chrono::milliseconds(300), 1.0, wps, 8.0);
+  const Flight c = fly(scene.value(), 8, std::chrono::milliseconds(300), 1.0, wps, 8.0);
+  EXPECT_EQ(a.hash, b.hash);
+  EXPECT_EQ(std::memcmp(a.final_state.p_W_B.data(), b.final_state.p_W_B.data(), 3 * sizeof(double)), 0);
+  EXPECT_EQ(std::memcmp(a.final_state.q_W_B.coeffs().data(), b.final_state.q_W_B.coeffs().data(), 4 * sizeof(double)),
+            0);
+  EXPECT_EQ(a.ready_times, b.ready_times);
+  EXPECT_NE(a.hash, c.hash);  // other noise
+  EXPECT_EQ(a.stats.frames, 8u * 15u + 1u);
+  EXPECT_EQ(a.stats.plans, 3u);
+  EXPECT_EQ(a.collisions, 0u);
+}
+
+TEST(Lockstep, PlannerComputeTimeIsChargedToSimulatedTime) {
+  auto scene = loadScene(scenePath(kScenes, "kitchen_dining"));
+  ASSERT_TRUE(scene);
+  const std::vector<Eigen::Vector3d> wps{{4.0, 2.0, 1.3}};
+  const Flight fast = fly(scene.value(), 1, std::chrono::seconds(2), 0.0, wps, 4.0);
+  const Flight slow = fly(scene.value(), 1, std::chrono::seconds(2), 1.0, wps, 4.0);
+  const Flight half = fly(scene.value(), 1, std::chrono::seconds(2), 0.5, wps, 4.0);
+  ASSERT_EQ(fast.ready_times.size(), 1u);
+  ASSERT_EQ(slow.ready_times.size(), 1u);
+  ASSERT_EQ(half.ready_times.size(), 1u);
+  EXPECT_EQ(fast.ready_times[0], snbv::TimePoint{});
+  EXPECT_EQ(slow.ready_times[0], snbv::TimePoint{} + std::chrono::seconds(2));
+  EXPECT_EQ(half.ready_times[0], snbv::TimePoint{} + std::chrono::seconds(1));
+  EXPECT_EQ(slow.stats.compute_charged, std::chrono::seconds(2));
+  EXPECT_EQ(slow.stats.compute_measured, std::chrono::seconds(2));
+  // The slow planner's vehicle started 2 s later, so it is less far along the way at 3 s.
+  const double fast_progress = (fast.p_at_3s - scene->start_p_W).norm();
+  const double slow_progress = (slow.p_at_3s - scene->start_p_W).norm();
+  EXPECT_GT(fast_progress, slow_progress + 1.0);
+}
+
+TEST(CollisionMonitor, FlyingIntoAWallIsOneEventAndTheStartIsFree) {
+  auto scene = loadScene(scenePath(kScenes, "collapsed_room"));
+  ASSERT_TRUE(scene);
+  CollisionMonitor monitor(scene.value(), 0.3);
+  EXPECT_GT(monitor.clearance(scene->start_p_W), 0.3);
+  EXPECT_FALSE(monitor.check(snbv::TimePoint{}, scene->start_p_W));
+  // Slide towards the west wall (x = 0) at the start's height.
+  bool contact = false;
+  for (int i = 0; i <= 150; ++i) {
+    const Eigen::Vector3d p(1.5 - 0.01 * i, 1.5, 1.2);
+    contact = monitor.check(snbv::TimePoint{} + std::chrono::milliseconds(10 * i), p);
+  }
+  EXPECT_TRUE(contact);
+  ASSERT_EQ(monitor.eventCount(), 1u);
+  EXPECT_EQ(scene->objects[monitor.events()[0].object].name, "wall_west");
+  EXPECT_NEAR(monitor.events()[0].p_W.x(), 0.3, 0.011);
+  EXPECT_LT(monitor.events()[0].penetration_m, 0.011);
+}
