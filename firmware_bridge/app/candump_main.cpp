@@ -16,9 +16,10 @@ int main(int argc, char** argv) {
     if (std::strcmp(argv[i], "--quiet") == 0) {
       quiet = true;
     } else if (std::strcmp(argv[i], "--help") == 0 || std::strcmp(argv[i], "-h") == 0) {
-      std::printf("usage: snbv_candump [--quiet] < candump-L.log\n"
-                  "Decodes DroneCAN transfers and tunnelled MAVLink 2 to JSON lines on stdout;\n"
-                  "bad lines go to stderr (--quiet: only the final summary).\n");
+      std::printf(
+          "usage: snbv_candump [--quiet] < candump-L.log\n"
+          "Decodes DroneCAN transfers and tunnelled MAVLink 2 to JSON lines on stdout;\n"
+          "bad lines go to stderr (--quiet: only the final summary).\n");
       return 0;
     } else {
       std::fprintf(stderr, "snbv_candump: unknown argument '%s' (try --help)\n", argv[i]);

@@ -8,9 +8,13 @@
 namespace snbv {
 namespace {
 
-Duration periodOf(double rate_hz) noexcept { return fromSeconds(1.0 / std::max(rate_hz, 1e-3)); }
+Duration periodOf(double rate_hz) noexcept {
+  return fromSeconds(1.0 / std::max(rate_hz, 1e-3));
+}
 
-bool finite(const Eigen::Vector3d& v) noexcept { return v.allFinite(); }
+bool finite(const Eigen::Vector3d& v) noexcept {
+  return v.allFinite();
+}
 
 double yawOf(const Eigen::Quaterniond& q_W_B) noexcept {
   const Eigen::Matrix3d R = q_W_B.toRotationMatrix();
@@ -42,7 +46,8 @@ AutopilotLink::AutopilotLink(const LinkConfig& config, CanBus& bus, const Clock&
     : config_(config),
       clock_(clock),
       node_(bus, static_cast<std::uint8_t>(config.node_id)),
-      mav_tx_(static_cast<std::uint8_t>(config.mavlink_sysid), static_cast<std::uint8_t>(config.mavlink_compid)),
+      mav_tx_(static_cast<std::uint8_t>(config.mavlink_sysid),
+              static_cast<std::uint8_t>(config.mavlink_compid)),
       timeout_(fromSeconds(config.autopilot_timeout_s)),
       setpoint_period_(periodOf(config.setpoint_rate_hz)),
       node_status_period_(periodOf(config.node_status_rate_hz)),
@@ -57,7 +62,8 @@ AutopilotLink::AutopilotLink(const LinkConfig& config, CanBus& bus, const Clock&
 }
 
 std::uint32_t AutopilotLink::bootMs(TimePoint now) const noexcept {
-  return static_cast<std::uint32_t>(std::chrono::duration_cast<std::chrono::milliseconds>(now - start_).count());
+  return static_cast<std::uint32_t>(
+      std::chrono::duration_cast<std::chrono::milliseconds>(now - start_).count());
 }
 
 void AutopilotLink::spinOnce() noexcept {
@@ -245,9 +251,11 @@ void AutopilotLink::sendSetpoint(const Setpoint& sp, TimePoint now) noexcept {
 void AutopilotLink::sendDue(TimePoint now) noexcept {
   if (now >= next_node_status_) {
     dronecan::NodeStatus ns;
-    ns.uptime_sec = static_cast<std::uint32_t>(std::chrono::duration_cast<std::chrono::seconds>(now - start_).count());
-    ns.health = std::max<std::uint8_t>(service_health_ & 3u, state_ == LinkState::kDown ? dronecan::NodeStatus::kWarning
-                                                                                       : dronecan::NodeStatus::kOk);
+    ns.uptime_sec =
+        static_cast<std::uint32_t>(std::chrono::duration_cast<std::chrono::seconds>(now - start_).count());
+    ns.health = std::max<std::uint8_t>(service_health_ & 3u, state_ == LinkState::kDown
+                                                                 ? dronecan::NodeStatus::kWarning
+                                                                 : dronecan::NodeStatus::kOk);
     ns.mode = dronecan::NodeStatus::kOperational;
     ns.vendor_specific_status_code = static_cast<std::uint16_t>(state_);
     if (!node_.sendNodeStatus(ns).isOk()) ++stats_.send_failures;
@@ -296,15 +304,17 @@ Status AutopilotLink::arm(bool on) noexcept {
   return sendCommand(mavlink::kCmdComponentArmDisarm, {on ? 1.0f : 0.0f, 0, 0, 0, 0, 0, 0});
 }
 Status AutopilotLink::setGuidedMode() noexcept {
-  return sendCommand(mavlink::kCmdDoSetMode,
-                     {static_cast<float>(mavlink::kModeFlagCustomModeEnabled), static_cast<float>(kArduCopterGuided),
-                      0, 0, 0, 0, 0});
+  return sendCommand(mavlink::kCmdDoSetMode, {static_cast<float>(mavlink::kModeFlagCustomModeEnabled),
+                                              static_cast<float>(kArduCopterGuided), 0, 0, 0, 0, 0});
 }
 Status AutopilotLink::takeoff(double altitude_m) noexcept {
-  if (!std::isfinite(altitude_m) || altitude_m <= 0.0) return {StatusCode::kInvalidArgument, "bad takeoff altitude"};
+  if (!std::isfinite(altitude_m) || altitude_m <= 0.0)
+    return {StatusCode::kInvalidArgument, "bad takeoff altitude"};
   return sendCommand(mavlink::kCmdNavTakeoff, {0, 0, 0, 0, 0, 0, static_cast<float>(altitude_m)});
 }
-Status AutopilotLink::land() noexcept { return sendCommand(mavlink::kCmdNavLand, {0, 0, 0, 0, 0, 0, 0}); }
+Status AutopilotLink::land() noexcept {
+  return sendCommand(mavlink::kCmdNavLand, {0, 0, 0, 0, 0, 0, 0});
+}
 
 bool AutopilotLink::lastAck(std::uint16_t command, mavlink::CommandAck& out) const noexcept {
   for (std::size_t i = 0; i < kAckSlots; ++i) {

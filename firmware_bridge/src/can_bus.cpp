@@ -67,6 +67,8 @@ bool RingCanBus::receive(CanFrame& out) noexcept {
   return true;
 }
 
-BusStats RingCanBus::stats() const noexcept { return stats_; }
+BusStats RingCanBus::stats() const noexcept {
+  return stats_;
+}
 
 }  // namespace snbv

@@ -1,8 +1,8 @@
 #include "snbv/firmware_bridge/candump.hpp"
 
 #include <cinttypes>
-#include <cstdarg>
 #include <cmath>
+#include <cstdarg>
 #include <cstdio>
 #include <cstring>
 
@@ -105,27 +105,31 @@ void appendMavlinkFields(std::string& out, const mavlink::Frame& f) {
     appendf(out, ",\"type_mask\":%u,\"coordinate_frame\":%u", t.type_mask, t.coordinate_frame);
   };
   if (unpack(f, hb)) {
-    appendf(out, ",\"custom_mode\":%" PRIu32 ",\"type\":%u,\"autopilot\":%u,\"base_mode\":%u,\"system_status\":%u,"
-            "\"mavlink_version\":%u", hb.custom_mode, hb.type, hb.autopilot, hb.base_mode, hb.system_status,
-            hb.mavlink_version);
+    appendf(out,
+            ",\"custom_mode\":%" PRIu32
+            ",\"type\":%u,\"autopilot\":%u,\"base_mode\":%u,\"system_status\":%u,"
+            "\"mavlink_version\":%u",
+            hb.custom_mode, hb.type, hb.autopilot, hb.base_mode, hb.system_status, hb.mavlink_version);
   } else if (unpack(f, ss)) {
-    appendf(out, ",\"sensors_present\":%" PRIu32 ",\"sensors_enabled\":%" PRIu32 ",\"sensors_health\":%" PRIu32
+    appendf(out,
+            ",\"sensors_present\":%" PRIu32 ",\"sensors_enabled\":%" PRIu32 ",\"sensors_health\":%" PRIu32
             ",\"load\":%u,\"voltage_battery\":%u,\"current_battery\":%d,\"battery_remaining\":%d,"
             "\"drop_rate_comm\":%u,\"errors_comm\":%u",
             ss.sensors_present, ss.sensors_enabled, ss.sensors_health, ss.load, ss.voltage_battery_mv,
             ss.current_battery_ca, ss.battery_remaining, ss.drop_rate_comm, ss.errors_comm);
   } else if (unpack(f, cl)) {
-    appendf(out, ",\"command\":%u,\"target_system\":%u,\"target_component\":%u,\"confirmation\":%u", cl.command,
-            cl.target_system, cl.target_component, cl.confirmation);
+    appendf(out, ",\"command\":%u,\"target_system\":%u,\"target_component\":%u,\"confirmation\":%u",
+            cl.command, cl.target_system, cl.target_component, cl.confirmation);
     for (std::size_t i = 0; i < 7; ++i) {
       char key[8];
       std::snprintf(key, sizeof key, "param%zu", i + 1);
       appendFloat(out, key, cl.param[i]);
     }
   } else if (unpack(f, ca)) {
-    appendf(out, ",\"command\":%u,\"result\":%u,\"progress\":%u,\"result_param2\":%d,\"target_system\":%u,"
-            "\"target_component\":%u", ca.command, ca.result, ca.progress, ca.result_param2, ca.target_system,
-            ca.target_component);
+    appendf(out,
+            ",\"command\":%u,\"result\":%u,\"progress\":%u,\"result_param2\":%d,\"target_system\":%u,"
+            "\"target_component\":%u",
+            ca.command, ca.result, ca.progress, ca.result_param2, ca.target_system, ca.target_component);
   } else if (unpack(f, lp)) {
     appendf(out, ",\"time_boot_ms\":%" PRIu32, lp.time_boot_ms);
     appendFloat(out, "x", lp.x);
@@ -276,14 +280,17 @@ bool parseCandumpLine(std::string_view line, CanFrame& frame, std::string& stamp
 }
 
 CandumpDecoder::CandumpDecoder()
-    : rx_(0, [] {
-        std::size_t n = 0;
-        return dronecan::linkTypes(n);
-      }(), [] {
-        std::size_t n = 0;
-        (void)dronecan::linkTypes(n);
-        return n;
-      }()),
+    : rx_(
+          0,
+          [] {
+            std::size_t n = 0;
+            return dronecan::linkTypes(n);
+          }(),
+          [] {
+            std::size_t n = 0;
+            (void)dronecan::linkTypes(n);
+            return n;
+          }()),
       streams_(std::make_unique<std::array<Stream, 32>>()) {}
 
 mavlink::Parser& CandumpDecoder::streamFor(std::uint8_t from, std::uint8_t to) {
@@ -301,7 +308,8 @@ mavlink::Parser& CandumpDecoder::streamFor(std::uint8_t from, std::uint8_t to) {
 }
 
 bool CandumpDecoder::feed(std::string_view line, std::string& out, std::string& error) {
-  while (!line.empty() && (line.back() == '\n' || line.back() == '\r' || line.back() == ' ')) line.remove_suffix(1);
+  while (!line.empty() && (line.back() == '\n' || line.back() == '\r' || line.back() == ' '))
+    line.remove_suffix(1);
   std::size_t lead = 0;
   while (lead < line.size() && (line[lead] == ' ' || line[lead] == '\t')) ++lead;
   line.remove_prefix(lead);
@@ -346,9 +354,11 @@ bool CandumpDecoder::feed(std::string_view line, std::string& out, std::string& 
     NodeStatus ns;
     ok = decode(t.payload, t.size, ns);
     if (ok) {
-      appendf(fields, ",\"uptime_sec\":%" PRIu32 ",\"health\":%u,\"mode\":%u,\"sub_mode\":%u,"
-              "\"vendor_specific_status_code\":%u", ns.uptime_sec, ns.health, ns.mode, ns.sub_mode,
-              ns.vendor_specific_status_code);
+      appendf(fields,
+              ",\"uptime_sec\":%" PRIu32
+              ",\"health\":%u,\"mode\":%u,\"sub_mode\":%u,"
+              "\"vendor_specific_status_code\":%u",
+              ns.uptime_sec, ns.health, ns.mode, ns.sub_mode, ns.vendor_specific_status_code);
     }
   } else if (m.kind == TransferKind::kMessage && m.type_id == ArmingStatus::kTypeId) {
     type = "uavcan.equipment.safety.ArmingStatus";
@@ -363,10 +373,12 @@ bool CandumpDecoder::feed(std::string_view line, std::string& out, std::string& 
     auto info = std::make_unique<GetNodeInfoResponse>();
     ok = decode(t.payload, t.size, *info);
     if (ok) {
-      appendf(fields, ",\"uptime_sec\":%" PRIu32 ",\"health\":%u,\"mode\":%u,\"sw_version\":\"%u.%u\","
-              "\"vcs_commit\":%" PRIu32 ",\"hw_version\":\"%u.%u\"", info->status.uptime_sec, info->status.health,
-              info->status.mode, info->software.major, info->software.minor, info->software.vcs_commit,
-              info->hardware.major, info->hardware.minor);
+      appendf(fields,
+              ",\"uptime_sec\":%" PRIu32
+              ",\"health\":%u,\"mode\":%u,\"sw_version\":\"%u.%u\","
+              "\"vcs_commit\":%" PRIu32 ",\"hw_version\":\"%u.%u\"",
+              info->status.uptime_sec, info->status.health, info->status.mode, info->software.major,
+              info->software.minor, info->software.vcs_commit, info->hardware.major, info->hardware.minor);
       appendHex(fields, "unique_id", info->hardware.unique_id.data(), info->hardware.unique_id.size());
       appendString(fields, "name", info->name.data(), info->name_len);
     }
@@ -375,15 +387,17 @@ bool CandumpDecoder::feed(std::string_view line, std::string& out, std::string& 
     Targetted tg;
     ok = decode(t.payload, t.size, tg);
     if (ok) {
-      appendf(fields, ",\"protocol\":%u,\"target_node\":%u,\"serial_id\":%d,\"options\":%u,\"baudrate\":%" PRIu32
-              ",\"buffer_len\":%u", tg.protocol, tg.target_node, tg.serial_id, tg.options, tg.baudrate,
-              tg.buffer_len);
+      appendf(fields,
+              ",\"protocol\":%u,\"target_node\":%u,\"serial_id\":%d,\"options\":%u,\"baudrate\":%" PRIu32
+              ",\"buffer_len\":%u",
+              tg.protocol, tg.target_node, tg.serial_id, tg.options, tg.baudrate, tg.buffer_len);
     }
     if (ok && tg.protocol == Targetted::kProtocolMavlink2) {
       // The transfer line first, then the MAVLink messages it completed.
-      appendf(out, "{%s,\"kind\":\"message\",\"type\":\"%s\",\"type_id\":%u,\"priority\":%u,"
-              "\"source\":%u,\"transfer_id\":%u,\"fields\":{", head.c_str(), type, m.type_id, m.priority, m.source,
-              m.transfer_id);
+      appendf(out,
+              "{%s,\"kind\":\"message\",\"type\":\"%s\",\"type_id\":%u,\"priority\":%u,"
+              "\"source\":%u,\"transfer_id\":%u,\"fields\":{",
+              head.c_str(), type, m.type_id, m.priority, m.source, m.transfer_id);
       out.append(fields.size() > 0 ? fields.substr(1) : fields);
       out += "}}\n";
       mavlink::Parser& p = streamFor(m.source, tg.target_node);
@@ -392,9 +406,11 @@ bool CandumpDecoder::feed(std::string_view line, std::string& out, std::string& 
       while (p.poll(mf)) {
         ++stats_.mavlink;
         const mavlink::MessageInfo* info = mavlink::messageInfo(mf.header.msgid);
-        appendf(out, "{%s,\"from_node\":%u,\"to_node\":%u,\"mavlink\":\"%s\",\"msgid\":%" PRIu32
-                ",\"sysid\":%u,\"compid\":%u,\"seq\":%u,\"fields\":{\"len\":%u", head.c_str(), m.source, tg.target_node, info != nullptr ? info->name : "?", mf.header.msgid, mf.header.sysid,
-                mf.header.compid, mf.header.seq, mf.len);
+        appendf(out,
+                "{%s,\"from_node\":%u,\"to_node\":%u,\"mavlink\":\"%s\",\"msgid\":%" PRIu32
+                ",\"sysid\":%u,\"compid\":%u,\"seq\":%u,\"fields\":{\"len\":%u",
+                head.c_str(), m.source, tg.target_node, info != nullptr ? info->name : "?", mf.header.msgid,
+                mf.header.sysid, mf.header.compid, mf.header.seq, mf.len);
         appendMavlinkFields(out, mf);
         out += "}}\n";
       }
@@ -421,11 +437,12 @@ bool CandumpDecoder::feed(std::string_view line, std::string& out, std::string& 
 std::string CandumpDecoder::summary() const {
   std::string s;
   const auto& r = rx_.stats();
-  appendf(s, "{\"lines\":%" PRIu64 ",\"bad_lines\":%" PRIu64 ",\"frames\":%" PRIu64 ",\"transfers\":%" PRIu64
+  appendf(s,
+          "{\"lines\":%" PRIu64 ",\"bad_lines\":%" PRIu64 ",\"frames\":%" PRIu64 ",\"transfers\":%" PRIu64
           ",\"mavlink\":%" PRIu64 ",\"unknown_types\":%" PRIu64 ",\"frames_dropped\":%" PRIu64
           ",\"crc_mismatch\":%" PRIu64 ",\"duplicate\":%" PRIu64 ",\"missed_start\":%" PRIu64 "}",
-          stats_.lines, stats_.bad_lines, stats_.frames, stats_.transfers, stats_.mavlink, stats_.unknown_types,
-          stats_.frames_dropped, r.crc_mismatch, r.duplicate, r.missed_start);
+          stats_.lines, stats_.bad_lines, stats_.frames, stats_.transfers, stats_.mavlink,
+          stats_.unknown_types, stats_.frames_dropped, r.crc_mismatch, r.duplicate, r.missed_start);
   return s;
 }
 

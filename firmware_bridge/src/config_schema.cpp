@@ -11,24 +11,42 @@ const config::TypedSection<LinkConfig>& linkSchema() {
     s.add("interface", &LinkConfig::interface).items(1, 15).doc("SocketCAN interface name");
     s.add("emulated_bus", &LinkConfig::emulated_bus).items(1, 107).doc("Emulated bus hub socket path");
     s.add("node_id", &LinkConfig::node_id).range(1, 127).doc("Our DroneCAN node id");
-    s.add("autopilot_node_id", &LinkConfig::autopilot_node_id).range(1, 127).doc("The autopilot's DroneCAN node id");
-    s.add("serial_id", &LinkConfig::serial_id).range(-1, 127).doc("uavcan.tunnel.Targetted serial_id (-1: any)");
-    s.add("setpoint_rate_hz", &LinkConfig::setpoint_rate_hz).range(5.0, 100.0).unit("Hz")
+    s.add("autopilot_node_id", &LinkConfig::autopilot_node_id)
+        .range(1, 127)
+        .doc("The autopilot's DroneCAN node id");
+    s.add("serial_id", &LinkConfig::serial_id)
+        .range(-1, 127)
+        .doc("uavcan.tunnel.Targetted serial_id (-1: any)");
+    s.add("setpoint_rate_hz", &LinkConfig::setpoint_rate_hz)
+        .range(5.0, 100.0)
+        .unit("Hz")
         .doc("Setpoint stream rate while in control (never below 5 Hz)");
-    s.add("node_status_rate_hz", &LinkConfig::node_status_rate_hz).range(1.0, 10.0).unit("Hz")
+    s.add("node_status_rate_hz", &LinkConfig::node_status_rate_hz)
+        .range(1.0, 10.0)
+        .unit("Hz")
         .doc("Our NodeStatus heartbeat rate");
-    s.add("autopilot_timeout_s", &LinkConfig::autopilot_timeout_s).range(0.1, 5.0).unit("s")
+    s.add("autopilot_timeout_s", &LinkConfig::autopilot_timeout_s)
+        .range(0.1, 5.0)
+        .unit("s")
         .doc("Autopilot silent this long: link down, no new goals");
-    s.add("heartbeat_rate_hz", &LinkConfig::heartbeat_rate_hz).range(1.0, 10.0).unit("Hz")
+    s.add("heartbeat_rate_hz", &LinkConfig::heartbeat_rate_hz)
+        .range(1.0, 10.0)
+        .unit("Hz")
         .doc("Our MAVLink HEARTBEAT rate inside the tunnel (the autopilot's companion watchdog)");
     s.add("mavlink_sysid", &LinkConfig::mavlink_sysid).range(1, 255).doc("Our MAVLink system id");
-    s.add("mavlink_compid", &LinkConfig::mavlink_compid).range(1, 255)
+    s.add("mavlink_compid", &LinkConfig::mavlink_compid)
+        .range(1, 255)
         .doc("Our MAVLink component id (191: onboard computer)");
-    s.add("autopilot_sysid", &LinkConfig::autopilot_sysid).range(1, 255).doc("The autopilot's MAVLink system id");
-    s.add("autopilot_compid", &LinkConfig::autopilot_compid).range(1, 255)
+    s.add("autopilot_sysid", &LinkConfig::autopilot_sysid)
+        .range(1, 255)
+        .doc("The autopilot's MAVLink system id");
+    s.add("autopilot_compid", &LinkConfig::autopilot_compid)
+        .range(1, 255)
         .doc("The autopilot's MAVLink component id");
     s.add("can_fd", &LinkConfig::can_fd).doc("Open the CAN socket for CAN FD frames");
-    s.add("tx_retry_timeout_s", &LinkConfig::tx_retry_timeout_s).range(0.0, 0.1).unit("s")
+    s.add("tx_retry_timeout_s", &LinkConfig::tx_retry_timeout_s)
+        .range(0.0, 0.1)
+        .unit("s")
         .doc("A frame refused with ENOBUFS is retried this long, then dropped and counted");
     s.add("tx_ring_frames", &LinkConfig::tx_ring_frames).range(16, 4096).doc("TX ring capacity in frames");
     s.add("rx_ring_frames", &LinkConfig::rx_ring_frames).range(16, 4096).doc("RX ring capacity in frames");

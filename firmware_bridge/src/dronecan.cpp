@@ -102,7 +102,8 @@ std::size_t encodeTransfer(const TransferMeta& meta, std::uint64_t signature, co
   if (meta.priority > 31 || meta.source > kMaxNodeId || meta.destination > kMaxNodeId) return 0;
   if (meta.kind != TransferKind::kAnonymous && meta.source == 0) return 0;
   const std::size_t n = framesForPayload(size);
-  if (n > max_frames || (n > 1 && meta.kind == TransferKind::kAnonymous) || (size > 0 && payload == nullptr)) {
+  if (n > max_frames || (n > 1 && meta.kind == TransferKind::kAnonymous) ||
+      (size > 0 && payload == nullptr)) {
     return 0;
   }
   const std::uint32_t id = frameIdFor(meta);
@@ -147,7 +148,8 @@ Reassembler::Reassembler(std::uint8_t local_node, const TypeEntry* types, std::s
   type_count_ = std::min(type_count, kMaxTypes);
   for (std::size_t i = 0; i < type_count_; ++i) {
     types_[i] = types[i];
-    types_[i].max_payload = static_cast<std::uint16_t>(std::min<std::size_t>(types_[i].max_payload, kMaxPayload));
+    types_[i].max_payload =
+        static_cast<std::uint16_t>(std::min<std::size_t>(types_[i].max_payload, kMaxPayload));
   }
 }
 
@@ -271,7 +273,8 @@ Reassembler::Outcome Reassembler::accept(const CanFrame& frame, Transfer& out) n
     // Replays and stale start frames are refused before they can disturb a transfer in
     // progress.
     if (s->has_completed) {
-      const auto distance = static_cast<std::uint8_t>((meta.transfer_id - s->last_completed) & kTransferIdMask);
+      const auto distance =
+          static_cast<std::uint8_t>((meta.transfer_id - s->last_completed) & kTransferIdMask);
       if (distance == 0) {
         ++stats_.duplicate;
         return Outcome::kDropped;
@@ -368,7 +371,8 @@ Reassembler::Outcome Reassembler::accept(const CanFrame& frame, Transfer& out) n
   return Outcome::kComplete;
 }
 
-std::uint8_t TransferIdCounter::next(TransferKind kind, std::uint16_t type_id, std::uint8_t destination) noexcept {
+std::uint8_t TransferIdCounter::next(TransferKind kind, std::uint16_t type_id,
+                                     std::uint8_t destination) noexcept {
   Slot* free_slot = nullptr;
   for (Slot& s : slots_) {
     if (s.used && s.kind == kind && s.type_id == type_id && s.destination == destination) {

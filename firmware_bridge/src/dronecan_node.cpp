@@ -14,23 +14,29 @@ constexpr std::size_t kMaxFramesPerTransfer = 64;
 }  // namespace
 
 DroneCanNode::DroneCanNode(CanBus& bus, std::uint8_t node_id, Duration session_timeout) noexcept
-    : bus_(bus), node_id_(node_id), rx_(node_id, [] {
-        std::size_t n = 0;
-        return linkTypes(n);
-      }(), typeCount(), session_timeout) {
+    : bus_(bus),
+      node_id_(node_id),
+      rx_(
+          node_id,
+          [] {
+            std::size_t n = 0;
+            return linkTypes(n);
+          }(),
+          typeCount(), session_timeout) {
   // Only the link's traffic passes: the three message types and services addressed to us.
   constexpr std::uint32_t kMsgMask = (0xFFFFu << 8) | 0x80u | CanFilter::kEffFlag;
   const CanFilter filters[] = {
       {(std::uint32_t{NodeStatus::kTypeId} << 8) | CanFilter::kEffFlag, kMsgMask},
       {(std::uint32_t{ArmingStatus::kTypeId} << 8) | CanFilter::kEffFlag, kMsgMask},
       {(std::uint32_t{Targetted::kTypeId} << 8) | CanFilter::kEffFlag, kMsgMask},
-      {(std::uint32_t{node_id} << 8) | 0x80u | CanFilter::kEffFlag, (0x7Fu << 8) | 0x80u | CanFilter::kEffFlag},
+      {(std::uint32_t{node_id} << 8) | 0x80u | CanFilter::kEffFlag,
+       (0x7Fu << 8) | 0x80u | CanFilter::kEffFlag},
   };
   (void)bus_.setFilters(filters, sizeof filters / sizeof filters[0]);
 }
 
-Status DroneCanNode::sendTransfer(const TransferMeta& meta, std::uint64_t signature, const std::uint8_t* payload,
-                                  std::size_t size) noexcept {
+Status DroneCanNode::sendTransfer(const TransferMeta& meta, std::uint64_t signature,
+                                  const std::uint8_t* payload, std::size_t size) noexcept {
   CanFrame frames[kMaxFramesPerTransfer];
   const std::size_t n = encodeTransfer(meta, signature, payload, size, frames, kMaxFramesPerTransfer);
   if (n == 0) {

@@ -54,7 +54,8 @@ std::size_t encode(const GetNodeInfoResponse& m, std::uint8_t* out, std::size_t 
   return w.ok() ? w.byteCount() : 0;
 }
 
-bool decode(const std::uint8_t* in, std::size_t size, GetNodeInfoResponse& m, bool tail_array_optimization) noexcept {
+bool decode(const std::uint8_t* in, std::size_t size, GetNodeInfoResponse& m,
+            bool tail_array_optimization) noexcept {
   BitReader r(in, size);
   getStatus(r, m.status);
   m.software.major = static_cast<std::uint8_t>(r.get(8));
@@ -66,7 +67,8 @@ bool decode(const std::uint8_t* in, std::size_t size, GetNodeInfoResponse& m, bo
   m.hardware.minor = static_cast<std::uint8_t>(r.get(8));
   for (std::uint8_t& b : m.hardware.unique_id) b = static_cast<std::uint8_t>(r.get(8));
   m.hardware.coa_len = static_cast<std::uint8_t>(r.get(8));
-  for (std::size_t i = 0; i < m.hardware.coa_len; ++i) m.hardware.coa[i] = static_cast<std::uint8_t>(r.get(8));
+  for (std::size_t i = 0; i < m.hardware.coa_len; ++i)
+    m.hardware.coa[i] = static_cast<std::uint8_t>(r.get(8));
   if (!r.ok()) return false;
   std::size_t name_len = 0;
   if (tail_array_optimization) {
@@ -81,7 +83,8 @@ bool decode(const std::uint8_t* in, std::size_t size, GetNodeInfoResponse& m, bo
   return r.ok();
 }
 
-std::size_t encode(const Targetted& m, std::uint8_t* out, std::size_t capacity, bool tail_array_optimization) noexcept {
+std::size_t encode(const Targetted& m, std::uint8_t* out, std::size_t capacity,
+                   bool tail_array_optimization) noexcept {
   if (m.buffer_len > Targetted::kMaxBuffer || m.target_node > kMaxNodeId || m.serial_id < -16 ||
       m.serial_id > 15 || m.options > 15 || m.baudrate > 0xFFFFFFu) {
     return 0;

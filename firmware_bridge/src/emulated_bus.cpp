@@ -98,7 +98,8 @@ std::size_t EmulatedBusHub::pump() noexcept {
   while (true) {
     sockaddr_un from{};
     socklen_t from_len = sizeof from;
-    const ssize_t n = ::recvfrom(fd_, buf, sizeof buf, MSG_DONTWAIT, reinterpret_cast<sockaddr*>(&from), &from_len);
+    const ssize_t n =
+        ::recvfrom(fd_, buf, sizeof buf, MSG_DONTWAIT, reinterpret_cast<sockaddr*>(&from), &from_len);
     if (n < 0) break;  // EAGAIN: nothing more
     if (from_len <= offsetof(sockaddr_un, sun_path) || from.sun_path[0] == '\0') {
       ++stats_.peers_refused;  // an unbound (or abstract) sender cannot receive: ignore it
@@ -158,7 +159,9 @@ void EmulatedBusHub::stop() noexcept {
 
 EmulatedBusPort::EmulatedBusPort(const Clock& clock, std::string hub_path, std::string port_path,
                                  const EmulatedBusOptions& options)
-    : RingCanBus(clock, options), hub_path_(std::move(hub_path)), port_path_(std::move(port_path)),
+    : RingCanBus(clock, options),
+      hub_path_(std::move(hub_path)),
+      port_path_(std::move(port_path)),
       fd_frames_(options.fd) {}
 
 EmulatedBusPort::~EmulatedBusPort() {
@@ -174,7 +177,8 @@ Status EmulatedBusPort::open() noexcept {
   if (fd_ < 0) return {StatusCode::kIoError, "emulated bus port: cannot bind its socket path"};
   sockaddr_un hub;
   socklen_t len = 0;
-  if (!makeAddress(hub_path_, hub, len) || ::connect(fd_, reinterpret_cast<const sockaddr*>(&hub), len) != 0 ||
+  if (!makeAddress(hub_path_, hub, len) ||
+      ::connect(fd_, reinterpret_cast<const sockaddr*>(&hub), len) != 0 ||
       ::send(fd_, nullptr, 0, MSG_DONTWAIT | MSG_NOSIGNAL) != 0) {
     ::close(fd_);
     ::unlink(port_path_.c_str());

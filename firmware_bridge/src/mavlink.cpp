@@ -63,8 +63,8 @@ const MessageInfo* messageInfo(std::uint32_t id) noexcept {
   return nullptr;
 }
 
-std::size_t encodeFrame(const Header& h, const std::uint8_t* payload, std::size_t payload_len, std::uint8_t* out,
-                        std::size_t capacity) noexcept {
+std::size_t encodeFrame(const Header& h, const std::uint8_t* payload, std::size_t payload_len,
+                        std::uint8_t* out, std::size_t capacity) noexcept {
   const MessageInfo* info = messageInfo(h.msgid);
   if (info == nullptr || payload_len > kMaxPayload || (payload_len > 0 && payload == nullptr)) return 0;
   std::size_t len = payload_len;
@@ -325,7 +325,8 @@ bool Parser::poll(Frame& out) noexcept {
     if (end_ - begin_ < total) return false;
     std::uint16_t crc = crc16Mcrf4xx(p + 1, kHeaderSize - 1 + len);
     crc = crc16Mcrf4xxByte(info->crc_extra, crc);
-    const std::uint16_t wire = static_cast<std::uint16_t>(p[kHeaderSize + len] | (p[kHeaderSize + len + 1] << 8));
+    const std::uint16_t wire =
+        static_cast<std::uint16_t>(p[kHeaderSize + len] | (p[kHeaderSize + len + 1] << 8));
     if (crc != wire) {
       ++stats_.bad_crc;
       ++begin_;

@@ -15,21 +15,35 @@ const Eigen::Quaterniond& qFluFrd() noexcept {
   static const Eigen::Quaterniond q(0.0, 1.0, 0.0, 0.0);
   return q;
 }
-float f(double v) noexcept { return static_cast<float>(v); }
+float f(double v) noexcept {
+  return static_cast<float>(v);
+}
 }  // namespace
 
-Eigen::Vector3d fromEnu(const Eigen::Vector3d& v) noexcept { return {v.y(), v.x(), -v.z()}; }
-Eigen::Vector3d toEnu(const Eigen::Vector3d& v) noexcept { return {v.y(), v.x(), -v.z()}; }
+Eigen::Vector3d fromEnu(const Eigen::Vector3d& v) noexcept {
+  return {v.y(), v.x(), -v.z()};
+}
+Eigen::Vector3d toEnu(const Eigen::Vector3d& v) noexcept {
+  return {v.y(), v.x(), -v.z()};
+}
 
 double wrapAngle(double a) noexcept {
   if (!std::isfinite(a)) return a;
   a = std::remainder(a, 2.0 * std::numbers::pi);  // [-pi, pi]
   return a <= -std::numbers::pi ? a + 2.0 * std::numbers::pi : a;
 }
-double yawFromEnu(double yaw) noexcept { return wrapAngle(std::numbers::pi / 2.0 - yaw); }
-double yawToEnu(double yaw) noexcept { return wrapAngle(std::numbers::pi / 2.0 - yaw); }
-double yawRateFromEnu(double r) noexcept { return -r; }
-double yawRateToEnu(double r) noexcept { return -r; }
+double yawFromEnu(double yaw) noexcept {
+  return wrapAngle(std::numbers::pi / 2.0 - yaw);
+}
+double yawToEnu(double yaw) noexcept {
+  return wrapAngle(std::numbers::pi / 2.0 - yaw);
+}
+double yawRateFromEnu(double r) noexcept {
+  return -r;
+}
+double yawRateToEnu(double r) noexcept {
+  return -r;
+}
 
 Eigen::Quaterniond attitudeFromEnu(const Eigen::Quaterniond& q) noexcept {
   return (qNedEnu() * q * qFluFrd()).normalized();
@@ -37,8 +51,12 @@ Eigen::Quaterniond attitudeFromEnu(const Eigen::Quaterniond& q) noexcept {
 Eigen::Quaterniond attitudeToEnu(const Eigen::Quaterniond& q) noexcept {
   return (qNedEnu().conjugate() * q * qFluFrd().conjugate()).normalized();
 }
-Eigen::Vector3d bodyRatesFromFlu(const Eigen::Vector3d& w) noexcept { return {w.x(), -w.y(), -w.z()}; }
-Eigen::Vector3d bodyRatesToFlu(const Eigen::Vector3d& w) noexcept { return {w.x(), -w.y(), -w.z()}; }
+Eigen::Vector3d bodyRatesFromFlu(const Eigen::Vector3d& w) noexcept {
+  return {w.x(), -w.y(), -w.z()};
+}
+Eigen::Vector3d bodyRatesToFlu(const Eigen::Vector3d& w) noexcept {
+  return {w.x(), -w.y(), -w.z()};
+}
 
 mavlink::SetPositionTargetLocalNed toMavlink(const Setpoint& sp, std::uint8_t target_system,
                                              std::uint8_t target_component) noexcept {
@@ -70,7 +88,8 @@ Setpoint fromMavlink(const mavlink::PositionTarget& m) noexcept {
   return sp;
 }
 
-VehicleState fromMavlink(const mavlink::LocalPositionNed& pos, const mavlink::AttitudeQuaternion& att) noexcept {
+VehicleState fromMavlink(const mavlink::LocalPositionNed& pos,
+                         const mavlink::AttitudeQuaternion& att) noexcept {
   VehicleState s;
   s.p_W_B = toEnu({pos.x, pos.y, pos.z});
   s.v_W = toEnu({pos.vx, pos.vy, pos.vz});

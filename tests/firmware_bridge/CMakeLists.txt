@@ -44,3 +44,5 @@ if(SNBV_CLANGXX AND NOT SNBV_SANITIZE)
     set_tests_properties(fuzz.${name} PROPERTIES TIMEOUT 120)
   endforeach()
 endif()
+
+snbv_benchmark(firmware_bridge_bench SOURCES link_bench.cpp DEPS snbv::firmware_bridge)

@@ -15,6 +15,7 @@
 #include "snbv/firmware_bridge/dronecan.hpp"
 #include "snbv/firmware_bridge/emulated_bus.hpp"
 #include "snbv/sim_autopilot/emulated_autopilot.hpp"
+#include "snbv/testing/allocation_counter.hpp"
 #include "temp_dir.hpp"
 
 namespace snbv {
@@ -154,6 +155,19 @@ TEST_F(Sil, ArmTakeoffAndFlyToASetpoint) {
   EXPECT_TRUE(vehicle.all_finite);
 }
 
+TEST_F(Sil, NoAllocationPerCycleOnEitherEnd) {
+  takeOff(3.0);
+  Setpoint sp;
+  sp.p_W = {2.0, 2.0, 3.0};
+  ASSERT_TRUE(link->setSetpoint(sp).isOk());
+  run(std::chrono::seconds(2));  // warm-up: every session, stream and ack slot in use
+  testing::AllocationCounter heap;
+  for (int i = 0; i < 300; ++i) tick();
+  const auto allocations = heap.count();
+  EXPECT_EQ(allocations, 0u);
+  EXPECT_GE(ap->stats().setpoints_accepted, 100u);  // 20 Hz over 5 s
+}
+
 TEST_F(Sil, SetpointsAreRejectedWhileDisarmed) {
   ASSERT_TRUE(runUntil([&] { return link->state() == LinkState::kUp; }, std::chrono::seconds(1)));
   Setpoint sp;
@@ -270,10 +284,12 @@ struct FaultySil : Sil {
       if (!mutate || (f.id & 0x7F) != 42) continue;
       CanFrame m = f;
       switch (rng() % 5) {
-        case 0: m.data[rng() % std::max<std::uint8_t>(m.len, 1)] ^= static_cast<std::uint8_t>(1u << (rng() % 8)); break;
+        case 0:
+          m.data[rng() % std::max<std::uint8_t>(m.len, 1)] ^= static_cast<std::uint8_t>(1u << (rng() % 8));
+          break;
         case 1: m.len = static_cast<std::uint8_t>(rng() % std::max<std::uint8_t>(m.len, 1)); break;
-        case 2: break;  // exact duplicate
-        case 3: late.push_back(m); continue;  // sent later, out of order
+        case 2: break;                              // exact duplicate
+        case 3: late.push_back(m); continue;        // sent later, out of order
         default: m.data[m.len - 1] ^= 0x20; break;  // toggle bit
       }
       (void)evil.send(m);
@@ -321,14 +337,15 @@ TEST_F(FaultySil, CorruptedTruncatedDuplicatedReorderedFramesAreCountedAndHarmle
             0u);
   EXPECT_GT(rx.duplicate, 0u);
   EXPECT_GT(rx.crc_mismatch + rx.malformed, 0u);
-  std::printf("autopilot rx: frames %llu transfers %llu dup %llu toggle %llu crc %llu malformed %llu tid %llu "
-              "missed_start %llu empty %llu ooo %llu; mavlink bad_crc %llu\n",
-              static_cast<unsigned long long>(rx.frames), static_cast<unsigned long long>(rx.transfers),
-              static_cast<unsigned long long>(rx.duplicate), static_cast<unsigned long long>(rx.wrong_toggle),
-              static_cast<unsigned long long>(rx.crc_mismatch), static_cast<unsigned long long>(rx.malformed),
-              static_cast<unsigned long long>(rx.wrong_transfer_id), static_cast<unsigned long long>(rx.missed_start),
-              static_cast<unsigned long long>(rx.empty), static_cast<unsigned long long>(rx.out_of_order),
-              static_cast<unsigned long long>(ap->parserStats().bad_crc));
+  std::printf(
+      "autopilot rx: frames %llu transfers %llu dup %llu toggle %llu crc %llu malformed %llu tid %llu "
+      "missed_start %llu empty %llu ooo %llu; mavlink bad_crc %llu\n",
+      static_cast<unsigned long long>(rx.frames), static_cast<unsigned long long>(rx.transfers),
+      static_cast<unsigned long long>(rx.duplicate), static_cast<unsigned long long>(rx.wrong_toggle),
+      static_cast<unsigned long long>(rx.crc_mismatch), static_cast<unsigned long long>(rx.malformed),
+      static_cast<unsigned long long>(rx.wrong_transfer_id), static_cast<unsigned long long>(rx.missed_start),
+      static_cast<unsigned long long>(rx.empty), static_cast<unsigned long long>(rx.out_of_order),
+      static_cast<unsigned long long>(ap->parserStats().bad_crc));
   EXPECT_TRUE(vehicle.s.p_W_B.isApprox(sp.p_W, 1e-2));
 }
 
@@ -359,9 +376,10 @@ TEST_F(FaultySil, FloodOfForeignIdsLeavesSetpointJitterUnchanged) {
   run(milliseconds(200));
   const auto quiet = measure(0);
   const auto flooded = measure(50);  // 5000 foreign frames/s, ~70 % of a 1 Mbit/s bus
-  std::printf("setpoint interval quiet [%.4f, %.4f] s, flooded [%.4f, %.4f] s; foreign frames filtered %llu\n",
-              quiet.first, quiet.second, flooded.first, flooded.second,
-              static_cast<unsigned long long>(autopilot_port.stats().rx_filtered));
+  std::printf(
+      "setpoint interval quiet [%.4f, %.4f] s, flooded [%.4f, %.4f] s; foreign frames filtered %llu\n",
+      quiet.first, quiet.second, flooded.first, flooded.second,
+      static_cast<unsigned long long>(autopilot_port.stats().rx_filtered));
   EXPECT_DOUBLE_EQ(flooded.first, quiet.first);
   EXPECT_DOUBLE_EQ(flooded.second, quiet.second);
   EXPECT_NEAR(quiet.first, 0.05, 1e-9);

@@ -1,5 +1,7 @@
 // snbv_candump: the executable on a small log file, the decoder on generated traffic,
 // and random/mutated lines (never fatal, never out of bounds).
+#include "snbv/firmware_bridge/candump.hpp"
+
 #include <gtest/gtest.h>
 
 #include <cstdio>
@@ -9,7 +11,6 @@
 #include <string>
 #include <vector>
 
-#include "snbv/firmware_bridge/candump.hpp"
 #include "snbv/firmware_bridge/dronecan_types.hpp"
 #include "snbv/firmware_bridge/mavlink.hpp"
 #include "temp_dir.hpp"
@@ -41,13 +42,18 @@ bool looksLikeJsonObject(const std::string& l) {
   for (std::size_t i = 0; i < l.size(); ++i) {
     const char c = l[i];
     if (in_string) {
-      if (c == '\\') ++i;
-      else if (c == '"') in_string = false;
+      if (c == '\\')
+        ++i;
+      else if (c == '"')
+        in_string = false;
       continue;
     }
-    if (c == '"') in_string = true;
-    else if (c == '{') ++depth;
-    else if (c == '}') --depth;
+    if (c == '"')
+      in_string = true;
+    else if (c == '{')
+      ++depth;
+    else if (c == '}')
+      --depth;
     if (depth < 0) return false;
   }
   return depth == 0 && !in_string && l.find("nan") == std::string::npos && l.find("inf") == std::string::npos;
@@ -129,8 +135,9 @@ TEST(Candump, MavlinkInsideTunnelsIsDecoded) {
     std::uint8_t payload[dronecan::Targetted::kMaxSize];
     const std::size_t pn = encode(tg, payload, sizeof payload);
     CanFrame frames[32];
-    const std::size_t k = dronecan::encodeTransfer({dronecan::TransferKind::kMessage, 24, 3001, 42, 0, tid++, 0},
-                                                   dronecan::Targetted::kSignature, payload, pn, frames, 32);
+    const std::size_t k =
+        dronecan::encodeTransfer({dronecan::TransferKind::kMessage, 24, 3001, 42, 0, tid++, 0},
+                                 dronecan::Targetted::kSignature, payload, pn, frames, 32);
     for (std::size_t i = 0; i < k; ++i) log.push_back(toCandump(frames[i], t += 0.0001));
   }
   CandumpDecoder d;
@@ -154,7 +161,8 @@ TEST(CandumpFuzz, RandomAndMutatedLinesNeverCrash) {
                               "(1700000000.110000) can0 180BB92A#18080115F0000087",
                               "(1700000000.110100) can0 180BB92A#0000010203040527",
                               "(1700000000.110200) can0 180BB92A#060708090A0B47",
-                              "(1.5) vcan0 123##1" + std::string(128, 'A'), "(2.0) can0 7FF#R"};
+                              "(1.5) vcan0 123##1" + std::string(128, 'A'),
+                              "(2.0) can0 7FF#R"};
   const char alphabet[] = "0123456789ABCDEFabcdef#(). Rrxz-\t";
   CandumpDecoder d;
   std::string out;

@@ -1,5 +1,7 @@
 // DroneCAN transport: the known answers of CAN.md, round trips, every drop reason, and
 // random/mutated frames (must never crash or read out of bounds: run under ASan).
+#include "snbv/firmware_bridge/dronecan.hpp"
+
 #include <gtest/gtest.h>
 
 #include <cstring>
@@ -7,7 +9,6 @@
 #include <vector>
 
 #include "snbv/firmware_bridge/crc.hpp"
-#include "snbv/firmware_bridge/dronecan.hpp"
 #include "snbv/firmware_bridge/dronecan_types.hpp"
 #include "snbv/testing/allocation_counter.hpp"
 
@@ -16,7 +17,9 @@ namespace {
 
 using std::chrono::milliseconds;
 
-std::vector<std::uint8_t> bytes(const CanFrame& f) { return {f.data.begin(), f.data.begin() + f.len}; }
+std::vector<std::uint8_t> bytes(const CanFrame& f) {
+  return {f.data.begin(), f.data.begin() + f.len};
+}
 
 TEST(Crc, CheckValues) {
   const char* check = "123456789";
@@ -239,7 +242,8 @@ TEST_F(Fixture, OutOfOrderTransferIdsAreRejectedThenResynchronised) {
   EXPECT_EQ(feed(tunnel(11, 5)), 1);
   // A peer that restarted its counter: after kResyncAfter attempts it is accepted again.
   int got = 0;
-  for (std::uint8_t i = 0; i < Reassembler::kResyncAfter; ++i) got += feed(tunnel(static_cast<std::uint8_t>(i), 5));
+  for (std::uint8_t i = 0; i < Reassembler::kResyncAfter; ++i)
+    got += feed(tunnel(static_cast<std::uint8_t>(i), 5));
   EXPECT_EQ(got, 1);
   EXPECT_EQ(rx.stats().resync, 1u);
 }

@@ -51,7 +51,8 @@ struct ScriptedAutopilot {
   void drain(TimePoint now) {
     dronecan::Transfer t;
     while (node.poll(t)) {
-      if (t.meta.type_id == dronecan::NodeStatus::kTypeId && t.meta.kind == dronecan::TransferKind::kMessage) {
+      if (t.meta.type_id == dronecan::NodeStatus::kTypeId &&
+          t.meta.kind == dronecan::TransferKind::kMessage) {
         dronecan::NodeStatus ns;
         if (decode(t.payload, t.size, ns)) companion_status.push_back(ns);
       } else if (t.meta.kind == dronecan::TransferKind::kResponse) {
@@ -138,7 +139,7 @@ TEST_F(LinkFixture, ComesUpAnswersNodeInfoAndSendsNodeStatus) {
   EXPECT_EQ(ap->node_name, "org.snbv.companion");
   EXPECT_GE(ap->companion_status.size(), 3u);  // >= 1 Hz over 3.1 s
   EXPECT_EQ(ap->companion_status.back().health, dronecan::NodeStatus::kOk);
-  EXPECT_GE(ap->heartbeats, 6);               // MAVLink HEARTBEAT at 2 Hz
+  EXPECT_GE(ap->heartbeats, 6);  // MAVLink HEARTBEAT at 2 Hz
   VehicleState s;
   EXPECT_TRUE(link->vehicleState(s));
   link->setServiceHealth(dronecan::NodeStatus::kError);
@@ -248,8 +249,9 @@ TEST_F(LinkFixture, NoAllocationPerCycle) {
 
 TEST(LinkConfigSchema, NewKeysAreDescribed) {
   const auto& schema = linkSchema();
-  for (const char* key : {"heartbeat_rate_hz", "mavlink_sysid", "mavlink_compid", "autopilot_sysid",
-                          "autopilot_compid", "can_fd", "tx_retry_timeout_s", "tx_ring_frames", "rx_ring_frames"}) {
+  for (const char* key :
+       {"heartbeat_rate_hz", "mavlink_sysid", "mavlink_compid", "autopilot_sysid", "autopilot_compid",
+        "can_fd", "tx_retry_timeout_s", "tx_ring_frames", "rx_ring_frames"}) {
     const config::Entry* e = schema.find(key);
     ASSERT_NE(e, nullptr) << key;
     EXPECT_FALSE(e->help.empty()) << key;

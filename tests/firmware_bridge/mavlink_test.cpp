@@ -1,5 +1,7 @@
 // MAVLink 2 codec: known answers derived independently of the codec, round trips, the
 // stream parser under garbage/splits/corruption, ENU<->NED, and a fuzz loop (ASan).
+#include "snbv/firmware_bridge/mavlink.hpp"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -9,7 +11,6 @@
 #include <vector>
 
 #include "snbv/firmware_bridge/crc.hpp"
-#include "snbv/firmware_bridge/mavlink.hpp"
 #include "snbv/firmware_bridge/ned.hpp"
 #include "snbv/testing/allocation_counter.hpp"
 
@@ -22,7 +23,9 @@ std::uint16_t referenceX25(const std::vector<std::uint8_t>& bytes) {
   std::uint16_t crc = 0xFFFF;
   for (std::uint8_t b : bytes) {
     crc ^= b;
-    for (int i = 0; i < 8; ++i) crc = (crc & 1u) != 0 ? static_cast<std::uint16_t>((crc >> 1) ^ 0x8408u) : static_cast<std::uint16_t>(crc >> 1);
+    for (int i = 0; i < 8; ++i)
+      crc = (crc & 1u) != 0 ? static_cast<std::uint16_t>((crc >> 1) ^ 0x8408u)
+                            : static_cast<std::uint16_t>(crc >> 1);
   }
   return crc;
 }
@@ -248,8 +251,8 @@ TEST(MavlinkParser, ArbitraryChunkingAndGarbage) {
 
 TEST(MavlinkParser, BadCrcAndLostFramesAreCounted) {
   auto fr = frames(10);
-  fr[3][12] ^= 0x01;             // corrupt frame 3
-  fr.erase(fr.begin() + 6);      // lose frame 6
+  fr[3][12] ^= 0x01;         // corrupt frame 3
+  fr.erase(fr.begin() + 6);  // lose frame 6
   std::vector<std::uint8_t> bytes;
   for (const auto& x : fr) bytes.insert(bytes.end(), x.begin(), x.end());
   Parser rx;
@@ -296,7 +299,8 @@ TEST(MavlinkFuzz, RandomAndMutatedStreamsNeverCrash) {
       if (mode == 2 && rng() % 16 == 0) b = kStx;
       chunk.push_back(b);
     }
-    if (mode == 1 && !chunk.empty()) chunk[rng() % chunk.size()] ^= static_cast<std::uint8_t>(1u << (rng() % 8));
+    if (mode == 1 && !chunk.empty())
+      chunk[rng() % chunk.size()] ^= static_cast<std::uint8_t>(1u << (rng() % 8));
     rx.push(chunk.data(), chunk.size());
     Frame f;
     while (rx.poll(f)) {
@@ -348,7 +352,8 @@ TEST(EnuNed, QuaternionsAgreeWithYawAndVectors) {
     const Eigen::Vector3d b_flu(u(rng), u(rng), u(rng));
     const Eigen::Vector3d b_frd(b_flu.x(), -b_flu.y(), -b_flu.z());
     EXPECT_TRUE(fromEnu(q_W_B * b_flu).isApprox(q_N_F * b_frd, 1e-9));
-    EXPECT_TRUE(attitudeToEnu(q_N_F).isApprox(q_W_B, 1e-9) || attitudeToEnu(q_N_F).coeffs().isApprox(-q_W_B.coeffs(), 1e-9));
+    EXPECT_TRUE(attitudeToEnu(q_N_F).isApprox(q_W_B, 1e-9) ||
+                attitudeToEnu(q_N_F).coeffs().isApprox(-q_W_B.coeffs(), 1e-9));
   }
   // Pure yaw: the quaternion's heading matches yawFromEnu.
   for (double yaw = -3.0; yaw < 3.0; yaw += 0.25) {

@@ -119,7 +119,8 @@ TEST_F(Bus, BusyHubIsRetriedWithinTheDeadlineThenDropped) {
   EmulatedBusPort slow{clock, dir.file("hub"), dir.file("slow")};
   ASSERT_TRUE(slow.open().isOk());
   hub.pump();
-  for (int i = 0; i < 100; ++i) ASSERT_TRUE(slow.send(frame(0x100 + static_cast<std::uint32_t>(i), 8)).isOk());
+  for (int i = 0; i < 100; ++i)
+    ASSERT_TRUE(slow.send(frame(0x100 + static_cast<std::uint32_t>(i), 8)).isOk());
   const BusStats s1 = slow.stats();
   EXPECT_GT(s1.tx_busy, 0u);
   EXPECT_LT(s1.tx_frames, 100u);
@@ -214,7 +215,7 @@ TEST(SocketCan, LoopbackOnVcan) {
   ASSERT_TRUE(rx.open().isOk());
   const CanFilter f[] = {{0x1401552Au | CanFilter::kEffFlag, kCanExtIdMask | CanFilter::kEffFlag}};
   ASSERT_TRUE(rx.setFilters(f, 1).isOk());
-  ASSERT_TRUE(tx.send(frame(0x12345, 8)).isOk());      // kernel-filtered
+  ASSERT_TRUE(tx.send(frame(0x12345, 8)).isOk());  // kernel-filtered
   ASSERT_TRUE(tx.send(frame(0x1401552A, 8, 9)).isOk());
   CanFrame got;
   bool ok = false;

@@ -13,7 +13,9 @@ constexpr std::uint8_t kMavTypeQuadrotor = 2;
 constexpr std::uint8_t kMavAutopilotArdupilot = 3;
 constexpr float kForceDisarmMagic = 21196.0f;
 
-Duration periodOf(double hz) noexcept { return fromSeconds(1.0 / std::max(hz, 1e-3)); }
+Duration periodOf(double hz) noexcept {
+  return fromSeconds(1.0 / std::max(hz, 1e-3));
+}
 
 void advance(TimePoint& next, TimePoint now, Duration period) noexcept {
   next += period;
@@ -56,7 +58,8 @@ EmulatedAutopilot::EmulatedAutopilot(const AutopilotConfig& config, CanBus& bus,
 }
 
 std::uint32_t EmulatedAutopilot::bootMs(TimePoint now) const noexcept {
-  return static_cast<std::uint32_t>(std::chrono::duration_cast<std::chrono::milliseconds>(now - start_).count());
+  return static_cast<std::uint32_t>(
+      std::chrono::duration_cast<std::chrono::milliseconds>(now - start_).count());
 }
 
 template <typename M>
@@ -125,7 +128,8 @@ void EmulatedAutopilot::spinOnce() noexcept {
   dronecan::Transfer t;
   while (node_.poll(t)) {
     if (t.meta.source != config_.companion_node_id) continue;
-    if (t.meta.kind == dronecan::TransferKind::kResponse && t.meta.type_id == dronecan::GetNodeInfoResponse::kTypeId) {
+    if (t.meta.kind == dronecan::TransferKind::kResponse &&
+        t.meta.type_id == dronecan::GetNodeInfoResponse::kTypeId) {
       dronecan::GetNodeInfoResponse info;
       companion_identified_ = decode(t.payload, t.size, info);
       continue;
@@ -155,13 +159,12 @@ void EmulatedAutopilot::handleMavlink(const mavlink::Frame& f, TimePoint now) no
   companion_hb_seen_ = true;
   last_companion_hb_ = now;
   switch (f.header.msgid) {
-    case mavlink::Heartbeat::kId:
-      ++stats_.companion_heartbeats;
-      break;
+    case mavlink::Heartbeat::kId: ++stats_.companion_heartbeats; break;
     case mavlink::CommandLong::kId: {
       mavlink::CommandLong c;
       (void)unpack(f, c);
-      if (c.target_system == config_.sysid && (c.target_component == config_.compid || c.target_component == 0)) {
+      if (c.target_system == config_.sysid &&
+          (c.target_component == config_.compid || c.target_component == 0)) {
         handleCommand(c, now);
       }
       break;
@@ -218,7 +221,8 @@ void EmulatedAutopilot::handleCommand(const mavlink::CommandLong& c, TimePoint n
       }
       return;
     case mavlink::kCmdNavTakeoff: {
-      if (!armed_ || mode_ != CopterMode::kGuided || !onGround(s) || !std::isfinite(c.param[6]) || c.param[6] <= 0) {
+      if (!armed_ || mode_ != CopterMode::kGuided || !onGround(s) || !std::isfinite(c.param[6]) ||
+          c.param[6] <= 0) {
         ack(c, mavlink::kResultTemporarilyRejected);
         return;
       }
@@ -235,9 +239,7 @@ void EmulatedAutopilot::handleCommand(const mavlink::CommandLong& c, TimePoint n
       setMode(CopterMode::kLand, now);
       ack(c, mavlink::kResultAccepted);
       return;
-    default:
-      ack(c, mavlink::kResultUnsupported);
-      return;
+    default: ack(c, mavlink::kResultUnsupported); return;
   }
 }
 
@@ -328,9 +330,7 @@ void EmulatedAutopilot::control(TimePoint now) noexcept {
       break;
     case CopterMode::kBrake:
     case CopterMode::kStabilize:
-    default:
-      cmd = hold_;
-      break;
+    default: cmd = hold_; break;
   }
   cmd.stamp = now;
   vehicle_.command(cmd);
@@ -354,9 +354,10 @@ void EmulatedAutopilot::report(TimePoint now) noexcept {
     hb.type = kMavTypeQuadrotor;
     hb.autopilot = kMavAutopilotArdupilot;
     hb.custom_mode = static_cast<std::uint32_t>(mode_);
-    hb.base_mode = static_cast<std::uint8_t>(mavlink::kModeFlagCustomModeEnabled |
-                                             (mode_ == CopterMode::kGuided ? mavlink::kModeFlagGuidedEnabled : 0) |
-                                             (armed_ ? mavlink::kModeFlagSafetyArmed : 0));
+    hb.base_mode =
+        static_cast<std::uint8_t>(mavlink::kModeFlagCustomModeEnabled |
+                                  (mode_ == CopterMode::kGuided ? mavlink::kModeFlagGuidedEnabled : 0) |
+                                  (armed_ ? mavlink::kModeFlagSafetyArmed : 0));
     hb.system_status = failsafe_ != Failsafe::kNone ? mavlink::kStateCritical
                        : armed_                     ? mavlink::kStateActive
                                                     : mavlink::kStateStandby;
@@ -367,7 +368,8 @@ void EmulatedAutopilot::report(TimePoint now) noexcept {
     ss.drop_rate_comm = static_cast<std::uint16_t>(std::min<std::uint64_t>(parser_.stats().bad_crc, 10000));
     send(ss);
     dronecan::NodeStatus ns;
-    ns.uptime_sec = static_cast<std::uint32_t>(std::chrono::duration_cast<std::chrono::seconds>(now - start_).count());
+    ns.uptime_sec =
+        static_cast<std::uint32_t>(std::chrono::duration_cast<std::chrono::seconds>(now - start_).count());
     ns.health = failsafe_ != Failsafe::kNone ? dronecan::NodeStatus::kWarning : dronecan::NodeStatus::kOk;
     (void)node_.sendNodeStatus(ns);
     dronecan::ArmingStatus as;

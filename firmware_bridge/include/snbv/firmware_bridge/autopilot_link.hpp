@@ -48,16 +48,16 @@ class LinkListener {
 struct LinkStats {
   std::uint64_t setpoints_sent = 0;
   std::uint64_t hold_setpoints_sent = 0;
-  std::uint64_t setpoints_refused = 0;      ///< setSetpoint() while down or holding, or non-finite
+  std::uint64_t setpoints_refused = 0;  ///< setSetpoint() while down or holding, or non-finite
   std::uint64_t link_losses = 0;
   std::uint64_t recoveries = 0;
   std::uint64_t autopilot_heartbeats = 0;
-  std::uint64_t state_updates = 0;          ///< LOCAL_POSITION_NED received
+  std::uint64_t state_updates = 0;  ///< LOCAL_POSITION_NED received
   std::uint64_t acks = 0;
   std::uint64_t status_texts = 0;
-  std::uint64_t mavlink_foreign = 0;        ///< MAVLink frames from another system/component
+  std::uint64_t mavlink_foreign = 0;  ///< MAVLink frames from another system/component
   std::uint64_t send_failures = 0;
-  double setpoint_interval_min_s = 0.0;     ///< between consecutive streamed setpoints
+  double setpoint_interval_min_s = 0.0;  ///< between consecutive streamed setpoints
   double setpoint_interval_max_s = 0.0;
 };
 

@@ -19,17 +19,17 @@
 namespace snbv {
 
 struct BusStats {
-  std::uint64_t tx_frames = 0;         ///< frames handed to the socket
-  std::uint64_t tx_busy = 0;           ///< writes refused with ENOBUFS/EAGAIN (retried)
-  std::uint64_t tx_dropped_timeout = 0;///< frames dropped after the retry deadline
-  std::uint64_t tx_dropped_full = 0;   ///< frames refused because the TX ring was full
-  std::uint64_t tx_errors = 0;         ///< other write errors (frame dropped)
-  std::uint64_t rx_frames = 0;         ///< frames delivered
-  std::uint64_t rx_filtered = 0;       ///< frames refused by the filters (user-space filtering)
-  std::uint64_t rx_malformed = 0;      ///< datagrams that are not a kernel CAN frame
-  std::uint64_t rx_error_frames = 0;   ///< controller error frames (counted, not delivered)
-  std::uint64_t rx_kernel_dropped = 0; ///< frames the kernel dropped (SO_RXQ_OVFL)
-  std::uint64_t rx_errors = 0;         ///< read errors
+  std::uint64_t tx_frames = 0;           ///< frames handed to the socket
+  std::uint64_t tx_busy = 0;             ///< writes refused with ENOBUFS/EAGAIN (retried)
+  std::uint64_t tx_dropped_timeout = 0;  ///< frames dropped after the retry deadline
+  std::uint64_t tx_dropped_full = 0;     ///< frames refused because the TX ring was full
+  std::uint64_t tx_errors = 0;           ///< other write errors (frame dropped)
+  std::uint64_t rx_frames = 0;           ///< frames delivered
+  std::uint64_t rx_filtered = 0;         ///< frames refused by the filters (user-space filtering)
+  std::uint64_t rx_malformed = 0;        ///< datagrams that are not a kernel CAN frame
+  std::uint64_t rx_error_frames = 0;     ///< controller error frames (counted, not delivered)
+  std::uint64_t rx_kernel_dropped = 0;   ///< frames the kernel dropped (SO_RXQ_OVFL)
+  std::uint64_t rx_errors = 0;           ///< read errors
   std::size_t tx_high_water = 0;
   std::size_t rx_high_water = 0;
 };

@@ -25,11 +25,11 @@ struct CanFrame {
     kRemote = 1u << 3,    ///< remote transmission request (never used by DroneCAN)
     kError = 1u << 4,     ///< error frame reported by the controller
   };
-  std::uint32_t id = 0;   ///< identifier without flag bits
-  std::uint8_t len = 0;   ///< data bytes used (<= 8 classic, <= 64 FD)
+  std::uint32_t id = 0;  ///< identifier without flag bits
+  std::uint8_t len = 0;  ///< data bytes used (<= 8 classic, <= 64 FD)
   std::uint8_t flags = kExtended;
   std::array<std::uint8_t, kCanFdMaxLen> data{};
-  TimePoint stamp{};      ///< reception time (SO_TIMESTAMPNS or the injected clock)
+  TimePoint stamp{};  ///< reception time (SO_TIMESTAMPNS or the injected clock)
 
   [[nodiscard]] constexpr bool extended() const noexcept { return (flags & kExtended) != 0; }
   [[nodiscard]] constexpr bool fd() const noexcept { return (flags & kFd) != 0; }

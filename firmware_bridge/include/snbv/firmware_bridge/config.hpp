@@ -10,23 +10,23 @@ enum class CanTransport { kSocketCan, kEmulated };
 
 struct LinkConfig {
   CanTransport transport = CanTransport::kSocketCan;
-  std::string interface = "can0";                  ///< SocketCAN interface
-  std::string emulated_bus = "/run/snbv/canbus";   ///< emulated bus hub socket (AF_UNIX)
-  int node_id = 42;                                ///< our DroneCAN node id
-  int autopilot_node_id = 10;                      ///< the autopilot's DroneCAN node id
-  int serial_id = -1;                              ///< tunnel serial_id (-1: any)
-  double setpoint_rate_hz = 20.0;                  ///< setpoint stream while in control
-  double node_status_rate_hz = 1.0;                ///< our NodeStatus heartbeat
-  double autopilot_timeout_s = 0.5;                ///< autopilot silent this long: link down
-  double heartbeat_rate_hz = 2.0;                  ///< our MAVLink HEARTBEAT in the tunnel
-  int mavlink_sysid = 1;                           ///< our MAVLink system id (the vehicle's)
-  int mavlink_compid = 191;                        ///< our MAVLink component (onboard computer)
-  int autopilot_sysid = 1;                         ///< the autopilot's MAVLink system id
-  int autopilot_compid = 1;                        ///< the autopilot's MAVLink component id
-  bool can_fd = false;                             ///< open the bus for CAN FD frames
-  double tx_retry_timeout_s = 0.010;               ///< ENOBUFS: retry a frame this long, then drop it
-  int tx_ring_frames = 256;                        ///< TX ring capacity [frames]
-  int rx_ring_frames = 256;                        ///< RX ring capacity [frames]
+  std::string interface = "can0";                 ///< SocketCAN interface
+  std::string emulated_bus = "/run/snbv/canbus";  ///< emulated bus hub socket (AF_UNIX)
+  int node_id = 42;                               ///< our DroneCAN node id
+  int autopilot_node_id = 10;                     ///< the autopilot's DroneCAN node id
+  int serial_id = -1;                             ///< tunnel serial_id (-1: any)
+  double setpoint_rate_hz = 20.0;                 ///< setpoint stream while in control
+  double node_status_rate_hz = 1.0;               ///< our NodeStatus heartbeat
+  double autopilot_timeout_s = 0.5;               ///< autopilot silent this long: link down
+  double heartbeat_rate_hz = 2.0;                 ///< our MAVLink HEARTBEAT in the tunnel
+  int mavlink_sysid = 1;                          ///< our MAVLink system id (the vehicle's)
+  int mavlink_compid = 191;                       ///< our MAVLink component (onboard computer)
+  int autopilot_sysid = 1;                        ///< the autopilot's MAVLink system id
+  int autopilot_compid = 1;                       ///< the autopilot's MAVLink component id
+  bool can_fd = false;                            ///< open the bus for CAN FD frames
+  double tx_retry_timeout_s = 0.010;              ///< ENOBUFS: retry a frame this long, then drop it
+  int tx_ring_frames = 256;                       ///< TX ring capacity [frames]
+  int rx_ring_frames = 256;                       ///< RX ring capacity [frames]
 };
 
 }  // namespace snbv

@@ -24,18 +24,19 @@ enum class TransferKind : std::uint8_t { kMessage, kAnonymous, kRequest, kRespon
 /// Header of one transfer, as carried by the frame identifiers and tail bytes.
 struct TransferMeta {
   TransferKind kind = TransferKind::kMessage;
-  std::uint8_t priority = 24;      ///< 0 (highest) .. 31
-  std::uint16_t type_id = 0;       ///< message: 16 bits; service: 8 bits; anonymous: low 2 bits on the wire
-  std::uint8_t source = 0;         ///< 1..127 (0: anonymous)
-  std::uint8_t destination = 0;    ///< services only, 1..127
-  std::uint8_t transfer_id = 0;    ///< 0..31
-  std::uint16_t discriminator = 0; ///< anonymous messages only (14 bits)
+  std::uint8_t priority = 24;       ///< 0 (highest) .. 31
+  std::uint16_t type_id = 0;        ///< message: 16 bits; service: 8 bits; anonymous: low 2 bits on the wire
+  std::uint8_t source = 0;          ///< 1..127 (0: anonymous)
+  std::uint8_t destination = 0;     ///< services only, 1..127
+  std::uint8_t transfer_id = 0;     ///< 0..31
+  std::uint16_t discriminator = 0;  ///< anonymous messages only (14 bits)
 };
 
 /// Message frame ID: priority[28:24] | type[23:8] | 0[7] | source[6:0].
 [[nodiscard]] constexpr std::uint32_t messageFrameId(std::uint8_t priority, std::uint16_t type_id,
                                                      std::uint8_t source) noexcept {
-  return (std::uint32_t{priority} & 0x1Fu) << 24 | std::uint32_t{type_id} << 8 | (std::uint32_t{source} & 0x7Fu);
+  return (std::uint32_t{priority} & 0x1Fu) << 24 | std::uint32_t{type_id} << 8 |
+         (std::uint32_t{source} & 0x7Fu);
 }
 /// Service frame ID: priority | service type[23:16] | request[15] | destination[14:8] | 1[7] | source.
 [[nodiscard]] constexpr std::uint32_t serviceFrameId(std::uint8_t priority, std::uint8_t service_type,
@@ -57,7 +58,8 @@ struct TransferMeta {
 [[nodiscard]] std::uint32_t frameIdFor(const TransferMeta& meta) noexcept;
 
 /// Tail byte: start[7] | end[6] | toggle[5] | transfer id[4:0].
-[[nodiscard]] constexpr std::uint8_t tailByte(bool start, bool end, bool toggle, std::uint8_t transfer_id) noexcept {
+[[nodiscard]] constexpr std::uint8_t tailByte(bool start, bool end, bool toggle,
+                                              std::uint8_t transfer_id) noexcept {
   return static_cast<std::uint8_t>((start ? 0x80u : 0u) | (end ? 0x40u : 0u) | (toggle ? 0x20u : 0u) |
                                    (transfer_id & kTransferIdMask));
 }
@@ -68,7 +70,8 @@ struct Tail {
   std::uint8_t transfer_id = 0;
 };
 [[nodiscard]] constexpr Tail parseTail(std::uint8_t b) noexcept {
-  return {(b & 0x80u) != 0, (b & 0x40u) != 0, (b & 0x20u) != 0, static_cast<std::uint8_t>(b & kTransferIdMask)};
+  return {(b & 0x80u) != 0, (b & 0x40u) != 0, (b & 0x20u) != 0,
+          static_cast<std::uint8_t>(b & kTransferIdMask)};
 }
 
 /// Writes DSDL v0 fields into a byte buffer, bit order as libcanard (fields MSB-first,
@@ -110,7 +113,8 @@ class BitReader {
 /// Frames needed for a payload of `size` bytes on classic CAN (single frame up to 7 bytes,
 /// else 2 CRC bytes plus the payload in 7-byte pieces).
 [[nodiscard]] constexpr std::size_t framesForPayload(std::size_t size) noexcept {
-  return size <= kClassicPayloadPerFrame ? 1 : (size + 2 + kClassicPayloadPerFrame - 1) / kClassicPayloadPerFrame;
+  return size <= kClassicPayloadPerFrame ? 1
+                                         : (size + 2 + kClassicPayloadPerFrame - 1) / kClassicPayloadPerFrame;
 }
 
 /// Splits one transfer into classic CAN frames. Returns the number of frames written, or 0
@@ -122,7 +126,7 @@ class BitReader {
 
 /// A data type the reassembler accepts. Frames of any other type are ignored (counted).
 struct TypeEntry {
-  bool service = false;       ///< true: service (request and response), false: message
+  bool service = false;  ///< true: service (request and response), false: message
   std::uint16_t type_id = 0;
   std::uint64_t signature = 0;
   std::uint16_t max_payload = 0;  ///< longer transfers are dropped (counted)
@@ -130,27 +134,27 @@ struct TypeEntry {
 
 /// Every reason a frame is not part of a delivered transfer, counted.
 struct RxStats {
-  std::uint64_t frames = 0;            ///< frames offered
-  std::uint64_t transfers = 0;         ///< transfers delivered
-  std::uint64_t multi_frame = 0;       ///< of those, multi-frame
-  std::uint64_t not_extended = 0;      ///< 11-bit, remote or error frames
-  std::uint64_t empty = 0;             ///< no tail byte
-  std::uint64_t malformed = 0;         ///< frame shape impossible (short non-last frame, start with toggle 1, ...)
-  std::uint64_t anonymous_multi = 0;   ///< anonymous frames that are not single-frame
-  std::uint64_t unknown_type = 0;      ///< data type not in the table
-  std::uint64_t not_for_us = 0;        ///< service transfer addressed to another node
-  std::uint64_t own_source = 0;        ///< a frame claiming our own node id (node-id conflict)
-  std::uint64_t missed_start = 0;      ///< continuation frame without its start
-  std::uint64_t wrong_transfer_id = 0; ///< continuation frame of another transfer
-  std::uint64_t wrong_toggle = 0;      ///< duplicated or reordered continuation frame
-  std::uint64_t duplicate = 0;         ///< a transfer (start frame) seen already
-  std::uint64_t out_of_order = 0;      ///< a transfer id older than the last delivered one
-  std::uint64_t resync = 0;            ///< sessions re-synchronised after repeated out-of-order ids
-  std::uint64_t crc_mismatch = 0;      ///< multi-frame transfer with a bad CRC
-  std::uint64_t too_long = 0;          ///< payload over the type's maximum
-  std::uint64_t no_session = 0;        ///< all session slots busy
-  std::uint64_t timed_out = 0;         ///< transfers abandoned mid-way for the session timeout
-  std::uint64_t incomplete = 0;        ///< transfers abandoned because a new one started
+  std::uint64_t frames = 0;        ///< frames offered
+  std::uint64_t transfers = 0;     ///< transfers delivered
+  std::uint64_t multi_frame = 0;   ///< of those, multi-frame
+  std::uint64_t not_extended = 0;  ///< 11-bit, remote or error frames
+  std::uint64_t empty = 0;         ///< no tail byte
+  std::uint64_t malformed = 0;  ///< frame shape impossible (short non-last frame, start with toggle 1, ...)
+  std::uint64_t anonymous_multi = 0;    ///< anonymous frames that are not single-frame
+  std::uint64_t unknown_type = 0;       ///< data type not in the table
+  std::uint64_t not_for_us = 0;         ///< service transfer addressed to another node
+  std::uint64_t own_source = 0;         ///< a frame claiming our own node id (node-id conflict)
+  std::uint64_t missed_start = 0;       ///< continuation frame without its start
+  std::uint64_t wrong_transfer_id = 0;  ///< continuation frame of another transfer
+  std::uint64_t wrong_toggle = 0;       ///< duplicated or reordered continuation frame
+  std::uint64_t duplicate = 0;          ///< a transfer (start frame) seen already
+  std::uint64_t out_of_order = 0;       ///< a transfer id older than the last delivered one
+  std::uint64_t resync = 0;             ///< sessions re-synchronised after repeated out-of-order ids
+  std::uint64_t crc_mismatch = 0;       ///< multi-frame transfer with a bad CRC
+  std::uint64_t too_long = 0;           ///< payload over the type's maximum
+  std::uint64_t no_session = 0;         ///< all session slots busy
+  std::uint64_t timed_out = 0;          ///< transfers abandoned mid-way for the session timeout
+  std::uint64_t incomplete = 0;         ///< transfers abandoned because a new one started
 
   [[nodiscard]] std::uint64_t dropped() const noexcept {
     return not_extended + empty + malformed + anonymous_multi + unknown_type + not_for_us + own_source +
@@ -205,15 +209,15 @@ class Reassembler {
     std::uint8_t destination = 0;
     TimePoint last{};
     TimePoint start_stamp{};
-    bool active = false;          ///< mid-transfer
+    bool active = false;  ///< mid-transfer
     bool next_toggle = false;
-    std::uint8_t transfer_id = 0; ///< of the active transfer
+    std::uint8_t transfer_id = 0;  ///< of the active transfer
     bool has_completed = false;
     std::uint8_t last_completed = 0;
     std::uint8_t out_of_order_streak = 0;
     std::uint8_t priority = 0;
     std::uint16_t size = 0;
-    std::uint16_t crc = 0;        ///< CRC received in the first frame
+    std::uint16_t crc = 0;  ///< CRC received in the first frame
     std::uint16_t max_payload = 0;
     std::uint64_t signature = 0;
     std::array<std::uint8_t, kMaxPayload> buf{};
@@ -235,7 +239,8 @@ class Reassembler {
 class TransferIdCounter {
  public:
   /// The transfer id to use next for this stream, then advances it (mod 32).
-  [[nodiscard]] std::uint8_t next(TransferKind kind, std::uint16_t type_id, std::uint8_t destination) noexcept;
+  [[nodiscard]] std::uint8_t next(TransferKind kind, std::uint16_t type_id,
+                                  std::uint8_t destination) noexcept;
 
  private:
   struct Slot {

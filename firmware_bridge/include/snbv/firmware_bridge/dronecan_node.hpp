@@ -22,25 +22,27 @@ inline constexpr std::uint8_t kPriorityArming = 20;
 
 struct NodeStats {
   std::uint64_t transfers_sent = 0;
-  std::uint64_t send_failures = 0;     ///< a frame the bus refused (ring full)
+  std::uint64_t send_failures = 0;  ///< a frame the bus refused (ring full)
   std::uint64_t node_info_answered = 0;
-  std::uint64_t tunnel_rx = 0;         ///< tunnel transfers for us
-  std::uint64_t tunnel_other = 0;      ///< tunnel transfers for another node or protocol
-  std::uint64_t decode_errors = 0;     ///< complete transfers whose payload did not decode
+  std::uint64_t tunnel_rx = 0;      ///< tunnel transfers for us
+  std::uint64_t tunnel_other = 0;   ///< tunnel transfers for another node or protocol
+  std::uint64_t decode_errors = 0;  ///< complete transfers whose payload did not decode
 };
 
 class DroneCanNode {
  public:
   /// `bus` outlives the node. Installs kernel/user-space filters for the link's types.
-  DroneCanNode(CanBus& bus, std::uint8_t node_id, Duration session_timeout = std::chrono::seconds(2)) noexcept;
+  DroneCanNode(CanBus& bus, std::uint8_t node_id,
+               Duration session_timeout = std::chrono::seconds(2)) noexcept;
 
   [[nodiscard]] std::uint8_t nodeId() const noexcept { return node_id_; }
   /// The identity GetNodeInfo answers with (its status part is refreshed from the last
   /// NodeStatus sent).
   void setNodeInfo(const GetNodeInfoResponse& info) noexcept { info_ = info; }
 
-  [[nodiscard]] Status sendMessage(std::uint16_t type_id, std::uint64_t signature, const std::uint8_t* payload,
-                                   std::size_t size, std::uint8_t priority) noexcept;
+  [[nodiscard]] Status sendMessage(std::uint16_t type_id, std::uint64_t signature,
+                                   const std::uint8_t* payload, std::size_t size,
+                                   std::uint8_t priority) noexcept;
   [[nodiscard]] Status sendNodeStatus(const NodeStatus& status) noexcept;
   [[nodiscard]] Status sendArmingStatus(const ArmingStatus& status) noexcept;
   /// GetNodeInfo request to `destination`.
@@ -61,8 +63,8 @@ class DroneCanNode {
   [[nodiscard]] const NodeStats& stats() const noexcept { return stats_; }
 
  private:
-  [[nodiscard]] Status sendTransfer(const TransferMeta& meta, std::uint64_t signature, const std::uint8_t* payload,
-                                    std::size_t size) noexcept;
+  [[nodiscard]] Status sendTransfer(const TransferMeta& meta, std::uint64_t signature,
+                                    const std::uint8_t* payload, std::size_t size) noexcept;
 
   CanBus& bus_;
   std::uint8_t node_id_;

@@ -18,12 +18,18 @@ struct NodeStatus {
   static constexpr std::uint64_t kSignature = 0x0F0868D0C1A7C6F1ull;
   static constexpr std::size_t kMaxSize = 7;
   enum Health : std::uint8_t { kOk = 0, kWarning = 1, kError = 2, kCritical = 3 };
-  enum Mode : std::uint8_t { kOperational = 0, kInitialization = 1, kMaintenance = 2, kSoftwareUpdate = 3, kOffline = 7 };
+  enum Mode : std::uint8_t {
+    kOperational = 0,
+    kInitialization = 1,
+    kMaintenance = 2,
+    kSoftwareUpdate = 3,
+    kOffline = 7
+  };
 
   std::uint32_t uptime_sec = 0;
-  std::uint8_t health = kOk;     ///< 2 bits
+  std::uint8_t health = kOk;         ///< 2 bits
   std::uint8_t mode = kOperational;  ///< 3 bits
-  std::uint8_t sub_mode = 0;     ///< 3 bits
+  std::uint8_t sub_mode = 0;         ///< 3 bits
   std::uint16_t vendor_specific_status_code = 0;
 };
 [[nodiscard]] std::size_t encode(const NodeStatus& m, std::uint8_t* out, std::size_t capacity) noexcept;

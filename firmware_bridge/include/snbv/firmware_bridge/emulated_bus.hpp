@@ -25,13 +25,13 @@
 namespace snbv {
 
 struct HubStats {
-  std::uint64_t datagrams = 0;     ///< frames received by the hub
-  std::uint64_t forwarded = 0;     ///< copies sent to peers
-  std::uint64_t malformed = 0;     ///< datagrams that are no CAN frame (not forwarded)
-  std::uint64_t peer_full = 0;     ///< copies dropped: the peer's queue was full
+  std::uint64_t datagrams = 0;  ///< frames received by the hub
+  std::uint64_t forwarded = 0;  ///< copies sent to peers
+  std::uint64_t malformed = 0;  ///< datagrams that are no CAN frame (not forwarded)
+  std::uint64_t peer_full = 0;  ///< copies dropped: the peer's queue was full
   std::uint64_t peers_joined = 0;
   std::uint64_t peers_left = 0;
-  std::uint64_t peers_refused = 0; ///< no free peer slot, or an unbound sender
+  std::uint64_t peers_refused = 0;  ///< no free peer slot, or an unbound sender
 };
 
 class EmulatedBusHub {

@@ -12,7 +12,7 @@
 namespace snbv::mavlink {
 
 inline constexpr std::uint8_t kStx = 0xFD;
-inline constexpr std::size_t kHeaderSize = 10;     ///< STX..msgid
+inline constexpr std::size_t kHeaderSize = 10;  ///< STX..msgid
 inline constexpr std::size_t kChecksumSize = 2;
 inline constexpr std::size_t kSignatureSize = 13;
 inline constexpr std::size_t kMaxPayload = 255;
@@ -49,8 +49,9 @@ struct Frame {
 /// Serialises a frame: header, `payload` with trailing zeros removed (at least one byte
 /// kept), checksum over header+payload+CRC_EXTRA. Returns the frame size, or 0 for an
 /// unknown msgid, a payload longer than 255, or `capacity` too small.
-[[nodiscard]] std::size_t encodeFrame(const Header& header, const std::uint8_t* payload, std::size_t payload_len,
-                                      std::uint8_t* out, std::size_t capacity) noexcept;
+[[nodiscard]] std::size_t encodeFrame(const Header& header, const std::uint8_t* payload,
+                                      std::size_t payload_len, std::uint8_t* out,
+                                      std::size_t capacity) noexcept;
 
 // ---- Messages (units and frames as in common.xml; MAVLink local frame is NED) ----
 
@@ -72,16 +73,22 @@ inline constexpr std::uint8_t kModeFlagGuidedEnabled = 8;
 inline constexpr std::uint8_t kModeFlagSafetyArmed = 128;
 inline constexpr std::uint8_t kFrameLocalNed = 1;
 enum MavState : std::uint8_t { kStateStandby = 3, kStateActive = 4, kStateCritical = 5, kStateEmergency = 6 };
-enum MavSeverity : std::uint8_t { kSevEmergency = 0, kSevCritical = 2, kSevWarning = 4, kSevNotice = 5, kSevInfo = 6 };
+enum MavSeverity : std::uint8_t {
+  kSevEmergency = 0,
+  kSevCritical = 2,
+  kSevWarning = 4,
+  kSevNotice = 5,
+  kSevInfo = 6
+};
 
 /// HEARTBEAT (0).
 struct Heartbeat {
   static constexpr std::uint32_t kId = 0;
   std::uint32_t custom_mode = 0;
-  std::uint8_t type = 0;            ///< MAV_TYPE (2 quadrotor, 18 onboard controller)
-  std::uint8_t autopilot = 0;       ///< MAV_AUTOPILOT (3 ArduPilot, 8 invalid)
-  std::uint8_t base_mode = 0;       ///< MAV_MODE_FLAG bits
-  std::uint8_t system_status = 0;   ///< MAV_STATE
+  std::uint8_t type = 0;           ///< MAV_TYPE (2 quadrotor, 18 onboard controller)
+  std::uint8_t autopilot = 0;      ///< MAV_AUTOPILOT (3 ArduPilot, 8 invalid)
+  std::uint8_t base_mode = 0;      ///< MAV_MODE_FLAG bits
+  std::uint8_t system_status = 0;  ///< MAV_STATE
   std::uint8_t mavlink_version = 3;
 };
 /// SYS_STATUS (1), base fields (the extensions are written as zero and ignored).
@@ -96,7 +103,7 @@ struct SysStatus {
   std::uint16_t drop_rate_comm = 0;      ///< [0.01 %]
   std::uint16_t errors_comm = 0;
   std::array<std::uint16_t, 4> errors_count{};
-  std::int8_t battery_remaining = -1;    ///< [%], -1: unknown
+  std::int8_t battery_remaining = -1;  ///< [%], -1: unknown
 };
 /// COMMAND_LONG (76).
 struct CommandLong {
@@ -133,10 +140,18 @@ struct AttitudeQuaternion {
 };
 /// Type-mask bits of the position-target messages: a set bit means "ignore".
 enum PositionTargetMask : std::uint16_t {
-  kIgnorePx = 1u << 0, kIgnorePy = 1u << 1, kIgnorePz = 1u << 2,
-  kIgnoreVx = 1u << 3, kIgnoreVy = 1u << 4, kIgnoreVz = 1u << 5,
-  kIgnoreAx = 1u << 6, kIgnoreAy = 1u << 7, kIgnoreAz = 1u << 8,
-  kForceSetpoint = 1u << 9, kIgnoreYaw = 1u << 10, kIgnoreYawRate = 1u << 11,
+  kIgnorePx = 1u << 0,
+  kIgnorePy = 1u << 1,
+  kIgnorePz = 1u << 2,
+  kIgnoreVx = 1u << 3,
+  kIgnoreVy = 1u << 4,
+  kIgnoreVz = 1u << 5,
+  kIgnoreAx = 1u << 6,
+  kIgnoreAy = 1u << 7,
+  kIgnoreAz = 1u << 8,
+  kForceSetpoint = 1u << 9,
+  kIgnoreYaw = 1u << 10,
+  kIgnoreYawRate = 1u << 11,
   kIgnorePosition = kIgnorePx | kIgnorePy | kIgnorePz,
   kIgnoreVelocity = kIgnoreVx | kIgnoreVy | kIgnoreVz,
   kIgnoreAccel = kIgnoreAx | kIgnoreAy | kIgnoreAz,
@@ -162,8 +177,8 @@ struct StatusText {
   static constexpr std::uint32_t kId = 253;
   std::uint8_t severity = kSevInfo;
   std::array<char, 50> text{};
-  std::uint16_t id = 0;         ///< extension
-  std::uint8_t chunk_seq = 0;   ///< extension
+  std::uint16_t id = 0;        ///< extension
+  std::uint8_t chunk_seq = 0;  ///< extension
 };
 
 /// Writes the full (untruncated) payload of `m`; returns its length. `out` holds 255 bytes.
@@ -215,15 +230,15 @@ class Sender {
 };
 
 struct ParserStats {
-  std::uint64_t bytes = 0;             ///< bytes pushed
-  std::uint64_t frames = 0;            ///< valid frames delivered
-  std::uint64_t garbage_bytes = 0;     ///< bytes skipped while looking for STX
-  std::uint64_t bad_crc = 0;           ///< frames with a wrong checksum (resynchronised)
-  std::uint64_t unknown_msgid = 0;     ///< frames whose id we cannot check (skipped)
-  std::uint64_t unsupported_flags = 0; ///< unknown incompat flags
-  std::uint64_t signed_frames = 0;     ///< delivered frames that carried a signature (not verified)
-  std::uint64_t overflow_bytes = 0;    ///< bytes dropped because the caller pushed faster than it polled
-  std::uint64_t seq_lost = 0;          ///< frames missing according to sequence numbers
+  std::uint64_t bytes = 0;              ///< bytes pushed
+  std::uint64_t frames = 0;             ///< valid frames delivered
+  std::uint64_t garbage_bytes = 0;      ///< bytes skipped while looking for STX
+  std::uint64_t bad_crc = 0;            ///< frames with a wrong checksum (resynchronised)
+  std::uint64_t unknown_msgid = 0;      ///< frames whose id we cannot check (skipped)
+  std::uint64_t unsupported_flags = 0;  ///< unknown incompat flags
+  std::uint64_t signed_frames = 0;      ///< delivered frames that carried a signature (not verified)
+  std::uint64_t overflow_bytes = 0;     ///< bytes dropped because the caller pushed faster than it polled
+  std::uint64_t seq_lost = 0;           ///< frames missing according to sequence numbers
 };
 
 /// Byte-stream parser: push() chunks in any split, then poll() frames until it returns

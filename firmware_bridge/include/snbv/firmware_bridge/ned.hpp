@@ -33,7 +33,7 @@ namespace snbv::ned {
 /// A setpoint in W as a SET_POSITION_TARGET_LOCAL_NED (position, velocity, yaw, yaw rate
 /// used; acceleration ignored). `time_boot_ms` is left for the caller.
 [[nodiscard]] mavlink::SetPositionTargetLocalNed toMavlink(const Setpoint& sp, std::uint8_t target_system,
-                                                          std::uint8_t target_component) noexcept;
+                                                           std::uint8_t target_component) noexcept;
 /// The setpoint in W carried by a position target; fields the mask ignores are zero.
 [[nodiscard]] Setpoint fromMavlink(const mavlink::PositionTarget& m) noexcept;
 /// Vehicle state in W from LOCAL_POSITION_NED and ATTITUDE_QUATERNION.

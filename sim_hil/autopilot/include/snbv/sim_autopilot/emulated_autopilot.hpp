@@ -33,12 +33,12 @@
 namespace snbv::sim {
 
 struct AutopilotConfig {
-  int node_id = 10;                  ///< our DroneCAN node id
-  int companion_node_id = 42;        ///< the companion's DroneCAN node id
-  int serial_id = -1;                ///< tunnel serial_id
-  int sysid = 1;                     ///< our MAVLink system/component
+  int node_id = 10;            ///< our DroneCAN node id
+  int companion_node_id = 42;  ///< the companion's DroneCAN node id
+  int serial_id = -1;          ///< tunnel serial_id
+  int sysid = 1;               ///< our MAVLink system/component
   int compid = 1;
-  int companion_sysid = 1;           ///< the companion's MAVLink system/component
+  int companion_sysid = 1;  ///< the companion's MAVLink system/component
   int companion_compid = 191;
   double telemetry_rate_hz = 20.0;   ///< LOCAL_POSITION_NED + ATTITUDE_QUATERNION
   double status_rate_hz = 1.0;       ///< HEARTBEAT, SYS_STATUS, NodeStatus, ArmingStatus
@@ -58,7 +58,7 @@ struct AutopilotStats {
   std::uint64_t setpoints_accepted = 0;
   std::uint64_t setpoints_rejected_disarmed = 0;
   std::uint64_t setpoints_rejected_mode = 0;
-  std::uint64_t setpoints_invalid = 0;     ///< wrong target or frame, non-finite values
+  std::uint64_t setpoints_invalid = 0;  ///< wrong target or frame, non-finite values
   std::uint64_t velocity_timeouts = 0;
   std::uint64_t failsafes = 0;
   std::uint64_t commands = 0;
@@ -66,13 +66,14 @@ struct AutopilotStats {
   std::uint64_t companion_heartbeats = 0;
   std::uint64_t mavlink_foreign = 0;
   std::uint64_t telemetry_sent = 0;
-  std::uint64_t vehicle_commands = 0;      ///< setpoints handed to the vehicle port
+  std::uint64_t vehicle_commands = 0;  ///< setpoints handed to the vehicle port
 };
 
 class EmulatedAutopilot {
  public:
   /// `bus`, `clock` and `vehicle` outlive the autopilot.
-  EmulatedAutopilot(const AutopilotConfig& config, CanBus& bus, const Clock& clock, VehiclePort& vehicle) noexcept;
+  EmulatedAutopilot(const AutopilotConfig& config, CanBus& bus, const Clock& clock,
+                    VehiclePort& vehicle) noexcept;
 
   /// One autopilot cycle: receive, run the mode logic, command the vehicle, report.
   void spinOnce() noexcept;
