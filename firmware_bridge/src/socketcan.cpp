@@ -69,21 +69,26 @@ Status SocketCanBus::open() noexcept {
     return {StatusCode::kIoError, "cannot configure or bind the CAN socket"};
   }
   fd_ = fd;
-  return Status::ok();
+  return applyFilters();
 }
 
 Status SocketCanBus::setFilters(const CanFilter* filters, std::size_t count) noexcept {
   if (count > kMaxFilters) return {StatusCode::kOutOfRange, "too many CAN filters"};
-  if (fd_ < 0) return {StatusCode::kUnavailable, "CAN socket not open"};
+  for (std::size_t i = 0; i < count; ++i) filters_[i] = filters[i];
+  filter_count_ = count;
+  return fd_ >= 0 ? applyFilters() : Status::ok();
+}
+
+Status SocketCanBus::applyFilters() noexcept {
   can_filter k[kMaxFilters];
-  for (std::size_t i = 0; i < count; ++i) {
-    k[i].can_id = filters[i].id;
-    k[i].can_mask = filters[i].mask;
+  for (std::size_t i = 0; i < filter_count_; ++i) {
+    k[i].can_id = filters_[i].id;
+    k[i].can_mask = filters_[i].mask;
   }
   // An empty list means "everything", as for the emulated bus (the kernel default).
   can_filter all{0, 0};
-  const void* data = count == 0 ? static_cast<const void*>(&all) : static_cast<const void*>(k);
-  const auto size = static_cast<socklen_t>(sizeof(can_filter) * std::max<std::size_t>(count, 1));
+  const void* data = filter_count_ == 0 ? static_cast<const void*>(&all) : static_cast<const void*>(k);
+  const auto size = static_cast<socklen_t>(sizeof(can_filter) * std::max<std::size_t>(filter_count_, 1));
   if (::setsockopt(fd_, SOL_CAN_RAW, CAN_RAW_FILTER, data, size) != 0) {
     return {StatusCode::kIoError, "CAN_RAW_FILTER refused"};
   }

@@ -101,7 +101,7 @@ bool EmulatedAutopilot::onGround(const VehicleState& s) const noexcept {
   return s.p_W_B.z() <= config_.ground_z_m + config_.landed_tolerance_m && std::abs(s.v_W.z()) < 0.2;
 }
 
-void EmulatedAutopilot::setMode(CopterMode m, TimePoint now) noexcept {
+void EmulatedAutopilot::setMode(CopterMode m) noexcept {
   if (m == mode_) return;
   mode_ = m;
   const VehicleState s = vehicle_.state();
@@ -111,7 +111,6 @@ void EmulatedAutopilot::setMode(CopterMode m, TimePoint now) noexcept {
     has_target_ = false;
     hold_ = holdHere(s);
     streaming_ = false;
-    last_companion_hb_ = std::max(last_companion_hb_, now - fromSeconds(config_.companion_timeout_s) / 2);
   }
   if (m == CopterMode::kLand) {
     hold_ = holdHere(s);
@@ -189,7 +188,7 @@ void EmulatedAutopilot::handleCommand(const mavlink::CommandLong& c, TimePoint n
         ack(c, mavlink::kResultUnsupported);
         return;
       }
-      setMode(static_cast<CopterMode>(m), now);
+      setMode(static_cast<CopterMode>(m));
       ack(c, mavlink::kResultAccepted);
       return;
     }
@@ -236,7 +235,7 @@ void EmulatedAutopilot::handleCommand(const mavlink::CommandLong& c, TimePoint n
       return;
     }
     case mavlink::kCmdNavLand:
-      setMode(CopterMode::kLand, now);
+      setMode(CopterMode::kLand);
       ack(c, mavlink::kResultAccepted);
       return;
     default: ack(c, mavlink::kResultUnsupported); return;
@@ -279,7 +278,7 @@ void EmulatedAutopilot::handleSetpoint(const mavlink::SetPositionTargetLocalNed&
 
 void EmulatedAutopilot::enterFailsafe(TimePoint now) noexcept {
   ++stats_.failsafes;
-  setMode(CopterMode::kBrake, now);
+  setMode(CopterMode::kBrake);
   failsafe_ = Failsafe::kHold;
   failsafe_since_ = now;
   text(mavlink::kSevCritical, "Failsafe: companion lost, holding");
@@ -296,7 +295,7 @@ void EmulatedAutopilot::control(TimePoint now) noexcept {
     if (hb_lost || sp_lost) enterFailsafe(now);
   }
   if (failsafe_ == Failsafe::kHold && now - failsafe_since_ >= fromSeconds(config_.failsafe_hold_s)) {
-    setMode(CopterMode::kLand, now);
+    setMode(CopterMode::kLand);
     failsafe_ = Failsafe::kLand;
     text(mavlink::kSevCritical, "Failsafe: landing");
   }

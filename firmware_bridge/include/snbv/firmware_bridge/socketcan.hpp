@@ -30,7 +30,7 @@ class SocketCanBus final : public RingCanBus {
 
   bool waitReadable(Duration timeout) noexcept override;
   /// Installs the filters in the kernel (CAN_RAW_FILTER), so foreign traffic never
-  /// reaches user space.
+  /// reaches user space. Filters set before open() are kept and installed by open().
   [[nodiscard]] Status setFilters(const CanFilter* filters, std::size_t count) noexcept override;
 
  protected:
@@ -42,6 +42,9 @@ class SocketCanBus final : public RingCanBus {
   bool fd_frames_;
   int fd_ = -1;
   std::uint32_t last_overflow_ = 0;
+  CanFilter filters_[kMaxFilters] = {};
+  std::size_t filter_count_ = 0;
+  [[nodiscard]] Status applyFilters() noexcept;
 };
 
 }  // namespace snbv

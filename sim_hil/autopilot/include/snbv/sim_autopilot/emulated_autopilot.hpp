@@ -102,7 +102,7 @@ class EmulatedAutopilot {
   void control(TimePoint now) noexcept;
   void report(TimePoint now) noexcept;
   void enterFailsafe(TimePoint now) noexcept;
-  void setMode(CopterMode m, TimePoint now) noexcept;
+  void setMode(CopterMode m) noexcept;
   void text(std::uint8_t severity, const char* message) noexcept;
   void ack(const mavlink::CommandLong& c, std::uint8_t result) noexcept;
   template <typename M>
