@@ -81,6 +81,8 @@ const config::TypedSection<LimitsConfig>& limitsSchema() {
     s.add("max_velocity_mps", &LimitsConfig::max_velocity_mps).range(0.05, 10.0).unit("m/s").doc("Speed limit");
     s.add("max_acceleration_mps2", &LimitsConfig::max_acceleration_mps2).range(0.05, 20.0).unit("m/s^2").doc("Acceleration limit");
     s.add("max_yaw_rate_radps", &LimitsConfig::max_yaw_rate_radps).range(0.01, 6.3).unit("rad/s").doc("Yaw-rate limit");
+    s.add("tracking_margin", &LimitsConfig::tracking_margin).range(0.3, 1.0)
+        .doc("Trajectories are planned at this fraction of each limit so that the flown vehicle, with its tracking error, stays within the limits");
     return s;
   }();
   return schema;

@@ -288,7 +288,7 @@ const PlanResult& NbvPlanner::plan(const mapping::SemanticTsdfMap& map, const Vi
   // Only S-NBV switches on L_tgt; the baselines explore (K = 1 throughout).
   const bool search = kind == PlannerKind::kSnbv ? m.strategy.beginPlan(size) : true;
   r.event = kind == PlannerKind::kSnbv ? m.strategy.lastBeginEvent() : StrategyEvent::kNone;
-  if (size != before || size == 0) {
+  if (size != before) {
     m.distance.rebuild(m.target_list.voxels());
     m.evaluator.resetDiscounts();
   }
@@ -383,7 +383,11 @@ const PlanResult& NbvPlanner::plan(const mapping::SemanticTsdfMap& map, const Vi
     if (!std::isnan(face_yaw)) r.goal.yaw_rad = face_yaw;
     for (std::size_t i = 2; i < len; ++i) m.seed_branch.push_back(nodes[m.path[i]].viewpoint);
     const Viewpoint leg[2] = {current, r.goal};
-    const Status built = r.trajectory.build(leg, m.config.limits,
+    LimitsConfig planned = m.config.limits;
+    planned.max_velocity_mps *= planned.tracking_margin;
+    planned.max_acceleration_mps2 *= planned.tracking_margin;
+    planned.max_yaw_rate_radps *= planned.tracking_margin;
+    const Status built = r.trajectory.build(leg, planned,
                                             [&](const Eigen::Vector3d& p) { return m.clearance.isSafe(p); },
                                             0.5 * m.voxel_size);
     if (!built.isOk()) {

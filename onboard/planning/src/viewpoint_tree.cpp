@@ -77,7 +77,7 @@ struct ViewpointTree::Impl {
     next_sibling[child] = kNoParent;
   }
 
-  std::uint32_t add(const Viewpoint& vp, std::uint32_t parent) {
+  std::uint32_t add(const Viewpoint& vp, std::uint32_t parent, bool searchable = true) {
     const auto id = static_cast<std::uint32_t>(nodes.size());
     TreeNode n;
     n.viewpoint = vp;
@@ -90,7 +90,7 @@ struct ViewpointTree::Impl {
     }
     nodes.push_back(n);
     if (parent != kNoParent) link(id, parent);
-    nn.add(id);
+    if (searchable) nn.add(id);
     return id;
   }
 
@@ -189,7 +189,9 @@ Status ViewpointTree::grow(const Viewpoint& root, std::span<const Viewpoint> see
     const int turns = m.config.turn_candidates;
     for (int k = 1; k <= turns && m.nodes.size() < max_nodes; ++k) {
       const double yaw = wrapAngle(root.yaw_rad + 2.0 * std::numbers::pi * k / (turns + 1));
-      (void)m.add({root.p_W, yaw}, 0);
+      // Leaves only: kept out of the nearest-neighbour structure, where they would tie
+      // with the root at distance zero and make the tree depend on tie-breaking.
+      (void)m.add({root.p_W, yaw}, 0, false);
     }
 
     // Receding horizon: the rest of the previous best branch, as long as it stays free.

@@ -1,0 +1,66 @@
+#pragma once
+/// The onboard processing chain, the same code for the vehicle and the SIL:
+///   frame ingest: depth + instance masks → SemanticLabeler (depth segments ∩ masks, map-
+///   predicted instances) → DepthIntegrator (occupancy + labelled TSDF);
+///   planning: NbvPlanner (S-NBV or a baseline) → trajectory to the next view;
+///   control: the active trajectory sampled into setpoints.
+/// The service runs the three parts on their own threads (snapshot hand-over between
+/// ingest and planning); the lockstep SIL calls them in turn on one thread.
+
+#include <cstdint>
+#include <memory>
+#include <span>
+#include <vector>
+
+#include "snbv/common/clock.hpp"
+#include "snbv/common/status.hpp"
+#include "snbv/mapping/map.hpp"
+#include "snbv/msgs/frames.hpp"
+#include "snbv/msgs/vehicle.hpp"
+#include "snbv/planning/nbv_planner.hpp"
+#include "snbv/service/onboard_config.hpp"
+
+namespace snbv {
+
+struct PipelineStats {
+  std::uint64_t frames = 0;
+  std::uint64_t frames_rejected = 0;  ///< labeler or integrator refused the frame (counted there too)
+  std::uint64_t plans = 0;
+  std::uint64_t trajectories = 0;     ///< plans that gave a trajectory to fly
+};
+
+class OnboardPipeline {
+ public:
+  /// `targets`: COCO classes, in order. Allocates every buffer (maps, planner, labeler).
+  [[nodiscard]] static Result<std::unique_ptr<OnboardPipeline>> create(const OnboardConfig& config,
+                                                                       std::span<const ClassId> targets,
+                                                                       const Clock& clock);
+  ~OnboardPipeline();
+
+  /// Frame ingest (one thread): labels and integrates one frame; `depth.T_W_C` is the
+  /// camera pose at capture. kInvalidArgument (counted, map untouched) for bad input.
+  [[nodiscard]] Status ingest(const DepthImage& depth, const InstanceMasks& masks) noexcept;
+
+  /// Planning: one iteration from the vehicle's pose; the trajectory it returns becomes
+  /// active at activate(). Not concurrent with ingest() (the map must not change).
+  const planning::PlanResult& plan(const VehicleState& state, Deadline deadline) noexcept;
+  /// Makes the last plan's trajectory the one flown, starting at `now`.
+  void activate(TimePoint now) noexcept;
+
+  /// Control: the setpoint to fly at `now`: the active trajectory's sample, or a hold at
+  /// the last position when there is none or it has ended.
+  [[nodiscard]] Setpoint setpoint(TimePoint now) const noexcept;
+  /// True when the active trajectory has been flown to its end (time to plan again).
+  [[nodiscard]] bool trajectoryDone(TimePoint now) const noexcept;
+
+  [[nodiscard]] const mapping::SemanticTsdfMap& map() const noexcept;
+  [[nodiscard]] const planning::NbvPlanner& planner() const noexcept;
+  [[nodiscard]] const PipelineStats& stats() const noexcept;
+
+ private:
+  struct Impl;
+  explicit OnboardPipeline(std::unique_ptr<Impl> impl);
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace snbv

@@ -1,0 +1,346 @@
+#include "snbv/sim_hil/mission_runner.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <numeric>
+#include <sstream>
+
+#include "snbv/mapping/mesh.hpp"
+#include "snbv/perception/coco.hpp"
+#include "snbv/service/pipeline.hpp"
+#include "snbv/sim_hil/camera.hpp"
+#include "snbv/sim_hil/collision.hpp"
+#include "snbv/sim_hil/ground_truth.hpp"
+#include "snbv/sim_hil/lockstep.hpp"
+#include "snbv/sim_hil/vehicle_dynamics.hpp"
+
+namespace snbv::sim {
+
+namespace {
+
+snbv::PlannerKind toKind(PlannerKind k) {
+  switch (k) {
+    case PlannerKind::kSnbv: return snbv::PlannerKind::kSnbv;
+    case PlannerKind::kRhNbv: return snbv::PlannerKind::kRhNbv;
+    case PlannerKind::kFrontier: return snbv::PlannerKind::kFrontier;
+  }
+  return snbv::PlannerKind::kSnbv;
+}
+
+double yawOf(const VehicleState& s) {
+  const Eigen::Vector3d x = s.q_W_B * Eigen::Vector3d::UnitX();
+  return std::atan2(x.y(), x.x());
+}
+
+/// Privileged measurements of one target (never handed to the onboard side).
+struct TargetMetrics {
+  TargetTruth truth;
+  std::vector<Eigen::Vector3f> roi_surface_W;  ///< centres of the ROI's ground-truth surface voxels
+  double detected_at_s = -1.0;
+  double terminated_at_s = -1.0;
+  double roi_progress = 0.0;
+  double roi_to_full = 0.0;
+};
+
+/// The onboard pipeline as the lockstep loop sees it, plus the bookkeeping of the metrics
+/// that depend on planning events (directivity of selected views, termination times).
+class OnboardAdapter final : public OnboardSide {
+ public:
+  OnboardAdapter(OnboardPipeline& pipeline, const OnboardConfig& onboard, std::vector<TargetMetrics>& targets,
+                 bool deterministic, const SteadyClock& steady)
+      : pipeline_(pipeline), onboard_(onboard), targets_(targets), deterministic_(deterministic), steady_(steady) {}
+
+  void onFrame(const SimFrame& frame, const VehicleState&) override { (void)pipeline_.ingest(frame.depth, frame.masks); }
+  Setpoint onControl(const VehicleState& state) override {
+    if (has_last_) path_m_ += (state.p_W_B - last_p_).norm();
+    last_p_ = state.p_W_B;
+    has_last_ = true;
+    state_ = state;
+    return pipeline_.setpoint(state.stamp);
+  }
+  bool planDue(TimePoint now) override { return !done_ && pipeline_.trajectoryDone(now); }
+  void plan(TimePoint now) override {
+    const Deadline deadline = deterministic_ ? Deadline::never()
+                                             : Deadline::after(steady_, fromSeconds(onboard_.planning.rrt.max_time_s));
+    const planning::PlanResult& r = pipeline_.plan(state_, deadline);
+    plan_times_s_.push_back(r.timings.total_s);
+    mode_ = r.mode;
+    target_index_ = r.target_index;
+    const double t = toSeconds(now);
+    if ((r.event == planning::StrategyEvent::kTargetAcquired || r.event == planning::StrategyEvent::kMissionDone) &&
+        r.target_index > 0 && r.target_index - 1 < targets_.size()) {
+      targets_[r.target_index - 1].terminated_at_s = t;
+    }
+    if (r.mode == planning::Mode::kDone) done_ = true;
+    // Perspective directivity of the selected view (eqs. 8–9): the camera's optical axis
+    // (level camera: pitch 0) against the direction to the pursued target.
+    if (!r.trajectory.empty() && r.trajectory.duration_s() > 0.0 && !targets_.empty()) {
+      const TargetMetrics& tgt = targets_[std::min(pursuedTarget(), targets_.size() - 1)];
+      const Eigen::Vector3d o_cam(std::cos(r.goal.yaw_rad), std::sin(r.goal.yaw_rad), 0.0);
+      const Eigen::Vector3d to = tgt.truth.p_W - r.goal.p_W;
+      if (to.norm() > 1e-6) directivity_.push_back(o_cam.dot(to.normalized()));
+    }
+  }
+  void planReady(TimePoint now) override { pipeline_.activate(now); }
+
+  /// The target the planner is after: S-NBV's k; for a baseline, the first not yet detected.
+  [[nodiscard]] std::size_t pursuedTarget() const {
+    if (onboard_.planning.kind == snbv::PlannerKind::kSnbv) return target_index_;
+    for (std::size_t k = 0; k < targets_.size(); ++k) {
+      if (targets_[k].detected_at_s < 0.0) return k;
+    }
+    return targets_.empty() ? 0 : targets_.size() - 1;
+  }
+
+  bool done_ = false;
+  planning::Mode mode_ = planning::Mode::kSearch;
+  std::size_t target_index_ = 0;
+  double path_m_ = 0.0;
+  std::vector<double> plan_times_s_;
+  std::vector<double> directivity_;
+  VehicleState state_;
+
+ private:
+  OnboardPipeline& pipeline_;
+  const OnboardConfig& onboard_;
+  std::vector<TargetMetrics>& targets_;
+  bool deterministic_;
+  const SteadyClock& steady_;
+  Eigen::Vector3d last_p_ = Eigen::Vector3d::Zero();
+  bool has_last_ = false;
+};
+
+double quantile(std::vector<double> v, double q) {
+  if (v.empty()) return 0.0;
+  std::sort(v.begin(), v.end());
+  return v[std::min(v.size() - 1, static_cast<std::size_t>(q * static_cast<double>(v.size() - 1) + 0.5))];
+}
+
+const char* modeName(planning::Mode m) {
+  switch (m) {
+    case planning::Mode::kSearch: return "search";
+    case planning::Mode::kAcquisition: return "acquisition";
+    case planning::Mode::kDone: return "done";
+  }
+  return "?";
+}
+
+}  // namespace
+
+Result<MissionSummary, std::string> runMission(const MissionRunOptions& o) {
+  auto scene_r = loadScene(scenePath(o.scenes_dir, o.mission.scene));
+  if (!scene_r) return Err{std::string(scene_r.error())};
+  const Scene& scene = scene_r.value();
+
+  // The onboard side is told the flight volume (the room, less the body and a margin),
+  // the planner and the targets; nothing privileged.
+  OnboardConfig onboard = o.onboard;
+  const double margin = onboard.planning.rrt.vehicle_radius_m + 0.15;
+  for (int a = 0; a < 3; ++a) {
+    const auto i = static_cast<std::size_t>(a);
+    onboard.planning.bounds.min_m[i] = scene.room_W.min()[a] + margin;
+    onboard.planning.bounds.max_m[i] = scene.room_W.max()[a] - margin;
+  }
+  onboard.planning.bounds.min_m[2] = std::max(onboard.planning.bounds.min_m[2], scene.room_W.min().z() + 0.5);
+  onboard.planning.kind = toKind(o.mission.planner);
+  onboard.planning.rrt.seed = o.mission.seed;
+  std::vector<ClassId> targets;
+  for (const auto& name : o.mission.targets) {
+    const auto id = classId(name);
+    if (!id) return Err{"unknown target class '" + name + "'"};
+    targets.push_back(*id);
+  }
+
+  SteadyClock steady;
+  auto pipeline_r = OnboardPipeline::create(onboard, targets, steady);
+  if (!pipeline_r) return Err{std::string("onboard pipeline: ") + std::string(pipeline_r.error().message())};
+  OnboardPipeline& pipeline = *pipeline_r.value();
+
+  SimCameraConfig cc;
+  cc.geometry = onboard.perception.camera;
+  cc.noise = o.mission.noise;
+  cc.seed = static_cast<std::uint64_t>(o.mission.seed);
+  auto camera_r = SimCamera::create(scene, cc);
+  if (!camera_r) return Err{"camera: " + camera_r.error()};
+
+  DynamicsConfig dc;
+  dc.limits = onboard.planning.limits;
+  VehicleDynamics vehicle(dc, scene.start_p_W, scene.start_yaw_rad);
+  CollisionMonitor collisions(scene, onboard.planning.rrt.vehicle_radius_m * 0.5);
+
+  // Ground truth for the ROI metrics, at the map's voxel size.
+  auto gt_r = voxelise(scene, onboard.mapping.voxel_size_m);
+  if (!gt_r) return Err{"ground truth: " + gt_r.error()};
+  const GroundTruthVoxels& gt = gt_r.value();
+  std::vector<TargetMetrics> metrics;
+  for (std::size_t k = 0; k < o.mission.targets.size(); ++k) {
+    TargetMetrics tm;
+    // The k-th target of the mission is the scene's truth entry of that class, in order.
+    for (const auto& truth : scene.truth) {
+      if (truth.class_id == targets[k]) {
+        bool used = false;
+        for (const auto& m : metrics) used = used || m.truth.object == truth.object;
+        if (!used) {
+          tm.truth = truth;
+          break;
+        }
+      }
+    }
+    const std::size_t bit = std::min(k, GroundTruthVoxels::kMaxTargets - 1);
+    for (int z = 0; z < gt.dims.z(); ++z)
+      for (int y = 0; y < gt.dims.y(); ++y)
+        for (int x = 0; x < gt.dims.x(); ++x) {
+          const std::size_t i = gt.index(x, y, z);
+          if (gt.state[i] == VoxelTruth::kSurface && ((gt.roi_bits[i] >> bit) & 1u) != 0) {
+            tm.roi_surface_W.push_back(gt.centre(x, y, z).cast<float>());
+          }
+        }
+    metrics.push_back(std::move(tm));
+  }
+
+  const bool deterministic = o.mission.compute_time_scale == 0.0;
+  ThreadCpuTimer cpu_timer;
+  FixedCostTimer no_cost(Duration::zero());
+  ComputeTimer& timer = deterministic ? static_cast<ComputeTimer&>(no_cost) : static_cast<ComputeTimer&>(cpu_timer);
+  LockstepConfig lc;
+  lc.camera_rate_hz = 5.0;
+  lc.control_rate_hz = 50.0;
+  lc.compute_time_scale = o.mission.compute_time_scale;
+  lc.duration_s = o.mission.duration_s;
+  lc.body_radius_m = onboard.planning.rrt.vehicle_radius_m * 0.5;
+  ManualClock clock;
+  LockstepLoop loop(lc, clock, vehicle, *camera_r.value(), collisions, timer);
+  OnboardAdapter adapter(pipeline, onboard, metrics, deterministic, steady);
+
+  std::ofstream csv;
+  if (!o.out_dir.empty()) {
+    std::filesystem::create_directories(o.out_dir);
+    csv.open(o.out_dir + "/timeseries.csv");
+    csv << "t_s,x_m,y_m,z_m,yaw_rad,mode,target_index,observed_voxels,plans";
+    for (std::size_t k = 0; k < metrics.size(); ++k) csv << ",roi_progress_" << k << ",roi_to_full_" << k;
+    csv << "\n";
+  }
+
+  const auto sample = [&](double t) {
+    const mapping::SemanticTsdfMap& map = pipeline.map();
+    const auto all = map.countStates();
+    for (std::size_t k = 0; k < metrics.size(); ++k) {
+      TargetMetrics& tm = metrics[k];
+      std::size_t seen = 0;
+      for (const auto& p : tm.roi_surface_W) seen += map.stateAt(p) == mapping::VoxelState::kOccupied ? 1u : 0u;
+      tm.roi_progress = tm.roi_surface_W.empty() ? 0.0 : static_cast<double>(seen) / static_cast<double>(tm.roi_surface_W.size());
+      mapping::Aabb roi{tm.truth.roi_W.min().cast<float>(), tm.truth.roi_W.max().cast<float>()};
+      const auto in_roi = map.countStates(roi);
+      tm.roi_to_full = all.observed() == 0 ? 0.0 : static_cast<double>(in_roi.observed()) / static_cast<double>(all.observed());
+      if (tm.detected_at_s < 0.0) {
+        // Detected: the map holds confident, OCCUPIED voxels of the target's class on it.
+        std::size_t hits = 0;
+        const Eigen::AlignedBox3f box = tm.truth.roi_W.cast<float>();
+        map.forEachVoxelOfClass(tm.truth.class_id, 0.5f, [&](const mapping::GridIndex& v, const mapping::TsdfVoxel& tsdf,
+                                                             const mapping::LabelVoxel&) {
+          if (map.stateOf(tsdf) == mapping::VoxelState::kOccupied && box.contains(map.voxelCenter(v))) ++hits;
+        });
+        if (hits >= 5) tm.detected_at_s = t;
+      }
+    }
+    if (csv.is_open()) {
+      const VehicleState& s = vehicle.state();
+      csv << t << "," << s.p_W_B.x() << "," << s.p_W_B.y() << "," << s.p_W_B.z() << "," << yawOf(s) << ","
+          << modeName(adapter.mode_) << "," << adapter.target_index_ << "," << all.observed() << ","
+          << adapter.plan_times_s_.size();
+      for (const auto& tm : metrics) csv << "," << tm.roi_progress << "," << tm.roi_to_full;
+      csv << "\n";
+    }
+  };
+
+  double next_progress = o.progress_every_s;
+  while (toSeconds(clock.now()) < o.mission.duration_s && !adapter.done_) {
+    loop.runFor(adapter, std::chrono::seconds(1));
+    const double t = toSeconds(clock.now());
+    sample(t);
+    if (o.progress && o.progress_every_s > 0.0 && t >= next_progress) {
+      next_progress += o.progress_every_s;
+      char line[256];
+      std::snprintf(line, sizeof line, "t %6.1f s  mode %-11s target %zu/%zu  roi %.2f  plans %zu", t,
+                    modeName(adapter.mode_), std::min(adapter.target_index_ + 1, metrics.size()), metrics.size(),
+                    metrics.empty() ? 0.0 : metrics[std::min(adapter.target_index_, metrics.size() - 1)].roi_progress,
+                    adapter.plan_times_s_.size());
+      o.progress(line);
+    }
+  }
+  sample(toSeconds(clock.now()));
+
+  MissionSummary s;
+  s.mission = o.mission.name;
+  s.planner = toString(o.mission.planner);
+  s.seed = o.mission.seed;
+  s.sim_time_s = toSeconds(clock.now());
+  s.completed = adapter.done_;
+  s.targets = metrics.size();
+  for (const auto& tm : metrics) {
+    s.targets_found += tm.detected_at_s >= 0.0 ? 1 : 0;
+    s.time_to_detection_s.push_back(tm.detected_at_s);
+    s.time_to_termination_s.push_back(tm.terminated_at_s);
+    s.final_roi_progress.push_back(tm.roi_progress);
+    s.final_roi_to_full.push_back(tm.roi_to_full);
+  }
+  const auto& d = adapter.directivity_;
+  s.views = d.size();
+  if (!d.empty()) {
+    s.directivity_mean = std::accumulate(d.begin(), d.end(), 0.0) / static_cast<double>(d.size());
+    double var = 0.0;
+    for (const double x : d) var += (x - s.directivity_mean) * (x - s.directivity_mean);
+    s.directivity_std = std::sqrt(var / static_cast<double>(d.size()));
+    for (const double x : d) s.directivity_histogram[x < -0.5 ? 0 : x < 0.0 ? 1 : x < 0.5 ? 2 : 3]++;
+  }
+  s.path_length_m = adapter.path_m_;
+  s.plans = adapter.plan_times_s_.size();
+  s.planning_median_s = quantile(adapter.plan_times_s_, 0.5);
+  s.planning_p95_s = quantile(adapter.plan_times_s_, 0.95);
+  s.collisions = collisions.eventCount();
+  s.limits_exceeded = vehicle.limits().exceeded();
+  s.max_speed_mps = vehicle.limits().max_speed_mps;
+  s.max_acceleration_mps2 = vehicle.limits().max_acceleration_mps2;
+  s.max_yaw_rate_radps = vehicle.limits().max_yaw_rate_radps;
+
+  if (!o.out_dir.empty()) {
+    std::ofstream(o.out_dir + "/summary.json") << toJson(s) << "\n";
+    const mapping::Mesh mesh = mapping::extractMesh(pipeline.map());
+    (void)mapping::writePly(mesh, (o.out_dir + "/mesh.ply").c_str());
+  }
+  return s;
+}
+
+std::string toJson(const MissionSummary& s) {
+  std::ostringstream j;
+  j.precision(6);
+  const auto list = [&](const std::vector<double>& v) {
+    std::ostringstream l;
+    l.precision(6);
+    l << "[";
+    for (std::size_t i = 0; i < v.size(); ++i) l << (i ? ", " : "") << v[i];
+    l << "]";
+    return l.str();
+  };
+  j << "{\"mission\": \"" << s.mission << "\", \"planner\": \"" << s.planner << "\", \"seed\": " << s.seed
+    << ", \"sim_time_s\": " << s.sim_time_s << ", \"completed\": " << (s.completed ? "true" : "false")
+    << ", \"targets\": " << s.targets << ", \"targets_found\": " << s.targets_found
+    << ", \"time_to_detection_s\": " << list(s.time_to_detection_s)
+    << ", \"time_to_termination_s\": " << list(s.time_to_termination_s)
+    << ", \"final_roi_progress\": " << list(s.final_roi_progress)
+    << ", \"final_roi_to_full\": " << list(s.final_roi_to_full) << ", \"directivity_mean\": " << s.directivity_mean
+    << ", \"directivity_std\": " << s.directivity_std << ", \"directivity_histogram\": [" << s.directivity_histogram[0]
+    << ", " << s.directivity_histogram[1] << ", " << s.directivity_histogram[2] << ", " << s.directivity_histogram[3]
+    << "], \"views\": " << s.views << ", \"path_length_m\": " << s.path_length_m
+    << ", \"plans\": " << s.plans << ", \"planning_median_s\": " << s.planning_median_s
+    << ", \"planning_p95_s\": " << s.planning_p95_s << ", \"collisions\": " << s.collisions
+    << ", \"limits_exceeded\": " << (s.limits_exceeded ? "true" : "false") << ", \"max_speed_mps\": " << s.max_speed_mps
+    << ", \"max_acceleration_mps2\": " << s.max_acceleration_mps2 << ", \"max_yaw_rate_radps\": " << s.max_yaw_rate_radps
+    << "}";
+  return j.str();
+}
+
+}  // namespace snbv::sim
