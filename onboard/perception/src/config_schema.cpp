@@ -38,7 +38,7 @@ const config::TypedSection<DepthSegmentationConfig>& depthSegmentationSchema() {
     s.add("normal_smoothing_px", &C::normal_smoothing_px).range(1, 31).unit("px")
         .doc("Odd box window over which normals are averaged (1 = off)");
     s.add("convexity_step_px", &C::convexity_step_px).range(1, 8).unit("px")
-        .doc("Distance of the 8 neighbours compared in the convexity test");
+        .doc("Distance along rows and columns of the pixel pairs compared in the convexity test");
     s.add("concave_edge_angle_deg", &C::concave_edge_angle_deg).range(1.0, 89.0).unit("deg")
         .doc("A concave fold whose normals turn by more than this is a segment edge");
     s.add("concavity_tolerance", &C::concavity_tolerance).range(0.0, 0.9)

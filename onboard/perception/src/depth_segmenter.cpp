@@ -155,12 +155,13 @@ void DepthSegmenter::Impl::markDepthEdges() {
   const std::size_t n = idx(0, h);
   std::fill(e, e + n, std::uint8_t{0});
   const auto r = static_cast<float>(config.depth_discontinuity_ratio);
-  // One pass per direction of the 8-neighbourhood over the range where the neighbour
-  // exists; each pass marks only the centre, so iterations are independent and the
-  // branch-free body vectorises.
-  const int kDu[8] = {1, -1, 0, 0, 1, -1, 1, -1};
-  const int kDv[8] = {0, 0, 1, -1, 1, 1, -1, -1};
-  for (int k = 0; k < 8; ++k) {
+  // Segments are 4-connected components, so marking both pixels of every 4-adjacent pair
+  // across a jump cuts every path: the four axis directions suffice. One pass per
+  // direction over the range where the neighbour exists; each pass marks only the centre,
+  // so iterations are independent and the branch-free body vectorises.
+  const int kDu[4] = {1, -1, 0, 0};
+  const int kDv[4] = {0, 0, 1, -1};
+  for (int k = 0; k < 4; ++k) {
     const std::ptrdiff_t offset = static_cast<std::ptrdiff_t>(kDv[k]) * w + kDu[k];
     const int u0 = std::max(0, -kDu[k]);
     const int u1 = std::min(w, w - kDu[k]);
@@ -355,11 +356,12 @@ void DepthSegmenter::Impl::markConcaveEdges() {
   const int s = config.convexity_step_px;
   const float r = static_cast<float>(config.depth_discontinuity_ratio) * static_cast<float>(s);
   const auto tol = static_cast<float>(config.concavity_tolerance);
-  // The test is symmetric in i and j, so each unordered pair of the 8-neighbourhood at
-  // distance s is visited once (right, down, down-right, down-left) and both get marked.
-  const int kDu[4] = {s, 0, s, -s};
-  const int kDv[4] = {0, s, s, s};
-  for (int k = 0; k < 4; ++k) {
+  // The test is symmetric in i and j, so each pair is visited once and both get marked.
+  // A fold is a line: it crosses rows or columns, so pairs along the two axes (right,
+  // down) find it; together with 4-connected components that is enough to cut along it.
+  const int kDu[2] = {s, 0};
+  const int kDv[2] = {0, s};
+  for (int k = 0; k < 2; ++k) {
     const int du = kDu[k];
     const int dv = kDv[k];
     const std::ptrdiff_t offset = static_cast<std::ptrdiff_t>(dv) * w + du;

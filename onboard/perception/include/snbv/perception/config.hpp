@@ -20,7 +20,7 @@ struct CameraConfig {
 /// Depth segmentation into convex segments (Furrer et al. 2018, voxblox++): edges are depth
 /// discontinuities and concave folds; segments are the connected regions between edges.
 struct DepthSegmentationConfig {
-  /// Neighbouring pixels i, j (8-neighbourhood) are split by a depth edge when
+  /// Neighbouring pixels i, j (4-neighbourhood) are split by a depth edge when
   /// |z_i − z_j| > ratio · min(z_i, z_j). Dimensionless.
   double depth_discontinuity_ratio = 0.03;
   /// Normals from central differences of the back-projected points at ±step pixels.
@@ -28,7 +28,8 @@ struct DepthSegmentationConfig {
   /// Box window (odd, pixels) over which normals are averaged before the convexity test;
   /// 1 = no smoothing.
   int normal_smoothing_px = 5;
-  /// Convexity test compares a pixel with its 8 neighbours at this distance (pixels).
+  /// Convexity test compares a pixel with its neighbours at this distance along the row
+  /// and the column (pixels).
   int convexity_step_px = 2;
   /// A concave fold whose normals turn by more than this angle is a segment edge (deg).
   double concave_edge_angle_deg = 15.0;

@@ -2,10 +2,10 @@
 /// Depth segmentation into convex segments (paper §3.2; Furrer et al. 2018, as used by
 /// voxblox++, Grinvald et al. 2019). Per frame:
 ///   1. invalid readings (0, NaN, ±Inf, < min_range, > max_range) get no segment;
-///   2. depth edges: 8-neighbours i, j with |z_i − z_j| > r·min(z_i, z_j);
+///   2. depth edges: 4-neighbours i, j with |z_i − z_j| > r·min(z_i, z_j);
 ///   3. normals n from central differences of the back-projected points (one-sided at
 ///      depth edges), box-averaged, oriented towards the camera (n·p < 0);
-///   4. concave edges: neighbours i, j whose normals turn towards each other
+///   4. concave edges: pixels i, j = i + s along rows and columns whose normals turn towards each other
 ///      ((n_j − n_i)·(p_j − p_i) < 0) by more than θ (n_i·n_j < cos θ) — convex folds stay
 ///      inside a segment;
 ///   5. 4-connected components of the remaining pixels (OpenCV), small ones dropped, then
