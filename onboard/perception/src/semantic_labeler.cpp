@@ -130,29 +130,40 @@ void SemanticLabeler::registerPixels(const DepthImage& depth, const InstanceMask
   std::fill(overlap_.begin(), overlap_.begin() + static_cast<std::ptrdiff_t>(segments * kMaxMasks), 0u);
   std::uint32_t bad_index = 0;
   std::uint32_t outside = 0;
+  // p_RGB = z · (R·ray) + t with ray = ((u − cx)/fx, (v − cy)/fy, 1): R·ray is affine in
+  // u along a row, so per pixel it costs three multiply-adds.
+  const Eigen::Vector3f col_u = R.col(0) / static_cast<float>(kd.fx_px);
+  const auto W = static_cast<std::size_t>(width_);
+  const auto rgb_w = static_cast<std::size_t>(kr.width_px);
   for (int v = 0; v < height_; ++v) {
     const auto ry = static_cast<float>((v - kd.cy_px) / kd.fy_px);
-    for (int u = 0; u < width_; ++u) {
-      const std::size_t i = static_cast<std::size_t>(v) * static_cast<std::size_t>(width_) + static_cast<std::size_t>(u);
+    // R·ray at u = 0 of this row.
+    const Eigen::Vector3f row0 = R.col(0) * static_cast<float>(-kd.cx_px / kd.fx_px) + R.col(1) * ry + R.col(2);
+    const std::size_t base = static_cast<std::size_t>(v) * W;
+    for (std::size_t u = 0; u < W; ++u) {
+      const std::size_t i = base + u;
       const std::int32_t s = seg.segment[i];
       if (s == kNoSegment) {
         pixel_mask_[i] = kPixelOutsideRgb;
         continue;
       }
       const float z = seg.depth_m[i];
-      const Eigen::Vector3f p_C(static_cast<float>((u - kd.cx_px) / kd.fx_px) * z, ry * z, z);
-      const Eigen::Vector3f p = R * p_C + t;
+      const float uf = static_cast<float>(u);
+      const float px = z * (row0.x() + uf * col_u.x()) + t.x();
+      const float py = z * (row0.y() + uf * col_u.y()) + t.y();
+      const float pz = z * (row0.z() + uf * col_u.z()) + t.z();
       const auto si = static_cast<std::size_t>(s);
       ++segment_px_[si];
       std::uint8_t code = kPixelOutsideRgb;
-      if (p.z() > 0.0f) {
+      if (pz > 0.0f) {
         // Pixel (0, 0) is centred on the first pixel: nearest pixel = round(u).
-        const float ur = fx * p.x() / p.z() + cx;
-        const float vr = fy * p.y() / p.z() + cy;
+        const float inv_z = 1.0f / pz;
+        const float ur = fx * px * inv_z + cx;
+        const float vr = fy * py * inv_z + cy;
         if (ur >= -0.5f && ur < max_u && vr >= -0.5f && vr < max_v) {
-          const auto ui = static_cast<std::size_t>(std::floor(ur + 0.5f));
-          const auto vi = static_cast<std::size_t>(std::floor(vr + 0.5f));
-          const std::uint8_t m = masks.mask_index[vi * static_cast<std::size_t>(kr.width_px) + ui];
+          const auto ui = static_cast<std::size_t>(ur + 0.5f);  // ≥ 0: truncation is floor
+          const auto vi = static_cast<std::size_t>(vr + 0.5f);
+          const std::uint8_t m = masks.mask_index[vi * rgb_w + ui];
           code = kPixelNoMask;
           if (m != kNoMask) {
             if (m >= mask_count_) {
