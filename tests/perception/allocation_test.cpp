@@ -2,9 +2,9 @@
 // connectedComponents allocates its union-find table inside every call. Measured here
 // over all threads, and bounded so a change is noticed.
 
-#include <cstdio>
-
 #include <gtest/gtest.h>
+
+#include <cstdio>
 
 #include "frame_fixture.hpp"
 #include "snbv/perception/semantic_labeler.hpp"
@@ -53,14 +53,16 @@ Measured measure(const char* label) {
                    static_cast<double>(mine.count()) / kFrames};
   EXPECT_TRUE(ok);
   EXPECT_GT(labeler.lastFrame().labelled_px, 0u);
-  std::printf("perception (%s): %.1f heap allocations (%.1f on the calling thread), %.0f bytes per "
-              "424x240 frame, all inside OpenCV's connectedComponents\n",
-              label, m.allocations_per_frame, m.this_thread_per_frame, m.bytes_per_frame);
+  std::printf(
+      "perception (%s): %.1f heap allocations (%.1f on the calling thread), %.0f bytes per "
+      "424x240 frame, all inside OpenCV's connectedComponents\n",
+      label, m.allocations_per_frame, m.this_thread_per_frame, m.bytes_per_frame);
   return m;
 }
 
 // OpenCV's connected components allocates its label-equivalence table (≈ 2 bytes per
-// pixel) and a few small blocks per call; everything else in the labeler is preallocated. Bounded here so a change in either is noticed.
+// pixel) and a few small blocks per call; everything else in the labeler is preallocated. Bounded here so a
+// change in either is noticed.
 constexpr double kMaxAllocationsPerFrame = 8.0;
 constexpr double kMaxBytesPerFrame = 424.0 * 240.0 * 4.0;
 

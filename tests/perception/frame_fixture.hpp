@@ -15,7 +15,7 @@
 namespace snbv::testing {
 
 struct Detection {
-  int object;     // scene object the mask covers
+  int object;  // scene object the mask covers
   ClassId class_id;
   float score = 0.9f;
 };

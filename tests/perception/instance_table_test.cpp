@@ -1,7 +1,8 @@
+#include "snbv/perception/instance_table.hpp"
+
 #include <gtest/gtest.h>
 
 #include "snbv/msgs/frames.hpp"
-#include "snbv/perception/instance_table.hpp"
 #include "snbv/testing/allocation_counter.hpp"
 
 namespace snbv {

@@ -1,8 +1,8 @@
+#include <gtest/gtest.h>
+
 #include <cmath>
 #include <limits>
 #include <map>
-
-#include <gtest/gtest.h>
 
 #include "frame_fixture.hpp"
 #include "snbv/perception/semantic_labeler.hpp"
@@ -27,7 +27,9 @@ Scene twoBoxes() {
   return s;
 }
 
-Eigen::Isometry3d highPose() { return testing::lookAt({0, 0, 1.8}, {3, 0, 0.3}); }
+Eigen::Isometry3d highPose() {
+  return testing::lookAt({0, 0, 1.8}, {3, 0, 0.3});
+}
 
 /// Per object: the label it received on most of its pixels that were seen by RGB.
 struct ObjectLabel {
@@ -79,8 +81,8 @@ std::vector<std::uint16_t> predictFromMap(const Frame& f, const std::map<int, st
 TEST(SemanticLabeler, TwoObjectsSideBySideGetTheirOwnInstancesAndClasses) {
   Rig rig;
   const Scene scene = twoBoxes();
-  Frame f = testing::renderFrame(scene, rig, highPose(),
-                                 {{testing::kBoxA, kChair}, {testing::kBoxB, kCouch}});
+  Frame f =
+      testing::renderFrame(scene, rig, highPose(), {{testing::kBoxA, kChair}, {testing::kBoxB, kCouch}});
   SemanticLabeler labeler(rig.config);
   LabelFrame out(rig.config.camera.depth_width_px, rig.config.camera.depth_height_px);
   ASSERT_TRUE(labeler.label(f.image, f.masks, nullptr, out).isOk());
@@ -203,8 +205,8 @@ TEST(SemanticLabeler, RgbCameraOffsetIsHonoured) {
   Rig rig;
   rig.T_C_RGB.translation() = Eigen::Vector3d(0.05, 0.0, 0.0);
   const Scene scene = twoBoxes();
-  Frame f = testing::renderFrame(scene, rig, highPose(),
-                                 {{testing::kBoxA, kChair}, {testing::kBoxB, kCouch}});
+  Frame f =
+      testing::renderFrame(scene, rig, highPose(), {{testing::kBoxA, kChair}, {testing::kBoxB, kCouch}});
   SemanticLabeler labeler(rig.config);
   LabelFrame out(rig.config.camera.depth_width_px, rig.config.camera.depth_height_px);
   ASSERT_TRUE(labeler.label(f.image, f.masks, nullptr, out).isOk());
@@ -218,8 +220,8 @@ TEST(SemanticLabeler, InstanceIdsStayStableAcrossFramesWithAMovedCamera) {
   const Scene scene = twoBoxes();
   SemanticLabeler labeler(rig.config);
   LabelFrame out(rig.config.camera.depth_width_px, rig.config.camera.depth_height_px);
-  Frame f1 = testing::renderFrame(scene, rig, highPose(),
-                                  {{testing::kBoxA, kChair}, {testing::kBoxB, kCouch}});
+  Frame f1 =
+      testing::renderFrame(scene, rig, highPose(), {{testing::kBoxA, kChair}, {testing::kBoxB, kCouch}});
   ASSERT_TRUE(labeler.label(f1.image, f1.masks, nullptr, out).isOk());
   const std::uint16_t id_a = labelOf(out, f1, testing::kBoxA).instance;
   const std::uint16_t id_b = labelOf(out, f1, testing::kBoxB).instance;
@@ -258,7 +260,8 @@ TEST(SemanticLabeler, ConflictingPredictionsGiveEachInstanceToOneMaskOnly) {
   ASSERT_TRUE(labeler.label(f1.image, f1.masks, nullptr, out).isOk());
   const std::uint16_t id = labeler.maskInstance(0);
   ASSERT_NE(id, kNoInstance);
-  Frame f2 = testing::renderFrame(scene, rig, highPose(), {{testing::kBoxA, kChair}, {testing::kBoxB, kChair}});
+  Frame f2 =
+      testing::renderFrame(scene, rig, highPose(), {{testing::kBoxA, kChair}, {testing::kBoxB, kChair}});
   const auto predicted = predictFromMap(f2, {{testing::kBoxA, id}, {testing::kBoxB, id}});
   ASSERT_TRUE(labeler.label(f2.image, f2.masks, predicted.data(), out).isOk());
   EXPECT_EQ(labeler.lastFrame().instances_continued, 1);
@@ -294,7 +297,7 @@ TEST(SemanticLabeler, UnknownClassesAndBadScoresMapToBackgroundAndAreCounted) {
   Frame f = testing::renderFrame(scene, rig, highPose(),
                                  {{testing::kBoxA, static_cast<ClassId>(200)},
                                   {testing::kBoxB, kCouch, std::numeric_limits<float>::quiet_NaN()},
-                                  {testing::kWall, kChair, 0.2f},   // below min_mask_score
+                                  {testing::kWall, kChair, 0.2f},     // below min_mask_score
                                   {testing::kFloor, kChair, 1.5f}});  // outside [0, 1]
   SemanticLabeler labeler(rig.config);
   LabelFrame out(rig.config.camera.depth_width_px, rig.config.camera.depth_height_px);
@@ -315,8 +318,8 @@ TEST(SemanticLabeler, UnknownClassesAndBadScoresMapToBackgroundAndAreCounted) {
 TEST(SemanticLabeler, MaskIndicesBeyondMaskCountAreCountedAndIgnored) {
   Rig rig;
   const Scene scene = twoBoxes();
-  Frame f = testing::renderFrame(scene, rig, highPose(),
-                                 {{testing::kBoxA, kChair}, {testing::kBoxB, kCouch}});
+  Frame f =
+      testing::renderFrame(scene, rig, highPose(), {{testing::kBoxA, kChair}, {testing::kBoxB, kCouch}});
   f.masks.mask_count = 1;  // box B's pixels now carry an index the frame does not define
   SemanticLabeler labeler(rig.config);
   LabelFrame out(rig.config.camera.depth_width_px, rig.config.camera.depth_height_px);
@@ -350,8 +353,8 @@ TEST(SemanticLabeler, FullInstanceTableIsCountedAndLeavesBackground) {
   Rig rig;
   rig.config.association.instance_capacity = 1;
   const Scene scene = twoBoxes();
-  Frame f = testing::renderFrame(scene, rig, highPose(),
-                                 {{testing::kBoxA, kChair}, {testing::kBoxB, kCouch}});
+  Frame f =
+      testing::renderFrame(scene, rig, highPose(), {{testing::kBoxA, kChair}, {testing::kBoxB, kCouch}});
   SemanticLabeler labeler(rig.config);
   LabelFrame out(rig.config.camera.depth_width_px, rig.config.camera.depth_height_px);
   ASSERT_TRUE(labeler.label(f.image, f.masks, nullptr, out).isOk());
@@ -366,8 +369,8 @@ TEST(SemanticLabeler, FullInstanceTableIsCountedAndLeavesBackground) {
 TEST(SemanticLabeler, BadInputIsRejectedBeforeAnythingChanges) {
   Rig rig;
   const Scene scene = twoBoxes();
-  Frame f = testing::renderFrame(scene, rig, highPose(),
-                                 {{testing::kBoxA, kChair}, {testing::kBoxB, kCouch}});
+  Frame f =
+      testing::renderFrame(scene, rig, highPose(), {{testing::kBoxA, kChair}, {testing::kBoxB, kCouch}});
   SemanticLabeler labeler(rig.config);
   LabelFrame out(rig.config.camera.depth_width_px, rig.config.camera.depth_height_px);
   ASSERT_TRUE(labeler.label(f.image, f.masks, nullptr, out).isOk());

@@ -17,9 +17,9 @@ using testing::Detection;
 
 testing::Scene furnishedRoom() {
   testing::Scene s;
-  s.planes.push_back({Eigen::Vector3d::UnitZ(), 0.0, 2});         // floor
-  s.planes.push_back({-Eigen::Vector3d::UnitZ(), -2.5, 3});       // ceiling
-  s.planes.push_back({Eigen::Vector3d::UnitX(), 5.0, 4});         // walls at ±5 m
+  s.planes.push_back({Eigen::Vector3d::UnitZ(), 0.0, 2});    // floor
+  s.planes.push_back({-Eigen::Vector3d::UnitZ(), -2.5, 3});  // ceiling
+  s.planes.push_back({Eigen::Vector3d::UnitX(), 5.0, 4});    // walls at ±5 m
   s.planes.push_back({-Eigen::Vector3d::UnitX(), 5.0, 5});
   s.planes.push_back({Eigen::Vector3d::UnitY(), 5.0, 6});
   s.planes.push_back({-Eigen::Vector3d::UnitY(), 5.0, 7});
@@ -45,7 +45,8 @@ struct Bench {
     for (int k = 0; k < 8; ++k) {
       const double a = 0.7 * k;
       const Eigen::Vector3d eye(1.5 * std::cos(a), 1.5 * std::sin(a), 1.4);
-      frames.push_back(testing::renderFrame(scene, rig, testing::lookAt(eye, {-eye.x(), -eye.y(), 0.6}), detections));
+      frames.push_back(
+          testing::renderFrame(scene, rig, testing::lookAt(eye, {-eye.x(), -eye.y(), 0.6}), detections));
     }
     for (auto& f : frames) f.bind();
   }
@@ -65,7 +66,8 @@ void segment(benchmark::State& state) {
     benchmark::DoNotOptimize(s);
     segments += seg.lastFrame().segments;
   }
-  state.counters["segments_per_frame"] = static_cast<double>(segments) / static_cast<double>(state.iterations());
+  state.counters["segments_per_frame"] =
+      static_cast<double>(segments) / static_cast<double>(state.iterations());
   setOpenCvThreads(previous);
 }
 
@@ -94,15 +96,24 @@ void label(benchmark::State& state) {
     benchmark::DoNotOptimize(s);
     labelled += labeler.lastFrame().labelled_px;
   }
-  state.counters["labelled_px_per_frame"] = static_cast<double>(labelled) / static_cast<double>(state.iterations());
+  state.counters["labelled_px_per_frame"] =
+      static_cast<double>(labelled) / static_cast<double>(state.iterations());
   state.counters["instances"] = labeler.instances().size();
   state.counters["buffer_MB"] = static_cast<double>(labeler.bufferBytes()) / 1e6;
   setOpenCvThreads(previous);
 }
 
 // Args: depth width, height, OpenCV threads (1 = calling thread only, 0 = OpenCV default).
-BENCHMARK(segment)->Args({848, 480, 1})->Args({848, 480, 0})->Args({424, 240, 1})->Unit(benchmark::kMillisecond);
-BENCHMARK(label)->Args({848, 480, 1})->Args({848, 480, 0})->Args({424, 240, 1})->Unit(benchmark::kMillisecond);
+BENCHMARK(segment)
+    ->Args({848, 480, 1})
+    ->Args({848, 480, 0})
+    ->Args({424, 240, 1})
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK(label)
+    ->Args({848, 480, 1})
+    ->Args({848, 480, 0})
+    ->Args({424, 240, 1})
+    ->Unit(benchmark::kMillisecond);
 
 }  // namespace
 }  // namespace snbv

@@ -1,9 +1,9 @@
+#include <gtest/gtest.h>
+
 #include <cmath>
 #include <limits>
 #include <map>
 #include <random>
-
-#include <gtest/gtest.h>
 
 #include "frame_fixture.hpp"
 #include "snbv/perception/depth_segmenter.hpp"

@@ -4,13 +4,12 @@
 // object id seen at each pixel (from which tests build instance masks, or "map
 // predictions" that stand in for ray casting the labelled map).
 
+#include <Eigen/Geometry>
 #include <cmath>
 #include <cstdint>
 #include <limits>
 #include <numbers>
 #include <vector>
-
-#include <Eigen/Geometry>
 
 #include "snbv/msgs/frames.hpp"
 
@@ -108,7 +107,8 @@ class Scene {
       for (int u = 0; u < k.width_px; ++u) {
         const Eigen::Vector3d ray_C((u - k.cx_px) / k.fx_px, (v - k.cy_px) / k.fy_px, 1.0);
         const Hit h = cast(o, T_W_C.linear() * ray_C);
-        const std::size_t i = static_cast<std::size_t>(v) * static_cast<std::size_t>(k.width_px) + static_cast<std::size_t>(u);
+        const std::size_t i =
+            static_cast<std::size_t>(v) * static_cast<std::size_t>(k.width_px) + static_cast<std::size_t>(u);
         if (h.object == kNoObject) continue;
         if (depth_m != nullptr) (*depth_m)[i] = static_cast<float>(h.t);
         if (object != nullptr) (*object)[i] = h.object;

@@ -6,10 +6,9 @@
 #include <cmath>
 #include <limits>
 #include <numbers>
-#include <vector>
-
 #include <opencv2/core.hpp>
 #include <opencv2/imgproc.hpp>
+#include <vector>
 
 #include "snbv/perception/frame_checks.hpp"
 
@@ -32,14 +31,24 @@ inline bool depthJump(float za, float zb, float ratio) noexcept {
 struct Vec3 {
   float x, y, z;
 };
-inline Vec3 sub(const float* a, const float* b) noexcept { return {a[0] - b[0], a[1] - b[1], a[2] - b[2]}; }
-inline Vec3 sub(const Vec3& a, const float* b) noexcept { return {a.x - b[0], a.y - b[1], a.z - b[2]}; }
+inline Vec3 sub(const float* a, const float* b) noexcept {
+  return {a[0] - b[0], a[1] - b[1], a[2] - b[2]};
+}
+inline Vec3 sub(const Vec3& a, const float* b) noexcept {
+  return {a.x - b[0], a.y - b[1], a.z - b[2]};
+}
 inline Vec3 cross(const Vec3& a, const Vec3& b) noexcept {
   return {a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x};
 }
-inline float dot(const Vec3& a, const float* b) noexcept { return a.x * b[0] + a.y * b[1] + a.z * b[2]; }
-inline float dot(const Vec3& a, float x, float y, float z) noexcept { return a.x * x + a.y * y + a.z * z; }
-inline float dot3(const float* a, const float* b) noexcept { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
+inline float dot(const Vec3& a, const float* b) noexcept {
+  return a.x * b[0] + a.y * b[1] + a.z * b[2];
+}
+inline float dot(const Vec3& a, float x, float y, float z) noexcept {
+  return a.x * x + a.y * y + a.z * z;
+}
+inline float dot3(const float* a, const float* b) noexcept {
+  return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
+}
 
 }  // namespace
 
@@ -67,7 +76,8 @@ struct DepthSegmenter::Impl {
         line_run_start(static_cast<std::size_t>(std::max(w, h)), 0),
         ray_x(static_cast<std::size_t>(w), 0.0f),
         ray_y(static_cast<std::size_t>(h), 0.0f),
-        cos_concave(static_cast<float>(std::cos(seg_config.concave_edge_angle_deg * std::numbers::pi / 180.0))) {
+        cos_concave(
+            static_cast<float>(std::cos(seg_config.concave_edge_angle_deg * std::numbers::pi / 180.0))) {
     assert(w >= 16 && h >= 16);
     assert(config.normal_smoothing_px % 2 == 1);
   }
@@ -133,8 +143,10 @@ void DepthSegmenter::Impl::cleanDepth(const float* in) {
 }
 
 void DepthSegmenter::Impl::backProject(const PinholeIntrinsics& k) {
-  for (int u = 0; u < w; ++u) ray_x[static_cast<std::size_t>(u)] = static_cast<float>((u - k.cx_px) / k.fx_px);
-  for (int v = 0; v < h; ++v) ray_y[static_cast<std::size_t>(v)] = static_cast<float>((v - k.cy_px) / k.fy_px);
+  for (int u = 0; u < w; ++u)
+    ray_x[static_cast<std::size_t>(u)] = static_cast<float>((u - k.cx_px) / k.fx_px);
+  for (int v = 0; v < h; ++v)
+    ray_y[static_cast<std::size_t>(v)] = static_cast<float>((v - k.cy_px) / k.fy_px);
   const auto* zp = z.ptr<float>();
   auto* p = points.ptr<float>();
   for (int v = 0; v < h; ++v) {
@@ -243,7 +255,8 @@ void DepthSegmenter::Impl::smoothNormals() {
   const int radius = k / 2;
   const auto* zp = z.ptr<float>();
   const auto r = static_cast<float>(config.depth_discontinuity_ratio);
-  auto pass = [&](const float* src, float* dst, std::ptrdiff_t stride, int lines, int len, std::ptrdiff_t line_step) {
+  auto pass = [&](const float* src, float* dst, std::ptrdiff_t stride, int lines, int len,
+                  std::ptrdiff_t line_step) {
     float* prefix = line_prefix.data();
     std::int32_t* run_start = line_run_start.data();
     for (int line = 0; line < lines; ++line) {
@@ -378,7 +391,8 @@ void DepthSegmenter::Impl::markConcaveEdges() {
         const float* nj = n + 3 * j;
         // Cheapest rejection first: on smooth surfaces the normals agree.
         if (!(dot3(ni, nj) < cos_concave)) continue;
-        if ((ni[0] == 0.0f && ni[1] == 0.0f && ni[2] == 0.0f) || (nj[0] == 0.0f && nj[1] == 0.0f && nj[2] == 0.0f)) {
+        if ((ni[0] == 0.0f && ni[1] == 0.0f && ni[2] == 0.0f) ||
+            (nj[0] == 0.0f && nj[1] == 0.0f && nj[2] == 0.0f)) {
           continue;
         }
         if ((e[i] | e[j]) & kDepthEdge) continue;
@@ -547,8 +561,12 @@ SegmentImage DepthSegmenter::segments() const noexcept {
   return SegmentImage{m.w, m.h, m.segment.ptr<std::int32_t>(), m.z.ptr<float>(), m.segment_count};
 }
 
-const SegmentationFrameStats& DepthSegmenter::lastFrame() const noexcept { return impl_->frame; }
-const SegmentationStats& DepthSegmenter::stats() const noexcept { return impl_->stats; }
+const SegmentationFrameStats& DepthSegmenter::lastFrame() const noexcept {
+  return impl_->frame;
+}
+const SegmentationStats& DepthSegmenter::stats() const noexcept {
+  return impl_->stats;
+}
 const float* DepthSegmenter::normals() const noexcept {
   return impl_->final_normals != nullptr ? impl_->final_normals : impl_->normals.ptr<float>();
 }
@@ -566,7 +584,11 @@ std::size_t DepthSegmenter::bufferBytes() const noexcept {
   return bytes;
 }
 
-int DepthSegmenter::widthPx() const noexcept { return impl_->w; }
-int DepthSegmenter::heightPx() const noexcept { return impl_->h; }
+int DepthSegmenter::widthPx() const noexcept {
+  return impl_->w;
+}
+int DepthSegmenter::heightPx() const noexcept {
+  return impl_->h;
+}
 
 }  // namespace snbv

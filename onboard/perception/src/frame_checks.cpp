@@ -5,8 +5,10 @@
 namespace snbv {
 
 Status checkIntrinsics(const PinholeIntrinsics& k, int width_px, int height_px) noexcept {
-  if (width_px > 0 && k.width_px != width_px) return {StatusCode::kInvalidArgument, "image width differs from the configured width"};
-  if (height_px > 0 && k.height_px != height_px) return {StatusCode::kInvalidArgument, "image height differs from the configured height"};
+  if (width_px > 0 && k.width_px != width_px)
+    return {StatusCode::kInvalidArgument, "image width differs from the configured width"};
+  if (height_px > 0 && k.height_px != height_px)
+    return {StatusCode::kInvalidArgument, "image height differs from the configured height"};
   if (k.width_px < 1 || k.width_px > 4096 || k.height_px < 1 || k.height_px > 4096) {
     return {StatusCode::kInvalidArgument, "image size outside [1, 4096] px"};
   }

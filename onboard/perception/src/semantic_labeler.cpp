@@ -138,7 +138,8 @@ void SemanticLabeler::registerPixels(const DepthImage& depth, const InstanceMask
   for (int v = 0; v < height_; ++v) {
     const auto ry = static_cast<float>((v - kd.cy_px) / kd.fy_px);
     // R·ray at u = 0 of this row.
-    const Eigen::Vector3f row0 = R.col(0) * static_cast<float>(-kd.cx_px / kd.fx_px) + R.col(1) * ry + R.col(2);
+    const Eigen::Vector3f row0 =
+        R.col(0) * static_cast<float>(-kd.cx_px / kd.fx_px) + R.col(1) * ry + R.col(2);
     const std::size_t base = static_cast<std::size_t>(v) * W;
     for (std::size_t u = 0; u < W; ++u) {
       const std::size_t i = base + u;

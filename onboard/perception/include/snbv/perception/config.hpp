@@ -7,14 +7,14 @@
 namespace snbv {
 
 struct CameraConfig {
-  int depth_width_px = 848;       ///< depth image width
-  int depth_height_px = 480;      ///< depth image height
-  double depth_hfov_deg = 87.0;   ///< depth horizontal field of view
-  double depth_vfov_deg = 58.0;   ///< depth vertical field of view
-  double rgb_hfov_deg = 68.0;     ///< RGB (instance mask) horizontal field of view
-  double rgb_vfov_deg = 42.0;     ///< RGB vertical field of view
-  double min_range_m = 0.1;       ///< depth readings nearer than this are discarded
-  double max_range_m = 5.0;       ///< ray length: readings beyond are discarded
+  int depth_width_px = 848;      ///< depth image width
+  int depth_height_px = 480;     ///< depth image height
+  double depth_hfov_deg = 87.0;  ///< depth horizontal field of view
+  double depth_vfov_deg = 58.0;  ///< depth vertical field of view
+  double rgb_hfov_deg = 68.0;    ///< RGB (instance mask) horizontal field of view
+  double rgb_vfov_deg = 42.0;    ///< RGB vertical field of view
+  double min_range_m = 0.1;      ///< depth readings nearer than this are discarded
+  double max_range_m = 5.0;      ///< ray length: readings beyond are discarded
 };
 
 /// Depth segmentation into convex segments (Furrer et al. 2018, voxblox++): edges are depth
@@ -58,7 +58,7 @@ struct SemanticAssociationConfig {
 
 struct PerceptionConfig {
   CameraConfig camera;
-  double min_mask_score = 0.5;    ///< instance masks scoring below are ignored
+  double min_mask_score = 0.5;  ///< instance masks scoring below are ignored
   DepthSegmentationConfig segmentation;
   SemanticAssociationConfig association;
 };

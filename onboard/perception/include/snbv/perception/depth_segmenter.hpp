@@ -5,14 +5,14 @@
 ///   2. depth edges: 4-neighbours i, j with |z_i − z_j| > r·min(z_i, z_j);
 ///   3. normals n from central differences of the back-projected points (one-sided at
 ///      depth edges), box-averaged, oriented towards the camera (n·p < 0);
-///   4. concave edges: pixels i, j = i + s along rows and columns whose normals turn towards each other
-///      ((n_j − n_i)·(p_j − p_i) < 0) by more than θ (n_i·n_j < cos θ) — convex folds stay
-///      inside a segment;
+///   4. concave edges: pixel pairs i, j = i + s along rows and columns whose normals turn
+///      towards each other ((n_j − n_i)·(p_j − p_i) < 0) by more than θ (n_i·n_j < cos θ);
+///      convex folds stay inside a segment;
 ///   5. 4-connected components of the remaining pixels (OpenCV), small ones dropped, then
 ///      segments grown into edge pixels of consistent depth.
 /// The implementation (OpenCV core + imgproc) stays behind this header.
 ///
-/// Memory: all buffers (about 60 bytes per pixel, 24 MB at 848×480) are allocated once in
+/// Memory: all buffers (about 74 bytes per pixel, 30 MB at 848×480) are allocated once in
 /// the constructor for the configured image size. Per frame, only OpenCV's connected
 /// components allocates, inside the call: its label-equivalence table (≈ 2 bytes per pixel)
 /// and a few small blocks — see README and the test that bounds it. One thread at a time.
@@ -41,21 +41,21 @@ struct SegmentImage {
 
 /// What happened to the last frame (all counts in pixels unless named otherwise).
 struct SegmentationFrameStats {
-  std::uint32_t invalid_depth_px = 0;    ///< no reading, NaN/Inf, negative or out of range
-  std::uint32_t depth_edge_px = 0;       ///< marked by a depth discontinuity
-  std::uint32_t concave_edge_px = 0;     ///< marked by a concave fold (and no depth edge)
-  std::uint32_t grown_px = 0;            ///< edge pixels given to a segment by growth
-  std::uint32_t unsegmented_valid_px = 0;///< valid depth but no segment in the end
-  std::uint32_t segments = 0;            ///< segments kept
-  std::uint32_t segments_small = 0;      ///< components below min_segment_px (dropped)
+  std::uint32_t invalid_depth_px = 0;        ///< no reading, NaN/Inf, negative or out of range
+  std::uint32_t depth_edge_px = 0;           ///< marked by a depth discontinuity
+  std::uint32_t concave_edge_px = 0;         ///< marked by a concave fold (and no depth edge)
+  std::uint32_t grown_px = 0;                ///< edge pixels given to a segment by growth
+  std::uint32_t unsegmented_valid_px = 0;    ///< valid depth but no segment in the end
+  std::uint32_t segments = 0;                ///< segments kept
+  std::uint32_t segments_small = 0;          ///< components below min_segment_px (dropped)
   std::uint32_t segments_over_capacity = 0;  ///< components beyond max_segments (dropped)
 };
 
 /// Counters since construction.
 struct SegmentationStats {
-  std::uint64_t frames = 0;               ///< frames segmented
-  std::uint64_t rejected_frames = 0;      ///< wrong size, bad intrinsics, null data
-  std::uint64_t internal_errors = 0;      ///< OpenCV threw (caught; frame not segmented)
+  std::uint64_t frames = 0;           ///< frames segmented
+  std::uint64_t rejected_frames = 0;  ///< wrong size, bad intrinsics, null data
+  std::uint64_t internal_errors = 0;  ///< OpenCV threw (caught; frame not segmented)
   std::uint64_t invalid_depth_px = 0;
   std::uint64_t segments_over_capacity = 0;
 };

@@ -21,9 +21,9 @@ using InstanceId = std::uint16_t;
 struct InstanceTableStats {
   std::uint64_t created = 0;
   std::uint64_t votes = 0;
-  std::uint64_t class_flips = 0;   ///< votes that changed an instance's class
-  std::uint64_t exhausted = 0;     ///< create() refused because the table was full
-  std::uint64_t bad_votes = 0;     ///< vote() for an unknown id or class
+  std::uint64_t class_flips = 0;  ///< votes that changed an instance's class
+  std::uint64_t exhausted = 0;    ///< create() refused because the table was full
+  std::uint64_t bad_votes = 0;    ///< vote() for an unknown id or class
 };
 
 class InstanceTable {

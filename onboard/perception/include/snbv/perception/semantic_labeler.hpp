@@ -66,9 +66,9 @@ class LabelFrame {
 
 /// What happened to the last frame.
 struct LabelFrameStats {
-  std::uint32_t not_seen_by_rgb_px = 0;   ///< valid, segmented pixels outside the RGB frustum
-  std::uint32_t labelled_px = 0;          ///< pixels given an instance id
-  std::uint32_t mask_px_bad_index = 0;    ///< mask_index ≥ mask_count (treated as no mask)
+  std::uint32_t not_seen_by_rgb_px = 0;  ///< valid, segmented pixels outside the RGB frustum
+  std::uint32_t labelled_px = 0;         ///< pixels given an instance id
+  std::uint32_t mask_px_bad_index = 0;   ///< mask_index ≥ mask_count (treated as no mask)
   std::uint16_t masks_usable = 0;
   std::uint16_t masks_low_score = 0;
   std::uint16_t masks_bad_score = 0;      ///< NaN or outside [0, 1]
@@ -76,18 +76,18 @@ struct LabelFrameStats {
   std::uint16_t masks_unmatched = 0;      ///< usable but labelled no segment
   std::uint16_t instances_continued = 0;  ///< masks matched to a predicted global instance
   std::uint16_t instances_created = 0;
-  std::uint16_t instance_table_full = 0;  ///< masks left unlabelled because the table is full
+  std::uint16_t instance_table_full = 0;     ///< masks left unlabelled because the table is full
   std::uint16_t map_candidates_dropped = 0;  ///< predicted ids beyond kMapCandidatesPerMask
 };
 
 /// Counters since construction.
 struct SemanticStats {
-  std::uint64_t frames = 0;                ///< frames labelled
-  std::uint64_t rejected_depth = 0;        ///< wrong size, bad intrinsics, null data
-  std::uint64_t rejected_pose = 0;         ///< NaN / non-orthonormal T_W_C or T_C_RGB
-  std::uint64_t rejected_masks = 0;        ///< bad RGB intrinsics, mask_count, null data
-  std::uint64_t rejected_output = 0;       ///< LabelFrame of the wrong size
-  std::uint64_t internal_errors = 0;       ///< segmentation failed inside OpenCV
+  std::uint64_t frames = 0;           ///< frames labelled
+  std::uint64_t rejected_depth = 0;   ///< wrong size, bad intrinsics, null data
+  std::uint64_t rejected_pose = 0;    ///< NaN / non-orthonormal T_W_C or T_C_RGB
+  std::uint64_t rejected_masks = 0;   ///< bad RGB intrinsics, mask_count, null data
+  std::uint64_t rejected_output = 0;  ///< LabelFrame of the wrong size
+  std::uint64_t internal_errors = 0;  ///< segmentation failed inside OpenCV
   std::uint64_t mask_px_bad_index = 0;
   std::uint64_t masks_low_score = 0;
   std::uint64_t masks_bad_score = 0;
@@ -152,12 +152,12 @@ class SemanticLabeler {
   int height_;
   DepthSegmenter segmenter_;
   InstanceTable table_;
-  std::vector<std::uint8_t> pixel_mask_;      // per pixel: mask index, kPixelNoMask or kPixelOutsideRgb
-  std::vector<std::uint32_t> overlap_;        // (max_segments + 1) × kMaxMasks
-  std::vector<std::uint32_t> segment_px_;     // per segment: all pixels
-  std::vector<std::uint32_t> segment_rgb_px_; // per segment: pixels seen by RGB
-  std::vector<std::int16_t> segment_mask_;    // per segment: mask or -1
-  std::vector<std::uint32_t> instance_taken_; // per global id: frame number it was last taken
+  std::vector<std::uint8_t> pixel_mask_;       // per pixel: mask index, kPixelNoMask or kPixelOutsideRgb
+  std::vector<std::uint32_t> overlap_;         // (max_segments + 1) × kMaxMasks
+  std::vector<std::uint32_t> segment_px_;      // per segment: all pixels
+  std::vector<std::uint32_t> segment_rgb_px_;  // per segment: pixels seen by RGB
+  std::vector<std::int16_t> segment_mask_;     // per segment: mask or -1
+  std::vector<std::uint32_t> instance_taken_;  // per global id: frame number it was last taken
   std::array<bool, InstanceMasks::kMaxMasks> mask_usable_{};
   std::array<std::uint32_t, InstanceMasks::kMaxMasks> mask_region_px_{};
   std::array<InstanceId, InstanceMasks::kMaxMasks> mask_instance_{};
