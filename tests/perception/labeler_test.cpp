@@ -3,6 +3,7 @@
 #include <cmath>
 #include <limits>
 #include <map>
+#include <random>
 
 #include "frame_fixture.hpp"
 #include "snbv/perception/semantic_labeler.hpp"
@@ -247,6 +248,47 @@ TEST(SemanticLabeler, InstanceIdsStayStableAcrossFramesWithAMovedCamera) {
   ASSERT_TRUE(labeler.label(f2.image, f2.masks, nullptr, out).isOk());
   EXPECT_EQ(labeler.lastFrame().instances_created, 2);
   EXPECT_EQ(labeler.instances().size(), 4);
+}
+
+TEST(SemanticLabeler, IdsAndClassesHoldOverANoisySequenceWithDetectorErrors) {
+  // Ten frames along an arc with RealSense-like depth noise (σ = 1 mm · z²); the detector
+  // misses box B in frame 3 and calls box A a couch in frame 6. The map prediction is
+  // what fusing the earlier frames would give: each object's first id.
+  Rig rig;
+  const Scene scene = twoBoxes();
+  SemanticLabeler labeler(rig.config);
+  LabelFrame out(rig.config.camera.depth_width_px, rig.config.camera.depth_height_px);
+  std::mt19937 rng(11);
+  std::normal_distribution<float> noise(0.0f, 1.0f);
+  std::map<int, std::uint16_t> ids;
+  for (int k = 0; k < 10; ++k) {
+    const double a = -0.4 + 0.08 * k;
+    const Eigen::Vector3d eye(-0.3 + 0.3 * std::sin(a), 1.2 * std::sin(a), 1.7);
+    std::vector<Detection> detections = {{testing::kBoxA, k == 6 ? kCouch : kChair}};
+    if (k != 3) detections.push_back({testing::kBoxB, kCouch});
+    Frame f = testing::renderFrame(scene, rig, testing::lookAt(eye, {3.0, 0.0, 0.3}), detections);
+    for (float& z : f.depth) z += 0.001f * z * z * noise(rng);
+    const auto predicted = predictFromMap(f, ids);
+    ASSERT_TRUE(labeler.label(f.image, f.masks, k == 0 ? nullptr : predicted.data(), out).isOk()) << k;
+    const ObjectLabel a_label = labelOf(out, f, testing::kBoxA);
+    const ObjectLabel b_label = labelOf(out, f, testing::kBoxB);
+    if (k == 0) {
+      ids[testing::kBoxA] = a_label.instance;
+      ids[testing::kBoxB] = b_label.instance;
+    }
+    EXPECT_EQ(a_label.instance, ids[testing::kBoxA]) << k;
+    EXPECT_EQ(a_label.class_id, kChair) << k;  // one couch vote never outweighs the chairs
+    EXPECT_GE(a_label.share, 0.9) << k;
+    if (k == 3) {
+      EXPECT_EQ(b_label.instance, kNoInstance) << k;  // missed: background this frame
+    } else {
+      EXPECT_EQ(b_label.instance, ids[testing::kBoxB]) << k;
+      EXPECT_EQ(b_label.class_id, kCouch) << k;
+    }
+  }
+  EXPECT_EQ(labeler.instances().size(), 2);
+  EXPECT_EQ(labeler.instances().votes(ids[testing::kBoxA], kCouch), 1u);
+  EXPECT_EQ(labeler.instances().totalVotes(ids[testing::kBoxB]), 9u);
 }
 
 TEST(SemanticLabeler, ConflictingPredictionsGiveEachInstanceToOneMaskOnly) {
