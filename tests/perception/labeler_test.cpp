@@ -473,12 +473,18 @@ TEST(SemanticLabeler, BadInputIsRejectedBeforeAnythingChanges) {
     m.intrinsics.width_px = 0;
     expectRejected(f.image, m, out, "empty RGB image");
   }
+  {
+    InstanceMasks m = f.masks;
+    m.stamp = f.image.stamp + fromSeconds(0.2);  // an RGB frame from another moment
+    expectRejected(f.image, m, out, "stamp skew");
+  }
   LabelFrame small(10, 10);
   expectRejected(f.image, f.masks, small, "wrong output size");
 
   EXPECT_EQ(labeler.stats().rejected_depth, 4u);
   EXPECT_EQ(labeler.stats().rejected_pose, 5u);
   EXPECT_EQ(labeler.stats().rejected_masks, 5u);
+  EXPECT_EQ(labeler.stats().rejected_stamp, 1u);
   EXPECT_EQ(labeler.stats().rejected_output, 1u);
   EXPECT_EQ(labeler.stats().frames, 1u);
   EXPECT_EQ(labeler.segmenter().stats().frames, 1u);  // the segmenter was never run

@@ -78,6 +78,8 @@ const config::TypedSection<PerceptionConfig>& perceptionSchema() {
     s.addSection("camera", &PerceptionConfig::camera, cameraSchema());
     s.add("min_mask_score", &PerceptionConfig::min_mask_score).range(0.0, 1.0)
         .doc("Instance masks scoring below this are ignored");
+    s.add("max_rgb_depth_skew_s", &PerceptionConfig::max_rgb_depth_skew_s).range(0.0, 1.0).unit("s")
+        .doc("Masks stamped further than this from the depth image are rejected with the frame");
     s.addSection("segmentation", &PerceptionConfig::segmentation, depthSegmentationSchema());
     s.addSection("association", &PerceptionConfig::association, semanticAssociationSchema());
     return s;

@@ -80,6 +80,11 @@ Status SemanticLabeler::validate(const DepthImage& depth, const InstanceMasks& m
     ++stats_.rejected_masks;
     return {StatusCode::kInvalidArgument, "instance masks have no mask_index data"};
   }
+  const double skew_s = std::abs(toSeconds(masks.stamp - depth.stamp));
+  if (!(skew_s <= config_.max_rgb_depth_skew_s)) {
+    ++stats_.rejected_stamp;
+    return {StatusCode::kInvalidArgument, "instance masks and depth image are from different times"};
+  }
   if (out.widthPx() != width_ || out.heightPx() != height_) {
     ++stats_.rejected_output;
     return {StatusCode::kInvalidArgument, "label frame differs from the configured depth size"};

@@ -59,6 +59,9 @@ struct SemanticAssociationConfig {
 struct PerceptionConfig {
   CameraConfig camera;
   double min_mask_score = 0.5;  ///< instance masks scoring below are ignored
+  /// Instance masks whose stamp differs from the depth image's by more than this are
+  /// from another moment: the frame is rejected (s).
+  double max_rgb_depth_skew_s = 0.05;
   DepthSegmentationConfig segmentation;
   SemanticAssociationConfig association;
 };

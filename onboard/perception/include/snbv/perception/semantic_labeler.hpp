@@ -86,6 +86,7 @@ struct SemanticStats {
   std::uint64_t rejected_depth = 0;   ///< wrong size, bad intrinsics, null data
   std::uint64_t rejected_pose = 0;    ///< NaN / non-orthonormal T_W_C or T_C_RGB
   std::uint64_t rejected_masks = 0;   ///< bad RGB intrinsics, mask_count, null data
+  std::uint64_t rejected_stamp = 0;   ///< masks and depth further apart than max_rgb_depth_skew_s
   std::uint64_t rejected_output = 0;  ///< LabelFrame of the wrong size
   std::uint64_t internal_errors = 0;  ///< segmentation failed inside OpenCV
   std::uint64_t mask_px_bad_index = 0;
@@ -115,7 +116,8 @@ class SemanticLabeler {
   /// Validation happens before any state changes: kInvalidArgument (counted) for a depth
   /// image of the wrong size, bad intrinsics or null data; a NaN or non-orthonormal
   /// T_W_C / T_C_RGB; bad RGB intrinsics, mask_count outside [0, kMaxMasks] or null
-  /// mask_index; an `out` of the wrong size. kInternal if segmentation failed.
+  /// mask_index; mask and depth stamps further apart than max_rgb_depth_skew_s; an `out`
+  /// of the wrong size. kInternal if segmentation failed.
   /// Cost: O(pixels). Memory: none (OpenCV inside the segmenter aside).
   [[nodiscard]] Status label(const DepthImage& depth, const InstanceMasks& masks,
                              const std::uint16_t* predicted_instance, LabelFrame& out) noexcept;
