@@ -32,7 +32,7 @@ const config::TypedSection<DepthSegmentationConfig>& depthSegmentationSchema() {
     config::TypedSection<C> s("segmentation",
                               "Depth segmentation into convex segments (depth edges + concave folds)");
     s.add("depth_discontinuity_ratio", &C::depth_discontinuity_ratio).range(0.001, 1.0)
-        .doc("Neighbouring pixels split by a depth edge when |z_i - z_j| > ratio * min(z_i, z_j)");
+        .doc("Neighbouring pixels split by a depth edge when abs(z_i - z_j) > ratio * min(z_i, z_j)");
     s.add("normal_step_px", &C::normal_step_px).range(1, 8).unit("px")
         .doc("Half-baseline of the central differences that give surface normals");
     s.add("normal_smoothing_px", &C::normal_smoothing_px).range(1, 31).unit("px")
@@ -42,7 +42,7 @@ const config::TypedSection<DepthSegmentationConfig>& depthSegmentationSchema() {
     s.add("concave_edge_angle_deg", &C::concave_edge_angle_deg).range(1.0, 89.0).unit("deg")
         .doc("A concave fold whose normals turn by more than this is a segment edge");
     s.add("concavity_tolerance", &C::concavity_tolerance).range(0.0, 0.9)
-        .doc("Fold counts as concave when (n_j-n_i).(p_j-p_i) < -tol*|n_j-n_i|*|p_j-p_i|");
+        .doc("Fold counts as concave when dot(n_j - n_i, p_j - p_i) < -tol * norm(n_j - n_i) * norm(p_j - p_i)");
     s.add("min_segment_px", &C::min_segment_px).range(1, 100000).unit("px")
         .doc("Smaller segments are dropped (their pixels carry no label evidence)");
     s.add("max_segments", &C::max_segments).range(1, 65535)
