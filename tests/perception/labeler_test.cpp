@@ -1,8 +1,9 @@
+#include <gtest/gtest.h>
+
 #include <cmath>
 #include <limits>
 #include <map>
-
-#include <gtest/gtest.h>
+#include <random>
 
 #include "frame_fixture.hpp"
 #include "snbv/perception/semantic_labeler.hpp"
@@ -27,7 +28,9 @@ Scene twoBoxes() {
   return s;
 }
 
-Eigen::Isometry3d highPose() { return testing::lookAt({0, 0, 1.8}, {3, 0, 0.3}); }
+Eigen::Isometry3d highPose() {
+  return testing::lookAt({0, 0, 1.8}, {3, 0, 0.3});
+}
 
 /// Per object: the label it received on most of its pixels that were seen by RGB.
 struct ObjectLabel {
@@ -79,8 +82,8 @@ std::vector<std::uint16_t> predictFromMap(const Frame& f, const std::map<int, st
 TEST(SemanticLabeler, TwoObjectsSideBySideGetTheirOwnInstancesAndClasses) {
   Rig rig;
   const Scene scene = twoBoxes();
-  Frame f = testing::renderFrame(scene, rig, highPose(),
-                                 {{testing::kBoxA, kChair}, {testing::kBoxB, kCouch}});
+  Frame f =
+      testing::renderFrame(scene, rig, highPose(), {{testing::kBoxA, kChair}, {testing::kBoxB, kCouch}});
   SemanticLabeler labeler(rig.config);
   LabelFrame out(rig.config.camera.depth_width_px, rig.config.camera.depth_height_px);
   ASSERT_TRUE(labeler.label(f.image, f.masks, nullptr, out).isOk());
@@ -203,8 +206,8 @@ TEST(SemanticLabeler, RgbCameraOffsetIsHonoured) {
   Rig rig;
   rig.T_C_RGB.translation() = Eigen::Vector3d(0.05, 0.0, 0.0);
   const Scene scene = twoBoxes();
-  Frame f = testing::renderFrame(scene, rig, highPose(),
-                                 {{testing::kBoxA, kChair}, {testing::kBoxB, kCouch}});
+  Frame f =
+      testing::renderFrame(scene, rig, highPose(), {{testing::kBoxA, kChair}, {testing::kBoxB, kCouch}});
   SemanticLabeler labeler(rig.config);
   LabelFrame out(rig.config.camera.depth_width_px, rig.config.camera.depth_height_px);
   ASSERT_TRUE(labeler.label(f.image, f.masks, nullptr, out).isOk());
@@ -218,8 +221,8 @@ TEST(SemanticLabeler, InstanceIdsStayStableAcrossFramesWithAMovedCamera) {
   const Scene scene = twoBoxes();
   SemanticLabeler labeler(rig.config);
   LabelFrame out(rig.config.camera.depth_width_px, rig.config.camera.depth_height_px);
-  Frame f1 = testing::renderFrame(scene, rig, highPose(),
-                                  {{testing::kBoxA, kChair}, {testing::kBoxB, kCouch}});
+  Frame f1 =
+      testing::renderFrame(scene, rig, highPose(), {{testing::kBoxA, kChair}, {testing::kBoxB, kCouch}});
   ASSERT_TRUE(labeler.label(f1.image, f1.masks, nullptr, out).isOk());
   const std::uint16_t id_a = labelOf(out, f1, testing::kBoxA).instance;
   const std::uint16_t id_b = labelOf(out, f1, testing::kBoxB).instance;
@@ -247,6 +250,47 @@ TEST(SemanticLabeler, InstanceIdsStayStableAcrossFramesWithAMovedCamera) {
   EXPECT_EQ(labeler.instances().size(), 4);
 }
 
+TEST(SemanticLabeler, IdsAndClassesHoldOverANoisySequenceWithDetectorErrors) {
+  // Ten frames along an arc with RealSense-like depth noise (σ = 1 mm · z²); the detector
+  // misses box B in frame 3 and calls box A a couch in frame 6. The map prediction is
+  // what fusing the earlier frames would give: each object's first id.
+  Rig rig;
+  const Scene scene = twoBoxes();
+  SemanticLabeler labeler(rig.config);
+  LabelFrame out(rig.config.camera.depth_width_px, rig.config.camera.depth_height_px);
+  std::mt19937 rng(11);
+  std::normal_distribution<float> noise(0.0f, 1.0f);
+  std::map<int, std::uint16_t> ids;
+  for (int k = 0; k < 10; ++k) {
+    const double a = -0.4 + 0.08 * k;
+    const Eigen::Vector3d eye(-0.3 + 0.3 * std::sin(a), 1.2 * std::sin(a), 1.7);
+    std::vector<Detection> detections = {{testing::kBoxA, k == 6 ? kCouch : kChair}};
+    if (k != 3) detections.push_back({testing::kBoxB, kCouch});
+    Frame f = testing::renderFrame(scene, rig, testing::lookAt(eye, {3.0, 0.0, 0.3}), detections);
+    for (float& z : f.depth) z += 0.001f * z * z * noise(rng);
+    const auto predicted = predictFromMap(f, ids);
+    ASSERT_TRUE(labeler.label(f.image, f.masks, k == 0 ? nullptr : predicted.data(), out).isOk()) << k;
+    const ObjectLabel a_label = labelOf(out, f, testing::kBoxA);
+    const ObjectLabel b_label = labelOf(out, f, testing::kBoxB);
+    if (k == 0) {
+      ids[testing::kBoxA] = a_label.instance;
+      ids[testing::kBoxB] = b_label.instance;
+    }
+    EXPECT_EQ(a_label.instance, ids[testing::kBoxA]) << k;
+    EXPECT_EQ(a_label.class_id, kChair) << k;  // one couch vote never outweighs the chairs
+    EXPECT_GE(a_label.share, 0.9) << k;
+    if (k == 3) {
+      EXPECT_EQ(b_label.instance, kNoInstance) << k;  // missed: background this frame
+    } else {
+      EXPECT_EQ(b_label.instance, ids[testing::kBoxB]) << k;
+      EXPECT_EQ(b_label.class_id, kCouch) << k;
+    }
+  }
+  EXPECT_EQ(labeler.instances().size(), 2);
+  EXPECT_EQ(labeler.instances().votes(ids[testing::kBoxA], kCouch), 1u);
+  EXPECT_EQ(labeler.instances().totalVotes(ids[testing::kBoxB]), 9u);
+}
+
 TEST(SemanticLabeler, ConflictingPredictionsGiveEachInstanceToOneMaskOnly) {
   // The map (wrongly) predicts the same instance under both boxes: the mask with more
   // overlap continues it, the other creates a new instance.
@@ -258,7 +302,8 @@ TEST(SemanticLabeler, ConflictingPredictionsGiveEachInstanceToOneMaskOnly) {
   ASSERT_TRUE(labeler.label(f1.image, f1.masks, nullptr, out).isOk());
   const std::uint16_t id = labeler.maskInstance(0);
   ASSERT_NE(id, kNoInstance);
-  Frame f2 = testing::renderFrame(scene, rig, highPose(), {{testing::kBoxA, kChair}, {testing::kBoxB, kChair}});
+  Frame f2 =
+      testing::renderFrame(scene, rig, highPose(), {{testing::kBoxA, kChair}, {testing::kBoxB, kChair}});
   const auto predicted = predictFromMap(f2, {{testing::kBoxA, id}, {testing::kBoxB, id}});
   ASSERT_TRUE(labeler.label(f2.image, f2.masks, predicted.data(), out).isOk());
   EXPECT_EQ(labeler.lastFrame().instances_continued, 1);
@@ -294,7 +339,7 @@ TEST(SemanticLabeler, UnknownClassesAndBadScoresMapToBackgroundAndAreCounted) {
   Frame f = testing::renderFrame(scene, rig, highPose(),
                                  {{testing::kBoxA, static_cast<ClassId>(200)},
                                   {testing::kBoxB, kCouch, std::numeric_limits<float>::quiet_NaN()},
-                                  {testing::kWall, kChair, 0.2f},   // below min_mask_score
+                                  {testing::kWall, kChair, 0.2f},     // below min_mask_score
                                   {testing::kFloor, kChair, 1.5f}});  // outside [0, 1]
   SemanticLabeler labeler(rig.config);
   LabelFrame out(rig.config.camera.depth_width_px, rig.config.camera.depth_height_px);
@@ -315,8 +360,8 @@ TEST(SemanticLabeler, UnknownClassesAndBadScoresMapToBackgroundAndAreCounted) {
 TEST(SemanticLabeler, MaskIndicesBeyondMaskCountAreCountedAndIgnored) {
   Rig rig;
   const Scene scene = twoBoxes();
-  Frame f = testing::renderFrame(scene, rig, highPose(),
-                                 {{testing::kBoxA, kChair}, {testing::kBoxB, kCouch}});
+  Frame f =
+      testing::renderFrame(scene, rig, highPose(), {{testing::kBoxA, kChair}, {testing::kBoxB, kCouch}});
   f.masks.mask_count = 1;  // box B's pixels now carry an index the frame does not define
   SemanticLabeler labeler(rig.config);
   LabelFrame out(rig.config.camera.depth_width_px, rig.config.camera.depth_height_px);
@@ -350,8 +395,8 @@ TEST(SemanticLabeler, FullInstanceTableIsCountedAndLeavesBackground) {
   Rig rig;
   rig.config.association.instance_capacity = 1;
   const Scene scene = twoBoxes();
-  Frame f = testing::renderFrame(scene, rig, highPose(),
-                                 {{testing::kBoxA, kChair}, {testing::kBoxB, kCouch}});
+  Frame f =
+      testing::renderFrame(scene, rig, highPose(), {{testing::kBoxA, kChair}, {testing::kBoxB, kCouch}});
   SemanticLabeler labeler(rig.config);
   LabelFrame out(rig.config.camera.depth_width_px, rig.config.camera.depth_height_px);
   ASSERT_TRUE(labeler.label(f.image, f.masks, nullptr, out).isOk());
@@ -366,8 +411,8 @@ TEST(SemanticLabeler, FullInstanceTableIsCountedAndLeavesBackground) {
 TEST(SemanticLabeler, BadInputIsRejectedBeforeAnythingChanges) {
   Rig rig;
   const Scene scene = twoBoxes();
-  Frame f = testing::renderFrame(scene, rig, highPose(),
-                                 {{testing::kBoxA, kChair}, {testing::kBoxB, kCouch}});
+  Frame f =
+      testing::renderFrame(scene, rig, highPose(), {{testing::kBoxA, kChair}, {testing::kBoxB, kCouch}});
   SemanticLabeler labeler(rig.config);
   LabelFrame out(rig.config.camera.depth_width_px, rig.config.camera.depth_height_px);
   ASSERT_TRUE(labeler.label(f.image, f.masks, nullptr, out).isOk());
@@ -428,12 +473,18 @@ TEST(SemanticLabeler, BadInputIsRejectedBeforeAnythingChanges) {
     m.intrinsics.width_px = 0;
     expectRejected(f.image, m, out, "empty RGB image");
   }
+  {
+    InstanceMasks m = f.masks;
+    m.stamp = f.image.stamp + fromSeconds(0.2);  // an RGB frame from another moment
+    expectRejected(f.image, m, out, "stamp skew");
+  }
   LabelFrame small(10, 10);
   expectRejected(f.image, f.masks, small, "wrong output size");
 
   EXPECT_EQ(labeler.stats().rejected_depth, 4u);
   EXPECT_EQ(labeler.stats().rejected_pose, 5u);
   EXPECT_EQ(labeler.stats().rejected_masks, 5u);
+  EXPECT_EQ(labeler.stats().rejected_stamp, 1u);
   EXPECT_EQ(labeler.stats().rejected_output, 1u);
   EXPECT_EQ(labeler.stats().frames, 1u);
   EXPECT_EQ(labeler.segmenter().stats().frames, 1u);  // the segmenter was never run

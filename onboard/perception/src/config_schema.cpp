@@ -32,17 +32,17 @@ const config::TypedSection<DepthSegmentationConfig>& depthSegmentationSchema() {
     config::TypedSection<C> s("segmentation",
                               "Depth segmentation into convex segments (depth edges + concave folds)");
     s.add("depth_discontinuity_ratio", &C::depth_discontinuity_ratio).range(0.001, 1.0)
-        .doc("Neighbouring pixels split by a depth edge when |z_i - z_j| > ratio * min(z_i, z_j)");
+        .doc("Neighbouring pixels split by a depth edge when abs(z_i - z_j) > ratio * min(z_i, z_j)");
     s.add("normal_step_px", &C::normal_step_px).range(1, 8).unit("px")
         .doc("Half-baseline of the central differences that give surface normals");
     s.add("normal_smoothing_px", &C::normal_smoothing_px).range(1, 31).unit("px")
         .doc("Odd box window over which normals are averaged (1 = off)");
     s.add("convexity_step_px", &C::convexity_step_px).range(1, 8).unit("px")
-        .doc("Distance of the 8 neighbours compared in the convexity test");
+        .doc("Distance along rows and columns of the pixel pairs compared in the convexity test");
     s.add("concave_edge_angle_deg", &C::concave_edge_angle_deg).range(1.0, 89.0).unit("deg")
         .doc("A concave fold whose normals turn by more than this is a segment edge");
     s.add("concavity_tolerance", &C::concavity_tolerance).range(0.0, 0.9)
-        .doc("Fold counts as concave when (n_j-n_i).(p_j-p_i) < -tol*|n_j-n_i|*|p_j-p_i|");
+        .doc("Fold counts as concave when dot(n_j - n_i, p_j - p_i) < -tol * norm(n_j - n_i) * norm(p_j - p_i)");
     s.add("min_segment_px", &C::min_segment_px).range(1, 100000).unit("px")
         .doc("Smaller segments are dropped (their pixels carry no label evidence)");
     s.add("max_segments", &C::max_segments).range(1, 65535)
@@ -78,6 +78,8 @@ const config::TypedSection<PerceptionConfig>& perceptionSchema() {
     s.addSection("camera", &PerceptionConfig::camera, cameraSchema());
     s.add("min_mask_score", &PerceptionConfig::min_mask_score).range(0.0, 1.0)
         .doc("Instance masks scoring below this are ignored");
+    s.add("max_rgb_depth_skew_s", &PerceptionConfig::max_rgb_depth_skew_s).range(0.0, 1.0).unit("s")
+        .doc("Masks stamped further than this from the depth image are rejected with the frame");
     s.addSection("segmentation", &PerceptionConfig::segmentation, depthSegmentationSchema());
     s.addSection("association", &PerceptionConfig::association, semanticAssociationSchema());
     return s;

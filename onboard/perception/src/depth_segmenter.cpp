@@ -6,10 +6,9 @@
 #include <cmath>
 #include <limits>
 #include <numbers>
-#include <vector>
-
 #include <opencv2/core.hpp>
 #include <opencv2/imgproc.hpp>
+#include <vector>
 
 #include "snbv/perception/frame_checks.hpp"
 
@@ -32,14 +31,24 @@ inline bool depthJump(float za, float zb, float ratio) noexcept {
 struct Vec3 {
   float x, y, z;
 };
-inline Vec3 sub(const float* a, const float* b) noexcept { return {a[0] - b[0], a[1] - b[1], a[2] - b[2]}; }
-inline Vec3 sub(const Vec3& a, const float* b) noexcept { return {a.x - b[0], a.y - b[1], a.z - b[2]}; }
+inline Vec3 sub(const float* a, const float* b) noexcept {
+  return {a[0] - b[0], a[1] - b[1], a[2] - b[2]};
+}
+inline Vec3 sub(const Vec3& a, const float* b) noexcept {
+  return {a.x - b[0], a.y - b[1], a.z - b[2]};
+}
 inline Vec3 cross(const Vec3& a, const Vec3& b) noexcept {
   return {a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x};
 }
-inline float dot(const Vec3& a, const float* b) noexcept { return a.x * b[0] + a.y * b[1] + a.z * b[2]; }
-inline float dot(const Vec3& a, float x, float y, float z) noexcept { return a.x * x + a.y * y + a.z * z; }
-inline float dot3(const float* a, const float* b) noexcept { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
+inline float dot(const Vec3& a, const float* b) noexcept {
+  return a.x * b[0] + a.y * b[1] + a.z * b[2];
+}
+inline float dot(const Vec3& a, float x, float y, float z) noexcept {
+  return a.x * x + a.y * y + a.z * z;
+}
+inline float dot3(const float* a, const float* b) noexcept {
+  return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
+}
 
 }  // namespace
 
@@ -67,7 +76,8 @@ struct DepthSegmenter::Impl {
         line_run_start(static_cast<std::size_t>(std::max(w, h)), 0),
         ray_x(static_cast<std::size_t>(w), 0.0f),
         ray_y(static_cast<std::size_t>(h), 0.0f),
-        cos_concave(static_cast<float>(std::cos(seg_config.concave_edge_angle_deg * std::numbers::pi / 180.0))) {
+        cos_concave(
+            static_cast<float>(std::cos(seg_config.concave_edge_angle_deg * std::numbers::pi / 180.0))) {
     assert(w >= 16 && h >= 16);
     assert(config.normal_smoothing_px % 2 == 1);
   }
@@ -133,8 +143,10 @@ void DepthSegmenter::Impl::cleanDepth(const float* in) {
 }
 
 void DepthSegmenter::Impl::backProject(const PinholeIntrinsics& k) {
-  for (int u = 0; u < w; ++u) ray_x[static_cast<std::size_t>(u)] = static_cast<float>((u - k.cx_px) / k.fx_px);
-  for (int v = 0; v < h; ++v) ray_y[static_cast<std::size_t>(v)] = static_cast<float>((v - k.cy_px) / k.fy_px);
+  for (int u = 0; u < w; ++u)
+    ray_x[static_cast<std::size_t>(u)] = static_cast<float>((u - k.cx_px) / k.fx_px);
+  for (int v = 0; v < h; ++v)
+    ray_y[static_cast<std::size_t>(v)] = static_cast<float>((v - k.cy_px) / k.fy_px);
   const auto* zp = z.ptr<float>();
   auto* p = points.ptr<float>();
   for (int v = 0; v < h; ++v) {
@@ -155,12 +167,13 @@ void DepthSegmenter::Impl::markDepthEdges() {
   const std::size_t n = idx(0, h);
   std::fill(e, e + n, std::uint8_t{0});
   const auto r = static_cast<float>(config.depth_discontinuity_ratio);
-  // One pass per direction of the 8-neighbourhood over the range where the neighbour
-  // exists; each pass marks only the centre, so iterations are independent and the
-  // branch-free body vectorises.
-  const int kDu[8] = {1, -1, 0, 0, 1, -1, 1, -1};
-  const int kDv[8] = {0, 0, 1, -1, 1, 1, -1, -1};
-  for (int k = 0; k < 8; ++k) {
+  // Segments are 4-connected components, so marking both pixels of every 4-adjacent pair
+  // across a jump cuts every path: the four axis directions suffice. One pass per
+  // direction over the range where the neighbour exists; each pass marks only the centre,
+  // so iterations are independent and the branch-free body vectorises.
+  const int kDu[4] = {1, -1, 0, 0};
+  const int kDv[4] = {0, 0, 1, -1};
+  for (int k = 0; k < 4; ++k) {
     const std::ptrdiff_t offset = static_cast<std::ptrdiff_t>(kDv[k]) * w + kDu[k];
     const int u0 = std::max(0, -kDu[k]);
     const int u1 = std::min(w, w - kDu[k]);
@@ -242,7 +255,8 @@ void DepthSegmenter::Impl::smoothNormals() {
   const int radius = k / 2;
   const auto* zp = z.ptr<float>();
   const auto r = static_cast<float>(config.depth_discontinuity_ratio);
-  auto pass = [&](const float* src, float* dst, std::ptrdiff_t stride, int lines, int len, std::ptrdiff_t line_step) {
+  auto pass = [&](const float* src, float* dst, std::ptrdiff_t stride, int lines, int len,
+                  std::ptrdiff_t line_step) {
     float* prefix = line_prefix.data();
     std::int32_t* run_start = line_run_start.data();
     for (int line = 0; line < lines; ++line) {
@@ -355,11 +369,12 @@ void DepthSegmenter::Impl::markConcaveEdges() {
   const int s = config.convexity_step_px;
   const float r = static_cast<float>(config.depth_discontinuity_ratio) * static_cast<float>(s);
   const auto tol = static_cast<float>(config.concavity_tolerance);
-  // The test is symmetric in i and j, so each unordered pair of the 8-neighbourhood at
-  // distance s is visited once (right, down, down-right, down-left) and both get marked.
-  const int kDu[4] = {s, 0, s, -s};
-  const int kDv[4] = {0, s, s, s};
-  for (int k = 0; k < 4; ++k) {
+  // The test is symmetric in i and j, so each pair is visited once and both get marked.
+  // A fold is a line: it crosses rows or columns, so pairs along the two axes (right,
+  // down) find it; together with 4-connected components that is enough to cut along it.
+  const int kDu[2] = {s, 0};
+  const int kDv[2] = {0, s};
+  for (int k = 0; k < 2; ++k) {
     const int du = kDu[k];
     const int dv = kDv[k];
     const std::ptrdiff_t offset = static_cast<std::ptrdiff_t>(dv) * w + du;
@@ -376,7 +391,8 @@ void DepthSegmenter::Impl::markConcaveEdges() {
         const float* nj = n + 3 * j;
         // Cheapest rejection first: on smooth surfaces the normals agree.
         if (!(dot3(ni, nj) < cos_concave)) continue;
-        if ((ni[0] == 0.0f && ni[1] == 0.0f && ni[2] == 0.0f) || (nj[0] == 0.0f && nj[1] == 0.0f && nj[2] == 0.0f)) {
+        if ((ni[0] == 0.0f && ni[1] == 0.0f && ni[2] == 0.0f) ||
+            (nj[0] == 0.0f && nj[1] == 0.0f && nj[2] == 0.0f)) {
           continue;
         }
         if ((e[i] | e[j]) & kDepthEdge) continue;
@@ -545,8 +561,12 @@ SegmentImage DepthSegmenter::segments() const noexcept {
   return SegmentImage{m.w, m.h, m.segment.ptr<std::int32_t>(), m.z.ptr<float>(), m.segment_count};
 }
 
-const SegmentationFrameStats& DepthSegmenter::lastFrame() const noexcept { return impl_->frame; }
-const SegmentationStats& DepthSegmenter::stats() const noexcept { return impl_->stats; }
+const SegmentationFrameStats& DepthSegmenter::lastFrame() const noexcept {
+  return impl_->frame;
+}
+const SegmentationStats& DepthSegmenter::stats() const noexcept {
+  return impl_->stats;
+}
 const float* DepthSegmenter::normals() const noexcept {
   return impl_->final_normals != nullptr ? impl_->final_normals : impl_->normals.ptr<float>();
 }
@@ -564,7 +584,11 @@ std::size_t DepthSegmenter::bufferBytes() const noexcept {
   return bytes;
 }
 
-int DepthSegmenter::widthPx() const noexcept { return impl_->w; }
-int DepthSegmenter::heightPx() const noexcept { return impl_->h; }
+int DepthSegmenter::widthPx() const noexcept {
+  return impl_->w;
+}
+int DepthSegmenter::heightPx() const noexcept {
+  return impl_->h;
+}
 
 }  // namespace snbv

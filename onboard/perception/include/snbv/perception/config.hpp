@@ -7,20 +7,20 @@
 namespace snbv {
 
 struct CameraConfig {
-  int depth_width_px = 848;       ///< depth image width
-  int depth_height_px = 480;      ///< depth image height
-  double depth_hfov_deg = 87.0;   ///< depth horizontal field of view
-  double depth_vfov_deg = 58.0;   ///< depth vertical field of view
-  double rgb_hfov_deg = 68.0;     ///< RGB (instance mask) horizontal field of view
-  double rgb_vfov_deg = 42.0;     ///< RGB vertical field of view
-  double min_range_m = 0.1;       ///< depth readings nearer than this are discarded
-  double max_range_m = 5.0;       ///< ray length: readings beyond are discarded
+  int depth_width_px = 848;      ///< depth image width
+  int depth_height_px = 480;     ///< depth image height
+  double depth_hfov_deg = 87.0;  ///< depth horizontal field of view
+  double depth_vfov_deg = 58.0;  ///< depth vertical field of view
+  double rgb_hfov_deg = 68.0;    ///< RGB (instance mask) horizontal field of view
+  double rgb_vfov_deg = 42.0;    ///< RGB vertical field of view
+  double min_range_m = 0.1;      ///< depth readings nearer than this are discarded
+  double max_range_m = 5.0;      ///< ray length: readings beyond are discarded
 };
 
 /// Depth segmentation into convex segments (Furrer et al. 2018, voxblox++): edges are depth
 /// discontinuities and concave folds; segments are the connected regions between edges.
 struct DepthSegmentationConfig {
-  /// Neighbouring pixels i, j (8-neighbourhood) are split by a depth edge when
+  /// Neighbouring pixels i, j (4-neighbourhood) are split by a depth edge when
   /// |z_i − z_j| > ratio · min(z_i, z_j). Dimensionless.
   double depth_discontinuity_ratio = 0.03;
   /// Normals from central differences of the back-projected points at ±step pixels.
@@ -28,7 +28,8 @@ struct DepthSegmentationConfig {
   /// Box window (odd, pixels) over which normals are averaged before the convexity test;
   /// 1 = no smoothing.
   int normal_smoothing_px = 5;
-  /// Convexity test compares a pixel with its 8 neighbours at this distance (pixels).
+  /// Convexity test compares a pixel with its neighbours at this distance along the row
+  /// and the column (pixels).
   int convexity_step_px = 2;
   /// A concave fold whose normals turn by more than this angle is a segment edge (deg).
   double concave_edge_angle_deg = 15.0;
@@ -57,7 +58,10 @@ struct SemanticAssociationConfig {
 
 struct PerceptionConfig {
   CameraConfig camera;
-  double min_mask_score = 0.5;    ///< instance masks scoring below are ignored
+  double min_mask_score = 0.5;  ///< instance masks scoring below are ignored
+  /// Instance masks whose stamp differs from the depth image's by more than this are
+  /// from another moment: the frame is rejected (s).
+  double max_rgb_depth_skew_s = 0.05;
   DepthSegmentationConfig segmentation;
   SemanticAssociationConfig association;
 };
