@@ -479,23 +479,33 @@ void SimCamera::renderTopDown(double m_per_px, std::vector<float>& height_m, std
   object.assign(n, 0);
   RTCIntersectContext context;
   rtcInitIntersectContext(&context);
-  const float top = static_cast<float>(room.max().z() - 1e-3);
+  // From above the ceiling, passing through it, so that walls reaching the ceiling are seen.
+  const float top = static_cast<float>(room.max().z() + 1.0);
   for (int r = 0; r < height_px; ++r) {
     for (int col = 0; col < width_px; ++col) {
-      RTCRayHit rh{};
-      rh.ray.org_x = static_cast<float>(room.min().x() + (col + 0.5) * m_per_px);
-      rh.ray.org_y = static_cast<float>(room.max().y() - (r + 0.5) * m_per_px);  // north up
-      rh.ray.org_z = top;
-      rh.ray.dir_z = -1.0f;
-      rh.ray.tnear = 0.0f;
-      rh.ray.tfar = top - static_cast<float>(room.min().z()) + 1.0f;
-      rh.ray.mask = 0xFFFFFFFFu;
-      rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
-      rtcIntersect1(m.rtc_scene, &context, &rh);
-      if (rh.hit.geomID == RTC_INVALID_GEOMETRY_ID) continue;
-      const auto i = static_cast<std::size_t>(r) * static_cast<std::size_t>(width_px) + static_cast<std::size_t>(col);
-      height_m[i] = top - rh.ray.tfar;
-      object[i] = static_cast<std::uint16_t>(m.scene->triangle_object[rh.hit.primID] + 1);
+      float tnear = 0.0f;
+      for (int bounce = 0; bounce < 4; ++bounce) {
+        RTCRayHit rh{};
+        rh.ray.org_x = static_cast<float>(room.min().x() + (col + 0.5) * m_per_px);
+        rh.ray.org_y = static_cast<float>(room.max().y() - (r + 0.5) * m_per_px);  // north up
+        rh.ray.org_z = top;
+        rh.ray.dir_z = -1.0f;
+        rh.ray.tnear = tnear;
+        rh.ray.tfar = top - static_cast<float>(room.min().z()) + 1.0f;
+        rh.ray.mask = 0xFFFFFFFFu;
+        rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
+        rtcIntersect1(m.rtc_scene, &context, &rh);
+        if (rh.hit.geomID == RTC_INVALID_GEOMETRY_ID) break;
+        const std::uint32_t hit_object = m.scene->triangle_object[rh.hit.primID];
+        if (m.scene->objects[hit_object].name == "ceiling") {
+          tnear = rh.ray.tfar + 1e-4f;
+          continue;
+        }
+        const auto i = static_cast<std::size_t>(r) * static_cast<std::size_t>(width_px) + static_cast<std::size_t>(col);
+        height_m[i] = top - rh.ray.tfar;
+        object[i] = static_cast<std::uint16_t>(hit_object + 1);
+        break;
+      }
     }
   }
 }

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "shapes.hpp"
+
 namespace snbv::sim {
 
 bool triangleBoxOverlap(const Eigen::Vector3d& centre, const Eigen::Vector3d& half, const Eigen::Vector3d& a,
@@ -28,6 +30,45 @@ bool triangleBoxOverlap(const Eigen::Vector3d& centre, const Eigen::Vector3d& ha
   const double r = half.dot(n.cwiseAbs());
   return std::abs(d) <= r;
 }
+
+namespace {
+
+/// Triangle/box overlap against many boxes of one size: the 13 separating axes' projections
+/// of the triangle and radii of the box are computed once per triangle, so a voxel costs a
+/// dot product per axis.
+class TriangleBoxTester {
+ public:
+  TriangleBoxTester(const Eigen::Vector3d& a, const Eigen::Vector3d& b, const Eigen::Vector3d& c,
+                    const Eigen::Vector3d& half) {
+    const Eigen::Vector3d e[3] = {b - a, c - b, a - c};
+    int k = 0;
+    axes_[k++] = e[0].cross(e[1]);  // the plane first: it rejects most voxels of big triangles
+    for (int i = 0; i < 3; ++i) axes_[k++] = Eigen::Vector3d::Unit(i);  // the box's faces
+    for (int i = 0; i < 3; ++i) {
+      for (int j = 0; j < 3; ++j) axes_[k++] = Eigen::Vector3d::Unit(i).cross(e[j]);
+    }
+    for (int i = 0; i < kAxes; ++i) {
+      const double p0 = axes_[i].dot(a), p1 = axes_[i].dot(b), p2 = axes_[i].dot(c);
+      lo_[i] = std::min({p0, p1, p2});
+      hi_[i] = std::max({p0, p1, p2});
+      r_[i] = half.dot(axes_[i].cwiseAbs());
+    }
+  }
+  [[nodiscard]] bool overlaps(const Eigen::Vector3d& centre) const noexcept {
+    for (int i = 0; i < kAxes; ++i) {
+      const double pc = axes_[i].dot(centre);
+      if (lo_[i] - pc > r_[i] || hi_[i] - pc < -r_[i]) return false;
+    }
+    return true;
+  }
+
+ private:
+  static constexpr int kAxes = 13;
+  Eigen::Vector3d axes_[kAxes];
+  double lo_[kAxes], hi_[kAxes], r_[kAxes];
+};
+
+}  // namespace
 
 bool GroundTruthVoxels::voxelOf(const Eigen::Vector3d& p_W, Eigen::Vector3i* v) const noexcept {
   const Eigen::Vector3d q = (p_W - origin_W) / voxel_size_m;
@@ -79,6 +120,7 @@ Result<GroundTruthVoxels, std::string> voxelise(const Scene& scene, double voxel
     box.extend(c);
     if (!inGrid(box)) continue;
     const SceneObject& obj = scene.objects[scene.triangle_object[t]];
+    const TriangleBoxTester tester(a, b, c, half);
     const Eigen::Vector3i lo(clampIndex(box.min().x() - half.x(), 0), clampIndex(box.min().y() - half.y(), 1),
                              clampIndex(box.min().z() - half.z(), 2));
     const Eigen::Vector3i hi(clampIndex(box.max().x() + half.x(), 0), clampIndex(box.max().y() + half.y(), 1),
@@ -86,7 +128,7 @@ Result<GroundTruthVoxels, std::string> voxelise(const Scene& scene, double voxel
     for (int z = lo.z(); z <= hi.z(); ++z) {
       for (int y = lo.y(); y <= hi.y(); ++y) {
         for (int x = lo.x(); x <= hi.x(); ++x) {
-          if (!triangleBoxOverlap(g.centre(x, y, z), half, a, b, c)) continue;
+          if (!tester.overlaps(g.centre(x, y, z))) continue;
           const std::size_t i = g.index(x, y, z);
           // A voxel shared by an object and the background belongs to the object.
           if (g.state[i] != VoxelTruth::kSurface || (g.instance[i] == 0 && obj.instance_id != 0)) {
@@ -108,32 +150,37 @@ Result<GroundTruthVoxels, std::string> voxelise(const Scene& scene, double voxel
                                                      0.5 * prim.part.length_m + prim.part.radius_m));
     const Eigen::AlignedBox3d box(prim.T_W_P.translation() - e, prim.T_W_P.translation() + e);
     if (!inGrid(box)) continue;
+    const Eigen::Isometry3d T_P_W = prim.T_W_P.inverse();
     for (int z = clampIndex(box.min().z(), 2); z <= clampIndex(box.max().z(), 2); ++z) {
       for (int y = clampIndex(box.min().y(), 1); y <= clampIndex(box.max().y(), 1); ++y) {
         for (int x = clampIndex(box.min().x(), 0); x <= clampIndex(box.max().x(), 0); ++x) {
           const std::size_t i = g.index(x, y, z);
           if (g.state[i] != VoxelTruth::kFree) continue;
-          if (signedDistance(prim, g.centre(x, y, z)) < 0.0) g.state[i] = VoxelTruth::kInterior;
+          if (detail::signedDistanceLocal(prim.part, T_P_W * g.centre(x, y, z)) < 0.0) {
+            g.state[i] = VoxelTruth::kInterior;
+          }
         }
       }
     }
   }
 
-  // ROI membership and counts.
-  for (int z = 0; z < g.dims.z(); ++z) {
-    for (int y = 0; y < g.dims.y(); ++y) {
-      for (int x = 0; x < g.dims.x(); ++x) {
-        const std::size_t i = g.index(x, y, z);
-        const Eigen::Vector3d p = g.centre(x, y, z);
-        switch (g.state[i]) {
-          case VoxelTruth::kFree: ++g.free_count; break;
-          case VoxelTruth::kSurface: ++g.surface_count; break;
-          case VoxelTruth::kInterior: ++g.interior_count; break;
-        }
-        for (std::size_t k = 0; k < scene.truth.size(); ++k) {
-          if (!scene.truth[k].roi_W.contains(p)) continue;
+  // Counts, then ROI membership over each ROI's own voxel range.
+  for (const VoxelTruth v : g.state) {
+    switch (v) {
+      case VoxelTruth::kFree: ++g.free_count; break;
+      case VoxelTruth::kSurface: ++g.surface_count; break;
+      case VoxelTruth::kInterior: ++g.interior_count; break;
+    }
+  }
+  for (std::size_t k = 0; k < scene.truth.size(); ++k) {
+    const Eigen::AlignedBox3d& roi = scene.truth[k].roi_W;
+    RoiVoxelCounts& r = g.roi[k];
+    for (int z = clampIndex(roi.min().z(), 2); z <= clampIndex(roi.max().z(), 2); ++z) {
+      for (int y = clampIndex(roi.min().y(), 1); y <= clampIndex(roi.max().y(), 1); ++y) {
+        for (int x = clampIndex(roi.min().x(), 0); x <= clampIndex(roi.max().x(), 0); ++x) {
+          if (!roi.contains(g.centre(x, y, z))) continue;
+          const std::size_t i = g.index(x, y, z);
           g.roi_bits[i] = static_cast<std::uint8_t>(g.roi_bits[i] | (1u << k));
-          RoiVoxelCounts& r = g.roi[k];
           switch (g.state[i]) {
             case VoxelTruth::kFree: ++r.free; break;
             case VoxelTruth::kSurface:

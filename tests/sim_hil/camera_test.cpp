@@ -347,3 +347,49 @@ TEST(GroundTruth, AlignedBoxVoxelisesToItsShellAndInterior) {
   // Room boundary layers are the walls' surface; everything else is free.
   EXPECT_EQ(g->surface_count, shell + (100u * 100u * 30u - 98u * 98u * 28u));
 }
+
+TEST(GroundTruth, FastOverlapAgreesWithThePlainSeparatingAxisTest) {
+  // The voxeliser's per-triangle tester against triangleBoxOverlap (the reference), on a
+  // scene with every primitive kind, turned at odd angles.
+  const Scene scene = sceneFrom(std::string(kEmptyRoom) +
+                                "objects:\n  - {name: mix, class: chair, instance_id: 1, position_m: [3, 3, 1],"
+                                " rpy_deg: [13, 27, 41], parts: [{shape: box, size_m: [0.7, 0.3, 0.5]},"
+                                " {shape: cylinder, position_m: [0.8, 0, 0], radius_m: 0.2, length_m: 0.6},"
+                                " {shape: sphere, position_m: [0, 0.9, 0], radius_m: 0.25},"
+                                " {shape: capsule, position_m: [0, -0.9, 0.2], rpy_deg: [40, 10, 0], radius_m: 0.1,"
+                                " length_m: 0.5}]}\n");
+  const double vs = 0.07;
+  auto g = snbv::sim::voxelise(scene, vs);
+  ASSERT_TRUE(g);
+  const Eigen::Vector3d half = Eigen::Vector3d::Constant(0.5 * vs * (1.0 + 1e-6));
+  std::vector<std::size_t> mix;
+  std::vector<Eigen::AlignedBox3d> bounds;
+  for (std::size_t t = 0; t < scene.triangles.size(); ++t) {
+    if (scene.objects[scene.triangle_object[t]].name != "mix") continue;
+    mix.push_back(t);
+    Eigen::AlignedBox3d b;
+    for (const auto v : scene.triangles[t]) b.extend(scene.vertices_W[v].cast<double>());
+    bounds.push_back(b);
+  }
+  std::size_t surface = 0;
+  for (int z = 5; z < 25; ++z) {
+    for (int y = 35; y < 55; ++y) {
+      for (int x = 35; x < 55; ++x) {
+        bool ref = false;
+        const Eigen::AlignedBox3d voxel(g->centre(x, y, z) - half, g->centre(x, y, z) + half);
+        for (std::size_t m = 0; m < mix.size() && !ref; ++m) {
+          if (!voxel.intersects(bounds[m])) continue;
+          const auto& tri = scene.triangles[mix[m]];
+          ref = snbv::sim::triangleBoxOverlap(g->centre(x, y, z), half, scene.vertices_W[tri[0]].cast<double>(),
+                                              scene.vertices_W[tri[1]].cast<double>(),
+                                              scene.vertices_W[tri[2]].cast<double>());
+        }
+        const std::size_t i = g->index(x, y, z);
+        const bool fast = g->state[i] == snbv::sim::VoxelTruth::kSurface && g->instance[i] == 1;
+        EXPECT_EQ(fast, ref) << x << " " << y << " " << z;
+        surface += fast;
+      }
+    }
+  }
+  EXPECT_GT(surface, 200u);
+}
