@@ -1,4 +1,4 @@
-// The simulated camera: Embree 3 ray casting (packets of 16 coherent primary rays),
+// The simulated camera: Embree 3 ray casting (packets of coherent primary rays),
 // RealSense-like depth noise, segmentation noise. Embree stays inside this file.
 #include "snbv/sim_hil/camera.hpp"
 
@@ -13,7 +13,12 @@ namespace snbv::sim {
 namespace {
 
 constexpr double kPi = 3.14159265358979323846;
-constexpr int kTile = 4;  // 4×4 pixels = one packet of 16 rays
+// One packet = a tile of kTileW × kTileH pixels.
+constexpr int kTileW = 4, kTileH = 4, kLanes = kTileW * kTileH;
+using RayHitPacket = RTCRayHit16;
+inline void intersectPacket(const int* valid, RTCScene scene, RTCIntersectContext* context, RayHitPacket* rh) {
+  rtcIntersect16(valid, scene, context, rh);
+}
 constexpr std::uint64_t kStreamDepthNoise = 1, kStreamDropout = 2, kStreamMiss = 3, kStreamFlip = 4,
                         kStreamScore = 5, kStreamBorder = 6, kStreamFlipClass = 7;
 
@@ -58,6 +63,15 @@ void embreeError(void* user, RTCError, const char* str) {
 
 double hashUniform(std::uint64_t seed, std::uint64_t stream, std::uint64_t index) noexcept {
   return static_cast<double>(hash3(seed, stream, index) >> 11) * 0x1.0p-53;
+}
+
+SimCameraConfig cameraConfigFor(const MissionConfig& mission, const CameraConfig& geometry) noexcept {
+  SimCameraConfig c;
+  c.geometry = geometry;
+  c.label_range_m = geometry.max_range_m;
+  c.noise = mission.noise;
+  c.seed = static_cast<std::uint64_t>(mission.seed);
+  return c;
 }
 
 PinholeIntrinsics intrinsicsFromFov(int width_px, int height_px, double hfov_deg, double vfov_deg) noexcept {
@@ -112,8 +126,8 @@ struct SimCamera::Impl {
   }
 
   static void directions(const PinholeIntrinsics& k, double min_range_m, double max_range_m, TileRays& r) {
-    const int tiles_u = (k.width_px + kTile - 1) / kTile, tiles_v = (k.height_px + kTile - 1) / kTile;
-    const auto n = static_cast<std::size_t>(tiles_u) * static_cast<std::size_t>(tiles_v) * 16u;
+    const int tiles_u = (k.width_px + kTileW - 1) / kTileW, tiles_v = (k.height_px + kTileH - 1) / kTileH;
+    const auto n = static_cast<std::size_t>(tiles_u) * static_cast<std::size_t>(tiles_v) * static_cast<std::size_t>(kLanes);
     r.pixels = static_cast<std::size_t>(k.width_px) * static_cast<std::size_t>(k.height_px);
     for (auto* a : {&r.x, &r.y, &r.z, &r.tfar, &r.tmin, &r.norm}) a->assign(n, 0.0f);
     r.pixel.assign(n, 0);
@@ -121,8 +135,8 @@ struct SimCamera::Impl {
     std::size_t lane = 0;
     for (int tv = 0; tv < tiles_v; ++tv) {
       for (int tu = 0; tu < tiles_u; ++tu) {
-        for (int j = 0; j < 16; ++j, ++lane) {
-          const int u = tu * kTile + j % kTile, v = tv * kTile + j / kTile;
+        for (int j = 0; j < kLanes; ++j, ++lane) {
+          const int u = tu * kTileW + j % kTileW, v = tv * kTileH + j / kTileW;
           if (u >= k.width_px || v >= k.height_px) continue;
           const Eigen::Vector3d d((u - k.cx_px) / k.fx_px, (v - k.cy_px) / k.fy_px, 1.0);
           r.x[lane] = static_cast<float>(d.x());
@@ -145,9 +159,9 @@ struct SimCamera::Impl {
     RTCIntersectContext context;
     rtcInitIntersectContext(&context);
     context.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;
-    alignas(64) RTCRayHit16 rh;
-    alignas(64) int valid[16];
-    for (int j = 0; j < 16; ++j) {
+    alignas(64) RayHitPacket rh;
+    alignas(64) int valid[kLanes];
+    for (int j = 0; j < kLanes; ++j) {
       rh.ray.org_x[j] = origin.x();
       rh.ray.org_y[j] = origin.y();
       rh.ray.org_z[j] = origin.z();
@@ -159,11 +173,11 @@ struct SimCamera::Impl {
     const float r00 = R(0, 0), r01 = R(0, 1), r02 = R(0, 2), r10 = R(1, 0), r11 = R(1, 1), r12 = R(1, 2),
                 r20 = R(2, 0), r21 = R(2, 1), r22 = R(2, 2);
     const std::size_t lanes = r.x.size();
-    for (std::size_t base = 0; base < lanes; base += 16) {
+    for (std::size_t base = 0; base < lanes; base += kLanes) {
       const float* x = r.x.data() + base;
       const float* y = r.y.data() + base;
       const float* tf = r.tfar.data() + base;
-      for (int j = 0; j < 16; ++j) {
+      for (int j = 0; j < kLanes; ++j) {
         valid[j] = r.valid[base + static_cast<std::size_t>(j)];
         rh.ray.dir_x[j] = r00 * x[j] + r01 * y[j] + r02;
         rh.ray.dir_y[j] = r10 * x[j] + r11 * y[j] + r12;
@@ -172,8 +186,8 @@ struct SimCamera::Impl {
         rh.ray.tfar[j] = tf[j];
         rh.hit.geomID[j] = RTC_INVALID_GEOMETRY_ID;
       }
-      rtcIntersect16(valid, rtc_scene, &context, &rh);
-      for (int j = 0; j < 16; ++j) {
+      intersectPacket(valid, rtc_scene, &context, &rh);
+      for (int j = 0; j < kLanes; ++j) {
         if (valid[j] == 0) continue;
         const std::size_t lane = base + static_cast<std::size_t>(j);
         if (rh.hit.geomID[j] == RTC_INVALID_GEOMETRY_ID) {
@@ -303,7 +317,7 @@ Status SimCamera::render(const Eigen::Isometry3d& T_W_C, TimePoint stamp, SimFra
   // Pass 1: cast; per pixel the hit distance, the object and |cos| of the incidence angle.
   float* cos_incidence = m.cos_incidence.data();
   m.cast(dr, T_W_C.translation().cast<float>(), T_W_C.linear().cast<float>(),
-         [&](std::size_t lane, std::uint32_t i, float t, std::uint16_t object, const RTCRayHit16& rh, int j) {
+         [&](std::size_t lane, std::uint32_t i, float t, std::uint16_t object, const RayHitPacket& rh, int j) {
            objects[i] = object;
            if (std::isnan(t)) {  // beyond range or nothing there
              truth[i] = 0.0f;
@@ -351,7 +365,7 @@ Status SimCamera::render(const Eigen::Isometry3d& T_W_C, TimePoint stamp, SimFra
   } else {
     const Eigen::Isometry3d T_W_RGB = T_W_C * c.T_C_RGB;
     m.cast(m.rgb_rays, T_W_RGB.translation().cast<float>(), T_W_RGB.linear().cast<float>(),
-           [&](std::size_t, std::uint32_t i, float, std::uint16_t object, const RTCRayHit16&, int) { rgb[i] = object; });
+           [&](std::size_t, std::uint32_t i, float, std::uint16_t object, const RayHitPacket&, int) { rgb[i] = object; });
   }
 
   frame.depth.stamp = stamp;

@@ -14,3 +14,19 @@ add_test(NAME snbv_sil_render_collapsed_room
                  --scenes ${PROJECT_SOURCE_DIR}/config/scenes --out ${CMAKE_CURRENT_BINARY_DIR}/renders)
 set_tests_properties(snbv_sil_render_collapsed_room PROPERTIES
   PASS_REGULAR_EXPRESSION "wrote .*collapsed_room_overview.png.*wrote .*collapsed_room_start_depth.png.*collapsed_room_target_masks.png")
+
+# `snbv_sil mission` loads the mission's scene and checks its targets.
+foreach(m collapsed_room kitchen_dining kitchen_dining_multi)
+  add_test(NAME snbv_sil_mission_scene_${m}
+           COMMAND $<TARGET_FILE:snbv_sil> mission --mission ${PROJECT_SOURCE_DIR}/config/missions/${m}.yaml)
+  set_tests_properties(snbv_sil_mission_scene_${m} PROPERTIES
+    PASS_REGULAR_EXPRESSION "scene     ${m} \\(.*scenes/${m}.yaml: [0-9]+ objects")
+endforeach()
+add_test(NAME snbv_sil_mission_wrong_targets
+         COMMAND $<TARGET_FILE:snbv_sil> mission --mission ${CMAKE_CURRENT_SOURCE_DIR}/data/missions/wrong_targets.yaml)
+set_tests_properties(snbv_sil_mission_wrong_targets PROPERTIES
+  PASS_REGULAR_EXPRESSION "targets 'person' differ from the scene's targets 'refrigerator'")
+add_test(NAME snbv_sil_mission_missing_scene
+         COMMAND $<TARGET_FILE:snbv_sil> mission --mission ${CMAKE_CURRENT_SOURCE_DIR}/data/missions/missing_scene.yaml)
+set_tests_properties(snbv_sil_mission_missing_scene PROPERTIES
+  PASS_REGULAR_EXPRESSION "invalid scene: .*no_such_scene.yaml: cannot open config file")

@@ -245,6 +245,20 @@ TEST(SimCamera, CleanMasksAreTheGroundTruthAndRenderingDoesNotAllocate) {
   const auto allocations = heap.count();
   EXPECT_TRUE(again.isOk());
   EXPECT_EQ(allocations, 0u);
+  {  // and with both noise models on
+    snbv::sim::MissionConfig mission;
+    mission.noise = {snbv::sim::DepthNoise::kRealSense, snbv::sim::SegmentationNoise::kRealistic};
+    auto noisy = SimCamera::create(scene, snbv::sim::cameraConfigFor(mission, snbv::CameraConfig{}));
+    ASSERT_TRUE(noisy);
+    SimFrame nf = noisy.value()->makeFrame();
+    ASSERT_TRUE(noisy.value()->render(lookingEast({4.5, 5.0, 1.5}), snbv::TimePoint{}, nf).isOk());
+    snbv::testing::AllocationCounter heap2;
+    nf.frame_index = 1;
+    const snbv::Status s2 = noisy.value()->render(lookingEast({4.6, 5.0, 1.5}), snbv::TimePoint{}, nf);
+    const auto allocations2 = heap2.count();
+    EXPECT_TRUE(s2.isOk());
+    EXPECT_EQ(allocations2, 0u);
+  }
   ASSERT_EQ(f.masks.mask_count, 1);  // background objects get no mask
   EXPECT_EQ(f.masks.detections[0].class_id, snbv::classId("sports ball").value());
   EXPECT_EQ(f.masks.detections[0].score, 1.0f);

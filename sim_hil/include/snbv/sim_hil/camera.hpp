@@ -118,6 +118,10 @@ class SimCamera {
   std::unique_ptr<Impl> impl_;
 };
 
+/// The camera a mission flies: the onboard camera geometry, the mission's noise settings and
+/// seed (MissionConfig::noise, MissionConfig::seed), default noise parameters.
+[[nodiscard]] SimCameraConfig cameraConfigFor(const MissionConfig& mission, const CameraConfig& geometry) noexcept;
+
 /// Intrinsics of an undistorted pinhole camera of `width`×`height` pixels with the given
 /// full fields of view (degrees).
 [[nodiscard]] PinholeIntrinsics intrinsicsFromFov(int width_px, int height_px, double hfov_deg,
