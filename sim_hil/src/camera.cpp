@@ -117,7 +117,7 @@ struct SimCamera::Impl {
   std::vector<std::uint8_t> object_mask;     // per object + 1: mask index (scratch)
   std::vector<std::uint32_t> candidates;     // objects that may become masks (scratch)
   std::vector<std::uint8_t> scratch_mask;    // previous border iteration (scratch)
-  std::vector<float> cos_incidence;          // per depth pixel (scratch)
+  std::vector<float> incidence_dot, incidence_norm2;  // per depth pixel (scratch)
   SimCameraStats stats;
 
   ~Impl() {
@@ -268,7 +268,8 @@ Result<std::unique_ptr<SimCamera>, std::string> SimCamera::create(const Scene& s
   rtcCommitScene(impl->rtc_scene);
   if (!impl->error.empty()) return Err{"Embree: " + impl->error};
 
-  impl->cos_incidence.assign(impl->depth_rays.pixels, 1.0f);
+  impl->incidence_dot.assign(impl->depth_rays.pixels, 1.0f);
+  impl->incidence_norm2.assign(impl->depth_rays.pixels, 1.0f);
   impl->object_pixels.assign(scene.objects.size() + 1, 0);
   impl->object_mask.assign(scene.objects.size() + 1, kNoMask);
   impl->candidates.reserve(scene.objects.size());
@@ -314,8 +315,10 @@ Status SimCamera::render(const Eigen::Isometry3d& T_W_C, TimePoint stamp, SimFra
   std::uint16_t* objects = frame.depth_object.data();
   const Impl::TileRays& dr = m.depth_rays;
 
-  // Pass 1: cast; per pixel the hit distance, the object and |cos| of the incidence angle.
-  float* cos_incidence = m.cos_incidence.data();
+  // Pass 1: cast; per pixel the hit distance, the object and (for the noise) the ray·normal
+  // product and the product of their squared lengths: cos² of the incidence without a sqrt.
+  float* inc_dot = m.incidence_dot.data();
+  float* inc_norm2 = m.incidence_norm2.data();
   m.cast(dr, T_W_C.translation().cast<float>(), T_W_C.linear().cast<float>(),
          [&](std::size_t lane, std::uint32_t i, float t, std::uint16_t object, const RayHitPacket& rh, int j) {
            objects[i] = object;
@@ -326,22 +329,23 @@ Status SimCamera::render(const Eigen::Isometry3d& T_W_C, TimePoint stamp, SimFra
            }
            truth[i] = t;
            depth[i] = t < dr.tmin[lane] ? 0.0f : t;
+           if (!noisy) return;
            const float dx = rh.ray.dir_x[j], dy = rh.ray.dir_y[j], dz = rh.ray.dir_z[j];
            const float nx = rh.hit.Ng_x[j], ny = rh.hit.Ng_y[j], nz = rh.hit.Ng_z[j];
-           const float norms2 = (dx * dx + dy * dy + dz * dz) * (nx * nx + ny * ny + nz * nz);
-           cos_incidence[i] = std::abs(dx * nx + dy * ny + dz * nz) / std::sqrt(norms2 + 1e-30f);
+           inc_dot[i] = dx * nx + dy * ny + dz * nz;
+           inc_norm2[i] = (dx * dx + dy * dy + dz * dz) * (nx * nx + ny * ny + nz * nz);
          });
 
   // Pass 2: noise, in pixel order.
   if (noisy) {
-    const auto f_cos_start = static_cast<float>(cos_start);
+    const auto cos2_start = static_cast<float>(cos_start * cos_start);
     for (std::size_t i = 0; i < nd; ++i) {
       const float t = depth[i];
       if (t == 0.0f) continue;
       // Dropouts: isolated ones everywhere, and more the more grazing the incidence.
       double p_drop = dn.dropout_probability;
-      if (cos_incidence[i] < f_cos_start) {
-        const double ci = cos_incidence[i];
+      if (inc_dot[i] * inc_dot[i] < cos2_start * inc_norm2[i]) {
+        const double ci = std::abs(inc_dot[i]) / std::sqrt(static_cast<double>(inc_norm2[i]) + 1e-30);
         p_drop += ci <= cos_end ? 1.0 : (cos_start - ci) / (cos_start - cos_end);
       }
       if (p_drop > 0.0 && uniformOf(splitmix(drop_key + i)) < p_drop) {

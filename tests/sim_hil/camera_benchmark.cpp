@@ -10,8 +10,11 @@
 
 namespace {
 
-void cameraFrame(benchmark::State& state, const char* scene_name, bool noisy) {
-  auto scene = snbv::sim::loadScene(snbv::sim::scenePath(std::string(SNBV_SOURCE_DIR) + "/config/scenes", scene_name));
+void cameraFrame(benchmark::State& state, const char* scene_name, bool noisy, int segments = 24) {
+  snbv::sim::TessellationConfig tess;
+  tess.segments = segments;
+  tess.rings = segments / 2;
+  auto scene = snbv::sim::loadScene(snbv::sim::scenePath(std::string(SNBV_SOURCE_DIR) + "/config/scenes", scene_name), tess);
   if (!scene) {
     state.SkipWithError(scene.error().c_str());
     return;
@@ -55,5 +58,8 @@ SCENE_BENCH(kitchen_dining)
 SCENE_BENCH(kitchen_dining_multi)
 SCENE_BENCH(warehouse_aisles)
 SCENE_BENCH(apartment_rooms)
+// Coarser tessellation of curved primitives (16 segments instead of 24): what it buys.
+BENCHMARK_CAPTURE(cameraFrame, collapsed_room_clean_16seg, "collapsed_room", false, 16)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(cameraFrame, apartment_rooms_clean_16seg, "apartment_rooms", false, 16)->Unit(benchmark::kMillisecond);
 
 BENCHMARK_MAIN();
