@@ -29,13 +29,13 @@ std::uint64_t splitmix(std::uint64_t x) noexcept {
   return x ^ (x >> 31);
 }
 
+/// Hash of (seed, stream, index). Also the key of one (seed, stream, frame): per-pixel draws
+/// are then one splitmix of key + pixel.
 std::uint64_t hash3(std::uint64_t seed, std::uint64_t stream, std::uint64_t index) noexcept {
   return splitmix(seed ^ splitmix(stream * 0x632BE59BD9B4E019ull ^ splitmix(index)));
 }
-
-/// Key of one (seed, stream, frame): per-pixel draws are then one splitmix of key + pixel.
 std::uint64_t streamKey(std::uint64_t seed, std::uint64_t stream, std::uint64_t frame) noexcept {
-  return splitmix(seed ^ splitmix(stream * 0x632BE59BD9B4E019ull ^ splitmix(frame)));
+  return hash3(seed, stream, frame);
 }
 double uniformOf(std::uint64_t h) noexcept { return static_cast<double>(h >> 11) * 0x1.0p-53; }
 

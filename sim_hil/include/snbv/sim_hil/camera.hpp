@@ -98,7 +98,8 @@ class SimCamera {
 
   /// Renders depth and instance masks seen from T_W_C at `stamp`. `frame.frame_index`
   /// selects the noise draw. One thread at a time per camera; no heap allocation after
-  /// makeFrame(); about 10 ms per 848×480 frame on one core (see snbv_sim_benchmark).
+  /// makeFrame(); 10–14 ms per 848×480 depth + 640×360 label frame on one core without
+  /// noise, a few ms more with it (snbv_sim_benchmark). Fails only on a foreign frame.
   [[nodiscard]] Status render(const Eigen::Isometry3d& T_W_C, TimePoint stamp, SimFrame& frame) noexcept;
 
   /// Orthographic top-down view of the scene (ceiling excluded): per pixel the height of the
