@@ -19,7 +19,7 @@ using RayHitPacket = RTCRayHit16;
 inline void intersectPacket(const int* valid, RTCScene scene, RTCIntersectContext* context, RayHitPacket* rh) {
   rtcIntersect16(valid, scene, context, rh);
 }
-constexpr std::uint64_t kStreamDepthNoise = 1, kStreamDropout = 2, kStreamMiss = 3, kStreamFlip = 4,
+constexpr std::uint64_t kStreamDepthNoise = 1, kStreamMiss = 3, kStreamFlip = 4,
                         kStreamScore = 5, kStreamBorder = 6, kStreamFlipClass = 7;
 
 std::uint64_t splitmix(std::uint64_t x) noexcept {
@@ -37,7 +37,6 @@ std::uint64_t hash3(std::uint64_t seed, std::uint64_t stream, std::uint64_t inde
 std::uint64_t streamKey(std::uint64_t seed, std::uint64_t stream, std::uint64_t frame) noexcept {
   return hash3(seed, stream, frame);
 }
-double uniformOf(std::uint64_t h) noexcept { return static_cast<double>(h >> 11) * 0x1.0p-53; }
 
 /// Approximately standard normal from one 64-bit hash: the sum of four 16-bit uniforms
 /// (Irwin-Hall), scaled to unit variance; exact mean 0 and variance 1, tails cut at ±3.46.
@@ -47,6 +46,18 @@ double normalOf(std::uint64_t h) noexcept {
   // Each term is uniform on {0..65535}: mean 32767.5, variance (65536² − 1)/12.
   constexpr double kMean = 4.0 * 32767.5;
   constexpr double kSigma = 37837.2;  // sqrt(4 · (65536² − 1) / 12)
+  return (s - kMean) / kSigma;
+}
+
+/// One hash per depth pixel gives both of its draws: the low 16 bits a dropout uniform in
+/// [0, 1) (steps of 1/65536), the high 48 bits four 12-bit uniforms summed (Irwin-Hall) to a
+/// normal of exact mean 0 and variance 1, tails cut at ±3.46.
+double dropoutUniformOf(std::uint64_t h) noexcept { return static_cast<double>(h & 0xFFFF) * 0x1.0p-16; }
+double pixelNormalOf(std::uint64_t h) noexcept {
+  const double s = static_cast<double>((h >> 16) & 0xFFF) + static_cast<double>((h >> 28) & 0xFFF) +
+                   static_cast<double>((h >> 40) & 0xFFF) + static_cast<double>(h >> 52);
+  constexpr double kMean = 4.0 * 2047.5;
+  constexpr double kSigma = 2364.8331;  // sqrt(4 · (4096² − 1) / 12)
   return (s - kMean) / kSigma;
 }
 
@@ -309,7 +320,6 @@ Status SimCamera::render(const Eigen::Isometry3d& T_W_C, TimePoint stamp, SimFra
   const double cos_end = std::cos(dn.grazing_end_deg * kPi / 180.0);
   const double inv_quantum = dn.quantum_m > 0.0 ? 1.0 / dn.quantum_m : 0.0;
   const std::uint64_t noise_key = streamKey(c.seed, kStreamDepthNoise, frame.frame_index);
-  const std::uint64_t drop_key = streamKey(c.seed, kStreamDropout, frame.frame_index);
   float* depth = frame.depth_m.data();
   float* truth = frame.depth_true_m.data();
   std::uint16_t* objects = frame.depth_object.data();
@@ -348,13 +358,14 @@ Status SimCamera::render(const Eigen::Isometry3d& T_W_C, TimePoint stamp, SimFra
         const double ci = std::abs(inc_dot[i]) / std::sqrt(static_cast<double>(inc_norm2[i]) + 1e-30);
         p_drop += ci <= cos_end ? 1.0 : (cos_start - ci) / (cos_start - cos_end);
       }
-      if (p_drop > 0.0 && uniformOf(splitmix(drop_key + i)) < p_drop) {
+      const std::uint64_t h = splitmix(noise_key + i);
+      if (p_drop > 0.0 && dropoutUniformOf(h) < p_drop) {
         depth[i] = 0.0f;
         continue;
       }
       const double z = t;
       const double sigma = dn.sigma0_m + dn.sigma_per_z2_1pm * z * z;
-      double zn = z + sigma * normalOf(splitmix(noise_key + i));
+      double zn = z + sigma * pixelNormalOf(h);
       if (inv_quantum > 0.0 && zn > 0.0) {
         zn = static_cast<double>(static_cast<std::int64_t>(zn * inv_quantum + 0.5)) * dn.quantum_m;
       }
