@@ -1,4 +1,4 @@
-// The simulated camera: Embree 3 ray casting (packets of 16 coherent primary rays),
+// The simulated camera: Embree 3 ray casting (packets of coherent primary rays),
 // RealSense-like depth noise, segmentation noise. Embree stays inside this file.
 #include "snbv/sim_hil/camera.hpp"
 
@@ -13,8 +13,13 @@ namespace snbv::sim {
 namespace {
 
 constexpr double kPi = 3.14159265358979323846;
-constexpr int kTile = 4;  // 4×4 pixels = one packet of 16 rays
-constexpr std::uint64_t kStreamDepthNoise = 1, kStreamDropout = 2, kStreamMiss = 3, kStreamFlip = 4,
+// One packet = a tile of kTileW × kTileH pixels.
+constexpr int kTileW = 4, kTileH = 4, kLanes = kTileW * kTileH;
+using RayHitPacket = RTCRayHit16;
+inline void intersectPacket(const int* valid, RTCScene scene, RTCIntersectContext* context, RayHitPacket* rh) {
+  rtcIntersect16(valid, scene, context, rh);
+}
+constexpr std::uint64_t kStreamDepthNoise = 1, kStreamMiss = 3, kStreamFlip = 4,
                         kStreamScore = 5, kStreamBorder = 6, kStreamFlipClass = 7;
 
 std::uint64_t splitmix(std::uint64_t x) noexcept {
@@ -24,15 +29,14 @@ std::uint64_t splitmix(std::uint64_t x) noexcept {
   return x ^ (x >> 31);
 }
 
+/// Hash of (seed, stream, index). Also the key of one (seed, stream, frame): per-pixel draws
+/// are then one splitmix of key + pixel.
 std::uint64_t hash3(std::uint64_t seed, std::uint64_t stream, std::uint64_t index) noexcept {
   return splitmix(seed ^ splitmix(stream * 0x632BE59BD9B4E019ull ^ splitmix(index)));
 }
-
-/// Key of one (seed, stream, frame): per-pixel draws are then one splitmix of key + pixel.
 std::uint64_t streamKey(std::uint64_t seed, std::uint64_t stream, std::uint64_t frame) noexcept {
-  return splitmix(seed ^ splitmix(stream * 0x632BE59BD9B4E019ull ^ splitmix(frame)));
+  return hash3(seed, stream, frame);
 }
-double uniformOf(std::uint64_t h) noexcept { return static_cast<double>(h >> 11) * 0x1.0p-53; }
 
 /// Approximately standard normal from one 64-bit hash: the sum of four 16-bit uniforms
 /// (Irwin-Hall), scaled to unit variance; exact mean 0 and variance 1, tails cut at ±3.46.
@@ -42,6 +46,18 @@ double normalOf(std::uint64_t h) noexcept {
   // Each term is uniform on {0..65535}: mean 32767.5, variance (65536² − 1)/12.
   constexpr double kMean = 4.0 * 32767.5;
   constexpr double kSigma = 37837.2;  // sqrt(4 · (65536² − 1) / 12)
+  return (s - kMean) / kSigma;
+}
+
+/// One hash per depth pixel gives both of its draws: the low 16 bits a dropout uniform in
+/// [0, 1) (steps of 1/65536), the high 48 bits four 12-bit uniforms summed (Irwin-Hall) to a
+/// normal of exact mean 0 and variance 1, tails cut at ±3.46.
+double dropoutUniformOf(std::uint64_t h) noexcept { return static_cast<double>(h & 0xFFFF) * 0x1.0p-16; }
+double pixelNormalOf(std::uint64_t h) noexcept {
+  const double s = static_cast<double>((h >> 16) & 0xFFF) + static_cast<double>((h >> 28) & 0xFFF) +
+                   static_cast<double>((h >> 40) & 0xFFF) + static_cast<double>(h >> 52);
+  constexpr double kMean = 4.0 * 2047.5;
+  constexpr double kSigma = 2364.8331;  // sqrt(4 · (4096² − 1) / 12)
   return (s - kMean) / kSigma;
 }
 
@@ -58,6 +74,15 @@ void embreeError(void* user, RTCError, const char* str) {
 
 double hashUniform(std::uint64_t seed, std::uint64_t stream, std::uint64_t index) noexcept {
   return static_cast<double>(hash3(seed, stream, index) >> 11) * 0x1.0p-53;
+}
+
+SimCameraConfig cameraConfigFor(const MissionConfig& mission, const CameraConfig& geometry) noexcept {
+  SimCameraConfig c;
+  c.geometry = geometry;
+  c.label_range_m = geometry.max_range_m;
+  c.noise = mission.noise;
+  c.seed = static_cast<std::uint64_t>(mission.seed);
+  return c;
 }
 
 PinholeIntrinsics intrinsicsFromFov(int width_px, int height_px, double hfov_deg, double vfov_deg) noexcept {
@@ -103,7 +128,7 @@ struct SimCamera::Impl {
   std::vector<std::uint8_t> object_mask;     // per object + 1: mask index (scratch)
   std::vector<std::uint32_t> candidates;     // objects that may become masks (scratch)
   std::vector<std::uint8_t> scratch_mask;    // previous border iteration (scratch)
-  std::vector<float> cos_incidence;          // per depth pixel (scratch)
+  std::vector<float> incidence_dot, incidence_norm2;  // per depth pixel (scratch)
   SimCameraStats stats;
 
   ~Impl() {
@@ -112,8 +137,8 @@ struct SimCamera::Impl {
   }
 
   static void directions(const PinholeIntrinsics& k, double min_range_m, double max_range_m, TileRays& r) {
-    const int tiles_u = (k.width_px + kTile - 1) / kTile, tiles_v = (k.height_px + kTile - 1) / kTile;
-    const auto n = static_cast<std::size_t>(tiles_u) * static_cast<std::size_t>(tiles_v) * 16u;
+    const int tiles_u = (k.width_px + kTileW - 1) / kTileW, tiles_v = (k.height_px + kTileH - 1) / kTileH;
+    const auto n = static_cast<std::size_t>(tiles_u) * static_cast<std::size_t>(tiles_v) * static_cast<std::size_t>(kLanes);
     r.pixels = static_cast<std::size_t>(k.width_px) * static_cast<std::size_t>(k.height_px);
     for (auto* a : {&r.x, &r.y, &r.z, &r.tfar, &r.tmin, &r.norm}) a->assign(n, 0.0f);
     r.pixel.assign(n, 0);
@@ -121,8 +146,8 @@ struct SimCamera::Impl {
     std::size_t lane = 0;
     for (int tv = 0; tv < tiles_v; ++tv) {
       for (int tu = 0; tu < tiles_u; ++tu) {
-        for (int j = 0; j < 16; ++j, ++lane) {
-          const int u = tu * kTile + j % kTile, v = tv * kTile + j / kTile;
+        for (int j = 0; j < kLanes; ++j, ++lane) {
+          const int u = tu * kTileW + j % kTileW, v = tv * kTileH + j / kTileW;
           if (u >= k.width_px || v >= k.height_px) continue;
           const Eigen::Vector3d d((u - k.cx_px) / k.fx_px, (v - k.cy_px) / k.fy_px, 1.0);
           r.x[lane] = static_cast<float>(d.x());
@@ -145,9 +170,9 @@ struct SimCamera::Impl {
     RTCIntersectContext context;
     rtcInitIntersectContext(&context);
     context.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;
-    alignas(64) RTCRayHit16 rh;
-    alignas(64) int valid[16];
-    for (int j = 0; j < 16; ++j) {
+    alignas(64) RayHitPacket rh;
+    alignas(64) int valid[kLanes];
+    for (int j = 0; j < kLanes; ++j) {
       rh.ray.org_x[j] = origin.x();
       rh.ray.org_y[j] = origin.y();
       rh.ray.org_z[j] = origin.z();
@@ -159,11 +184,11 @@ struct SimCamera::Impl {
     const float r00 = R(0, 0), r01 = R(0, 1), r02 = R(0, 2), r10 = R(1, 0), r11 = R(1, 1), r12 = R(1, 2),
                 r20 = R(2, 0), r21 = R(2, 1), r22 = R(2, 2);
     const std::size_t lanes = r.x.size();
-    for (std::size_t base = 0; base < lanes; base += 16) {
+    for (std::size_t base = 0; base < lanes; base += kLanes) {
       const float* x = r.x.data() + base;
       const float* y = r.y.data() + base;
       const float* tf = r.tfar.data() + base;
-      for (int j = 0; j < 16; ++j) {
+      for (int j = 0; j < kLanes; ++j) {
         valid[j] = r.valid[base + static_cast<std::size_t>(j)];
         rh.ray.dir_x[j] = r00 * x[j] + r01 * y[j] + r02;
         rh.ray.dir_y[j] = r10 * x[j] + r11 * y[j] + r12;
@@ -172,8 +197,8 @@ struct SimCamera::Impl {
         rh.ray.tfar[j] = tf[j];
         rh.hit.geomID[j] = RTC_INVALID_GEOMETRY_ID;
       }
-      rtcIntersect16(valid, rtc_scene, &context, &rh);
-      for (int j = 0; j < 16; ++j) {
+      intersectPacket(valid, rtc_scene, &context, &rh);
+      for (int j = 0; j < kLanes; ++j) {
         if (valid[j] == 0) continue;
         const std::size_t lane = base + static_cast<std::size_t>(j);
         if (rh.hit.geomID[j] == RTC_INVALID_GEOMETRY_ID) {
@@ -254,7 +279,8 @@ Result<std::unique_ptr<SimCamera>, std::string> SimCamera::create(const Scene& s
   rtcCommitScene(impl->rtc_scene);
   if (!impl->error.empty()) return Err{"Embree: " + impl->error};
 
-  impl->cos_incidence.assign(impl->depth_rays.pixels, 1.0f);
+  impl->incidence_dot.assign(impl->depth_rays.pixels, 1.0f);
+  impl->incidence_norm2.assign(impl->depth_rays.pixels, 1.0f);
   impl->object_pixels.assign(scene.objects.size() + 1, 0);
   impl->object_mask.assign(scene.objects.size() + 1, kNoMask);
   impl->candidates.reserve(scene.objects.size());
@@ -294,16 +320,17 @@ Status SimCamera::render(const Eigen::Isometry3d& T_W_C, TimePoint stamp, SimFra
   const double cos_end = std::cos(dn.grazing_end_deg * kPi / 180.0);
   const double inv_quantum = dn.quantum_m > 0.0 ? 1.0 / dn.quantum_m : 0.0;
   const std::uint64_t noise_key = streamKey(c.seed, kStreamDepthNoise, frame.frame_index);
-  const std::uint64_t drop_key = streamKey(c.seed, kStreamDropout, frame.frame_index);
   float* depth = frame.depth_m.data();
   float* truth = frame.depth_true_m.data();
   std::uint16_t* objects = frame.depth_object.data();
   const Impl::TileRays& dr = m.depth_rays;
 
-  // Pass 1: cast; per pixel the hit distance, the object and |cos| of the incidence angle.
-  float* cos_incidence = m.cos_incidence.data();
+  // Pass 1: cast; per pixel the hit distance, the object and (for the noise) the ray·normal
+  // product and the product of their squared lengths: cos² of the incidence without a sqrt.
+  float* inc_dot = m.incidence_dot.data();
+  float* inc_norm2 = m.incidence_norm2.data();
   m.cast(dr, T_W_C.translation().cast<float>(), T_W_C.linear().cast<float>(),
-         [&](std::size_t lane, std::uint32_t i, float t, std::uint16_t object, const RTCRayHit16& rh, int j) {
+         [&](std::size_t lane, std::uint32_t i, float t, std::uint16_t object, const RayHitPacket& rh, int j) {
            objects[i] = object;
            if (std::isnan(t)) {  // beyond range or nothing there
              truth[i] = 0.0f;
@@ -312,31 +339,33 @@ Status SimCamera::render(const Eigen::Isometry3d& T_W_C, TimePoint stamp, SimFra
            }
            truth[i] = t;
            depth[i] = t < dr.tmin[lane] ? 0.0f : t;
+           if (!noisy) return;
            const float dx = rh.ray.dir_x[j], dy = rh.ray.dir_y[j], dz = rh.ray.dir_z[j];
            const float nx = rh.hit.Ng_x[j], ny = rh.hit.Ng_y[j], nz = rh.hit.Ng_z[j];
-           const float norms2 = (dx * dx + dy * dy + dz * dz) * (nx * nx + ny * ny + nz * nz);
-           cos_incidence[i] = std::abs(dx * nx + dy * ny + dz * nz) / std::sqrt(norms2 + 1e-30f);
+           inc_dot[i] = dx * nx + dy * ny + dz * nz;
+           inc_norm2[i] = (dx * dx + dy * dy + dz * dz) * (nx * nx + ny * ny + nz * nz);
          });
 
   // Pass 2: noise, in pixel order.
   if (noisy) {
-    const auto f_cos_start = static_cast<float>(cos_start);
+    const auto cos2_start = static_cast<float>(cos_start * cos_start);
     for (std::size_t i = 0; i < nd; ++i) {
       const float t = depth[i];
       if (t == 0.0f) continue;
       // Dropouts: isolated ones everywhere, and more the more grazing the incidence.
       double p_drop = dn.dropout_probability;
-      if (cos_incidence[i] < f_cos_start) {
-        const double ci = cos_incidence[i];
+      if (inc_dot[i] * inc_dot[i] < cos2_start * inc_norm2[i]) {
+        const double ci = std::abs(inc_dot[i]) / std::sqrt(static_cast<double>(inc_norm2[i]) + 1e-30);
         p_drop += ci <= cos_end ? 1.0 : (cos_start - ci) / (cos_start - cos_end);
       }
-      if (p_drop > 0.0 && uniformOf(splitmix(drop_key + i)) < p_drop) {
+      const std::uint64_t h = splitmix(noise_key + i);
+      if (p_drop > 0.0 && dropoutUniformOf(h) < p_drop) {
         depth[i] = 0.0f;
         continue;
       }
       const double z = t;
       const double sigma = dn.sigma0_m + dn.sigma_per_z2_1pm * z * z;
-      double zn = z + sigma * normalOf(splitmix(noise_key + i));
+      double zn = z + sigma * pixelNormalOf(h);
       if (inv_quantum > 0.0 && zn > 0.0) {
         zn = static_cast<double>(static_cast<std::int64_t>(zn * inv_quantum + 0.5)) * dn.quantum_m;
       }
@@ -351,7 +380,7 @@ Status SimCamera::render(const Eigen::Isometry3d& T_W_C, TimePoint stamp, SimFra
   } else {
     const Eigen::Isometry3d T_W_RGB = T_W_C * c.T_C_RGB;
     m.cast(m.rgb_rays, T_W_RGB.translation().cast<float>(), T_W_RGB.linear().cast<float>(),
-           [&](std::size_t, std::uint32_t i, float, std::uint16_t object, const RTCRayHit16&, int) { rgb[i] = object; });
+           [&](std::size_t, std::uint32_t i, float, std::uint16_t object, const RayHitPacket&, int) { rgb[i] = object; });
   }
 
   frame.depth.stamp = stamp;
@@ -479,23 +508,33 @@ void SimCamera::renderTopDown(double m_per_px, std::vector<float>& height_m, std
   object.assign(n, 0);
   RTCIntersectContext context;
   rtcInitIntersectContext(&context);
-  const float top = static_cast<float>(room.max().z() - 1e-3);
+  // From above the ceiling, passing through it, so that walls reaching the ceiling are seen.
+  const float top = static_cast<float>(room.max().z() + 1.0);
   for (int r = 0; r < height_px; ++r) {
     for (int col = 0; col < width_px; ++col) {
-      RTCRayHit rh{};
-      rh.ray.org_x = static_cast<float>(room.min().x() + (col + 0.5) * m_per_px);
-      rh.ray.org_y = static_cast<float>(room.max().y() - (r + 0.5) * m_per_px);  // north up
-      rh.ray.org_z = top;
-      rh.ray.dir_z = -1.0f;
-      rh.ray.tnear = 0.0f;
-      rh.ray.tfar = top - static_cast<float>(room.min().z()) + 1.0f;
-      rh.ray.mask = 0xFFFFFFFFu;
-      rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
-      rtcIntersect1(m.rtc_scene, &context, &rh);
-      if (rh.hit.geomID == RTC_INVALID_GEOMETRY_ID) continue;
-      const auto i = static_cast<std::size_t>(r) * static_cast<std::size_t>(width_px) + static_cast<std::size_t>(col);
-      height_m[i] = top - rh.ray.tfar;
-      object[i] = static_cast<std::uint16_t>(m.scene->triangle_object[rh.hit.primID] + 1);
+      float tnear = 0.0f;
+      for (int bounce = 0; bounce < 4; ++bounce) {
+        RTCRayHit rh{};
+        rh.ray.org_x = static_cast<float>(room.min().x() + (col + 0.5) * m_per_px);
+        rh.ray.org_y = static_cast<float>(room.max().y() - (r + 0.5) * m_per_px);  // north up
+        rh.ray.org_z = top;
+        rh.ray.dir_z = -1.0f;
+        rh.ray.tnear = tnear;
+        rh.ray.tfar = top - static_cast<float>(room.min().z()) + 1.0f;
+        rh.ray.mask = 0xFFFFFFFFu;
+        rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
+        rtcIntersect1(m.rtc_scene, &context, &rh);
+        if (rh.hit.geomID == RTC_INVALID_GEOMETRY_ID) break;
+        const std::uint32_t hit_object = m.scene->triangle_object[rh.hit.primID];
+        if (m.scene->objects[hit_object].name == "ceiling") {
+          tnear = rh.ray.tfar + 1e-4f;
+          continue;
+        }
+        const auto i = static_cast<std::size_t>(r) * static_cast<std::size_t>(width_px) + static_cast<std::size_t>(col);
+        height_m[i] = top - rh.ray.tfar;
+        object[i] = static_cast<std::uint16_t>(hit_object + 1);
+        break;
+      }
     }
   }
 }
