@@ -2,6 +2,8 @@
 add_library(snbv_mapping_testsupport STATIC support/synthetic_scene.cpp support/map_compare.cpp)
 target_include_directories(snbv_mapping_testsupport PUBLIC support)
 target_link_libraries(snbv_mapping_testsupport PUBLIC snbv::mapping PRIVATE snbv_warnings)
+# The ray caster renders many frames; -O0 Eigen (Debug + sanitizers) would make the tests crawl.
+target_compile_options(snbv_mapping_testsupport PRIVATE -O2)
 
 snbv_test(mapping_test
   SOURCES map_test.cpp integrator_test.cpp mesh_snapshot_test.cpp

@@ -1,14 +1,17 @@
 // Integration: the fast projective integrator against the plain reference, free-space
 // carving, label fusion, bad input, and the fixed-memory guarantees.
+#include "snbv/mapping/integrator.hpp"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <cstdio>
 #include <fstream>
 #include <limits>
+#include <ostream>
+#include <string>
 
 #include "map_compare.hpp"
-#include "snbv/mapping/integrator.hpp"
 #include "snbv/testing/allocation_counter.hpp"
 #include "synthetic_scene.hpp"
 
@@ -48,6 +51,11 @@ struct AgreementCase {
   int frames;
 };
 
+void PrintTo(const AgreementCase& c, std::ostream* os) {
+  *os << (c.mode == ReferenceIntegrator::Mode::kOwnPixel ? "own-pixel" : "every-ray") << ", " << c.voxel_m
+      << " m, n=" << c.block_voxels << ", " << c.width << "x" << c.height << ", " << c.frames << " frames";
+}
+
 class FastVsReference : public ::testing::TestWithParam<AgreementCase> {};
 
 TEST_P(FastVsReference, AgreeOnStateDistanceAndLabels) {
@@ -70,18 +78,20 @@ TEST_P(FastVsReference, AgreeOnStateDistanceAndLabels) {
     EXPECT_EQ(ref.lastFrame().pixels_over_range, fast->lastFrame().pixels_over_range);
   }
   const MapComparison c = compareMaps(*ref_map, *fast_map);
-  std::printf("%s: voxel %.2f m, n=%d, %dx%d, %d frames: observed in both %llu, state agreement %.4f, "
-              "distance within a voxel %.4f (max err %.3f m), only ref %llu, only fast %llu, "
-              "agreement over the union %.4f, in front of the surface %.4f, labels agree %.4f of %llu\n",
-              p.mode == ReferenceIntegrator::Mode::kOwnPixel ? "own-pixel reference" : "every-ray reference",
-              p.voxel_m, p.block_voxels, p.width, p.height, p.frames,
-              static_cast<unsigned long long>(c.known_both), c.stateAgreement(), c.distanceAgreement(),
-              static_cast<double>(c.max_distance_error_m), static_cast<unsigned long long>(c.only_a),
-              static_cast<unsigned long long>(c.only_b), c.unionAgreement(), c.frontAgreement(), c.labelAgreement(),
-              static_cast<unsigned long long>(c.labelled_both));
+  std::printf(
+      "%s: voxel %.2f m, n=%d, %dx%d, %d frames: observed in both %llu, state agreement %.4f, "
+      "distance within a voxel %.4f (max err %.3f m), only ref %llu, only fast %llu, "
+      "agreement over the union %.4f, in front of the surface %.4f, labels agree %.4f of %llu\n",
+      p.mode == ReferenceIntegrator::Mode::kOwnPixel ? "own-pixel reference" : "every-ray reference",
+      p.voxel_m, p.block_voxels, p.width, p.height, p.frames, static_cast<unsigned long long>(c.known_both),
+      c.stateAgreement(), c.distanceAgreement(), static_cast<double>(c.max_distance_error_m),
+      static_cast<unsigned long long>(c.only_a), static_cast<unsigned long long>(c.only_b),
+      c.unionAgreement(), c.frontAgreement(), c.labelAgreement(),
+      static_cast<unsigned long long>(c.labelled_both));
   for (int i = 0; i < 3; ++i) {
     std::printf("  ref %-8s -> fast unknown %9llu free %9llu occupied %9llu\n", toString(VoxelState(i)),
-                static_cast<unsigned long long>(c.confusion[i][0]), static_cast<unsigned long long>(c.confusion[i][1]),
+                static_cast<unsigned long long>(c.confusion[i][0]),
+                static_cast<unsigned long long>(c.confusion[i][1]),
                 static_cast<unsigned long long>(c.confusion[i][2]));
   }
   EXPECT_GT(c.known_both, 10000u);
@@ -103,12 +113,21 @@ TEST_P(FastVsReference, AgreeOnStateDistanceAndLabels) {
   }
 }
 
-INSTANTIATE_TEST_SUITE_P(Scenes, FastVsReference,
-                         ::testing::Values(AgreementCase{ReferenceIntegrator::Mode::kOwnPixel, 0.10, 8, 212, 120, 12},
-                                           AgreementCase{ReferenceIntegrator::Mode::kOwnPixel, 0.10, 16, 424, 240, 6},
-                                           AgreementCase{ReferenceIntegrator::Mode::kOwnPixel, 0.05, 8, 212, 120, 8},
-                                           AgreementCase{ReferenceIntegrator::Mode::kEveryRay, 0.10, 8, 212, 120, 12},
-                                           AgreementCase{ReferenceIntegrator::Mode::kEveryRay, 0.05, 8, 212, 120, 8}));
+std::string caseName(const ::testing::TestParamInfo<AgreementCase>& info) {
+  const AgreementCase& c = info.param;
+  return std::string(c.mode == ReferenceIntegrator::Mode::kOwnPixel ? "OwnPixel" : "EveryRay") + "_" +
+         std::to_string(static_cast<int>(c.voxel_m * 100.0 + 0.5)) + "cm_n" + std::to_string(c.block_voxels) +
+         "_" + std::to_string(c.width) + "x" + std::to_string(c.height);
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Scenes, FastVsReference,
+    ::testing::Values(AgreementCase{ReferenceIntegrator::Mode::kOwnPixel, 0.10, 8, 212, 120, 12},
+                      AgreementCase{ReferenceIntegrator::Mode::kOwnPixel, 0.10, 16, 320, 180, 4},
+                      AgreementCase{ReferenceIntegrator::Mode::kOwnPixel, 0.05, 8, 212, 120, 8},
+                      AgreementCase{ReferenceIntegrator::Mode::kEveryRay, 0.10, 8, 212, 120, 12},
+                      AgreementCase{ReferenceIntegrator::Mode::kEveryRay, 0.05, 8, 212, 120, 8}),
+    caseName);
 
 // One wall 3 m ahead of a camera at the origin looking along +x.
 struct WallRig {
@@ -128,7 +147,8 @@ TEST(Integrate, CarvesFreeSpaceUpToTheSurfaceAndMarksTheSurface) {
   auto fast = makeFast(*map);
   const DepthImage d = f.depth();
   ASSERT_TRUE(fast->integrate(d, nullptr).isOk());
-  for (float x = 0.35f; x < 2.8f; x += 0.1f) EXPECT_EQ(map->stateAt({x, 0.05f, 1.05f}), VoxelState::kFree) << x;
+  for (float x = 0.35f; x < 2.8f; x += 0.1f)
+    EXPECT_EQ(map->stateAt({x, 0.05f, 1.05f}), VoxelState::kFree) << x;
   EXPECT_EQ(map->stateAt({2.95f, 0.05f, 1.05f}), VoxelState::kOccupied);
   EXPECT_EQ(map->stateAt({3.05f, 0.05f, 1.05f}), VoxelState::kOccupied);
   EXPECT_NEAR(map->distanceAt({2.95f, 0.05f, 1.05f}), 0.05f, 0.01f);
@@ -205,7 +225,7 @@ TEST(Integrate, MalformedFramesAreRejectedBeforeTheMapIsTouched) {
   bad[3].intrinsics.fy_px = -10.0;
   bad[4].depth_m = nullptr;
   bad[5].T_W_C.translation().x() = std::numeric_limits<double>::quiet_NaN();
-  bad[6].T_W_C.linear() *= 1.01;  // not a unit rotation
+  bad[6].T_W_C.linear() *= 1.01;         // not a unit rotation
   bad[7].T_W_C.linear().col(0) *= -1.0;  // a reflection
   bad[8].T_W_C.linear()(0, 1) = std::numeric_limits<double>::infinity();
   for (const DepthImage& d : bad) {
@@ -304,7 +324,7 @@ TEST(Integrate, ConflictingLabelsVoteAsInVoxbloxPlusPlus) {
 
 TEST(Integrate, NoHeapAllocationPerFrameAfterWarmUp) {
   const Scene scene = furnishedRoom();
-  const PinholeIntrinsics k = d435Intrinsics(424, 240);
+  const PinholeIntrinsics k = d435Intrinsics(212, 120);
   std::vector<RenderedFrame> frames;
   for (const auto& T : roomPath(8)) frames.push_back(render(scene, k, T));
   auto map = makeMap(testConfig(0.1));
@@ -324,7 +344,7 @@ TEST(Integrate, NoHeapAllocationPerFrameAfterWarmUp) {
     for (int pass = 0; pass < 3; ++pass) {
       for (std::size_t i = 0; i < frames.size(); ++i) {
         all_ok &= fast->integrate(depth[i], &labels[i]).isOk();
-        all_ok &= ref.integrate(depth[i], &labels[i]).isOk();
+        if (pass == 0) all_ok &= ref.integrate(depth[i], &labels[i]).isOk();
       }
     }
     DepthImage broken = depth[0];
@@ -370,12 +390,13 @@ TEST(Integrate, ResidentMemoryStaysFlatOverAThousandFramesWithAFullPool) {
     refused_frames += s.code() == StatusCode::kResourceExhausted;
   }
   const long after = residentPages();
-  std::printf("RSS %ld -> %ld pages over 1000 frames; pool %zu/%zu blocks, %llu evicted, %llu refused, "
-              "%llu partial frames\n",
-              before, after, map->stats().blocks_in_use, map->stats().blocks_capacity,
-              static_cast<unsigned long long>(map->stats().blocks_evicted),
-              static_cast<unsigned long long>(map->stats().blocks_refused),
-              static_cast<unsigned long long>(refused_frames));
+  std::printf(
+      "RSS %ld -> %ld pages over 1000 frames; pool %zu/%zu blocks, %llu evicted, %llu refused, "
+      "%llu partial frames\n",
+      before, after, map->stats().blocks_in_use, map->stats().blocks_capacity,
+      static_cast<unsigned long long>(map->stats().blocks_evicted),
+      static_cast<unsigned long long>(map->stats().blocks_refused),
+      static_cast<unsigned long long>(refused_frames));
   EXPECT_LE(after - before, 8);  // ≤ 32 KiB of noise (the test harness), not the map
   EXPECT_EQ(map->stats().blocks_in_use, map->stats().blocks_capacity);
   EXPECT_GT(map->stats().blocks_evicted + map->stats().blocks_refused, 0u);

@@ -1,10 +1,11 @@
 // Storage, the state rule, the pool-full policy and the queries of SemanticTsdfMap.
+#include "snbv/mapping/map.hpp"
+
 #include <gtest/gtest.h>
 
 #include <random>
 #include <unordered_map>
 
-#include "snbv/mapping/map.hpp"
 #include "snbv/testing/allocation_counter.hpp"
 
 namespace snbv::mapping {
@@ -185,8 +186,8 @@ TEST(MapQueries, PointQueriesUseTheStateRule) {
   auto map = corridorMap();
   EXPECT_EQ(map->stateAt({0.55f, 0.05f, 0.05f}), VoxelState::kFree);
   EXPECT_EQ(map->stateAt({2.05f, 0.05f, 0.05f}), VoxelState::kOccupied);
-  EXPECT_EQ(map->stateAt({2.05f, 0.95f, 0.05f}), VoxelState::kUnknown);   // allocated block, unset voxel
-  EXPECT_EQ(map->stateAt({-5.0f, 0.05f, 0.05f}), VoxelState::kUnknown);   // no block
+  EXPECT_EQ(map->stateAt({2.05f, 0.95f, 0.05f}), VoxelState::kUnknown);  // allocated block, unset voxel
+  EXPECT_EQ(map->stateAt({-5.0f, 0.05f, 0.05f}), VoxelState::kUnknown);  // no block
   EXPECT_FLOAT_EQ(map->distanceAt({0.55f, 0.05f, 0.05f}), 0.3f);
   EXPECT_TRUE(std::isnan(map->distanceAt({-5.0f, 0.05f, 0.05f})));
   const LabelVoxel l = map->labelAt({2.05f, 0.05f, 0.05f});
@@ -200,11 +201,11 @@ TEST(MapQueries, RayStopsAtTheFirstOccupiedVoxelWithoutAllocating) {
   auto map = corridorMap();
   int visited = 0;
   AllocationCounter heap;
-  const RayResult r = map->castRay({0.05f, 0.05f, 0.05f}, {1.0f, 0.0f, 0.0f}, 10.0f,
-                                   [&](const GridIndex&, const VoxelView&) {
-                                     ++visited;
-                                     return true;
-                                   });
+  const RayResult r =
+      map->castRay({0.05f, 0.05f, 0.05f}, {1.0f, 0.0f, 0.0f}, 10.0f, [&](const GridIndex&, const VoxelView&) {
+        ++visited;
+        return true;
+      });
   const std::uint64_t allocations = heap.count();
   EXPECT_EQ(allocations, 0u);
   EXPECT_TRUE(r.hit_occupied);

@@ -7,6 +7,8 @@
 //   mapping_benchmark [--frames N] [--octomap-raw-frames M] [--sizes 848x480,424x240]
 //                     [--voxels 0.10,0.05] [--block 8]
 // Run on an idle core for stable figures, e.g. `taskset -c 1 mapping_benchmark`.
+#include <octomap/OcTree.h>
+
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
@@ -15,8 +17,6 @@
 #include <ctime>
 #include <string>
 #include <vector>
-
-#include <octomap/OcTree.h>
 
 #include "snbv/mapping/integrator.hpp"
 #include "synthetic_scene.hpp"
@@ -40,7 +40,8 @@ Figures summarize(std::vector<double> ms) {
   if (ms.empty()) return f;
   std::sort(ms.begin(), ms.end());
   const auto at = [&](double q) {
-    const std::size_t i = std::min(ms.size() - 1, static_cast<std::size_t>(q * static_cast<double>(ms.size() - 1) + 0.5));
+    const std::size_t i =
+        std::min(ms.size() - 1, static_cast<std::size_t>(q * static_cast<double>(ms.size() - 1) + 0.5));
     return ms[i];
   };
   f.median_ms = at(0.5);
@@ -99,13 +100,20 @@ int main(int argc, char** argv) {
   std::string voxels = "0.10,0.05";
   for (int i = 1; i + 1 < argc; i += 2) {
     const std::string a = argv[i];
-    if (a == "--frames") frames_n = std::atoi(argv[i + 1]);
-    else if (a == "--octomap-raw-frames") raw_frames = std::atoi(argv[i + 1]);
-    else if (a == "--sizes") sizes = argv[i + 1];
-    else if (a == "--voxels") voxels = argv[i + 1];
-    else if (a == "--block") block = std::atoi(argv[i + 1]);
-    else if (a == "--repeat") repeat = std::max(1, std::atoi(argv[i + 1]));
-    else if (a == "--octomap") octomap_on = std::atoi(argv[i + 1]) != 0;
+    if (a == "--frames")
+      frames_n = std::atoi(argv[i + 1]);
+    else if (a == "--octomap-raw-frames")
+      raw_frames = std::atoi(argv[i + 1]);
+    else if (a == "--sizes")
+      sizes = argv[i + 1];
+    else if (a == "--voxels")
+      voxels = argv[i + 1];
+    else if (a == "--block")
+      block = std::atoi(argv[i + 1]);
+    else if (a == "--repeat")
+      repeat = std::max(1, std::atoi(argv[i + 1]));
+    else if (a == "--octomap")
+      octomap_on = std::atoi(argv[i + 1]) != 0;
     else {
       std::fprintf(stderr, "unknown option %s\n", a.c_str());
       return 2;
@@ -113,14 +121,16 @@ int main(int argc, char** argv) {
   }
   const Scene scene = furnishedRoom();
   const auto poses = roomPath(frames_n);
-  std::printf("mapping benchmark: furnished 10x10x2.5 m room, %d poses, D435-like 87x58 deg, 5 m, block %d^3\n",
-              frames_n, block);
-  std::printf("ours = DepthIntegrator::integrate (TSDF + labels, one call per frame, one thread);\n"
-              "OctoMap = OcTree::insertPointCloud of the same in-range points (cloud building not timed);\n"
-              "OctoMap without discretize runs on the first %d frames only (it is slow).\n"
-              "Times are the calling thread's CPU time per frame (the machine is shared); for ours, the\n"
-              "least of %d runs per frame; the first run alone and wall clock below.\n\n",
-              raw_frames, repeat);
+  std::printf(
+      "mapping benchmark: furnished 10x10x2.5 m room, %d poses, D435-like 87x58 deg, 5 m, block %d^3\n",
+      frames_n, block);
+  std::printf(
+      "ours = DepthIntegrator::integrate (TSDF + labels, one call per frame, one thread);\n"
+      "OctoMap = OcTree::insertPointCloud of the same in-range points (cloud building not timed);\n"
+      "OctoMap without discretize runs on the first %d frames only (it is slow).\n"
+      "Times are the calling thread's CPU time per frame (the machine is shared); for ours, the\n"
+      "least of %d runs per frame; the first run alone and wall clock below.\n\n",
+      raw_frames, repeat);
   std::printf("%-8s %-7s | %-17s | %-17s | %-22s | %-9s %-9s\n", "image", "voxel", "ours med/p95 ms",
               "octo-disc med/p95", "octo-raw med/p95 (n)", "ours/disc", "ours/raw");
 
@@ -180,7 +190,8 @@ int main(int argc, char** argv) {
           const octomap::Pointcloud cloud = toCloud(f, 5.0f);
           const Eigen::Vector3d o = f.T_W_C.translation();
           const double c0 = threadCpuMs();
-          tree.insertPointCloud(cloud, octomap::point3d(float(o.x()), float(o.y()), float(o.z())), 5.0, false, true);
+          tree.insertPointCloud(cloud, octomap::point3d(float(o.x()), float(o.y()), float(o.z())), 5.0, false,
+                                true);
           disc.push_back(threadCpuMs() - c0);
         }
       }
@@ -191,7 +202,8 @@ int main(int argc, char** argv) {
           const octomap::Pointcloud cloud = toCloud(f, 5.0f);
           const Eigen::Vector3d o = f.T_W_C.translation();
           const double c0 = threadCpuMs();
-          tree.insertPointCloud(cloud, octomap::point3d(float(o.x()), float(o.y()), float(o.z())), 5.0, false, false);
+          tree.insertPointCloud(cloud, octomap::point3d(float(o.x()), float(o.y()), float(o.z())), 5.0, false,
+                                false);
           raw.push_back(threadCpuMs() - c0);
         }
       }
@@ -199,15 +211,17 @@ int main(int argc, char** argv) {
       const Figures b = summarize(disc), r = summarize(raw);
       char raw_col[64];
       std::snprintf(raw_col, sizeof raw_col, "%7.2f / %7.2f (%zu)", r.median_ms, r.p95_ms, r.frames);
-      std::printf("%-8s %-7.2f | %7.2f / %7.2f | %7.2f / %7.2f | %-22s | %9.3f %9.4f\n", size.c_str(), voxel_m,
-                  a.median_ms, a.p95_ms, b.median_ms, b.p95_ms, raw_col, b.frames ? a.median_ms / b.median_ms : 0.0,
-                  r.frames ? a.median_ms / r.median_ms : 0.0);
-      std::printf("         ours: first run %.2f / %.2f ms CPU; best-of-%d wall %.2f / %.2f ms\n", a1.median_ms,
-                  a1.p95_ms, repeat, aw.median_ms, aw.p95_ms);
-      std::printf("         map: %zu blocks in use (pool %zu), %.3f M voxel updates/frame, %.0f blocks projected/frame, %llu refused\n",
-                  st.blocks_in_use, st.blocks_capacity, static_cast<double>(updates) / 1e6 / double(frames.size()),
-                  static_cast<double>(visited) / double(frames.size()),
-                  static_cast<unsigned long long>(st.blocks_refused));
+      std::printf("%-8s %-7.2f | %7.2f / %7.2f | %7.2f / %7.2f | %-22s | %9.3f %9.4f\n", size.c_str(),
+                  voxel_m, a.median_ms, a.p95_ms, b.median_ms, b.p95_ms, raw_col,
+                  b.frames ? a.median_ms / b.median_ms : 0.0, r.frames ? a.median_ms / r.median_ms : 0.0);
+      std::printf("         ours: first run %.2f / %.2f ms CPU; best-of-%d wall %.2f / %.2f ms\n",
+                  a1.median_ms, a1.p95_ms, repeat, aw.median_ms, aw.p95_ms);
+      std::printf(
+          "         map: %zu blocks in use (pool %zu), %.3f M voxel updates/frame, %.0f blocks "
+          "projected/frame, %llu refused\n",
+          st.blocks_in_use, st.blocks_capacity, static_cast<double>(updates) / 1e6 / double(frames.size()),
+          static_cast<double>(visited) / double(frames.size()),
+          static_cast<unsigned long long>(st.blocks_refused));
     }
   }
   return 0;

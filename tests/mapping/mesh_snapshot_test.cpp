@@ -1,12 +1,12 @@
 // Marching-cubes mesh + PLY export, and the map snapshot round trip and its rejections.
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <cstdio>
 #include <cstring>
 #include <fstream>
 #include <iterator>
 #include <string>
-#include <unistd.h>
 
 #include "snbv/mapping/integrator.hpp"
 #include "snbv/mapping/mesh.hpp"
@@ -60,7 +60,8 @@ TEST(Mesh, WallMeshLiesOnTheWallAndCarriesItsClassColour) {
   scene.boxes.push_back({{3.0, -10.0, -10.0}, {3.5, 10.0, 10.0}, 9, 61});
   auto map = std::move(SemanticTsdfMap::create(config())).value();
   auto fast = std::move(DepthIntegrator::create(*map)).value();
-  const RenderedFrame f = render(scene, d435Intrinsics(128, 96), cameraPose({0.0, 0.0, 1.0}, 0.0), 87.0, 58.0);
+  const RenderedFrame f =
+      render(scene, d435Intrinsics(128, 96), cameraPose({0.0, 0.0, 1.0}, 0.0), 87.0, 58.0);
   const DepthImage d = f.depth();
   const LabelImage l = f.labels();
   ASSERT_TRUE(fast->integrate(d, &l).isOk());

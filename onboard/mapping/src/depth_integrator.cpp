@@ -20,8 +20,8 @@ constexpr int kTile = 1 << kTileShift;
 struct DepthIntegrator::Scratch {
   int tiles_x_max = 0;
   int tiles_y_max = 0;
-  std::unique_ptr<float[]> tile_max_m;         // max usable depth per tile, −1 when none
-  std::unique_ptr<std::int32_t[]> tile_bits;   // the same as float bit patterns, 0 when none
+  std::unique_ptr<float[]> tile_max_m;        // max usable depth per tile, −1 when none
+  std::unique_ptr<std::int32_t[]> tile_bits;  // the same as float bit patterns, 0 when none
 };
 
 Result<std::unique_ptr<DepthIntegrator>> DepthIntegrator::create(SemanticTsdfMap& map) {
@@ -33,8 +33,8 @@ DepthIntegrator::DepthIntegrator(SemanticTsdfMap& map) : map_(map), scratch_(std
   const MappingConfig& c = map.config();
   scratch_->tiles_x_max = (c.max_image_width_px + kTile - 1) / kTile;
   scratch_->tiles_y_max = (c.max_image_height_px + kTile - 1) / kTile;
-  const std::size_t tiles = static_cast<std::size_t>(scratch_->tiles_x_max) *
-                            static_cast<std::size_t>(scratch_->tiles_y_max);
+  const std::size_t tiles =
+      static_cast<std::size_t>(scratch_->tiles_x_max) * static_cast<std::size_t>(scratch_->tiles_y_max);
   scratch_->tile_max_m = std::make_unique<float[]>(tiles);
   scratch_->tile_bits = std::make_unique<std::int32_t[]>(tiles);
 }
@@ -128,9 +128,11 @@ struct Culler {
   float z_far;
   float planes[4][3];
 
-  bool mayUpdate(const float* p_first, const float* sx, const float* sy, const float* sz, float span) const noexcept {
+  bool mayUpdate(const float* p_first, const float* sx, const float* sy, const float* sz,
+                 float span) const noexcept {
     const float half = 0.5f * span;
-    const float c[3] = {p_first[0] + half * (sx[0] + sy[0] + sz[0]), p_first[1] + half * (sx[1] + sy[1] + sz[1]),
+    const float c[3] = {p_first[0] + half * (sx[0] + sy[0] + sz[0]),
+                        p_first[1] + half * (sx[1] + sy[1] + sz[1]),
                         p_first[2] + half * (sx[2] + sy[2] + sz[2])};
     const float step = std::sqrt(sx[0] * sx[0] + sx[1] * sx[1] + sx[2] * sx[2]);
     const float r = half * step * std::sqrt(3.0f) + 1e-4f;
@@ -181,9 +183,9 @@ struct Culler {
 
 // A block as cubes of 4³ voxels, each culled on its own.
 template <int N>
-std::uint64_t integrateBlock(const Frame& f, const Culler& cull, const detail::UpdateParams& p, const float* p0,
-                             const float* const* steps, const AxisOrder& order, TsdfVoxel* tsdf, LabelVoxel* lab,
-                             BlockHeader& h, FrameReport& report) noexcept {
+std::uint64_t integrateBlock(const Frame& f, const Culler& cull, const detail::UpdateParams& p,
+                             const float* p0, const float* const* steps, const AxisOrder& order,
+                             TsdfVoxel* tsdf, LabelVoxel* lab, BlockHeader& h, FrameReport& report) noexcept {
   constexpr int kSub = 4;
   const float* dx = steps[0];
   const float* dy = steps[1];
@@ -193,10 +195,12 @@ std::uint64_t integrateBlock(const Frame& f, const Culler& cull, const detail::U
     for (int j0 = 0; j0 < N; j0 += kSub) {
       for (int i0 = 0; i0 < N; i0 += kSub) {
         const float fi = static_cast<float>(i0), fj = static_cast<float>(j0), fk = static_cast<float>(k0);
-        const float q0[3] = {p0[0] + fi * dx[0] + fj * dy[0] + fk * dz[0], p0[1] + fi * dx[1] + fj * dy[1] + fk * dz[1],
+        const float q0[3] = {p0[0] + fi * dx[0] + fj * dy[0] + fk * dz[0],
+                             p0[1] + fi * dx[1] + fj * dy[1] + fk * dz[1],
                              p0[2] + fi * dx[2] + fj * dy[2] + fk * dz[2]};
         if (!cull.mayUpdate(q0, dx, dy, dz, static_cast<float>(kSub - 1))) continue;
-        updates += integrateCube<N, kSub>(f, p, q0, steps, i0 + N * (j0 + N * k0), order, tsdf, lab, h, report);
+        updates +=
+            integrateCube<N, kSub>(f, p, q0, steps, i0 + N * (j0 + N * k0), order, tsdf, lab, h, report);
       }
     }
   }
@@ -291,7 +295,12 @@ Status DepthIntegrator::integrate(const DepthImage& depth, const LabelImage* lab
     // u = −0.5, u = W − 0.5, v = −0.5, v = H − 0.5.
     const float a_l = (-0.5f - f.cx) / f.fx, a_r = (f.u_max - 0.5f - f.cx) / f.fx;
     const float b_t = (-0.5f - f.cy) / f.fy, b_b = (f.v_max - 0.5f - f.cy) / f.fy;
-    Culler cull{&f, tile_max, tiles_x, frame_max, tau, 0.0f,
+    Culler cull{&f,
+                tile_max,
+                tiles_x,
+                frame_max,
+                tau,
+                0.0f,
                 {{1.0f, 0.0f, -a_l}, {-1.0f, 0.0f, a_r}, {0.0f, 1.0f, -b_t}, {0.0f, -1.0f, b_b}}};
     for (auto& pl : cull.planes) {
       const float norm = std::sqrt(pl[0] * pl[0] + pl[1] * pl[1] + pl[2] * pl[2]);
@@ -305,7 +314,8 @@ Status DepthIntegrator::integrate(const DepthImage& depth, const LabelImage* lab
     for (float cxn : corner_x) {
       for (float cyn : corner_y) {
         // Points with z ≤ z_far along this edge ray, stretched by τ sideways for safety.
-        const Eigen::Vector3f c_W = pose.R_WC * Eigen::Vector3f(cxn * z_far, cyn * z_far, z_far) + pose.origin_W;
+        const Eigen::Vector3f c_W =
+            pose.R_WC * Eigen::Vector3f(cxn * z_far, cyn * z_far, z_far) + pose.origin_W;
         lo = lo.cwiseMin(c_W);
         hi = hi.cwiseMax(c_W);
       }

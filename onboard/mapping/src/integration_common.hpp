@@ -10,9 +10,9 @@
 namespace snbv::mapping::detail {
 
 struct UpdateParams {
-  float tau = 0.3f;            ///< τ, m
-  float dropoff_eps = 0.1f;    ///< ε: drop-off starts one voxel behind the surface
-  float inv_dropoff_den = 1.0f;///< 1 / (τ − ε)
+  float tau = 0.3f;              ///< τ, m
+  float dropoff_eps = 0.1f;      ///< ε: drop-off starts one voxel behind the surface
+  float inv_dropoff_den = 1.0f;  ///< 1 / (τ − ε)
   bool dropoff = true;
   float max_weight = 1e4f;
   float min_range_m = 0.1f;
@@ -34,15 +34,22 @@ inline UpdateParams makeParams(const SemanticTsdfMap& map) noexcept {
 }
 
 /// A depth reading the integrators use: finite, inside [min_range, max_range].
-inline bool depthUsable(float d, const UpdateParams& p) noexcept { return d >= p.min_range_m && d <= p.max_range_m; }
+inline bool depthUsable(float d, const UpdateParams& p) noexcept {
+  return d >= p.min_range_m && d <= p.max_range_m;
+}
 
 /// Classifies one pixel into the report's counters.
 inline void countPixel(float d, const UpdateParams& p, FrameReport& r) noexcept {
-  if (depthUsable(d, p)) ++r.pixels_used;
-  else if (!std::isfinite(d)) ++r.pixels_nan_inf;
-  else if (d <= 0.0f) ++r.pixels_nonpositive;
-  else if (d < p.min_range_m) ++r.pixels_too_close;
-  else ++r.pixels_over_range;
+  if (depthUsable(d, p))
+    ++r.pixels_used;
+  else if (!std::isfinite(d))
+    ++r.pixels_nan_inf;
+  else if (d <= 0.0f)
+    ++r.pixels_nonpositive;
+  else if (d < p.min_range_m)
+    ++r.pixels_too_close;
+  else
+    ++r.pixels_over_range;
 }
 
 /// voxblox TSDF update of one voxel from one reading: sdf (m, along the ray), w_point =

@@ -23,8 +23,9 @@ Result<std::unique_ptr<SemanticTsdfMap>> SemanticTsdfMap::create(const MappingCo
     return Err(Status(StatusCode::kInvalidArgument, "mapping: pool_blocks must be in [1, 2^24]"));
   if (!(c.truncation_voxels >= 1.0) || !(c.occupied_band_voxels > 0.0) ||
       c.occupied_band_voxels > c.truncation_voxels)
-    return Err(Status(StatusCode::kInvalidArgument,
-                      "mapping: need truncation_voxels >= 1 and 0 < occupied_band_voxels <= truncation_voxels"));
+    return Err(
+        Status(StatusCode::kInvalidArgument,
+               "mapping: need truncation_voxels >= 1 and 0 < occupied_band_voxels <= truncation_voxels"));
   if (!(c.min_weight >= 0.0) || !(c.max_weight > c.min_weight))
     return Err(Status(StatusCode::kInvalidArgument, "mapping: need 0 <= min_weight < max_weight"));
   if (!(c.min_range_m >= 0.0) || !(c.max_range_m > c.min_range_m))
@@ -48,7 +49,8 @@ SemanticTsdfMap::SemanticTsdfMap(const MappingConfig& c)
       inv_voxel_size_(static_cast<float>(1.0 / c.voxel_size_m)),
       block_size_m_(static_cast<float>(c.voxel_size_m * c.block_voxels)),
       truncation_m_(static_cast<float>(c.truncation_voxels * c.voxel_size_m)),
-      thresholds_{static_cast<float>(c.min_weight), static_cast<float>(c.occupied_band_voxels * c.voxel_size_m)},
+      thresholds_{static_cast<float>(c.min_weight),
+                  static_cast<float>(c.occupied_band_voxels * c.voxel_size_m)},
       pool_(static_cast<std::size_t>(c.pool_blocks)),
       hash_(static_cast<std::size_t>(c.pool_blocks)),
       // Value-initialised: every page is touched now, so memory use is fixed from start-up.
@@ -154,8 +156,9 @@ bool SemanticTsdfMap::evictFor(const Eigen::Vector3f& vehicle_W) noexcept {
   const std::size_t batch = std::min(count, static_cast<std::size_t>(config_.evict_batch_blocks));
   EvictCandidate* first = evict_scratch_.get();
   if (batch < count) {
-    std::nth_element(first, first + (batch - 1), first + count,
-                     [](const EvictCandidate& a, const EvictCandidate& b) { return a.distance_sq > b.distance_sq; });
+    std::nth_element(
+        first, first + (batch - 1), first + count,
+        [](const EvictCandidate& a, const EvictCandidate& b) { return a.distance_sq > b.distance_sq; });
   }
   for (std::size_t i = 0; i < batch; ++i) releaseBlock(first[i].slot);
   counters_.blocks_evicted += batch;

@@ -21,12 +21,36 @@ std::array<std::uint8_t, 3> classColour(ClassId id) noexcept {
   const float p = v * (1.0f - s), q = v * (1.0f - s * f), t = v * (1.0f - s * (1.0f - f));
   float r = v, g = t, b = p;
   switch (sector % 6) {
-    case 0: r = v; g = t; b = p; break;
-    case 1: r = q; g = v; b = p; break;
-    case 2: r = p; g = v; b = t; break;
-    case 3: r = p; g = q; b = v; break;
-    case 4: r = t; g = p; b = v; break;
-    default: r = v; g = p; b = q; break;
+    case 0:
+      r = v;
+      g = t;
+      b = p;
+      break;
+    case 1:
+      r = q;
+      g = v;
+      b = p;
+      break;
+    case 2:
+      r = p;
+      g = v;
+      b = t;
+      break;
+    case 3:
+      r = p;
+      g = q;
+      b = v;
+      break;
+    case 4:
+      r = t;
+      g = p;
+      b = v;
+      break;
+    default:
+      r = v;
+      g = p;
+      b = q;
+      break;
   }
   const auto byte = [](float x) { return static_cast<std::uint8_t>(std::lround(x * 255.0f)); };
   return {byte(r), byte(g), byte(b)};
@@ -99,12 +123,13 @@ Status writePly(const Mesh& mesh, const char* path) noexcept {
   if (file == nullptr) return {StatusCode::kIoError, "mesh: cannot open the PLY file for writing"};
   const std::size_t nv = mesh.vertices_W.size();
   const std::size_t nf = nv / 3;
-  bool ok = std::fprintf(file,
-                         "ply\nformat binary_little_endian 1.0\ncomment snbv occupancy mesh, W frame, metres\n"
-                         "element vertex %zu\nproperty float x\nproperty float y\nproperty float z\n"
-                         "property uchar red\nproperty uchar green\nproperty uchar blue\n"
-                         "element face %zu\nproperty list uchar int vertex_indices\nend_header\n",
-                         nv, nf) > 0;
+  bool ok =
+      std::fprintf(file,
+                   "ply\nformat binary_little_endian 1.0\ncomment snbv occupancy mesh, W frame, metres\n"
+                   "element vertex %zu\nproperty float x\nproperty float y\nproperty float z\n"
+                   "property uchar red\nproperty uchar green\nproperty uchar blue\n"
+                   "element face %zu\nproperty list uchar int vertex_indices\nend_header\n",
+                   nv, nf) > 0;
   for (std::size_t i = 0; ok && i < nv; ++i) {
     unsigned char rec[15];
     std::memcpy(rec, mesh.vertices_W[i].data(), 12);

@@ -21,12 +21,13 @@ Status ReferenceIntegrator::integrate(const DepthImage& depth, const LabelImage*
 
   for (int v = 0; v < k.height_px; ++v) {
     for (int u = 0; u < k.width_px; ++u) {
-      const std::size_t pixel = static_cast<std::size_t>(v) * static_cast<std::size_t>(k.width_px) +
-                                static_cast<std::size_t>(u);
+      const std::size_t pixel =
+          static_cast<std::size_t>(v) * static_cast<std::size_t>(k.width_px) + static_cast<std::size_t>(u);
       const float z = depth.depth_m[pixel];
       detail::countPixel(z, p, last_);
       if (!detail::depthUsable(z, p)) continue;
-      const Eigen::Vector3f point_C((static_cast<float>(u) - cx) / fx * z, (static_cast<float>(v) - cy) / fy * z, z);
+      const Eigen::Vector3f point_C((static_cast<float>(u) - cx) / fx * z,
+                                    (static_cast<float>(v) - cy) / fy * z, z);
       const Eigen::Vector3f point_W = pose.R_WC * point_C + pose.origin_W;
       const Eigen::Vector3f ray_W = point_W - pose.origin_W;
       const float range = ray_W.norm();
@@ -48,7 +49,8 @@ Status ReferenceIntegrator::integrate(const DepthImage& depth, const LabelImage*
           if (!(c_C.z() > 1e-4f)) return true;
           const float uf = fx * c_C.x() / c_C.z() + cx + 0.5f;
           const float vf = fy * c_C.y() / c_C.z() + cy + 0.5f;
-          if (!(uf >= 0.0f && vf >= 0.0f) || static_cast<int>(uf) != u || static_cast<int>(vf) != v) return true;
+          if (!(uf >= 0.0f && vf >= 0.0f) || static_cast<int>(uf) != u || static_cast<int>(vf) != v)
+            return true;
         }
         const GridIndex b = map_.blockOfVoxel(vox);
         if (!(b == cached)) {

@@ -112,7 +112,8 @@ class Fd {
 
 Status saveSnapshot(const SemanticTsdfMap& map, const char* path) noexcept {
   char tmp[4096];
-  if (std::snprintf(tmp, sizeof tmp, "%s.tmp.%ld", path, static_cast<long>(::getpid())) >= static_cast<int>(sizeof tmp))
+  if (std::snprintf(tmp, sizeof tmp, "%s.tmp.%ld", path, static_cast<long>(::getpid())) >=
+      static_cast<int>(sizeof tmp))
     return {StatusCode::kInvalidArgument, "snapshot: path too long"};
   Fd fd(::open(tmp, O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644));
   if (fd.get() < 0) return {StatusCode::kIoError, "snapshot: cannot create the temporary file"};
@@ -138,7 +139,8 @@ Status saveSnapshot(const SemanticTsdfMap& map, const char* path) noexcept {
     const BlockHeader& bh = map.header(slot);
     const std::int32_t idx[4] = {bh.index.x, bh.index.y, bh.index.z, 0};
     ok = w->write(idx, sizeof idx) && w->write(bh.classes.data(), sizeof(std::uint64_t) * 2) &&
-         w->write(map.tsdfBlock(slot), nv * sizeof(TsdfVoxel)) && w->write(map.labelBlock(slot), nv * sizeof(LabelVoxel));
+         w->write(map.tsdfBlock(slot), nv * sizeof(TsdfVoxel)) &&
+         w->write(map.labelBlock(slot), nv * sizeof(LabelVoxel));
   });
   const std::uint64_t sum = w->checksum();
   ok = ok && w->write(&sum, sizeof sum) && w->flush();
@@ -156,9 +158,12 @@ Status saveSnapshot(const SemanticTsdfMap& map, const char* path) noexcept {
   char dir[4096];
   std::snprintf(dir, sizeof dir, "%s", path);
   char* slash = std::strrchr(dir, '/');
-  if (slash == nullptr) std::snprintf(dir, sizeof dir, ".");
-  else if (slash == dir) dir[1] = '\0';
-  else *slash = '\0';
+  if (slash == nullptr)
+    std::snprintf(dir, sizeof dir, ".");
+  else if (slash == dir)
+    dir[1] = '\0';
+  else
+    *slash = '\0';
   Fd dfd(::open(dir, O_RDONLY | O_DIRECTORY | O_CLOEXEC));
   if (dfd.get() >= 0) (void)::fsync(dfd.get());
   return Status::ok();
@@ -176,11 +181,14 @@ Status loadSnapshot(const char* path, SemanticTsdfMap& map) noexcept {
   Header h{};
   if (file_size < sizeof h + sizeof(std::uint64_t) || !readFully(fd.get(), &h, sizeof h))
     return {StatusCode::kCorrupt, "snapshot: truncated header"};
-  if (std::memcmp(h.magic, kMagic, sizeof kMagic) != 0) return {StatusCode::kCorrupt, "snapshot: not a snbv map snapshot"};
+  if (std::memcmp(h.magic, kMagic, sizeof kMagic) != 0)
+    return {StatusCode::kCorrupt, "snapshot: not a snbv map snapshot"};
   if (h.version != kSnapshotVersion) return {StatusCode::kInvalidArgument, "snapshot: unsupported version"};
-  if (h.header_bytes != kHeaderBytes || h.tsdf_bytes != sizeof(TsdfVoxel) || h.label_bytes != sizeof(LabelVoxel))
+  if (h.header_bytes != kHeaderBytes || h.tsdf_bytes != sizeof(TsdfVoxel) ||
+      h.label_bytes != sizeof(LabelVoxel))
     return {StatusCode::kCorrupt, "snapshot: header sizes do not match this build"};
-  if (h.voxel_size_m != map.config().voxel_size_m || h.block_voxels != static_cast<std::uint32_t>(map.blockVoxels()))
+  if (h.voxel_size_m != map.config().voxel_size_m ||
+      h.block_voxels != static_cast<std::uint32_t>(map.blockVoxels()))
     return {StatusCode::kInvalidArgument, "snapshot: voxel size or block size differs from the map's config"};
   const std::size_t nv = static_cast<std::size_t>(map.voxelsPerBlock());
   const std::uint64_t block_bytes = kBlockHeaderBytes + nv * (sizeof(TsdfVoxel) + sizeof(LabelVoxel));
@@ -207,7 +215,8 @@ Status loadSnapshot(const char* path, SemanticTsdfMap& map) noexcept {
     if (stored != sum.h) return {StatusCode::kCorrupt, "snapshot: checksum mismatch"};
   }
   // Pass 2: load. Blocks must be distinct and on the grid (checked before clearing).
-  if (::lseek(fd.get(), static_cast<off_t>(sizeof h), SEEK_SET) < 0) return {StatusCode::kIoError, "snapshot: seek failed"};
+  if (::lseek(fd.get(), static_cast<off_t>(sizeof h), SEEK_SET) < 0)
+    return {StatusCode::kIoError, "snapshot: seek failed"};
   map.clear();
   const Eigen::Vector3f origin = Eigen::Vector3f::Zero();
   for (std::uint64_t b = 0; b < h.block_count; ++b) {

@@ -22,8 +22,10 @@ void visit(const SemanticTsdfMap& a, const SemanticTsdfMap& b, bool a_is_first, 
       const VoxelState sa = a.stateOf(va), sb = b.stateOf(vb);
       const bool ka = sa != VoxelState::kUnknown, kb = sb != VoxelState::kUnknown;
       if (ka || kb) {
-        if (a_is_first) ++c.confusion[int(sa)][int(sb)];
-        else ++c.confusion[int(sb)][int(sa)];
+        if (a_is_first)
+          ++c.confusion[int(sa)][int(sb)];
+        else
+          ++c.confusion[int(sb)][int(sa)];
       }
       if (ka && kb) {
         ++c.known_both;

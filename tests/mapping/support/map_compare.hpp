@@ -15,11 +15,13 @@ struct MapComparison {
   std::uint64_t only_b = 0;
   float max_distance_error_m = 0.0f;
   std::uint64_t confusion[3][3] = {};  ///< [state in a][state in b], over voxels known in either
-  std::uint64_t front_both = 0;       ///< observed in both, and a's distance ≥ 0 (in front of the surface)
-  std::uint64_t front_agree = 0;      ///< of those, same state
-  std::uint64_t labelled_both = 0;    ///< both have label observations
-  std::uint64_t label_agree = 0;      ///< same instance
-  [[nodiscard]] double stateAgreement() const { return known_both ? double(state_agree) / double(known_both) : 1.0; }
+  std::uint64_t front_both = 0;        ///< observed in both, and a's distance ≥ 0 (in front of the surface)
+  std::uint64_t front_agree = 0;       ///< of those, same state
+  std::uint64_t labelled_both = 0;     ///< both have label observations
+  std::uint64_t label_agree = 0;       ///< same instance
+  [[nodiscard]] double stateAgreement() const {
+    return known_both ? double(state_agree) / double(known_both) : 1.0;
+  }
   [[nodiscard]] double distanceAgreement() const {
     return known_both ? double(distance_within) / double(known_both) : 1.0;
   }
@@ -27,7 +29,9 @@ struct MapComparison {
     const double u = double(known_both + only_a + only_b);
     return u > 0 ? double(state_agree) / u : 1.0;
   }
-  [[nodiscard]] double frontAgreement() const { return front_both ? double(front_agree) / double(front_both) : 1.0; }
+  [[nodiscard]] double frontAgreement() const {
+    return front_both ? double(front_agree) / double(front_both) : 1.0;
+  }
   [[nodiscard]] double labelAgreement() const {
     return labelled_both ? double(label_agree) / double(labelled_both) : 1.0;
   }

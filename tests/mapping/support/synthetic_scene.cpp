@@ -11,7 +11,8 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 constexpr double kPi = 3.14159265358979323846;
 
 // Slab test; returns the entry distance (> 1e-9) or +inf.
-double rayBox(const Eigen::Vector3d& o, const Eigen::Vector3d& d, const Eigen::Vector3d& lo, const Eigen::Vector3d& hi) {
+double rayBox(const Eigen::Vector3d& o, const Eigen::Vector3d& d, const Eigen::Vector3d& lo,
+              const Eigen::Vector3d& hi) {
   double t0 = -kInf, t1 = kInf;
   for (int a = 0; a < 3; ++a) {
     if (std::abs(d[a]) < 1e-12) {
@@ -28,11 +29,14 @@ double rayBox(const Eigen::Vector3d& o, const Eigen::Vector3d& d, const Eigen::V
 }
 
 // Exit distance from the inside of a box (the room's walls).
-double rayRoom(const Eigen::Vector3d& o, const Eigen::Vector3d& d, const Eigen::Vector3d& lo, const Eigen::Vector3d& hi) {
+double rayRoom(const Eigen::Vector3d& o, const Eigen::Vector3d& d, const Eigen::Vector3d& lo,
+               const Eigen::Vector3d& hi) {
   double t = kInf;
   for (int a = 0; a < 3; ++a) {
-    if (d[a] > 1e-12) t = std::min(t, (hi[a] - o[a]) / d[a]);
-    else if (d[a] < -1e-12) t = std::min(t, (lo[a] - o[a]) / d[a]);
+    if (d[a] > 1e-12)
+      t = std::min(t, (hi[a] - o[a]) / d[a]);
+    else if (d[a] < -1e-12)
+      t = std::min(t, (lo[a] - o[a]) / d[a]);
   }
   return t > 0.0 ? t : kInf;
 }
@@ -95,12 +99,14 @@ double Scene::cast(const Eigen::Vector3d& o, const Eigen::Vector3d& d, std::uint
 }
 
 bool Scene::insideSolid(const Eigen::Vector3d& p) const {
-  if (has_room && ((p.array() < room_min_W.array()).any() || (p.array() > room_max_W.array()).any())) return true;
+  if (has_room && ((p.array() < room_min_W.array()).any() || (p.array() > room_max_W.array()).any()))
+    return true;
   for (const SceneBox& b : boxes) {
     if ((p.array() >= b.min_W.array()).all() && (p.array() <= b.max_W.array()).all()) return true;
   }
   for (const SceneCylinder& c : cylinders) {
-    if (p.z() >= c.z_min_m && p.z() <= c.z_max_m && (p.head<2>() - c.center_xy).norm() <= c.radius_m) return true;
+    if (p.z() >= c.z_min_m && p.z() <= c.z_max_m && (p.head<2>() - c.center_xy).norm() <= c.radius_m)
+      return true;
   }
   return false;
 }
@@ -111,20 +117,20 @@ Scene furnishedRoom() {
   auto box = [&](Eigen::Vector3d lo, Eigen::Vector3d hi, std::uint16_t inst, ClassId cls) {
     s.boxes.push_back({lo, hi, inst, cls});
   };
-  box({3.5, 4.0, 0.70}, {5.5, 5.0, 0.76}, 1, 61);   // table top
+  box({3.5, 4.0, 0.70}, {5.5, 5.0, 0.76}, 1, 61);  // table top
   for (double x : {3.55, 5.40}) {
     for (double y : {4.05, 4.90}) box({x, y, 0.0}, {x + 0.05, y + 0.05, 0.70}, 1, 61);  // legs
   }
-  box({3.0, 4.2, 0.0}, {3.4, 4.6, 0.45}, 2, 57);    // chair seat block
-  box({3.0, 4.2, 0.45}, {3.05, 4.6, 1.0}, 2, 57);   // chair back
+  box({3.0, 4.2, 0.0}, {3.4, 4.6, 0.45}, 2, 57);   // chair seat block
+  box({3.0, 4.2, 0.45}, {3.05, 4.6, 1.0}, 2, 57);  // chair back
   box({5.7, 4.4, 0.0}, {6.1, 4.8, 0.45}, 3, 57);
   box({6.05, 4.4, 0.45}, {6.1, 4.8, 1.0}, 3, 57);
-  box({0.2, 7.0, 0.0}, {1.1, 9.5, 0.45}, 4, 58);    // couch seat
-  box({0.0, 7.0, 0.45}, {0.3, 9.5, 0.90}, 4, 58);   // couch back
-  box({9.4, 1.0, 0.0}, {10.0, 3.5, 2.0}, 5, 74);    // shelves (books)
-  box({9.2, 8.5, 0.0}, {10.0, 9.3, 1.8}, 6, 73);    // refrigerator
-  box({6.5, 0.0, 0.0}, {8.0, 0.6, 0.9}, 0, kBackgroundClass);  // counter
-  s.cylinders.push_back({{7.0, 7.0}, 0.22, 0.0, 1.75, 7, 1});  // person
+  box({0.2, 7.0, 0.0}, {1.1, 9.5, 0.45}, 4, 58);                             // couch seat
+  box({0.0, 7.0, 0.45}, {0.3, 9.5, 0.90}, 4, 58);                            // couch back
+  box({9.4, 1.0, 0.0}, {10.0, 3.5, 2.0}, 5, 74);                             // shelves (books)
+  box({9.2, 8.5, 0.0}, {10.0, 9.3, 1.8}, 6, 73);                             // refrigerator
+  box({6.5, 0.0, 0.0}, {8.0, 0.6, 0.9}, 0, kBackgroundClass);                // counter
+  s.cylinders.push_back({{7.0, 7.0}, 0.22, 0.0, 1.75, 7, 1});                // person
   s.cylinders.push_back({{2.0, 2.0}, 0.15, 0.0, 2.5, 0, kBackgroundClass});  // pillar
   s.cylinders.push_back({{8.0, 5.0}, 0.15, 0.0, 2.5, 0, kBackgroundClass});  // pillar
   return s;
@@ -142,7 +148,8 @@ PinholeIntrinsics d435Intrinsics(int w, int h) {
 }
 
 Eigen::Isometry3d cameraPose(const Eigen::Vector3d& p, double yaw, double pitch) {
-  const Eigen::Vector3d fwd(std::cos(yaw) * std::cos(pitch), std::sin(yaw) * std::cos(pitch), std::sin(pitch));
+  const Eigen::Vector3d fwd(std::cos(yaw) * std::cos(pitch), std::sin(yaw) * std::cos(pitch),
+                            std::sin(pitch));
   const Eigen::Vector3d right(std::sin(yaw), -std::cos(yaw), 0.0);
   const Eigen::Vector3d down = fwd.cross(right);
   Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
@@ -191,7 +198,8 @@ RenderedFrame render(const Scene& scene, const PinholeIntrinsics& k, const Eigen
   f.depth_m.assign(n, 0.0f);
   f.instance.assign(n, kNotSeenByRgb);
   f.class_id.assign(n, kBackgroundClass);
-  const double tx = std::tan(0.5 * rgb_hfov_deg * kPi / 180.0), ty = std::tan(0.5 * rgb_vfov_deg * kPi / 180.0);
+  const double tx = std::tan(0.5 * rgb_hfov_deg * kPi / 180.0),
+               ty = std::tan(0.5 * rgb_vfov_deg * kPi / 180.0);
   const Eigen::Vector3d o = T_W_C.translation();
   for (int v = 0; v < k.height_px; ++v) {
     for (int u = 0; u < k.width_px; ++u) {
@@ -200,9 +208,10 @@ RenderedFrame render(const Scene& scene, const PinholeIntrinsics& k, const Eigen
       std::uint16_t inst = 0;
       ClassId cls = kBackgroundClass;
       const double t = scene.cast(o, dir_W, &inst, &cls);
-      const std::size_t i = static_cast<std::size_t>(v) * static_cast<std::size_t>(k.width_px) +
-                            static_cast<std::size_t>(u);
-      f.depth_m[i] = std::isfinite(t) ? static_cast<float>(t / ray_C.norm()) : std::numeric_limits<float>::infinity();
+      const std::size_t i =
+          static_cast<std::size_t>(v) * static_cast<std::size_t>(k.width_px) + static_cast<std::size_t>(u);
+      f.depth_m[i] =
+          std::isfinite(t) ? static_cast<float>(t / ray_C.norm()) : std::numeric_limits<float>::infinity();
       if (std::abs(ray_C.x()) <= tx && std::abs(ray_C.y()) <= ty) {
         f.instance[i] = inst;
         f.class_id[i] = cls;

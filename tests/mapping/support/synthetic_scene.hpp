@@ -3,10 +3,9 @@
 // and vertical cylinders inside a room, rendering depth and label images of a pinhole
 // camera. Used by the mapping tests and the mapping benchmark.
 
+#include <Eigen/Geometry>
 #include <cstdint>
 #include <vector>
-
-#include <Eigen/Geometry>
 
 #include "snbv/msgs/frames.hpp"
 
@@ -36,8 +35,8 @@ struct Scene {
   std::vector<SceneCylinder> cylinders;
 
   /// Nearest hit along a ray (unit dir) in W: distance, or +inf; instance/class of the hit.
-  [[nodiscard]] double cast(const Eigen::Vector3d& origin_W, const Eigen::Vector3d& dir_W, std::uint16_t* instance,
-                            ClassId* class_id) const;
+  [[nodiscard]] double cast(const Eigen::Vector3d& origin_W, const Eigen::Vector3d& dir_W,
+                            std::uint16_t* instance, ClassId* class_id) const;
   /// True if p_W lies inside a solid (box, cylinder) or outside the room.
   [[nodiscard]] bool insideSolid(const Eigen::Vector3d& p_W) const;
 };

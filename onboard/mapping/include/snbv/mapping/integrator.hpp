@@ -37,16 +37,17 @@ namespace snbv::mapping {
 /// Counters of one frame (FrameReport) and cumulative (IntegrationCounters).
 struct FrameReport {
   std::uint64_t pixels_used = 0;
-  std::uint64_t pixels_nan_inf = 0;     ///< NaN or ±Inf
-  std::uint64_t pixels_nonpositive = 0; ///< 0 or negative
-  std::uint64_t pixels_too_close = 0;   ///< in (0, min_range_m)
-  std::uint64_t pixels_over_range = 0;  ///< beyond max_range_m
-  std::uint64_t voxel_updates = 0;      ///< TSDF voxel updates made
-  std::uint64_t label_updates = 0;      ///< label-voxel updates made
-  std::uint64_t label_bad_class = 0;    ///< label updates whose pixel had a class id outside COCO (→ background)
-  std::uint64_t blocks_visited = 0;     ///< blocks whose voxels were projected (fast integrator)
-  std::uint64_t blocks_touched = 0;     ///< blocks with at least one update
-  std::uint64_t blocks_refused = 0;     ///< blocks the pool could not give (frame partial)
+  std::uint64_t pixels_nan_inf = 0;      ///< NaN or ±Inf
+  std::uint64_t pixels_nonpositive = 0;  ///< 0 or negative
+  std::uint64_t pixels_too_close = 0;    ///< in (0, min_range_m)
+  std::uint64_t pixels_over_range = 0;   ///< beyond max_range_m
+  std::uint64_t voxel_updates = 0;       ///< TSDF voxel updates made
+  std::uint64_t label_updates = 0;       ///< label-voxel updates made
+  std::uint64_t label_bad_class =
+      0;  ///< label updates whose pixel had a class id outside COCO (→ background)
+  std::uint64_t blocks_visited = 0;  ///< blocks whose voxels were projected (fast integrator)
+  std::uint64_t blocks_touched = 0;  ///< blocks with at least one update
+  std::uint64_t blocks_refused = 0;  ///< blocks the pool could not give (frame partial)
   [[nodiscard]] std::uint64_t pixelsSkipped() const noexcept {
     return pixels_nan_inf + pixels_nonpositive + pixels_too_close + pixels_over_range;
   }
@@ -54,13 +55,13 @@ struct FrameReport {
 
 struct IntegrationCounters {
   std::uint64_t frames_integrated = 0;
-  std::uint64_t frames_partial = 0;            ///< integrated, but some blocks were refused
-  std::uint64_t frames_rejected = 0;           ///< all reasons below
-  std::uint64_t rejected_size = 0;             ///< width/height ≤ 0 or above the configured maximum
-  std::uint64_t rejected_intrinsics = 0;       ///< fx, fy not finite positive, cx, cy not finite, FOV > 170°
-  std::uint64_t rejected_buffer = 0;           ///< null depth buffer, or label image of another size / null
-  std::uint64_t rejected_pose = 0;             ///< NaN/Inf in T_W_C or rotation not orthonormal
-  FrameReport pixels;                          ///< sums over all integrated frames
+  std::uint64_t frames_partial = 0;       ///< integrated, but some blocks were refused
+  std::uint64_t frames_rejected = 0;      ///< all reasons below
+  std::uint64_t rejected_size = 0;        ///< width/height ≤ 0 or above the configured maximum
+  std::uint64_t rejected_intrinsics = 0;  ///< fx, fy not finite positive, cx, cy not finite, FOV > 170°
+  std::uint64_t rejected_buffer = 0;      ///< null depth buffer, or label image of another size / null
+  std::uint64_t rejected_pose = 0;        ///< NaN/Inf in T_W_C or rotation not orthonormal
+  FrameReport pixels;                     ///< sums over all integrated frames
 };
 
 /// Checks a frame before anything is touched; the same rules for both integrators.

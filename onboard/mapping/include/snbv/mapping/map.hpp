@@ -17,14 +17,13 @@
 /// Threading: one owner thread (the mapping thread); queries are const and may run on
 /// another thread only while nothing integrates (the service hands out snapshots).
 
+#include <Eigen/Core>
 #include <array>
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
 #include <memory>
 #include <span>
-
-#include <Eigen/Core>
 
 #include "snbv/common/fixed_pool.hpp"
 #include "snbv/common/status.hpp"
@@ -44,20 +43,20 @@ struct Aabb {
 };
 
 struct BlockHeader {
-  GridIndex index;                      ///< block coordinates
+  GridIndex index;                         ///< block coordinates
   std::array<std::uint64_t, 2> classes{};  ///< bit c set: some voxel was labelled with class c (sticky)
-  std::uint32_t last_update_frame = 0;  ///< frame counter of the last integration that touched it
+  std::uint32_t last_update_frame = 0;     ///< frame counter of the last integration that touched it
 };
 
 struct MapStats {
   std::size_t blocks_in_use = 0;
   std::size_t blocks_capacity = 0;
   std::size_t blocks_high_water = 0;
-  std::uint64_t blocks_allocated = 0;   ///< total allocations (including re-use of freed slots)
-  std::uint64_t blocks_evicted = 0;     ///< freed by the pool-full policy
+  std::uint64_t blocks_allocated = 0;  ///< total allocations (including re-use of freed slots)
+  std::uint64_t blocks_evicted = 0;    ///< freed by the pool-full policy
   std::uint64_t eviction_passes = 0;
-  std::uint64_t blocks_refused = 0;     ///< requests refused: pool full and nothing evictable
-  std::uint64_t out_of_grid = 0;        ///< requests for a block outside ±2^20 blocks
+  std::uint64_t blocks_refused = 0;  ///< requests refused: pool full and nothing evictable
+  std::uint64_t out_of_grid = 0;     ///< requests for a block outside ±2^20 blocks
 };
 
 /// Counts of voxels per state (over allocated blocks; everything else is UNKNOWN).
@@ -77,10 +76,10 @@ struct VoxelView {
 
 /// Result of castRay().
 struct RayResult {
-  bool hit_occupied = false;      ///< stopped at an OCCUPIED voxel
+  bool hit_occupied = false;  ///< stopped at an OCCUPIED voxel
   bool stopped_by_visitor = false;
-  GridIndex last_voxel;           ///< last voxel visited (the OCCUPIED one when hit_occupied)
-  float last_range_m = 0.0f;      ///< ray parameter at which last_voxel was entered
+  GridIndex last_voxel;       ///< last voxel visited (the OCCUPIED one when hit_occupied)
+  float last_range_m = 0.0f;  ///< ray parameter at which last_voxel was entered
   std::uint32_t voxels_visited = 0;
 };
 
@@ -112,7 +111,8 @@ class SemanticTsdfMap {
   }
   /// Centre of a global voxel, W, m.
   [[nodiscard]] Eigen::Vector3f voxelCenter(const GridIndex& v) const noexcept {
-    return {(static_cast<float>(v.x) + 0.5f) * voxel_size_m_, (static_cast<float>(v.y) + 0.5f) * voxel_size_m_,
+    return {(static_cast<float>(v.x) + 0.5f) * voxel_size_m_,
+            (static_cast<float>(v.y) + 0.5f) * voxel_size_m_,
             (static_cast<float>(v.z) + 0.5f) * voxel_size_m_};
   }
   /// Block holding a global voxel, and the voxel's linear index inside it (x fastest).
@@ -142,28 +142,43 @@ class SemanticTsdfMap {
   void clear() noexcept;
 
   [[nodiscard]] bool slotInUse(std::uint32_t slot) const noexcept { return pool_.isAlive(slot); }
-  [[nodiscard]] std::uint32_t slotCapacity() const noexcept { return static_cast<std::uint32_t>(pool_.capacity()); }
+  [[nodiscard]] std::uint32_t slotCapacity() const noexcept {
+    return static_cast<std::uint32_t>(pool_.capacity());
+  }
   [[nodiscard]] BlockHeader& header(std::uint32_t slot) noexcept { return *pool_.at(slot); }
   [[nodiscard]] const BlockHeader& header(std::uint32_t slot) const noexcept { return *pool_.at(slot); }
   [[nodiscard]] TsdfVoxel* tsdfBlock(std::uint32_t slot) noexcept { return tsdf_.get() + voxelOffset(slot); }
-  [[nodiscard]] const TsdfVoxel* tsdfBlock(std::uint32_t slot) const noexcept { return tsdf_.get() + voxelOffset(slot); }
-  [[nodiscard]] LabelVoxel* labelBlock(std::uint32_t slot) noexcept { return labels_.get() + voxelOffset(slot); }
-  [[nodiscard]] const LabelVoxel* labelBlock(std::uint32_t slot) const noexcept { return labels_.get() + voxelOffset(slot); }
+  [[nodiscard]] const TsdfVoxel* tsdfBlock(std::uint32_t slot) const noexcept {
+    return tsdf_.get() + voxelOffset(slot);
+  }
+  [[nodiscard]] LabelVoxel* labelBlock(std::uint32_t slot) noexcept {
+    return labels_.get() + voxelOffset(slot);
+  }
+  [[nodiscard]] const LabelVoxel* labelBlock(std::uint32_t slot) const noexcept {
+    return labels_.get() + voxelOffset(slot);
+  }
 
   /// Regions whose blocks are never evicted (at most kMaxProtectedRegions; more →
   /// kInvalidArgument, nothing changed). Replaces the previous set. No allocation.
   [[nodiscard]] Status setProtectedRegions(std::span<const Aabb> regions) noexcept;
-  [[nodiscard]] std::span<const Aabb> protectedRegions() const noexcept { return {protected_.data(), protected_count_}; }
+  [[nodiscard]] std::span<const Aabb> protectedRegions() const noexcept {
+    return {protected_.data(), protected_count_};
+  }
 
   /// Frame counter integrators bump once per integrated frame (block last_update_frame).
   [[nodiscard]] std::uint32_t frameCounter() const noexcept { return frame_counter_; }
-  void beginFrame() noexcept { ++frame_counter_; eviction_exhausted_this_frame_ = false; }
+  void beginFrame() noexcept {
+    ++frame_counter_;
+    eviction_exhausted_this_frame_ = false;
+  }
 
   [[nodiscard]] MapStats stats() const noexcept;
 
   // --- queries (allocation-free, noexcept, O(1) unless stated) ---------------------
   /// The voxel containing p_W: state, and pointers into the layers (null if unallocated).
-  [[nodiscard]] VoxelView voxelAt(const Eigen::Vector3f& p_W) const noexcept { return voxel(voxelIndexOf(p_W)); }
+  [[nodiscard]] VoxelView voxelAt(const Eigen::Vector3f& p_W) const noexcept {
+    return voxel(voxelIndexOf(p_W));
+  }
   [[nodiscard]] VoxelView voxel(const GridIndex& v) const noexcept;
   [[nodiscard]] VoxelState stateAt(const Eigen::Vector3f& p_W) const noexcept { return voxelAt(p_W).state; }
   /// d_i at p_W, or NaN where the voxel is UNKNOWN.
@@ -208,7 +223,8 @@ class SemanticTsdfMap {
   /// Iterates a ray's voxels from origin to max_range without looking at the map (used
   /// by castRay and the reference integrator). `fn(const GridIndex&, float t_enter_m)` → bool.
   template <typename Fn>
-  void walkRay(const Eigen::Vector3f& origin_W, const Eigen::Vector3f& dir_W, float max_range_m, Fn&& fn) const noexcept;
+  void walkRay(const Eigen::Vector3f& origin_W, const Eigen::Vector3f& dir_W, float max_range_m,
+               Fn&& fn) const noexcept;
 
  private:
   explicit SemanticTsdfMap(const MappingConfig& config);
@@ -250,8 +266,8 @@ class SemanticTsdfMap {
 // Inline templates.
 
 template <typename Fn>
-void SemanticTsdfMap::walkRay(const Eigen::Vector3f& origin_W, const Eigen::Vector3f& dir_W, float max_range_m,
-                              Fn&& fn) const noexcept {
+void SemanticTsdfMap::walkRay(const Eigen::Vector3f& origin_W, const Eigen::Vector3f& dir_W,
+                              float max_range_m, Fn&& fn) const noexcept {
   if (!(max_range_m >= 0.0f) || !origin_W.allFinite() || !dir_W.allFinite()) return;
   GridIndex v = voxelIndexOf(origin_W);
   int step[3];
@@ -283,15 +299,18 @@ void SemanticTsdfMap::walkRay(const Eigen::Vector3f& origin_W, const Eigen::Vect
     t = t_max[a];
     if (!(t <= max_range_m)) return;
     t_max[a] += t_delta[a];
-    if (a == 0) v.x += step[0];
-    else if (a == 1) v.y += step[1];
-    else v.z += step[2];
+    if (a == 0)
+      v.x += step[0];
+    else if (a == 1)
+      v.y += step[1];
+    else
+      v.z += step[2];
   }
 }
 
 template <typename Visitor>
-RayResult SemanticTsdfMap::castRay(const Eigen::Vector3f& origin_W, const Eigen::Vector3f& dir_W, float max_range_m,
-                                   Visitor&& visit) const noexcept {
+RayResult SemanticTsdfMap::castRay(const Eigen::Vector3f& origin_W, const Eigen::Vector3f& dir_W,
+                                   float max_range_m, Visitor&& visit) const noexcept {
   RayResult result;
   GridIndex cached_block{INT32_MIN, INT32_MIN, INT32_MIN};
   std::uint32_t cached_slot = kNoSlot;

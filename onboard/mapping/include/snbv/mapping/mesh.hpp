@@ -4,11 +4,10 @@
 /// Not a hot path: extraction allocates (the output vectors) and runs on the caller's
 /// thread while nothing integrates.
 
+#include <Eigen/Core>
 #include <array>
 #include <cstdint>
 #include <vector>
-
-#include <Eigen/Core>
 
 #include "snbv/common/status.hpp"
 #include "snbv/mapping/map.hpp"

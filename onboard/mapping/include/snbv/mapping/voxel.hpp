@@ -30,8 +30,7 @@ struct LabelVoxel {
 
   /// l_ci = label_count / observations, in [0, 1]; 0 for a voxel never labelled.
   [[nodiscard]] float confidence() const noexcept {
-    return observations == 0 ? 0.0f
-                             : static_cast<float>(label_count) / static_cast<float>(observations);
+    return observations == 0 ? 0.0f : static_cast<float>(label_count) / static_cast<float>(observations);
   }
 };
 
