@@ -322,6 +322,53 @@ TEST(Integrate, ConflictingLabelsVoteAsInVoxbloxPlusPlus) {
   EXPECT_GT(fast->lastFrame().label_bad_class, 0u);
 }
 
+// Floor and walls of the room lie on voxel faces and are mostly seen at grazing angles,
+// where the along-ray distance of the voxel centres on either side exceeds the band. With
+// occupied_behind_surface the observed layer behind every surface is OCCUPIED: no floor
+// column without an OCCUPIED voxel and no FREE voxel inside a solid.
+TEST(Integrate, OccupiedBehindSurfaceClosesGrazingHoles) {
+  const Scene scene = furnishedRoom();
+  for (bool behind : {false, true}) {
+    MappingConfig c = testConfig(0.1);
+    c.occupied_behind_surface = behind;
+    auto map = makeMap(c);
+    auto fast = makeFast(*map);
+    for (const auto& T : roomPath(16)) {
+      const RenderedFrame f = render(scene, d435Intrinsics(212, 120), T);
+      const DepthImage d = f.depth();
+      ASSERT_TRUE(fast->integrate(d, nullptr).isOk());
+    }
+    int columns = 0, holes = 0;
+    for (int x = 0; x < 100; ++x) {
+      for (int y = 0; y < 100; ++y) {
+        const VoxelView below = map->voxel({x, y, -1}), above = map->voxel({x, y, 0});
+        if (below.state == VoxelState::kUnknown && above.state == VoxelState::kUnknown) continue;
+        if (scene.insideSolid({(x + 0.5) * 0.1, (y + 0.5) * 0.1, 0.05})) continue;
+        ++columns;
+        holes += below.state != VoxelState::kOccupied && above.state != VoxelState::kOccupied;
+      }
+    }
+    std::uint64_t free_total = 0, free_inside = 0;
+    map->forEachBlock([&](std::uint32_t s) {
+      const GridIndex b = map->header(s).index;
+      for (int i = 0; i < map->voxelsPerBlock(); ++i) {
+        if (map->stateOf(map->tsdfBlock(s)[i]) != VoxelState::kFree) continue;
+        ++free_total;
+        const GridIndex v{b.x * 8 + i % 8, b.y * 8 + (i / 8) % 8, b.z * 8 + i / 64};
+        free_inside += scene.insideSolid(map->voxelCenter(v).cast<double>());
+      }
+    });
+    std::printf("occupied_behind_surface=%d: floor columns %d, without OCCUPIED %d; FREE voxels %llu, inside solids %llu\n",
+                behind, columns, holes, static_cast<unsigned long long>(free_total),
+                static_cast<unsigned long long>(free_inside));
+    ASSERT_GT(columns, 1000);
+    if (behind) {
+      EXPECT_LE(holes, columns / 50);
+      EXPECT_LE(free_inside, free_total / 1000);
+    }
+  }
+}
+
 TEST(Integrate, NoHeapAllocationPerFrameAfterWarmUp) {
   const Scene scene = furnishedRoom();
   const PinholeIntrinsics k = d435Intrinsics(212, 120);

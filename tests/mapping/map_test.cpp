@@ -39,6 +39,13 @@ TEST(VoxelState, OneRuleDecidesUnknownFreeOccupied) {
   EXPECT_EQ(voxelState({0.1f, 1.0f}, t), VoxelState::kFree);
   EXPECT_EQ(voxelState({-0.2f, 1.0f}, t), VoxelState::kFree);
   EXPECT_EQ(voxelState({0.0f, std::numeric_limits<float>::quiet_NaN()}, t), VoxelState::kUnknown);
+  // Variant: the observed layer behind the surface is OCCUPIED too.
+  const StateThresholds behind{1e-3f, 0.1f, true};
+  EXPECT_EQ(voxelState({-0.2f, 1.0f}, behind), VoxelState::kOccupied);
+  EXPECT_EQ(voxelState({-0.0999f, 1.0f}, behind), VoxelState::kOccupied);
+  EXPECT_EQ(voxelState({0.0999f, 1.0f}, behind), VoxelState::kOccupied);
+  EXPECT_EQ(voxelState({0.1f, 1.0f}, behind), VoxelState::kFree);
+  EXPECT_EQ(voxelState({-0.2f, 0.0f}, behind), VoxelState::kUnknown);
 }
 
 TEST(MapCreate, RejectsBadConfig) {

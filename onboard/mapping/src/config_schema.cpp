@@ -26,6 +26,9 @@ const config::TypedSection<MappingConfig>& mappingSchema() {
         .range(0.1, 5.0)
         .unit("voxels")
         .doc("A voxel with |d| below this band is OCCUPIED");
+    s.add("occupied_behind_surface", &MappingConfig::occupied_behind_surface)
+        .doc("Also classify observed voxels behind the surface (d <= -band) as OCCUPIED; off = the paper's "
+             "|d| < band rule");
     s.add("min_weight", &MappingConfig::min_weight)
         .range(0.0, 1.0)
         .doc("w_min: a voxel whose weight is below it is UNKNOWN");

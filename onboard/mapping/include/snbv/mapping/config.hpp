@@ -12,6 +12,7 @@ struct MappingConfig {
   std::int64_t pool_blocks = 32768;      ///< blocks preallocated at start-up (fixed memory)
   double truncation_voxels = 3.0;        ///< TSDF truncation distance τ, in voxels
   double occupied_band_voxels = 1.0;     ///< |d| below this (in voxels) is OCCUPIED
+  bool occupied_behind_surface = false;  ///< OCCUPIED also for d ≤ −band (see README: grazing views)
   double min_weight = 1e-4;              ///< w_min: below it a voxel is UNKNOWN
   double max_weight = 1e4;               ///< weight cap (keeps the map adaptable)
   double evict_distance_m = 12.0;        ///< pool full: blocks farther than this may be evicted
