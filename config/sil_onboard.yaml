@@ -1,5 +1,18 @@
 # The onboard configuration SIL missions fly: the vehicle's, with the link on the
-# emulated CAN bus (no AF_CAN on CI machines).
+# emulated CAN bus (no AF_CAN on CI machines) and a lighter camera and tree so that whole
+# missions run quickly on a 2-core machine.
+
+perception:
+  camera:
+    depth_width_px: 424
+    depth_height_px: 240
+
+planning:
+  rrt:
+    max_nodes: 120
+  gain:
+    ray_columns: 48
+    ray_rows: 30
 
 link:
   transport: emulated

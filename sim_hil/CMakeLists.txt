@@ -21,7 +21,7 @@ snbv_module(sim_hil
           src/images.cpp src/png.cpp src/vehicle_dynamics.cpp src/collision.cpp src/lockstep.cpp
   PUBLIC_DEPS snbv::common snbv::config snbv::perception snbv::msgs snbv::planning Eigen3::Eigen
   PRIVATE_DEPS embree snbv_opencv_png)
-snbv_executable(snbv_sil SOURCES app/main.cpp app/render.cpp DEPS snbv::sim_hil snbv::service)
+
 
 # The emulated autopilot (speaks the CAN protocol of firmware_bridge to the SIL vehicle).
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/autopilot/CMakeLists.txt)
@@ -33,3 +33,5 @@ add_library(snbv_sim_mission STATIC src/mission_runner.cpp)
 target_include_directories(snbv_sim_mission PUBLIC include)
 target_link_libraries(snbv_sim_mission PUBLIC snbv::sim_hil snbv::service PRIVATE snbv_warnings)
 add_library(snbv::sim_mission ALIAS snbv_sim_mission)
+
+snbv_executable(snbv_sil SOURCES app/main.cpp app/render.cpp DEPS snbv::sim_hil snbv::sim_mission snbv::service)

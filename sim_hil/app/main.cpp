@@ -2,8 +2,9 @@
 //
 // `snbv_sil mission` loads and validates a mission file, the onboard configuration it
 // flies and the scene it names (config/scenes/<scene>.yaml, next to the missions folder),
-// and prints the run it would make; the onboard stack is not wired into the SIL loop yet,
-// so nothing flies and it says so. A bad file stops it with one message and exit status 2.
+// then flies it in lockstep through the onboard pipeline and writes the results
+// (`--check` stops after the validation). A bad file stops it with one message and exit
+// status 2.
 // `snbv_sil render` writes PNG pictures of scenes (overview and camera frames).
 
 #include <cstdio>
@@ -13,6 +14,7 @@
 
 #include "snbv/config/loader.hpp"
 #include "snbv/service/config_schema.hpp"
+#include "snbv/sim_hil/mission_runner.hpp"
 #include "snbv/sim_hil/mission_schema.hpp"
 #include "snbv/sim_hil/scene.hpp"
 #include "render.hpp"
@@ -24,17 +26,21 @@ constexpr int kExitUsage = 64;  // EX_USAGE
 
 void printHelp() {
   std::printf(
-      "Usage: snbv_sil mission --mission FILE [--planner snbv|rhnbv|frontier] [--seed N] [--out DIR]\n"
+      "Usage: snbv_sil mission --mission FILE [--planner snbv|rhnbv|frontier] [--seed N] [--duration S]\n"
+      "                        [--out DIR] [--check]\n"
       "       snbv_sil render [--scene NAME|all] [--scenes DIR] [--out DIR] [--m-per-px M]\n"
       "       snbv_sil describe-mission\n"
       "\n"
       "Software-in-the-loop runs of the snbv onboard stack.\n"
       "\n"
-      "  mission             validate FILE and the onboard config it names, print the run\n"
+      "  mission             fly a mission in lockstep SIL through the onboard pipeline and\n"
+      "                      write DIR/summary.json, DIR/timeseries.csv, DIR/mesh.ply\n"
       "    --mission FILE    mission file (YAML), e.g. config/missions/collapsed_room.yaml\n"
       "    --planner NAME    override the mission's planner\n"
       "    --seed N          override the mission's seed\n"
-      "    --out DIR         where results would go\n"
+      "    --duration S      override the mission's simulated duration [s]\n"
+      "    --out DIR         results folder (default results)\n"
+      "    --check           only validate the mission, its onboard config and scene\n"
       "  render              write PNG pictures of scenes: <out>/<scene>_overview.png (top down,\n"
       "                      start pose white, target ROIs red) and, from the start pose and\n"
       "                      looking at the first target, _depth.png, _labels.png, _masks.png\n"
@@ -45,9 +51,8 @@ void printHelp() {
       "  describe-mission    print every mission key with its type, range and default\n"
       "  --help              this text\n"
       "\n"
-      "Exit status: 0 success, 2 invalid mission or configuration, 64 bad command line.\n"
-      "This build validates and prints the run; the onboard stack is not wired into the\n"
-      "SIL loop yet, so no mission is flown.\n");
+      "Exit status: 0 success, 1 set-up failure, 2 invalid mission or configuration,\n"
+      "3 the vehicle collided, 64 bad command line.\n");
 }
 
 int usage(const char* what) {
@@ -75,6 +80,8 @@ int main(int argc, char** argv) {
   std::string mission_path;
   std::string planner;
   std::string seed;
+  std::string duration;
+  bool check_only = false;
   std::string out_dir = "results";
   for (int i = 2; i < argc; ++i) {
     const std::string_view arg = argv[i];
@@ -88,6 +95,10 @@ int main(int argc, char** argv) {
       planner = argv[++i];
     } else if (arg == "--seed" && has_value) {
       seed = argv[++i];
+    } else if (arg == "--check") {
+      check_only = true;
+    } else if (arg == "--duration" && has_value) {
+      duration = argv[++i];
     } else if (arg == "--out" && has_value) {
       out_dir = argv[++i];
     } else {
@@ -107,6 +118,7 @@ int main(int argc, char** argv) {
   std::string overrides;
   if (!planner.empty()) overrides += "planner: " + planner + "\n";
   if (!seed.empty()) overrides += "seed: " + seed + "\n";
+  if (!duration.empty()) overrides += "duration_s: " + duration + "\n";
   if (!overrides.empty()) {
     auto r = snbv::config::loadTextInto(overrides, "command line", snbv::sim::missionSchema(), &m);
     if (!r) {
@@ -142,7 +154,7 @@ int main(int argc, char** argv) {
     return kExitBadConfig;
   }
   std::printf("snbv_sil: mission '%s' valid (%s)\n\n", m.name.c_str(), mission_path.c_str());
-  std::printf("would run:\n");
+  std::printf("%s\n", check_only ? "would run:" : "running:");
   std::printf("  scene     %s (%s: %zu objects, %zu triangles)\n", m.scene.c_str(),
               scene_path.lexically_normal().c_str(), scene.value().objects.size(), scene.value().triangles.size());
   std::printf("  targets   %s\n", targets.c_str());
@@ -153,6 +165,33 @@ int main(int argc, char** argv) {
               onboard.value().mapping.voxel_size_m,
               static_cast<long long>(onboard.value().planning.rrt.max_nodes));
   std::printf("  results   %s/\n", out_dir.c_str());
-  std::printf("\nnot run: the onboard stack is not wired into the SIL loop yet.\n");
-  return 0;
+  if (check_only) return 0;
+  std::fflush(stdout);
+
+  snbv::sim::MissionRunOptions run;
+  run.mission = m;
+  run.onboard = onboard.value();
+  run.scenes_dir = scene_path.parent_path().lexically_normal().string();
+  run.out_dir = out_dir;
+  run.progress = [](const std::string& line) {
+    std::printf("  %s\n", line.c_str());
+    std::fflush(stdout);
+  };
+  const auto result = snbv::sim::runMission(run);
+  if (!result) {
+    std::fprintf(stderr, "snbv_sil: mission failed to start: %s\n", result.error().c_str());
+    return 1;
+  }
+  const auto& r = result.value();
+  std::printf("\nmission %s after %.0f s simulated: %zu/%zu targets found, %zu plans (median %.3f s), path %.1f m, "
+              "%zu collisions%s\n",
+              r.completed ? "completed" : "ended", r.sim_time_s, r.targets_found, r.targets, r.plans,
+              r.planning_median_s, r.path_length_m, r.collisions, r.limits_exceeded ? ", limits exceeded" : "");
+  for (std::size_t k = 0; k < r.targets; ++k) {
+    std::printf("  target %zu (%s): detected at %.0f s, ROI progress %.3f, ROI-to-full %.3f\n", k + 1,
+                m.targets[k].c_str(), r.time_to_detection_s[k], r.final_roi_progress[k], r.final_roi_to_full[k]);
+  }
+  std::printf("  directivity %.3f +- %.3f over %zu views\n", r.directivity_mean, r.directivity_std, r.views);
+  std::printf("results in %s/ (summary.json, timeseries.csv, mesh.ply)\n", out_dir.c_str());
+  return r.collisions == 0 ? 0 : 3;
 }

@@ -142,18 +142,18 @@ TEST(SnbvOnboard, PrintConfigIsLoadableYaml) {
 
 TEST(SnbvSil, ShippedMissionsAreValid) {
   for (const char* m : {"collapsed_room", "kitchen_dining", "kitchen_dining_multi"}) {
-    const auto r = run(kSil + " mission --mission " + kSource + "/config/missions/" + m + ".yaml");
+    const auto r = run(kSil + " mission --check --mission " + kSource + "/config/missions/" + m + ".yaml");
     EXPECT_EQ(r.status, 0) << m << "\n" << r.out;
-    EXPECT_NE(r.out.find("not run:"), std::string::npos) << m;  // honest until the SIL world exists
+    EXPECT_NE(r.out.find("would run:"), std::string::npos) << m;
   }
 }
 
 TEST(SnbvSil, OverridesAreValidatedLikeTheFile) {
   const std::string mission = kSource + "/config/missions/collapsed_room.yaml";
-  const auto ok = run(kSil + " mission --mission " + mission + " --planner rhnbv --seed 7");
+  const auto ok = run(kSil + " mission --check --mission " + mission + " --planner rhnbv --seed 7");
   EXPECT_EQ(ok.status, 0) << ok.out;
   EXPECT_NE(ok.out.find("planner   rhnbv"), std::string::npos) << ok.out;
-  const auto bad = run(kSil + " mission --mission " + mission + " --planner random");
+  const auto bad = run(kSil + " mission --check --mission " + mission + " --planner random");
   EXPECT_EQ(bad.status, 64);
   EXPECT_NE(bad.out.find("planner: 'random' is not a known choice; allowed: one of: snbv, rhnbv, frontier"),
             std::string::npos)
@@ -166,10 +166,29 @@ TEST(SnbvSil, TargetMustBeACocoClass) {
   ASSERT_NE(f, nullptr);
   std::fputs("name: x\nscene: collapsed_room\ntargets: [person, fridge]\n", f);
   std::fclose(f);
-  const auto r = run(kSil + " mission --mission " + tmp);
+  const auto r = run(kSil + " mission --check --mission " + tmp);
   EXPECT_EQ(r.status, 2);
   EXPECT_NE(r.out.find("bad_mission.yaml:3: targets[1]: 'fridge' is not a known choice"), std::string::npos)
       << r.out;
+}
+
+TEST(SnbvSil, FliesAShortMissionAndWritesResults) {
+  const std::string out = ::testing::TempDir() + "/sil_results";
+  const auto r = run(kSil + " mission --mission " + kSource + "/config/missions/collapsed_room.yaml --duration 20 --out " + out);
+  EXPECT_EQ(r.status, 0) << r.out;
+  EXPECT_NE(r.out.find("running:"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("after 20 s simulated"), std::string::npos) << r.out;
+  FILE* f = std::fopen((out + "/summary.json").c_str(), "r");
+  ASSERT_NE(f, nullptr);
+  char buf[4096] = {};
+  const std::size_t n = std::fread(buf, 1, sizeof buf - 1, f);
+  std::fclose(f);
+  const std::string json(buf, n);
+  EXPECT_NE(json.find("\"mission\": \"collapsed_room\""), std::string::npos) << json;
+  EXPECT_NE(json.find("\"collisions\": 0"), std::string::npos) << json;
+  FILE* csv = std::fopen((out + "/timeseries.csv").c_str(), "r");
+  ASSERT_NE(csv, nullptr);
+  std::fclose(csv);
 }
 
 TEST(SnbvSil, NeedsACommand) {

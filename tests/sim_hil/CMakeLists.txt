@@ -26,10 +26,10 @@ foreach(m collapsed_room kitchen_dining kitchen_dining_multi)
     PASS_REGULAR_EXPRESSION "scene     ${m} \\(.*scenes/${m}.yaml: [0-9]+ objects")
 endforeach()
 add_test(NAME snbv_sil_mission_wrong_targets
-         COMMAND $<TARGET_FILE:snbv_sil> mission --mission ${CMAKE_CURRENT_SOURCE_DIR}/data/missions/wrong_targets.yaml)
+         COMMAND $<TARGET_FILE:snbv_sil> mission --check --mission ${CMAKE_CURRENT_SOURCE_DIR}/data/missions/wrong_targets.yaml)
 set_tests_properties(snbv_sil_mission_wrong_targets PROPERTIES
   PASS_REGULAR_EXPRESSION "targets 'person' differ from the scene's targets 'refrigerator'")
 add_test(NAME snbv_sil_mission_missing_scene
-         COMMAND $<TARGET_FILE:snbv_sil> mission --mission ${CMAKE_CURRENT_SOURCE_DIR}/data/missions/missing_scene.yaml)
+         COMMAND $<TARGET_FILE:snbv_sil> mission --check --mission ${CMAKE_CURRENT_SOURCE_DIR}/data/missions/missing_scene.yaml)
 set_tests_properties(snbv_sil_mission_missing_scene PROPERTIES
   PASS_REGULAR_EXPRESSION "invalid scene: .*no_such_scene.yaml: cannot open config file")
