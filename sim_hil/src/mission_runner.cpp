@@ -61,12 +61,14 @@ class OnboardAdapter final : public OnboardSide {
     state_ = state;
     return pipeline_.setpoint(state.stamp);
   }
-  bool planDue(TimePoint now) override { return !done_ && pipeline_.trajectoryDone(now); }
+  bool planDue(TimePoint now) override { return !done_ && now >= retry_at_ && pipeline_.trajectoryDone(now); }
   void plan(TimePoint now) override {
     const Deadline deadline = deterministic_ ? Deadline::never()
                                              : Deadline::after(steady_, fromSeconds(onboard_.planning.rrt.max_time_s));
     const planning::PlanResult& r = pipeline_.plan(state_, deadline);
     plan_times_s_.push_back(r.timings.total_s);
+    // A plan that found nothing to fly holds; try again a little later, not every tick.
+    if (r.trajectory.duration_s() <= 0.0) retry_at_ = now + std::chrono::milliseconds(500);
     mode_ = r.mode;
     target_index_ = r.target_index;
     const double t = toSeconds(now);
@@ -111,6 +113,7 @@ class OnboardAdapter final : public OnboardSide {
   const SteadyClock& steady_;
   Eigen::Vector3d last_p_ = Eigen::Vector3d::Zero();
   bool has_last_ = false;
+  TimePoint retry_at_{};
 };
 
 double quantile(std::vector<double> v, double q) {

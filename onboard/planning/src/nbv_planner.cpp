@@ -182,8 +182,14 @@ struct NbvPlanner::Impl {
         continue;
       }
       const NodeGain& g = gains[i];
-      const double term = search ? g.visible * edgeFactor(config.gain.lambda_o, n.edge_m, config.gain.min_edge_m)
-                                 : g.semantic.total() * edgeFactor(config.gain.lambda_l, n.edge_m, config.gain.min_edge_m);
+      // δ of eq. 7, guarded: an edge costs at least the distance that could be flown in
+      // the time its turn takes (|Δψ|·v_max/ψ̇_max), so a turn in place is not free, and
+      // at least min_edge_m.
+      const double turn_m = std::fabs(wrapAngle(n.viewpoint.yaw_rad - nodes[n.parent].viewpoint.yaw_rad)) *
+                            config.limits.max_velocity_mps / config.limits.max_yaw_rate_radps;
+      const double delta = std::max(n.edge_m, turn_m);
+      const double term = search ? g.visible * edgeFactor(config.gain.lambda_o, delta, config.gain.min_edge_m)
+                                 : g.semantic.total() * edgeFactor(config.gain.lambda_l, delta, config.gain.min_edge_m);
       branch_gain[i] = branch_gain[n.parent] + term;
       branch_terms[i] = branch_terms[n.parent];
       branch_terms[i] += g.semantic;
