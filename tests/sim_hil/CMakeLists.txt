@@ -7,3 +7,9 @@ snbv_benchmark(snbv_sim_benchmark SOURCES camera_benchmark.cpp DEPS snbv::sim_hi
 if(TARGET snbv_sim_benchmark)
   target_compile_definitions(snbv_sim_benchmark PRIVATE SNBV_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 endif()
+
+# The SIL dynamics flown by the emulated autopilot through the real CAN link.
+if(TARGET snbv_sim_autopilot)
+  snbv_test(sim_linked_test SOURCES can_linked_vehicle_test.cpp DEPS snbv::sim_autopilot snbv::sim_hil)
+  target_compile_definitions(sim_linked_test PRIVATE SNBV_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+endif()

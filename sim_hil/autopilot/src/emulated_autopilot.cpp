@@ -123,6 +123,12 @@ void EmulatedAutopilot::spinOnce() noexcept {
     started_ = true;
     start_ = now;
     next_telemetry_ = next_status_ = next_reject_text_ = now;
+    if (config_.airborne_start && vehicle_.setArmed(true)) {
+      setMode(CopterMode::kGuided);
+      armed_ = true;
+      armed_at_ = now;
+      hold_ = holdHere(vehicle_.state());
+    }
   }
   dronecan::Transfer t;
   while (node_.poll(t)) {
@@ -317,16 +323,22 @@ void EmulatedAutopilot::control(TimePoint now) noexcept {
         if (target_.use_velocity && !target_.use_position && !target_.timed_out) cmd.p_W = s.p_W_B;
       }
       break;
-    case CopterMode::kLand:
+    case CopterMode::kLand: {
+      // Velocity-controlled descent like ArduPilot's LAND: the vertical target follows the
+      // vehicle and the feed-forward sets the rate, tapered in the last land_flare_m so a
+      // vehicle without ground contact touches down instead of sinking through it.
       cmd = hold_;
-      cmd.p_W.z() = config_.ground_z_m;
-      cmd.v_W = Eigen::Vector3d(0, 0, -config_.land_speed_mps);
+      const double height_m = std::max(0.0, s.p_W_B.z() - config_.ground_z_m);
+      const double taper = config_.land_flare_m > 0.0 ? std::min(1.0, height_m / config_.land_flare_m) : 1.0;
+      cmd.p_W.z() = config_.ground_z_m + height_m;
+      cmd.v_W = Eigen::Vector3d(0, 0, -config_.land_speed_mps * taper);
       if (onGround(s)) {
         armed_ = !vehicle_.setArmed(false);
         if (!armed_) text(mavlink::kSevInfo, "Landed: disarmed");
         return;
       }
       break;
+    }
     case CopterMode::kBrake:
     case CopterMode::kStabilize:
     default: cmd = hold_; break;

@@ -47,8 +47,13 @@ struct AutopilotConfig {
   bool setpoint_failsafe = true;     ///< also fail safe when a running setpoint stream stops
   double failsafe_hold_s = 3.0;      ///< hold this long, then land
   double land_speed_mps = 0.5;       ///< descent rate in LAND
+  double land_flare_m = 0.3;         ///< below this height the descent rate tapers to zero at the ground
   double ground_z_m = 0.0;           ///< ground height in W
   double landed_tolerance_m = 0.1;   ///< within this of the ground and slow: landed
+  /// Start in flight: armed in GUIDED, holding where the vehicle is at the first spin (like
+  /// a SITL started airborne; SIL missions begin hovering at the scene's start pose). The
+  /// companion watchdog runs from that first spin.
+  bool airborne_start = false;
 };
 
 enum class CopterMode : std::uint32_t { kStabilize = 0, kGuided = 4, kLand = 9, kBrake = 17 };

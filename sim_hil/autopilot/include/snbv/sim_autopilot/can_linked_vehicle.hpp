@@ -1,0 +1,144 @@
+#pragma once
+/// CanLinkedVehicle: the SIL vehicle behind the real autopilot link, in one process and
+/// one thread. It owns the emulated CAN bus (hub + two ports, pumped from the caller's
+/// thread: no hub thread, no sleeps), the companion's `AutopilotLink` and the
+/// `EmulatedAutopilot`, which flies the caller's `VehicleDynamics` through a `DynamicsPort`.
+/// Every setpoint the onboard side gives goes ENU → MAVLink NED → DroneCAN tunnel frames →
+/// autopilot → dynamics; the state comes back the same way (LOCAL_POSITION_NED,
+/// ATTITUDE_QUATERNION, HEARTBEAT) into the link.
+///
+/// Time: the caller's ManualClock, set by step(now). The dynamics are advanced by the
+/// caller (or the LockstepLoop), not here.
+///
+/// CanLinkedOnboard wraps a mission's OnboardSide for the LockstepLoop so that its
+/// setpoints fly through the link: the loop's vehicle then flies what the autopilot
+/// commanded, not what the planner asked for.
+///
+/// Memory: the bus rings and link buffers are allocated at construction (a few hundred
+/// kB); step() and sendSetpoint() allocate nothing and cost O(frames on the bus).
+
+#include <cstdint>
+#include <string>
+
+#include "snbv/common/clock.hpp"
+#include "snbv/common/status.hpp"
+#include "snbv/firmware_bridge/autopilot_link.hpp"
+#include "snbv/firmware_bridge/config.hpp"
+#include "snbv/firmware_bridge/emulated_bus.hpp"
+#include "snbv/sim_autopilot/dynamics_port.hpp"
+#include "snbv/sim_autopilot/emulated_autopilot.hpp"
+#include "snbv/sim_hil/lockstep.hpp"
+#include "snbv/sim_hil/vehicle_dynamics.hpp"
+
+namespace snbv::sim {
+
+struct CanLinkedVehicleConfig {
+  /// The companion's link parameters (transport and bus path are ignored: always the
+  /// in-process emulated bus). Node ids and MAVLink ids must match `autopilot`'s.
+  LinkConfig link;
+  AutopilotConfig autopilot;
+  /// Directory for the bus's AF_UNIX socket files; empty: a fresh temporary directory,
+  /// removed with the object. Paths must stay under 100 bytes.
+  std::string socket_dir;
+};
+
+/// Counters of the three bus endpoints.
+struct CanLinkedBusStats {
+  HubStats hub;
+  BusStats companion;
+  BusStats autopilot;
+};
+
+class CanLinkedVehicle {
+ public:
+  /// `clock` and `dynamics` outlive the object. Nothing is opened yet (see open()).
+  /// Allocates the bus rings and the socket directory.
+  CanLinkedVehicle(const CanLinkedVehicleConfig& config, ManualClock& clock, VehicleDynamics& dynamics);
+  ~CanLinkedVehicle();
+  CanLinkedVehicle(const CanLinkedVehicle&) = delete;
+  CanLinkedVehicle& operator=(const CanLinkedVehicle&) = delete;
+
+  /// Binds the hub and both ports and joins them. kIoError when a socket cannot be
+  /// created or bound (no socket directory, path too long).
+  [[nodiscard]] Status open() noexcept;
+
+  /// The onboard side's goal, streamed by the link from the next step() on.
+  /// kUnavailable while the link is down or holding after a recovery, or the companion is
+  /// stopped; kInvalidArgument for non-finite values (all counted in linkStats()).
+  [[nodiscard]] Status sendSetpoint(const Setpoint& sp) noexcept;
+  /// Stops the setpoint stream (the companion keeps its heartbeat): the autopilot's
+  /// setpoint-loss failsafe follows after its `companion_timeout_s`.
+  void clearSetpoint() noexcept { link_.clearSetpoint(); }
+
+  /// One lockstep cycle at `now` (sets the clock): the companion's link receives the
+  /// autopilot's frames and sends what is due, then the autopilot receives, commands the
+  /// dynamics and reports. O(frames), allocation-free, never blocks.
+  void step(TimePoint now) noexcept;
+
+  /// Fault injection: a stopped end neither sends nor receives (its frames queue up at
+  /// the bus, bounded by the rings, and the overflow is counted).
+  void setCompanionRunning(bool running) noexcept { companion_running_ = running; }
+  void setAutopilotRunning(bool running) noexcept { autopilot_running_ = running; }
+
+  /// Commands (arm, GUIDED, takeoff, land), resumeAfterRecovery(), vehicleState().
+  [[nodiscard]] AutopilotLink& link() noexcept { return link_; }
+  [[nodiscard]] const AutopilotLink& link() const noexcept { return link_; }
+  [[nodiscard]] LinkState linkState() const noexcept { return link_.state(); }
+  [[nodiscard]] const LinkStats& linkStats() const noexcept { return link_.stats(); }
+  [[nodiscard]] const EmulatedAutopilot& autopilot() const noexcept { return autopilot_; }
+  [[nodiscard]] const DynamicsPort& port() const noexcept { return port_; }
+  [[nodiscard]] CanLinkedBusStats busStats() const noexcept;
+  [[nodiscard]] std::uint64_t cycles() const noexcept { return cycles_; }
+
+ private:
+  struct SocketDir {
+    explicit SocketDir(const std::string& requested);
+    ~SocketDir();
+    SocketDir(const SocketDir&) = delete;
+    SocketDir& operator=(const SocketDir&) = delete;
+    [[nodiscard]] std::string file(const char* name) const { return path + "/" + name; }
+    std::string path;
+    bool owned = false;
+  };
+
+  SocketDir dir_;  // first: removed after the sockets are closed
+  ManualClock& clock_;
+  DynamicsPort port_;
+  EmulatedBusHub hub_;
+  EmulatedBusPort companion_port_;
+  EmulatedBusPort autopilot_port_;
+  AutopilotLink link_;
+  EmulatedAutopilot autopilot_;
+  bool open_ = false;
+  bool companion_running_ = true;
+  bool autopilot_running_ = true;
+  std::uint64_t cycles_ = 0;
+};
+
+/// A mission's onboard side with its setpoints routed through a CanLinkedVehicle: each
+/// control tick hands the inner side's setpoint to the link, steps the link and the
+/// autopilot at that instant, and returns what the autopilot commands the dynamics (the
+/// loop applies it). Frames, plans and the state the inner side sees pass through
+/// unchanged (ground truth). Adds no allocation of its own.
+class CanLinkedOnboard final : public OnboardSide {
+ public:
+  /// Both references outlive the wrapper.
+  CanLinkedOnboard(OnboardSide& inner, CanLinkedVehicle& vehicle) noexcept
+      : inner_(inner), vehicle_(vehicle) {}
+
+  void onFrame(const SimFrame& frame, const VehicleState& state) override { inner_.onFrame(frame, state); }
+  Setpoint onControl(const VehicleState& state) override;
+  bool planDue(TimePoint now) override { return inner_.planDue(now); }
+  void plan(TimePoint now) override { inner_.plan(now); }
+  void planReady(TimePoint now) override { inner_.planReady(now); }
+
+  /// Setpoints the link refused (before first contact, while down or holding).
+  [[nodiscard]] std::uint64_t refused() const noexcept { return refused_; }
+
+ private:
+  OnboardSide& inner_;
+  CanLinkedVehicle& vehicle_;
+  std::uint64_t refused_ = 0;
+};
+
+}  // namespace snbv::sim

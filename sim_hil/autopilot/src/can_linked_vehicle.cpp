@@ -1,0 +1,91 @@
+#include "snbv/sim_autopilot/can_linked_vehicle.hpp"
+
+#include <stdlib.h>
+
+#include <filesystem>
+#include <system_error>
+
+namespace snbv::sim {
+namespace {
+
+EmulatedBusOptions busOptions(const LinkConfig& c) {
+  EmulatedBusOptions o;
+  o.tx_ring = static_cast<std::size_t>(c.tx_ring_frames > 0 ? c.tx_ring_frames : 256);
+  o.rx_ring = static_cast<std::size_t>(c.rx_ring_frames > 0 ? c.rx_ring_frames : 256);
+  o.tx_retry_timeout = fromSeconds(c.tx_retry_timeout_s);
+  o.fd = c.can_fd;
+  return o;
+}
+
+}  // namespace
+
+CanLinkedVehicle::SocketDir::SocketDir(const std::string& requested) {
+  if (!requested.empty()) {
+    path = requested;
+    return;
+  }
+  std::error_code ec;
+  std::string tmpl = (std::filesystem::temp_directory_path(ec) / "snbvsilXXXXXX").string();
+  if (!ec && ::mkdtemp(tmpl.data()) != nullptr) {
+    path = tmpl;
+    owned = true;
+  }
+}
+
+CanLinkedVehicle::SocketDir::~SocketDir() {
+  if (!owned) return;
+  std::error_code ec;
+  std::filesystem::remove_all(path, ec);
+}
+
+CanLinkedVehicle::CanLinkedVehicle(const CanLinkedVehicleConfig& config, ManualClock& clock,
+                                   VehicleDynamics& dynamics)
+    : dir_(config.socket_dir),
+      clock_(clock),
+      port_(dynamics, config.autopilot.ground_z_m),
+      hub_(dir_.file("hub")),
+      companion_port_(clock, dir_.file("hub"), dir_.file("companion"), busOptions(config.link)),
+      autopilot_port_(clock, dir_.file("hub"), dir_.file("autopilot"), busOptions(config.link)),
+      link_(config.link, companion_port_, clock),
+      autopilot_(config.autopilot, autopilot_port_, clock, port_) {}
+
+CanLinkedVehicle::~CanLinkedVehicle() = default;
+
+Status CanLinkedVehicle::open() noexcept {
+  if (open_) return Status::ok();
+  if (dir_.path.empty()) return {StatusCode::kIoError, "can-linked vehicle: no socket directory"};
+  if (Status s = hub_.open(); !s.isOk()) return s;
+  for (EmulatedBusPort* p : {&companion_port_, &autopilot_port_}) {
+    if (Status s = p->open(); !s.isOk()) return s;
+    p->setLockstepHub(&hub_);
+  }
+  hub_.pump();  // learn both peers before the first frame
+  open_ = true;
+  return Status::ok();
+}
+
+Status CanLinkedVehicle::sendSetpoint(const Setpoint& sp) noexcept {
+  if (!companion_running_) return {StatusCode::kUnavailable, "can-linked vehicle: companion stopped"};
+  return link_.setSetpoint(sp);
+}
+
+void CanLinkedVehicle::step(TimePoint now) noexcept {
+  clock_.advanceTo(now);
+  if (!open_) return;
+  if (companion_running_) link_.spinOnce();
+  if (autopilot_running_) autopilot_.spinOnce();
+  ++cycles_;
+}
+
+CanLinkedBusStats CanLinkedVehicle::busStats() const noexcept {
+  return {hub_.stats(), companion_port_.stats(), autopilot_port_.stats()};
+}
+
+Setpoint CanLinkedOnboard::onControl(const VehicleState& state) {
+  const Setpoint sp = inner_.onControl(state);
+  if (!vehicle_.sendSetpoint(sp).isOk()) ++refused_;
+  vehicle_.step(state.stamp);
+  return vehicle_.port().flown();
+}
+
+}  // namespace snbv::sim
