@@ -33,3 +33,9 @@ add_test(NAME snbv_sil_mission_missing_scene
          COMMAND $<TARGET_FILE:snbv_sil> mission --check --mission ${CMAKE_CURRENT_SOURCE_DIR}/data/missions/missing_scene.yaml)
 set_tests_properties(snbv_sil_mission_missing_scene PROPERTIES
   PASS_REGULAR_EXPRESSION "invalid scene: .*no_such_scene.yaml: cannot open config file")
+
+# The SIL dynamics flown by the emulated autopilot through the real CAN link.
+if(TARGET snbv_sim_autopilot)
+  snbv_test(sim_linked_test SOURCES can_linked_vehicle_test.cpp DEPS snbv::sim_autopilot snbv::sim_hil)
+  target_compile_definitions(sim_linked_test PRIVATE SNBV_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+endif()
