@@ -31,7 +31,7 @@ endif()
 # Missions: the SIL world flying the onboard pipeline (the code that flies), with metrics.
 add_library(snbv_sim_mission STATIC src/mission_runner.cpp)
 target_include_directories(snbv_sim_mission PUBLIC include)
-target_link_libraries(snbv_sim_mission PUBLIC snbv::sim_hil snbv::service PRIVATE snbv_warnings)
+target_link_libraries(snbv_sim_mission PUBLIC snbv::sim_hil snbv::service PRIVATE snbv_sim_autopilot snbv_warnings)
 add_library(snbv::sim_mission ALIAS snbv_sim_mission)
 
 snbv_executable(snbv_sil SOURCES app/main.cpp app/render.cpp DEPS snbv::sim_hil snbv::sim_mission snbv::service)

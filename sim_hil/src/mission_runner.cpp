@@ -11,6 +11,7 @@
 #include "snbv/mapping/mesh.hpp"
 #include "snbv/perception/coco.hpp"
 #include "snbv/service/pipeline.hpp"
+#include "snbv/sim_autopilot/can_linked_vehicle.hpp"
 #include "snbv/sim_hil/camera.hpp"
 #include "snbv/sim_hil/collision.hpp"
 #include "snbv/sim_hil/ground_truth.hpp"
@@ -217,6 +218,16 @@ Result<MissionSummary, std::string> runMission(const MissionRunOptions& o) {
   ManualClock clock;
   LockstepLoop loop(lc, clock, vehicle, *camera_r.value(), collisions, timer);
   OnboardAdapter adapter(pipeline, onboard, metrics, deterministic, steady);
+  // Setpoints reach the vehicle the way they do on the real one: DroneCAN + MAVLink over
+  // the (emulated) bus to the emulated autopilot, which flies the dynamics.
+  CanLinkedVehicleConfig vc;
+  vc.link = onboard.link;
+  vc.autopilot.airborne_start = true;  // missions start hovering at the scene's start pose
+  CanLinkedVehicle linked(vc, clock, vehicle);
+  if (const Status opened = linked.open(); !opened.isOk()) {
+    return Err{std::string("emulated CAN bus: ") + std::string(opened.message())};
+  }
+  CanLinkedOnboard through_can(adapter, linked);
 
   std::ofstream csv;
   if (!o.out_dir.empty()) {
@@ -261,7 +272,7 @@ Result<MissionSummary, std::string> runMission(const MissionRunOptions& o) {
 
   double next_progress = o.progress_every_s;
   while (toSeconds(clock.now()) < o.mission.duration_s && !adapter.done_) {
-    loop.runFor(adapter, std::chrono::seconds(1));
+    loop.runFor(through_can, std::chrono::seconds(1));
     const double t = toSeconds(clock.now());
     sample(t);
     if (o.progress && o.progress_every_s > 0.0 && t >= next_progress) {

@@ -52,7 +52,7 @@ struct LimitsConfig {
   double max_velocity_mps = 0.8;        ///< paper, Table 1
   double max_acceleration_mps2 = 0.8;   ///< paper, Table 1
   double max_yaw_rate_radps = 0.7853981633974483;  ///< π/4, paper, Table 1
-  double tracking_margin = 0.7;   ///< trajectories use this fraction of each limit, leaving room for tracking error
+  double tracking_margin = 0.6;   ///< trajectories use this fraction of each limit, leaving room for tracking error
 };
 
 /// Which planner flies: the paper's, or one of the two baselines it is compared with.
