@@ -198,7 +198,7 @@ Result<MissionSummary, std::string> runMission(const MissionRunOptions& o) {
       for (int y = 0; y < gt.dims.y(); ++y)
         for (int x = 0; x < gt.dims.x(); ++x) {
           const std::size_t i = gt.index(x, y, z);
-          if (gt.state[i] == VoxelTruth::kSurface && ((gt.roi_bits[i] >> bit) & 1u) != 0) {
+          if (gt.state[i] == VoxelTruth::kSurface && ((static_cast<unsigned>(gt.roi_bits[i]) >> bit) & 1u) != 0) {
             tm.roi_surface_W.push_back(gt.centre(x, y, z).cast<float>());
           }
         }
