@@ -21,7 +21,7 @@ set_tests_properties(snbv_sil_render_collapsed_room PROPERTIES
 # `snbv_sil mission` loads the mission's scene and checks its targets.
 foreach(m collapsed_room kitchen_dining kitchen_dining_multi)
   add_test(NAME snbv_sil_mission_scene_${m}
-           COMMAND $<TARGET_FILE:snbv_sil> mission --mission ${PROJECT_SOURCE_DIR}/config/missions/${m}.yaml)
+           COMMAND $<TARGET_FILE:snbv_sil> mission --check --mission ${PROJECT_SOURCE_DIR}/config/missions/${m}.yaml)
   set_tests_properties(snbv_sil_mission_scene_${m} PROPERTIES
     PASS_REGULAR_EXPRESSION "scene     ${m} \\(.*scenes/${m}.yaml: [0-9]+ objects")
 endforeach()
