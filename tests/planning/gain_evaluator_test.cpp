@@ -66,7 +66,7 @@ TEST(GainEvaluator, FreeSpaceUpToAWallSeesNothingUnknown) {
   fillBox(*map, {20, -30, -20}, {20, 30, 30}, Fill::kOccupied, kChair);
   const PlanningVolume vol = volumeFor(*map, kPerson);
   GainEvaluator eval(snbv::CameraConfig{}, smallGrid(), vol.cellCount());
-  GainContext ctx{map.get(), &vol, kPerson, nullptr, true};
+  GainContext ctx{&vol, kPerson, nullptr, true};
   const Viewpoint vp{{0.05, 0.05, 0.55}, 0.0};
   const NodeGain g = eval.evaluate(ctx, vp);
   EXPECT_EQ(g.visible, 0.0);
@@ -75,7 +75,7 @@ TEST(GainEvaluator, FreeSpaceUpToAWallSeesNothingUnknown) {
   // Turned around (yaw π) it looks into the unknown beyond x = −10 voxels.
   const NodeGain back = eval.evaluate(ctx, {{0.05, 0.05, 0.55}, 3.14159});
   EXPECT_GT(back.visible, 0.0);
-  expectSame(back, referenceGain(ctx, eval.rays(), smallGrid(), {{0.05, 0.05, 0.55}, 3.14159}));
+  expectSame(back, referenceGain(*map, ctx, eval.rays(), smallGrid(), {{0.05, 0.05, 0.55}, 3.14159}));
 }
 
 TEST(GainEvaluator, TargetVoxelsAreRefinedAndSurroundingsDiscounted) {
@@ -91,13 +91,13 @@ TEST(GainEvaluator, TargetVoxelsAreRefinedAndSurroundingsDiscounted) {
   field.rebuild(targets);
   const PlanningVolume vol = volumeFor(*map, kPerson);
   GainEvaluator eval(snbv::CameraConfig{}, smallGrid(), vol.cellCount());
-  GainContext ctx{map.get(), &vol, kPerson, &field, true};
+  GainContext ctx{&vol, kPerson, &field, true};
   const Viewpoint vp{{0.05, 0.05, 0.55}, 0.0};
   const NodeGain g = eval.evaluate(ctx, vp);
   EXPECT_GT(g.semantic.refine, 0.0);
   EXPECT_GT(g.semantic.surround, 0.0);
   EXPECT_EQ(g.semantic.unknown, 0.0);  // nothing unknown in view
-  expectSame(g, referenceGain(ctx, eval.rays(), smallGrid(), vp));
+  expectSame(g, referenceGain(*map, ctx, eval.rays(), smallGrid(), vp));
   // Without semantics only the visibility gain is computed.
   GainContext search = ctx;
   search.semantic = false;
@@ -132,12 +132,12 @@ TEST(GainEvaluator, EqualsReferenceOnRandomMaps) {
     field.rebuild(targets);
     const PlanningVolume vol = volumeFor(*map, kPerson);
     GainEvaluator eval(snbv::CameraConfig{}, smallGrid(), vol.cellCount());
-    GainContext ctx{map.get(), &vol, kPerson, &field, true};
+    GainContext ctx{&vol, kPerson, &field, true};
     std::uniform_real_distribution<double> pos(-1.5, 1.5);
     std::uniform_real_distribution<double> yaw(-3.14, 3.14);
     for (int v = 0; v < 8; ++v) {
       const Viewpoint vp{{pos(rng), pos(rng), 0.5 + 0.3 * pos(rng)}, yaw(rng)};
-      expectSame(eval.evaluate(ctx, vp), referenceGain(ctx, eval.rays(), smallGrid(), vp));
+      expectSame(eval.evaluate(ctx, vp), referenceGain(*map, ctx, eval.rays(), smallGrid(), vp));
     }
   }
 }
@@ -148,7 +148,7 @@ TEST(GainEvaluator, EvaluateDoesNotAllocate) {
   fillBox(*map, {-10, -10, -5}, {10, 10, 10}, Fill::kFree);
   const PlanningVolume vol = volumeFor(*map, kPerson);
   GainEvaluator eval(snbv::CameraConfig{}, snbv::GainConfig{}, vol.cellCount());
-  GainContext ctx{map.get(), &vol, kPerson, nullptr, true};
+  GainContext ctx{&vol, kPerson, nullptr, true};
   (void)eval.evaluate(ctx, {{0, 0, 0.5}, 0.0});  // warm-up
   snbv::testing::AllocationCounter heap;
   double sum = 0.0;

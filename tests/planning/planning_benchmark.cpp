@@ -73,7 +73,7 @@ int main(int argc, char** argv) {
     snbv::planning::PlanningVolume vol(pc.bounds, mc.voxel_size_m, 5.2);
     vol.rebuild(**map, 1);
     snbv::planning::GainEvaluator eval(snbv::CameraConfig{}, pc.gain, vol.cellCount());
-    snbv::planning::GainContext ctx{map->get(), &vol, 1, nullptr, false};
+    snbv::planning::GainContext ctx{&vol, 1, nullptr, false};
     const auto t0 = clock.now();
     double v = 0;
     for (int i = 0; i < 20; ++i) v += eval.evaluate(ctx, {start.p_W, start.yaw_rad + 0.3 * i}).visible;
@@ -81,11 +81,12 @@ int main(int argc, char** argv) {
     std::printf("one view (search): %.3f ms, %.0f voxel visits, %.1f ns per visit (visible %.0f)\n", per_view * 1e3,
                 static_cast<double>(eval.voxelsVisited()) / 20, per_view * 1e9 * 20 / static_cast<double>(eval.voxelsVisited()), v / 20);
   }
-  Series total, targets_s, clearance, tree, gains, selection, trajectory, evaluated;
+  Series total, snapshot, targets_s, clearance, tree, gains, selection, trajectory, evaluated;
   int acquisition = 0;
   for (int i = 0; i < plans; ++i) {
     const auto& r = (*planner)->plan(**map, start, snbv::Deadline::never());
     total.add(r.timings.total_s * 1e3);
+    snapshot.add(r.timings.snapshot_s * 1e3);
     targets_s.add(r.timings.targets_s * 1e3);
     clearance.add(r.timings.clearance_s * 1e3);
     tree.add(r.timings.tree_s * 1e3);
@@ -102,6 +103,7 @@ int main(int argc, char** argv) {
               pc.gain.ray_columns, pc.gain.ray_rows, acquisition);
   std::printf("%-12s %10s %10s\n", "part", "median ms", "p95 ms");
   const auto row = [](const char* name, Series& s) { std::printf("%-12s %10.2f %10.2f\n", name, s.q(0.5), s.q(0.95)); };
+  row("snapshot", snapshot);
   row("L_tgt", targets_s);
   row("free space", clearance);
   row("tree", tree);

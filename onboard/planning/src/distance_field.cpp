@@ -5,9 +5,14 @@
 
 namespace snbv::planning {
 
-DenseDistanceField::DenseDistanceField(const Eigen::Vector3i& min_key, const Eigen::Vector3i& max_key)
-    : min_key_(min_key), dims_((max_key - min_key).array() + 1) {
+DenseDistanceField::DenseDistanceField(const Eigen::Vector3i& min_key, const Eigen::Vector3i& max_key, Layout layout)
+    : layout_(layout), min_key_(min_key), dims_((max_key - min_key).array() + 1) {
   dims_ = dims_.cwiseMax(1);
+  if (layout_ == Layout::kBricks) {
+    dims_ = (dims_.array() + 3) / 4 * 4;
+    bricks_x_ = static_cast<std::size_t>(dims_.x() / 4);
+    bricks_y_ = static_cast<std::size_t>(dims_.y() / 4);
+  }
   dist2_.assign(static_cast<std::size_t>(dims_.x()) * static_cast<std::size_t>(dims_.y()) *
                     static_cast<std::size_t>(dims_.z()),
                 std::numeric_limits<float>::infinity());
@@ -15,6 +20,8 @@ DenseDistanceField::DenseDistanceField(const Eigen::Vector3i& min_key, const Eig
   f_.resize(longest);
   z_.resize(longest + 1);
   v_.resize(longest);
+  line_.resize(longest);
+  fv_.resize(longest);
 }
 
 void DenseDistanceField::reset() noexcept {
@@ -29,28 +36,46 @@ bool DenseDistanceField::markSeed(const Eigen::Vector3i& key) noexcept {
 }
 
 void DenseDistanceField::transform() noexcept {
-  const auto sx = static_cast<std::size_t>(dims_.x());
-  const auto sxy = sx * static_cast<std::size_t>(dims_.y());
   for (int z = 0; z < dims_.z(); ++z) {
-    for (int y = 0; y < dims_.y(); ++y) transform1d(index(0, y, z), 1, dims_.x());
+    for (int y = 0; y < dims_.y(); ++y) transformLine(0, 0, y, z);
   }
   for (int z = 0; z < dims_.z(); ++z) {
-    for (int x = 0; x < dims_.x(); ++x) transform1d(index(x, 0, z), sx, dims_.y());
+    for (int x = 0; x < dims_.x(); ++x) transformLine(1, x, 0, z);
   }
   for (int y = 0; y < dims_.y(); ++y) {
-    for (int x = 0; x < dims_.x(); ++x) transform1d(index(x, y, 0), sxy, dims_.z());
+    for (int x = 0; x < dims_.x(); ++x) transformLine(2, x, y, 0);
   }
 }
 
-void DenseDistanceField::transform1d(std::size_t start, std::size_t stride, int n) noexcept {
+void DenseDistanceField::transformLine(int axis, int x, int y, int z) noexcept {
+  const int n = dims_[axis];
+  std::size_t* line = line_.data();
+  for (int q = 0; q < n; ++q) {
+    const auto i = static_cast<std::size_t>(q);
+    line[i] = axis == 0 ? index(q, y, z) : axis == 1 ? index(x, q, z) : index(x, y, q);
+  }
+  bool any = false;
+  for (int q = 0; q < n; ++q) {
+    const auto i = static_cast<std::size_t>(q);
+    f_[i] = dist2_[line[i]];
+    any = any || f_[i] != std::numeric_limits<float>::infinity();
+  }
+  if (!any) return;  // no seed reaches this line yet: it stays infinitely far
+  transform1d(n);
+  for (int q = 0; q < n; ++q) {
+    const auto i = static_cast<std::size_t>(q);
+    dist2_[line[i]] = f_[i];
+  }
+}
+
+void DenseDistanceField::transform1d(int n) noexcept {
   // Lower envelope of the parabolas f(q) + (p − q)² (Felzenszwalb & Huttenlocher), along
-  // one line of cells, in place. Indices are small non-negative ints; u() converts.
+  // one line of cells held in f_, in place (the envelope is read from a copy in z_/v_ and
+  // the input values kept in f until the output pass). Indices are small non-negative ints.
   constexpr float kInf = std::numeric_limits<float>::infinity();
-  const auto u = [](int i) { return static_cast<std::size_t>(i); };
   float* f = f_.data();
   float* z = z_.data();
   int* v = v_.data();
-  for (int q = 0; q < n; ++q) f[q] = dist2_[start + u(q) * stride];
   // Intersection abscissa of the parabolas rooted at q and p.
   const auto meet = [f](int q, int p) {
     return ((f[q] + static_cast<float>(q * q)) - (f[p] + static_cast<float>(p * p))) /
@@ -65,12 +90,15 @@ void DenseDistanceField::transform1d(std::size_t start, std::size_t stride, int 
     z[k] = k == 0 ? -kInf : meet(q, v[k - 1]);
     z[k + 1] = kInf;
   }
-  if (k < 0) return;  // no target on this line: it stays infinitely far
+  if (k < 0) return;
+  // The output overwrites f, but it reads f[v[j]] for roots v[j] ≤ … in increasing order
+  // while q increases; keep the root values first.
+  for (int j = 0; j <= k; ++j) fv_[static_cast<std::size_t>(j)] = f[v[j]];
   int j = 0;
   for (int q = 0; q < n; ++q) {
     while (z[j + 1] < static_cast<float>(q)) ++j;
     const float d = static_cast<float>(q - v[j]);
-    dist2_[start + u(q) * stride] = d * d + f[v[j]];
+    f[q] = d * d + fv_[static_cast<std::size_t>(j)];
   }
 }
 

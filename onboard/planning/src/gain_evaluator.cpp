@@ -32,10 +32,12 @@ double distanceOf(const GainContext& ctx, const mapping::GridIndex& key) noexcep
 
 }  // namespace
 
-double GainEvaluator::discountAt(const GainContext& ctx, const mapping::GridIndex& key, DiscountCost cost,
-                                 double lambda, std::vector<double>& memo) noexcept {
+double GainEvaluator::discountAt(const GainContext& ctx, std::size_t cell, const mapping::GridIndex& key,
+                                 DiscountCost cost, double lambda, std::vector<double>& memo) const noexcept {
   if (ctx.distance == nullptr || ctx.distance->empty()) return 0.0;  // d = ∞
-  const float d2 = ctx.distance->distance2Voxels(toKey(key));
+  // d² from the field at the cell's own index when it shares the volume's layout (the
+  // planner's does), else by key.
+  const float d2 = indexed_distance_ ? ctx.distance->distance2AtIndex(cell) : ctx.distance->distance2Voxels(toKey(key));
   // exp(−λ·c(d)) depends on d only, and d² is a whole number of voxel² in the field: memoise
   // it per d² (the table is reset whenever L_tgt changes; see resetDiscounts()).
   const auto k = static_cast<std::size_t>(d2);
@@ -79,115 +81,172 @@ GainEvaluator::GainEvaluator(const CameraConfig& camera, const GainConfig& gain,
   seen_.assign((volume_cells + 63) / 64, 0u);
   seen_rgb_.assign((volume_cells + 63) / 64, 0u);
   target_hits_.reserve(rays_.dirs_B.size());
+  // Each word is listed once, when it first turns non-zero: the word count bounds the lists.
+  touched_.reserve(seen_.size());
+  touched_rgb_.reserve(seen_rgb_.size());
   discount_1_.assign(1u << 17, std::numeric_limits<double>::quiet_NaN());
   discount_2_.assign(1u << 17, std::numeric_limits<double>::quiet_NaN());
 }
 
+template <bool kRgb, bool kChecked>
+void GainEvaluator::walk(const GainContext& ctx, const Eigen::Vector3f& origin, const Eigen::Vector3f& dir,
+                         const mapping::GridIndex& o, NodeGain& out, std::uint64_t& visible,
+                         std::uint64_t& visited) noexcept {
+  // Amanatides–Woo on the dense snapshot: the same float arithmetic and tie-breaking as
+  // SemanticTsdfMap::walkRay (so the same voxels as the reference), in volume-local
+  // coordinates, with the cell index kept up to date per step (+1/+4/+16 inside a
+  // brick, a brick stride when the step leaves it). FREE cells add nothing to any gain
+  // (Visible counts UNKNOWN; eq. 5 is 0 for FREE), so they cost only the step; the
+  // seen-bitsets are touched for UNKNOWN and OCCUPIED cells only. The ray stops after
+  // the first OCCUPIED cell.
+  const PlanningVolume& vol = *ctx.volume;
+  const float voxel = vol.voxelSize();
+  const float range = rays_.max_range_m;
+  const Eigen::Vector3i lo = vol.minKey();
+  const Eigen::Vector3i dims = vol.dims();
+  const std::uint8_t* cells = vol.cellData();
+  const int idx[3] = {o.x, o.y, o.z};
+  int step[3];
+  float t_max[3];
+  float t_delta[3];
+  for (int a = 0; a < 3; ++a) {
+    const float d = dir[a];
+    if (d > 0.0f) {
+      step[a] = 1;
+      t_max[a] = ((static_cast<float>(idx[a]) + 1.0f) * voxel - origin[a]) / d;
+      t_delta[a] = voxel / d;
+    } else if (d < 0.0f) {
+      step[a] = -1;
+      t_max[a] = (static_cast<float>(idx[a]) * voxel - origin[a]) / d;
+      t_delta[a] = -voxel / d;
+    } else {
+      step[a] = 0;
+      t_max[a] = INFINITY;
+      t_delta[a] = INFINITY;
+    }
+  }
+  // Index deltas: inside a brick the cell offset changes by 1, 4, 16 (x, y, z); leaving
+  // it adds a brick (64, 64·bricks_x, 64·bricks_x·bricks_y) and wraps the in-brick offset.
+  const auto bx = static_cast<std::ptrdiff_t>(dims.x() / 4);
+  const auto by = static_cast<std::ptrdiff_t>(dims.y() / 4);
+  const std::ptrdiff_t inner[3] = {1, 4, 16};
+  const std::ptrdiff_t brick[3] = {64, 64 * bx, 64 * bx * by};
+  std::ptrdiff_t d_in[3];
+  std::ptrdiff_t d_cross[3];
+  for (int a = 0; a < 3; ++a) {
+    d_in[a] = step[a] * inner[a];
+    d_cross[a] = step[a] * (brick[a] - 3 * inner[a]);
+  }
+  float tx = t_max[0], ty = t_max[1], tz = t_max[2];
+  int x = o.x - lo.x(), y = o.y - lo.y(), z = o.z - lo.z();
+  if constexpr (kChecked) {
+    if (x < 0 || y < 0 || z < 0 || x >= dims.x() || y >= dims.y() || z >= dims.z()) return;
+  }
+  auto i = static_cast<std::ptrdiff_t>(vol.localIndex(x, y, z));
+  // A step along axis a leaves the brick when the coordinate's low two bits wrap.
+  const int edge[3] = {step[0] > 0 ? 3 : 0, step[1] > 0 ? 3 : 0, step[2] > 0 ? 3 : 0};
+  const auto advance = [&](int& c, int a) {
+    i += (c & 3) == edge[a] ? d_cross[a] : d_in[a];
+    c += step[a];
+  };
+  std::uint64_t n = 0;
+  for (;;) {
+    const auto ui = static_cast<std::size_t>(i);
+    const std::uint8_t cell = cells[ui];
+    ++n;
+    const mapping::VoxelState state = PlanningVolume::stateOf(cell);
+    if (state != mapping::VoxelState::kFree) {
+      const std::uint64_t bit = std::uint64_t{1} << (ui & 63);
+      const std::size_t w = ui >> 6;
+      if (state == mapping::VoxelState::kUnknown) {
+        std::uint64_t& word = seen_[w];
+        if ((word & bit) == 0) {
+          if (word == 0) touched_.push_back(static_cast<std::uint32_t>(w));
+          word |= bit;
+          ++visible;
+        }
+        if constexpr (kRgb) {
+          std::uint64_t& rgb_word = seen_rgb_[w];
+          if ((rgb_word & bit) == 0) {
+            if (rgb_word == 0) touched_rgb_.push_back(static_cast<std::uint32_t>(w));
+            rgb_word |= bit;
+            out.semantic.unknown += discountAt(ctx, ui, {x + lo.x(), y + lo.y(), z + lo.z()}, gain_.c_1,
+                                               gain_.lambda_1, discount_1_);
+          }
+        }
+      } else {  // OCCUPIED: seen, and the ray ends here
+        if constexpr (kRgb) {
+          if ((cell & PlanningVolume::kTargetClass) != 0) {
+            target_hits_.push_back(static_cast<std::uint32_t>(ui));  // N_rays: one per RGB ray ending here
+          } else if ((cell & PlanningVolume::kOtherClass) != 0) {
+            std::uint64_t& rgb_word = seen_rgb_[w];
+            if ((rgb_word & bit) == 0) {
+              if (rgb_word == 0) touched_rgb_.push_back(static_cast<std::uint32_t>(w));
+              rgb_word |= bit;
+              out.semantic.surround += discountAt(ctx, ui, {x + lo.x(), y + lo.y(), z + lo.z()}, gain_.c_2,
+                                                  gain_.lambda_2, discount_2_);
+            }
+          }
+        }
+        break;
+      }
+    }
+    float t;
+    if (ty < tx) {
+      if (tz < ty) {
+        t = tz; tz += t_delta[2]; advance(z, 2);
+      } else {
+        t = ty; ty += t_delta[1]; advance(y, 1);
+      }
+    } else if (tz < tx) {
+      t = tz; tz += t_delta[2]; advance(z, 2);
+    } else {
+      t = tx; tx += t_delta[0]; advance(x, 0);
+    }
+    if (!(t <= range)) break;
+    if constexpr (kChecked) {
+      if (x < 0 || y < 0 || z < 0 || x >= dims.x() || y >= dims.y() || z >= dims.z()) break;
+    }
+  }
+  visited += n;
+}
+
 NodeGain GainEvaluator::evaluate(const GainContext& ctx, const Viewpoint& vp) noexcept {
   NodeGain out;
-  const mapping::SemanticTsdfMap& map = *ctx.map;
   const PlanningVolume& vol = *ctx.volume;
-  std::fill(seen_.begin(), seen_.end(), 0u);
-  if (ctx.semantic) std::fill(seen_rgb_.begin(), seen_rgb_.end(), 0u);
+  // Forget the previous view's marks: only the words it touched are non-zero.
+  for (const std::uint32_t w : touched_) seen_[w] = 0;
+  for (const std::uint32_t w : touched_rgb_) seen_rgb_[w] = 0;
+  touched_.clear();
+  touched_rgb_.clear();
   target_hits_.clear();
+  indexed_distance_ = ctx.distance != nullptr && !ctx.distance->empty() &&
+                      ctx.distance->indexedLike(vol.minKey(), vol.dims());
   const Eigen::Vector3f origin = vp.p_W.cast<float>();
+  if (!origin.allFinite() || !std::isfinite(vp.yaw_rad)) return out;
   const auto c = static_cast<float>(std::cos(vp.yaw_rad));
   const auto s = static_cast<float>(std::sin(vp.yaw_rad));
   std::uint64_t visible = 0;
   std::uint64_t visited = 0;
-  const float voxel = map.voxelSize();
-  const float range = rays_.max_range_m;
 
-  // Fast path needs every voxel within the ray length (+1 voxel) of the origin inside the
-  // snapshot; views outside the flight volume take the checked path.
-  const mapping::GridIndex o = map.voxelIndexOf(origin);
-  const int reach = static_cast<int>(std::ceil(range / voxel)) + 1;
+  // The unchecked walk needs every voxel within the ray length (+1 voxel) of the origin
+  // inside the snapshot; views outside the flight volume take the checked walk, which
+  // stops where the snapshot ends.
+  const mapping::GridIndex o = vol.voxelIndexOf(origin);
+  const int reach = static_cast<int>(std::ceil(rays_.max_range_m / vol.voxelSize())) + 1;
   const bool unchecked = vol.contains({o.x - reach, o.y - reach, o.z - reach}) &&
                          vol.contains({o.x + reach, o.y + reach, o.z + reach});
-
-  // Visits one voxel (volume-local coordinates x, y, z); false where the ray stops (OCCUPIED).
-  const Eigen::Vector3i lo = vol.minKey();
-  const auto visit = [&](int x, int y, int z, bool rgb) {
-    const std::size_t i = vol.localIndex(x, y, z);
-    ++visited;
-    const std::uint8_t cell = vol.cell(i);
-    const mapping::VoxelState state = PlanningVolume::stateOf(cell);
-    const std::uint64_t bit = std::uint64_t{1} << (i & 63);
-    std::uint64_t& word = seen_[i >> 6];
-    if ((word & bit) == 0) {
-      word |= bit;
-      if (state == mapping::VoxelState::kUnknown) ++visible;
-    }
-    if (rgb) {
-      std::uint64_t& rgb_word = seen_rgb_[i >> 6];
-      const bool first_rgb = (rgb_word & bit) == 0;
-      rgb_word |= bit;
-      if (state == mapping::VoxelState::kUnknown) {
-        if (first_rgb) {
-          out.semantic.unknown += discountAt(ctx, {x + lo.x(), y + lo.y(), z + lo.z()}, gain_.c_1, gain_.lambda_1, discount_1_);
-        }
-      } else if (state == mapping::VoxelState::kOccupied) {
-        if ((cell & PlanningVolume::kTargetClass) != 0) {
-          target_hits_.push_back(static_cast<std::uint32_t>(i));  // N_rays: one per RGB ray ending here
-        } else if (first_rgb && (cell & PlanningVolume::kOtherClass) != 0) {
-          out.semantic.surround += discountAt(ctx, {x + lo.x(), y + lo.y(), z + lo.z()}, gain_.c_2, gain_.lambda_2, discount_2_);
-        }
-      }
-    }
-    return state != mapping::VoxelState::kOccupied;
-  };
-
   for (std::size_t r = 0; r < rays_.dirs_B.size(); ++r) {
     const bool rgb = ctx.semantic && rays_.in_rgb[r] != 0;
     const Eigen::Vector3f dir = rotateYaw(rays_.dirs_B[r], c, s);
-    if (!unchecked) {
-      map.walkRay(origin, dir, range, [&](const mapping::GridIndex& v, float) {
-        return vol.contains(v) && visit(v.x - lo.x(), v.y - lo.y(), v.z - lo.z(), rgb);
-      });
-      continue;
-    }
-    // Amanatides–Woo on the dense snapshot: the same float arithmetic and tie-breaking as
-    // SemanticTsdfMap::walkRay (so the same voxels), with scalar state in local coordinates.
-    const int idx[3] = {o.x, o.y, o.z};
-    int step[3];
-    float t_max[3];
-    float t_delta[3];
-    for (int a = 0; a < 3; ++a) {
-      const float d = dir[a];
-      if (d > 0.0f) {
-        step[a] = 1;
-        t_max[a] = ((static_cast<float>(idx[a]) + 1.0f) * voxel - origin[a]) / d;
-        t_delta[a] = voxel / d;
-      } else if (d < 0.0f) {
-        step[a] = -1;
-        t_max[a] = (static_cast<float>(idx[a]) * voxel - origin[a]) / d;
-        t_delta[a] = -voxel / d;
-      } else {
-        step[a] = 0;
-        t_max[a] = INFINITY;
-        t_delta[a] = INFINITY;
-      }
-    }
-    float tx = t_max[0], ty = t_max[1], tz = t_max[2];
-    int x = o.x - lo.x(), y = o.y - lo.y(), z = o.z - lo.z();
-    for (;;) {
-      if (!visit(x, y, z, rgb)) break;
-      float t;
-      if (ty < tx) {
-        if (tz < ty) {
-          t = tz; tz += t_delta[2]; z += step[2];
-        } else {
-          t = ty; ty += t_delta[1]; y += step[1];
-        }
-      } else if (tz < tx) {
-        t = tz; tz += t_delta[2]; z += step[2];
-      } else {
-        t = tx; tx += t_delta[0]; x += step[0];
-      }
-      if (!(t <= range)) break;
+    if (unchecked) {
+      rgb ? walk<true, false>(ctx, origin, dir, o, out, visible, visited)
+          : walk<false, false>(ctx, origin, dir, o, out, visible, visited);
+    } else {
+      rgb ? walk<true, true>(ctx, origin, dir, o, out, visible, visited)
+          : walk<false, true>(ctx, origin, dir, o, out, visible, visited);
     }
   }
-
   out.visible = static_cast<double>(visible);
   voxels_visited_ += visited;
 
@@ -196,16 +255,15 @@ NodeGain GainEvaluator::evaluate(const GainContext& ctx, const Viewpoint& vp) no
   for (std::size_t a = 0; a < target_hits_.size();) {
     std::size_t b = a;
     while (b < target_hits_.size() && target_hits_[b] == target_hits_[a]) ++b;
-    const mapping::GridIndex key = vol.keyOf(target_hits_[a]);
-    const mapping::VoxelView view = map.voxel(key);
-    const double weight = view.tsdf != nullptr ? view.tsdf->weight : 0.0;
+    const double weight = vol.targetWeight(target_hits_[a]);
     out.semantic.refine += gain_.eta_tgt * refineFactor(static_cast<double>(b - a), gain_.n_exp, weight);
     a = b;
   }
   return out;
 }
 
-NodeGain referenceGain(const GainContext& ctx, const RayGrid& rays, const GainConfig& gain, const Viewpoint& vp) {
+NodeGain referenceGain(const mapping::SemanticTsdfMap& map, const GainContext& ctx, const RayGrid& rays,
+                       const GainConfig& gain, const Viewpoint& vp) {
   struct Entry {
     mapping::VoxelView view;
     int rgb_rays = 0;
@@ -219,7 +277,7 @@ NodeGain referenceGain(const GainContext& ctx, const RayGrid& rays, const GainCo
   const auto s = static_cast<float>(std::sin(vp.yaw_rad));
   for (std::size_t r = 0; r < rays.dirs_B.size(); ++r) {
     const bool rgb = ctx.semantic && rays.in_rgb[r] != 0;
-    ctx.map->castRay(origin, rotateYaw(rays.dirs_B[r], c, s), rays.max_range_m,
+    map.castRay(origin, rotateYaw(rays.dirs_B[r], c, s), rays.max_range_m,
                      [&](const mapping::GridIndex& v, const mapping::VoxelView& view) {
                        Entry& e = seen[v];
                        e.view = view;

@@ -19,11 +19,13 @@ struct NbvPlanner::Impl {
        const Clock& clk, std::unique_ptr<ViewpointTree> tr)
       : config(c), voxel_size(voxel_size_m), targets(t.begin(), t.end()), clock(clk), strategy(c.termination, t.size()),
         target_list(kTargetCapacity, voxel_size_m, c.termination.max_target_extent_m),
-        distance(keyOf(c.bounds.min_m, voxel_size_m, -1), keyOf(c.bounds.max_m, voxel_size_m, 1), voxel_size_m,
-                 kTargetCapacity),
-        clearance(c.bounds, voxel_size_m, c.rrt.vehicle_radius_m),
         // Rays from anywhere in the flight volume stay inside: margin = ray length + 2 voxels.
         volume(c.bounds, voxel_size_m, camera.max_range_m + 2.0 * voxel_size_m),
+        // d over exactly the volume's cells, in its layout: every voxel a view can see has
+        // its d at the same index as its cell.
+        distance(volume.minKey(), volume.minKey() + volume.dims() - Eigen::Vector3i::Ones(), voxel_size_m,
+                 kTargetCapacity, DenseDistanceField::Layout::kBricks),
+        clearance(c.bounds, voxel_size_m, c.rrt.vehicle_radius_m),
         evaluator(camera, c.gain, volume.cellCount()),
         tree(std::move(tr)) {
     const auto n = static_cast<std::size_t>(c.rrt.max_nodes);
@@ -154,14 +156,6 @@ struct NbvPlanner::Impl {
     return large;
   }
 
-  static VoxelKey keyOf(const std::array<double, 3>& p, double v, int pad) {
-    // The distance field spans the flight volume plus the ray length, so every voxel a
-    // view can see is inside it.
-    const double margin = 6.0;
-    return {static_cast<int>(std::floor((p[0] + pad * margin) / v)), static_cast<int>(std::floor((p[1] + pad * margin) / v)),
-            static_cast<int>(std::floor((p[2] + pad * margin) / v))};
-  }
-
   double elapsed(TimePoint since) const { return toSeconds(clock.now() - since); }
 
   /// Eq. 7 accumulated down the tree for every node whose ancestors were all evaluated;
@@ -207,9 +201,9 @@ struct NbvPlanner::Impl {
   const Clock& clock;
   AdaptiveStrategy strategy;
   TargetList target_list;
+  PlanningVolume volume;
   TargetDistanceField distance;
   ClearanceMap clearance;
-  PlanningVolume volume;
   GainEvaluator evaluator;
   std::unique_ptr<ViewpointTree> tree;
   std::vector<VoxelKey> candidates;
@@ -228,6 +222,9 @@ struct NbvPlanner::Impl {
   std::vector<std::uint32_t> frontier_label;
   std::vector<std::uint32_t> frontier_queue;
   std::vector<Cluster> clusters;
+  bool has_snapshot = false;
+  ClassId snapshot_target = kBackgroundClass;
+  double snapshot_s = 0.0;
   PlanResult result;
   PlannerStats stats;
 };
@@ -254,8 +251,31 @@ const PlannerStats& NbvPlanner::stats() const noexcept { return impl_->stats; }
 const AdaptiveStrategy& NbvPlanner::strategy() const noexcept { return impl_->strategy; }
 std::span<const Eigen::Vector3i> NbvPlanner::targetVoxels() const noexcept { return impl_->target_list.voxels(); }
 
+void NbvPlanner::snapshot(const mapping::SemanticTsdfMap& map) noexcept {
+  Impl& m = *impl_;
+  const TimePoint t = m.clock.now();
+  const ClassId target = m.targets[std::min(m.strategy.targetIndex(), m.targets.size() - 1)];
+  m.candidates.clear();
+  const auto min_conf = static_cast<float>(m.config.termination.min_label_confidence);
+  map.forEachVoxelOfClass(target, min_conf, [&](const mapping::GridIndex& v, const mapping::TsdfVoxel& tsdf,
+                                                 const mapping::LabelVoxel&) {
+    if (m.candidates.size() < m.candidates.capacity() && map.stateOf(tsdf) == mapping::VoxelState::kOccupied) {
+      m.candidates.emplace_back(v.x, v.y, v.z);
+    }
+  });
+  m.volume.rebuild(map, target);
+  m.snapshot_target = target;
+  m.has_snapshot = true;
+  m.snapshot_s = m.elapsed(t);
+}
+
 const PlanResult& NbvPlanner::plan(const mapping::SemanticTsdfMap& map, const Viewpoint& current,
-                                           Deadline deadline) noexcept {
+                                   Deadline deadline) noexcept {
+  snapshot(map);
+  return plan(current, deadline);
+}
+
+const PlanResult& NbvPlanner::plan(const Viewpoint& current, Deadline deadline) noexcept {
   Impl& m = *impl_;
   PlanResult& r = m.result;
   const TimePoint t0 = m.clock.now();
@@ -270,24 +290,26 @@ const PlanResult& NbvPlanner::plan(const mapping::SemanticTsdfMap& map, const Vi
   r.goal = current;
   (void)r.trajectory.build(std::span(&current, 1), m.config.limits, [](const Eigen::Vector3d&) { return true; }, 1.0);
 
+  r.timings.snapshot_s = m.snapshot_s;
   if (m.strategy.mode() == Mode::kDone) {
     r.mode = Mode::kDone;
     ++m.stats.holds;
+    return r;
+  }
+  const ClassId target = m.targets[std::min(m.strategy.targetIndex(), m.targets.size() - 1)];
+  if (!m.has_snapshot || m.snapshot_target != target) {
+    // No snapshot yet, or it was taken for the previous target (the plan before switched):
+    // hold until the next snapshot.
+    r.status = {StatusCode::kUnavailable, "no map snapshot for the current target"};
+    r.mode = m.strategy.mode();
+    ++m.stats.holds;
+    r.timings.total_s = m.elapsed(t0);
     return r;
   }
 
   // 1. L_tgt and K.
   TimePoint t = m.clock.now();
   if (m.strategy.shouldClearTargetList()) m.target_list.clear();
-  const ClassId target = m.targets[std::min(m.strategy.targetIndex(), m.targets.size() - 1)];
-  m.candidates.clear();
-  const auto min_conf = static_cast<float>(m.config.termination.min_label_confidence);
-  map.forEachVoxelOfClass(target, min_conf, [&](const mapping::GridIndex& v, const mapping::TsdfVoxel& tsdf,
-                                                 const mapping::LabelVoxel&) {
-    if (m.candidates.size() < m.candidates.capacity() && map.stateOf(tsdf) == mapping::VoxelState::kOccupied) {
-      m.candidates.emplace_back(v.x, v.y, v.z);
-    }
-  });
   const std::size_t before = m.target_list.size();
   const std::size_t size = m.target_list.update(m.candidates);
   const PlannerKind kind = m.config.kind;
@@ -304,7 +326,6 @@ const PlanResult& NbvPlanner::plan(const mapping::SemanticTsdfMap& map, const Vi
   // 2. Free space and the tree.
   t = m.clock.now();
   // The body's own space counts as free: radius plus two voxels, so the start is safe.
-  m.volume.rebuild(map, target);
   m.clearance.rebuild(m.volume, current.p_W, m.config.rrt.vehicle_radius_m + 2.0 * m.voxel_size);
   r.timings.clearance_s = m.elapsed(t);
   t = m.clock.now();
@@ -321,7 +342,7 @@ const PlanResult& NbvPlanner::plan(const mapping::SemanticTsdfMap& map, const Vi
 
   // 3. Gains at every node (anytime: stop at the deadline).
   t = m.clock.now();
-  GainContext ctx{&map, &m.volume, target, &m.distance, !search};
+  GainContext ctx{&m.volume, target, &m.distance, !search};
   std::fill(m.evaluated.begin(), m.evaluated.end(), std::uint8_t{0});
   m.evaluated[0] = 1;
   for (std::size_t i = 1; i < nodes.size(); ++i) {

@@ -6,7 +6,9 @@
 
 namespace snbv::planning {
 
-PlanningVolume::PlanningVolume(const BoundsConfig& bounds, double voxel_size_m, double margin_m) {
+PlanningVolume::PlanningVolume(const BoundsConfig& bounds, double voxel_size_m, double margin_m)
+    : voxel_size_m_(static_cast<float>(voxel_size_m)), inv_voxel_size_(static_cast<float>(1.0 / voxel_size_m)) {
+  target_weights_.reserve(kMaxTargetCells);
   for (int a = 0; a < 3; ++a) {
     const auto i = static_cast<std::size_t>(a);
     const int lo = static_cast<int>(std::floor((bounds.min_m[i] - margin_m) / voxel_size_m));
@@ -24,6 +26,8 @@ PlanningVolume::PlanningVolume(const BoundsConfig& bounds, double voxel_size_m, 
 void PlanningVolume::rebuild(const mapping::SemanticTsdfMap& map, ClassId target) noexcept {
   static_assert(static_cast<int>(mapping::VoxelState::kUnknown) == 0);
   std::memset(cells_.data(), 0, cells_.size());  // UNKNOWN, background
+  target_weights_.clear();
+  target_overflow_ = 0;
   const int n = map.blockVoxels();
   const mapping::GridIndex b_lo = map.blockOfVoxel({min_.x(), min_.y(), min_.z()});
   const mapping::GridIndex b_hi =
@@ -43,20 +47,43 @@ void PlanningVolume::rebuild(const mapping::SemanticTsdfMap& map, ClassId target
           for (int y = y0; y < y1; ++y) {
             for (int x = x0; x < x1; ++x) {
               const int i = x + n * (y + n * z);
-              auto c = static_cast<std::uint8_t>(map.stateOf(tsdf[i]));
+              const mapping::VoxelState state = map.stateOf(tsdf[i]);
+              auto c = static_cast<std::uint8_t>(state);
               const ClassId cls = labels[i].class_id;
+              const std::size_t cell = localIndex(bx * n + x - min_.x(), by * n + y - min_.y(), bz * n + z - min_.z());
               if (cls == target) {
                 c |= kTargetClass;
+                if (state == mapping::VoxelState::kOccupied) {
+                  if (target_weights_.size() < target_weights_.capacity()) {
+                    target_weights_.push_back({static_cast<std::uint32_t>(cell), tsdf[i].weight});
+                  } else {
+                    ++target_overflow_;
+                  }
+                }
               } else if (cls != kBackgroundClass) {
                 c |= kOtherClass;
               }
-              cells_[localIndex(bx * n + x - min_.x(), by * n + y - min_.y(), bz * n + z - min_.z())] = c;
+              cells_[cell] = c;
             }
           }
         }
       }
     }
   }
+  std::sort(target_weights_.begin(), target_weights_.end(),
+            [](const TargetWeight& a, const TargetWeight& b) { return a.index < b.index; });
+}
+
+float PlanningVolume::targetWeight(std::size_t index) const noexcept {
+  const auto it = std::lower_bound(target_weights_.begin(), target_weights_.end(), index,
+                                   [](const TargetWeight& w, std::size_t i) { return w.index < i; });
+  return it != target_weights_.end() && it->index == index ? it->weight : 0.0f;
+}
+
+mapping::GridIndex PlanningVolume::voxelIndexOf(const Eigen::Vector3f& p_W) const noexcept {
+  // The map's rule (SemanticTsdfMap::voxelIndexOf), so views index the same voxels.
+  return {static_cast<int>(std::floor(p_W.x() * inv_voxel_size_)), static_cast<int>(std::floor(p_W.y() * inv_voxel_size_)),
+          static_cast<int>(std::floor(p_W.z() * inv_voxel_size_))};
 }
 
 }  // namespace snbv::planning

@@ -144,8 +144,9 @@ std::size_t TargetList::update(std::span<const VoxelKey> candidates) noexcept {
 }
 
 TargetDistanceField::TargetDistanceField(const VoxelKey& min_key, const VoxelKey& max_key,
-                                         double voxel_size_m, std::size_t max_targets)
-    : field_(min_key, max_key), voxel_size_m_(voxel_size_m) {
+                                         double voxel_size_m, std::size_t max_targets,
+                                         DenseDistanceField::Layout layout)
+    : field_(min_key, max_key, layout), voxel_size_m_(voxel_size_m) {
   target_copy_.reserve(max_targets);
 }
 

@@ -13,8 +13,14 @@ namespace snbv::planning {
 
 class DenseDistanceField {
  public:
+  /// kLinear: x fastest, then y, then z. kBricks: PlanningVolume's layout (4×4×4 bricks,
+  /// x-fastest inside and across bricks; dims rounded up to multiples of 4), so a field
+  /// over the same box as a PlanningVolume is indexed by the volume's own cell index and
+  /// a ray reads both from the same few cache lines.
+  enum class Layout { kLinear, kBricks };
+
   /// Cells for voxel keys in [min_key, max_key] (inclusive).
-  DenseDistanceField(const Eigen::Vector3i& min_key, const Eigen::Vector3i& max_key);
+  DenseDistanceField(const Eigen::Vector3i& min_key, const Eigen::Vector3i& max_key, Layout layout = Layout::kLinear);
 
   /// Every cell infinitely far (no seeds).
   void reset() noexcept;
@@ -35,17 +41,33 @@ class DenseDistanceField {
     const Eigen::Vector3i l = key - min_key_;
     return dist2_[index(l.x(), l.y(), l.z())];
   }
+  /// Squared distance of the cell with index `i` (this field's layout).
+  [[nodiscard]] float distance2AtIndex(std::size_t i) const noexcept { return dist2_[i]; }
+  [[nodiscard]] Layout layout() const noexcept { return layout_; }
   [[nodiscard]] const Eigen::Vector3i& minKey() const noexcept { return min_key_; }
   [[nodiscard]] const Eigen::Vector3i& dims() const noexcept { return dims_; }
   [[nodiscard]] std::size_t cellCount() const noexcept { return dist2_.size(); }
 
  private:
   [[nodiscard]] std::size_t index(int x, int y, int z) const noexcept {
+    if (layout_ == Layout::kBricks) {
+      const auto brick = (static_cast<std::size_t>(z >> 2) * bricks_y_ + static_cast<std::size_t>(y >> 2)) * bricks_x_ +
+                         static_cast<std::size_t>(x >> 2);
+      return (brick << 6) | static_cast<std::size_t>(((z & 3) << 4) | ((y & 3) << 2) | (x & 3));
+    }
     return (static_cast<std::size_t>(z) * static_cast<std::size_t>(dims_.y()) + static_cast<std::size_t>(y)) *
                static_cast<std::size_t>(dims_.x()) +
            static_cast<std::size_t>(x);
   }
-  void transform1d(std::size_t start, std::size_t stride, int n) noexcept;
+  /// One line of cells (axis 0/1/2 through local cell (x, y, z) with that coordinate 0).
+  void transformLine(int axis, int x, int y, int z) noexcept;
+  void transform1d(int n) noexcept;  ///< envelope of f_[0, n) in place
+
+  Layout layout_;
+  std::size_t bricks_x_ = 0;
+  std::size_t bricks_y_ = 0;
+  std::vector<std::size_t> line_;  ///< cell indices of the line being transformed
+  std::vector<float> fv_;          ///< f at the envelope's roots
 
   Eigen::Vector3i min_key_;
   Eigen::Vector3i dims_;

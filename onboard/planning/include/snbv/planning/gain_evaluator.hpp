@@ -32,8 +32,7 @@ namespace snbv::planning {
 
 /// What a view's gain is computed against.
 struct GainContext {
-  const mapping::SemanticTsdfMap* map = nullptr;  ///< for the weights of target voxels
-  const PlanningVolume* volume = nullptr;         ///< this plan's snapshot (fast evaluator)
+  const PlanningVolume* volume = nullptr;         ///< this plan's snapshot of both maps
   ClassId target_class = kBackgroundClass;        ///< c_tgt-k
   const TargetDistanceField* distance = nullptr;  ///< d to L_tgt (null or empty: d = ∞)
   bool semantic = true;                           ///< compute Semantic (skip in pure search)
@@ -52,7 +51,9 @@ class GainEvaluator {
   /// Allocates the ray grid and bitsets for `volume_cells` cells (PlanningVolume::cellCount).
   GainEvaluator(const CameraConfig& camera, const GainConfig& gain, std::size_t volume_cells);
 
-  /// Gains of the view at `vp`. Planner thread; allocation-free; O(rays × voxels per ray).
+  /// Gains of the view at `vp`, from the snapshot alone (never the map). Planner thread;
+  /// allocation-free; O(rays × voxels per ray): FREE voxels cost one byte load and the
+  /// step, UNKNOWN and OCCUPIED ones the bookkeeping.
   [[nodiscard]] NodeGain evaluate(const GainContext& ctx, const Viewpoint& vp) noexcept;
 
   /// Forget memoised discounts; call whenever L_tgt (and so d) changed.
@@ -66,17 +67,24 @@ class GainEvaluator {
   GainConfig gain_;
   std::vector<std::uint64_t> seen_;      ///< bit per volume cell: reached by any ray
   std::vector<std::uint64_t> seen_rgb_;  ///< bit per volume cell: reached by an RGB ray
+  std::vector<std::uint32_t> touched_;      ///< words of seen_ set non-zero by this view
+  std::vector<std::uint32_t> touched_rgb_;  ///< words of seen_rgb_ set non-zero by this view
   std::vector<std::uint32_t> target_hits_;  ///< volume cells of target voxels where RGB rays ended
+  bool indexed_distance_ = false;           ///< d² read at the volume's cell index
   std::vector<double> discount_1_;  ///< exp(−λ1·c1(d)) memoised by d² (voxel²); NaN = not yet
   std::vector<double> discount_2_;  ///< exp(−λ2·c2(d))
   std::uint64_t voxels_visited_ = 0;
 
-  static double discountAt(const GainContext& ctx, const mapping::GridIndex& key, DiscountCost cost, double lambda,
-                           std::vector<double>& memo) noexcept;
+  template <bool kRgb, bool kChecked>
+  void walk(const GainContext& ctx, const Eigen::Vector3f& origin, const Eigen::Vector3f& dir,
+            const mapping::GridIndex& o, NodeGain& out, std::uint64_t& visible, std::uint64_t& visited) noexcept;
+  double discountAt(const GainContext& ctx, std::size_t cell, const mapping::GridIndex& key, DiscountCost cost,
+                    double lambda, std::vector<double>& memo) const noexcept;
 };
 
-/// Plain reference of GainEvaluator::evaluate (same rays, std::map bookkeeping).
-[[nodiscard]] NodeGain referenceGain(const GainContext& ctx, const RayGrid& rays, const GainConfig& gain,
-                                     const Viewpoint& vp);
+/// Plain reference of GainEvaluator::evaluate: the same rays cast through the map itself
+/// (SemanticTsdfMap::castRay), std::map bookkeeping; `ctx.volume` is not used.
+[[nodiscard]] NodeGain referenceGain(const mapping::SemanticTsdfMap& map, const GainContext& ctx,
+                                     const RayGrid& rays, const GainConfig& gain, const Viewpoint& vp);
 
 }  // namespace snbv::planning

@@ -37,6 +37,7 @@
 namespace snbv::planning {
 
 struct PlanTimings {
+  double snapshot_s = 0.0;    ///< the snapshot this plan used (map → PlanningVolume, candidates)
   double targets_s = 0.0;     ///< L_tgt maintenance + distance field
   double clearance_s = 0.0;   ///< free-space field
   double tree_s = 0.0;
@@ -78,7 +79,20 @@ class NbvPlanner {
       std::span<const ClassId> targets, const Clock& clock);
   ~NbvPlanner();
 
-  /// One planning iteration (see above). The map must not change during the call.
+  /// Copies what the next plan needs from the map: the PlanningVolume (state, class
+  /// flags, target weights) and L_tgt's candidates (confident OCCUPIED target-class
+  /// voxels). The only part of planning that reads the map: the caller keeps the map
+  /// still during this call only (the service holds the map lock here, then plans
+  /// outside it). O(volume cells) + O(target voxels), ~10 ms for a 10 × 10 m room with
+  /// the ray margin at 0.1 m. Allocation-free. Same thread as plan().
+  void snapshot(const mapping::SemanticTsdfMap& map) noexcept;
+
+  /// One planning iteration (see above) on the last snapshot; never reads the map.
+  /// Without a snapshot for the current target (none yet, or taken before the target
+  /// changed): kUnavailable and a hold.
+  const PlanResult& plan(const Viewpoint& current, Deadline deadline) noexcept;
+
+  /// snapshot(map) then plan(current, deadline): for callers that own the map (lockstep SIL).
   const PlanResult& plan(const mapping::SemanticTsdfMap& map, const Viewpoint& current, Deadline deadline) noexcept;
 
   [[nodiscard]] const PlanResult& last() const noexcept;

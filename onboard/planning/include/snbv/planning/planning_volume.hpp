@@ -4,7 +4,10 @@
 /// through it instead of the block hash (no hash lookup, one byte per step, cache
 /// friendly), and the free-space field is built from it. Per cell: the voxel state from
 /// the map's one state rule, and whether its label class is the current target class or
-/// another non-background class. Allocates once, at construction. Planner thread.
+/// another non-background class; for OCCUPIED cells of the target class also the TSDF
+/// weight (f(m) of eq. 6 needs it), in a small sorted side table. With it the plan needs
+/// nothing else from the map: the snapshot is what lets the service plan on its own
+/// thread while the ingest thread integrates. Allocates once, at construction.
 ///
 /// Layout: bricks of 4×4×4 cells, one 64-byte cache line each, bricks in x-fastest order;
 /// a ray stays in one cache line for several steps whatever its direction, and a bitset
@@ -30,9 +33,21 @@ class PlanningVolume {
   /// Covers the flight volume grown by `margin_m` on every side.
   PlanningVolume(const BoundsConfig& bounds, double voxel_size_m, double margin_m);
 
+  /// Most OCCUPIED target-class cells whose weights are kept; beyond it they count as
+  /// weight 0 (and targetWeightOverflow() says how many).
+  static constexpr std::size_t kMaxTargetCells = 1u << 16;
+
   /// Copies state and class flags of every cell from `map` for target class `target`.
   /// O(cells), one hash lookup per block. Allocation-free.
   void rebuild(const mapping::SemanticTsdfMap& map, ClassId target) noexcept;
+
+  /// TSDF weight of an OCCUPIED target-class cell (0 for any other cell). O(log n).
+  [[nodiscard]] float targetWeight(std::size_t index) const noexcept;
+  [[nodiscard]] std::size_t targetWeightOverflow() const noexcept { return target_overflow_; }
+
+  [[nodiscard]] float voxelSize() const noexcept { return voxel_size_m_; }
+  /// Global voxel index of a point (the map's own rule: floor(p / voxel size)).
+  [[nodiscard]] mapping::GridIndex voxelIndexOf(const Eigen::Vector3f& p_W) const noexcept;
 
   [[nodiscard]] bool contains(const mapping::GridIndex& v) const noexcept {
     return v.x >= min_.x() && v.y >= min_.y() && v.z >= min_.z() && v.x < min_.x() + dims_.x() &&
@@ -58,6 +73,7 @@ class PlanningVolume {
     return {min_.x() + bx * 4 + (local & 3), min_.y() + by * 4 + ((local >> 2) & 3), min_.z() + bz * 4 + (local >> 4)};
   }
   [[nodiscard]] std::uint8_t cell(std::size_t index) const noexcept { return cells_[index]; }
+  [[nodiscard]] const std::uint8_t* cellData() const noexcept { return cells_.data(); }
   [[nodiscard]] static mapping::VoxelState stateOf(std::uint8_t cell) noexcept {
     return static_cast<mapping::VoxelState>(cell & kStateMask);
   }
@@ -71,6 +87,14 @@ class PlanningVolume {
   std::size_t bricks_x_ = 0;
   std::size_t bricks_y_ = 0;
   std::vector<std::uint8_t> cells_;
+  float voxel_size_m_ = 0.0f;
+  float inv_voxel_size_ = 0.0f;  ///< as the map computes it, so indices agree
+  struct TargetWeight {
+    std::uint32_t index;
+    float weight;
+  };
+  std::vector<TargetWeight> target_weights_;  ///< sorted by index
+  std::size_t target_overflow_ = 0;
 };
 
 }  // namespace snbv::planning

@@ -73,7 +73,8 @@ class TargetDistanceField {
   /// Box of voxel keys [min_key, max_key] (inclusive), for up to `max_targets` target
   /// voxels (L_tgt's capacity); allocates once.
   TargetDistanceField(const VoxelKey& min_key, const VoxelKey& max_key, double voxel_size_m,
-                      std::size_t max_targets);
+                      std::size_t max_targets,
+                      DenseDistanceField::Layout layout = DenseDistanceField::Layout::kLinear);
 
   /// Recomputes from `targets`. Planner thread, allocation-free.
   void rebuild(std::span<const VoxelKey> targets) noexcept;
@@ -86,6 +87,15 @@ class TargetDistanceField {
     return all_inside_ && !targets_.empty() && field_.contains(key) ? field_.distance2Voxels(key) : -1.0f;
   }
   [[nodiscard]] bool empty() const noexcept { return targets_.empty(); }
+  /// True when the field is laid out in bricks over exactly this box (a PlanningVolume's
+  /// minKey() and dims()) and answers exactly everywhere in it: then distance2AtIndex()
+  /// takes the volume's cell index.
+  [[nodiscard]] bool indexedLike(const Eigen::Vector3i& min_key, const Eigen::Vector3i& dims) const noexcept {
+    return field_.layout() == DenseDistanceField::Layout::kBricks && all_inside_ && field_.minKey() == min_key &&
+           field_.dims() == dims;
+  }
+  /// d² in voxel² of the cell with the volume index `i`; precondition indexedLike(…).
+  [[nodiscard]] float distance2AtIndex(std::size_t i) const noexcept { return field_.distance2AtIndex(i); }
   /// Plain reference: brute-force minimum (for tests and for keys outside the box).
   [[nodiscard]] double bruteForceDistance_m(const VoxelKey& key) const noexcept;
 
