@@ -19,26 +19,8 @@ mapping:
   pool_blocks: 32768
   truncation_voxels: 3.0
 
-planning:
-  rrt:
-    max_nodes: 300
-    max_time_s: 0.5
-    vehicle_radius_m: 0.3
-  gain:
-    lambda_1: 1.0
-    lambda_2: 1.0
-    eta_tgt: 5.0
-    n_exp: 8.0
-    lambda_o: 1.0
-    lambda_l: 1.0
-  termination:
-    rho: 10.0
-    c_thre: 3
-    min_label_confidence: 0.5
-  limits:                 # paper, Table 1
-    max_velocity_mps: 0.8
-    max_acceleration_mps2: 0.8
-    max_yaw_rate_radps: 0.7853981633974483
+# planning: every planner constant is in config/planner/<kind>.yaml (loaded first);
+# keys put here under `planning:` override it for this vehicle.
 
 link:
   transport: socketcan

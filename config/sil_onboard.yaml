@@ -1,18 +1,12 @@
 # The onboard configuration SIL missions fly: the vehicle's, with the link on the
-# emulated CAN bus (no AF_CAN on CI machines) and a lighter camera and tree so that whole
-# missions run quickly on a 2-core machine.
+# emulated CAN bus (no AF_CAN on CI machines) and a lighter camera so that whole missions
+# run quickly on a 2-core machine. The planner's constants come from
+# config/planner/<planner>.yaml (the mission's planner), the same files the vehicle uses.
 
 perception:
   camera:
     depth_width_px: 424
     depth_height_px: 240
-
-planning:
-  rrt:
-    max_nodes: 120
-  gain:
-    ray_columns: 48
-    ray_rows: 30
 
 link:
   transport: emulated

@@ -2,7 +2,7 @@ find_package(PkgConfig REQUIRED)
 pkg_check_modules(SYSTEMD REQUIRED IMPORTED_TARGET libsystemd)
 
 snbv_module(service
-  SOURCES src/config_schema.cpp src/cycle_stats.cpp src/health.cpp src/systemd_notifier.cpp src/pipeline.cpp
+  SOURCES src/config_schema.cpp src/cycle_stats.cpp src/health.cpp src/systemd_notifier.cpp src/pipeline.cpp src/load_config.cpp
   PUBLIC_DEPS snbv::common snbv::config snbv::perception snbv::mapping snbv::planning
               snbv::firmware_bridge
   PRIVATE_DEPS PkgConfig::SYSTEMD)

@@ -14,6 +14,7 @@
 
 #include "snbv/config/loader.hpp"
 #include "snbv/service/config_schema.hpp"
+#include "snbv/service/load_config.hpp"
 #include "snbv/sim_hil/mission_runner.hpp"
 #include "snbv/sim_hil/mission_schema.hpp"
 #include "snbv/sim_hil/scene.hpp"
@@ -129,7 +130,12 @@ int main(int argc, char** argv) {
 
   const std::filesystem::path onboard_path =
       std::filesystem::path(mission_path).parent_path() / m.onboard_config;
-  auto onboard = snbv::config::loadFile(onboard_path.lexically_normal().string(), snbv::onboardSchema());
+  // The planner file of the mission's planner (config/planner/<planner>.yaml beside the
+  // onboard file) first, then the onboard file's overrides.
+  const std::filesystem::path planner_path =
+      onboard_path.parent_path() / "planner" / (std::string(snbv::sim::toString(m.planner)) + ".yaml");
+  auto onboard =
+      snbv::loadOnboardConfig(onboard_path.lexically_normal().string(), planner_path.lexically_normal().string());
   if (!onboard) {
     std::fprintf(stderr, "snbv_sil: invalid onboard configuration: %s\n", onboard.error().message().c_str());
     return kExitBadConfig;

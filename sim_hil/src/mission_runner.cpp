@@ -134,6 +134,18 @@ const char* modeName(planning::Mode m) {
 
 }  // namespace
 
+BoundsConfig flightBounds(const Scene& scene, double vehicle_radius_m) {
+  BoundsConfig b;
+  const double margin = vehicle_radius_m + 0.15;
+  for (int a = 0; a < 3; ++a) {
+    const auto i = static_cast<std::size_t>(a);
+    b.min_m[i] = scene.room_W.min()[a] + margin;
+    b.max_m[i] = scene.room_W.max()[a] - margin;
+  }
+  b.min_m[2] = std::max(b.min_m[2], scene.room_W.min().z() + 0.5);
+  return b;
+}
+
 Result<MissionSummary, std::string> runMission(const MissionRunOptions& o) {
   auto scene_r = loadScene(scenePath(o.scenes_dir, o.mission.scene));
   if (!scene_r) return Err{std::string(scene_r.error())};
@@ -142,13 +154,7 @@ Result<MissionSummary, std::string> runMission(const MissionRunOptions& o) {
   // The onboard side is told the flight volume (the room, less the body and a margin),
   // the planner and the targets; nothing privileged.
   OnboardConfig onboard = o.onboard;
-  const double margin = onboard.planning.rrt.vehicle_radius_m + 0.15;
-  for (int a = 0; a < 3; ++a) {
-    const auto i = static_cast<std::size_t>(a);
-    onboard.planning.bounds.min_m[i] = scene.room_W.min()[a] + margin;
-    onboard.planning.bounds.max_m[i] = scene.room_W.max()[a] - margin;
-  }
-  onboard.planning.bounds.min_m[2] = std::max(onboard.planning.bounds.min_m[2], scene.room_W.min().z() + 0.5);
+  onboard.planning.bounds = flightBounds(scene, onboard.planning.rrt.vehicle_radius_m);
   onboard.planning.kind = toKind(o.mission.planner);
   onboard.planning.rrt.seed = o.mission.seed;
   std::vector<ClassId> targets;
@@ -271,10 +277,16 @@ Result<MissionSummary, std::string> runMission(const MissionRunOptions& o) {
   };
 
   double next_progress = o.progress_every_s;
+  double acquisition_since_s = -1.0;
   while (toSeconds(clock.now()) < o.mission.duration_s && !adapter.done_) {
     loop.runFor(through_can, std::chrono::seconds(1));
     const double t = toSeconds(clock.now());
     sample(t);
+    if (acquisition_since_s < 0.0 && adapter.mode_ == planning::Mode::kAcquisition) acquisition_since_s = t;
+    if (o.stop_after_acquisition_s >= 0.0 && acquisition_since_s >= 0.0 &&
+        t - acquisition_since_s >= o.stop_after_acquisition_s) {
+      break;
+    }
     if (o.progress && o.progress_every_s > 0.0 && t >= next_progress) {
       next_progress += o.progress_every_s;
       char line[256];
@@ -286,6 +298,7 @@ Result<MissionSummary, std::string> runMission(const MissionRunOptions& o) {
     }
   }
   sample(toSeconds(clock.now()));
+  if (o.at_end) o.at_end(pipeline.map(), adapter.state_);
 
   MissionSummary s;
   s.mission = o.mission.name;

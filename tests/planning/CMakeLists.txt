@@ -3,6 +3,11 @@ snbv_test(planning_test
   DEPS snbv::planning)
 
 if(SNBV_BUILD_BENCHMARKS)
+  # Plans on mid-mission maps recorded by flying the shipped SIL missions (so it links the
+  # mission runner); the maps are cached beside the binary.
   add_executable(planning_benchmark planning_benchmark.cpp)
-  target_link_libraries(planning_benchmark PRIVATE snbv_warnings snbv::planning snbv::mapping snbv_mapping_testsupport)
+  target_link_libraries(planning_benchmark PRIVATE snbv_warnings snbv::planning snbv::mapping snbv::sim_mission
+                        snbv::service snbv::config)
+  target_compile_definitions(planning_benchmark PRIVATE SNBV_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+                             SNBV_BENCH_MAP_DIR="${CMAKE_CURRENT_BINARY_DIR}/planning_maps")
 endif()

@@ -1,25 +1,58 @@
-// Planning-time benchmark: one full planning iteration (L_tgt, free-space field, tree,
-// gains at every node, selection, trajectory) on a mid-mission map, on one core.
-// Prints median and p95 of each part. Not a test: run it by hand or from the README.
+// Planning-time benchmark (issue: ≤ 100 ms median, ≤ 200 ms p95, ≥ 100 evaluated views):
+// one full planning iteration — snapshot of the map, L_tgt and its distance field, free
+// space, the tree, the gains of every node, selection, the trajectory — on recorded
+// mid-mission maps of the shipped SIL missions, on one core. Prints median and p95 of
+// each part. Not a test: run it by hand.
 //
-//   build/default/tests/planning/planning_benchmark [plans] [max_nodes]
+//   build/ci/tests/planning/planning_benchmark [--plans N] [--at S] [--record] [mission ...]
 //
-// The map: the furnished 10 × 10 × 2.5 m room of the mapping tests, integrated from the
-// first 30 poses of its path (424 × 240 depth + labels), so part of the room, and part of
-// the person in it, is known.
+// Maps: each mission (default: the three paper settings) is flown in lockstep SIL with
+// S-NBV until S simulated seconds after it first entered acquisition (default 20: the
+// target has been seen and is being acquired; at most the mission's duration), and the
+// onboard map and pose at that instant are saved beside this binary
+// (planning_maps/<mission>_acq<S>s.snbvmap + .pose); later runs reuse them (--record
+// flies them again). The planner configuration is the shipped one (config/planner/snbv.yaml,
+// then config/sil_onboard.yaml).
+//
+// Every iteration uses a fresh planner (its own sampler seed), so each one pays for what
+// a plan in acquisition pays when L_tgt has grown: the target list, its distance field
+// and the switch to acquisition. Times are CPU time of the planning thread (what one
+// core spends; robust when other work shares the machine), and wall time beside it.
 #include <algorithm>
+#include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <ctime>
+#include <filesystem>
+#include <fstream>
+#include <string>
 #include <vector>
 
 #include "snbv/common/clock.hpp"
-#include "snbv/mapping/integrator.hpp"
 #include "snbv/mapping/map.hpp"
-#include "snbv/planning/gain_evaluator.hpp"
+#include "snbv/mapping/snapshot.hpp"
+#include "snbv/perception/coco.hpp"
 #include "snbv/planning/nbv_planner.hpp"
-#include "synthetic_scene.hpp"
+#include "snbv/service/load_config.hpp"
+#include "snbv/sim_hil/mission_runner.hpp"
+#include "snbv/sim_hil/mission_schema.hpp"
+#include "snbv/sim_hil/scene.hpp"
 
 namespace {
+
+// The planner's clock here: CPU time of the calling thread.
+class ThreadCpuClock final : public snbv::Clock {
+ public:
+  snbv::TimePoint now() const noexcept override {
+    timespec ts{};
+    clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+    return snbv::TimePoint(std::chrono::seconds(ts.tv_sec) + std::chrono::nanoseconds(ts.tv_nsec));
+  }
+  bool waitUntil(snbv::TimePoint) noexcept override { return false; }
+  void cancelWaits() noexcept override {}
+  void resetCancel() noexcept override {}
+};
 
 struct Series {
   std::vector<double> v;
@@ -30,87 +63,157 @@ struct Series {
   }
 };
 
+struct Recorded {
+  snbv::planning::Viewpoint pose;
+};
+
+std::string source(const std::string& rel) { return std::string(SNBV_SOURCE_DIR) + "/" + rel; }
+
 }  // namespace
 
 int main(int argc, char** argv) {
-  const int plans = argc > 1 ? std::atoi(argv[1]) : 30;
-  const int max_nodes = argc > 2 ? std::atoi(argv[2]) : 150;
-  namespace mt = snbv::mapping::testing;
-
-  snbv::MappingConfig mc;
-  mc.voxel_size_m = 0.10;
-  mc.pool_blocks = 16384;
-  auto map = snbv::mapping::SemanticTsdfMap::create(mc);
-  if (!map) return 1;
-  auto integrator = snbv::mapping::DepthIntegrator::create(**map);
-  if (!integrator) return 1;
-  const mt::Scene scene = mt::furnishedRoom();
-  const auto path = mt::roomPath(100);
-  const auto k = mt::d435Intrinsics(424, 240);
-  for (int i = 0; i < 30; ++i) {
-    const auto frame = mt::render(scene, k, path[static_cast<std::size_t>(i)]);
-    const auto labels = frame.labels();
-    (void)(*integrator)->integrate(frame.depth(), &labels);
+  int plans = 20;
+  double at_s = 20.0;
+  bool record = false;
+  std::vector<std::string> missions;
+  for (int i = 1; i < argc; ++i) {
+    const std::string a = argv[i];
+    if (a == "--plans" && i + 1 < argc) {
+      plans = std::atoi(argv[++i]);
+    } else if (a == "--at" && i + 1 < argc) {
+      at_s = std::atof(argv[++i]);
+    } else if (a == "--record") {
+      record = true;
+    } else if (!a.empty() && a[0] != '-') {
+      missions.push_back(a);
+    } else {
+      std::fprintf(stderr, "usage: planning_benchmark [--plans N] [--at S] [--record] [mission ...]\n");
+      return 2;
+    }
   }
-  const auto counts = (*map)->countStates();
+  if (missions.empty()) missions = {"collapsed_room", "kitchen_dining", "kitchen_dining_multi"};
+  const std::filesystem::path map_dir = std::filesystem::path(SNBV_BENCH_MAP_DIR);
+  std::filesystem::create_directories(map_dir);
 
-  snbv::PlanningConfig pc;
-  pc.bounds.min_m = {0.3, 0.3, 0.4};
-  pc.bounds.max_m = {9.7, 9.7, 2.1};
-  pc.rrt.max_nodes = max_nodes;
-  pc.rrt.max_time_s = 10.0;
-  snbv::SteadyClock clock;
-  const snbv::ClassId targets[] = {1};  // person
-  auto planner = snbv::planning::NbvPlanner::create(pc, snbv::CameraConfig{}, mc.voxel_size_m, targets, clock);
-  if (!planner) return 1;
+  Series all_total;
+  std::size_t min_views = SIZE_MAX;
+  for (const std::string& name : missions) {
+    auto mission = snbv::config::loadFile(source("config/missions/" + name + ".yaml"), snbv::sim::missionSchema());
+    if (!mission) {
+      std::fprintf(stderr, "%s\n", mission.error().message().c_str());
+      return 1;
+    }
+    auto onboard = snbv::loadOnboardConfig(source("config/sil_onboard.yaml"), source("config/planner/snbv.yaml"));
+    if (!onboard) {
+      std::fprintf(stderr, "%s\n", onboard.error().message().c_str());
+      return 1;
+    }
+    auto scene = snbv::sim::loadScene(source("config/scenes/" + mission.value().scene + ".yaml"));
+    if (!scene) {
+      std::fprintf(stderr, "%s\n", scene.error().c_str());
+      return 1;
+    }
+    char stem[256];
+    std::snprintf(stem, sizeof stem, "%s_acq%.0fs", name.c_str(), at_s);
+    const std::filesystem::path map_path = map_dir / (std::string(stem) + ".snbvmap");
+    const std::filesystem::path pose_path = map_dir / (std::string(stem) + ".pose");
 
-  const Eigen::Isometry3d& T = path[29];
-  const Eigen::Vector3d ahead = T.rotation() * Eigen::Vector3d::UnitZ();
-  const snbv::planning::Viewpoint start{T.translation(), std::atan2(ahead.y(), ahead.x())};
+    if (record || !std::filesystem::exists(map_path) || !std::filesystem::exists(pose_path)) {
+      std::printf("recording %s: flying the mission (S-NBV, lockstep) to %.0f s into acquisition ...\n", name.c_str(),
+                  at_s);
+      std::fflush(stdout);
+      snbv::sim::MissionRunOptions o;
+      o.mission = mission.value();
+      o.stop_after_acquisition_s = at_s;
+      o.mission.planner = snbv::sim::PlannerKind::kSnbv;
+      o.mission.compute_time_scale = 0.0;  // deterministic recording
+      o.onboard = onboard.value();
+      o.scenes_dir = source("config/scenes");
+      bool saved = false;
+      o.at_end = [&](const snbv::mapping::SemanticTsdfMap& map, const snbv::VehicleState& s) {
+        saved = snbv::mapping::saveSnapshot(map, map_path.c_str()).isOk();
+        const Eigen::Vector3d x = s.q_W_B * Eigen::Vector3d::UnitX();
+        std::ofstream(pose_path) << s.p_W_B.x() << " " << s.p_W_B.y() << " " << s.p_W_B.z() << " "
+                                 << std::atan2(x.y(), x.x()) << "\n";
+      };
+      const auto r = snbv::sim::runMission(o);
+      if (r) std::printf("  recorded at %.0f s simulated\n", r.value().sim_time_s);
+      if (!r || !saved) {
+        std::fprintf(stderr, "recording %s failed: %s\n", name.c_str(), r ? "snapshot not written" : r.error().c_str());
+        return 1;
+      }
+    }
 
-  {
-    // Cost of one view on its own, to see the per-voxel cost.
-    snbv::planning::PlanningVolume vol(pc.bounds, mc.voxel_size_m, 5.2);
-    vol.rebuild(**map, 1);
-    snbv::planning::GainEvaluator eval(snbv::CameraConfig{}, pc.gain, vol.cellCount());
-    snbv::planning::GainContext ctx{&vol, 1, nullptr, false};
-    const auto t0 = clock.now();
-    double v = 0;
-    for (int i = 0; i < 20; ++i) v += eval.evaluate(ctx, {start.p_W, start.yaw_rad + 0.3 * i}).visible;
-    const double per_view = snbv::toSeconds(clock.now() - t0) / 20;
-    std::printf("one view (search): %.3f ms, %.0f voxel visits, %.1f ns per visit (visible %.0f)\n", per_view * 1e3,
-                static_cast<double>(eval.voxelsVisited()) / 20, per_view * 1e9 * 20 / static_cast<double>(eval.voxelsVisited()), v / 20);
+    auto map = snbv::mapping::SemanticTsdfMap::create(onboard.value().mapping);
+    if (!map) return 1;
+    if (const auto st = snbv::mapping::loadSnapshot(map_path.c_str(), **map); !st.isOk()) {
+      std::fprintf(stderr, "%s: %s\n", map_path.c_str(), std::string(st.message()).c_str());
+      return 1;
+    }
+    Recorded rec;
+    {
+      std::ifstream in(pose_path);
+      in >> rec.pose.p_W.x() >> rec.pose.p_W.y() >> rec.pose.p_W.z() >> rec.pose.yaw_rad;
+      if (!in) {
+        std::fprintf(stderr, "%s: bad pose file\n", pose_path.c_str());
+        return 1;
+      }
+    }
+    const auto counts = (*map)->countStates();
+
+    snbv::PlanningConfig pc = onboard.value().planning;
+    pc.bounds = snbv::sim::flightBounds(scene.value(), pc.rrt.vehicle_radius_m);
+    pc.rrt.max_time_s = 30.0;  // no deadline: the full tree and every gain are timed
+    std::vector<snbv::ClassId> targets;
+    for (const auto& t : mission.value().targets) targets.push_back(*snbv::classId(t));
+    ThreadCpuClock cpu;
+    snbv::SteadyClock wall;
+
+    Series total, wall_total, snapshot, targets_s, clearance, tree, gains, selection, trajectory, evaluated;
+    int acquisition = 0;
+    for (int i = 0; i < plans; ++i) {
+      pc.rrt.seed = 1 + i;
+      auto planner = snbv::planning::NbvPlanner::create(pc, onboard.value().perception.camera,
+                                                         onboard.value().mapping.voxel_size_m, targets, cpu);
+      if (!planner) return 1;
+      const auto w0 = wall.now();
+      const auto& r = (*planner)->plan(**map, rec.pose, snbv::Deadline::never());
+      wall_total.add(snbv::toSeconds(wall.now() - w0) * 1e3);
+      const double all = (r.timings.snapshot_s + r.timings.total_s) * 1e3;
+      total.add(all);
+      all_total.add(all);
+      snapshot.add(r.timings.snapshot_s * 1e3);
+      targets_s.add(r.timings.targets_s * 1e3);
+      clearance.add(r.timings.clearance_s * 1e3);
+      tree.add(r.timings.tree_s * 1e3);
+      gains.add(r.timings.gains_s * 1e3);
+      selection.add(r.timings.selection_s * 1e3);
+      trajectory.add(r.timings.trajectory_s * 1e3);
+      evaluated.add(static_cast<double>(r.evaluated_nodes));
+      min_views = std::min(min_views, r.evaluated_nodes);
+      acquisition += r.search_mode ? 0 : 1;
+    }
+    std::printf("\n%s, %.0f s into acquisition: %llu free, %llu occupied voxels (%.2f m); pose (%.2f, %.2f, %.2f) yaw %.2f\n",
+                name.c_str(), at_s, static_cast<unsigned long long>(counts.free),
+                static_cast<unsigned long long>(counts.occupied), onboard.value().mapping.voxel_size_m,
+                rec.pose.p_W.x(), rec.pose.p_W.y(), rec.pose.p_W.z(), rec.pose.yaw_rad);
+    std::printf("%d plans, max_nodes %lld, %dx%d rays per view, %d in acquisition mode (K = 0)\n", plans,
+                static_cast<long long>(pc.rrt.max_nodes), pc.gain.ray_columns, pc.gain.ray_rows, acquisition);
+    std::printf("%-12s %10s %10s   (CPU time of the planning thread)\n", "part", "median ms", "p95 ms");
+    const auto row = [](const char* part, Series& s) { std::printf("%-12s %10.2f %10.2f\n", part, s.q(0.5), s.q(0.95)); };
+    row("snapshot", snapshot);
+    row("L_tgt + d", targets_s);
+    row("free space", clearance);
+    row("tree", tree);
+    row("gains", gains);
+    row("selection", selection);
+    row("trajectory", trajectory);
+    row("total", total);
+    row("total wall", wall_total);
+    std::printf("evaluated viewpoints per plan: median %.0f, min %.0f\n", evaluated.q(0.5), evaluated.q(0.0));
   }
-  Series total, snapshot, targets_s, clearance, tree, gains, selection, trajectory, evaluated;
-  int acquisition = 0;
-  for (int i = 0; i < plans; ++i) {
-    const auto& r = (*planner)->plan(**map, start, snbv::Deadline::never());
-    total.add(r.timings.total_s * 1e3);
-    snapshot.add(r.timings.snapshot_s * 1e3);
-    targets_s.add(r.timings.targets_s * 1e3);
-    clearance.add(r.timings.clearance_s * 1e3);
-    tree.add(r.timings.tree_s * 1e3);
-    gains.add(r.timings.gains_s * 1e3);
-    selection.add(r.timings.selection_s * 1e3);
-    trajectory.add(r.timings.trajectory_s * 1e3);
-    evaluated.add(static_cast<double>(r.evaluated_nodes));
-    acquisition += r.search_mode ? 0 : 1;
-  }
-  std::printf("planning benchmark: furnished room, 30 frames integrated (%llu free, %llu occupied voxels at %.2f m)\n",
-              static_cast<unsigned long long>(counts.free), static_cast<unsigned long long>(counts.occupied),
-              mc.voxel_size_m);
-  std::printf("%d plans, max_nodes %d, %dx%d rays per view, %d in acquisition mode\n", plans, max_nodes,
-              pc.gain.ray_columns, pc.gain.ray_rows, acquisition);
-  std::printf("%-12s %10s %10s\n", "part", "median ms", "p95 ms");
-  const auto row = [](const char* name, Series& s) { std::printf("%-12s %10.2f %10.2f\n", name, s.q(0.5), s.q(0.95)); };
-  row("snapshot", snapshot);
-  row("L_tgt", targets_s);
-  row("free space", clearance);
-  row("tree", tree);
-  row("gains", gains);
-  row("selection", selection);
-  row("trajectory", trajectory);
-  row("total", total);
-  std::printf("evaluated viewpoints per plan: median %.0f\n", evaluated.q(0.5));
+  std::printf("\nall maps: total median %.2f ms, p95 %.2f ms, at least %zu evaluated viewpoints per plan "
+              "(target: <= 100 ms median, <= 200 ms p95, >= 100 views)\n",
+              all_total.q(0.5), all_total.q(0.95), min_views);
   return 0;
 }

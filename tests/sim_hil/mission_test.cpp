@@ -4,7 +4,7 @@
 #include <gtest/gtest.h>
 
 #include "snbv/config/loader.hpp"
-#include "snbv/service/config_schema.hpp"
+#include "snbv/service/load_config.hpp"
 #include "snbv/sim_hil/mission_schema.hpp"
 
 namespace {
@@ -12,7 +12,8 @@ namespace {
 snbv::sim::MissionRunOptions shortMission(const char* planner) {
   const std::string root = SNBV_SOURCE_DIR;
   auto mission = snbv::config::loadFile(root + "/config/missions/collapsed_room.yaml", snbv::sim::missionSchema());
-  auto onboard = snbv::config::loadFile(root + "/config/sil_onboard.yaml", snbv::onboardSchema());
+  auto onboard = snbv::loadOnboardConfig(root + "/config/sil_onboard.yaml",
+                                         root + "/config/planner/" + std::string(planner) + ".yaml");
   EXPECT_TRUE(mission && onboard);
   snbv::sim::MissionRunOptions o;
   o.mission = mission.value();

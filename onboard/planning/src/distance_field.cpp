@@ -21,25 +21,34 @@ DenseDistanceField::DenseDistanceField(const Eigen::Vector3i& min_key, const Eig
   z_.resize(longest + 1);
   v_.resize(longest);
   line_.resize(longest);
+  row_seeded_.assign(static_cast<std::size_t>(dims_.y()) * static_cast<std::size_t>(dims_.z()), 0);
+  slice_seeded_.assign(static_cast<std::size_t>(dims_.z()), 0);
   fv_.resize(longest);
 }
 
 void DenseDistanceField::reset() noexcept {
   std::fill(dist2_.begin(), dist2_.end(), std::numeric_limits<float>::infinity());
+  std::fill(row_seeded_.begin(), row_seeded_.end(), std::uint8_t{0});
+  std::fill(slice_seeded_.begin(), slice_seeded_.end(), std::uint8_t{0});
 }
 
 bool DenseDistanceField::markSeed(const Eigen::Vector3i& key) noexcept {
   if (!contains(key)) return false;
   const Eigen::Vector3i l = key - min_key_;
-  dist2_[index(l.x(), l.y(), l.z())] = 0.0f;
+  markSeedLocal(l.x(), l.y(), l.z());
   return true;
 }
 
 void DenseDistanceField::transform() noexcept {
   for (int z = 0; z < dims_.z(); ++z) {
-    for (int y = 0; y < dims_.y(); ++y) transformLine(0, 0, y, z);
+    for (int y = 0; y < dims_.y(); ++y) {
+      if (row_seeded_[static_cast<std::size_t>(z) * static_cast<std::size_t>(dims_.y()) + static_cast<std::size_t>(y)] != 0) {
+        transformLine(0, 0, y, z);
+      }
+    }
   }
   for (int z = 0; z < dims_.z(); ++z) {
+    if (slice_seeded_[static_cast<std::size_t>(z)] == 0) continue;
     for (int x = 0; x < dims_.x(); ++x) transformLine(1, x, 0, z);
   }
   for (int y = 0; y < dims_.y(); ++y) {
@@ -61,7 +70,25 @@ void DenseDistanceField::transformLine(int axis, int x, int y, int z) noexcept {
     any = any || f_[i] != std::numeric_limits<float>::infinity();
   }
   if (!any) return;  // no seed reaches this line yet: it stays infinitely far
-  transform1d(n);
+  if (axis == 0) {
+    // First pass: f is 0 at seeds and +∞ elsewhere, so the envelope is the squared
+    // distance to the nearest seed on the line: two sweeps, no divisions.
+    constexpr float kInf = std::numeric_limits<float>::infinity();
+    int last = -1;
+    for (int q = 0; q < n; ++q) {
+      const auto i = static_cast<std::size_t>(q);
+      if (f_[i] == 0.0f) last = q;
+      f_[i] = last < 0 ? kInf : static_cast<float>((q - last) * (q - last));
+    }
+    last = -1;
+    for (int q = n - 1; q >= 0; --q) {
+      const auto i = static_cast<std::size_t>(q);
+      if (f_[i] == 0.0f) last = q;
+      if (last >= 0) f_[i] = std::min(f_[i], static_cast<float>((last - q) * (last - q)));
+    }
+  } else {
+    transform1d(n);
+  }
   for (int q = 0; q < n; ++q) {
     const auto i = static_cast<std::size_t>(q);
     dist2_[line[i]] = f_[i];

@@ -11,6 +11,8 @@
 #include <functional>
 #include <string>
 
+#include "snbv/mapping/map.hpp"
+#include "snbv/msgs/vehicle.hpp"
 #include "snbv/service/onboard_config.hpp"
 #include "snbv/sim_hil/mission_config.hpp"
 #include "snbv/sim_hil/scene.hpp"
@@ -51,11 +53,21 @@ struct MissionRunOptions {
   std::string out_dir;      ///< results; created if missing; empty: no files
   double progress_every_s = 10.0;  ///< progress line period (sim time); 0: none
   std::function<void(const std::string&)> progress;  ///< where progress lines go
+  /// Called once at the end with the onboard map and the last vehicle state the onboard
+  /// side saw (e.g. to record a mid-mission map for the planning benchmark).
+  std::function<void(const mapping::SemanticTsdfMap&, const VehicleState&)> at_end;
+  /// ≥ 0: end the mission this long [s, simulated] after S-NBV first enters acquisition
+  /// (mid-mission maps for the planning benchmark); −1: run to the mission's end.
+  double stop_after_acquisition_s = -1.0;
 };
 
 /// Runs the mission to its end (all targets acquired, exploration done, or duration).
 /// Error message on a scene, camera or pipeline set-up failure.
 [[nodiscard]] Result<MissionSummary, std::string> runMission(const MissionRunOptions& options);
+
+/// The flight volume the onboard side is told for a scene: the room less the body radius
+/// and a margin, and at least 0.5 m above the floor.
+[[nodiscard]] BoundsConfig flightBounds(const Scene& scene, double vehicle_radius_m);
 
 /// summary as one flat JSON object.
 [[nodiscard]] std::string toJson(const MissionSummary& summary);

@@ -8,7 +8,7 @@
 namespace snbv {
 
 struct RrtConfig {
-  std::int64_t max_nodes = 300;      ///< tree size bound per plan
+  std::int64_t max_nodes = 120;      ///< tree size bound per plan
   double max_time_s = 0.5;           ///< time bound per plan (anytime: best so far)
   double max_edge_m = 1.0;           ///< RRT* steering distance
   double rewire_radius_m = 1.5;      ///< RRT* neighbourhood radius
@@ -37,8 +37,8 @@ struct GainConfig {
   double lambda_o = 1.0;             ///< λ_o: f_o(δ) = 1/(λ_o·δ) (eq. 7)
   double lambda_l = 1.0;             ///< λ_l: f_l(δ) = 1/(λ_l·δ)
   double min_edge_m = 0.1;           ///< δ is clamped to at least this (guards δ → 0)
-  int ray_columns = 64;              ///< rays across the depth frustum's width per node
-  int ray_rows = 40;                 ///< rays across its height
+  int ray_columns = 48;              ///< rays across the depth frustum's width per node
+  int ray_rows = 30;                 ///< rays across its height
 };
 
 struct TerminationConfig {

@@ -5,6 +5,7 @@
 /// transform; storage allocated once for the box. Planner thread.
 
 #include <cstddef>
+#include <cstdint>
 #include <vector>
 
 #include <Eigen/Core>
@@ -27,8 +28,16 @@ class DenseDistanceField {
   /// Marks a seed; false (ignored) when `key` lies outside the box.
   bool markSeed(const Eigen::Vector3i& key) noexcept;
   /// Marks a seed by cell coordinates relative to min_key (caller checks the range).
-  void markSeedLocal(int x, int y, int z) noexcept { dist2_[index(x, y, z)] = 0.0f; }
-  /// Turns the marked seeds into squared distances. Allocation-free.
+  void markSeedLocal(int x, int y, int z) noexcept {
+    dist2_[index(x, y, z)] = 0.0f;
+    row_seeded_[static_cast<std::size_t>(z) * static_cast<std::size_t>(dims_.y()) + static_cast<std::size_t>(y)] = 1;
+    slice_seeded_[static_cast<std::size_t>(z)] = 1;
+  }
+  /// Turns the marked seeds into squared distances (once per reset()). Allocation-free.
+  /// The x pass (two sweeps, no envelope: every value is 0 or +∞ then) runs on
+  /// the rows holding a seed only and the y pass on the z-slices holding one (elsewhere
+  /// everything is still +∞ at that point), so its cost is one full pass plus the seeded
+  /// part.
   void transform() noexcept;
 
   [[nodiscard]] bool contains(const Eigen::Vector3i& key) const noexcept {
@@ -66,6 +75,8 @@ class DenseDistanceField {
   Layout layout_;
   std::size_t bricks_x_ = 0;
   std::size_t bricks_y_ = 0;
+  std::vector<std::uint8_t> row_seeded_;    ///< per x-row (y, z): holds a seed
+  std::vector<std::uint8_t> slice_seeded_;  ///< per z-slice: holds a seed
   std::vector<std::size_t> line_;  ///< cell indices of the line being transformed
   std::vector<float> fv_;          ///< f at the envelope's roots
 
