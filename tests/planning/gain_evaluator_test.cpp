@@ -157,3 +157,43 @@ TEST(GainEvaluator, EvaluateDoesNotAllocate) {
   EXPECT_GT(sum, 0.0);
   EXPECT_EQ(allocations, 0u);
 }
+
+TEST(GainEvaluator, SkippingTheFreeSpaceAroundTheViewKeepsTheGains) {
+  // A large free room with scattered objects and unknown pockets beyond 1 m of the views:
+  // starting the rays at the edge of the free cube must not change the gains beyond
+  // float tie-breaking at voxel corners.
+  std::mt19937 rng(5);
+  std::uniform_int_distribution<int> coord(-30, 30);
+  auto map = snbv::testing::makeMap();
+  ASSERT_NE(map, nullptr);
+  fillBox(*map, {-30, -30, -8}, {30, 30, 20}, Fill::kFree);
+  fillBox(*map, {-30, -30, -9}, {30, 30, -9}, Fill::kOccupied, snbv::kBackgroundClass);  // floor
+  for (int i = 0; i < 600; ++i) {
+    const snbv::mapping::GridIndex v{coord(rng), coord(rng), coord(rng) % 12};
+    if (std::abs(v.x) < 20 && std::abs(v.y) < 20) continue;  // keep the middle free
+    snbv::testing::setVoxel(*map, v, Fill::kOccupied, i % 3 == 0 ? kPerson : kChair);
+    snbv::testing::setVoxel(*map, {v.x + 1, v.y, v.z}, Fill::kFree, snbv::kBackgroundClass, 0.0f);  // unknown
+  }
+  TargetDistanceField field({-40, -40, -12}, {40, 40, 20}, 0.1, 100);
+  field.rebuild(std::vector<VoxelKey>{{25, 3, 4}, {25, 4, 4}});
+  const PlanningVolume vol = volumeFor(*map, kPerson);
+  GainEvaluator eval(snbv::CameraConfig{}, snbv::GainConfig{}, vol.cellCount());
+  ASSERT_GE(vol.freeRadius({0.0f, 0.0f, 0.5f}, 2.5f), 0.8f);
+  std::uniform_real_distribution<double> yaw(-3.14, 3.14);
+  for (int k = 0; k < 8; ++k) {
+    const Viewpoint vp{{0.03 * k, -0.02 * k, 0.5}, yaw(rng)};
+    GainContext ctx{&vol, kPerson, &field, true, false};
+    const auto v0 = eval.voxelsVisited();
+    const NodeGain full = eval.evaluate(ctx, vp);
+    const auto v1 = eval.voxelsVisited();
+    ctx.skip_free_start = true;
+    const NodeGain skipped = eval.evaluate(ctx, vp);
+    const auto v2 = eval.voxelsVisited();
+    EXPECT_LT(v2 - v1, (v1 - v0) * 9 / 10);  // the skip saved steps
+    EXPECT_GT(full.visible, 0.0);
+    EXPECT_NEAR(skipped.visible, full.visible, 0.005 * full.visible + 1.0);
+    EXPECT_NEAR(skipped.semantic.unknown, full.semantic.unknown, 0.005 * full.semantic.unknown + 1e-6);
+    EXPECT_NEAR(skipped.semantic.surround, full.semantic.surround, 0.005 * full.semantic.surround + 1e-6);
+    EXPECT_NEAR(skipped.semantic.refine, full.semantic.refine, 0.02 * full.semantic.refine + 1e-6);
+  }
+}

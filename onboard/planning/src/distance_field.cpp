@@ -59,15 +59,28 @@ void DenseDistanceField::transform() noexcept {
 void DenseDistanceField::transformLine(int axis, int x, int y, int z) noexcept {
   const int n = dims_[axis];
   std::size_t* line = line_.data();
-  for (int q = 0; q < n; ++q) {
-    const auto i = static_cast<std::size_t>(q);
-    line[i] = axis == 0 ? index(q, y, z) : axis == 1 ? index(x, q, z) : index(x, y, q);
+  if (layout_ == Layout::kLinear) {
+    const std::size_t stride = axis == 0   ? 1
+                               : axis == 1 ? static_cast<std::size_t>(dims_.x())
+                                           : static_cast<std::size_t>(dims_.x()) * static_cast<std::size_t>(dims_.y());
+    const std::size_t start = index(x, y, z);
+    for (int q = 0; q < n; ++q) line[q] = start + static_cast<std::size_t>(q) * stride;
+  } else {
+    // Bricks: coordinate q along the axis is (q >> 2) bricks plus (q & 3) cells.
+    const std::size_t inner = axis == 0 ? 1 : axis == 1 ? 4 : 16;
+    const std::size_t brick = axis == 0   ? 64
+                              : axis == 1 ? 64 * bricks_x_
+                                          : 64 * bricks_x_ * bricks_y_;
+    const std::size_t start = index(x, y, z);
+    for (int q = 0; q < n; ++q) {
+      line[q] = start + static_cast<std::size_t>(q >> 2) * brick + static_cast<std::size_t>(q & 3) * inner;
+    }
   }
   bool any = false;
   for (int q = 0; q < n; ++q) {
     const auto i = static_cast<std::size_t>(q);
     f_[i] = dist2_[line[i]];
-    any = any || f_[i] != std::numeric_limits<float>::infinity();
+    any |= f_[i] != std::numeric_limits<float>::infinity();
   }
   if (!any) return;  // no seed reaches this line yet: it stays infinitely far
   if (axis == 0) {

@@ -39,7 +39,7 @@ double GainEvaluator::discountAt(const GainContext& ctx, std::size_t cell, const
   // planner's does), else by key.
   const float d2 = indexed_distance_ ? ctx.distance->distance2AtIndex(cell) : ctx.distance->distance2Voxels(toKey(key));
   // exp(−λ·c(d)) depends on d only, and d² is a whole number of voxel² in the field: memoise
-  // it per d² (the table is reset whenever L_tgt changes; see resetDiscounts()).
+  // it per d² (a pure function of d², so the table stays valid when L_tgt changes).
   const auto k = static_cast<std::size_t>(d2);
   if (d2 >= 0.0f && k < memo.size() && static_cast<float>(k) == d2) {
     if (std::isnan(memo[k])) memo[k] = discount(cost, lambda, ctx.distance->distance_m(toKey(key)));
@@ -90,7 +90,7 @@ GainEvaluator::GainEvaluator(const CameraConfig& camera, const GainConfig& gain,
 
 template <bool kRgb, bool kChecked>
 void GainEvaluator::walk(const GainContext& ctx, const Eigen::Vector3f& origin, const Eigen::Vector3f& dir,
-                         const mapping::GridIndex& o, NodeGain& out, std::uint64_t& visible,
+                         const mapping::GridIndex& o, float range, NodeGain& out, std::uint64_t& visible,
                          std::uint64_t& visited) noexcept {
   // Amanatides–Woo on the dense snapshot: the same float arithmetic and tie-breaking as
   // SemanticTsdfMap::walkRay (so the same voxels as the reference), in volume-local
@@ -101,7 +101,6 @@ void GainEvaluator::walk(const GainContext& ctx, const Eigen::Vector3f& origin, 
   // the first OCCUPIED cell.
   const PlanningVolume& vol = *ctx.volume;
   const float voxel = vol.voxelSize();
-  const float range = rays_.max_range_m;
   const Eigen::Vector3i lo = vol.minKey();
   const Eigen::Vector3i dims = vol.dims();
   const std::uint8_t* cells = vol.cellData();
@@ -236,15 +235,20 @@ NodeGain GainEvaluator::evaluate(const GainContext& ctx, const Viewpoint& vp) no
   const int reach = static_cast<int>(std::ceil(rays_.max_range_m / vol.voxelSize())) + 1;
   const bool unchecked = vol.contains({o.x - reach, o.y - reach, o.z - reach}) &&
                          vol.contains({o.x + reach, o.y + reach, o.z + reach});
+  const float range = rays_.max_range_m;
+  // Rays may start where the all-FREE space around the view ends (nothing to gain before).
+  const float t0 = unchecked && ctx.skip_free_start ? vol.freeRadius(origin, 0.5f * range) : 0.0f;
   for (std::size_t r = 0; r < rays_.dirs_B.size(); ++r) {
     const bool rgb = ctx.semantic && rays_.in_rgb[r] != 0;
     const Eigen::Vector3f dir = rotateYaw(rays_.dirs_B[r], c, s);
     if (unchecked) {
-      rgb ? walk<true, false>(ctx, origin, dir, o, out, visible, visited)
-          : walk<false, false>(ctx, origin, dir, o, out, visible, visited);
+      const Eigen::Vector3f start = t0 > 0.0f ? Eigen::Vector3f(origin + t0 * dir) : origin;
+      const mapping::GridIndex so = t0 > 0.0f ? vol.voxelIndexOf(start) : o;
+      rgb ? walk<true, false>(ctx, start, dir, so, range - t0, out, visible, visited)
+          : walk<false, false>(ctx, start, dir, so, range - t0, out, visible, visited);
     } else {
-      rgb ? walk<true, true>(ctx, origin, dir, o, out, visible, visited)
-          : walk<false, true>(ctx, origin, dir, o, out, visible, visited);
+      rgb ? walk<true, true>(ctx, origin, dir, o, range, out, visible, visited)
+          : walk<false, true>(ctx, origin, dir, o, range, out, visible, visited);
     }
   }
   out.visible = static_cast<double>(visible);

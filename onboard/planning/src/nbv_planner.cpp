@@ -222,6 +222,7 @@ struct NbvPlanner::Impl {
   std::vector<std::uint32_t> frontier_label;
   std::vector<std::uint32_t> frontier_queue;
   std::vector<Cluster> clusters;
+  std::size_t field_voxels = 0;  ///< |L_tgt| when the distance field was last built
   bool has_snapshot = false;
   ClassId snapshot_target = kBackgroundClass;
   double snapshot_s = 0.0;
@@ -317,8 +318,29 @@ const PlanResult& NbvPlanner::plan(const Viewpoint& current, Deadline deadline) 
   const bool search = kind == PlannerKind::kSnbv ? m.strategy.beginPlan(size) : true;
   r.event = kind == PlannerKind::kSnbv ? m.strategy.lastBeginEvent() : StrategyEvent::kNone;
   if (size != before) {
-    m.distance.rebuild(m.target_list.voxels());
-    m.evaluator.resetDiscounts();
+    // d is rebuilt (an exact transform over the volume, tens of ms) when L_tgt lost a voxel
+    // the field was built from, grew by more than 10 % since, or gained a voxel farther
+    // than one 26-neighbour step (√3 voxels) from it. Otherwise the field of the previous
+    // list is kept: then d is never smaller than the exact distance and at most √3 voxels
+    // (0.17 m at 0.10 m) larger, since every new voxel lies that close to an old one.
+    bool rebuild = m.field_voxels == 0 || size < m.field_voxels || size * 10 > m.field_voxels * 11;
+    if (!rebuild) {
+      std::size_t kept = 0;
+      for (const VoxelKey& v : m.target_list.voxels()) {
+        const float d2 = m.distance.distance2Voxels(v);
+        if (d2 < 0.0f || d2 > 3.0f) {
+          rebuild = true;
+          break;
+        }
+        kept += d2 == 0.0f ? 1 : 0;
+      }
+      rebuild = rebuild || kept < m.field_voxels;
+    }
+    if (rebuild) {
+      m.distance.rebuild(m.target_list.voxels());
+      m.field_voxels = size;
+      ++m.stats.distance_rebuilds;
+    }
   }
   r.target_voxels = size;
   r.timings.targets_s = m.elapsed(t);
@@ -342,7 +364,7 @@ const PlanResult& NbvPlanner::plan(const Viewpoint& current, Deadline deadline) 
 
   // 3. Gains at every node (anytime: stop at the deadline).
   t = m.clock.now();
-  GainContext ctx{&m.volume, target, &m.distance, !search};
+  GainContext ctx{&m.volume, target, &m.distance, !search, /*skip_free_start=*/true};
   std::fill(m.evaluated.begin(), m.evaluated.end(), std::uint8_t{0});
   m.evaluated[0] = 1;
   for (std::size_t i = 1; i < nodes.size(); ++i) {

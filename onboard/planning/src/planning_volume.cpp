@@ -21,6 +21,7 @@ PlanningVolume::PlanningVolume(const BoundsConfig& bounds, double voxel_size_m, 
   cells_.assign(static_cast<std::size_t>(dims_.x()) * static_cast<std::size_t>(dims_.y()) *
                     static_cast<std::size_t>(dims_.z()),
                 std::uint8_t{0});
+  brick_free_.assign(cells_.size() / 64, std::uint8_t{0});
 }
 
 void PlanningVolume::rebuild(const mapping::SemanticTsdfMap& map, ClassId target) noexcept {
@@ -72,6 +73,35 @@ void PlanningVolume::rebuild(const mapping::SemanticTsdfMap& map, ClassId target
   }
   std::sort(target_weights_.begin(), target_weights_.end(),
             [](const TargetWeight& a, const TargetWeight& b) { return a.index < b.index; });
+  // A brick is all FREE when each of its 64 bytes is exactly FREE with no class flag.
+  static_assert(static_cast<std::uint8_t>(mapping::VoxelState::kFree) != 0);
+  constexpr std::uint8_t kFreeCell = static_cast<std::uint8_t>(mapping::VoxelState::kFree);
+  for (std::size_t b = 0; b < brick_free_.size(); ++b) {
+    const std::uint8_t* c = cells_.data() + (b << 6);
+    std::uint8_t all = 1;
+    for (int k = 0; k < 64; ++k) all &= static_cast<std::uint8_t>((c[k] & kStateMask) == kFreeCell);
+    brick_free_[b] = all;
+  }
+}
+
+float PlanningVolume::freeRadius(const Eigen::Vector3f& p_W, float max_m) const noexcept {
+  const mapping::GridIndex o = voxelIndexOf(p_W);
+  float best = 0.0f;
+  for (float r = 0.4f; r <= max_m + 1e-6f; r += 0.4f) {
+    // Cells within r (+1 voxel for the voxel a ray crosses on its way out) of p.
+    const int k = static_cast<int>(std::ceil(r / voxel_size_m_)) + 1;
+    const int x0 = o.x - k - min_.x(), x1 = o.x + k - min_.x();
+    const int y0 = o.y - k - min_.y(), y1 = o.y + k - min_.y();
+    const int z0 = o.z - k - min_.z(), z1 = o.z + k - min_.z();
+    if (x0 < 0 || y0 < 0 || z0 < 0 || x1 >= dims_.x() || y1 >= dims_.y() || z1 >= dims_.z()) break;
+    bool free = true;
+    for (int z = z0 & ~3; free && z <= z1; z += 4)
+      for (int y = y0 & ~3; free && y <= y1; y += 4)
+        for (int x = x0 & ~3; free && x <= x1; x += 4) free = brickFree(x, y, z);
+    if (!free) break;
+    best = r;
+  }
+  return best;
 }
 
 float PlanningVolume::targetWeight(std::size_t index) const noexcept {

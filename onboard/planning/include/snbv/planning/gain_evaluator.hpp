@@ -36,6 +36,12 @@ struct GainContext {
   ClassId target_class = kBackgroundClass;        ///< c_tgt-k
   const TargetDistanceField* distance = nullptr;  ///< d to L_tgt (null or empty: d = ∞)
   bool semantic = true;                           ///< compute Semantic (skip in pure search)
+  /// Start every ray at the edge of the largest all-FREE cube around the view
+  /// (PlanningVolume::freeRadius): the cells before it add nothing to any gain. The
+  /// same voxels are crossed after it, up to float tie-breaking at exact voxel corners
+  /// (the tests bound the difference). The planner sets it; the exact comparison with
+  /// referenceGain() runs without it.
+  bool skip_free_start = false;
 };
 
 /// The ray grid shared by both evaluators: unit directions in the body frame (FLU).
@@ -77,7 +83,8 @@ class GainEvaluator {
 
   template <bool kRgb, bool kChecked>
   void walk(const GainContext& ctx, const Eigen::Vector3f& origin, const Eigen::Vector3f& dir,
-            const mapping::GridIndex& o, NodeGain& out, std::uint64_t& visible, std::uint64_t& visited) noexcept;
+            const mapping::GridIndex& o, float range, NodeGain& out, std::uint64_t& visible,
+            std::uint64_t& visited) noexcept;
   double discountAt(const GainContext& ctx, std::size_t cell, const mapping::GridIndex& key, DiscountCost cost,
                     double lambda, std::vector<double>& memo) const noexcept;
 };

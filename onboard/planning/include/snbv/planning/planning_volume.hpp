@@ -74,6 +74,15 @@ class PlanningVolume {
   }
   [[nodiscard]] std::uint8_t cell(std::size_t index) const noexcept { return cells_[index]; }
   [[nodiscard]] const std::uint8_t* cellData() const noexcept { return cells_.data(); }
+  /// True when every cell of the brick holding local cell (x, y, z) is FREE (no gain can
+  /// come from it). Local coordinates must lie inside dims().
+  [[nodiscard]] bool brickFree(int x, int y, int z) const noexcept {
+    return brick_free_[(static_cast<std::size_t>(z >> 2) * bricks_y_ + static_cast<std::size_t>(y >> 2)) * bricks_x_ +
+                       static_cast<std::size_t>(x >> 2)] != 0;
+  }
+  /// Radius [m] of the largest cube around `p_W`, among 0.4, 0.8, … `max_m`, whose cells are
+  /// all FREE (whole bricks checked); 0 when there is none. O((r / 0.4 m)³) brick reads.
+  [[nodiscard]] float freeRadius(const Eigen::Vector3f& p_W, float max_m) const noexcept;
   [[nodiscard]] static mapping::VoxelState stateOf(std::uint8_t cell) noexcept {
     return static_cast<mapping::VoxelState>(cell & kStateMask);
   }
@@ -87,6 +96,7 @@ class PlanningVolume {
   std::size_t bricks_x_ = 0;
   std::size_t bricks_y_ = 0;
   std::vector<std::uint8_t> cells_;
+  std::vector<std::uint8_t> brick_free_;  ///< per brick: all 64 cells FREE
   float voxel_size_m_ = 0.0f;
   float inv_voxel_size_ = 0.0f;  ///< as the map computes it, so indices agree
   struct TargetWeight {
