@@ -9,7 +9,8 @@
 // Maps: each mission (default: the three paper settings) is flown in lockstep SIL with
 // S-NBV until S simulated seconds after it first entered acquisition (default 20: the
 // target has been seen and is being acquired; at most the mission's duration), and the
-// onboard map and pose at that instant are saved beside this binary
+// onboard map and pose at that instant are saved beside this binary (where the target is
+// not found within the mission's duration, the map at its end)
 // (planning_maps/<mission>_acq<S>s.snbvmap + .pose); later runs reuse them (--record
 // flies them again). The planner configuration is the shipped one (config/planner/snbv.yaml,
 // then config/sil_onboard.yaml).
@@ -66,6 +67,7 @@ struct Series {
 
 struct Recorded {
   snbv::planning::Viewpoint pose;
+  double t_s = 0.0;  ///< simulated time of the recording
 };
 
 std::string source(const std::string& rel) { return std::string(SNBV_SOURCE_DIR) + "/" + rel; }
@@ -135,7 +137,7 @@ int main(int argc, char** argv) {
         saved = snbv::mapping::saveSnapshot(map, map_path.c_str()).isOk();
         const Eigen::Vector3d x = s.q_W_B * Eigen::Vector3d::UnitX();
         std::ofstream(pose_path) << s.p_W_B.x() << " " << s.p_W_B.y() << " " << s.p_W_B.z() << " "
-                                 << std::atan2(x.y(), x.x()) << "\n";
+                                 << std::atan2(x.y(), x.x()) << " " << snbv::toSeconds(s.stamp.time_since_epoch()) << "\n";
       };
       const auto r = snbv::sim::runMission(o);
       if (r) std::printf("  recorded at %.0f s simulated\n", r.value().sim_time_s);
@@ -155,7 +157,8 @@ int main(int argc, char** argv) {
     {
       std::ifstream in(pose_path);
       in >> rec.pose.p_W.x() >> rec.pose.p_W.y() >> rec.pose.p_W.z() >> rec.pose.yaw_rad;
-      if (!in) {
+      if (in && !(in >> rec.t_s)) rec.t_s = -1.0;  // older recordings have no time
+      if (rec.pose.p_W.hasNaN() || !std::isfinite(rec.pose.yaw_rad)) {
         std::fprintf(stderr, "%s: bad pose file\n", pose_path.c_str());
         return 1;
       }
@@ -205,8 +208,8 @@ int main(int argc, char** argv) {
       min_views = std::min(min_views, r.evaluated_nodes);
       acquisition += r.search_mode ? 0 : 1;
     }
-    std::printf("\n%s, %.0f s into acquisition: %llu free, %llu occupied voxels (%.2f m); pose (%.2f, %.2f, %.2f) yaw %.2f\n",
-                name.c_str(), at_s, static_cast<unsigned long long>(counts.free),
+    std::printf("\n%s, map recorded at %.0f s: %llu free, %llu occupied voxels (%.2f m); pose (%.2f, %.2f, %.2f) yaw %.2f\n",
+                name.c_str(), rec.t_s, static_cast<unsigned long long>(counts.free),
                 static_cast<unsigned long long>(counts.occupied), onboard.value().mapping.voxel_size_m,
                 rec.pose.p_W.x(), rec.pose.p_W.y(), rec.pose.p_W.z(), rec.pose.yaw_rad);
     std::printf("%d plans, max_nodes %lld, %dx%d rays per view, %d in acquisition mode (K = 0)\n", plans,
