@@ -55,6 +55,25 @@ TEST(NbvPlanner, SearchesTowardsTheUnknown) {
   }
 }
 
+TEST(NbvPlanner, PlansBackIntoTheFlightVolumeFromJustOutsideIt) {
+  // The vehicle sagged 3 cm below the volume's floor (z_min = 0.5 m): the plan starts from
+  // the nearest point inside and flies on, instead of holding outside where nothing is
+  // reachable; a hold would be inside too.
+  auto map = knownCore();
+  snbv::ManualClock clock;
+  const snbv::ClassId targets[] = {kPerson};
+  snbv::PlanningConfig c = roomConfig();
+  c.bounds.min_m[2] = 0.5;
+  auto planner = NbvPlanner::create(c, snbv::CameraConfig{}, 0.1, targets, clock);
+  ASSERT_TRUE(planner);
+  const Viewpoint sagged{{0.0, 0.0, 0.47}, 0.0};
+  const PlanResult& r = (*planner)->plan(*map, sagged, snbv::Deadline::never());
+  ASSERT_TRUE(r.status.isOk()) << r.status.message();
+  ASSERT_GT(r.trajectory.duration_s(), 0.0);
+  EXPECT_NEAR(r.trajectory.sample(0.0).p_W.z(), 0.47, 1e-9);  // starts where the vehicle is
+  EXPECT_GE(r.goal.p_W.z(), 0.5);
+}
+
 TEST(NbvPlanner, FindsTheTargetThenAcquires) {
   auto map = knownCore();
   // A person standing at x = 1.5 m with chairs next to it.

@@ -276,8 +276,19 @@ const PlanResult& NbvPlanner::plan(const mapping::SemanticTsdfMap& map, const Vi
   return plan(current, deadline);
 }
 
-const PlanResult& NbvPlanner::plan(const Viewpoint& current, Deadline deadline) noexcept {
+const PlanResult& NbvPlanner::plan(const Viewpoint& measured, Deadline deadline) noexcept {
   Impl& m = *impl_;
+  // The tree grows from the measured pose clamped into the flight volume: a vehicle that
+  // sagged or drifted a few centimetres out of it (tracking error) is planned back in
+  // rather than held outside, where no view is reachable. Holds are at that point too, so
+  // repeated holds cannot ratchet the vehicle away (a hold at the measured position
+  // would follow the sag).
+  Viewpoint current = measured;
+  for (int a = 0; a < 3; ++a) {
+    const auto i = static_cast<std::size_t>(a);
+    current.p_W[a] = std::clamp(current.p_W[a], m.config.bounds.min_m[i] + 1e-3, m.config.bounds.max_m[i] - 1e-3);
+  }
+  const double recovery_m = (current.p_W - measured.p_W).norm();
   PlanResult& r = m.result;
   const TimePoint t0 = m.clock.now();
   ++m.stats.plans;
@@ -431,14 +442,19 @@ const PlanResult& NbvPlanner::plan(const Viewpoint& current, Deadline deadline) 
     r.goal = nodes[m.path[1]].viewpoint;
     if (!std::isnan(face_yaw)) r.goal.yaw_rad = face_yaw;
     for (std::size_t i = 2; i < len; ++i) m.seed_branch.push_back(nodes[m.path[i]].viewpoint);
-    const Viewpoint leg[2] = {current, r.goal};
+    const Viewpoint leg[2] = {measured, r.goal};
     LimitsConfig planned = m.config.limits;
     planned.max_velocity_mps *= planned.tracking_margin;
     planned.max_acceleration_mps2 *= planned.tracking_margin;
     planned.max_yaw_rate_radps *= planned.tracking_margin;
-    const Status built = r.trajectory.build(leg, planned,
-                                            [&](const Eigen::Vector3d& p) { return m.clearance.isSafe(p); },
-                                            0.5 * m.voxel_size);
+    // The leg starts at the measured pose: the stretch back into the flight volume (within
+    // recovery_m of it, space the body occupies now) needs no clearance check.
+    const Status built = r.trajectory.build(
+        leg, planned,
+        [&](const Eigen::Vector3d& p) {
+          return m.clearance.isSafe(p) || (recovery_m > 0.0 && (p - measured.p_W).norm() <= recovery_m + 0.5 * m.voxel_size);
+        },
+        0.5 * m.voxel_size);
     if (!built.isOk()) {
       r.status = built;
       m.seed_branch.clear();
