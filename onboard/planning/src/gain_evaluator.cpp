@@ -104,26 +104,10 @@ void GainEvaluator::walk(const GainContext& ctx, const Eigen::Vector3f& origin, 
   const Eigen::Vector3i lo = vol.minKey();
   const Eigen::Vector3i dims = vol.dims();
   const std::uint8_t* cells = vol.cellData();
-  const int idx[3] = {o.x, o.y, o.z};
-  int step[3];
-  float t_max[3];
-  float t_delta[3];
-  for (int a = 0; a < 3; ++a) {
-    const float d = dir[a];
-    if (d > 0.0f) {
-      step[a] = 1;
-      t_max[a] = ((static_cast<float>(idx[a]) + 1.0f) * voxel - origin[a]) / d;
-      t_delta[a] = voxel / d;
-    } else if (d < 0.0f) {
-      step[a] = -1;
-      t_max[a] = (static_cast<float>(idx[a]) * voxel - origin[a]) / d;
-      t_delta[a] = -voxel / d;
-    } else {
-      step[a] = 0;
-      t_max[a] = INFINITY;
-      t_delta[a] = INFINITY;
-    }
-  }
+  const mapping::RaySteps rs = mapping::RaySteps::start(origin, dir, o, voxel);
+  const int* step = rs.step;
+  const float* t_max = rs.t_max;
+  const float* t_delta = rs.t_delta;
   // Index deltas: inside a brick the cell offset changes by 1, 4, 16 (x, y, z); leaving
   // it adds a brick (64, 64·bricks_x, 64·bricks_x·bricks_y) and wraps the in-brick offset.
   const auto bx = static_cast<std::ptrdiff_t>(dims.x() / 4);

@@ -85,6 +85,38 @@ struct RayResult {
 
 inline constexpr std::size_t kMaxProtectedRegions = 16;
 
+/// Amanatides–Woo set-up of a walk through voxels of size `voxel_m` from `origin_W` (in
+/// voxel `v`) along `dir_W`: per axis the step sign, the ray parameter of the first
+/// boundary crossing and the parameter between crossings. Every voxel walk uses this one
+/// set-up (the map's, the planner's), so the same float arithmetic gives the same voxels.
+struct RaySteps {
+  int step[3];
+  float t_max[3];
+  float t_delta[3];
+  [[nodiscard]] static RaySteps start(const Eigen::Vector3f& origin_W, const Eigen::Vector3f& dir_W, const GridIndex& v,
+                                      float voxel_m) noexcept {
+    RaySteps r{};
+    const int idx[3] = {v.x, v.y, v.z};
+    for (int a = 0; a < 3; ++a) {
+      const float d = dir_W[a];
+      if (d > 0.0f) {
+        r.step[a] = 1;
+        r.t_max[a] = ((static_cast<float>(idx[a]) + 1.0f) * voxel_m - origin_W[a]) / d;
+        r.t_delta[a] = voxel_m / d;
+      } else if (d < 0.0f) {
+        r.step[a] = -1;
+        r.t_max[a] = (static_cast<float>(idx[a]) * voxel_m - origin_W[a]) / d;
+        r.t_delta[a] = -voxel_m / d;
+      } else {
+        r.step[a] = 0;
+        r.t_max[a] = INFINITY;
+        r.t_delta[a] = INFINITY;
+      }
+    }
+    return r;
+  }
+};
+
 class SemanticTsdfMap {
  public:
   /// Validates `config` and allocates all memory of the map (the only allocation).
@@ -270,26 +302,10 @@ void SemanticTsdfMap::walkRay(const Eigen::Vector3f& origin_W, const Eigen::Vect
                               float max_range_m, Fn&& fn) const noexcept {
   if (!(max_range_m >= 0.0f) || !origin_W.allFinite() || !dir_W.allFinite()) return;
   GridIndex v = voxelIndexOf(origin_W);
-  int step[3];
-  float t_max[3];
-  float t_delta[3];
-  const int idx[3] = {v.x, v.y, v.z};
-  for (int a = 0; a < 3; ++a) {
-    const float d = dir_W[a];
-    if (d > 0.0f) {
-      step[a] = 1;
-      t_max[a] = ((static_cast<float>(idx[a]) + 1.0f) * voxel_size_m_ - origin_W[a]) / d;
-      t_delta[a] = voxel_size_m_ / d;
-    } else if (d < 0.0f) {
-      step[a] = -1;
-      t_max[a] = (static_cast<float>(idx[a]) * voxel_size_m_ - origin_W[a]) / d;
-      t_delta[a] = -voxel_size_m_ / d;
-    } else {
-      step[a] = 0;
-      t_max[a] = INFINITY;
-      t_delta[a] = INFINITY;
-    }
-  }
+  RaySteps r = RaySteps::start(origin_W, dir_W, v, voxel_size_m_);
+  int* step = r.step;
+  float* t_max = r.t_max;
+  const float* t_delta = r.t_delta;
   float t = 0.0f;
   for (;;) {
     if (!fn(static_cast<const GridIndex&>(v), t)) return;
