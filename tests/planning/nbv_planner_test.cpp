@@ -74,6 +74,25 @@ TEST(NbvPlanner, PlansBackIntoTheFlightVolumeFromJustOutsideIt) {
   EXPECT_GE(r.goal.p_W.z(), 0.5);
 }
 
+TEST(NbvPlanner, StartsFromANearbySafePointWhenTooCloseToAWall) {
+  // The vehicle hovers 0.3 m from a wall, inside the 0.35 m clearance: the plan starts
+  // from the nearest safe point (moving away from the wall) rather than holding there.
+  auto map = knownCore();
+  fillBox(*map, {3, -20, 0}, {3, 19, 22}, Fill::kOccupied, kChair);
+  snbv::ManualClock clock;
+  const snbv::ClassId targets[] = {kPerson};
+  auto planner = NbvPlanner::create(roomConfig(), snbv::CameraConfig{}, 0.1, targets, clock);
+  ASSERT_TRUE(planner);
+  const Viewpoint close{{0.05, 0.05, 1.0}, 0.0};
+  const PlanResult& r = (*planner)->plan(*map, close, snbv::Deadline::never());
+  ASSERT_TRUE(r.status.isOk()) << r.status.message();
+  EXPECT_EQ((*planner)->stats().escapes, 1u);
+  ASSERT_GT(r.trajectory.duration_s(), 0.0);
+  EXPECT_NEAR(r.trajectory.sample(0.0).p_W.x(), 0.05, 1e-9);
+  // It never flies closer to the wall (x = 0.3 m) than it started.
+  for (double tt = 0.0; tt <= r.trajectory.duration_s(); tt += 0.05) EXPECT_LE(r.trajectory.sample(tt).p_W.x(), 0.05 + 0.051);
+}
+
 TEST(NbvPlanner, FindsTheTargetThenAcquires) {
   auto map = knownCore();
   // A person standing at x = 1.5 m with chairs next to it.

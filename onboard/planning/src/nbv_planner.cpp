@@ -12,6 +12,7 @@ namespace snbv::planning {
 
 namespace {
 constexpr std::size_t kTargetCapacity = 20000;
+constexpr double kEscapeRadius_m = 0.6;  ///< how far a start that is not safe looks for a safe one
 }
 
 struct NbvPlanner::Impl {
@@ -288,7 +289,8 @@ const PlanResult& NbvPlanner::plan(const Viewpoint& measured, Deadline deadline)
     const auto i = static_cast<std::size_t>(a);
     current.p_W[a] = std::clamp(current.p_W[a], m.config.bounds.min_m[i] + 1e-3, m.config.bounds.max_m[i] - 1e-3);
   }
-  const double recovery_m = (current.p_W - measured.p_W).norm();
+  double recovery_m = (current.p_W - measured.p_W).norm();
+  double recovery_floor_m = -1.0;  ///< clearance the recovery stretch keeps (−1: any)
   PlanResult& r = m.result;
   const TimePoint t0 = m.clock.now();
   ++m.stats.plans;
@@ -360,6 +362,38 @@ const PlanResult& NbvPlanner::plan(const Viewpoint& measured, Deadline deadline)
   t = m.clock.now();
   // The body's own space counts as free: radius plus two voxels, so the start is safe.
   m.clearance.rebuild(m.volume, current.p_W, m.config.rrt.vehicle_radius_m + 2.0 * m.voxel_size);
+  if (!m.clearance.isSafe(current.p_W)) {
+    // Closer to an obstacle than the clearance (the vehicle drifted, or a surface was
+    // mapped next to it): grow from the nearest safe point within kEscapeRadius_m,
+    // reached by a straight stretch that never comes closer to anything than the vehicle
+    // is now. Otherwise the tree could not grow and the vehicle would hold there forever.
+    const double c0 = m.clearance.clearance_m(current.p_W);
+    const double floor_m = c0 - 0.5 * m.voxel_size;
+    const int k = static_cast<int>(std::ceil(kEscapeRadius_m / m.voxel_size));
+    double best_d = INFINITY;
+    Eigen::Vector3d best_p = current.p_W;
+    for (int dz = -k; dz <= k; ++dz)
+      for (int dy = -k; dy <= k; ++dy)
+        for (int dx = -k; dx <= k; ++dx) {
+          const Eigen::Vector3d p = current.p_W + Eigen::Vector3d(dx, dy, dz) * m.voxel_size;
+          const double d = (p - current.p_W).norm();
+          if (d > kEscapeRadius_m || d >= best_d || !m.clearance.isSafe(p)) continue;
+          bool keeps = true;
+          const int n = static_cast<int>(std::ceil(d / (0.5 * m.voxel_size)));
+          for (int j = 1; keeps && j < n; ++j) {
+            keeps = m.clearance.clearance_m(current.p_W + (p - current.p_W) * (static_cast<double>(j) / n)) >= floor_m;
+          }
+          if (!keeps) continue;
+          best_d = d;
+          best_p = p;
+        }
+    if (std::isfinite(best_d)) {
+      current.p_W = best_p;
+      recovery_m = (current.p_W - measured.p_W).norm();
+      recovery_floor_m = floor_m;
+      ++m.stats.escapes;
+    }
+  }
   r.timings.clearance_s = m.elapsed(t);
   t = m.clock.now();
   FreeSpace fs;
@@ -452,7 +486,8 @@ const PlanResult& NbvPlanner::plan(const Viewpoint& measured, Deadline deadline)
     const Status built = r.trajectory.build(
         leg, planned,
         [&](const Eigen::Vector3d& p) {
-          return m.clearance.isSafe(p) || (recovery_m > 0.0 && (p - measured.p_W).norm() <= recovery_m + 0.5 * m.voxel_size);
+          return m.clearance.isSafe(p) || (recovery_m > 0.0 && (p - measured.p_W).norm() <= recovery_m + 0.5 * m.voxel_size &&
+                                           m.clearance.clearance_m(p) >= recovery_floor_m);
         },
         0.5 * m.voxel_size);
     if (!built.isOk()) {
