@@ -48,7 +48,7 @@ target_compile_definitions(cli_test PRIVATE
 add_test(NAME layering COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/check_layering.sh ${PROJECT_SOURCE_DIR})
 
 # One folder per module, each with its own CMakeLists.txt (tests mirror the modules).
-foreach(module_dir mapping perception planning service firmware_bridge sim_hil)
+foreach(module_dir mapping perception planning service dds firmware_bridge sim_hil)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${module_dir}/CMakeLists.txt)
     add_subdirectory(${module_dir})
   endif()

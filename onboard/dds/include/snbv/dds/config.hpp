@@ -1,0 +1,37 @@
+#pragma once
+/// DDS (Cyclone DDS) settings of the onboard service and the SIL world: domain, topic
+/// names, QoS queue depths, and the sizes every buffer is preallocated to. Plain data;
+/// schema in config_schema.hpp.
+
+#include <string>
+
+namespace snbv::dds {
+
+enum class DepthEncoding { k32FC1, k16UC1 };
+
+struct DdsConfig {
+  bool enabled = true;            ///< false: the service runs without DDS
+  int domain_id = 0;              ///< DDS domain (ROS_DOMAIN_ID of the ground station)
+  std::string topic_prefix = "snbv";  ///< topics are rt/<prefix>/<name> (ROS 2: /<prefix>/<name>)
+  std::string map_frame = "map";      ///< frame_id of pose, path and mesh
+  std::string camera_frame = "camera_depth_optical_frame";  ///< frame_id of depth images
+
+  int reader_depth = 2;           ///< KEEP_LAST depth of every reader's history [samples]
+  int writer_depth = 2;           ///< KEEP_LAST depth of every writer's history [samples]
+  int max_samples_per_take = 2;   ///< samples one poll takes from one reader, at most
+  double writer_max_blocking_s = 0.002;  ///< a reliable write waits at most this long, then fails (counted)
+  bool reliable = true;           ///< RELIABLE (true) or BEST_EFFORT (false) delivery
+
+  int max_width_px = 1280;        ///< larger depth or mask images are rejected
+  int max_height_px = 800;
+  int max_pending_frames = 3;     ///< depth images / mask sets waiting for their partner
+  double match_tolerance_s = 0.001;  ///< depth and masks pair when their stamps differ by at most this
+  bool require_camera_pose = true;   ///< reject frames whose masks carry no camera pose (SIL: T_W_C)
+  DepthEncoding depth_encoding = DepthEncoding::k32FC1;  ///< what a FramePublisher writes
+
+  int max_path_poses = 512;       ///< longer paths are truncated (counted)
+  int max_mesh_triangles = 60000; ///< larger meshes are truncated (counted)
+  int max_targets = 8;            ///< targets in one status message
+};
+
+}  // namespace snbv::dds

@@ -1,0 +1,123 @@
+#pragma once
+/// Camera frames over DDS: depth (sensor_msgs/Image, 32FC1 metres or 16UC1 millimetres),
+/// camera info (sensor_msgs/CameraInfo) and instance masks (snbv_msgs/InstanceMasks),
+/// paired by stamp into the project's DepthImage + InstanceMasks.
+///
+/// FrameSubscriber is the onboard side (the frame-ingest thread); FramePublisher the
+/// camera's side (a camera driver, the SIL world). The camera pose T_W_C travels in the
+/// instance-mask message (`camera_pose`, the depth optical frame in `map` at the stamp):
+/// the SIL world knows it exactly; on a vehicle whose pose comes from odometry instead,
+/// set `require_camera_pose: false` and the service sets DepthImage::T_W_C itself.
+
+#include <cstdint>
+#include <functional>
+#include <memory>
+#include <string>
+
+#include "snbv/common/status.hpp"
+#include "snbv/dds/participant.hpp"
+#include "snbv/msgs/frames.hpp"
+
+namespace snbv::dds {
+
+/// Why samples were refused, one counter per reason (each sample counts once).
+struct FrameRejects {
+  std::uint64_t wrong_encoding = 0;   ///< depth encoding not 32FC1/16UC1, or big-endian
+  std::uint64_t bad_size = 0;         ///< width/height/step/data length disagree, or zero
+  std::uint64_t too_large = 0;        ///< beyond max_width_px × max_height_px
+  std::uint64_t bad_intrinsics = 0;   ///< NaN/Inf/non-positive focal length, or camera info of another size
+  std::uint64_t no_camera_info = 0;   ///< a depth image before any valid camera info
+  std::uint64_t bad_masks = 0;        ///< mask index out of range, > 64 detections, bad score or class
+  std::uint64_t bad_pose = 0;         ///< no camera pose (when required), or NaN / non-unit quaternion
+  std::uint64_t unmatched = 0;        ///< depth or masks whose partner never came (stamp mismatch)
+  std::uint64_t overflow = 0;         ///< pending frames evicted because max_pending_frames were waiting
+  [[nodiscard]] std::uint64_t total() const noexcept {
+    return wrong_encoding + bad_size + too_large + bad_intrinsics + no_camera_info + bad_masks + bad_pose +
+           unmatched + overflow;
+  }
+};
+
+struct FrameSubscriberStats {
+  std::uint64_t polls = 0;
+  std::uint64_t depth_samples = 0;     ///< taken from the reader
+  std::uint64_t info_samples = 0;
+  std::uint64_t mask_samples = 0;
+  std::uint64_t frames_delivered = 0;  ///< pairs handed to the sink
+  std::uint64_t seq_gaps = 0;          ///< mask messages missing by their seq after the first one seen
+                                       ///< (dropped by the KEEP_LAST queues or the network)
+  std::uint32_t first_seq = 0;         ///< seq of the first mask message seen (earlier ones are not counted)
+  std::uint64_t sample_lost = 0;       ///< Cyclone's SAMPLE_LOST count over the readers
+  std::uint64_t sample_rejected = 0;   ///< Cyclone's SAMPLE_REJECTED count over the readers
+  std::uint32_t max_taken_per_poll = 0;  ///< most samples one poll took from one reader
+  FrameRejects rejects;
+};
+
+class FrameSubscriber {
+ public:
+  /// Called from poll() for every matched pair; the images are views valid only during
+  /// the call (copy or integrate before returning).
+  using Sink = std::function<void(const DepthImage&, const InstanceMasks&)>;
+
+  /// Readers on the three camera topics (KEEP_LAST reader_depth) and every buffer, sized
+  /// for max_width_px × max_height_px and max_pending_frames. Start-up only (allocates).
+  [[nodiscard]] static Result<std::unique_ptr<FrameSubscriber>, std::string> create(Participant& participant,
+                                                                                    Sink sink);
+  ~FrameSubscriber();
+  FrameSubscriber(const FrameSubscriber&) = delete;
+  FrameSubscriber& operator=(const FrameSubscriber&) = delete;
+
+  /// Takes at most max_samples_per_take samples from each reader, validates them, pairs
+  /// depth and masks by stamp and calls the sink for each pair, oldest first. Returns
+  /// the pairs delivered. Ingest thread; cost bounded by 3 × max_samples_per_take
+  /// samples plus the sink; no heap allocation by snbv after create() (Cyclone may
+  /// reallocate a sample's sequence only when a sample outgrows max_width/height, which
+  /// is then rejected anyway). Bad samples are counted in stats().rejects, never thrown.
+  std::size_t poll() noexcept;
+
+  /// Blocks until any camera reader has data or `timeout_s` passes (for an ingest thread
+  /// triggered by its input). True when data is there.
+  [[nodiscard]] bool waitForData(double timeout_s) noexcept;
+
+  [[nodiscard]] const FrameSubscriberStats& stats() const noexcept;
+  /// The reason of the last rejection ("" if none): a static string.
+  [[nodiscard]] const char* lastRejectReason() const noexcept;
+
+ private:
+  struct Impl;
+  explicit FrameSubscriber(std::unique_ptr<Impl> impl) noexcept;
+  std::unique_ptr<Impl> impl_;
+};
+
+struct FramePublisherStats {
+  std::uint64_t frames = 0;          ///< frames written (depth + camera info + masks)
+  std::uint64_t write_failures = 0;  ///< a write timed out (reliable, reader slow) or failed
+  std::uint64_t too_large = 0;       ///< frames refused: beyond max_width_px × max_height_px
+};
+
+class FramePublisher {
+ public:
+  /// Writers on the three camera topics; conversion buffers for 16UC1 preallocated.
+  /// Start-up only (allocates).
+  [[nodiscard]] static Result<std::unique_ptr<FramePublisher>, std::string> create(Participant& participant);
+  ~FramePublisher();
+  FramePublisher(const FramePublisher&) = delete;
+  FramePublisher& operator=(const FramePublisher&) = delete;
+
+  /// Writes one frame: depth (depth_encoding of the config) and camera info stamped
+  /// `depth.stamp`, then the masks with the same stamp, the next seq and, when
+  /// `with_camera_pose`, depth.T_W_C. One thread; snbv allocates nothing (Cyclone
+  /// allocates one serialised sample per write). kResourceExhausted when a write timed out
+  /// (counted); kInvalidArgument for an image larger than the configured maximum.
+  [[nodiscard]] Status publish(const DepthImage& depth, const InstanceMasks& masks,
+                               bool with_camera_pose = true) noexcept;
+  [[nodiscard]] const FramePublisherStats& stats() const noexcept;
+  /// Readers currently matched on the depth topic (for start-up waits and tests).
+  [[nodiscard]] int matchedReaders() const noexcept;
+
+ private:
+  struct Impl;
+  explicit FramePublisher(std::unique_ptr<Impl> impl) noexcept;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace snbv::dds

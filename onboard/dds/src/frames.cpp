@@ -1,0 +1,671 @@
+#include "snbv/dds/frames.hpp"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <vector>
+
+#include "internal.hpp"
+
+namespace snbv::dds {
+
+namespace {
+
+using detail::finite;
+using detail::fromRosTime;
+using detail::ReadString;
+using detail::toRosTime;
+using Image = sensor_msgs_msg_dds__Image_;
+using CameraInfo = sensor_msgs_msg_dds__CameraInfo_;
+using Masks = snbv_msgs_msg_dds__InstanceMasks_;
+using Pose = geometry_msgs_msg_dds__Pose_;
+
+constexpr std::size_t kMaxDetections = static_cast<std::size_t>(InstanceMasks::kMaxMasks);
+constexpr const char* kEncoding32F = "32FC1";
+constexpr const char* kEncoding16U = "16UC1";
+
+bool poseValid(const Pose& p) noexcept {
+  const auto& t = p.position;
+  const auto& q = p.orientation;
+  if (!finite(t.x) || !finite(t.y) || !finite(t.z) || !finite(q.x) || !finite(q.y) || !finite(q.z) || !finite(q.w)) {
+    return false;
+  }
+  const double n2 = q.x * q.x + q.y * q.y + q.z * q.z + q.w * q.w;
+  return n2 > 0.98 && n2 < 1.02;
+}
+
+Eigen::Isometry3d toIsometry(const Pose& p) noexcept {
+  Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
+  T.linear() = Eigen::Quaterniond(p.orientation.w, p.orientation.x, p.orientation.y, p.orientation.z)
+                   .normalized()
+                   .toRotationMatrix();
+  T.translation() = Eigen::Vector3d(p.position.x, p.position.y, p.position.z);
+  return T;
+}
+
+Pose toPose(const Eigen::Isometry3d& T) noexcept {
+  const Eigen::Quaterniond q(T.rotation());
+  Pose p{};
+  p.position = {T.translation().x(), T.translation().y(), T.translation().z()};
+  p.orientation = {q.x(), q.y(), q.z(), q.w()};
+  return p;
+}
+
+/// A preallocated read sample and whether it holds a frame waiting for its partner.
+template <typename T>
+struct Slot {
+  T* sample = nullptr;
+  bool used = false;
+  TimePoint stamp{};
+};
+
+}  // namespace
+
+// ---------------------------------------------------------------------------------------
+// FrameSubscriber
+
+struct FrameSubscriber::Impl {
+  DdsConfig config;
+  Sink sink;
+  dds_entity_t depth_reader = 0;
+  dds_entity_t info_reader = 0;
+  dds_entity_t masks_reader = 0;
+  dds_entity_t waitset = 0;
+
+  std::vector<Slot<Image>> depth_slots;
+  std::vector<Slot<Masks>> mask_slots;
+  std::vector<CameraInfo*> info_samples;
+  std::vector<void*> take_buffers;             // pointers handed to dds_take
+  std::vector<dds_sample_info_t> take_infos;
+  std::vector<std::size_t> take_slot_index;
+
+  std::vector<float> depth_m;                  // converted depth of the frame being delivered
+  bool have_info = false;
+  PinholeIntrinsics info{};
+  bool have_seq = false;
+  std::uint32_t last_seq = 0;
+  TimePoint newest_depth{};
+  TimePoint newest_masks{};
+  bool any_depth = false;
+  bool any_masks = false;
+
+  DepthImage depth_out;
+  InstanceMasks masks_out;
+  FrameSubscriberStats stats;
+  const char* last_reason = "";
+
+  ~Impl() {
+    for (auto& s : depth_slots) {
+      if (s.sample != nullptr) dds_sample_free(s.sample, &sensor_msgs_msg_dds__Image__desc, DDS_FREE_ALL);
+    }
+    for (auto& s : mask_slots) {
+      if (s.sample != nullptr) dds_sample_free(s.sample, &snbv_msgs_msg_dds__InstanceMasks__desc, DDS_FREE_ALL);
+    }
+    for (auto* s : info_samples) {
+      if (s != nullptr) dds_sample_free(s, &sensor_msgs_msg_dds__CameraInfo__desc, DDS_FREE_ALL);
+    }
+  }
+
+  void reject(std::uint64_t& counter, const char* reason) noexcept {
+    ++counter;
+    last_reason = reason;
+  }
+
+  // ---- camera info
+
+  void takeInfo() noexcept {
+    const auto n = static_cast<std::uint32_t>(info_samples.size());
+    for (std::uint32_t i = 0; i < n; ++i) {
+      prepare(info_samples[i]);
+      take_buffers[i] = info_samples[i];
+    }
+    const dds_return_t got = dds_take(info_reader, take_buffers.data(), take_infos.data(), n, n);
+    if (got <= 0) return;
+    const auto count = static_cast<std::uint32_t>(got);
+    stats.max_taken_per_poll = std::max(stats.max_taken_per_poll, count);
+    for (std::uint32_t i = 0; i < count; ++i) {
+      if (!take_infos[i].valid_data) continue;
+      ++stats.info_samples;
+      const CameraInfo& ci = *static_cast<CameraInfo*>(take_buffers[i]);
+      const double fx = ci.k[0], cx = ci.k[2], fy = ci.k[4], cy = ci.k[5];
+      if (ci.width == 0 || ci.height == 0) {
+        reject(stats.rejects.bad_size, "camera info: zero width or height");
+        continue;
+      }
+      if (ci.width > static_cast<std::uint32_t>(config.max_width_px) ||
+          ci.height > static_cast<std::uint32_t>(config.max_height_px)) {
+        reject(stats.rejects.too_large, "camera info: larger than max_width_px x max_height_px");
+        continue;
+      }
+      if (!finite(fx) || !finite(fy) || !finite(cx) || !finite(cy) || fx <= 0.0 || fy <= 0.0) {
+        reject(stats.rejects.bad_intrinsics, "camera info: NaN, infinite or non-positive intrinsics");
+        continue;
+      }
+      info = {static_cast<int>(ci.width), static_cast<int>(ci.height), fx, fy, cx, cy};
+      have_info = true;
+    }
+  }
+
+  // ---- depth
+
+  /// Index of a free slot; when every slot waits, the oldest is dropped (counted).
+  template <typename T>
+  std::size_t freeSlot(std::vector<Slot<T>>& slots) noexcept {
+    std::size_t oldest = 0;
+    for (std::size_t i = 0; i < slots.size(); ++i) {
+      if (!slots[i].used) return i;
+      if (slots[i].stamp < slots[oldest].stamp) oldest = i;
+    }
+    slots[oldest].used = false;
+    reject(stats.rejects.overflow, "pending frames full: oldest dropped");
+    return oldest;
+  }
+
+  template <typename T>
+  std::uint32_t takeInto(dds_entity_t reader, std::vector<Slot<T>>& slots) noexcept {
+    // Free slots for this take: at most max_samples_per_take, and at least one.
+    const std::size_t want = static_cast<std::size_t>(config.max_samples_per_take);
+    std::size_t n = 0;
+    for (std::size_t i = 0; i < slots.size() && n < want; ++i) {
+      if (!slots[i].used) take_slot_index[n++] = i;
+    }
+    if (n == 0) take_slot_index[n++] = freeSlot(slots);
+    for (std::size_t i = 0; i < n; ++i) {
+      prepare(slots[take_slot_index[i]].sample);  // allocation-free unless Cyclone cleared it
+      take_buffers[i] = slots[take_slot_index[i]].sample;
+    }
+    const dds_return_t got =
+        dds_take(reader, take_buffers.data(), take_infos.data(), n, static_cast<std::uint32_t>(n));
+    if (got <= 0) return 0;
+    const auto count = static_cast<std::uint32_t>(got);
+    stats.max_taken_per_poll = std::max(stats.max_taken_per_poll, count);
+    return count;
+  }
+
+  // Before each take: strings refilled to capacity (Cyclone reuses a string only when
+  // the incoming one is not longer than the current content), and buffers restored if
+  // Cyclone cleared the sample (it does for an invalid-data sample, e.g. when the writer
+  // goes away) — the only case in which this allocates.
+  static void ensureString(char*& s) {
+    if (s == nullptr) s = ReadString::make();
+    ReadString::fill(s);
+  }
+  template <typename Seq>
+  static void ensureSeq(Seq& seq, std::size_t n) {
+    if (seq._buffer == nullptr || seq._maximum < n) {
+      if (seq._buffer != nullptr && seq._release) dds_free(seq._buffer);
+      detail::reserveSeq(seq, n);
+    }
+  }
+  std::size_t max_px() const noexcept {
+    return static_cast<std::size_t>(config.max_width_px) * static_cast<std::size_t>(config.max_height_px);
+  }
+  void prepare(Image* s) {
+    ensureString(s->header.frame_id);
+    ensureString(s->encoding);
+    ensureSeq(s->data, max_px() * sizeof(float));
+  }
+  void prepare(Masks* s) {
+    ensureString(s->header.frame_id);
+    ensureSeq(s->mask_index, max_px());
+    ensureSeq(s->detections, kMaxDetections);
+  }
+  void prepare(CameraInfo* s) {
+    ensureString(s->header.frame_id);
+    ensureString(s->distortion_model);
+    ensureSeq(s->d, 16);
+  }
+
+  /// Validates a depth sample; true when it may wait for its masks.
+  bool depthValid(const Image& im) noexcept {
+    const bool f32 = std::strcmp(im.encoding, kEncoding32F) == 0;
+    const bool u16 = std::strcmp(im.encoding, kEncoding16U) == 0;
+    if ((!f32 && !u16) || im.is_bigendian != 0) {
+      reject(stats.rejects.wrong_encoding, "depth: encoding is neither 32FC1 nor 16UC1 little-endian");
+      return false;
+    }
+    if (im.width == 0 || im.height == 0) {
+      reject(stats.rejects.bad_size, "depth: zero width or height");
+      return false;
+    }
+    if (im.width > static_cast<std::uint32_t>(config.max_width_px) ||
+        im.height > static_cast<std::uint32_t>(config.max_height_px)) {
+      reject(stats.rejects.too_large, "depth: larger than max_width_px x max_height_px");
+      return false;
+    }
+    const std::uint64_t row = static_cast<std::uint64_t>(im.width) * (f32 ? 4u : 2u);
+    if (im.step < row || static_cast<std::uint64_t>(im.data._length) != static_cast<std::uint64_t>(im.step) * im.height) {
+      reject(stats.rejects.bad_size, "depth: step, width, height and data length disagree");
+      return false;
+    }
+    if (!have_info) {
+      reject(stats.rejects.no_camera_info, "depth: no valid camera info yet");
+      return false;
+    }
+    if (static_cast<int>(im.width) != info.width_px || static_cast<int>(im.height) != info.height_px) {
+      reject(stats.rejects.bad_intrinsics, "depth: camera info is for another image size");
+      return false;
+    }
+    return true;
+  }
+
+  bool masksValid(const Masks& m) noexcept {
+    if (m.width == 0 || m.height == 0) {
+      reject(stats.rejects.bad_size, "masks: zero width or height");
+      return false;
+    }
+    if (m.width > static_cast<std::uint32_t>(config.max_width_px) ||
+        m.height > static_cast<std::uint32_t>(config.max_height_px)) {
+      reject(stats.rejects.too_large, "masks: larger than max_width_px x max_height_px");
+      return false;
+    }
+    if (static_cast<std::uint64_t>(m.mask_index._length) != static_cast<std::uint64_t>(m.width) * m.height) {
+      reject(stats.rejects.bad_size, "masks: mask_index length is not width x height");
+      return false;
+    }
+    if (!finite(m.fx) || !finite(m.fy) || !finite(m.cx) || !finite(m.cy) || m.fx <= 0.0 || m.fy <= 0.0) {
+      reject(stats.rejects.bad_intrinsics, "masks: NaN, infinite or non-positive intrinsics");
+      return false;
+    }
+    const std::uint32_t count = m.detections._length;
+    if (count > kMaxDetections) {
+      reject(stats.rejects.bad_masks, "masks: more than 64 detections");
+      return false;
+    }
+    for (std::uint32_t i = 0; i < count; ++i) {
+      const auto& d = m.detections._buffer[i];
+      if (d.class_id >= kClassCount || !std::isfinite(d.score) || d.score < 0.0f || d.score > 1.0f) {
+        reject(stats.rejects.bad_masks, "masks: class id outside COCO or score outside [0, 1]");
+        return false;
+      }
+    }
+    // One pass over the mask image: every labelled pixel must name a listed detection.
+    const std::uint8_t* px = m.mask_index._buffer;
+    const std::size_t n = m.mask_index._length;
+    bool labelled = false;
+    std::uint8_t worst = 0;
+    for (std::size_t i = 0; i < n; ++i) {
+      if (px[i] == kNoMask) continue;
+      labelled = true;
+      worst = px[i] > worst ? px[i] : worst;
+    }
+    if (labelled && worst >= count) {
+      reject(stats.rejects.bad_masks, "masks: a pixel names a mask that is not in detections");
+      return false;
+    }
+    if ((m.has_camera_pose && !poseValid(m.camera_pose)) || (!m.has_camera_pose && config.require_camera_pose) ||
+        !poseValid(m.rgb_in_depth)) {
+      reject(stats.rejects.bad_pose, "masks: camera pose missing, NaN or not a unit quaternion");
+      return false;
+    }
+    return true;
+  }
+
+  void noteSeq(std::uint32_t seq) noexcept {
+    if (have_seq && seq > last_seq + 1u) stats.seq_gaps += seq - last_seq - 1u;
+    if (!have_seq) stats.first_seq = seq;
+    have_seq = true;
+    last_seq = seq;
+  }
+
+  void takeDepth() noexcept {
+    const std::uint32_t got = takeInto<Image>(depth_reader, depth_slots);
+    for (std::uint32_t i = 0; i < got; ++i) {
+      Slot<Image>& slot = depth_slots[take_slot_index[i]];
+      if (!take_infos[i].valid_data) continue;
+      ++stats.depth_samples;
+      if (!depthValid(*slot.sample)) continue;
+      slot.used = true;
+      slot.stamp = fromRosTime(slot.sample->header.stamp);
+      if (!any_depth || slot.stamp > newest_depth) newest_depth = slot.stamp;
+      any_depth = true;
+    }
+  }
+
+  void takeMasks() noexcept {
+    const std::uint32_t got = takeInto<Masks>(masks_reader, mask_slots);
+    for (std::uint32_t i = 0; i < got; ++i) {
+      Slot<Masks>& slot = mask_slots[take_slot_index[i]];
+      if (!take_infos[i].valid_data) continue;
+      ++stats.mask_samples;
+      noteSeq(slot.sample->seq);
+      if (!masksValid(*slot.sample)) continue;
+      slot.used = true;
+      slot.stamp = fromRosTime(slot.sample->header.stamp);
+      if (!any_masks || slot.stamp > newest_masks) newest_masks = slot.stamp;
+      any_masks = true;
+    }
+  }
+
+  void deliver(Slot<Image>& d, Slot<Masks>& m) noexcept {
+    const Image& im = *d.sample;
+    const Masks& mk = *m.sample;
+    const auto w = static_cast<std::size_t>(im.width);
+    const auto h = static_cast<std::size_t>(im.height);
+    const bool f32 = std::strcmp(im.encoding, kEncoding32F) == 0;
+    for (std::size_t v = 0; v < h; ++v) {
+      const std::uint8_t* row = im.data._buffer + v * im.step;
+      float* out = depth_m.data() + v * w;
+      if (f32) {
+        std::memcpy(out, row, w * sizeof(float));
+      } else {
+        for (std::size_t u = 0; u < w; ++u) {
+          std::uint16_t mm = 0;
+          std::memcpy(&mm, row + 2 * u, sizeof mm);
+          out[u] = static_cast<float>(mm) * 0.001f;
+        }
+      }
+    }
+    depth_out.stamp = d.stamp;
+    depth_out.intrinsics = info;
+    depth_out.depth_m = depth_m.data();
+    depth_out.T_W_C = mk.has_camera_pose ? toIsometry(mk.camera_pose) : Eigen::Isometry3d::Identity();
+
+    masks_out.stamp = m.stamp;
+    masks_out.intrinsics = {static_cast<int>(mk.width), static_cast<int>(mk.height), mk.fx, mk.fy, mk.cx, mk.cy};
+    masks_out.mask_index = mk.mask_index._buffer;
+    masks_out.mask_count = static_cast<int>(mk.detections._length);
+    for (std::uint32_t i = 0; i < mk.detections._length; ++i) {
+      masks_out.detections[i] = {static_cast<ClassId>(mk.detections._buffer[i].class_id),
+                                 mk.detections._buffer[i].score};
+    }
+    masks_out.T_C_RGB = toIsometry(mk.rgb_in_depth);
+    ++stats.frames_delivered;
+    if (sink) sink(depth_out, masks_out);
+    d.used = false;
+    m.used = false;
+  }
+
+  std::size_t match() noexcept {
+    const Duration tol = fromSeconds(config.match_tolerance_s);
+    std::size_t delivered = 0;
+    // Oldest masks first (max_pending_frames ≤ 16), each with the depth image nearest in
+    // stamp within tolerance.
+    std::array<std::size_t, 16> order{};
+    std::size_t n = 0;
+    for (std::size_t i = 0; i < mask_slots.size() && n < order.size(); ++i) {
+      if (!mask_slots[i].used) continue;
+      std::size_t j = n++;
+      for (; j > 0 && mask_slots[order[j - 1]].stamp > mask_slots[i].stamp; --j) order[j] = order[j - 1];
+      order[j] = i;
+    }
+    for (std::size_t k = 0; k < n; ++k) {
+      Slot<Masks>& m = mask_slots[order[k]];
+      Slot<Image>* best = nullptr;
+      Duration best_dt{};
+      for (auto& s : depth_slots) {
+        if (!s.used) continue;
+        const Duration dt = s.stamp > m.stamp ? s.stamp - m.stamp : m.stamp - s.stamp;
+        if (dt <= tol && (best == nullptr || dt < best_dt)) {
+          best = &s;
+          best_dt = dt;
+        }
+      }
+      if (best == nullptr) continue;
+      deliver(*best, m);
+      ++delivered;
+    }
+    // A frame older than the newest partner seen (beyond tolerance) will never pair:
+    // partners arrive in stamp order.
+    for (auto& s : depth_slots) {
+      if (s.used && any_masks && s.stamp + tol < newest_masks) {
+        s.used = false;
+        reject(stats.rejects.unmatched, "depth: no instance masks with its stamp");
+      }
+    }
+    for (auto& s : mask_slots) {
+      if (s.used && any_depth && s.stamp + tol < newest_depth) {
+        s.used = false;
+        reject(stats.rejects.unmatched, "masks: no depth image with its stamp");
+      }
+    }
+    return delivered;
+  }
+
+  void readStatuses() noexcept {
+    std::uint64_t lost = 0;
+    std::uint64_t rejected = 0;
+    for (const dds_entity_t r : {depth_reader, info_reader, masks_reader}) {
+      dds_sample_lost_status_t l{};
+      if (dds_get_sample_lost_status(r, &l) == DDS_RETCODE_OK) lost += l.total_count;
+      dds_sample_rejected_status_t rj{};
+      if (dds_get_sample_rejected_status(r, &rj) == DDS_RETCODE_OK) rejected += rj.total_count;
+    }
+    stats.sample_lost = lost;
+    stats.sample_rejected = rejected;
+  }
+};
+
+Result<std::unique_ptr<FrameSubscriber>, std::string> FrameSubscriber::create(Participant& participant, Sink sink) {
+  const DdsConfig& c = participant.config();
+  auto impl = std::make_unique<Impl>();
+  impl->config = c;
+  impl->sink = std::move(sink);
+  const dds_entity_t pp = participant.handle();
+  const TopicNames& t = participant.topics();
+  const dds_entity_t depth_topic = dds_create_topic(pp, &sensor_msgs_msg_dds__Image__desc, t.depth.c_str(), nullptr, nullptr);
+  const dds_entity_t info_topic =
+      dds_create_topic(pp, &sensor_msgs_msg_dds__CameraInfo__desc, t.camera_info.c_str(), nullptr, nullptr);
+  const dds_entity_t masks_topic =
+      dds_create_topic(pp, &snbv_msgs_msg_dds__InstanceMasks__desc, t.instance_masks.c_str(), nullptr, nullptr);
+  if (depth_topic < 0 || info_topic < 0 || masks_topic < 0) {
+    return Err{std::string("DDS: cannot create the camera topics: ") +
+               dds_strretcode(std::min({depth_topic, info_topic, masks_topic}))};
+  }
+  dds_qos_t* qos = detail::makeQos(c, c.reader_depth);
+  impl->depth_reader = dds_create_reader(pp, depth_topic, qos, nullptr);
+  impl->info_reader = dds_create_reader(pp, info_topic, qos, nullptr);
+  impl->masks_reader = dds_create_reader(pp, masks_topic, qos, nullptr);
+  dds_delete_qos(qos);
+  if (impl->depth_reader < 0 || impl->info_reader < 0 || impl->masks_reader < 0) {
+    return Err{std::string("DDS: cannot create the camera readers")};
+  }
+  impl->waitset = dds_create_waitset(pp);
+  for (const dds_entity_t r : {impl->depth_reader, impl->info_reader, impl->masks_reader}) {
+    const dds_entity_t cond = dds_create_readcondition(r, DDS_ANY_STATE);
+    if (cond < 0 || dds_waitset_attach(impl->waitset, cond, r) != DDS_RETCODE_OK) {
+      return Err{std::string("DDS: cannot attach the camera readers to a waitset")};
+    }
+  }
+
+  const std::size_t max_px = static_cast<std::size_t>(c.max_width_px) * static_cast<std::size_t>(c.max_height_px);
+  const auto pending = static_cast<std::size_t>(c.max_pending_frames);
+  const auto per_take = static_cast<std::size_t>(c.max_samples_per_take);
+  impl->depth_slots.resize(pending);
+  for (auto& s : impl->depth_slots) {
+    s.sample = static_cast<Image*>(dds_alloc(sizeof(Image)));
+    impl->prepare(s.sample);
+  }
+  impl->mask_slots.resize(pending);
+  for (auto& s : impl->mask_slots) {
+    s.sample = static_cast<Masks*>(dds_alloc(sizeof(Masks)));
+    impl->prepare(s.sample);
+  }
+  impl->info_samples.resize(per_take);
+  for (auto*& s : impl->info_samples) {
+    s = static_cast<CameraInfo*>(dds_alloc(sizeof(CameraInfo)));
+    impl->prepare(s);
+  }
+  const std::size_t take_max = std::max(pending, per_take);
+  impl->take_buffers.resize(take_max);
+  impl->take_infos.resize(take_max);
+  impl->take_slot_index.resize(take_max);
+  impl->depth_m.resize(max_px);
+  return std::unique_ptr<FrameSubscriber>(new FrameSubscriber(std::move(impl)));
+}
+
+FrameSubscriber::FrameSubscriber(std::unique_ptr<Impl> impl) noexcept : impl_(std::move(impl)) {}
+FrameSubscriber::~FrameSubscriber() = default;
+
+std::size_t FrameSubscriber::poll() noexcept {
+  Impl& m = *impl_;
+  ++m.stats.polls;
+  m.takeInfo();
+  m.takeDepth();
+  m.takeMasks();
+  const std::size_t delivered = m.match();
+  m.readStatuses();
+  return delivered;
+}
+
+bool FrameSubscriber::waitForData(double timeout_s) noexcept {
+  const dds_return_t n = dds_waitset_wait(impl_->waitset, nullptr, 0, static_cast<dds_duration_t>(timeout_s * 1e9));
+  return n > 0;
+}
+
+const FrameSubscriberStats& FrameSubscriber::stats() const noexcept { return impl_->stats; }
+const char* FrameSubscriber::lastRejectReason() const noexcept { return impl_->last_reason; }
+
+// ---------------------------------------------------------------------------------------
+// FramePublisher
+
+struct FramePublisher::Impl {
+  DdsConfig config;
+  dds_entity_t depth_writer = 0;
+  dds_entity_t info_writer = 0;
+  dds_entity_t masks_writer = 0;
+  Image image{};
+  CameraInfo info{};
+  Masks masks{};
+  std::array<double, 5> distortion{};
+  std::array<snbv_msgs_msg_dds__Detection_, kMaxDetections> detections{};
+  std::vector<std::uint16_t> depth_mm;
+  std::uint32_t seq = 0;
+  FramePublisherStats stats;
+
+  bool write(dds_entity_t w, const void* sample) noexcept {
+    const dds_return_t r = dds_write(w, sample);
+    if (r != DDS_RETCODE_OK) {
+      ++stats.write_failures;
+      return false;
+    }
+    return true;
+  }
+};
+
+Result<std::unique_ptr<FramePublisher>, std::string> FramePublisher::create(Participant& participant) {
+  const DdsConfig& c = participant.config();
+  auto impl = std::make_unique<Impl>();
+  impl->config = c;
+  const dds_entity_t pp = participant.handle();
+  const TopicNames& t = participant.topics();
+  const dds_entity_t depth_topic = dds_create_topic(pp, &sensor_msgs_msg_dds__Image__desc, t.depth.c_str(), nullptr, nullptr);
+  const dds_entity_t info_topic =
+      dds_create_topic(pp, &sensor_msgs_msg_dds__CameraInfo__desc, t.camera_info.c_str(), nullptr, nullptr);
+  const dds_entity_t masks_topic =
+      dds_create_topic(pp, &snbv_msgs_msg_dds__InstanceMasks__desc, t.instance_masks.c_str(), nullptr, nullptr);
+  if (depth_topic < 0 || info_topic < 0 || masks_topic < 0) {
+    return Err{std::string("DDS: cannot create the camera topics")};
+  }
+  dds_qos_t* qos = detail::makeQos(c, c.writer_depth);
+  impl->depth_writer = dds_create_writer(pp, depth_topic, qos, nullptr);
+  impl->info_writer = dds_create_writer(pp, info_topic, qos, nullptr);
+  impl->masks_writer = dds_create_writer(pp, masks_topic, qos, nullptr);
+  dds_delete_qos(qos);
+  if (impl->depth_writer < 0 || impl->info_writer < 0 || impl->masks_writer < 0) {
+    return Err{std::string("DDS: cannot create the camera writers")};
+  }
+  // Message templates: every buffer points at storage we own or at the caller's images.
+  char* frame = const_cast<char*>(impl->config.camera_frame.c_str());
+  impl->image.header.frame_id = frame;
+  impl->image.encoding = const_cast<char*>(c.depth_encoding == DepthEncoding::k32FC1 ? kEncoding32F : kEncoding16U);
+  impl->info.header.frame_id = frame;
+  impl->info.distortion_model = const_cast<char*>("plumb_bob");
+  impl->info.d._buffer = impl->distortion.data();
+  impl->info.d._length = impl->info.d._maximum = 5;
+  impl->masks.header.frame_id = frame;
+  impl->masks.detections._buffer = impl->detections.data();
+  impl->masks.detections._maximum = static_cast<std::uint32_t>(kMaxDetections);
+  if (c.depth_encoding == DepthEncoding::k16UC1) {
+    impl->depth_mm.resize(static_cast<std::size_t>(c.max_width_px) * static_cast<std::size_t>(c.max_height_px));
+  }
+  return std::unique_ptr<FramePublisher>(new FramePublisher(std::move(impl)));
+}
+
+FramePublisher::FramePublisher(std::unique_ptr<Impl> impl) noexcept : impl_(std::move(impl)) {}
+FramePublisher::~FramePublisher() = default;
+
+Status FramePublisher::publish(const DepthImage& depth, const InstanceMasks& masks, bool with_camera_pose) noexcept {
+  Impl& m = *impl_;
+  const PinholeIntrinsics& k = depth.intrinsics;
+  const PinholeIntrinsics& kr = masks.intrinsics;
+  if (k.width_px <= 0 || k.height_px <= 0 || k.width_px > m.config.max_width_px ||
+      k.height_px > m.config.max_height_px || kr.width_px <= 0 || kr.height_px <= 0 ||
+      kr.width_px > m.config.max_width_px || kr.height_px > m.config.max_height_px || depth.depth_m == nullptr ||
+      masks.mask_index == nullptr || masks.mask_count < 0 || masks.mask_count > InstanceMasks::kMaxMasks) {
+    ++m.stats.too_large;
+    return {StatusCode::kInvalidArgument, "frame publisher: image empty or larger than the configured maximum"};
+  }
+  const auto w = static_cast<std::uint32_t>(k.width_px);
+  const auto h = static_cast<std::uint32_t>(k.height_px);
+  const std::size_t px = static_cast<std::size_t>(w) * h;
+  const auto stamp = toRosTime(depth.stamp);
+
+  m.info.header.stamp = stamp;
+  m.info.width = w;
+  m.info.height = h;
+  const double K[9] = {k.fx_px, 0.0, k.cx_px, 0.0, k.fy_px, k.cy_px, 0.0, 0.0, 1.0};
+  const double R[9] = {1.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 1.0};
+  const double P[12] = {k.fx_px, 0.0, k.cx_px, 0.0, 0.0, k.fy_px, k.cy_px, 0.0, 0.0, 0.0, 1.0, 0.0};
+  std::memcpy(m.info.k, K, sizeof K);
+  std::memcpy(m.info.r, R, sizeof R);
+  std::memcpy(m.info.p, P, sizeof P);
+
+  m.image.header.stamp = stamp;
+  m.image.width = w;
+  m.image.height = h;
+  m.image.is_bigendian = 0;
+  if (m.config.depth_encoding == DepthEncoding::k32FC1) {
+    m.image.step = w * 4u;
+    // The image is only read by dds_write; the cast drops const for the C struct.
+    m.image.data._buffer = reinterpret_cast<std::uint8_t*>(const_cast<float*>(depth.depth_m));
+    m.image.data._length = m.image.data._maximum = static_cast<std::uint32_t>(px * sizeof(float));
+  } else {
+    for (std::size_t i = 0; i < px; ++i) {
+      const float z = depth.depth_m[i];
+      const float mm = std::isfinite(z) && z > 0.0f ? std::round(z * 1000.0f) : 0.0f;
+      m.depth_mm[i] = static_cast<std::uint16_t>(std::min(mm, 65535.0f));
+    }
+    m.image.step = w * 2u;
+    m.image.data._buffer = reinterpret_cast<std::uint8_t*>(m.depth_mm.data());
+    m.image.data._length = m.image.data._maximum = static_cast<std::uint32_t>(px * sizeof(std::uint16_t));
+  }
+
+  m.masks.header.stamp = stamp;
+  m.masks.seq = ++m.seq;
+  m.masks.width = static_cast<std::uint32_t>(kr.width_px);
+  m.masks.height = static_cast<std::uint32_t>(kr.height_px);
+  m.masks.fx = kr.fx_px;
+  m.masks.fy = kr.fy_px;
+  m.masks.cx = kr.cx_px;
+  m.masks.cy = kr.cy_px;
+  m.masks.mask_index._buffer = const_cast<std::uint8_t*>(masks.mask_index);
+  m.masks.mask_index._length = m.masks.mask_index._maximum =
+      static_cast<std::uint32_t>(static_cast<std::size_t>(kr.width_px) * static_cast<std::size_t>(kr.height_px));
+  m.masks.detections._length = static_cast<std::uint32_t>(masks.mask_count);
+  for (int i = 0; i < masks.mask_count; ++i) {
+    m.detections[static_cast<std::size_t>(i)] = {masks.detections[i].class_id, masks.detections[i].score};
+  }
+  m.masks.has_camera_pose = with_camera_pose;
+  m.masks.camera_pose = toPose(depth.T_W_C);
+  m.masks.rgb_in_depth = toPose(masks.T_C_RGB);
+
+  const bool ok = m.write(m.info_writer, &m.info) & m.write(m.depth_writer, &m.image) &
+                  m.write(m.masks_writer, &m.masks);
+  // Borrowed buffers must not outlive the call in the template.
+  m.image.data._buffer = nullptr;
+  m.masks.mask_index._buffer = nullptr;
+  if (!ok) return {StatusCode::kResourceExhausted, "frame publisher: a write timed out or failed"};
+  ++m.stats.frames;
+  return Status::ok();
+}
+
+const FramePublisherStats& FramePublisher::stats() const noexcept { return impl_->stats; }
+
+int FramePublisher::matchedReaders() const noexcept {
+  dds_publication_matched_status_t st{};
+  if (dds_get_publication_matched_status(impl_->depth_writer, &st) != DDS_RETCODE_OK) return 0;
+  return static_cast<int>(st.current_count);
+}
+
+}  // namespace snbv::dds

@@ -1,0 +1,79 @@
+#pragma once
+// Inside of the DDS module: Cyclone's C API, the generated types and small helpers.
+// Never included by a public header.
+
+#include <cmath>
+#include <cstdint>
+#include <cstring>
+#include <string>
+#include <string_view>
+
+#include <dds/dds.h>
+
+#include "snbv/common/clock.hpp"
+#include "snbv/dds/config.hpp"
+#include "snbv_ros2.h"
+
+namespace snbv::dds::detail {
+
+/// QoS of every snbv reader/writer: KEEP_LAST `depth`, reliable or best effort, volatile.
+/// Caller deletes it (dds_delete_qos).
+inline dds_qos_t* makeQos(const DdsConfig& c, int depth) {
+  dds_qos_t* q = dds_create_qos();
+  dds_qset_history(q, DDS_HISTORY_KEEP_LAST, depth);
+  const auto blocking_ns = static_cast<dds_duration_t>(c.writer_max_blocking_s * 1e9);
+  dds_qset_reliability(q, c.reliable ? DDS_RELIABILITY_RELIABLE : DDS_RELIABILITY_BEST_EFFORT, blocking_ns);
+  dds_qset_durability(q, DDS_DURABILITY_VOLATILE);
+  return q;
+}
+
+inline builtin_interfaces_msg_dds__Time_ toRosTime(TimePoint t) noexcept {
+  const std::int64_t ns = t.time_since_epoch().count();
+  std::int64_t sec = ns / 1000000000;
+  std::int64_t rem = ns % 1000000000;
+  if (rem < 0) {
+    rem += 1000000000;
+    --sec;
+  }
+  return {static_cast<std::int32_t>(sec), static_cast<std::uint32_t>(rem)};
+}
+
+inline TimePoint fromRosTime(const builtin_interfaces_msg_dds__Time_& t) noexcept {
+  return TimePoint{Duration{static_cast<std::int64_t>(t.sec) * 1000000000 + static_cast<std::int64_t>(t.nanosec)}};
+}
+
+/// A string field preallocated for reads: Cyclone reuses it when the incoming string is
+/// no longer than the current content, so it is refilled to capacity before each take.
+struct ReadString {
+  static constexpr std::size_t kCapacity = 64;
+  static char* make() {
+    char* s = static_cast<char*>(dds_alloc(kCapacity));
+    fill(s);
+    return s;
+  }
+  static void fill(char* s) noexcept {
+    std::memset(s, 'x', kCapacity - 1);
+    s[kCapacity - 1] = '\0';
+  }
+};
+
+/// Copies `v` into a fixed buffer of `n` bytes, cut to fit, NUL-terminated.
+inline void copyString(char* dst, std::size_t n, std::string_view v) noexcept {
+  const std::size_t len = v.size() < n - 1 ? v.size() : n - 1;
+  std::memcpy(dst, v.data(), len);
+  dst[len] = '\0';
+}
+
+template <typename Seq>
+void reserveSeq(Seq& s, std::size_t n) {
+  using Elem = std::remove_pointer_t<decltype(s._buffer)>;
+  s._buffer = static_cast<Elem*>(dds_alloc(sizeof(Elem) * (n == 0 ? 1 : n)));
+  std::memset(s._buffer, 0, sizeof(Elem) * (n == 0 ? 1 : n));
+  s._maximum = static_cast<std::uint32_t>(n);
+  s._length = 0;
+  s._release = true;
+}
+
+inline bool finite(double x) noexcept { return std::isfinite(x); }
+
+}  // namespace snbv::dds::detail

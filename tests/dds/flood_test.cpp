@@ -1,0 +1,94 @@
+// A writer floods camera frames as fast as it can while a reader loop keeps a 20 ms
+// period: each poll takes a bounded number of samples, so the loop's cycle time stays
+// bounded however fast the writer goes; what the KEEP_LAST queues drop is counted.
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <cstdio>
+#include <thread>
+
+#include "loopback_env.hpp"
+#include "snbv/dds/frames.hpp"
+#include "test_frame.hpp"
+
+namespace snbv::dds {
+namespace {
+
+using testing::loopbackConfig;
+using testing::makeFrame;
+using testing::waitUntil;
+using Clock = std::chrono::steady_clock;
+
+TEST(DdsFlood, ReaderLoopKeepsItsPeriodAndDropsAreCounted) {
+  DdsConfig c = loopbackConfig();
+  c.reader_depth = 2;
+  c.writer_depth = 2;
+  c.max_samples_per_take = 2;
+  c.max_pending_frames = 3;
+  auto world = Participant::create(c);
+  auto onboard = Participant::create(c);
+  ASSERT_TRUE(world && onboard);
+  std::uint64_t delivered = 0;
+  auto sub = FrameSubscriber::create(*onboard.value(), [&](const DepthImage&, const InstanceMasks&) { ++delivered; });
+  auto pub = FramePublisher::create(*world.value());
+  ASSERT_TRUE(sub && pub);
+  ASSERT_TRUE(waitUntil([&] { return pub.value()->matchedReaders() > 0; }, [] {}));
+
+  std::atomic<bool> stop{false};
+  std::atomic<std::uint64_t> written{0};
+  double writer_max_s = 0.0;
+  std::thread writer([&] {
+    auto f = makeFrame(160, 120, 160, 120, TimePoint{}, 0.0);
+    std::uint64_t i = 0;
+    while (!stop.load()) {
+      ++i;
+      f.depth.stamp = f.masks.stamp = TimePoint{std::chrono::milliseconds(i)};
+      const auto t0 = Clock::now();
+      const Status s = pub.value()->publish(f.depth, f.masks);
+      writer_max_s = std::max(writer_max_s, std::chrono::duration<double>(Clock::now() - t0).count());
+      if (s.isOk()) written.store(i);
+    }
+  });
+
+  const auto period = std::chrono::milliseconds(20);
+  double poll_max_s = 0.0;
+  int cycles = 0;
+  auto next = Clock::now();
+  const auto end = next + std::chrono::milliseconds(1500);
+  while (Clock::now() < end) {
+    const auto t0 = Clock::now();
+    (void)sub.value()->poll();
+    poll_max_s = std::max(poll_max_s, std::chrono::duration<double>(Clock::now() - t0).count());
+    ++cycles;
+    next += period;
+    std::this_thread::sleep_until(next);
+  }
+  stop.store(true);
+  writer.join();
+  // Drain what is left in the (bounded) reader queues.
+  const FrameSubscriberStats& st = sub.value()->stats();
+  (void)waitUntil([&] { return st.first_seq > 0 && st.mask_samples + st.seq_gaps + st.first_seq - 1u >= written.load(); }, [&] { (void)sub.value()->poll(); },
+                  2.0);
+
+  const std::uint64_t n = written.load();
+  std::printf("flood: %llu frames written (writer max %.2f ms per frame), %d reader cycles of 20 ms, poll max %.2f ms,\n"
+              "       %llu masks taken, %llu dropped by KEEP_LAST (seq gaps), %llu frames delivered, max %u samples/take\n",
+              static_cast<unsigned long long>(n), writer_max_s * 1e3, cycles, poll_max_s * 1e3,
+              static_cast<unsigned long long>(st.mask_samples), static_cast<unsigned long long>(st.seq_gaps),
+              static_cast<unsigned long long>(delivered), st.max_taken_per_poll);
+  EXPECT_GT(n, 200u) << "the writer did not flood";
+  EXPECT_LE(st.max_taken_per_poll, 2u);                 // the structural bound of a poll
+  EXPECT_LT(poll_max_s, 0.1);                           // bounded: far below the flood's size
+  EXPECT_LT(writer_max_s, 0.1);                         // the writer never stalls either
+  EXPECT_GE(cycles, 50);                                // the loop kept (most of) its 75 periods
+  EXPECT_GT(st.seq_gaps, 0u);                           // the flood overflowed the queues...
+  EXPECT_EQ(st.mask_samples + st.seq_gaps, n - (st.first_seq - 1u));  // ...and every masks message is accounted for
+  EXPECT_GT(delivered, 0u);
+  EXPECT_LE(delivered, st.mask_samples);
+}
+
+}  // namespace
+}  // namespace snbv::dds
