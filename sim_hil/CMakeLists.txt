@@ -34,4 +34,5 @@ target_include_directories(snbv_sim_mission PUBLIC include)
 target_link_libraries(snbv_sim_mission PUBLIC snbv::sim_hil snbv::service PRIVATE snbv_sim_autopilot snbv_warnings)
 add_library(snbv::sim_mission ALIAS snbv_sim_mission)
 
-snbv_executable(snbv_sil SOURCES app/main.cpp app/render.cpp DEPS snbv::sim_hil snbv::sim_mission snbv::service)
+snbv_executable(snbv_sil SOURCES app/main.cpp app/render.cpp app/world.cpp
+  DEPS snbv::sim_hil snbv::sim_mission snbv::service snbv::dds snbv::sim_autopilot)

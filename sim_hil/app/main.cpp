@@ -18,6 +18,7 @@
 #include "snbv/sim_hil/mission_schema.hpp"
 #include "snbv/sim_hil/scene.hpp"
 #include "render.hpp"
+#include "world.hpp"
 
 namespace {
 
@@ -29,6 +30,8 @@ void printHelp() {
       "Usage: snbv_sil mission --mission FILE [--planner snbv|rhnbv|frontier] [--seed N] [--duration S]\n"
       "                        [--out DIR] [--check]\n"
       "       snbv_sil render [--scene NAME|all] [--scenes DIR] [--out DIR] [--m-per-px M]\n"
+      "       snbv_sil world --mission FILE [--seed N] [--duration S] [--out DIR] [--dds-domain N]\n"
+      "                      [--topic-prefix P] [--camera-rate HZ] [--wait-onboard S]\n"
       "       snbv_sil describe-mission\n"
       "\n"
       "Software-in-the-loop runs of the snbv onboard stack.\n"
@@ -48,6 +51,10 @@ void printHelp() {
       "    --scenes DIR      scene folder (default config/scenes)\n"
       "    --out DIR         output folder (default renders)\n"
       "    --m-per-px M      overview scale (default 0.02)\n"
+      "  world               the SIL world as its own process, in real time, for snbv_onboard:\n"
+      "                      camera frames out over DDS, the emulated autopilot on the emulated\n"
+      "                      CAN bus (hub at the onboard config's link.emulated_bus); writes\n"
+      "                      DIR/summary.json; exit 5 if a target was not found\n"
       "  describe-mission    print every mission key with its type, range and default\n"
       "  --help              this text\n"
       "\n"
@@ -75,6 +82,7 @@ int main(int argc, char** argv) {
     return 0;
   }
   if (command == "render") return renderCommand(argc, argv);
+  if (command == "world") return worldCommand(argc, argv);
   if (command != "mission") return usage("unknown command");
 
   std::string mission_path;

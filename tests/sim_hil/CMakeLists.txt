@@ -39,3 +39,17 @@ if(TARGET snbv_sim_autopilot)
   snbv_test(sim_linked_test SOURCES can_linked_vehicle_test.cpp DEPS snbv::sim_autopilot snbv::sim_hil)
   target_compile_definitions(sim_linked_test PRIVATE SNBV_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 endif()
+
+# The SIL world as its own process (snbv_sil world): frames over DDS, autopilot on the bus.
+snbv_test(sim_world_test SOURCES world_test.cpp DEPS snbv::dds snbv::firmware_bridge snbv::service snbv::config)
+add_dependencies(sim_world_test snbv_sil)
+target_include_directories(sim_world_test PRIVATE ${PROJECT_SOURCE_DIR}/tests/dds)
+target_compile_definitions(sim_world_test PRIVATE SNBV_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+                                                  SNBV_SIL_EXE="$<TARGET_FILE:snbv_sil>")
+
+# The two-process mission (world + unchanged snbv_onboard over DDS and the emulated bus).
+# Skipped (77) until snbv_onboard ingests frames over DDS (the threaded service).
+add_test(NAME sil_two_process_mission
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/two_process_mission.sh $<TARGET_FILE:snbv_sil>
+                 $<TARGET_FILE:snbv_onboard> ${PROJECT_SOURCE_DIR} collapsed_room 150)
+set_tests_properties(sil_two_process_mission PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 400)

@@ -1,0 +1,59 @@
+#!/usr/bin/env bash
+# SIL as separate processes: `snbv_sil world` (scene, camera, dynamics, emulated autopilot
+# on the emulated CAN bus, frames out over DDS) and the unchanged `snbv_onboard` started
+# from its config file, in real time, on loopback DDS. Passes when the world's summary
+# says every target was found and nothing collided.
+#
+# usage: two_process_mission.sh SNBV_SIL SNBV_ONBOARD SOURCE_DIR [MISSION] [DURATION_S]
+# Exit 0 pass, 1 fail, 77 skipped (this snbv_onboard cannot fly a mission over DDS yet).
+set -u
+sil=${1:?snbv_sil}; onboard=${2:?snbv_onboard}; src=${3:?source dir}
+mission=${4:-collapsed_room}; duration=${5:-150}
+
+# Until the threaded service lands, snbv_onboard validates its config and exits: skip.
+if ! "$onboard" --describe-config | grep -q '^#* *`*dds'; then
+  if ! "$onboard" --describe-config | grep -qi 'dds\.'; then
+    echo "two_process_mission: SKIP: snbv_onboard has no 'dds' configuration section yet (no DDS ingest)"
+    exit 77
+  fi
+fi
+
+work=$(mktemp -d "${TMPDIR:-/tmp}/snbv_2proc.XXXXXX")
+world_pid=""; onboard_pid=""
+cleanup() {
+  [ -n "$onboard_pid" ] && kill -TERM "$onboard_pid" 2>/dev/null
+  [ -n "$world_pid" ] && kill -TERM "$world_pid" 2>/dev/null
+  wait 2>/dev/null
+  rm -rf "$work"
+}
+trap cleanup EXIT
+
+# Loopback-only Cyclone, a domain of our own (parallel CI jobs do not cross-talk).
+export CYCLONEDDS_URI='<CycloneDDS><Domain Id="any"><General><Interfaces><NetworkInterface name="lo"/></Interfaces><AllowMulticast>false</AllowMulticast></General><Discovery><ParticipantIndex>auto</ParticipantIndex><MaxAutoParticipantIndex>30</MaxAutoParticipantIndex><Peers><Peer Address="127.0.0.1"/></Peers></Discovery></Domain></CycloneDDS>'
+domain=$((100 + $$ % 120))
+
+# The mission layout with an onboard config of our own: unique bus path, our DDS domain,
+# state directory in the work folder.
+mkdir -p "$work/missions" "$work/state"
+ln -s "$src/config/scenes" "$work/scenes"
+sed -e "s|^onboard_config:.*|onboard_config: ../onboard.yaml|" "$src/config/missions/$mission.yaml" \
+  > "$work/missions/$mission.yaml"
+sed -e "s|emulated_bus:.*|emulated_bus: $work/bus|" -e "s|state_dir:.*|state_dir: $work/state|" \
+  "$src/config/sil_onboard.yaml" > "$work/onboard.yaml"
+printf '\ndds:\n  domain_id: %d\n  topic_prefix: snbv\n' "$domain" >> "$work/onboard.yaml"
+"$onboard" --config "$work/onboard.yaml" --check || { echo "two_process_mission: onboard config refused"; exit 1; }
+
+"$sil" world --mission "$work/missions/$mission.yaml" --duration "$duration" --dds-domain "$domain" \
+  --topic-prefix snbv --wait-onboard 60 --out "$work/out" &
+world_pid=$!
+sleep 1  # the world's CAN hub must exist before the onboard's link connects
+"$onboard" --config "$work/onboard.yaml" &
+onboard_pid=$!
+
+wait "$world_pid"; world_status=$?; world_pid=""
+kill -TERM "$onboard_pid" 2>/dev/null; wait "$onboard_pid"; onboard_status=$?; onboard_pid=""
+echo "two_process_mission: world exit $world_status, onboard exit $onboard_status"
+cat "$work/out/summary.json" 2>/dev/null || { echo "two_process_mission: no summary"; exit 1; }
+[ "$world_status" -eq 0 ] || exit 1
+[ "$onboard_status" -eq 0 ] || { echo "two_process_mission: onboard did not stop cleanly"; exit 1; }
+exit 0

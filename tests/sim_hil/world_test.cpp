@@ -1,0 +1,165 @@
+// The SIL world process alone (`snbv_sil world`): started as a child process, it must
+// publish camera frames over DDS at the camera rate with the configured sizes and the
+// vehicle's camera pose, and its emulated autopilot must answer a companion link on the
+// emulated CAN bus. No onboard service: the targets are not found (exit status 5) and
+// the summary says so.
+
+#include <gtest/gtest.h>
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "loopback_env.hpp"
+#include "snbv/config/loader.hpp"
+#include "snbv/dds/frames.hpp"
+#include "snbv/firmware_bridge/autopilot_link.hpp"
+#include "snbv/firmware_bridge/emulated_bus.hpp"
+#include "snbv/service/config_schema.hpp"
+
+namespace snbv {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string readFile(const fs::path& p) {
+  std::ifstream in(p);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+/// A mission folder layout of its own (missions/, scenes/ → the shipped scenes, the onboard
+/// config with a bus path unique to this test) so parallel runs do not share a bus.
+struct WorldLayout {
+  fs::path root;
+  fs::path mission;
+  fs::path onboard;
+  fs::path bus;
+  WorldLayout() {
+    root = fs::temp_directory_path() / ("snbv_world_test_" + std::to_string(::getpid()));
+    fs::remove_all(root);
+    fs::create_directories(root / "missions");
+    fs::create_symlink(fs::path(SNBV_SOURCE_DIR) / "config" / "scenes", root / "scenes");
+    bus = root / "bus";
+    std::string cfg = readFile(fs::path(SNBV_SOURCE_DIR) / "config" / "sil_onboard.yaml");
+    const auto at = cfg.find("emulated_bus:");
+    cfg.replace(at, cfg.find('\n', at) - at, "emulated_bus: " + bus.string());
+    onboard = root / "onboard.yaml";
+    std::ofstream(onboard) << cfg;
+    std::string m = readFile(fs::path(SNBV_SOURCE_DIR) / "config" / "missions" / "collapsed_room.yaml");
+    const auto oc = m.find("onboard_config:");
+    m.replace(oc, m.find('\n', oc) - oc, "onboard_config: ../onboard.yaml");
+    mission = root / "missions" / "collapsed_room.yaml";
+    std::ofstream(mission) << m;
+  }
+  ~WorldLayout() { fs::remove_all(root); }
+};
+
+TEST(SilWorldProcess, FramesOverDdsAndAutopilotOnTheBus) {
+  WorldLayout layout;
+  dds::DdsConfig dc = dds::testing::loopbackConfig();  // also sets CYCLONEDDS_URI for the child
+  auto onboard_cfg = config::loadFile(layout.onboard.string(), onboardSchema());
+  ASSERT_TRUE(onboard_cfg) << onboard_cfg.error().message();
+  const OnboardConfig& oc = onboard_cfg.value();
+
+  // The onboard side's DDS reader first, so the world starts streaming at once.
+  auto participant = dds::Participant::create(dc);
+  ASSERT_TRUE(participant);
+  struct Seen {
+    double t_s;
+    int w, h, rgb_w, rgb_h, masks;
+    Eigen::Vector3d p_W_C;
+    double stamp_s;
+    Eigen::Vector3d p_W_B;  ///< the vehicle position the link reported last
+    bool have_p_W_B;
+  };
+  VehicleState vs;
+  bool have_state = false;
+  std::vector<Seen> seen;
+  const auto t_start = std::chrono::steady_clock::now();
+  auto sub = dds::FrameSubscriber::create(*participant.value(), [&](const DepthImage& d, const InstanceMasks& m) {
+    seen.push_back({std::chrono::duration<double>(std::chrono::steady_clock::now() - t_start).count(),
+                    d.intrinsics.width_px, d.intrinsics.height_px, m.intrinsics.width_px, m.intrinsics.height_px,
+                    m.mask_count, d.T_W_C.translation(), toSeconds(d.stamp), vs.p_W_B, have_state});
+  });
+  ASSERT_TRUE(sub);
+
+  const std::string out = (layout.root / "out").string();
+  const pid_t child = ::fork();
+  ASSERT_GE(child, 0);
+  if (child == 0) {
+    ::execl(SNBV_SIL_EXE, SNBV_SIL_EXE, "world", "--mission", layout.mission.c_str(), "--duration", "6",
+            "--dds-domain", std::to_string(dc.domain_id).c_str(), "--topic-prefix", dc.topic_prefix.c_str(),
+            "--wait-onboard", "20", "--out", out.c_str(), static_cast<char*>(nullptr));
+    ::_exit(127);
+  }
+
+  // The companion's link on the world's bus (the hub appears once the world is set up).
+  SteadyClock clock;
+  EmulatedBusPort port(clock, layout.bus.string(), layout.bus.string() + ".companion");
+  bool bus_open = false;
+  for (int i = 0; i < 300 && !bus_open; ++i) {
+    bus_open = port.open().isOk();
+    if (!bus_open) std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  }
+  ASSERT_TRUE(bus_open) << "the world's CAN hub never appeared at " << layout.bus;
+  AutopilotLink link(oc.link, port, clock);
+
+  bool link_up = false;
+  int status = -1;
+  for (;;) {
+    link.spinOnce();
+    (void)sub.value()->poll();
+    link_up = link_up || link.state() == LinkState::kUp;
+    have_state = link.vehicleState(vs) || have_state;
+    if (::waitpid(child, &status, WNOHANG) == child) break;
+    if (std::chrono::steady_clock::now() - t_start > std::chrono::seconds(60)) {
+      ::kill(child, SIGKILL);
+      (void)::waitpid(child, &status, 0);
+      FAIL() << "the world did not end within 60 s";
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
+  (void)sub.value()->poll();
+
+  ASSERT_TRUE(WIFEXITED(status));
+  EXPECT_EQ(WEXITSTATUS(status), 5) << "no onboard: the world ends with 'targets not found'";
+  EXPECT_TRUE(link_up) << "the emulated autopilot never answered the companion link";
+  ASSERT_TRUE(have_state);
+
+  // Frames: sizes from the onboard config and the camera, ~5 Hz for ~6 s, the pose of the
+  // vehicle's camera (10 cm ahead of the body, whose position the link reports).
+  ASSERT_GE(seen.size(), 10u) << "rejects: " << sub.value()->stats().rejects.total() << " ("
+                              << sub.value()->lastRejectReason() << ")";
+  for (const auto& s : seen) {
+    EXPECT_EQ(s.w, oc.perception.camera.depth_width_px);
+    EXPECT_EQ(s.h, oc.perception.camera.depth_height_px);
+    EXPECT_EQ(s.rgb_w, 640);
+    EXPECT_EQ(s.rgb_h, 360);
+    if (s.have_p_W_B) {
+      EXPECT_LT((s.p_W_C - s.p_W_B).norm(), 0.3);
+    }
+  }
+  const double span_s = seen.back().stamp_s - seen.front().stamp_s;
+  const double rate_hz = static_cast<double>(seen.size() - 1) / span_s;
+  std::printf("world: %zu frames over %.2f s of stamps (%.2f Hz), link up %d, rejects %llu\n", seen.size(), span_s,
+              rate_hz, link_up ? 1 : 0, static_cast<unsigned long long>(sub.value()->stats().rejects.total()));
+  EXPECT_NEAR(rate_hz, 5.0, 1.0);  // the camera rate (stamps, not arrival times)
+  EXPECT_EQ(sub.value()->stats().rejects.total(), 0u) << sub.value()->lastRejectReason();
+
+  const std::string summary = readFile(fs::path(out) / "summary.json");
+  EXPECT_NE(summary.find("\"targets_found\": 0"), std::string::npos) << summary;
+  EXPECT_NE(summary.find("\"collisions\": 0"), std::string::npos) << summary;
+}
+
+}  // namespace
+}  // namespace snbv
