@@ -292,6 +292,7 @@ int worldCommand(int argc, char** argv) {
   std::string last_mode = "?";
   const auto elapsed = [&](snbv::TimePoint t) { return snbv::toSeconds(t - start); };
 
+  std::uint64_t meshes_judged = 0;
   const auto judge = [&](double t) {
     const auto& status = telemetry_in.value()->status();
     const auto& mesh = telemetry_in.value()->mesh();
@@ -304,7 +305,9 @@ int worldCommand(int argc, char** argv) {
         tt.found_claim_s = t;
       }
     }
-    if (!mesh) return;
+    // The mesh part only when a new mesh came (it is O(vertices + ROI voxels)).
+    if (!mesh || telemetry_in.value()->stats().meshes == meshes_judged) return;
+    meshes_judged = telemetry_in.value()->stats().meshes;
     std::unordered_set<Eigen::Vector3i, VoxelHash> surface;
     surface.reserve(mesh->vertices_W.size());
     for (const auto& v : mesh->vertices_W) surface.insert(voxelOf(v.cast<double>(), vs));

@@ -10,12 +10,11 @@ set -u
 sil=${1:?snbv_sil}; onboard=${2:?snbv_onboard}; src=${3:?source dir}
 mission=${4:-collapsed_room}; duration=${5:-150}
 
-# Until the threaded service lands, snbv_onboard validates its config and exits: skip.
-if ! "$onboard" --describe-config | grep -q '^#* *`*dds'; then
-  if ! "$onboard" --describe-config | grep -qi 'dds\.'; then
-    echo "two_process_mission: SKIP: snbv_onboard has no 'dds' configuration section yet (no DDS ingest)"
-    exit 77
-  fi
+# Until the threaded service lands, snbv_onboard validates its config and exits, and its
+# configuration has no `dds` section: skip.
+if ! "$onboard" --describe-config | grep -q '^| `dds\.'; then
+  echo "two_process_mission: SKIP: snbv_onboard has no 'dds' configuration section yet (no DDS ingest)"
+  exit 77
 fi
 
 work=$(mktemp -d "${TMPDIR:-/tmp}/snbv_2proc.XXXXXX")

@@ -60,7 +60,7 @@ struct ReadString {
 /// Copies `v` into a fixed buffer of `n` bytes, cut to fit, NUL-terminated.
 inline void copyString(char* dst, std::size_t n, std::string_view v) noexcept {
   const std::size_t len = v.size() < n - 1 ? v.size() : n - 1;
-  std::memcpy(dst, v.data(), len);
+  if (len > 0) std::memcpy(dst, v.data(), len);  // an empty view may have data() == nullptr
   dst[len] = '\0';
 }
 

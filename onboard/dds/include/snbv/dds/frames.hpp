@@ -54,8 +54,8 @@ struct FrameSubscriberStats {
 
 class FrameSubscriber {
  public:
-  /// Called from poll() for every matched pair; the images are views valid only during
-  /// the call (copy or integrate before returning).
+  /// Called from poll() for every matched pair, on the polling thread; the images are
+  /// views valid only during the call (integrate or copy before returning). Must not throw.
   using Sink = std::function<void(const DepthImage&, const InstanceMasks&)>;
 
   /// Readers on the three camera topics (KEEP_LAST reader_depth) and every buffer, sized
