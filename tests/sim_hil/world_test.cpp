@@ -23,7 +23,10 @@
 #include "snbv/dds/frames.hpp"
 #include "snbv/firmware_bridge/autopilot_link.hpp"
 #include "snbv/firmware_bridge/emulated_bus.hpp"
+#include "snbv/dds/telemetry.hpp"
+#include "snbv/mapping/mesh.hpp"
 #include "snbv/service/config_schema.hpp"
+#include "snbv/sim_hil/scene.hpp"
 
 namespace snbv {
 namespace {
@@ -159,6 +162,81 @@ TEST(SilWorldProcess, FramesOverDdsAndAutopilotOnTheBus) {
   const std::string summary = readFile(fs::path(out) / "summary.json");
   EXPECT_NE(summary.find("\"targets_found\": 0"), std::string::npos) << summary;
   EXPECT_NE(summary.find("\"collisions\": 0"), std::string::npos) << summary;
+}
+
+TEST(SilWorldProcess, JudgesTargetsFromTheOnboardMeshAgainstGroundTruth) {
+  // A stand-in for the onboard's telemetry: a small mesh of person-coloured triangles at
+  // the scene's ground-truth person, then mode "done". The world must count the person as
+  // found (privileged check against its ROI), end early, and exit 0.
+  WorldLayout layout;
+  dds::DdsConfig dc = dds::testing::loopbackConfig();
+  auto scene = sim::loadScene((fs::path(SNBV_SOURCE_DIR) / "config" / "scenes" / "collapsed_room.yaml").string());
+  ASSERT_TRUE(scene) << scene.error();
+  ASSERT_FALSE(scene.value().truth.empty());
+  const Eigen::Vector3f p = scene.value().truth[0].p_W.cast<float>();
+
+  auto participant = dds::Participant::create(dc);
+  ASSERT_TRUE(participant);
+  auto subscriber = dds::FrameSubscriber::create(*participant.value(), [](const DepthImage&, const InstanceMasks&) {});
+  auto telemetry = dds::TelemetryPublisher::create(*participant.value());
+  ASSERT_TRUE(subscriber && telemetry);
+  std::vector<Eigen::Vector3f> tri;
+  for (int i = 0; i < 4; ++i) {
+    const Eigen::Vector3f o = p + Eigen::Vector3f(0.05f * static_cast<float>(i), 0.0f, 0.0f);
+    tri.push_back(o);
+    tri.push_back(o + Eigen::Vector3f(0.05f, 0.0f, 0.0f));
+    tri.push_back(o + Eigen::Vector3f(0.0f, 0.0f, 0.05f));
+  }
+  const std::vector<std::array<std::uint8_t, 3>> colours(tri.size(), mapping::classColour(1));  // COCO person
+
+  const std::string out = (layout.root / "out").string();
+  const pid_t child = ::fork();
+  ASSERT_GE(child, 0);
+  if (child == 0) {
+    ::execl(SNBV_SIL_EXE, SNBV_SIL_EXE, "world", "--mission", layout.mission.c_str(), "--duration", "30",
+            "--dds-domain", std::to_string(dc.domain_id).c_str(), "--topic-prefix", dc.topic_prefix.c_str(),
+            "--wait-onboard", "20", "--out", out.c_str(), static_cast<char*>(nullptr));
+    ::_exit(127);
+  }
+  // A companion link keeps the autopilot out of its failsafe (which would land the vehicle).
+  auto onboard_cfg = config::loadFile(layout.onboard.string(), onboardSchema());
+  ASSERT_TRUE(onboard_cfg);
+  SteadyClock clock;
+  EmulatedBusPort port(clock, layout.bus.string(), layout.bus.string() + ".companion");
+  bool bus_open = false;
+  for (int i = 0; i < 300 && !bus_open; ++i) {
+    bus_open = port.open().isOk();
+    if (!bus_open) std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  }
+  ASSERT_TRUE(bus_open);
+  AutopilotLink link(onboard_cfg.value().link, port, clock);
+  const auto t0 = std::chrono::steady_clock::now();
+  int status = -1;
+  const std::array<dds::TargetReport, 1> targets{dds::TargetReport{"person", dds::TargetState::kFound}};
+  for (int tick = 0;; ++tick) {
+    link.spinOnce();
+    (void)subscriber.value()->poll();
+    const double t = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    (void)telemetry.value()->publishMesh(TimePoint{}, tri, colours);
+    dds::StatusReport st;
+    st.mode = t > 8.0 ? "done" : "search";  // the world has seen the mesh by then
+    st.targets = targets;
+    (void)telemetry.value()->publishStatus(st);
+    if (::waitpid(child, &status, WNOHANG) == child) break;
+    if (t > 60.0) {
+      ::kill(child, SIGKILL);
+      (void)::waitpid(child, &status, 0);
+      FAIL() << "the world did not end";
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
+  const double ended_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  ASSERT_TRUE(WIFEXITED(status));
+  EXPECT_EQ(WEXITSTATUS(status), 0);
+  EXPECT_LT(ended_s, 25.0) << "mode 'done' should end the world before its 30 s";
+  const std::string summary = readFile(fs::path(out) / "summary.json");
+  EXPECT_NE(summary.find("\"targets_found\": 1"), std::string::npos) << summary;
+  EXPECT_NE(summary.find("\"completed\": true"), std::string::npos) << summary;
 }
 
 }  // namespace
