@@ -41,7 +41,7 @@ if(TARGET snbv_sim_autopilot)
 endif()
 
 # The SIL world as its own process (snbv_sil world): frames over DDS, autopilot on the bus.
-snbv_test(sim_world_test SOURCES world_test.cpp
+snbv_test(sim_world_test SOURCES world_test.cpp ${PROJECT_SOURCE_DIR}/tests/dds/tsan_suppressions.cpp
   DEPS snbv::dds snbv::firmware_bridge snbv::service snbv::config snbv::sim_hil snbv::mapping)
 add_dependencies(sim_world_test snbv_sil)
 target_include_directories(sim_world_test PRIVATE ${PROJECT_SOURCE_DIR}/tests/dds)
