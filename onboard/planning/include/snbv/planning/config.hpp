@@ -36,7 +36,7 @@ struct GainConfig {
   double n_exp = 8.0;                ///< N_exp: expected rays through a voxel (eq. 6)
   double lambda_o = 1.0;             ///< λ_o: f_o(δ) = 1/(λ_o·δ) (eq. 7)
   double lambda_l = 1.0;             ///< λ_l: f_l(δ) = 1/(λ_l·δ)
-  double min_edge_m = 0.1;           ///< δ is clamped to at least this (guards δ → 0)
+  double min_edge_m = 0.5;           ///< δ is clamped to at least this (guards δ → 0)
   int ray_columns = 48;              ///< rays across the depth frustum's width per node
   int ray_rows = 30;                 ///< rays across its height
 };
