@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <numeric>
 #include <sstream>
 
@@ -16,6 +17,7 @@
 #include "snbv/sim_hil/collision.hpp"
 #include "snbv/sim_hil/ground_truth.hpp"
 #include "snbv/sim_hil/lockstep.hpp"
+#include "snbv/sim_hil/plot_data.hpp"
 #include "snbv/sim_hil/vehicle_dynamics.hpp"
 
 namespace snbv::sim {
@@ -41,9 +43,21 @@ struct TargetMetrics {
   TargetTruth truth;
   std::vector<Eigen::Vector3f> roi_surface_W;  ///< centres of the ROI's ground-truth surface voxels
   double detected_at_s = -1.0;
+  double acquisition_at_s = -1.0;
   double terminated_at_s = -1.0;
   double roi_progress = 0.0;
   double roi_to_full = 0.0;
+  double roi_to_full_sum = 0.0;  ///< over the samples, for the mean
+};
+
+/// One selected view (b_1 of the chosen branch), for DIR/views.csv and the plots.
+struct ViewRecord {
+  double t_s = 0.0;
+  Eigen::Vector3d p_W = Eigen::Vector3d::Zero();
+  double yaw_rad = 0.0;
+  bool acquisition = false;  ///< chosen with K = 0
+  std::size_t target = 0;    ///< the target the directivity is measured against
+  double directivity = 0.0;  ///< eq. 9; NaN when the view is on the target's position
 };
 
 /// The onboard pipeline as the lockstep loop sees it, plus the bookkeeping of the metrics
@@ -78,13 +92,27 @@ class OnboardAdapter final : public OnboardSide {
       targets_[r.target_index - 1].terminated_at_s = t;
     }
     if (r.mode == planning::Mode::kDone) done_ = true;
+    if (r.mode == planning::Mode::kAcquisition && r.target_index < targets_.size() &&
+        targets_[r.target_index].acquisition_at_s < 0.0) {
+      targets_[r.target_index].acquisition_at_s = t;
+    }
     // Perspective directivity of the selected view (eqs. 8–9): the camera's optical axis
     // (level camera: pitch 0) against the direction to the pursued target.
     if (!r.trajectory.empty() && r.trajectory.duration_s() > 0.0 && !targets_.empty()) {
-      const TargetMetrics& tgt = targets_[std::min(pursuedTarget(), targets_.size() - 1)];
+      ViewRecord v;
+      v.t_s = t;
+      v.p_W = r.goal.p_W;
+      v.yaw_rad = r.goal.yaw_rad;
+      v.acquisition = !r.search_mode;
+      v.target = std::min(pursuedTarget(), targets_.size() - 1);
       const Eigen::Vector3d o_cam(std::cos(r.goal.yaw_rad), std::sin(r.goal.yaw_rad), 0.0);
-      const Eigen::Vector3d to = tgt.truth.p_W - r.goal.p_W;
-      if (to.norm() > 1e-6) directivity_.push_back(o_cam.dot(to.normalized()));
+      const Eigen::Vector3d to = targets_[v.target].truth.p_W - r.goal.p_W;
+      v.directivity = std::numeric_limits<double>::quiet_NaN();
+      if (to.norm() > 1e-6) {
+        v.directivity = o_cam.dot(to.normalized());
+        directivity_.push_back(v.directivity);
+      }
+      views_.push_back(v);
     }
   }
   void planReady(TimePoint now) override { pipeline_.activate(now); }
@@ -104,6 +132,7 @@ class OnboardAdapter final : public OnboardSide {
   double path_m_ = 0.0;
   std::vector<double> plan_times_s_;
   std::vector<double> directivity_;
+  std::vector<ViewRecord> views_;
   VehicleState state_;
 
  private:
@@ -249,6 +278,7 @@ Result<MissionSummary, std::string> runMission(const MissionRunOptions& o) {
       mapping::Aabb roi{tm.truth.roi_W.min().cast<float>(), tm.truth.roi_W.max().cast<float>()};
       const auto in_roi = map.countStates(roi);
       tm.roi_to_full = all.observed() == 0 ? 0.0 : static_cast<double>(in_roi.observed()) / static_cast<double>(all.observed());
+      tm.roi_to_full_sum += tm.roi_to_full;
       if (tm.detected_at_s < 0.0) {
         // Detected: the map holds confident, OCCUPIED voxels of the target's class on it.
         std::size_t hits = 0;
@@ -270,11 +300,13 @@ Result<MissionSummary, std::string> runMission(const MissionRunOptions& o) {
     }
   };
 
+  std::size_t samples = 0;
   double next_progress = o.progress_every_s;
   while (toSeconds(clock.now()) < o.mission.duration_s && !adapter.done_) {
     loop.runFor(through_can, std::chrono::seconds(1));
     const double t = toSeconds(clock.now());
     sample(t);
+    ++samples;
     if (o.progress && o.progress_every_s > 0.0 && t >= next_progress) {
       next_progress += o.progress_every_s;
       char line[256];
@@ -286,6 +318,7 @@ Result<MissionSummary, std::string> runMission(const MissionRunOptions& o) {
     }
   }
   sample(toSeconds(clock.now()));
+  ++samples;
 
   MissionSummary s;
   s.mission = o.mission.name;
@@ -297,12 +330,15 @@ Result<MissionSummary, std::string> runMission(const MissionRunOptions& o) {
   for (const auto& tm : metrics) {
     s.targets_found += tm.detected_at_s >= 0.0 ? 1 : 0;
     s.time_to_detection_s.push_back(tm.detected_at_s);
+    s.time_to_acquisition_s.push_back(tm.acquisition_at_s);
     s.time_to_termination_s.push_back(tm.terminated_at_s);
     s.final_roi_progress.push_back(tm.roi_progress);
     s.final_roi_to_full.push_back(tm.roi_to_full);
+    s.mean_roi_to_full.push_back(tm.roi_to_full_sum / static_cast<double>(samples));
   }
+  for (const auto& v : adapter.views_) s.views_acquisition += v.acquisition ? 1u : 0u;
   const auto& d = adapter.directivity_;
-  s.views = d.size();
+  s.views = adapter.views_.size();
   if (!d.empty()) {
     s.directivity_mean = std::accumulate(d.begin(), d.end(), 0.0) / static_cast<double>(d.size());
     double var = 0.0;
@@ -324,6 +360,17 @@ Result<MissionSummary, std::string> runMission(const MissionRunOptions& o) {
     std::ofstream(o.out_dir + "/summary.json") << toJson(s) << "\n";
     const mapping::Mesh mesh = mapping::extractMesh(pipeline.map());
     (void)mapping::writePly(mesh, (o.out_dir + "/mesh.ply").c_str());
+    std::ofstream views(o.out_dir + "/views.csv");
+    views << "t_s,x_m,y_m,z_m,yaw_rad,mode,target_index,directivity\n";
+    for (const auto& v : adapter.views_) {
+      views << v.t_s << "," << v.p_W.x() << "," << v.p_W.y() << "," << v.p_W.z() << "," << v.yaw_rad << ","
+            << (v.acquisition ? "acquisition" : "search") << "," << v.target << ",";
+      if (std::isfinite(v.directivity)) views << v.directivity;
+      views << "\n";
+    }
+    std::vector<TargetTruth> truths;
+    for (const auto& tm : metrics) truths.push_back(tm.truth);
+    std::ofstream(o.out_dir + "/scene.json") << sceneJson(scene, truths, onboard.perception.camera) << "\n";
   }
   return s;
 }
@@ -343,12 +390,15 @@ std::string toJson(const MissionSummary& s) {
     << ", \"sim_time_s\": " << s.sim_time_s << ", \"completed\": " << (s.completed ? "true" : "false")
     << ", \"targets\": " << s.targets << ", \"targets_found\": " << s.targets_found
     << ", \"time_to_detection_s\": " << list(s.time_to_detection_s)
+    << ", \"time_to_acquisition_s\": " << list(s.time_to_acquisition_s)
     << ", \"time_to_termination_s\": " << list(s.time_to_termination_s)
     << ", \"final_roi_progress\": " << list(s.final_roi_progress)
-    << ", \"final_roi_to_full\": " << list(s.final_roi_to_full) << ", \"directivity_mean\": " << s.directivity_mean
+    << ", \"final_roi_to_full\": " << list(s.final_roi_to_full)
+    << ", \"mean_roi_to_full\": " << list(s.mean_roi_to_full) << ", \"directivity_mean\": " << s.directivity_mean
     << ", \"directivity_std\": " << s.directivity_std << ", \"directivity_histogram\": [" << s.directivity_histogram[0]
     << ", " << s.directivity_histogram[1] << ", " << s.directivity_histogram[2] << ", " << s.directivity_histogram[3]
-    << "], \"views\": " << s.views << ", \"path_length_m\": " << s.path_length_m
+    << "], \"views\": " << s.views << ", \"views_acquisition\": " << s.views_acquisition
+    << ", \"path_length_m\": " << s.path_length_m
     << ", \"plans\": " << s.plans << ", \"planning_median_s\": " << s.planning_median_s
     << ", \"planning_p95_s\": " << s.planning_p95_s << ", \"collisions\": " << s.collisions
     << ", \"limits_exceeded\": " << (s.limits_exceeded ? "true" : "false") << ", \"max_speed_mps\": " << s.max_speed_mps

@@ -1,5 +1,12 @@
-// A short, deterministic mission through the whole onboard pipeline in lockstep.
+// Short, deterministic missions through the whole onboard pipeline in lockstep: one per
+// planner in the collapsed room, asserting what must hold whatever the tuning.
 #include "snbv/sim_hil/mission_runner.hpp"
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <ostream>
+#include <sstream>
 
 #include <gtest/gtest.h>
 
@@ -9,14 +16,18 @@
 
 namespace {
 
-snbv::sim::MissionRunOptions shortMission(const char* planner) {
+/// The collapsed room at reduced camera and tree sizes, compute free (deterministic).
+/// With these settings and seed 1, S-NBV first detects the person at 122 s simulated and
+/// enters acquisition right after (measured 2026-12); a 180 s mission leaves a margin
+/// for retuning and takes ~20 s wall in the ci preset.
+snbv::sim::MissionRunOptions shortMission(const char* planner, double duration_s) {
   const std::string root = SNBV_SOURCE_DIR;
   auto mission = snbv::config::loadFile(root + "/config/missions/collapsed_room.yaml", snbv::sim::missionSchema());
   auto onboard = snbv::config::loadFile(root + "/config/sil_onboard.yaml", snbv::onboardSchema());
   EXPECT_TRUE(mission && onboard);
   snbv::sim::MissionRunOptions o;
   o.mission = mission.value();
-  o.mission.duration_s = 40.0;
+  o.mission.duration_s = duration_s;
   o.mission.compute_time_scale = 0.0;  // deterministic: compute is free, no deadlines
   o.mission.noise.depth = snbv::sim::DepthNoise::kNone;
   (void)snbv::config::loadTextInto(std::string("planner: ") + planner + "\n", "test", snbv::sim::missionSchema(), &o.mission);
@@ -30,24 +41,135 @@ snbv::sim::MissionRunOptions shortMission(const char* planner) {
   return o;
 }
 
-}  // namespace
-
-TEST(Mission, SnbvFliesSafelyAndMapsTheRoom) {
-  const auto r = snbv::sim::runMission(shortMission("snbv"));
-  ASSERT_TRUE(r) << r.error();
-  const auto& s = r.value();
-  EXPECT_GT(s.plans, 3u);
-  EXPECT_GT(s.path_length_m, 1.0);
-  EXPECT_EQ(s.collisions, 0u);
-  EXPECT_FALSE(s.limits_exceeded) << snbv::sim::toJson(s);
-  EXPECT_GE(s.sim_time_s, 10.0);
-  ASSERT_EQ(s.final_roi_progress.size(), 1u);
-  EXPECT_GE(s.final_roi_progress[0], 0.0);
+std::string readFile(const std::filesystem::path& p) {
+  std::ifstream in(p);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
 }
 
+/// A per-target time: −1 (never) or within the mission.
+void expectTimes(const std::vector<double>& v, std::size_t targets, double sim_time_s, const char* name) {
+  ASSERT_EQ(v.size(), targets) << name;
+  for (const double t : v) {
+    EXPECT_TRUE(t == -1.0 || (t >= 0.0 && t <= sim_time_s + 1e-9)) << name << " = " << t;
+  }
+}
+
+void expectFractions(const std::vector<double>& v, std::size_t targets, const char* name) {
+  ASSERT_EQ(v.size(), targets) << name;
+  for (const double f : v) {
+    EXPECT_GE(f, 0.0) << name;
+    EXPECT_LE(f, 1.0) << name;
+  }
+}
+
+/// Every key of summary.json (README, "summary.json") present, each value in its range.
+void expectSummaryInRange(const snbv::sim::MissionSummary& s, double duration_s) {
+  const std::string json = snbv::sim::toJson(s);
+  for (const char* key :
+       {"mission", "planner", "seed", "sim_time_s", "completed", "targets", "targets_found", "time_to_detection_s",
+        "time_to_acquisition_s", "time_to_termination_s", "final_roi_progress", "final_roi_to_full",
+        "mean_roi_to_full", "directivity_mean", "directivity_std", "directivity_histogram", "views",
+        "views_acquisition", "path_length_m", "plans", "planning_median_s", "planning_p95_s", "collisions",
+        "limits_exceeded", "max_speed_mps", "max_acceleration_mps2", "max_yaw_rate_radps"}) {
+    EXPECT_NE(json.find(std::string("\"") + key + "\": "), std::string::npos) << "missing key " << key;
+  }
+  EXPECT_GT(s.sim_time_s, 0.0);
+  EXPECT_LE(s.sim_time_s, duration_s + 1.0);
+  EXPECT_EQ(s.targets, 1u);
+  EXPECT_LE(s.targets_found, s.targets);
+  expectTimes(s.time_to_detection_s, s.targets, s.sim_time_s, "time_to_detection_s");
+  expectTimes(s.time_to_acquisition_s, s.targets, s.sim_time_s, "time_to_acquisition_s");
+  expectTimes(s.time_to_termination_s, s.targets, s.sim_time_s, "time_to_termination_s");
+  std::size_t detected = 0;
+  for (const double t : s.time_to_detection_s) detected += t >= 0.0 ? 1u : 0u;
+  EXPECT_EQ(detected, s.targets_found);
+  for (std::size_t k = 0; k < s.targets; ++k) {
+    if (s.time_to_termination_s[k] >= 0.0 && s.time_to_acquisition_s[k] >= 0.0) {
+      EXPECT_GE(s.time_to_termination_s[k], s.time_to_acquisition_s[k]);
+    }
+  }
+  expectFractions(s.final_roi_progress, s.targets, "final_roi_progress");
+  expectFractions(s.final_roi_to_full, s.targets, "final_roi_to_full");
+  expectFractions(s.mean_roi_to_full, s.targets, "mean_roi_to_full");
+  EXPECT_GE(s.directivity_mean, -1.0);
+  EXPECT_LE(s.directivity_mean, 1.0);
+  EXPECT_GE(s.directivity_std, 0.0);
+  EXPECT_LE(s.directivity_std, 1.0);
+  const std::size_t histogram = s.directivity_histogram[0] + s.directivity_histogram[1] +
+                                s.directivity_histogram[2] + s.directivity_histogram[3];
+  EXPECT_LE(histogram, s.views);
+  EXPECT_GE(histogram + 1, s.views);  // at most a view on the target's own position has none
+  EXPECT_LE(s.views_acquisition, s.views);
+  EXPECT_LE(s.views, s.plans);
+  EXPECT_GE(s.path_length_m, 0.0);
+  EXPECT_GE(s.planning_median_s, 0.0);
+  EXPECT_LE(s.planning_median_s, s.planning_p95_s);
+  EXPECT_GE(s.max_speed_mps, 0.0);
+  EXPECT_GE(s.max_acceleration_mps2, 0.0);
+  EXPECT_GE(s.max_yaw_rate_radps, 0.0);
+}
+
+struct PlannerCase {
+  const char* planner;
+  double duration_s;
+};
+
+void PrintTo(const PlannerCase& c, std::ostream* os) { *os << c.planner << " for " << c.duration_s << " s"; }
+
+class CollapsedRoom : public ::testing::TestWithParam<PlannerCase> {};
+
+TEST_P(CollapsedRoom, FliesSafelyWithinLimitsAndReportsEveryMetricInRange) {
+  const PlannerCase c = GetParam();
+  auto o = shortMission(c.planner, c.duration_s);
+  const std::filesystem::path out = std::filesystem::path(::testing::TempDir()) / (std::string("mission_") + c.planner);
+  std::filesystem::remove_all(out);
+  o.out_dir = out.string();
+  const auto r = snbv::sim::runMission(o);
+  ASSERT_TRUE(r) << r.error();
+  const auto& s = r.value();
+  const std::string json = snbv::sim::toJson(s);
+  EXPECT_EQ(s.planner, c.planner);
+  EXPECT_EQ(s.collisions, 0u) << json;
+  EXPECT_FALSE(s.limits_exceeded) << json;
+  EXPECT_GT(s.plans, 3u) << json;
+  expectSummaryInRange(s, c.duration_s);
+
+  // The files: summary.json is the same object; the CSVs have their headers and a row per
+  // sample / per selected view; scene.json names the target.
+  EXPECT_EQ(readFile(out / "summary.json"), json + "\n");
+  const std::string ts = readFile(out / "timeseries.csv");
+  EXPECT_EQ(ts.rfind("t_s,x_m,y_m,z_m,yaw_rad,mode,target_index,observed_voxels,plans,roi_progress_0,roi_to_full_0\n", 0), 0u);
+  EXPECT_GE(static_cast<double>(std::count(ts.begin(), ts.end(), '\n')), s.sim_time_s);
+  const std::string views = readFile(out / "views.csv");
+  EXPECT_EQ(views.rfind("t_s,x_m,y_m,z_m,yaw_rad,mode,target_index,directivity\n", 0), 0u);
+  EXPECT_EQ(static_cast<std::size_t>(std::count(views.begin(), views.end(), '\n')), s.views + 1);
+  const std::string scene = readFile(out / "scene.json");
+  EXPECT_NE(scene.find("\"targets\": [{\"class\": \"person\""), std::string::npos) << scene.substr(0, 200);
+  EXPECT_NE(scene.find("\"shell\": true"), std::string::npos);
+  EXPECT_GT(std::filesystem::file_size(out / "mesh.ply"), 1000u);
+
+  if (std::string(c.planner) == "snbv") {
+    // S-NBV finds the person, enters acquisition for it and looks at it from there on.
+    EXPECT_EQ(s.targets_found, 1u) << json;
+    EXPECT_GE(s.time_to_acquisition_s[0], 0.0) << json;
+    EXPECT_GT(s.views_acquisition, 0u) << json;
+    EXPECT_GT(s.final_roi_progress[0], 0.0) << json;
+    EXPECT_GT(s.path_length_m, 1.0) << json;
+  }
+}
+
+// The frontier planner currently holds near its start, replanning every control tick (its
+// chosen frontier never clears); compute being free here, that is ~20 plans per simulated
+// second, so its run is kept short to stay within the CI budget.
+INSTANTIATE_TEST_SUITE_P(Planners, CollapsedRoom,
+                         ::testing::Values(PlannerCase{"snbv", 180.0}, PlannerCase{"rhnbv", 180.0},
+                                           PlannerCase{"frontier", 8.0}),
+                         [](const ::testing::TestParamInfo<PlannerCase>& i) { return std::string(i.param.planner); });
+
 TEST(Mission, SameSeedSameMission) {
-  auto o = shortMission("snbv");
-  o.mission.duration_s = 15.0;
+  auto o = shortMission("snbv", 15.0);
   const auto a = snbv::sim::runMission(o);
   const auto b = snbv::sim::runMission(o);
   ASSERT_TRUE(a && b);
@@ -58,3 +180,5 @@ TEST(Mission, SameSeedSameMission) {
   EXPECT_EQ(snbv::sim::toJson(sa), snbv::sim::toJson(sb));
   EXPECT_GT(sa.plans, 2u);
 }
+
+}  // namespace

@@ -5,11 +5,14 @@
 /// ratio over time, perspective directivity of every selected view (eqs. 8–9), time to
 /// first detection of each target, path length, planning time, collisions and limit
 /// violations. Results: DIR/timeseries.csv and DIR/summary.json (keys in the README),
-/// DIR/mesh.ply.
+/// DIR/mesh.ply, and for the plots DIR/views.csv (every selected view) and DIR/scene.json
+/// (the floor plan, privileged: plots only).
 
+#include <array>
 #include <cstdint>
 #include <functional>
 #include <string>
+#include <vector>
 
 #include "snbv/service/onboard_config.hpp"
 #include "snbv/sim_hil/mission_config.hpp"
@@ -26,13 +29,16 @@ struct MissionSummary {
   std::size_t targets = 0;
   std::size_t targets_found = 0;
   std::vector<double> time_to_detection_s;   ///< per target, −1 if never
+  std::vector<double> time_to_acquisition_s; ///< per target: S-NBV's first acquisition plan, −1 if never
   std::vector<double> time_to_termination_s; ///< per target (S-NBV), −1 if never
   std::vector<double> final_roi_progress;    ///< per target, fraction of ROI surface observed OCCUPIED
   std::vector<double> final_roi_to_full;     ///< per target
+  std::vector<double> mean_roi_to_full;      ///< per target, mean of the 1 Hz samples over the mission
   double directivity_mean = 0.0;
   double directivity_std = 0.0;
   std::array<std::size_t, 4> directivity_histogram{};  ///< [−1,−0.5), [−0.5,0), [0,0.5), [0.5,1]
-  std::size_t views = 0;
+  std::size_t views = 0;             ///< selected views (plans that flew somewhere)
+  std::size_t views_acquisition = 0; ///< of those, chosen with K = 0 (acquisition)
   double path_length_m = 0.0;
   double planning_median_s = 0.0;
   double planning_p95_s = 0.0;
