@@ -35,4 +35,26 @@ target_include_directories(snbv_sim_mission PUBLIC include)
 target_link_libraries(snbv_sim_mission PUBLIC snbv::sim_hil snbv::service PRIVATE snbv_sim_autopilot snbv_warnings)
 add_library(snbv::sim_mission ALIAS snbv_sim_mission)
 
-snbv_executable(snbv_sil SOURCES app/main.cpp app/render.cpp DEPS snbv::sim_hil snbv::sim_mission snbv::service)
+# Plots: tools/plot_mission.py and tools/plot_compare.py need a python3 with matplotlib
+# (Debian's python3-matplotlib installs into the system python3, which may not be the
+# first python3 on PATH). Empty when there is none: snbv_sil then says so and skips plots.
+if(NOT SNBV_PLOT_PYTHON)
+  find_program(SNBV_SYSTEM_PYTHON3 NAMES python3 HINTS /usr/bin NO_CACHE)
+  find_program(SNBV_PATH_PYTHON3 NAMES python3 NO_CACHE)
+  set(SNBV_PLOT_PYTHON "" CACHE STRING "python3 with matplotlib for the plot scripts (empty: no plots)" FORCE)
+  foreach(py ${SNBV_SYSTEM_PYTHON3} ${SNBV_PATH_PYTHON3})
+    execute_process(COMMAND ${py} -c "import matplotlib" RESULT_VARIABLE py_rc OUTPUT_QUIET ERROR_QUIET)
+    if(py_rc EQUAL 0)
+      set(SNBV_PLOT_PYTHON ${py} CACHE STRING "python3 with matplotlib for the plot scripts (empty: no plots)" FORCE)
+      break()
+    endif()
+  endforeach()
+  if(NOT SNBV_PLOT_PYTHON)
+    message(STATUS "snbv: no python3 with matplotlib: snbv_sil writes no plots (apt-get install python3-matplotlib)")
+  endif()
+endif()
+
+snbv_executable(snbv_sil SOURCES app/main.cpp app/render.cpp app/plots.cpp app/process.cpp
+                DEPS snbv::sim_hil snbv::sim_mission snbv::service)
+set_source_files_properties(app/plots.cpp PROPERTIES COMPILE_DEFINITIONS
+  "SNBV_PLOT_PYTHON=\"${SNBV_PLOT_PYTHON}\";SNBV_TOOLS_DIR=\"${PROJECT_SOURCE_DIR}/tools\"")

@@ -17,6 +17,7 @@
 #include "snbv/sim_hil/mission_runner.hpp"
 #include "snbv/sim_hil/mission_schema.hpp"
 #include "snbv/sim_hil/scene.hpp"
+#include "plots.hpp"
 #include "render.hpp"
 
 namespace {
@@ -27,20 +28,22 @@ constexpr int kExitUsage = 64;  // EX_USAGE
 void printHelp() {
   std::printf(
       "Usage: snbv_sil mission --mission FILE [--planner snbv|rhnbv|frontier] [--seed N] [--duration S]\n"
-      "                        [--out DIR] [--check]\n"
+      "                        [--out DIR] [--check] [--no-plots]\n"
       "       snbv_sil render [--scene NAME|all] [--scenes DIR] [--out DIR] [--m-per-px M]\n"
       "       snbv_sil describe-mission\n"
       "\n"
       "Software-in-the-loop runs of the snbv onboard stack.\n"
       "\n"
       "  mission             fly a mission in lockstep SIL through the onboard pipeline and\n"
-      "                      write DIR/summary.json, DIR/timeseries.csv, DIR/mesh.ply\n"
+      "                      write DIR/summary.json, DIR/timeseries.csv, DIR/views.csv,\n"
+      "                      DIR/scene.json, DIR/mesh.ply and the plots DIR/*.png\n"
       "    --mission FILE    mission file (YAML), e.g. config/missions/collapsed_room.yaml\n"
       "    --planner NAME    override the mission's planner\n"
       "    --seed N          override the mission's seed\n"
       "    --duration S      override the mission's simulated duration [s]\n"
       "    --out DIR         results folder (default results)\n"
       "    --check           only validate the mission, its onboard config and scene\n"
+      "    --no-plots        do not run tools/plot_mission.py at the end\n"
       "  render              write PNG pictures of scenes: <out>/<scene>_overview.png (top down,\n"
       "                      start pose white, target ROIs red) and, from the start pose and\n"
       "                      looking at the first target, _depth.png, _labels.png, _masks.png\n"
@@ -82,6 +85,7 @@ int main(int argc, char** argv) {
   std::string seed;
   std::string duration;
   bool check_only = false;
+  bool plots = true;
   std::string out_dir = "results";
   for (int i = 2; i < argc; ++i) {
     const std::string_view arg = argv[i];
@@ -97,6 +101,8 @@ int main(int argc, char** argv) {
       seed = argv[++i];
     } else if (arg == "--check") {
       check_only = true;
+    } else if (arg == "--no-plots") {
+      plots = false;
     } else if (arg == "--duration" && has_value) {
       duration = argv[++i];
     } else if (arg == "--out" && has_value) {
@@ -192,6 +198,10 @@ int main(int argc, char** argv) {
                 m.targets[k].c_str(), r.time_to_detection_s[k], r.final_roi_progress[k], r.final_roi_to_full[k]);
   }
   std::printf("  directivity %.3f +- %.3f over %zu views\n", r.directivity_mean, r.directivity_std, r.views);
-  std::printf("results in %s/ (summary.json, timeseries.csv, mesh.ply)\n", out_dir.c_str());
+  std::printf("results in %s/ (summary.json, timeseries.csv, views.csv, scene.json, mesh.ply)\n", out_dir.c_str());
+  std::fflush(stdout);
+  if (plots && runPlotScript("plot_mission.py", {out_dir}, out_dir + "/plots.log")) {
+    std::printf("plots in %s/: mission.png (all in one), roi.png, directivity.png, trajectory.png\n", out_dir.c_str());
+  }
   return r.collisions == 0 ? 0 : 3;
 }

@@ -39,3 +39,9 @@ if(TARGET snbv_sim_autopilot)
   snbv_test(sim_linked_test SOURCES can_linked_vehicle_test.cpp DEPS snbv::sim_autopilot snbv::sim_hil)
   target_compile_definitions(sim_linked_test PRIVATE SNBV_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 endif()
+
+# The mission plots (tools/plot_mission.py) on a tiny mission; skipped without matplotlib.
+add_test(NAME plot_mission_pngs
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/plot_mission_test.sh $<TARGET_FILE:snbv_sil> "${SNBV_PLOT_PYTHON}"
+                 ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/plot_mission)
+set_tests_properties(plot_mission_pngs PROPERTIES SKIP_RETURN_CODE 77 PASS_REGULAR_EXPRESSION "plots ok")
