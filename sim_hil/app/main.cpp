@@ -17,6 +17,7 @@
 #include "snbv/sim_hil/mission_runner.hpp"
 #include "snbv/sim_hil/mission_schema.hpp"
 #include "snbv/sim_hil/scene.hpp"
+#include "compare.hpp"
 #include "plots.hpp"
 #include "render.hpp"
 
@@ -30,6 +31,7 @@ void printHelp() {
       "Usage: snbv_sil mission --mission FILE [--planner snbv|rhnbv|frontier] [--seed N] [--duration S]\n"
       "                        [--out DIR] [--check] [--no-plots]\n"
       "       snbv_sil render [--scene NAME|all] [--scenes DIR] [--out DIR] [--m-per-px M]\n"
+      "       snbv_sil compare [--missions a,b,c] [--planners ...] [--seeds N] [--jobs J] [--out DIR] (see compare --help)\n"
       "       snbv_sil describe-mission\n"
       "\n"
       "Software-in-the-loop runs of the snbv onboard stack.\n"
@@ -78,6 +80,7 @@ int main(int argc, char** argv) {
     return 0;
   }
   if (command == "render") return renderCommand(argc, argv);
+  if (command == "compare") return compareCommand(argc, argv);
   if (command != "mission") return usage("unknown command");
 
   std::string mission_path;

@@ -45,3 +45,19 @@ add_test(NAME plot_mission_pngs
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/plot_mission_test.sh $<TARGET_FILE:snbv_sil> "${SNBV_PLOT_PYTHON}"
                  ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/plot_mission)
 set_tests_properties(plot_mission_pngs PROPERTIES SKIP_RETURN_CODE 77 PASS_REGULAR_EXPRESSION "plots ok")
+
+# `snbv_sil compare` end to end on a tiny grid: two planners, one seed, 5 s missions; the
+# report has the claims' table and the paper's numbers (figures too when matplotlib is there).
+add_test(NAME snbv_sil_compare_tiny
+         COMMAND $<TARGET_FILE:snbv_sil> compare --missions collapsed_room --planners snbv,rhnbv --seeds 1
+                 --duration 5 --jobs 2 --missions-dir ${PROJECT_SOURCE_DIR}/config/missions
+                 --out ${CMAKE_CURRENT_BINARY_DIR}/compare_tiny)
+set_tests_properties(snbv_sil_compare_tiny PROPERTIES
+  PASS_REGULAR_EXPRESSION "compare: 2 runs, 0 failed.*S-NBV ahead of both baselines in mean directivity.*report: .*report.md")
+add_test(NAME snbv_sil_compare_report
+         COMMAND ${CMAKE_COMMAND} -E cat ${CMAKE_CURRENT_BINARY_DIR}/compare_tiny/report.md)
+set_tests_properties(snbv_sil_compare_report PROPERTIES DEPENDS snbv_sil_compare_tiny
+  PASS_REGULAR_EXPRESSION "snbv_sil compare --missions collapsed_room.*Table 2 shape.*0\\.905 ± 0\\.04.*Final ROI reconstruction progress.*99\\.0.*Mean ROI-to-full.*0\\.3268.*\\| collapsed_room \\| S-NBV \\| 1/1 \\|")
+add_test(NAME snbv_sil_compare_bad_planner COMMAND $<TARGET_FILE:snbv_sil> compare --planners snbv,astar)
+set_tests_properties(snbv_sil_compare_bad_planner PROPERTIES
+  PASS_REGULAR_EXPRESSION "unknown planner 'astar'")

@@ -1,0 +1,673 @@
+// `snbv_sil compare`: S-NBV against the two baselines on the same missions and seeds.
+//
+// Every (mission, planner, seed) is one child process `snbv_sil mission ... --out
+// DIR/<mission>/<planner>/seed<k>`, J of them at a time. A run that fails (no summary) is
+// reported and left out of the figures. The aggregation reads each run's summary.json and
+// writes DIR/runs.csv (one line per run) and DIR/report.md; tools/plot_compare.py draws
+// the time curves (the paper's Figure 3 shape) from the runs' timeseries.csv.
+
+#include "compare.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <ctime>
+#include <filesystem>
+#include <fstream>
+#include <limits>
+#include <map>
+#include <optional>
+#include <sstream>
+#include <string>
+#include <string_view>
+#include <thread>
+#include <vector>
+
+#include "plots.hpp"
+#include "process.hpp"
+
+namespace {
+
+namespace fs = std::filesystem;
+
+constexpr int kExitUsage = 64;
+constexpr int kExitCollided = 3;  // `snbv_sil mission`: ran to the end, but the vehicle collided
+
+// ---------------------------------------------------------------------------------------
+// The paper's own figures (semantic_nbv_paper.tex, §4.3): Table 2 (directivity, mean ± std),
+// the text's final ROI progress and average ROI-to-full ratio. NaN: the paper gives none.
+struct PaperFigures {
+  const char* setting;               // the paper's name of the setting
+  double directivity_mean[3];        // S-NBV, RH-NBV, Frontier
+  double directivity_std[3];
+  double final_roi_progress[3];      // fraction
+  double mean_roi_to_full[3];
+  double upper_bin_fraction_snbv;    // share of S-NBV's views in [0.5, 1]
+};
+constexpr double kNone = std::numeric_limits<double>::quiet_NaN();
+struct PaperEntry {
+  const char* mission;
+  PaperFigures figures;
+};
+constexpr PaperEntry kPaper[] = {
+    {"collapsed_room",
+     {"Collapsed Room", {0.90516, 0.44037, 0.02282}, {0.04, 0.20, 0.34}, {0.9903, 0.9786, 0.9858},
+      {0.3268, 0.2174, 0.2228}, 0.90}},
+    {"kitchen_dining",
+     {"Kit & Din Room", {0.76042, 0.13461, 0.45207}, {0.02, 0.15, 0.40}, {0.9631, 0.9312, 0.9227},
+      {0.5046, 0.2333, 0.3586}, 0.83871}},
+    {"kitchen_dining_multi",
+     {"K&D Multi-Obj", {0.64037, 0.10375, 0.12442}, {0.2, 0.14, 0.26}, {kNone, kNone, kNone},
+      {kNone, kNone, kNone}, kNone}},
+};
+
+const PaperFigures* paperFor(const std::string& mission) {
+  for (const auto& e : kPaper) {
+    if (mission == e.mission) return &e.figures;
+  }
+  return nullptr;
+}
+
+int paperColumn(const std::string& planner) {
+  if (planner == "snbv") return 0;
+  if (planner == "rhnbv") return 1;
+  if (planner == "frontier") return 2;
+  return -1;
+}
+
+const char* displayName(const std::string& planner) {
+  if (planner == "snbv") return "S-NBV";
+  if (planner == "rhnbv") return "RH-NBV";
+  if (planner == "frontier") return "Frontier";
+  return planner.c_str();
+}
+
+// ---------------------------------------------------------------------------------------
+// summary.json: one flat object of numbers, booleans, strings and arrays of numbers.
+struct JsonValue {
+  std::vector<double> numbers;  // a number or bool is a one-element list
+  std::string text;
+};
+using JsonObject = std::map<std::string, JsonValue>;
+
+std::optional<JsonObject> parseFlatJson(const std::string& s) {
+  JsonObject out;
+  std::size_t i = 0;
+  const auto skip = [&] {
+    while (i < s.size() && (s[i] == ' ' || s[i] == '\n' || s[i] == '\t' || s[i] == '\r')) ++i;
+  };
+  const auto str = [&](std::string* v) {
+    if (i >= s.size() || s[i] != '"') return false;
+    ++i;
+    v->clear();
+    while (i < s.size() && s[i] != '"') {
+      if (s[i] == '\\' && i + 1 < s.size()) ++i;
+      *v += s[i++];
+    }
+    if (i >= s.size()) return false;
+    ++i;
+    return true;
+  };
+  const auto number = [&](double* v) {
+    if (s.compare(i, 4, "true") == 0) {
+      *v = 1.0;
+      i += 4;
+      return true;
+    }
+    if (s.compare(i, 5, "false") == 0) {
+      *v = 0.0;
+      i += 5;
+      return true;
+    }
+    const char* begin = s.c_str() + i;
+    char* end = nullptr;
+    *v = std::strtod(begin, &end);
+    if (end == begin) return false;
+    i += static_cast<std::size_t>(end - begin);
+    return true;
+  };
+  skip();
+  if (i >= s.size() || s[i++] != '{') return std::nullopt;
+  for (;;) {
+    skip();
+    if (i < s.size() && s[i] == '}') return out;
+    std::string key;
+    if (!str(&key)) return std::nullopt;
+    skip();
+    if (i >= s.size() || s[i++] != ':') return std::nullopt;
+    skip();
+    JsonValue v;
+    if (i < s.size() && s[i] == '"') {
+      if (!str(&v.text)) return std::nullopt;
+    } else if (i < s.size() && s[i] == '[') {
+      ++i;
+      for (;;) {
+        skip();
+        if (i < s.size() && s[i] == ']') {
+          ++i;
+          break;
+        }
+        double x = 0.0;
+        if (!number(&x)) return std::nullopt;
+        v.numbers.push_back(x);
+        skip();
+        if (i < s.size() && s[i] == ',') ++i;
+      }
+    } else {
+      double x = 0.0;
+      if (!number(&x)) return std::nullopt;
+      v.numbers.push_back(x);
+    }
+    out[key] = v;
+    skip();
+    if (i < s.size() && s[i] == ',') {
+      ++i;
+    } else if (i < s.size() && s[i] == '}') {
+      return out;
+    } else {
+      return std::nullopt;
+    }
+  }
+}
+
+// ---------------------------------------------------------------------------------------
+struct Run {
+  std::string mission;       // name (file stem)
+  std::string mission_path;  // file
+  std::string planner;
+  int seed = 0;
+  fs::path dir;
+  int exit_code = -1;
+  double wall_s = 0.0;
+  bool ok = false;            // summary.json read
+  std::string problem;        // why not ok, or what went wrong
+  JsonObject summary;
+};
+
+double mean(const std::vector<double>& v) {
+  if (v.empty()) return kNone;
+  double s = 0.0;
+  for (const double x : v) s += x;
+  return s / static_cast<double>(v.size());
+}
+
+double stddev(const std::vector<double>& v) {  // population std over seeds, as the figures' bands
+  if (v.size() < 2) return v.empty() ? kNone : 0.0;
+  const double m = mean(v);
+  double s = 0.0;
+  for (const double x : v) s += (x - m) * (x - m);
+  return std::sqrt(s / static_cast<double>(v.size()));
+}
+
+double meanOf(const JsonObject& o, const char* key) {
+  const auto it = o.find(key);
+  return it == o.end() ? kNone : mean(it->second.numbers);
+}
+
+std::string fmt(double v, int digits = 3) {
+  if (std::isnan(v)) return "—";
+  char b[64];
+  std::snprintf(b, sizeof b, "%.*f", digits, v);
+  return b;
+}
+
+std::string pm(const std::vector<double>& v, int digits = 3) {
+  if (v.empty()) return "no data";
+  return fmt(mean(v), digits) + " ± " + fmt(stddev(v), digits);
+}
+
+std::vector<std::string> splitList(const std::string& s) {
+  std::vector<std::string> out;
+  std::stringstream ss(s);
+  std::string item;
+  while (std::getline(ss, item, ',')) {
+    if (!item.empty()) out.push_back(item);
+  }
+  return out;
+}
+
+std::string quoteArg(const std::string& a) {
+  if (a.find_first_of(" \t'\"$\\") == std::string::npos && !a.empty()) return a;
+  std::string q = "'";
+  for (const char c : a) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
+  return q + "'";
+}
+
+void printHelp() {
+  std::printf(
+      "Usage: snbv_sil compare [--missions a,b,c] [--planners snbv,rhnbv,frontier] [--seeds N] [--jobs J]\n"
+      "                        [--duration S] [--out DIR] [--missions-dir DIR] [--no-plots]\n"
+      "\n"
+      "Flies every mission with every planner and seeds 1..N (the same seeds for every planner),\n"
+      "J runs at a time as child processes of `snbv_sil mission`, each into\n"
+      "DIR/<mission>/<planner>/seed<k>/, then writes DIR/runs.csv, DIR/report.md and the\n"
+      "figures DIR/fig3_<mission>.png (tools/plot_compare.py). A failed run is reported and left out.\n"
+      "\n"
+      "  --missions LIST     mission names in --missions-dir or YAML files\n"
+      "                      (default collapsed_room,kitchen_dining,kitchen_dining_multi)\n"
+      "  --planners LIST     default snbv,rhnbv,frontier\n"
+      "  --seeds N           seeds 1..N (default 5)\n"
+      "  --jobs J            runs at a time (default: the available cores)\n"
+      "  --duration S        override every mission's simulated duration [s] (quick runs)\n"
+      "  --out DIR           default results/compare\n"
+      "  --missions-dir DIR  default config/missions\n"
+      "  --no-plots          no figures (neither per run nor of the comparison)\n"
+      "\n"
+      "Exit status: 0 every run succeeded, 1 some run failed (the report says which), 64 bad command line.\n");
+}
+
+int usage(const std::string& what) {
+  std::fprintf(stderr, "snbv_sil compare: %s (try snbv_sil compare --help)\n", what.c_str());
+  return kExitUsage;
+}
+
+// ---------------------------------------------------------------------------------------
+// The report.
+
+struct Cell {  // one (mission, planner): the values over its successful seeds
+  std::vector<double> directivity, upper_bin, final_roi, mean_ratio, detection_first;
+  std::size_t runs = 0, ok = 0, found_all = 0, collisions = 0, limit_runs = 0;
+  std::vector<std::vector<double>> detection;  // per target: times of the seeds that found it
+};
+
+Cell cellOf(const std::vector<Run>& runs, const std::string& mission, const std::string& planner) {
+  Cell c;
+  for (const Run& r : runs) {
+    if (r.mission != mission || r.planner != planner) continue;
+    ++c.runs;
+    if (!r.ok) continue;
+    ++c.ok;
+    const JsonObject& s = r.summary;
+    c.directivity.push_back(meanOf(s, "directivity_mean"));
+    const auto h = s.find("directivity_histogram");
+    if (h != s.end() && h->second.numbers.size() == 4) {
+      const auto& n = h->second.numbers;
+      const double total = n[0] + n[1] + n[2] + n[3];
+      if (total > 0.0) c.upper_bin.push_back(n[3] / total);
+    }
+    c.final_roi.push_back(meanOf(s, "final_roi_progress"));
+    c.mean_ratio.push_back(meanOf(s, "mean_roi_to_full"));
+    c.collisions += static_cast<std::size_t>(meanOf(s, "collisions"));
+    c.limit_runs += meanOf(s, "limits_exceeded") > 0.5 ? 1u : 0u;
+    const auto d = s.find("time_to_detection_s");
+    if (d != s.end()) {
+      if (c.detection.size() < d->second.numbers.size()) c.detection.resize(d->second.numbers.size());
+      bool all = !d->second.numbers.empty();
+      for (std::size_t k = 0; k < d->second.numbers.size(); ++k) {
+        const double t = d->second.numbers[k];
+        if (t >= 0.0) c.detection[k].push_back(t);
+        all = all && t >= 0.0;
+      }
+      c.found_all += all ? 1u : 0u;
+    }
+  }
+  return c;
+}
+
+struct Claim {
+  std::string setting, what, ours, verdict;
+  bool holds = false, checked = false;
+};
+
+// S-NBV's mean against each baseline's: `at_least` allows equality.
+Claim claimOf(const std::string& setting, const std::string& what, const std::map<std::string, Cell>& cells,
+              std::vector<double> Cell::*field, bool at_least, int digits) {
+  Claim c;
+  c.setting = setting;
+  c.what = what;
+  const auto s = cells.find("snbv");
+  if (s == cells.end() || (s->second.*field).empty()) {
+    c.ours = "no S-NBV data";
+    c.verdict = "not checked";
+    return c;
+  }
+  const double ours = mean(s->second.*field);
+  c.ours = "S-NBV " + fmt(ours, digits);
+  bool holds = true, any = false;
+  for (const char* b : {"rhnbv", "frontier"}) {
+    const auto it = cells.find(b);
+    if (it == cells.end() || (it->second.*field).empty()) {
+      c.ours += std::string(", ") + displayName(b) + " no data";
+      continue;
+    }
+    any = true;
+    const double theirs = mean(it->second.*field);
+    c.ours += std::string(", ") + displayName(b) + " " + fmt(theirs, digits);
+    holds = holds && (at_least ? ours >= theirs : ours > theirs);
+  }
+  c.checked = any;
+  c.holds = any && holds;
+  c.verdict = !any ? "not checked (no baseline data)" : holds ? "**holds**" : "**does not hold**";
+  return c;
+}
+
+std::string writeReport(const std::vector<Run>& runs, const std::vector<std::string>& missions,
+                        const std::vector<std::string>& planners, int seeds, const std::string& command,
+                        const std::string& duration, double wall_s, bool have_figures, const fs::path& out) {
+  std::ostringstream md;
+  char when[64];
+  const std::time_t now = std::time(nullptr);
+  std::strftime(when, sizeof when, "%Y-%m-%d %H:%M UTC", std::gmtime(&now));
+  std::size_t failed = 0;
+  for (const Run& r : runs) failed += r.ok ? 0u : 1u;
+
+  md << "# S-NBV against RH-NBV and Frontier on the SIL scenes\n\n";
+  md << "Made by\n\n```\n" << command << "\n```\n\n";
+  md << when << "; " << runs.size() << " runs (" << missions.size() << " missions × " << planners.size()
+     << " planners × seeds 1.." << seeds << ", the same seeds for every planner), " << failed << " failed; "
+     << fmt(wall_s / 60.0, 1) << " min wall. "
+     << (duration.empty() ? std::string("Each mission's own simulated duration.")
+                          : "Simulated duration overridden to " + duration + " s (a quick run, not the paper's).")
+     << "\n\n";
+  md << "Ours: mean ± std over the seeds of each run's figure (a multi-target mission's per-target figures are "
+        "averaged over its targets first). The paper's: its Table 2 and the numbers in its §4.3 text, one run "
+        "each, in Gazebo; they are printed beside ours for reference, not as our results.\n\n";
+
+  // Claims.
+  std::vector<Claim> claims;
+  for (const auto& m : missions) {
+    std::map<std::string, Cell> cells;
+    for (const auto& p : planners) cells[p] = cellOf(runs, m, p);
+    claims.push_back(claimOf(m, "S-NBV ahead of both baselines in mean directivity", cells, &Cell::directivity, false, 3));
+    claims.push_back(claimOf(m, "S-NBV ahead of both baselines in mean ROI-to-full ratio", cells, &Cell::mean_ratio, false, 4));
+    claims.push_back(claimOf(m, "S-NBV's final ROI progress at least the baselines'", cells, &Cell::final_roi, true, 4));
+  }
+  std::size_t checked = 0, held = 0;
+  for (const auto& c : claims) {
+    checked += c.checked ? 1u : 0u;
+    held += c.holds ? 1u : 0u;
+  }
+  md << "## The paper's claims on our scenes\n\n";
+  md << "Computed from the runs below (means over seeds; no significance test): **" << held << " of " << checked
+     << "** checked claims hold.\n\n";
+  md << "| setting | claim | ours (mean over seeds) | verdict |\n|---|---|---|---|\n";
+  for (const auto& c : claims) md << "| " << c.setting << " | " << c.what << " | " << c.ours << " | " << c.verdict << " |\n";
+  md << "\n";
+
+  const auto table = [&](const char* title, const char* note, std::vector<double> Cell::*field, int digits,
+                         const double (PaperFigures::*paper)[3], const double (PaperFigures::*paper_std)[3],
+                         double scale) {
+    md << "## " << title << "\n\n" << note << "\n\n| setting |";
+    for (const auto& p : planners) md << " " << displayName(p) << " (ours) | " << displayName(p) << " (paper) |";
+    md << "\n|---|";
+    for (std::size_t i = 0; i < planners.size(); ++i) md << "---|---|";
+    md << "\n";
+    for (const auto& m : missions) {
+      const PaperFigures* pf = paperFor(m);
+      md << "| " << m << (pf ? std::string(" (") + pf->setting + ")" : std::string()) << " |";
+      for (const auto& p : planners) {
+        const Cell c = cellOf(runs, m, p);
+        std::vector<double> v = c.*field;
+        for (double& x : v) x *= scale;
+        md << " " << pm(v, digits) << " |";
+        const int col = paperColumn(p);
+        if (pf && col >= 0 && !std::isnan((pf->*paper)[col])) {
+          md << " " << fmt(scale * (pf->*paper)[col], digits);
+          if (paper_std) md << " ± " << fmt((pf->*paper_std)[col], 2);
+          md << " |";
+        } else {
+          md << " — |";
+        }
+      }
+      md << "\n";
+    }
+    md << "\n";
+  };
+  table("Table 2 shape: average perspective directivity of the entire manoeuvre",
+        "Eq. 9 per selected view against the pursued target's ground truth; each run's mean over its views.",
+        &Cell::directivity, 3, &PaperFigures::directivity_mean, &PaperFigures::directivity_std, 1.0);
+  table("Final ROI reconstruction progress [%]",
+        "Share of the ROI's ground-truth surface voxels the map holds as OCCUPIED at the end. The paper does not "
+        "give the multi-object figures as numbers.",
+        &Cell::final_roi, 1, &PaperFigures::final_roi_progress, nullptr, 100.0);
+  table("Mean ROI-to-full reconstruction ratio",
+        "Observed voxels in the ROI over observed voxels in the map, averaged over the mission's 1 Hz samples. "
+        "The paper's sentence lists RH-NBV and Frontier as \"0.2174, 0.2333 and 0.2228, 0.3586, respectively\"; "
+        "read here as RH-NBV (Collapsed Room, Kitchen) = 0.2174, 0.2333 and Frontier = 0.2228, 0.3586.",
+        &Cell::mean_ratio, 4, &PaperFigures::mean_roi_to_full, nullptr, 1.0);
+
+  // Directivity distribution's top bin.
+  md << "## Views with directivity in [0.5, 1]\n\nShare of each run's selected views; the paper reports S-NBV's "
+        "(90% in Collapsed Room, 83.871% in Kitchen and Dining).\n\n| setting |";
+  for (const auto& p : planners) md << " " << displayName(p) << " |";
+  md << " S-NBV (paper) |\n|---|";
+  for (std::size_t i = 0; i <= planners.size(); ++i) md << "---|";
+  md << "\n";
+  for (const auto& m : missions) {
+    md << "| " << m << " |";
+    for (const auto& p : planners) {
+      std::vector<double> v = cellOf(runs, m, p).upper_bin;
+      for (double& x : v) x *= 100.0;
+      md << " " << pm(v, 1) << " % |";
+    }
+    const PaperFigures* pf = paperFor(m);
+    md << " " << (pf && !std::isnan(pf->upper_bin_fraction_snbv) ? fmt(100.0 * pf->upper_bin_fraction_snbv, 1) + " %" : "—")
+       << " |\n";
+  }
+  md << "\n";
+
+  // Detection, safety.
+  md << "## Time to first detection and safety\n\nDetection: the map holds ≥ 5 confident OCCUPIED voxels of the "
+        "target's class in its ROI; mean ± std over the seeds that found it (found/seeds), per target in order. "
+        "Collisions: events summed over the seeds; limits: runs whose flown state exceeded a Table 1 limit.\n\n";
+  md << "| setting | planner | runs ok | found all targets | first detection [s] | collisions | limit violations |\n"
+        "|---|---|---|---|---|---|---|\n";
+  for (const auto& m : missions) {
+    for (const auto& p : planners) {
+      const Cell c = cellOf(runs, m, p);
+      std::string det;
+      for (std::size_t k = 0; k < c.detection.size(); ++k) {
+        det += (k ? " / " : "") + (c.detection[k].empty() ? std::string("never") : pm(c.detection[k], 0)) + " (" +
+               std::to_string(c.detection[k].size()) + "/" + std::to_string(c.ok) + ")";
+      }
+      md << "| " << m << " | " << displayName(p) << " | " << c.ok << "/" << c.runs << " | " << c.found_all << "/"
+         << c.ok << " | " << (det.empty() ? "—" : det) << " | " << c.collisions << " | " << c.limit_runs << " |\n";
+    }
+  }
+  md << "\n";
+
+  md << "## Figures (the paper's Figure 3 shape)\n\n";
+  if (have_figures) {
+    md << "ROI progress and ROI-to-full ratio over time, one curve per planner (mean over seeds, band ± std), and the "
+          "directivity distribution, per setting:\n\n";
+    for (const auto& m : missions) {
+      if (fs::exists(out / ("fig3_" + m + ".png"))) md << "![" << m << "](fig3_" << m << ".png)\n\n";
+    }
+    if (fs::exists(out / "fig3.png")) md << "All settings in one figure: [fig3.png](fig3.png).\n\n";
+    md << "Seed 1 of every planner over the floor plan (the paper's Figure 2 shape):";
+    for (const auto& m : missions) {
+      const std::string f = "trajectories_" + m + ".png";
+      if (fs::exists(out / f)) md << " [" << m << "](" << f << ")";
+    }
+    md << ".\n\n";
+  } else {
+    md << "Not drawn (no python3 with matplotlib, or --no-plots).\n\n";
+  }
+
+  md << "## Runs\n\n| mission | planner | seed | status | wall [s] | folder |\n|---|---|---|---|---|---|\n";
+  for (const Run& r : runs) {
+    md << "| " << r.mission << " | " << displayName(r.planner) << " | " << r.seed << " | "
+       << (r.ok ? (r.exit_code == 0 ? std::string("ok") : "ok, " + r.problem) : "**failed**: " + r.problem) << " | "
+       << fmt(r.wall_s, 0) << " | " << fs::relative(r.dir, out).string() << " |\n";
+  }
+  return md.str();
+}
+
+}  // namespace
+
+int compareCommand(int argc, char** argv) {
+  std::vector<std::string> missions{"collapsed_room", "kitchen_dining", "kitchen_dining_multi"};
+  std::vector<std::string> planners{"snbv", "rhnbv", "frontier"};
+  int seeds = 5;
+  int jobs = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  std::string duration;
+  std::string out_dir = "results/compare";
+  std::string missions_dir = "config/missions";
+  bool plots = true;
+  std::string command = "snbv_sil compare";
+  for (int i = 2; i < argc; ++i) command += " " + quoteArg(argv[i]);
+
+  for (int i = 2; i < argc; ++i) {
+    const std::string_view arg = argv[i];
+    const bool has_value = i + 1 < argc;
+    const auto positive = [&](int* v) {
+      const std::string s = argv[++i];
+      char* end = nullptr;
+      const long n = std::strtol(s.c_str(), &end, 10);
+      if (end == s.c_str() || *end != '\0' || n < 1 || n > 1000) return false;
+      *v = static_cast<int>(n);
+      return true;
+    };
+    if (arg == "--help" || arg == "-h") {
+      printHelp();
+      return 0;
+    } else if (arg == "--missions" && has_value) {
+      missions = splitList(argv[++i]);
+    } else if (arg == "--planners" && has_value) {
+      planners = splitList(argv[++i]);
+    } else if (arg == "--seeds" && has_value) {
+      if (!positive(&seeds)) return usage("--seeds needs a whole number 1..1000");
+    } else if (arg == "--jobs" && has_value) {
+      if (!positive(&jobs)) return usage("--jobs needs a whole number 1..1000");
+    } else if (arg == "--duration" && has_value) {
+      duration = argv[++i];
+    } else if (arg == "--out" && has_value) {
+      out_dir = argv[++i];
+    } else if (arg == "--missions-dir" && has_value) {
+      missions_dir = argv[++i];
+    } else if (arg == "--no-plots") {
+      plots = false;
+    } else {
+      return usage("unknown or incomplete argument '" + std::string(arg) + "'");
+    }
+  }
+  if (missions.empty() || planners.empty()) return usage("empty --missions or --planners");
+  for (const auto& p : planners) {
+    if (paperColumn(p) < 0) return usage("unknown planner '" + p + "' (snbv, rhnbv, frontier)");
+  }
+
+  // Runs, missions resolved and checked first (a typo fails now, not after an hour).
+  const std::string self = selfExecutable(argv[0]);
+  std::vector<Run> runs;
+  for (const auto& m : missions) {
+    const bool is_file = m.find('/') != std::string::npos || m.ends_with(".yaml");
+    const fs::path path = is_file ? fs::path(m) : fs::path(missions_dir) / (m + ".yaml");
+    const std::string name = path.stem().string();
+    std::string error;
+    const pid_t pid = spawnChild({self, "mission", "--check", "--mission", path.string()}, "/dev/null", &error);
+    int code = -1;
+    if (pid < 0 || waitChild(pid, &code) < 0 || code != 0) {
+      std::fprintf(stderr, "snbv_sil compare: mission '%s' (%s) does not validate; run `snbv_sil mission --check "
+                           "--mission %s` to see why\n", m.c_str(), path.c_str(), path.c_str());
+      return 2;
+    }
+    for (const auto& p : planners) {
+      for (int k = 1; k <= seeds; ++k) {
+        Run r;
+        r.mission = name;
+        r.mission_path = path.string();
+        r.planner = p;
+        r.seed = k;
+        r.dir = fs::path(out_dir) / name / p / ("seed" + std::to_string(k));
+        runs.push_back(r);
+      }
+    }
+  }
+  std::vector<std::string> mission_names;
+  for (const Run& r : runs) {
+    if (std::find(mission_names.begin(), mission_names.end(), r.mission) == mission_names.end()) {
+      mission_names.push_back(r.mission);
+    }
+  }
+
+  std::printf("compare: %zu runs (%zu missions x %zu planners x %d seeds), %d at a time, into %s/\n", runs.size(),
+              mission_names.size(), planners.size(), seeds, jobs, out_dir.c_str());
+  std::fflush(stdout);
+  const auto t0 = std::chrono::steady_clock::now();
+  std::map<pid_t, std::size_t> running;
+  std::vector<std::chrono::steady_clock::time_point> started(runs.size());
+  std::size_t next = 0, finished = 0;
+  while (next < runs.size() || !running.empty()) {
+    while (next < runs.size() && static_cast<int>(running.size()) < jobs) {
+      Run& r = runs[next];
+      std::error_code ec;
+      fs::remove_all(r.dir, ec);
+      fs::create_directories(r.dir, ec);
+      std::vector<std::string> args{self, "mission", "--mission", r.mission_path, "--planner", r.planner,
+                                    "--seed", std::to_string(r.seed), "--out", r.dir.string()};
+      if (!duration.empty()) {
+        args.push_back("--duration");
+        args.push_back(duration);
+      }
+      if (!plots) args.push_back("--no-plots");
+      std::string error;
+      const pid_t pid = spawnChild(args, (r.dir / "run.log").string(), &error);
+      started[next] = std::chrono::steady_clock::now();
+      if (pid < 0) {
+        r.problem = "not started: " + error;
+        ++finished;
+      } else {
+        running[pid] = next;
+      }
+      ++next;
+    }
+    if (running.empty()) continue;
+    int code = -1;
+    const pid_t done = waitChild(-1, &code);
+    const auto it = running.find(done);
+    if (done < 0 || it == running.end()) break;
+    const std::size_t index = it->second;
+    Run& r = runs[index];
+    running.erase(it);
+    r.exit_code = code;
+    r.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - started[index]).count();
+    std::ifstream in(r.dir / "summary.json");
+    std::stringstream text;
+    text << in.rdbuf();
+    auto parsed = (code == 0 || code == kExitCollided) ? parseFlatJson(text.str()) : std::nullopt;
+    if (parsed) {
+      r.ok = true;
+      r.summary = std::move(*parsed);
+      if (code == kExitCollided) r.problem = "collided";
+    } else {
+      r.problem = code != 0 && code != kExitCollided ? "exit " + std::to_string(code) + ", see " +
+                                                           (r.dir / "run.log").string()
+                                                     : "no readable summary.json";
+    }
+    ++finished;
+    std::printf("  [%zu/%zu] %-22s %-8s seed %d: %s (%.0f s wall)\n", finished, runs.size(), r.mission.c_str(),
+                r.planner.c_str(), r.seed, r.ok ? (code == 0 ? "ok" : "ok, collided") : ("FAILED: " + r.problem).c_str(),
+                r.wall_s);
+    std::fflush(stdout);
+  }
+  const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+
+  // runs.csv: what tools/plot_compare.py reads.
+  {
+    std::ofstream csv(fs::path(out_dir) / "runs.csv");
+    csv << "mission,planner,seed,ok,exit_code,wall_s,dir\n";
+    for (const Run& r : runs) {
+      csv << r.mission << "," << r.planner << "," << r.seed << "," << (r.ok ? 1 : 0) << "," << r.exit_code << ","
+          << fmt(r.wall_s, 1) << "," << fs::relative(r.dir, out_dir).string() << "\n";
+    }
+  }
+  bool figures = false;
+  if (plots) {
+    figures = runPlotScript("plot_compare.py", {out_dir}, (fs::path(out_dir) / "plots.log").string());
+  }
+  const std::string report =
+      writeReport(runs, mission_names, planners, seeds, command, duration, wall_s, figures, fs::path(out_dir));
+  std::ofstream(fs::path(out_dir) / "report.md") << report;
+
+  std::size_t failed = 0;
+  for (const Run& r : runs) failed += r.ok ? 0u : 1u;
+  std::printf("\ncompare: %zu runs, %zu failed, %.1f min wall\n", runs.size(), failed, wall_s / 60.0);
+  // The claims' section, so the verdict shows without opening the report.
+  const std::size_t a = report.find("## The paper's claims");
+  const std::size_t b = report.find("## Table 2");
+  if (a != std::string::npos && b != std::string::npos) std::printf("\n%s", report.substr(a, b - a).c_str());
+  std::printf("report: %s/report.md%s\n", out_dir.c_str(), figures ? (", figures: " + out_dir + "/fig3*.png").c_str() : "");
+  return failed == 0 ? 0 : 1;
+}
