@@ -201,8 +201,10 @@ def draw_floor_plan(ax, scene):
         ax.add_patch(Rectangle((rmin[0], rmin[1]), rmax[0] - rmin[0], rmax[1] - rmin[1], fill=False, ls="--",
                                lw=1.2, edgecolor=c, zorder=3))
         ax.plot([t["p"][0]], [t["p"][1]], marker="*", ms=16, color=c, mec="white", mew=1.0, zorder=9)
-        ax.annotate("%s %d" % (t["class"], k + 1), (t["p"][0], t["p"][1]), xytext=(8, 8), textcoords="offset points",
-                    fontsize=9, color=c, weight="bold", zorder=9)
+        near_top = t["p"][1] > hi[1] - 1.0  # keep the label off the wall
+        ax.annotate("%s %d" % (t["class"], k + 1), (t["p"][0], t["p"][1]), xytext=(8, -16 if near_top else 8),
+                    textcoords="offset points", fontsize=9, color=c, weight="bold", zorder=9,
+                    bbox=dict(boxstyle="round,pad=0.15", fc="white", ec="none", alpha=0.7))
     ax.set_xlim(lo[0] - 0.3, hi[0] + 0.3)
     ax.set_ylim(lo[1] - 0.3, hi[1] + 0.3)
 
