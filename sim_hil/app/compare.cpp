@@ -39,12 +39,12 @@ constexpr int kExitCollided = 3;  // `snbv_sil mission`: ran to the end, but the
 // The paper's own figures (semantic_nbv_paper.tex, §4.3): Table 2 (directivity, mean ± std),
 // the text's final ROI progress and average ROI-to-full ratio. NaN: the paper gives none.
 struct PaperFigures {
-  const char* setting;               // the paper's name of the setting
-  double directivity_mean[3];        // S-NBV, RH-NBV, Frontier
+  const char* setting;         // the paper's name of the setting
+  double directivity_mean[3];  // S-NBV, RH-NBV, Frontier
   double directivity_std[3];
-  double final_roi_progress[3];      // fraction
+  double final_roi_progress[3];  // fraction
   double mean_roi_to_full[3];
-  double upper_bin_fraction_snbv;    // share of S-NBV's views in [0.5, 1]
+  double upper_bin_fraction_snbv;  // share of S-NBV's views in [0.5, 1]
 };
 constexpr double kNone = std::numeric_limits<double>::quiet_NaN();
 struct PaperEntry {
@@ -53,14 +53,26 @@ struct PaperEntry {
 };
 constexpr PaperEntry kPaper[] = {
     {"collapsed_room",
-     {"Collapsed Room", {0.90516, 0.44037, 0.02282}, {0.04, 0.20, 0.34}, {0.9903, 0.9786, 0.9858},
-      {0.3268, 0.2174, 0.2228}, 0.90}},
+     {"Collapsed Room",
+      {0.90516, 0.44037, 0.02282},
+      {0.04, 0.20, 0.34},
+      {0.9903, 0.9786, 0.9858},
+      {0.3268, 0.2174, 0.2228},
+      0.90}},
     {"kitchen_dining",
-     {"Kit & Din Room", {0.76042, 0.13461, 0.45207}, {0.02, 0.15, 0.40}, {0.9631, 0.9312, 0.9227},
-      {0.5046, 0.2333, 0.3586}, 0.83871}},
+     {"Kit & Din Room",
+      {0.76042, 0.13461, 0.45207},
+      {0.02, 0.15, 0.40},
+      {0.9631, 0.9312, 0.9227},
+      {0.5046, 0.2333, 0.3586},
+      0.83871}},
     {"kitchen_dining_multi",
-     {"K&D Multi-Obj", {0.64037, 0.10375, 0.12442}, {0.2, 0.14, 0.26}, {kNone, kNone, kNone},
-      {kNone, kNone, kNone}, kNone}},
+     {"K&D Multi-Obj",
+      {0.64037, 0.10375, 0.12442},
+      {0.2, 0.14, 0.26},
+      {kNone, kNone, kNone},
+      {kNone, kNone, kNone},
+      kNone}},
 };
 
 const PaperFigures* paperFor(const std::string& mission) {
@@ -181,8 +193,8 @@ struct Run {
   fs::path dir;
   int exit_code = -1;
   double wall_s = 0.0;
-  bool ok = false;            // summary.json read
-  std::string problem;        // why not ok, or what went wrong
+  bool ok = false;      // summary.json read
+  std::string problem;  // why not ok, or what went wrong
   JsonObject summary;
 };
 
@@ -255,7 +267,8 @@ void printHelp() {
       "  --missions-dir DIR  default config/missions\n"
       "  --no-plots          no figures (neither per run nor of the comparison)\n"
       "\n"
-      "Exit status: 0 every run succeeded, 1 some run failed (the report says which), 64 bad command line.\n");
+      "Exit status: 0 every run succeeded, 1 some run failed (the report says which), 64 bad command "
+      "line.\n");
 }
 
 int usage(const std::string& what) {
@@ -326,10 +339,12 @@ Claim claimOf(const std::string& setting, const std::string& what, const std::ma
   const double ours = mean(s->second.*field);
   c.ours = "S-NBV " + fmt(ours, digits);
   bool holds = true, any = false;
+  std::string missing;
   for (const char* b : {"rhnbv", "frontier"}) {
     const auto it = cells.find(b);
     if (it == cells.end() || (it->second.*field).empty()) {
       c.ours += std::string(", ") + displayName(b) + " no data";
+      missing += std::string(missing.empty() ? "" : ", ") + displayName(b);
       continue;
     }
     any = true;
@@ -340,6 +355,7 @@ Claim claimOf(const std::string& setting, const std::string& what, const std::ma
   c.checked = any;
   c.holds = any && holds;
   c.verdict = !any ? "not checked (no baseline data)" : holds ? "**holds**" : "**does not hold**";
+  if (any && !missing.empty()) c.verdict += " (not checked against " + missing + ")";
   return c;
 }
 
@@ -358,21 +374,31 @@ std::string writeReport(const std::vector<Run>& runs, const std::vector<std::str
   md << when << "; " << runs.size() << " runs (" << missions.size() << " missions × " << planners.size()
      << " planners × seeds 1.." << seeds << ", the same seeds for every planner), " << failed << " failed; "
      << fmt(wall_s / 60.0, 1) << " min wall. "
-     << (duration.empty() ? std::string("Each mission's own simulated duration.")
-                          : "Simulated duration overridden to " + duration + " s (a quick run, not the paper's).")
+     << (duration.empty()
+             ? std::string("Each mission's own simulated duration.")
+             : "Simulated duration overridden to " + duration + " s (a quick run, not the paper's).")
      << "\n\n";
-  md << "Ours: mean ± std over the seeds of each run's figure (a multi-target mission's per-target figures are "
-        "averaged over its targets first). The paper's: its Table 2 and the numbers in its §4.3 text, one run "
-        "each, in Gazebo; they are printed beside ours for reference, not as our results.\n\n";
+  md << "Ours: mean ± std over the seeds of each run's figure (a multi-target mission's per-target figures "
+        "are "
+        "averaged over its targets first). The paper's: its Table 2 and the numbers in its §4.3 text, one "
+        "run each, in Gazebo; they are printed beside ours for reference, not as our results.\n\n";
 
   // Claims.
   std::vector<Claim> claims;
+  std::string found_note;
   for (const auto& m : missions) {
     std::map<std::string, Cell> cells;
     for (const auto& p : planners) cells[p] = cellOf(runs, m, p);
-    claims.push_back(claimOf(m, "S-NBV ahead of both baselines in mean directivity", cells, &Cell::directivity, false, 3));
-    claims.push_back(claimOf(m, "S-NBV ahead of both baselines in mean ROI-to-full ratio", cells, &Cell::mean_ratio, false, 4));
-    claims.push_back(claimOf(m, "S-NBV's final ROI progress at least the baselines'", cells, &Cell::final_roi, true, 4));
+    found_note += std::string(found_note.empty() ? "" : ", ") + m + " " +
+                  (cells.count("snbv")
+                       ? std::to_string(cells["snbv"].found_all) + "/" + std::to_string(cells["snbv"].ok)
+                       : std::string("—"));
+    claims.push_back(
+        claimOf(m, "S-NBV ahead of both baselines in mean directivity", cells, &Cell::directivity, false, 3));
+    claims.push_back(claimOf(m, "S-NBV ahead of both baselines in mean ROI-to-full ratio", cells,
+                             &Cell::mean_ratio, false, 4));
+    claims.push_back(
+        claimOf(m, "S-NBV's final ROI progress at least the baselines'", cells, &Cell::final_roi, true, 4));
   }
   std::size_t checked = 0, held = 0;
   for (const auto& c : claims) {
@@ -380,17 +406,21 @@ std::string writeReport(const std::vector<Run>& runs, const std::vector<std::str
     held += c.holds ? 1u : 0u;
   }
   md << "## The paper's claims on our scenes\n\n";
-  md << "Computed from the runs below (means over seeds; no significance test): **" << held << " of " << checked
-     << "** checked claims hold.\n\n";
+  md << "Computed from the runs below (means over seeds; no significance test): **" << held << " of "
+     << checked << "** checked claims hold.\n\n";
+  md << "Runs in which S-NBV found every target: " << found_note
+     << " (where it found none, the claims compare search-only flights).\n\n";
   md << "| setting | claim | ours (mean over seeds) | verdict |\n|---|---|---|---|\n";
-  for (const auto& c : claims) md << "| " << c.setting << " | " << c.what << " | " << c.ours << " | " << c.verdict << " |\n";
+  for (const auto& c : claims)
+    md << "| " << c.setting << " | " << c.what << " | " << c.ours << " | " << c.verdict << " |\n";
   md << "\n";
 
   const auto table = [&](const char* title, const char* note, std::vector<double> Cell::*field, int digits,
-                         const double (PaperFigures::*paper)[3], const double (PaperFigures::*paper_std)[3],
+                         const double(PaperFigures::*paper)[3], const double(PaperFigures::*paper_std)[3],
                          double scale) {
     md << "## " << title << "\n\n" << note << "\n\n| setting |";
-    for (const auto& p : planners) md << " " << displayName(p) << " (ours) | " << displayName(p) << " (paper) |";
+    for (const auto& p : planners)
+      md << " " << displayName(p) << " (ours) | " << displayName(p) << " (paper) |";
     md << "\n|---|";
     for (std::size_t i = 0; i < planners.size(); ++i) md << "---|---|";
     md << "\n";
@@ -419,17 +449,21 @@ std::string writeReport(const std::vector<Run>& runs, const std::vector<std::str
         "Eq. 9 per selected view against the pursued target's ground truth; each run's mean over its views.",
         &Cell::directivity, 3, &PaperFigures::directivity_mean, &PaperFigures::directivity_std, 1.0);
   table("Final ROI reconstruction progress [%]",
-        "Share of the ROI's ground-truth surface voxels the map holds as OCCUPIED at the end. The paper does not "
+        "Share of the ROI's ground-truth surface voxels the map holds as OCCUPIED at the end. The paper does "
+        "not "
         "give the multi-object figures as numbers.",
         &Cell::final_roi, 1, &PaperFigures::final_roi_progress, nullptr, 100.0);
-  table("Mean ROI-to-full reconstruction ratio",
-        "Observed voxels in the ROI over observed voxels in the map, averaged over the mission's 1 Hz samples. "
-        "The paper's sentence lists RH-NBV and Frontier as \"0.2174, 0.2333 and 0.2228, 0.3586, respectively\"; "
-        "read here as RH-NBV (Collapsed Room, Kitchen) = 0.2174, 0.2333 and Frontier = 0.2228, 0.3586.",
-        &Cell::mean_ratio, 4, &PaperFigures::mean_roi_to_full, nullptr, 1.0);
+  table(
+      "Mean ROI-to-full reconstruction ratio",
+      "Observed voxels in the ROI over observed voxels in the map, averaged over the mission's 1 Hz samples. "
+      "The paper's sentence lists RH-NBV and Frontier as \"0.2174, 0.2333 and 0.2228, 0.3586, "
+      "respectively\"; "
+      "read here as RH-NBV (Collapsed Room, Kitchen) = 0.2174, 0.2333 and Frontier = 0.2228, 0.3586.",
+      &Cell::mean_ratio, 4, &PaperFigures::mean_roi_to_full, nullptr, 1.0);
 
   // Directivity distribution's top bin.
-  md << "## Views with directivity in [0.5, 1]\n\nShare of each run's selected views; the paper reports S-NBV's "
+  md << "## Views with directivity in [0.5, 1]\n\nShare of each run's selected views; the paper reports "
+        "S-NBV's "
         "(90% in Collapsed Room, 83.871% in Kitchen and Dining).\n\n| setting |";
   for (const auto& p : planners) md << " " << displayName(p) << " |";
   md << " S-NBV (paper) |\n|---|";
@@ -443,34 +477,42 @@ std::string writeReport(const std::vector<Run>& runs, const std::vector<std::str
       md << " " << pm(v, 1) << " % |";
     }
     const PaperFigures* pf = paperFor(m);
-    md << " " << (pf && !std::isnan(pf->upper_bin_fraction_snbv) ? fmt(100.0 * pf->upper_bin_fraction_snbv, 1) + " %" : "—")
+    md << " "
+       << (pf && !std::isnan(pf->upper_bin_fraction_snbv) ? fmt(100.0 * pf->upper_bin_fraction_snbv, 1) + " %"
+                                                          : "—")
        << " |\n";
   }
   md << "\n";
 
   // Detection, safety.
-  md << "## Time to first detection and safety\n\nDetection: the map holds ≥ 5 confident OCCUPIED voxels of the "
-        "target's class in its ROI; mean ± std over the seeds that found it (found/seeds), per target in order. "
-        "Collisions: events summed over the seeds; limits: runs whose flown state exceeded a Table 1 limit.\n\n";
-  md << "| setting | planner | runs ok | found all targets | first detection [s] | collisions | limit violations |\n"
+  md << "## Time to first detection and safety\n\nDetection: the map holds ≥ 5 confident OCCUPIED voxels of "
+        "the "
+        "target's class in its ROI; mean ± std over the seeds that found it (found/seeds), per target in "
+        "order. "
+        "Collisions: events summed over the seeds; limits: runs whose flown state exceeded a Table 1 "
+        "limit.\n\n";
+  md << "| setting | planner | runs ok | found all targets | first detection [s] | collisions | limit "
+        "violations |\n"
         "|---|---|---|---|---|---|---|\n";
   for (const auto& m : missions) {
     for (const auto& p : planners) {
       const Cell c = cellOf(runs, m, p);
       std::string det;
       for (std::size_t k = 0; k < c.detection.size(); ++k) {
-        det += (k ? " / " : "") + (c.detection[k].empty() ? std::string("never") : pm(c.detection[k], 0)) + " (" +
-               std::to_string(c.detection[k].size()) + "/" + std::to_string(c.ok) + ")";
+        det += (k ? " / " : "") + (c.detection[k].empty() ? std::string("never") : pm(c.detection[k], 0)) +
+               " (" + std::to_string(c.detection[k].size()) + "/" + std::to_string(c.ok) + ")";
       }
-      md << "| " << m << " | " << displayName(p) << " | " << c.ok << "/" << c.runs << " | " << c.found_all << "/"
-         << c.ok << " | " << (det.empty() ? "—" : det) << " | " << c.collisions << " | " << c.limit_runs << " |\n";
+      md << "| " << m << " | " << displayName(p) << " | " << c.ok << "/" << c.runs << " | " << c.found_all
+         << "/" << c.ok << " | " << (det.empty() ? "—" : det) << " | " << c.collisions << " | "
+         << c.limit_runs << " |\n";
     }
   }
   md << "\n";
 
   md << "## Figures (the paper's Figure 3 shape)\n\n";
   if (have_figures) {
-    md << "ROI progress and ROI-to-full ratio over time, one curve per planner (mean over seeds, band ± std), and the "
+    md << "ROI progress and ROI-to-full ratio over time, one curve per planner (mean over seeds, band ± "
+          "std), and the "
           "directivity distribution, per setting:\n\n";
     for (const auto& m : missions) {
       if (fs::exists(out / ("fig3_" + m + ".png"))) md << "![" << m << "](fig3_" << m << ".png)\n\n";
@@ -489,8 +531,8 @@ std::string writeReport(const std::vector<Run>& runs, const std::vector<std::str
   md << "## Runs\n\n| mission | planner | seed | status | wall [s] | folder |\n|---|---|---|---|---|---|\n";
   for (const Run& r : runs) {
     md << "| " << r.mission << " | " << displayName(r.planner) << " | " << r.seed << " | "
-       << (r.ok ? (r.exit_code == 0 ? std::string("ok") : "ok, " + r.problem) : "**failed**: " + r.problem) << " | "
-       << fmt(r.wall_s, 0) << " | " << fs::relative(r.dir, out).string() << " |\n";
+       << (r.ok ? (r.exit_code == 0 ? std::string("ok") : "ok, " + r.problem) : "**failed**: " + r.problem)
+       << " | " << fmt(r.wall_s, 0) << " | " << fs::relative(r.dir, out).string() << " |\n";
   }
   return md.str();
 }
@@ -556,11 +598,14 @@ int compareCommand(int argc, char** argv) {
     const fs::path path = is_file ? fs::path(m) : fs::path(missions_dir) / (m + ".yaml");
     const std::string name = path.stem().string();
     std::string error;
-    const pid_t pid = spawnChild({self, "mission", "--check", "--mission", path.string()}, "/dev/null", &error);
+    const pid_t pid =
+        spawnChild({self, "mission", "--check", "--mission", path.string()}, "/dev/null", &error);
     int code = -1;
     if (pid < 0 || waitChild(pid, &code) < 0 || code != 0) {
-      std::fprintf(stderr, "snbv_sil compare: mission '%s' (%s) does not validate; run `snbv_sil mission --check "
-                           "--mission %s` to see why\n", m.c_str(), path.c_str(), path.c_str());
+      std::fprintf(stderr,
+                   "snbv_sil compare: mission '%s' (%s) does not validate; run `snbv_sil mission --check "
+                   "--mission %s` to see why\n",
+                   m.c_str(), path.c_str(), path.c_str());
       return 2;
     }
     for (const auto& p : planners) {
@@ -582,8 +627,8 @@ int compareCommand(int argc, char** argv) {
     }
   }
 
-  std::printf("compare: %zu runs (%zu missions x %zu planners x %d seeds), %d at a time, into %s/\n", runs.size(),
-              mission_names.size(), planners.size(), seeds, jobs, out_dir.c_str());
+  std::printf("compare: %zu runs (%zu missions x %zu planners x %d seeds), %d at a time, into %s/\n",
+              runs.size(), mission_names.size(), planners.size(), seeds, jobs, out_dir.c_str());
   std::fflush(stdout);
   const auto t0 = std::chrono::steady_clock::now();
   std::map<pid_t, std::size_t> running;
@@ -595,8 +640,9 @@ int compareCommand(int argc, char** argv) {
       std::error_code ec;
       fs::remove_all(r.dir, ec);
       fs::create_directories(r.dir, ec);
-      std::vector<std::string> args{self, "mission", "--mission", r.mission_path, "--planner", r.planner,
-                                    "--seed", std::to_string(r.seed), "--out", r.dir.string()};
+      std::vector<std::string> args{self,        "mission",     "--mission", r.mission_path,
+                                    "--planner", r.planner,     "--seed",    std::to_string(r.seed),
+                                    "--out",     r.dir.string()};
       if (!duration.empty()) {
         args.push_back("--duration");
         args.push_back(duration);
@@ -632,14 +678,14 @@ int compareCommand(int argc, char** argv) {
       r.summary = std::move(*parsed);
       if (code == kExitCollided) r.problem = "collided";
     } else {
-      r.problem = code != 0 && code != kExitCollided ? "exit " + std::to_string(code) + ", see " +
-                                                           (r.dir / "run.log").string()
-                                                     : "no readable summary.json";
+      r.problem = code != 0 && code != kExitCollided
+                      ? "exit " + std::to_string(code) + ", see " + (r.dir / "run.log").string()
+                      : "no readable summary.json";
     }
     ++finished;
-    std::printf("  [%zu/%zu] %-22s %-8s seed %d: %s (%.0f s wall)\n", finished, runs.size(), r.mission.c_str(),
-                r.planner.c_str(), r.seed, r.ok ? (code == 0 ? "ok" : "ok, collided") : ("FAILED: " + r.problem).c_str(),
-                r.wall_s);
+    std::printf("  [%zu/%zu] %-22s %-8s seed %d: %s (%.0f s wall)\n", finished, runs.size(),
+                r.mission.c_str(), r.planner.c_str(), r.seed,
+                r.ok ? (code == 0 ? "ok" : "ok, collided") : ("FAILED: " + r.problem).c_str(), r.wall_s);
     std::fflush(stdout);
   }
   const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
@@ -649,16 +695,16 @@ int compareCommand(int argc, char** argv) {
     std::ofstream csv(fs::path(out_dir) / "runs.csv");
     csv << "mission,planner,seed,ok,exit_code,wall_s,dir\n";
     for (const Run& r : runs) {
-      csv << r.mission << "," << r.planner << "," << r.seed << "," << (r.ok ? 1 : 0) << "," << r.exit_code << ","
-          << fmt(r.wall_s, 1) << "," << fs::relative(r.dir, out_dir).string() << "\n";
+      csv << r.mission << "," << r.planner << "," << r.seed << "," << (r.ok ? 1 : 0) << "," << r.exit_code
+          << "," << fmt(r.wall_s, 1) << "," << fs::relative(r.dir, out_dir).string() << "\n";
     }
   }
   bool figures = false;
   if (plots) {
     figures = runPlotScript("plot_compare.py", {out_dir}, (fs::path(out_dir) / "plots.log").string());
   }
-  const std::string report =
-      writeReport(runs, mission_names, planners, seeds, command, duration, wall_s, figures, fs::path(out_dir));
+  const std::string report = writeReport(runs, mission_names, planners, seeds, command, duration, wall_s,
+                                         figures, fs::path(out_dir));
   std::ofstream(fs::path(out_dir) / "report.md") << report;
 
   std::size_t failed = 0;
@@ -668,6 +714,7 @@ int compareCommand(int argc, char** argv) {
   const std::size_t a = report.find("## The paper's claims");
   const std::size_t b = report.find("## Table 2");
   if (a != std::string::npos && b != std::string::npos) std::printf("\n%s", report.substr(a, b - a).c_str());
-  std::printf("report: %s/report.md%s\n", out_dir.c_str(), figures ? (", figures: " + out_dir + "/fig3*.png").c_str() : "");
+  std::printf("report: %s/report.md%s\n", out_dir.c_str(),
+              figures ? (", figures: " + out_dir + "/fig3*.png").c_str() : "");
   return failed == 0 ? 0 : 1;
 }

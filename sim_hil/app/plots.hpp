@@ -8,4 +8,5 @@
 /// Runs tools/<script> with `args`, its output to `log_path` (empty: to ours). Returns true
 /// when it wrote its plots; otherwise prints one line saying why not (no python with
 /// matplotlib, script missing, script failed) to stderr. Blocks until the script ends.
-bool runPlotScript(const std::string& script, const std::vector<std::string>& args, const std::string& log_path);
+bool runPlotScript(const std::string& script, const std::vector<std::string>& args,
+                   const std::string& log_path);

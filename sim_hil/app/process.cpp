@@ -50,7 +50,8 @@ pid_t waitChild(pid_t pid, int* exit_code) {
     done = ::waitpid(pid, &status, 0);
   } while (done < 0 && errno == EINTR);
   if (done < 0) return -1;
-  if (exit_code) *exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + (WIFSIGNALED(status) ? WTERMSIG(status) : 0);
+  if (exit_code)
+    *exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + (WIFSIGNALED(status) ? WTERMSIG(status) : 0);
   return done;
 }
 

@@ -9,7 +9,8 @@
 /// Starts argv[0] (searched on PATH when it has no '/') with argv. stdout and stderr go to
 /// `log_path` (created/truncated) or, when it is empty, stay the caller's. Returns the child's
 /// pid, or −1 with `*error` set when it cannot be started (an exec failure shows as exit 127).
-[[nodiscard]] pid_t spawnChild(const std::vector<std::string>& argv, const std::string& log_path, std::string* error);
+[[nodiscard]] pid_t spawnChild(const std::vector<std::string>& argv, const std::string& log_path,
+                               std::string* error);
 
 /// Waits for `pid` (−1: any child). Returns the pid that ended and sets `*exit_code` to its
 /// exit status, or 128 + signal when a signal ended it. −1 when there is no child to wait for.

@@ -1,10 +1,9 @@
 #include "snbv/sim_hil/plot_data.hpp"
 
+#include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
 #include <sstream>
-
-#include <Eigen/Geometry>
 
 #include "shapes.hpp"
 #include "snbv/perception/coco.hpp"
@@ -46,16 +45,23 @@ std::string escaped(const std::string& s) {
   return out;
 }
 
-void vec3(std::ostringstream& j, const Eigen::Vector3d& v) { j << "[" << v.x() << ", " << v.y() << ", " << v.z() << "]"; }
+void vec3(std::ostringstream& j, const Eigen::Vector3d& v) {
+  j << "[" << v.x() << ", " << v.y() << ", " << v.z() << "]";
+}
 
 void polygon(std::ostringstream& j, const std::vector<Eigen::Vector2d>& hull) {
   j << "[";
-  for (std::size_t i = 0; i < hull.size(); ++i) j << (i ? ", " : "") << "[" << hull[i].x() << ", " << hull[i].y() << "]";
+  for (std::size_t i = 0; i < hull.size(); ++i)
+    j << (i ? ", " : "") << "[" << hull[i].x() << ", " << hull[i].y() << "]";
   j << "]";
 }
 
-bool isFloorOrCeiling(const SceneObject& o) { return o.class_id == kBackgroundClass && (o.name == "floor" || o.name == "ceiling"); }
-bool isWall(const SceneObject& o) { return o.class_id == kBackgroundClass && o.name.rfind("wall_", 0) == 0; }
+bool isFloorOrCeiling(const SceneObject& o) {
+  return o.class_id == kBackgroundClass && (o.name == "floor" || o.name == "ceiling");
+}
+bool isWall(const SceneObject& o) {
+  return o.class_id == kBackgroundClass && o.name.rfind("wall_", 0) == 0;
+}
 
 }  // namespace
 
@@ -86,7 +92,8 @@ std::vector<Eigen::Vector2d> footprint(const ScenePrimitive& prim) {
     case Shape::kBox: {
       const Eigen::Vector3d h = 0.5 * Eigen::Vector3d(part.size_m[0], part.size_m[1], part.size_m[2]);
       for (int c = 0; c < 8; ++c) {
-        const Eigen::Vector3d corner((c & 1) ? h.x() : -h.x(), (c & 2) ? h.y() : -h.y(), (c & 4) ? h.z() : -h.z());
+        const Eigen::Vector3d corner((c & 1) ? h.x() : -h.x(), (c & 2) ? h.y() : -h.y(),
+                                     (c & 4) ? h.z() : -h.z());
         const Eigen::Vector3d p = prim.T_W_P * corner;
         pts.emplace_back(p.x(), p.y());
       }
@@ -124,7 +131,8 @@ std::string sceneJson(const Scene& scene, std::span<const TargetTruth> targets, 
     const std::uint32_t o = scene.triangle_object[t];
     if (o >= mesh_points.size()) continue;
     for (const std::uint32_t v : scene.triangles[t]) {
-      if (v < scene.vertices_W.size()) mesh_points[o].emplace_back(scene.vertices_W[v].x(), scene.vertices_W[v].y());
+      if (v < scene.vertices_W.size())
+        mesh_points[o].emplace_back(scene.vertices_W[v].x(), scene.vertices_W[v].y());
     }
   }
   for (std::size_t o = 0; o < scene.objects.size(); ++o) {
@@ -166,8 +174,8 @@ std::string sceneJson(const Scene& scene, std::span<const TargetTruth> targets, 
   for (std::size_t k = 0; k < targets.size(); ++k) {
     const TargetTruth& t = targets[k];
     const std::string object = t.object < scene.objects.size() ? scene.objects[t.object].name : std::string();
-    j << (k ? ", " : "") << "{\"class\": \"" << escaped(std::string(className(t.class_id))) << "\", \"instance\": "
-      << t.instance_id << ", \"object\": \"" << escaped(object) << "\", \"p\": ";
+    j << (k ? ", " : "") << "{\"class\": \"" << escaped(std::string(className(t.class_id)))
+      << "\", \"instance\": " << t.instance_id << ", \"object\": \"" << escaped(object) << "\", \"p\": ";
     vec3(j, t.p_W);
     j << ", \"roi_min\": ";
     vec3(j, t.roi_W.min());

@@ -1,6 +1,6 @@
 // Short, deterministic missions through the whole onboard pipeline in lockstep: one per
 // planner in the collapsed room, asserting what must hold whatever the tuning.
-#include "snbv/sim_hil/mission_runner.hpp"
+#include <gtest/gtest.h>
 
 #include <cmath>
 #include <filesystem>
@@ -8,10 +8,9 @@
 #include <ostream>
 #include <sstream>
 
-#include <gtest/gtest.h>
-
 #include "snbv/config/loader.hpp"
 #include "snbv/service/config_schema.hpp"
+#include "snbv/sim_hil/mission_runner.hpp"
 #include "snbv/sim_hil/mission_schema.hpp"
 
 namespace {
@@ -22,7 +21,8 @@ namespace {
 /// for retuning and takes ~20 s wall in the ci preset.
 snbv::sim::MissionRunOptions shortMission(const char* planner, double duration_s) {
   const std::string root = SNBV_SOURCE_DIR;
-  auto mission = snbv::config::loadFile(root + "/config/missions/collapsed_room.yaml", snbv::sim::missionSchema());
+  auto mission =
+      snbv::config::loadFile(root + "/config/missions/collapsed_room.yaml", snbv::sim::missionSchema());
   auto onboard = snbv::config::loadFile(root + "/config/sil_onboard.yaml", snbv::onboardSchema());
   EXPECT_TRUE(mission && onboard);
   snbv::sim::MissionRunOptions o;
@@ -30,7 +30,8 @@ snbv::sim::MissionRunOptions shortMission(const char* planner, double duration_s
   o.mission.duration_s = duration_s;
   o.mission.compute_time_scale = 0.0;  // deterministic: compute is free, no deadlines
   o.mission.noise.depth = snbv::sim::DepthNoise::kNone;
-  (void)snbv::config::loadTextInto(std::string("planner: ") + planner + "\n", "test", snbv::sim::missionSchema(), &o.mission);
+  (void)snbv::config::loadTextInto(std::string("planner: ") + planner + "\n", "test",
+                                   snbv::sim::missionSchema(), &o.mission);
   o.onboard = onboard.value();
   o.onboard.perception.camera.depth_width_px = 212;
   o.onboard.perception.camera.depth_height_px = 120;
@@ -67,12 +68,33 @@ void expectFractions(const std::vector<double>& v, std::size_t targets, const ch
 /// Every key of summary.json (README, "summary.json") present, each value in its range.
 void expectSummaryInRange(const snbv::sim::MissionSummary& s, double duration_s) {
   const std::string json = snbv::sim::toJson(s);
-  for (const char* key :
-       {"mission", "planner", "seed", "sim_time_s", "completed", "targets", "targets_found", "time_to_detection_s",
-        "time_to_acquisition_s", "time_to_termination_s", "final_roi_progress", "final_roi_to_full",
-        "mean_roi_to_full", "directivity_mean", "directivity_std", "directivity_histogram", "views",
-        "views_acquisition", "path_length_m", "plans", "planning_median_s", "planning_p95_s", "collisions",
-        "limits_exceeded", "max_speed_mps", "max_acceleration_mps2", "max_yaw_rate_radps"}) {
+  for (const char* key : {"mission",
+                          "planner",
+                          "seed",
+                          "sim_time_s",
+                          "completed",
+                          "targets",
+                          "targets_found",
+                          "time_to_detection_s",
+                          "time_to_acquisition_s",
+                          "time_to_termination_s",
+                          "final_roi_progress",
+                          "final_roi_to_full",
+                          "mean_roi_to_full",
+                          "directivity_mean",
+                          "directivity_std",
+                          "directivity_histogram",
+                          "views",
+                          "views_acquisition",
+                          "path_length_m",
+                          "plans",
+                          "planning_median_s",
+                          "planning_p95_s",
+                          "collisions",
+                          "limits_exceeded",
+                          "max_speed_mps",
+                          "max_acceleration_mps2",
+                          "max_yaw_rate_radps"}) {
     EXPECT_NE(json.find(std::string("\"") + key + "\": "), std::string::npos) << "missing key " << key;
   }
   EXPECT_GT(s.sim_time_s, 0.0);
@@ -116,14 +138,17 @@ struct PlannerCase {
   double duration_s;
 };
 
-void PrintTo(const PlannerCase& c, std::ostream* os) { *os << c.planner << " for " << c.duration_s << " s"; }
+void PrintTo(const PlannerCase& c, std::ostream* os) {
+  *os << c.planner << " for " << c.duration_s << " s";
+}
 
 class CollapsedRoom : public ::testing::TestWithParam<PlannerCase> {};
 
 TEST_P(CollapsedRoom, FliesSafelyWithinLimitsAndReportsEveryMetricInRange) {
   const PlannerCase c = GetParam();
   auto o = shortMission(c.planner, c.duration_s);
-  const std::filesystem::path out = std::filesystem::path(::testing::TempDir()) / (std::string("mission_") + c.planner);
+  const std::filesystem::path out =
+      std::filesystem::path(::testing::TempDir()) / (std::string("mission_") + c.planner);
   std::filesystem::remove_all(out);
   o.out_dir = out.string();
   const auto r = snbv::sim::runMission(o);
@@ -140,7 +165,11 @@ TEST_P(CollapsedRoom, FliesSafelyWithinLimitsAndReportsEveryMetricInRange) {
   // sample / per selected view; scene.json names the target.
   EXPECT_EQ(readFile(out / "summary.json"), json + "\n");
   const std::string ts = readFile(out / "timeseries.csv");
-  EXPECT_EQ(ts.rfind("t_s,x_m,y_m,z_m,yaw_rad,mode,target_index,observed_voxels,plans,roi_progress_0,roi_to_full_0\n", 0), 0u);
+  EXPECT_EQ(
+      ts.rfind(
+          "t_s,x_m,y_m,z_m,yaw_rad,mode,target_index,observed_voxels,plans,roi_progress_0,roi_to_full_0\n",
+          0),
+      0u);
   EXPECT_GE(static_cast<double>(std::count(ts.begin(), ts.end(), '\n')), s.sim_time_s);
   const std::string views = readFile(out / "views.csv");
   EXPECT_EQ(views.rfind("t_s,x_m,y_m,z_m,yaw_rad,mode,target_index,directivity\n", 0), 0u);
@@ -166,7 +195,9 @@ TEST_P(CollapsedRoom, FliesSafelyWithinLimitsAndReportsEveryMetricInRange) {
 INSTANTIATE_TEST_SUITE_P(Planners, CollapsedRoom,
                          ::testing::Values(PlannerCase{"snbv", 180.0}, PlannerCase{"rhnbv", 180.0},
                                            PlannerCase{"frontier", 8.0}),
-                         [](const ::testing::TestParamInfo<PlannerCase>& i) { return std::string(i.param.planner); });
+                         [](const ::testing::TestParamInfo<PlannerCase>& i) {
+                           return std::string(i.param.planner);
+                         });
 
 TEST(Mission, SameSeedSameMission) {
   auto o = shortMission("snbv", 15.0);

@@ -3,11 +3,10 @@
 /// onboard side): the room, each object's top-down footprint and the targets' ground truth,
 /// as one JSON object (DIR/scene.json of a mission; tools/plot_mission.py reads it).
 
+#include <Eigen/Core>
 #include <span>
 #include <string>
 #include <vector>
-
-#include <Eigen/Core>
 
 #include "snbv/perception/config.hpp"
 #include "snbv/sim_hil/scene.hpp"
