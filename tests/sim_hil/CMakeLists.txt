@@ -8,7 +8,12 @@ if(TARGET snbv_sim_benchmark)
   target_compile_definitions(snbv_sim_benchmark PRIVATE SNBV_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 endif()
 
-snbv_test(sim_mission_test SOURCES mission_test.cpp DEPS snbv::sim_mission snbv::config)
+# Whole missions: about 30 s each in the ci preset on an idle machine, many times that under
+# the sanitizers on a loaded one, so a longer CTest timeout than snbv_test's 300 s.
+add_executable(sim_mission_test mission_test.cpp)
+target_link_libraries(sim_mission_test PRIVATE snbv_warnings snbv::testing snbv::sim_mission snbv::config
+                      GTest::gtest GTest::gtest_main)
+gtest_discover_tests(sim_mission_test DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 1500)
 target_compile_definitions(sim_mission_test PRIVATE SNBV_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 # The documented render command, run the way a user runs it.
