@@ -18,6 +18,8 @@
 #include "snbv/sim_hil/mission_runner.hpp"
 #include "snbv/sim_hil/mission_schema.hpp"
 #include "snbv/sim_hil/scene.hpp"
+#include "compare.hpp"
+#include "plots.hpp"
 #include "render.hpp"
 #include "world.hpp"
 
@@ -29,22 +31,25 @@ constexpr int kExitUsage = 64;  // EX_USAGE
 void printHelp() {
   std::printf(
       "Usage: snbv_sil mission --mission FILE [--planner snbv|rhnbv|frontier] [--seed N] [--duration S]\n"
-      "                        [--out DIR] [--check]\n"
+      "                        [--out DIR] [--check] [--no-plots]\n"
       "       snbv_sil render [--scene NAME|all] [--scenes DIR] [--out DIR] [--m-per-px M]\n"
       "       snbv_sil world --mission FILE [--seed N] [--duration S] [--out DIR] [--dds-domain N]\n"
       "                      [--topic-prefix P] [--camera-rate HZ] [--wait-onboard S]\n"
+      "       snbv_sil compare [--missions a,b,c] [--planners ...] [--seeds N] [--jobs J] [--out DIR] (see compare --help)\n"
       "       snbv_sil describe-mission\n"
       "\n"
       "Software-in-the-loop runs of the snbv onboard stack.\n"
       "\n"
       "  mission             fly a mission in lockstep SIL through the onboard pipeline and\n"
-      "                      write DIR/summary.json, DIR/timeseries.csv, DIR/mesh.ply\n"
+      "                      write DIR/summary.json, DIR/timeseries.csv, DIR/views.csv,\n"
+      "                      DIR/scene.json, DIR/mesh.ply and the plots DIR/*.png\n"
       "    --mission FILE    mission file (YAML), e.g. config/missions/collapsed_room.yaml\n"
       "    --planner NAME    override the mission's planner\n"
       "    --seed N          override the mission's seed\n"
       "    --duration S      override the mission's simulated duration [s]\n"
       "    --out DIR         results folder (default results)\n"
       "    --check           only validate the mission, its onboard config and scene\n"
+      "    --no-plots        do not run tools/plot_mission.py at the end\n"
       "  render              write PNG pictures of scenes: <out>/<scene>_overview.png (top down,\n"
       "                      start pose white, target ROIs red) and, from the start pose and\n"
       "                      looking at the first target, _depth.png, _labels.png, _masks.png\n"
@@ -84,6 +89,7 @@ int main(int argc, char** argv) {
   }
   if (command == "render") return renderCommand(argc, argv);
   if (command == "world") return worldCommand(argc, argv);
+  if (command == "compare") return compareCommand(argc, argv);
   if (command != "mission") return usage("unknown command");
 
   std::string mission_path;
@@ -91,6 +97,7 @@ int main(int argc, char** argv) {
   std::string seed;
   std::string duration;
   bool check_only = false;
+  bool plots = true;
   std::string out_dir = "results";
   for (int i = 2; i < argc; ++i) {
     const std::string_view arg = argv[i];
@@ -106,6 +113,8 @@ int main(int argc, char** argv) {
       seed = argv[++i];
     } else if (arg == "--check") {
       check_only = true;
+    } else if (arg == "--no-plots") {
+      plots = false;
     } else if (arg == "--duration" && has_value) {
       duration = argv[++i];
     } else if (arg == "--out" && has_value) {
@@ -206,6 +215,10 @@ int main(int argc, char** argv) {
                 m.targets[k].c_str(), r.time_to_detection_s[k], r.final_roi_progress[k], r.final_roi_to_full[k]);
   }
   std::printf("  directivity %.3f +- %.3f over %zu views\n", r.directivity_mean, r.directivity_std, r.views);
-  std::printf("results in %s/ (summary.json, timeseries.csv, mesh.ply)\n", out_dir.c_str());
+  std::printf("results in %s/ (summary.json, timeseries.csv, views.csv, scene.json, mesh.ply)\n", out_dir.c_str());
+  std::fflush(stdout);
+  if (plots && runPlotScript("plot_mission.py", {out_dir}, out_dir + "/plots.log")) {
+    std::printf("plots in %s/: mission.png (all in one), roi.png, directivity.png, trajectory.png\n", out_dir.c_str());
+  }
   return r.collisions == 0 ? 0 : 3;
 }
