@@ -1,20 +1,37 @@
 // snbv_onboard: the onboard service's entry point.
 //
-// Today it loads and validates the configuration and prints the topology it would run.
-// Mapping, planning and the autopilot link are not built yet, so it does not fly and
-// says so; a bad configuration stops it with one message and exit status 2.
+// Loads and validates the configuration (a bad one stops it with one message and exit
+// status 2), opens the autopilot link's CAN bus (SocketCAN, or the emulated bus for SIL),
+// builds the service (maps, planner, frame slots: all memory sized here) and runs its
+// threads until SIGTERM/SIGINT (signalfd: nothing happens in a signal handler). Then it
+// holds, stops planning, saves the map snapshot atomically, sends STOPPING=1 and exits 0.
+// Frames reach it through OnboardService::pushFrame (the DDS subscriber, onboard/dds).
+
+#include <unistd.h>
+
+#include <cerrno>
+#include <csignal>
 
 #include <cstdio>
 #include <cstring>
+#include <memory>
 #include <string>
 #include <string_view>
 
+#include "snbv/common/clock.hpp"
+#include "snbv/common/logger.hpp"
 #include "snbv/config/loader.hpp"
+#include "snbv/firmware_bridge/emulated_bus.hpp"
+#include "snbv/firmware_bridge/socketcan.hpp"
 #include "snbv/service/config_schema.hpp"
+#include "snbv/service/notifier.hpp"
+#include "snbv/service/service.hpp"
+#include "snbv/service/shutdown_signal.hpp"
 
 namespace {
 
 constexpr int kExitBadConfig = 2;
+constexpr int kExitStartFailed = 3;
 constexpr int kExitUsage = 64;  // EX_USAGE
 
 void printHelp() {
@@ -30,16 +47,22 @@ void printHelp() {
       "  --describe-config   print every key with its type, unit, range and default\n"
       "  --help              this text\n"
       "\n"
-      "Exit status: 0 success, 2 invalid configuration, 64 bad command line.\n"
-      "This build validates its configuration and prints what it would run; mapping,\n"
-      "planning and the autopilot link are not built yet, so it does not fly.\n");
+      "  --print-plan        print the threads and memory it would run, and exit\n"
+      "\n"
+      "Without --check/--print-*, it runs until SIGTERM or SIGINT, then holds, saves the\n"
+      "map snapshot into service.state_dir and exits 0. Under systemd (Type=notify) it\n"
+      "sends READY=1 once the autopilot answers, STATUS= with mode and target, WATCHDOG=1\n"
+      "while every thread is alive, and STOPPING=1.\n"
+      "\n"
+      "Exit status: 0 success, 2 invalid configuration, 3 start-up failed (bus, maps),\n"
+      "4 the map snapshot could not be saved, 64 bad command line.\n");
 }
 
 void printPlan(const snbv::OnboardConfig& c, const std::string& source) {
   const auto& m = c.mapping;
   const double voxels = static_cast<double>(m.pool_blocks) * m.block_voxels * m.block_voxels * m.block_voxels;
   std::printf("snbv_onboard: configuration valid (%s)\n\n", source.c_str());
-  std::printf("would run:\n");
+  std::printf("runs:\n");
   std::printf("  %-10s %9s %9s %4s %8s\n", "thread", "period_s", "budget_s", "cpu", "priority");
   const auto row = [](const char* name, const snbv::ThreadConfig& t) {
     std::printf("  %-10s %9.3f %9.4f %4d %8d\n", name, t.period_s, t.budget_s, t.cpu, t.priority);
@@ -66,7 +89,83 @@ void printPlan(const snbv::OnboardConfig& c, const std::string& source) {
                                                                  : c.link.emulated_bus.c_str(),
               c.link.node_id, c.link.autopilot_node_id, c.link.setpoint_rate_hz,
               c.link.autopilot_timeout_s);
-  std::printf("\nnot run: mapping, planning and the autopilot link are not built yet; exiting.\n");
+}
+
+std::unique_ptr<snbv::RingCanBus> openBus(const snbv::LinkConfig& link, const snbv::Clock& clock, std::string& error) {
+  if (link.transport == snbv::CanTransport::kSocketCan) {
+    snbv::SocketCanOptions o;
+    o.tx_ring = static_cast<std::size_t>(link.tx_ring_frames);
+    o.rx_ring = static_cast<std::size_t>(link.rx_ring_frames);
+    o.tx_retry_timeout = snbv::fromSeconds(link.tx_retry_timeout_s);
+    o.fd = link.can_fd;
+    auto bus = std::make_unique<snbv::SocketCanBus>(clock, link.interface, o);
+    if (const snbv::Status s = bus->open(); !s.isOk()) {
+      error = "CAN interface " + link.interface + ": " + std::string(s.message());
+      return nullptr;
+    }
+    return bus;
+  }
+  snbv::EmulatedBusOptions o;
+  o.tx_ring = static_cast<std::size_t>(link.tx_ring_frames);
+  o.rx_ring = static_cast<std::size_t>(link.rx_ring_frames);
+  o.tx_retry_timeout = snbv::fromSeconds(link.tx_retry_timeout_s);
+  o.fd = link.can_fd;
+  // Our port's socket sits beside the hub's, named by our node id.
+  const std::string port = link.emulated_bus + "-node" + std::to_string(link.node_id);
+  auto bus = std::make_unique<snbv::EmulatedBusPort>(clock, link.emulated_bus, port, o);
+  if (const snbv::Status s = bus->open(); !s.isOk()) {
+    error = "emulated CAN bus " + link.emulated_bus + ": " + std::string(s.message());
+    return nullptr;
+  }
+  return bus;
+}
+
+int run(const snbv::OnboardConfig& cfg) {
+  // Before any thread exists, so that every thread inherits the blocked SIGTERM/SIGINT.
+  snbv::ShutdownSignal signals;
+  if (!signals.valid()) {
+    std::fprintf(stderr, "snbv_onboard: cannot set up the signal descriptor: %s\n", std::strerror(errno));
+    return kExitStartFailed;
+  }
+  snbv::SteadyClock clock;
+  snbv::FdLogSink sink(2);
+  snbv::Logger log(clock, sink, static_cast<std::size_t>(cfg.service.log_queue_records), cfg.service.log_level);
+  snbv::SystemdNotifier notifier;
+  snbv::LoggingTelemetry telemetry(log, clock);
+
+  std::string error;
+  auto bus = openBus(cfg.link, clock, error);
+  if (!bus) {
+    std::fprintf(stderr, "snbv_onboard: %s\n", error.c_str());
+    return kExitStartFailed;
+  }
+  snbv::ServiceDeps deps;
+  deps.clock = &clock;
+  deps.bus = bus.get();
+  deps.notifier = &notifier;
+  deps.telemetry = &telemetry;
+  deps.log = &log;
+  deps.watchdog_interval = snbv::SystemdNotifier::watchdogInterval();
+  auto service_r = snbv::OnboardService::create(cfg, deps);
+  if (!service_r) {
+    std::fprintf(stderr, "snbv_onboard: %.*s\n", static_cast<int>(service_r.error().message().size()),
+                 service_r.error().message().data());
+    return kExitStartFailed;
+  }
+  auto& service = *service_r.value();
+  if (const snbv::Status s = service.start(); !s.isOk()) {
+    log.drain();
+    std::fprintf(stderr, "snbv_onboard: %.*s\n", static_cast<int>(s.message().size()), s.message().data());
+    return kExitStartFailed;
+  }
+  int signo = 0;
+  while ((signo = signals.wait(std::chrono::milliseconds(200))) == 0) {
+  }
+  log.log(snbv::LogLevel::kInfo, "main", "%s: holding, stopping planning, saving the map",
+          signo == SIGTERM ? "SIGTERM" : "SIGINT");
+  const snbv::Status saved = service.shutdown();
+  log.drain();
+  return saved.isOk() ? 0 : 4;
 }
 
 }  // namespace
@@ -76,6 +175,7 @@ int main(int argc, char** argv) {
   bool check_only = false;
   bool print_config = false;
   bool describe = false;
+  bool print_plan = false;
   for (int i = 1; i < argc; ++i) {
     const std::string_view arg = argv[i];
     if (arg == "--help" || arg == "-h") {
@@ -89,6 +189,8 @@ int main(int argc, char** argv) {
       check_only = true;
     } else if (arg == "--print-config") {
       print_config = true;
+    } else if (arg == "--print-plan") {
+      print_plan = true;
     } else if (arg == "--describe-config") {
       describe = true;
     } else {
@@ -123,6 +225,9 @@ int main(int argc, char** argv) {
     std::printf("snbv_onboard: configuration valid (%s)\n", source.c_str());
     return 0;
   }
-  printPlan(cfg, source);
-  return 0;
+  if (print_plan) {
+    printPlan(cfg, source);
+    return 0;
+  }
+  return run(cfg);
 }

@@ -39,12 +39,24 @@ TEST(SnbvOnboard, HelpExitsZero) {
   EXPECT_NE(r.out.find("Usage: snbv_onboard"), std::string::npos);
 }
 
-TEST(SnbvOnboard, ShippedConfigIsValidAndItSaysWhatItWouldRun) {
-  const auto r = onboardWith(kSource + "/config/onboard.yaml");
+TEST(SnbvOnboard, ShippedConfigIsValidAndItSaysWhatItRuns) {
+  const auto r = run(kOnboard + " --print-plan --config " + kSource + "/config/onboard.yaml");
   EXPECT_EQ(r.status, 0) << r.out;
   EXPECT_NE(r.out.find("configuration valid"), std::string::npos);
+  EXPECT_NE(r.out.find("runs:"), std::string::npos);
   EXPECT_NE(r.out.find("control"), std::string::npos);
-  EXPECT_NE(r.out.find("not run:"), std::string::npos);  // honest: it does not fly yet
+}
+
+TEST(SnbvOnboard, WithoutItsBusItStopsWithAMessage) {
+  // The SIL config's emulated bus hub is not running here: start-up fails cleanly.
+  const std::string cfg = ::testing::TempDir() + "/nobus.yaml";
+  FILE* f = std::fopen(cfg.c_str(), "w");
+  ASSERT_NE(f, nullptr);
+  std::fputs("link:\n  transport: emulated\n  emulated_bus: /nonexistent-dir/snbv-canbus\n", f);
+  std::fclose(f);
+  const auto r = onboardWith(cfg);
+  EXPECT_EQ(r.status, 3) << r.out;
+  EXPECT_NE(r.out.find("emulated CAN bus"), std::string::npos) << r.out;
 }
 
 TEST(SnbvOnboard, SilConfigIsValid) {

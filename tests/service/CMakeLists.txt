@@ -1,6 +1,16 @@
 snbv_test(service_test
-  SOURCES cycle_stats_test.cpp health_test.cpp notifier_test.cpp
+  SOURCES cycle_stats_test.cpp health_test.cpp notifier_test.cpp latest_test.cpp
   DEPS snbv::service)
+
+# Test and benchmark support: the SIL world (camera, dynamics, emulated autopilot on the
+# emulated CAN bus) in real time on its own thread.
+add_library(snbv_service_sil_world STATIC support/sil_world.cpp)
+target_include_directories(snbv_service_sil_world PUBLIC support)
+target_link_libraries(snbv_service_sil_world PUBLIC snbv::sim_hil snbv::sim_autopilot snbv::service PRIVATE snbv_warnings)
+target_compile_definitions(snbv_service_sil_world PRIVATE SNBV_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+snbv_test(service_sil_test SOURCES service_sil_test.cpp DEPS snbv_service_sil_world snbv::config)
+target_compile_definitions(service_sil_test PRIVATE SNBV_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 # The unit must pass `systemd-analyze verify` with no output at all (it exits 0 even on
 # errors) and keep `systemd-analyze security --offline=true` exposure at or below 3.0.

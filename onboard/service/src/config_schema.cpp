@@ -1,8 +1,16 @@
 #include "snbv/service/config_schema.hpp"
 
+#include "snbv/perception/coco.hpp"
+
 namespace snbv {
 
 namespace {
+
+std::vector<std::string> targetClasses() {
+  std::vector<std::string> names;
+  for (const auto name : classNames().subspan(1)) names.emplace_back(name);  // not background
+  return names;
+}
 
 const config::TypedSection<ThreadConfig>& threadSchema() {
   static const auto schema = [] {
@@ -13,7 +21,9 @@ const config::TypedSection<ThreadConfig>& threadSchema() {
         .doc("Per-cycle budget; longer cycles are counted as overruns");
     s.add("cpu", &ThreadConfig::cpu).range(-1, 255).doc("CPU to pin the thread to; -1 for any");
     s.add("priority", &ThreadConfig::priority).range(0, 99)
-        .doc("0 for SCHED_OTHER, 1-99 for SCHED_FIFO");
+        .doc("0 for SCHED_OTHER, 1-99 for SCHED_FIFO (needs RLIMIT_RTPRIO; refused is logged, not fatal)");
+    s.add("nice", &ThreadConfig::nice).range(-20, 19)
+        .doc("Nice value under SCHED_OTHER (negative needs RLIMIT_NICE; refused is logged, not fatal)");
     s.addCheck("budget_s", "budget_s at most period_s for a periodic thread", [](const ThreadConfig& t) {
       return t.period_s == 0.0 || t.budget_s <= t.period_s ? std::string()
                                                             : std::string("budget exceeds the period");
@@ -41,16 +51,49 @@ const config::TypedSection<ServiceConfig>& serviceSchema() {
   static const auto schema = [] {
     config::TypedSection<ServiceConfig> s("service", "Threads, queues, logging and state");
     s.addSection("threads", &ServiceConfig::threads, threadsSchema());
+    s.add("targets", &ServiceConfig::targets).items(1, 8).oneOf(targetClasses())
+        .doc("COCO classes to find and acquire, in this order");
     s.add("frame_queue_depth", &ServiceConfig::frame_queue_depth).range(1, 64).unit("frames")
         .doc("Frames waiting for the mapping thread; a frame arriving at a full queue is dropped and counted");
+    s.add("rgb_max_width_px", &ServiceConfig::rgb_max_width_px).range(16, 4096).unit("px")
+        .doc("Widest instance-mask image a frame slot holds (larger frames are rejected and counted)");
+    s.add("rgb_max_height_px", &ServiceConfig::rgb_max_height_px).range(16, 4096).unit("px")
+        .doc("Tallest instance-mask image a frame slot holds");
+    s.add("max_frame_age_s", &ServiceConfig::max_frame_age_s).range(0.01, 10.0).unit("s")
+        .doc("A frame older than this when the mapping thread reaches it is dropped and counted");
+    s.add("replan_lead_s", &ServiceConfig::replan_lead_s).range(0.0, 10.0).unit("s")
+        .doc("Plan when this little of the flown trajectory is left (0: at its end)");
+    s.add("hold_retry_s", &ServiceConfig::hold_retry_s).range(0.01, 60.0).unit("s")
+        .doc("After a plan that found nothing to fly (hold), plan again this much later");
+    s.add("stall_timeout_s", &ServiceConfig::stall_timeout_s).range(0.05, 60.0).unit("s")
+        .doc("A thread silent this long is stuck: the systemd watchdog is no longer fed");
+    s.add("mesh_period_s", &ServiceConfig::mesh_period_s).range(0.0, 3600.0).unit("s")
+        .doc("Map mesh to telemetry this often (0: never)");
     s.add("log_queue_records", &ServiceConfig::log_queue_records).range(16, 1048576).unit("records")
         .doc("Log records buffered between drains; overflow is dropped and counted");
     s.addChoice("log_level", &ServiceConfig::log_level,
                 {{"debug", LogLevel::kDebug}, {"info", LogLevel::kInfo},
                  {"warn", LogLevel::kWarn}, {"error", LogLevel::kError}})
         .doc("Least severe level logged");
-    s.add("state_dir", &ServiceConfig::state_dir).items(1, 255)
+    s.add("state_dir", &ServiceConfig::state_dir).items(1, 200)
         .doc("Directory for map snapshots (the unit's StateDirectory)");
+    s.add("snapshot_file", &ServiceConfig::snapshot_file).items(1, 50)
+        .doc("Map snapshot file name inside state_dir (no slash)");
+    s.add("load_snapshot", &ServiceConfig::load_snapshot)
+        .doc("At start-up, load the map snapshot in state_dir if there is one");
+    s.add("save_snapshot", &ServiceConfig::save_snapshot)
+        .doc("On SIGTERM/SIGINT, save the map snapshot (atomically) into state_dir");
+    s.addCheck("snapshot_file", "a file name without '/'", [](const ServiceConfig& c) {
+      return c.snapshot_file.find('/') == std::string::npos ? std::string() : std::string("contains '/'");
+    });
+    s.addCheck("stall_timeout_s", "stall_timeout_s above every thread's period and budget", [](const ServiceConfig& c) {
+      for (const ThreadConfig* t : {&c.threads.ingest, &c.threads.planning, &c.threads.control, &c.threads.telemetry}) {
+        if (t->period_s >= c.stall_timeout_s || t->budget_s >= c.stall_timeout_s) {
+          return std::string("a thread's period or budget is not below stall_timeout_s");
+        }
+      }
+      return std::string();
+    });
     return s;
   }();
   return schema;

@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "snbv/mapping/integrator.hpp"
+#include "snbv/mapping/snapshot.hpp"
 #include "snbv/perception/semantic_labeler.hpp"
 
 namespace snbv {
@@ -42,6 +43,7 @@ struct OnboardPipeline::Impl {
   SemanticLabeler labeler;
   LabelFrame labels;
   std::vector<std::uint16_t> predicted;
+  bool labelled = false;  // label() succeeded and integrateLabelled() has not run yet
   planning::Trajectory active;
   TimePoint active_since{};
   bool has_active = false;
@@ -70,8 +72,15 @@ Result<std::unique_ptr<OnboardPipeline>> OnboardPipeline::create(const OnboardCo
 }
 
 Status OnboardPipeline::ingest(const DepthImage& depth, const InstanceMasks& masks) noexcept {
+  const Status labelled = label(depth, masks);
+  if (!labelled.isOk()) return labelled;
+  return integrateLabelled(depth);
+}
+
+Status OnboardPipeline::label(const DepthImage& depth, const InstanceMasks& masks) noexcept {
   Impl& m = *impl_;
   ++m.stats.frames;
+  m.labelled = false;
   const PinholeIntrinsics& k = depth.intrinsics;
   if (depth.depth_m == nullptr || k.width_px != m.labels.widthPx() || k.height_px != m.labels.heightPx()) {
     ++m.stats.frames_rejected;
@@ -83,6 +92,14 @@ Status OnboardPipeline::ingest(const DepthImage& depth, const InstanceMasks& mas
     ++m.stats.frames_rejected;
     return labelled;
   }
+  m.labelled = true;
+  return Status::ok();
+}
+
+Status OnboardPipeline::integrateLabelled(const DepthImage& depth) noexcept {
+  Impl& m = *impl_;
+  if (!m.labelled) return {StatusCode::kInvalidArgument, "no labelled frame to integrate"};
+  m.labelled = false;
   const LabelImage view = m.labels.view();
   const Status integrated = m.integrator->integrate(depth, &view);
   if (integrated.code() == StatusCode::kInvalidArgument) ++m.stats.frames_rejected;
@@ -128,6 +145,9 @@ bool OnboardPipeline::trajectoryDone(TimePoint now) const noexcept {
   const Impl& m = *impl_;
   return !m.has_active || toSeconds(now - m.active_since) >= m.active.duration_s();
 }
+
+Status OnboardPipeline::loadMap(const char* path) noexcept { return mapping::loadSnapshot(path, *impl_->map); }
+Status OnboardPipeline::saveMap(const char* path) const noexcept { return mapping::saveSnapshot(*impl_->map, path); }
 
 const mapping::SemanticTsdfMap& OnboardPipeline::map() const noexcept { return *impl_->map; }
 const planning::NbvPlanner& OnboardPipeline::planner() const noexcept { return *impl_->planner; }

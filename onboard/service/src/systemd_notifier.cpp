@@ -9,7 +9,7 @@
 namespace snbv {
 
 void SystemdNotifier::send(const char* message) noexcept {
-  if (::sd_notify(0, message) < 0) ++failures_;
+  if (::sd_notify(0, message) < 0) failures_.fetch_add(1, std::memory_order_relaxed);
 }
 
 void SystemdNotifier::ready() noexcept { send("READY=1"); }

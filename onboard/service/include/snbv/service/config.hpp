@@ -4,31 +4,45 @@
 
 #include <cstdint>
 #include <string>
+#include <vector>
 
 #include "snbv/common/logger.hpp"
 
 namespace snbv {
 
 struct ThreadConfig {
-  double period_s = 0.0;   ///< 0: triggered by its input queue instead of a timer
+  double period_s = 0.0;   ///< 0: triggered by its input (frames, trajectory end) instead of a timer
   double budget_s = 0.05;  ///< per-cycle budget; a longer cycle is counted as an overrun
   int cpu = -1;            ///< CPU to pin to; -1 leaves it to the scheduler
-  int priority = 0;        ///< 0: SCHED_OTHER; 1-99: SCHED_FIFO priority
+  int priority = 0;        ///< 0: SCHED_OTHER; 1-99: SCHED_FIFO priority (needs RLIMIT_RTPRIO)
+  int nice = 0;            ///< SCHED_OTHER nice value, -20..19 (negative needs RLIMIT_NICE)
 };
 
 struct ThreadsConfig {
-  ThreadConfig ingest{0.0, 0.030, -1, 0};        ///< frame ingest + mapping (per frame)
-  ThreadConfig planning{0.0, 0.500, -1, 0};      ///< replans when the map changed
-  ThreadConfig control{0.02, 0.002, -1, 0};      ///< setpoint stream to the autopilot (50 Hz)
-  ThreadConfig telemetry{0.1, 0.010, -1, 0};     ///< DDS telemetry and log drain (10 Hz)
+  ThreadConfig ingest{0.0, 0.030, -1, 0, 0};     ///< frame ingest + mapping (per frame)
+  ThreadConfig planning{0.0, 0.500, -1, 0, 0};   ///< replans when the trajectory ends
+  ThreadConfig control{0.02, 0.002, -1, 0, 0};   ///< setpoint stream to the autopilot (50 Hz)
+  ThreadConfig telemetry{0.1, 0.010, -1, 0, 0};  ///< telemetry, status, watchdog, log drain (10 Hz)
 };
 
 struct ServiceConfig {
   ThreadsConfig threads;
+  /// COCO classes to find and acquire, in this order (the mission).
+  std::vector<std::string> targets{"person"};
   int frame_queue_depth = 4;        ///< frames waiting for the mapping thread
+  int rgb_max_width_px = 640;       ///< largest instance-mask image a frame slot holds
+  int rgb_max_height_px = 480;
+  double max_frame_age_s = 0.5;     ///< a frame older than this when its turn comes is dropped
+  double replan_lead_s = 0.0;       ///< plan when this little of the trajectory is left
+  double hold_retry_s = 0.5;        ///< after a plan that found nothing, wait this long
+  double stall_timeout_s = 1.0;     ///< a thread silent this long is stuck (watchdog withheld)
+  double mesh_period_s = 5.0;       ///< map mesh to telemetry this often (0: never)
   int log_queue_records = 1024;     ///< log records buffered between drains
   LogLevel log_level = LogLevel::kInfo;
-  std::string state_dir = "/var/lib/snbv";  ///< map snapshots (systemd StateDirectory)
+  std::string state_dir = "/var/lib/snbv";      ///< map snapshots (systemd StateDirectory)
+  std::string snapshot_file = "map.snbvmap";    ///< snapshot name inside state_dir
+  bool load_snapshot = true;        ///< start from the snapshot in state_dir if there is one
+  bool save_snapshot = true;        ///< save the map there on SIGTERM/SIGINT
 };
 
 }  // namespace snbv

@@ -4,6 +4,7 @@
 /// talks to $NOTIFY_SOCKET through libsystemd; without that variable (run by hand) every
 /// call is a no-op. The formatting buffer is fixed: no allocation.
 
+#include <atomic>
 #include <cstdint>
 #include <string_view>
 
@@ -30,11 +31,11 @@ class SystemdNotifier final : public Notifier {
   /// WATCHDOG_USEC for this process (zero when the unit sets no WatchdogSec=).
   [[nodiscard]] static Duration watchdogInterval() noexcept;
   /// Notifications that could not be sent (socket errors).
-  [[nodiscard]] std::uint64_t failures() const noexcept { return failures_; }
+  [[nodiscard]] std::uint64_t failures() const noexcept { return failures_.load(std::memory_order_relaxed); }
 
  private:
   void send(const char* message) noexcept;
-  std::uint64_t failures_ = 0;
+  std::atomic<std::uint64_t> failures_{0};  // any thread may notify (sd_notify is thread-safe)
 };
 
 }  // namespace snbv

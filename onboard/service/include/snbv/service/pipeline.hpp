@@ -40,6 +40,17 @@ class OnboardPipeline {
   /// Frame ingest (one thread): labels and integrates one frame; `depth.T_W_C` is the
   /// camera pose at capture. kInvalidArgument (counted, map untouched) for bad input.
   [[nodiscard]] Status ingest(const DepthImage& depth, const InstanceMasks& masks) noexcept;
+  /// ingest() in two steps, for the threaded service: label() reads the map (predicted
+  /// instances) and labels the frame (OpenCV's connected components allocate inside);
+  /// integrateLabelled() fuses the labels of the last label() into the map (allocation-
+  /// free; the only step that writes the map). Frame ingest thread only; same failures.
+  [[nodiscard]] Status label(const DepthImage& depth, const InstanceMasks& masks) noexcept;
+  [[nodiscard]] Status integrateLabelled(const DepthImage& depth) noexcept;
+
+  /// Map snapshot (mapping/snapshot.hpp): load replaces the map (start-up, before any
+  /// thread runs); save writes it atomically (the map must not change meanwhile).
+  [[nodiscard]] Status loadMap(const char* path) noexcept;
+  [[nodiscard]] Status saveMap(const char* path) const noexcept;
 
   /// Planning: one iteration from the vehicle's pose; the trajectory it returns becomes
   /// active at activate(). Not concurrent with ingest() (the map must not change).

@@ -1,0 +1,294 @@
+// The threaded service against the SIL world in real time, in this process: the world's
+// camera frames enter through pushFrame(), setpoints fly over the emulated CAN bus to the
+// emulated autopilot. Proves the fixed-memory claims per thread (AllocationCounter's
+// per-thread counts, read from the service's own threads through the CycleObserver hook)
+// and that a stalled thread stops the watchdog.
+#include <gtest/gtest.h>
+
+#include <array>
+#include <atomic>
+#include <cstdio>
+#include <cstdlib>
+#include <mutex>
+#include <optional>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "sil_world.hpp"
+#include "snbv/config/loader.hpp"
+#include "snbv/firmware_bridge/emulated_bus.hpp"
+#include "snbv/service/config_schema.hpp"
+#include "snbv/service/frame_queue.hpp"
+#include "snbv/service/service.hpp"
+#include "snbv/testing/allocation_counter.hpp"
+
+namespace snbv {
+namespace {
+
+using namespace std::chrono_literals;
+using snbv::testing::threadAllocations;
+
+double envSeconds(const char* name, double fallback) {
+  const char* v = std::getenv(name);
+  return v != nullptr ? std::atof(v) : fallback;
+}
+
+OnboardConfig silConfig() {
+  auto loaded = config::loadFile(std::string(SNBV_SOURCE_DIR) + "/config/sil_onboard.yaml", onboardSchema());
+  EXPECT_TRUE(loaded) << (loaded ? "" : std::string(loaded.error().message()));
+  OnboardConfig c = loaded ? std::move(loaded).value() : OnboardConfig{};
+  c.service.load_snapshot = false;
+  c.service.save_snapshot = false;
+  c.service.mesh_period_s = 2.0;
+  return c;
+}
+
+/// Thread-safe record of notifications with their times.
+class RecordingNotifier final : public Notifier {
+ public:
+  explicit RecordingNotifier(const Clock& clock) : clock_(clock) {}
+  void ready() noexcept override { add("READY=1"); }
+  void status(std::string_view t) noexcept override { add("STATUS=" + std::string(t)); }
+  void watchdog() noexcept override { add("WATCHDOG=1"); }
+  void stopping() noexcept override { add("STOPPING=1"); }
+  std::vector<std::pair<double, std::string>> messages() {
+    std::lock_guard lock(mutex_);
+    return messages_;
+  }
+
+ private:
+  void add(std::string m) {
+    std::lock_guard lock(mutex_);
+    messages_.emplace_back(toSeconds(clock_.now()), std::move(m));
+  }
+  const Clock& clock_;
+  std::mutex mutex_;
+  std::vector<std::pair<double, std::string>> messages_;
+};
+
+/// Per-thread heap use, read on the service's threads at each cycle stage. Each field is
+/// written by one service thread only and read by the test after the threads are joined.
+class AllocationObserver final : public CycleObserver {
+ public:
+  static constexpr std::uint64_t kWarmupFrames = 10;
+  static constexpr std::uint64_t kWarmupControl = 200;
+
+  void onCycle(ServiceThread thread, CycleStage stage) noexcept override {
+    const std::uint64_t now = threadAllocations();
+    switch (thread) {
+      case ServiceThread::kIngest:
+        if (stage == CycleStage::kBegin) {
+          if (ingest_cycles > kWarmupFrames) ingest_between += now - ingest_mark;
+          ingest_mark = now;
+        } else if (stage == CycleStage::kLabelled) {
+          if (ingest_cycles >= kWarmupFrames) label_allocations += now - ingest_mark;
+          ingest_mark = now;
+        } else {
+          if (ingest_cycles >= kWarmupFrames) {
+            mapping_allocations += now - ingest_mark;
+            ++ingest_measured;
+          }
+          ingest_mark = now;
+          ++ingest_cycles;
+        }
+        break;
+      case ServiceThread::kControl:
+        if (stage != CycleStage::kEnd) break;
+        if (control_cycles == kWarmupControl) control_mark = now;
+        if (control_cycles > kWarmupControl) control_allocations = now - control_mark;
+        ++control_cycles;
+        break;
+      case ServiceThread::kPlanning:
+        if (stage == CycleStage::kBegin) {
+          plan_counter.emplace();
+        } else if (stage == CycleStage::kEnd && plan_counter) {
+          const std::uint64_t n = plan_counter->count();
+          const std::uint64_t b = plan_counter->bytes();
+          plan_allocations_max = std::max(plan_allocations_max, n);
+          plan_bytes_max = std::max(plan_bytes_max, b);
+          plan_allocations_total += n;
+          ++plans;
+        }
+        break;
+      case ServiceThread::kTelemetry: break;
+    }
+  }
+
+  std::uint64_t ingest_cycles = 0, ingest_measured = 0, ingest_mark = 0;
+  std::uint64_t mapping_allocations = 0, label_allocations = 0, ingest_between = 0;
+  std::uint64_t control_cycles = 0, control_mark = 0, control_allocations = 0;
+  std::optional<snbv::testing::AllocationCounter> plan_counter;
+  std::uint64_t plans = 0, plan_allocations_max = 0, plan_bytes_max = 0, plan_allocations_total = 0;
+};
+
+TEST(ServiceSil, MappingAndControlThreadsAllocateNothingAfterWarmupAndRssStaysFlat) {
+  ASSERT_TRUE(snbv::testing::countingActive());
+  const double run_s = envSeconds("SNBV_SERVICE_RUN_S", 20.0);
+  snbv::testing::TempDir dir;
+  ASSERT_FALSE(dir.path().empty());
+  OnboardConfig cfg = silConfig();
+  cfg.service.threads.control.period_s = 0.005;  // 200 Hz: thousands of control cycles
+  cfg.service.threads.control.budget_s = 0.004;
+  std::string error;
+  auto world = snbv::testing::SilWorld::create({"collapsed_room", 10.0, 200.0, dir.path()}, cfg, error);
+  ASSERT_TRUE(world) << error;
+
+  SteadyClock clock;
+  EmulatedBusPort bus(clock, world->hubPath(), dir.path() + "/companion");
+  FdLogSink sink(2);
+  Logger log(clock, sink, 1024, LogLevel::kWarn);
+  RecordingNotifier notifier(clock);
+  NullTelemetry telemetry;
+  AllocationObserver observer;
+  ServiceDeps deps{&clock, &bus, &notifier, &telemetry, &log, 1s, &observer};
+  auto service_r = OnboardService::create(cfg, deps);
+  ASSERT_TRUE(service_r) << service_r.error().message();
+  OnboardService& service = *service_r.value();
+  ASSERT_TRUE(world->start([&](const DepthImage& d, const InstanceMasks& m) { (void)service.pushFrame(d, m); }));
+  ASSERT_TRUE(bus.open().isOk());
+  ASSERT_TRUE(service.start().isOk());
+
+  // RSS after warm-up (maps touched, planner and labeller buffers grown) and at the end.
+  std::this_thread::sleep_for(fromSeconds(run_s * 0.3));
+  const std::size_t rss_warm = snbv::testing::residentBytes();
+  std::this_thread::sleep_for(fromSeconds(run_s * 0.7));
+  const std::size_t rss_end = snbv::testing::residentBytes();
+  world->stop();  // no frame arrives after this
+  const ServiceCounters c = service.counters();
+  service.stop();
+
+  const auto& in = c.cycles[0];
+  const auto& pl = c.cycles[1];
+  const auto& co = c.cycles[2];
+  std::printf(
+      "service SIL %.0f s: %llu frames in, %llu integrated, %llu dropped full, %llu stale, %llu rejected; "
+      "%llu control cycles, %llu plans (%llu flown, %llu hold, %llu overrun); map %zu/%zu blocks; link %s\n",
+      run_s, static_cast<unsigned long long>(c.frames_in), static_cast<unsigned long long>(c.frames_integrated),
+      static_cast<unsigned long long>(c.frames_dropped_full), static_cast<unsigned long long>(c.frames_dropped_stale),
+      static_cast<unsigned long long>(c.frames_rejected), static_cast<unsigned long long>(co.cycles),
+      static_cast<unsigned long long>(c.plans), static_cast<unsigned long long>(c.plans_published),
+      static_cast<unsigned long long>(c.plans_hold), static_cast<unsigned long long>(c.plans_overrun),
+      c.map_blocks_in_use, c.map_blocks_capacity, toString(c.link_state));
+  std::printf(
+      "heap after warm-up: mapping stage %llu over %llu frames, between frames %llu, control %llu over %llu "
+      "cycles; labelling (OpenCV) %.1f per frame; planner max %llu allocations / %.0f kB per plan (%llu plans, "
+      "mean %.0f)\n",
+      static_cast<unsigned long long>(observer.mapping_allocations),
+      static_cast<unsigned long long>(observer.ingest_measured),
+      static_cast<unsigned long long>(observer.ingest_between),
+      static_cast<unsigned long long>(observer.control_allocations),
+      static_cast<unsigned long long>(observer.control_cycles - AllocationObserver::kWarmupControl - 1),
+      observer.ingest_measured ? static_cast<double>(observer.label_allocations) / static_cast<double>(observer.ingest_measured) : 0.0,
+      static_cast<unsigned long long>(observer.plan_allocations_max), static_cast<double>(observer.plan_bytes_max) / 1024.0,
+      static_cast<unsigned long long>(observer.plans),
+      observer.plans ? static_cast<double>(observer.plan_allocations_total) / static_cast<double>(observer.plans) : 0.0);
+  std::printf("RSS after warm-up %.1f MiB, at the end %.1f MiB (%+.2f MiB)\n", static_cast<double>(rss_warm) / 1048576.0,
+              static_cast<double>(rss_end) / 1048576.0,
+              (static_cast<double>(rss_end) - static_cast<double>(rss_warm)) / 1048576.0);
+  std::printf("cycle p50/p99/max ms: ingest %.2f/%.2f/%.2f, planning %.1f/%.1f/%.1f, control %.3f/%.3f/%.3f\n",
+              in.p50_s * 1e3, in.p99_s * 1e3, in.max_s * 1e3, pl.p50_s * 1e3, pl.p99_s * 1e3, pl.max_s * 1e3,
+              co.p50_s * 1e3, co.p99_s * 1e3, co.max_s * 1e3);
+
+  // It flew: frames mapped, plans made, setpoints through the link to the autopilot.
+  EXPECT_GT(observer.ingest_measured, 20u);
+  EXPECT_GT(observer.control_cycles, 1000u);
+  EXPECT_GT(c.map_blocks_in_use, 0u);
+  EXPECT_GT(c.plans, 0u);
+  EXPECT_GT(c.setpoints_sent + c.hold_setpoints, 100u);
+  EXPECT_GT(world->autopilotSetpoints(), 10u);
+  // Every frame is accounted for: integrated, dropped by a rule, rejected, or still queued.
+  EXPECT_LE(c.frames_integrated + c.frames_dropped_stale + c.frames_rejected, c.frames_in);
+  EXPECT_GE(c.frames_integrated + c.frames_dropped_stale + c.frames_rejected + c.frame_queue_capacity, c.frames_in);
+  EXPECT_EQ(world->frames(), c.frames_in + c.frames_dropped_full);
+  // Fixed memory.
+  EXPECT_EQ(observer.mapping_allocations, 0u);
+  EXPECT_EQ(observer.ingest_between, 0u);
+  EXPECT_EQ(observer.control_allocations, 0u);
+  // OpenCV's connected components (perception's own bound) and OMPL's tree, bounded.
+  EXPECT_LE(observer.label_allocations, 8u * observer.ingest_measured);
+  EXPECT_LE(observer.plan_allocations_max, 64u * static_cast<std::uint64_t>(cfg.planning.rrt.max_nodes) + 4096u);
+  // RSS flat: no growth beyond allocator noise once warmed up.
+  EXPECT_LE(rss_end, rss_warm + 4u * 1024u * 1024u);
+}
+
+TEST(ServiceSil, AStalledThreadStopsTheWatchdogAndItResumesAfter) {
+  snbv::testing::TempDir dir;
+  ASSERT_FALSE(dir.path().empty());
+  OnboardConfig cfg = silConfig();
+  cfg.service.stall_timeout_s = 0.3;
+  cfg.service.threads.telemetry.period_s = 0.02;
+  cfg.service.threads.telemetry.budget_s = 0.02;
+  cfg.service.mesh_period_s = 0.0;
+  // No world: the link stays down, which the watchdog does not care about.
+  EmulatedBusHub hub(dir.path() + "/hub");
+  ASSERT_TRUE(hub.open().isOk());
+  ASSERT_TRUE(hub.start().isOk());
+  SteadyClock clock;
+  EmulatedBusPort bus(clock, dir.path() + "/hub", dir.path() + "/companion");
+  ASSERT_TRUE(bus.open().isOk());
+  FdLogSink sink(2);
+  Logger log(clock, sink, 256, LogLevel::kError);
+  RecordingNotifier notifier(clock);
+  NullTelemetry telemetry;
+  ServiceDeps deps{&clock, &bus, &notifier, &telemetry, &log, 200ms, nullptr};  // WATCHDOG=1 every 100 ms
+  auto service_r = OnboardService::create(cfg, deps);
+  ASSERT_TRUE(service_r);
+  OnboardService& service = *service_r.value();
+  ASSERT_TRUE(service.start().isOk());
+  std::this_thread::sleep_for(600ms);
+  const double stall_at = toSeconds(clock.now());
+  service.injectStall(ServiceThread::kControl, 1200ms);
+  std::this_thread::sleep_for(2000ms);
+  const double end = toSeconds(clock.now());
+  const ServiceCounters c = service.counters();
+  service.stop();
+  hub.stop();
+
+  int before = 0, during = 0, after = 0;
+  for (const auto& [t, m] : notifier.messages()) {
+    if (m != "WATCHDOG=1") continue;
+    if (t < stall_at) ++before;
+    // The control thread goes silent at its next cycle (≤ 20 ms after), is stuck once
+    // silent for 0.3 s, and pings again 1.2 s after it went silent.
+    if (t > stall_at + 0.35 && t < stall_at + 1.15) ++during;
+    if (t > stall_at + 1.35 && t < end) ++after;
+  }
+  EXPECT_GE(before, 4);
+  EXPECT_EQ(during, 0);
+  EXPECT_GE(after, 3);
+  EXPECT_GT(c.watchdog_withheld, 0u);
+}
+
+TEST(FrameQueue, DropsAtAFullQueueAndRejectsOversizedFrames) {
+  FrameQueue q(2, 16, 16);  // 3 slots
+  std::vector<float> depth(16, 1.0f);
+  std::vector<std::uint8_t> mask(16, kNoMask);
+  DepthImage d;
+  d.intrinsics = {4, 4, 2, 2, 2, 2};
+  d.depth_m = depth.data();
+  InstanceMasks m;
+  m.intrinsics = {4, 4, 2, 2, 2, 2};
+  m.mask_index = mask.data();
+  snbv::testing::AllocationCounter heap;
+  const bool a = q.push(d, m), b = q.push(d, m), c = q.push(d, m), full = q.push(d, m);
+  FrameQueue::Slot* s = q.pop();
+  q.release(s);
+  const bool again = q.push(d, m);
+  DepthImage big = d;
+  big.intrinsics.width_px = 8;
+  const bool oversized = q.push(big, m);
+  const auto allocations = heap.count();
+  EXPECT_TRUE(a && b && c && again);
+  EXPECT_FALSE(full);
+  EXPECT_FALSE(oversized);
+  ASSERT_NE(s, nullptr);
+  EXPECT_EQ(s->depth.depth_m, s->depth_m.data());  // the slot's own copy
+  EXPECT_EQ(q.stats().dropped_full, 1u);
+  EXPECT_EQ(q.stats().rejected_invalid, 1u);
+  EXPECT_EQ(q.stats().high_water, 3u);
+  EXPECT_EQ(allocations, 0u);
+}
+
+}  // namespace
+}  // namespace snbv
