@@ -116,6 +116,18 @@ const planning::PlanResult& OnboardPipeline::plan(const VehicleState& state, Dea
   return r;
 }
 
+void OnboardPipeline::snapshot() noexcept { impl_->planner->snapshot(*impl_->map); }
+
+const planning::PlanResult& OnboardPipeline::planOnSnapshot(const VehicleState& state, Deadline deadline) noexcept {
+  Impl& m = *impl_;
+  ++m.stats.plans;
+  const Eigen::Vector3d x_B = state.q_W_B * Eigen::Vector3d::UnitX();
+  const planning::Viewpoint current{state.p_W_B, std::atan2(x_B.y(), x_B.x())};
+  const planning::PlanResult& r = m.planner->plan(current, deadline);
+  if (!r.trajectory.empty() && r.trajectory.duration_s() > 0.0) ++m.stats.trajectories;
+  return r;
+}
+
 void OnboardPipeline::activate(TimePoint now) noexcept {
   Impl& m = *impl_;
   const planning::PlanResult& r = m.planner->last();

@@ -218,11 +218,13 @@ struct OnboardService::Impl {
       observe(ServiceThread::kPlanning, CycleStage::kBegin);
       const TimePoint start = clock.now();
       const Deadline deadline(clock, start + budget);
-      const planning::PlanResult* r = nullptr;
       {
+        // The only map access of planning: the snapshot, under the map lock.
         std::lock_guard<std::mutex> lock(map_mutex);
-        r = &pipeline->plan(state, deadline);
+        pipeline->snapshot();
       }
+      snapshot_max_ns_store(clock.now() - start);
+      const planning::PlanResult* r = &pipeline->planOnSnapshot(state, deadline);
       const TimePoint end = clock.now();
       const Duration took = end - start;
       stats.record(took);
@@ -248,7 +250,9 @@ struct OnboardService::Impl {
         planned_epoch = epoch;
       } else {
         plans_hold.fetch_add(1, std::memory_order_relaxed);
-        retry_at = end + retry;
+        // The planner holds once after the target changes (its snapshot was of the old
+        // target): plan again at once with a fresh snapshot; otherwise wait a little.
+        retry_at = r->event == planning::StrategyEvent::kTargetAcquired ? end : end + retry;
         has_plan = false;
         // A hold is an answer too: after a link recovery it lets the link accept goals.
         if (recovering) {
@@ -354,6 +358,8 @@ struct OnboardService::Impl {
     h.ping(clock.now());
   }
 
+  void snapshot_max_ns_store(Duration d) noexcept { storeMax(snapshot_max_ns, d.count()); }
+
   void send(const Setpoint& sp, bool is_hold) noexcept {
     if (link.setSetpoint(sp).isOk()) {
       (is_hold ? hold_setpoints : setpoints_sent).fetch_add(1, std::memory_order_relaxed);
@@ -453,6 +459,7 @@ struct OnboardService::Impl {
     c.frame_queue_high_water = q.high_water;
     c.frame_queue_capacity = q.capacity;
     c.map_lock_wait_max_s = toSeconds(Duration(lock_wait_max_ns.load(std::memory_order_relaxed)));
+    c.plan_snapshot_max_s = toSeconds(Duration(snapshot_max_ns.load(std::memory_order_relaxed)));
     c.map_blocks_in_use = blocks_in_use.load(std::memory_order_relaxed);
     c.map_blocks_capacity = blocks_capacity;
     c.map_blocks_high_water = blocks_high_water.load(std::memory_order_relaxed);
@@ -540,6 +547,7 @@ struct OnboardService::Impl {
 
   std::atomic<std::uint64_t> dropped_stale{0}, integrated{0}, failed{0};
   std::atomic<std::int64_t> lock_wait_max_ns{0};
+  std::atomic<std::int64_t> snapshot_max_ns{0};
   std::atomic<std::size_t> blocks_in_use{0}, blocks_high_water{0};
   std::atomic<std::uint64_t> blocks_evicted{0}, blocks_refused{0};
   std::atomic<std::uint64_t> plans{0}, plans_published{0}, plans_hold{0}, plans_overrun{0};

@@ -55,6 +55,11 @@ class OnboardPipeline {
   /// Planning: one iteration from the vehicle's pose; the trajectory it returns becomes
   /// active at activate(). Not concurrent with ingest() (the map must not change).
   const planning::PlanResult& plan(const VehicleState& state, Deadline deadline) noexcept;
+  /// plan() in two steps, for the threaded service: snapshot() copies what the next plan
+  /// needs from the map (O(volume), ~10-20 ms; the map must not change during this call
+  /// only), planOnSnapshot() plans on it without reading the map. Planning thread only.
+  void snapshot() noexcept;
+  const planning::PlanResult& planOnSnapshot(const VehicleState& state, Deadline deadline) noexcept;
   /// Makes the last plan's trajectory the one flown, starting at `now`.
   void activate(TimePoint now) noexcept;
 

@@ -67,6 +67,7 @@ struct ServiceCounters {
   std::uint64_t plans_published = 0;        ///< trajectories handed to the control thread
   std::uint64_t plans_hold = 0;             ///< found nothing worth flying to
   std::uint64_t plans_overrun = 0;          ///< past the budget: discarded, previous trajectory kept
+  double plan_snapshot_max_s = 0.0;         ///< longest map snapshot (the planner's time under the map lock)
   // Control and link.
   std::uint64_t setpoints_sent = 0;         ///< trajectory setpoints given to the link
   std::uint64_t hold_setpoints = 0;         ///< holds given to the link (no trajectory, stopping)
