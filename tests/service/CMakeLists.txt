@@ -17,3 +17,10 @@ target_compile_definitions(service_sil_test PRIVATE SNBV_SOURCE_DIR="${PROJECT_S
 add_test(NAME systemd_unit
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/check_systemd_unit.sh ${PROJECT_SOURCE_DIR}/systemd/snbv-onboard.service
           $<TARGET_FILE:snbv_onboard> 3.0)
+
+# snbv_onboard as a child process under a fake service manager: READY, STATUS, WATCHDOG
+# cadence, and SIGTERM mid-mission (exit 0, STOPPING=1, snapshot saved and loadable).
+snbv_test(onboard_process_test SOURCES onboard_process_test.cpp DEPS snbv_service_sil_world snbv::config)
+add_dependencies(onboard_process_test snbv_onboard)
+target_compile_definitions(onboard_process_test PRIVATE SNBV_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+                           SNBV_ONBOARD_EXE="$<TARGET_FILE:snbv_onboard>")

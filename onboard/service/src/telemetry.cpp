@@ -43,7 +43,7 @@ void LoggingTelemetry::path(const planning::Trajectory& trajectory, TimePoint) n
 
 void LoggingTelemetry::status(const MissionStatus& s) noexcept {
   if (has_last_ && s.mode == last_.mode && s.target_index == last_.target_index && s.link == last_.link &&
-      s.stopping == last_.stopping && s.ready == last_.ready) {
+      s.stopping == last_.stopping && s.ready == last_.ready && s.holding == last_.holding) {
     return;
   }
   char text[160];

@@ -1,0 +1,214 @@
+// snbv_onboard as systemd runs it: a child process started from its config file, with a
+// fake service manager (an AF_UNIX datagram socket named by NOTIFY_SOCKET, WATCHDOG_USEC
+// set) and the SIL world (emulated autopilot on the emulated CAN bus) in this process.
+// Mid-mission (map snapshot loaded, link up, a trajectory flown) it gets SIGTERM; it must
+// exit 0 within the unit's stop timeout, having sent STOPPING=1 and saved a snapshot that
+// loads. Checks READY, STATUS and the WATCHDOG cadence on the way.
+#include <gtest/gtest.h>
+#include <signal.h>
+#include <sys/socket.h>
+#include <sys/un.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <fstream>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "sil_world.hpp"
+#include "snbv/config/loader.hpp"
+#include "snbv/mapping/snapshot.hpp"
+#include "snbv/service/config_schema.hpp"
+#include "snbv/service/pipeline.hpp"
+#include "snbv/service/service.hpp"
+
+namespace snbv {
+namespace {
+
+using namespace std::chrono_literals;
+using Clock = std::chrono::steady_clock;
+
+class FakeServiceManager {
+ public:
+  explicit FakeServiceManager(std::string path) : path_(std::move(path)) {
+    ::unlink(path_.c_str());
+    fd_ = ::socket(AF_UNIX, SOCK_DGRAM | SOCK_CLOEXEC, 0);
+    sockaddr_un addr{};
+    addr.sun_family = AF_UNIX;
+    std::strncpy(addr.sun_path, path_.c_str(), sizeof addr.sun_path - 1);
+    bound_ = ::bind(fd_, reinterpret_cast<sockaddr*>(&addr), sizeof addr) == 0;
+    timeval tv{0, 50000};
+    ::setsockopt(fd_, SOL_SOCKET, SO_RCVTIMEO, &tv, sizeof tv);
+  }
+  ~FakeServiceManager() {
+    ::close(fd_);
+    ::unlink(path_.c_str());
+  }
+  [[nodiscard]] bool bound() const { return bound_; }
+  [[nodiscard]] const std::string& path() const { return path_; }
+  /// Receives what arrives within ~50 ms; each datagram may hold several lines.
+  void poll() {
+    char buf[1024];
+    const ssize_t n = ::recv(fd_, buf, sizeof buf, 0);
+    if (n <= 0) return;
+    const double t = std::chrono::duration<double>(Clock::now().time_since_epoch()).count();
+    std::string text(buf, static_cast<std::size_t>(n));
+    std::size_t start = 0;
+    while (start < text.size()) {
+      const std::size_t end = std::min(text.find('\n', start), text.size());
+      messages.emplace_back(t, text.substr(start, end - start));
+      start = end + 1;
+    }
+  }
+  [[nodiscard]] bool has(const std::string& prefix) const {
+    return std::any_of(messages.begin(), messages.end(), [&](const auto& m) { return m.second.rfind(prefix, 0) == 0; });
+  }
+  std::vector<std::pair<double, std::string>> messages;
+
+ private:
+  std::string path_;
+  int fd_ = -1;
+  bool bound_ = false;
+};
+
+/// A map snapshot of a few frames seen from the scene's start, so that the service starts
+/// mid-mission with something to plan on.
+std::size_t makeSnapshot(const OnboardConfig& cfg, const std::string& scene_name, const std::string& path) {
+  auto scene = sim::loadScene(sim::scenePath(std::string(SNBV_SOURCE_DIR) + "/config/scenes", scene_name));
+  if (!scene) return 0;
+  sim::SimCameraConfig cc;
+  cc.geometry = cfg.perception.camera;
+  auto camera = sim::SimCamera::create(scene.value(), cc);
+  if (!camera) return 0;
+  sim::SimFrame frame = camera.value()->makeFrame();
+  SteadyClock clock;
+  auto targets = std::vector<ClassId>{*classId("person")};
+  auto pipeline = OnboardPipeline::create(cfg, targets, clock);
+  if (!pipeline) return 0;
+  const sim::Scene& s = scene.value();
+  for (int i = 0; i < 8; ++i) {
+    const double yaw = s.start_yaw_rad + 0.8 * i;
+    const Eigen::Isometry3d T_W_B = Eigen::Translation3d(s.start_p_W) * Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ());
+    const Eigen::Isometry3d T_W_C = T_W_B * sim::cameraMount(Eigen::Vector3d(0.1, 0.0, 0.0), 0.0);
+    frame.frame_index = static_cast<std::uint64_t>(i);
+    if (!camera.value()->render(T_W_C, clock.now(), frame).isOk()) return 0;
+    (void)pipeline.value()->ingest(frame.depth, frame.masks);
+  }
+  if (!pipeline.value()->saveMap(path.c_str()).isOk()) return 0;
+  return pipeline.value()->map().stats().blocks_in_use;
+}
+
+TEST(SnbvOnboardProcess, NotifiesReadyStatusWatchdogAndStopsCleanlyOnSigterm) {
+  snbv::testing::TempDir dir;
+  ASSERT_FALSE(dir.path().empty());
+  auto loaded = config::loadFile(std::string(SNBV_SOURCE_DIR) + "/config/sil_onboard.yaml", onboardSchema());
+  ASSERT_TRUE(loaded);
+  OnboardConfig cfg = std::move(loaded).value();
+  std::string error;
+  auto world = snbv::testing::SilWorld::create({"collapsed_room", 0.0, 200.0, dir.path()}, cfg, error);
+  ASSERT_TRUE(world) << error;
+  cfg.link.emulated_bus = world->hubPath();
+  cfg.service.state_dir = dir.path() + "/state";
+  cfg.service.load_snapshot = true;
+  cfg.service.save_snapshot = true;
+  ASSERT_EQ(::mkdir(cfg.service.state_dir.c_str(), 0700), 0);
+  const std::string snapshot = snapshotPath(cfg.service);
+  const std::size_t seeded_blocks = makeSnapshot(cfg, "collapsed_room", snapshot);
+  ASSERT_GT(seeded_blocks, 0u);
+  const std::string config_file = dir.path() + "/onboard.yaml";
+  std::ofstream(config_file) << config::dumpYaml(onboardSchema(), &cfg);
+  ASSERT_TRUE(world->start(nullptr));
+
+  FakeServiceManager manager(dir.path() + "/notify");
+  ASSERT_TRUE(manager.bound());
+  const std::string log_file = dir.path() + "/onboard.log";
+  const pid_t child = ::fork();
+  ASSERT_GE(child, 0);
+  if (child == 0) {
+    ::setenv("NOTIFY_SOCKET", manager.path().c_str(), 1);
+    ::setenv("WATCHDOG_USEC", "1000000", 1);  // WatchdogSec=1s: WATCHDOG=1 every 0.5 s
+    ::setenv("WATCHDOG_PID", std::to_string(::getpid()).c_str(), 1);
+    FILE* out = std::freopen(log_file.c_str(), "w", stderr);
+    if (out != nullptr) ::dup2(::fileno(stderr), 1);
+    ::execl(SNBV_ONBOARD_EXE, SNBV_ONBOARD_EXE, "--config", config_file.c_str(), static_cast<char*>(nullptr));
+    ::_exit(127);
+  }
+  const auto dump_log = [&] {
+    std::ifstream f(log_file);
+    return std::string(std::istreambuf_iterator<char>(f), {});
+  };
+
+  // Mid-mission: READY (link up), then a STATUS that says it flies (not holding), then a
+  // few watchdog periods.
+  bool flying = false;
+  const auto deadline = Clock::now() + 25s;
+  while (Clock::now() < deadline && !flying) {
+    manager.poll();
+    for (const auto& m : manager.messages) {
+      flying = flying || (m.second.rfind("STATUS=", 0) == 0 && m.second.find("link up") != std::string::npos &&
+                          m.second.find("holding") == std::string::npos);
+    }
+  }
+  const auto settle = Clock::now() + 2500ms;
+  while (Clock::now() < settle) manager.poll();
+  EXPECT_TRUE(manager.has("READY=1")) << dump_log();
+  EXPECT_TRUE(flying) << dump_log();
+
+  ASSERT_EQ(::kill(child, SIGTERM), 0);
+  const auto sent = Clock::now();
+  int wstatus = 0;
+  pid_t done = 0;
+  while (Clock::now() < sent + 10s && (done = ::waitpid(child, &wstatus, WNOHANG)) == 0) manager.poll();
+  if (done == 0) {
+    ::kill(child, SIGKILL);
+    ::waitpid(child, &wstatus, 0);
+  }
+  const double stop_s = std::chrono::duration<double>(Clock::now() - sent).count();
+  for (int i = 0; i < 5; ++i) manager.poll();
+  world->stop();
+  std::printf("snbv_onboard stopped %.2f s after SIGTERM\n", stop_s);
+  ASSERT_NE(done, 0) << "did not exit within the unit's TimeoutStopSec (10 s)\n" << dump_log();
+  ASSERT_TRUE(WIFEXITED(wstatus)) << dump_log();
+  EXPECT_EQ(WEXITSTATUS(wstatus), 0) << dump_log();
+  EXPECT_TRUE(manager.has("STOPPING=1")) << dump_log();
+
+  // STATUS names mode and target.
+  bool status_ok = false;
+  for (const auto& m : manager.messages) {
+    status_ok = status_ok || m.second.rfind("STATUS=mode search, target person (1/1), link up", 0) == 0;
+  }
+  EXPECT_TRUE(status_ok);
+  // WATCHDOG=1 at half of WATCHDOG_USEC, never late enough to trip it.
+  std::vector<double> dogs;
+  for (const auto& m : manager.messages) {
+    if (m.second == "WATCHDOG=1") dogs.push_back(m.first);
+  }
+  ASSERT_GE(dogs.size(), 4u);
+  std::vector<double> gaps;
+  for (std::size_t i = 1; i < dogs.size(); ++i) gaps.push_back(dogs[i] - dogs[i - 1]);
+  std::sort(gaps.begin(), gaps.end());
+  const double median = gaps[gaps.size() / 2];
+  std::printf("WATCHDOG=1: %zu messages, median gap %.3f s, max %.3f s\n", dogs.size(), median, gaps.back());
+  // Half the interval, rounded up to the telemetry thread's period (it feeds the watchdog).
+  EXPECT_GE(median, 0.45);
+  EXPECT_LE(median, 0.5 + cfg.service.threads.telemetry.period_s + 0.05);
+  EXPECT_LT(gaps.back(), 0.9);
+
+  // The snapshot was replaced atomically and loads.
+  auto map = mapping::SemanticTsdfMap::create(cfg.mapping);
+  ASSERT_TRUE(map);
+  EXPECT_TRUE(mapping::loadSnapshot(snapshot.c_str(), *map.value()).isOk());
+  EXPECT_GE(map.value()->stats().blocks_in_use, seeded_blocks);
+  const std::string log = dump_log();
+  EXPECT_NE(log.find("map snapshot saved"), std::string::npos) << log;
+  std::printf("snbv_onboard's log:\n%s", log.c_str());
+}
+
+}  // namespace
+}  // namespace snbv
