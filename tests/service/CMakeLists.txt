@@ -24,3 +24,9 @@ snbv_test(onboard_process_test SOURCES onboard_process_test.cpp DEPS snbv_servic
 add_dependencies(onboard_process_test snbv_onboard)
 target_compile_definitions(onboard_process_test PRIVATE SNBV_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                            SNBV_ONBOARD_EXE="$<TARGET_FILE:snbv_onboard>")
+
+# Per-thread cycle times of a real-time SIL mission against their budgets (prints a table;
+# not a CTest test).
+add_executable(snbv_service_benchmark service_benchmark.cpp)
+target_link_libraries(snbv_service_benchmark PRIVATE snbv_warnings snbv_service_sil_world snbv::config)
+target_compile_definitions(snbv_service_benchmark PRIVATE SNBV_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
