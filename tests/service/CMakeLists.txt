@@ -1,6 +1,7 @@
 snbv_test(service_test
-  SOURCES cycle_stats_test.cpp health_test.cpp notifier_test.cpp latest_test.cpp
-  DEPS snbv::service)
+  SOURCES cycle_stats_test.cpp health_test.cpp notifier_test.cpp latest_test.cpp service_config_test.cpp
+  DEPS snbv::service snbv::config)
+target_compile_definitions(service_test PRIVATE SNBV_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 # Test and benchmark support: the SIL world (camera, dynamics, emulated autopilot on the
 # emulated CAN bus) in real time on its own thread.
