@@ -393,8 +393,7 @@ struct OnboardService::Impl {
       if (!ready.load(std::memory_order_relaxed) && link_state.load(std::memory_order_relaxed) != LinkState::kDown) {
         notifier.ready();  // the maps exist since create(); the autopilot answers
         ready.store(true, std::memory_order_relaxed);
-        log.log(LogLevel::kInfo, kComponent, "ready: autopilot link up, maps of %zu blocks",
-                pipeline->map().stats().blocks_capacity);
+        log.log(LogLevel::kInfo, kComponent, "ready: autopilot link up, maps of %zu blocks", blocks_capacity);
       }
       const MissionStatus ms = status();
       sink.status(ms);
