@@ -49,10 +49,16 @@ link:
   autopilot_timeout_s: 0.5
 
 service:
-  threads:
-    ingest:    {period_s: 0.0,  budget_s: 0.030}
-    planning:  {period_s: 0.0,  budget_s: 0.500}
-    control:   {period_s: 0.02, budget_s: 0.002}
-    telemetry: {period_s: 0.1,  budget_s: 0.010}
+  targets: [person]       # COCO classes to find and acquire, in order
+  threads:                # 2-core companion: control alone on CPU 1 at SCHED_FIFO 50
+    ingest:    {period_s: 0.0,  budget_s: 0.030, cpu: 0}
+    planning:  {period_s: 0.0,  budget_s: 0.500, nice: 5}
+    control:   {period_s: 0.02, budget_s: 0.002, cpu: 1, priority: 50}
+    telemetry: {period_s: 0.1,  budget_s: 0.010, nice: 5}
   frame_queue_depth: 4
+  max_frame_age_s: 0.5
+  stall_timeout_s: 1.0    # below the unit's WatchdogSec=2s
+  state_dir: /var/lib/snbv  # the unit's StateDirectory
+  load_snapshot: true
+  save_snapshot: true
   log_level: info

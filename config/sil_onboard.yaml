@@ -22,3 +22,4 @@ link:
 
 service:
   state_dir: /tmp/snbv-state
+  load_snapshot: false    # every SIL mission starts with an empty map

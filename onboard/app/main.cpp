@@ -63,9 +63,9 @@ void printPlan(const snbv::OnboardConfig& c, const std::string& source) {
   const double voxels = static_cast<double>(m.pool_blocks) * m.block_voxels * m.block_voxels * m.block_voxels;
   std::printf("snbv_onboard: configuration valid (%s)\n\n", source.c_str());
   std::printf("runs:\n");
-  std::printf("  %-10s %9s %9s %4s %8s\n", "thread", "period_s", "budget_s", "cpu", "priority");
+  std::printf("  %-10s %9s %9s %4s %8s %5s\n", "thread", "period_s", "budget_s", "cpu", "priority", "nice");
   const auto row = [](const char* name, const snbv::ThreadConfig& t) {
-    std::printf("  %-10s %9.3f %9.4f %4d %8d\n", name, t.period_s, t.budget_s, t.cpu, t.priority);
+    std::printf("  %-10s %9.3f %9.4f %4d %8d %5d\n", name, t.period_s, t.budget_s, t.cpu, t.priority, t.nice);
   };
   row("ingest", c.service.threads.ingest);
   row("planning", c.service.threads.planning);
@@ -73,6 +73,14 @@ void printPlan(const snbv::OnboardConfig& c, const std::string& source) {
   row("telemetry", c.service.threads.telemetry);
   std::printf("  maps: voxel %.3f m, blocks of %d^3 voxels, pool of %lld blocks (%.1f M voxels)\n",
               m.voxel_size_m, m.block_voxels, static_cast<long long>(m.pool_blocks), voxels / 1e6);
+  const double slot_mb = (static_cast<double>(c.perception.camera.depth_width_px) * c.perception.camera.depth_height_px * 4.0 +
+                          static_cast<double>(c.service.rgb_max_width_px) * c.service.rgb_max_height_px) / 1e6;
+  std::printf("  frames: %d queued + 1 in work, %.1f MB per slot; dropped when the queue is full or older than %.2f s\n",
+              c.service.frame_queue_depth, slot_mb, c.service.max_frame_age_s);
+  std::printf("  targets:");
+  for (const auto& t : c.service.targets) std::printf(" %s", t.c_str());
+  std::printf("; map snapshot %s (load %s, save %s)\n", snbv::snapshotPath(c.service).c_str(),
+              c.service.load_snapshot ? "yes" : "no", c.service.save_snapshot ? "yes" : "no");
   std::printf("  camera: depth %dx%d px %.0fx%.0f deg, RGB %.0fx%.0f deg, range %.2f-%.2f m\n",
               c.perception.camera.depth_width_px, c.perception.camera.depth_height_px,
               c.perception.camera.depth_hfov_deg, c.perception.camera.depth_vfov_deg,
