@@ -114,11 +114,12 @@ int main(int argc, char** argv) {
               c.map_blocks_in_use, c.map_blocks_capacity, c.map_blocks_high_water, c.map_lock_wait_max_s * 1e3,
               c.plan_snapshot_max_s * 1e3);
   std::printf("plans: %llu (%llu flown, %llu hold, %llu overrun, previous kept); setpoints %llu + %llu holds, %llu refused; "
-              "control periods missed %llu; link %s, %llu losses\n",
+              "control periods missed %llu; link %s, %llu losses; CAN rings high-water tx %zu rx %zu\n",
               static_cast<unsigned long long>(c.plans), static_cast<unsigned long long>(c.plans_published),
               static_cast<unsigned long long>(c.plans_hold), static_cast<unsigned long long>(c.plans_overrun),
               static_cast<unsigned long long>(c.setpoints_sent), static_cast<unsigned long long>(c.hold_setpoints),
               static_cast<unsigned long long>(c.setpoints_refused), static_cast<unsigned long long>(c.control_missed_periods),
-              toString(c.link_state), static_cast<unsigned long long>(c.link_losses));
+              toString(c.link_state), static_cast<unsigned long long>(c.link_losses), c.bus_tx_high_water,
+              c.bus_rx_high_water);
   return 0;
 }

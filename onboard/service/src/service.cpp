@@ -352,6 +352,8 @@ struct OnboardService::Impl {
       link_state_updates.store(l.state_updates, std::memory_order_relaxed);
       const BusStats b = deps.bus->stats();
       bus_tx_dropped.store(b.tx_dropped_full + b.tx_dropped_timeout + b.tx_errors, std::memory_order_relaxed);
+      bus_tx_hw.store(b.tx_high_water, std::memory_order_relaxed);
+      bus_rx_hw.store(b.rx_high_water, std::memory_order_relaxed);
       stats.record(clock.now() - start);
       observe(ServiceThread::kControl, CycleStage::kEnd);
     }
@@ -477,6 +479,8 @@ struct OnboardService::Impl {
     c.link_recoveries = link_recoveries.load(std::memory_order_relaxed);
     c.link_state_updates = link_state_updates.load(std::memory_order_relaxed);
     c.bus_tx_dropped = bus_tx_dropped.load(std::memory_order_relaxed);
+    c.bus_tx_high_water = bus_tx_hw.load(std::memory_order_relaxed);
+    c.bus_rx_high_water = bus_rx_hw.load(std::memory_order_relaxed);
     c.meshes = meshes.load(std::memory_order_relaxed);
     c.meshes_skipped = meshes_skipped.load(std::memory_order_relaxed);
     c.watchdog_sent = watchdog_sent.load(std::memory_order_relaxed);
@@ -552,6 +556,7 @@ struct OnboardService::Impl {
   std::atomic<std::uint64_t> plans{0}, plans_published{0}, plans_hold{0}, plans_overrun{0};
   std::atomic<std::uint64_t> setpoints_sent{0}, hold_setpoints{0}, setpoints_refused{0}, control_missed{0};
   std::atomic<std::uint64_t> link_losses{0}, link_recoveries{0}, link_state_updates{0}, bus_tx_dropped{0};
+  std::atomic<std::size_t> bus_tx_hw{0}, bus_rx_hw{0};
   std::atomic<std::uint64_t> meshes{0}, meshes_skipped{0}, watchdog_sent{0}, watchdog_withheld{0};
 };
 

@@ -78,6 +78,8 @@ struct ServiceCounters {
   std::uint64_t link_recoveries = 0;
   std::uint64_t link_state_updates = 0;     ///< vehicle states received
   std::uint64_t bus_tx_dropped = 0;         ///< CAN frames the bus dropped (ring full, retry timeout, errors)
+  std::size_t bus_tx_high_water = 0;        ///< deepest the CAN TX / RX rings have been [frames]
+  std::size_t bus_rx_high_water = 0;
   // Telemetry and health.
   std::uint64_t meshes = 0;
   std::uint64_t meshes_skipped = 0;         ///< map busy at mesh time (try again next period)
