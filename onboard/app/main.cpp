@@ -24,6 +24,8 @@
 #include "snbv/firmware_bridge/emulated_bus.hpp"
 #include "snbv/firmware_bridge/socketcan.hpp"
 #include "snbv/service/config_schema.hpp"
+#include "snbv/planning/config_schema.hpp"
+#include "snbv/service/load_config.hpp"
 #include "snbv/service/notifier.hpp"
 #include "snbv/service/service.hpp"
 #include "snbv/service/shutdown_signal.hpp"
@@ -42,6 +44,8 @@ void printHelp() {
       "planning, setpoints to the autopilot over CAN.\n"
       "\n"
       "  --config FILE       onboard configuration (YAML); without it, built-in defaults\n"
+      "  --planner FILE      planner constants (config/planner/<kind>.yaml), loaded first;\n"
+      "                      the onboard file's planning: keys override them\n"
       "  --check             validate the configuration and exit\n"
       "  --print-config      print the effective configuration (every key) as YAML\n"
       "  --describe-config   print every key with its type, unit, range and default\n"
@@ -180,6 +184,7 @@ int run(const snbv::OnboardConfig& cfg) {
 
 int main(int argc, char** argv) {
   std::string config_path;
+  std::string planner_path;
   bool check_only = false;
   bool print_config = false;
   bool describe = false;
@@ -193,6 +198,10 @@ int main(int argc, char** argv) {
       config_path = argv[++i];
     } else if (arg.rfind("--config=", 0) == 0) {
       config_path = std::string(arg.substr(9));
+    } else if (arg == "--planner" && i + 1 < argc) {
+      planner_path = argv[++i];
+    } else if (arg.rfind("--planner=", 0) == 0) {
+      planner_path = std::string(arg.substr(10));
     } else if (arg == "--check") {
       check_only = true;
     } else if (arg == "--print-config") {
@@ -216,14 +225,21 @@ int main(int argc, char** argv) {
 
   snbv::OnboardConfig cfg{};
   if (!config_path.empty()) {
-    auto loaded = snbv::config::loadFile(config_path, schema);
+    auto loaded = snbv::loadOnboardConfig(config_path, planner_path);
     if (!loaded) {
       std::fprintf(stderr, "snbv_onboard: invalid configuration: %s\n", loaded.error().message().c_str());
       return kExitBadConfig;
     }
     cfg = std::move(loaded).value();
+  } else if (!planner_path.empty()) {
+    auto loaded = snbv::config::loadFileInto(planner_path, snbv::planningSchema(), &cfg.planning);
+    if (!loaded) {
+      std::fprintf(stderr, "snbv_onboard: invalid configuration: %s\n", loaded.error().message().c_str());
+      return kExitBadConfig;
+    }
   }
-  const std::string source = config_path.empty() ? std::string("built-in defaults") : config_path;
+  const std::string source = (config_path.empty() ? std::string("built-in defaults") : config_path) +
+                             (planner_path.empty() ? std::string() : " + " + planner_path);
 
   if (print_config) {
     std::fputs(snbv::config::dumpYaml(schema, &cfg).c_str(), stdout);

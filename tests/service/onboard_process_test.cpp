@@ -25,6 +25,7 @@
 #include "snbv/config/loader.hpp"
 #include "snbv/mapping/snapshot.hpp"
 #include "snbv/service/config_schema.hpp"
+#include "snbv/service/load_config.hpp"
 #include "snbv/service/pipeline.hpp"
 #include "snbv/service/service.hpp"
 
@@ -116,7 +117,8 @@ std::size_t makeSnapshot(const OnboardConfig& cfg, const std::string& scene_name
 TEST(SnbvOnboardProcess, NotifiesReadyStatusWatchdogAndStopsCleanlyOnSigterm) {
   snbv::testing::TempDir dir;
   ASSERT_FALSE(dir.path().empty());
-  auto loaded = config::loadFile(std::string(SNBV_SOURCE_DIR) + "/config/sil_onboard.yaml", onboardSchema());
+  auto loaded = loadOnboardConfig(std::string(SNBV_SOURCE_DIR) + "/config/sil_onboard.yaml",
+                                  std::string(SNBV_SOURCE_DIR) + "/config/planner/snbv.yaml");
   ASSERT_TRUE(loaded);
   OnboardConfig cfg = std::move(loaded).value();
   std::string error;

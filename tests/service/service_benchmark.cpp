@@ -5,7 +5,7 @@
 // Not a test: it prints a table.
 //
 //   snbv_service_benchmark [--seconds 60] [--scene collapsed_room] [--camera-hz 5]
-//                          [--config config/sil_onboard.yaml]
+//                          [--config config/sil_onboard.yaml] [--planner config/planner/snbv.yaml]
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
@@ -16,6 +16,7 @@
 #include "snbv/config/loader.hpp"
 #include "snbv/firmware_bridge/emulated_bus.hpp"
 #include "snbv/service/config_schema.hpp"
+#include "snbv/service/load_config.hpp"
 #include "snbv/service/service.hpp"
 
 using namespace snbv;
@@ -25,18 +26,20 @@ int main(int argc, char** argv) {
   double camera_hz = 5.0;
   std::string scene = "collapsed_room";
   std::string config_path = std::string(SNBV_SOURCE_DIR) + "/config/sil_onboard.yaml";
+  std::string planner_path = std::string(SNBV_SOURCE_DIR) + "/config/planner/snbv.yaml";
   for (int i = 1; i + 1 < argc; i += 2) {
     const std::string a = argv[i];
     if (a == "--seconds") seconds = std::atof(argv[i + 1]);
     else if (a == "--scene") scene = argv[i + 1];
     else if (a == "--camera-hz") camera_hz = std::atof(argv[i + 1]);
     else if (a == "--config") config_path = argv[i + 1];
+    else if (a == "--planner") planner_path = argv[i + 1];
     else {
       std::fprintf(stderr, "unknown argument %s\n", argv[i]);
       return 64;
     }
   }
-  auto loaded = config::loadFile(config_path, onboardSchema());
+  auto loaded = loadOnboardConfig(config_path, planner_path);
   if (!loaded) {
     std::fprintf(stderr, "%s\n", std::string(loaded.error().message()).c_str());
     return 2;

@@ -19,6 +19,7 @@
 #include "snbv/config/loader.hpp"
 #include "snbv/firmware_bridge/emulated_bus.hpp"
 #include "snbv/service/config_schema.hpp"
+#include "snbv/service/load_config.hpp"
 #include "snbv/service/frame_queue.hpp"
 #include "snbv/service/service.hpp"
 #include "snbv/testing/allocation_counter.hpp"
@@ -46,7 +47,8 @@ double envSeconds(const char* name, double fallback) {
 }
 
 OnboardConfig silConfig() {
-  auto loaded = config::loadFile(std::string(SNBV_SOURCE_DIR) + "/config/sil_onboard.yaml", onboardSchema());
+  auto loaded = loadOnboardConfig(std::string(SNBV_SOURCE_DIR) + "/config/sil_onboard.yaml",
+                                  std::string(SNBV_SOURCE_DIR) + "/config/planner/snbv.yaml");
   EXPECT_TRUE(loaded) << (loaded ? "" : std::string(loaded.error().message()));
   OnboardConfig c = loaded ? std::move(loaded).value() : OnboardConfig{};
   c.service.load_snapshot = false;

@@ -222,6 +222,7 @@ struct NbvPlanner::Impl {
   std::vector<std::uint32_t> frontier_label;
   std::vector<std::uint32_t> frontier_queue;
   std::vector<Cluster> clusters;
+  std::size_t field_voxels = 0;  ///< |L_tgt| when the distance field was last built
   bool has_snapshot = false;
   ClassId snapshot_target = kBackgroundClass;
   double snapshot_s = 0.0;
@@ -275,8 +276,19 @@ const PlanResult& NbvPlanner::plan(const mapping::SemanticTsdfMap& map, const Vi
   return plan(current, deadline);
 }
 
-const PlanResult& NbvPlanner::plan(const Viewpoint& current, Deadline deadline) noexcept {
+const PlanResult& NbvPlanner::plan(const Viewpoint& measured, Deadline deadline) noexcept {
   Impl& m = *impl_;
+  // The tree grows from the measured pose clamped into the flight volume: a vehicle that
+  // sagged or drifted a few centimetres out of it (tracking error) is planned back in
+  // rather than held outside, where no view is reachable. Holds are at that point too, so
+  // repeated holds cannot ratchet the vehicle away (a hold at the measured position
+  // would follow the sag).
+  Viewpoint current = measured;
+  for (int a = 0; a < 3; ++a) {
+    const auto i = static_cast<std::size_t>(a);
+    current.p_W[a] = std::clamp(current.p_W[a], m.config.bounds.min_m[i] + 1e-3, m.config.bounds.max_m[i] - 1e-3);
+  }
+  const double recovery_m = (current.p_W - measured.p_W).norm();
   PlanResult& r = m.result;
   const TimePoint t0 = m.clock.now();
   ++m.stats.plans;
@@ -317,8 +329,29 @@ const PlanResult& NbvPlanner::plan(const Viewpoint& current, Deadline deadline) 
   const bool search = kind == PlannerKind::kSnbv ? m.strategy.beginPlan(size) : true;
   r.event = kind == PlannerKind::kSnbv ? m.strategy.lastBeginEvent() : StrategyEvent::kNone;
   if (size != before) {
-    m.distance.rebuild(m.target_list.voxels());
-    m.evaluator.resetDiscounts();
+    // d is rebuilt (an exact transform over the volume, tens of ms) when L_tgt lost a voxel
+    // the field was built from, grew by more than 10 % since, or gained a voxel farther
+    // than one 26-neighbour step (√3 voxels) from it. Otherwise the field of the previous
+    // list is kept: then d is never smaller than the exact distance and at most √3 voxels
+    // (0.17 m at 0.10 m) larger, since every new voxel lies that close to an old one.
+    bool rebuild = m.field_voxels == 0 || size < m.field_voxels || size * 10 > m.field_voxels * 11;
+    if (!rebuild) {
+      std::size_t kept = 0;
+      for (const VoxelKey& v : m.target_list.voxels()) {
+        const float d2 = m.distance.distance2Voxels(v);
+        if (d2 < 0.0f || d2 > 3.0f) {
+          rebuild = true;
+          break;
+        }
+        kept += d2 == 0.0f ? 1 : 0;
+      }
+      rebuild = rebuild || kept < m.field_voxels;
+    }
+    if (rebuild) {
+      m.distance.rebuild(m.target_list.voxels());
+      m.field_voxels = size;
+      ++m.stats.distance_rebuilds;
+    }
   }
   r.target_voxels = size;
   r.timings.targets_s = m.elapsed(t);
@@ -342,7 +375,7 @@ const PlanResult& NbvPlanner::plan(const Viewpoint& current, Deadline deadline) 
 
   // 3. Gains at every node (anytime: stop at the deadline).
   t = m.clock.now();
-  GainContext ctx{&m.volume, target, &m.distance, !search};
+  GainContext ctx{&m.volume, target, &m.distance, !search, /*skip_free_start=*/true};
   std::fill(m.evaluated.begin(), m.evaluated.end(), std::uint8_t{0});
   m.evaluated[0] = 1;
   for (std::size_t i = 1; i < nodes.size(); ++i) {
@@ -409,14 +442,19 @@ const PlanResult& NbvPlanner::plan(const Viewpoint& current, Deadline deadline) 
     r.goal = nodes[m.path[1]].viewpoint;
     if (!std::isnan(face_yaw)) r.goal.yaw_rad = face_yaw;
     for (std::size_t i = 2; i < len; ++i) m.seed_branch.push_back(nodes[m.path[i]].viewpoint);
-    const Viewpoint leg[2] = {current, r.goal};
+    const Viewpoint leg[2] = {measured, r.goal};
     LimitsConfig planned = m.config.limits;
     planned.max_velocity_mps *= planned.tracking_margin;
     planned.max_acceleration_mps2 *= planned.tracking_margin;
     planned.max_yaw_rate_radps *= planned.tracking_margin;
-    const Status built = r.trajectory.build(leg, planned,
-                                            [&](const Eigen::Vector3d& p) { return m.clearance.isSafe(p); },
-                                            0.5 * m.voxel_size);
+    // The leg starts at the measured pose: the stretch back into the flight volume (within
+    // recovery_m of it, space the body occupies now) needs no clearance check.
+    const Status built = r.trajectory.build(
+        leg, planned,
+        [&](const Eigen::Vector3d& p) {
+          return m.clearance.isSafe(p) || (recovery_m > 0.0 && (p - measured.p_W).norm() <= recovery_m + 0.5 * m.voxel_size);
+        },
+        0.5 * m.voxel_size);
     if (!built.isOk()) {
       r.status = built;
       m.seed_branch.clear();
