@@ -16,3 +16,4 @@ link:
 
 service:
   state_dir: /tmp/snbv-state
+  load_snapshot: false    # every SIL mission starts with an empty map

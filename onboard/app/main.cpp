@@ -1,20 +1,39 @@
 // snbv_onboard: the onboard service's entry point.
 //
-// Today it loads and validates the configuration and prints the topology it would run.
-// Mapping, planning and the autopilot link are not built yet, so it does not fly and
-// says so; a bad configuration stops it with one message and exit status 2.
+// Loads and validates the configuration (a bad one stops it with one message and exit
+// status 2), opens the autopilot link's CAN bus (SocketCAN, or the emulated bus for SIL),
+// builds the service (maps, planner, frame slots: all memory sized here) and runs its
+// threads until SIGTERM/SIGINT (signalfd: nothing happens in a signal handler). Then it
+// holds, stops planning, saves the map snapshot atomically, sends STOPPING=1 and exits 0.
+// Frames reach it through OnboardService::pushFrame (the DDS subscriber, onboard/dds).
+
+#include <unistd.h>
+
+#include <cerrno>
+#include <csignal>
 
 #include <cstdio>
 #include <cstring>
+#include <memory>
 #include <string>
 #include <string_view>
 
+#include "snbv/common/clock.hpp"
+#include "snbv/common/logger.hpp"
 #include "snbv/config/loader.hpp"
+#include "snbv/firmware_bridge/emulated_bus.hpp"
+#include "snbv/firmware_bridge/socketcan.hpp"
 #include "snbv/service/config_schema.hpp"
+#include "snbv/planning/config_schema.hpp"
+#include "snbv/service/load_config.hpp"
+#include "snbv/service/notifier.hpp"
+#include "snbv/service/service.hpp"
+#include "snbv/service/shutdown_signal.hpp"
 
 namespace {
 
 constexpr int kExitBadConfig = 2;
+constexpr int kExitStartFailed = 3;
 constexpr int kExitUsage = 64;  // EX_USAGE
 
 void printHelp() {
@@ -25,24 +44,32 @@ void printHelp() {
       "planning, setpoints to the autopilot over CAN.\n"
       "\n"
       "  --config FILE       onboard configuration (YAML); without it, built-in defaults\n"
+      "  --planner FILE      planner constants (config/planner/<kind>.yaml), loaded first;\n"
+      "                      the onboard file's planning: keys override them\n"
       "  --check             validate the configuration and exit\n"
       "  --print-config      print the effective configuration (every key) as YAML\n"
       "  --describe-config   print every key with its type, unit, range and default\n"
       "  --help              this text\n"
       "\n"
-      "Exit status: 0 success, 2 invalid configuration, 64 bad command line.\n"
-      "This build validates its configuration and prints what it would run; mapping,\n"
-      "planning and the autopilot link are not built yet, so it does not fly.\n");
+      "  --print-plan        print the threads and memory it would run, and exit\n"
+      "\n"
+      "Without --check/--print-*, it runs until SIGTERM or SIGINT, then holds, saves the\n"
+      "map snapshot into service.state_dir and exits 0. Under systemd (Type=notify) it\n"
+      "sends READY=1 once the autopilot answers, STATUS= with mode and target, WATCHDOG=1\n"
+      "while every thread is alive, and STOPPING=1.\n"
+      "\n"
+      "Exit status: 0 success, 2 invalid configuration, 3 start-up failed (bus, maps),\n"
+      "4 the map snapshot could not be saved, 64 bad command line.\n");
 }
 
 void printPlan(const snbv::OnboardConfig& c, const std::string& source) {
   const auto& m = c.mapping;
   const double voxels = static_cast<double>(m.pool_blocks) * m.block_voxels * m.block_voxels * m.block_voxels;
   std::printf("snbv_onboard: configuration valid (%s)\n\n", source.c_str());
-  std::printf("would run:\n");
-  std::printf("  %-10s %9s %9s %4s %8s\n", "thread", "period_s", "budget_s", "cpu", "priority");
+  std::printf("runs:\n");
+  std::printf("  %-10s %9s %9s %4s %8s %5s\n", "thread", "period_s", "budget_s", "cpu", "priority", "nice");
   const auto row = [](const char* name, const snbv::ThreadConfig& t) {
-    std::printf("  %-10s %9.3f %9.4f %4d %8d\n", name, t.period_s, t.budget_s, t.cpu, t.priority);
+    std::printf("  %-10s %9.3f %9.4f %4d %8d %5d\n", name, t.period_s, t.budget_s, t.cpu, t.priority, t.nice);
   };
   row("ingest", c.service.threads.ingest);
   row("planning", c.service.threads.planning);
@@ -50,6 +77,14 @@ void printPlan(const snbv::OnboardConfig& c, const std::string& source) {
   row("telemetry", c.service.threads.telemetry);
   std::printf("  maps: voxel %.3f m, blocks of %d^3 voxels, pool of %lld blocks (%.1f M voxels)\n",
               m.voxel_size_m, m.block_voxels, static_cast<long long>(m.pool_blocks), voxels / 1e6);
+  const double slot_mb = (static_cast<double>(c.perception.camera.depth_width_px) * c.perception.camera.depth_height_px * 4.0 +
+                          static_cast<double>(c.service.rgb_max_width_px) * c.service.rgb_max_height_px) / 1e6;
+  std::printf("  frames: %d queued + 1 in work, %.1f MB per slot; dropped when the queue is full or older than %.2f s\n",
+              c.service.frame_queue_depth, slot_mb, c.service.max_frame_age_s);
+  std::printf("  targets:");
+  for (const auto& t : c.service.targets) std::printf(" %s", t.c_str());
+  std::printf("; map snapshot %s (load %s, save %s)\n", snbv::snapshotPath(c.service).c_str(),
+              c.service.load_snapshot ? "yes" : "no", c.service.save_snapshot ? "yes" : "no");
   std::printf("  camera: depth %dx%d px %.0fx%.0f deg, RGB %.0fx%.0f deg, range %.2f-%.2f m\n",
               c.perception.camera.depth_width_px, c.perception.camera.depth_height_px,
               c.perception.camera.depth_hfov_deg, c.perception.camera.depth_vfov_deg,
@@ -66,16 +101,94 @@ void printPlan(const snbv::OnboardConfig& c, const std::string& source) {
                                                                  : c.link.emulated_bus.c_str(),
               c.link.node_id, c.link.autopilot_node_id, c.link.setpoint_rate_hz,
               c.link.autopilot_timeout_s);
-  std::printf("\nnot run: mapping, planning and the autopilot link are not built yet; exiting.\n");
+}
+
+std::unique_ptr<snbv::RingCanBus> openBus(const snbv::LinkConfig& link, const snbv::Clock& clock, std::string& error) {
+  if (link.transport == snbv::CanTransport::kSocketCan) {
+    snbv::SocketCanOptions o;
+    o.tx_ring = static_cast<std::size_t>(link.tx_ring_frames);
+    o.rx_ring = static_cast<std::size_t>(link.rx_ring_frames);
+    o.tx_retry_timeout = snbv::fromSeconds(link.tx_retry_timeout_s);
+    o.fd = link.can_fd;
+    auto bus = std::make_unique<snbv::SocketCanBus>(clock, link.interface, o);
+    if (const snbv::Status s = bus->open(); !s.isOk()) {
+      error = "CAN interface " + link.interface + ": " + std::string(s.message());
+      return nullptr;
+    }
+    return bus;
+  }
+  snbv::EmulatedBusOptions o;
+  o.tx_ring = static_cast<std::size_t>(link.tx_ring_frames);
+  o.rx_ring = static_cast<std::size_t>(link.rx_ring_frames);
+  o.tx_retry_timeout = snbv::fromSeconds(link.tx_retry_timeout_s);
+  o.fd = link.can_fd;
+  // Our port's socket sits beside the hub's, named by our node id.
+  const std::string port = link.emulated_bus + "-node" + std::to_string(link.node_id);
+  auto bus = std::make_unique<snbv::EmulatedBusPort>(clock, link.emulated_bus, port, o);
+  if (const snbv::Status s = bus->open(); !s.isOk()) {
+    error = "emulated CAN bus " + link.emulated_bus + ": " + std::string(s.message());
+    return nullptr;
+  }
+  return bus;
+}
+
+int run(const snbv::OnboardConfig& cfg) {
+  // Before any thread exists, so that every thread inherits the blocked SIGTERM/SIGINT.
+  snbv::ShutdownSignal signals;
+  if (!signals.valid()) {
+    std::fprintf(stderr, "snbv_onboard: cannot set up the signal descriptor: %s\n", std::strerror(errno));
+    return kExitStartFailed;
+  }
+  snbv::SteadyClock clock;
+  snbv::FdLogSink sink(2);
+  snbv::Logger log(clock, sink, static_cast<std::size_t>(cfg.service.log_queue_records), cfg.service.log_level);
+  snbv::SystemdNotifier notifier;
+  snbv::LoggingTelemetry telemetry(log, clock);
+
+  std::string error;
+  auto bus = openBus(cfg.link, clock, error);
+  if (!bus) {
+    std::fprintf(stderr, "snbv_onboard: %s\n", error.c_str());
+    return kExitStartFailed;
+  }
+  snbv::ServiceDeps deps;
+  deps.clock = &clock;
+  deps.bus = bus.get();
+  deps.notifier = &notifier;
+  deps.telemetry = &telemetry;
+  deps.log = &log;
+  deps.watchdog_interval = snbv::SystemdNotifier::watchdogInterval();
+  auto service_r = snbv::OnboardService::create(cfg, deps);
+  if (!service_r) {
+    std::fprintf(stderr, "snbv_onboard: %.*s\n", static_cast<int>(service_r.error().message().size()),
+                 service_r.error().message().data());
+    return kExitStartFailed;
+  }
+  auto& service = *service_r.value();
+  if (const snbv::Status s = service.start(); !s.isOk()) {
+    log.drain();
+    std::fprintf(stderr, "snbv_onboard: %.*s\n", static_cast<int>(s.message().size()), s.message().data());
+    return kExitStartFailed;
+  }
+  int signo = 0;
+  while ((signo = signals.wait(std::chrono::milliseconds(200))) == 0) {
+  }
+  log.log(snbv::LogLevel::kInfo, "main", "%s: holding, stopping planning, saving the map",
+          signo == SIGTERM ? "SIGTERM" : "SIGINT");
+  const snbv::Status saved = service.shutdown();
+  log.drain();
+  return saved.isOk() ? 0 : 4;
 }
 
 }  // namespace
 
 int main(int argc, char** argv) {
   std::string config_path;
+  std::string planner_path;
   bool check_only = false;
   bool print_config = false;
   bool describe = false;
+  bool print_plan = false;
   for (int i = 1; i < argc; ++i) {
     const std::string_view arg = argv[i];
     if (arg == "--help" || arg == "-h") {
@@ -85,10 +198,16 @@ int main(int argc, char** argv) {
       config_path = argv[++i];
     } else if (arg.rfind("--config=", 0) == 0) {
       config_path = std::string(arg.substr(9));
+    } else if (arg == "--planner" && i + 1 < argc) {
+      planner_path = argv[++i];
+    } else if (arg.rfind("--planner=", 0) == 0) {
+      planner_path = std::string(arg.substr(10));
     } else if (arg == "--check") {
       check_only = true;
     } else if (arg == "--print-config") {
       print_config = true;
+    } else if (arg == "--print-plan") {
+      print_plan = true;
     } else if (arg == "--describe-config") {
       describe = true;
     } else {
@@ -106,14 +225,21 @@ int main(int argc, char** argv) {
 
   snbv::OnboardConfig cfg{};
   if (!config_path.empty()) {
-    auto loaded = snbv::config::loadFile(config_path, schema);
+    auto loaded = snbv::loadOnboardConfig(config_path, planner_path);
     if (!loaded) {
       std::fprintf(stderr, "snbv_onboard: invalid configuration: %s\n", loaded.error().message().c_str());
       return kExitBadConfig;
     }
     cfg = std::move(loaded).value();
+  } else if (!planner_path.empty()) {
+    auto loaded = snbv::config::loadFileInto(planner_path, snbv::planningSchema(), &cfg.planning);
+    if (!loaded) {
+      std::fprintf(stderr, "snbv_onboard: invalid configuration: %s\n", loaded.error().message().c_str());
+      return kExitBadConfig;
+    }
   }
-  const std::string source = config_path.empty() ? std::string("built-in defaults") : config_path;
+  const std::string source = (config_path.empty() ? std::string("built-in defaults") : config_path) +
+                             (planner_path.empty() ? std::string() : " + " + planner_path);
 
   if (print_config) {
     std::fputs(snbv::config::dumpYaml(schema, &cfg).c_str(), stdout);
@@ -123,6 +249,9 @@ int main(int argc, char** argv) {
     std::printf("snbv_onboard: configuration valid (%s)\n", source.c_str());
     return 0;
   }
-  printPlan(cfg, source);
-  return 0;
+  if (print_plan) {
+    printPlan(cfg, source);
+    return 0;
+  }
+  return run(cfg);
 }

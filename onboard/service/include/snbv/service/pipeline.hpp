@@ -40,10 +40,26 @@ class OnboardPipeline {
   /// Frame ingest (one thread): labels and integrates one frame; `depth.T_W_C` is the
   /// camera pose at capture. kInvalidArgument (counted, map untouched) for bad input.
   [[nodiscard]] Status ingest(const DepthImage& depth, const InstanceMasks& masks) noexcept;
+  /// ingest() in two steps, for the threaded service: label() reads the map (predicted
+  /// instances) and labels the frame (OpenCV's connected components allocate inside);
+  /// integrateLabelled() fuses the labels of the last label() into the map (allocation-
+  /// free; the only step that writes the map). Frame ingest thread only; same failures.
+  [[nodiscard]] Status label(const DepthImage& depth, const InstanceMasks& masks) noexcept;
+  [[nodiscard]] Status integrateLabelled(const DepthImage& depth) noexcept;
+
+  /// Map snapshot (mapping/snapshot.hpp): load replaces the map (start-up, before any
+  /// thread runs); save writes it atomically (the map must not change meanwhile).
+  [[nodiscard]] Status loadMap(const char* path) noexcept;
+  [[nodiscard]] Status saveMap(const char* path) const noexcept;
 
   /// Planning: one iteration from the vehicle's pose; the trajectory it returns becomes
   /// active at activate(). Not concurrent with ingest() (the map must not change).
   const planning::PlanResult& plan(const VehicleState& state, Deadline deadline) noexcept;
+  /// plan() in two steps, for the threaded service: snapshot() copies what the next plan
+  /// needs from the map (O(volume), ~10-20 ms; the map must not change during this call
+  /// only), planOnSnapshot() plans on it without reading the map. Planning thread only.
+  void snapshot() noexcept;
+  const planning::PlanResult& planOnSnapshot(const VehicleState& state, Deadline deadline) noexcept;
   /// Makes the last plan's trajectory the one flown, starting at `now`.
   void activate(TimePoint now) noexcept;
 
