@@ -45,5 +45,6 @@ limits:                     # the paper's Table 1
 frontier:
   min_cluster_voxels: 8     # smaller frontier clusters are noise
   view_distance_m: 1.5      # a view sees a cluster from at most this far
+  max_cluster_extent_m: 1.0 # clusters are split to stay this close to their seed (compact view targets)
 
 setpoint_rate_hz: 50.0      # trajectory sampled into setpoints at this rate

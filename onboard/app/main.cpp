@@ -28,6 +28,8 @@
 #include "snbv/service/load_config.hpp"
 #include "snbv/service/notifier.hpp"
 #include "snbv/service/service.hpp"
+#include "snbv/perception/coco.hpp"
+#include "dds_bridge.hpp"
 #include "snbv/service/shutdown_signal.hpp"
 
 namespace {
@@ -143,7 +145,33 @@ int run(const snbv::OnboardConfig& cfg) {
   snbv::FdLogSink sink(2);
   snbv::Logger log(clock, sink, static_cast<std::size_t>(cfg.service.log_queue_records), cfg.service.log_level);
   snbv::SystemdNotifier notifier;
-  snbv::LoggingTelemetry telemetry(log, clock);
+  snbv::LoggingTelemetry log_telemetry(log, clock);
+  snbv::TelemetrySink* telemetry = &log_telemetry;
+  // DDS: telemetry out on the ROS 2-compatible topics, camera frames in (dds.enabled).
+  std::unique_ptr<snbv::dds::Participant> participant;
+  std::unique_ptr<snbv::dds::TelemetryPublisher> publisher;
+  std::unique_ptr<snbv::app::DdsTelemetry> dds_telemetry;
+  if (cfg.dds.enabled) {
+    auto p = snbv::dds::Participant::create(cfg.dds);
+    if (!p) {
+      std::fprintf(stderr, "snbv_onboard: DDS: %s\n", p.error().c_str());
+      return kExitStartFailed;
+    }
+    participant = std::move(p).value();
+    auto pub = snbv::dds::TelemetryPublisher::create(*participant);
+    if (!pub) {
+      std::fprintf(stderr, "snbv_onboard: DDS telemetry: %s\n", pub.error().c_str());
+      return kExitStartFailed;
+    }
+    publisher = std::move(pub).value();
+    std::vector<snbv::ClassId> targets;
+    for (const auto& name : cfg.service.targets) {
+      if (const auto id = snbv::classId(name)) targets.push_back(*id);
+    }
+    dds_telemetry = std::make_unique<snbv::app::DdsTelemetry>(*publisher, log_telemetry, std::move(targets),
+                                                              static_cast<std::size_t>(cfg.dds.max_path_poses));
+    telemetry = dds_telemetry.get();
+  }
 
   std::string error;
   auto bus = openBus(cfg.link, clock, error);
@@ -155,7 +183,7 @@ int run(const snbv::OnboardConfig& cfg) {
   deps.clock = &clock;
   deps.bus = bus.get();
   deps.notifier = &notifier;
-  deps.telemetry = &telemetry;
+  deps.telemetry = telemetry;
   deps.log = &log;
   deps.watchdog_interval = snbv::SystemdNotifier::watchdogInterval();
   auto service_r = snbv::OnboardService::create(cfg, deps);
@@ -170,11 +198,24 @@ int run(const snbv::OnboardConfig& cfg) {
     std::fprintf(stderr, "snbv_onboard: %.*s\n", static_cast<int>(s.message().size()), s.message().data());
     return kExitStartFailed;
   }
+  std::unique_ptr<snbv::app::DdsFrameThread> frames;
+  if (participant) {
+    auto f = snbv::app::DdsFrameThread::create(*participant, service);
+    if (!f) {
+      service.stop();
+      log.drain();
+      std::fprintf(stderr, "snbv_onboard: DDS frames: %s\n", f.error().c_str());
+      return kExitStartFailed;
+    }
+    frames = std::move(f).value();
+    frames->start();
+  }
   int signo = 0;
   while ((signo = signals.wait(std::chrono::milliseconds(200))) == 0) {
   }
   log.log(snbv::LogLevel::kInfo, "main", "%s: holding, stopping planning, saving the map",
           signo == SIGTERM ? "SIGTERM" : "SIGINT");
+  if (frames) frames->stop();  // no more frames into the service
   const snbv::Status saved = service.shutdown();
   log.drain();
   return saved.isOk() ? 0 : 4;

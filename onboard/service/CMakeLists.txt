@@ -5,5 +5,5 @@ snbv_module(service
   SOURCES src/config_schema.cpp src/cycle_stats.cpp src/health.cpp src/systemd_notifier.cpp src/pipeline.cpp
           src/load_config.cpp src/frame_queue.cpp src/telemetry.cpp src/service.cpp src/shutdown_signal.cpp
   PUBLIC_DEPS snbv::common snbv::config snbv::perception snbv::mapping snbv::planning
-              snbv::firmware_bridge
+              snbv::firmware_bridge snbv::dds
   PRIVATE_DEPS PkgConfig::SYSTEMD)

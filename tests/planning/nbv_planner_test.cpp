@@ -239,3 +239,24 @@ TEST(FrontierBaseline, FliesTowardsTheNearestFrontierAndLooksAtIt) {
   EXPECT_EQ(done.frontier_clusters, 0u);
   EXPECT_EQ(done.mode, Mode::kDone);
 }
+
+TEST(FrontierBaseline, ClustersAreCompactAndAClusterThatCannotBeClearedIsSetAside) {
+  snbv::ManualClock clock;
+  auto planner = baseline(snbv::PlannerKind::kFrontier, clock);
+  ASSERT_NE(planner, nullptr);
+  auto map = knownCore();  // the frontier is the whole wall of the free core, x, y = ±2 m
+  // Split into compact clusters on the walls (one cluster's centroid would be the middle).
+  const Viewpoint middle{{0.0, 0.0, 1.0}, 0.0};
+  const PlanResult& first = planner->plan(*map, middle, snbv::Deadline::never());
+  ASSERT_TRUE(first.status.isOk()) << first.status.message();
+  EXPECT_GT(first.frontier_clusters, 4u);
+  const Viewpoint goal = first.goal;
+  // The map never changes here: planning again from where the first plan led, the same
+  // cluster is set aside instead of being looked at forever, and another one is chosen.
+  const PlanResult& second = planner->plan(*map, goal, snbv::Deadline::never());
+  ASSERT_TRUE(second.status.isOk()) << second.status.message();
+  const PlanResult& third = planner->plan(*map, second.goal, snbv::Deadline::never());
+  ASSERT_TRUE(third.status.isOk()) << third.status.message();
+  EXPECT_GE(planner->stats().frontiers_set_aside, 1u);
+  EXPECT_EQ(third.mode, Mode::kSearch);  // other clusters remain
+}

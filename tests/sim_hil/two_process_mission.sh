@@ -46,7 +46,7 @@ printf '\ndds:\n  domain_id: %d\n  topic_prefix: snbv\n' "$domain" >> "$work/onb
   --topic-prefix snbv --wait-onboard 60 --out "$work/out" &
 world_pid=$!
 sleep 1  # the world's CAN hub must exist before the onboard's link connects
-"$onboard" --config "$work/onboard.yaml" &
+"$onboard" --config "$work/onboard.yaml" --planner "$src/config/planner/snbv.yaml" &
 onboard_pid=$!
 
 wait "$world_pid"; world_status=$?; world_pid=""

@@ -106,6 +106,8 @@ const config::TypedSection<FrontierConfig>& frontierSchema() {
         .doc("Frontier clusters smaller than this are ignored");
     s.add("view_distance_m", &FrontierConfig::view_distance_m).range(0.1, 10.0).unit("m")
         .doc("A view sees a frontier cluster from at most this distance");
+    s.add("max_cluster_extent_m", &FrontierConfig::max_cluster_extent_m).range(0.2, 20.0).unit("m")
+        .doc("Frontier clusters are split so that each stays within this distance of its seed voxel");
     return s;
   }();
   return schema;

@@ -12,7 +12,8 @@ namespace snbv::planning {
 
 namespace {
 constexpr std::size_t kTargetCapacity = 20000;
-constexpr double kEscapeRadius_m = 0.6;  ///< how far a start that is not safe looks for a safe one
+constexpr double kEscapeRadius_m = 0.6;
+constexpr double kFrontierSameM = 0.3;  ///< frontier clusters whose centroids are this close are the same  ///< how far a start that is not safe looks for a safe one
 }
 
 struct NbvPlanner::Impl {
@@ -42,6 +43,7 @@ struct NbvPlanner::Impl {
       frontier_label.resize(volume.cellCount());
       frontier_queue.reserve(1 << 16);
       clusters.reserve(1 << 12);
+      frontier_done.reserve(1024);
     }
   }
 
@@ -74,12 +76,27 @@ struct NbvPlanner::Impl {
   /// Frontier selection (Yoder & Scherer 2016): the tree node that reaches a large-enough
   /// frontier cluster at least cost, cost = path length + distance beyond the view
   /// distance to the cluster's centroid. `face_yaw` gets the yaw towards that cluster.
-  std::uint32_t selectFrontier(double& face_yaw) {
+  ///
+  /// A cluster chosen again by a plan from (nearly) the same place, after the previous
+  /// plan already turned the camera to it, and still there, cannot be cleared from where
+  /// the tree reaches (its unknown side is hidden, e.g. behind furniture or in a wall):
+  /// it is set aside (`frontier_done`, bounded) and never chosen again. Without this the
+  /// planner would look at that cluster forever and never fly.
+  std::uint32_t selectFrontier(double& face_yaw, const Eigen::Vector3d& vehicle_W) {
     const auto nodes = tree->nodes();
     std::uint32_t best = kNoParent;
     double best_cost = INFINITY;
+    const Cluster* chosen = nullptr;
+    const auto setAside = [&](const Eigen::Vector3d& c) {
+      for (const Eigen::Vector3d& d : frontier_done) {
+        if ((d - c).norm() < kFrontierSameM) return true;
+      }
+      return false;
+    };
+    frontier_eligible = 0;
     for (const Cluster& c : clusters) {
-      if (c.size < static_cast<std::size_t>(config.frontier.min_cluster_voxels)) continue;
+      if (c.size < static_cast<std::size_t>(config.frontier.min_cluster_voxels) || setAside(c.centroid_W)) continue;
+      ++frontier_eligible;
       for (std::size_t i = 1; i < nodes.size(); ++i) {
         const double dist = (nodes[i].viewpoint.p_W - c.centroid_W).norm();
         const double cost = nodes[i].cost_m + std::max(0.0, dist - config.frontier.view_distance_m);
@@ -88,8 +105,19 @@ struct NbvPlanner::Impl {
           best = static_cast<std::uint32_t>(i);
           const Eigen::Vector3d d = c.centroid_W - nodes[i].viewpoint.p_W;
           face_yaw = std::atan2(d.y(), d.x());
+          chosen = &c;
         }
       }
+    }
+    if (chosen != nullptr) {
+      const bool again = (chosen->centroid_W - last_frontier_W).norm() < kFrontierSameM;
+      const bool stayed = (vehicle_W - last_frontier_from_W).norm() < kFrontierSameM;
+      if (again && stayed) {
+        if (frontier_done.size() < frontier_done.capacity()) frontier_done.push_back(chosen->centroid_W);
+        ++stats.frontiers_set_aside;
+      }
+      last_frontier_W = chosen->centroid_W;
+      last_frontier_from_W = vehicle_W;
     }
     if (best != kNoParent) branch_gain[best] = 1.0 / (1.0 + best_cost);
     return best;
@@ -130,6 +158,8 @@ struct NbvPlanner::Impl {
           const std::size_t seed = volume.index({x, y, z});
           if (frontier_label[seed] != kFrontier || clusters.size() == clusters.capacity()) continue;
           const auto id = static_cast<std::uint32_t>(clusters.size());
+          const double extent_voxels = config.frontier.max_cluster_extent_m / voxel_size;
+          const int extent2 = static_cast<int>(extent_voxels * extent_voxels);
           Cluster cluster;
           frontier_queue.clear();
           frontier_queue.push_back(static_cast<std::uint32_t>(seed));
@@ -143,6 +173,11 @@ struct NbvPlanner::Impl {
                 for (int dx = -1; dx <= 1; ++dx) {
                   const mapping::GridIndex nb{v.x + dx, v.y + dy, v.z + dz};
                   if (!volume.contains(nb)) continue;
+                  // Clusters stay compact (within max_cluster_extent_m of their seed): the
+                  // frontier around an explored region is one connected shell, whose
+                  // centroid lies in the explored space and is no place to look at.
+                  const int ex = nb.x - x, ey = nb.y - y, ez = nb.z - z;
+                  if (ex * ex + ey * ey + ez * ez > extent2) continue;
                   const std::size_t j = volume.index(nb);
                   if (frontier_label[j] != kFrontier) continue;
                   frontier_label[j] = id;
@@ -223,6 +258,10 @@ struct NbvPlanner::Impl {
   std::vector<std::uint32_t> frontier_label;
   std::vector<std::uint32_t> frontier_queue;
   std::vector<Cluster> clusters;
+  std::vector<Eigen::Vector3d> frontier_done;  ///< clusters set aside (see selectFrontier)
+  Eigen::Vector3d last_frontier_W = Eigen::Vector3d::Constant(1e9);
+  Eigen::Vector3d last_frontier_from_W = Eigen::Vector3d::Constant(1e9);  ///< where that plan started
+  std::size_t frontier_eligible = 0;  ///< large clusters not set aside, at the last selection
   std::size_t field_voxels = 0;  ///< |L_tgt| when the distance field was last built
   bool has_snapshot = false;
   ClassId snapshot_target = kBackgroundClass;
@@ -456,8 +495,9 @@ const PlanResult& NbvPlanner::plan(const Viewpoint& measured, Deadline deadline)
     }
   } else {
     r.frontier_clusters = m.findFrontiers();
-    best = m.selectFrontier(face_yaw);
-    r.mode = r.frontier_clusters == 0 && grown.isOk() ? Mode::kDone : Mode::kSearch;
+    best = m.selectFrontier(face_yaw, current.p_W);
+    // Done when no large cluster is left that has not been set aside.
+    r.mode = m.frontier_eligible == 0 && grown.isOk() ? Mode::kDone : Mode::kSearch;
   }
   r.search_mode = used_search;
   r.timings.selection_s = m.elapsed(t);

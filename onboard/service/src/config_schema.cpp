@@ -1,5 +1,7 @@
 #include "snbv/service/config_schema.hpp"
 
+#include "snbv/dds/config_schema.hpp"
+
 #include "snbv/perception/coco.hpp"
 
 namespace snbv {
@@ -116,6 +118,7 @@ const config::TypedSection<OnboardConfig>& onboardSchema() {
     s.addSection("planning", &OnboardConfig::planning, planningSchema());
     s.addSection("link", &OnboardConfig::link, linkSchema());
     s.addSection("service", &OnboardConfig::service, serviceSchema());
+    s.addSection("dds", &OnboardConfig::dds, dds::ddsSchema());
     return s;
   }();
   return schema;

@@ -71,6 +71,7 @@ struct RhNbvConfig {
 struct FrontierConfig {
   int min_cluster_voxels = 8;     ///< smaller clusters are noise
   double view_distance_m = 1.5;   ///< a view sees a cluster from at most this far
+  double max_cluster_extent_m = 1.0;  ///< clusters are split to stay within this of their seed
 };
 
 struct PlanningConfig {

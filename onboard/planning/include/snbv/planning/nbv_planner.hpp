@@ -70,6 +70,7 @@ struct PlannerStats {
   std::uint64_t overruns = 0;
   std::uint64_t holds = 0;  ///< plans that found nothing worth flying to
   std::uint64_t distance_rebuilds = 0;  ///< exact rebuilds of d (the field of L_tgt)
+  std::uint64_t frontiers_set_aside = 0;  ///< frontier planner: clusters that could not be cleared
   std::uint64_t escapes = 0;  ///< plans that started from a nearby safe point (start too close to an obstacle)
 };
 

@@ -1,6 +1,7 @@
 #pragma once
 /// The whole onboard configuration: one section per module, as in config/onboard.yaml.
 
+#include "snbv/dds/config.hpp"
 #include "snbv/firmware_bridge/config.hpp"
 #include "snbv/mapping/config.hpp"
 #include "snbv/perception/config.hpp"
@@ -15,6 +16,7 @@ struct OnboardConfig {
   PlanningConfig planning;
   LinkConfig link;
   ServiceConfig service;
+  dds::DdsConfig dds;  ///< camera frames in, telemetry out (Cyclone DDS, ROS 2 wire types)
 };
 
 }  // namespace snbv
