@@ -154,20 +154,24 @@ void addRoom(Scene& scene, const RoomConfig& room) {
   const Eigen::Vector3d s(room.size_m[0], room.size_m[1], room.size_m[2]);
   const double t = room.wall_thickness_m;
   const Eigen::Vector3d T = Eigen::Vector3d::Constant(t);
-  addBoxPrimitive(scene, addObject(scene, "floor", kBackgroundClass, 0), Eigen::Vector3d(-t, -t, -t),
-                  Eigen::Vector3d(s.x() + t, s.y() + t, 0.0));
+  // The floor and ceiling span the walls' thickness and the walls span the room's height, so
+  // each inner face of the room box belongs to one object (Scene::room_face_object).
+  auto& face = scene.room_face_object;
+  face[4] = addObject(scene, "floor", kBackgroundClass, 0);
+  addBoxPrimitive(scene, face[4], Eigen::Vector3d(-t, -t, -t), Eigen::Vector3d(s.x() + t, s.y() + t, 0.0));
   if (room.ceiling) {
-    addBoxPrimitive(scene, addObject(scene, "ceiling", kBackgroundClass, 0), Eigen::Vector3d(-t, -t, s.z()),
-                    s + T);
+    face[5] = addObject(scene, "ceiling", kBackgroundClass, 0);
+    addBoxPrimitive(scene, face[5], Eigen::Vector3d(-t, -t, s.z()), s + T);
   }
-  addBoxPrimitive(scene, addObject(scene, "wall_west", kBackgroundClass, 0), Eigen::Vector3d(-t, -t, 0.0),
-                  Eigen::Vector3d(0.0, s.y() + t, s.z()));
-  addBoxPrimitive(scene, addObject(scene, "wall_east", kBackgroundClass, 0), Eigen::Vector3d(s.x(), -t, 0.0),
-                  Eigen::Vector3d(s.x() + t, s.y() + t, s.z()));
-  addBoxPrimitive(scene, addObject(scene, "wall_south", kBackgroundClass, 0), Eigen::Vector3d(0.0, -t, 0.0),
-                  Eigen::Vector3d(s.x(), 0.0, s.z()));
-  addBoxPrimitive(scene, addObject(scene, "wall_north", kBackgroundClass, 0), Eigen::Vector3d(0.0, s.y(), 0.0),
-                  Eigen::Vector3d(s.x(), s.y() + t, s.z()));
+  face[0] = addObject(scene, "wall_west", kBackgroundClass, 0);
+  addBoxPrimitive(scene, face[0], Eigen::Vector3d(-t, -t, 0.0), Eigen::Vector3d(0.0, s.y() + t, s.z()));
+  face[1] = addObject(scene, "wall_east", kBackgroundClass, 0);
+  addBoxPrimitive(scene, face[1], Eigen::Vector3d(s.x(), -t, 0.0), Eigen::Vector3d(s.x() + t, s.y() + t, s.z()));
+  face[2] = addObject(scene, "wall_south", kBackgroundClass, 0);
+  addBoxPrimitive(scene, face[2], Eigen::Vector3d(0.0, -t, 0.0), Eigen::Vector3d(s.x(), 0.0, s.z()));
+  face[3] = addObject(scene, "wall_north", kBackgroundClass, 0);
+  addBoxPrimitive(scene, face[3], Eigen::Vector3d(0.0, s.y(), 0.0), Eigen::Vector3d(s.x(), s.y() + t, s.z()));
+  scene.room_shell_objects = static_cast<std::uint32_t>(scene.objects.size());
 }
 
 }  // namespace

@@ -307,6 +307,86 @@ TEST(SimCamera, SegmentationNoiseRatesMatchTheirParameters) {
   EXPECT_NEAR(score_sum / static_cast<double>(detected), c.segmentation_noise.score_mean, 0.01);
 }
 
+// The analytic room shell (camera inside the room) against every surface through the BVH:
+// the same depth up to float rounding, the same objects and masks, on every shipped scene
+// from poses all over the room, looking level, up and down.
+TEST(SimCamera, AnalyticRoomShellGivesTheImageOfTheFullBvh) {
+  for (const char* name : {"collapsed_room", "kitchen_dining", "warehouse_aisles", "apartment_rooms"}) {
+    auto scene = snbv::sim::loadScene(snbv::sim::scenePath(kScenes, name));
+    ASSERT_TRUE(scene) << scene.error();
+    SimCameraConfig analytic = cleanConfig(), bvh = cleanConfig();
+    bvh.analytic_room = false;
+    auto a = SimCamera::create(scene.value(), analytic);
+    auto b = SimCamera::create(scene.value(), bvh);
+    ASSERT_TRUE(a && b);
+    SimFrame fa = a.value()->makeFrame(), fb = b.value()->makeFrame();
+    const Eigen::AlignedBox3d& room = scene->room_W;
+    std::size_t shell = 0;
+    for (int k = 0; k < 8; ++k) {
+      // Poses on a diagonal of the room (0.3 m from the walls), turning 100° per frame,
+      // pitched between 40° down and 30° up.
+      const double s = (k + 0.5) / 8.0;
+      Eigen::Isometry3d T_W_B = Eigen::Isometry3d::Identity();
+      T_W_B.translation() = room.min() + Eigen::Vector3d(0.3, 0.3, 0.3) +
+                            s * (room.sizes() - Eigen::Vector3d(0.6, 0.6, 0.6));
+      T_W_B.linear() = Eigen::AngleAxisd(1.745 * k, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+      const Eigen::Isometry3d T_W_C = T_W_B * snbv::sim::cameraMount({0.1, 0, 0}, 40.0 - 10.0 * k);
+      ASSERT_TRUE(a.value()->render(T_W_C, snbv::TimePoint{}, fa).isOk());
+      ASSERT_TRUE(b.value()->render(T_W_C, snbv::TimePoint{}, fb).isOk());
+      std::size_t other_object = 0;
+      double max_err = 0.0;
+      for (std::size_t i = 0; i < fa.depth_object.size(); ++i) {
+        if (fa.depth_object[i] != fb.depth_object[i]) {
+          ++other_object;  // only where a ray grazes an edge, within float rounding
+          continue;
+        }
+        shell += fa.depth_object[i] != 0 && fa.depth_object[i] <= scene->room_shell_objects;
+        max_err = std::max(max_err, static_cast<double>(std::abs(fa.depth_true_m[i] - fb.depth_true_m[i])));
+        EXPECT_EQ(fa.depth_m[i] == 0.0f, fb.depth_m[i] == 0.0f) << name << " frame " << k << " pixel " << i;
+      }
+      EXPECT_LE(other_object, 20u) << name << " frame " << k;
+      EXPECT_LT(max_err, 2e-6) << name << " frame " << k;
+      EXPECT_EQ(fa.masks.mask_count, fb.masks.mask_count) << name << " frame " << k;
+    }
+    EXPECT_GT(shell, 8u * 20000u) << name;  // the shell was in view
+  }
+}
+
+TEST(SimCamera, FromOutsideTheRoomTheOuterFaceOfTheWallIsSeen) {
+  const Scene scene = sceneFrom(kEmptyRoom);  // walls 0.1 m thick outside the 10 × 10 m room
+  auto cam = SimCamera::create(scene, cleanConfig());
+  ASSERT_TRUE(cam);
+  SimFrame f = cam.value()->makeFrame();
+  ASSERT_TRUE(cam.value()->render(lookingEast({-2.0, 5.0, 1.5}), snbv::TimePoint{}, f).isOk());
+  const std::size_t centre = f.depth_object.size() / 2;
+  ASSERT_NE(f.depth_object[centre], 0);
+  EXPECT_EQ(scene.objects[f.depth_object[centre] - 1u].name, "wall_west");
+  EXPECT_NEAR(f.depth_m[centre], 1.9, 1e-6);
+}
+
+TEST(SimCamera, AnOpenRoomShowsNothingAboveItsWalls) {
+  const Scene scene = sceneFrom("name: open\nroom: {size_m: [10, 10, 3], ceiling: false}\nstart: {position_m: [5, 5, 1.5]}\n");
+  SimCameraConfig bvh = cleanConfig();
+  bvh.analytic_room = false;
+  auto a = SimCamera::create(scene, cleanConfig());
+  auto b = SimCamera::create(scene, bvh);
+  ASSERT_TRUE(a && b);
+  SimFrame fa = a.value()->makeFrame(), fb = b.value()->makeFrame();
+  Eigen::Isometry3d T_W_B = Eigen::Isometry3d::Identity();
+  T_W_B.translation() = Eigen::Vector3d(8.0, 5.0, 2.0);
+  const Eigen::Isometry3d T_W_C = T_W_B * snbv::sim::cameraMount({0, 0, 0}, -30.0);  // 30° up, facing east
+  ASSERT_TRUE(a.value()->render(T_W_C, snbv::TimePoint{}, fa).isOk());
+  ASSERT_TRUE(b.value()->render(T_W_C, snbv::TimePoint{}, fb).isOk());
+  EXPECT_EQ(fa.depth_object[0], 0);  // the top-left ray leaves over the east wall
+  std::size_t sky = 0, other_object = 0;
+  for (std::size_t i = 0; i < fa.depth_object.size(); ++i) {
+    sky += fa.depth_object[i] == 0;
+    other_object += fa.depth_object[i] != fb.depth_object[i];
+  }
+  EXPECT_GT(sky, fa.depth_object.size() / 10);
+  EXPECT_LE(other_object, 5u);
+}
+
 TEST(ShippedScenes, VoxeliseAndRenderWithTheTargetOutOfViewAtTheStart) {
   for (const char* name : {"collapsed_room", "kitchen_dining", "kitchen_dining_multi", "warehouse_aisles",
                            "apartment_rooms"}) {

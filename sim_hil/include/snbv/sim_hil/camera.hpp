@@ -59,6 +59,10 @@ struct SimCameraConfig {
   DepthNoiseParams depth_noise;
   SegmentationNoiseParams segmentation_noise;
   std::uint64_t seed = 1;
+  /// Inside the room, meet its shell (walls, floor, ceiling) analytically as the inner box of
+  /// the room and ray-cast only the objects: the same image (up to float rounding on the
+  /// shell's edges), about a third less BVH traversal. false: every surface through the BVH.
+  bool analytic_room = true;
 };
 
 /// One rendered frame: owned buffers (sized once by SimCamera::makeFrame) and the views

@@ -59,6 +59,14 @@ struct Scene {
   std::vector<std::uint32_t> mesh_triangles;  ///< triangles of mesh parts (no primitive covers them)
 
   std::vector<TargetTruth> truth;  ///< privileged: never handed to the onboard side
+
+  /// The room shell: walls, floor and ceiling are objects [0, room_shell_objects). Seen from
+  /// inside room_W its first surface is always the inner face of room_W, so a ray caster may
+  /// intersect that box analytically. Object per inner face, in the order −x (west), +x (east),
+  /// −y (south), +y (north), −z (floor), +z (ceiling); kNoObject where the room is open.
+  static constexpr std::uint32_t kNoObject = 0xFFFFFFFFu;
+  std::uint32_t room_shell_objects = 0;
+  std::array<std::uint32_t, 6> room_face_object{kNoObject, kNoObject, kNoObject, kNoObject, kNoObject, kNoObject};
 };
 
 /// Tessellation of curved primitives for ray casting (boxes are exact).
