@@ -289,5 +289,107 @@ TEST(LinkedLockstep, RunThroughTheLinkIsDeterministicAndAllocationFree) {
   EXPECT_EQ(a.collisions, 0u);
 }
 
+// The onboard side behind CanLinkedOnboard sees the link's state, never the simulator's:
+// it records what it gets and (privileged, for the test) the truth at that instant.
+class Recorder final : public OnboardSide {
+ public:
+  Recorder(const VehicleDynamics& truth, const CanLinkedVehicle& vehicle, Eigen::Vector3d wp, double yaw)
+      : truth_(truth), vehicle_(vehicle), wp_(wp), yaw_(yaw) {}
+  void onFrame(const SimFrame& frame, const VehicleState& s) override {
+    ++frames;
+    Eigen::Isometry3d T_W_B = Eigen::Isometry3d::Identity();
+    T_W_B.linear() = s.q_W_B.toRotationMatrix();
+    T_W_B.translation() = s.p_W_B;
+    max_frame_pose_vs_state_m = std::max(
+        max_frame_pose_vs_state_m, (frame.depth.T_W_C.translation() - (T_W_B * vehicle_.T_B_C()).translation()).norm());
+    max_frame_vs_true_camera_m =
+        std::max(max_frame_vs_true_camera_m, (frame.depth.T_W_C.translation() - truth_.T_W_C().translation()).norm());
+    frame_stamp_mismatch += s.stamp != frame.depth.stamp;
+    privileged_buffers += frame.depth_true_m.size() + frame.depth_object.size() + frame.rgb_object.size();
+    depth_view_ok += frame.depth.depth_m != nullptr && frame.masks.mask_index != nullptr;
+  }
+  Setpoint onControl(const VehicleState& s) override {
+    ++ticks;
+    VehicleState expected;
+    link_mismatch += !vehicle_.estimatedState(s.stamp, expected) || expected.p_W_B != s.p_W_B ||
+                     !expected.q_W_B.coeffs().isApprox(s.q_W_B.coeffs(), 0.0);
+    const double err = (s.p_W_B - truth_.state().p_W_B).norm();
+    last_error_m = err;
+    max_error_m = std::max(max_error_m, err);
+    equal_to_truth += s.p_W_B == truth_.state().p_W_B;
+    stamp_mismatch += s.stamp != truth_.state().stamp;
+    Setpoint sp;
+    sp.stamp = s.stamp;
+    sp.p_W = ready_ ? wp_ : s.p_W_B;
+    sp.yaw_rad = yaw_;
+    return sp;
+  }
+  bool planDue(TimePoint) override { return !planned_; }
+  void plan(TimePoint) override { planned_ = true; }
+  void planReady(TimePoint) override { ready_ = true; }
+
+  int frames = 0, ticks = 0, link_mismatch = 0, equal_to_truth = 0, stamp_mismatch = 0, frame_stamp_mismatch = 0;
+  int depth_view_ok = 0;
+  std::size_t privileged_buffers = 0;
+  double max_error_m = 0.0, last_error_m = 0.0, max_frame_pose_vs_state_m = 0.0, max_frame_vs_true_camera_m = 0.0;
+
+ private:
+  const VehicleDynamics& truth_;
+  const CanLinkedVehicle& vehicle_;
+  Eigen::Vector3d wp_;
+  double yaw_;
+  bool planned_ = false, ready_ = false;
+};
+
+TEST(LinkedLockstep, OnboardSideFliesOnTheStateTheLinkReports) {
+  auto scene = loadScene(scenePath(std::string(SNBV_SOURCE_DIR) + "/config/scenes", "kitchen_dining"));
+  ASSERT_TRUE(scene) << scene.error();
+  SimCameraConfig cc;
+  cc.geometry.depth_width_px = 106;
+  cc.geometry.depth_height_px = 60;
+  cc.rgb_width_px = 80;
+  cc.rgb_height_px = 45;
+  auto camera = SimCamera::create(scene.value(), cc);
+  ASSERT_TRUE(camera);
+  ManualClock clock;
+  VehicleDynamics dynamics(DynamicsConfig{}, scene->start_p_W, scene->start_yaw_rad);
+  CollisionMonitor collisions(scene.value(), 0.3);
+  FixedCostTimer timer(milliseconds(200));
+  LockstepConfig lc;
+  lc.duration_s = 10.0;
+  LockstepLoop loop(lc, clock, dynamics, *camera.value(), collisions, timer);
+  CanLinkedVehicleConfig vc;
+  vc.autopilot.airborne_start = true;
+  CanLinkedVehicle vehicle(vc, clock, dynamics);
+  ASSERT_TRUE(vehicle.open().isOk());
+  const Eigen::Vector3d wp = scene->start_p_W + Eigen::Vector3d(2.0, 0.0, 0.0);
+  Recorder recorder(dynamics, vehicle, wp, scene->start_yaw_rad);
+  CanLinkedOnboard onboard(recorder, vehicle);
+
+  loop.runFor(onboard, milliseconds(1200));  // the waypoint is being flown towards
+  EXPECT_GT(dynamics.state().v_W.norm(), 0.2);
+  EXPECT_GE(onboard.ticksWithoutState(), 1u);  // nothing reported before the first telemetry
+  EXPECT_EQ(recorder.link_mismatch, 0);        // what it got is the link's decoded state
+  EXPECT_EQ(recorder.equal_to_truth, 0);       // ... which is never the simulator's state
+  EXPECT_EQ(recorder.stamp_mismatch, 0);       // ... stamped at the tick
+  EXPECT_LT(recorder.max_error_m, 0.02);       // float32 telemetry, propagated over ≤ 50 ms
+  EXPECT_GT(recorder.frames, 3);
+  EXPECT_EQ(recorder.frame_stamp_mismatch, 0);
+  EXPECT_LT(recorder.max_frame_pose_vs_state_m, 1e-12);  // images posed from that state
+  EXPECT_GT(recorder.max_frame_vs_true_camera_m, 0.0);
+  EXPECT_LT(recorder.max_frame_vs_true_camera_m, 0.02);
+  EXPECT_EQ(recorder.privileged_buffers, 0u);
+  EXPECT_EQ(recorder.depth_view_ok, recorder.frames);
+
+  // The autopilot stops reporting while the vehicle still flies: the onboard side's state
+  // stops 0.5 s of propagation later, the true vehicle does not.
+  const double reporting_error_m = recorder.max_error_m;
+  vehicle.setAutopilotRunning(false);
+  loop.runFor(onboard, milliseconds(1500));
+  std::printf("onboard vs true position: at most %.4f m while reporting, %.3f m after 1.5 s without reports\n",
+              reporting_error_m, recorder.last_error_m);
+  EXPECT_GT(recorder.last_error_m, 0.1);
+}
+
 }  // namespace
 }  // namespace snbv::sim

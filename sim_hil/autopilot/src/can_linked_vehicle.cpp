@@ -2,6 +2,7 @@
 
 #include <stdlib.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <system_error>
 
@@ -47,7 +48,8 @@ CanLinkedVehicle::CanLinkedVehicle(const CanLinkedVehicleConfig& config, ManualC
       companion_port_(clock, dir_.file("hub"), dir_.file("companion"), busOptions(config.link)),
       autopilot_port_(clock, dir_.file("hub"), dir_.file("autopilot"), busOptions(config.link)),
       link_(config.link, companion_port_, clock),
-      autopilot_(config.autopilot, autopilot_port_, clock, port_) {}
+      autopilot_(config.autopilot, autopilot_port_, clock, port_),
+      T_B_C_(dynamics.config().T_B_C) {}
 
 CanLinkedVehicle::~CanLinkedVehicle() = default;
 
@@ -81,10 +83,47 @@ CanLinkedBusStats CanLinkedVehicle::busStats() const noexcept {
   return {hub_.stats(), companion_port_.stats(), autopilot_port_.stats()};
 }
 
-Setpoint CanLinkedOnboard::onControl(const VehicleState& state) {
-  const Setpoint sp = inner_.onControl(state);
+bool CanLinkedVehicle::estimatedState(TimePoint at, VehicleState& out) const noexcept {
+  if (!link_.vehicleState(out)) return false;
+  const double dt = std::clamp(toSeconds(at - out.stamp), 0.0, 0.5);
+  out.p_W_B += out.v_W * dt;
+  const double angle = out.omega_B.norm() * dt;
+  if (angle > 0.0) {
+    out.q_W_B = (out.q_W_B * Eigen::Quaterniond(Eigen::AngleAxisd(angle, out.omega_B.normalized()))).normalized();
+  }
+  out.stamp = at;
+  return true;
+}
+
+void CanLinkedOnboard::onFrame(const SimFrame& frame, const VehicleState& truth) {
+  (void)truth;  // the world rendered the frame at the true pose; the onboard side never sees it
+  VehicleState estimate;
+  if (!vehicle_.estimatedState(frame.depth.stamp, estimate)) {
+    ++frames_without_state_;
+    return;
+  }
+  Eigen::Isometry3d T_W_B = Eigen::Isometry3d::Identity();
+  T_W_B.linear() = estimate.q_W_B.toRotationMatrix();
+  T_W_B.translation() = estimate.p_W_B;
+  view_.frame_index = frame.frame_index;
+  view_.depth = frame.depth;
+  view_.depth.T_W_C = T_W_B * vehicle_.T_B_C();
+  view_.masks = frame.masks;
+  view_.mask_instance = frame.mask_instance;
+  inner_.onFrame(view_, estimate);
+}
+
+Setpoint CanLinkedOnboard::onControl(const VehicleState& truth) {
+  VehicleState estimate;
+  if (!vehicle_.estimatedState(truth.stamp, estimate)) {  // no report yet: the autopilot holds
+    ++ticks_without_state_;
+    vehicle_.step(truth.stamp);
+    return vehicle_.port().flown();
+  }
+  has_state_ = true;
+  const Setpoint sp = inner_.onControl(estimate);
   if (!vehicle_.sendSetpoint(sp).isOk()) ++refused_;
-  vehicle_.step(state.stamp);
+  vehicle_.step(truth.stamp);
   return vehicle_.port().flown();
 }
 

@@ -11,8 +11,11 @@
 /// caller (or the LockstepLoop), not here.
 ///
 /// CanLinkedOnboard wraps a mission's OnboardSide for the LockstepLoop so that its
-/// setpoints fly through the link: the loop's vehicle then flies what the autopilot
-/// commanded, not what the planner asked for.
+/// setpoints fly through the link and it flies on the state the link reports: the loop's
+/// vehicle flies what the autopilot commanded, not what the planner asked for, and the
+/// planner, the trajectory and the map's image poses use the autopilot's reported state
+/// (LOCAL_POSITION_NED + ATTITUDE_QUATERNION), never the simulator's. The images
+/// themselves are rendered at the true pose (that is the world).
 ///
 /// Memory: the bus rings and link buffers are allocated at construction (a few hundred
 /// kB); step() and sendSetpoint() allocate nothing and cost O(frames on the bus).
@@ -90,6 +93,16 @@ class CanLinkedVehicle {
   [[nodiscard]] CanLinkedBusStats busStats() const noexcept;
   [[nodiscard]] std::uint64_t cycles() const noexcept { return cycles_; }
 
+  /// The vehicle state the link reports (LOCAL_POSITION_NED + ATTITUDE_QUATERNION as
+  /// decoded by AutopilotLink), propagated from its stamp to `at` at constant velocity and
+  /// body rate (reports come at the autopilot's telemetry rate, 20 Hz by default; at most
+  /// 0.5 s is propagated) and stamped `at`. False before the first report. O(1), no
+  /// allocation. This, not VehicleDynamics::state(), is what the onboard side flies on.
+  [[nodiscard]] bool estimatedState(TimePoint at, VehicleState& out) const noexcept;
+  /// The camera's extrinsic on the body (the onboard side's calibration: the dynamics'
+  /// T_B_C), to pose images from estimatedState().
+  [[nodiscard]] const Eigen::Isometry3d& T_B_C() const noexcept { return T_B_C_; }
+
  private:
   struct SocketDir {
     explicit SocketDir(const std::string& requested);
@@ -109,36 +122,51 @@ class CanLinkedVehicle {
   EmulatedBusPort autopilot_port_;
   AutopilotLink link_;
   EmulatedAutopilot autopilot_;
+  Eigen::Isometry3d T_B_C_;
   bool open_ = false;
   bool companion_running_ = true;
   bool autopilot_running_ = true;
   std::uint64_t cycles_ = 0;
 };
 
-/// A mission's onboard side with its setpoints routed through a CanLinkedVehicle: each
-/// control tick hands the inner side's setpoint to the link, steps the link and the
-/// autopilot at that instant, and returns what the autopilot commands the dynamics (the
-/// loop applies it). Frames, plans and the state the inner side sees pass through
-/// unchanged (ground truth). Adds no allocation of its own.
+/// A mission's onboard side behind a CanLinkedVehicle, flying on what the link reports:
+///  - onControl: the inner side gets CanLinkedVehicle::estimatedState() at the tick (not
+///    the loop's true state); its setpoint goes to the link, the link and the autopilot
+///    step at that instant, and the loop applies what the autopilot commands the dynamics.
+///  - onFrame: the inner side gets the depth image and instance masks (views of the loop's
+///    frame) posed at estimatedState(stamp) × T_B_C, with that state; the frame's
+///    privileged buffers (true depth, object images) are not passed on (empty).
+///  - Until the first report the inner side is not called: frames are dropped, no plan
+///    starts and the autopilot holds (both counted).
+/// The loop's true state is used only for its time stamp. Adds no allocation of its own.
 class CanLinkedOnboard final : public OnboardSide {
  public:
   /// Both references outlive the wrapper.
   CanLinkedOnboard(OnboardSide& inner, CanLinkedVehicle& vehicle) noexcept
       : inner_(inner), vehicle_(vehicle) {}
 
-  void onFrame(const SimFrame& frame, const VehicleState& state) override { inner_.onFrame(frame, state); }
-  Setpoint onControl(const VehicleState& state) override;
-  bool planDue(TimePoint now) override { return inner_.planDue(now); }
+  void onFrame(const SimFrame& frame, const VehicleState& truth) override;
+  Setpoint onControl(const VehicleState& truth) override;
+  bool planDue(TimePoint now) override { return has_state_ && inner_.planDue(now); }
   void plan(TimePoint now) override { inner_.plan(now); }
   void planReady(TimePoint now) override { inner_.planReady(now); }
 
   /// Setpoints the link refused (before first contact, while down or holding).
   [[nodiscard]] std::uint64_t refused() const noexcept { return refused_; }
+  /// Frames dropped and control ticks held because the link had reported no state yet.
+  [[nodiscard]] std::uint64_t framesWithoutState() const noexcept { return frames_without_state_; }
+  [[nodiscard]] std::uint64_t ticksWithoutState() const noexcept { return ticks_without_state_; }
+  /// The frame the inner side got last (views only), for tests.
+  [[nodiscard]] const SimFrame& lastFrameSeen() const noexcept { return view_; }
 
  private:
   OnboardSide& inner_;
   CanLinkedVehicle& vehicle_;
+  SimFrame view_;  // depth + masks views of the loop's frame, posed from the link's state
+  bool has_state_ = false;
   std::uint64_t refused_ = 0;
+  std::uint64_t frames_without_state_ = 0;
+  std::uint64_t ticks_without_state_ = 0;
 };
 
 }  // namespace snbv::sim
