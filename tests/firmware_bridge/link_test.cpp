@@ -6,6 +6,7 @@
 #include <cstring>
 #include <vector>
 
+#include "snbv/config/loader.hpp"
 #include "snbv/firmware_bridge/autopilot_link.hpp"
 #include "snbv/firmware_bridge/config_schema.hpp"
 #include "snbv/firmware_bridge/emulated_bus.hpp"
@@ -255,6 +256,38 @@ TEST(LinkConfigSchema, NewKeysAreDescribed) {
     const config::Entry* e = schema.find(key);
     ASSERT_NE(e, nullptr) << key;
     EXPECT_FALSE(e->help.empty()) << key;
+  }
+}
+
+// The link section is strict: every bad value is refused with a message naming the key.
+TEST(LinkConfigSchema, BadValuesAreRefusedWithTheKeyNamed) {
+  const auto& schema = linkSchema();
+  auto good = config::loadText("transport: emulated\nemulated_bus: /tmp/bus\nnode_id: 42\nautopilot_node_id: 10\n",
+                               "link.yaml", schema);
+  ASSERT_TRUE(good) << good.error().message();
+  EXPECT_EQ(good->transport, CanTransport::kEmulated);
+  struct Bad {
+    const char* yaml;
+    const char* key;
+  };
+  for (const Bad& b : std::initializer_list<Bad>{
+           {"node_id: 0\n", "node_id"},
+           {"node_id: 128\n", "node_id"},
+           {"autopilot_node_id: 42\n", "autopilot_node_id"},  // the same as ours
+           {"setpoint_rate_hz: 2\n", "setpoint_rate_hz"},
+           {"setpoint_rate_hz: 500\n", "setpoint_rate_hz"},
+           {"autopilot_timeout_s: 0.01\n", "autopilot_timeout_s"},
+           {"node_status_rate_hz: 0.5\n", "node_status_rate_hz"},
+           {"transport: can\n", "transport"},
+           {"interface: a_much_too_long_name\n", "interface"},
+           {"serial_id: -2\n", "serial_id"},
+           {"tx_ring_frames: 8\n", "tx_ring_frames"},
+           {"mavlink_sysid: 0\n", "mavlink_sysid"},
+           {"setpoint_rate: 20\n", "setpoint_rate"},  // unknown key
+       }) {
+    auto r = config::loadText(b.yaml, "link.yaml", schema);
+    ASSERT_FALSE(r) << b.yaml;
+    EXPECT_NE(r.error().message().find(b.key), std::string::npos) << b.yaml << " -> " << r.error().message();
   }
 }
 
