@@ -549,39 +549,35 @@ Status SimCamera::render(const Eigen::Isometry3d& T_W_C, TimePoint stamp, SimFra
   const Eigen::Vector3f o_W = T_W_C.translation().cast<float>();
   const Eigen::Matrix3f R_W_C = T_W_C.linear().cast<float>();
 
-  // Depth: one pass, the noise drawn as each packet comes back.
+  // Depth: one pass, the noise drawn as each packet comes back. Per tile row of four lanes:
+  // the true depth (NaN: beyond range or nothing there → 0) and the reading.
   const int w = dr.width_px, h = dr.height_px;
+  static_assert(kTileW == 4, "one group of four lanes per tile row");
+  const auto depthSink = [&](auto&& reading) noexcept {
+    return [&, reading](std::size_t base, int u0, int v0, const Impl::TileHits& hits) noexcept {
+      alignas(64) float dep[kLanes], tru[kLanes];
+      const float* min_t = dr.min_t.data() + base;
+      for (int q = 0; q < kLanes; q += 4) {
+        const F4 t = load4(hits.t + q);
+        store4(tru + q, select4(t == t, t, splat4(0.0f)));
+        const auto first = static_cast<std::uint32_t>((v0 + q / kTileW) * w + u0);
+        store4(dep + q, reading(t, load4(min_t + q), hits, q, first));
+      }
+      storeTile(dep, depth, w, h, u0, v0);
+      storeTile(tru, truth, w, h, u0, v0);
+      storeTile(hits.label, objects, w, h, u0, v0);
+    };
+  };
   if (c.noise.depth == DepthNoise::kRealSense) {
     const DepthNoiseModel noise(c.depth_noise, streamKey(c.seed, kStreamDepthNoise, frame.frame_index));
-    m.cast<true>(dr, o_W, R_W_C, [&](std::size_t base, int u0, int v0, const Impl::TileHits& hits) noexcept {
-      static_assert(kTileW == 4, "one group of four lanes per tile row");
-      alignas(64) float dep[kLanes], tru[kLanes];
-      const float* min_t = dr.min_t.data() + base;
-      const F4 zero = splat4(0.0f);
-      for (int q = 0; q < kLanes; q += 4) {
-        const F4 t = load4(hits.t + q);
-        store4(tru + q, select4(t == t, t, zero));  // NaN: beyond range or nothing there
-        const auto first = static_cast<std::uint32_t>((v0 + q / kTileW) * w + u0);
-        store4(dep + q, noise.apply(t, load4(min_t + q), load4(hits.dot + q), load4(hits.norm2 + q), first));
-      }
-      storeTile(dep, depth, w, h, u0, v0);
-      storeTile(tru, truth, w, h, u0, v0);
-      storeTile(hits.label, objects, w, h, u0, v0);
-    });
+    m.cast<true>(dr, o_W, R_W_C,
+                 depthSink([&noise](F4 t, F4 min_t, const Impl::TileHits& hits, int q, std::uint32_t first) noexcept {
+                   return noise.apply(t, min_t, load4(hits.dot + q), load4(hits.norm2 + q), first);
+                 }));
   } else {
-    m.cast<false>(dr, o_W, R_W_C, [&](std::size_t base, int u0, int v0, const Impl::TileHits& hits) noexcept {
-      alignas(64) float dep[kLanes], tru[kLanes];
-      const float* min_t = dr.min_t.data() + base;
-      const F4 zero = splat4(0.0f);
-      for (int q = 0; q < kLanes; q += 4) {
-        const F4 t = load4(hits.t + q);
-        store4(tru + q, select4(t == t, t, zero));  // NaN: beyond range or nothing there
-        store4(dep + q, select4(t >= load4(min_t + q), t, zero));
-      }
-      storeTile(dep, depth, w, h, u0, v0);
-      storeTile(tru, truth, w, h, u0, v0);
-      storeTile(hits.label, objects, w, h, u0, v0);
-    });
+    m.cast<false>(dr, o_W, R_W_C, depthSink([](F4 t, F4 min_t, const Impl::TileHits&, int, std::uint32_t) noexcept {
+                    return select4(t >= min_t, t, splat4(0.0f));
+                  }));
   }
 
   std::uint16_t* rgb = frame.rgb_object.data();
