@@ -68,10 +68,17 @@ Status EmulatedBusHub::open() noexcept {
   return Status::ok();
 }
 
-std::size_t EmulatedBusHub::peerCount() const noexcept {
-  std::size_t n = 0;
-  for (const auto& p : peers_->peers) n += p.used ? 1 : 0;
-  return n;
+HubStats EmulatedBusHub::stats() const noexcept {
+  constexpr auto r = std::memory_order_relaxed;
+  HubStats s;
+  s.datagrams = stats_.datagrams.load(r);
+  s.forwarded = stats_.forwarded.load(r);
+  s.malformed = stats_.malformed.load(r);
+  s.peer_full = stats_.peer_full.load(r);
+  s.peers_joined = stats_.peers_joined.load(r);
+  s.peers_left = stats_.peers_left.load(r);
+  s.peers_refused = stats_.peers_refused.load(r);
+  return s;
 }
 
 void EmulatedBusHub::forward(const std::uint8_t* data, std::size_t size, std::size_t from) noexcept {
@@ -87,6 +94,7 @@ void EmulatedBusHub::forward(const std::uint8_t* data, std::size_t size, std::si
     } else {
       p.used = false;  // ECONNREFUSED / ENOENT: the peer is gone
       ++stats_.peers_left;
+      peer_count_.fetch_sub(1, std::memory_order_relaxed);
     }
   }
 }
@@ -126,6 +134,7 @@ std::size_t EmulatedBusHub::pump() noexcept {
       p.addr = from;
       p.len = from_len;
       ++stats_.peers_joined;
+      peer_count_.fetch_add(1, std::memory_order_relaxed);
     }
     if (n == 0) continue;  // hello
     const auto size = static_cast<std::size_t>(n);

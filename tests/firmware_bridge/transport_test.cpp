@@ -5,7 +5,10 @@
 #include <sys/un.h>
 #include <unistd.h>
 
+#include <atomic>
+#include <cstdio>
 #include <cstring>
+#include <thread>
 
 #include "snbv/firmware_bridge/emulated_bus.hpp"
 #include "snbv/firmware_bridge/socketcan.hpp"
@@ -204,6 +207,73 @@ TEST(EmulatedBusThread, HubThreadForwardsBetweenPorts) {
   EXPECT_EQ(got.id, 0x42u);
   EmulatedBusPort orphan(clock, dir.file("nohub"), dir.file("o"));
   EXPECT_EQ(orphan.open().code(), StatusCode::kUnavailable);
+}
+
+// The hub thread forwards while another thread reads its counters and peer count, and
+// the ports send and receive from a third: race-free (run under ThreadSanitizer: the tsan
+// preset), nothing lost.
+TEST(EmulatedBusThread, CountersAreReadableWhileTheHubThreadRuns) {
+  testing::TempDir dir;
+  SteadyClock clock;
+  EmulatedBusHub hub(dir.file("hub"));
+  ASSERT_TRUE(hub.open().isOk());
+  ASSERT_TRUE(hub.start().isOk());
+  EmulatedBusPort a(clock, dir.file("hub"), dir.file("a"));
+  EmulatedBusPort b(clock, dir.file("hub"), dir.file("b"));
+  ASSERT_TRUE(a.open().isOk());
+  ASSERT_TRUE(b.open().isOk());
+  std::atomic<bool> done{false};
+  std::uint64_t reads = 0, last_forwarded = 0;
+  bool monotonic = true;
+  std::thread watcher([&] {
+    while (!done.load()) {
+      const HubStats s = hub.stats();
+      monotonic = monotonic && s.forwarded >= last_forwarded && hub.peerCount() <= 2u;
+      last_forwarded = s.forwarded;
+      ++reads;
+      std::this_thread::yield();
+    }
+  });
+  constexpr int kFrames = 400;
+  int received = 0;
+  CanFrame got;
+  int refused = 0;
+  for (int i = 0; i < kFrames; ++i) {
+    // A full hub queue refuses a frame (counted by the port): drain and send it again.
+    for (int attempt = 0; attempt < 1000; ++attempt) {
+      if (a.send(frame(0x100u + static_cast<std::uint32_t>(i % 64), 8)).isOk()) break;
+      ++refused;
+      b.waitReadable(std::chrono::milliseconds(1));
+      while (b.receive(got)) ++received;
+    }
+    a.flush();
+    while (b.receive(got)) ++received;
+  }
+  for (int i = 0; i < 200 && received < kFrames; ++i) {
+    a.flush();  // what the TX ring still holds
+    b.waitReadable(std::chrono::milliseconds(10));
+    while (b.receive(got)) ++received;
+  }
+  done.store(true);
+  watcher.join();
+  hub.stop();
+  // Every frame is accounted for: delivered, or dropped and counted where the queue was
+  // full (the sender's retry deadline, the hub's copy to a full peer queue).
+  const HubStats hs = hub.stats();
+  const BusStats as = a.stats();
+  std::printf("hub thread: %d frames, %llu delivered, %llu dropped at the hub (peer queue full), %llu at the "
+              "sender (deadline), %d sends refused and retried, %llu counter reads meanwhile\n",
+              kFrames, static_cast<unsigned long long>(received), static_cast<unsigned long long>(hs.peer_full),
+              static_cast<unsigned long long>(as.tx_dropped_timeout), refused, static_cast<unsigned long long>(reads));
+  EXPECT_EQ(static_cast<std::uint64_t>(received), hs.forwarded);
+  EXPECT_EQ(hs.forwarded + hs.peer_full, hs.datagrams);
+  EXPECT_EQ(hs.datagrams, as.tx_frames);
+  EXPECT_EQ(as.tx_frames + as.tx_dropped_timeout + as.tx_errors, static_cast<std::uint64_t>(kFrames));
+  EXPECT_EQ(as.tx_dropped_full, static_cast<std::uint64_t>(refused));  // ring full: refused, sent again
+  EXPECT_GT(received, 0);
+  EXPECT_EQ(hub.peerCount(), 2u);
+  EXPECT_TRUE(monotonic);
+  EXPECT_GT(reads, 0u);
 }
 
 TEST(SocketCan, LoopbackOnVcan) {

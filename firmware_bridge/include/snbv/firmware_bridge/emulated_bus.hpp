@@ -54,9 +54,10 @@ class EmulatedBusHub {
   void stop() noexcept;
 
   [[nodiscard]] const std::string& path() const noexcept { return path_; }
-  [[nodiscard]] std::size_t peerCount() const noexcept;
-  /// Counters; exact when the hub thread is stopped or in lockstep mode.
-  [[nodiscard]] HubStats stats() const noexcept { return stats_; }
+  /// Peers and counters: relaxed atomics, readable from any thread while the hub thread
+  /// runs (each value is exact; the set is a snapshot only when the hub is idle).
+  [[nodiscard]] std::size_t peerCount() const noexcept { return peer_count_.load(std::memory_order_relaxed); }
+  [[nodiscard]] HubStats stats() const noexcept;
 
  private:
   struct PeerTable;
@@ -65,7 +66,12 @@ class EmulatedBusHub {
   std::string path_;
   int fd_ = -1;
   std::unique_ptr<PeerTable> peers_;  // fixed table, allocated in the constructor
-  HubStats stats_{};
+  struct Counters {
+    std::atomic<std::uint64_t> datagrams{0}, forwarded{0}, malformed{0}, peer_full{0}, peers_joined{0},
+        peers_left{0}, peers_refused{0};
+  };
+  Counters stats_;
+  std::atomic<std::size_t> peer_count_{0};
   std::atomic<bool> running_{false};
   std::thread thread_;
 };
