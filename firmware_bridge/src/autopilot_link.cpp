@@ -1,8 +1,10 @@
 #include "snbv/firmware_bridge/autopilot_link.hpp"
 
+
 #include <algorithm>
 #include <cmath>
 
+#include "snbv/firmware_bridge/mavlink_tunnel.hpp"
 #include "snbv/firmware_bridge/ned.hpp"
 
 namespace snbv {
@@ -52,13 +54,7 @@ AutopilotLink::AutopilotLink(const LinkConfig& config, CanBus& bus, const Clock&
       setpoint_period_(periodOf(config.setpoint_rate_hz)),
       node_status_period_(periodOf(config.node_status_rate_hz)),
       heartbeat_period_(periodOf(config.heartbeat_rate_hz)) {
-  dronecan::GetNodeInfoResponse info;
-  info.software.major = 0;
-  info.software.minor = 1;
-  constexpr char kName[] = "org.snbv.companion";
-  info.name_len = sizeof kName - 1;
-  std::copy(kName, kName + info.name_len, info.name.begin());
-  node_.setNodeInfo(info);
+  node_.setNodeInfo(nodeInfo("org.snbv.companion", 0, 1));
 }
 
 std::uint32_t AutopilotLink::bootMs(TimePoint now) const noexcept {
@@ -224,10 +220,8 @@ Status AutopilotLink::setSetpoint(const Setpoint& sp) noexcept {
 
 template <typename M>
 Status AutopilotLink::sendMavlink(const M& m) noexcept {
-  std::uint8_t buf[mavlink::kMaxFrame];
-  const std::size_t n = mav_tx_.write(m, buf, sizeof buf);
-  const Status s = node_.sendTunnel(static_cast<std::uint8_t>(config_.autopilot_node_id),
-                                    static_cast<std::int8_t>(config_.serial_id), buf, n);
+  const Status s = sendMavlinkTunnel(node_, mav_tx_, static_cast<std::uint8_t>(config_.autopilot_node_id),
+                                     static_cast<std::int8_t>(config_.serial_id), m);
   if (!s.isOk()) ++stats_.send_failures;
   return s;
 }

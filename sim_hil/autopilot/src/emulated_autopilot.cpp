@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstring>
 
+#include "snbv/firmware_bridge/mavlink_tunnel.hpp"
 #include "snbv/firmware_bridge/ned.hpp"
 
 namespace snbv::sim {
@@ -48,13 +49,7 @@ EmulatedAutopilot::EmulatedAutopilot(const AutopilotConfig& config, CanBus& bus,
       vehicle_(vehicle),
       node_(bus, static_cast<std::uint8_t>(config.node_id)),
       tx_(static_cast<std::uint8_t>(config.sysid), static_cast<std::uint8_t>(config.compid)) {
-  dronecan::GetNodeInfoResponse info;
-  info.software.major = 4;
-  info.software.minor = 5;
-  constexpr char kName[] = "org.snbv.sim.autopilot";
-  info.name_len = sizeof kName - 1;
-  std::copy(kName, kName + info.name_len, info.name.begin());
-  node_.setNodeInfo(info);
+  node_.setNodeInfo(nodeInfo("org.snbv.sim.autopilot", 4, 5));
 }
 
 std::uint32_t EmulatedAutopilot::bootMs(TimePoint now) const noexcept {
@@ -64,10 +59,8 @@ std::uint32_t EmulatedAutopilot::bootMs(TimePoint now) const noexcept {
 
 template <typename M>
 void EmulatedAutopilot::send(const M& m) noexcept {
-  std::uint8_t buf[mavlink::kMaxFrame];
-  const std::size_t n = tx_.write(m, buf, sizeof buf);
-  (void)node_.sendTunnel(static_cast<std::uint8_t>(config_.companion_node_id),
-                         static_cast<std::int8_t>(config_.serial_id), buf, n);
+  (void)sendMavlinkTunnel(node_, tx_, static_cast<std::uint8_t>(config_.companion_node_id),
+                          static_cast<std::int8_t>(config_.serial_id), m);
 }
 
 void EmulatedAutopilot::text(std::uint8_t severity, const char* message) noexcept {
