@@ -102,9 +102,9 @@ class SimCamera {
 
   /// Renders depth and instance masks seen from T_W_C at `stamp`. `frame.frame_index`
   /// selects the noise draw. One thread at a time per camera; no heap allocation after
-  /// makeFrame(); 5.5–9.5 ms per 848×480 depth + 640×360 label frame on one core without
-  /// noise, 3–4 ms more with both noise models (snbv_sim_benchmark, shared machine). Fails
-  /// only on a foreign frame.
+  /// makeFrame(); 4.2–7.4 ms per 848×480 depth + 640×360 label frame on one quiet core
+  /// without noise, 7.8–9.5 ms with both noise models (snbv_sim_benchmark, shipped scenes).
+  /// Fails only on a foreign frame.
   [[nodiscard]] Status render(const Eigen::Isometry3d& T_W_C, TimePoint stamp, SimFrame& frame) noexcept;
 
   /// Orthographic top-down view of the scene (ceiling excluded): per pixel the height of the
