@@ -59,6 +59,10 @@ struct SimCameraConfig {
   DepthNoiseParams depth_noise;
   SegmentationNoiseParams segmentation_noise;
   std::uint64_t seed = 1;
+  /// Inside the room, meet its shell (walls, floor, ceiling) analytically as the inner box of
+  /// the room and ray-cast only the objects: the same image (up to float rounding on the
+  /// shell's edges), about a third less BVH traversal. false: every surface through the BVH.
+  bool analytic_room = true;
 };
 
 /// One rendered frame: owned buffers (sized once by SimCamera::makeFrame) and the views
@@ -98,8 +102,9 @@ class SimCamera {
 
   /// Renders depth and instance masks seen from T_W_C at `stamp`. `frame.frame_index`
   /// selects the noise draw. One thread at a time per camera; no heap allocation after
-  /// makeFrame(); 10–14 ms per 848×480 depth + 640×360 label frame on one core without
-  /// noise, a few ms more with it (snbv_sim_benchmark). Fails only on a foreign frame.
+  /// makeFrame(); 4.2–7.4 ms per 848×480 depth + 640×360 label frame on one quiet core
+  /// without noise, 7.8–9.5 ms with both noise models (snbv_sim_benchmark, shipped scenes).
+  /// Fails only on a foreign frame.
   [[nodiscard]] Status render(const Eigen::Isometry3d& T_W_C, TimePoint stamp, SimFrame& frame) noexcept;
 
   /// Orthographic top-down view of the scene (ceiling excluded): per pixel the height of the
