@@ -159,6 +159,7 @@ TEST_P(CollapsedRoom, FliesSafelyWithinLimitsAndReportsEveryMetricInRange) {
   EXPECT_EQ(s.collisions, 0u) << json;
   EXPECT_FALSE(s.limits_exceeded) << json;
   EXPECT_GT(s.plans, 3u) << json;
+  EXPECT_GT(s.path_length_m, 1.0) << json;  // every planner flies
   expectSummaryInRange(s, c.duration_s);
 
   // The files: summary.json is the same object; the CSVs have their headers and a row per
@@ -189,12 +190,11 @@ TEST_P(CollapsedRoom, FliesSafelyWithinLimitsAndReportsEveryMetricInRange) {
   }
 }
 
-// The frontier planner currently holds near its start, replanning every control tick (its
-// chosen frontier never clears); compute being free here, that is ~20 plans per simulated
-// second, so its run is kept short to stay within the CI budget.
+// The frontier planner once held at its start for good (one frontier cluster around the
+// whole explored space, its centroid behind the vehicle); its run checks that it flies.
 INSTANTIATE_TEST_SUITE_P(Planners, CollapsedRoom,
                          ::testing::Values(PlannerCase{"snbv", 180.0}, PlannerCase{"rhnbv", 180.0},
-                                           PlannerCase{"frontier", 8.0}),
+                                           PlannerCase{"frontier", 180.0}),
                          [](const ::testing::TestParamInfo<PlannerCase>& i) {
                            return std::string(i.param.planner);
                          });

@@ -94,12 +94,26 @@ struct NbvPlanner::Impl {
       return false;
     };
     frontier_eligible = 0;
+    // Views of a cluster are the tree nodes within view distance of it, at the cost of the
+    // path there (Yoder & Scherer). Only when no node sees any cluster does the vehicle
+    // head for the nearest one: cost = the distance still to cover, path length only
+    // breaking ties — with path and remaining distance traded one to one, turning in place
+    // would always tie and the vehicle would never leave its start.
+    bool any_view = false;
+    for (const Cluster& c : clusters) {
+      if (c.size < static_cast<std::size_t>(config.frontier.min_cluster_voxels) || setAside(c.centroid_W)) continue;
+      for (std::size_t i = 1; i < nodes.size() && !any_view; ++i) {
+        any_view = (nodes[i].viewpoint.p_W - c.centroid_W).norm() <= config.frontier.view_distance_m;
+      }
+    }
     for (const Cluster& c : clusters) {
       if (c.size < static_cast<std::size_t>(config.frontier.min_cluster_voxels) || setAside(c.centroid_W)) continue;
       ++frontier_eligible;
       for (std::size_t i = 1; i < nodes.size(); ++i) {
         const double dist = (nodes[i].viewpoint.p_W - c.centroid_W).norm();
-        const double cost = nodes[i].cost_m + std::max(0.0, dist - config.frontier.view_distance_m);
+        const bool sees = dist <= config.frontier.view_distance_m;
+        if (any_view && !sees) continue;
+        const double cost = any_view ? nodes[i].cost_m : (dist - config.frontier.view_distance_m) + 1e-3 * nodes[i].cost_m;
         if (cost < best_cost) {
           best_cost = cost;
           best = static_cast<std::uint32_t>(i);
@@ -119,7 +133,7 @@ struct NbvPlanner::Impl {
       last_frontier_W = chosen->centroid_W;
       last_frontier_from_W = vehicle_W;
     }
-    if (best != kNoParent) branch_gain[best] = 1.0 / (1.0 + best_cost);
+    if (best != kNoParent) branch_gain[best] = 1.0 / (1.0 + std::max(0.0, best_cost));
     return best;
   }
 
@@ -129,6 +143,7 @@ struct NbvPlanner::Impl {
     constexpr std::uint32_t kNone = 0xFFFFFFFFu, kFrontier = 0xFFFFFFFEu;
     std::fill(frontier_label.begin(), frontier_label.end(), kNone);
     clusters.clear();
+    frontier_free_cells = 0;
     const Eigen::Vector3i lo = volume.minKey();
     const auto toKey = [&](const std::array<double, 3>& p, int k) {
       return static_cast<int>(std::floor(p[static_cast<std::size_t>(k)] / voxel_size));
@@ -143,6 +158,7 @@ struct NbvPlanner::Impl {
       for (int y = a.y; y <= b.y; ++y)
         for (int x = a.x; x <= b.x; ++x) {
           if (state(x, y, z) != mapping::VoxelState::kFree) continue;
+          ++frontier_free_cells;
           const bool frontier = state(x + 1, y, z) == mapping::VoxelState::kUnknown ||
                                 state(x - 1, y, z) == mapping::VoxelState::kUnknown ||
                                 state(x, y + 1, z) == mapping::VoxelState::kUnknown ||
@@ -262,6 +278,7 @@ struct NbvPlanner::Impl {
   Eigen::Vector3d last_frontier_W = Eigen::Vector3d::Constant(1e9);
   Eigen::Vector3d last_frontier_from_W = Eigen::Vector3d::Constant(1e9);  ///< where that plan started
   std::size_t frontier_eligible = 0;  ///< large clusters not set aside, at the last selection
+  std::size_t frontier_free_cells = 0;  ///< observed FREE cells of the flight volume, last search
   std::size_t field_voxels = 0;  ///< |L_tgt| when the distance field was last built
   bool has_snapshot = false;
   ClassId snapshot_target = kBackgroundClass;
@@ -496,8 +513,9 @@ const PlanResult& NbvPlanner::plan(const Viewpoint& measured, Deadline deadline)
   } else {
     r.frontier_clusters = m.findFrontiers();
     best = m.selectFrontier(face_yaw, current.p_W);
-    // Done when no large cluster is left that has not been set aside.
-    r.mode = m.frontier_eligible == 0 && grown.isOk() ? Mode::kDone : Mode::kSearch;
+    // Done when no large cluster is left that has not been set aside, in a volume with
+    // observed free space (before the first frames there is none: not the end of it).
+    r.mode = m.frontier_free_cells > 0 && m.frontier_eligible == 0 && grown.isOk() ? Mode::kDone : Mode::kSearch;
   }
   r.search_mode = used_search;
   r.timings.selection_s = m.elapsed(t);
