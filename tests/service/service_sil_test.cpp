@@ -228,8 +228,12 @@ TEST(ServiceSil, MappingAndControlThreadsAllocateNothingAfterWarmupAndRssStaysFl
   // OpenCV's connected components (perception's own bound) and OMPL's tree, bounded.
   EXPECT_LE(observer.label_allocations, 8u * observer.ingest_measured);
   EXPECT_LE(observer.plan_allocations_max, 64u * static_cast<std::uint64_t>(cfg.planning.rrt.max_nodes) + 4096u);
-  // RSS flat: no growth beyond allocator noise once warmed up.
+  // RSS flat: no growth beyond allocator noise once warmed up. Not under ASan: its
+  // quarantine keeps every freed block (OpenCV's per-frame one, the planner's) resident for
+  // a while, so RSS grows there by design; the other builds check it.
+#if !defined(__SANITIZE_ADDRESS__)
   EXPECT_LE(rss_end, rss_warm + 4u * 1024u * 1024u);
+#endif
 }
 
 TEST(ServiceSil, AStalledThreadStopsTheWatchdogAndItResumesAfter) {

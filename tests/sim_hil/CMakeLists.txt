@@ -54,11 +54,16 @@ target_compile_definitions(sim_world_test PRIVATE SNBV_SOURCE_DIR="${PROJECT_SOU
                                                   SNBV_SIL_EXE="$<TARGET_FILE:snbv_sil>")
 
 # The two-process mission (world + unchanged snbv_onboard over DDS and the emulated bus).
-# Skipped (77) until snbv_onboard ingests frames over DDS (the threaded service).
-add_test(NAME sil_two_process_mission
-         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/two_process_mission.sh $<TARGET_FILE:snbv_sil>
-                 $<TARGET_FILE:snbv_onboard> ${PROJECT_SOURCE_DIR} collapsed_room 150)
-set_tests_properties(sil_two_process_mission PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 400)
+# Skipped (77) only if snbv_onboard had no DDS configuration section.
+# Real time: 300 s give the search a margin (in lockstep S-NBV sees the person at 60-150 s;
+# one 150 s real-time run on a loaded machine missed it). Not in sanitizer builds: there
+# the onboard side runs several times slower than the real-time world it flies in.
+if(NOT SNBV_SANITIZE)
+  add_test(NAME sil_two_process_mission
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/two_process_mission.sh $<TARGET_FILE:snbv_sil>
+                   $<TARGET_FILE:snbv_onboard> ${PROJECT_SOURCE_DIR} collapsed_room 300)
+  set_tests_properties(sil_two_process_mission PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 700)
+endif()
 
 # The mission plots (tools/plot_mission.py) on a tiny mission; skipped without matplotlib.
 add_test(NAME plot_mission_pngs
