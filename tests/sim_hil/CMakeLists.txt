@@ -62,7 +62,8 @@ if(NOT SNBV_SANITIZE)
   add_test(NAME sil_two_process_mission
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/two_process_mission.sh $<TARGET_FILE:snbv_sil>
                    $<TARGET_FILE:snbv_onboard> ${PROJECT_SOURCE_DIR} collapsed_room 300)
-  set_tests_properties(sil_two_process_mission PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 700)
+  # Alone: a real-time mission must not share the two cores with other tests.
+  set_tests_properties(sil_two_process_mission PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 700 RUN_SERIAL TRUE)
 endif()
 
 # The mission plots (tools/plot_mission.py) on a tiny mission; skipped without matplotlib.
