@@ -1,5 +1,5 @@
 snbv_test(planning_test
-  SOURCES gain_test.cpp adaptive_strategy_test.cpp trajectory_test.cpp target_list_test.cpp viewpoint_tree_test.cpp gain_evaluator_test.cpp nbv_planner_test.cpp
+  SOURCES gain_test.cpp clearance_map_test.cpp adaptive_strategy_test.cpp trajectory_test.cpp target_list_test.cpp viewpoint_tree_test.cpp gain_evaluator_test.cpp nbv_planner_test.cpp
   DEPS snbv::planning)
 
 if(SNBV_BUILD_BENCHMARKS)
