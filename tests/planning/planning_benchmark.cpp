@@ -156,9 +156,10 @@ int main(int argc, char** argv) {
     Recorded rec;
     {
       std::ifstream in(pose_path);
-      in >> rec.pose.p_W.x() >> rec.pose.p_W.y() >> rec.pose.p_W.z() >> rec.pose.yaw_rad;
-      if (in && !(in >> rec.t_s)) rec.t_s = -1.0;  // older recordings have no time
-      if (rec.pose.p_W.hasNaN() || !std::isfinite(rec.pose.yaw_rad)) {
+      // x y z yaw [t]: all four pose values must be there (a truncated file is refused).
+      const bool read = static_cast<bool>(in >> rec.pose.p_W.x() >> rec.pose.p_W.y() >> rec.pose.p_W.z() >> rec.pose.yaw_rad);
+      if (read && !(in >> rec.t_s)) rec.t_s = -1.0;  // older recordings have no time
+      if (!read || !rec.pose.p_W.allFinite() || !std::isfinite(rec.pose.yaw_rad)) {
         std::fprintf(stderr, "%s: bad pose file\n", pose_path.c_str());
         return 1;
       }
