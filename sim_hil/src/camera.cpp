@@ -191,7 +191,7 @@ double hashUniform(std::uint64_t seed, std::uint64_t stream, std::uint64_t index
 SimCameraConfig cameraConfigFor(const MissionConfig& mission, const CameraConfig& geometry) noexcept {
   SimCameraConfig c;
   c.geometry = geometry;
-  c.label_range_m = geometry.max_range_m;
+  c.label_range_m = std::max(c.sensor_range_m, geometry.max_range_m);
   c.noise = mission.noise;
   c.seed = static_cast<std::uint64_t>(mission.seed);
   return c;
@@ -454,11 +454,12 @@ Result<std::unique_ptr<SimCamera>, std::string> SimCamera::create(const Scene& s
   impl->config = config;
   impl->depth_k = intrinsicsFromFov(g.depth_width_px, g.depth_height_px, g.depth_hfov_deg, g.depth_vfov_deg);
   impl->rgb_k = intrinsicsFromFov(config.rgb_width_px, config.rgb_height_px, g.rgb_hfov_deg, g.rgb_vfov_deg);
-  Impl::directions(impl->depth_k, g.min_range_m, g.max_range_m, impl->depth_rays);
+  const double depth_range_m = std::max(config.sensor_range_m, g.max_range_m);
+  Impl::directions(impl->depth_k, g.min_range_m, depth_range_m, impl->depth_rays);
   // A co-located RGB camera whose frustum lies inside the depth frustum sees what the depth
   // rays hit: its labels come from the nearest depth ray instead of a second cast.
   impl->rgb_from_depth = config.T_C_RGB.isApprox(Eigen::Isometry3d::Identity(), 1e-12) &&
-                         config.label_range_m == g.max_range_m && g.rgb_hfov_deg <= g.depth_hfov_deg &&
+                         config.label_range_m == depth_range_m && g.rgb_hfov_deg <= g.depth_hfov_deg &&
                          g.rgb_vfov_deg <= g.depth_vfov_deg;
   if (impl->rgb_from_depth) {
     const PinholeIntrinsics& rk = impl->rgb_k;

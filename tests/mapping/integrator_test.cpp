@@ -186,7 +186,9 @@ TEST(Integrate, BadPixelsAreSkippedAndCounted) {
   for (std::size_t i = 0; i < junk.size(); i += 3) junk[i] = (i % 2) ? -2.0f : 99.0f;
   DepthImage j = d;
   j.depth_m = junk.data();
-  auto empty = makeMap(testConfig(0.1));
+  MappingConfig no_clear = testConfig(0.1);
+  no_clear.clear_beyond_range = false;  // else the 99 m readings clear free space (next test)
+  auto empty = makeMap(no_clear);
   auto fast2 = makeFast(*empty);
   ASSERT_TRUE(fast2->integrate(j, nullptr).isOk());
   EXPECT_EQ(empty->stats().blocks_in_use, 0u);
@@ -203,6 +205,44 @@ std::uint64_t mapChecksum(const SemanticTsdfMap& m) {
     }
   });
   return h;
+}
+
+TEST(Integrate, ReadingsBeyondRangeClearFreeSpaceOnly) {
+  // Every pixel reads 8 m, beyond the 5 m range: the voxels in front of 5 m along the
+  // pixels become FREE (voxblox allow_clear), nothing becomes OCCUPIED or labelled, and
+  // nothing beyond 5 m changes; the reference integrator does the same. Off: nothing.
+  WallRig rig;
+  RenderedFrame f = render(rig.scene, rig.k, rig.T_W_C);
+  std::fill(f.depth_m.begin(), f.depth_m.end(), 8.0f);
+  const DepthImage d = f.depth();
+  const LabelImage l = f.labels();
+  auto map = makeMap(testConfig(0.1));
+  auto fast = makeFast(*map);
+  auto ref_map = makeMap(testConfig(0.1));
+  ReferenceIntegrator ref(*ref_map, ReferenceIntegrator::Mode::kOwnPixel);
+  ASSERT_TRUE(fast->integrate(d, &l).isOk());
+  ASSERT_TRUE(ref.integrate(d, &l).isOk());
+  for (const FrameReport& r : {fast->lastFrame(), ref.lastFrame()}) {
+    EXPECT_EQ(r.pixels_over_range, 64u * 48u);
+    EXPECT_EQ(r.pixels_used, 0u);
+    EXPECT_EQ(r.label_updates, 0u);
+  }
+  for (const SemanticTsdfMap* m : {map.get(), ref_map.get()}) {
+    for (float x = 0.35f; x < 4.9f; x += 0.1f) EXPECT_EQ(m->stateAt({x, 0.05f, 1.05f}), VoxelState::kFree) << x;
+    EXPECT_EQ(m->stateAt({5.15f, 0.05f, 1.05f}), VoxelState::kUnknown);
+    EXPECT_EQ(m->stateAt({7.95f, 0.05f, 1.05f}), VoxelState::kUnknown);  // no surface at the reading
+    const auto counts = m->countStates();
+    EXPECT_EQ(counts.occupied, 0u);
+    EXPECT_GT(counts.free, 10000u);
+  }
+  const MapComparison c = compareMaps(*ref_map, *map);
+  EXPECT_GE(c.stateAgreement(), 0.99);
+  MappingConfig off = testConfig(0.1);
+  off.clear_beyond_range = false;
+  auto untouched = makeMap(off);
+  auto fast_off = makeFast(*untouched);
+  ASSERT_TRUE(fast_off->integrate(d, &l).isOk());
+  EXPECT_EQ(untouched->stats().blocks_in_use, 0u);
 }
 
 TEST(Integrate, MalformedFramesAreRejectedBeforeTheMapIsTouched) {

@@ -194,8 +194,18 @@ TEST(SimCamera, DropoutsAtRandomAtGrazingAnglesAndBeyondRange) {
   EXPECT_EQ(steep_kept, steep);
   EXPECT_EQ(grazing_kept, 0u);
 
-  // The wall 6 m away is beyond the 5 m range: no reading of it; floor and ceiling are
+  // The wall 6 m away is seen by the default 10 m sensor (the mapper clears free space
+  // along such readings), ...
+  ASSERT_TRUE(cam2.value()->render(lookingEast({4.0, 5.0, 1.5}), snbv::TimePoint{}, g).isOk());
+  std::size_t far_wall = 0;
+  for (const std::uint16_t o : g.depth_object) far_wall += o != 0 && scene.objects[o - 1u].name == "wall_east";
+  EXPECT_GT(far_wall, 1000u);
+  // ... and beyond a 5 m sensor range there is no reading of it; floor and ceiling are
   // seen only up to 5 m.
+  c.sensor_range_m = 5.0;
+  c.label_range_m = 5.0;
+  cam2 = SimCamera::create(scene, c);
+  ASSERT_TRUE(cam2);
   ASSERT_TRUE(cam2.value()->render(lookingEast({4.0, 5.0, 1.5}), snbv::TimePoint{}, g).isOk());
   std::size_t wall = 0;
   double max_range = 0.0;

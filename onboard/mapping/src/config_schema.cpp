@@ -50,7 +50,10 @@ const config::TypedSection<MappingConfig>& mappingSchema() {
     s.add("max_range_m", &MappingConfig::max_range_m)
         .range(0.1, 100.0)
         .unit("m")
-        .doc("Depth readings farther than this are skipped and counted (the paper's ray length, 5 m)");
+        .doc("Depth readings farther than this place no surface and are counted (the paper's ray length, 5 m)");
+    s.add("clear_beyond_range", &MappingConfig::clear_beyond_range)
+        .doc("A finite reading beyond max_range_m clears the voxels in front of max_range_m along its pixel to "
+             "FREE (voxblox allow_clear); false: such readings are skipped");
     s.add("use_weight_dropoff", &MappingConfig::use_weight_dropoff)
         .doc("voxblox weight drop-off behind the surface (linear from -1 voxel to -tau)");
     s.add("max_image_width_px", &MappingConfig::max_image_width_px)

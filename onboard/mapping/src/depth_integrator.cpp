@@ -92,15 +92,20 @@ std::uint64_t integrateCube(const Frame& f, const detail::UpdateParams& p, const
         const std::size_t pixel =
             static_cast<std::size_t>(static_cast<int>(vf)) * static_cast<std::size_t>(f.width) +
             static_cast<std::size_t>(static_cast<int>(uf));
-        const float d = f.depth[pixel];
-        if (!detail::depthUsable(d, p)) continue;
+        float d = f.depth[pixel];
+        if (!detail::depthUsable(d, p)) {
+          // A longer reading: free space up to max_range_m, no surface.
+          if (!detail::depthClears(d, p) || z > p.max_range_m) continue;
+          d = p.max_range_m + tau;  // sdf = τ for every voxel in front of max_range_m
+        }
         const float dz_m = d - z;
         // Distance along this voxel's viewing ray: (z_surface − z_voxel) · |p| / z. Where
         // the z gap alone reaches τ the ray distance (≥ the gap) is clamped to τ anyway.
         const float sdf = dz_m >= tau ? tau : dz_m * std::sqrt(1.0f + xn * xn + yn * yn);
         if (sdf < -tau) continue;
         TsdfVoxel& v = tsdf[index];
-        if (!detail::updateTsdf(v, sdf, 1.0f / (d * d), p)) continue;
+        const float d_w = std::min(d, p.max_range_m);  // the clearing reading weighs as one at max_range_m
+        if (!detail::updateTsdf(v, sdf, 1.0f / (d_w * d_w), p)) continue;
         ++updates;
         if (f.labels != nullptr && sdf < tau) {
           std::uint16_t instance = 0;
@@ -243,7 +248,7 @@ Status DepthIntegrator::integrate(const DepthImage& depth, const LabelImage* lab
   // the per-tile maximum is an integer maximum (0 = no usable pixel), which vectorises.
   std::int32_t* tile_bits = scratch_->tile_bits.get();
   std::fill_n(tile_bits, tiles_x * tiles_y, 0);
-  const float d_lo = p.min_range_m, d_hi = p.max_range_m;
+  const float d_lo = p.min_range_m, d_hi = p.max_range_m, d_clear = p.clear_limit_m;
   for (int v = 0; v < f.height; ++v) {
     const float* row = f.depth + static_cast<std::size_t>(v) * static_cast<std::size_t>(f.width);
     std::int32_t* trow = tile_bits + (v >> kTileShift) * tiles_x;
@@ -255,15 +260,18 @@ Status DepthIntegrator::integrate(const DepthImage& depth, const LabelImage* lab
         for (int t = 0; t < kTile; ++t) {
           const float d = row[u0 + t];
           const int ok = static_cast<int>(d >= d_lo) & static_cast<int>(d <= d_hi);
-          const std::int32_t bits = std::bit_cast<std::int32_t>(d);
-          m = std::max(m, ok ? bits : 0);
+          // A clearing reading reaches max_range_m: the tile's voxels up to it may change.
+          const int clears = static_cast<int>(d > d_hi) & static_cast<int>(d <= d_clear);
+          const std::int32_t bits = std::bit_cast<std::int32_t>(clears ? d_hi : d);
+          m = std::max(m, (ok | clears) ? bits : 0);
           valid_here += ok;
         }
       } else {
         for (int t = 0; t < count; ++t) {
           const float d = row[u0 + t];
           const int ok = static_cast<int>(d >= d_lo) & static_cast<int>(d <= d_hi);
-          m = std::max(m, ok ? std::bit_cast<std::int32_t>(d) : 0);
+          const int clears = static_cast<int>(d > d_hi) & static_cast<int>(d <= d_clear);
+          m = std::max(m, (ok | clears) ? std::bit_cast<std::int32_t>(clears ? d_hi : d) : 0);
           valid_here += ok;
         }
       }

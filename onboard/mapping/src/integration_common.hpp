@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <cstdint>
+#include <limits>
 
 #include "snbv/mapping/integrator.hpp"
 
@@ -17,6 +18,9 @@ struct UpdateParams {
   float max_weight = 1e4f;
   float min_range_m = 0.1f;
   float max_range_m = 5.0f;
+  /// Readings in (max_range_m, clear_limit_m] clear free space up to max_range_m
+  /// (clear_limit_m = max_range_m when clearing is off, FLT_MAX when on: any finite one).
+  float clear_limit_m = 5.0f;
 };
 
 inline UpdateParams makeParams(const SemanticTsdfMap& map) noexcept {
@@ -30,12 +34,19 @@ inline UpdateParams makeParams(const SemanticTsdfMap& map) noexcept {
   p.max_weight = static_cast<float>(c.max_weight);
   p.min_range_m = static_cast<float>(c.min_range_m);
   p.max_range_m = static_cast<float>(c.max_range_m);
+  p.clear_limit_m = c.clear_beyond_range ? std::numeric_limits<float>::max() : p.max_range_m;
   return p;
 }
 
 /// A depth reading the integrators use: finite, inside [min_range, max_range].
 inline bool depthUsable(float d, const UpdateParams& p) noexcept {
   return d >= p.min_range_m && d <= p.max_range_m;
+}
+
+/// A reading beyond max_range_m that clears free space in front of it (finite, and
+/// clearing on).
+inline bool depthClears(float d, const UpdateParams& p) noexcept {
+  return d > p.max_range_m && d <= p.clear_limit_m;
 }
 
 /// Classifies one pixel into the report's counters.

@@ -23,9 +23,12 @@ Status ReferenceIntegrator::integrate(const DepthImage& depth, const LabelImage*
     for (int u = 0; u < k.width_px; ++u) {
       const std::size_t pixel =
           static_cast<std::size_t>(v) * static_cast<std::size_t>(k.width_px) + static_cast<std::size_t>(u);
-      const float z = depth.depth_m[pixel];
-      detail::countPixel(z, p, last_);
-      if (!detail::depthUsable(z, p)) continue;
+      const float z_read = depth.depth_m[pixel];
+      detail::countPixel(z_read, p, last_);
+      // A reading beyond max_range_m clears free space up to max_range_m (no surface).
+      const bool clears = !detail::depthUsable(z_read, p) && detail::depthClears(z_read, p);
+      if (!detail::depthUsable(z_read, p) && !clears) continue;
+      const float z = clears ? p.max_range_m : z_read;
       const Eigen::Vector3f point_C((static_cast<float>(u) - cx) / fx * z,
                                     (static_cast<float>(v) - cy) / fy * z, z);
       const Eigen::Vector3f point_W = pose.R_WC * point_C + pose.origin_W;
@@ -41,7 +44,12 @@ Status ReferenceIntegrator::integrate(const DepthImage& depth, const LabelImage*
       std::uint32_t slot = kNoSlot;
       map_.walkRay(pose.origin_W, dir_W, range + p.tau, [&](const GridIndex& vox, float) {
         const Eigen::Vector3f center_W = map_.voxelCenter(vox);
-        const float sdf = range - (center_W - pose.origin_W).dot(dir_W);
+        float sdf = range - (center_W - pose.origin_W).dot(dir_W);
+        if (clears) {
+          // Free space only, in front of max_range_m (by the voxel centre's depth).
+          if ((pose.R_WC.transpose() * (center_W - pose.origin_W)).z() > p.max_range_m) return true;
+          sdf = p.tau;
+        }
         if (sdf < -p.tau) return true;
         if (own_pixel) {
           // Only the ray of the pixel this voxel's centre projects to may update it.

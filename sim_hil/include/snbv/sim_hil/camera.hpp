@@ -54,7 +54,11 @@ struct SimCameraConfig {
   int rgb_width_px = 640;          ///< instance-mask image (RealSense colour 640×360 at 68°×42°)
   int rgb_height_px = 360;
   Eigen::Isometry3d T_C_RGB = Eigen::Isometry3d::Identity();
-  double label_range_m = 5.0;      ///< instances farther than this are not labelled
+  /// Farthest return the depth sensor gives [m] (a D435 sees walls well beyond the 5 m the
+  /// onboard side integrates; the mapper clears free space along those longer readings).
+  /// Depth is rendered to max(sensor_range_m, geometry.max_range_m); beyond it, no return.
+  double sensor_range_m = 10.0;
+  double label_range_m = 10.0;     ///< instances farther than this are not labelled
   NoiseConfig noise;               ///< which models are on (from the mission)
   DepthNoiseParams depth_noise;
   SegmentationNoiseParams segmentation_noise;

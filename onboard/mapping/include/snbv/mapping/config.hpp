@@ -18,7 +18,11 @@ struct MappingConfig {
   double evict_distance_m = 12.0;        ///< pool full: blocks farther than this may be evicted
   std::int64_t evict_batch_blocks = 64;  ///< pool full: at most this many blocks freed per eviction pass
   double min_range_m = 0.1;              ///< depth readings (z, m) below this are skipped and counted
-  double max_range_m = 5.0;              ///< depth readings (z, m) beyond this are skipped and counted
+  double max_range_m = 5.0;              ///< depth readings (z, m) beyond this place no surface (counted)
+  /// A finite reading beyond max_range_m still clears the voxels in front of max_range_m
+  /// along its pixel to FREE (voxblox's allow_clear with max_ray_length): a wall 8 m away
+  /// shows the first 5 m are empty. false: such readings are skipped.
+  bool clear_beyond_range = true;
   bool use_weight_dropoff = true;        ///< voxblox: weight falls linearly behind the surface
   int max_image_width_px = 1280;         ///< larger depth frames are rejected (scratch sized for this)
   int max_image_height_px = 800;         ///< larger depth frames are rejected
