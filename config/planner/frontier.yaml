@@ -13,6 +13,7 @@ rrt:                        # candidate tree b_1..b_n (RRT* in observed free spa
   vehicle_radius_m: 0.3     # clearance from anything not observed FREE (unknown is not free)
   rewire: true              # RRT* (true); RH-NBV's plain RRT is false
   turn_candidates: 3        # views at the current position with other yaws (turning in place)
+  execute_m: 0.0            # unused: the frontier planner flies the whole path to its chosen view
   seed: 1                   # sampler seed: same seed, same tree
 
 gain:                       # Visible(M_o, b) and Semantic(M_l, b), eqs. 1-7

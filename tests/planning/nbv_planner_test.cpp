@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include "support/map_builder.hpp"
 
 using namespace snbv::planning;
@@ -53,6 +55,49 @@ TEST(NbvPlanner, SearchesTowardsTheUnknown) {
   for (double tt = 0.0; tt <= r.trajectory.duration_s(); tt += 0.01) {
     EXPECT_LE(r.trajectory.sample(tt).v_W.norm(), 0.8 + 1e-9);
   }
+}
+
+TEST(NbvPlanner, FliesTheBestBranchUpToTheExecutionHorizon) {
+  // rrt.execute_m = 0 flies b_1 only (one edge, at most the rewiring radius); a horizon of 3 m flies
+  // b_1, b_2, .. of the same best branch (same seed, same map, same tree) until 3 m of path
+  // or the branch's end, through every node on the way.
+  const Viewpoint start{{0.0, 0.0, 1.0}, 0.0};
+  const snbv::ClassId targets[] = {kPerson};
+  snbv::ManualClock clock;
+  snbv::PlanningConfig c = roomConfig();
+  c.rrt.execute_m = 0.0;
+  auto map = knownCore();
+  auto one = NbvPlanner::create(c, snbv::CameraConfig{}, 0.1, targets, clock);
+  ASSERT_TRUE(one);
+  const PlanResult& r1 = (*one)->plan(*map, start, snbv::Deadline::never());
+  ASSERT_TRUE(r1.status.isOk()) << r1.status.message();
+  EXPECT_EQ(r1.trajectory.viewpointCount(), 2u);
+  EXPECT_LE(r1.trajectory.length_m(), std::max(c.rrt.max_edge_m, c.rrt.rewire_radius_m) + 1e-9);  // RRT* parents
+  const Eigen::Vector3d b1 = r1.goal.p_W;
+
+  c.rrt.execute_m = 3.0;
+  auto far = NbvPlanner::create(c, snbv::CameraConfig{}, 0.1, targets, clock);
+  ASSERT_TRUE(far);
+  const PlanResult& r3 = (*far)->plan(*map, start, snbv::Deadline::never());
+  ASSERT_TRUE(r3.status.isOk()) << r3.status.message();
+  ASSERT_GE(r3.trajectory.viewpointCount(), 2u);
+  EXPECT_EQ(r3.trajectory.viewpoint(1).p_W, b1);  // the same branch, starting with b_1
+  EXPECT_EQ(r3.trajectory.viewpoint(r3.trajectory.viewpointCount() - 1).p_W, r3.goal.p_W);
+  // Every node but the last was reached before 3 m of path.
+  double before_last_m = 0.0;
+  for (std::size_t i = 1; i + 1 < r3.trajectory.viewpointCount(); ++i) {
+    before_last_m += (r3.trajectory.viewpoint(i).p_W - r3.trajectory.viewpoint(i - 1).p_W).norm();
+  }
+  EXPECT_LT(before_last_m, 3.0);
+  EXPECT_LE(r3.goal.p_W.cwiseAbs().maxCoeff(), 2.0);  // still inside the known free core
+
+  // RH-NBV flies its first edge whatever the horizon (Bircher et al. 2016).
+  c.kind = snbv::PlannerKind::kRhNbv;
+  auto rh = NbvPlanner::create(c, snbv::CameraConfig{}, 0.1, targets, clock);
+  ASSERT_TRUE(rh);
+  const PlanResult& rr = (*rh)->plan(*map, start, snbv::Deadline::never());
+  ASSERT_TRUE(rr.status.isOk()) << rr.status.message();
+  EXPECT_EQ(rr.trajectory.viewpointCount(), 2u);
 }
 
 TEST(NbvPlanner, PlansBackIntoTheFlightVolumeFromJustOutsideIt) {

@@ -16,6 +16,9 @@ const config::TypedSection<RrtConfig>& rrtSchema() {
     s.add("rewire", &RrtConfig::rewire).doc("RRT* rewiring (true) or a plain RRT as in RH-NBV (false)");
     s.add("turn_candidates", &RrtConfig::turn_candidates).range(0, 16).unit("views")
         .doc("Candidate views at the current position with evenly spaced other yaws (turning in place)");
+    s.add("execute_m", &RrtConfig::execute_m).range(0.0, 100.0).unit("m")
+        .doc("Receding horizon: fly the best branch node by node until this much path (at least b_1); "
+             "0 = first edge only (RH-NBV)");
     s.add("seed", &RrtConfig::seed).range(0, 4294967295.0).doc("Sampler seed: same seed, same tree");
     return s;
   }();

@@ -39,6 +39,7 @@ struct NbvPlanner::Impl {
     evaluated.resize(n);
     path.resize(n);
     seed_branch.reserve(n);
+    leg.reserve(n + 1);
     if (c.kind == PlannerKind::kFrontier) {
       frontier_label.resize(volume.cellCount());
       frontier_queue.reserve(1 << 16);
@@ -266,6 +267,7 @@ struct NbvPlanner::Impl {
   std::vector<std::uint8_t> evaluated;
   std::vector<std::uint32_t> path;
   std::vector<Viewpoint> seed_branch;
+  std::vector<Viewpoint> leg;  ///< measured pose, then the nodes flown this plan
   // Frontier planner scratch: cluster label per flight-volume cell, BFS queue, clusters.
   struct Cluster {
     Eigen::Vector3d centroid_W = Eigen::Vector3d::Zero();
@@ -520,7 +522,7 @@ const PlanResult& NbvPlanner::plan(const Viewpoint& measured, Deadline deadline)
   r.search_mode = used_search;
   r.timings.selection_s = m.elapsed(t);
 
-  // 5. Receding horizon: fly to b_1, keep b_2.. for the next tree.
+  // 5. Receding horizon: fly b_1 (.. b_k), keep the rest of the branch for the next tree.
   t = m.clock.now();
   m.seed_branch.clear();
   if (!grown.isOk()) {
@@ -531,10 +533,24 @@ const PlanResult& NbvPlanner::plan(const Viewpoint& measured, Deadline deadline)
     const std::size_t len = m.tree->branch(best, m.path);
     r.best_gain = m.branch_gain[best];
     r.best_terms = m.branch_terms[best];
-    r.goal = nodes[m.path[1]].viewpoint;
+    // How much of the branch is flown before the next plan: S-NBV flies b_1, b_2, … until
+    // the path flown reaches rrt.execute_m (b_1 at least); RH-NBV only b_1 (its first
+    // edge); the frontier planner the whole path to the chosen view (Yoder & Scherer).
+    std::size_t last = 1;
+    if (kind == PlannerKind::kFrontier) {
+      last = len - 1;
+    } else if (kind == PlannerKind::kSnbv) {
+      while (last + 1 < len && nodes[m.path[last]].cost_m < m.config.rrt.execute_m) ++last;
+    }
+    last = std::min(last, Trajectory::kMaxViewpoints - 1);
+    r.goal = nodes[m.path[last]].viewpoint;
     if (!std::isnan(face_yaw)) r.goal.yaw_rad = face_yaw;
-    for (std::size_t i = 2; i < len; ++i) m.seed_branch.push_back(nodes[m.path[i]].viewpoint);
-    const Viewpoint leg[2] = {measured, r.goal};
+    for (std::size_t i = last + 1; i < len; ++i) m.seed_branch.push_back(nodes[m.path[i]].viewpoint);
+    m.leg.clear();
+    m.leg.push_back(measured);
+    for (std::size_t i = 1; i < last; ++i) m.leg.push_back(nodes[m.path[i]].viewpoint);
+    m.leg.push_back(r.goal);
+    const std::span<const Viewpoint> leg(m.leg);
     LimitsConfig planned = m.config.limits;
     planned.max_velocity_mps *= planned.tracking_margin;
     planned.max_acceleration_mps2 *= planned.tracking_margin;

@@ -15,6 +15,10 @@ struct RrtConfig {
   double vehicle_radius_m = 0.3;     ///< clearance kept in observed free space
   bool rewire = true;                ///< RRT* (true) or plain RRT (RH-NBV's tree)
   int turn_candidates = 3;           ///< views at the current position with other yaws (turn in place)
+  /// Receding horizon: the best branch is flown node by node until the path flown is at
+  /// least this long [m] (always b_1, never past the branch's end); the rest seeds the next
+  /// tree. 0: b_1 only (RH-NBV's first edge, which the planner forces for RH-NBV).
+  double execute_m = 0.0;
   std::int64_t seed = 1;             ///< sampler seed (same seed, same tree)
 };
 

@@ -53,7 +53,7 @@ struct PlanResult {
   bool search_mode = true;         ///< K used for the chosen branch
   std::size_t target_index = 0;    ///< k of the target being pursued (after this plan)
   StrategyEvent event = StrategyEvent::kNone;
-  Viewpoint goal;                  ///< b_1 of the best branch
+  Viewpoint goal;                  ///< last node flown of the best branch (b_1 unless rrt.execute_m > 0)
   double best_gain = 0.0;          ///< eq. 7 of the best branch
   SemanticTerms best_terms;        ///< its S_unknown, S_refine, S_surround
   std::size_t tree_nodes = 0;
@@ -62,7 +62,7 @@ struct PlanResult {
   std::size_t frontier_clusters = 0;  ///< frontier planner: clusters large enough to visit
   bool overrun = false;            ///< the deadline passed during this plan
   PlanTimings timings;
-  Trajectory trajectory;           ///< current pose → goal (empty when holding)
+  Trajectory trajectory;           ///< current pose → b_1 → … → goal (empty when holding)
 };
 
 struct PlannerStats {
