@@ -29,6 +29,10 @@ gain:                       # Visible(M_o, b) and Semantic(M_l, b), eqs. 1-7
   n_exp: 8.0                # N_exp: rays expected through a target voxel in f(m) (eq. 6)
   lambda_o: 1.0             # lambda_o [1/m]: f_o(delta) = 1/(lambda_o delta), search (K = 1)
   lambda_l: 1.0             # lambda_l [1/m]: f_l(delta) = 1/(lambda_l delta), acquisition (K = 0)
+  count_margin_m: -1.0      # UNKNOWN voxels gain (Visible, S_unknown) only inside the flight volume grown by
+                            # this [m] (e.g. 0.5: the room; unknown below the floor, above the ceiling, behind
+                            # walls is never seen); < 0: every voxel of M_o the rays cross (the paper's eq. 2).
+                            # Collapsed room, seed 1: person seen at 67 s with -1, at 113 s with 0.5 (one run each)
   min_edge_m: 0.5           # delta is at least this (and at least the turn's equivalent distance): without
                             # it, 1/(lambda delta) makes hops of a few cm win and the search creeps
                             # (collapsed room, seed 1: person seen at 62 s with 0.5 m, ~190 s with 0.1 m)

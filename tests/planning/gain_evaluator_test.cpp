@@ -197,3 +197,28 @@ TEST(GainEvaluator, SkippingTheFreeSpaceAroundTheViewKeepsTheGains) {
     EXPECT_NEAR(skipped.semantic.refine, full.semantic.refine, 0.02 * full.semantic.refine + 1e-6);
   }
 }
+
+TEST(GainEvaluator, UnknownOutsideTheExploredSpaceGainsNothing) {
+  // Free up to x = −1 m (−10 voxels), unknown beyond. The explored space V ends at
+  // x = −1.5 m: looking back, only the unknown voxels with x in [−15, −11] count, in both
+  // evaluators; without V every unknown voxel up to the ray length counts.
+  auto map = snbv::testing::makeMap();
+  ASSERT_NE(map, nullptr);
+  fillBox(*map, {-10, -30, -20}, {19, 30, 30}, Fill::kFree);
+  const PlanningVolume vol = volumeFor(*map, kPerson);
+  GainEvaluator eval(snbv::CameraConfig{}, smallGrid(), vol.cellCount());
+  const Viewpoint vp{{0.05, 0.05, 0.55}, 3.14159};
+  GainContext all{&vol, kPerson, nullptr, true};
+  GainContext inside = all;
+  inside.count_min = {-15, -100, -100};
+  inside.count_max = {100, 100, 100};
+  const NodeGain everywhere = eval.evaluate(all, vp);
+  const NodeGain within = eval.evaluate(inside, vp);
+  EXPECT_GT(within.visible, 0.0);
+  EXPECT_LT(within.visible, 0.5 * everywhere.visible);  // 5 of the ~39 voxels beyond the free space
+  expectSame(within, referenceGain(*map, inside, eval.rays(), smallGrid(), vp));
+  // With the whole view inside a V that ends at the free space, nothing is left to see.
+  inside.count_min = {-10, -100, -100};
+  EXPECT_EQ(eval.evaluate(inside, vp).visible, 0.0);
+  EXPECT_EQ(referenceGain(*map, inside, eval.rays(), smallGrid(), vp).visible, 0.0);
+}

@@ -59,6 +59,8 @@ const config::TypedSection<GainConfig>& gainSchema() {
     s.add("ray_rows", &GainConfig::ray_rows).range(2, 2000).unit("rays")
         .doc("Rays cast across the depth frustum's height from each candidate view");
     s.add("min_edge_m", &GainConfig::min_edge_m).range(0.001, 10.0).unit("m").doc("delta is clamped to at least this");
+    s.add("count_margin_m", &GainConfig::count_margin_m).range(-1.0, 100.0).unit("m")
+        .doc("UNKNOWN voxels gain only within the flight volume grown by this (the explored space V); < 0: everywhere");
     return s;
   }();
   return schema;

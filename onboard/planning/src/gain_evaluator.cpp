@@ -132,6 +132,9 @@ void GainEvaluator::walk(const GainContext& ctx, const Eigen::Vector3f& origin, 
     i += (c & 3) == edge[a] ? d_cross[a] : d_in[a];
     c += step[a];
   };
+  // The explored space V in local coordinates (UNKNOWN outside it gains nothing).
+  const int cx0 = ctx.count_min.x - lo.x(), cy0 = ctx.count_min.y - lo.y(), cz0 = ctx.count_min.z - lo.z();
+  const int cx1 = ctx.count_max.x - lo.x(), cy1 = ctx.count_max.y - lo.y(), cz1 = ctx.count_max.z - lo.z();
   std::uint64_t n = 0;
   for (;;) {
     const auto ui = static_cast<std::size_t>(i);
@@ -142,19 +145,22 @@ void GainEvaluator::walk(const GainContext& ctx, const Eigen::Vector3f& origin, 
       const std::uint64_t bit = std::uint64_t{1} << (ui & 63);
       const std::size_t w = ui >> 6;
       if (state == mapping::VoxelState::kUnknown) {
-        std::uint64_t& word = seen_[w];
-        if ((word & bit) == 0) {
-          if (word == 0) touched_.push_back(static_cast<std::uint32_t>(w));
-          word |= bit;
-          ++visible;
-        }
-        if constexpr (kRgb) {
-          std::uint64_t& rgb_word = seen_rgb_[w];
-          if ((rgb_word & bit) == 0) {
-            if (rgb_word == 0) touched_rgb_.push_back(static_cast<std::uint32_t>(w));
-            rgb_word |= bit;
-            out.semantic.unknown += discountAt(ctx, ui, {x + lo.x(), y + lo.y(), z + lo.z()}, gain_.c_1,
-                                               gain_.lambda_1, discount_1_);
+        const bool in_v = x >= cx0 && x <= cx1 && y >= cy0 && y <= cy1 && z >= cz0 && z <= cz1;
+        if (in_v) {
+          std::uint64_t& word = seen_[w];
+          if ((word & bit) == 0) {
+            if (word == 0) touched_.push_back(static_cast<std::uint32_t>(w));
+            word |= bit;
+            ++visible;
+          }
+          if constexpr (kRgb) {
+            std::uint64_t& rgb_word = seen_rgb_[w];
+            if ((rgb_word & bit) == 0) {
+              if (rgb_word == 0) touched_rgb_.push_back(static_cast<std::uint32_t>(w));
+              rgb_word |= bit;
+              out.semantic.unknown += discountAt(ctx, ui, {x + lo.x(), y + lo.y(), z + lo.z()}, gain_.c_1,
+                                                 gain_.lambda_1, discount_1_);
+            }
           }
         }
       } else {  // OCCUPIED: seen, and the ray ends here
@@ -275,6 +281,9 @@ NodeGain referenceGain(const mapping::SemanticTsdfMap& map, const GainContext& c
   }
   NodeGain out;
   for (const auto& [key, e] : seen) {
+    const bool in_v = key.x >= ctx.count_min.x && key.x <= ctx.count_max.x && key.y >= ctx.count_min.y &&
+                      key.y <= ctx.count_max.y && key.z >= ctx.count_min.z && key.z <= ctx.count_max.z;
+    if (e.view.state == mapping::VoxelState::kUnknown && !in_v) continue;  // outside V: nothing
     if (e.view.state == mapping::VoxelState::kUnknown) out.visible += 1.0;
     if (e.rgb_rays == 0) continue;
     const SemanticCase kind = caseOf(e.view, ctx.target_class);

@@ -41,6 +41,7 @@ struct GainConfig {
   double lambda_o = 1.0;             ///< λ_o: f_o(δ) = 1/(λ_o·δ) (eq. 7)
   double lambda_l = 1.0;             ///< λ_l: f_l(δ) = 1/(λ_l·δ)
   double min_edge_m = 0.5;           ///< δ is clamped to at least this (guards δ → 0)
+  double count_margin_m = 0.5;       ///< UNKNOWN counts only within the flight volume grown by this [m] (< 0: everywhere)
   int ray_columns = 48;              ///< rays across the depth frustum's width per node
   int ray_rows = 30;                 ///< rays across its height
 };

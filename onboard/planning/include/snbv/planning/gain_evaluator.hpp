@@ -42,6 +42,12 @@ struct GainContext {
   /// (the tests bound the difference). The planner sets it; the exact comparison with
   /// referenceGain() runs without it.
   bool skip_free_start = false;
+  /// The explored space V: UNKNOWN voxels count (Visible, S_unknown) only with keys in
+  /// [count_min, count_max] (inclusive), as Bircher et al.'s gain counts only inside the
+  /// exploration box. Unknown space below the floor, above the ceiling or behind walls
+  /// is never to be seen and must not draw views. Default: everywhere.
+  mapping::GridIndex count_min{-(1 << 30), -(1 << 30), -(1 << 30)};
+  mapping::GridIndex count_max{1 << 30, 1 << 30, 1 << 30};
 };
 
 /// The ray grid shared by both evaluators: unit directions in the body frame (FLU).
