@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <numbers>
 
 #include "snbv/planning/clearance_map.hpp"
 #include "snbv/planning/gain_evaluator.hpp"
@@ -20,8 +19,7 @@ constexpr double kFrontierSameM = 0.3;  ///< frontier clusters whose centroids a
 struct NbvPlanner::Impl {
   Impl(const PlanningConfig& c, const CameraConfig& camera, double voxel_size_m, std::span<const ClassId> t,
        const Clock& clk, std::unique_ptr<ViewpointTree> tr)
-      : config(c), voxel_size(voxel_size_m),
-        half_vfov_rad(0.5 * camera.depth_vfov_deg * std::numbers::pi / 180.0), targets(t.begin(), t.end()), clock(clk), strategy(c.termination, t.size()),
+      : config(c), voxel_size(voxel_size_m), targets(t.begin(), t.end()), clock(clk), strategy(c.termination, t.size()),
         target_list(kTargetCapacity, voxel_size_m, c.termination.max_target_extent_m),
         // Rays from anywhere in the flight volume stay inside: margin = ray length + 2 voxels.
         volume(c.bounds, voxel_size_m, camera.max_range_m + 2.0 * voxel_size_m),
@@ -102,25 +100,20 @@ struct NbvPlanner::Impl {
     // head for the nearest one: cost = the distance still to cover, path length only
     // breaking ties — with path and remaining distance traded one to one, turning in place
     // would always tie and the vehicle would never leave its start.
-    // A view sees a cluster within the view distance and inside the depth frustum's height
-    // (the camera is level: a cluster right below or above the vehicle is out of view, and
-    // turning towards it would never clear it).
-    const auto sees = [&](const Eigen::Vector3d& p_W, const Eigen::Vector3d& c_W) {
-      const Eigen::Vector3d d = c_W - p_W;
-      return d.norm() <= config.frontier.view_distance_m &&
-             std::fabs(std::atan2(d.z(), std::hypot(d.x(), d.y()))) <= half_vfov_rad;
-    };
     bool any_view = false;
     for (const Cluster& c : clusters) {
       if (c.size < static_cast<std::size_t>(config.frontier.min_cluster_voxels) || setAside(c.centroid_W)) continue;
-      for (std::size_t i = 1; i < nodes.size() && !any_view; ++i) any_view = sees(nodes[i].viewpoint.p_W, c.centroid_W);
+      for (std::size_t i = 1; i < nodes.size() && !any_view; ++i) {
+        any_view = (nodes[i].viewpoint.p_W - c.centroid_W).norm() <= config.frontier.view_distance_m;
+      }
     }
     for (const Cluster& c : clusters) {
       if (c.size < static_cast<std::size_t>(config.frontier.min_cluster_voxels) || setAside(c.centroid_W)) continue;
       ++frontier_eligible;
       for (std::size_t i = 1; i < nodes.size(); ++i) {
         const double dist = (nodes[i].viewpoint.p_W - c.centroid_W).norm();
-        if (any_view && !sees(nodes[i].viewpoint.p_W, c.centroid_W)) continue;
+        const bool sees = dist <= config.frontier.view_distance_m;
+        if (any_view && !sees) continue;
         const double cost = any_view ? nodes[i].cost_m : (dist - config.frontier.view_distance_m) + 1e-3 * nodes[i].cost_m;
         if (cost < best_cost) {
           best_cost = cost;
@@ -257,7 +250,6 @@ struct NbvPlanner::Impl {
 
   PlanningConfig config;
   double voxel_size;
-  double half_vfov_rad;  ///< half the depth frustum's height: a level camera sees no higher or lower
   std::vector<ClassId> targets;
   const Clock& clock;
   AdaptiveStrategy strategy;
