@@ -16,6 +16,9 @@ const config::TypedSection<RrtConfig>& rrtSchema() {
     s.add("rewire", &RrtConfig::rewire).doc("RRT* rewiring (true) or a plain RRT as in RH-NBV (false)");
     s.add("turn_candidates", &RrtConfig::turn_candidates).range(0, 16).unit("views")
         .doc("Candidate views at the current position with evenly spaced other yaws (turning in place)");
+    s.add("execute_m", &RrtConfig::execute_m).range(0.0, 100.0).unit("m")
+        .doc("Receding horizon: fly the best branch node by node until this much path (at least b_1); "
+             "0 = first edge only (RH-NBV)");
     s.add("seed", &RrtConfig::seed).range(0, 4294967295.0).doc("Sampler seed: same seed, same tree");
     return s;
   }();
@@ -56,6 +59,8 @@ const config::TypedSection<GainConfig>& gainSchema() {
     s.add("ray_rows", &GainConfig::ray_rows).range(2, 2000).unit("rays")
         .doc("Rays cast across the depth frustum's height from each candidate view");
     s.add("min_edge_m", &GainConfig::min_edge_m).range(0.001, 10.0).unit("m").doc("delta is clamped to at least this");
+    s.add("count_margin_m", &GainConfig::count_margin_m).range(-1.0, 100.0).unit("m")
+        .doc("UNKNOWN voxels gain only within the flight volume grown by this (the explored space V); < 0: everywhere");
     return s;
   }();
   return schema;
