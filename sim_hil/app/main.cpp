@@ -8,19 +8,16 @@
 // `snbv_sil render` writes PNG pictures of scenes (overview and camera frames).
 
 #include <cstdio>
-#include <filesystem>
 #include <string>
 #include <string_view>
 
-#include "snbv/config/loader.hpp"
-#include "snbv/service/config_schema.hpp"
-#include "snbv/service/load_config.hpp"
-#include "snbv/sim_hil/mission_runner.hpp"
-#include "snbv/sim_hil/mission_schema.hpp"
-#include "snbv/sim_hil/scene.hpp"
 #include "compare.hpp"
+#include "mission_setup.hpp"
 #include "plots.hpp"
 #include "render.hpp"
+#include "snbv/config/loader.hpp"
+#include "snbv/sim_hil/mission_runner.hpp"
+#include "snbv/sim_hil/mission_schema.hpp"
 #include "world.hpp"
 
 namespace {
@@ -125,76 +122,33 @@ int main(int argc, char** argv) {
   }
   if (mission_path.empty()) return usage("mission needs --mission FILE");
 
-  auto mission = snbv::config::loadFile(mission_path, snbv::sim::missionSchema());
-  if (!mission) {
-    std::fprintf(stderr, "snbv_sil: invalid mission: %s\n", mission.error().message().c_str());
-    return kExitBadConfig;
+  MissionSetup setup;
+  if (const int status =
+          loadMissionSetup(mission_path, {planner, seed, duration}, /*planner_file=*/true, &setup);
+      status != 0) {
+    return status;
   }
-  snbv::sim::MissionConfig& m = mission.value();
-  // Command-line overrides go through the same schema as the file, so they are checked
-  // exactly like it.
-  std::string overrides;
-  if (!planner.empty()) overrides += "planner: " + planner + "\n";
-  if (!seed.empty()) overrides += "seed: " + seed + "\n";
-  if (!duration.empty()) overrides += "duration_s: " + duration + "\n";
-  if (!overrides.empty()) {
-    auto r = snbv::config::loadTextInto(overrides, "command line", snbv::sim::missionSchema(), &m);
-    if (!r) {
-      std::fprintf(stderr, "snbv_sil: invalid override: %s\n", r.error().message().c_str());
-      return kExitUsage;
-    }
-  }
-
-  const std::filesystem::path onboard_path =
-      std::filesystem::path(mission_path).parent_path() / m.onboard_config;
-  // The planner file of the mission's planner (config/planner/<planner>.yaml beside the
-  // onboard file) first, then the onboard file's overrides.
-  const std::filesystem::path planner_path =
-      onboard_path.parent_path() / "planner" / (std::string(snbv::sim::toString(m.planner)) + ".yaml");
-  auto onboard =
-      snbv::loadOnboardConfig(onboard_path.lexically_normal().string(), planner_path.lexically_normal().string());
-  if (!onboard) {
-    std::fprintf(stderr, "snbv_sil: invalid onboard configuration: %s\n", onboard.error().message().c_str());
-    return kExitBadConfig;
-  }
-
-  const std::filesystem::path scene_path =
-      std::filesystem::path(mission_path).parent_path() / ".." / "scenes" / (m.scene + ".yaml");
-  auto scene = snbv::sim::loadScene(scene_path.lexically_normal().string());
-  if (!scene) {
-    std::fprintf(stderr, "snbv_sil: invalid scene: %s\n", scene.error().c_str());
-    return kExitBadConfig;
-  }
-  std::string targets;
-  for (const auto& t : m.targets) targets += (targets.empty() ? "" : " -> ") + t;
-  std::string scene_targets;
-  for (const auto c : scene.value().target_classes) {
-    scene_targets += (scene_targets.empty() ? "" : " -> ") + std::string(snbv::className(c));
-  }
-  if (scene_targets != targets) {
-    std::fprintf(stderr, "snbv_sil: invalid mission: targets '%s' differ from the scene's targets '%s' (%s)\n",
-                 targets.c_str(), scene_targets.c_str(), scene_path.lexically_normal().c_str());
-    return kExitBadConfig;
-  }
+  const snbv::sim::MissionConfig& m = setup.mission;
+  const std::string& targets = setup.targets;
   std::printf("snbv_sil: mission '%s' valid (%s)\n\n", m.name.c_str(), mission_path.c_str());
   std::printf("%s\n", check_only ? "would run:" : "running:");
-  std::printf("  scene     %s (%s: %zu objects, %zu triangles)\n", m.scene.c_str(),
-              scene_path.lexically_normal().c_str(), scene.value().objects.size(), scene.value().triangles.size());
+  std::printf("  scene     %s (%s: %zu objects, %zu triangles)\n", m.scene.c_str(), setup.scene_path.c_str(),
+              setup.scene.objects.size(), setup.scene.triangles.size());
   std::printf("  targets   %s\n", targets.c_str());
   std::printf("  planner   %s\n", snbv::sim::toString(m.planner));
   std::printf("  duration  %.0f s simulated, seed %lld, compute time x%.2f\n", m.duration_s,
               static_cast<long long>(m.seed), m.compute_time_scale);
-  std::printf("  onboard   %s (voxel %.3f m, RRT* <= %lld nodes)\n", onboard_path.lexically_normal().c_str(),
-              onboard.value().mapping.voxel_size_m,
-              static_cast<long long>(onboard.value().planning.rrt.max_nodes));
+  std::printf("  onboard   %s (voxel %.3f m, RRT* <= %lld nodes)\n", setup.onboard_path.c_str(),
+              setup.onboard.mapping.voxel_size_m,
+              static_cast<long long>(setup.onboard.planning.rrt.max_nodes));
   std::printf("  results   %s/\n", out_dir.c_str());
   if (check_only) return 0;
   std::fflush(stdout);
 
   snbv::sim::MissionRunOptions run;
   run.mission = m;
-  run.onboard = onboard.value();
-  run.scenes_dir = scene_path.parent_path().lexically_normal().string();
+  run.onboard = setup.onboard;
+  run.scenes_dir = setup.scenes_dir;
   run.out_dir = out_dir;
   run.progress = [](const std::string& line) {
     std::printf("  %s\n", line.c_str());

@@ -30,7 +30,7 @@
 #include <unordered_set>
 #include <vector>
 
-#include "snbv/config/loader.hpp"
+#include "mission_setup.hpp"
 #include "snbv/dds/frames.hpp"
 #include "snbv/dds/telemetry.hpp"
 #include "snbv/firmware_bridge/emulated_bus.hpp"
@@ -119,43 +119,19 @@ int worldCommand(int argc, char** argv) {
   if (dds.domain_id < 0 || dds.domain_id > 232) return usage("--dds-domain must be in 0..232");
 
   // The mission, its onboard configuration and scene: loaded and checked as `mission` does.
-  auto mission = snbv::config::loadFile(mission_path, snbv::sim::missionSchema());
-  if (!mission) {
-    std::fprintf(stderr, "snbv_sil: invalid mission: %s\n", mission.error().message().c_str());
-    return kExitBadConfig;
+  MissionSetup setup;
+  if (const int status = loadMissionSetup(mission_path, {"", seed, duration}, /*planner_file=*/false, &setup);
+      status != 0) {
+    return status;
   }
-  snbv::sim::MissionConfig& m = mission.value();
-  std::string overrides;
-  if (!seed.empty()) overrides += "seed: " + seed + "\n";
-  if (!duration.empty()) overrides += "duration_s: " + duration + "\n";
-  if (!overrides.empty()) {
-    auto r = snbv::config::loadTextInto(overrides, "command line", snbv::sim::missionSchema(), &m);
-    if (!r) {
-      std::fprintf(stderr, "snbv_sil: invalid override: %s\n", r.error().message().c_str());
-      return kExitUsage;
-    }
-  }
-  const std::filesystem::path onboard_path =
-      (std::filesystem::path(mission_path).parent_path() / m.onboard_config).lexically_normal();
-  auto onboard_r = snbv::config::loadFile(onboard_path.string(), snbv::onboardSchema());
-  if (!onboard_r) {
-    std::fprintf(stderr, "snbv_sil: invalid onboard configuration: %s\n", onboard_r.error().message().c_str());
-    return kExitBadConfig;
-  }
-  const snbv::OnboardConfig& onboard = onboard_r.value();
+  const snbv::sim::MissionConfig& m = setup.mission;
+  const snbv::OnboardConfig& onboard = setup.onboard;
   if (onboard.link.transport != snbv::CanTransport::kEmulated) {
     std::fprintf(stderr, "snbv_sil world: %s: link.transport must be 'emulated' (the world runs the bus)\n",
-                 onboard_path.c_str());
+                 setup.onboard_path.c_str());
     return kExitBadConfig;
   }
-  const std::string scenes_dir =
-      (std::filesystem::path(mission_path).parent_path() / ".." / "scenes").lexically_normal().string();
-  auto scene_r = snbv::sim::loadScene(snbv::sim::scenePath(scenes_dir, m.scene));
-  if (!scene_r) {
-    std::fprintf(stderr, "snbv_sil: invalid scene: %s\n", scene_r.error().c_str());
-    return kExitBadConfig;
-  }
-  const snbv::sim::Scene& scene = scene_r.value();
+  const snbv::sim::Scene& scene = setup.scene;
 
   // The world: camera, dynamics, collisions, ground truth.
   auto camera_r = snbv::sim::SimCamera::create(scene, snbv::sim::cameraConfigFor(m, onboard.perception.camera));
