@@ -1,8 +1,15 @@
-# Test support: the analytic synthetic-scene ray caster (boxes, cylinders, a room).
-add_library(snbv_mapping_testsupport STATIC support/synthetic_scene.cpp support/map_compare.cpp)
-target_include_directories(snbv_mapping_testsupport PUBLIC support)
-target_link_libraries(snbv_mapping_testsupport PUBLIC snbv::mapping PRIVATE snbv_warnings)
+# Test support: the analytic synthetic-scene ray caster (planes, boxes, cylinders, a room),
+# shared by the mapping and perception tests and benchmarks.
+add_library(snbv_synthetic_scene STATIC support/synthetic_scene.cpp)
+target_include_directories(snbv_synthetic_scene PUBLIC support)
+target_link_libraries(snbv_synthetic_scene PUBLIC snbv::msgs PRIVATE snbv_warnings)
 # The ray caster renders many frames; -O0 Eigen (Debug + sanitizers) would make the tests crawl.
+target_compile_options(snbv_synthetic_scene PRIVATE -O2)
+
+# Mapping test support: comparing two maps.
+add_library(snbv_mapping_testsupport STATIC support/map_compare.cpp)
+target_include_directories(snbv_mapping_testsupport PUBLIC support)
+target_link_libraries(snbv_mapping_testsupport PUBLIC snbv::mapping snbv_synthetic_scene PRIVATE snbv_warnings)
 target_compile_options(snbv_mapping_testsupport PRIVATE -O2)
 
 snbv_test(mapping_test

@@ -20,6 +20,7 @@ namespace {
 
 using snbv::testing::AllocationCounter;
 using namespace snbv::mapping::testing;
+using namespace snbv::testing;
 
 MappingConfig testConfig(double voxel_m, int block_voxels = 8, std::int64_t pool = 20000) {
   MappingConfig c;

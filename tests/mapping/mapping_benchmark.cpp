@@ -25,7 +25,7 @@ namespace {
 
 using namespace snbv;
 using namespace snbv::mapping;
-using namespace snbv::mapping::testing;
+using namespace snbv::testing;
 using WallClock = std::chrono::steady_clock;
 
 struct Figures {

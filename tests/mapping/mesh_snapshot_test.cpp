@@ -16,7 +16,7 @@
 namespace snbv::mapping {
 namespace {
 
-using namespace snbv::mapping::testing;
+using namespace snbv::testing;
 
 MappingConfig config(double voxel_m = 0.1) {
   MappingConfig c;

@@ -3,6 +3,7 @@
 // buffers it owns, for the perception tests and benchmark.
 
 #include <algorithm>
+#include <cmath>
 #include <cstdint>
 #include <map>
 #include <utility>
@@ -13,6 +14,23 @@
 #include "synthetic_scene.hpp"
 
 namespace snbv::testing {
+
+inline constexpr int kNoObject = -1;
+
+/// Renders z-depth (m, 0 for no hit) and the scene object (the primitive's instance id,
+/// kNoObject for no hit) per pixel of a camera at T_W_C.
+inline void renderObjects(const Scene& scene, const PinholeIntrinsics& k, const Eigen::Isometry3d& T_W_C,
+                          std::vector<float>* depth_m, std::vector<int>* object) {
+  const RenderedFrame r = render(scene, k, T_W_C, kLabelEveryPixel, kLabelEveryPixel);
+  const std::size_t n = r.depth_m.size();
+  if (depth_m != nullptr) depth_m->assign(n, 0.0f);
+  if (object != nullptr) object->assign(n, kNoObject);
+  for (std::size_t i = 0; i < n; ++i) {
+    if (!std::isfinite(r.depth_m[i])) continue;
+    if (depth_m != nullptr) (*depth_m)[i] = r.depth_m[i];
+    if (object != nullptr) (*object)[i] = r.instance[i];
+  }
+}
 
 struct Detection {
   int object;  // scene object the mask covers
@@ -77,8 +95,8 @@ inline void reshapeMask(std::vector<std::uint8_t>& index, int w, int h, std::uin
 inline Frame renderFrame(const Scene& scene, const Rig& rig, const Eigen::Isometry3d& T_W_C,
                          const std::vector<Detection>& detections) {
   Frame f;
-  scene.render(rig.depth_k, T_W_C, &f.depth, &f.depth_object);
-  scene.render(rig.rgb_k, T_W_C * rig.T_C_RGB, nullptr, &f.rgb_object);
+  renderObjects(scene, rig.depth_k, T_W_C, &f.depth, &f.depth_object);
+  renderObjects(scene, rig.rgb_k, T_W_C * rig.T_C_RGB, nullptr, &f.rgb_object);
   f.mask_index.assign(f.rgb_object.size(), kNoMask);
   for (std::size_t i = 0; i < f.rgb_object.size(); ++i) {
     for (std::size_t m = 0; m < detections.size(); ++m) {
@@ -103,6 +121,7 @@ enum Objects : int { kWall = 1, kFloor = 2, kBoxA = 10, kBoxB = 11, kBoxC = 12 }
 /// A wall 3 m ahead (x = 3), a floor (z = 0), and boxes standing on the floor.
 inline Scene roomScene(bool floor = true) {
   Scene s;
+  s.has_room = false;
   s.planes.push_back({Eigen::Vector3d::UnitX(), 3.0, kWall});
   if (floor) s.planes.push_back({Eigen::Vector3d::UnitZ(), 0.0, kFloor});
   return s;

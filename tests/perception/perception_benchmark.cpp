@@ -17,6 +17,7 @@ using testing::Detection;
 
 testing::Scene furnishedRoom() {
   testing::Scene s;
+  s.has_room = false;
   s.planes.push_back({Eigen::Vector3d::UnitZ(), 0.0, 2});    // floor
   s.planes.push_back({-Eigen::Vector3d::UnitZ(), -2.5, 3});  // ceiling
   s.planes.push_back({Eigen::Vector3d::UnitX(), 5.0, 4});    // walls at ±5 m
@@ -29,7 +30,8 @@ testing::Scene furnishedRoom() {
       const double x = -3.5 + 2.3 * i;
       const double y = -3.5 + 2.3 * j;
       const double hgt = 0.4 + 0.25 * ((i + 2 * j) % 4);
-      s.boxes.push_back({{x, y, 0.0}, {x + 0.6 + 0.1 * j, y + 0.5 + 0.1 * i, hgt}, id++});
+      s.boxes.push_back(
+          {{x, y, 0.0}, {x + 0.6 + 0.1 * j, y + 0.5 + 0.1 * i, hgt}, static_cast<std::uint16_t>(id++)});
     }
   }
   return s;

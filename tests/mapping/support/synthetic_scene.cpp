@@ -4,7 +4,7 @@
 #include <cmath>
 #include <limits>
 
-namespace snbv::mapping::testing {
+namespace snbv::testing {
 
 namespace {
 constexpr double kInf = std::numeric_limits<double>::infinity();
@@ -41,6 +41,13 @@ double rayRoom(const Eigen::Vector3d& o, const Eigen::Vector3d& d, const Eigen::
   return t > 0.0 ? t : kInf;
 }
 
+double rayPlane(const Eigen::Vector3d& o, const Eigen::Vector3d& d, const ScenePlane& p) {
+  const double den = p.normal_W.dot(d);
+  if (std::abs(den) < 1e-12) return kInf;
+  const double t = (p.offset_m - p.normal_W.dot(o)) / den;
+  return t > 1e-9 ? t : kInf;
+}
+
 double rayCylinder(const Eigen::Vector3d& o, const Eigen::Vector3d& d, const SceneCylinder& c) {
   double best = kInf;
   const double ox = o.x() - c.center_xy.x(), oy = o.y() - c.center_xy.y();
@@ -71,30 +78,21 @@ double rayCylinder(const Eigen::Vector3d& o, const Eigen::Vector3d& d, const Sce
 }
 }  // namespace
 
-double Scene::cast(const Eigen::Vector3d& o, const Eigen::Vector3d& d, std::uint16_t* instance,
-                   ClassId* class_id) const {
-  double best = kInf;
-  std::uint16_t inst = 0;
-  ClassId cls = kBackgroundClass;
-  if (has_room) best = rayRoom(o, d, room_min_W, room_max_W);
+SceneHit Scene::cast(const Eigen::Vector3d& o, const Eigen::Vector3d& d) const {
+  SceneHit best;
+  if (has_room) best.t = rayRoom(o, d, room_min_W, room_max_W);
+  for (const ScenePlane& p : planes) {
+    const double t = rayPlane(o, d, p);
+    if (t < best.t) best = {t, p.instance, p.class_id};
+  }
   for (const SceneBox& b : boxes) {
     const double t = rayBox(o, d, b.min_W, b.max_W);
-    if (t < best) {
-      best = t;
-      inst = b.instance;
-      cls = b.class_id;
-    }
+    if (t < best.t) best = {t, b.instance, b.class_id};
   }
   for (const SceneCylinder& c : cylinders) {
     const double t = rayCylinder(o, d, c);
-    if (t < best) {
-      best = t;
-      inst = c.instance;
-      cls = c.class_id;
-    }
+    if (t < best.t) best = {t, c.instance, c.class_id};
   }
-  if (instance != nullptr) *instance = inst;
-  if (class_id != nullptr) *class_id = cls;
   return best;
 }
 
@@ -136,28 +134,39 @@ Scene furnishedRoom() {
   return s;
 }
 
-PinholeIntrinsics d435Intrinsics(int w, int h) {
+PinholeIntrinsics intrinsicsFromFov(int w, int h, double hfov_deg, double vfov_deg) {
   PinholeIntrinsics k;
   k.width_px = w;
   k.height_px = h;
-  k.fx_px = 0.5 * w / std::tan(0.5 * 87.0 * kPi / 180.0);
-  k.fy_px = 0.5 * h / std::tan(0.5 * 58.0 * kPi / 180.0);
-  k.cx_px = 0.5 * (w - 1);
-  k.cy_px = 0.5 * (h - 1);
+  k.fx_px = (w / 2.0) / std::tan(hfov_deg * kPi / 360.0);
+  k.fy_px = (h / 2.0) / std::tan(vfov_deg * kPi / 360.0);
+  k.cx_px = (w - 1) / 2.0;
+  k.cy_px = (h - 1) / 2.0;
   return k;
+}
+
+PinholeIntrinsics d435Intrinsics(int w, int h) {
+  return intrinsicsFromFov(w, h, 87.0, 58.0);
+}
+
+Eigen::Isometry3d lookAt(const Eigen::Vector3d& eye, const Eigen::Vector3d& target) {
+  const Eigen::Vector3d z = (target - eye).normalized();
+  Eigen::Vector3d x = z.cross(Eigen::Vector3d::UnitZ());
+  if (x.norm() < 1e-9) x = Eigen::Vector3d::UnitX();
+  x.normalize();
+  const Eigen::Vector3d y = z.cross(x);
+  Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
+  T.linear().col(0) = x;
+  T.linear().col(1) = y;
+  T.linear().col(2) = z;
+  T.translation() = eye;
+  return T;
 }
 
 Eigen::Isometry3d cameraPose(const Eigen::Vector3d& p, double yaw, double pitch) {
   const Eigen::Vector3d fwd(std::cos(yaw) * std::cos(pitch), std::sin(yaw) * std::cos(pitch),
                             std::sin(pitch));
-  const Eigen::Vector3d right(std::sin(yaw), -std::cos(yaw), 0.0);
-  const Eigen::Vector3d down = fwd.cross(right);
-  Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
-  T.linear().col(0) = right;
-  T.linear().col(1) = down;
-  T.linear().col(2) = fwd;
-  T.translation() = p;
-  return T;
+  return lookAt(p, p + fwd);
 }
 
 std::vector<Eigen::Isometry3d> roomPath(int count) {
@@ -205,20 +214,18 @@ RenderedFrame render(const Scene& scene, const PinholeIntrinsics& k, const Eigen
     for (int u = 0; u < k.width_px; ++u) {
       const Eigen::Vector3d ray_C((u - k.cx_px) / k.fx_px, (v - k.cy_px) / k.fy_px, 1.0);
       const Eigen::Vector3d dir_W = (T_W_C.linear() * ray_C).normalized();
-      std::uint16_t inst = 0;
-      ClassId cls = kBackgroundClass;
-      const double t = scene.cast(o, dir_W, &inst, &cls);
+      const SceneHit hit = scene.cast(o, dir_W);
       const std::size_t i =
           static_cast<std::size_t>(v) * static_cast<std::size_t>(k.width_px) + static_cast<std::size_t>(u);
       f.depth_m[i] =
-          std::isfinite(t) ? static_cast<float>(t / ray_C.norm()) : std::numeric_limits<float>::infinity();
+          hit.hit() ? static_cast<float>(hit.t / ray_C.norm()) : std::numeric_limits<float>::infinity();
       if (std::abs(ray_C.x()) <= tx && std::abs(ray_C.y()) <= ty) {
-        f.instance[i] = inst;
-        f.class_id[i] = cls;
+        f.instance[i] = hit.instance;
+        f.class_id[i] = hit.class_id;
       }
     }
   }
   return f;
 }
 
-}  // namespace snbv::mapping::testing
+}  // namespace snbv::testing
