@@ -32,6 +32,25 @@ Eigen::Isometry3d highPose() {
   return testing::lookAt({0, 0, 1.8}, {3, 0, 0.3});
 }
 
+/// The masks of most tests: box A a chair, box B a couch.
+std::vector<Detection> chairAndCouch() {
+  return {{testing::kBoxA, kChair}, {testing::kBoxB, kCouch}};
+}
+
+/// The common set-up: the frame of twoBoxes() seen from highPose() with `detections`, and
+/// the rig's labeller and output frame (tests bind them: `auto& [f, labeler, out] = s;`).
+struct TwoBoxesSetup {
+  explicit TwoBoxesSetup(const Rig& rig, const std::vector<Detection>& detections = chairAndCouch())
+      : f(testing::renderFrame(twoBoxes(), rig, highPose(), detections)),
+        labeler(rig.config),
+        out(rig.config.camera.depth_width_px, rig.config.camera.depth_height_px) {
+    f.bind();
+  }
+  Frame f;
+  SemanticLabeler labeler;
+  LabelFrame out;
+};
+
 /// Per object: the label it received on most of its pixels that were seen by RGB.
 struct ObjectLabel {
   std::uint16_t instance = kNotSeenByRgb;
@@ -81,11 +100,8 @@ std::vector<std::uint16_t> predictFromMap(const Frame& f, const std::map<int, st
 
 TEST(SemanticLabeler, TwoObjectsSideBySideGetTheirOwnInstancesAndClasses) {
   Rig rig;
-  const Scene scene = twoBoxes();
-  Frame f =
-      testing::renderFrame(scene, rig, highPose(), {{testing::kBoxA, kChair}, {testing::kBoxB, kCouch}});
-  SemanticLabeler labeler(rig.config);
-  LabelFrame out(rig.config.camera.depth_width_px, rig.config.camera.depth_height_px);
+  TwoBoxesSetup s(rig);
+  auto& [f, labeler, out] = s;
   ASSERT_TRUE(labeler.label(f.image, f.masks, nullptr, out).isOk());
 
   const ObjectLabel a = labelOf(out, f, testing::kBoxA);
@@ -205,11 +221,8 @@ TEST(SemanticLabeler, RgbCameraOffsetIsHonoured) {
   // RGB camera 5 cm to the right of the depth camera (x of C): the labels move with it.
   Rig rig;
   rig.T_C_RGB.translation() = Eigen::Vector3d(0.05, 0.0, 0.0);
-  const Scene scene = twoBoxes();
-  Frame f =
-      testing::renderFrame(scene, rig, highPose(), {{testing::kBoxA, kChair}, {testing::kBoxB, kCouch}});
-  SemanticLabeler labeler(rig.config);
-  LabelFrame out(rig.config.camera.depth_width_px, rig.config.camera.depth_height_px);
+  TwoBoxesSetup s(rig);
+  auto& [f, labeler, out] = s;
   ASSERT_TRUE(labeler.label(f.image, f.masks, nullptr, out).isOk());
   EXPECT_EQ(labelOf(out, f, testing::kBoxA).class_id, kChair);
   EXPECT_EQ(labelOf(out, f, testing::kBoxB).class_id, kCouch);
@@ -221,8 +234,7 @@ TEST(SemanticLabeler, InstanceIdsStayStableAcrossFramesWithAMovedCamera) {
   const Scene scene = twoBoxes();
   SemanticLabeler labeler(rig.config);
   LabelFrame out(rig.config.camera.depth_width_px, rig.config.camera.depth_height_px);
-  Frame f1 =
-      testing::renderFrame(scene, rig, highPose(), {{testing::kBoxA, kChair}, {testing::kBoxB, kCouch}});
+  Frame f1 = testing::renderFrame(scene, rig, highPose(), chairAndCouch());
   ASSERT_TRUE(labeler.label(f1.image, f1.masks, nullptr, out).isOk());
   const std::uint16_t id_a = labelOf(out, f1, testing::kBoxA).instance;
   const std::uint16_t id_b = labelOf(out, f1, testing::kBoxB).instance;
@@ -335,14 +347,11 @@ TEST(SemanticLabeler, ClassFlipsOnlyWhenAnotherClassHasTheMajority) {
 
 TEST(SemanticLabeler, UnknownClassesAndBadScoresMapToBackgroundAndAreCounted) {
   Rig rig;
-  const Scene scene = twoBoxes();
-  Frame f = testing::renderFrame(scene, rig, highPose(),
-                                 {{testing::kBoxA, static_cast<ClassId>(200)},
-                                  {testing::kBoxB, kCouch, std::numeric_limits<float>::quiet_NaN()},
-                                  {testing::kWall, kChair, 0.2f},     // below min_mask_score
-                                  {testing::kFloor, kChair, 1.5f}});  // outside [0, 1]
-  SemanticLabeler labeler(rig.config);
-  LabelFrame out(rig.config.camera.depth_width_px, rig.config.camera.depth_height_px);
+  TwoBoxesSetup s(rig, {{testing::kBoxA, static_cast<ClassId>(200)},
+                        {testing::kBoxB, kCouch, std::numeric_limits<float>::quiet_NaN()},
+                        {testing::kWall, kChair, 0.2f},     // below min_mask_score
+                        {testing::kFloor, kChair, 1.5f}});  // outside [0, 1]
+  auto& [f, labeler, out] = s;
   ASSERT_TRUE(labeler.label(f.image, f.masks, nullptr, out).isOk());
   EXPECT_EQ(labeler.lastFrame().masks_unknown_class, 1);
   EXPECT_EQ(labeler.lastFrame().masks_bad_score, 2);
@@ -359,12 +368,9 @@ TEST(SemanticLabeler, UnknownClassesAndBadScoresMapToBackgroundAndAreCounted) {
 
 TEST(SemanticLabeler, MaskIndicesBeyondMaskCountAreCountedAndIgnored) {
   Rig rig;
-  const Scene scene = twoBoxes();
-  Frame f =
-      testing::renderFrame(scene, rig, highPose(), {{testing::kBoxA, kChair}, {testing::kBoxB, kCouch}});
+  TwoBoxesSetup s(rig);
+  auto& [f, labeler, out] = s;
   f.masks.mask_count = 1;  // box B's pixels now carry an index the frame does not define
-  SemanticLabeler labeler(rig.config);
-  LabelFrame out(rig.config.camera.depth_width_px, rig.config.camera.depth_height_px);
   ASSERT_TRUE(labeler.label(f.image, f.masks, nullptr, out).isOk());
   EXPECT_GT(labeler.lastFrame().mask_px_bad_index, 100u);
   EXPECT_EQ(labelOf(out, f, testing::kBoxB).instance, kNoInstance);
@@ -373,13 +379,11 @@ TEST(SemanticLabeler, MaskIndicesBeyondMaskCountAreCountedAndIgnored) {
 
 TEST(SemanticLabeler, MasksOverNoDepthAreUnmatchedAndCounted) {
   Rig rig;
-  const Scene scene = twoBoxes();
-  Frame f = testing::renderFrame(scene, rig, highPose(), {{testing::kBoxA, kChair}});
+  TwoBoxesSetup s(rig, {{testing::kBoxA, kChair}});
+  auto& [f, labeler, out] = s;
   for (std::size_t i = 0; i < f.depth.size(); ++i) {
     if (f.depth_object[i] == testing::kBoxA) f.depth[i] = std::numeric_limits<float>::quiet_NaN();
   }
-  SemanticLabeler labeler(rig.config);
-  LabelFrame out(rig.config.camera.depth_width_px, rig.config.camera.depth_height_px);
   ASSERT_TRUE(labeler.label(f.image, f.masks, nullptr, out).isOk());
   EXPECT_EQ(labeler.lastFrame().masks_unmatched, 1);
   EXPECT_EQ(labeler.instances().size(), 0);
@@ -394,11 +398,8 @@ TEST(SemanticLabeler, MasksOverNoDepthAreUnmatchedAndCounted) {
 TEST(SemanticLabeler, FullInstanceTableIsCountedAndLeavesBackground) {
   Rig rig;
   rig.config.association.instance_capacity = 1;
-  const Scene scene = twoBoxes();
-  Frame f =
-      testing::renderFrame(scene, rig, highPose(), {{testing::kBoxA, kChair}, {testing::kBoxB, kCouch}});
-  SemanticLabeler labeler(rig.config);
-  LabelFrame out(rig.config.camera.depth_width_px, rig.config.camera.depth_height_px);
+  TwoBoxesSetup s(rig);
+  auto& [f, labeler, out] = s;
   ASSERT_TRUE(labeler.label(f.image, f.masks, nullptr, out).isOk());
   EXPECT_EQ(labeler.instances().size(), 1);
   EXPECT_EQ(labeler.lastFrame().instance_table_full, 1);
@@ -410,11 +411,8 @@ TEST(SemanticLabeler, FullInstanceTableIsCountedAndLeavesBackground) {
 
 TEST(SemanticLabeler, BadInputIsRejectedBeforeAnythingChanges) {
   Rig rig;
-  const Scene scene = twoBoxes();
-  Frame f =
-      testing::renderFrame(scene, rig, highPose(), {{testing::kBoxA, kChair}, {testing::kBoxB, kCouch}});
-  SemanticLabeler labeler(rig.config);
-  LabelFrame out(rig.config.camera.depth_width_px, rig.config.camera.depth_height_px);
+  TwoBoxesSetup s(rig);
+  auto& [f, labeler, out] = s;
   ASSERT_TRUE(labeler.label(f.image, f.masks, nullptr, out).isOk());
   const std::vector<std::uint16_t> instances(out.instance(), out.instance() + f.depth.size());
   const std::vector<ClassId> classes(out.classId(), out.classId() + f.depth.size());
