@@ -20,12 +20,8 @@ import os
 import sys
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-import plot_mission as pm  # noqa: E402  (shares the readers and the floor plan)
-
-if pm.plt is None:
-    plt = None
-else:
-    plt = pm.plt
+import plot_common as pm  # noqa: E402  (the readers, colours, floor plan and command line)
+from plot_common import plt  # noqa: E402
 
 # The paper's Figure 2 colours: green S-NBV, red RH-NBV, blue Frontier.
 PLANNER_COLOURS = {"snbv": "#2ca02c", "rhnbv": "#d62728", "frontier": "#1f77b4"}
@@ -71,7 +67,7 @@ def directivity_fractions(run_dir):
     for v in views:
         d = pm.num(v, "directivity")
         if not math.isnan(d):
-            counts[0 if d < -0.5 else 1 if d < 0.0 else 2 if d < 0.5 else 3] += 1
+            counts[pm.directivity_bin(d)] += 1
     total = sum(counts)
     return [c / total for c in counts] if total else None
 
@@ -155,15 +151,7 @@ def plot_trajectories(out, mission, planners, by_planner):
     return path
 
 
-def main(argv):
-    if len(argv) != 2 or argv[1] in ("-h", "--help"):
-        print(__doc__.strip())
-        return 0 if len(argv) == 2 else 64
-    out = argv[1]
-    if plt is None:
-        print("plot_compare: python3-matplotlib is not installed (apt-get install python3-matplotlib); no plots",
-              file=sys.stderr)
-        return pm.EXIT_NO_MATPLOTLIB
+def plot_comparison(out):
     runs = runs_of(out)
     if not runs:
         print("plot_compare: no successful runs in %s/runs.csv" % out, file=sys.stderr)
@@ -172,28 +160,25 @@ def main(argv):
     for r in runs:
         if r["mission"] not in missions:
             missions.append(r["mission"])
-    plt.rcParams.update({"font.size": 9, "axes.spines.top": False, "axes.spines.right": False})
     written = []
     big, big_axes = plt.subplots(len(missions), 3, figsize=(17, 4.3 * len(missions)), constrained_layout=True,
                                  squeeze=False)
     for i, m in enumerate(missions):
         fig, axes = plt.subplots(1, 3, figsize=(17, 4.5), constrained_layout=True)
         planners, by_planner = plot_setting(axes, out, m, runs, "a")
-        path = os.path.join(out, "fig3_%s.png" % m)
-        fig.savefig(path, dpi=120)
-        plt.close(fig)
-        written.append(path)
+        pm.save_figure(fig, os.path.join(out, "fig3_%s.png" % m), 120, written)
         plot_setting(big_axes[i], out, m, runs, chr(ord("a") + 3 * i))
         t = plot_trajectories(out, m, planners, by_planner)
         if t:
             written.append(t)
-    path = os.path.join(out, "fig3.png")
-    big.savefig(path, dpi=100)
-    plt.close(big)
-    written.append(path)
+    pm.save_figure(big, os.path.join(out, "fig3.png"), 100, written)
     for p in written:
         print("wrote %s" % p)
     return 0
+
+
+def main(argv):
+    return pm.run_main(argv, __doc__, "plot_compare", plot_comparison)
 
 
 if __name__ == "__main__":
