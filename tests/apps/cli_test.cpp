@@ -31,6 +31,23 @@ const std::string kBad = kSource + "/tests/data/bad_config/";
 
 Run onboardWith(const std::string& file) { return run(kOnboard + " --config " + file); }
 
+/// snbv_onboard given tests/data/bad_config/`file` stops with status 2 and prints `message`.
+void expectBadConfig(const std::string& file, const std::string& message) {
+  SCOPED_TRACE(file);
+  const auto r = onboardWith(kBad + file);
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.out.find(message), std::string::npos) << r.out;
+}
+
+/// Writes `text` to `path`; false if it cannot be opened.
+[[nodiscard]] bool writeFile(const std::string& path, const char* text) {
+  FILE* f = std::fopen(path.c_str(), "w");
+  if (f == nullptr) return false;
+  std::fputs(text, f);
+  std::fclose(f);
+  return true;
+}
+
 }  // namespace
 
 TEST(SnbvOnboard, HelpExitsZero) {
@@ -50,10 +67,7 @@ TEST(SnbvOnboard, ShippedConfigIsValidAndItSaysWhatItRuns) {
 TEST(SnbvOnboard, WithoutItsBusItStopsWithAMessage) {
   // The SIL config's emulated bus hub is not running here: start-up fails cleanly.
   const std::string cfg = ::testing::TempDir() + "/nobus.yaml";
-  FILE* f = std::fopen(cfg.c_str(), "w");
-  ASSERT_NE(f, nullptr);
-  std::fputs("link:\n  transport: emulated\n  emulated_bus: /nonexistent-dir/snbv-canbus\n", f);
-  std::fclose(f);
+  ASSERT_TRUE(writeFile(cfg, "link:\n  transport: emulated\n  emulated_bus: /nonexistent-dir/snbv-canbus\n"));
   const auto r = onboardWith(cfg);
   EXPECT_EQ(r.status, 3) << r.out;
   EXPECT_NE(r.out.find("emulated CAN bus"), std::string::npos) << r.out;
@@ -66,63 +80,42 @@ TEST(SnbvOnboard, SilConfigIsValid) {
 TEST(SnbvOnboard, BadCommandLine) { EXPECT_EQ(run(kOnboard + " --frobnicate").status, 64); }
 
 TEST(SnbvOnboard, UnknownKey) {
-  const auto r = onboardWith(kBad + "unknown_key.yaml");
-  EXPECT_EQ(r.status, 2);
-  EXPECT_NE(r.out.find("unknown_key.yaml:3: mapping.voxle_size_m: unknown key (did you mean 'voxel_size_m'?); "
-                       "allowed: keys of 'mapping': voxel_size_m,"),
-            std::string::npos)
-      << r.out;
+  expectBadConfig("unknown_key.yaml",
+                  "unknown_key.yaml:3: mapping.voxle_size_m: unknown key (did you mean 'voxel_size_m'?); "
+                  "allowed: keys of 'mapping': voxel_size_m,");
 }
 
 TEST(SnbvOnboard, WrongType) {
-  const auto r = onboardWith(kBad + "wrong_type.yaml");
-  EXPECT_EQ(r.status, 2);
-  EXPECT_NE(r.out.find("wrong_type.yaml:4: planning.rrt.max_nodes: 'many' is not an integer; "
-                       "allowed: an integer in [2, 100000] nodes"),
-            std::string::npos)
-      << r.out;
+  expectBadConfig("wrong_type.yaml",
+                  "wrong_type.yaml:4: planning.rrt.max_nodes: 'many' is not an integer; "
+                  "allowed: an integer in [2, 100000] nodes");
 }
 
 TEST(SnbvOnboard, FractionalInteger) {
-  const auto r = onboardWith(kBad + "fractional_int.yaml");
-  EXPECT_EQ(r.status, 2);
-  EXPECT_NE(r.out.find("fractional_int.yaml:3: planning.termination.c_thre: '2.5' is not an integer"),
-            std::string::npos)
-      << r.out;
+  expectBadConfig("fractional_int.yaml",
+                  "fractional_int.yaml:3: planning.termination.c_thre: '2.5' is not an integer");
 }
 
 TEST(SnbvOnboard, OutOfRange) {
-  const auto r = onboardWith(kBad + "out_of_range.yaml");
-  EXPECT_EQ(r.status, 2);
-  EXPECT_NE(r.out.find("out_of_range.yaml:3: mapping.voxel_size_m: 5.0 is out of range; "
-                       "allowed: a number in [0.01, 1] m"),
-            std::string::npos)
-      << r.out;
+  expectBadConfig("out_of_range.yaml",
+                  "out_of_range.yaml:3: mapping.voxel_size_m: 5.0 is out of range; "
+                  "allowed: a number in [0.01, 1] m");
 }
 
 TEST(SnbvOnboard, DuplicateKey) {
-  const auto r = onboardWith(kBad + "duplicate_key.yaml");
-  EXPECT_EQ(r.status, 2);
-  EXPECT_NE(r.out.find("duplicate_key.yaml:4: link.node_id: duplicate key (first given at line 2)"),
-            std::string::npos)
-      << r.out;
+  expectBadConfig("duplicate_key.yaml",
+                  "duplicate_key.yaml:4: link.node_id: duplicate key (first given at line 2)");
 }
 
 TEST(SnbvOnboard, BadChoice) {
-  const auto r = onboardWith(kBad + "bad_choice.yaml");
-  EXPECT_EQ(r.status, 2);
-  EXPECT_NE(r.out.find("bad_choice.yaml:2: link.transport: 'ethernet' is not a known choice; "
-                       "allowed: one of: socketcan, emulated"),
-            std::string::npos)
-      << r.out;
+  expectBadConfig("bad_choice.yaml",
+                  "bad_choice.yaml:2: link.transport: 'ethernet' is not a known choice; "
+                  "allowed: one of: socketcan, emulated");
 }
 
 TEST(SnbvOnboard, CrossKeyRule) {
-  const auto r = onboardWith(kBad + "same_node_ids.yaml");
-  EXPECT_EQ(r.status, 2);
-  EXPECT_NE(r.out.find("same_node_ids.yaml:3: link.autopilot_node_id: the autopilot cannot share our node id"),
-            std::string::npos)
-      << r.out;
+  expectBadConfig("same_node_ids.yaml",
+                  "same_node_ids.yaml:3: link.autopilot_node_id: the autopilot cannot share our node id");
 }
 
 TEST(SnbvOnboard, SyntaxError) {
@@ -133,11 +126,8 @@ TEST(SnbvOnboard, SyntaxError) {
 }
 
 TEST(SnbvOnboard, MissingFile) {
-  const auto r = onboardWith(kBad + "does_not_exist.yaml");
-  EXPECT_EQ(r.status, 2);
-  EXPECT_NE(r.out.find("does_not_exist.yaml: cannot open config file (No such file or directory)"),
-            std::string::npos)
-      << r.out;
+  expectBadConfig("does_not_exist.yaml",
+                  "does_not_exist.yaml: cannot open config file (No such file or directory)");
 }
 
 TEST(SnbvOnboard, PrintConfigIsLoadableYaml) {
@@ -145,10 +135,7 @@ TEST(SnbvOnboard, PrintConfigIsLoadableYaml) {
   ASSERT_EQ(dump.status, 0);
   EXPECT_NE(dump.out.find("voxel_size_m: 0.1"), std::string::npos);
   const std::string tmp = ::testing::TempDir() + "/printed.yaml";
-  FILE* f = std::fopen(tmp.c_str(), "w");
-  ASSERT_NE(f, nullptr);
-  std::fputs(dump.out.c_str(), f);
-  std::fclose(f);
+  ASSERT_TRUE(writeFile(tmp, dump.out.c_str()));
   EXPECT_EQ(run(kOnboard + " --check --config " + tmp).status, 0);
 }
 
@@ -174,10 +161,7 @@ TEST(SnbvSil, OverridesAreValidatedLikeTheFile) {
 
 TEST(SnbvSil, TargetMustBeACocoClass) {
   const std::string tmp = ::testing::TempDir() + "/bad_mission.yaml";
-  FILE* f = std::fopen(tmp.c_str(), "w");
-  ASSERT_NE(f, nullptr);
-  std::fputs("name: x\nscene: collapsed_room\ntargets: [person, fridge]\n", f);
-  std::fclose(f);
+  ASSERT_TRUE(writeFile(tmp, "name: x\nscene: collapsed_room\ntargets: [person, fridge]\n"));
   const auto r = run(kSil + " mission --check --mission " + tmp);
   EXPECT_EQ(r.status, 2);
   EXPECT_NE(r.out.find("bad_mission.yaml:3: targets[1]: 'fridge' is not a known choice"), std::string::npos)

@@ -65,7 +65,34 @@ struct WorldLayout {
     std::ofstream(mission) << m;
   }
   ~WorldLayout() { fs::remove_all(root); }
+
+  /// The world's results folder.
+  [[nodiscard]] std::string out() const { return (root / "out").string(); }
+
+  /// Starts `snbv_sil world` on this layout's mission for `duration_s` with DDS `dc` (and
+  /// 20 s to wait for the onboard side). Returns the child's pid, −1 when fork failed.
+  [[nodiscard]] pid_t startWorld(const dds::DdsConfig& dc, const char* duration_s) const {
+    const std::string results = out();
+    const pid_t child = ::fork();
+    if (child == 0) {
+      ::execl(SNBV_SIL_EXE, SNBV_SIL_EXE, "world", "--mission", mission.c_str(), "--duration", duration_s,
+              "--dds-domain", std::to_string(dc.domain_id).c_str(), "--topic-prefix", dc.topic_prefix.c_str(),
+              "--wait-onboard", "20", "--out", results.c_str(), static_cast<char*>(nullptr));
+      ::_exit(127);
+    }
+    return child;
+  }
 };
+
+/// Opens the companion's port on the world's bus, waiting (up to 15 s) for the world to set
+/// up the hub. False if it never appeared.
+[[nodiscard]] bool openWhenTheHubIsUp(EmulatedBusPort& port) {
+  for (int i = 0; i < 300; ++i) {
+    if (port.open().isOk()) return true;
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  }
+  return false;
+}
 
 TEST(SilWorldProcess, FramesOverDdsAndAutopilotOnTheBus) {
   WorldLayout layout;
@@ -96,24 +123,14 @@ TEST(SilWorldProcess, FramesOverDdsAndAutopilotOnTheBus) {
   });
   ASSERT_TRUE(sub);
 
-  const std::string out = (layout.root / "out").string();
-  const pid_t child = ::fork();
+  const std::string out = layout.out();
+  const pid_t child = layout.startWorld(dc, "6");
   ASSERT_GE(child, 0);
-  if (child == 0) {
-    ::execl(SNBV_SIL_EXE, SNBV_SIL_EXE, "world", "--mission", layout.mission.c_str(), "--duration", "6",
-            "--dds-domain", std::to_string(dc.domain_id).c_str(), "--topic-prefix", dc.topic_prefix.c_str(),
-            "--wait-onboard", "20", "--out", out.c_str(), static_cast<char*>(nullptr));
-    ::_exit(127);
-  }
 
   // The companion's link on the world's bus (the hub appears once the world is set up).
   SteadyClock clock;
   EmulatedBusPort port(clock, layout.bus.string(), layout.bus.string() + ".companion");
-  bool bus_open = false;
-  for (int i = 0; i < 300 && !bus_open; ++i) {
-    bus_open = port.open().isOk();
-    if (!bus_open) std::this_thread::sleep_for(std::chrono::milliseconds(50));
-  }
+  const bool bus_open = openWhenTheHubIsUp(port);
   ASSERT_TRUE(bus_open) << "the world's CAN hub never appeared at " << layout.bus;
   AutopilotLink link(oc.link, port, clock);
 
@@ -189,25 +206,15 @@ TEST(SilWorldProcess, JudgesTargetsFromTheOnboardMeshAgainstGroundTruth) {
   }
   const std::vector<std::array<std::uint8_t, 3>> colours(tri.size(), mapping::classColour(1));  // COCO person
 
-  const std::string out = (layout.root / "out").string();
-  const pid_t child = ::fork();
+  const std::string out = layout.out();
+  const pid_t child = layout.startWorld(dc, "30");
   ASSERT_GE(child, 0);
-  if (child == 0) {
-    ::execl(SNBV_SIL_EXE, SNBV_SIL_EXE, "world", "--mission", layout.mission.c_str(), "--duration", "30",
-            "--dds-domain", std::to_string(dc.domain_id).c_str(), "--topic-prefix", dc.topic_prefix.c_str(),
-            "--wait-onboard", "20", "--out", out.c_str(), static_cast<char*>(nullptr));
-    ::_exit(127);
-  }
   // A companion link keeps the autopilot out of its failsafe (which would land the vehicle).
   auto onboard_cfg = config::loadFile(layout.onboard.string(), onboardSchema());
   ASSERT_TRUE(onboard_cfg);
   SteadyClock clock;
   EmulatedBusPort port(clock, layout.bus.string(), layout.bus.string() + ".companion");
-  bool bus_open = false;
-  for (int i = 0; i < 300 && !bus_open; ++i) {
-    bus_open = port.open().isOk();
-    if (!bus_open) std::this_thread::sleep_for(std::chrono::milliseconds(50));
-  }
+  const bool bus_open = openWhenTheHubIsUp(port);
   ASSERT_TRUE(bus_open);
   AutopilotLink link(onboard_cfg.value().link, port, clock);
   const auto t0 = std::chrono::steady_clock::now();
