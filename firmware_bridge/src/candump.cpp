@@ -5,6 +5,7 @@
 #include <cstdarg>
 #include <cstdio>
 #include <cstring>
+#include <initializer_list>
 
 #include "snbv/firmware_bridge/dronecan_types.hpp"
 
@@ -44,6 +45,22 @@ void appendFloat(std::string& out, const char* key, double v) {
   } else {
     appendf(out, ",\"%s\":null", key);
   }
+}
+
+struct FloatField {
+  const char* key;
+  double value;
+};
+
+void appendFloats(std::string& out, std::initializer_list<FloatField> fields) {
+  for (const FloatField& field : fields) appendFloat(out, field.key, field.value);
+}
+
+// time_boot_ms and the local position x, y, z and velocity vx, vy, vz of a MAVLink message.
+template <typename Message>
+void appendTimePositionVelocity(std::string& out, const Message& m) {
+  appendf(out, ",\"time_boot_ms\":%" PRIu32, m.time_boot_ms);
+  appendFloats(out, {{"x", m.x}, {"y", m.y}, {"z", m.z}, {"vx", m.vx}, {"vy", m.vy}, {"vz", m.vz}});
 }
 
 void appendString(std::string& out, const char* key, const char* s, std::size_t n) {
@@ -90,18 +107,9 @@ void appendMavlinkFields(std::string& out, const mavlink::Frame& f) {
   PositionTargetLocalNed pt;
   StatusText st;
   auto target = [&](const PositionTarget& t) {
-    appendf(out, ",\"time_boot_ms\":%" PRIu32, t.time_boot_ms);
-    appendFloat(out, "x", t.x);
-    appendFloat(out, "y", t.y);
-    appendFloat(out, "z", t.z);
-    appendFloat(out, "vx", t.vx);
-    appendFloat(out, "vy", t.vy);
-    appendFloat(out, "vz", t.vz);
-    appendFloat(out, "afx", t.afx);
-    appendFloat(out, "afy", t.afy);
-    appendFloat(out, "afz", t.afz);
-    appendFloat(out, "yaw", t.yaw);
-    appendFloat(out, "yaw_rate", t.yaw_rate);
+    appendTimePositionVelocity(out, t);
+    appendFloats(out,
+                 {{"afx", t.afx}, {"afy", t.afy}, {"afz", t.afz}, {"yaw", t.yaw}, {"yaw_rate", t.yaw_rate}});
     appendf(out, ",\"type_mask\":%u,\"coordinate_frame\":%u", t.type_mask, t.coordinate_frame);
   };
   if (unpack(f, hb)) {
@@ -131,22 +139,16 @@ void appendMavlinkFields(std::string& out, const mavlink::Frame& f) {
             "\"target_component\":%u",
             ca.command, ca.result, ca.progress, ca.result_param2, ca.target_system, ca.target_component);
   } else if (unpack(f, lp)) {
-    appendf(out, ",\"time_boot_ms\":%" PRIu32, lp.time_boot_ms);
-    appendFloat(out, "x", lp.x);
-    appendFloat(out, "y", lp.y);
-    appendFloat(out, "z", lp.z);
-    appendFloat(out, "vx", lp.vx);
-    appendFloat(out, "vy", lp.vy);
-    appendFloat(out, "vz", lp.vz);
+    appendTimePositionVelocity(out, lp);
   } else if (unpack(f, aq)) {
     appendf(out, ",\"time_boot_ms\":%" PRIu32, aq.time_boot_ms);
-    appendFloat(out, "q1", aq.q1);
-    appendFloat(out, "q2", aq.q2);
-    appendFloat(out, "q3", aq.q3);
-    appendFloat(out, "q4", aq.q4);
-    appendFloat(out, "rollspeed", aq.rollspeed);
-    appendFloat(out, "pitchspeed", aq.pitchspeed);
-    appendFloat(out, "yawspeed", aq.yawspeed);
+    appendFloats(out, {{"q1", aq.q1},
+                       {"q2", aq.q2},
+                       {"q3", aq.q3},
+                       {"q4", aq.q4},
+                       {"rollspeed", aq.rollspeed},
+                       {"pitchspeed", aq.pitchspeed},
+                       {"yawspeed", aq.yawspeed}});
   } else if (unpack(f, sp)) {
     target(sp);
     appendf(out, ",\"target_system\":%u,\"target_component\":%u", sp.target_system, sp.target_component);

@@ -18,6 +18,16 @@ const Eigen::Quaterniond& qFluFrd() noexcept {
 float f(double v) noexcept {
   return static_cast<float>(v);
 }
+// A MAVLink local-frame message's position x, y, z and velocity vx, vy, vz (NED, float).
+template <typename Message>
+void setPositionVelocityNed(const Eigen::Vector3d& p_ned, const Eigen::Vector3d& v_ned, Message& m) noexcept {
+  m.x = f(p_ned.x());
+  m.y = f(p_ned.y());
+  m.z = f(p_ned.z());
+  m.vx = f(v_ned.x());
+  m.vy = f(v_ned.y());
+  m.vz = f(v_ned.z());
+}
 }  // namespace
 
 Eigen::Vector3d fromEnu(const Eigen::Vector3d& v) noexcept {
@@ -61,14 +71,7 @@ Eigen::Vector3d bodyRatesToFlu(const Eigen::Vector3d& w) noexcept {
 mavlink::SetPositionTargetLocalNed toMavlink(const Setpoint& sp, std::uint8_t target_system,
                                              std::uint8_t target_component) noexcept {
   mavlink::SetPositionTargetLocalNed m;
-  const Eigen::Vector3d p = fromEnu(sp.p_W);
-  const Eigen::Vector3d v = fromEnu(sp.v_W);
-  m.x = f(p.x());
-  m.y = f(p.y());
-  m.z = f(p.z());
-  m.vx = f(v.x());
-  m.vy = f(v.y());
-  m.vz = f(v.z());
+  setPositionVelocityNed(fromEnu(sp.p_W), fromEnu(sp.v_W), m);
   m.yaw = f(yawFromEnu(sp.yaw_rad));
   m.yaw_rate = f(yawRateFromEnu(sp.yaw_rate_radps));
   m.type_mask = mavlink::kIgnoreAccel;
@@ -101,14 +104,7 @@ VehicleState fromMavlink(const mavlink::LocalPositionNed& pos,
 
 mavlink::LocalPositionNed localPositionFromState(const VehicleState& s) noexcept {
   mavlink::LocalPositionNed m;
-  const Eigen::Vector3d p = fromEnu(s.p_W_B);
-  const Eigen::Vector3d v = fromEnu(s.v_W);
-  m.x = f(p.x());
-  m.y = f(p.y());
-  m.z = f(p.z());
-  m.vx = f(v.x());
-  m.vy = f(v.y());
-  m.vz = f(v.z());
+  setPositionVelocityNed(fromEnu(s.p_W_B), fromEnu(s.v_W), m);
   return m;
 }
 

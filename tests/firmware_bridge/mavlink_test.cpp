@@ -10,6 +10,7 @@
 #include <random>
 #include <vector>
 
+#include "fuzz/unpack_any.hpp"
 #include "snbv/firmware_bridge/crc.hpp"
 #include "snbv/firmware_bridge/ned.hpp"
 #include "snbv/testing/allocation_counter.hpp"
@@ -306,17 +307,7 @@ TEST(MavlinkFuzz, RandomAndMutatedStreamsNeverCrash) {
     while (rx.poll(f)) {
       ++frames;
       ASSERT_LE(f.len, kMaxPayload);
-      Heartbeat a;
-      SysStatus b;
-      CommandLong c;
-      CommandAck d;
-      LocalPositionNed e;
-      AttitudeQuaternion g;
-      SetPositionTargetLocalNed h;
-      PositionTargetLocalNed i;
-      StatusText j;
-      (void)(unpack(f, a) || unpack(f, b) || unpack(f, c) || unpack(f, d) || unpack(f, e) || unpack(f, g) ||
-             unpack(f, h) || unpack(f, i) || unpack(f, j));
+      (void)test_support::unpackAny(f);
     }
     ASSERT_LE(rx.buffered(), 1024u);
   }

@@ -183,16 +183,23 @@ TEST_F(Bus, NoAllocationPerFrame) {
   EXPECT_EQ(received, 500);
 }
 
-TEST(EmulatedBusThread, HubThreadForwardsBetweenPorts) {
+/// The hub on its own thread (real clock) and two ports a, b on it.
+struct EmulatedBusThread : ::testing::Test {
   testing::TempDir dir;
   SteadyClock clock;
-  EmulatedBusHub hub(dir.file("hub"));
-  ASSERT_TRUE(hub.open().isOk());
-  ASSERT_TRUE(hub.start().isOk());
-  EmulatedBusPort a(clock, dir.file("hub"), dir.file("a"));
-  EmulatedBusPort b(clock, dir.file("hub"), dir.file("b"));
-  ASSERT_TRUE(a.open().isOk());
-  ASSERT_TRUE(b.open().isOk());
+  EmulatedBusHub hub{dir.file("hub")};
+  EmulatedBusPort a{clock, dir.file("hub"), dir.file("a")};
+  EmulatedBusPort b{clock, dir.file("hub"), dir.file("b")};
+
+  void SetUp() override {
+    ASSERT_TRUE(hub.open().isOk());
+    ASSERT_TRUE(hub.start().isOk());
+    ASSERT_TRUE(a.open().isOk());
+    ASSERT_TRUE(b.open().isOk());
+  }
+};
+
+TEST_F(EmulatedBusThread, HubThreadForwardsBetweenPorts) {
   // b must be known to the hub before a sends: b's hello precedes a's frames in the
   // hub's queue, so this holds without waiting.
   ASSERT_TRUE(a.send(frame(0x42, 4)).isOk());
@@ -212,16 +219,7 @@ TEST(EmulatedBusThread, HubThreadForwardsBetweenPorts) {
 // The hub thread forwards while another thread reads its counters and peer count, and
 // the ports send and receive from a third: race-free (run under ThreadSanitizer: the tsan
 // preset), nothing lost.
-TEST(EmulatedBusThread, CountersAreReadableWhileTheHubThreadRuns) {
-  testing::TempDir dir;
-  SteadyClock clock;
-  EmulatedBusHub hub(dir.file("hub"));
-  ASSERT_TRUE(hub.open().isOk());
-  ASSERT_TRUE(hub.start().isOk());
-  EmulatedBusPort a(clock, dir.file("hub"), dir.file("a"));
-  EmulatedBusPort b(clock, dir.file("hub"), dir.file("b"));
-  ASSERT_TRUE(a.open().isOk());
-  ASSERT_TRUE(b.open().isOk());
+TEST_F(EmulatedBusThread, CountersAreReadableWhileTheHubThreadRuns) {
   std::atomic<bool> done{false};
   std::uint64_t reads = 0, last_forwarded = 0;
   bool monotonic = true;

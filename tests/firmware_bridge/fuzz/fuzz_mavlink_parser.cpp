@@ -4,6 +4,7 @@
 #include <cstdint>
 
 #include "snbv/firmware_bridge/mavlink.hpp"
+#include "unpack_any.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   using namespace snbv::mavlink;
@@ -15,17 +16,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     pos += chunk;
     Frame f;
     while (p.poll(f)) {
-      Heartbeat a;
-      SysStatus b;
-      CommandLong c;
-      CommandAck d;
-      LocalPositionNed e;
-      AttitudeQuaternion g;
-      SetPositionTargetLocalNed h;
-      PositionTargetLocalNed i;
-      StatusText j;
-      (void)(unpack(f, a) || unpack(f, b) || unpack(f, c) || unpack(f, d) || unpack(f, e) || unpack(f, g) ||
-             unpack(f, h) || unpack(f, i) || unpack(f, j));
+      (void)test_support::unpackAny(f);
     }
   }
   return 0;
