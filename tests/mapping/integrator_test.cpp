@@ -14,6 +14,7 @@
 #include "map_compare.hpp"
 #include "snbv/testing/allocation_counter.hpp"
 #include "synthetic_scene.hpp"
+#include "test_map.hpp"
 
 namespace snbv::mapping {
 namespace {
@@ -23,19 +24,7 @@ using namespace snbv::mapping::testing;
 using namespace snbv::testing;
 
 MappingConfig testConfig(double voxel_m, int block_voxels = 8, std::int64_t pool = 20000) {
-  MappingConfig c;
-  c.voxel_size_m = voxel_m;
-  c.block_voxels = block_voxels;
-  c.pool_blocks = pool;
-  c.max_image_width_px = 848;
-  c.max_image_height_px = 480;
-  return c;
-}
-
-std::unique_ptr<SemanticTsdfMap> makeMap(const MappingConfig& c) {
-  auto m = SemanticTsdfMap::create(c);
-  EXPECT_TRUE(m.hasValue());
-  return std::move(m).value();
+  return mapConfig(voxel_m, pool, 848, 480, block_voxels);
 }
 
 std::unique_ptr<DepthIntegrator> makeFast(SemanticTsdfMap& map) {

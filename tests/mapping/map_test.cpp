@@ -7,26 +7,17 @@
 #include <unordered_map>
 
 #include "snbv/testing/allocation_counter.hpp"
+#include "test_map.hpp"
 
 namespace snbv::mapping {
 namespace {
 
 using snbv::testing::AllocationCounter;
 
-MappingConfig smallConfig(std::int64_t pool_blocks = 64) {
-  MappingConfig c;
-  c.voxel_size_m = 0.1;
-  c.block_voxels = 8;
-  c.pool_blocks = pool_blocks;
-  c.max_image_width_px = 256;
-  c.max_image_height_px = 256;
-  return c;
-}
+using testing::makeMap;
 
-std::unique_ptr<SemanticTsdfMap> makeMap(const MappingConfig& c) {
-  auto m = SemanticTsdfMap::create(c);
-  EXPECT_TRUE(m.hasValue());
-  return std::move(m).value();
+MappingConfig smallConfig(std::int64_t pool_blocks = 64) {
+  return testing::mapConfig(0.1, pool_blocks, 256, 256);
 }
 
 TEST(VoxelState, OneRuleDecidesUnknownFreeOccupied) {

@@ -12,6 +12,7 @@
 #include "snbv/mapping/mesh.hpp"
 #include "snbv/mapping/snapshot.hpp"
 #include "synthetic_scene.hpp"
+#include "test_map.hpp"
 
 namespace snbv::mapping {
 namespace {
@@ -19,12 +20,7 @@ namespace {
 using namespace snbv::testing;
 
 MappingConfig config(double voxel_m = 0.1) {
-  MappingConfig c;
-  c.voxel_size_m = voxel_m;
-  c.pool_blocks = 4000;
-  c.max_image_width_px = 424;
-  c.max_image_height_px = 240;
-  return c;
+  return testing::mapConfig(voxel_m, 4000, 424, 240);
 }
 
 std::unique_ptr<SemanticTsdfMap> roomMap(int frames) {
