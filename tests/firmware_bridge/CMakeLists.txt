@@ -46,7 +46,7 @@ if(snbv_libfuzzer_ok)
     add_custom_command(OUTPUT ${exe}
       COMMAND ${SNBV_CLANGXX} ${fuzz_flags} ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/fuzz_${name}.cpp
               ${fuzz_common_sources} ${extra} -o ${exe}
-      DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/fuzz_${name}.cpp ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/unpack_any.hpp
+      DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/fuzz_${name}.cpp ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/decode_any.hpp
               ${fuzz_common_sources} ${extra}
       COMMENT "libFuzzer target fuzz_${name} (clang)" VERBATIM)
     add_custom_target(fuzz_${name}_build ALL DEPENDS ${exe})

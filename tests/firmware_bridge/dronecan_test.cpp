@@ -8,6 +8,7 @@
 #include <random>
 #include <vector>
 
+#include "fuzz/decode_any.hpp"
 #include "snbv/firmware_bridge/crc.hpp"
 #include "snbv/firmware_bridge/dronecan_types.hpp"
 #include "snbv/testing/allocation_counter.hpp"
@@ -353,14 +354,7 @@ TEST(DroneCanFuzz, RandomAndMutatedFramesNeverCrash) {
     if (rx.accept(f, tr) == Reassembler::Outcome::kComplete) {
       ++complete;
       ASSERT_LE(tr.size, Reassembler::kMaxPayload);
-      Targetted t;
-      NodeStatus ns;
-      ArmingStatus as;
-      GetNodeInfoResponse gi;
-      (void)decode(tr.payload, tr.size, t);
-      (void)decode(tr.payload, tr.size, ns);
-      (void)decode(tr.payload, tr.size, as);
-      (void)decode(tr.payload, tr.size, gi);
+      (void)test_support::decodeAny(tr);
     }
   }
   EXPECT_EQ(rx.stats().frames, 200000u);

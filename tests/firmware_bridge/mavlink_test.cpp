@@ -10,7 +10,7 @@
 #include <random>
 #include <vector>
 
-#include "fuzz/unpack_any.hpp"
+#include "fuzz/decode_any.hpp"
 #include "snbv/firmware_bridge/crc.hpp"
 #include "snbv/firmware_bridge/ned.hpp"
 #include "snbv/testing/allocation_counter.hpp"

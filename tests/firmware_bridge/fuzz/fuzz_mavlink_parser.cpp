@@ -3,8 +3,8 @@
 #include <cstddef>
 #include <cstdint>
 
+#include "decode_any.hpp"
 #include "snbv/firmware_bridge/mavlink.hpp"
-#include "unpack_any.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   using namespace snbv::mavlink;

@@ -4,6 +4,7 @@
 #include <cstdint>
 #include <cstring>
 
+#include "decode_any.hpp"
 #include "snbv/firmware_bridge/dronecan.hpp"
 #include "snbv/firmware_bridge/dronecan_types.hpp"
 
@@ -33,16 +34,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     for (Reassembler* r : {&node, &monitor}) {
       Transfer t;
       if (r->accept(f, t) != Reassembler::Outcome::kComplete) continue;
-      NodeStatus a;
-      Targetted b;
-      ArmingStatus c;
-      GetNodeInfoResponse d;
-      (void)decode(t.payload, t.size, a);
-      (void)decode(t.payload, t.size, b);
-      (void)decode(t.payload, t.size, c);
-      (void)decode(t.payload, t.size, d);
-      (void)decode(t.payload, t.size, b, false);
-      (void)decode(t.payload, t.size, d, false);
+      (void)test_support::decodeAny(t);
     }
   }
   return 0;
