@@ -8,19 +8,23 @@
 
 namespace snbv::mavlink::test_support {
 
+/// True if `f` decodes as a `Message`.
+template <typename Message>
+bool unpacksAs(const Frame& f) {
+  Message m;
+  return unpack(f, m);
+}
+
+/// Tries the decoders of `Messages` on `f` in order until one accepts it; true if one did.
+template <typename... Messages>
+bool unpackFirstOf(const Frame& f) {
+  return (unpacksAs<Messages>(f) || ...);
+}
+
 /// Tries every message decoder on `f` (until one accepts it); true if one did.
 inline bool unpackAny(const Frame& f) {
-  Heartbeat a;
-  SysStatus b;
-  CommandLong c;
-  CommandAck d;
-  LocalPositionNed e;
-  AttitudeQuaternion g;
-  SetPositionTargetLocalNed h;
-  PositionTargetLocalNed i;
-  StatusText j;
-  return unpack(f, a) || unpack(f, b) || unpack(f, c) || unpack(f, d) || unpack(f, e) || unpack(f, g) ||
-         unpack(f, h) || unpack(f, i) || unpack(f, j);
+  return unpackFirstOf<Heartbeat, SysStatus, CommandLong, CommandAck, LocalPositionNed, AttitudeQuaternion,
+                       SetPositionTargetLocalNed, PositionTargetLocalNed, StatusText>(f);
 }
 
 }  // namespace snbv::mavlink::test_support
@@ -30,16 +34,14 @@ namespace snbv::dronecan::test_support {
 /// Decodes `t` with every codec (Targetted and GetNodeInfo also without the tail array
 /// optimisation); true if any accepted it.
 inline bool decodeAny(const Transfer& t) {
-  NodeStatus a;
-  Targetted b;
-  ArmingStatus c;
-  GetNodeInfoResponse d;
-  bool any = decode(t.payload, t.size, a);
-  any = decode(t.payload, t.size, b) || any;
-  any = decode(t.payload, t.size, c) || any;
-  any = decode(t.payload, t.size, d) || any;
-  any = decode(t.payload, t.size, b, false) || any;
-  any = decode(t.payload, t.size, d, false) || any;
+  const auto as = [&t](auto message, auto... tail_array_optimization) {
+    return decode(t.payload, t.size, message, tail_array_optimization...);
+  };
+  const bool accepted[] = {as(NodeStatus{}),       as(Targetted{}),
+                           as(ArmingStatus{}),     as(GetNodeInfoResponse{}),
+                           as(Targetted{}, false), as(GetNodeInfoResponse{}, false)};
+  bool any = false;
+  for (const bool a : accepted) any = any || a;
   return any;
 }
 
