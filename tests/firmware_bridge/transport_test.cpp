@@ -221,7 +221,8 @@ TEST_F(EmulatedBusThread, HubThreadForwardsBetweenPorts) {
 // preset), nothing lost.
 TEST_F(EmulatedBusThread, CountersAreReadableWhileTheHubThreadRuns) {
   std::atomic<bool> done{false};
-  std::uint64_t reads = 0, last_forwarded = 0;
+  std::atomic<std::uint64_t> reads{0};
+  std::uint64_t last_forwarded = 0;
   bool monotonic = true;
   std::thread watcher([&] {
     while (!done.load()) {
@@ -252,6 +253,9 @@ TEST_F(EmulatedBusThread, CountersAreReadableWhileTheHubThreadRuns) {
     b.waitReadable(std::chrono::milliseconds(10));
     while (b.receive(got)) ++received;
   }
+  // On a loaded machine the frames can all pass before the watcher first runs: let it read
+  // at least once while the hub thread still runs.
+  while (reads.load() == 0) std::this_thread::yield();
   done.store(true);
   watcher.join();
   hub.stop();
@@ -259,10 +263,12 @@ TEST_F(EmulatedBusThread, CountersAreReadableWhileTheHubThreadRuns) {
   // full (the sender's retry deadline, the hub's copy to a full peer queue).
   const HubStats hs = hub.stats();
   const BusStats as = a.stats();
-  std::printf("hub thread: %d frames, %llu delivered, %llu dropped at the hub (peer queue full), %llu at the "
-              "sender (deadline), %d sends refused and retried, %llu counter reads meanwhile\n",
-              kFrames, static_cast<unsigned long long>(received), static_cast<unsigned long long>(hs.peer_full),
-              static_cast<unsigned long long>(as.tx_dropped_timeout), refused, static_cast<unsigned long long>(reads));
+  std::printf(
+      "hub thread: %d frames, %llu delivered, %llu dropped at the hub (peer queue full), %llu at the "
+      "sender (deadline), %d sends refused and retried, %llu counter reads meanwhile\n",
+      kFrames, static_cast<unsigned long long>(received), static_cast<unsigned long long>(hs.peer_full),
+      static_cast<unsigned long long>(as.tx_dropped_timeout), refused,
+      static_cast<unsigned long long>(reads.load()));
   EXPECT_EQ(static_cast<std::uint64_t>(received), hs.forwarded);
   EXPECT_EQ(hs.forwarded + hs.peer_full, hs.datagrams);
   EXPECT_EQ(hs.datagrams, as.tx_frames);
@@ -271,7 +277,7 @@ TEST_F(EmulatedBusThread, CountersAreReadableWhileTheHubThreadRuns) {
   EXPECT_GT(received, 0);
   EXPECT_EQ(hub.peerCount(), 2u);
   EXPECT_TRUE(monotonic);
-  EXPECT_GT(reads, 0u);
+  EXPECT_GT(reads.load(), 0u);
 }
 
 TEST(SocketCan, LoopbackOnVcan) {
