@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # The whole test suite, from a fresh clone: installs what is missing, builds with
-# warnings as errors, runs every test, then does the same under ASan+UBSan.
-#   toolchain/test.sh            both builds
+# warnings as errors, runs every test, then does the same under ASan+UBSan, then builds
+# the threaded tests (service, DDS, firmware bridge) under ThreadSanitizer and runs them.
+#   toolchain/test.sh            all three builds
 #   toolchain/test.sh --no-asan  the main build only (quicker, for local iterations)
 set -euo pipefail
 cd "$(dirname "${BASH_SOURCE[0]}")/.."
@@ -22,3 +23,22 @@ for preset in "${presets[@]}"; do
   cmake --build --preset "$preset" -j "$jobs"
   ctest --preset "$preset" -j "$jobs"
 done
+[ "$asan" -eq 1 ] || exit 0
+
+# ThreadSanitizer: only the test binaries whose code runs threads (service loops, DDS
+# listeners, the emulated CAN bus and link), and what they link (snbv_onboard, which
+# onboard_process_test starts, included). Their tests are selected by their GoogleTest
+# suite names, read from the binaries, so a new suite is run without editing this file.
+echo "== tsan: configure, build and test the threaded tests"
+tsan_tests=(service/service_test service/service_sil_test service/onboard_process_test dds/dds_test
+            firmware_bridge/firmware_bridge_test firmware_bridge/sim_autopilot_test firmware_bridge/candump_test)
+cmake --preset tsan >/dev/null
+cmake --build --preset tsan -j "$jobs" --target "${tsan_tests[@]##*/}"
+suites=()
+for t in "${tsan_tests[@]}"; do
+  while IFS= read -r line; do
+    if [[ "$line" =~ ^([A-Za-z0-9_]+)\.$ ]]; then suites+=("${BASH_REMATCH[1]}"); fi
+  done < <(TSAN_OPTIONS=report_bugs=0 "build/tsan/tests/$t" --gtest_list_tests)
+done
+regex="^($(IFS='|'; echo "${suites[*]}"))\\."
+ctest --preset tsan -j "$jobs" -R "$regex"

@@ -124,5 +124,9 @@ int main(int argc, char** argv) {
               static_cast<unsigned long long>(c.setpoints_refused), static_cast<unsigned long long>(c.control_missed_periods),
               toString(c.link_state), static_cast<unsigned long long>(c.link_losses), c.bus_tx_high_water,
               c.bus_rx_high_water);
+  std::printf("mesh: %llu published, %llu copy steps put off (map busy), %llu blocks left out; longest map lock hold "
+              "of a mesh copy step %.2f ms\n",
+              static_cast<unsigned long long>(c.meshes), static_cast<unsigned long long>(c.meshes_skipped),
+              static_cast<unsigned long long>(c.mesh_blocks_truncated), c.mesh_lock_hold_max_s * 1e3);
   return 0;
 }

@@ -71,6 +71,10 @@ const config::TypedSection<ServiceConfig>& serviceSchema() {
         .doc("A thread silent this long is stuck: the systemd watchdog is no longer fed");
     s.add("mesh_period_s", &ServiceConfig::mesh_period_s).range(0.0, 3600.0).unit("s")
         .doc("Map mesh to telemetry this often (0: never)");
+    s.add("mesh_max_blocks", &ServiceConfig::mesh_max_blocks).range(1, 1048576).unit("blocks")
+        .doc("Blocks of the copy of the map the mesh is built from (block_voxels^3 * 16 B each); more are left out, counted");
+    s.add("mesh_slice_s", &ServiceConfig::mesh_slice_s).range(0.0005, 1.0).unit("s")
+        .doc("Mesh work per telemetry cycle: copy steps under the map lock (64 blocks each), then marching cubes");
     s.add("log_queue_records", &ServiceConfig::log_queue_records).range(16, 1048576).unit("records")
         .doc("Log records buffered between drains; overflow is dropped and counted");
     s.addChoice("log_level", &ServiceConfig::log_level,

@@ -1,5 +1,6 @@
 #include "snbv/service/pipeline.hpp"
 
+#include <climits>
 #include <cmath>
 
 #include "snbv/mapping/integrator.hpp"
@@ -20,6 +21,8 @@ struct OnboardPipeline::Impl {
   void predictInstances(const DepthImage& depth) {
     const PinholeIntrinsics& k = depth.intrinsics;
     const Eigen::Isometry3f T = depth.T_W_C.cast<float>();
+    mapping::GridIndex cached_block{INT32_MIN, INT32_MIN, INT32_MIN};
+    std::uint32_t cached_slot = mapping::kNoSlot;
     for (int v = 0; v < k.height_px; ++v) {
       for (int u = 0; u < k.width_px; ++u) {
         const auto i = static_cast<std::size_t>(v) * static_cast<std::size_t>(k.width_px) + static_cast<std::size_t>(u);
@@ -28,7 +31,16 @@ struct OnboardPipeline::Impl {
         if (z > 0.0f && std::isfinite(z)) {
           const Eigen::Vector3f p_C(static_cast<float>((u - k.cx_px) / k.fx_px) * z,
                                     static_cast<float>((v - k.cy_px) / k.fy_px) * z, z);
-          id = map->labelAt(T * p_C).instance;
+          // map->labelAt(p_W).instance, with the block lookup shared by the neighbouring
+          // pixels that fall into the same block (most of them): one hash probe per run.
+          const mapping::GridIndex v_W = map->voxelIndexOf(T * p_C);
+          const mapping::GridIndex b = map->blockOfVoxel(v_W);
+          if (!(b == cached_block)) {
+            cached_block = b;
+            cached_slot = map->findBlock(b);
+          }
+          id = cached_slot != mapping::kNoSlot ? map->labelBlock(cached_slot)[map->linearInBlock(v_W)].instance
+                                               : mapping::LabelVoxel{}.instance;
         }
         predicted[i] = id;
       }

@@ -12,11 +12,11 @@
 #include <cmath>
 #include <cstring>
 #include <mutex>
+#include <new>
 #include <thread>
 #include <vector>
 
 #include "snbv/firmware_bridge/autopilot_link.hpp"
-#include "snbv/mapping/mesh.hpp"
 #include "snbv/perception/coco.hpp"
 #include "snbv/perception/depth_segmenter.hpp"
 #include "snbv/service/cycle_stats.hpp"
@@ -24,6 +24,7 @@
 #include "snbv/service/health.hpp"
 #include "snbv/service/latest.hpp"
 #include "snbv/service/pipeline.hpp"
+#include "mesh_mirror.hpp"
 
 namespace snbv {
 
@@ -81,6 +82,8 @@ struct OnboardService::Impl {
     // The trigger-driven threads wake at least this often to ping and look at their flags.
     idle_wake = std::min(stall / 4, Duration(std::chrono::milliseconds(100)));
     planning_poll = std::min(control_period, Duration(std::chrono::milliseconds(10)));
+    mesh_period = fromSeconds(c.service.mesh_period_s);
+    mesh_slice = fromSeconds(c.service.mesh_slice_s);
   }
 
   // ---- start-up helpers -------------------------------------------------------------
@@ -375,9 +378,10 @@ struct OnboardService::Impl {
     configureThread(ServiceThread::kTelemetry);
     ThreadHealth& h = *health_of[index(ServiceThread::kTelemetry)];
     CycleStats& stats = *cycles[index(ServiceThread::kTelemetry)];
-    const Duration mesh_period = fromSeconds(config.service.mesh_period_s);
     TimePoint next = clock.now();
     TimePoint next_mesh = next + mesh_period;
+    bool meshing = false;  // a mesh is under way: copying the map (copying) or building it
+    bool copying = false;
     char status_text[160] = {};
     char last_text[160] = {};
     while (!stop_all.load(std::memory_order_acquire)) {
@@ -408,17 +412,11 @@ struct OnboardService::Impl {
       watchdog_sent.store(watchdog.sent(), std::memory_order_relaxed);
       watchdog_withheld.store(watchdog.withheld(), std::memory_order_relaxed);
       sink.counters(counters());
-      if (mesh_period > Duration::zero() && now >= next_mesh) {
-        next_mesh = now + mesh_period;
-        std::unique_lock<std::mutex> lock(map_mutex, std::try_to_lock);
-        if (lock.owns_lock()) {
-          const mapping::Mesh mesh = mapping::extractMesh(pipeline->map());
-          lock.unlock();
-          sink.mesh(mesh);
-          meshes.fetch_add(1, std::memory_order_relaxed);
-        } else {
-          meshes_skipped.fetch_add(1, std::memory_order_relaxed);
-          next_mesh = now + telemetry_period;
+      if (mirror != nullptr) {
+        if (!meshing && now >= next_mesh) meshing = copying = true;
+        if (meshing) {
+          meshStep(start + mesh_slice, copying, meshing);
+          if (!meshing) next_mesh = now + mesh_period;
         }
       }
       log.drain(256);
@@ -426,6 +424,45 @@ struct OnboardService::Impl {
       observe(ServiceThread::kTelemetry, CycleStage::kEnd);
     }
     h.ping(clock.now());
+  }
+
+  /// The map mesh, a slice per telemetry cycle until `slice_end`: first the copy of the
+  /// changed blocks into the mirror, kMeshCopyBlocks per map lock hold (try_lock: a busy
+  /// map is retried next cycle, counted), then the marching cubes on the mirror without
+  /// the lock, kMeshBuildBlocks per step, then the sink. Telemetry thread only.
+  void meshStep(TimePoint slice_end, bool& copying, bool& meshing) noexcept {
+    constexpr int kMeshCopyBlocks = 64;   // ~0.5 MB copied per hold (n = 8)
+    constexpr int kMeshBuildBlocks = 8;
+    do {
+      if (copying) {
+        std::unique_lock<std::mutex> lock(map_mutex, std::try_to_lock);
+        if (!lock.owns_lock()) {
+          meshes_skipped.fetch_add(1, std::memory_order_relaxed);
+          return;
+        }
+        const TimePoint locked = clock.now();
+        const bool complete = mirror->sync(pipeline->map(), kMeshCopyBlocks);
+        lock.unlock();
+        storeMax(mesh_lock_hold_max_ns, (clock.now() - locked).count());
+        copying = !complete;
+      } else {
+        bool built = false;
+        try {
+          built = mirror->build(kMeshBuildBlocks);
+        } catch (const std::bad_alloc&) {  // the mesh vectors could not grow: drop this mesh
+          meshes_failed.fetch_add(1, std::memory_order_relaxed);
+          meshing = false;
+          return;
+        }
+        if (built) {
+          sink.mesh(mirror->mesh());
+          meshes.fetch_add(1, std::memory_order_relaxed);
+          mesh_blocks_truncated.store(mirror->blocksTruncated(), std::memory_order_relaxed);
+          meshing = false;
+          return;
+        }
+      }
+    } while (clock.now() < slice_end);
   }
 
   [[nodiscard]] MissionStatus status() const noexcept {
@@ -483,6 +520,9 @@ struct OnboardService::Impl {
     c.bus_rx_high_water = bus_rx_hw.load(std::memory_order_relaxed);
     c.meshes = meshes.load(std::memory_order_relaxed);
     c.meshes_skipped = meshes_skipped.load(std::memory_order_relaxed);
+    c.meshes_failed = meshes_failed.load(std::memory_order_relaxed);
+    c.mesh_blocks_truncated = mesh_blocks_truncated.load(std::memory_order_relaxed);
+    c.mesh_lock_hold_max_s = toSeconds(Duration(mesh_lock_hold_max_ns.load(std::memory_order_relaxed)));
     c.watchdog_sent = watchdog_sent.load(std::memory_order_relaxed);
     c.watchdog_withheld = watchdog_withheld.load(std::memory_order_relaxed);
     c.log_dropped = log.stats().dropped;
@@ -509,6 +549,7 @@ struct OnboardService::Impl {
   TelemetrySink& sink;
   std::vector<ClassId> targets;
   std::unique_ptr<OnboardPipeline> pipeline;
+  std::unique_ptr<MeshMirror> mirror;  // telemetry thread only; null when mesh_period_s is 0
   AutopilotLink link;  // control thread only
   FrameQueue frames;
   HealthMonitor health;
@@ -527,6 +568,8 @@ struct OnboardService::Impl {
   Duration telemetry_period{};
   Duration idle_wake{};
   Duration planning_poll{};
+  Duration mesh_period{};
+  Duration mesh_slice{};
 
   std::mutex map_mutex;  // integrate() vs the planner's and the mesh's map reads
   Latest<VehicleState> state_to_planning;
@@ -557,7 +600,9 @@ struct OnboardService::Impl {
   std::atomic<std::uint64_t> setpoints_sent{0}, hold_setpoints{0}, setpoints_refused{0}, control_missed{0};
   std::atomic<std::uint64_t> link_losses{0}, link_recoveries{0}, link_state_updates{0}, bus_tx_dropped{0};
   std::atomic<std::size_t> bus_tx_hw{0}, bus_rx_hw{0};
-  std::atomic<std::uint64_t> meshes{0}, meshes_skipped{0}, watchdog_sent{0}, watchdog_withheld{0};
+  std::atomic<std::uint64_t> meshes{0}, meshes_skipped{0}, meshes_failed{0}, mesh_blocks_truncated{0};
+  std::atomic<std::int64_t> mesh_lock_hold_max_ns{0};
+  std::atomic<std::uint64_t> watchdog_sent{0}, watchdog_withheld{0};
 };
 
 OnboardService::OnboardService(std::unique_ptr<Impl> impl) noexcept : impl_(std::move(impl)) {}
@@ -581,6 +626,11 @@ Result<std::unique_ptr<OnboardService>> OnboardService::create(const OnboardConf
   if (!pipeline) return Err{pipeline.error()};
   impl->pipeline = std::move(pipeline).value();
   impl->blocks_capacity = impl->pipeline->map().stats().blocks_capacity;
+  if (config.service.mesh_period_s > 0.0) {
+    auto mirror = MeshMirror::create(config.mapping, config.service.mesh_max_blocks);
+    if (!mirror) return Err{mirror.error()};
+    impl->mirror = std::move(mirror).value();
+  }
 
   if (config.service.load_snapshot && ::access(impl->snapshot_path.c_str(), R_OK) == 0) {
     const Status loaded = impl->pipeline->loadMap(impl->snapshot_path.c_str());

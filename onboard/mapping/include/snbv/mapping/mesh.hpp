@@ -19,6 +19,8 @@ struct Mesh {
   std::vector<ClassId> vertex_class;                 ///< c_i of the voxel nearest each vertex
   std::vector<std::array<std::uint8_t, 3>> colours;  ///< RGB of that class (classColour)
   [[nodiscard]] std::size_t triangleCount() const noexcept { return vertices_W.size() / 3; }
+  /// Empties the mesh, keeping the vectors' capacity (a reused mesh stops allocating).
+  void clear() noexcept;
 };
 
 /// Fixed colour of a class for visualisation: background grey, others spread in hue.
@@ -27,6 +29,12 @@ struct Mesh {
 /// Marching cubes over every cube of 8 observed voxel centres (weight ≥ w_min) whose
 /// distances change sign. O(allocated voxels). Returns the triangles, W frame.
 [[nodiscard]] Mesh extractMesh(const SemanticTsdfMap& map);
+
+/// The triangles of the cubes whose lowest corner lies in block `slot` (allocated),
+/// appended to `mesh`: extractMesh() is this over every block, so a caller can build the
+/// same mesh a few blocks at a time. O(n³) voxel look-ups; allocates only when `mesh`
+/// outgrows its capacity.
+void appendBlockMesh(const SemanticTsdfMap& map, std::uint32_t slot, Mesh& mesh);
 
 /// Writes `mesh` as binary little-endian PLY (vertex x,y,z float + red,green,blue uchar;
 /// faces of 3 indices). kIoError if the file cannot be written.

@@ -37,6 +37,8 @@ struct ServiceConfig {
   double hold_retry_s = 0.5;        ///< after a plan that found nothing, wait this long
   double stall_timeout_s = 1.0;     ///< a thread silent this long is stuck (watchdog withheld)
   double mesh_period_s = 5.0;       ///< map mesh to telemetry this often (0: never)
+  int mesh_max_blocks = 4096;       ///< blocks the mesh's copy of the map holds (n³ · 16 B each)
+  double mesh_slice_s = 0.003;      ///< mesh work per telemetry cycle (copy steps, then building)
   int log_queue_records = 1024;     ///< log records buffered between drains
   LogLevel log_level = LogLevel::kInfo;
   std::string state_dir = "/var/lib/snbv";      ///< map snapshots (systemd StateDirectory)

@@ -82,7 +82,10 @@ struct ServiceCounters {
   std::size_t bus_rx_high_water = 0;
   // Telemetry and health.
   std::uint64_t meshes = 0;
-  std::uint64_t meshes_skipped = 0;         ///< map busy at mesh time (try again next period)
+  std::uint64_t meshes_skipped = 0;         ///< mesh copy steps put off: the map was busy (retried next cycle)
+  std::uint64_t meshes_failed = 0;          ///< meshes dropped: their vectors could not grow (out of memory)
+  std::uint64_t mesh_blocks_truncated = 0;  ///< block copies left out of the mesh: mesh_max_blocks reached
+  double mesh_lock_hold_max_s = 0.0;        ///< longest map lock hold of one mesh copy step
   std::uint64_t watchdog_sent = 0;
   std::uint64_t watchdog_withheld = 0;      ///< due but a thread was stuck
   std::uint64_t log_dropped = 0;
