@@ -32,8 +32,9 @@ link:
 
 service:
   targets: [person]       # COCO classes to find and acquire, in order
-  threads:                # 2-core companion: control alone on CPU 1 at SCHED_FIFO 50
-    ingest:    {period_s: 0.0,  budget_s: 0.030, cpu: 0}
+  threads:                # 2-core companion: ingest on CPU 0 at SCHED_FIFO 20, control on CPU 1 at 50;
+                          # planning and telemetry (nice 5) take what is left on either CPU
+    ingest:    {period_s: 0.0,  budget_s: 0.030, cpu: 0, priority: 20}
     planning:  {period_s: 0.0,  budget_s: 0.500, nice: 5}
     control:   {period_s: 0.02, budget_s: 0.002, cpu: 1, priority: 50}
     telemetry: {period_s: 0.1,  budget_s: 0.010, nice: 5}

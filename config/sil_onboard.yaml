@@ -15,5 +15,10 @@ link:
   autopilot_node_id: 10
 
 service:
+  threads:                # as on the vehicle (config/onboard.yaml)
+    ingest:    {period_s: 0.0,  budget_s: 0.030, cpu: 0, priority: 20}
+    planning:  {period_s: 0.0,  budget_s: 0.500, nice: 5}
+    control:   {period_s: 0.02, budget_s: 0.002, cpu: 1, priority: 50}
+    telemetry: {period_s: 0.1,  budget_s: 0.010, nice: 5}
   state_dir: /tmp/snbv-state
   load_snapshot: false    # every SIL mission starts with an empty map

@@ -25,6 +25,7 @@
 #include "snbv/service/latest.hpp"
 #include "snbv/service/pipeline.hpp"
 #include "mesh_mirror.hpp"
+#include "pi_mutex.hpp"
 
 namespace snbv {
 
@@ -157,7 +158,7 @@ struct OnboardService::Impl {
       observe(ServiceThread::kIngest, CycleStage::kLabelled);
       if (s.isOk()) {
         const TimePoint before_lock = clock.now();
-        std::lock_guard<std::mutex> lock(map_mutex);
+        std::lock_guard<PiMutex> lock(map_mutex);
         storeMax(lock_wait_max_ns, (clock.now() - before_lock).count());
         s = pipeline->integrateLabelled(slot->depth);
         const mapping::MapStats ms = pipeline->map().stats();
@@ -223,7 +224,7 @@ struct OnboardService::Impl {
       const Deadline deadline(clock, start + budget);
       {
         // The only map access of planning: the snapshot, under the map lock.
-        std::lock_guard<std::mutex> lock(map_mutex);
+        std::lock_guard<PiMutex> lock(map_mutex);
         pipeline->snapshot();
       }
       snapshot_max_ns_store(clock.now() - start);
@@ -435,7 +436,7 @@ struct OnboardService::Impl {
     constexpr int kMeshBuildBlocks = 8;
     do {
       if (copying) {
-        std::unique_lock<std::mutex> lock(map_mutex, std::try_to_lock);
+        std::unique_lock<PiMutex> lock(map_mutex, std::try_to_lock);
         if (!lock.owns_lock()) {
           meshes_skipped.fetch_add(1, std::memory_order_relaxed);
           return;
@@ -571,7 +572,7 @@ struct OnboardService::Impl {
   Duration mesh_period{};
   Duration mesh_slice{};
 
-  std::mutex map_mutex;  // integrate() vs the planner's and the mesh's map reads
+  PiMutex map_mutex;  // integrate() vs the planner's snapshot and the mesh copy (priority inheritance)
   Latest<VehicleState> state_to_planning;
   Latest<VehicleState> state_to_telemetry;
   Latest<ActivePlan> plan_to_control;
@@ -699,7 +700,7 @@ Status OnboardService::shutdown() noexcept {
   //    no mesh is being extracted meanwhile.
   Status saved = Status::ok();
   if (m.config.service.save_snapshot) {
-    std::lock_guard<std::mutex> lock(m.map_mutex);
+    std::lock_guard<PiMutex> lock(m.map_mutex);
     ::mkdir(m.config.service.state_dir.c_str(), 0700);  // the unit's StateDirectory exists already
     saved = m.pipeline->saveMap(m.snapshot_path.c_str());
     if (saved.isOk()) {
