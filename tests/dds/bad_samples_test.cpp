@@ -9,6 +9,7 @@
 #include <cstring>
 #include <vector>
 
+#include "frame_link.hpp"
 #include "loopback_env.hpp"
 #include "snbv/dds/frames.hpp"
 #include "snbv_ros2.h"
@@ -17,6 +18,7 @@
 namespace snbv::dds {
 namespace {
 
+using testing::FrameLink;
 using testing::loopbackConfig;
 using testing::makeFrame;
 using testing::waitUntil;
@@ -104,14 +106,11 @@ TEST(DdsBadSamples, EachIsCountedUnderItsReasonAndGoodFramesStillFlow) {
   c.max_height_px = 96;
   c.reader_depth = 16;
   c.max_samples_per_take = 16;
-  auto world = Participant::create(c);
-  auto onboard = Participant::create(c);
-  ASSERT_TRUE(world && onboard);
-  std::size_t delivered = 0;
-  auto sub = FrameSubscriber::create(*onboard.value(), [&](const DepthImage&, const InstanceMasks&) { ++delivered; });
-  ASSERT_TRUE(sub);
-  FrameSubscriber& s = *sub.value();
-  RawCamera raw(*world.value());
+  FrameLink net(c, false);
+  ASSERT_TRUE(net.ready);
+  const std::uint64_t& delivered = net.delivered;
+  FrameSubscriber& s = *net.sub;
+  RawCamera raw(*net.world);
   const auto poll = [&] { (void)s.poll(); };
   const auto matched = [&] {
     dds_publication_matched_status_t st{};

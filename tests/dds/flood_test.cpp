@@ -12,6 +12,7 @@
 
 #include <time.h>
 
+#include "frame_link.hpp"
 #include "loopback_env.hpp"
 #include "snbv/dds/frames.hpp"
 #include "test_frame.hpp"
@@ -19,6 +20,7 @@
 namespace snbv::dds {
 namespace {
 
+using testing::FrameLink;
 using testing::loopbackConfig;
 using testing::makeFrame;
 using testing::waitUntil;
@@ -38,14 +40,9 @@ TEST(DdsFlood, ReaderLoopKeepsItsPeriodAndDropsAreCounted) {
   c.writer_depth = 2;
   c.max_samples_per_take = 2;
   c.max_pending_frames = 3;
-  auto world = Participant::create(c);
-  auto onboard = Participant::create(c);
-  ASSERT_TRUE(world && onboard);
-  std::uint64_t delivered = 0;
-  auto sub = FrameSubscriber::create(*onboard.value(), [&](const DepthImage&, const InstanceMasks&) { ++delivered; });
-  auto pub = FramePublisher::create(*world.value());
-  ASSERT_TRUE(sub && pub);
-  ASSERT_TRUE(waitUntil([&] { return pub.value()->matchedReaders() > 0; }, [] {}));
+  FrameLink net(c, true);
+  ASSERT_TRUE(net.ready);
+  const std::uint64_t& delivered = net.delivered;
 
   std::atomic<bool> stop{false};
   std::atomic<std::uint64_t> written{0};
@@ -59,7 +56,7 @@ TEST(DdsFlood, ReaderLoopKeepsItsPeriodAndDropsAreCounted) {
       f.depth.stamp = f.masks.stamp = TimePoint{std::chrono::milliseconds(i)};
       const auto t0 = Clock::now();
       const double c0 = threadCpuS();
-      const Status s = pub.value()->publish(f.depth, f.masks);
+      const Status s = net.pub->publish(f.depth, f.masks);
       writer_cpu_max_s = std::max(writer_cpu_max_s, threadCpuS() - c0);
       writer_max_s = std::max(writer_max_s, std::chrono::duration<double>(Clock::now() - t0).count());
       if (s.isOk()) written.store(i);
@@ -75,7 +72,7 @@ TEST(DdsFlood, ReaderLoopKeepsItsPeriodAndDropsAreCounted) {
   while (Clock::now() < end) {
     const auto t0 = Clock::now();
     const double c0 = threadCpuS();
-    (void)sub.value()->poll();
+    (void)net.sub->poll();
     poll_cpu_max_s = std::max(poll_cpu_max_s, threadCpuS() - c0);
     poll_max_s = std::max(poll_max_s, std::chrono::duration<double>(Clock::now() - t0).count());
     ++cycles;
@@ -85,8 +82,8 @@ TEST(DdsFlood, ReaderLoopKeepsItsPeriodAndDropsAreCounted) {
   stop.store(true);
   writer.join();
   // Drain what is left in the (bounded) reader queues.
-  const FrameSubscriberStats& st = sub.value()->stats();
-  (void)waitUntil([&] { return st.first_seq > 0 && st.mask_samples + st.seq_gaps + st.first_seq - 1u >= written.load(); }, [&] { (void)sub.value()->poll(); },
+  const FrameSubscriberStats& st = net.sub->stats();
+  (void)waitUntil([&] { return st.first_seq > 0 && st.mask_samples + st.seq_gaps + st.first_seq - 1u >= written.load(); }, [&] { (void)net.sub->poll(); },
                   2.0);
 
   const std::uint64_t n = written.load();

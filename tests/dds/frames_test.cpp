@@ -4,6 +4,7 @@
 #include <thread>
 #include <vector>
 
+#include "frame_link.hpp"
 #include "loopback_env.hpp"
 #include "snbv/dds/frames.hpp"
 #include "snbv/testing/allocation_counter.hpp"
@@ -12,6 +13,7 @@
 namespace snbv::dds {
 namespace {
 
+using testing::FrameLink;
 using testing::loopbackConfig;
 using testing::makeFrame;
 using testing::waitUntil;
@@ -96,29 +98,24 @@ TEST(DdsFrames, LoopbackMillimetreDepth) { roundTrip(DepthEncoding::k16UC1); }
 
 TEST(DdsFrames, PollAllocatesNothingAfterWarmUp) {
   DdsConfig c = loopbackConfig();
-  auto world = Participant::create(c);
-  auto onboard = Participant::create(c);
-  ASSERT_TRUE(world && onboard);
-  std::size_t delivered = 0;
-  auto sub = FrameSubscriber::create(*onboard.value(), [&](const DepthImage&, const InstanceMasks&) { ++delivered; });
-  auto pub = FramePublisher::create(*world.value());
-  ASSERT_TRUE(sub && pub);
-  ASSERT_TRUE(waitUntil([&] { return pub.value()->matchedReaders() > 0; }, [] {}));
+  FrameLink net(c, true);
+  ASSERT_TRUE(net.ready);
+  const std::uint64_t& delivered = net.delivered;
   auto f = makeFrame(320, 240, 320, 240, TimePoint{std::chrono::seconds(1)}, 0.0);
   std::uint64_t poll_allocations = 0;
   for (int i = 0; i < 30; ++i) {
     f.depth.stamp = f.masks.stamp = TimePoint{std::chrono::milliseconds(100 * (i + 1))};
-    ASSERT_TRUE(pub.value()->publish(f.depth, f.masks).isOk());
-    const std::size_t before = delivered;
+    ASSERT_TRUE(net.pub->publish(f.depth, f.masks).isOk());
+    const std::uint64_t before = delivered;
     ASSERT_TRUE(waitUntil([&] { return delivered > before; }, [&] {
       snbv::testing::AllocationCounter heap;
-      (void)sub.value()->poll();
+      (void)net.sub->poll();
       if (i >= 5) poll_allocations += heap.count();  // after warm-up
     }));
   }
   const std::uint64_t counted = poll_allocations;
   EXPECT_EQ(counted, 0u) << "heap allocations in FrameSubscriber::poll() after warm-up";
-  EXPECT_EQ(sub.value()->stats().rejects.total(), 0u) << sub.value()->lastRejectReason();
+  EXPECT_EQ(net.sub->stats().rejects.total(), 0u) << net.sub->lastRejectReason();
 }
 
 TEST(DdsFrames, SurvivesAWriterGoingAwayAndANewOneComing) {

@@ -111,6 +111,22 @@ struct FrameSubscriber::Impl {
     last_reason = reason;
   }
 
+  /// False (counted: bad_size, too_large) for an image of zero size or one larger than
+  /// max_width_px x max_height_px.
+  bool sizeWithinLimits(std::uint32_t width, std::uint32_t height, const char* zero_reason,
+                        const char* large_reason) noexcept {
+    if (width == 0 || height == 0) {
+      reject(stats.rejects.bad_size, zero_reason);
+      return false;
+    }
+    if (width > static_cast<std::uint32_t>(config.max_width_px) ||
+        height > static_cast<std::uint32_t>(config.max_height_px)) {
+      reject(stats.rejects.too_large, large_reason);
+      return false;
+    }
+    return true;
+  }
+
   // ---- camera info
 
   void takeInfo() noexcept {
@@ -224,13 +240,8 @@ struct FrameSubscriber::Impl {
       reject(stats.rejects.wrong_encoding, "depth: encoding is neither 32FC1 nor 16UC1 little-endian");
       return false;
     }
-    if (im.width == 0 || im.height == 0) {
-      reject(stats.rejects.bad_size, "depth: zero width or height");
-      return false;
-    }
-    if (im.width > static_cast<std::uint32_t>(config.max_width_px) ||
-        im.height > static_cast<std::uint32_t>(config.max_height_px)) {
-      reject(stats.rejects.too_large, "depth: larger than max_width_px x max_height_px");
+    if (!sizeWithinLimits(im.width, im.height, "depth: zero width or height",
+                          "depth: larger than max_width_px x max_height_px")) {
       return false;
     }
     const std::uint64_t row = static_cast<std::uint64_t>(im.width) * (f32 ? 4u : 2u);
@@ -250,13 +261,8 @@ struct FrameSubscriber::Impl {
   }
 
   bool masksValid(const Masks& m) noexcept {
-    if (m.width == 0 || m.height == 0) {
-      reject(stats.rejects.bad_size, "masks: zero width or height");
-      return false;
-    }
-    if (m.width > static_cast<std::uint32_t>(config.max_width_px) ||
-        m.height > static_cast<std::uint32_t>(config.max_height_px)) {
-      reject(stats.rejects.too_large, "masks: larger than max_width_px x max_height_px");
+    if (!sizeWithinLimits(m.width, m.height, "masks: zero width or height",
+                          "masks: larger than max_width_px x max_height_px")) {
       return false;
     }
     if (static_cast<std::uint64_t>(m.mask_index._length) != static_cast<std::uint64_t>(m.width) * m.height) {
@@ -308,33 +314,39 @@ struct FrameSubscriber::Impl {
     last_seq = seq;
   }
 
-  void takeDepth() noexcept {
-    const std::uint32_t got = takeInto<Image>(depth_reader, depth_slots);
+  /// Takes `reader`'s new samples into `slots`: each one with data is counted
+  /// (`on_sample`), and the ones `valid` accepts are marked used with their stamp;
+  /// `newest`/`any` follow the newest accepted stamp.
+  template <typename T, typename OnSample, typename Valid>
+  void takeSamples(dds_entity_t reader, std::vector<Slot<T>>& slots, TimePoint& newest, bool& any,
+                   OnSample on_sample, Valid valid) noexcept {
+    const std::uint32_t got = takeInto<T>(reader, slots);
     for (std::uint32_t i = 0; i < got; ++i) {
-      Slot<Image>& slot = depth_slots[take_slot_index[i]];
+      Slot<T>& slot = slots[take_slot_index[i]];
       if (!take_infos[i].valid_data) continue;
-      ++stats.depth_samples;
-      if (!depthValid(*slot.sample)) continue;
+      on_sample(*slot.sample);
+      if (!valid(*slot.sample)) continue;
       slot.used = true;
       slot.stamp = fromRosTime(slot.sample->header.stamp);
-      if (!any_depth || slot.stamp > newest_depth) newest_depth = slot.stamp;
-      any_depth = true;
+      if (!any || slot.stamp > newest) newest = slot.stamp;
+      any = true;
     }
   }
 
+  void takeDepth() noexcept {
+    takeSamples(
+        depth_reader, depth_slots, newest_depth, any_depth, [this](const Image&) { ++stats.depth_samples; },
+        [this](const Image& im) { return depthValid(im); });
+  }
+
   void takeMasks() noexcept {
-    const std::uint32_t got = takeInto<Masks>(masks_reader, mask_slots);
-    for (std::uint32_t i = 0; i < got; ++i) {
-      Slot<Masks>& slot = mask_slots[take_slot_index[i]];
-      if (!take_infos[i].valid_data) continue;
-      ++stats.mask_samples;
-      noteSeq(slot.sample->seq);
-      if (!masksValid(*slot.sample)) continue;
-      slot.used = true;
-      slot.stamp = fromRosTime(slot.sample->header.stamp);
-      if (!any_masks || slot.stamp > newest_masks) newest_masks = slot.stamp;
-      any_masks = true;
-    }
+    takeSamples(
+        masks_reader, mask_slots, newest_masks, any_masks,
+        [this](const Masks& mk) {
+          ++stats.mask_samples;
+          noteSeq(mk.seq);
+        },
+        [this](const Masks& mk) { return masksValid(mk); });
   }
 
   void deliver(Slot<Image>& d, Slot<Masks>& m) noexcept {

@@ -37,6 +37,41 @@ Status writeStatus(dds_entity_t w, const void* sample, std::uint64_t& failures, 
   return Status::ok();
 }
 
+/// Writers (or readers) on the four telemetry topics: pose, path, status, mesh.
+struct TelemetryEndpoints {
+  dds_entity_t pose = 0;
+  dds_entity_t path = 0;
+  dds_entity_t status = 0;
+  dds_entity_t mesh = 0;
+};
+
+/// Creates the four telemetry topics of `participant` and a writer (`writer`) or a reader
+/// on each, KEEP_LAST `depth`. Start-up only; the error names what could not be created.
+Result<TelemetryEndpoints, std::string> createEndpoints(Participant& participant, bool writer, int depth) {
+  const dds_entity_t pp = participant.handle();
+  const TopicNames& t = participant.topics();
+  const dds_entity_t pose_topic =
+      dds_create_topic(pp, &geometry_msgs_msg_dds__PoseStamped__desc, t.pose.c_str(), nullptr, nullptr);
+  const dds_entity_t path_topic = dds_create_topic(pp, &nav_msgs_msg_dds__Path__desc, t.path.c_str(), nullptr, nullptr);
+  const dds_entity_t status_topic =
+      dds_create_topic(pp, &snbv_msgs_msg_dds__Status__desc, t.status.c_str(), nullptr, nullptr);
+  const dds_entity_t mesh_topic =
+      dds_create_topic(pp, &visualization_msgs_msg_dds__Marker__desc, t.map_mesh.c_str(), nullptr, nullptr);
+  if (pose_topic < 0 || path_topic < 0 || status_topic < 0 || mesh_topic < 0) {
+    return Err{std::string("DDS: cannot create the telemetry topics")};
+  }
+  dds_qos_t* qos = detail::makeQos(participant.config(), depth);
+  const auto endpoint = [&](dds_entity_t topic) {
+    return writer ? dds_create_writer(pp, topic, qos, nullptr) : dds_create_reader(pp, topic, qos, nullptr);
+  };
+  const TelemetryEndpoints e{endpoint(pose_topic), endpoint(path_topic), endpoint(status_topic), endpoint(mesh_topic)};
+  dds_delete_qos(qos);
+  if (e.pose < 0 || e.path < 0 || e.status < 0 || e.mesh < 0) {
+    return Err{std::string(writer ? "DDS: cannot create the telemetry writers" : "DDS: cannot create the telemetry readers")};
+  }
+  return e;
+}
+
 }  // namespace
 
 // ---------------------------------------------------------------------------------------
@@ -44,10 +79,7 @@ Status writeStatus(dds_entity_t w, const void* sample, std::uint64_t& failures, 
 
 struct TelemetryPublisher::Impl {
   DdsConfig config;
-  dds_entity_t pose_writer = 0;
-  dds_entity_t path_writer = 0;
-  dds_entity_t status_writer = 0;
-  dds_entity_t mesh_writer = 0;
+  TelemetryEndpoints writers;
 
   PoseStamped pose{};
   Path path{};
@@ -70,27 +102,9 @@ Result<std::unique_ptr<TelemetryPublisher>, std::string> TelemetryPublisher::cre
   const DdsConfig& c = participant.config();
   auto impl = std::make_unique<Impl>();
   impl->config = c;
-  const dds_entity_t pp = participant.handle();
-  const TopicNames& t = participant.topics();
-  const dds_entity_t pose_topic =
-      dds_create_topic(pp, &geometry_msgs_msg_dds__PoseStamped__desc, t.pose.c_str(), nullptr, nullptr);
-  const dds_entity_t path_topic = dds_create_topic(pp, &nav_msgs_msg_dds__Path__desc, t.path.c_str(), nullptr, nullptr);
-  const dds_entity_t status_topic =
-      dds_create_topic(pp, &snbv_msgs_msg_dds__Status__desc, t.status.c_str(), nullptr, nullptr);
-  const dds_entity_t mesh_topic =
-      dds_create_topic(pp, &visualization_msgs_msg_dds__Marker__desc, t.map_mesh.c_str(), nullptr, nullptr);
-  if (pose_topic < 0 || path_topic < 0 || status_topic < 0 || mesh_topic < 0) {
-    return Err{std::string("DDS: cannot create the telemetry topics")};
-  }
-  dds_qos_t* qos = detail::makeQos(c, c.writer_depth);
-  impl->pose_writer = dds_create_writer(pp, pose_topic, qos, nullptr);
-  impl->path_writer = dds_create_writer(pp, path_topic, qos, nullptr);
-  impl->status_writer = dds_create_writer(pp, status_topic, qos, nullptr);
-  impl->mesh_writer = dds_create_writer(pp, mesh_topic, qos, nullptr);
-  dds_delete_qos(qos);
-  if (impl->pose_writer < 0 || impl->path_writer < 0 || impl->status_writer < 0 || impl->mesh_writer < 0) {
-    return Err{std::string("DDS: cannot create the telemetry writers")};
-  }
+  auto writers = createEndpoints(participant, true, c.writer_depth);
+  if (!writers) return Err{writers.error()};
+  impl->writers = writers.value();
 
   Impl& m = *impl;
   char* map_frame = const_cast<char*>(m.config.map_frame.c_str());  // read only by dds_write
@@ -153,7 +167,7 @@ Status TelemetryPublisher::publishPose(TimePoint stamp, const Eigen::Vector3d& p
   m.pose.header.stamp = toRosTime(stamp);
   m.pose.pose.position = {p_W_B.x(), p_W_B.y(), p_W_B.z()};
   m.pose.pose.orientation = {q_W_B.x(), q_W_B.y(), q_W_B.z(), q_W_B.w()};
-  return writeStatus(m.pose_writer, &m.pose, m.stats.write_failures, m.stats.poses);
+  return writeStatus(m.writers.pose, &m.pose, m.stats.write_failures, m.stats.poses);
 }
 
 Status TelemetryPublisher::publishPath(TimePoint stamp, std::span<const Eigen::Vector3d> p_W,
@@ -174,7 +188,7 @@ Status TelemetryPublisher::publishPath(TimePoint stamp, std::span<const Eigen::V
     p.pose.orientation = {0.0, 0.0, std::sin(0.5 * yaw), std::cos(0.5 * yaw)};
   }
   m.path.poses._length = static_cast<std::uint32_t>(n);
-  return writeStatus(m.path_writer, &m.path, m.stats.write_failures, m.stats.paths);
+  return writeStatus(m.writers.path, &m.path, m.stats.write_failures, m.stats.paths);
 }
 
 Status TelemetryPublisher::publishStatus(const StatusReport& s) noexcept {
@@ -203,7 +217,7 @@ Status TelemetryPublisher::publishStatus(const StatusReport& s) noexcept {
   msg.frames_dropped = s.frames_dropped;
   msg.plans = s.plans;
   msg.overruns = s.overruns;
-  return writeStatus(m.status_writer, &msg, m.stats.write_failures, m.stats.statuses);
+  return writeStatus(m.writers.status, &msg, m.stats.write_failures, m.stats.statuses);
 }
 
 Status TelemetryPublisher::publishMesh(TimePoint stamp, std::span<const Eigen::Vector3f> vertices_W,
@@ -225,7 +239,7 @@ Status TelemetryPublisher::publishMesh(TimePoint stamp, std::span<const Eigen::V
   m.mesh.header.stamp = toRosTime(stamp);
   m.mesh.points._length = static_cast<std::uint32_t>(n);
   m.mesh.colors._length = coloured ? static_cast<std::uint32_t>(n) : 0u;
-  return writeStatus(m.mesh_writer, &m.mesh, m.stats.write_failures, m.stats.meshes);
+  return writeStatus(m.writers.mesh, &m.mesh, m.stats.write_failures, m.stats.meshes);
 }
 
 const TelemetryPublisherStats& TelemetryPublisher::stats() const noexcept { return impl_->stats; }
@@ -235,10 +249,7 @@ const TelemetryPublisherStats& TelemetryPublisher::stats() const noexcept { retu
 
 struct TelemetrySubscriber::Impl {
   DdsConfig config;
-  dds_entity_t pose_reader = 0;
-  dds_entity_t path_reader = 0;
-  dds_entity_t status_reader = 0;
-  dds_entity_t mesh_reader = 0;
+  TelemetryEndpoints readers;
   std::optional<PoseSample> pose;
   std::optional<PathSample> path;
   std::optional<StatusSample> status;
@@ -268,27 +279,9 @@ Result<std::unique_ptr<TelemetrySubscriber>, std::string> TelemetrySubscriber::c
   const DdsConfig& c = participant.config();
   auto impl = std::make_unique<Impl>();
   impl->config = c;
-  const dds_entity_t pp = participant.handle();
-  const TopicNames& t = participant.topics();
-  const dds_entity_t pose_topic =
-      dds_create_topic(pp, &geometry_msgs_msg_dds__PoseStamped__desc, t.pose.c_str(), nullptr, nullptr);
-  const dds_entity_t path_topic = dds_create_topic(pp, &nav_msgs_msg_dds__Path__desc, t.path.c_str(), nullptr, nullptr);
-  const dds_entity_t status_topic =
-      dds_create_topic(pp, &snbv_msgs_msg_dds__Status__desc, t.status.c_str(), nullptr, nullptr);
-  const dds_entity_t mesh_topic =
-      dds_create_topic(pp, &visualization_msgs_msg_dds__Marker__desc, t.map_mesh.c_str(), nullptr, nullptr);
-  if (pose_topic < 0 || path_topic < 0 || status_topic < 0 || mesh_topic < 0) {
-    return Err{std::string("DDS: cannot create the telemetry topics")};
-  }
-  dds_qos_t* qos = detail::makeQos(c, c.reader_depth);
-  impl->pose_reader = dds_create_reader(pp, pose_topic, qos, nullptr);
-  impl->path_reader = dds_create_reader(pp, path_topic, qos, nullptr);
-  impl->status_reader = dds_create_reader(pp, status_topic, qos, nullptr);
-  impl->mesh_reader = dds_create_reader(pp, mesh_topic, qos, nullptr);
-  dds_delete_qos(qos);
-  if (impl->pose_reader < 0 || impl->path_reader < 0 || impl->status_reader < 0 || impl->mesh_reader < 0) {
-    return Err{std::string("DDS: cannot create the telemetry readers")};
-  }
+  auto readers = createEndpoints(participant, false, c.reader_depth);
+  if (!readers) return Err{readers.error()};
+  impl->readers = readers.value();
   return std::unique_ptr<TelemetrySubscriber>(new TelemetrySubscriber(std::move(impl)));
 }
 
@@ -298,7 +291,7 @@ TelemetrySubscriber::~TelemetrySubscriber() = default;
 std::size_t TelemetrySubscriber::poll() {
   Impl& m = *impl_;
   std::size_t taken = 0;
-  taken += m.take<PoseStamped>(m.pose_reader, [&](const PoseStamped& s) {
+  taken += m.take<PoseStamped>(m.readers.pose, [&](const PoseStamped& s) {
     PoseSample p;
     p.stamp = fromRosTime(s.header.stamp);
     p.frame_id = s.header.frame_id != nullptr ? s.header.frame_id : "";
@@ -307,7 +300,7 @@ std::size_t TelemetrySubscriber::poll() {
     m.pose = std::move(p);
     ++m.stats.poses;
   });
-  taken += m.take<Path>(m.path_reader, [&](const Path& s) {
+  taken += m.take<Path>(m.readers.path, [&](const Path& s) {
     PathSample p;
     p.stamp = fromRosTime(s.header.stamp);
     p.frame_id = s.header.frame_id != nullptr ? s.header.frame_id : "";
@@ -319,7 +312,7 @@ std::size_t TelemetrySubscriber::poll() {
     m.path = std::move(p);
     ++m.stats.paths;
   });
-  taken += m.take<StatusMsg>(m.status_reader, [&](const StatusMsg& s) {
+  taken += m.take<StatusMsg>(m.readers.status, [&](const StatusMsg& s) {
     StatusSample p;
     p.stamp = fromRosTime(s.header.stamp);
     p.seq = s.seq;
@@ -344,7 +337,7 @@ std::size_t TelemetrySubscriber::poll() {
     m.status = std::move(p);
     ++m.stats.statuses;
   });
-  taken += m.take<Marker>(m.mesh_reader, [&](const Marker& s) {
+  taken += m.take<Marker>(m.readers.mesh, [&](const Marker& s) {
     MeshSample p;
     p.stamp = fromRosTime(s.header.stamp);
     p.frame_id = s.header.frame_id != nullptr ? s.header.frame_id : "";
