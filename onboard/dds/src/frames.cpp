@@ -448,30 +448,35 @@ struct FrameSubscriber::Impl {
   }
 };
 
+namespace {
+
+/// Writers (or readers) on the camera topics, in this order.
+enum CameraTopic : std::size_t { kDepth, kInfo, kMasks, kCameraTopicCount };
+using CameraEndpoints = std::array<dds_entity_t, kCameraTopicCount>;
+
+/// The camera topics of `participant` with a writer (`writer`) or a reader on each.
+Result<CameraEndpoints, std::string> createCameraEndpoints(Participant& participant, bool writer, int depth) {
+  const TopicNames& t = participant.topics();
+  return detail::createEndpoints<kCameraTopicCount>(
+      participant,
+      {&sensor_msgs_msg_dds__Image__desc, &sensor_msgs_msg_dds__CameraInfo__desc,
+       &snbv_msgs_msg_dds__InstanceMasks__desc},
+      {&t.depth, &t.camera_info, &t.instance_masks}, writer, depth, "camera");
+}
+
+}  // namespace
+
 Result<std::unique_ptr<FrameSubscriber>, std::string> FrameSubscriber::create(Participant& participant, Sink sink) {
   const DdsConfig& c = participant.config();
   auto impl = std::make_unique<Impl>();
   impl->config = c;
   impl->sink = std::move(sink);
+  auto readers = createCameraEndpoints(participant, false, c.reader_depth);
+  if (!readers) return Err{readers.error()};
+  impl->depth_reader = readers.value()[kDepth];
+  impl->info_reader = readers.value()[kInfo];
+  impl->masks_reader = readers.value()[kMasks];
   const dds_entity_t pp = participant.handle();
-  const TopicNames& t = participant.topics();
-  const dds_entity_t depth_topic = dds_create_topic(pp, &sensor_msgs_msg_dds__Image__desc, t.depth.c_str(), nullptr, nullptr);
-  const dds_entity_t info_topic =
-      dds_create_topic(pp, &sensor_msgs_msg_dds__CameraInfo__desc, t.camera_info.c_str(), nullptr, nullptr);
-  const dds_entity_t masks_topic =
-      dds_create_topic(pp, &snbv_msgs_msg_dds__InstanceMasks__desc, t.instance_masks.c_str(), nullptr, nullptr);
-  if (depth_topic < 0 || info_topic < 0 || masks_topic < 0) {
-    return Err{std::string("DDS: cannot create the camera topics: ") +
-               dds_strretcode(std::min({depth_topic, info_topic, masks_topic}))};
-  }
-  dds_qos_t* qos = detail::makeQos(c, c.reader_depth);
-  impl->depth_reader = dds_create_reader(pp, depth_topic, qos, nullptr);
-  impl->info_reader = dds_create_reader(pp, info_topic, qos, nullptr);
-  impl->masks_reader = dds_create_reader(pp, masks_topic, qos, nullptr);
-  dds_delete_qos(qos);
-  if (impl->depth_reader < 0 || impl->info_reader < 0 || impl->masks_reader < 0) {
-    return Err{std::string("DDS: cannot create the camera readers")};
-  }
   impl->waitset = dds_create_waitset(pp);
   for (const dds_entity_t r : {impl->depth_reader, impl->info_reader, impl->masks_reader}) {
     const dds_entity_t cond = dds_create_readcondition(r, DDS_ANY_STATE);
@@ -559,24 +564,11 @@ Result<std::unique_ptr<FramePublisher>, std::string> FramePublisher::create(Part
   const DdsConfig& c = participant.config();
   auto impl = std::make_unique<Impl>();
   impl->config = c;
-  const dds_entity_t pp = participant.handle();
-  const TopicNames& t = participant.topics();
-  const dds_entity_t depth_topic = dds_create_topic(pp, &sensor_msgs_msg_dds__Image__desc, t.depth.c_str(), nullptr, nullptr);
-  const dds_entity_t info_topic =
-      dds_create_topic(pp, &sensor_msgs_msg_dds__CameraInfo__desc, t.camera_info.c_str(), nullptr, nullptr);
-  const dds_entity_t masks_topic =
-      dds_create_topic(pp, &snbv_msgs_msg_dds__InstanceMasks__desc, t.instance_masks.c_str(), nullptr, nullptr);
-  if (depth_topic < 0 || info_topic < 0 || masks_topic < 0) {
-    return Err{std::string("DDS: cannot create the camera topics")};
-  }
-  dds_qos_t* qos = detail::makeQos(c, c.writer_depth);
-  impl->depth_writer = dds_create_writer(pp, depth_topic, qos, nullptr);
-  impl->info_writer = dds_create_writer(pp, info_topic, qos, nullptr);
-  impl->masks_writer = dds_create_writer(pp, masks_topic, qos, nullptr);
-  dds_delete_qos(qos);
-  if (impl->depth_writer < 0 || impl->info_writer < 0 || impl->masks_writer < 0) {
-    return Err{std::string("DDS: cannot create the camera writers")};
-  }
+  auto writers = createCameraEndpoints(participant, true, c.writer_depth);
+  if (!writers) return Err{writers.error()};
+  impl->depth_writer = writers.value()[kDepth];
+  impl->info_writer = writers.value()[kInfo];
+  impl->masks_writer = writers.value()[kMasks];
   // Message templates: every buffer points at storage we own or at the caller's images.
   char* frame = const_cast<char*>(impl->config.camera_frame.c_str());
   impl->image.header.frame_id = frame;

@@ -2,6 +2,8 @@
 // Inside of the DDS module: Cyclone's C API, the generated types and small helpers.
 // Never included by a public header.
 
+#include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdint>
 #include <cstring>
@@ -11,7 +13,9 @@
 #include <dds/dds.h>
 
 #include "snbv/common/clock.hpp"
+#include "snbv/common/status.hpp"
 #include "snbv/dds/config.hpp"
+#include "snbv/dds/participant.hpp"
 #include "snbv_ros2.h"
 
 namespace snbv::dds::detail {
@@ -25,6 +29,34 @@ inline dds_qos_t* makeQos(const DdsConfig& c, int depth) {
   dds_qset_reliability(q, c.reliable ? DDS_RELIABILITY_RELIABLE : DDS_RELIABILITY_BEST_EFFORT, blocking_ns);
   dds_qset_durability(q, DDS_DURABILITY_VOLATILE);
   return q;
+}
+
+/// Topics `names[i]` of types `types[i]` on `participant`, and a writer (`writer`) or a
+/// reader on each, QoS makeQos(config, depth), in order. The error names `what` (e.g.
+/// "camera") and Cyclone's code. Start-up only.
+template <std::size_t N>
+Result<std::array<dds_entity_t, N>, std::string> createEndpoints(Participant& participant,
+                                                                 const std::array<const dds_topic_descriptor_t*, N>& types,
+                                                                 const std::array<const std::string*, N>& names,
+                                                                 bool writer, int depth, const char* what) {
+  const dds_entity_t pp = participant.handle();
+  std::array<dds_entity_t, N> topics{};
+  for (std::size_t i = 0; i < N; ++i) topics[i] = dds_create_topic(pp, types[i], names[i]->c_str(), nullptr, nullptr);
+  dds_return_t r = *std::min_element(topics.begin(), topics.end());
+  std::array<dds_entity_t, N> out{};
+  if (r >= 0) {
+    dds_qos_t* qos = makeQos(participant.config(), depth);
+    for (std::size_t i = 0; i < N; ++i) {
+      out[i] = writer ? dds_create_writer(pp, topics[i], qos, nullptr) : dds_create_reader(pp, topics[i], qos, nullptr);
+    }
+    dds_delete_qos(qos);
+    r = *std::min_element(out.begin(), out.end());
+  }
+  if (r < 0) {
+    return Err{std::string("DDS: cannot create the ") + what + (writer ? " topics or writers: " : " topics or readers: ") +
+               dds_strretcode(r)};
+  }
+  return out;
 }
 
 inline builtin_interfaces_msg_dds__Time_ toRosTime(TimePoint t) noexcept {

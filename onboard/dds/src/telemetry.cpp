@@ -37,39 +37,18 @@ Status writeStatus(dds_entity_t w, const void* sample, std::uint64_t& failures, 
   return Status::ok();
 }
 
-/// Writers (or readers) on the four telemetry topics: pose, path, status, mesh.
-struct TelemetryEndpoints {
-  dds_entity_t pose = 0;
-  dds_entity_t path = 0;
-  dds_entity_t status = 0;
-  dds_entity_t mesh = 0;
-};
+/// Writers (or readers) on the telemetry topics, in this order.
+enum Topic : std::size_t { kPose, kPath, kStatus, kMesh, kTopicCount };
+using TelemetryEndpoints = std::array<dds_entity_t, kTopicCount>;
 
-/// Creates the four telemetry topics of `participant` and a writer (`writer`) or a reader
-/// on each, KEEP_LAST `depth`. Start-up only; the error names what could not be created.
+/// The telemetry topics of `participant` with a writer (`writer`) or a reader on each.
 Result<TelemetryEndpoints, std::string> createEndpoints(Participant& participant, bool writer, int depth) {
-  const dds_entity_t pp = participant.handle();
   const TopicNames& t = participant.topics();
-  const dds_entity_t pose_topic =
-      dds_create_topic(pp, &geometry_msgs_msg_dds__PoseStamped__desc, t.pose.c_str(), nullptr, nullptr);
-  const dds_entity_t path_topic = dds_create_topic(pp, &nav_msgs_msg_dds__Path__desc, t.path.c_str(), nullptr, nullptr);
-  const dds_entity_t status_topic =
-      dds_create_topic(pp, &snbv_msgs_msg_dds__Status__desc, t.status.c_str(), nullptr, nullptr);
-  const dds_entity_t mesh_topic =
-      dds_create_topic(pp, &visualization_msgs_msg_dds__Marker__desc, t.map_mesh.c_str(), nullptr, nullptr);
-  if (pose_topic < 0 || path_topic < 0 || status_topic < 0 || mesh_topic < 0) {
-    return Err{std::string("DDS: cannot create the telemetry topics")};
-  }
-  dds_qos_t* qos = detail::makeQos(participant.config(), depth);
-  const auto endpoint = [&](dds_entity_t topic) {
-    return writer ? dds_create_writer(pp, topic, qos, nullptr) : dds_create_reader(pp, topic, qos, nullptr);
-  };
-  const TelemetryEndpoints e{endpoint(pose_topic), endpoint(path_topic), endpoint(status_topic), endpoint(mesh_topic)};
-  dds_delete_qos(qos);
-  if (e.pose < 0 || e.path < 0 || e.status < 0 || e.mesh < 0) {
-    return Err{std::string(writer ? "DDS: cannot create the telemetry writers" : "DDS: cannot create the telemetry readers")};
-  }
-  return e;
+  return detail::createEndpoints<kTopicCount>(
+      participant,
+      {&geometry_msgs_msg_dds__PoseStamped__desc, &nav_msgs_msg_dds__Path__desc, &snbv_msgs_msg_dds__Status__desc,
+       &visualization_msgs_msg_dds__Marker__desc},
+      {&t.pose, &t.path, &t.status, &t.map_mesh}, writer, depth, "telemetry");
 }
 
 }  // namespace
@@ -167,7 +146,7 @@ Status TelemetryPublisher::publishPose(TimePoint stamp, const Eigen::Vector3d& p
   m.pose.header.stamp = toRosTime(stamp);
   m.pose.pose.position = {p_W_B.x(), p_W_B.y(), p_W_B.z()};
   m.pose.pose.orientation = {q_W_B.x(), q_W_B.y(), q_W_B.z(), q_W_B.w()};
-  return writeStatus(m.writers.pose, &m.pose, m.stats.write_failures, m.stats.poses);
+  return writeStatus(m.writers[kPose], &m.pose, m.stats.write_failures, m.stats.poses);
 }
 
 Status TelemetryPublisher::publishPath(TimePoint stamp, std::span<const Eigen::Vector3d> p_W,
@@ -188,7 +167,7 @@ Status TelemetryPublisher::publishPath(TimePoint stamp, std::span<const Eigen::V
     p.pose.orientation = {0.0, 0.0, std::sin(0.5 * yaw), std::cos(0.5 * yaw)};
   }
   m.path.poses._length = static_cast<std::uint32_t>(n);
-  return writeStatus(m.writers.path, &m.path, m.stats.write_failures, m.stats.paths);
+  return writeStatus(m.writers[kPath], &m.path, m.stats.write_failures, m.stats.paths);
 }
 
 Status TelemetryPublisher::publishStatus(const StatusReport& s) noexcept {
@@ -217,7 +196,7 @@ Status TelemetryPublisher::publishStatus(const StatusReport& s) noexcept {
   msg.frames_dropped = s.frames_dropped;
   msg.plans = s.plans;
   msg.overruns = s.overruns;
-  return writeStatus(m.writers.status, &msg, m.stats.write_failures, m.stats.statuses);
+  return writeStatus(m.writers[kStatus], &msg, m.stats.write_failures, m.stats.statuses);
 }
 
 Status TelemetryPublisher::publishMesh(TimePoint stamp, std::span<const Eigen::Vector3f> vertices_W,
@@ -239,7 +218,7 @@ Status TelemetryPublisher::publishMesh(TimePoint stamp, std::span<const Eigen::V
   m.mesh.header.stamp = toRosTime(stamp);
   m.mesh.points._length = static_cast<std::uint32_t>(n);
   m.mesh.colors._length = coloured ? static_cast<std::uint32_t>(n) : 0u;
-  return writeStatus(m.writers.mesh, &m.mesh, m.stats.write_failures, m.stats.meshes);
+  return writeStatus(m.writers[kMesh], &m.mesh, m.stats.write_failures, m.stats.meshes);
 }
 
 const TelemetryPublisherStats& TelemetryPublisher::stats() const noexcept { return impl_->stats; }
@@ -291,7 +270,7 @@ TelemetrySubscriber::~TelemetrySubscriber() = default;
 std::size_t TelemetrySubscriber::poll() {
   Impl& m = *impl_;
   std::size_t taken = 0;
-  taken += m.take<PoseStamped>(m.readers.pose, [&](const PoseStamped& s) {
+  taken += m.take<PoseStamped>(m.readers[kPose], [&](const PoseStamped& s) {
     PoseSample p;
     p.stamp = fromRosTime(s.header.stamp);
     p.frame_id = s.header.frame_id != nullptr ? s.header.frame_id : "";
@@ -300,7 +279,7 @@ std::size_t TelemetrySubscriber::poll() {
     m.pose = std::move(p);
     ++m.stats.poses;
   });
-  taken += m.take<Path>(m.readers.path, [&](const Path& s) {
+  taken += m.take<Path>(m.readers[kPath], [&](const Path& s) {
     PathSample p;
     p.stamp = fromRosTime(s.header.stamp);
     p.frame_id = s.header.frame_id != nullptr ? s.header.frame_id : "";
@@ -312,7 +291,7 @@ std::size_t TelemetrySubscriber::poll() {
     m.path = std::move(p);
     ++m.stats.paths;
   });
-  taken += m.take<StatusMsg>(m.readers.status, [&](const StatusMsg& s) {
+  taken += m.take<StatusMsg>(m.readers[kStatus], [&](const StatusMsg& s) {
     StatusSample p;
     p.stamp = fromRosTime(s.header.stamp);
     p.seq = s.seq;
@@ -337,7 +316,7 @@ std::size_t TelemetrySubscriber::poll() {
     m.status = std::move(p);
     ++m.stats.statuses;
   });
-  taken += m.take<Marker>(m.readers.mesh, [&](const Marker& s) {
+  taken += m.take<Marker>(m.readers[kMesh], [&](const Marker& s) {
     MeshSample p;
     p.stamp = fromRosTime(s.header.stamp);
     p.frame_id = s.header.frame_id != nullptr ? s.header.frame_id : "";
