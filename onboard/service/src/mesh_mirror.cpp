@@ -1,4 +1,4 @@
-#include "mesh_mirror.hpp"
+#include "snbv/service/mesh_mirror.hpp"
 
 #include <algorithm>
 

@@ -24,7 +24,7 @@
 #include "snbv/service/health.hpp"
 #include "snbv/service/latest.hpp"
 #include "snbv/service/pipeline.hpp"
-#include "mesh_mirror.hpp"
+#include "snbv/service/mesh_mirror.hpp"
 #include "pi_mutex.hpp"
 
 namespace snbv {

@@ -1,6 +1,6 @@
 #pragma once
 /// The telemetry thread's copy of the map for the mesh, so that the mesh is built outside
-/// the map lock (service-internal).
+/// the map lock (used by the service's telemetry thread).
 ///
 /// sync() copies, under the caller's map lock, the blocks that changed since the last
 /// completed pass (BlockHeader::last_update_frame) into a map of its own, at most
