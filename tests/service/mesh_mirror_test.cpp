@@ -58,20 +58,32 @@ mapping::Mesh mirrorMesh(MeshMirror& mirror, const mapping::SemanticTsdfMap& map
   return mirror.mesh();
 }
 
-TEST(MeshMirror, MeshEqualsTheMapsAfterChangesAndEvictions) {
-  MappingConfig c;
-  c.voxel_size_m = 0.1f;
-  c.block_voxels = 8;
-  c.pool_blocks = 256;
-  auto map_r = mapping::SemanticTsdfMap::create(c);
-  ASSERT_TRUE(map_r);
-  mapping::SemanticTsdfMap& map = *map_r.value();
-  map.beginFrame();
-  writePlane(map, 4, 3, 2, 0.75f, 1);
-  auto mirror_r = MeshMirror::create(c, 64);
-  ASSERT_TRUE(mirror_r);
-  MeshMirror& mirror = *mirror_r.value();
+/// A map of `pool_blocks` (0.1 m voxels, 8³ blocks) holding a first frame: a plane at
+/// `z0_m` over nx × ny × nz blocks; and a mirror of `mirror_blocks`.
+struct MapAndMirror {
+  MapAndMirror(int pool_blocks, int mirror_blocks, int nx, int ny, int nz, float z0_m) {
+    MappingConfig c;
+    c.voxel_size_m = 0.1f;
+    c.block_voxels = 8;
+    c.pool_blocks = pool_blocks;
+    auto m = mapping::SemanticTsdfMap::create(c);
+    auto r = MeshMirror::create(c, mirror_blocks);
+    if (m && r) {
+      map = std::move(m).value();
+      mirror = std::move(r).value();
+      map->beginFrame();
+      writePlane(*map, nx, ny, nz, z0_m, 1);
+    }
+  }
+  std::unique_ptr<mapping::SemanticTsdfMap> map;
+  std::unique_ptr<MeshMirror> mirror;
+};
 
+TEST(MeshMirror, MeshEqualsTheMapsAfterChangesAndEvictions) {
+  MapAndMirror f(256, 64, 4, 3, 2, 0.75f);
+  ASSERT_TRUE(f.map && f.mirror);
+  mapping::SemanticTsdfMap& map = *f.map;
+  MeshMirror& mirror = *f.mirror;
   int holds = 0;
   expectSameMesh(mirrorMesh(mirror, map, 5, &holds), mapping::extractMesh(map));
   EXPECT_EQ(holds, 24 / 5 + 1);  // 24 blocks, at most 5 copies per hold
@@ -96,22 +108,14 @@ TEST(MeshMirror, MeshEqualsTheMapsAfterChangesAndEvictions) {
 }
 
 TEST(MeshMirror, AFullCopyLeavesBlocksOutAndCountsThem) {
-  MappingConfig c;
-  c.pool_blocks = 64;
-  auto map_r = mapping::SemanticTsdfMap::create(c);
-  ASSERT_TRUE(map_r);
-  mapping::SemanticTsdfMap& map = *map_r.value();
-  map.beginFrame();
-  writePlane(map, 4, 3, 1, 0.35f, 1);
-  auto mirror_r = MeshMirror::create(c, 8);
-  ASSERT_TRUE(mirror_r);
-  MeshMirror& mirror = *mirror_r.value();
+  MapAndMirror f(64, 8, 4, 3, 1, 0.35f);
+  ASSERT_TRUE(f.map && f.mirror);
   int holds = 0;
-  const mapping::Mesh mesh = mirrorMesh(mirror, map, 64, &holds);
-  EXPECT_EQ(mirror.blocksInUse(), 8u);
-  EXPECT_EQ(mirror.blocksTruncated(), 4u);
+  const mapping::Mesh mesh = mirrorMesh(*f.mirror, *f.map, 64, &holds);
+  EXPECT_EQ(f.mirror->blocksInUse(), 8u);
+  EXPECT_EQ(f.mirror->blocksTruncated(), 4u);
   EXPECT_GT(mesh.triangleCount(), 0u);
-  EXPECT_LT(mesh.triangleCount(), mapping::extractMesh(map).triangleCount());
+  EXPECT_LT(mesh.triangleCount(), mapping::extractMesh(*f.map).triangleCount());
 }
 
 }  // namespace
