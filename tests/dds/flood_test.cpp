@@ -26,6 +26,12 @@ using testing::makeFrame;
 using testing::waitUntil;
 using Clock = std::chrono::steady_clock;
 
+#if defined(__SANITIZE_THREAD__)
+constexpr double kCpuScale = 10.0;  // ThreadSanitizer instruments every memory access (5-15x)
+#else
+constexpr double kCpuScale = 1.0;
+#endif
+
 /// CPU time of the calling thread [s]: what a call costs, without the preemption a
 /// loaded CI machine adds to wall-clock figures.
 double threadCpuS() {
@@ -99,8 +105,8 @@ TEST(DdsFlood, ReaderLoopKeepsItsPeriodAndDropsAreCounted) {
   // Bounded cost per call, whatever the flood (CPU time: wall-clock maxima on a loaded
   // machine include preemption, see the printed figures). A poll touching every queued
   // sample of the flood would cost seconds.
-  EXPECT_LT(poll_cpu_max_s, 0.05);
-  EXPECT_LT(writer_cpu_max_s, 0.05);                    // the writer never stalls on the reader either
+  EXPECT_LT(poll_cpu_max_s, 0.05 * kCpuScale);
+  EXPECT_LT(writer_cpu_max_s, 0.05 * kCpuScale);                    // the writer never stalls on the reader either
   EXPECT_GE(cycles, 20);                                // the loop kept running at its period
   EXPECT_GT(st.seq_gaps, 0u);                           // the flood overflowed the queues...
   EXPECT_EQ(st.mask_samples + st.seq_gaps, n - (st.first_seq - 1u));  // ...and every masks message is accounted for
