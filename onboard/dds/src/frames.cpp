@@ -111,6 +111,22 @@ struct FrameSubscriber::Impl {
     last_reason = reason;
   }
 
+  /// False (counted: bad_size, too_large) for an image of zero size or one larger than
+  /// max_width_px x max_height_px.
+  bool sizeWithinLimits(std::uint32_t width, std::uint32_t height, const char* zero_reason,
+                        const char* large_reason) noexcept {
+    if (width == 0 || height == 0) {
+      reject(stats.rejects.bad_size, zero_reason);
+      return false;
+    }
+    if (width > static_cast<std::uint32_t>(config.max_width_px) ||
+        height > static_cast<std::uint32_t>(config.max_height_px)) {
+      reject(stats.rejects.too_large, large_reason);
+      return false;
+    }
+    return true;
+  }
+
   // ---- camera info
 
   void takeInfo() noexcept {
@@ -224,13 +240,8 @@ struct FrameSubscriber::Impl {
       reject(stats.rejects.wrong_encoding, "depth: encoding is neither 32FC1 nor 16UC1 little-endian");
       return false;
     }
-    if (im.width == 0 || im.height == 0) {
-      reject(stats.rejects.bad_size, "depth: zero width or height");
-      return false;
-    }
-    if (im.width > static_cast<std::uint32_t>(config.max_width_px) ||
-        im.height > static_cast<std::uint32_t>(config.max_height_px)) {
-      reject(stats.rejects.too_large, "depth: larger than max_width_px x max_height_px");
+    if (!sizeWithinLimits(im.width, im.height, "depth: zero width or height",
+                          "depth: larger than max_width_px x max_height_px")) {
       return false;
     }
     const std::uint64_t row = static_cast<std::uint64_t>(im.width) * (f32 ? 4u : 2u);
@@ -250,13 +261,8 @@ struct FrameSubscriber::Impl {
   }
 
   bool masksValid(const Masks& m) noexcept {
-    if (m.width == 0 || m.height == 0) {
-      reject(stats.rejects.bad_size, "masks: zero width or height");
-      return false;
-    }
-    if (m.width > static_cast<std::uint32_t>(config.max_width_px) ||
-        m.height > static_cast<std::uint32_t>(config.max_height_px)) {
-      reject(stats.rejects.too_large, "masks: larger than max_width_px x max_height_px");
+    if (!sizeWithinLimits(m.width, m.height, "masks: zero width or height",
+                          "masks: larger than max_width_px x max_height_px")) {
       return false;
     }
     if (static_cast<std::uint64_t>(m.mask_index._length) != static_cast<std::uint64_t>(m.width) * m.height) {
@@ -308,33 +314,39 @@ struct FrameSubscriber::Impl {
     last_seq = seq;
   }
 
-  void takeDepth() noexcept {
-    const std::uint32_t got = takeInto<Image>(depth_reader, depth_slots);
+  /// Takes `reader`'s new samples into `slots`: each one with data is counted
+  /// (`on_sample`), and the ones `valid` accepts are marked used with their stamp;
+  /// `newest`/`any` follow the newest accepted stamp.
+  template <typename T, typename OnSample, typename Valid>
+  void takeSamples(dds_entity_t reader, std::vector<Slot<T>>& slots, TimePoint& newest, bool& any,
+                   OnSample on_sample, Valid valid) noexcept {
+    const std::uint32_t got = takeInto<T>(reader, slots);
     for (std::uint32_t i = 0; i < got; ++i) {
-      Slot<Image>& slot = depth_slots[take_slot_index[i]];
+      Slot<T>& slot = slots[take_slot_index[i]];
       if (!take_infos[i].valid_data) continue;
-      ++stats.depth_samples;
-      if (!depthValid(*slot.sample)) continue;
+      on_sample(*slot.sample);
+      if (!valid(*slot.sample)) continue;
       slot.used = true;
       slot.stamp = fromRosTime(slot.sample->header.stamp);
-      if (!any_depth || slot.stamp > newest_depth) newest_depth = slot.stamp;
-      any_depth = true;
+      if (!any || slot.stamp > newest) newest = slot.stamp;
+      any = true;
     }
   }
 
+  void takeDepth() noexcept {
+    takeSamples(
+        depth_reader, depth_slots, newest_depth, any_depth, [this](const Image&) { ++stats.depth_samples; },
+        [this](const Image& im) { return depthValid(im); });
+  }
+
   void takeMasks() noexcept {
-    const std::uint32_t got = takeInto<Masks>(masks_reader, mask_slots);
-    for (std::uint32_t i = 0; i < got; ++i) {
-      Slot<Masks>& slot = mask_slots[take_slot_index[i]];
-      if (!take_infos[i].valid_data) continue;
-      ++stats.mask_samples;
-      noteSeq(slot.sample->seq);
-      if (!masksValid(*slot.sample)) continue;
-      slot.used = true;
-      slot.stamp = fromRosTime(slot.sample->header.stamp);
-      if (!any_masks || slot.stamp > newest_masks) newest_masks = slot.stamp;
-      any_masks = true;
-    }
+    takeSamples(
+        masks_reader, mask_slots, newest_masks, any_masks,
+        [this](const Masks& mk) {
+          ++stats.mask_samples;
+          noteSeq(mk.seq);
+        },
+        [this](const Masks& mk) { return masksValid(mk); });
   }
 
   void deliver(Slot<Image>& d, Slot<Masks>& m) noexcept {
@@ -436,30 +448,35 @@ struct FrameSubscriber::Impl {
   }
 };
 
+namespace {
+
+/// Writers (or readers) on the camera topics, in this order.
+enum CameraTopic : std::size_t { kDepth, kInfo, kMasks, kCameraTopicCount };
+using CameraEndpoints = std::array<dds_entity_t, kCameraTopicCount>;
+
+/// The camera topics of `participant` with a writer (`writer`) or a reader on each.
+Result<CameraEndpoints, std::string> createCameraEndpoints(Participant& participant, bool writer, int depth) {
+  const TopicNames& t = participant.topics();
+  return detail::createEndpoints<kCameraTopicCount>(
+      participant,
+      {&sensor_msgs_msg_dds__Image__desc, &sensor_msgs_msg_dds__CameraInfo__desc,
+       &snbv_msgs_msg_dds__InstanceMasks__desc},
+      {&t.depth, &t.camera_info, &t.instance_masks}, writer, depth, "camera");
+}
+
+}  // namespace
+
 Result<std::unique_ptr<FrameSubscriber>, std::string> FrameSubscriber::create(Participant& participant, Sink sink) {
   const DdsConfig& c = participant.config();
   auto impl = std::make_unique<Impl>();
   impl->config = c;
   impl->sink = std::move(sink);
+  auto readers = createCameraEndpoints(participant, false, c.reader_depth);
+  if (!readers) return Err{readers.error()};
+  impl->depth_reader = readers.value()[kDepth];
+  impl->info_reader = readers.value()[kInfo];
+  impl->masks_reader = readers.value()[kMasks];
   const dds_entity_t pp = participant.handle();
-  const TopicNames& t = participant.topics();
-  const dds_entity_t depth_topic = dds_create_topic(pp, &sensor_msgs_msg_dds__Image__desc, t.depth.c_str(), nullptr, nullptr);
-  const dds_entity_t info_topic =
-      dds_create_topic(pp, &sensor_msgs_msg_dds__CameraInfo__desc, t.camera_info.c_str(), nullptr, nullptr);
-  const dds_entity_t masks_topic =
-      dds_create_topic(pp, &snbv_msgs_msg_dds__InstanceMasks__desc, t.instance_masks.c_str(), nullptr, nullptr);
-  if (depth_topic < 0 || info_topic < 0 || masks_topic < 0) {
-    return Err{std::string("DDS: cannot create the camera topics: ") +
-               dds_strretcode(std::min({depth_topic, info_topic, masks_topic}))};
-  }
-  dds_qos_t* qos = detail::makeQos(c, c.reader_depth);
-  impl->depth_reader = dds_create_reader(pp, depth_topic, qos, nullptr);
-  impl->info_reader = dds_create_reader(pp, info_topic, qos, nullptr);
-  impl->masks_reader = dds_create_reader(pp, masks_topic, qos, nullptr);
-  dds_delete_qos(qos);
-  if (impl->depth_reader < 0 || impl->info_reader < 0 || impl->masks_reader < 0) {
-    return Err{std::string("DDS: cannot create the camera readers")};
-  }
   impl->waitset = dds_create_waitset(pp);
   for (const dds_entity_t r : {impl->depth_reader, impl->info_reader, impl->masks_reader}) {
     const dds_entity_t cond = dds_create_readcondition(r, DDS_ANY_STATE);
@@ -547,24 +564,11 @@ Result<std::unique_ptr<FramePublisher>, std::string> FramePublisher::create(Part
   const DdsConfig& c = participant.config();
   auto impl = std::make_unique<Impl>();
   impl->config = c;
-  const dds_entity_t pp = participant.handle();
-  const TopicNames& t = participant.topics();
-  const dds_entity_t depth_topic = dds_create_topic(pp, &sensor_msgs_msg_dds__Image__desc, t.depth.c_str(), nullptr, nullptr);
-  const dds_entity_t info_topic =
-      dds_create_topic(pp, &sensor_msgs_msg_dds__CameraInfo__desc, t.camera_info.c_str(), nullptr, nullptr);
-  const dds_entity_t masks_topic =
-      dds_create_topic(pp, &snbv_msgs_msg_dds__InstanceMasks__desc, t.instance_masks.c_str(), nullptr, nullptr);
-  if (depth_topic < 0 || info_topic < 0 || masks_topic < 0) {
-    return Err{std::string("DDS: cannot create the camera topics")};
-  }
-  dds_qos_t* qos = detail::makeQos(c, c.writer_depth);
-  impl->depth_writer = dds_create_writer(pp, depth_topic, qos, nullptr);
-  impl->info_writer = dds_create_writer(pp, info_topic, qos, nullptr);
-  impl->masks_writer = dds_create_writer(pp, masks_topic, qos, nullptr);
-  dds_delete_qos(qos);
-  if (impl->depth_writer < 0 || impl->info_writer < 0 || impl->masks_writer < 0) {
-    return Err{std::string("DDS: cannot create the camera writers")};
-  }
+  auto writers = createCameraEndpoints(participant, true, c.writer_depth);
+  if (!writers) return Err{writers.error()};
+  impl->depth_writer = writers.value()[kDepth];
+  impl->info_writer = writers.value()[kInfo];
+  impl->masks_writer = writers.value()[kMasks];
   // Message templates: every buffer points at storage we own or at the caller's images.
   char* frame = const_cast<char*>(impl->config.camera_frame.c_str());
   impl->image.header.frame_id = frame;
