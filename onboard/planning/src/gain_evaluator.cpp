@@ -135,6 +135,14 @@ void GainEvaluator::walk(const GainContext& ctx, const Eigen::Vector3f& origin, 
   // The explored space V in local coordinates (UNKNOWN outside it gains nothing).
   const int cx0 = ctx.count_min.x - lo.x(), cy0 = ctx.count_min.y - lo.y(), cz0 = ctx.count_min.z - lo.z();
   const int cx1 = ctx.count_max.x - lo.x(), cy1 = ctx.count_max.y - lo.y(), cz1 = ctx.count_max.z - lo.z();
+  // The first RGB ray of this view to reach the cell (bit of word w) marks it: true.
+  const auto firstRgb = [this](std::size_t w, std::uint64_t bit) noexcept {
+    std::uint64_t& word = seen_rgb_[w];
+    if ((word & bit) != 0) return false;
+    if (word == 0) touched_rgb_.push_back(static_cast<std::uint32_t>(w));
+    word |= bit;
+    return true;
+  };
   std::uint64_t n = 0;
   for (;;) {
     const auto ui = static_cast<std::size_t>(i);
@@ -154,10 +162,7 @@ void GainEvaluator::walk(const GainContext& ctx, const Eigen::Vector3f& origin, 
             ++visible;
           }
           if constexpr (kRgb) {
-            std::uint64_t& rgb_word = seen_rgb_[w];
-            if ((rgb_word & bit) == 0) {
-              if (rgb_word == 0) touched_rgb_.push_back(static_cast<std::uint32_t>(w));
-              rgb_word |= bit;
+            if (firstRgb(w, bit)) {
               out.semantic.unknown += discountAt(ctx, ui, {x + lo.x(), y + lo.y(), z + lo.z()}, gain_.c_1,
                                                  gain_.lambda_1, discount_1_);
             }
@@ -168,10 +173,7 @@ void GainEvaluator::walk(const GainContext& ctx, const Eigen::Vector3f& origin, 
           if ((cell & PlanningVolume::kTargetClass) != 0) {
             target_hits_.push_back(static_cast<std::uint32_t>(ui));  // N_rays: one per RGB ray ending here
           } else if ((cell & PlanningVolume::kOtherClass) != 0) {
-            std::uint64_t& rgb_word = seen_rgb_[w];
-            if ((rgb_word & bit) == 0) {
-              if (rgb_word == 0) touched_rgb_.push_back(static_cast<std::uint32_t>(w));
-              rgb_word |= bit;
+            if (firstRgb(w, bit)) {
               out.semantic.surround += discountAt(ctx, ui, {x + lo.x(), y + lo.y(), z + lo.z()}, gain_.c_2,
                                                   gain_.lambda_2, discount_2_);
             }
