@@ -169,7 +169,7 @@ TEST(SimCamera, DropoutsAtRandomAtGrazingAnglesAndBeyondRange) {
   ASSERT_TRUE(cam2);
   SimFrame g = cam2.value()->makeFrame();
   ASSERT_TRUE(cam2.value()->render(lookingEast({1.0, 5.0, 0.15}), snbv::TimePoint{}, g).isOk());
-  const auto& k = cam2.value()->depthIntrinsics();
+  const auto k = cam2.value()->depthIntrinsics();  // a copy: cam2 is replaced below
   std::size_t steep = 0, steep_kept = 0, grazing = 0, grazing_kept = 0;
   for (int v = 0; v < k.height_px; ++v) {
     for (int u = 0; u < k.width_px; ++u) {
