@@ -198,6 +198,56 @@ TEST(GainEvaluator, SkippingTheFreeSpaceAroundTheViewKeepsTheGains) {
   }
 }
 
+TEST(PlanningVolume, TheBrickWalkStopsAtTheFirstBrickThatIsNotAllFree) {
+  // Free space with scattered OCCUPIED and UNKNOWN cells. For random rays, freeRunEnd()
+  // must agree with a brute-force march (1 mm steps) on where the ray first enters a
+  // brick that is not all FREE: never later (that would skip a cell with a gain), and
+  // not earlier beyond the march's resolution, but for rays that graze a brick corner.
+  std::mt19937 rng(11);
+  auto map = snbv::testing::makeMap();
+  ASSERT_NE(map, nullptr);
+  fillBox(*map, {-40, -40, -12}, {40, 40, 20}, Fill::kFree);
+  std::uniform_int_distribution<int> coord(-40, 40);
+  for (int i = 0; i < 300; ++i) {
+    const snbv::mapping::GridIndex v{coord(rng), coord(rng), coord(rng) % 12};
+    if (i % 2 == 0) {
+      snbv::testing::setVoxel(*map, v, Fill::kOccupied, kChair);
+    } else {
+      snbv::testing::setVoxel(*map, v, Fill::kFree, snbv::kBackgroundClass, 0.0f);  // unknown
+    }
+  }
+  const PlanningVolume vol = volumeFor(*map, kPerson);
+  const auto brickFreeAt = [&](const Eigen::Vector3f& p) {
+    const snbv::mapping::GridIndex v = vol.voxelIndexOf(p);
+    return vol.brickFree(v.x - vol.minKey().x(), v.y - vol.minKey().y(), v.z - vol.minKey().z());
+  };
+  std::uniform_real_distribution<float> unit(-1.0f, 1.0f);
+  constexpr float kRange = 5.0f;
+  int rays = 0, stopped = 0, disagree = 0;
+  for (int k = 0; k < 2000; ++k) {
+    const Eigen::Vector3f origin(0.3f * unit(rng), 0.3f * unit(rng), 0.5f + 0.3f * unit(rng));
+    Eigen::Vector3f dir(unit(rng), unit(rng), 0.5f * unit(rng));
+    if (dir.norm() < 0.1f) continue;
+    dir.normalize();
+    ++rays;
+    const float t_run = vol.freeRunEnd(origin, dir, kRange);
+    float t_brute = INFINITY;
+    for (float t = 0.0f; t <= kRange; t += 0.001f) {
+      if (!brickFreeAt(origin + t * dir)) {
+        t_brute = t;
+        break;
+      }
+    }
+    if (t_run <= kRange) ++stopped;
+    if (!(t_run <= kRange) && !(t_brute <= kRange)) continue;  // all FREE to the end: both agree
+    if (std::fabs(t_run - t_brute) > 0.002f) ++disagree;
+    EXPECT_LE(t_run, t_brute + 0.002f) << "ray " << k << " skipped a brick that is not all FREE";
+  }
+  EXPECT_GT(stopped, rays / 4);   // the scene stops many rays...
+  EXPECT_LT(stopped, rays);       // ...but not all
+  EXPECT_LE(disagree, rays / 200);  // corner grazes only
+}
+
 TEST(GainEvaluator, UnknownOutsideTheExploredSpaceGainsNothing) {
   // Free up to x = −1 m (−10 voxels), unknown beyond. The explored space V ends at
   // x = −1.5 m: looking back, only the unknown voxels with x in [−15, −11] count, in both

@@ -88,163 +88,242 @@ GainEvaluator::GainEvaluator(const CameraConfig& camera, const GainConfig& gain,
   discount_2_.assign(1u << 17, std::numeric_limits<double>::quiet_NaN());
 }
 
-template <bool kRgb, bool kChecked>
-void GainEvaluator::walk(const GainContext& ctx, const Eigen::Vector3f& origin, const Eigen::Vector3f& dir,
-                         const mapping::GridIndex& o, float range, NodeGain& out, std::uint64_t& visible,
-                         std::uint64_t& visited) noexcept {
-  // Amanatides–Woo on the dense snapshot: the same float arithmetic and tie-breaking as
-  // SemanticTsdfMap::walkRay (so the same voxels as the reference), in volume-local
-  // coordinates, with the cell index kept up to date per step (+1/+4/+16 inside a
-  // brick, a brick stride when the step leaves it). FREE cells add nothing to any gain
-  // (Visible counts UNKNOWN; eq. 5 is 0 for FREE), so they cost only the step; the
-  // seen-bitsets are touched for UNKNOWN and OCCUPIED cells only. The ray stops after
-  // the first OCCUPIED cell.
-  const PlanningVolume& vol = *ctx.volume;
-  const float voxel = vol.voxelSize();
+// One ray's Amanatides–Woo state on the dense snapshot, in volume-local coordinates, with
+// the cell index kept up to date per step (+1/+4/+16 inside a brick, a brick stride when
+// the step leaves it). The same float arithmetic and tie-breaking as
+// SemanticTsdfMap::walkRay, so the same voxels as the reference.
+struct GainEvaluator::Ray {
+  float t_max[3];
+  float t_delta[3];
+  float range;
+  int c[3];  ///< local voxel coordinates
+  int step[3];
+  const std::ptrdiff_t* d_index[3];  ///< Walk::d_index for the axis and its direction
+  std::ptrdiff_t i;  ///< cell index
+  bool rgb;
+};
+
+// What the rays of one view share: the view, the snapshot's layout and the running sums.
+struct GainEvaluator::Walk {
+  const GainContext& ctx;
+  const PlanningVolume& vol;
+  Eigen::Vector3f origin = Eigen::Vector3f::Zero();
+  mapping::GridIndex o{};
+  float cos_yaw = 1.0f, sin_yaw = 0.0f;
+  float range = 0.0f;
+  bool unchecked = false;
+  bool skip = false;
+  std::size_t next = 0;  ///< next ray of the grid to start
+  int count_lo[3] = {}, count_hi[3] = {};  ///< V in local coordinates
+  bool all_in_v = false;                    ///< V holds the whole snapshot
+  /// Index change of a step along axis a, in direction s (0: −, 1: +), from a cell with
+  /// c[a] & 3 = k: inside the brick ±1, ±4, ±16; out of it a brick stride less the
+  /// in-brick wrap. A table, not a branch: which step leaves the brick follows no
+  /// pattern a predictor learns.
+  std::ptrdiff_t d_index[3][2][4] = {};
+  float t_free = 0.0f;  ///< every cell within this distance of the origin is FREE
+  NodeGain out{};
+  std::uint64_t visible = 0;
+  std::uint64_t visited = 0;
+};
+
+// Starts the next ray of the grid that has anything to walk; false when none is left.
+// With the free-start skip a brick walk finds the first brick along the ray that is not
+// all FREE (nothing to gain before it) and the voxel walk starts a hundredth of a voxel
+// before it, inside the last free brick; a ray whose bricks are all FREE is dropped.
+bool GainEvaluator::startRay(Walk& w, Ray& ray) noexcept {
+  const PlanningVolume& vol = w.vol;
   const Eigen::Vector3i lo = vol.minKey();
   const Eigen::Vector3i dims = vol.dims();
-  const std::uint8_t* cells = vol.cellData();
-  const mapping::RaySteps rs = mapping::RaySteps::start(origin, dir, o, voxel);
-  const int* step = rs.step;
-  const float* t_max = rs.t_max;
-  const float* t_delta = rs.t_delta;
-  // Index deltas: inside a brick the cell offset changes by 1, 4, 16 (x, y, z); leaving
-  // it adds a brick (64, 64·bricks_x, 64·bricks_x·bricks_y) and wraps the in-brick offset.
-  const auto bx = static_cast<std::ptrdiff_t>(dims.x() / 4);
-  const auto by = static_cast<std::ptrdiff_t>(dims.y() / 4);
-  const std::ptrdiff_t inner[3] = {1, 4, 16};
-  const std::ptrdiff_t brick[3] = {64, 64 * bx, 64 * bx * by};
-  std::ptrdiff_t d_in[3];
-  std::ptrdiff_t d_cross[3];
-  for (int a = 0; a < 3; ++a) {
-    d_in[a] = step[a] * inner[a];
-    d_cross[a] = step[a] * (brick[a] - 3 * inner[a]);
+  while (w.next < rays_.dirs_B.size()) {
+    const std::size_t r = w.next++;
+    const Eigen::Vector3f dir = rotateYaw(rays_.dirs_B[r], w.cos_yaw, w.sin_yaw);
+    float t0 = 0.0f;
+    if (w.skip) {
+      const float t_run = w.t_free > 0.0f ? vol.freeRunEnd(w.origin + w.t_free * dir, dir, w.range - w.t_free) + w.t_free
+                                          : vol.freeRunEnd(w.origin, dir, w.range);
+      if (!(t_run <= w.range)) continue;  // all FREE to the end of the ray
+      t0 = std::max(0.0f, t_run - 0.01f * vol.voxelSize());
+    }
+    const Eigen::Vector3f start = t0 > 0.0f ? Eigen::Vector3f(w.origin + t0 * dir) : w.origin;
+    const mapping::GridIndex so = t0 > 0.0f ? vol.voxelIndexOf(start) : w.o;
+    ray.c[0] = so.x - lo.x();
+    ray.c[1] = so.y - lo.y();
+    ray.c[2] = so.z - lo.z();
+    if (!w.unchecked && (ray.c[0] < 0 || ray.c[1] < 0 || ray.c[2] < 0 || ray.c[0] >= dims.x() ||
+                         ray.c[1] >= dims.y() || ray.c[2] >= dims.z())) {
+      continue;  // a view outside the snapshot sees nothing
+    }
+    const mapping::RaySteps rs = mapping::RaySteps::start(start, dir, so, vol.voxelSize());
+    for (int a = 0; a < 3; ++a) {
+      ray.t_max[a] = rs.t_max[a];
+      ray.t_delta[a] = rs.t_delta[a];
+      ray.step[a] = rs.step[a];
+      ray.d_index[a] = w.d_index[a][rs.step[a] > 0 ? 1 : 0];
+    }
+    ray.range = w.range - t0;
+    ray.i = static_cast<std::ptrdiff_t>(vol.localIndex(ray.c[0], ray.c[1], ray.c[2]));
+    ray.rgb = w.ctx.semantic && rays_.in_rgb[r] != 0;
+    return true;
   }
-  float tx = t_max[0], ty = t_max[1], tz = t_max[2];
-  int x = o.x - lo.x(), y = o.y - lo.y(), z = o.z - lo.z();
-  if constexpr (kChecked) {
-    if (x < 0 || y < 0 || z < 0 || x >= dims.x() || y >= dims.y() || z >= dims.z()) return;
-  }
-  auto i = static_cast<std::ptrdiff_t>(vol.localIndex(x, y, z));
-  // A step along axis a leaves the brick when the coordinate's low two bits wrap.
-  const int edge[3] = {step[0] > 0 ? 3 : 0, step[1] > 0 ? 3 : 0, step[2] > 0 ? 3 : 0};
-  const auto advance = [&](int& c, int a) {
-    i += (c & 3) == edge[a] ? d_cross[a] : d_in[a];
-    c += step[a];
-  };
-  // The explored space V in local coordinates (UNKNOWN outside it gains nothing).
-  const int cx0 = ctx.count_min.x - lo.x(), cy0 = ctx.count_min.y - lo.y(), cz0 = ctx.count_min.z - lo.z();
-  const int cx1 = ctx.count_max.x - lo.x(), cy1 = ctx.count_max.y - lo.y(), cz1 = ctx.count_max.z - lo.z();
-  // The first RGB ray of this view to reach the cell (bit of word w) marks it: true.
-  const auto firstRgb = [this](std::size_t w, std::uint64_t bit) noexcept {
-    std::uint64_t& word = seen_rgb_[w];
+  return false;
+}
+
+// The bookkeeping of a cell that is not FREE (FREE cells add nothing to any gain:
+// Visible counts UNKNOWN, eq. 5 is 0 for FREE), at local coordinates c. The seen-bitsets
+// dedupe per view; an OCCUPIED cell is seen and ends the ray (false).
+[[gnu::always_inline]] inline bool GainEvaluator::visitCell(Walk& w, std::size_t ui, const int* c, bool rgb, std::uint8_t cell) noexcept {
+  const std::uint64_t bit = std::uint64_t{1} << (ui & 63);
+  const std::size_t word_index = ui >> 6;
+  // The first RGB ray of this view to reach the cell marks it: true.
+  const auto firstRgb = [&]() noexcept {
+    std::uint64_t& word = seen_rgb_[word_index];
     if ((word & bit) != 0) return false;
-    if (word == 0) touched_rgb_.push_back(static_cast<std::uint32_t>(w));
+    if (word == 0) touched_rgb_.push_back(static_cast<std::uint32_t>(word_index));
     word |= bit;
     return true;
   };
+  const auto key = [&]() noexcept {
+    const Eigen::Vector3i& lo = w.vol.minKey();
+    return mapping::GridIndex{c[0] + lo.x(), c[1] + lo.y(), c[2] + lo.z()};
+  };
+  if (PlanningVolume::stateOf(cell) == mapping::VoxelState::kUnknown) {
+    if (!w.all_in_v) {
+      bool in_v = true;  // & not &&: six compares, one branch
+      for (int a = 0; a < 3; ++a) in_v &= (c[a] >= w.count_lo[a]) & (c[a] <= w.count_hi[a]);
+      if (!in_v) return true;  // outside V: UNKNOWN gains nothing
+    }
+    std::uint64_t& word = seen_[word_index];
+    const std::uint64_t before = word;
+    if (before == 0) touched_.push_back(static_cast<std::uint32_t>(word_index));
+    word = before | bit;
+    w.visible += (before & bit) == 0 ? 1u : 0u;  // new to this view
+    if (rgb && firstRgb()) {
+      // The discount's fast path: d² at the cell's own index, memoised (see discountAt).
+      double g = std::numeric_limits<double>::quiet_NaN();
+      if (indexed_distance_) {
+        const float d2 = w.ctx.distance->distance2AtIndex(ui);
+        const auto k = static_cast<std::size_t>(d2);
+        if (d2 >= 0.0f && k < discount_1_.size() && static_cast<float>(k) == d2) g = discount_1_[k];
+      }
+      w.out.semantic.unknown +=
+          std::isnan(g) ? discountAt(w.ctx, ui, key(), gain_.c_1, gain_.lambda_1, discount_1_) : g;
+    }
+    return true;
+  }
+  if (rgb) {  // OCCUPIED
+    if ((cell & PlanningVolume::kTargetClass) != 0) {
+      target_hits_.push_back(static_cast<std::uint32_t>(ui));  // N_rays: one per RGB ray ending here
+    } else if ((cell & PlanningVolume::kOtherClass) != 0 && firstRgb()) {
+      w.out.semantic.surround += discountAt(w.ctx, ui, key(), gain_.c_2, gain_.lambda_2, discount_2_);
+    }
+  }
+  return false;
+}
+
+// Walks one ray to its end: the first OCCUPIED cell, the ray length, or (checked) the
+// edge of the snapshot. The state lives in locals (registers) for the loop; each step
+// takes the axis whose boundary comes first, with walkRay's tie-breaking.
+template <bool kChecked>
+void GainEvaluator::walkToEnd(Walk& w, const Ray& ray) noexcept {
+  const std::uint8_t* cells = w.vol.cellData();
+  const Eigen::Vector3i dims = w.vol.dims();
+  constexpr auto kFree = static_cast<std::uint8_t>(mapping::VoxelState::kFree);
+  float tx = ray.t_max[0], ty = ray.t_max[1], tz = ray.t_max[2];
+  const float dtx = ray.t_delta[0], dty = ray.t_delta[1], dtz = ray.t_delta[2];
+  const int sx = ray.step[0], sy = ray.step[1], sz = ray.step[2];
+  const std::ptrdiff_t* const ix = ray.d_index[0];
+  const std::ptrdiff_t* const iy = ray.d_index[1];
+  const std::ptrdiff_t* const iz = ray.d_index[2];
+  int c[3] = {ray.c[0], ray.c[1], ray.c[2]};
+  std::ptrdiff_t i = ray.i;
+  const float range = ray.range;
+  const bool rgb = ray.rgb;
   std::uint64_t n = 0;
   for (;;) {
     const auto ui = static_cast<std::size_t>(i);
     const std::uint8_t cell = cells[ui];
     ++n;
-    const mapping::VoxelState state = PlanningVolume::stateOf(cell);
-    if (state != mapping::VoxelState::kFree) {
-      const std::uint64_t bit = std::uint64_t{1} << (ui & 63);
-      const std::size_t w = ui >> 6;
-      if (state == mapping::VoxelState::kUnknown) {
-        const bool in_v = x >= cx0 && x <= cx1 && y >= cy0 && y <= cy1 && z >= cz0 && z <= cz1;
-        if (in_v) {
-          std::uint64_t& word = seen_[w];
-          if ((word & bit) == 0) {
-            if (word == 0) touched_.push_back(static_cast<std::uint32_t>(w));
-            word |= bit;
-            ++visible;
-          }
-          if constexpr (kRgb) {
-            if (firstRgb(w, bit)) {
-              out.semantic.unknown += discountAt(ctx, ui, {x + lo.x(), y + lo.y(), z + lo.z()}, gain_.c_1,
-                                                 gain_.lambda_1, discount_1_);
-            }
-          }
-        }
-      } else {  // OCCUPIED: seen, and the ray ends here
-        if constexpr (kRgb) {
-          if ((cell & PlanningVolume::kTargetClass) != 0) {
-            target_hits_.push_back(static_cast<std::uint32_t>(ui));  // N_rays: one per RGB ray ending here
-          } else if ((cell & PlanningVolume::kOtherClass) != 0) {
-            if (firstRgb(w, bit)) {
-              out.semantic.surround += discountAt(ctx, ui, {x + lo.x(), y + lo.y(), z + lo.z()}, gain_.c_2,
-                                                  gain_.lambda_2, discount_2_);
-            }
-          }
-        }
-        break;
-      }
-    }
+    if ((cell & PlanningVolume::kStateMask) != kFree && !visitCell(w, ui, c, rgb, cell)) break;
     float t;
     if (ty < tx) {
       if (tz < ty) {
-        t = tz; tz += t_delta[2]; advance(z, 2);
+        t = tz, tz += dtz, i += iz[c[2] & 3], c[2] += sz;
       } else {
-        t = ty; ty += t_delta[1]; advance(y, 1);
+        t = ty, ty += dty, i += iy[c[1] & 3], c[1] += sy;
       }
     } else if (tz < tx) {
-      t = tz; tz += t_delta[2]; advance(z, 2);
+      t = tz, tz += dtz, i += iz[c[2] & 3], c[2] += sz;
     } else {
-      t = tx; tx += t_delta[0]; advance(x, 0);
+      t = tx, tx += dtx, i += ix[c[0] & 3], c[0] += sx;
     }
     if (!(t <= range)) break;
     if constexpr (kChecked) {
-      if (x < 0 || y < 0 || z < 0 || x >= dims.x() || y >= dims.y() || z >= dims.z()) break;
+      if (c[0] < 0 || c[1] < 0 || c[2] < 0 || c[0] >= dims.x() || c[1] >= dims.y() || c[2] >= dims.z()) break;
     }
   }
-  visited += n;
+  w.visited += n;
 }
 
 NodeGain GainEvaluator::evaluate(const GainContext& ctx, const Viewpoint& vp) noexcept {
-  NodeGain out;
   const PlanningVolume& vol = *ctx.volume;
   // Forget the previous view's marks: only the words it touched are non-zero.
-  for (const std::uint32_t w : touched_) seen_[w] = 0;
-  for (const std::uint32_t w : touched_rgb_) seen_rgb_[w] = 0;
+  for (const std::uint32_t word : touched_) seen_[word] = 0;
+  for (const std::uint32_t word : touched_rgb_) seen_rgb_[word] = 0;
   touched_.clear();
   touched_rgb_.clear();
   target_hits_.clear();
   indexed_distance_ = ctx.distance != nullptr && !ctx.distance->empty() &&
                       ctx.distance->indexedLike(vol.minKey(), vol.dims());
   const Eigen::Vector3f origin = vp.p_W.cast<float>();
-  if (!origin.allFinite() || !std::isfinite(vp.yaw_rad)) return out;
-  const auto c = static_cast<float>(std::cos(vp.yaw_rad));
-  const auto s = static_cast<float>(std::sin(vp.yaw_rad));
-  std::uint64_t visible = 0;
-  std::uint64_t visited = 0;
-
+  if (!origin.allFinite() || !std::isfinite(vp.yaw_rad)) return {};
+  Walk w{ctx, vol};
+  w.origin = origin;
+  w.o = vol.voxelIndexOf(origin);
+  w.cos_yaw = static_cast<float>(std::cos(vp.yaw_rad));
+  w.sin_yaw = static_cast<float>(std::sin(vp.yaw_rad));
+  w.range = rays_.max_range_m;
   // The unchecked walk needs every voxel within the ray length (+1 voxel) of the origin
   // inside the snapshot; views outside the flight volume take the checked walk, which
   // stops where the snapshot ends.
-  const mapping::GridIndex o = vol.voxelIndexOf(origin);
   const int reach = static_cast<int>(std::ceil(rays_.max_range_m / vol.voxelSize())) + 1;
-  const bool unchecked = vol.contains({o.x - reach, o.y - reach, o.z - reach}) &&
-                         vol.contains({o.x + reach, o.y + reach, o.z + reach});
-  const float range = rays_.max_range_m;
-  // Rays may start where the all-FREE space around the view ends (nothing to gain before).
-  const float t0 = unchecked && ctx.skip_free_start ? vol.freeRadius(origin, 0.5f * range) : 0.0f;
-  for (std::size_t r = 0; r < rays_.dirs_B.size(); ++r) {
-    const bool rgb = ctx.semantic && rays_.in_rgb[r] != 0;
-    const Eigen::Vector3f dir = rotateYaw(rays_.dirs_B[r], c, s);
-    if (unchecked) {
-      const Eigen::Vector3f start = t0 > 0.0f ? Eigen::Vector3f(origin + t0 * dir) : origin;
-      const mapping::GridIndex so = t0 > 0.0f ? vol.voxelIndexOf(start) : o;
-      rgb ? walk<true, false>(ctx, start, dir, so, range - t0, out, visible, visited)
-          : walk<false, false>(ctx, start, dir, so, range - t0, out, visible, visited);
-    } else {
-      rgb ? walk<true, true>(ctx, origin, dir, o, range, out, visible, visited)
-          : walk<false, true>(ctx, origin, dir, o, range, out, visible, visited);
+  w.unchecked = vol.contains({w.o.x - reach, w.o.y - reach, w.o.z - reach}) &&
+                vol.contains({w.o.x + reach, w.o.y + reach, w.o.z + reach});
+  w.skip = w.unchecked && ctx.skip_free_start;
+  const Eigen::Vector3i lo = vol.minKey();
+  const Eigen::Vector3i dims = vol.dims();
+  const int count_min[3] = {ctx.count_min.x, ctx.count_min.y, ctx.count_min.z};
+  const int count_max[3] = {ctx.count_max.x, ctx.count_max.y, ctx.count_max.z};
+  for (int a = 0; a < 3; ++a) {
+    // Clamped to the snapshot (V's default is "everywhere"), so the local bounds fit in int.
+    w.count_lo[a] = std::max(count_min[a] - lo[a], -1);
+    w.count_hi[a] = std::min(count_max[a] - lo[a], dims[a]);
+  }
+  w.all_in_v = w.count_lo[0] <= 0 && w.count_lo[1] <= 0 && w.count_lo[2] <= 0 && w.count_hi[0] >= dims.x() - 1 &&
+               w.count_hi[1] >= dims.y() - 1 && w.count_hi[2] >= dims.z() - 1;
+  // Index deltas: inside a brick the cell offset changes by 1, 4, 16 (x, y, z); leaving
+  // it adds a brick (64, 64·bricks_x, 64·bricks_x·bricks_y) and wraps the in-brick offset.
+  const auto bx = static_cast<std::ptrdiff_t>(dims.x() / 4);
+  const auto by = static_cast<std::ptrdiff_t>(dims.y() / 4);
+  const std::ptrdiff_t inner[3] = {1, 4, 16};
+  const std::ptrdiff_t brick[3] = {64, 64 * bx, 64 * bx * by};
+  for (int a = 0; a < 3; ++a) {
+    for (int k = 0; k < 4; ++k) {
+      w.d_index[a][1][k] = k == 3 ? brick[a] - 3 * inner[a] : inner[a];
+      w.d_index[a][0][k] = k == 0 ? -(brick[a] - 3 * inner[a]) : -inner[a];
     }
   }
-  out.visible = static_cast<double>(visible);
-  voxels_visited_ += visited;
+  // The all-FREE cube around the view: the brick walks start at its edge.
+  if (w.skip) w.t_free = vol.freeRadius(origin, 0.5f * w.range);
+  Ray ray;
+  if (w.unchecked) {
+    while (startRay(w, ray)) walkToEnd<false>(w, ray);
+  } else {
+    while (startRay(w, ray)) walkToEnd<true>(w, ray);
+  }
+  NodeGain out = w.out;
+  out.visible = static_cast<double>(w.visible);
+  voxels_visited_ += w.visited;
 
   // S_refine: η_tgt·f(m) per target voxel, with N_rays(m) = RGB rays that ended in it.
   std::sort(target_hits_.begin(), target_hits_.end());

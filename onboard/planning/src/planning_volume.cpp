@@ -104,6 +104,50 @@ float PlanningVolume::freeRadius(const Eigen::Vector3f& p_W, float max_m) const 
   return best;
 }
 
+float PlanningVolume::freeRunEnd(const Eigen::Vector3f& p_W, const Eigen::Vector3f& dir_W,
+                                 float range_m) const noexcept {
+  // Amanatides–Woo over bricks (4 voxels a side) in volume-local coordinates; the brick
+  // of the start is the one of its voxel (the map's floor rule), so both walks start in
+  // the same cell.
+  const mapping::GridIndex o = voxelIndexOf(p_W);
+  const int b[3] = {(o.x - min_.x()) >> 2, (o.y - min_.y()) >> 2, (o.z - min_.z()) >> 2};
+  const float brick_m = 4.0f * voxel_size_m_;
+  const std::ptrdiff_t stride[3] = {1, static_cast<std::ptrdiff_t>(bricks_x_),
+                                    static_cast<std::ptrdiff_t>(bricks_x_ * bricks_y_)};
+  float t_max[3];
+  float t_delta[3];
+  std::ptrdiff_t d_index[3];
+  for (int a = 0; a < 3; ++a) {
+    // Brick boundaries in world coordinates: (min + 4·b)·voxel.
+    const float lo_m = static_cast<float>(min_[a] + 4 * b[a]) * voxel_size_m_;
+    const float d = dir_W[a];
+    if (d > 0.0f) {
+      t_max[a] = (lo_m + brick_m - p_W[a]) / d;
+      t_delta[a] = brick_m / d;
+      d_index[a] = stride[a];
+    } else if (d < 0.0f) {
+      t_max[a] = (lo_m - p_W[a]) / d;
+      t_delta[a] = -brick_m / d;
+      d_index[a] = -stride[a];
+    } else {
+      t_max[a] = INFINITY;
+      t_delta[a] = INFINITY;
+      d_index[a] = 0;
+    }
+  }
+  auto i = (static_cast<std::ptrdiff_t>(b[2]) * stride[2]) + (static_cast<std::ptrdiff_t>(b[1]) * stride[1]) + b[0];
+  float t = 0.0f;
+  const std::uint8_t* free = brick_free_.data();
+  for (;;) {
+    if (free[static_cast<std::size_t>(i)] == 0) return t;
+    const int a = t_max[0] < t_max[1] ? (t_max[0] < t_max[2] ? 0 : 2) : (t_max[1] < t_max[2] ? 1 : 2);
+    t = t_max[a];
+    if (!(t <= range_m)) return INFINITY;
+    t_max[a] += t_delta[a];
+    i += d_index[a];
+  }
+}
+
 float PlanningVolume::targetWeight(std::size_t index) const noexcept {
   const auto it = std::lower_bound(target_weights_.begin(), target_weights_.end(), index,
                                    [](const TargetWeight& w, std::size_t i) { return w.index < i; });

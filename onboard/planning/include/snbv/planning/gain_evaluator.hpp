@@ -36,11 +36,13 @@ struct GainContext {
   ClassId target_class = kBackgroundClass;        ///< c_tgt-k
   const TargetDistanceField* distance = nullptr;  ///< d to L_tgt (null or empty: d = ∞)
   bool semantic = true;                           ///< compute Semantic (skip in pure search)
-  /// Start every ray at the edge of the largest all-FREE cube around the view
-  /// (PlanningVolume::freeRadius): the cells before it add nothing to any gain. The
-  /// same voxels are crossed after it, up to float tie-breaking at exact voxel corners
-  /// (the tests bound the difference). The planner sets it; the exact comparison with
-  /// referenceGain() runs without it.
+  /// Start every ray where the all-FREE bricks along it end: the largest all-FREE cube
+  /// around the view (PlanningVolume::freeRadius) is left at once, then a brick walk
+  /// (PlanningVolume::freeRunEnd) finds the first brick that is not all FREE; the cells
+  /// before it add nothing to any gain, and a ray with only FREE bricks is not walked.
+  /// The same voxels are crossed after it, up to float tie-breaking at exact voxel
+  /// corners (the tests bound the difference). The planner sets it; the exact comparison
+  /// with referenceGain() runs without it.
   bool skip_free_start = false;
   /// The explored space V: UNKNOWN voxels count (Visible, S_unknown) only with keys in
   /// [count_min, count_max] (inclusive), as Bircher et al.'s gain counts only inside the
@@ -87,10 +89,12 @@ class GainEvaluator {
   std::vector<double> discount_2_;  ///< exp(−λ2·c2(d))
   std::uint64_t voxels_visited_ = 0;
 
-  template <bool kRgb, bool kChecked>
-  void walk(const GainContext& ctx, const Eigen::Vector3f& origin, const Eigen::Vector3f& dir,
-            const mapping::GridIndex& o, float range, NodeGain& out, std::uint64_t& visible,
-            std::uint64_t& visited) noexcept;
+  struct Ray;   ///< one ray's walk state (gain_evaluator.cpp)
+  struct Walk;  ///< one view's rays and running sums (gain_evaluator.cpp)
+  bool startRay(Walk& w, Ray& ray) noexcept;
+  bool visitCell(Walk& w, std::size_t ui, const int* c, bool rgb, std::uint8_t cell) noexcept;
+  template <bool kChecked>
+  void walkToEnd(Walk& w, const Ray& ray) noexcept;
   double discountAt(const GainContext& ctx, std::size_t cell, const mapping::GridIndex& key, DiscountCost cost,
                     double lambda, std::vector<double>& memo) const noexcept;
 };

@@ -83,6 +83,13 @@ class PlanningVolume {
   /// Radius [m] of the largest cube around `p_W`, among 0.4, 0.8, … `max_m`, whose cells are
   /// all FREE (whole bricks checked); 0 when there is none. O((r / 0.4 m)³) brick reads.
   [[nodiscard]] float freeRadius(const Eigen::Vector3f& p_W, float max_m) const noexcept;
+  /// Distance [m] along the ray p_W + t·dir_W (unit direction) at which it enters the first
+  /// brick that is not all FREE, walking whole bricks (a quarter of the voxel steps);
+  /// +∞ when every brick it enters up to `range_m` is all FREE. Precondition: every
+  /// voxel within `range_m` + 1 voxel of p_W lies inside the volume. The brick walk uses
+  /// the same boundaries as the voxel walk, so the two agree up to float tie-breaking
+  /// where a ray grazes a brick corner.
+  [[nodiscard]] float freeRunEnd(const Eigen::Vector3f& p_W, const Eigen::Vector3f& dir_W, float range_m) const noexcept;
   [[nodiscard]] static mapping::VoxelState stateOf(std::uint8_t cell) noexcept {
     return static_cast<mapping::VoxelState>(cell & kStateMask);
   }
