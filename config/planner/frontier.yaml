@@ -32,8 +32,8 @@ gain:                       # Visible(M_o, b) and Semantic(M_l, b), eqs. 1-7
                             # (collapsed room, seed 1: person seen at 62 s with 0.5 m, ~190 s with 0.1 m)
 
 termination:                # Algorithm 1: search -> acquisition -> next target
-  rho: 10.0                 # "far greater": S_surround > rho (S_unknown + S_refine) ends acquisition
-  c_thre: 3                 # c_thre: consecutive plans the criterion must hold
+  rho: 2.0                  # "far greater": S_surround > rho (S_unknown + S_refine) ends acquisition
+  c_thre: 2                 # c_thre: consecutive plans the criterion must hold (S-NBV only)
   min_label_confidence: 0.5 # label confidence a voxel needs to enter L_tgt
   max_target_extent_m: 4.0  # L_tgt stays one compact cluster within this of its seed
 

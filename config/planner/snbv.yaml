@@ -33,13 +33,20 @@ gain:                       # Visible(M_o, b) and Semantic(M_l, b), eqs. 1-7
                             # this [m] (e.g. 0.5: the room; unknown below the floor, above the ceiling, behind
                             # walls is never seen); < 0: every voxel of M_o the rays cross (the paper's eq. 2).
                             # Collapsed room, seed 1: person seen at 67 s with -1, at 113 s with 0.5 (one run each)
+  s_unknown_margin_m: 0.5   # the same for S_unknown, i.e. in acquisition plans (K = 0); < 0: as count_margin_m.
+                            # Unknown space behind the walls next to a target is never seen, yet rays reach it
+                            # through unknown space: counted, it kept S_unknown at 200-1300 against S_surround
+                            # 1-15 for all 400 s of the two-target kitchen, and acquisition never ended
   min_edge_m: 0.5           # delta is at least this (and at least the turn's equivalent distance): without
                             # it, 1/(lambda delta) makes hops of a few cm win and the search creeps
                             # (collapsed room, seed 1: person seen at 62 s with 0.5 m, ~190 s with 0.1 m)
 
 termination:                # Algorithm 1: search -> acquisition -> next target
-  rho: 10.0                 # "far greater": S_surround > rho (S_unknown + S_refine) ends acquisition
-  c_thre: 3                 # c_thre: consecutive plans the criterion must hold
+  rho: 2.0                  # "far greater": S_surround > rho (S_unknown + S_refine) ends acquisition
+  c_thre: 2                 # c_thre: consecutive plans the criterion must hold (plans in which L_tgt grew
+                            # are not tested). Two-target kitchen, seed 1: rho 10 / c_thre 3 ended the
+                            # refrigerator at 350 s, rho 3 / 3 at 340 s, rho 2 / 3 at 293 s, rho 2 / 2 at
+                            # 157 s; its ROI progress levels off about 60 s after acquisition starts
   min_label_confidence: 0.5 # label confidence a voxel needs to enter L_tgt
   max_target_extent_m: 4.0  # L_tgt stays one compact cluster within this of its seed
 

@@ -58,6 +58,8 @@ struct ViewRecord {
   bool acquisition = false;  ///< chosen with K = 0
   std::size_t target = 0;    ///< the target the directivity is measured against
   double directivity = 0.0;  ///< eq. 9; NaN when the view is on the target's position
+  std::size_t target_voxels = 0;    ///< |L_tgt| after the plan
+  planning::SemanticTerms terms;    ///< S_unknown, S_refine, S_surround of the chosen branch
 };
 
 /// The onboard pipeline as the lockstep loop sees it, plus the bookkeeping of the metrics
@@ -105,6 +107,8 @@ class OnboardAdapter final : public OnboardSide {
       v.yaw_rad = r.goal.yaw_rad;
       v.acquisition = !r.search_mode;
       v.target = std::min(pursuedTarget(), targets_.size() - 1);
+      v.target_voxels = r.target_voxels;
+      v.terms = r.best_terms;
       const Eigen::Vector3d o_cam(std::cos(r.goal.yaw_rad), std::sin(r.goal.yaw_rad), 0.0);
       const Eigen::Vector3d to = targets_[v.target].truth.p_W - r.goal.p_W;
       v.directivity = std::numeric_limits<double>::quiet_NaN();
@@ -374,12 +378,13 @@ Result<MissionSummary, std::string> runMission(const MissionRunOptions& o) {
     const mapping::Mesh mesh = mapping::extractMesh(pipeline.map());
     (void)mapping::writePly(mesh, (o.out_dir + "/mesh.ply").c_str());
     std::ofstream views(o.out_dir + "/views.csv");
-    views << "t_s,x_m,y_m,z_m,yaw_rad,mode,target_index,directivity\n";
+    views << "t_s,x_m,y_m,z_m,yaw_rad,mode,target_index,directivity,target_voxels,s_unknown,s_refine,s_surround\n";
     for (const auto& v : adapter.views_) {
       views << v.t_s << "," << v.p_W.x() << "," << v.p_W.y() << "," << v.p_W.z() << "," << v.yaw_rad << ","
             << (v.acquisition ? "acquisition" : "search") << "," << v.target << ",";
       if (std::isfinite(v.directivity)) views << v.directivity;
-      views << "\n";
+      views << "," << v.target_voxels << "," << v.terms.unknown << "," << v.terms.refine << "," << v.terms.surround
+            << "\n";
     }
     std::vector<TargetTruth> truths;
     for (const auto& tm : metrics) truths.push_back(tm.truth);

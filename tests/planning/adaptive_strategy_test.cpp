@@ -32,6 +32,9 @@ TEST(AdaptiveStrategy, SearchUntilTargetListGrows) {
 
 TEST(AdaptiveStrategy, TerminationNeedsCThreConsecutivePlans) {
   AdaptiveStrategy s(config(10.0, 3), 1);
+  (void)s.beginPlan(10);  // found: this plan is not tested
+  EXPECT_EQ(s.endPlan(kSurroundDominates), StrategyEvent::kNone);
+  EXPECT_EQ(s.consecutiveTerminationPlans(), 0);
   (void)s.beginPlan(10);
   EXPECT_EQ(s.endPlan(kSurroundDominates), StrategyEvent::kNone);
   EXPECT_EQ(s.consecutiveTerminationPlans(), 1);
@@ -51,13 +54,19 @@ TEST(AdaptiveStrategy, TerminationNeedsCThreConsecutivePlans) {
   EXPECT_FALSE(s.shouldClearTargetList());  // once
 }
 
-TEST(AdaptiveStrategy, GrowthRestartsTheTerminationCount) {
+TEST(AdaptiveStrategy, PlansInWhichTheTargetListGrewAreNotTested) {
+  // Algorithm 1: IF L_tgt grew THEN K = 0 ELSIF Count(S_surround ≫ …): a growing plan
+  // neither counts towards c_thre nor breaks the run.
   AdaptiveStrategy s(config(10.0, 2), 1);
+  (void)s.beginPlan(5);  // found
+  EXPECT_EQ(s.endPlan(kSurroundDominates), StrategyEvent::kNone);
+  EXPECT_EQ(s.consecutiveTerminationPlans(), 0);
   (void)s.beginPlan(5);
   EXPECT_EQ(s.endPlan(kSurroundDominates), StrategyEvent::kNone);
-  (void)s.beginPlan(9);  // more target voxels seen
-  EXPECT_EQ(s.consecutiveTerminationPlans(), 0);
-  EXPECT_EQ(s.endPlan(kSurroundDominates), StrategyEvent::kNone);
+  EXPECT_EQ(s.consecutiveTerminationPlans(), 1);
+  (void)s.beginPlan(9);  // more target voxels seen: not tested, even with a rich branch
+  EXPECT_EQ(s.endPlan(kTargetStillRich), StrategyEvent::kNone);
+  EXPECT_EQ(s.consecutiveTerminationPlans(), 1);
   (void)s.beginPlan(9);
   EXPECT_EQ(s.endPlan(kSurroundDominates), StrategyEvent::kMissionDone);
 }
@@ -68,6 +77,8 @@ TEST(AdaptiveStrategy, FullMissionOverTwoTargets) {
   EXPECT_TRUE(s.beginPlan(0));
   EXPECT_EQ(s.targetIndex(), 0u);
   EXPECT_FALSE(s.beginPlan(3));
+  EXPECT_EQ(s.endPlan(kSurroundDominates), StrategyEvent::kNone);  // the plan that found it
+  EXPECT_FALSE(s.beginPlan(3));
   EXPECT_EQ(s.endPlan(kSurroundDominates), StrategyEvent::kTargetAcquired);
   EXPECT_TRUE(s.searchMode());
   EXPECT_EQ(s.targetIndex(), 1u);
@@ -77,7 +88,10 @@ TEST(AdaptiveStrategy, FullMissionOverTwoTargets) {
   EXPECT_EQ(s.endPlan(kSurroundDominates), StrategyEvent::kNone);  // no termination in search
   EXPECT_FALSE(s.beginPlan(2));
   EXPECT_EQ(s.lastBeginEvent(), StrategyEvent::kTargetFound);
+  EXPECT_EQ(s.endPlan(kSurroundDominates), StrategyEvent::kNone);
+  EXPECT_FALSE(s.beginPlan(2));
   EXPECT_EQ(s.endPlan(kTargetStillRich), StrategyEvent::kNone);
+  EXPECT_FALSE(s.beginPlan(2));
   EXPECT_EQ(s.endPlan(kSurroundDominates), StrategyEvent::kMissionDone);
   EXPECT_EQ(s.mode(), Mode::kDone);
   EXPECT_TRUE(s.beginPlan(100));  // done is final: growth no longer matters

@@ -183,6 +183,48 @@ TEST(NbvPlanner, AcquisitionTerminatesWhenSurroundingsDominate) {
   EXPECT_TRUE((*planner)->last().trajectory.duration_s() == 0.0);  // holds
 }
 
+TEST(NbvPlanner, UnknownBeyondTheWallsDoesNotKeepAcquisitionGoing) {
+  // The room of the test above, 1 m smaller, its wall behind the target missing (x = 4.9 m,
+  // 0.4 m beyond the flight volume grown by 0.5 m): rays from the views
+  // run on into unknown space outside the flight volume, where no view will ever go.
+  // Counted in S_unknown (s_unknown_margin_m < 0 and count_margin_m < 0) it keeps the
+  // target "rich" and acquisition never ends; counted only inside the flight volume
+  // grown by 0.5 m, the surroundings dominate as in the closed room.
+  const auto run = [](double s_unknown_margin_m) {
+    auto map = snbv::testing::makeMap(0.1, 16384);
+    fillBox(*map, {-50, -50, -1}, {49, 49, 23}, Fill::kOccupied);
+    fillBox(*map, {-49, -49, 0}, {48, 48, 22}, Fill::kFree);
+    for (int z = 0; z <= 22; ++z)
+      for (int y = -49; y <= 48; ++y) snbv::testing::setVoxel(*map, {49, y, z}, Fill::kFree, snbv::kBackgroundClass, 0.0f);
+    for (int z = 0; z <= 17; ++z)
+      for (int y = -2; y <= 2; ++y)
+        for (int x = 15; x <= 16; ++x) snbv::testing::setVoxel(*map, {x, y, z}, Fill::kOccupied, kPerson, 1000.0f);
+    fillBox(*map, {10, -15, 0}, {25, -3, 10}, Fill::kOccupied, kChair);
+    fillBox(*map, {10, 3, 0}, {25, 15, 10}, Fill::kOccupied, kChair);
+    snbv::ManualClock clock;
+    auto cfg = roomConfig();
+    cfg.termination.rho = 2.0;
+    cfg.termination.c_thre = 2;
+    cfg.gain.count_margin_m = -1.0;
+    cfg.gain.s_unknown_margin_m = s_unknown_margin_m;
+    const snbv::ClassId targets[] = {kPerson};
+    auto planner = NbvPlanner::create(cfg, snbv::CameraConfig{}, 0.1, targets, clock);
+    EXPECT_TRUE(planner);
+    StrategyEvent last = StrategyEvent::kNone;
+    SemanticTerms first_terms;
+    for (int i = 0; i < 6 && last != StrategyEvent::kMissionDone; ++i) {
+      last = (*planner)->plan(*map, {{0.0, 0.0, 1.0}, 0.0}, snbv::Deadline::never()).event;
+      if (i == 1) first_terms = (*planner)->last().best_terms;
+    }
+    return std::make_pair(last, first_terms);
+  };
+  const auto [everywhere, terms_everywhere] = run(-1.0);
+  const auto [inside, terms_inside] = run(0.5);
+  EXPECT_NE(everywhere, StrategyEvent::kMissionDone);
+  EXPECT_EQ(inside, StrategyEvent::kMissionDone);
+  EXPECT_GT(terms_everywhere.unknown, terms_inside.unknown);
+}
+
 TEST(NbvPlanner, DeadlineGivesBestSoFarAndCountsTheOverrun) {
   auto map = knownCore();
   snbv::ManualClock clock;

@@ -173,7 +173,7 @@ TEST_P(CollapsedRoom, FliesSafelyWithinLimitsAndReportsEveryMetricInRange) {
       0u);
   EXPECT_GE(static_cast<double>(std::count(ts.begin(), ts.end(), '\n')), s.sim_time_s);
   const std::string views = readFile(out / "views.csv");
-  EXPECT_EQ(views.rfind("t_s,x_m,y_m,z_m,yaw_rad,mode,target_index,directivity\n", 0), 0u);
+  EXPECT_EQ(views.rfind("t_s,x_m,y_m,z_m,yaw_rad,mode,target_index,directivity,target_voxels,s_unknown,s_refine,s_surround\n", 0), 0u);
   EXPECT_EQ(static_cast<std::size_t>(std::count(views.begin(), views.end(), '\n')), s.views + 1);
   const std::string scene = readFile(out / "scene.json");
   EXPECT_NE(scene.find("\"targets\": [{\"class\": \"person\""), std::string::npos) << scene.substr(0, 200);

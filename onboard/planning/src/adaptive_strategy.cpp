@@ -4,20 +4,22 @@ namespace snbv::planning {
 
 bool AdaptiveStrategy::beginPlan(std::size_t target_list_size) noexcept {
   begin_event_ = StrategyEvent::kNone;
+  grew_ = false;
   if (mode_ == Mode::kDone) return true;
   if (target_list_size > last_size_) {
-    // L_tgt grew: acquisition. New target evidence also restarts the count of plans for
-    // which the surroundings dominated, since the target is evidently not exhausted.
+    // L_tgt grew: K = 0 (acquisition). As in Algorithm 1 (IF grew … ELSIF Count(…)), a
+    // plan in which it grew does not test the termination criterion: it neither counts
+    // nor breaks the run of plans that met it.
     if (mode_ == Mode::kSearch) begin_event_ = StrategyEvent::kTargetFound;
     mode_ = Mode::kAcquisition;
-    consecutive_ = 0;
+    grew_ = true;
   }
   last_size_ = target_list_size;
   return searchMode();
 }
 
 StrategyEvent AdaptiveStrategy::endPlan(const SemanticTerms& best_branch) noexcept {
-  if (mode_ != Mode::kAcquisition) return StrategyEvent::kNone;
+  if (mode_ != Mode::kAcquisition || grew_) return StrategyEvent::kNone;
   if (!surroundDominates(best_branch, config_.rho)) {
     consecutive_ = 0;
     return StrategyEvent::kNone;

@@ -61,6 +61,8 @@ const config::TypedSection<GainConfig>& gainSchema() {
     s.add("min_edge_m", &GainConfig::min_edge_m).range(0.001, 10.0).unit("m").doc("delta is clamped to at least this");
     s.add("count_margin_m", &GainConfig::count_margin_m).range(-1.0, 100.0).unit("m")
         .doc("UNKNOWN voxels gain only within the flight volume grown by this (the explored space V); < 0: everywhere");
+    s.add("s_unknown_margin_m", &GainConfig::s_unknown_margin_m).range(-1.0, 100.0).unit("m")
+        .doc("As count_margin_m, for S_unknown (acquisition plans, K = 0); < 0: count_margin_m applies");
     return s;
   }();
   return schema;

@@ -468,11 +468,14 @@ const PlanResult& NbvPlanner::plan(const Viewpoint& measured, Deadline deadline)
   // 3. Gains at every node (anytime: stop at the deadline).
   t = m.clock.now();
   GainContext ctx{&m.volume, target, &m.distance, !search, /*skip_free_start=*/true};
-  if (m.config.gain.count_margin_m >= 0.0) {
-    // The explored space V: the flight volume grown by count_margin_m (its walls, floor and
-    // ceiling), outside which UNKNOWN is never to be seen.
+  // The explored space V: the flight volume grown by a margin (its walls, floor and
+  // ceiling), outside which UNKNOWN is never to be seen. Search plans use Visible only
+  // (count_margin_m), acquisition plans Semantic only (s_unknown_margin_m, when set).
+  const double margin_m = !search && m.config.gain.s_unknown_margin_m >= 0.0 ? m.config.gain.s_unknown_margin_m
+                                                                             : m.config.gain.count_margin_m;
+  if (margin_m >= 0.0) {
     const auto key = [&](double v_m, double grow_m) { return static_cast<int>(std::floor((v_m + grow_m) / m.voxel_size)); };
-    const double g = m.config.gain.count_margin_m;
+    const double g = margin_m;
     const auto& b = m.config.bounds;
     ctx.count_min = {key(b.min_m[0], -g), key(b.min_m[1], -g), key(b.min_m[2], -g)};
     ctx.count_max = {key(b.max_m[0], g), key(b.max_m[1], g), key(b.max_m[2], g)};

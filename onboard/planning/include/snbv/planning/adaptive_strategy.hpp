@@ -69,6 +69,7 @@ class AdaptiveStrategy {
   Mode mode_ = Mode::kSearch;
   std::size_t last_size_ = 0;
   int consecutive_ = 0;
+  bool grew_ = false;  ///< L_tgt grew in this plan: the criterion is not tested
   bool clear_pending_ = false;
   StrategyEvent begin_event_ = StrategyEvent::kNone;
 };

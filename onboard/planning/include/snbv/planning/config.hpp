@@ -42,13 +42,16 @@ struct GainConfig {
   double lambda_l = 1.0;             ///< λ_l: f_l(δ) = 1/(λ_l·δ)
   double min_edge_m = 0.5;           ///< δ is clamped to at least this (guards δ → 0)
   double count_margin_m = 0.5;       ///< UNKNOWN counts only within the flight volume grown by this [m] (< 0: everywhere)
+  /// The same for S_unknown, i.e. in acquisition plans (K = 0: Visible is not used then,
+  /// and in search plans Semantic is not computed); < 0: as count_margin_m.
+  double s_unknown_margin_m = -1.0;
   int ray_columns = 48;              ///< rays across the depth frustum's width per node
   int ray_rows = 30;                 ///< rays across its height
 };
 
 struct TerminationConfig {
-  double rho = 10.0;                 ///< "far greater": S_surround > ρ·(S_unknown + S_refine)
-  int c_thre = 3;                    ///< consecutive plans for which it must hold
+  double rho = 2.0;                  ///< "far greater": S_surround > ρ·(S_unknown + S_refine)
+  int c_thre = 2;                    ///< consecutive plans (where L_tgt did not grow) for which it must hold
   double min_label_confidence = 0.5; ///< voxels enter L_tgt above this label confidence
   double max_target_extent_m = 4.0;  ///< L_tgt stays within this distance of its seed (compact)
 };
