@@ -32,6 +32,26 @@ std::unique_ptr<snbv::mapping::SemanticTsdfMap> knownCore() {
   return map;
 }
 
+// A closed, fully observed room of ±half_voxels (walls, floor, ceiling: background), a
+// fully refined person (high weight) at x = 1.5 m between two chairs: only its
+// surroundings still gain. With `open_wall` the wall at +x is missing (unknown beyond).
+std::unique_ptr<snbv::mapping::SemanticTsdfMap> acquiredTargetRoom(int half_voxels, bool open_wall) {
+  const int h = half_voxels;
+  auto map = snbv::testing::makeMap(0.1, 16384);
+  fillBox(*map, {-h, -h, -1}, {h - 1, h - 1, 23}, Fill::kOccupied);
+  fillBox(*map, {-h + 1, -h + 1, 0}, {h - 2, h - 2, 22}, Fill::kFree);
+  if (open_wall) {
+    for (int z = 0; z <= 22; ++z)
+      for (int y = -h + 1; y <= h - 2; ++y) snbv::testing::setVoxel(*map, {h - 1, y, z}, Fill::kFree, snbv::kBackgroundClass, 0.0f);
+  }
+  for (int z = 0; z <= 17; ++z)
+    for (int y = -2; y <= 2; ++y)
+      for (int x = 15; x <= 16; ++x) snbv::testing::setVoxel(*map, {x, y, z}, Fill::kOccupied, kPerson, 1000.0f);
+  fillBox(*map, {10, -15, 0}, {25, -3, 10}, Fill::kOccupied, kChair);
+  fillBox(*map, {10, 3, 0}, {25, 15, 10}, Fill::kOccupied, kChair);
+  return map;
+}
+
 }  // namespace
 
 TEST(NbvPlanner, SearchesTowardsTheUnknown) {
@@ -157,16 +177,7 @@ TEST(NbvPlanner, FindsTheTargetThenAcquires) {
 }
 
 TEST(NbvPlanner, AcquisitionTerminatesWhenSurroundingsDominate) {
-  // A closed, fully observed room (walls, floor, ceiling: background), the target fully
-  // refined (high weight): only its surroundings still gain.
-  auto map = snbv::testing::makeMap(0.1, 16384);
-  fillBox(*map, {-60, -60, -1}, {59, 59, 23}, Fill::kOccupied);
-  fillBox(*map, {-59, -59, 0}, {58, 58, 22}, Fill::kFree);
-  for (int z = 0; z <= 17; ++z)
-    for (int y = -2; y <= 2; ++y)
-      for (int x = 15; x <= 16; ++x) snbv::testing::setVoxel(*map, {x, y, z}, Fill::kOccupied, kPerson, 1000.0f);
-  fillBox(*map, {10, -15, 0}, {25, -3, 10}, Fill::kOccupied, kChair);
-  fillBox(*map, {10, 3, 0}, {25, 15, 10}, Fill::kOccupied, kChair);
+  auto map = acquiredTargetRoom(60, false);
   snbv::ManualClock clock;
   auto cfg = roomConfig();
   cfg.termination.rho = 2.0;
@@ -191,16 +202,7 @@ TEST(NbvPlanner, UnknownBeyondTheWallsDoesNotKeepAcquisitionGoing) {
   // target "rich" and acquisition never ends; counted only inside the flight volume
   // grown by 0.5 m, the surroundings dominate as in the closed room.
   const auto run = [](double s_unknown_margin_m) {
-    auto map = snbv::testing::makeMap(0.1, 16384);
-    fillBox(*map, {-50, -50, -1}, {49, 49, 23}, Fill::kOccupied);
-    fillBox(*map, {-49, -49, 0}, {48, 48, 22}, Fill::kFree);
-    for (int z = 0; z <= 22; ++z)
-      for (int y = -49; y <= 48; ++y) snbv::testing::setVoxel(*map, {49, y, z}, Fill::kFree, snbv::kBackgroundClass, 0.0f);
-    for (int z = 0; z <= 17; ++z)
-      for (int y = -2; y <= 2; ++y)
-        for (int x = 15; x <= 16; ++x) snbv::testing::setVoxel(*map, {x, y, z}, Fill::kOccupied, kPerson, 1000.0f);
-    fillBox(*map, {10, -15, 0}, {25, -3, 10}, Fill::kOccupied, kChair);
-    fillBox(*map, {10, 3, 0}, {25, 15, 10}, Fill::kOccupied, kChair);
+    auto map = acquiredTargetRoom(50, true);
     snbv::ManualClock clock;
     auto cfg = roomConfig();
     cfg.termination.rho = 2.0;
