@@ -17,10 +17,13 @@ objects:
       - {shape: box, position_m: [0.27, -1.2, 0.75], size_m: [0.02, 0.12, 0.02]}
       - {shape: box, position_m: [-0.02, -0.6, 0.5], size_m: [0.56, 0.59, 0.8]}
       - {shape: box, position_m: [0.27, -0.6, 0.75], size_m: [0.02, 0.12, 0.02]}
-      - {shape: box, position_m: [-0.02, 0, 0.5], size_m: [0.56, 0.59, 0.8]}
-      - {shape: box, position_m: [0.27, 0, 0.75], size_m: [0.02, 0.12, 0.02]}
-      - {shape: box, position_m: [-0.02, 0.6, 0.5], size_m: [0.56, 0.59, 0.8]}
-      - {shape: box, position_m: [0.27, 0.6, 0.75], size_m: [0.02, 0.12, 0.02]}
+      # the two cabinets under the sink end below its basin (0.72 m): an apron-front sink, its
+      # basin open and its front showing (they reached 0.9 m and filled the basin, leaving only
+      # the 2.5 cm rim and the faucet to be seen and labelled)
+      - {shape: box, position_m: [-0.02, 0, 0.4], size_m: [0.56, 0.59, 0.6]}
+      - {shape: box, position_m: [0.27, 0, 0.6], size_m: [0.02, 0.12, 0.02]}
+      - {shape: box, position_m: [-0.02, 0.6, 0.4], size_m: [0.56, 0.59, 0.6]}
+      - {shape: box, position_m: [0.27, 0.6, 0.6], size_m: [0.02, 0.12, 0.02]}
       - {shape: box, position_m: [-0.02, 1.2, 0.5], size_m: [0.56, 0.59, 0.8]}
       - {shape: box, position_m: [0.27, 1.2, 0.75], size_m: [0.02, 0.12, 0.02]}
       - {shape: box, position_m: [-0.05, 0, 0.05], size_m: [0.45, 3, 0.1]}
