@@ -32,14 +32,26 @@ double distanceOf(const GainContext& ctx, const mapping::GridIndex& key) noexcep
 
 }  // namespace
 
-double GainEvaluator::discountAt(const GainContext& ctx, std::size_t cell, const mapping::GridIndex& key,
-                                 DiscountCost cost, double lambda, std::vector<double>& memo) const noexcept {
+// exp(−λ·c(d)) depends on d only, and d² is a whole number of voxel² in the field: memoise
+// it per d² (a pure function of d², so the table stays valid when L_tgt changes). The
+// memo hit is inline on the ray walk's path; the rest is out of line.
+[[gnu::always_inline]] inline double GainEvaluator::discountAt(const GainContext& ctx, std::size_t cell,
+                                                               const mapping::GridIndex& key, DiscountCost cost,
+                                                               double lambda, std::vector<double>& memo) const noexcept {
+  if (indexed_distance_) {
+    const float d2 = ctx.distance->distance2AtIndex(cell);
+    const auto k = static_cast<std::size_t>(d2);
+    if (d2 >= 0.0f && k < memo.size() && static_cast<float>(k) == d2 && !std::isnan(memo[k])) return memo[k];
+  }
+  return discountMiss(ctx, cell, key, cost, lambda, memo);
+}
+
+double GainEvaluator::discountMiss(const GainContext& ctx, std::size_t cell, const mapping::GridIndex& key,
+                                   DiscountCost cost, double lambda, std::vector<double>& memo) const noexcept {
   if (ctx.distance == nullptr || ctx.distance->empty()) return 0.0;  // d = ∞
   // d² from the field at the cell's own index when it shares the volume's layout (the
   // planner's does), else by key.
   const float d2 = indexed_distance_ ? ctx.distance->distance2AtIndex(cell) : ctx.distance->distance2Voxels(toKey(key));
-  // exp(−λ·c(d)) depends on d only, and d² is a whole number of voxel² in the field: memoise
-  // it per d² (a pure function of d², so the table stays valid when L_tgt changes).
   const auto k = static_cast<std::size_t>(d2);
   if (d2 >= 0.0f && k < memo.size() && static_cast<float>(k) == d2) {
     if (std::isnan(memo[k])) memo[k] = discount(cost, lambda, ctx.distance->distance_m(toKey(key)));
@@ -199,15 +211,7 @@ bool GainEvaluator::startRay(Walk& w, Ray& ray) noexcept {
     word = before | bit;
     w.visible += (before & bit) == 0 ? 1u : 0u;  // new to this view
     if (rgb && firstRgb()) {
-      // The discount's fast path: d² at the cell's own index, memoised (see discountAt).
-      double g = std::numeric_limits<double>::quiet_NaN();
-      if (indexed_distance_) {
-        const float d2 = w.ctx.distance->distance2AtIndex(ui);
-        const auto k = static_cast<std::size_t>(d2);
-        if (d2 >= 0.0f && k < discount_1_.size() && static_cast<float>(k) == d2) g = discount_1_[k];
-      }
-      w.out.semantic.unknown +=
-          std::isnan(g) ? discountAt(w.ctx, ui, key(), gain_.c_1, gain_.lambda_1, discount_1_) : g;
+      w.out.semantic.unknown += discountAt(w.ctx, ui, key(), gain_.c_1, gain_.lambda_1, discount_1_);
     }
     return true;
   }

@@ -97,6 +97,8 @@ class GainEvaluator {
   void walkToEnd(Walk& w, const Ray& ray) noexcept;
   double discountAt(const GainContext& ctx, std::size_t cell, const mapping::GridIndex& key, DiscountCost cost,
                     double lambda, std::vector<double>& memo) const noexcept;
+  double discountMiss(const GainContext& ctx, std::size_t cell, const mapping::GridIndex& key, DiscountCost cost,
+                    double lambda, std::vector<double>& memo) const noexcept;
 };
 
 /// Plain reference of GainEvaluator::evaluate: the same rays cast through the map itself
