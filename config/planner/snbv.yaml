@@ -41,6 +41,12 @@ gain:                       # Visible(M_o, b) and Semantic(M_l, b), eqs. 1-7
                             # it, 1/(lambda delta) makes hops of a few cm win and the search creeps
                             # (collapsed room, seed 1: person seen at 62 s with 0.5 m, ~190 s with 0.1 m)
 
+yaw:                        # the heading of each candidate view
+  choose: true              # each node takes the heading of largest own gain (Visible in search, Semantic in
+                            # acquisition) reachable on its edge within the yaw-rate limit; false: random yaw
+  step_deg: 3.6             # heading step = column spacing of the ray panorama the choice is made on
+  rows: 15                  # panorama rows across the depth frustum's 58 deg height
+
 termination:                # Algorithm 1: search -> acquisition -> next target
   rho: 2.0                  # "far greater": S_surround > rho (S_unknown + S_refine) ends acquisition
   c_thre: 2                 # c_thre: consecutive plans the criterion must hold (plans in which L_tgt grew

@@ -68,6 +68,21 @@ const config::TypedSection<GainConfig>& gainSchema() {
   return schema;
 }
 
+const config::TypedSection<YawConfig>& yawSchema() {
+  static const auto schema = [] {
+    config::TypedSection<YawConfig> s("yaw", "Heading of each candidate view");
+    s.add("choose", &YawConfig::choose)
+        .doc("Each view takes the heading of largest own gain (Visible in search, Semantic in acquisition) "
+             "reachable on its edge within the yaw-rate limit; false: the sampled random yaw");
+    s.add("step_deg", &YawConfig::step_deg).range(0.25, 45.0).unit("deg")
+        .doc("Heading step of the choice and column spacing of the ray panorama it is made on");
+    s.add("rows", &YawConfig::rows).range(2, 2000).unit("rays")
+        .doc("Ray rows of the panorama across the depth frustum's height");
+    return s;
+  }();
+  return schema;
+}
+
 const config::TypedSection<TerminationConfig>& terminationSchema() {
   static const auto schema = [] {
     config::TypedSection<TerminationConfig> s("termination", "Acquisition termination (Algorithm 1)");
@@ -131,6 +146,7 @@ const config::TypedSection<PlanningConfig>& planningSchema() {
     s.addSection("bounds", &PlanningConfig::bounds, boundsSchema());
     s.addSection("rrt", &PlanningConfig::rrt, rrtSchema());
     s.addSection("gain", &PlanningConfig::gain, gainSchema());
+    s.addSection("yaw", &PlanningConfig::yaw, yawSchema());
     s.addSection("termination", &PlanningConfig::termination, terminationSchema());
     s.addSection("limits", &PlanningConfig::limits, limitsSchema());
     s.addSection("rhnbv", &PlanningConfig::rhnbv, rhnbvSchema());

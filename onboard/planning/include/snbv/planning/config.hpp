@@ -49,6 +49,17 @@ struct GainConfig {
   int ray_rows = 30;                 ///< rays across its height
 };
 
+/// The heading of each candidate view (issue: a yaw per view). With `choose` on, every
+/// tree node keeps its sampled position but takes the heading that maximises its own gain
+/// in the plan's mode (Visible over the depth frustum in search, Semantic over the RGB
+/// frustum in acquisition), among the headings reachable on the edge into it within the
+/// yaw-rate limit. Off: the sampled, uniformly random yaw (RH-NBV's, and the ablation).
+struct YawConfig {
+  bool choose = true;        ///< choose each node's heading (false: keep the sampled yaw)
+  double step_deg = 3.6;     ///< heading step, and the column spacing of the ray panorama [deg]
+  int rows = 15;             ///< ray rows of the panorama across the depth frustum's height
+};
+
 struct TerminationConfig {
   double rho = 2.0;                  ///< "far greater": S_surround > ρ·(S_unknown + S_refine)
   int c_thre = 2;                    ///< consecutive plans (where L_tgt did not grow) for which it must hold
@@ -87,6 +98,7 @@ struct PlanningConfig {
   BoundsConfig bounds;
   RrtConfig rrt;
   GainConfig gain;
+  YawConfig yaw;
   TerminationConfig termination;
   LimitsConfig limits;
   RhNbvConfig rhnbv;
