@@ -88,11 +88,52 @@ RayGrid RayGrid::make(const CameraConfig& camera, const GainConfig& gain) {
   return g;
 }
 
-GainEvaluator::GainEvaluator(const CameraConfig& camera, const GainConfig& gain, std::size_t volume_cells)
-    : rays_(RayGrid::make(camera, gain)), gain_(gain) {
+PanoramaGrid PanoramaGrid::make(const CameraConfig& camera, const YawConfig& yaw) {
+  PanoramaGrid g;
+  g.rays.max_range_m = static_cast<float>(camera.max_range_m);
+  g.columns = std::max(1, static_cast<int>(std::lround(360.0 / yaw.step_deg)));
+  g.step_rad = 2.0 * std::numbers::pi / g.columns;
+  g.rows = yaw.rows;
+  const double tv = std::tan(0.5 * camera.depth_vfov_deg * kDegToRad);
+  const double rgb_tv = std::tan(0.5 * camera.rgb_vfov_deg * kDegToRad);
+  g.rgb_row_begin = g.rows;
+  g.rgb_row_end = 0;
+  for (int r = 0; r < g.rows; ++r) {
+    const double v = tv * (2.0 * (r + 0.5) / g.rows - 1.0);
+    if (std::fabs(v) <= rgb_tv) {
+      g.rgb_row_begin = std::min(g.rgb_row_begin, r);
+      g.rgb_row_end = r + 1;
+    }
+  }
+  if (g.rgb_row_end <= g.rgb_row_begin) g.rgb_row_begin = g.rgb_row_end = g.rows / 2;
+  for (int c = 0; c < g.columns; ++c) {
+    const double az = c * g.step_rad;
+    for (int r = 0; r < g.rows; ++r) {
+      const double v = tv * (2.0 * (r + 0.5) / g.rows - 1.0);
+      // The pinhole row at u = 0 (the body frame's forward = optical z, up = −optical y),
+      // turned by the column's azimuth.
+      const Eigen::Vector3d d(std::cos(az), std::sin(az), -v);
+      g.rays.dirs_B.push_back(d.normalized().cast<float>());
+      g.rays.in_rgb.push_back(r >= g.rgb_row_begin && r < g.rgb_row_end ? 1 : 0);
+    }
+  }
+  return g;
+}
+
+GainEvaluator::GainEvaluator(const CameraConfig& camera, const GainConfig& gain, std::size_t volume_cells,
+                             const YawConfig& yaw)
+    : rays_(RayGrid::make(camera, gain)), panorama_(PanoramaGrid::make(camera, yaw)), gain_(gain),
+      depth_hfov_rad_(camera.depth_hfov_deg * kDegToRad), rgb_hfov_rad_(camera.rgb_hfov_deg * kDegToRad) {
+  // The exact grid spaces its columns depth_hfov / ray_columns apart (at the centre) and
+  // its rows over the same height as the panorama's.
+  refine_ray_scale_ = (panorama_.step_rad / (depth_hfov_rad_ / gain.ray_columns)) *
+                      (static_cast<double>(gain.ray_rows) / panorama_.rows);
+  column_score_.assign(static_cast<std::size_t>(panorama_.columns), 0.0);
+  column_hits_end_.assign(static_cast<std::size_t>(panorama_.columns), 0u);
+  column_hits_.reserve(panorama_.rays.dirs_B.size());
+  target_hits_.reserve(std::max(rays_.dirs_B.size(), panorama_.rays.dirs_B.size()));
   seen_.assign((volume_cells + 63) / 64, 0u);
   seen_rgb_.assign((volume_cells + 63) / 64, 0u);
-  target_hits_.reserve(rays_.dirs_B.size());
   // Each word is listed once, when it first turns non-zero: the word count bounds the lists.
   touched_.reserve(seen_.size());
   touched_rgb_.reserve(seen_rgb_.size());
@@ -119,6 +160,7 @@ struct GainEvaluator::Ray {
 struct GainEvaluator::Walk {
   const GainContext& ctx;
   const PlanningVolume& vol;
+  const RayGrid* grid = nullptr;  ///< the rays walked
   Eigen::Vector3f origin = Eigen::Vector3f::Zero();
   mapping::GridIndex o{};
   float cos_yaw = 1.0f, sin_yaw = 0.0f;
@@ -126,6 +168,7 @@ struct GainEvaluator::Walk {
   bool unchecked = false;
   bool skip = false;
   std::size_t next = 0;  ///< next ray of the grid to start
+  std::size_t end = 0;   ///< one past the last ray to start
   int count_lo[3] = {}, count_hi[3] = {};  ///< V in local coordinates
   bool all_in_v = false;                    ///< V holds the whole snapshot
   /// Index change of a step along axis a, in direction s (0: −, 1: +), from a cell with
@@ -147,9 +190,9 @@ bool GainEvaluator::startRay(Walk& w, Ray& ray) noexcept {
   const PlanningVolume& vol = w.vol;
   const Eigen::Vector3i lo = vol.minKey();
   const Eigen::Vector3i dims = vol.dims();
-  while (w.next < rays_.dirs_B.size()) {
+  while (w.next < w.end) {
     const std::size_t r = w.next++;
-    const Eigen::Vector3f dir = rotateYaw(rays_.dirs_B[r], w.cos_yaw, w.sin_yaw);
+    const Eigen::Vector3f dir = rotateYaw(w.grid->dirs_B[r], w.cos_yaw, w.sin_yaw);
     float t0 = 0.0f;
     if (w.skip) {
       const float t_run = w.t_free > 0.0f ? vol.freeRunEnd(w.origin + w.t_free * dir, dir, w.range - w.t_free) + w.t_free
@@ -175,7 +218,7 @@ bool GainEvaluator::startRay(Walk& w, Ray& ray) noexcept {
     }
     ray.range = w.range - t0;
     ray.i = static_cast<std::ptrdiff_t>(vol.localIndex(ray.c[0], ray.c[1], ray.c[2]));
-    ray.rgb = w.ctx.semantic && rays_.in_rgb[r] != 0;
+    ray.rgb = w.ctx.semantic && w.grid->in_rgb[r] != 0;
     return true;
   }
   return false;
@@ -269,8 +312,9 @@ void GainEvaluator::walkToEnd(Walk& w, const Ray& ray) noexcept {
   w.visited += n;
 }
 
-NodeGain GainEvaluator::evaluate(const GainContext& ctx, const Viewpoint& vp) noexcept {
-  const PlanningVolume& vol = *ctx.volume;
+bool GainEvaluator::beginView(Walk& w, const RayGrid& grid, const Eigen::Vector3f& origin, double yaw_rad) noexcept {
+  const PlanningVolume& vol = w.vol;
+  const GainContext& ctx = w.ctx;
   // Forget the previous view's marks: only the words it touched are non-zero.
   for (const std::uint32_t word : touched_) seen_[word] = 0;
   for (const std::uint32_t word : touched_rgb_) seen_rgb_[word] = 0;
@@ -279,18 +323,17 @@ NodeGain GainEvaluator::evaluate(const GainContext& ctx, const Viewpoint& vp) no
   target_hits_.clear();
   indexed_distance_ = ctx.distance != nullptr && !ctx.distance->empty() &&
                       ctx.distance->indexedLike(vol.minKey(), vol.dims());
-  const Eigen::Vector3f origin = vp.p_W.cast<float>();
-  if (!origin.allFinite() || !std::isfinite(vp.yaw_rad)) return {};
-  Walk w{ctx, vol};
+  if (!origin.allFinite() || !std::isfinite(yaw_rad)) return false;
+  w.grid = &grid;
   w.origin = origin;
   w.o = vol.voxelIndexOf(origin);
-  w.cos_yaw = static_cast<float>(std::cos(vp.yaw_rad));
-  w.sin_yaw = static_cast<float>(std::sin(vp.yaw_rad));
-  w.range = rays_.max_range_m;
+  w.cos_yaw = static_cast<float>(std::cos(yaw_rad));
+  w.sin_yaw = static_cast<float>(std::sin(yaw_rad));
+  w.range = grid.max_range_m;
   // The unchecked walk needs every voxel within the ray length (+1 voxel) of the origin
   // inside the snapshot; views outside the flight volume take the checked walk, which
   // stops where the snapshot ends.
-  const int reach = static_cast<int>(std::ceil(rays_.max_range_m / vol.voxelSize())) + 1;
+  const int reach = static_cast<int>(std::ceil(grid.max_range_m / vol.voxelSize())) + 1;
   w.unchecked = vol.contains({w.o.x - reach, w.o.y - reach, w.o.z - reach}) &&
                 vol.contains({w.o.x + reach, w.o.y + reach, w.o.z + reach});
   w.skip = w.unchecked && ctx.skip_free_start;
@@ -319,12 +362,25 @@ NodeGain GainEvaluator::evaluate(const GainContext& ctx, const Viewpoint& vp) no
   }
   // The all-FREE cube around the view: the brick walks start at its edge.
   if (w.skip) w.t_free = vol.freeRadius(origin, 0.5f * w.range);
+  return true;
+}
+
+void GainEvaluator::walkRays(Walk& w, std::size_t first, std::size_t last) noexcept {
+  w.next = first;
+  w.end = last;
   Ray ray;
   if (w.unchecked) {
     while (startRay(w, ray)) walkToEnd<false>(w, ray);
   } else {
     while (startRay(w, ray)) walkToEnd<true>(w, ray);
   }
+}
+
+NodeGain GainEvaluator::evaluate(const GainContext& ctx, const Viewpoint& vp) noexcept {
+  const PlanningVolume& vol = *ctx.volume;
+  Walk w{ctx, vol};
+  if (!beginView(w, rays_, vp.p_W.cast<float>(), vp.yaw_rad)) return {};
+  walkRays(w, 0, rays_.dirs_B.size());
   NodeGain out = w.out;
   out.visible = static_cast<double>(w.visible);
   voxels_visited_ += w.visited;
@@ -339,6 +395,90 @@ NodeGain GainEvaluator::evaluate(const GainContext& ctx, const Viewpoint& vp) no
     a = b;
   }
   return out;
+}
+
+// S_refine of the window of `width` panorama columns from `first_column` (mod `columns`):
+// N_rays(m) counts the window's RGB rays that ended in m, scaled to the exact grid's
+// density. column_hits_ is sorted by cell.
+double GainEvaluator::refineOfWindow(const PlanningVolume& vol, int first_column, int width, int columns) const noexcept {
+  double refine = 0.0;
+  const auto inWindow = [&](int c) { return ((c - first_column) % columns + columns) % columns < width; };
+  for (std::size_t a = 0; a < column_hits_.size();) {
+    const std::uint64_t cell = column_hits_[a] >> 16;
+    int n = 0;
+    std::size_t b = a;
+    for (; b < column_hits_.size() && (column_hits_[b] >> 16) == cell; ++b) {
+      n += inWindow(static_cast<int>(column_hits_[b] & 0xFFFFu)) ? 1 : 0;
+    }
+    if (n > 0) {
+      const double weight = vol.targetWeight(static_cast<std::size_t>(cell));
+      refine += gain_.eta_tgt * refineFactor(n * refine_ray_scale_, gain_.n_exp, weight);
+    }
+    a = b;
+  }
+  return refine;
+}
+
+HeadingChoice GainEvaluator::chooseHeading(const GainContext& ctx, const Eigen::Vector3d& p_W,
+                                           const HeadingWindow& window) noexcept {
+  const PanoramaGrid& pano = panorama_;
+  const double step = pano.step_rad;
+  const int all = pano.columns;
+  const double frustum_rad = ctx.semantic ? rgb_hfov_rad_ : depth_hfov_rad_;
+  const int width = std::clamp(static_cast<int>(std::lround(frustum_rad / step)), 1, all);
+  const bool full = window.half_width_rad >= std::numbers::pi;
+  int headings = full ? all : 2 * static_cast<int>(std::floor(window.half_width_rad / step + 1e-9)) + 1;
+  int columns = headings + width - 1;
+  const bool wraps = full || columns >= all;
+  if (wraps) {
+    columns = all;
+    headings = std::min(headings, all);
+  }
+  // Column 0's azimuth; heading j looks along the middle of columns [j, j + width).
+  const double heading0 = full ? window.center_rad : window.center_rad - (headings - 1) / 2 * step;
+  const double column0 = heading0 - 0.5 * (width - 1) * step;
+  HeadingChoice best{wrapAngle(window.center_rad), 0.0, static_cast<std::size_t>(headings)};
+  Walk w{ctx, *ctx.volume};
+  if (!beginView(w, pano.rays, p_W.cast<float>(), column0)) return best;
+  const int row_begin = ctx.semantic ? pano.rgb_row_begin : 0;
+  const int row_end = ctx.semantic ? pano.rgb_row_end : pano.rows;
+  for (int c = 0; c < columns; ++c) {
+    const double before = ctx.semantic ? w.out.semantic.unknown + w.out.semantic.surround : static_cast<double>(w.visible);
+    const auto base = static_cast<std::size_t>(c) * static_cast<std::size_t>(pano.rows);
+    walkRays(w, base + static_cast<std::size_t>(row_begin), base + static_cast<std::size_t>(row_end));
+    const double after = ctx.semantic ? w.out.semantic.unknown + w.out.semantic.surround : static_cast<double>(w.visible);
+    column_score_[static_cast<std::size_t>(c)] = after - before;
+    column_hits_end_[static_cast<std::size_t>(c)] = static_cast<std::uint32_t>(target_hits_.size());
+  }
+  voxels_visited_ += w.visited;
+  column_hits_.clear();
+  if (ctx.semantic) {
+    std::uint32_t from = 0;
+    for (int c = 0; c < columns; ++c) {
+      const std::uint32_t to = column_hits_end_[static_cast<std::size_t>(c)];
+      for (std::uint32_t h = from; h < to; ++h) column_hits_.push_back(std::uint64_t{target_hits_[h]} << 16 | static_cast<std::uint64_t>(c));
+      from = to;
+    }
+    std::sort(column_hits_.begin(), column_hits_.end());
+  }
+  // Slide the frustum's width over the column sums; prefer the heading nearest the centre.
+  double sum = 0.0;
+  for (int c = 0; c < width; ++c) sum += column_score_[static_cast<std::size_t>(c % columns)];
+  const int middle = full ? 0 : (headings - 1) / 2;
+  int best_j = -1;
+  for (int j = 0; j < headings; ++j) {
+    if (j > 0) {
+      sum += column_score_[static_cast<std::size_t>((j + width - 1) % columns)] - column_score_[static_cast<std::size_t>(j - 1)];
+    }
+    const double score = sum + (column_hits_.empty() ? 0.0 : refineOfWindow(*ctx.volume, j, width, columns));
+    const auto offCentre = [&](int k) { return full ? std::min(k, all - k) : std::abs(k - middle); };
+    if (best_j < 0 || score > best.score + 1e-12 || (std::fabs(score - best.score) <= 1e-12 && offCentre(j) < offCentre(best_j))) {
+      best_j = j;
+      best.score = score;
+    }
+  }
+  best.yaw_rad = wrapAngle(heading0 + best_j * step);
+  return best;
 }
 
 NodeGain referenceGain(const mapping::SemanticTsdfMap& map, const GainContext& ctx, const RayGrid& rays,

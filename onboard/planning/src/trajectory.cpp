@@ -12,16 +12,11 @@ double wrapAngle(double a_rad) noexcept {
   return a - std::numbers::pi;
 }
 
-namespace {
-
-/// Shortest time to fly `length` from rest to rest with |v| ≤ v, |a| ≤ a.
-double minTranslationTime(double length, double v, double a) {
+double minTranslationTime_s(double length, double v, double a) noexcept {
   if (length <= 0.0) return 0.0;
   if (length >= v * v / a) return length / v + v / a;  // trapezoid: reaches v
   return 2.0 * std::sqrt(length / a);                  // triangle
 }
-
-}  // namespace
 
 Status Trajectory::build(std::span<const Viewpoint> viewpoints, const LimitsConfig& limits,
                          const SafetyCheck& is_safe, double check_step_m) noexcept {
@@ -52,7 +47,7 @@ Status Trajectory::build(std::span<const Viewpoint> viewpoints, const LimitsConf
     s.dir = s.length_m > 0.0 ? Eigen::Vector3d(d / s.length_m) : Eigen::Vector3d::Zero();
     s.yaw_change_rad = wrapAngle(b.yaw_rad - a.yaw_rad);
 
-    const double t_translate = minTranslationTime(s.length_m, v_max, a_max);
+    const double t_translate = minTranslationTime_s(s.length_m, v_max, a_max);
     const double t_yaw = std::fabs(s.yaw_change_rad) / yaw_rate_max;
     s.duration_s = std::max(t_translate, t_yaw);
     if (s.length_m > 0.0) {

@@ -156,6 +156,10 @@ Result<std::unique_ptr<ViewpointTree>> ViewpointTree::create(const RrtConfig& co
 
 std::span<const TreeNode> ViewpointTree::nodes() const noexcept { return impl_->nodes; }
 
+void ViewpointTree::setYaw(std::uint32_t node, double yaw_rad) noexcept {
+  if (node < impl_->nodes.size()) impl_->nodes[node].viewpoint.yaw_rad = yaw_rad;
+}
+
 std::size_t ViewpointTree::branch(std::uint32_t node, std::span<std::uint32_t> out) const noexcept {
   const auto& nodes = impl_->nodes;
   if (node >= nodes.size()) return 0;

@@ -60,10 +60,55 @@ struct RayGrid {
   static RayGrid make(const CameraConfig& camera, const GainConfig& gain);
 };
 
+/// The cylindrical panorama the heading choice is made on: `columns` ray columns evenly
+/// spaced in azimuth over the whole circle (column c at azimuth c·step_rad from the body
+/// x axis), each with `rows` rays at the depth frustum's elevations (pinhole rows at
+/// u = 0, the same tan-space spacing as RayGrid's). Ray c·rows + r; rows [rgb_row_begin,
+/// rgb_row_end) lie inside the RGB frustum's height.
+struct PanoramaGrid {
+  RayGrid rays;
+  int columns = 0;
+  int rows = 0;
+  double step_rad = 0.0;
+  int rgb_row_begin = 0;
+  int rgb_row_end = 0;
+  static PanoramaGrid make(const CameraConfig& camera, const YawConfig& yaw);
+};
+
+/// Headings a view may take: [center_rad − half_width_rad, center_rad + half_width_rad];
+/// a half width of π or more is the whole circle.
+struct HeadingWindow {
+  double center_rad = 0.0;
+  double half_width_rad = 0.0;
+};
+
+/// The heading chosen for a view and its score on the panorama (Visible or Semantic).
+struct HeadingChoice {
+  double yaw_rad = 0.0;
+  double score = 0.0;
+  std::size_t headings = 0;  ///< candidate headings compared
+};
+
 class GainEvaluator {
  public:
-  /// Allocates the ray grid and bitsets for `volume_cells` cells (PlanningVolume::cellCount).
-  GainEvaluator(const CameraConfig& camera, const GainConfig& gain, std::size_t volume_cells);
+  /// Allocates the ray grid, the heading panorama and bitsets for `volume_cells` cells
+  /// (PlanningVolume::cellCount).
+  GainEvaluator(const CameraConfig& camera, const GainConfig& gain, std::size_t volume_cells,
+                const YawConfig& yaw = {});
+
+  /// The heading of largest own gain for a view at `p_W`, among the headings of `window`
+  /// spaced yaw.step_deg apart (ties: the one nearest the window's centre). The gain is
+  /// Visible over the depth frustum's width when !ctx.semantic (search), Semantic
+  /// (S_unknown + S_refine + S_surround) over the RGB frustum's width otherwise.
+  /// One pass: the panorama's rays over the window grown by the frustum's width are cast
+  /// once (RGB rows only for Semantic), each voxel is counted for the column whose ray
+  /// reached it first, and the frustum's width slides over the column sums; N_rays of
+  /// eq. 6 is scaled by the exact grid's ray density over the panorama's. Its score is
+  /// for comparing headings; evaluate() at the chosen yaw gives the view's gains.
+  /// Planner thread; allocation-free; costs about (window + frustum) / frustum ×
+  /// yaw.rows / ray_rows × the rays of one evaluate().
+  [[nodiscard]] HeadingChoice chooseHeading(const GainContext& ctx, const Eigen::Vector3d& p_W,
+                                            const HeadingWindow& window) noexcept;
 
   /// Gains of the view at `vp`, from the snapshot alone (never the map). Planner thread;
   /// allocation-free; O(rays × voxels per ray): FREE voxels cost one byte load and the
@@ -74,11 +119,19 @@ class GainEvaluator {
   void resetDiscounts() noexcept;
 
   [[nodiscard]] const RayGrid& rays() const noexcept { return rays_; }
+  [[nodiscard]] const PanoramaGrid& panorama() const noexcept { return panorama_; }
   [[nodiscard]] std::uint64_t voxelsVisited() const noexcept { return voxels_visited_; }
 
  private:
   RayGrid rays_;
+  PanoramaGrid panorama_;
   GainConfig gain_;
+  double depth_hfov_rad_ = 0.0;
+  double rgb_hfov_rad_ = 0.0;
+  double refine_ray_scale_ = 1.0;  ///< exact grid's rays per solid angle over the panorama's
+  std::vector<double> column_score_;            ///< per panorama column: Visible or S_unknown + S_surround
+  std::vector<std::uint32_t> column_hits_end_;  ///< per column: end of its entries in target_hits_
+  std::vector<std::uint64_t> column_hits_;      ///< (cell << 16 | column) of RGB rays ending on target voxels
   std::vector<std::uint64_t> seen_;      ///< bit per volume cell: reached by any ray
   std::vector<std::uint64_t> seen_rgb_;  ///< bit per volume cell: reached by an RGB ray
   std::vector<std::uint32_t> touched_;      ///< words of seen_ set non-zero by this view
@@ -91,6 +144,12 @@ class GainEvaluator {
 
   struct Ray;   ///< one ray's walk state (gain_evaluator.cpp)
   struct Walk;  ///< one view's rays and running sums (gain_evaluator.cpp)
+  /// Clears the previous view's marks and sets `w` up for rays of `grid` from `origin` at
+  /// `yaw_rad`; false for a non-finite view (nothing seen).
+  bool beginView(Walk& w, const RayGrid& grid, const Eigen::Vector3f& origin, double yaw_rad) noexcept;
+  /// Walks rays [first, last) of w's grid.
+  void walkRays(Walk& w, std::size_t first, std::size_t last) noexcept;
+  double refineOfWindow(const PlanningVolume& vol, int first_column, int width, int columns) const noexcept;
   bool startRay(Walk& w, Ray& ray) noexcept;
   bool visitCell(Walk& w, std::size_t ui, const int* c, bool rgb, std::uint8_t cell) noexcept;
   template <bool kChecked>

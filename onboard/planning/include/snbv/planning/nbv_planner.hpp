@@ -4,13 +4,15 @@
 ///  - kRhNbv: RH-NBV (Bircher et al. 2016), the paper's first baseline;
 ///  - kFrontier: frontier-based exploration (Yoder & Scherer 2016), the second.
 /// The baselines use the same maps, tree, free space and trajectory; they differ only in
-/// how a view is scored, as in their papers. One planning iteration per plan() call on the
-/// planner thread, for kSnbv:
+/// how a view is scored and chosen, as in their papers: one policy per kind
+/// (src/snbv_policy.cpp, rhnbv_policy.cpp, frontier_policy.cpp) behind one pipeline. One
+/// planning iteration per plan() call on the planner thread, for kSnbv:
 ///   1. maintain L_tgt (TargetList) from the map's confident, OCCUPIED target-class voxels;
 ///      Algorithm 1 sets K (AdaptiveStrategy::beginPlan);
 ///   2. grow the RRT* of viewpoints from the current pose in observed free space, reseeded
 ///      with the rest of the previous best branch (ViewpointTree, ClearanceMap);
-///   3. evaluate Visible and Semantic at every node (GainEvaluator);
+///   3. evaluate Visible and Semantic at every node (GainEvaluator), parents first, each
+///      at the heading of largest own gain reachable on its edge (yaw.choose);
 ///   4. pick the branch of largest eq.-7 gain; feed its S terms to the termination
 ///      criterion (AdaptiveStrategy::endPlan), re-pick if K changed;
 ///   5. receding horizon: a trajectory to the branch's first node b_1 within the limits.
@@ -41,7 +43,8 @@ struct PlanTimings {
   double targets_s = 0.0;     ///< L_tgt maintenance + distance field
   double clearance_s = 0.0;   ///< free-space field
   double tree_s = 0.0;
-  double gains_s = 0.0;
+  double gains_s = 0.0;       ///< every view's gains, its heading choice included
+  double headings_s = 0.0;    ///< of gains_s: the heading choice on the ray panorama
   double selection_s = 0.0;
   double trajectory_s = 0.0;
   double total_s = 0.0;

@@ -32,6 +32,10 @@ struct Viewpoint {
 /// Wraps an angle into (−π, π].
 [[nodiscard]] double wrapAngle(double a_rad) noexcept;
 
+/// Shortest time [s] to fly `length_m` from rest to rest with |v| ≤ v_mps, |a| ≤ a_mps2
+/// (the trapezoid or triangle of Trajectory's segments; 0 for length ≤ 0).
+[[nodiscard]] double minTranslationTime_s(double length_m, double v_mps, double a_mps2) noexcept;
+
 /// Answers whether the vehicle (its clearance included) may be at `p_W`: true only for
 /// observed free space. The map provides it; it must be callable from the planner thread.
 using SafetyCheck = std::function<bool(const Eigen::Vector3d& p_W)>;

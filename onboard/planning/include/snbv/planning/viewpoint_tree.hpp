@@ -65,6 +65,10 @@ class ViewpointTree {
                             const FreeSpace& free_space, Deadline deadline) noexcept;
 
   [[nodiscard]] std::span<const TreeNode> nodes() const noexcept;
+
+  /// Gives `node` another heading (its position, parent and costs stay): the planner's
+  /// heading choice. The tree's structure depends on positions only.
+  void setYaw(std::uint32_t node, double yaw_rad) noexcept;
   [[nodiscard]] const TreeStats& stats() const noexcept { return stats_; }
 
   /// Writes the branch root → `node` (root first) into `out`; returns its length, or 0
