@@ -46,6 +46,8 @@ yaw:                        # the heading of each candidate view
                             # acquisition) reachable on its edge within the yaw-rate limit; false: random yaw
   step_deg: 3.6             # heading step = column spacing of the ray panorama the choice is made on
   rows: 15                  # panorama rows across the depth frustum's 58 deg height
+  near_best: 0.05           # headings within 5 % of the best gain form a plateau; its middle is flown (a
+                            # target wholly in view over 50 deg of headings is centred, not left at the edge)
 
 termination:                # Algorithm 1: search -> acquisition -> next target
   rho: 2.0                  # "far greater": S_surround > rho (S_unknown + S_refine) ends acquisition

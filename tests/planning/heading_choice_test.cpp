@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <numbers>
 #include <random>
+#include <vector>
 
 #include "snbv/planning/gain_evaluator.hpp"
 #include "snbv/planning/nbv_planner.hpp"
@@ -35,21 +36,31 @@ PlanningVolume volumeFor(const snbv::mapping::SemanticTsdfMap& map, snbv::ClassI
 double score(const NodeGain& g, bool semantic) { return semantic ? g.semantic.total() : g.visible; }
 
 struct BruteForce {
-  double yaw_rad = 0.0;
-  double gain = -1.0;
+  double yaw_rad = 0.0;   ///< the choice rule on exact gains: the middle of the best's plateau
+  double gain = -1.0;     ///< the largest exact gain
 };
 
-// The exact gain at every whole degree of the window (ties: nearest the centre).
-BruteForce bruteForce(GainEvaluator& eval, const GainContext& ctx, const Eigen::Vector3d& p, const HeadingWindow& w) {
-  BruteForce best;
+// The exact gain at every whole degree of the window, and the same rule as the panorama's
+// (the middle of the headings within near_best of the largest, around it).
+BruteForce bruteForce(GainEvaluator& eval, const GainContext& ctx, const Eigen::Vector3d& p, const HeadingWindow& w,
+                      double near_best) {
   const int half = std::min(180, static_cast<int>(std::floor(w.half_width_rad / kDeg + 1e-9)));
+  std::vector<double> g;
   for (int k = -half; k <= half; ++k) {
     if (half == 180 && k == 180) continue;
-    const double yaw = w.center_rad + k * kDeg;
-    const double g = score(eval.evaluate(ctx, {p, yaw}), ctx.semantic);
-    if (g > best.gain + 1e-9) best = {wrapAngle(yaw), g};
+    g.push_back(score(eval.evaluate(ctx, {p, w.center_rad + k * kDeg}), ctx.semantic));
   }
-  return best;
+  const std::size_t n = g.size();
+  std::size_t best = 0;
+  for (std::size_t j = 1; j < n; ++j) {
+    if (g[j] > g[best] + 1e-9) best = j;
+  }
+  const double floor = g[best] * (1.0 - near_best);
+  std::size_t lo = best, hi = best;
+  while (hi + 1 < n && g[hi + 1] >= floor) ++hi;
+  while (lo > 0 && g[lo - 1] >= floor) --lo;
+  const int middle = static_cast<int>(lo + (hi - lo) / 2);
+  return {wrapAngle(w.center_rad + (middle - half) * kDeg), g[best]};
 }
 
 // A room of free space 4 m across, unknown beyond its walls on two sides, a person and
@@ -99,28 +110,28 @@ TEST(HeadingChoice, PanoramaAgreesWithBruteForceAtOneDegree) {
       for (int v = 0; v < 6; ++v) {
         const Case c{{pos(rng), pos(rng), 1.0 + 0.3 * pos(rng)}, {ang(rng), half(rng)}};
         const HeadingChoice chosen = eval.chooseHeading(ctx, c.p, c.window);
-        const BruteForce best = bruteForce(eval, ctx, c.p, c.window);
+        const BruteForce best = bruteForce(eval, ctx, c.p, c.window, yaw.near_best);
         if (best.gain <= 0.0) continue;
         ++cases;
         // Inside the window.
         EXPECT_LE(std::fabs(wrapAngle(chosen.yaw_rad - c.window.center_rad)), c.window.half_width_rad + 1e-9);
         const double exact = score(eval.evaluate(ctx, {c.p, chosen.yaw_rad}), semantic);
         worst_ratio = std::min(worst_ratio, exact / best.gain);
-        // Within one heading step of the brute-force optimum, or (where the gain curve is
-        // flat and its maximum lies elsewhere) within 5 % of its gain; never below 75 %
-        // of it (S_refine's f(N_rays) of eq. 6 jumps with single rays at 1°).
+        // Within one heading step of the brute-force choice, or (where the gain curve is
+        // flat and the plateaus differ) within near_best + 5 % of the largest gain; never
+        // below 75 % of it (S_refine's f(N_rays) of eq. 6 jumps with single rays at 1°).
         const bool near = std::fabs(wrapAngle(chosen.yaw_rad - best.yaw_rad)) <= yaw.step_deg * kDeg + kDeg;
         near_heading += near ? 1 : 0;
         ratio_sum += exact / best.gain;
-        EXPECT_TRUE(near || exact >= 0.95 * best.gain)
+        EXPECT_TRUE(near || exact >= (0.95 - yaw.near_best) * best.gain)
             << "map " << map_i << " semantic " << semantic << " view " << v << ": chose " << chosen.yaw_rad / kDeg
-            << " deg, best " << best.yaw_rad / kDeg << " deg, gain " << exact << " of " << best.gain;
+            << " deg, brute force " << best.yaw_rad / kDeg << " deg, gain " << exact << " of " << best.gain;
         EXPECT_GE(exact, 0.75 * best.gain);
       }
     }
   }
   ASSERT_GE(cases, 24);
-  EXPECT_GE(ratio_sum / cases, 0.95) << near_heading << " of " << cases << " within one step; worst ratio "
+  EXPECT_GE(ratio_sum / cases, 0.93) << near_heading << " of " << cases << " within one step; worst ratio "
                                      << worst_ratio;
 }
 

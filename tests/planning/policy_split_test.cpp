@@ -2,7 +2,9 @@
 // was split into policies: on a fixed map and seed, each baseline (and S-NBV with the
 // sampled yaw, yaw.choose = false) flies a sequence of plans whose goals are compared
 // with the goals the single-function planner chose (data/policy_split_views.txt, written
-// by that code with SNBV_WRITE_GOLDEN=1).
+// by that code with SNBV_WRITE_GOLDEN=1). S-NBV's part was written again when N_rays of
+// eq. 6 became solid-angle weighted (a change of its gain, not of the split); the
+// baselines' parts are still the single-function planner's.
 #include <gtest/gtest.h>
 
 #include <cstdio>

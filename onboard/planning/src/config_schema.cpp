@@ -78,6 +78,8 @@ const config::TypedSection<YawConfig>& yawSchema() {
         .doc("Heading step of the choice and column spacing of the ray panorama it is made on");
     s.add("rows", &YawConfig::rows).range(2, 2000).unit("rays")
         .doc("Ray rows of the panorama across the depth frustum's height");
+    s.add("near_best", &YawConfig::near_best).range(0.0, 0.5)
+        .doc("Headings within this fraction of the best gain form a plateau; its middle is taken (centres the gain in the image)");
     return s;
   }();
   return schema;

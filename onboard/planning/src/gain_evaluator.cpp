@@ -83,6 +83,7 @@ RayGrid RayGrid::make(const CameraConfig& camera, const GainConfig& gain) {
       const Eigen::Vector3d d(1.0, -u, -v);
       g.dirs_B.push_back(d.normalized().cast<float>());
       g.in_rgb.push_back(std::fabs(u) <= rgb_th && std::fabs(v) <= rgb_tv ? 1 : 0);
+      g.ray_weight.push_back(static_cast<float>(std::pow(1.0 + u * u + v * v, -1.5)));
     }
   }
   return g;
@@ -115,6 +116,9 @@ PanoramaGrid PanoramaGrid::make(const CameraConfig& camera, const YawConfig& yaw
       const Eigen::Vector3d d(std::cos(az), std::sin(az), -v);
       g.rays.dirs_B.push_back(d.normalized().cast<float>());
       g.rays.in_rgb.push_back(r >= g.rgb_row_begin && r < g.rgb_row_end ? 1 : 0);
+      // Solid angle cos(el)·d(az)·d(el) = (1 + v²)^(−3/2)·d(az)·dv, relative to a ray of
+      // the same spacing at the centre; GainEvaluator scales it to the exact grid's.
+      g.rays.ray_weight.push_back(static_cast<float>(std::pow(1.0 + v * v, -1.5)));
     }
   }
   return g;
@@ -129,9 +133,16 @@ GainEvaluator::GainEvaluator(const CameraConfig& camera, const GainConfig& gain,
   refine_ray_scale_ = (panorama_.step_rad / (depth_hfov_rad_ / gain.ray_columns)) *
                       (static_cast<double>(gain.ray_rows) / panorama_.rows);
   column_score_.assign(static_cast<std::size_t>(panorama_.columns), 0.0);
+  heading_score_.assign(static_cast<std::size_t>(panorama_.columns), 0.0);
+  near_best_ = yaw.near_best;
   column_hits_end_.assign(static_cast<std::size_t>(panorama_.columns), 0u);
   column_hits_.reserve(panorama_.rays.dirs_B.size());
-  target_hits_.reserve(std::max(rays_.dirs_B.size(), panorama_.rays.dirs_B.size()));
+  // The panorama's ray weights in units of the exact grid's central ray.
+  for (float& w : panorama_.rays.ray_weight) w *= static_cast<float>(refine_ray_scale_);
+  const std::size_t most_hits = std::max(rays_.dirs_B.size(), panorama_.rays.dirs_B.size());
+  target_hits_.reserve(most_hits);
+  target_hit_weight_.reserve(most_hits);
+  hit_order_.reserve(most_hits);
   seen_.assign((volume_cells + 63) / 64, 0u);
   seen_rgb_.assign((volume_cells + 63) / 64, 0u);
   // Each word is listed once, when it first turns non-zero: the word count bounds the lists.
@@ -219,6 +230,7 @@ bool GainEvaluator::startRay(Walk& w, Ray& ray) noexcept {
     ray.range = w.range - t0;
     ray.i = static_cast<std::ptrdiff_t>(vol.localIndex(ray.c[0], ray.c[1], ray.c[2]));
     ray.rgb = w.ctx.semantic && w.grid->in_rgb[r] != 0;
+    ray_weight_ = w.grid->ray_weight[r];
     return true;
   }
   return false;
@@ -260,7 +272,8 @@ bool GainEvaluator::startRay(Walk& w, Ray& ray) noexcept {
   }
   if (rgb) {  // OCCUPIED
     if ((cell & PlanningVolume::kTargetClass) != 0) {
-      target_hits_.push_back(static_cast<std::uint32_t>(ui));  // N_rays: one per RGB ray ending here
+      target_hits_.push_back(static_cast<std::uint32_t>(ui));  // N_rays: the RGB rays ending here
+      target_hit_weight_.push_back(ray_weight_);
     } else if ((cell & PlanningVolume::kOtherClass) != 0 && firstRgb()) {
       w.out.semantic.surround += discountAt(w.ctx, ui, key(), gain_.c_2, gain_.lambda_2, discount_2_);
     }
@@ -321,6 +334,7 @@ bool GainEvaluator::beginView(Walk& w, const RayGrid& grid, const Eigen::Vector3
   touched_.clear();
   touched_rgb_.clear();
   target_hits_.clear();
+  target_hit_weight_.clear();
   indexed_distance_ = ctx.distance != nullptr && !ctx.distance->empty() &&
                       ctx.distance->indexedLike(vol.minKey(), vol.dims());
   if (!origin.allFinite() || !std::isfinite(yaw_rad)) return false;
@@ -385,38 +399,62 @@ NodeGain GainEvaluator::evaluate(const GainContext& ctx, const Viewpoint& vp) no
   out.visible = static_cast<double>(w.visible);
   voxels_visited_ += w.visited;
 
-  // S_refine: η_tgt·f(m) per target voxel, with N_rays(m) = RGB rays that ended in it.
-  std::sort(target_hits_.begin(), target_hits_.end());
-  for (std::size_t a = 0; a < target_hits_.size();) {
+  // S_refine: η_tgt·f(m) per target voxel, with N_rays(m) = the (weighted) RGB rays that
+  // ended in it.
+  hit_order_.clear();
+  for (std::size_t h = 0; h < target_hits_.size(); ++h) hit_order_.push_back(std::uint64_t{target_hits_[h]} << 32 | h);
+  std::sort(hit_order_.begin(), hit_order_.end());
+  for (std::size_t a = 0; a < hit_order_.size();) {
+    const std::uint64_t cell = hit_order_[a] >> 32;
+    double n_rays = 0.0;
     std::size_t b = a;
-    while (b < target_hits_.size() && target_hits_[b] == target_hits_[a]) ++b;
-    const double weight = vol.targetWeight(target_hits_[a]);
-    out.semantic.refine += gain_.eta_tgt * refineFactor(static_cast<double>(b - a), gain_.n_exp, weight);
+    for (; b < hit_order_.size() && (hit_order_[b] >> 32) == cell; ++b) n_rays += target_hit_weight_[hit_order_[b] & 0xFFFFFFFFu];
+    const double weight = vol.targetWeight(static_cast<std::size_t>(cell));
+    out.semantic.refine += gain_.eta_tgt * refineFactor(n_rays, gain_.n_exp, weight);
     a = b;
   }
   return out;
 }
 
 // S_refine of the window of `width` panorama columns from `first_column` (mod `columns`):
-// N_rays(m) counts the window's RGB rays that ended in m, scaled to the exact grid's
-// density. column_hits_ is sorted by cell.
+// N_rays(m) sums the weights of the window's RGB rays that ended in m (already in the
+// exact grid's units). column_hits_ is sorted by cell.
 double GainEvaluator::refineOfWindow(const PlanningVolume& vol, int first_column, int width, int columns) const noexcept {
   double refine = 0.0;
   const auto inWindow = [&](int c) { return ((c - first_column) % columns + columns) % columns < width; };
   for (std::size_t a = 0; a < column_hits_.size();) {
-    const std::uint64_t cell = column_hits_[a] >> 16;
-    int n = 0;
+    const std::uint32_t cell = column_hits_[a].cell;
+    double n_rays = 0.0;
     std::size_t b = a;
-    for (; b < column_hits_.size() && (column_hits_[b] >> 16) == cell; ++b) {
-      n += inWindow(static_cast<int>(column_hits_[b] & 0xFFFFu)) ? 1 : 0;
+    for (; b < column_hits_.size() && column_hits_[b].cell == cell; ++b) {
+      if (inWindow(static_cast<int>(column_hits_[b].column))) n_rays += column_hits_[b].weight;
     }
-    if (n > 0) {
-      const double weight = vol.targetWeight(static_cast<std::size_t>(cell));
-      refine += gain_.eta_tgt * refineFactor(n * refine_ray_scale_, gain_.n_exp, weight);
-    }
+    if (n_rays > 0.0) refine += gain_.eta_tgt * refineFactor(n_rays, gain_.n_exp, vol.targetWeight(cell));
     a = b;
   }
   return refine;
+}
+
+// The heading of largest score; where the scores within yaw.near_best of it form a
+// plateau around it (the target wholly in view over a range of headings), the middle of
+// that plateau, which centres what the view gains on its optical axis. Ties between
+// plateaus: the one nearest `middle` (the window's centre; on the whole circle the
+// first, which is the centre too).
+int GainEvaluator::middleOfBest(int headings, bool circle, int middle) const noexcept {
+  const auto at = [&](int j) { return heading_score_[static_cast<std::size_t>(((j % headings) + headings) % headings)]; };
+  const auto offCentre = [&](int k) { return circle ? std::min(k, headings - k) : std::abs(k - middle); };
+  int best = 0;
+  for (int j = 1; j < headings; ++j) {
+    const double d = at(j) - at(best);
+    if (d > 1e-12 || (std::fabs(d) <= 1e-12 && offCentre(j) < offCentre(best))) best = j;
+  }
+  const double floor = at(best) - near_best_ * std::fabs(at(best));
+  int lo = best, hi = best;
+  const int reach = circle ? headings - 1 : headings;
+  while (hi - lo + 1 < reach && (circle || hi + 1 < headings) && at(hi + 1) >= floor) ++hi;
+  while (hi - lo + 1 < reach && (circle || lo > 0) && at(lo - 1) >= floor) --lo;
+  const int mid = lo + (hi - lo) / 2;
+  return ((mid % headings) + headings) % headings;
 }
 
 HeadingChoice GainEvaluator::chooseHeading(const GainContext& ctx, const Eigen::Vector3d& p_W,
@@ -456,27 +494,25 @@ HeadingChoice GainEvaluator::chooseHeading(const GainContext& ctx, const Eigen::
     std::uint32_t from = 0;
     for (int c = 0; c < columns; ++c) {
       const std::uint32_t to = column_hits_end_[static_cast<std::size_t>(c)];
-      for (std::uint32_t h = from; h < to; ++h) column_hits_.push_back(std::uint64_t{target_hits_[h]} << 16 | static_cast<std::uint64_t>(c));
+      for (std::uint32_t h = from; h < to; ++h) {
+        column_hits_.push_back({target_hits_[h], static_cast<std::uint32_t>(c), target_hit_weight_[h]});
+      }
       from = to;
     }
-    std::sort(column_hits_.begin(), column_hits_.end());
+    std::sort(column_hits_.begin(), column_hits_.end(),
+              [](const ColumnHit& a, const ColumnHit& b) { return a.cell < b.cell || (a.cell == b.cell && a.column < b.column); });
   }
-  // Slide the frustum's width over the column sums; prefer the heading nearest the centre.
+  // Slide the frustum's width over the column sums.
   double sum = 0.0;
   for (int c = 0; c < width; ++c) sum += column_score_[static_cast<std::size_t>(c % columns)];
-  const int middle = full ? 0 : (headings - 1) / 2;
-  int best_j = -1;
   for (int j = 0; j < headings; ++j) {
     if (j > 0) {
       sum += column_score_[static_cast<std::size_t>((j + width - 1) % columns)] - column_score_[static_cast<std::size_t>(j - 1)];
     }
-    const double score = sum + (column_hits_.empty() ? 0.0 : refineOfWindow(*ctx.volume, j, width, columns));
-    const auto offCentre = [&](int k) { return full ? std::min(k, all - k) : std::abs(k - middle); };
-    if (best_j < 0 || score > best.score + 1e-12 || (std::fabs(score - best.score) <= 1e-12 && offCentre(j) < offCentre(best_j))) {
-      best_j = j;
-      best.score = score;
-    }
+    heading_score_[static_cast<std::size_t>(j)] = sum + (column_hits_.empty() ? 0.0 : refineOfWindow(*ctx.volume, j, width, columns));
   }
+  const int best_j = middleOfBest(headings, full, full ? 0 : (headings - 1) / 2);
+  best.score = heading_score_[static_cast<std::size_t>(best_j)];
   best.yaw_rad = wrapAngle(heading0 + best_j * step);
   return best;
 }
@@ -485,7 +521,7 @@ NodeGain referenceGain(const mapping::SemanticTsdfMap& map, const GainContext& c
                        const GainConfig& gain, const Viewpoint& vp) {
   struct Entry {
     mapping::VoxelView view;
-    int rgb_rays = 0;
+    double rgb_rays = 0.0;  ///< weighted (RayGrid::ray_weight)
   };
   const auto less = [](const mapping::GridIndex& a, const mapping::GridIndex& b) {
     return std::tie(a.x, a.y, a.z) < std::tie(b.x, b.y, b.z);
@@ -500,7 +536,7 @@ NodeGain referenceGain(const mapping::SemanticTsdfMap& map, const GainContext& c
                      [&](const mapping::GridIndex& v, const mapping::VoxelView& view) {
                        Entry& e = seen[v];
                        e.view = view;
-                       if (rgb) ++e.rgb_rays;
+                       if (rgb) e.rgb_rays += rays.ray_weight[r];
                        return true;
                      });
   }
@@ -510,7 +546,7 @@ NodeGain referenceGain(const mapping::SemanticTsdfMap& map, const GainContext& c
                       key.y <= ctx.count_max.y && key.z >= ctx.count_min.z && key.z <= ctx.count_max.z;
     if (e.view.state == mapping::VoxelState::kUnknown && !in_v) continue;  // outside V: nothing
     if (e.view.state == mapping::VoxelState::kUnknown) out.visible += 1.0;
-    if (e.rgb_rays == 0) continue;
+    if (e.rgb_rays <= 0.0) continue;
     const SemanticCase kind = caseOf(e.view, ctx.target_class);
     const double d = kind == SemanticCase::kRefine ? 0.0 : distanceOf(ctx, key);
     const double weight = e.view.tsdf != nullptr ? e.view.tsdf->weight : 0.0;

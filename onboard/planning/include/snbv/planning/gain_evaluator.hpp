@@ -56,6 +56,12 @@ struct GainContext {
 struct RayGrid {
   std::vector<Eigen::Vector3f> dirs_B;
   std::vector<std::uint8_t> in_rgb;  ///< 1 where the ray lies inside the RGB frustum
+  /// What the ray adds to N_rays of eq. 6: its solid angle over the solid angle of the
+  /// exact grid's central ray. A pinhole grid's rays crowd towards the frustum's edges
+  /// ((1 + u² + v²)^(−3/2) of the centre's solid angle each); counted alike, a voxel at
+  /// the edge would reach N_exp nearer than one in the middle and f(m) would draw the
+  /// target to the edge of the image. Weighted, N_rays ∝ 1/depth² across the image.
+  std::vector<float> ray_weight;
   float max_range_m = 5.0f;
   static RayGrid make(const CameraConfig& camera, const GainConfig& gain);
 };
@@ -97,7 +103,8 @@ class GainEvaluator {
                 const YawConfig& yaw = {});
 
   /// The heading of largest own gain for a view at `p_W`, among the headings of `window`
-  /// spaced yaw.step_deg apart (ties: the one nearest the window's centre). The gain is
+  /// spaced yaw.step_deg apart; of a plateau of headings within yaw.near_best of the
+  /// largest, its middle (ties: nearest the window's centre). The gain is
   /// Visible over the depth frustum's width when !ctx.semantic (search), Semantic
   /// (S_unknown + S_refine + S_surround) over the RGB frustum's width otherwise.
   /// One pass: the panorama's rays over the window grown by the frustum's width are cast
@@ -130,13 +137,23 @@ class GainEvaluator {
   double rgb_hfov_rad_ = 0.0;
   double refine_ray_scale_ = 1.0;  ///< exact grid's rays per solid angle over the panorama's
   std::vector<double> column_score_;            ///< per panorama column: Visible or S_unknown + S_surround
+  std::vector<double> heading_score_;           ///< per candidate heading: the frustum's sum
+  double near_best_ = 0.05;                     ///< yaw.near_best
   std::vector<std::uint32_t> column_hits_end_;  ///< per column: end of its entries in target_hits_
-  std::vector<std::uint64_t> column_hits_;      ///< (cell << 16 | column) of RGB rays ending on target voxels
+  struct ColumnHit {
+    std::uint32_t cell;
+    std::uint32_t column;
+    float weight;
+  };
+  std::vector<ColumnHit> column_hits_;  ///< RGB rays of the panorama ending on target voxels, by cell
   std::vector<std::uint64_t> seen_;      ///< bit per volume cell: reached by any ray
   std::vector<std::uint64_t> seen_rgb_;  ///< bit per volume cell: reached by an RGB ray
   std::vector<std::uint32_t> touched_;      ///< words of seen_ set non-zero by this view
   std::vector<std::uint32_t> touched_rgb_;  ///< words of seen_rgb_ set non-zero by this view
   std::vector<std::uint32_t> target_hits_;  ///< volume cells of target voxels where RGB rays ended
+  std::vector<float> target_hit_weight_;    ///< the ray weight of each (RayGrid::ray_weight)
+  std::vector<std::uint64_t> hit_order_;    ///< scratch: (cell << 32 | hit index), sorted
+  float ray_weight_ = 1.0f;                 ///< weight of the ray being walked
   bool indexed_distance_ = false;           ///< d² read at the volume's cell index
   std::vector<double> discount_1_;  ///< exp(−λ1·c1(d)) memoised by d² (voxel²); NaN = not yet
   std::vector<double> discount_2_;  ///< exp(−λ2·c2(d))
@@ -150,6 +167,7 @@ class GainEvaluator {
   /// Walks rays [first, last) of w's grid.
   void walkRays(Walk& w, std::size_t first, std::size_t last) noexcept;
   double refineOfWindow(const PlanningVolume& vol, int first_column, int width, int columns) const noexcept;
+  int middleOfBest(int headings, bool circle, int middle) const noexcept;
   bool startRay(Walk& w, Ray& ray) noexcept;
   bool visitCell(Walk& w, std::size_t ui, const int* c, bool rgb, std::uint8_t cell) noexcept;
   template <bool kChecked>
