@@ -44,8 +44,8 @@ gain:                       # Visible(M_o, b) and Semantic(M_l, b), eqs. 1-7
 yaw:                        # the heading of each candidate view
   choose: true              # each node takes the heading of largest own gain (Visible in search, Semantic in
                             # acquisition) reachable on its edge within the yaw-rate limit; false: random yaw
-  step_deg: 3.6             # heading step = column spacing of the ray panorama the choice is made on
-  rows: 15                  # panorama rows across the depth frustum's 58 deg height
+  step_deg: 5.0             # heading step = column spacing of the ray panorama the choice is made on
+  rows: 10                  # panorama rows across the depth frustum's 58 deg height
   near_best: 0.05           # headings within 5 % of the best gain form a plateau; its middle is flown (a
                             # target wholly in view over 50 deg of headings is centred, not left at the edge)
 

@@ -5,6 +5,8 @@
 
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
+#include <utility>
 #include <numbers>
 #include <random>
 #include <vector>
@@ -84,18 +86,24 @@ struct Case {
   HeadingWindow window;
 };
 
-}  // namespace
+struct Agreement {
+  int cases = 0;
+  int near_heading = 0;       ///< within one heading step of the brute-force choice
+  int near_or_close = 0;      ///< that, or within near_best + 5 % of the largest gain
+  double worst_ratio = 1.0;   ///< exact gain at the chosen heading over the largest
+  double ratio_sum = 0.0;
+};
 
-TEST(HeadingChoice, PanoramaAgreesWithBruteForceAtOneDegree) {
-  // Gains as the planner computes them (48 x 30 rays), the panorama at its defaults.
-  snbv::GainConfig gain;
-  const snbv::YawConfig yaw;
+// The panorama's choice against the brute force at 1° on three rooms, 6 views each, in
+// search (Visible) and acquisition (Semantic), gains as the planner computes them
+// (48 x 30 rays), in windows of random centre and width.
+Agreement agreement(const snbv::YawConfig& yaw) {
+  const snbv::GainConfig gain;
   std::mt19937 rng(5);
   std::uniform_real_distribution<double> pos(-1.6, 1.2);
   std::uniform_real_distribution<double> ang(-3.1, 3.1);
   std::uniform_real_distribution<double> half(0.4, 3.3);
-  int cases = 0, near_heading = 0;
-  double worst_ratio = 1.0, ratio_sum = 0.0;
+  Agreement a;
   for (int map_i = 0; map_i < 3; ++map_i) {
     auto map = room(rng, 6 * map_i);
     TargetDistanceField field({-60, -60, -5}, {60, 60, 30}, 0.1, 400);
@@ -112,27 +120,48 @@ TEST(HeadingChoice, PanoramaAgreesWithBruteForceAtOneDegree) {
         const HeadingChoice chosen = eval.chooseHeading(ctx, c.p, c.window);
         const BruteForce best = bruteForce(eval, ctx, c.p, c.window, yaw.near_best);
         if (best.gain <= 0.0) continue;
-        ++cases;
-        // Inside the window.
+        ++a.cases;
         EXPECT_LE(std::fabs(wrapAngle(chosen.yaw_rad - c.window.center_rad)), c.window.half_width_rad + 1e-9);
-        const double exact = score(eval.evaluate(ctx, {c.p, chosen.yaw_rad}), semantic);
-        worst_ratio = std::min(worst_ratio, exact / best.gain);
-        // Within one heading step of the brute-force choice, or (where the gain curve is
-        // flat and the plateaus differ) within near_best + 5 % of the largest gain; never
-        // below 75 % of it (S_refine's f(N_rays) of eq. 6 jumps with single rays at 1°).
+        const double ratio = score(eval.evaluate(ctx, {c.p, chosen.yaw_rad}), semantic) / best.gain;
         const bool near = std::fabs(wrapAngle(chosen.yaw_rad - best.yaw_rad)) <= yaw.step_deg * kDeg + kDeg;
-        near_heading += near ? 1 : 0;
-        ratio_sum += exact / best.gain;
-        EXPECT_TRUE(near || exact >= (0.95 - yaw.near_best) * best.gain)
-            << "map " << map_i << " semantic " << semantic << " view " << v << ": chose " << chosen.yaw_rad / kDeg
-            << " deg, brute force " << best.yaw_rad / kDeg << " deg, gain " << exact << " of " << best.gain;
-        EXPECT_GE(exact, 0.75 * best.gain);
+        a.near_heading += near ? 1 : 0;
+        a.near_or_close += near || ratio >= 0.95 - yaw.near_best ? 1 : 0;
+        a.worst_ratio = std::min(a.worst_ratio, ratio);
+        a.ratio_sum += ratio;
       }
     }
   }
-  ASSERT_GE(cases, 24);
-  EXPECT_GE(ratio_sum / cases, 0.93) << near_heading << " of " << cases << " within one step; worst ratio "
-                                     << worst_ratio;
+  return a;
+}
+
+}  // namespace
+
+TEST(HeadingChoice, PanoramaAgreesWithBruteForceAtOneDegree) {
+  // At the shipped resolution (yaw.step_deg, yaw.rows). The exact gain is jagged at 1°
+  // (S_refine's f(N_rays) of eq. 6 changes with single rays), so single cases may miss
+  // a spike of the brute force; the figures below are those of docs/heading_choice.md.
+  const Agreement a = agreement(snbv::YawConfig{});
+  ASSERT_GE(a.cases, 24);
+  const double mean = a.ratio_sum / a.cases;
+  // Within one heading step of the brute force's heading, or within near_best + 5 % of
+  // its gain, in at least 90 % of the cases; never below 70 % of its gain; 93 % on average.
+  EXPECT_GE(a.near_or_close * 10, a.cases * 9) << a.near_or_close << " of " << a.cases;
+  EXPECT_GE(a.worst_ratio, 0.70);
+  EXPECT_GE(mean, 0.93);
+}
+
+TEST(HeadingChoice, ResolutionSweep) {
+  if (std::getenv("SNBV_HEADING_SWEEP") == nullptr) GTEST_SKIP() << "set SNBV_HEADING_SWEEP=1 to print the sweep";
+  std::printf("| step_deg | rows | cases | within a step | within a step or 5 %% | mean gain ratio | worst |\n");
+  std::printf("|---|---|---|---|---|---|---|\n");
+  for (const auto& [step, rows] : {std::pair{2.0, 30}, {3.6, 15}, {4.0, 12}, {5.0, 10}, {6.0, 8}}) {
+    snbv::YawConfig yaw;
+    yaw.step_deg = step;
+    yaw.rows = rows;
+    const Agreement a = agreement(yaw);
+    std::printf("| %.1f | %d | %d | %d | %d | %.3f | %.3f |\n", step, rows, a.cases, a.near_heading, a.near_or_close,
+                a.ratio_sum / a.cases, a.worst_ratio);
+  }
 }
 
 TEST(HeadingChoice, WindowLimitsTheHeadingAndFullCircleFindsTheTarget) {

@@ -174,7 +174,7 @@ int main(int argc, char** argv) {
     ThreadCpuClock cpu;
     snbv::SteadyClock wall;
 
-    Series total, wall_total, snapshot, targets_s, clearance, tree, gains, selection, trajectory, evaluated;
+    Series total, wall_total, snapshot, targets_s, clearance, tree, gains, headings, view_gains, selection, trajectory, evaluated;
     int acquisition = 0;
     // One planner, `plans` iterations from the recorded pose, as in flight: each grows a
     // new tree (reseeded with the previous best branch), evaluates every node and builds
@@ -203,6 +203,8 @@ int main(int argc, char** argv) {
       clearance.add(r.timings.clearance_s * 1e3);
       tree.add(r.timings.tree_s * 1e3);
       gains.add(r.timings.gains_s * 1e3);
+      headings.add(r.timings.headings_s * 1e3);
+      view_gains.add((r.timings.gains_s - r.timings.headings_s) * 1e3);
       selection.add(r.timings.selection_s * 1e3);
       trajectory.add(r.timings.trajectory_s * 1e3);
       evaluated.add(static_cast<double>(r.evaluated_nodes));
@@ -222,6 +224,8 @@ int main(int argc, char** argv) {
     row("free space", clearance);
     row("tree", tree);
     row("gains", gains);
+    row("  headings", headings);
+    row("  at heading", view_gains);
     row("selection", selection);
     row("trajectory", trajectory);
     row("total", total);

@@ -56,8 +56,8 @@ struct GainConfig {
 /// yaw-rate limit. Off: the sampled, uniformly random yaw (RH-NBV's, and the ablation).
 struct YawConfig {
   bool choose = true;        ///< choose each node's heading (false: keep the sampled yaw)
-  double step_deg = 3.6;     ///< heading step, and the column spacing of the ray panorama [deg]
-  int rows = 15;             ///< ray rows of the panorama across the depth frustum's height
+  double step_deg = 5.0;     ///< heading step, and the column spacing of the ray panorama [deg]
+  int rows = 10;             ///< ray rows of the panorama across the depth frustum's height
   /// Headings gaining within this fraction of the best form its plateau; the middle of
   /// the plateau is taken (it centres the gain, e.g. a target wholly in view, in the image).
   double near_best = 0.05;
