@@ -26,7 +26,7 @@ except ImportError:  # pragma: no cover - depends on the machine
     Polygon = Rectangle = Wedge = LineCollection = Line2D = None
 
 MODE_COLOURS = {"search": "#2b7bba", "acquisition": "#e8710a", "done": "#6a6a6a"}
-PLANNER_NAMES = {"snbv": "S-NBV", "rhnbv": "RH-NBV", "frontier": "Frontier"}
+PLANNER_NAMES = {"snbv": "S-NBV", "snbv_random_yaw": "S-NBV random yaw", "rhnbv": "RH-NBV", "frontier": "Frontier"}
 BIN_LABELS = ["[−1, −0.5)", "[−0.5, 0)", "[0, 0.5)", "[0.5, 1]"]
 TARGET_COLOURS = ["#d62728", "#9467bd", "#2ca02c", "#8c564b"]
 CLASS_COLOURS = {

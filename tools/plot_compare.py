@@ -5,8 +5,9 @@
 
 Reads DIR/runs.csv and each successful run's timeseries.csv, views.csv (and scene.json) and
 writes, in the shape of the paper's Figure 3 (one row per setting):
-    DIR/fig3_<mission>.png   (a) ROI reconstruction progress and (b) ROI-to-full ratio over
-                             time, one curve per planner, mean over seeds with a ± std band;
+    DIR/fig3_<mission>.png   (a) normalised ROI reconstruction volume and (b) ROI-to-full
+                             volume ratio over time (the paper's forms), one curve per planner,
+                             mean over seeds with a ± std band;
                              (c) directivity distribution on [−1,−0.5), [−0.5,0), [0,0.5), [0.5,1]
     DIR/fig3.png             all settings together
     DIR/trajectories_<mission>.png  seed 1 of every planner over the floor plan (Figure 2 shape)
@@ -24,8 +25,9 @@ import plot_common as pm  # noqa: E402  (the readers, colours, floor plan and co
 from plot_common import plt  # noqa: E402
 
 # The paper's Figure 2 colours: green S-NBV, red RH-NBV, blue Frontier.
-PLANNER_COLOURS = {"snbv": "#2ca02c", "rhnbv": "#d62728", "frontier": "#1f77b4"}
-ORDER = ["snbv", "rhnbv", "frontier"]
+# The ablation (S-NBV with a random yaw) in a paler green.
+PLANNER_COLOURS = {"snbv": "#2ca02c", "snbv_random_yaw": "#98df8a", "rhnbv": "#d62728", "frontier": "#1f77b4"}
+ORDER = ["snbv", "snbv_random_yaw", "rhnbv", "frontier"]
 
 
 def runs_of(out):
@@ -37,11 +39,12 @@ def curves(run_dir, n_targets_hint=None):
     ts = pm.read_csv(os.path.join(run_dir, "timeseries.csv"))
     if not ts:
         return [], [], []
-    keys = [k for k in ts[0].keys() if k.startswith("roi_progress_")]
+    keys = [k for k in ts[0].keys() if k.startswith("roi_volume_")]
     t = [pm.num(r, "t_s") for r in ts]
-    prog = [sum(pm.num(r, k) for k in keys) / max(1, len(keys)) for r in ts]
-    ratio = [sum(pm.num(r, k.replace("progress", "to_full")) for k in keys) / max(1, len(keys)) for r in ts]
-    return t, prog, ratio
+    volume = [sum(pm.num(r, k) for k in keys) / max(1, len(keys)) for r in ts]
+    ratio = [sum(pm.num(r, k.replace("roi_volume", "roi_to_full_volume")) for k in keys) / max(1, len(keys))
+             for r in ts]
+    return t, volume, ratio
 
 
 def on_grid(t, y, grid):
@@ -86,8 +89,8 @@ def plot_setting(axes, out, mission, runs, letter0):
             if t:
                 t_max = max(t_max, t[-1])
     grid = [float(i) for i in range(int(math.ceil(t_max)) + 1)]
-    for ax, idx, ylabel, title in ((axes[0], 1, "normalised ROI reconstruction volume", "ROI reconstruction progress"),
-                                   (axes[1], 2, "ROI / full reconstruction", "ROI-to-full ratio")):
+    for ax, idx, ylabel, title in ((axes[0], 1, "normalised ROI reconstruction volume", "normalised ROI volume"),
+                                   (axes[1], 2, "ROI / full reconstruction (volume)", "ROI-to-full volume ratio")):
         for p in planners:
             cols = [on_grid(c[0], c[idx], grid) for c in data[p] if c[0]]
             if not cols:

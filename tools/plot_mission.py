@@ -4,7 +4,8 @@
     tools/plot_mission.py DIR
 
 Reads DIR/summary.json, DIR/timeseries.csv, DIR/views.csv and DIR/scene.json and writes
-    DIR/roi.png          ROI reconstruction progress and ROI-to-full ratio over time
+    DIR/roi.png          normalised ROI volume, ROI surface coverage and ROI progress, and the
+                         ROI-to-full ratios (volume, surfaces) over time
     DIR/directivity.png  perspective directivity of the selected views on the paper's bins
     DIR/trajectory.png   top-down flight over the floor plan: target(s), chosen views and
                          their RGB frusta, coloured by mode (search / acquisition)
@@ -62,25 +63,38 @@ def mark_detections(ax, summary, names):
                         color=TARGET_COLOURS[k % len(TARGET_COLOURS)])
 
 
-def plot_series(ax, summary, scene, ts, key, ylabel, title):
+# Line style per series of one panel; the colour is the target's.
+SERIES_STYLES = ["-", "--", ":"]
+
+
+def plot_series(ax, summary, scene, ts, series, ylabel, title, fraction=False):
+    """series: [(timeseries key prefix, label)], one line per target and series."""
     names = target_names(summary, scene)
     t = [num(r, "t_s") for r in ts]
     shade_modes(ax, ts)
-    for k in range(int(summary.get("targets", 0))):
-        y = [num(r, "%s_%d" % (key, k)) for r in ts]
-        ax.plot(t, y, color=TARGET_COLOURS[k % len(TARGET_COLOURS)], lw=2, label=names[k])
+    top = 0.05
+    for j, (key, label) in enumerate(series):
+        for k in range(int(summary.get("targets", 0))):
+            y = [num(r, "%s_%d" % (key, k)) for r in ts]
+            top = max([top] + [v for v in y if not math.isnan(v)])
+            ax.plot(t, y, color=TARGET_COLOURS[k % len(TARGET_COLOURS)], lw=2, ls=SERIES_STYLES[j % len(SERIES_STYLES)],
+                    label="%s, %s" % (names[k], label) if len(series) > 1 else names[k])
     mark_detections(ax, summary, names)
     ax.set_xlabel("simulated time [s]")
     ax.set_ylabel(ylabel)
     ax.set_title(title, fontsize=11)
     ax.set_xlim(0, max(t) if t else 1)
-    ax.set_ylim(0, 1.02 if key == "roi_progress" else max(0.05, 1.15 * max([num(r, "%s_%d" % (key, k)) for r in ts
-                                                                              for k in range(int(summary.get("targets", 0)))] or [0.05])))
+    ax.set_ylim(0, 1.02 if fraction else 1.15 * top)
     ax.grid(alpha=0.3)
     handles, labels = ax.get_legend_handles_labels()
     handles.append(Rectangle((0, 0), 1, 1, color=MODE_COLOURS["acquisition"], alpha=0.2))
     labels.append("acquisition mode")
     ax.legend(handles, labels, loc="lower right", fontsize=8, framealpha=0.9)
+
+
+ROI_SERIES = [("roi_volume", "normalised volume"), ("roi_surface_coverage", "surface coverage"),
+              ("roi_progress", "progress")]
+RATIO_SERIES = [("roi_to_full_volume", "volume"), ("roi_to_full_surface", "surfaces")]
 
 
 def plot_directivity(ax, summary, views):
@@ -108,8 +122,10 @@ def plot_directivity(ax, summary, views):
     ax.set_ylim(0, max(bottom + [0.1]) * 1.18)
     ax.set_xlabel("perspective directivity $D_{tgt}$ (eq. 9)")
     ax.set_ylabel("fraction of selected views")
-    ax.set_title("directivity: mean %.2f ± %.2f over %d views" % (summary.get("directivity_mean", 0.0),
-                                                                 summary.get("directivity_std", 0.0), total), fontsize=11)
+    ax.set_title("directivity: mean %.2f ± %.2f over %d views; from first detection %.2f (%d views)" % (
+        summary.get("directivity_mean", 0.0), summary.get("directivity_std", 0.0), total,
+        summary.get("directivity_from_detection_mean", 0.0), summary.get("directivity_from_detection_count", 0)),
+        fontsize=10)
     ax.grid(axis="y", alpha=0.3)
     ax.legend(fontsize=8, loc="upper left")
 
@@ -118,9 +134,12 @@ def summary_text(summary, names):
     lines = []
     for k, name in enumerate(names):
         det = summary["time_to_detection_s"][k]
-        lines.append("%s: %s, ROI progress %.1f%%, ROI-to-full %.3f (mean %.3f)" % (
-            name, "found at %.0f s" % det if det >= 0 else "not found", 100 * summary["final_roi_progress"][k],
-            summary["final_roi_to_full"][k], summary.get("mean_roi_to_full", [0.0] * len(names))[k]))
+        lines.append("%s: %s, normalised ROI volume %.1f%%, ROI surface coverage %.1f%%, ROI progress %.1f%%, "
+                     "mean ROI-to-full %.3f (volume) %.3f (surfaces)" % (
+                         name, "found at %.0f s" % det if det >= 0 else "not found",
+                         100 * summary["final_roi_volume"][k], 100 * summary["final_roi_surface_coverage"][k],
+                         100 * summary["final_roi_progress"][k], summary["mean_roi_to_full_volume"][k],
+                         summary["mean_roi_to_full_surface"][k]))
     lines.append("%.0f s simulated, %d plans (median %.2f s, p95 %.2f s), %d collisions%s" % (
         summary["sim_time_s"], summary["plans"], summary["planning_median_s"], summary["planning_p95_s"],
         summary["collisions"], ", LIMITS EXCEEDED" if summary.get("limits_exceeded") else ", limits held"))
@@ -140,9 +159,9 @@ def plot_run(run_dir):
         save_figure(fig, os.path.join(run_dir, name), 130, written)
 
     fig, axes = plt.subplots(1, 2, figsize=(12, 4.2), constrained_layout=True)
-    plot_series(axes[0], summary, scene, ts, "roi_progress", "normalised ROI reconstruction volume",
-                "ROI reconstruction progress")
-    plot_series(axes[1], summary, scene, ts, "roi_to_full", "ROI / full reconstruction", "ROI-to-full reconstruction ratio")
+    plot_series(axes[0], summary, scene, ts, ROI_SERIES, "fraction of the ROI", "ROI reconstruction", fraction=True)
+    plot_series(axes[1], summary, scene, ts, RATIO_SERIES, "ROI / full reconstruction",
+                "ROI-to-full reconstruction ratio")
     fig.suptitle(title_of(summary), fontsize=12, weight="bold")
     save(fig, "roi.png")
 
@@ -159,9 +178,9 @@ def plot_run(run_dir):
     fig = plt.figure(figsize=(16, 9), constrained_layout=True)
     grid = fig.add_gridspec(3, 2, width_ratios=[1.0, 1.05])
     plot_trajectory(fig.add_subplot(grid[:, 1]), summary, scene, ts, views)
-    plot_series(fig.add_subplot(grid[0, 0]), summary, scene, ts, "roi_progress", "ROI progress",
-                "ROI reconstruction progress")
-    plot_series(fig.add_subplot(grid[1, 0]), summary, scene, ts, "roi_to_full", "ROI / full", "ROI-to-full ratio")
+    plot_series(fig.add_subplot(grid[0, 0]), summary, scene, ts, ROI_SERIES, "fraction of the ROI",
+                "ROI reconstruction", fraction=True)
+    plot_series(fig.add_subplot(grid[1, 0]), summary, scene, ts, RATIO_SERIES, "ROI / full", "ROI-to-full ratio")
     plot_directivity(fig.add_subplot(grid[2, 0]), summary, views)
     fig.suptitle(title_of(summary) + "\n" + summary_text(summary, names), fontsize=10)
     save(fig, "mission.png")

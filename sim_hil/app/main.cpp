@@ -27,8 +27,8 @@ constexpr int kExitUsage = 64;  // EX_USAGE
 
 void printHelp() {
   std::printf(
-      "Usage: snbv_sil mission --mission FILE [--planner snbv|rhnbv|frontier] [--seed N] [--duration S]\n"
-      "                        [--out DIR] [--check] [--no-plots]\n"
+      "Usage: snbv_sil mission --mission FILE [--planner snbv|snbv_random_yaw|rhnbv|frontier] [--seed N]\n"
+      "                        [--duration S] [--out DIR] [--check] [--no-plots]\n"
       "       snbv_sil render [--scene NAME|all] [--scenes DIR] [--out DIR] [--m-per-px M]\n"
       "       snbv_sil world --mission FILE [--seed N] [--duration S] [--out DIR] [--dds-domain N]\n"
       "                      [--topic-prefix P] [--camera-rate HZ] [--wait-onboard S]\n"
@@ -41,7 +41,8 @@ void printHelp() {
       "                      write DIR/summary.json, DIR/timeseries.csv, DIR/views.csv,\n"
       "                      DIR/scene.json, DIR/mesh.ply and the plots DIR/*.png\n"
       "    --mission FILE    mission file (YAML), e.g. config/missions/collapsed_room.yaml\n"
-      "    --planner NAME    override the mission's planner\n"
+      "    --planner NAME    override the mission's planner (snbv_random_yaw: S-NBV with\n"
+      "                      planning.yaw.choose off, the yaw-choice ablation)\n"
       "    --seed N          override the mission's seed\n"
       "    --duration S      override the mission's simulated duration [s]\n"
       "    --out DIR         results folder (default results)\n"
@@ -165,10 +166,16 @@ int main(int argc, char** argv) {
               r.completed ? "completed" : "ended", r.sim_time_s, r.targets_found, r.targets, r.plans,
               r.planning_median_s, r.path_length_m, r.collisions, r.limits_exceeded ? ", limits exceeded" : "");
   for (std::size_t k = 0; k < r.targets; ++k) {
-    std::printf("  target %zu (%s): detected at %.0f s, ROI progress %.3f, ROI-to-full %.3f\n", k + 1,
-                m.targets[k].c_str(), r.time_to_detection_s[k], r.final_roi_progress[k], r.final_roi_to_full[k]);
+    std::printf("  target %zu (%s): detected at %.0f s, ROI progress %.3f, normalised ROI volume %.3f, ROI surface "
+                "coverage %.3f, ROI-to-full %.3f (volume) %.3f (surfaces)\n",
+                k + 1, m.targets[k].c_str(), r.time_to_detection_s[k], r.final_roi_progress[k], r.final_roi_volume[k],
+                r.final_roi_surface_coverage[k], r.final_roi_to_full_volume[k], r.final_roi_to_full_surface[k]);
   }
-  std::printf("  directivity %.3f +- %.3f over %zu views\n", r.directivity_mean, r.directivity_std, r.views);
+  std::printf("  directivity %.3f +- %.3f over %zu views; from first detection %.3f +- %.3f over %zu views, "
+              "along the path %.3f over %zu s\n",
+              r.directivity.mean, r.directivity.std, r.views, r.directivity_from_detection.mean,
+              r.directivity_from_detection.std, r.directivity_from_detection.count, r.path_directivity.mean,
+              r.path_directivity.count);
   std::printf("results in %s/ (summary.json, timeseries.csv, views.csv, scene.json, mesh.ply)\n", out_dir.c_str());
   std::fflush(stdout);
   if (plots && runPlotScript("plot_mission.py", {out_dir}, out_dir + "/plots.log")) {

@@ -37,7 +37,7 @@ int loadMissionSetup(const std::string& mission_path, const MissionOverrides& ov
   const std::filesystem::path mission_dir = std::filesystem::path(mission_path).parent_path();
   const std::filesystem::path onboard_path = (mission_dir / m.onboard_config).lexically_normal();
   const std::filesystem::path planner_path =
-      (onboard_path.parent_path() / "planner" / (std::string(snbv::sim::toString(m.planner)) + ".yaml"))
+      (onboard_path.parent_path() / "planner" / (std::string(snbv::sim::plannerFileName(m.planner)) + ".yaml"))
           .lexically_normal();
   auto onboard = snbv::loadOnboardConfig(onboard_path.string(), planner_file ? planner_path.string() : "");
   if (!onboard) {

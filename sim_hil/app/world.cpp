@@ -369,7 +369,7 @@ int worldCommand(int argc, char** argv) {
     sum.time_to_detection_s.push_back(found);
     sum.time_to_termination_s.push_back(-1.0);  // the onboard's planning events are not seen from here
     sum.final_roi_progress.push_back(tt.roi_progress);
-    sum.final_roi_to_full.push_back(-1.0);       // needs the onboard's whole map
+    sum.final_roi_to_full_volume.push_back(-1.0);  // needs the onboard's whole map
   }
   sum.path_length_m = path_m;
   sum.plans = telemetry_in.value()->status() ? telemetry_in.value()->status()->plans : 0;

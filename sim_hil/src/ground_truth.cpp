@@ -70,6 +70,76 @@ class TriangleBoxTester {
 
 }  // namespace
 
+namespace {
+
+/// 1 where an occupied voxel lies within `r` voxels along every axis (a box dilation of
+/// the occupancy, one separable pass per axis).
+std::vector<std::uint8_t> dilatedOccupancy(const GroundTruthVoxels& g, int r) {
+  std::vector<std::uint8_t> out(g.state.size());
+  for (std::size_t i = 0; i < out.size(); ++i) out[i] = g.state[i] != VoxelTruth::kFree ? 1 : 0;
+  for (int axis = 0; axis < 3 && r > 0; ++axis) {
+    const std::vector<std::uint8_t> in = out;
+    for (int z = 0; z < g.dims.z(); ++z) {
+      for (int y = 0; y < g.dims.y(); ++y) {
+        for (int x = 0; x < g.dims.x(); ++x) {
+          Eigen::Vector3i v(x, y, z);
+          const int c = v[axis];
+          std::uint8_t any = 0;
+          for (int k = std::max(0, c - r); k <= std::min(g.dims[axis] - 1, c + r) && any == 0; ++k) {
+            v[axis] = k;
+            any = in[g.index(v.x(), v.y(), v.z())];
+          }
+          out[g.index(x, y, z)] = any;
+        }
+      }
+    }
+  }
+  return out;
+}
+
+/// The ray of seeableVoxels from voxel `start` along unit `dir`.
+bool rayReachesFlightVolume(const GroundTruthVoxels& g, const Eigen::Vector3i& start, const Eigen::Vector3d& dir,
+                            const SightConfig& sight, const std::vector<std::uint8_t>& too_close) {
+  const Eigen::Vector3d c = g.centre(start.x(), start.y(), start.z());
+  const double step_m = 0.5 * g.voxel_size_m;
+  for (double t_m = step_m; t_m <= sight.max_range_m; t_m += step_m) {
+    const Eigen::Vector3d p = c + t_m * dir;
+    Eigen::Vector3i v;
+    if (!g.voxelOf(p, &v)) return false;
+    const bool touching_start = ((v - start).cwiseAbs().array() <= 1).all();
+    if (!touching_start && g.occupiedAt(v)) return false;
+    if (sight.flight_W.contains(p) && too_close[g.index(v.x(), v.y(), v.z())] == 0) return true;
+  }
+  return false;
+}
+
+}  // namespace
+
+std::vector<bool> seeableVoxels(const GroundTruthVoxels& g, std::span<const Eigen::Vector3i> voxels,
+                                const SightConfig& sight) {
+  std::vector<Eigen::Vector3d> dirs;
+  const double half_rad = 0.5 * sight.vfov_deg * std::acos(-1.0) / 180.0;
+  for (int j = 0; j < std::max(1, sight.elevations); ++j) {
+    const double e = sight.elevations < 2 ? 0.0 : -half_rad + 2.0 * half_rad * j / (sight.elevations - 1);
+    for (int i = 0; i < std::max(1, sight.azimuths); ++i) {
+      const double a = 2.0 * std::acos(-1.0) * i / std::max(1, sight.azimuths);
+      dirs.emplace_back(std::cos(e) * std::cos(a), std::cos(e) * std::sin(a), std::sin(e));
+    }
+  }
+  const int r = static_cast<int>(std::ceil(std::max(0.0, sight.clearance_m) / g.voxel_size_m - 1e-9));
+  const std::vector<std::uint8_t> too_close = dilatedOccupancy(g, r);
+  std::vector<bool> seeable(voxels.size(), false);
+  for (std::size_t n = 0; n < voxels.size(); ++n) {
+    for (const auto& d : dirs) {
+      if (rayReachesFlightVolume(g, voxels[n], d, sight, too_close)) {
+        seeable[n] = true;
+        break;
+      }
+    }
+  }
+  return seeable;
+}
+
 bool GroundTruthVoxels::voxelOf(const Eigen::Vector3d& p_W, Eigen::Vector3i* v) const noexcept {
   const Eigen::Vector3d q = (p_W - origin_W) / voxel_size_m;
   for (int i = 0; i < 3; ++i) {

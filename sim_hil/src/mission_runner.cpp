@@ -24,31 +24,75 @@ namespace snbv::sim {
 
 namespace {
 
-snbv::PlannerKind toKind(PlannerKind k) {
-  switch (k) {
-    case PlannerKind::kSnbv: return snbv::PlannerKind::kSnbv;
-    case PlannerKind::kRhNbv: return snbv::PlannerKind::kRhNbv;
-    case PlannerKind::kFrontier: return snbv::PlannerKind::kFrontier;
-  }
-  return snbv::PlannerKind::kSnbv;
-}
-
 double yawOf(const VehicleState& s) {
   const Eigen::Vector3d x = s.q_W_B * Eigen::Vector3d::UnitX();
   return std::atan2(x.y(), x.x());
 }
 
+double fraction(std::uint64_t part, std::uint64_t whole) {
+  return whole == 0 ? 0.0 : static_cast<double>(part) / static_cast<double>(whole);
+}
+
+/// One target's ROI figures at one 1 Hz sample (README, summary.json and timeseries.csv).
+struct RoiFigures {
+  double progress = 0.0;          ///< OCCUPIED share of the ROI's ground-truth surface voxels
+  double volume = 0.0;            ///< observed (FREE or OCCUPIED) share of the ROI's voxels
+  double surface_coverage = 0.0;  ///< OCCUPIED share of the ROI's seeable surface voxels
+  double to_full_volume = 0.0;    ///< observed voxels in the ROI over observed voxels in the map
+  double to_full_surface = 0.0;   ///< OCCUPIED voxels in the ROI over OCCUPIED voxels in the map
+};
+
 /// Privileged measurements of one target (never handed to the onboard side).
 struct TargetMetrics {
   TargetTruth truth;
   std::vector<Eigen::Vector3f> roi_surface_W;  ///< centres of the ROI's ground-truth surface voxels
+  std::vector<Eigen::Vector3f> roi_seeable_W;  ///< of those, the ones seeable at all (seeableVoxels)
   double detected_at_s = -1.0;
   double acquisition_at_s = -1.0;
   double terminated_at_s = -1.0;
-  double roi_progress = 0.0;
-  double roi_to_full = 0.0;
-  double roi_to_full_sum = 0.0;  ///< over the samples, for the mean
+  RoiFigures now;                       ///< at the latest sample
+  RoiFigures sum;                       ///< over the samples, for the means
+  RoiFigures after_detection_60s;       ///< the first sample ≥ 60 s after detection
+  bool has_after_detection_60s = false;
 };
+
+std::size_t occupiedAmong(const mapping::SemanticTsdfMap& map, const std::vector<Eigen::Vector3f>& points_W) {
+  std::size_t n = 0;
+  for (const auto& p : points_W) n += map.stateAt(p) == mapping::VoxelState::kOccupied ? 1u : 0u;
+  return n;
+}
+
+/// The figures of `tm` on the current map; `all` is the whole map's state counts.
+RoiFigures roiFigures(const mapping::SemanticTsdfMap& map, const mapping::StateCounts& all, const TargetMetrics& tm) {
+  const mapping::Aabb roi{tm.truth.roi_W.min().cast<float>(), tm.truth.roi_W.max().cast<float>()};
+  const mapping::StateCounts in_roi = map.countStates(roi);
+  RoiFigures f;
+  f.progress = fraction(occupiedAmong(map, tm.roi_surface_W), tm.roi_surface_W.size());
+  f.volume = fraction(in_roi.observed(), in_roi.observed() + in_roi.unknown);
+  f.surface_coverage = fraction(occupiedAmong(map, tm.roi_seeable_W), tm.roi_seeable_W.size());
+  f.to_full_volume = fraction(in_roi.observed(), all.observed());
+  f.to_full_surface = fraction(in_roi.occupied, all.occupied);
+  return f;
+}
+
+void accumulate(RoiFigures* sum, const RoiFigures& f) {
+  sum->progress += f.progress;
+  sum->volume += f.volume;
+  sum->surface_coverage += f.surface_coverage;
+  sum->to_full_volume += f.to_full_volume;
+  sum->to_full_surface += f.to_full_surface;
+}
+
+/// Detected: the map holds ≥ 5 confident, OCCUPIED voxels of the target's class in its ROI.
+bool detectedInMap(const mapping::SemanticTsdfMap& map, const TargetTruth& truth) {
+  std::size_t hits = 0;
+  const Eigen::AlignedBox3f box = truth.roi_W.cast<float>();
+  map.forEachVoxelOfClass(truth.class_id, 0.5f, [&](const mapping::GridIndex& v, const mapping::TsdfVoxel& tsdf,
+                                                     const mapping::LabelVoxel&) {
+    if (map.stateOf(tsdf) == mapping::VoxelState::kOccupied && box.contains(map.voxelCenter(v))) ++hits;
+  });
+  return hits >= 5;
+}
 
 /// One selected view (b_1 of the chosen branch), for DIR/views.csv and the plots.
 struct ViewRecord {
@@ -58,6 +102,7 @@ struct ViewRecord {
   bool acquisition = false;  ///< chosen with K = 0
   std::size_t target = 0;    ///< the target the directivity is measured against
   double directivity = 0.0;  ///< eq. 9; NaN when the view is on the target's position
+  bool after_detection = false;  ///< selected after the target was first detected
   std::size_t target_voxels = 0;    ///< |L_tgt| after the plan
   planning::SemanticTerms terms;    ///< S_unknown, S_refine, S_surround of the chosen branch
 };
@@ -109,13 +154,8 @@ class OnboardAdapter final : public OnboardSide {
       v.target = std::min(pursuedTarget(), targets_.size() - 1);
       v.target_voxels = r.target_voxels;
       v.terms = r.best_terms;
-      const Eigen::Vector3d o_cam(std::cos(r.goal.yaw_rad), std::sin(r.goal.yaw_rad), 0.0);
-      const Eigen::Vector3d to = targets_[v.target].truth.p_W - r.goal.p_W;
-      v.directivity = std::numeric_limits<double>::quiet_NaN();
-      if (to.norm() > 1e-6) {
-        v.directivity = o_cam.dot(to.normalized());
-        directivity_.push_back(v.directivity);
-      }
+      v.directivity = directivity(r.goal.p_W, r.goal.yaw_rad, targets_[v.target].truth.p_W);
+      v.after_detection = targets_[v.target].detected_at_s >= 0.0;
       views_.push_back(v);
     }
   }
@@ -135,7 +175,6 @@ class OnboardAdapter final : public OnboardSide {
   std::size_t target_index_ = 0;
   double path_m_ = 0.0;
   std::vector<double> plan_times_s_;
-  std::vector<double> directivity_;
   std::vector<ViewRecord> views_;
   VehicleState state_;
 
@@ -179,6 +218,131 @@ BoundsConfig flightBounds(const Scene& scene, double vehicle_radius_m) {
   return b;
 }
 
+void applyPlanner(PlannerKind planner, OnboardConfig* onboard) noexcept {
+  switch (planner) {
+    case PlannerKind::kSnbv: onboard->planning.kind = snbv::PlannerKind::kSnbv; break;
+    case PlannerKind::kSnbvRandomYaw:
+      onboard->planning.kind = snbv::PlannerKind::kSnbv;
+      onboard->planning.yaw.choose = false;
+      break;
+    case PlannerKind::kRhNbv: onboard->planning.kind = snbv::PlannerKind::kRhNbv; break;
+    case PlannerKind::kFrontier: onboard->planning.kind = snbv::PlannerKind::kFrontier; break;
+  }
+}
+
+double directivity(const Eigen::Vector3d& p_W, double yaw_rad, const Eigen::Vector3d& target_W) noexcept {
+  const Eigen::Vector3d o_cam(std::cos(yaw_rad), std::sin(yaw_rad), 0.0);  // level camera: pitch 0
+  const Eigen::Vector3d to = target_W - p_W;
+  return to.norm() > 1e-6 ? o_cam.dot(to.normalized()) : std::numeric_limits<double>::quiet_NaN();
+}
+
+DirectivityStats directivityStats(const std::vector<double>& values) {
+  DirectivityStats d;
+  double sum = 0.0;
+  for (const double x : values) {
+    if (std::isnan(x)) continue;
+    sum += x;
+    ++d.count;
+    d.histogram[x < -0.5 ? 0 : x < 0.0 ? 1 : x < 0.5 ? 2 : 3]++;
+  }
+  if (d.count == 0) return d;
+  d.mean = sum / static_cast<double>(d.count);
+  double var = 0.0;
+  for (const double x : values) {
+    if (!std::isnan(x)) var += (x - d.mean) * (x - d.mean);
+  }
+  d.std = std::sqrt(var / static_cast<double>(d.count));
+  return d;
+}
+
+namespace {
+
+/// The mission's k-th target is the scene's k-th truth entry of that class.
+TargetTruth truthOf(const Scene& scene, ClassId class_id, const std::vector<TargetMetrics>& earlier) {
+  for (const auto& truth : scene.truth) {
+    if (truth.class_id != class_id) continue;
+    bool used = false;
+    for (const auto& m : earlier) used = used || m.truth.object == truth.object;
+    if (!used) return truth;
+  }
+  return {};
+}
+
+/// Ground-truth surface voxels of target bit `bit`'s ROI, and which of them can be seen
+/// from the flight volume (seeableVoxels with the depth camera's range and vertical FOV).
+void roiSurfaceOf(const GroundTruthVoxels& gt, std::size_t bit, const SightConfig& sight, TargetMetrics* tm) {
+  std::vector<Eigen::Vector3i> voxels;
+  for (int z = 0; z < gt.dims.z(); ++z)
+    for (int y = 0; y < gt.dims.y(); ++y)
+      for (int x = 0; x < gt.dims.x(); ++x) {
+        const std::size_t i = gt.index(x, y, z);
+        if (gt.state[i] == VoxelTruth::kSurface && ((static_cast<unsigned>(gt.roi_bits[i]) >> bit) & 1u) != 0) {
+          voxels.emplace_back(x, y, z);
+        }
+      }
+  const std::vector<bool> seeable = seeableVoxels(gt, voxels, sight);
+  for (std::size_t n = 0; n < voxels.size(); ++n) {
+    const Eigen::Vector3f c = gt.centre(voxels[n].x(), voxels[n].y(), voxels[n].z()).cast<float>();
+    tm->roi_surface_W.push_back(c);
+    if (seeable[n]) tm->roi_seeable_W.push_back(c);
+  }
+}
+
+Eigen::AlignedBox3d boxOf(const BoundsConfig& b) {
+  return {Eigen::Vector3d(b.min_m[0], b.min_m[1], b.min_m[2]), Eigen::Vector3d(b.max_m[0], b.max_m[1], b.max_m[2])};
+}
+
+std::string timeseriesHeader(std::size_t targets) {
+  std::string h = "t_s,x_m,y_m,z_m,yaw_rad,mode,target_index,observed_voxels,plans,path_directivity";
+  for (std::size_t k = 0; k < targets; ++k) {
+    const std::string n = std::to_string(k);
+    h += ",roi_progress_" + n + ",roi_volume_" + n + ",roi_surface_coverage_" + n + ",roi_to_full_volume_" + n +
+         ",roi_to_full_surface_" + n;
+  }
+  return h + "\n";
+}
+
+void writeViews(const std::string& path, const std::vector<ViewRecord>& views) {
+  std::ofstream out(path);
+  out << "t_s,x_m,y_m,z_m,yaw_rad,mode,target_index,after_detection,directivity,target_voxels,s_unknown,s_refine,"
+         "s_surround\n";
+  for (const auto& v : views) {
+    out << v.t_s << "," << v.p_W.x() << "," << v.p_W.y() << "," << v.p_W.z() << "," << v.yaw_rad << ","
+        << (v.acquisition ? "acquisition" : "search") << "," << v.target << "," << (v.after_detection ? 1 : 0) << ",";
+    if (std::isfinite(v.directivity)) out << v.directivity;
+    out << "," << v.target_voxels << "," << v.terms.unknown << "," << v.terms.refine << "," << v.terms.surround
+        << "\n";
+  }
+}
+
+/// The per-target and directivity keys of the summary from the harness's records.
+void summariseTargets(const std::vector<TargetMetrics>& metrics, std::size_t samples, MissionSummary* s) {
+  const auto mean = [&](double sum) { return sum / static_cast<double>(std::max<std::size_t>(1, samples)); };
+  for (const auto& tm : metrics) {
+    s->targets_found += tm.detected_at_s >= 0.0 ? 1 : 0;
+    s->time_to_detection_s.push_back(tm.detected_at_s);
+    s->time_to_acquisition_s.push_back(tm.acquisition_at_s);
+    s->time_to_termination_s.push_back(tm.terminated_at_s);
+    s->final_roi_progress.push_back(tm.now.progress);
+    s->final_roi_volume.push_back(tm.now.volume);
+    s->final_roi_surface_coverage.push_back(tm.now.surface_coverage);
+    s->roi_surface_voxels.push_back(static_cast<double>(tm.roi_surface_W.size()));
+    s->roi_seeable_voxels.push_back(static_cast<double>(tm.roi_seeable_W.size()));
+    s->roi_volume_60s_after_detection.push_back(tm.has_after_detection_60s ? tm.after_detection_60s.volume : -1.0);
+    s->roi_surface_coverage_60s_after_detection.push_back(
+        tm.has_after_detection_60s ? tm.after_detection_60s.surface_coverage : -1.0);
+    s->final_roi_to_full_volume.push_back(tm.now.to_full_volume);
+    s->mean_roi_to_full_volume.push_back(mean(tm.sum.to_full_volume));
+    s->final_roi_to_full_surface.push_back(tm.now.to_full_surface);
+    s->mean_roi_to_full_surface.push_back(mean(tm.sum.to_full_surface));
+  }
+}
+
+}  // namespace
+
+/// How long after a target's first detection the `*_60s_after_detection` keys sample [s].
+constexpr double kAfterDetectionSample_s = 60.0;
+
 Result<MissionSummary, std::string> runMission(const MissionRunOptions& o) {
   auto scene_r = loadScene(scenePath(o.scenes_dir, o.mission.scene));
   if (!scene_r) return Err{std::string(scene_r.error())};
@@ -188,7 +352,7 @@ Result<MissionSummary, std::string> runMission(const MissionRunOptions& o) {
   // the planner and the targets; nothing privileged.
   OnboardConfig onboard = o.onboard;
   onboard.planning.bounds = flightBounds(scene, onboard.planning.rrt.vehicle_radius_m);
-  onboard.planning.kind = toKind(o.mission.planner);
+  applyPlanner(o.mission.planner, &onboard);
   onboard.planning.rrt.seed = o.mission.seed;
   std::vector<ClassId> targets;
   for (const auto& name : o.mission.targets) {
@@ -212,35 +376,24 @@ Result<MissionSummary, std::string> runMission(const MissionRunOptions& o) {
   DynamicsConfig dc;
   dc.limits = onboard.planning.limits;
   VehicleDynamics vehicle(dc, scene.start_p_W, scene.start_yaw_rad);
-  CollisionMonitor collisions(scene, onboard.planning.rrt.vehicle_radius_m * 0.5);
+  const double body_radius_m = onboard.planning.rrt.vehicle_radius_m * 0.5;
+  CollisionMonitor collisions(scene, body_radius_m);
 
-  // Ground truth for the ROI metrics, at the map's voxel size.
+  // Ground truth for the ROI metrics, at the map's voxel size; the seeable surface from
+  // wherever the body fits in the flight volume, with the depth camera's reach.
   auto gt_r = voxelise(scene, onboard.mapping.voxel_size_m);
   if (!gt_r) return Err{"ground truth: " + gt_r.error()};
   const GroundTruthVoxels& gt = gt_r.value();
+  SightConfig sight;
+  sight.flight_W = boxOf(onboard.planning.bounds);
+  sight.max_range_m = onboard.perception.camera.max_range_m;
+  sight.vfov_deg = onboard.perception.camera.depth_vfov_deg;
+  sight.clearance_m = body_radius_m;
   std::vector<TargetMetrics> metrics;
   for (std::size_t k = 0; k < o.mission.targets.size(); ++k) {
     TargetMetrics tm;
-    // The k-th target of the mission is the scene's truth entry of that class, in order.
-    for (const auto& truth : scene.truth) {
-      if (truth.class_id == targets[k]) {
-        bool used = false;
-        for (const auto& m : metrics) used = used || m.truth.object == truth.object;
-        if (!used) {
-          tm.truth = truth;
-          break;
-        }
-      }
-    }
-    const std::size_t bit = std::min(k, GroundTruthVoxels::kMaxTargets - 1);
-    for (int z = 0; z < gt.dims.z(); ++z)
-      for (int y = 0; y < gt.dims.y(); ++y)
-        for (int x = 0; x < gt.dims.x(); ++x) {
-          const std::size_t i = gt.index(x, y, z);
-          if (gt.state[i] == VoxelTruth::kSurface && ((static_cast<unsigned>(gt.roi_bits[i]) >> bit) & 1u) != 0) {
-            tm.roi_surface_W.push_back(gt.centre(x, y, z).cast<float>());
-          }
-        }
+    tm.truth = truthOf(scene, targets[k], metrics);
+    roiSurfaceOf(gt, std::min(k, GroundTruthVoxels::kMaxTargets - 1), sight, &tm);
     metrics.push_back(std::move(tm));
   }
 
@@ -253,7 +406,7 @@ Result<MissionSummary, std::string> runMission(const MissionRunOptions& o) {
   lc.control_rate_hz = 50.0;
   lc.compute_time_scale = o.mission.compute_time_scale;
   lc.duration_s = o.mission.duration_s;
-  lc.body_radius_m = onboard.planning.rrt.vehicle_radius_m * 0.5;
+  lc.body_radius_m = body_radius_m;
   ManualClock clock;
   LockstepLoop loop(lc, clock, vehicle, *camera_r.value(), collisions, timer);
   OnboardAdapter adapter(pipeline, onboard, metrics, deterministic, steady);
@@ -272,40 +425,41 @@ Result<MissionSummary, std::string> runMission(const MissionRunOptions& o) {
   if (!o.out_dir.empty()) {
     std::filesystem::create_directories(o.out_dir);
     csv.open(o.out_dir + "/timeseries.csv");
-    csv << "t_s,x_m,y_m,z_m,yaw_rad,mode,target_index,observed_voxels,plans";
-    for (std::size_t k = 0; k < metrics.size(); ++k) csv << ",roi_progress_" << k << ",roi_to_full_" << k;
-    csv << "\n";
+    csv << timeseriesHeader(metrics.size());
   }
 
+  std::vector<double> path_directivity;
   const auto sample = [&](double t) {
     const mapping::SemanticTsdfMap& map = pipeline.map();
     const auto all = map.countStates();
-    for (std::size_t k = 0; k < metrics.size(); ++k) {
-      TargetMetrics& tm = metrics[k];
-      std::size_t seen = 0;
-      for (const auto& p : tm.roi_surface_W) seen += map.stateAt(p) == mapping::VoxelState::kOccupied ? 1u : 0u;
-      tm.roi_progress = tm.roi_surface_W.empty() ? 0.0 : static_cast<double>(seen) / static_cast<double>(tm.roi_surface_W.size());
-      mapping::Aabb roi{tm.truth.roi_W.min().cast<float>(), tm.truth.roi_W.max().cast<float>()};
-      const auto in_roi = map.countStates(roi);
-      tm.roi_to_full = all.observed() == 0 ? 0.0 : static_cast<double>(in_roi.observed()) / static_cast<double>(all.observed());
-      tm.roi_to_full_sum += tm.roi_to_full;
-      if (tm.detected_at_s < 0.0) {
-        // Detected: the map holds confident, OCCUPIED voxels of the target's class on it.
-        std::size_t hits = 0;
-        const Eigen::AlignedBox3f box = tm.truth.roi_W.cast<float>();
-        map.forEachVoxelOfClass(tm.truth.class_id, 0.5f, [&](const mapping::GridIndex& v, const mapping::TsdfVoxel& tsdf,
-                                                             const mapping::LabelVoxel&) {
-          if (map.stateOf(tsdf) == mapping::VoxelState::kOccupied && box.contains(map.voxelCenter(v))) ++hits;
-        });
-        if (hits >= 5) tm.detected_at_s = t;
+    for (TargetMetrics& tm : metrics) {
+      tm.now = roiFigures(map, all, tm);
+      accumulate(&tm.sum, tm.now);
+      if (tm.detected_at_s < 0.0 && detectedInMap(map, tm.truth)) tm.detected_at_s = t;
+      if (tm.detected_at_s >= 0.0 && !tm.has_after_detection_60s && t >= tm.detected_at_s + kAfterDetectionSample_s) {
+        tm.after_detection_60s = tm.now;
+        tm.has_after_detection_60s = true;
+      }
+    }
+    // The flown camera axis against the pursued target, once that target has been found.
+    const VehicleState& s = vehicle.state();
+    double d = std::numeric_limits<double>::quiet_NaN();
+    if (!metrics.empty()) {
+      const TargetMetrics& pursued = metrics[std::min(adapter.pursuedTarget(), metrics.size() - 1)];
+      if (pursued.detected_at_s >= 0.0) {
+        d = directivity(s.p_W_B, yawOf(s), pursued.truth.p_W);
+        path_directivity.push_back(d);
       }
     }
     if (csv.is_open()) {
-      const VehicleState& s = vehicle.state();
       csv << t << "," << s.p_W_B.x() << "," << s.p_W_B.y() << "," << s.p_W_B.z() << "," << yawOf(s) << ","
           << modeName(adapter.mode_) << "," << adapter.target_index_ << "," << all.observed() << ","
-          << adapter.plan_times_s_.size();
-      for (const auto& tm : metrics) csv << "," << tm.roi_progress << "," << tm.roi_to_full;
+          << adapter.plan_times_s_.size() << ",";
+      if (std::isfinite(d)) csv << d;
+      for (const auto& tm : metrics) {
+        csv << "," << tm.now.progress << "," << tm.now.volume << "," << tm.now.surface_coverage << ","
+            << tm.now.to_full_volume << "," << tm.now.to_full_surface;
+      }
       csv << "\n";
     }
   };
@@ -328,7 +482,7 @@ Result<MissionSummary, std::string> runMission(const MissionRunOptions& o) {
       char line[256];
       std::snprintf(line, sizeof line, "t %6.1f s  mode %-11s target %zu/%zu  roi %.2f  plans %zu", t,
                     modeName(adapter.mode_), std::min(adapter.target_index_ + 1, metrics.size()), metrics.size(),
-                    metrics.empty() ? 0.0 : metrics[std::min(adapter.target_index_, metrics.size() - 1)].roi_progress,
+                    metrics.empty() ? 0.0 : metrics[std::min(adapter.target_index_, metrics.size() - 1)].now.progress,
                     adapter.plan_times_s_.size());
       o.progress(line);
     }
@@ -336,6 +490,13 @@ Result<MissionSummary, std::string> runMission(const MissionRunOptions& o) {
   sample(toSeconds(clock.now()));
   if (o.at_end) o.at_end(pipeline.map(), adapter.state_);
   ++samples;
+  // The planner ended the mission itself: its map is final, so is the 60 s sample.
+  for (TargetMetrics& tm : metrics) {
+    if (adapter.done_ && tm.detected_at_s >= 0.0 && !tm.has_after_detection_60s) {
+      tm.after_detection_60s = tm.now;
+      tm.has_after_detection_60s = true;
+    }
+  }
 
   MissionSummary s;
   s.mission = o.mission.name;
@@ -344,25 +505,17 @@ Result<MissionSummary, std::string> runMission(const MissionRunOptions& o) {
   s.sim_time_s = toSeconds(clock.now());
   s.completed = adapter.done_;
   s.targets = metrics.size();
-  for (const auto& tm : metrics) {
-    s.targets_found += tm.detected_at_s >= 0.0 ? 1 : 0;
-    s.time_to_detection_s.push_back(tm.detected_at_s);
-    s.time_to_acquisition_s.push_back(tm.acquisition_at_s);
-    s.time_to_termination_s.push_back(tm.terminated_at_s);
-    s.final_roi_progress.push_back(tm.roi_progress);
-    s.final_roi_to_full.push_back(tm.roi_to_full);
-    s.mean_roi_to_full.push_back(tm.roi_to_full_sum / static_cast<double>(samples));
+  summariseTargets(metrics, samples, &s);
+  std::vector<double> all_views, after_detection;
+  for (const auto& v : adapter.views_) {
+    s.views_acquisition += v.acquisition ? 1u : 0u;
+    all_views.push_back(v.directivity);
+    if (v.after_detection) after_detection.push_back(v.directivity);
   }
-  for (const auto& v : adapter.views_) s.views_acquisition += v.acquisition ? 1u : 0u;
-  const auto& d = adapter.directivity_;
   s.views = adapter.views_.size();
-  if (!d.empty()) {
-    s.directivity_mean = std::accumulate(d.begin(), d.end(), 0.0) / static_cast<double>(d.size());
-    double var = 0.0;
-    for (const double x : d) var += (x - s.directivity_mean) * (x - s.directivity_mean);
-    s.directivity_std = std::sqrt(var / static_cast<double>(d.size()));
-    for (const double x : d) s.directivity_histogram[x < -0.5 ? 0 : x < 0.0 ? 1 : x < 0.5 ? 2 : 3]++;
-  }
+  s.directivity = directivityStats(all_views);
+  s.directivity_from_detection = directivityStats(after_detection);
+  s.path_directivity = directivityStats(path_directivity);
   s.path_length_m = adapter.path_m_;
   s.plans = adapter.plan_times_s_.size();
   s.planning_median_s = quantile(adapter.plan_times_s_, 0.5);
@@ -377,15 +530,7 @@ Result<MissionSummary, std::string> runMission(const MissionRunOptions& o) {
     std::ofstream(o.out_dir + "/summary.json") << toJson(s) << "\n";
     const mapping::Mesh mesh = mapping::extractMesh(pipeline.map());
     (void)mapping::writePly(mesh, (o.out_dir + "/mesh.ply").c_str());
-    std::ofstream views(o.out_dir + "/views.csv");
-    views << "t_s,x_m,y_m,z_m,yaw_rad,mode,target_index,directivity,target_voxels,s_unknown,s_refine,s_surround\n";
-    for (const auto& v : adapter.views_) {
-      views << v.t_s << "," << v.p_W.x() << "," << v.p_W.y() << "," << v.p_W.z() << "," << v.yaw_rad << ","
-            << (v.acquisition ? "acquisition" : "search") << "," << v.target << ",";
-      if (std::isfinite(v.directivity)) views << v.directivity;
-      views << "," << v.target_voxels << "," << v.terms.unknown << "," << v.terms.refine << "," << v.terms.surround
-            << "\n";
-    }
+    writeViews(o.out_dir + "/views.csv", adapter.views_);
     std::vector<TargetTruth> truths;
     for (const auto& tm : metrics) truths.push_back(tm.truth);
     std::ofstream(o.out_dir + "/scene.json") << sceneJson(scene, truths, onboard.perception.camera) << "\n";
@@ -404,6 +549,14 @@ std::string toJson(const MissionSummary& s) {
     l << "]";
     return l.str();
   };
+  const auto stats = [&](const char* prefix, const DirectivityStats& d) {
+    std::ostringstream l;
+    l.precision(6);
+    const std::string p = std::string(", \"") + prefix;
+    l << p << "_mean\": " << d.mean << p << "_std\": " << d.std << p << "_histogram\": [" << d.histogram[0] << ", "
+      << d.histogram[1] << ", " << d.histogram[2] << ", " << d.histogram[3] << "]" << p << "_count\": " << d.count;
+    return l.str();
+  };
   j << "{\"mission\": \"" << s.mission << "\", \"planner\": \"" << s.planner << "\", \"seed\": " << s.seed
     << ", \"sim_time_s\": " << s.sim_time_s << ", \"completed\": " << (s.completed ? "true" : "false")
     << ", \"targets\": " << s.targets << ", \"targets_found\": " << s.targets_found
@@ -411,12 +564,19 @@ std::string toJson(const MissionSummary& s) {
     << ", \"time_to_acquisition_s\": " << list(s.time_to_acquisition_s)
     << ", \"time_to_termination_s\": " << list(s.time_to_termination_s)
     << ", \"final_roi_progress\": " << list(s.final_roi_progress)
-    << ", \"final_roi_to_full\": " << list(s.final_roi_to_full)
-    << ", \"mean_roi_to_full\": " << list(s.mean_roi_to_full) << ", \"directivity_mean\": " << s.directivity_mean
-    << ", \"directivity_std\": " << s.directivity_std << ", \"directivity_histogram\": [" << s.directivity_histogram[0]
-    << ", " << s.directivity_histogram[1] << ", " << s.directivity_histogram[2] << ", " << s.directivity_histogram[3]
-    << "], \"views\": " << s.views << ", \"views_acquisition\": " << s.views_acquisition
-    << ", \"path_length_m\": " << s.path_length_m
+    << ", \"final_roi_volume\": " << list(s.final_roi_volume)
+    << ", \"final_roi_surface_coverage\": " << list(s.final_roi_surface_coverage)
+    << ", \"roi_surface_voxels\": " << list(s.roi_surface_voxels)
+    << ", \"roi_seeable_voxels\": " << list(s.roi_seeable_voxels)
+    << ", \"roi_volume_60s_after_detection\": " << list(s.roi_volume_60s_after_detection)
+    << ", \"roi_surface_coverage_60s_after_detection\": " << list(s.roi_surface_coverage_60s_after_detection)
+    << ", \"final_roi_to_full_volume\": " << list(s.final_roi_to_full_volume)
+    << ", \"mean_roi_to_full_volume\": " << list(s.mean_roi_to_full_volume)
+    << ", \"final_roi_to_full_surface\": " << list(s.final_roi_to_full_surface)
+    << ", \"mean_roi_to_full_surface\": " << list(s.mean_roi_to_full_surface) << stats("directivity", s.directivity)
+    << stats("directivity_from_detection", s.directivity_from_detection)
+    << stats("path_directivity", s.path_directivity) << ", \"views\": " << s.views
+    << ", \"views_acquisition\": " << s.views_acquisition << ", \"path_length_m\": " << s.path_length_m
     << ", \"plans\": " << s.plans << ", \"planning_median_s\": " << s.planning_median_s
     << ", \"planning_p95_s\": " << s.planning_p95_s << ", \"collisions\": " << s.collisions
     << ", \"limits_exceeded\": " << (s.limits_exceeded ? "true" : "false") << ", \"max_speed_mps\": " << s.max_speed_mps

@@ -7,10 +7,15 @@ namespace snbv::sim {
 const char* toString(PlannerKind kind) noexcept {
   switch (kind) {
     case PlannerKind::kSnbv: return "snbv";
+    case PlannerKind::kSnbvRandomYaw: return "snbv_random_yaw";
     case PlannerKind::kRhNbv: return "rhnbv";
     case PlannerKind::kFrontier: return "frontier";
   }
   return "?";
+}
+
+const char* plannerFileName(PlannerKind kind) noexcept {
+  return kind == PlannerKind::kSnbvRandomYaw ? toString(PlannerKind::kSnbv) : toString(kind);
 }
 
 namespace {
@@ -44,8 +49,12 @@ const config::TypedSection<MissionConfig>& missionSchema() {
     s.add("targets", &MissionConfig::targets).items(1, 8).oneOf(targetClasses())
         .doc("COCO classes to find and acquire, in this order");
     s.addChoice("planner", &MissionConfig::planner,
-                {{"snbv", PlannerKind::kSnbv}, {"rhnbv", PlannerKind::kRhNbv}, {"frontier", PlannerKind::kFrontier}})
-        .doc("Planner flown: semantic NBV, RH-NBV (Bircher 2016) or frontier (Yoder & Scherer 2016)");
+                {{"snbv", PlannerKind::kSnbv},
+                 {"snbv_random_yaw", PlannerKind::kSnbvRandomYaw},
+                 {"rhnbv", PlannerKind::kRhNbv},
+                 {"frontier", PlannerKind::kFrontier}})
+        .doc("Planner flown: semantic NBV, S-NBV with a random yaw per view (the ablation of its yaw "
+             "choice: planning.yaw.choose = false), RH-NBV (Bircher 2016) or frontier (Yoder & Scherer 2016)");
     s.add("duration_s", &MissionConfig::duration_s).range(1.0, 7200.0).unit("s").doc("Simulated time limit");
     s.add("seed", &MissionConfig::seed).range(0, 4294967295.0).doc("Seed of every random choice in the run");
     s.add("compute_time_scale", &MissionConfig::compute_time_scale).range(0.0, 100.0)

@@ -2,6 +2,7 @@
 // planner in the collapsed room, asserting what must hold whatever the tuning.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -79,11 +80,28 @@ void expectSummaryInRange(const snbv::sim::MissionSummary& s, double duration_s)
                           "time_to_acquisition_s",
                           "time_to_termination_s",
                           "final_roi_progress",
-                          "final_roi_to_full",
-                          "mean_roi_to_full",
+                          "final_roi_volume",
+                          "final_roi_surface_coverage",
+                          "roi_surface_voxels",
+                          "roi_seeable_voxels",
+                          "roi_volume_60s_after_detection",
+                          "roi_surface_coverage_60s_after_detection",
+                          "final_roi_to_full_volume",
+                          "mean_roi_to_full_volume",
+                          "final_roi_to_full_surface",
+                          "mean_roi_to_full_surface",
                           "directivity_mean",
                           "directivity_std",
                           "directivity_histogram",
+                          "directivity_count",
+                          "directivity_from_detection_mean",
+                          "directivity_from_detection_std",
+                          "directivity_from_detection_histogram",
+                          "directivity_from_detection_count",
+                          "path_directivity_mean",
+                          "path_directivity_std",
+                          "path_directivity_histogram",
+                          "path_directivity_count",
                           "views",
                           "views_acquisition",
                           "path_length_m",
@@ -113,16 +131,33 @@ void expectSummaryInRange(const snbv::sim::MissionSummary& s, double duration_s)
     }
   }
   expectFractions(s.final_roi_progress, s.targets, "final_roi_progress");
-  expectFractions(s.final_roi_to_full, s.targets, "final_roi_to_full");
-  expectFractions(s.mean_roi_to_full, s.targets, "mean_roi_to_full");
-  EXPECT_GE(s.directivity_mean, -1.0);
-  EXPECT_LE(s.directivity_mean, 1.0);
-  EXPECT_GE(s.directivity_std, 0.0);
-  EXPECT_LE(s.directivity_std, 1.0);
-  const std::size_t histogram = s.directivity_histogram[0] + s.directivity_histogram[1] +
-                                s.directivity_histogram[2] + s.directivity_histogram[3];
-  EXPECT_LE(histogram, s.views);
-  EXPECT_GE(histogram + 1, s.views);  // at most a view on the target's own position has none
+  expectFractions(s.final_roi_volume, s.targets, "final_roi_volume");
+  expectFractions(s.final_roi_surface_coverage, s.targets, "final_roi_surface_coverage");
+  expectFractions(s.final_roi_to_full_volume, s.targets, "final_roi_to_full_volume");
+  expectFractions(s.mean_roi_to_full_volume, s.targets, "mean_roi_to_full_volume");
+  expectFractions(s.final_roi_to_full_surface, s.targets, "final_roi_to_full_surface");
+  expectFractions(s.mean_roi_to_full_surface, s.targets, "mean_roi_to_full_surface");
+  for (std::size_t k = 0; k < s.targets; ++k) {
+    EXPECT_LE(s.roi_seeable_voxels[k], s.roi_surface_voxels[k]);
+    EXPECT_GT(s.roi_seeable_voxels[k], 0.0);
+    for (const auto* at : {&s.roi_volume_60s_after_detection, &s.roi_surface_coverage_60s_after_detection}) {
+      const double v = (*at)[k];
+      EXPECT_TRUE(v == -1.0 || (v >= 0.0 && v <= 1.0)) << v;
+      EXPECT_EQ(v == -1.0, s.time_to_detection_s[k] < 0.0 ||
+                               (!s.completed && s.time_to_detection_s[k] + 60.0 > s.sim_time_s));
+    }
+  }
+  for (const auto* d : {&s.directivity, &s.directivity_from_detection, &s.path_directivity}) {
+    EXPECT_GE(d->mean, -1.0);
+    EXPECT_LE(d->mean, 1.0);
+    EXPECT_GE(d->std, 0.0);
+    EXPECT_LE(d->std, 1.0);
+    EXPECT_EQ(d->histogram[0] + d->histogram[1] + d->histogram[2] + d->histogram[3], d->count);
+  }
+  EXPECT_LE(s.directivity.count, s.views);
+  EXPECT_GE(s.directivity.count + 1, s.views);  // at most a view on the target's own position has none
+  EXPECT_LE(s.directivity_from_detection.count, s.directivity.count);
+  EXPECT_LE(s.path_directivity.count, static_cast<std::size_t>(s.sim_time_s) + 1);
   EXPECT_LE(s.views_acquisition, s.views);
   EXPECT_LE(s.views, s.plans);
   EXPECT_GE(s.path_length_m, 0.0);
@@ -131,6 +166,69 @@ void expectSummaryInRange(const snbv::sim::MissionSummary& s, double duration_s)
   EXPECT_GE(s.max_speed_mps, 0.0);
   EXPECT_GE(s.max_acceleration_mps2, 0.0);
   EXPECT_GE(s.max_yaw_rate_radps, 0.0);
+}
+
+/// The CSV's rows as fields (header row first).
+std::vector<std::vector<std::string>> csvRows(const std::string& text) {
+  std::vector<std::vector<std::string>> rows;
+  std::stringstream lines(text);
+  std::string line;
+  while (std::getline(lines, line)) {
+    std::vector<std::string> fields;
+    std::stringstream ls(line);
+    std::string f;
+    while (std::getline(ls, f, ',')) fields.push_back(f);
+    if (!line.empty() && line.back() == ',') fields.emplace_back();
+    rows.push_back(fields);
+  }
+  return rows;
+}
+
+std::size_t column(const std::vector<std::string>& header, const std::string& name) {
+  const auto it = std::find(header.begin(), header.end(), name);
+  EXPECT_NE(it, header.end()) << name;
+  return static_cast<std::size_t>(it - header.begin());
+}
+
+/// The from-detection figures are exactly the views.csv rows marked after_detection (every
+/// one at or after the pursued target's detection) and the timeseries rows with a path
+/// directivity (every one from the detection's sample on); the 60 s sample is the
+/// timeseries row 60 s after detection. Single-target missions.
+void expectFromDetectionConsistent(const snbv::sim::MissionSummary& s, const std::string& ts_csv,
+                                   const std::string& views_csv) {
+  const double detected_s = s.time_to_detection_s.at(0);
+  const auto views = csvRows(views_csv);
+  const std::size_t t_col = column(views[0], "t_s"), after = column(views[0], "after_detection"),
+                    dir = column(views[0], "directivity");
+  std::vector<double> after_detection;
+  for (std::size_t i = 1; i < views.size(); ++i) {
+    const double t = std::stod(views[i][t_col]);
+    // A plan within a control tick of the detection's sample may fall on either side of it.
+    if (detected_s < 0.0 || std::abs(t - detected_s) > 0.05) {
+      EXPECT_EQ(views[i][after] == "1", detected_s >= 0.0 && t > detected_s) << "view at " << t;
+    }
+    if (views[i][after] == "1" && !views[i][dir].empty()) after_detection.push_back(std::stod(views[i][dir]));
+  }
+  const auto from_views = snbv::sim::directivityStats(after_detection);
+  EXPECT_EQ(from_views.count, s.directivity_from_detection.count);
+  EXPECT_NEAR(from_views.mean, s.directivity_from_detection.mean, 1e-4);
+
+  const auto ts = csvRows(ts_csv);
+  const std::size_t tt = column(ts[0], "t_s"), path = column(ts[0], "path_directivity"),
+                    volume = column(ts[0], "roi_volume_0"), coverage = column(ts[0], "roi_surface_coverage_0");
+  std::size_t with_path = 0;
+  bool sampled_60s = false;
+  for (std::size_t i = 1; i < ts.size(); ++i) {
+    const double t = std::stod(ts[i][tt]);
+    EXPECT_EQ(!ts[i][path].empty(), detected_s >= 0.0 && t >= detected_s) << "sample at " << t;
+    with_path += ts[i][path].empty() ? 0u : 1u;
+    if (!sampled_60s && detected_s >= 0.0 && t >= detected_s + 60.0) {
+      sampled_60s = true;
+      EXPECT_NEAR(std::stod(ts[i][volume]), s.roi_volume_60s_after_detection[0], 1e-5);
+      EXPECT_NEAR(std::stod(ts[i][coverage]), s.roi_surface_coverage_60s_after_detection[0], 1e-5);
+    }
+  }
+  EXPECT_EQ(with_path, s.path_directivity.count);
 }
 
 struct PlannerCase {
@@ -166,15 +264,18 @@ TEST_P(CollapsedRoom, FliesSafelyWithinLimitsAndReportsEveryMetricInRange) {
   // sample / per selected view; scene.json names the target.
   EXPECT_EQ(readFile(out / "summary.json"), json + "\n");
   const std::string ts = readFile(out / "timeseries.csv");
-  EXPECT_EQ(
-      ts.rfind(
-          "t_s,x_m,y_m,z_m,yaw_rad,mode,target_index,observed_voxels,plans,roi_progress_0,roi_to_full_0\n",
-          0),
-      0u);
+  EXPECT_EQ(ts.rfind("t_s,x_m,y_m,z_m,yaw_rad,mode,target_index,observed_voxels,plans,path_directivity,"
+                     "roi_progress_0,roi_volume_0,roi_surface_coverage_0,roi_to_full_volume_0,roi_to_full_surface_0\n",
+                     0),
+            0u);
   EXPECT_GE(static_cast<double>(std::count(ts.begin(), ts.end(), '\n')), s.sim_time_s);
   const std::string views = readFile(out / "views.csv");
-  EXPECT_EQ(views.rfind("t_s,x_m,y_m,z_m,yaw_rad,mode,target_index,directivity,target_voxels,s_unknown,s_refine,s_surround\n", 0), 0u);
+  EXPECT_EQ(views.rfind("t_s,x_m,y_m,z_m,yaw_rad,mode,target_index,after_detection,directivity,target_voxels,"
+                        "s_unknown,s_refine,s_surround\n",
+                        0),
+            0u);
   EXPECT_EQ(static_cast<std::size_t>(std::count(views.begin(), views.end(), '\n')), s.views + 1);
+  expectFromDetectionConsistent(s, ts, views);
   const std::string scene = readFile(out / "scene.json");
   EXPECT_NE(scene.find("\"targets\": [{\"class\": \"person\""), std::string::npos) << scene.substr(0, 200);
   EXPECT_NE(scene.find("\"shell\": true"), std::string::npos);

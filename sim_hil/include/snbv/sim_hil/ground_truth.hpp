@@ -9,10 +9,12 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <span>
 #include <string>
 #include <vector>
 
 #include <Eigen/Core>
+#include <Eigen/Geometry>
 
 #include "snbv/common/status.hpp"
 #include "snbv/sim_hil/scene.hpp"
@@ -51,7 +53,35 @@ struct GroundTruthVoxels {
   }
   /// Voxel holding p_W, or false when it lies outside the grid.
   [[nodiscard]] bool voxelOf(const Eigen::Vector3d& p_W, Eigen::Vector3i* v) const noexcept;
+  /// Surface or interior (what blocks a ray); false outside the grid.
+  [[nodiscard]] bool occupiedAt(const Eigen::Vector3i& v) const noexcept {
+    return (v.array() >= 0).all() && (v.array() < dims.array()).all() &&
+           state[index(v.x(), v.y(), v.z())] != VoxelTruth::kFree;
+  }
 };
+
+/// Where a level camera can look from, for seeableVoxels.
+struct SightConfig {
+  Eigen::AlignedBox3d flight_W;  ///< positions the camera can take (e.g. flightBounds) [m, world]
+  double max_range_m = 5.0;      ///< the depth camera's range [m]
+  double vfov_deg = 58.0;        ///< the level camera's vertical field of view [deg]
+  double clearance_m = 0.0;      ///< a camera position is at least this far (per axis) from any occupied voxel [m]
+  int azimuths = 36;             ///< ray directions around the vertical, evenly spaced
+  int elevations = 7;            ///< ray elevations, evenly spaced across ±vfov/2 (≥ 2: both edges)
+};
+
+/// Which of `voxels` (grid indices, normally surface voxels) can be seen at all by a level
+/// camera somewhere in the flight volume: a voxel is seeable when one of the fixed rays from
+/// its centre (`azimuths` × `elevations` directions, elevations within ±vfov/2, so a level
+/// camera at the ray's end holds the voxel inside its vertical field of view and can yaw to
+/// face it) reaches, within max_range_m, a point inside flight_W with `clearance_m` to every
+/// occupied voxel, before it meets an occupied (surface or interior) voxel. Occupied voxels
+/// touching the start voxel (its 26 neighbours) do not block: where a surface passes near a
+/// voxel boundary it is voxelised two voxels thick, and both are the one surface the camera
+/// sees. Rays step half a voxel. Allocates one byte per grid voxel for the clearance;
+/// O(voxels × directions × range / voxel size); harness start-up only, once per mission.
+[[nodiscard]] std::vector<bool> seeableVoxels(const GroundTruthVoxels& g, std::span<const Eigen::Vector3i> voxels,
+                                              const SightConfig& sight);
 
 /// Voxelises `scene` over its room at `voxel_size_m` (any size > 0). Fails when the grid
 /// would exceed `max_voxels`. Exact triangle/box overlap (separating axes) for surfaces,

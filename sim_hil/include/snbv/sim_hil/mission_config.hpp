@@ -8,7 +8,9 @@
 
 namespace snbv::sim {
 
-enum class PlannerKind { kSnbv, kRhNbv, kFrontier };
+/// The planner a mission flies; kSnbvRandomYaw is the ablation: S-NBV with its per-view
+/// yaw choice off (planning.yaw.choose = false).
+enum class PlannerKind { kSnbv, kSnbvRandomYaw, kRhNbv, kFrontier };
 enum class DepthNoise { kNone, kRealSense };
 enum class SegmentationNoise { kClean, kRealistic };
 
@@ -29,6 +31,9 @@ struct MissionConfig {
   std::string onboard_config = "../onboard.yaml";  ///< relative to the mission file
 };
 
+/// The mission file's name of `kind` (snbv, snbv_random_yaw, rhnbv, frontier).
 [[nodiscard]] const char* toString(PlannerKind kind) noexcept;
+/// The planner file it flies with, config/planner/<name>.yaml: the ablation flies S-NBV's.
+[[nodiscard]] const char* plannerFileName(PlannerKind kind) noexcept;
 
 }  // namespace snbv::sim

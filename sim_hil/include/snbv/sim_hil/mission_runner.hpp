@@ -1,8 +1,9 @@
 #pragma once
 /// A whole SIL mission in lockstep: the scene, the simulated camera and vehicle, and the
 /// onboard pipeline (the code that flies: perception, mapping, planner, trajectory),
-/// measured the way the paper does (§4.2): ROI reconstruction progress and ROI-to-full
-/// ratio over time, perspective directivity of every selected view (eqs. 8–9), time to
+/// measured the way the paper does (§4.2): ROI reconstruction progress, normalised ROI
+/// volume, ROI surface coverage and ROI-to-full ratios (volume and surfaces) over time,
+/// perspective directivity of every selected view and along the flown path (eqs. 8–9), time to
 /// first detection of each target, path length, planning time, collisions and limit
 /// violations. Results: DIR/timeseries.csv and DIR/summary.json (keys in the README),
 /// DIR/mesh.ply, and for the plots DIR/views.csv (every selected view) and DIR/scene.json
@@ -22,6 +23,15 @@
 
 namespace snbv::sim {
 
+/// Eq. 9 over a set of views or samples: the cosine between the level camera axis and the
+/// direction to the target, its mean, population std, histogram and count.
+struct DirectivityStats {
+  double mean = 0.0;                          ///< [−1, 1]; 0 when count is 0
+  double std = 0.0;                           ///< population std [0, 1]
+  std::array<std::size_t, 4> histogram{};     ///< [−1,−0.5), [−0.5,0), [0,0.5), [0.5,1]
+  std::size_t count = 0;                      ///< values (NaNs, views on the target itself, left out)
+};
+
 struct MissionSummary {
   std::string mission;
   std::string planner;
@@ -34,11 +44,21 @@ struct MissionSummary {
   std::vector<double> time_to_acquisition_s; ///< per target: S-NBV's first acquisition plan, −1 if never
   std::vector<double> time_to_termination_s; ///< per target (S-NBV), −1 if never
   std::vector<double> final_roi_progress;    ///< per target, fraction of ROI surface observed OCCUPIED
-  std::vector<double> final_roi_to_full;     ///< per target
-  std::vector<double> mean_roi_to_full;      ///< per target, mean of the 1 Hz samples over the mission
-  double directivity_mean = 0.0;
-  double directivity_std = 0.0;
-  std::array<std::size_t, 4> directivity_histogram{};  ///< [−1,−0.5), [−0.5,0), [0,0.5), [0.5,1]
+  std::vector<double> final_roi_volume;      ///< per target, observed (FREE or OCCUPIED) share of the ROI's voxels
+  std::vector<double> final_roi_surface_coverage;  ///< per target, OCCUPIED share of the ROI's seeable surface voxels
+  std::vector<double> roi_surface_voxels;    ///< per target, ground-truth surface voxels in the ROI
+  std::vector<double> roi_seeable_voxels;    ///< per target, of those, seeable from the flight volume
+  /// Per target, normalised ROI volume and surface coverage 60 s after the target's first
+  /// detection (the final values if the planner ended the mission earlier); −1 if never.
+  std::vector<double> roi_volume_60s_after_detection;
+  std::vector<double> roi_surface_coverage_60s_after_detection;
+  std::vector<double> final_roi_to_full_volume;   ///< per target, observed voxels in ROI / in the map
+  std::vector<double> mean_roi_to_full_volume;    ///< per target, mean of the 1 Hz samples over the mission
+  std::vector<double> final_roi_to_full_surface;  ///< per target, OCCUPIED voxels in ROI / in the map
+  std::vector<double> mean_roi_to_full_surface;   ///< per target, mean of the 1 Hz samples
+  DirectivityStats directivity;                 ///< every selected view
+  DirectivityStats directivity_from_detection;  ///< views selected after the pursued target's first detection
+  DirectivityStats path_directivity;            ///< flown camera axis at 1 Hz, after that detection
   std::size_t views = 0;             ///< selected views (plans that flew somewhere)
   std::size_t views_acquisition = 0; ///< of those, chosen with K = 0 (acquisition)
   double path_length_m = 0.0;
@@ -74,6 +94,19 @@ struct MissionRunOptions {
 /// The flight volume the onboard side is told for a scene: the room less the body radius
 /// and a margin, and at least 0.5 m above the floor.
 [[nodiscard]] BoundsConfig flightBounds(const Scene& scene, double vehicle_radius_m);
+
+/// What flying `planner` means for the onboard configuration: its planning kind, and for
+/// the ablation snbv_random_yaw S-NBV with planning.yaw.choose off (the uniformly random
+/// yaw of each tree node). Pure; start-up only.
+void applyPlanner(PlannerKind planner, OnboardConfig* onboard) noexcept;
+
+/// Eq. 9 for a level camera at p_W with heading yaw_rad [rad, world] against target_W:
+/// cos of the angle between the optical axis and the direction to the target; NaN when
+/// p_W is on the target. Pure.
+[[nodiscard]] double directivity(const Eigen::Vector3d& p_W, double yaw_rad, const Eigen::Vector3d& target_W) noexcept;
+
+/// Statistics of `values` (NaNs left out). Pure.
+[[nodiscard]] DirectivityStats directivityStats(const std::vector<double>& values);
 
 /// summary as one flat JSON object.
 [[nodiscard]] std::string toJson(const MissionSummary& summary);
