@@ -1,4 +1,5 @@
-// `snbv_sil compare`: S-NBV against the two baselines on the same missions and seeds.
+// `snbv_sil compare`: S-NBV against the two baselines (and its yaw-choice ablation) on the
+// same missions and seeds.
 //
 // Every (mission, planner, seed) is one child process `snbv_sil mission ... --out
 // DIR/<mission>/<planner>/seed<k>`, J of them at a time. A run that fails (no summary) is
@@ -36,15 +37,17 @@ constexpr int kExitUsage = 64;
 constexpr int kExitCollided = 3;  // `snbv_sil mission`: ran to the end, but the vehicle collided
 
 // ---------------------------------------------------------------------------------------
-// The paper's own figures (semantic_nbv_paper.tex, §4.3): Table 2 (directivity, mean ± std),
-// the text's final ROI progress and average ROI-to-full ratio. NaN: the paper gives none.
+// The paper's own figures (semantic_nbv_paper.tex, §4.3): Table 2 (directivity, mean ± std,
+// measured "during the acquisition stage"), the text's final ROI reconstruction progress (the
+// end of its Fig. 3 a/d, the normalised ROI reconstruction volume) and average ROI-to-full
+// (volume) ratio. NaN: the paper gives none.
 struct PaperFigures {
   const char* setting;         // the paper's name of the setting
   double directivity_mean[3];  // S-NBV, RH-NBV, Frontier
   double directivity_std[3];
-  double final_roi_progress[3];  // fraction
-  double mean_roi_to_full[3];
-  double upper_bin_fraction_snbv;  // share of S-NBV's views in [0.5, 1]
+  double final_roi_volume[3];  // fraction
+  double mean_roi_to_full_volume[3];
+  double upper_bin_fraction[3];  // share of the views in [0.5, 1] (the paper gives S-NBV's)
 };
 constexpr double kNone = std::numeric_limits<double>::quiet_NaN();
 struct PaperEntry {
@@ -58,21 +61,21 @@ constexpr PaperEntry kPaper[] = {
       {0.04, 0.20, 0.34},
       {0.9903, 0.9786, 0.9858},
       {0.3268, 0.2174, 0.2228},
-      0.90}},
+      {0.90, kNone, kNone}}},
     {"kitchen_dining",
      {"Kit & Din Room",
       {0.76042, 0.13461, 0.45207},
       {0.02, 0.15, 0.40},
       {0.9631, 0.9312, 0.9227},
       {0.5046, 0.2333, 0.3586},
-      0.83871}},
+      {0.83871, kNone, kNone}}},
     {"kitchen_dining_multi",
      {"K&D Multi-Obj",
       {0.64037, 0.10375, 0.12442},
       {0.2, 0.14, 0.26},
       {kNone, kNone, kNone},
       {kNone, kNone, kNone},
-      kNone}},
+      {kNone, kNone, kNone}}},
 };
 
 const PaperFigures* paperFor(const std::string& mission) {
@@ -82,18 +85,35 @@ const PaperFigures* paperFor(const std::string& mission) {
   return nullptr;
 }
 
+// The planner labels compare accepts (the mission file's names), how the report calls them
+// and their column in the paper's figures (−1: the paper has none).
+struct PlannerLabel {
+  const char* name;
+  const char* display;
+  int paper_column;
+};
+constexpr PlannerLabel kPlanners[] = {{"snbv", "S-NBV", 0},
+                                      {"snbv_random_yaw", "S-NBV random yaw", -1},
+                                      {"rhnbv", "RH-NBV", 1},
+                                      {"frontier", "Frontier", 2}};
+constexpr const char* kBaselines[] = {"rhnbv", "frontier"};  // the paper's claims are against these
+constexpr const char* kAblation = "snbv_random_yaw";
+
+const PlannerLabel* plannerLabel(const std::string& planner) {
+  for (const auto& p : kPlanners) {
+    if (planner == p.name) return &p;
+  }
+  return nullptr;
+}
+
 int paperColumn(const std::string& planner) {
-  if (planner == "snbv") return 0;
-  if (planner == "rhnbv") return 1;
-  if (planner == "frontier") return 2;
-  return -1;
+  const PlannerLabel* p = plannerLabel(planner);
+  return p ? p->paper_column : -1;
 }
 
 const char* displayName(const std::string& planner) {
-  if (planner == "snbv") return "S-NBV";
-  if (planner == "rhnbv") return "RH-NBV";
-  if (planner == "frontier") return "Frontier";
-  return planner.c_str();
+  const PlannerLabel* p = plannerLabel(planner);
+  return p ? p->display : planner.c_str();
 }
 
 // ---------------------------------------------------------------------------------------
@@ -218,6 +238,30 @@ double meanOf(const JsonObject& o, const char* key) {
   return it == o.end() ? kNone : mean(it->second.numbers);
 }
 
+// Mean of a per-target list over the targets that have a value (≥ 0; −1 is "never").
+double meanOfMeasured(const JsonObject& o, const char* key) {
+  const auto it = o.find(key);
+  if (it == o.end()) return kNone;
+  std::vector<double> v;
+  for (const double x : it->second.numbers) {
+    if (x >= 0.0) v.push_back(x);
+  }
+  return mean(v);
+}
+
+// Share of a directivity histogram's values in [0.5, 1]; NaN when it is empty.
+double upperBinOf(const JsonObject& o, const std::string& key) {
+  const auto h = o.find(key);
+  if (h == o.end() || h->second.numbers.size() != 4) return kNone;
+  const auto& n = h->second.numbers;
+  const double total = n[0] + n[1] + n[2] + n[3];
+  return total > 0.0 ? n[3] / total : kNone;
+}
+
+void pushIfMeasured(std::vector<double>* v, double x) {
+  if (!std::isnan(x)) v->push_back(x);
+}
+
 std::string fmt(double v, int digits = 3) {
   if (std::isnan(v)) return "—";
   char b[64];
@@ -249,8 +293,8 @@ std::string quoteArg(const std::string& a) {
 
 void printHelp() {
   std::printf(
-      "Usage: snbv_sil compare [--missions a,b,c] [--planners snbv,rhnbv,frontier] [--seeds N] [--jobs J]\n"
-      "                        [--duration S] [--out DIR] [--missions-dir DIR] [--no-plots]\n"
+      "Usage: snbv_sil compare [--missions a,b,c] [--planners snbv,snbv_random_yaw,rhnbv,frontier] [--seeds N]\n"
+      "                        [--jobs J] [--duration S] [--out DIR] [--missions-dir DIR] [--no-plots]\n"
       "\n"
       "Flies every mission with every planner and seeds 1..N (the same seeds for every planner),\n"
       "J runs at a time as child processes of `snbv_sil mission`, each into\n"
@@ -259,7 +303,8 @@ void printHelp() {
       "\n"
       "  --missions LIST     mission names in --missions-dir or YAML files\n"
       "                      (default collapsed_room,kitchen_dining,kitchen_dining_multi)\n"
-      "  --planners LIST     default snbv,rhnbv,frontier\n"
+      "  --planners LIST     default snbv,snbv_random_yaw,rhnbv,frontier (snbv_random_yaw: S-NBV with\n"
+      "                      planning.yaw.choose off, the ablation of its yaw choice; no paper numbers)\n"
       "  --seeds N           seeds 1..N (default 5)\n"
       "  --jobs J            runs at a time (default: the available cores)\n"
       "  --duration S        override every mission's simulated duration [s] (quick runs)\n"
@@ -280,10 +325,33 @@ int usage(const std::string& what) {
 // The report.
 
 struct Cell {  // one (mission, planner): the values over its successful seeds
-  std::vector<double> directivity, upper_bin, final_roi, mean_ratio, detection_first;
+  // Directivity (eq. 9): views after the pursued target's first detection, every view, and
+  // the flown camera axis at 1 Hz after that detection; share of views in [0.5, 1].
+  std::vector<double> directivity_detected, directivity, path_directivity, upper_bin_detected, upper_bin;
+  std::vector<double> final_volume, final_coverage, final_progress;  // at the end, per run
+  std::vector<double> volume_60s, coverage_60s;                      // 60 s after first detection
+  std::vector<double> mean_ratio_surface, mean_ratio_volume;         // ROI-to-full, mean of the 1 Hz samples
   std::size_t runs = 0, ok = 0, found_all = 0, collisions = 0, limit_runs = 0;
   std::vector<std::vector<double>> detection;  // per target: times of the seeds that found it
 };
+
+// A directivity key's mean, or NaN when the run has no value counted in it.
+double directivityOf(const JsonObject& s, const std::string& prefix) {
+  return meanOf(s, (prefix + "_count").c_str()) > 0.0 ? meanOf(s, (prefix + "_mean").c_str()) : kNone;
+}
+
+void addDetections(const JsonObject& s, Cell* c) {
+  const auto d = s.find("time_to_detection_s");
+  if (d == s.end()) return;
+  if (c->detection.size() < d->second.numbers.size()) c->detection.resize(d->second.numbers.size());
+  bool all = !d->second.numbers.empty();
+  for (std::size_t k = 0; k < d->second.numbers.size(); ++k) {
+    const double t = d->second.numbers[k];
+    if (t >= 0.0) c->detection[k].push_back(t);
+    all = all && t >= 0.0;
+  }
+  c->found_all += all ? 1u : 0u;
+}
 
 Cell cellOf(const std::vector<Run>& runs, const std::string& mission, const std::string& planner) {
   Cell c;
@@ -293,70 +361,234 @@ Cell cellOf(const std::vector<Run>& runs, const std::string& mission, const std:
     if (!r.ok) continue;
     ++c.ok;
     const JsonObject& s = r.summary;
-    c.directivity.push_back(meanOf(s, "directivity_mean"));
-    const auto h = s.find("directivity_histogram");
-    if (h != s.end() && h->second.numbers.size() == 4) {
-      const auto& n = h->second.numbers;
-      const double total = n[0] + n[1] + n[2] + n[3];
-      if (total > 0.0) c.upper_bin.push_back(n[3] / total);
-    }
-    c.final_roi.push_back(meanOf(s, "final_roi_progress"));
-    c.mean_ratio.push_back(meanOf(s, "mean_roi_to_full"));
+    pushIfMeasured(&c.directivity_detected, directivityOf(s, "directivity_from_detection"));
+    pushIfMeasured(&c.directivity, directivityOf(s, "directivity"));
+    pushIfMeasured(&c.path_directivity, directivityOf(s, "path_directivity"));
+    pushIfMeasured(&c.upper_bin_detected, upperBinOf(s, "directivity_from_detection_histogram"));
+    pushIfMeasured(&c.upper_bin, upperBinOf(s, "directivity_histogram"));
+    pushIfMeasured(&c.final_volume, meanOf(s, "final_roi_volume"));
+    pushIfMeasured(&c.final_coverage, meanOf(s, "final_roi_surface_coverage"));
+    pushIfMeasured(&c.final_progress, meanOf(s, "final_roi_progress"));
+    pushIfMeasured(&c.volume_60s, meanOfMeasured(s, "roi_volume_60s_after_detection"));
+    pushIfMeasured(&c.coverage_60s, meanOfMeasured(s, "roi_surface_coverage_60s_after_detection"));
+    pushIfMeasured(&c.mean_ratio_surface, meanOf(s, "mean_roi_to_full_surface"));
+    pushIfMeasured(&c.mean_ratio_volume, meanOf(s, "mean_roi_to_full_volume"));
     c.collisions += static_cast<std::size_t>(meanOf(s, "collisions"));
     c.limit_runs += meanOf(s, "limits_exceeded") > 0.5 ? 1u : 0u;
-    const auto d = s.find("time_to_detection_s");
-    if (d != s.end()) {
-      if (c.detection.size() < d->second.numbers.size()) c.detection.resize(d->second.numbers.size());
-      bool all = !d->second.numbers.empty();
-      for (std::size_t k = 0; k < d->second.numbers.size(); ++k) {
-        const double t = d->second.numbers[k];
-        if (t >= 0.0) c.detection[k].push_back(t);
-        all = all && t >= 0.0;
-      }
-      c.found_all += all ? 1u : 0u;
-    }
+    addDetections(s, &c);
   }
   return c;
 }
 
+using PaperRow = const double (PaperFigures::*)[3];
+
+// A claim of the paper, checked as S-NBV's mean against each baseline's (`at_least` allows
+// equality); `paper` (may be null) is the paper's own figure of it, `paper_note` says which.
+struct ClaimSpec {
+  const char* what;
+  std::vector<double> Cell::*field;
+  bool at_least;
+  int digits;
+  PaperRow paper;
+  const char* paper_note;
+};
+
 struct Claim {
-  std::string setting, what, ours, verdict;
+  std::string setting, what, ours, paper, verdict;
   bool holds = false, checked = false;
 };
 
-// S-NBV's mean against each baseline's: `at_least` allows equality.
-Claim claimOf(const std::string& setting, const std::string& what, const std::map<std::string, Cell>& cells,
-              std::vector<double> Cell::*field, bool at_least, int digits) {
+std::string paperClaimText(const PaperFigures* pf, const ClaimSpec& spec) {
+  std::string t = spec.paper_note;
+  if (pf == nullptr || spec.paper == nullptr) return t.empty() ? "—" : t;
+  std::string numbers;
+  for (const char* p : {"snbv", "rhnbv", "frontier"}) {
+    const double v = (pf->*spec.paper)[paperColumn(p)];
+    if (!std::isnan(v)) numbers += std::string(numbers.empty() ? "" : ", ") + displayName(p) + " " + fmt(v, spec.digits);
+  }
+  if (numbers.empty()) return t.empty() ? "—" : t;
+  return numbers + (t.empty() ? "" : " " + t);
+}
+
+Claim claimOf(const std::string& setting, const ClaimSpec& spec, const std::map<std::string, Cell>& cells) {
   Claim c;
   c.setting = setting;
-  c.what = what;
+  c.what = spec.what;
+  c.paper = paperClaimText(paperFor(setting), spec);
   const auto s = cells.find("snbv");
-  if (s == cells.end() || (s->second.*field).empty()) {
+  if (s == cells.end() || (s->second.*spec.field).empty()) {
     c.ours = "no S-NBV data";
     c.verdict = "not checked";
     return c;
   }
-  const double ours = mean(s->second.*field);
-  c.ours = "S-NBV " + fmt(ours, digits);
+  const double ours = mean(s->second.*spec.field);
+  c.ours = "S-NBV " + fmt(ours, spec.digits);
   bool holds = true, any = false;
   std::string missing;
-  for (const char* b : {"rhnbv", "frontier"}) {
+  for (const char* b : kBaselines) {
     const auto it = cells.find(b);
-    if (it == cells.end() || (it->second.*field).empty()) {
+    if (it == cells.end() || (it->second.*spec.field).empty()) {
       c.ours += std::string(", ") + displayName(b) + " no data";
       missing += std::string(missing.empty() ? "" : ", ") + displayName(b);
       continue;
     }
     any = true;
-    const double theirs = mean(it->second.*field);
-    c.ours += std::string(", ") + displayName(b) + " " + fmt(theirs, digits);
-    holds = holds && (at_least ? ours >= theirs : ours > theirs);
+    const double theirs = mean(it->second.*spec.field);
+    c.ours += std::string(", ") + displayName(b) + " " + fmt(theirs, spec.digits);
+    holds = holds && (spec.at_least ? ours >= theirs : ours > theirs);
   }
   c.checked = any;
   c.holds = any && holds;
   c.verdict = !any ? "not checked (no baseline data)" : holds ? "**holds**" : "**does not hold**";
   if (any && !missing.empty()) c.verdict += " (not checked against " + missing + ")";
   return c;
+}
+
+// The claims on the paper's metric forms (issue 14), then the same claims on our earlier forms.
+const std::vector<ClaimSpec>& claimSpecs() {
+  static const std::vector<ClaimSpec> specs{
+      {"S-NBV ahead of both baselines in directivity from first detection", &Cell::directivity_detected, false, 3,
+       &PaperFigures::directivity_mean, "(Table 2, \"during the acquisition stage\")"},
+      {"S-NBV ahead of both baselines in mean ROI-to-full ratio (surfaces)", &Cell::mean_ratio_surface, false, 4,
+       &PaperFigures::mean_roi_to_full_volume, "(the paper's ratio is of volumes)"},
+      {"S-NBV's final normalised ROI volume at least the baselines'", &Cell::final_volume, true, 4,
+       &PaperFigures::final_roi_volume, "(§4.3 text, end of Fig. 3 a/d)"},
+      {"S-NBV's final ROI surface coverage at least the baselines'", &Cell::final_coverage, true, 4, nullptr, ""},
+      {"S-NBV ahead of both baselines 60 s after first detection: normalised ROI volume", &Cell::volume_60s, false, 4,
+       nullptr, "at 60 s of flight, not after detection: 7–40 % ahead of RH-NBV, 3–12 % of Frontier (§4.3 text)"},
+      {"S-NBV ahead of both baselines 60 s after first detection: ROI surface coverage", &Cell::coverage_60s, false,
+       4, nullptr, ""},
+  };
+  return specs;
+}
+
+const std::vector<ClaimSpec>& earlierClaimSpecs() {
+  static const std::vector<ClaimSpec> specs{
+      {"S-NBV ahead of both baselines in mean directivity (all views)", &Cell::directivity, false, 3,
+       &PaperFigures::directivity_mean, "(Table 2)"},
+      {"S-NBV ahead of both baselines in mean ROI-to-full ratio (volume)", &Cell::mean_ratio_volume, false, 4,
+       &PaperFigures::mean_roi_to_full_volume, "(§4.3 text)"},
+      {"S-NBV's final ROI progress (OCCUPIED share of all ROI surface voxels) at least the baselines'",
+       &Cell::final_progress, true, 4, nullptr, ""},
+  };
+  return specs;
+}
+
+struct ClaimTable {
+  std::vector<Claim> claims;
+  std::size_t checked = 0, held = 0;
+};
+
+ClaimTable checkClaims(const std::vector<Run>& runs, const std::vector<std::string>& missions,
+                       const std::vector<std::string>& planners, const std::vector<ClaimSpec>& specs) {
+  ClaimTable t;
+  for (const auto& m : missions) {
+    std::map<std::string, Cell> cells;
+    for (const auto& p : planners) cells[p] = cellOf(runs, m, p);
+    for (const auto& spec : specs) t.claims.push_back(claimOf(m, spec, cells));
+  }
+  for (const auto& c : t.claims) {
+    t.checked += c.checked ? 1u : 0u;
+    t.held += c.holds ? 1u : 0u;
+  }
+  return t;
+}
+
+void writeClaims(std::ostringstream& md, const ClaimTable& t) {
+  md << "| setting | claim | ours (mean over seeds) | the paper | verdict |\n|---|---|---|---|---|\n";
+  for (const auto& c : t.claims) {
+    md << "| " << c.setting << " | " << c.what << " | " << c.ours << " | " << c.paper << " | " << c.verdict << " |\n";
+  }
+  md << "\n";
+}
+
+// One figure column of a table: its header and the cell's values (mean ± std over seeds).
+struct Column {
+  const char* label;
+  std::vector<double> Cell::*field;
+};
+
+// A table with a row per (setting, planner): each column's mean ± std over the seeds (times
+// `scale`), then the paper's figure of the planner when `paper` is given.
+void writeTable(std::ostringstream& md, const std::vector<Run>& runs, const std::vector<std::string>& missions,
+                const std::vector<std::string>& planners, const char* title, const char* note,
+                const std::vector<Column>& columns, int digits, double scale, PaperRow paper, PaperRow paper_std) {
+  md << "## " << title << "\n\n" << note << "\n\n| setting | planner |";
+  for (const auto& c : columns) md << " " << c.label << " |";
+  if (paper) md << " the paper |";
+  md << "\n|---|---|";
+  for (std::size_t i = 0; i < columns.size() + (paper ? 1u : 0u); ++i) md << "---|";
+  md << "\n";
+  for (const auto& m : missions) {
+    const PaperFigures* pf = paperFor(m);
+    for (const auto& p : planners) {
+      const Cell cell = cellOf(runs, m, p);
+      md << "| " << m << (pf ? std::string(" (") + pf->setting + ")" : std::string()) << " | " << displayName(p)
+         << " |";
+      for (const auto& c : columns) {
+        std::vector<double> v = cell.*(c.field);
+        for (double& x : v) x *= scale;
+        md << " " << pm(v, digits) << " |";
+      }
+      if (!paper) {
+        md << "\n";
+        continue;
+      }
+      const int col = paperColumn(p);
+      if (pf && col >= 0 && !std::isnan((pf->*paper)[col])) {
+        md << " " << fmt(scale * (pf->*paper)[col], digits);
+        if (paper_std) md << " ± " << fmt((pf->*paper_std)[col], 2);
+        md << " |\n";
+      } else {
+        md << " — |\n";
+      }
+    }
+  }
+  md << "\n";
+}
+
+// S-NBV against its ablation (the yaw choice off), per setting: both means and their difference.
+void writeAblation(std::ostringstream& md, const std::vector<Run>& runs, const std::vector<std::string>& missions) {
+  struct Row {
+    const char* what;
+    std::vector<double> Cell::*field;
+    int digits;
+    double scale;
+  };
+  const Row rows[] = {{"directivity from first detection", &Cell::directivity_detected, 3, 1.0},
+                      {"directivity, all views", &Cell::directivity, 3, 1.0},
+                      {"directivity along the path (1 Hz)", &Cell::path_directivity, 3, 1.0},
+                      {"views in [0.5, 1] from first detection [%]", &Cell::upper_bin_detected, 1, 100.0},
+                      {"final normalised ROI volume [%]", &Cell::final_volume, 2, 100.0},
+                      {"final ROI surface coverage [%]", &Cell::final_coverage, 2, 100.0},
+                      {"normalised ROI volume 60 s after detection [%]", &Cell::volume_60s, 2, 100.0},
+                      {"ROI surface coverage 60 s after detection [%]", &Cell::coverage_60s, 2, 100.0},
+                      {"mean ROI-to-full ratio (surfaces)", &Cell::mean_ratio_surface, 4, 1.0}};
+  md << "## What the yaw choice alone does: S-NBV against " << displayName(kAblation) << "\n\n"
+     << "`" << kAblation << "` is S-NBV with `planning.yaw.choose = false` (every tree node keeps its uniformly "
+     << "random yaw), everything else the same: planner file, missions, seeds. Not a planner of the paper, so "
+     << "no paper numbers and not part of the claims. Mean ± std over the seeds; difference of the means.\n\n"
+     << "| setting | figure | S-NBV | " << displayName(kAblation) << " | S-NBV − " << displayName(kAblation)
+     << " |\n|---|---|---|---|---|\n";
+  for (const auto& m : missions) {
+    const Cell a = cellOf(runs, m, "snbv");
+    const Cell b = cellOf(runs, m, kAblation);
+    const auto scaled = [](std::vector<double> v, double k) {
+      for (double& x : v) x *= k;
+      return v;
+    };
+    for (const Row& r : rows) {
+      const auto va = scaled(a.*(r.field), r.scale), vb = scaled(b.*(r.field), r.scale);
+      md << "| " << m << " | " << r.what << " | " << pm(va, r.digits) << " | " << pm(vb, r.digits) << " | "
+         << (va.empty() || vb.empty() ? "—" : fmt(mean(va) - mean(vb), r.digits)) << " |\n";
+    }
+    const auto first = [](const Cell& c) { return c.detection.empty() ? std::vector<double>{} : c.detection[0]; };
+    const auto da = first(a), db = first(b);
+    md << "| " << m << " | first detection of target 1 [s] (found/seeds) | " << pm(da, 0) << " (" << da.size()
+       << "/" << a.ok << ") | " << pm(db, 0) << " (" << db.size() << "/" << b.ok << ") | "
+       << (da.empty() || db.empty() ? "—" : fmt(mean(da) - mean(db), 0)) << " |\n";
+  }
+  md << "\n";
 }
 
 std::string writeReport(const std::vector<Run>& runs, const std::vector<std::string>& missions,
@@ -379,117 +611,82 @@ std::string writeReport(const std::vector<Run>& runs, const std::vector<std::str
              : "Simulated duration overridden to " + duration + " s (a quick run, not the paper's).")
      << "\n\n";
   md << "Ours: mean ± std over the seeds of each run's figure (a multi-target mission's per-target figures "
-        "are "
-        "averaged over its targets first). The paper's: its Table 2 and the numbers in its §4.3 text, one "
-        "run each, in Gazebo; they are printed beside ours for reference, not as our results.\n\n";
+        "are averaged over its targets first). The paper's: its Table 2 and the numbers in its §4.3 text, one "
+        "run each, in Gazebo; they are printed beside ours for reference, not as our results. The metrics are "
+        "defined in the README (\"Keys of summary.json\").\n\n";
 
   // Claims.
-  std::vector<Claim> claims;
   std::string found_note;
   for (const auto& m : missions) {
-    std::map<std::string, Cell> cells;
-    for (const auto& p : planners) cells[p] = cellOf(runs, m, p);
+    const Cell c = cellOf(runs, m, "snbv");
     found_note += std::string(found_note.empty() ? "" : ", ") + m + " " +
-                  (cells.count("snbv")
-                       ? std::to_string(cells["snbv"].found_all) + "/" + std::to_string(cells["snbv"].ok)
+                  (std::find(planners.begin(), planners.end(), "snbv") != planners.end()
+                       ? std::to_string(c.found_all) + "/" + std::to_string(c.ok)
                        : std::string("—"));
-    claims.push_back(
-        claimOf(m, "S-NBV ahead of both baselines in mean directivity", cells, &Cell::directivity, false, 3));
-    claims.push_back(claimOf(m, "S-NBV ahead of both baselines in mean ROI-to-full ratio", cells,
-                             &Cell::mean_ratio, false, 4));
-    claims.push_back(
-        claimOf(m, "S-NBV's final ROI progress at least the baselines'", cells, &Cell::final_roi, true, 4));
   }
-  std::size_t checked = 0, held = 0;
-  for (const auto& c : claims) {
-    checked += c.checked ? 1u : 0u;
-    held += c.holds ? 1u : 0u;
-  }
+  const ClaimTable claims = checkClaims(runs, missions, planners, claimSpecs());
+  const ClaimTable earlier = checkClaims(runs, missions, planners, earlierClaimSpecs());
   md << "## The paper's claims on our scenes\n\n";
-  md << "Computed from the runs below (means over seeds; no significance test): **" << held << " of "
-     << checked << "** checked claims hold.\n\n";
+  md << "On the paper's metric forms, against RH-NBV and Frontier (the ablation is not a baseline), from the runs "
+        "below (means over seeds; no significance test): **"
+     << claims.held << " of " << claims.checked << "** checked claims hold. Each planner's \"60 s after first "
+     << "detection\" is 60 s after its own first detection of the target (the final value when the planner "
+        "ended the mission earlier; runs that never got there are left out).\n\n";
   md << "Runs in which S-NBV found every target: " << found_note
      << " (where it found none, the claims compare search-only flights).\n\n";
-  md << "| setting | claim | ours (mean over seeds) | verdict |\n|---|---|---|---|\n";
-  for (const auto& c : claims)
-    md << "| " << c.setting << " | " << c.what << " | " << c.ours << " | " << c.verdict << " |\n";
-  md << "\n";
+  writeClaims(md, claims);
+  md << "The same claims on our earlier forms: **" << earlier.held << " of " << earlier.checked
+     << "** hold.\n\n";
+  writeClaims(md, earlier);
 
-  const auto table = [&](const char* title, const char* note, std::vector<double> Cell::*field, int digits,
-                         const double(PaperFigures::*paper)[3], const double(PaperFigures::*paper_std)[3],
-                         double scale) {
-    md << "## " << title << "\n\n" << note << "\n\n| setting |";
-    for (const auto& p : planners)
-      md << " " << displayName(p) << " (ours) | " << displayName(p) << " (paper) |";
-    md << "\n|---|";
-    for (std::size_t i = 0; i < planners.size(); ++i) md << "---|---|";
-    md << "\n";
-    for (const auto& m : missions) {
-      const PaperFigures* pf = paperFor(m);
-      md << "| " << m << (pf ? std::string(" (") + pf->setting + ")" : std::string()) << " |";
-      for (const auto& p : planners) {
-        const Cell c = cellOf(runs, m, p);
-        std::vector<double> v = c.*field;
-        for (double& x : v) x *= scale;
-        md << " " << pm(v, digits) << " |";
-        const int col = paperColumn(p);
-        if (pf && col >= 0 && !std::isnan((pf->*paper)[col])) {
-          md << " " << fmt(scale * (pf->*paper)[col], digits);
-          if (paper_std) md << " ± " << fmt((pf->*paper_std)[col], 2);
-          md << " |";
-        } else {
-          md << " — |";
-        }
-      }
-      md << "\n";
-    }
-    md << "\n";
-  };
-  table("Table 2 shape: average perspective directivity of the entire manoeuvre",
-        "Eq. 9 per selected view against the pursued target's ground truth; each run's mean over its views.",
-        &Cell::directivity, 3, &PaperFigures::directivity_mean, &PaperFigures::directivity_std, 1.0);
-  table("Final ROI reconstruction progress [%]",
-        "Share of the ROI's ground-truth surface voxels the map holds as OCCUPIED at the end. The paper does "
-        "not "
-        "give the multi-object figures as numbers.",
-        &Cell::final_roi, 1, &PaperFigures::final_roi_progress, nullptr, 100.0);
-  table(
-      "Mean ROI-to-full reconstruction ratio",
-      "Observed voxels in the ROI over observed voxels in the map, averaged over the mission's 1 Hz samples. "
-      "The paper's sentence lists RH-NBV and Frontier as \"0.2174, 0.2333 and 0.2228, 0.3586, "
-      "respectively\"; "
-      "read here as RH-NBV (Collapsed Room, Kitchen) = 0.2174, 0.2333 and Frontier = 0.2228, 0.3586.",
-      &Cell::mean_ratio, 4, &PaperFigures::mean_roi_to_full, nullptr, 1.0);
+  writeTable(md, runs, missions, planners, "Table 2 shape: average perspective directivity",
+             "Eq. 9 against the pursued target's ground truth; each run's mean over the views selected after that "
+             "target's first detection (the paper measures \"during the acquisition stage\"; its Table 2 is "
+             "printed beside this column), over all its selected views, and over the flown camera axis at 1 Hz "
+             "after the detection.",
+             {{"from first detection", &Cell::directivity_detected},
+              {"all views", &Cell::directivity},
+              {"path, 1 Hz", &Cell::path_directivity}},
+             3, 1.0, &PaperFigures::directivity_mean, &PaperFigures::directivity_std);
+  writeTable(md, runs, missions, planners, "Views with directivity in [0.5, 1] [%]",
+             "Share of each run's selected views; the paper reports S-NBV's over its whole manoeuvre (90 % in "
+             "Collapsed Room, 83.871 % in Kitchen and Dining).",
+             {{"from first detection", &Cell::upper_bin_detected}, {"all views", &Cell::upper_bin}}, 1, 100.0,
+             &PaperFigures::upper_bin_fraction, nullptr);
+  writeTable(md, runs, missions, planners, "Final normalised ROI reconstruction volume [%]",
+             "Observed (FREE or OCCUPIED) voxels of the ROI over the ROI's voxels, at the end (the paper's Fig. 3 "
+             "a/d/g; its final values from the §4.3 text). The paper does not give the multi-object figures as "
+             "numbers.",
+             {{"normalised ROI volume", &Cell::final_volume}}, 2, 100.0, &PaperFigures::final_roi_volume, nullptr);
+  writeTable(md, runs, missions, planners, "Final ROI surface coverage and ROI progress [%]",
+             "Surface coverage: OCCUPIED voxels among the ROI's ground-truth surface voxels that a level camera "
+             "somewhere in the flight volume could see at all (5 m, the depth camera's vertical field of view), "
+             "over those. Progress (our earlier form): OCCUPIED share of all the ROI's ground-truth surface voxels. "
+             "The paper has neither.",
+             {{"surface coverage", &Cell::final_coverage}, {"ROI progress", &Cell::final_progress}}, 2, 100.0,
+             nullptr, nullptr);
+  writeTable(md, runs, missions, planners, "60 s after first detection [%]",
+             "Normalised ROI volume and ROI surface coverage 60 s after the planner's own first detection of the "
+             "target (the final value when the planner ended the mission earlier).",
+             {{"normalised ROI volume", &Cell::volume_60s}, {"surface coverage", &Cell::coverage_60s}}, 2, 100.0,
+             nullptr, nullptr);
+  writeTable(md, runs, missions, planners, "Mean ROI-to-full reconstruction ratio",
+             "Averaged over the mission's 1 Hz samples. Surfaces: OCCUPIED voxels in the ROI over OCCUPIED voxels "
+             "in the map. Volume: observed voxels in the ROI over observed voxels in the map, the paper's form; "
+             "its sentence lists RH-NBV and Frontier as \"0.2174, 0.2333 and 0.2228, 0.3586, respectively\", read "
+             "here as RH-NBV (Collapsed Room, Kitchen) = 0.2174, 0.2333 and Frontier = 0.2228, 0.3586.",
+             {{"surfaces", &Cell::mean_ratio_surface}, {"volume", &Cell::mean_ratio_volume}}, 4, 1.0,
+             &PaperFigures::mean_roi_to_full_volume, nullptr);
 
-  // Directivity distribution's top bin.
-  md << "## Views with directivity in [0.5, 1]\n\nShare of each run's selected views; the paper reports "
-        "S-NBV's "
-        "(90% in Collapsed Room, 83.871% in Kitchen and Dining).\n\n| setting |";
-  for (const auto& p : planners) md << " " << displayName(p) << " |";
-  md << " S-NBV (paper) |\n|---|";
-  for (std::size_t i = 0; i <= planners.size(); ++i) md << "---|";
-  md << "\n";
-  for (const auto& m : missions) {
-    md << "| " << m << " |";
-    for (const auto& p : planners) {
-      std::vector<double> v = cellOf(runs, m, p).upper_bin;
-      for (double& x : v) x *= 100.0;
-      md << " " << pm(v, 1) << " % |";
-    }
-    const PaperFigures* pf = paperFor(m);
-    md << " "
-       << (pf && !std::isnan(pf->upper_bin_fraction_snbv) ? fmt(100.0 * pf->upper_bin_fraction_snbv, 1) + " %"
-                                                          : "—")
-       << " |\n";
+  if (std::find(planners.begin(), planners.end(), "snbv") != planners.end() &&
+      std::find(planners.begin(), planners.end(), kAblation) != planners.end()) {
+    writeAblation(md, runs, missions);
   }
-  md << "\n";
 
   // Detection, safety.
   md << "## Time to first detection and safety\n\nDetection: the map holds ≥ 5 confident OCCUPIED voxels of "
-        "the "
-        "target's class in its ROI; mean ± std over the seeds that found it (found/seeds), per target in "
-        "order. "
-        "Collisions: events summed over the seeds; limits: runs whose flown state exceeded a Table 1 "
+        "the target's class in its ROI; mean ± std over the seeds that found it (found/seeds), per target in "
+        "order. Collisions: events summed over the seeds; limits: runs whose flown state exceeded a Table 1 "
         "limit.\n\n";
   md << "| setting | planner | runs ok | found all targets | first detection [s] | collisions | limit "
         "violations |\n"
@@ -511,9 +708,8 @@ std::string writeReport(const std::vector<Run>& runs, const std::vector<std::str
 
   md << "## Figures (the paper's Figure 3 shape)\n\n";
   if (have_figures) {
-    md << "ROI progress and ROI-to-full ratio over time, one curve per planner (mean over seeds, band ± "
-          "std), and the "
-          "directivity distribution, per setting:\n\n";
+    md << "Normalised ROI volume and ROI-to-full volume ratio over time, one curve per planner (mean over "
+          "seeds, band ± std), and the directivity distribution of all views, per setting:\n\n";
     for (const auto& m : missions) {
       if (fs::exists(out / ("fig3_" + m + ".png"))) md << "![" << m << "](fig3_" << m << ".png)\n\n";
     }
@@ -537,11 +733,49 @@ std::string writeReport(const std::vector<Run>& runs, const std::vector<std::str
   return md.str();
 }
 
+// One line per run: what ran, and its figures of the report (means over a run's targets;
+// empty when the run has none), for tools/plot_compare.py and any other analysis.
+void writeRunsCsv(const std::vector<Run>& runs, const fs::path& out_dir) {
+  struct Figure {
+    const char* column;
+    double (*of)(const JsonObject&);
+  };
+  static const Figure figures[] = {
+      {"directivity_from_detection_mean", [](const JsonObject& s) { return directivityOf(s, "directivity_from_detection"); }},
+      {"directivity_mean", [](const JsonObject& s) { return directivityOf(s, "directivity"); }},
+      {"path_directivity_mean", [](const JsonObject& s) { return directivityOf(s, "path_directivity"); }},
+      {"final_roi_volume", [](const JsonObject& s) { return meanOf(s, "final_roi_volume"); }},
+      {"final_roi_surface_coverage", [](const JsonObject& s) { return meanOf(s, "final_roi_surface_coverage"); }},
+      {"final_roi_progress", [](const JsonObject& s) { return meanOf(s, "final_roi_progress"); }},
+      {"roi_volume_60s_after_detection",
+       [](const JsonObject& s) { return meanOfMeasured(s, "roi_volume_60s_after_detection"); }},
+      {"roi_surface_coverage_60s_after_detection",
+       [](const JsonObject& s) { return meanOfMeasured(s, "roi_surface_coverage_60s_after_detection"); }},
+      {"mean_roi_to_full_surface", [](const JsonObject& s) { return meanOf(s, "mean_roi_to_full_surface"); }},
+      {"mean_roi_to_full_volume", [](const JsonObject& s) { return meanOf(s, "mean_roi_to_full_volume"); }},
+      {"time_to_detection_s", [](const JsonObject& s) { return meanOfMeasured(s, "time_to_detection_s"); }},
+  };
+  std::ofstream csv(out_dir / "runs.csv");
+  csv << "mission,planner,seed,ok,exit_code,wall_s,dir";
+  for (const auto& f : figures) csv << "," << f.column;
+  csv << "\n";
+  for (const Run& r : runs) {
+    csv << r.mission << "," << r.planner << "," << r.seed << "," << (r.ok ? 1 : 0) << "," << r.exit_code << ","
+        << fmt(r.wall_s, 1) << "," << fs::relative(r.dir, out_dir).string();
+    for (const auto& f : figures) {
+      const double v = r.ok ? f.of(r.summary) : kNone;
+      csv << ",";
+      if (!std::isnan(v)) csv << fmt(v, 6);
+    }
+    csv << "\n";
+  }
+}
+
 }  // namespace
 
 int compareCommand(int argc, char** argv) {
   std::vector<std::string> missions{"collapsed_room", "kitchen_dining", "kitchen_dining_multi"};
-  std::vector<std::string> planners{"snbv", "rhnbv", "frontier"};
+  std::vector<std::string> planners{"snbv", "snbv_random_yaw", "rhnbv", "frontier"};
   int seeds = 5;
   int jobs = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   std::string duration;
@@ -587,7 +821,9 @@ int compareCommand(int argc, char** argv) {
   }
   if (missions.empty() || planners.empty()) return usage("empty --missions or --planners");
   for (const auto& p : planners) {
-    if (paperColumn(p) < 0) return usage("unknown planner '" + p + "' (snbv, rhnbv, frontier)");
+    if (plannerLabel(p) == nullptr) {
+      return usage("unknown planner '" + p + "' (snbv, snbv_random_yaw, rhnbv, frontier)");
+    }
   }
 
   // Runs, missions resolved and checked first (a typo fails now, not after an hour).
@@ -683,22 +919,14 @@ int compareCommand(int argc, char** argv) {
                       : "no readable summary.json";
     }
     ++finished;
-    std::printf("  [%zu/%zu] %-22s %-8s seed %d: %s (%.0f s wall)\n", finished, runs.size(),
+    std::printf("  [%zu/%zu] %-22s %-15s seed %d: %s (%.0f s wall)\n", finished, runs.size(),
                 r.mission.c_str(), r.planner.c_str(), r.seed,
                 r.ok ? (code == 0 ? "ok" : "ok, collided") : ("FAILED: " + r.problem).c_str(), r.wall_s);
     std::fflush(stdout);
   }
   const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 
-  // runs.csv: what tools/plot_compare.py reads.
-  {
-    std::ofstream csv(fs::path(out_dir) / "runs.csv");
-    csv << "mission,planner,seed,ok,exit_code,wall_s,dir\n";
-    for (const Run& r : runs) {
-      csv << r.mission << "," << r.planner << "," << r.seed << "," << (r.ok ? 1 : 0) << "," << r.exit_code
-          << "," << fmt(r.wall_s, 1) << "," << fs::relative(r.dir, out_dir).string() << "\n";
-    }
-  }
+  writeRunsCsv(runs, fs::path(out_dir));
   bool figures = false;
   if (plots) {
     figures = runPlotScript("plot_compare.py", {out_dir}, (fs::path(out_dir) / "plots.log").string());

@@ -3,6 +3,9 @@ snbv_test(sim_hil_test
   DEPS snbv::sim_hil snbv::config)
 target_compile_definitions(sim_hil_test PRIVATE SNBV_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
+# The harness's metric pieces (seeable surface, eq. 9 statistics, planner labels), fast.
+snbv_test(sim_metrics_test SOURCES metrics_test.cpp DEPS snbv::sim_mission snbv::sim_hil snbv::config)
+
 snbv_benchmark(snbv_sim_benchmark SOURCES camera_benchmark.cpp DEPS snbv::sim_hil)
 if(TARGET snbv_sim_benchmark)
   target_compile_definitions(snbv_sim_benchmark PRIVATE SNBV_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
@@ -30,6 +33,12 @@ foreach(m collapsed_room kitchen_dining kitchen_dining_multi)
   set_tests_properties(snbv_sil_mission_scene_${m} PROPERTIES
     PASS_REGULAR_EXPRESSION "scene     ${m} \\(.*scenes/${m}.yaml: [0-9]+ objects")
 endforeach()
+# The ablation label: S-NBV's planner file, flown with the yaw choice off.
+add_test(NAME snbv_sil_mission_planner_snbv_random_yaw
+         COMMAND $<TARGET_FILE:snbv_sil> mission --check --planner snbv_random_yaw
+                 --mission ${PROJECT_SOURCE_DIR}/config/missions/collapsed_room.yaml)
+set_tests_properties(snbv_sil_mission_planner_snbv_random_yaw PROPERTIES
+  PASS_REGULAR_EXPRESSION "planner   snbv_random_yaw")
 add_test(NAME snbv_sil_mission_wrong_targets
          COMMAND $<TARGET_FILE:snbv_sil> mission --check --mission ${CMAKE_CURRENT_SOURCE_DIR}/data/missions/wrong_targets.yaml)
 set_tests_properties(snbv_sil_mission_wrong_targets PROPERTIES
@@ -72,18 +81,19 @@ add_test(NAME plot_mission_pngs
                  ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/plot_mission)
 set_tests_properties(plot_mission_pngs PROPERTIES SKIP_RETURN_CODE 77 PASS_REGULAR_EXPRESSION "plots ok")
 
-# `snbv_sil compare` end to end on a tiny grid: two planners, one seed, 5 s missions; the
-# report has the claims' table and the paper's numbers (figures too when matplotlib is there).
+# `snbv_sil compare` end to end on a tiny grid: S-NBV, its ablation and a baseline, one seed,
+# 5 s missions; the report has the claims' table, the paper's numbers and the ablation's
+# section (figures too when matplotlib is there).
 add_test(NAME snbv_sil_compare_tiny
-         COMMAND $<TARGET_FILE:snbv_sil> compare --missions collapsed_room --planners snbv,rhnbv --seeds 1
+         COMMAND $<TARGET_FILE:snbv_sil> compare --missions collapsed_room --planners snbv,snbv_random_yaw,rhnbv --seeds 1
                  --duration 5 --jobs 2 --missions-dir ${PROJECT_SOURCE_DIR}/config/missions
                  --out ${CMAKE_CURRENT_BINARY_DIR}/compare_tiny)
 set_tests_properties(snbv_sil_compare_tiny PROPERTIES
-  PASS_REGULAR_EXPRESSION "compare: 2 runs, 0 failed.*S-NBV ahead of both baselines in mean directivity.*report: .*report.md")
+  PASS_REGULAR_EXPRESSION "compare: 3 runs, 0 failed.*S-NBV ahead of both baselines in directivity from first detection.*report: .*report.md")
 add_test(NAME snbv_sil_compare_report
          COMMAND ${CMAKE_COMMAND} -E cat ${CMAKE_CURRENT_BINARY_DIR}/compare_tiny/report.md)
 set_tests_properties(snbv_sil_compare_report PROPERTIES DEPENDS snbv_sil_compare_tiny
-  PASS_REGULAR_EXPRESSION "snbv_sil compare --missions collapsed_room.*Table 2 shape.*0\\.905 ± 0\\.04.*Final ROI reconstruction progress.*99\\.0.*Mean ROI-to-full.*0\\.3268.*\\| collapsed_room \\| S-NBV \\| 1/1 \\|")
+  PASS_REGULAR_EXPRESSION "snbv_sil compare --missions collapsed_room.*Table 2 shape.*0\\.905 ± 0\\.04.*Final normalised ROI reconstruction volume.*99\\.03.*Mean ROI-to-full.*0\\.3268.*What the yaw choice alone does.*\\| collapsed_room \\| S-NBV \\| 1/1 \\|")
 add_test(NAME snbv_sil_compare_bad_planner COMMAND $<TARGET_FILE:snbv_sil> compare --planners snbv,astar)
 set_tests_properties(snbv_sil_compare_bad_planner PROPERTIES
   PASS_REGULAR_EXPRESSION "unknown planner 'astar'")
