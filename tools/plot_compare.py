@@ -144,9 +144,9 @@ def plot_trajectories(out, mission, planners, by_planner):
     for ax, (p, d) in zip(axes[0], cols):
         summary, scene, ts, views = pm.load(d)
         pm.plot_trajectory(ax, summary, scene, ts, views)
-        ax.set_title("%s, %s: path %.1f m, directivity %.2f" % (pm.PLANNER_NAMES.get(p, p), os.path.basename(d),
-                                                             summary.get("path_length_m", 0.0),
-                                                             summary.get("directivity_mean", 0.0)), fontsize=10)
+        ax.set_title("%s, %s: path %.1f m, directivity %.2f (from first detection %.2f)" % (
+            pm.PLANNER_NAMES.get(p, p), os.path.basename(d), summary.get("path_length_m", 0.0),
+            summary.get("directivity_mean", 0.0), summary.get("directivity_from_detection_mean", 0.0)), fontsize=10)
     fig.suptitle("%s: flown paths and chosen views (blue search, orange acquisition)" % mission, fontsize=12, weight="bold")
     path = os.path.join(out, "trajectories_%s.png" % mission)
     fig.savefig(path, dpi=110)
