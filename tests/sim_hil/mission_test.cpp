@@ -25,16 +25,18 @@ namespace {
 snbv::sim::MissionRunOptions shortMission(const char* planner, double duration_s) {
   const std::string root = SNBV_SOURCE_DIR;
   auto mission = snbv::config::loadFile(root + "/config/missions/collapsed_room.yaml", snbv::sim::missionSchema());
-  auto onboard = snbv::loadOnboardConfig(root + "/config/sil_onboard.yaml",
-                                         root + "/config/planner/" + std::string(planner) + ".yaml");
-  EXPECT_TRUE(mission && onboard);
+  EXPECT_TRUE(mission);
   snbv::sim::MissionRunOptions o;
   o.mission = mission.value();
   o.mission.duration_s = duration_s;
   o.mission.compute_time_scale = 0.0;  // deterministic: compute is free, no deadlines
   o.mission.noise.depth = snbv::sim::DepthNoise::kNone;
-  (void)snbv::config::loadTextInto(std::string("planner: ") + planner + "\n", "test",
-                                   snbv::sim::missionSchema(), &o.mission);
+  EXPECT_TRUE(snbv::config::loadTextInto(std::string("planner: ") + planner + "\n", "test",
+                                         snbv::sim::missionSchema(), &o.mission));
+  auto onboard = snbv::loadOnboardConfig(
+      root + "/config/sil_onboard.yaml",
+      root + "/config/planner/" + snbv::sim::plannerFileName(o.mission.planner) + ".yaml");
+  EXPECT_TRUE(onboard);
   o.onboard = onboard.value();
   o.onboard.perception.camera.depth_width_px = 212;
   o.onboard.perception.camera.depth_height_px = 120;
@@ -293,11 +295,12 @@ TEST_P(CollapsedRoom, FliesSafelyWithinLimitsAndReportsEveryMetricInRange) {
   }
 }
 
+// snbv_random_yaw is S-NBV with the yaw choice off (the ablation), flown end to end.
 // The frontier planner once held at its start for good (one frontier cluster around the
 // whole explored space, its centroid behind the vehicle); its run checks that it flies.
 INSTANTIATE_TEST_SUITE_P(Planners, CollapsedRoom,
-                         ::testing::Values(PlannerCase{"snbv", 180.0}, PlannerCase{"rhnbv", 180.0},
-                                           PlannerCase{"frontier", 180.0}),
+                         ::testing::Values(PlannerCase{"snbv", 180.0}, PlannerCase{"snbv_random_yaw", 180.0},
+                                           PlannerCase{"rhnbv", 180.0}, PlannerCase{"frontier", 180.0}),
                          [](const ::testing::TestParamInfo<PlannerCase>& i) {
                            return std::string(i.param.planner);
                          });
