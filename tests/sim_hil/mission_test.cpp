@@ -18,10 +18,11 @@ namespace {
 
 /// The collapsed room at reduced camera and tree sizes, compute free (deterministic).
 /// With these settings and seed 1, S-NBV first detected the person at 122 s simulated and
-/// entered acquisition right after (measured 2026-12); with the planner of the yaw config
-/// section, at 29 s, and it ended the mission itself at 171 s, so every planner's 60 s
-/// after-detection sample is checked (RH-NBV detected at 41 s, frontier at 91 s). A 180 s
-/// mission leaves a margin for retuning and takes ~20 s wall in the ci preset.
+/// entered acquisition right after (measured 2026-12). With the per-view heading choice it
+/// detects at 41 s and ends the mission itself at 112 s (snbv_random_yaw: 29 s and 171 s;
+/// RH-NBV detects at 41 s, frontier at 91 s), so every planner's 60 s after-detection
+/// sample is checked. A 180 s mission leaves a margin for retuning and takes ~10-40 s wall
+/// in the ci preset.
 snbv::sim::MissionRunOptions shortMission(const char* planner, double duration_s) {
   const std::string root = SNBV_SOURCE_DIR;
   auto mission = snbv::config::loadFile(root + "/config/missions/collapsed_room.yaml", snbv::sim::missionSchema());
