@@ -136,7 +136,11 @@ int main(int argc, char** argv) {
   std::printf("  scene     %s (%s: %zu objects, %zu triangles)\n", m.scene.c_str(), setup.scene_path.c_str(),
               setup.scene.objects.size(), setup.scene.triangles.size());
   std::printf("  targets   %s\n", targets.c_str());
-  std::printf("  planner   %s\n", snbv::sim::toString(m.planner));
+  // The baselines keep their own papers' view yaw; only S-NBV has the switch.
+  const char* yaw = setup.onboard.planning.kind != snbv::PlannerKind::kSnbv ? ""
+                    : setup.onboard.planning.yaw.choose                     ? " (yaw choice on)"
+                                                                            : " (yaw choice off)";
+  std::printf("  planner   %s%s\n", snbv::sim::toString(m.planner), yaw);
   std::printf("  duration  %.0f s simulated, seed %lld, compute time x%.2f\n", m.duration_s,
               static_cast<long long>(m.seed), m.compute_time_scale);
   std::printf("  onboard   %s (voxel %.3f m, RRT* <= %lld nodes)\n", setup.onboard_path.c_str(),

@@ -6,6 +6,7 @@
 #include "snbv/config/loader.hpp"
 #include "snbv/perception/coco.hpp"
 #include "snbv/service/load_config.hpp"
+#include "snbv/sim_hil/mission_runner.hpp"
 
 namespace {
 
@@ -65,6 +66,7 @@ int loadMissionSetup(const std::string& mission_path, const MissionOverrides& ov
     return kExitBadConfig;
   }
 
+  snbv::sim::applyPlanner(m.planner, &onboard.value());  // what runMission flies, so the set-up shows it
   out->mission = std::move(m);
   out->onboard = std::move(onboard.value());
   out->scene = std::move(scene.value());

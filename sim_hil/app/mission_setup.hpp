@@ -31,7 +31,8 @@ struct MissionSetup {
 /// Loads `mission_path`, applies `overrides` through the mission schema (so they are checked
 /// exactly like the file), loads the onboard file (with `planner_file`, the mission planner's
 /// file config/planner/<planner>.yaml beside it first, see snbv::loadOnboardConfig) and the
-/// scene, and checks that the scene's targets are the mission's, in order. Returns 0 and
+/// scene, checks that the scene's targets are the mission's, in order, and applies the
+/// mission's planner to the onboard configuration (snbv::sim::applyPlanner). Returns 0 and
 /// fills `*out`, or prints one line to stderr and returns the exit status: 2 for an invalid
 /// file, 64 for an invalid override. Blocking file I/O; start-up only.
 [[nodiscard]] int loadMissionSetup(const std::string& mission_path, const MissionOverrides& overrides,

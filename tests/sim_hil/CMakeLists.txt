@@ -38,7 +38,11 @@ add_test(NAME snbv_sil_mission_planner_snbv_random_yaw
          COMMAND $<TARGET_FILE:snbv_sil> mission --check --planner snbv_random_yaw
                  --mission ${PROJECT_SOURCE_DIR}/config/missions/collapsed_room.yaml)
 set_tests_properties(snbv_sil_mission_planner_snbv_random_yaw PROPERTIES
-  PASS_REGULAR_EXPRESSION "planner   snbv_random_yaw")
+  PASS_REGULAR_EXPRESSION "planner   snbv_random_yaw \\(yaw choice off\\)")
+add_test(NAME snbv_sil_mission_planner_snbv
+         COMMAND $<TARGET_FILE:snbv_sil> mission --check --planner snbv
+                 --mission ${PROJECT_SOURCE_DIR}/config/missions/collapsed_room.yaml)
+set_tests_properties(snbv_sil_mission_planner_snbv PROPERTIES PASS_REGULAR_EXPRESSION "planner   snbv \\(yaw choice on\\)")
 add_test(NAME snbv_sil_mission_wrong_targets
          COMMAND $<TARGET_FILE:snbv_sil> mission --check --mission ${CMAKE_CURRENT_SOURCE_DIR}/data/missions/wrong_targets.yaml)
 set_tests_properties(snbv_sil_mission_wrong_targets PROPERTIES
