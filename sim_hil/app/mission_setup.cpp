@@ -6,6 +6,7 @@
 #include "snbv/config/loader.hpp"
 #include "snbv/perception/coco.hpp"
 #include "snbv/service/load_config.hpp"
+#include "snbv/sim_hil/mission_runner.hpp"
 
 namespace {
 
@@ -37,7 +38,7 @@ int loadMissionSetup(const std::string& mission_path, const MissionOverrides& ov
   const std::filesystem::path mission_dir = std::filesystem::path(mission_path).parent_path();
   const std::filesystem::path onboard_path = (mission_dir / m.onboard_config).lexically_normal();
   const std::filesystem::path planner_path =
-      (onboard_path.parent_path() / "planner" / (std::string(snbv::sim::toString(m.planner)) + ".yaml"))
+      (onboard_path.parent_path() / "planner" / (std::string(snbv::sim::plannerFileName(m.planner)) + ".yaml"))
           .lexically_normal();
   auto onboard = snbv::loadOnboardConfig(onboard_path.string(), planner_file ? planner_path.string() : "");
   if (!onboard) {
@@ -65,6 +66,7 @@ int loadMissionSetup(const std::string& mission_path, const MissionOverrides& ov
     return kExitBadConfig;
   }
 
+  snbv::sim::applyPlanner(m.planner, &onboard.value());  // what runMission flies, so the set-up shows it
   out->mission = std::move(m);
   out->onboard = std::move(onboard.value());
   out->scene = std::move(scene.value());
