@@ -16,6 +16,7 @@ rrt:                        # candidate tree b_1..b_n (RRT* in observed free spa
   turn_candidates: 3        # views at the current position with other yaws (turning in place)
   execute_m: 0.0            # receding horizon: fly the best branch b_1, b_2, .. until this much path [m] (b_1 at
                             # least), keep the rest as the next tree's seed; 0 = b_1 only
+  execute_search_m: -1.0    # the same in search plans (K = 1); < 0: execute_m
   seed: 1                   # sampler seed: same seed, same tree
 
 gain:                       # Visible(M_o, b) and Semantic(M_l, b), eqs. 1-7

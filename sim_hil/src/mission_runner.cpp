@@ -62,6 +62,24 @@ std::size_t occupiedAmong(const mapping::SemanticTsdfMap& map, const std::vector
   return n;
 }
 
+/// How many of `points_W` (ground-truth surface voxel centres) the map holds as surface:
+/// OCCUPIED at the voxel or at one of its six face neighbours. The ground truth marks
+/// every voxel a primitive's surface touches (often two layers), the TSDF only the voxels
+/// within its one-voxel surface band along the rays, so a surface seen at a slant is
+/// reconstructed one voxel off; counted exactly, coverage could not pass about 0.3.
+std::size_t surfaceAmong(const mapping::SemanticTsdfMap& map, const std::vector<Eigen::Vector3f>& points_W) {
+  const float v = static_cast<float>(map.voxelSize());
+  static const Eigen::Vector3f kSteps[] = {{0, 0, 0},  {1, 0, 0}, {-1, 0, 0}, {0, 1, 0},
+                                           {0, -1, 0}, {0, 0, 1}, {0, 0, -1}};
+  std::size_t n = 0;
+  for (const auto& p : points_W) {
+    bool held = false;
+    for (const Eigen::Vector3f& d : kSteps) held = held || map.stateAt(p + v * d) == mapping::VoxelState::kOccupied;
+    n += held ? 1u : 0u;
+  }
+  return n;
+}
+
 /// The figures of `tm` on the current map; `all` is the whole map's state counts.
 RoiFigures roiFigures(const mapping::SemanticTsdfMap& map, const mapping::StateCounts& all, const TargetMetrics& tm) {
   const mapping::Aabb roi{tm.truth.roi_W.min().cast<float>(), tm.truth.roi_W.max().cast<float>()};
@@ -69,7 +87,7 @@ RoiFigures roiFigures(const mapping::SemanticTsdfMap& map, const mapping::StateC
   RoiFigures f;
   f.progress = fraction(occupiedAmong(map, tm.roi_surface_W), tm.roi_surface_W.size());
   f.volume = fraction(in_roi.observed(), in_roi.observed() + in_roi.unknown);
-  f.surface_coverage = fraction(occupiedAmong(map, tm.roi_seeable_W), tm.roi_seeable_W.size());
+  f.surface_coverage = fraction(surfaceAmong(map, tm.roi_seeable_W), tm.roi_seeable_W.size());
   f.to_full_volume = fraction(in_roi.observed(), all.observed());
   f.to_full_surface = fraction(in_roi.occupied, all.occupied);
   return f;

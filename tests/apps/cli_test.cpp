@@ -154,7 +154,7 @@ TEST(SnbvSil, OverridesAreValidatedLikeTheFile) {
   EXPECT_NE(ok.out.find("planner   rhnbv"), std::string::npos) << ok.out;
   const auto bad = run(kSil + " mission --check --mission " + mission + " --planner random");
   EXPECT_EQ(bad.status, 64);
-  EXPECT_NE(bad.out.find("planner: 'random' is not a known choice; allowed: one of: snbv, rhnbv, frontier"),
+  EXPECT_NE(bad.out.find("planner: 'random' is not a known choice; allowed: one of: snbv, snbv_random_yaw, rhnbv, frontier"),
             std::string::npos)
       << bad.out;
 }

@@ -19,6 +19,8 @@ const config::TypedSection<RrtConfig>& rrtSchema() {
     s.add("execute_m", &RrtConfig::execute_m).range(0.0, 100.0).unit("m")
         .doc("Receding horizon: fly the best branch node by node until this much path (at least b_1); "
              "0 = first edge only (RH-NBV)");
+    s.add("execute_search_m", &RrtConfig::execute_search_m).range(-1.0, 100.0).unit("m")
+        .doc("As execute_m, for S-NBV's search plans (K = 1); < 0: execute_m");
     s.add("seed", &RrtConfig::seed).range(0, 4294967295.0).doc("Sampler seed: same seed, same tree");
     return s;
   }();

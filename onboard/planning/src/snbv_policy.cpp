@@ -43,12 +43,14 @@ class SnbvPolicy final : public PlannerPolicy {
     return out;
   }
 
-  // b_1, b_2, … until the path flown reaches rrt.execute_m (b_1 at least).
+  // b_1, b_2, … until the path flown reaches rrt.execute_m (execute_search_m in search;
+  // b_1 at least).
   std::size_t lastFlown(std::span<const std::uint32_t> path, std::span<const TreeNode> nodes,
                         bool search) const noexcept override {
-    (void)search;
+    const RrtConfig& rrt = config_.rrt;
+    const double horizon_m = search && rrt.execute_search_m >= 0.0 ? rrt.execute_search_m : rrt.execute_m;
     std::size_t last = 1;
-    while (last + 1 < path.size() && nodes[path[last]].cost_m < config_.rrt.execute_m) ++last;
+    while (last + 1 < path.size() && nodes[path[last]].cost_m < horizon_m) ++last;
     return last;
   }
 

@@ -19,6 +19,9 @@ struct RrtConfig {
   /// least this long [m] (always b_1, never past the branch's end); the rest seeds the next
   /// tree. 0: b_1 only (RH-NBV's first edge, which the planner forces for RH-NBV).
   double execute_m = 0.0;
+  /// The same in search plans (K = 1) of S-NBV; < 0: execute_m. Search views point
+  /// wherever the unknown is, and flying more of a branch per plan makes fewer of them.
+  double execute_search_m = -1.0;
   std::int64_t seed = 1;             ///< sampler seed (same seed, same tree)
 };
 
