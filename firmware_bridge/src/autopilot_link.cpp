@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 
 #include "snbv/firmware_bridge/mavlink_tunnel.hpp"
 #include "snbv/firmware_bridge/ned.hpp"
@@ -29,7 +30,6 @@ void advance(TimePoint& next, TimePoint now, Duration period) noexcept {
   if (next <= now) next = now + period;
 }
 
-constexpr std::uint32_t kArduCopterGuided = 4;
 constexpr std::uint8_t kMavTypeOnboardController = 18;
 constexpr std::uint8_t kMavAutopilotInvalid = 8;
 
@@ -40,6 +40,7 @@ const char* toString(LinkState s) noexcept {
     case LinkState::kDown: return "down";
     case LinkState::kUp: return "up";
     case LinkState::kHolding: return "holding";
+    case LinkState::kStandby: return "standby";
   }
   return "?";
 }
@@ -51,10 +52,15 @@ AutopilotLink::AutopilotLink(const LinkConfig& config, CanBus& bus, const Clock&
       mav_tx_(static_cast<std::uint8_t>(config.mavlink_sysid),
               static_cast<std::uint8_t>(config.mavlink_compid)),
       timeout_(fromSeconds(config.autopilot_timeout_s)),
+      heartbeat_timeout_(fromSeconds(config.heartbeat_timeout_s)),
+      retry_(fromSeconds(config.command_retry_s)),
+      statustext_interval_(fromSeconds(config.statustext_min_interval_s)),
       setpoint_period_(periodOf(config.setpoint_rate_hz)),
       node_status_period_(periodOf(config.node_status_rate_hz)),
       heartbeat_period_(periodOf(config.heartbeat_rate_hz)) {
   node_.setNodeInfo(nodeInfo("org.snbv.companion", 0, 1));
+  streams_[0].msgid = mavlink::LocalPositionNed::kId;
+  streams_[1].msgid = mavlink::AttitudeQuaternion::kId;
 }
 
 std::uint32_t AutopilotLink::bootMs(TimePoint now) const noexcept {
@@ -67,23 +73,28 @@ void AutopilotLink::spinOnce() noexcept {
   if (!started_) {
     started_ = true;
     start_ = now;
-    next_setpoint_ = next_node_status_ = next_heartbeat_ = now;
+    next_setpoint_ = next_node_status_ = next_heartbeat_ = next_request_ = now;
   }
   dronecan::Transfer t;
   while (node_.poll(t)) handleTransfer(t, now);
+  stats_.tunnel_wrong_serial = node_.stats().tunnel_wrong_serial;
   updateState(now);
+  requestStreams(now);
   sendDue(now);
+  sendStatusTextDue(now);
 }
 
 void AutopilotLink::handleTransfer(const dronecan::Transfer& t, TimePoint now) noexcept {
   if (t.meta.source != config_.autopilot_node_id) return;
-  heard_ = true;
-  last_heard_ = std::min(t.stamp, now);
   if (t.meta.kind != dronecan::TransferKind::kMessage) return;
   switch (t.meta.type_id) {
     case dronecan::NodeStatus::kTypeId: {
       dronecan::NodeStatus ns;
-      if (decode(t.payload, t.size, ns)) autopilot_.node_health = ns.health;
+      if (!decode(t.payload, t.size, ns)) break;
+      autopilot_.node_health = ns.health;
+      if (uptime_known_ && ns.uptime_sec < last_uptime_s_) autopilotRebooted();
+      uptime_known_ = true;
+      last_uptime_s_ = ns.uptime_sec;
       break;
     }
     case dronecan::ArmingStatus::kTypeId: {
@@ -93,14 +104,111 @@ void AutopilotLink::handleTransfer(const dronecan::Transfer& t, TimePoint now) n
     }
     case dronecan::Targetted::kTypeId: {
       dronecan::Targetted tunnel;
-      if (!node_.tunnelFor(t, tunnel)) break;
+      dronecan::TunnelMatch match;
+      match.serial_id = static_cast<std::int8_t>(config_.serial_id);
+      if (!node_.tunnelFor(t, tunnel, match)) break;
       parser_.push(tunnel.buffer.data(), tunnel.buffer_len);
       mavlink::Frame f;
-      while (parser_.poll(f)) handleMavlink(f, now);
+      while (parser_.poll(f)) handleMavlink(f, std::min(t.stamp, now));
       break;
     }
     default: break;
   }
+}
+
+void AutopilotLink::autopilotRebooted() noexcept {
+  ++stats_.autopilot_reboots;
+  for (Stream& s : streams_) {
+    s.acked = false;
+    s.heard = false;
+  }
+  pending_stream_ = -1;
+  boot_ms_known_ = false;
+  statusText(mavlink::kSevWarning, "snbv: autopilot rebooted, requesting streams");
+}
+
+void AutopilotLink::streamReceived(std::uint32_t msgid, std::uint32_t time_boot_ms, TimePoint now) noexcept {
+  // A clock going back by more than a second is a reboot (small steps are reordering).
+  if (boot_ms_known_ && time_boot_ms + 1000u < last_boot_ms_) {
+    autopilotRebooted();
+  }
+  boot_ms_known_ = true;
+  last_boot_ms_ = time_boot_ms;
+  for (Stream& s : streams_) {
+    if (s.msgid != msgid) continue;
+    s.last_rx = now;
+    s.heard = true;
+  }
+}
+
+void AutopilotLink::handleAck(const mavlink::CommandAck& ack, TimePoint now) noexcept {
+  if (ack.command != mavlink::kCmdSetMessageInterval || pending_stream_ < 0) return;
+  // ArduPilot's ACK names the command, not the message: one request is outstanding at a time.
+  Stream& s = streams_[static_cast<std::size_t>(pending_stream_)];
+  pending_stream_ = -1;
+  if (ack.result == mavlink::kResultAccepted) {
+    ++stats_.stream_requests_acked;
+    s.acked = true;
+    s.acked_at = now;
+    next_request_ = now;
+  } else {
+    ++stats_.stream_requests_refused;
+    next_request_ = now + retry_;
+  }
+}
+
+void AutopilotLink::requestStreams(TimePoint now) noexcept {
+  if (!heartbeatFresh(now)) return;  // nobody to ask yet (its HEARTBEAT comes unasked)
+  for (Stream& s : streams_) {
+    const TimePoint since = s.heard ? std::max(s.last_rx, s.acked_at) : s.acked_at;
+    if (s.acked && now - since >= timeout_) {
+      ++stats_.streams_stopped;  // the autopilot stopped it (a reboot, a GCS changing rates)
+      s.acked = false;
+      s.heard = false;
+    }
+  }
+  if (pending_stream_ >= 0) {
+    if (now - pending_since_ < retry_) return;
+    ++stats_.stream_requests_unanswered;
+    pending_stream_ = -1;
+  }
+  if (now < next_request_) return;
+  for (std::size_t i = 0; i < kStreams; ++i) {
+    if (streams_[i].acked) continue;
+    mavlink::CommandLong c;
+    c.command = mavlink::kCmdSetMessageInterval;
+    c.param[0] = static_cast<float>(streams_[i].msgid);
+    c.param[1] = static_cast<float>(std::round(1e6 / std::max(config_.stream_rate_hz, 1e-3)));
+    c.target_system = static_cast<std::uint8_t>(config_.autopilot_sysid);
+    c.target_component = static_cast<std::uint8_t>(config_.autopilot_compid);
+    if (!sendMavlink(c).isOk()) return;
+    ++stats_.stream_requests_sent;
+    pending_stream_ = static_cast<int>(i);
+    pending_since_ = now;
+    return;
+  }
+}
+
+bool AutopilotLink::streamsAcked() const noexcept {
+  for (const Stream& s : streams_) {
+    if (!s.acked) return false;
+  }
+  return true;
+}
+
+bool AutopilotLink::heartbeatFresh(TimePoint now) const noexcept {
+  return heartbeat_heard_ && now - last_heartbeat_ < heartbeat_timeout_;
+}
+
+bool AutopilotLink::streamsFresh(TimePoint now) const noexcept {
+  for (const Stream& s : streams_) {
+    if (!s.heard || now - s.last_rx >= timeout_) return false;
+  }
+  return true;
+}
+
+bool AutopilotLink::autopilotInControlMode() const noexcept {
+  return autopilot_.armed && autopilot_.custom_mode == static_cast<std::uint32_t>(config_.guided_mode);
 }
 
 void AutopilotLink::handleMavlink(const mavlink::Frame& f, TimePoint now) noexcept {
@@ -114,6 +222,8 @@ void AutopilotLink::handleMavlink(const mavlink::Frame& f, TimePoint now) noexce
       mavlink::Heartbeat hb;
       (void)unpack(f, hb);
       ++stats_.autopilot_heartbeats;
+      heartbeat_heard_ = true;
+      last_heartbeat_ = now;
       autopilot_.armed = (hb.base_mode & mavlink::kModeFlagSafetyArmed) != 0;
       autopilot_.custom_mode = hb.custom_mode;
       autopilot_.system_status = hb.system_status;
@@ -121,6 +231,7 @@ void AutopilotLink::handleMavlink(const mavlink::Frame& f, TimePoint now) noexce
     }
     case mavlink::LocalPositionNed::kId: {
       (void)unpack(f, last_pos_);
+      streamReceived(f.header.msgid, last_pos_.time_boot_ms, now);
       const VehicleState s = ned::fromMavlink(last_pos_, last_att_);
       if (!finite(s.p_W_B) || !finite(s.v_W)) break;  // never act on a broken state
       vehicle_ = s;
@@ -140,6 +251,7 @@ void AutopilotLink::handleMavlink(const mavlink::Frame& f, TimePoint now) noexce
     }
     case mavlink::AttitudeQuaternion::kId: {
       (void)unpack(f, last_att_);
+      streamReceived(f.header.msgid, last_att_.time_boot_ms, now);
       if (has_vehicle_) {
         const VehicleState s = ned::fromMavlink(last_pos_, last_att_);
         if (s.q_W_B.coeffs().allFinite()) {
@@ -159,6 +271,7 @@ void AutopilotLink::handleMavlink(const mavlink::Frame& f, TimePoint now) noexce
       }
       acks_[slot] = ack;
       ack_used_[slot] = true;
+      handleAck(ack, now);
       break;
     }
     case mavlink::StatusText::kId:
@@ -175,24 +288,52 @@ void AutopilotLink::setState(LinkState s) noexcept {
   if (listener_ != nullptr) listener_->onLinkState(s);
 }
 
-void AutopilotLink::updateState(TimePoint now) noexcept {
-  const bool alive = heard_ && now - last_heard_ < timeout_;
-  if (state_ != LinkState::kDown && !alive) {
-    ++stats_.link_losses;
+void AutopilotLink::enterState(LinkState s, TimePoint now) noexcept {
+  (void)now;
+  const LinkState from = state_;
+  if (s == from) return;
+  switch (s) {
+    case LinkState::kDown:
+      ++stats_.link_losses;
+      statusText(mavlink::kSevWarning, "snbv: autopilot link lost");
+      break;
+    case LinkState::kStandby:
+      if (from == LinkState::kUp || from == LinkState::kHolding) {
+        ++stats_.control_losses;
+        statusText(mavlink::kSevNotice, "snbv: not armed in GUIDED, paused");
+      }
+      break;
+    case LinkState::kHolding:
+      ++stats_.recoveries;
+      statusText(mavlink::kSevNotice, "snbv: in GUIDED, holding, replanning");
+      break;
+    case LinkState::kUp:
+      if (!ever_up_) statusText(mavlink::kSevInfo, "snbv: companion in control");
+      ever_up_ = true;
+      break;
+  }
+  if (s != LinkState::kUp) {
     has_goal_ = false;  // the old goal is stale; the planner must send a new one
+  }
+  if (s == LinkState::kHolding) {
+    has_hold_ = false;
+    need_hold_ = true;  // hold where the next reported position says we are
+  } else if (s != LinkState::kUp) {
     has_hold_ = false;
     need_hold_ = false;
-    setState(LinkState::kDown);
-  } else if (state_ == LinkState::kDown && alive) {
-    if (ever_up_) {
-      ++stats_.recoveries;
-      has_hold_ = false;
-      need_hold_ = true;  // hold where the next reported position says we are
-      setState(LinkState::kHolding);
-    } else {
-      ever_up_ = true;
-      setState(LinkState::kUp);
-    }
+  }
+  setState(s);
+}
+
+void AutopilotLink::updateState(TimePoint now) noexcept {
+  const bool contact = heartbeatFresh(now) && streamsFresh(now);
+  const bool control = contact && autopilotInControlMode();
+  if (!contact) {
+    enterState(LinkState::kDown, now);
+  } else if (!control) {
+    enterState(LinkState::kStandby, now);
+  } else if (state_ == LinkState::kDown || state_ == LinkState::kStandby) {
+    enterState(ever_up_ ? LinkState::kHolding : LinkState::kUp, now);
   }
 }
 
@@ -202,6 +343,55 @@ void AutopilotLink::resumeAfterRecovery() noexcept {
   has_goal_ = has_hold_;
   need_hold_ = false;
   setState(LinkState::kUp);
+}
+
+Status AutopilotLink::holdNow() noexcept {
+  ++stats_.failure_holds;
+  if ((state_ != LinkState::kUp && state_ != LinkState::kHolding) || !has_vehicle_) {
+    has_goal_ = false;
+    return {StatusCode::kUnavailable, "not in control: nothing to hold"};
+  }
+  Setpoint hold;
+  hold.stamp = clock_.now();
+  hold.p_W = vehicle_.p_W_B;
+  hold.yaw_rad = yawOf(vehicle_.q_W_B);
+  const TimePoint now = clock_.now();
+  if (state_ == LinkState::kHolding) {
+    hold_ = hold;
+    has_hold_ = true;
+    need_hold_ = false;
+  } else {
+    goal_ = hold;
+    has_goal_ = true;
+  }
+  next_setpoint_ = now;  // out at once, not at the stream's next slot
+  stream_idle_ = true;
+  sendDue(now);
+  return Status::ok();
+}
+
+void AutopilotLink::statusText(std::uint8_t severity, const char* text) noexcept {
+  if (text_count_ == kTextQueue) {
+    ++stats_.statustexts_dropped;
+    return;
+  }
+  mavlink::StatusText& m = texts_[(text_head_ + text_count_) % kTextQueue];
+  m = mavlink::StatusText{};
+  m.severity = severity;
+  const std::size_t n = std::min(std::strlen(text), m.text.size());
+  std::memcpy(m.text.data(), text, n);
+  ++text_count_;
+}
+
+void AutopilotLink::sendStatusTextDue(TimePoint now) noexcept {
+  if (text_count_ == 0 || !started_) return;
+  if (text_sent_ && now - last_text_ < statustext_interval_) return;
+  if (!sendMavlink(texts_[text_head_]).isOk()) return;
+  text_head_ = (text_head_ + 1) % kTextQueue;
+  --text_count_;
+  text_sent_ = true;
+  last_text_ = now;
+  ++stats_.statustexts_sent;
 }
 
 Status AutopilotLink::setSetpoint(const Setpoint& sp) noexcept {
@@ -247,9 +437,9 @@ void AutopilotLink::sendDue(TimePoint now) noexcept {
     dronecan::NodeStatus ns;
     ns.uptime_sec =
         static_cast<std::uint32_t>(std::chrono::duration_cast<std::chrono::seconds>(now - start_).count());
-    ns.health = std::max<std::uint8_t>(service_health_ & 3u, state_ == LinkState::kDown
-                                                                 ? dronecan::NodeStatus::kWarning
-                                                                 : dronecan::NodeStatus::kOk);
+    // Our own health only: ArduPilot refuses to arm while any node is not OK
+    // (AP_DroneCAN_DNA_Server prearm_check), so a link not up yet must not show here.
+    ns.health = static_cast<std::uint8_t>(service_health_ & 3u);
     ns.mode = dronecan::NodeStatus::kOperational;
     ns.vendor_specific_status_code = static_cast<std::uint16_t>(state_);
     if (!node_.sendNodeStatus(ns).isOk()) ++stats_.send_failures;
@@ -285,7 +475,7 @@ void AutopilotLink::sendDue(TimePoint now) noexcept {
 }
 
 Status AutopilotLink::sendCommand(std::uint16_t command, const std::array<float, 7>& params) noexcept {
-  if (state_ == LinkState::kDown) return {StatusCode::kUnavailable, "autopilot link down"};
+  if (!heartbeatFresh(clock_.now())) return {StatusCode::kUnavailable, "autopilot not heard"};
   mavlink::CommandLong c;
   c.param = params;
   c.command = command;
@@ -299,7 +489,7 @@ Status AutopilotLink::arm(bool on) noexcept {
 }
 Status AutopilotLink::setGuidedMode() noexcept {
   return sendCommand(mavlink::kCmdDoSetMode, {static_cast<float>(mavlink::kModeFlagCustomModeEnabled),
-                                              static_cast<float>(kArduCopterGuided), 0, 0, 0, 0, 0});
+                                              static_cast<float>(config_.guided_mode), 0, 0, 0, 0, 0});
 }
 Status AutopilotLink::takeoff(double altitude_m) noexcept {
   if (!std::isfinite(altitude_m) || altitude_m <= 0.0)

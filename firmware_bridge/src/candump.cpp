@@ -122,9 +122,13 @@ void appendMavlinkFields(std::string& out, const mavlink::Frame& f) {
     appendf(out,
             ",\"sensors_present\":%" PRIu32 ",\"sensors_enabled\":%" PRIu32 ",\"sensors_health\":%" PRIu32
             ",\"load\":%u,\"voltage_battery\":%u,\"current_battery\":%d,\"battery_remaining\":%d,"
-            "\"drop_rate_comm\":%u,\"errors_comm\":%u",
+            "\"drop_rate_comm\":%u,\"errors_comm\":%u,\"errors_count1\":%u,\"errors_count2\":%u,"
+            "\"errors_count3\":%u,\"errors_count4\":%u,\"sensors_present_extended\":%" PRIu32
+            ",\"sensors_enabled_extended\":%" PRIu32 ",\"sensors_health_extended\":%" PRIu32,
             ss.sensors_present, ss.sensors_enabled, ss.sensors_health, ss.load, ss.voltage_battery_mv,
-            ss.current_battery_ca, ss.battery_remaining, ss.drop_rate_comm, ss.errors_comm);
+            ss.current_battery_ca, ss.battery_remaining, ss.drop_rate_comm, ss.errors_comm, ss.errors_count[0],
+            ss.errors_count[1], ss.errors_count[2], ss.errors_count[3], ss.sensors_present_extended,
+            ss.sensors_enabled_extended, ss.sensors_health_extended);
   } else if (unpack(f, cl)) {
     appendf(out, ",\"command\":%u,\"target_system\":%u,\"target_component\":%u,\"confirmation\":%u",
             cl.command, cl.target_system, cl.target_component, cl.confirmation);
@@ -148,7 +152,11 @@ void appendMavlinkFields(std::string& out, const mavlink::Frame& f) {
                        {"q4", aq.q4},
                        {"rollspeed", aq.rollspeed},
                        {"pitchspeed", aq.pitchspeed},
-                       {"yawspeed", aq.yawspeed}});
+                       {"yawspeed", aq.yawspeed},
+                       {"repr_offset_q1", aq.repr_offset_q[0]},
+                       {"repr_offset_q2", aq.repr_offset_q[1]},
+                       {"repr_offset_q3", aq.repr_offset_q[2]},
+                       {"repr_offset_q4", aq.repr_offset_q[3]}});
   } else if (unpack(f, sp)) {
     target(sp);
     appendf(out, ",\"target_system\":%u,\"target_component\":%u", sp.target_system, sp.target_component);
@@ -377,11 +385,15 @@ bool CandumpDecoder::feed(std::string_view line, std::string& out, std::string& 
     if (ok) {
       appendf(fields,
               ",\"uptime_sec\":%" PRIu32
-              ",\"health\":%u,\"mode\":%u,\"sw_version\":\"%u.%u\","
-              "\"vcs_commit\":%" PRIu32 ",\"hw_version\":\"%u.%u\"",
-              info->status.uptime_sec, info->status.health, info->status.mode, info->software.major,
-              info->software.minor, info->software.vcs_commit, info->hardware.major, info->hardware.minor);
+              ",\"health\":%u,\"mode\":%u,\"sub_mode\":%u,\"vendor_specific_status_code\":%u,"
+              "\"sw_version\":\"%u.%u\",\"sw_optional_field_flags\":%u,\"vcs_commit\":%" PRIu32
+              ",\"image_crc\":%" PRIu64 ",\"hw_version\":\"%u.%u\"",
+              info->status.uptime_sec, info->status.health, info->status.mode, info->status.sub_mode,
+              info->status.vendor_specific_status_code, info->software.major, info->software.minor,
+              info->software.optional_field_flags, info->software.vcs_commit, info->software.image_crc,
+              info->hardware.major, info->hardware.minor);
       appendHex(fields, "unique_id", info->hardware.unique_id.data(), info->hardware.unique_id.size());
+      appendHex(fields, "certificate_of_authenticity", info->hardware.coa.data(), info->hardware.coa_len);
       appendString(fields, "name", info->name.data(), info->name_len);
     }
   } else if (m.kind == TransferKind::kMessage && m.type_id == Targetted::kTypeId) {
@@ -393,8 +405,13 @@ bool CandumpDecoder::feed(std::string_view line, std::string& out, std::string& 
               ",\"protocol\":%u,\"target_node\":%u,\"serial_id\":%d,\"options\":%u,\"baudrate\":%" PRIu32
               ",\"buffer_len\":%u",
               tg.protocol, tg.target_node, tg.serial_id, tg.options, tg.baudrate, tg.buffer_len);
+      appendHex(fields, "buffer", tg.buffer.data(), tg.buffer_len);
     }
-    if (ok && tg.protocol == Targetted::kProtocolMavlink2) {
+    // ArduPilot marks its tunnel UNDEFINED (255); MAVLink (0) and MAVLINK2 (1) are parsed too.
+    const bool mavlink_stream = tg.protocol == Targetted::kProtocolMavlink2 ||
+                                tg.protocol == Targetted::kProtocolMavlink ||
+                                tg.protocol == Targetted::kProtocolUndefined;
+    if (ok && mavlink_stream) {
       // The transfer line first, then the MAVLink messages it completed.
       appendf(out,
               "{%s,\"kind\":\"message\",\"type\":\"%s\",\"type_id\":%u,\"priority\":%u,"

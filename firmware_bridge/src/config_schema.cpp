@@ -15,8 +15,8 @@ const config::TypedSection<LinkConfig>& linkSchema() {
         .range(1, 127)
         .doc("The autopilot's DroneCAN node id");
     s.add("serial_id", &LinkConfig::serial_id)
-        .range(-1, 127)
-        .doc("uavcan.tunnel.Targetted serial_id (-1: any)");
+        .range(0, 15)
+        .doc("uavcan.tunnel.Targetted serial_id we send on and accept: the autopilot's CAN_D1_UC_S1_IDX (int5 field)");
     s.add("setpoint_rate_hz", &LinkConfig::setpoint_rate_hz)
         .range(5.0, 100.0)
         .unit("Hz")
@@ -28,7 +28,26 @@ const config::TypedSection<LinkConfig>& linkSchema() {
     s.add("autopilot_timeout_s", &LinkConfig::autopilot_timeout_s)
         .range(0.1, 5.0)
         .unit("s")
-        .doc("Autopilot silent this long: link down, no new goals");
+        .doc("A requested stream (LOCAL_POSITION_NED, ATTITUDE_QUATERNION) silent this long: link down, no new goals");
+    s.add("heartbeat_timeout_s", &LinkConfig::heartbeat_timeout_s)
+        .range(1.0, 10.0)
+        .unit("s")
+        .doc("No autopilot HEARTBEAT (1 Hz) this long: link down");
+    s.add("stream_rate_hz", &LinkConfig::stream_rate_hz)
+        .range(5.0, 100.0)
+        .unit("Hz")
+        .doc("Rate requested with MAV_CMD_SET_MESSAGE_INTERVAL for LOCAL_POSITION_NED and ATTITUDE_QUATERNION");
+    s.add("command_retry_s", &LinkConfig::command_retry_s)
+        .range(0.05, 5.0)
+        .unit("s")
+        .doc("A stream request not acknowledged (or refused) within this is sent again");
+    s.add("guided_mode", &LinkConfig::guided_mode)
+        .range(0, 255)
+        .doc("HEARTBEAT custom_mode in which the autopilot takes our setpoints (ArduCopter GUIDED: 4)");
+    s.add("statustext_min_interval_s", &LinkConfig::statustext_min_interval_s)
+        .range(0.1, 60.0)
+        .unit("s")
+        .doc("Our STATUSTEXT to the ground station: at most one per this interval (the rest counted)");
     s.add("heartbeat_rate_hz", &LinkConfig::heartbeat_rate_hz)
         .range(1.0, 10.0)
         .unit("Hz")
@@ -50,6 +69,11 @@ const config::TypedSection<LinkConfig>& linkSchema() {
         .doc("A frame refused with ENOBUFS is retried this long, then dropped and counted");
     s.add("tx_ring_frames", &LinkConfig::tx_ring_frames).range(16, 4096).doc("TX ring capacity in frames");
     s.add("rx_ring_frames", &LinkConfig::rx_ring_frames).range(16, 4096).doc("RX ring capacity in frames");
+    s.addCheck("heartbeat_timeout_s", "at least autopilot_timeout_s", [](const LinkConfig& c) {
+      return c.heartbeat_timeout_s >= c.autopilot_timeout_s
+                 ? std::string()
+                 : std::string("the heartbeat timeout cannot be shorter than the stream timeout");
+    });
     s.addCheck("autopilot_node_id", "a node id other than node_id", [](const LinkConfig& c) {
       return c.node_id != c.autopilot_node_id ? std::string()
                                               : std::string("the autopilot cannot share our node id");

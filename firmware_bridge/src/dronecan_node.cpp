@@ -93,14 +93,23 @@ Status DroneCanNode::requestNodeInfo(std::uint8_t destination) noexcept {
 
 Status DroneCanNode::sendTunnel(std::uint8_t target_node, std::int8_t serial_id, const std::uint8_t* bytes,
                                 std::size_t size) noexcept {
+  if (serial_id < Targetted::kMinSerialId || serial_id > Targetted::kMaxSerialId) {
+    ++stats_.send_failures;
+    return {StatusCode::kInvalidArgument, "tunnel serial_id outside int5"};
+  }
   Status result = Status::ok();
   std::size_t pos = 0;
-  while (pos < size) {
+  bool first = true;
+  while (pos < size || (first && size == 0)) {
+    first = false;
     Targetted t;
+    t.protocol = tunnel_tx_.protocol;
+    t.options = tunnel_tx_.options;
+    t.baudrate = tunnel_tx_.baudrate;
     t.target_node = target_node;
     t.serial_id = serial_id;
     t.buffer_len = static_cast<std::uint8_t>(std::min(Targetted::kMaxBuffer, size - pos));
-    std::memcpy(t.buffer.data(), bytes + pos, t.buffer_len);
+    if (t.buffer_len > 0) std::memcpy(t.buffer.data(), bytes + pos, t.buffer_len);
     pos += t.buffer_len;
     std::uint8_t payload[Targetted::kMaxSize];
     const std::size_t n = encode(t, payload, sizeof payload);
@@ -110,14 +119,18 @@ Status DroneCanNode::sendTunnel(std::uint8_t target_node, std::int8_t serial_id,
   return result;
 }
 
-bool DroneCanNode::tunnelFor(const Transfer& t, Targetted& out) noexcept {
+bool DroneCanNode::tunnelFor(const Transfer& t, Targetted& out, const TunnelMatch& match) noexcept {
   if (t.meta.kind != TransferKind::kMessage || t.meta.type_id != Targetted::kTypeId) return false;
   if (!decode(t.payload, t.size, out)) {
     ++stats_.decode_errors;
     return false;
   }
-  if (out.target_node != node_id_ || out.protocol != Targetted::kProtocolMavlink2) {
+  if (match.require_target && out.target_node != node_id_) {
     ++stats_.tunnel_other;
+    return false;
+  }
+  if (out.serial_id != match.serial_id) {
+    ++stats_.tunnel_wrong_serial;
     return false;
   }
   ++stats_.tunnel_rx;

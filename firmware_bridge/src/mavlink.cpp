@@ -123,6 +123,9 @@ std::size_t pack(const SysStatus& m, std::uint8_t* out) noexcept {
   put(out, 20, m.errors_comm);
   for (std::size_t i = 0; i < 4; ++i) put(out, 22 + 2 * i, m.errors_count[i]);
   put(out, 30, m.battery_remaining);
+  put(out, 31, m.sensors_present_extended);
+  put(out, 35, m.sensors_enabled_extended);
+  put(out, 39, m.sensors_health_extended);
   return 43;
 }
 bool unpack(const Frame& f, SysStatus& m) noexcept {
@@ -138,6 +141,9 @@ bool unpack(const Frame& f, SysStatus& m) noexcept {
   m.errors_comm = get<std::uint16_t>(p, 20);
   for (std::size_t i = 0; i < 4; ++i) m.errors_count[i] = get<std::uint16_t>(p, 22 + 2 * i);
   m.battery_remaining = get<std::int8_t>(p, 30);
+  m.sensors_present_extended = get<std::uint32_t>(p, 31);
+  m.sensors_enabled_extended = get<std::uint32_t>(p, 35);
+  m.sensors_health_extended = get<std::uint32_t>(p, 39);
   return true;
 }
 

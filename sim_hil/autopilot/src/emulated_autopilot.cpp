@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <cstring>
 
 #include "snbv/firmware_bridge/mavlink_tunnel.hpp"
@@ -50,6 +51,59 @@ EmulatedAutopilot::EmulatedAutopilot(const AutopilotConfig& config, CanBus& bus,
       node_(bus, static_cast<std::uint8_t>(config.node_id)),
       tx_(static_cast<std::uint8_t>(config.sysid), static_cast<std::uint8_t>(config.compid)) {
   node_.setNodeInfo(nodeInfo("org.snbv.sim.autopilot", 4, 5));
+  // AP_DroneCAN_serial.cpp update(): protocol UNDEFINED, LOCK_PORT, the port's baud.
+  dronecan::TunnelTx tx;
+  tx.protocol = dronecan::Targetted::kProtocolUndefined;
+  tx.options = dronecan::Targetted::kOptionLockPort;
+  tx.baudrate = std::min<std::uint32_t>(config.baudrate, 0xFFFFFFu);
+  node_.setTunnelTx(tx);
+  streams_[0].msgid = mavlink::LocalPositionNed::kId;
+  streams_[1].msgid = mavlink::AttitudeQuaternion::kId;
+  streams_[2].msgid = mavlink::SysStatus::kId;
+}
+
+Duration EmulatedAutopilot::streamInterval(std::uint32_t msgid) const noexcept {
+  for (const StreamSlot& s : streams_) {
+    if (s.msgid == msgid) return s.interval;
+  }
+  return Duration::zero();
+}
+
+// GCS_Common.cpp set_message_interval(): 0 resets to the default (SRn_* = 0 on this port:
+// off), -1 stops, below 1 ms is 1 ms; a message it cannot stream is FAILED.
+std::uint8_t EmulatedAutopilot::setInterval(std::uint32_t msgid, float interval_us, TimePoint now) noexcept {
+  for (StreamSlot& s : streams_) {
+    if (s.msgid != msgid) continue;
+    if (!std::isfinite(interval_us) || interval_us == 0.0f || interval_us == -1.0f || interval_us < 0.0f) {
+      s.interval = Duration::zero();
+    } else {
+      const double ms = std::clamp(std::floor(static_cast<double>(interval_us) / 1000.0), 1.0, 60000.0);
+      s.interval = std::chrono::milliseconds(static_cast<std::int64_t>(ms));
+    }
+    s.next = now;
+    return mavlink::kResultAccepted;
+  }
+  return mavlink::kResultFailed;
+}
+
+void EmulatedAutopilot::reboot(bool in_flight) noexcept {
+  ++stats_.reboots;
+  const TimePoint now = clock_.now();
+  start_ = now;
+  for (StreamSlot& s : streams_) s.interval = Duration::zero();
+  next_status_ = now;
+  parser_ = mavlink::Parser{};
+  has_target_ = false;
+  streaming_ = false;
+  companion_hb_seen_ = false;
+  node_info_requested_ = false;
+  companion_identified_ = false;
+  failsafe_ = Failsafe::kNone;
+  hold_ = holdHere(vehicle_.state());
+  if (!in_flight) {
+    armed_ = !vehicle_.setArmed(false);
+    mode_ = CopterMode::kStabilize;
+  }
 }
 
 std::uint32_t EmulatedAutopilot::bootMs(TimePoint now) const noexcept {
@@ -61,6 +115,7 @@ template <typename M>
 void EmulatedAutopilot::send(const M& m) noexcept {
   (void)sendMavlinkTunnel(node_, tx_, static_cast<std::uint8_t>(config_.companion_node_id),
                           static_cast<std::int8_t>(config_.serial_id), m);
+  last_tunnel_tx_ = clock_.now();
 }
 
 void EmulatedAutopilot::text(std::uint8_t severity, const char* message) noexcept {
@@ -98,7 +153,7 @@ void EmulatedAutopilot::setMode(CopterMode m) noexcept {
   if (m == mode_) return;
   mode_ = m;
   const VehicleState s = vehicle_.state();
-  if (m == CopterMode::kBrake) hold_ = holdHere(s);
+  if (m == CopterMode::kBrake || m == CopterMode::kLoiter) hold_ = holdHere(s);
   if (m == CopterMode::kGuided) {
     failsafe_ = Failsafe::kNone;  // the companion took control back
     has_target_ = false;
@@ -115,7 +170,7 @@ void EmulatedAutopilot::spinOnce() noexcept {
   if (!started_) {
     started_ = true;
     start_ = now;
-    next_telemetry_ = next_status_ = next_reject_text_ = now;
+    next_status_ = next_reject_text_ = last_tunnel_tx_ = now;
     if (config_.airborne_start && vehicle_.setArmed(true)) {
       setMode(CopterMode::kGuided);
       armed_ = true;
@@ -134,12 +189,18 @@ void EmulatedAutopilot::spinOnce() noexcept {
     }
     if (t.meta.kind != dronecan::TransferKind::kMessage) continue;
     if (t.meta.type_id == dronecan::NodeStatus::kTypeId) {
+      dronecan::NodeStatus ns;
+      if (decode(t.payload, t.size, ns)) companion_health_ = ns.health;
       companion_seen_ = true;
       if (!node_info_requested_) node_info_requested_ = node_.requestNodeInfo(t.meta.source).isOk();
       continue;
     }
+    // handle_tunnel_targetted(): serial_id and source node decide, not protocol or target.
     dronecan::Targetted tunnel;
-    if (!node_.tunnelFor(t, tunnel)) continue;
+    dronecan::TunnelMatch match;
+    match.serial_id = static_cast<std::int8_t>(config_.serial_id);
+    match.require_target = false;
+    if (!node_.tunnelFor(t, tunnel, match)) continue;
     parser_.push(tunnel.buffer.data(), tunnel.buffer_len);
     mavlink::Frame f;
     while (parser_.poll(f)) handleMavlink(f, now);
@@ -183,7 +244,7 @@ void EmulatedAutopilot::handleCommand(const mavlink::CommandLong& c, TimePoint n
   switch (c.command) {
     case mavlink::kCmdDoSetMode: {
       const auto m = static_cast<std::uint32_t>(c.param[1]);
-      if (m != 0 && m != 4 && m != 9 && m != 17) {
+      if (m != 0 && m != 4 && m != 5 && m != 9 && m != 17) {
         ack(c, mavlink::kResultUnsupported);
         return;
       }
@@ -191,10 +252,20 @@ void EmulatedAutopilot::handleCommand(const mavlink::CommandLong& c, TimePoint n
       ack(c, mavlink::kResultAccepted);
       return;
     }
+    case mavlink::kCmdSetMessageInterval:
+      ++stats_.interval_requests;
+      ack(c, setInterval(static_cast<std::uint32_t>(std::max(c.param[0], 0.0f)), c.param[1], now));
+      return;
     case mavlink::kCmdComponentArmDisarm:
       if (c.param[0] >= 0.5f) {
         if (armed_) {
           ack(c, mavlink::kResultAccepted);
+        } else if (companion_seen_ && companion_health_ != dronecan::NodeStatus::kOk) {
+          ++stats_.arming_refused_unhealthy;
+          char msg[50];
+          std::snprintf(msg, sizeof msg, "PreArm: Node %d unhealthy!", config_.companion_node_id);
+          text(mavlink::kSevCritical, msg);
+          ack(c, mavlink::kResultFailed);
         } else if (mode_ != CopterMode::kGuided || !vehicle_.setArmed(true)) {
           ack(c, mavlink::kResultDenied);
         } else {
@@ -287,7 +358,7 @@ void EmulatedAutopilot::control(TimePoint now) noexcept {
   if (!armed_) return;
   const VehicleState s = vehicle_.state();
   const Duration companion_timeout = fromSeconds(config_.companion_timeout_s);
-  if (mode_ == CopterMode::kGuided && failsafe_ == Failsafe::kNone) {
+  if (config_.companion_failsafe && mode_ == CopterMode::kGuided && failsafe_ == Failsafe::kNone) {
     const TimePoint hb_ref = companion_hb_seen_ ? std::max(last_companion_hb_, armed_at_) : armed_at_;
     const bool hb_lost = now - hb_ref >= companion_timeout;
     const bool sp_lost = config_.setpoint_failsafe && streaming_ && now - last_setpoint_ >= companion_timeout;
@@ -333,6 +404,7 @@ void EmulatedAutopilot::control(TimePoint now) noexcept {
       break;
     }
     case CopterMode::kBrake:
+    case CopterMode::kLoiter:
     case CopterMode::kStabilize:
     default: cmd = hold_; break;
   }
@@ -342,17 +414,7 @@ void EmulatedAutopilot::control(TimePoint now) noexcept {
 }
 
 void EmulatedAutopilot::report(TimePoint now) noexcept {
-  const VehicleState s = vehicle_.state();
-  if (now >= next_telemetry_) {
-    auto pos = ned::localPositionFromState(s);
-    pos.time_boot_ms = bootMs(now);
-    auto att = ned::attitudeFromState(s);
-    att.time_boot_ms = pos.time_boot_ms;
-    send(att);
-    send(pos);
-    ++stats_.telemetry_sent;
-    advance(next_telemetry_, now, periodOf(config_.telemetry_rate_hz));
-  }
+  sendStreams(now);
   if (now >= next_status_) {
     mavlink::Heartbeat hb;
     hb.type = kMavTypeQuadrotor;
@@ -366,11 +428,6 @@ void EmulatedAutopilot::report(TimePoint now) noexcept {
                        : armed_                     ? mavlink::kStateActive
                                                     : mavlink::kStateStandby;
     send(hb);
-    mavlink::SysStatus ss;
-    ss.voltage_battery_mv = 16000;
-    ss.battery_remaining = 100;
-    ss.drop_rate_comm = static_cast<std::uint16_t>(std::min<std::uint64_t>(parser_.stats().bad_crc, 10000));
-    send(ss);
     dronecan::NodeStatus ns;
     ns.uptime_sec =
         static_cast<std::uint32_t>(std::chrono::duration_cast<std::chrono::seconds>(now - start_).count());
@@ -380,6 +437,46 @@ void EmulatedAutopilot::report(TimePoint now) noexcept {
     as.status = armed_ ? dronecan::ArmingStatus::kFullyArmed : dronecan::ArmingStatus::kDisarmed;
     (void)node_.sendArmingStatus(as);
     advance(next_status_, now, periodOf(config_.status_rate_hz));
+  }
+}
+
+void EmulatedAutopilot::sendStreams(TimePoint now) noexcept {
+  const VehicleState s = vehicle_.state();
+  for (StreamSlot& slot : streams_) {
+    if (slot.interval <= Duration::zero() || now < slot.next) continue;
+    advance(slot.next, now, slot.interval);
+    switch (slot.msgid) {
+      case mavlink::LocalPositionNed::kId: {
+        auto pos = ned::localPositionFromState(s);
+        pos.time_boot_ms = bootMs(now);
+        send(pos);
+        ++stats_.telemetry_sent;
+        break;
+      }
+      case mavlink::AttitudeQuaternion::kId: {
+        auto att = ned::attitudeFromState(s);
+        att.time_boot_ms = bootMs(now);
+        send(att);
+        break;
+      }
+      case mavlink::SysStatus::kId: {
+        mavlink::SysStatus ss;
+        ss.voltage_battery_mv = 16000;
+        ss.battery_remaining = 100;
+        ss.drop_rate_comm =
+            static_cast<std::uint16_t>(std::min<std::uint64_t>(parser_.stats().bad_crc, 10000));
+        send(ss);
+        break;
+      }
+      default: break;
+    }
+  }
+  // AP_DroneCAN_serial.cpp update(): a transfer at least every 500 ms, empty if need be.
+  if (now - last_tunnel_tx_ > std::chrono::milliseconds(500)) {
+    (void)node_.sendTunnel(static_cast<std::uint8_t>(config_.companion_node_id),
+                           static_cast<std::int8_t>(config_.serial_id), nullptr, 0);
+    last_tunnel_tx_ = now;
+    ++stats_.keepalives;
   }
 }
 

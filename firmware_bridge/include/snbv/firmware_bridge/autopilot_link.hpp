@@ -1,19 +1,37 @@
 #pragma once
-/// AutopilotLink: the companion's end of the autopilot link (CAN.md "Behaviour").
+/// AutopilotLink: the companion's end of the autopilot link (CAN.md "Behaviour" and
+/// "What ArduPilot really does").
 ///
-///  - Sends our NodeStatus at `node_status_rate_hz` with a health that reflects the
-///    service (setServiceHealth) and the link, answers GetNodeInfo, and sends a MAVLink
-///    HEARTBEAT at `heartbeat_rate_hz` (the autopilot's companion watchdog).
-///  - Tracks the autopilot: any valid transfer from `autopilot_node_id` (NodeStatus,
-///    ArmingStatus, tunnel) keeps the link up; silent for `autopilot_timeout_s` → link
-///    down: the listener is told, setSetpoint() refuses new goals, nothing is streamed.
-///  - On recovery the link enters kHolding: it streams a hold setpoint at the first
-///    position reported after recovery (zero velocity, current yaw) and refuses goals
-///    until the planner calls resumeAfterRecovery().
+///  - Tunnel: sends on `serial_id` (the autopilot's CAN_D1_UC_S1_IDX) and accepts only
+///    transfers from `autopilot_node_id` on that serial_id, whatever their protocol field
+///    (ArduPilot sends UNDEFINED, 255).
+///  - Streams: ArduPilot sends only HEARTBEAT unasked on this port. Once its HEARTBEAT is
+///    heard the link requests LOCAL_POSITION_NED and ATTITUDE_QUATERNION at
+///    `stream_rate_hz` with COMMAND_LONG MAV_CMD_SET_MESSAGE_INTERVAL, one request at a
+///    time, each confirmed by its COMMAND_ACK; an un-acked or refused request is sent again
+///    after `command_retry_s`; a stream silent for `autopilot_timeout_s` after its ACK is
+///    requested again, and so is every stream after an autopilot reboot (its NodeStatus
+///    uptime or its messages' time_boot_ms going back).
+///  - Supervision: in contact = HEARTBEAT within `heartbeat_timeout_s` and every requested
+///    stream within `autopilot_timeout_s`. Out of contact → kDown: the listener is told,
+///    setSetpoint() refuses goals, nothing is streamed.
+///  - Control: setpoints are streamed only while the autopilot reports itself armed in
+///    `guided_mode` (HEARTBEAT custom_mode; ArduCopter GUIDED 4). In contact but not so →
+///    kStandby (the goal is dropped, nothing streamed). Entering control again (after
+///    kStandby or kDown, once the link had been up) → kHolding: a hold setpoint at the first
+///    position reported after it (zero velocity, current yaw), goals refused until the
+///    planner, having replanned from there, calls resumeAfterRecovery(). The very first
+///    entry into control goes straight to kUp (there is no old goal).
+///  - holdNow(): the onboard side failed; the goal becomes a hold at the latest position and
+///    goes out at once.
+///  - NodeStatus at `node_status_rate_hz`, health = the service's own (setServiceHealth),
+///    never lowered for the link (ArduPilot's pre-arm check refuses to arm while a node is
+///    not OK); GetNodeInfo answered; MAVLink HEARTBEAT at `heartbeat_rate_hz`.
+///  - STATUSTEXT to the ground station for link events and statusText(), at most one per
+///    `statustext_min_interval_s`, from a queue of 4 (a text arriving at a full queue is
+///    dropped and counted).
 ///  - Streams the latest setpoint at `setpoint_rate_hz` as SET_POSITION_TARGET_LOCAL_NED
 ///    (ENU→NED through snbv::ned, the one conversion point).
-///  - Decodes LOCAL_POSITION_NED + ATTITUDE_QUATERNION into a VehicleState in W,
-///    HEARTBEAT (armed, mode, status), COMMAND_ACK and STATUSTEXT.
 ///
 /// Time only from the injected Clock; one thread (the link thread) calls everything;
 /// spinOnce() is allocation-free and costs O(frames received).
@@ -32,9 +50,10 @@
 namespace snbv {
 
 enum class LinkState : std::uint8_t {
-  kDown,     ///< autopilot not heard within the timeout (also before the first contact)
-  kUp,       ///< in contact, goals accepted
-  kHolding,  ///< in contact again after a loss: holding until the planner resumes
+  kDown,     ///< out of contact: no HEARTBEAT or a requested stream silent (also before the first contact)
+  kUp,       ///< in contact, armed in GUIDED, goals accepted
+  kHolding,  ///< in control again after a loss or a mode change: holding until the planner resumes
+  kStandby,  ///< in contact but not armed in GUIDED: no goals, nothing streamed
 };
 [[nodiscard]] const char* toString(LinkState s) noexcept;
 
@@ -48,10 +67,21 @@ class LinkListener {
 struct LinkStats {
   std::uint64_t setpoints_sent = 0;
   std::uint64_t hold_setpoints_sent = 0;
-  std::uint64_t setpoints_refused = 0;  ///< setSetpoint() while down or holding, or non-finite
+  std::uint64_t setpoints_refused = 0;  ///< setSetpoint() while down, standby or holding, or non-finite
   std::uint64_t link_losses = 0;
-  std::uint64_t recoveries = 0;
+  std::uint64_t recoveries = 0;         ///< entries into kHolding (after a loss or a mode change)
+  std::uint64_t control_losses = 0;     ///< the autopilot left GUIDED or disarmed while we were in control
+  std::uint64_t failure_holds = 0;      ///< holdNow() calls
   std::uint64_t autopilot_heartbeats = 0;
+  std::uint64_t autopilot_reboots = 0;  ///< its uptime (NodeStatus) or time_boot_ms went back
+  std::uint64_t stream_requests_sent = 0;     ///< SET_MESSAGE_INTERVAL commands sent (first tries and retries)
+  std::uint64_t stream_requests_acked = 0;    ///< ... answered MAV_RESULT_ACCEPTED
+  std::uint64_t stream_requests_refused = 0;  ///< ... answered with another result (sent again later)
+  std::uint64_t stream_requests_unanswered = 0;  ///< ... without an ACK within command_retry_s (sent again)
+  std::uint64_t streams_stopped = 0;          ///< an acked stream went silent: requested again
+  std::uint64_t statustexts_sent = 0;
+  std::uint64_t statustexts_dropped = 0;      ///< arrived at a full queue (rate limit)
+  std::uint64_t tunnel_wrong_serial = 0;      ///< mirrors the node's counter
   std::uint64_t state_updates = 0;  ///< LOCAL_POSITION_NED received
   std::uint64_t acks = 0;
   std::uint64_t status_texts = 0;
@@ -80,22 +110,34 @@ class AutopilotLink {
   /// Call at least at the setpoint rate.
   void spinOnce() noexcept;
 
-  /// The goal to stream from now on. kUnavailable (counted) while the link is down or
-  /// holding; kInvalidArgument for non-finite values.
+  /// The goal to stream from now on. kUnavailable (counted) unless kUp; kInvalidArgument
+  /// for non-finite values.
   [[nodiscard]] Status setSetpoint(const Setpoint& sp) noexcept;
   /// Stops the setpoint stream (heartbeats go on). The autopilot then applies its own
   /// timeouts: velocity targets expire (GUID_TIMEOUT), or its setpoint-loss failsafe.
   void clearSetpoint() noexcept { has_goal_ = false; }
   /// The planner has replanned from the current state: accept goals again after a recovery.
   void resumeAfterRecovery() noexcept;
+  /// The onboard side failed: drop the goal and send a hold at the latest reported position
+  /// now (the autopilot would hold a position target, but fly on a stale trajectory point).
+  /// kUnavailable when not in control or no position was reported yet (counted either way).
+  [[nodiscard]] Status holdNow() noexcept;
+  /// Queues a STATUSTEXT for the ground station (truncated to 50 characters), sent at once
+  /// or when the rate limit allows; dropped and counted when 4 are waiting.
+  void statusText(std::uint8_t severity, const char* text) noexcept;
+  /// True while the autopilot reports itself armed in `guided_mode`.
+  [[nodiscard]] bool autopilotInControlMode() const noexcept;
+  /// True when every requested stream has been acknowledged.
+  [[nodiscard]] bool streamsAcked() const noexcept;
   [[nodiscard]] bool goalsAllowed() const noexcept { return state_ == LinkState::kUp; }
   [[nodiscard]] LinkState state() const noexcept { return state_; }
   void setListener(LinkListener* listener) noexcept { listener_ = listener; }
-  /// The service's own health (NodeStatus health codes); the link reports at least
-  /// kWarning while it is down.
+  /// The service's own health (NodeStatus health codes), reported as is in NodeStatus (the
+  /// link's state goes in vendor_specific_status_code, not in the health).
   void setServiceHealth(std::uint8_t health) noexcept { service_health_ = health; }
 
-  // COMMAND_LONG to the autopilot; the answer arrives as lastAck().
+  // COMMAND_LONG to the autopilot (kUnavailable until its HEARTBEAT is heard); the answer
+  // arrives as lastAck().
   [[nodiscard]] Status arm(bool arm) noexcept;
   [[nodiscard]] Status setGuidedMode() noexcept;
   [[nodiscard]] Status takeoff(double altitude_m) noexcept;
@@ -111,7 +153,24 @@ class AutopilotLink {
   [[nodiscard]] const mavlink::ParserStats& parserStats() const noexcept { return parser_.stats(); }
 
  private:
+  struct Stream {
+    std::uint32_t msgid = 0;
+    bool acked = false;
+    TimePoint acked_at{};
+    TimePoint last_rx{};
+    bool heard = false;  ///< received since the last (re)request
+  };
+  static constexpr std::size_t kStreams = 2;
+
   void handleTransfer(const dronecan::Transfer& t, TimePoint now) noexcept;
+  void handleAck(const mavlink::CommandAck& ack, TimePoint now) noexcept;
+  void streamReceived(std::uint32_t msgid, std::uint32_t time_boot_ms, TimePoint now) noexcept;
+  void autopilotRebooted() noexcept;
+  void requestStreams(TimePoint now) noexcept;
+  void enterState(LinkState s, TimePoint now) noexcept;
+  void sendStatusTextDue(TimePoint now) noexcept;
+  [[nodiscard]] bool heartbeatFresh(TimePoint now) const noexcept;
+  [[nodiscard]] bool streamsFresh(TimePoint now) const noexcept;
   void handleMavlink(const mavlink::Frame& f, TimePoint now) noexcept;
   void updateState(TimePoint now) noexcept;
   void setState(LinkState s) noexcept;
@@ -131,9 +190,26 @@ class AutopilotLink {
   LinkState state_ = LinkState::kDown;
   bool ever_up_ = false;
   TimePoint start_{};
-  TimePoint last_heard_{};
-  bool heard_ = false;
+  TimePoint last_heartbeat_{};
+  bool heartbeat_heard_ = false;
   Duration timeout_;
+  Duration heartbeat_timeout_;
+  Duration retry_;
+  Duration statustext_interval_;
+  std::array<Stream, kStreams> streams_{};
+  int pending_stream_ = -1;  ///< index of the stream whose request awaits its ACK
+  TimePoint pending_since_{};
+  TimePoint next_request_{};
+  bool uptime_known_ = false;
+  std::uint32_t last_uptime_s_ = 0;
+  std::uint32_t last_boot_ms_ = 0;
+  bool boot_ms_known_ = false;
+  static constexpr std::size_t kTextQueue = 4;
+  std::array<mavlink::StatusText, kTextQueue> texts_{};
+  std::size_t text_head_ = 0;
+  std::size_t text_count_ = 0;
+  bool text_sent_ = false;
+  TimePoint last_text_{};
   Duration setpoint_period_;
   Duration node_status_period_;
   Duration heartbeat_period_;

@@ -20,12 +20,28 @@ inline constexpr std::uint8_t kPriorityNodeStatus = 20;
 inline constexpr std::uint8_t kPriorityService = 30;
 inline constexpr std::uint8_t kPriorityArming = 20;
 
+/// How this node fills the tunnel fields it sends (everything but the bytes and target).
+struct TunnelTx {
+  std::uint8_t protocol = Targetted::kProtocolMavlink2;
+  std::uint8_t options = 0;
+  std::uint32_t baudrate = 0;  ///< 24 bits
+};
+
+/// Which received tunnel transfers are for this node.
+struct TunnelMatch {
+  std::int8_t serial_id = 0;  ///< only this serial_id is accepted (int5)
+  /// ArduPilot accepts a transfer by serial_id and source node alone, whatever its
+  /// target_node (AP_DroneCAN_serial.cpp handle_tunnel_targetted): false models that.
+  bool require_target = true;
+};
+
 struct NodeStats {
   std::uint64_t transfers_sent = 0;
   std::uint64_t send_failures = 0;  ///< a frame the bus refused (ring full)
   std::uint64_t node_info_answered = 0;
-  std::uint64_t tunnel_rx = 0;      ///< tunnel transfers for us
-  std::uint64_t tunnel_other = 0;   ///< tunnel transfers for another node or protocol
+  std::uint64_t tunnel_rx = 0;            ///< tunnel transfers for us
+  std::uint64_t tunnel_other = 0;         ///< tunnel transfers for another node
+  std::uint64_t tunnel_wrong_serial = 0;  ///< tunnel transfers for us on another serial_id (dropped)
   std::uint64_t decode_errors = 0;  ///< complete transfers whose payload did not decode
 };
 
@@ -47,17 +63,20 @@ class DroneCanNode {
   [[nodiscard]] Status sendArmingStatus(const ArmingStatus& status) noexcept;
   /// GetNodeInfo request to `destination`.
   [[nodiscard]] Status requestNodeInfo(std::uint8_t destination) noexcept;
-  /// MAVLink bytes to `target_node`, in Targetted transfers of at most 120 bytes each.
+  /// MAVLink bytes to `target_node`, in Targetted transfers of at most 120 bytes each, with
+  /// the protocol/options/baudrate of setTunnelTx(). `size` 0 sends one empty transfer (a
+  /// keep-alive, as ArduPilot sends every 500 ms). kInvalidArgument for a serial_id outside int5.
   [[nodiscard]] Status sendTunnel(std::uint8_t target_node, std::int8_t serial_id, const std::uint8_t* bytes,
                                   std::size_t size) noexcept;
+  void setTunnelTx(const TunnelTx& tx) noexcept { tunnel_tx_ = tx; }
 
   /// Drains the bus until one transfer for the caller is complete (GetNodeInfo requests
   /// are answered here and not returned). `out.payload` is valid until the next poll().
   [[nodiscard]] bool poll(Transfer& out) noexcept;
 
-  /// True when `t` is a MAVLink 2 tunnel transfer addressed to this node; fills `out`
-  /// (counted in stats either way).
-  [[nodiscard]] bool tunnelFor(const Transfer& t, Targetted& out) noexcept;
+  /// True when `t` is a tunnel transfer for this node under `match` (any protocol value:
+  /// the bytes are a stream whatever the sender calls it); fills `out`. Counted either way.
+  [[nodiscard]] bool tunnelFor(const Transfer& t, Targetted& out, const TunnelMatch& match) noexcept;
 
   [[nodiscard]] const RxStats& rxStats() const noexcept { return rx_.stats(); }
   [[nodiscard]] const NodeStats& stats() const noexcept { return stats_; }
@@ -71,6 +90,7 @@ class DroneCanNode {
   Reassembler rx_;
   TransferIdCounter tids_;
   GetNodeInfoResponse info_{};
+  TunnelTx tunnel_tx_{};
   NodeStats stats_{};
 };
 

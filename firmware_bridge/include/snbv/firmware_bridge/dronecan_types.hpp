@@ -71,11 +71,18 @@ struct Targetted {
   static constexpr std::uint64_t kSignature = 0xB138E7EA72A2A2E9ull;
   static constexpr std::size_t kMaxBuffer = 120;
   static constexpr std::size_t kMaxSize = 6 + 1 + kMaxBuffer;
+  /// uavcan.tunnel.Protocol values. ArduPilot's DroneCAN serial port sends UNDEFINED (255)
+  /// and ignores the field on receipt (AP_DroneCAN_serial.cpp).
+  static constexpr std::uint8_t kProtocolMavlink = 0;
   static constexpr std::uint8_t kProtocolMavlink2 = 1;
+  static constexpr std::uint8_t kProtocolUndefined = 255;
+  static constexpr std::uint8_t kOptionLockPort = 1;
+  static constexpr std::int8_t kMinSerialId = -16;  ///< int5
+  static constexpr std::int8_t kMaxSerialId = 15;
 
   std::uint8_t protocol = kProtocolMavlink2;  ///< uavcan.tunnel.Protocol
   std::uint8_t target_node = 0;               ///< 7 bits
-  std::int8_t serial_id = -1;                 ///< 5 bits, signed (-1: any)
+  std::int8_t serial_id = -1;                 ///< 5 bits, signed (int5)
   std::uint8_t options = 0;                   ///< 4 bits (1: lock port)
   std::uint32_t baudrate = 0;                 ///< 24 bits (0: unchanged)
   std::uint8_t buffer_len = 0;

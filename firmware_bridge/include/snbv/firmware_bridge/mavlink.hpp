@@ -67,6 +67,7 @@ enum MavCmd : std::uint16_t {
   kCmdNavTakeoff = 22,
   kCmdDoSetMode = 176,
   kCmdComponentArmDisarm = 400,
+  kCmdSetMessageInterval = 511,  ///< param1 message id, param2 interval [us] (0 default, -1 off)
 };
 inline constexpr std::uint8_t kModeFlagCustomModeEnabled = 1;
 inline constexpr std::uint8_t kModeFlagGuidedEnabled = 8;
@@ -91,7 +92,7 @@ struct Heartbeat {
   std::uint8_t system_status = 0;  ///< MAV_STATE
   std::uint8_t mavlink_version = 3;
 };
-/// SYS_STATUS (1), base fields (the extensions are written as zero and ignored).
+/// SYS_STATUS (1), with its extensions.
 struct SysStatus {
   static constexpr std::uint32_t kId = 1;
   std::uint32_t sensors_present = 0;
@@ -104,6 +105,9 @@ struct SysStatus {
   std::uint16_t errors_comm = 0;
   std::array<std::uint16_t, 4> errors_count{};
   std::int8_t battery_remaining = -1;  ///< [%], -1: unknown
+  std::uint32_t sensors_present_extended = 0;  ///< extension (MAV_SYS_STATUS_SENSOR_EXTENDED)
+  std::uint32_t sensors_enabled_extended = 0;  ///< extension
+  std::uint32_t sensors_health_extended = 0;   ///< extension
 };
 /// COMMAND_LONG (76).
 struct CommandLong {

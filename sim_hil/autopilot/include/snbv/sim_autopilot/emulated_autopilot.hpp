@@ -1,27 +1,38 @@
 #pragma once
-/// EmulatedAutopilot: an ArduPilot-GUIDED-like autopilot for SIL that speaks exactly the
-/// frames of the real link (DroneCAN node, MAVLink 2 in uavcan.tunnel.Targetted; CAN.md).
+/// EmulatedAutopilot: ArduCopter on its DroneCAN serial port, for SIL, speaking exactly
+/// the frames of the real link (DroneCAN node, MAVLink 2 in uavcan.tunnel.Targetted;
+/// CAN.md "What ArduPilot really does"). Never kinder than the real one:
 ///
-/// Behaviour:
-///  - DO_SET_MODE (GUIDED 4, LAND 9, BRAKE 17, STABILIZE 0), ARM_DISARM (arming in GUIDED
-///    only; disarming only on the ground unless forced with 21196), NAV_TAKEOFF (armed,
-///    GUIDED, on the ground), NAV_LAND — each answered with COMMAND_ACK.
-///  - SET_POSITION_TARGET_LOCAL_NED: position, velocity and yaw targets forwarded to the
-///    vehicle port (NED→ENU through snbv::ned). Rejected and counted while disarmed (with a
-///    rate-limited STATUSTEXT), outside GUIDED, for a wrong target/frame or non-finite
-///    values: nothing bad reaches the vehicle.
-///  - Velocity targets time out after `guided_timeout_s` (GUID_TIMEOUT, 3 s): the vehicle
-///    then holds.
-///  - Failsafe: armed in GUIDED and the companion silent (no valid MAVLink message: its
-///    HEARTBEAT, setpoints, commands) for `companion_timeout_s` (1 s), or — once it streams
-///    and `setpoint_failsafe` is on — its setpoints stop for that long → BRAKE (hold) for
-///    `failsafe_hold_s`, then LAND; reported with STATUSTEXT and in HEARTBEAT (custom mode,
-///    MAV_STATE_CRITICAL). Setting GUIDED again ends the failsafe hold.
-///  - Reports LOCAL_POSITION_NED and ATTITUDE_QUATERNION at `telemetry_rate_hz`,
-///    HEARTBEAT, SYS_STATUS, NodeStatus and ArmingStatus at 1 Hz; asks the companion for
-///    GetNodeInfo once it sees its NodeStatus.
+///  - Tunnel (AP_DroneCAN_serial.cpp): sends with protocol UNDEFINED (255), serial_id =
+///    `serial_id` (CAN_D1_UC_S1_IDX), options LOCK_PORT, baudrate = `baudrate`
+///    (CAN_D1_UC_S1_BD), and an empty keep-alive transfer when it sent nothing for 500 ms;
+///    accepts a transfer only from `companion_node_id` (CAN_D1_UC_S1_NOD) on its serial_id,
+///    whatever its protocol or target node; the rest is dropped (counted by the node).
+///  - Streams (Copter SRn_* defaults 0 on this port; GCS_Common.cpp set_message_interval):
+///    only HEARTBEAT (1 Hz) unasked. COMMAND_LONG MAV_CMD_SET_MESSAGE_INTERVAL sets the
+///    interval of LOCAL_POSITION_NED, ATTITUDE_QUATERNION or SYS_STATUS (param2 [us]: > 0
+///    interval, 0 the default = off here, -1 off) and is answered ACCEPTED; other ids FAILED.
+///  - Arming (AP_DroneCAN_DNA_Server prearm_check): refused (FAILED, "PreArm: Node N
+///    unhealthy!") while the companion's NodeStatus health is not OK; only in GUIDED.
+///  - DO_SET_MODE (STABILIZE 0, GUIDED 4, LOITER 5, LAND 9, BRAKE 17), NAV_TAKEOFF (armed,
+///    GUIDED, on the ground), NAV_LAND, ARM_DISARM — each answered with COMMAND_ACK.
+///    pilotSetMode() is the pilot's mode switch.
+///  - SET_POSITION_TARGET_LOCAL_NED only armed and in GUIDED (mode_guided.cpp); else
+///    rejected and counted (rate-limited STATUSTEXT while disarmed). Position targets are
+///    held until the next one; velocity targets time out after `guided_timeout_s`
+///    (GUID_TIMEOUT, 3 s) and the vehicle then holds. Entering GUIDED holds where it is.
+///  - No companion-loss failsafe (the GCS failsafe watches SYSID_MYGCS, not the companion).
+///    `companion_failsafe` switches one on, as a user's Lua script would: armed in GUIDED
+///    and the companion silent (or, with `setpoint_failsafe`, its stream stopped) for
+///    `companion_timeout_s` → BRAKE for `failsafe_hold_s`, then LAND.
+///  - reboot(): uptime and time_boot_ms restart, every stream is off again; after a
+///    watchdog reset in flight ArduPilot keeps its armed state and mode (AP_HAL Util
+///    was_watchdog_armed()), which `in_flight` models.
+///  - HEARTBEAT, NodeStatus and ArmingStatus at 1 Hz; asks the companion for GetNodeInfo
+///    once it sees its NodeStatus.
 /// Time from the injected Clock; single-threaded; spinOnce() is allocation-free.
 
+#include <array>
 #include <cstdint>
 
 #include "snbv/common/clock.hpp"
@@ -35,16 +46,17 @@ namespace snbv::sim {
 struct AutopilotConfig {
   int node_id = 10;            ///< our DroneCAN node id
   int companion_node_id = 42;  ///< the companion's DroneCAN node id
-  int serial_id = -1;          ///< tunnel serial_id
+  int serial_id = 0;           ///< CAN_D1_UC_S1_IDX: the tunnel serial_id it sends on and accepts
+  std::uint32_t baudrate = 115200;  ///< CAN_D1_UC_S1_BD, sent in the tunnel's baudrate field
   int sysid = 1;               ///< our MAVLink system/component
   int compid = 1;
   int companion_sysid = 1;  ///< the companion's MAVLink system/component
   int companion_compid = 191;
-  double telemetry_rate_hz = 20.0;   ///< LOCAL_POSITION_NED + ATTITUDE_QUATERNION
-  double status_rate_hz = 1.0;       ///< HEARTBEAT, SYS_STATUS, NodeStatus, ArmingStatus
+  double status_rate_hz = 1.0;       ///< HEARTBEAT, NodeStatus, ArmingStatus
   double guided_timeout_s = 3.0;     ///< GUID_TIMEOUT: velocity targets expire
-  double companion_timeout_s = 1.0;  ///< heartbeat / setpoint loss → failsafe
-  bool setpoint_failsafe = true;     ///< also fail safe when a running setpoint stream stops
+  bool companion_failsafe = false;   ///< a user's script landing on companion loss (ArduPilot has none)
+  double companion_timeout_s = 1.0;  ///< heartbeat / setpoint loss → failsafe (companion_failsafe only)
+  bool setpoint_failsafe = true;     ///< with companion_failsafe: also when a running setpoint stream stops
   double failsafe_hold_s = 3.0;      ///< hold this long, then land
   double land_speed_mps = 0.5;       ///< descent rate in LAND
   double land_flare_m = 0.3;         ///< below this height the descent rate tapers to zero at the ground
@@ -56,7 +68,7 @@ struct AutopilotConfig {
   bool airborne_start = false;
 };
 
-enum class CopterMode : std::uint32_t { kStabilize = 0, kGuided = 4, kLand = 9, kBrake = 17 };
+enum class CopterMode : std::uint32_t { kStabilize = 0, kGuided = 4, kLoiter = 5, kLand = 9, kBrake = 17 };
 enum class Failsafe : std::uint8_t { kNone, kHold, kLand };
 
 struct AutopilotStats {
@@ -70,7 +82,11 @@ struct AutopilotStats {
   std::uint64_t commands_denied = 0;
   std::uint64_t companion_heartbeats = 0;
   std::uint64_t mavlink_foreign = 0;
-  std::uint64_t telemetry_sent = 0;
+  std::uint64_t telemetry_sent = 0;     ///< LOCAL_POSITION_NED sent
+  std::uint64_t interval_requests = 0;  ///< SET_MESSAGE_INTERVAL commands received
+  std::uint64_t arming_refused_unhealthy = 0;
+  std::uint64_t keepalives = 0;         ///< empty tunnel transfers
+  std::uint64_t reboots = 0;
   std::uint64_t vehicle_commands = 0;  ///< setpoints handed to the vehicle port
 };
 
@@ -82,6 +98,14 @@ class EmulatedAutopilot {
 
   /// One autopilot cycle: receive, run the mode logic, command the vehicle, report.
   void spinOnce() noexcept;
+  /// The pilot's mode switch (RC): takes effect at once, as a DO_SET_MODE would.
+  void pilotSetMode(CopterMode m) noexcept { setMode(m); }
+  /// Fault injection: the autopilot restarts now (uptime 0, every stream off, the
+  /// companion's requests forgotten). `in_flight`: a watchdog reset, armed state and mode
+  /// kept (holding where it is); otherwise disarmed in STABILIZE.
+  void reboot(bool in_flight) noexcept;
+  /// The interval a stream was set to (zero: off).
+  [[nodiscard]] Duration streamInterval(std::uint32_t msgid) const noexcept;
 
   [[nodiscard]] CopterMode mode() const noexcept { return mode_; }
   [[nodiscard]] bool armed() const noexcept { return armed_; }
@@ -94,6 +118,13 @@ class EmulatedAutopilot {
   [[nodiscard]] const mavlink::ParserStats& parserStats() const noexcept { return parser_.stats(); }
 
  private:
+  struct StreamSlot {
+    std::uint32_t msgid = 0;
+    Duration interval{};  ///< zero: off
+    TimePoint next{};
+  };
+  static constexpr std::size_t kStreamSlots = 3;
+
   struct Target {
     Setpoint sp;
     bool use_position = false;
@@ -106,6 +137,8 @@ class EmulatedAutopilot {
   void handleSetpoint(const mavlink::SetPositionTargetLocalNed& m, TimePoint now) noexcept;
   void control(TimePoint now) noexcept;
   void report(TimePoint now) noexcept;
+  void sendStreams(TimePoint now) noexcept;
+  [[nodiscard]] std::uint8_t setInterval(std::uint32_t msgid, float interval_us, TimePoint now) noexcept;
   void enterFailsafe(TimePoint now) noexcept;
   void setMode(CopterMode m) noexcept;
   void text(std::uint8_t severity, const char* message) noexcept;
@@ -124,7 +157,9 @@ class EmulatedAutopilot {
   mavlink::Parser parser_;
   bool started_ = false;
   TimePoint start_{};
-  TimePoint next_telemetry_{};
+  std::array<StreamSlot, kStreamSlots> streams_{};
+  TimePoint last_tunnel_tx_{};
+  std::uint8_t companion_health_ = 0;
   TimePoint next_status_{};
   TimePoint next_reject_text_{};
   CopterMode mode_ = CopterMode::kStabilize;
