@@ -6,6 +6,7 @@
 
 #include <cmath>
 #include <cstring>
+#include <array>
 #include <deque>
 #include <random>
 #include <string>
@@ -122,12 +123,14 @@ struct Sil : ::testing::Test {
     return link->lastAck(command, a) && a.result == mavlink::kResultAccepted;
   }
   void takeOff(double alt_m) {
-    ASSERT_TRUE(runUntil([&] { return link->state() == LinkState::kUp; }, std::chrono::seconds(1)));
+    // In contact (HEARTBEAT, streams requested and flowing), not yet armed in GUIDED.
+    ASSERT_TRUE(runUntil([&] { return link->state() == LinkState::kStandby; }, std::chrono::seconds(2)));
     ASSERT_TRUE(link->setGuidedMode().isOk());
     ASSERT_TRUE(runUntil([&] { return acked(mavlink::kCmdDoSetMode); }, std::chrono::seconds(1)));
     ASSERT_TRUE(link->arm(true).isOk());
     ASSERT_TRUE(runUntil([&] { return acked(mavlink::kCmdComponentArmDisarm); }, std::chrono::seconds(1)));
     ASSERT_TRUE(ap->armed());
+    ASSERT_TRUE(runUntil([&] { return link->state() == LinkState::kUp; }, std::chrono::seconds(2)));
     ASSERT_TRUE(link->takeoff(alt_m).isOk());
     ASSERT_TRUE(runUntil([&] { return vehicle.s.p_W_B.z() > alt_m - 0.05; }, std::chrono::seconds(10)));
   }
@@ -168,18 +171,16 @@ TEST_F(Sil, NoAllocationPerCycleOnEitherEnd) {
   EXPECT_GE(ap->stats().setpoints_accepted, 100u);  // 20 Hz over 5 s
 }
 
-TEST_F(Sil, SetpointsAreRejectedWhileDisarmed) {
-  ASSERT_TRUE(runUntil([&] { return link->state() == LinkState::kUp; }, std::chrono::seconds(1)));
+// The companion side never streams outside GUIDED-and-armed (LinkFixture tests that); the
+// autopilot's own gating is tested with a raw peer below (ArduPilotProfile).
+TEST_F(Sil, ArmingOutsideGuidedIsRefusedAndTheLinkStaysInStandby) {
+  ASSERT_TRUE(runUntil([&] { return link->state() == LinkState::kStandby; }, std::chrono::seconds(2)));
   Setpoint sp;
   sp.p_W = {1, 2, 3};
-  ASSERT_TRUE(link->setSetpoint(sp).isOk());
-  run(std::chrono::seconds(2));
-  EXPECT_GT(link->stats().setpoints_sent, 30u);
-  EXPECT_EQ(ap->stats().setpoints_rejected_disarmed, link->stats().setpoints_sent);
+  EXPECT_EQ(link->setSetpoint(sp).code(), StatusCode::kUnavailable);
+  run(std::chrono::seconds(1));
+  EXPECT_EQ(link->stats().setpoints_sent, 0u);
   EXPECT_EQ(vehicle.commands, 0u);
-  const auto& text = link->autopilot().last_text.text;
-  EXPECT_EQ(std::string(text.data(), strnlen(text.data(), text.size())), "Setpoint rejected: disarmed");
-  // Arming outside GUIDED is refused too.
   ASSERT_TRUE(link->arm(true).isOk());
   run(milliseconds(100));
   mavlink::CommandAck a;
@@ -187,7 +188,11 @@ TEST_F(Sil, SetpointsAreRejectedWhileDisarmed) {
   EXPECT_EQ(a.result, mavlink::kResultDenied);
 }
 
-TEST_F(Sil, CompanionSilentTriggersFailsafeWithinOneSecondThenLands) {
+// ArduPilot has no companion-loss failsafe; this models a user's Lua script that adds one
+// (companion_failsafe), which a test may switch on.
+TEST_F(Sil, WithAScriptedFailsafeCompanionSilentTriggersItWithinOneSecondThenLands) {
+  ap_config.companion_failsafe = true;
+  ap = std::make_unique<sim::EmulatedAutopilot>(ap_config, autopilot_port, clock, vehicle);
   takeOff(5.0);
   Setpoint sp;
   sp.p_W = {3.0, 0.0, 5.0};
@@ -216,8 +221,8 @@ TEST_F(Sil, CompanionSilentTriggersFailsafeWithinOneSecondThenLands) {
 }
 
 TEST_F(Sil, VelocityTargetsTimeOutAfterThreeSeconds) {
-  ap_config.setpoint_failsafe = false;  // heartbeat failsafe only
-  ap = std::make_unique<sim::EmulatedAutopilot>(ap_config, autopilot_port, clock, vehicle);
+  // GUIDED_POSVEL_TIMEOUT_MS 3000 in ArduCopter mode_guided.cpp (GUID_TIMEOUT): an old
+  // velocity target stops driving the vehicle after 3 s; no failsafe follows.
   takeOff(5.0);
   Setpoint sp;
   sp.p_W = vehicle.s.p_W_B;
@@ -253,12 +258,310 @@ TEST_F(Sil, AutopilotSilentTakesLinkDownWithinHalfASecondAndHoldsOnRecovery) {
   run(milliseconds(200));
   autopilot_runs = true;
   const Eigen::Vector3d at_recovery = vehicle.s.p_W_B;
-  ASSERT_TRUE(runUntil([&] { return link->state() == LinkState::kHolding; }, std::chrono::seconds(1)));
+  ASSERT_TRUE(runUntil([&] { return link->state() == LinkState::kHolding; }, std::chrono::seconds(2)));
   run(milliseconds(500));
   EXPECT_GT(link->stats().hold_setpoints_sent, 0u);
   EXPECT_TRUE(vehicle.last.p_W.isApprox(at_recovery, 0.05)) << vehicle.last.p_W.transpose();
   EXPECT_TRUE(vehicle.last.v_W.isZero());
   EXPECT_EQ(ap->failsafe(), sim::Failsafe::kNone);
+}
+
+// ---- Issue 15: the emulator's ArduPilot profile, checked against facts from ArduPilot's
+// source (each test names its file), with a raw DroneCAN peer standing in for the
+// companion where the real link would never send what is being tested.
+struct RawPeer {
+  EmulatedBusPort port;
+  dronecan::DroneCanNode node;
+  mavlink::Sender tx{1, 191};
+  mavlink::Parser rx;
+  std::vector<dronecan::Targetted> tunnels;
+  std::vector<mavlink::Frame> frames;
+  std::vector<TimePoint> frame_times;
+  RawPeer(ManualClock& clock, const std::string& hub, const std::string& path, std::uint8_t node_id)
+      : port(clock, hub, path), node(port, node_id) {}
+  template <typename M>
+  void send(const M& m, std::int8_t serial_id = 0) {
+    std::uint8_t buf[mavlink::kMaxFrame];
+    const std::size_t n = tx.write(m, buf, sizeof buf);
+    ASSERT_TRUE(node.sendTunnel(10, serial_id, buf, n).isOk());
+  }
+  void sendStatus(std::uint8_t health) {
+    dronecan::NodeStatus ns;
+    ns.health = health;
+    ASSERT_TRUE(node.sendNodeStatus(ns).isOk());
+  }
+  void drain(TimePoint now) {
+    dronecan::Transfer t;
+    while (node.poll(t)) {
+      if (t.meta.kind != dronecan::TransferKind::kMessage || t.meta.type_id != dronecan::Targetted::kTypeId) continue;
+      dronecan::Targetted tg;
+      dronecan::TunnelMatch match;
+      match.serial_id = 0;
+      if (!node.tunnelFor(t, tg, match)) continue;
+      tunnels.push_back(tg);
+      rx.push(tg.buffer.data(), tg.buffer_len);
+      mavlink::Frame f;
+      while (rx.poll(f)) {
+        frames.push_back(f);
+        frame_times.push_back(now);
+      }
+    }
+  }
+  [[nodiscard]] std::size_t count(std::uint32_t msgid) const {
+    std::size_t n = 0;
+    for (const auto& f : frames) n += f.header.msgid == msgid ? 1 : 0;
+    return n;
+  }
+  [[nodiscard]] bool lastAck(std::uint16_t command, mavlink::CommandAck& out) const {
+    bool found = false;
+    for (const auto& f : frames) {
+      mavlink::CommandAck a;
+      if (unpack(f, a) && a.command == command) {
+        out = a;
+        found = true;
+      }
+    }
+    return found;
+  }
+};
+
+struct ArduPilotProfile : Sil {
+  std::unique_ptr<RawPeer> peer;
+  void SetUp() override {
+    Sil::SetUp();
+    companion_runs = false;  // the raw peer is the companion (node 42)
+    peer = std::make_unique<RawPeer>(clock, dir.file("hub"), dir.file("peer"), 42);
+    ASSERT_TRUE(peer->port.open().isOk());
+    peer->port.setLockstepHub(&hub);
+    hub.pump();
+  }
+  void betweenSpins() override { peer->drain(clock.now()); }
+  void command(std::uint16_t cmd, std::array<float, 7> params) {
+    mavlink::CommandLong c;
+    c.command = cmd;
+    c.param = params;
+    c.target_system = 1;
+    c.target_component = 1;
+    peer->send(c);
+  }
+};
+
+// Point 7 (tunnel). AP_DroneCAN_serial.cpp update(): protocol UAVCAN_TUNNEL_PROTOCOL_UNDEFINED,
+// serial_id = CAN_D1_UC_S1_IDX, options LOCK_PORT, baudrate = the port's, a transfer at least
+// every 500 ms (send_keepalive); handle_tunnel_targetted(): accepted only when serial_id
+// equals CAN_D1_UC_S1_IDX and the source node is CAN_D1_UC_S1_NOD.
+TEST_F(ArduPilotProfile, TunnelIsProtocol255OnItsSerialIdWithKeepAliveAndChecksSerialAndNode) {
+  run(std::chrono::seconds(3));
+  ASSERT_FALSE(peer->tunnels.empty());
+  for (const auto& tg : peer->tunnels) {
+    EXPECT_EQ(tg.protocol, dronecan::Targetted::kProtocolUndefined);
+    EXPECT_EQ(tg.serial_id, 0);
+    EXPECT_EQ(tg.options, dronecan::Targetted::kOptionLockPort);
+    EXPECT_EQ(tg.baudrate, 115200u);
+    EXPECT_EQ(tg.target_node, 42);
+  }
+  // Only the 1 Hz HEARTBEAT is due, so keep-alives fill the gaps: never 500 ms without one.
+  EXPECT_GT(ap->stats().keepalives, 0u);
+  // A command on another serial_id, or from another node, is not heard.
+  command(mavlink::kCmdSetMessageInterval, {32, 50000, 0, 0, 0, 0, 0});
+  mavlink::CommandLong c;
+  c.command = mavlink::kCmdSetMessageInterval;
+  c.param = {31, 50000, 0, 0, 0, 0, 0};
+  c.target_system = 1;
+  c.target_component = 1;
+  peer->send(c, 5);  // wrong serial_id
+  run(milliseconds(100));
+  EXPECT_EQ(ap->stats().interval_requests, 1u);
+  EXPECT_GT(ap->node().stats().tunnel_wrong_serial, 0u);
+  RawPeer stranger(clock, dir.file("hub"), dir.file("stranger"), 77);
+  ASSERT_TRUE(stranger.port.open().isOk());
+  stranger.port.setLockstepHub(&hub);
+  hub.pump();
+  stranger.send(c);  // right serial_id, wrong node
+  run(milliseconds(100));
+  EXPECT_EQ(ap->stats().interval_requests, 1u);
+}
+
+// Point 3 (streams). Copter's SRn_* defaults are 0 on this port: only HEARTBEAT comes
+// unasked. GCS_Common.cpp set_message_interval(): param2 > 0 interval [us], 0 "reset to
+// default" (0 here), -1 "stop sending"; ACCEPTED, or FAILED for a message it cannot send.
+TEST_F(ArduPilotProfile, OnlyHeartbeatUntilStreamsAreRequestedWithSetMessageInterval) {
+  run(std::chrono::seconds(3));
+  EXPECT_GE(peer->count(mavlink::Heartbeat::kId), 3u);
+  EXPECT_EQ(peer->count(mavlink::LocalPositionNed::kId), 0u);
+  EXPECT_EQ(peer->count(mavlink::AttitudeQuaternion::kId), 0u);
+  EXPECT_EQ(peer->count(mavlink::SysStatus::kId), 0u);
+  command(mavlink::kCmdSetMessageInterval, {32, 50000, 0, 0, 0, 0, 0});
+  run(milliseconds(50));
+  mavlink::CommandAck a;
+  ASSERT_TRUE(peer->lastAck(mavlink::kCmdSetMessageInterval, a));
+  EXPECT_EQ(a.result, mavlink::kResultAccepted);
+  const std::size_t before = peer->count(mavlink::LocalPositionNed::kId);
+  run(std::chrono::seconds(2));
+  EXPECT_NEAR(static_cast<double>(peer->count(mavlink::LocalPositionNed::kId) - before), 40.0, 1.0);
+  EXPECT_EQ(peer->count(mavlink::AttitudeQuaternion::kId), 0u);  // only what was asked for
+  command(mavlink::kCmdSetMessageInterval, {12345, 50000, 0, 0, 0, 0, 0});
+  run(milliseconds(50));
+  ASSERT_TRUE(peer->lastAck(mavlink::kCmdSetMessageInterval, a));
+  EXPECT_EQ(a.result, mavlink::kResultFailed);
+  command(mavlink::kCmdSetMessageInterval, {32, -1, 0, 0, 0, 0, 0});
+  run(milliseconds(50));
+  const std::size_t stopped = peer->count(mavlink::LocalPositionNed::kId);
+  run(std::chrono::seconds(1));
+  EXPECT_EQ(peer->count(mavlink::LocalPositionNed::kId), stopped);
+}
+
+// Point 4 (pre-arm). AP_DroneCAN_DNA_Server.cpp: a NodeStatus health other than OK puts
+// the server in NODE_STATUS_UNHEALTHY and prearm_check fails with "Node %d unhealthy!";
+// GCS_Common.cpp answers the failed arming MAV_RESULT_FAILED.
+TEST_F(ArduPilotProfile, ArmingIsRefusedWhileTheCompanionReportsItselfUnhealthy) {
+  command(mavlink::kCmdDoSetMode, {1, 4, 0, 0, 0, 0, 0});
+  peer->sendStatus(dronecan::NodeStatus::kWarning);
+  run(milliseconds(100));
+  command(mavlink::kCmdComponentArmDisarm, {1, 0, 0, 0, 0, 0, 0});
+  run(milliseconds(100));
+  mavlink::CommandAck a;
+  ASSERT_TRUE(peer->lastAck(mavlink::kCmdComponentArmDisarm, a));
+  EXPECT_EQ(a.result, mavlink::kResultFailed);
+  EXPECT_FALSE(ap->armed());
+  EXPECT_EQ(ap->stats().arming_refused_unhealthy, 1u);
+  bool said = false;
+  for (const auto& f : peer->frames) {
+    mavlink::StatusText st;
+    if (unpack(f, st)) said = said || std::string(st.text.data(), strnlen(st.text.data(), 50)) == "PreArm: Node 42 unhealthy!";
+  }
+  EXPECT_TRUE(said);
+  peer->sendStatus(dronecan::NodeStatus::kOk);
+  run(milliseconds(100));
+  command(mavlink::kCmdComponentArmDisarm, {1, 0, 0, 0, 0, 0, 0});
+  run(milliseconds(100));
+  ASSERT_TRUE(peer->lastAck(mavlink::kCmdComponentArmDisarm, a));
+  EXPECT_EQ(a.result, mavlink::kResultAccepted);
+  EXPECT_TRUE(ap->armed());
+}
+
+// Point 6 (gating). ArduCopter GCS_Mavlink.cpp handles SET_POSITION_TARGET_LOCAL_NED only
+// in GUIDED (mode_guided.cpp) and not while disarmed: nothing reaches the vehicle otherwise.
+TEST_F(ArduPilotProfile, SetpointsAreActedOnOnlyArmedInGuided) {
+  mavlink::SetPositionTargetLocalNed sp;
+  sp.target_system = 1;
+  sp.target_component = 1;
+  sp.x = 1;
+  sp.type_mask = mavlink::kIgnoreVelocity | mavlink::kIgnoreAccel | mavlink::kIgnoreYawRate;
+  peer->send(sp);  // disarmed, STABILIZE
+  run(milliseconds(50));
+  EXPECT_EQ(ap->stats().setpoints_rejected_disarmed, 1u);
+  command(mavlink::kCmdDoSetMode, {1, 0, 0, 0, 0, 0, 0});
+  ap_config.airborne_start = true;  // armed in STABILIZE: a pilot flying
+  ap = std::make_unique<sim::EmulatedAutopilot>(ap_config, autopilot_port, clock, vehicle);
+  run(milliseconds(50));
+  ap->pilotSetMode(sim::CopterMode::kStabilize);
+  peer->send(sp);
+  run(milliseconds(50));
+  EXPECT_EQ(ap->stats().setpoints_rejected_mode, 1u);
+  EXPECT_EQ(ap->stats().setpoints_accepted, 0u);
+  ap->pilotSetMode(sim::CopterMode::kGuided);
+  peer->send(sp);
+  run(milliseconds(50));
+  EXPECT_EQ(ap->stats().setpoints_accepted, 1u);
+}
+
+// Point 7 (no companion failsafe). ArduCopter's GCS failsafe (events.cpp, FS_GCS_ENABLE)
+// watches the heartbeat of SYSID_MYGCS, not the companion; a position target is held
+// until the next one (mode_guided.cpp). The emulator must not land for us.
+TEST_F(Sil, ArduPilotHasNoCompanionLossFailsafeAndHoldsTheLastPositionTarget) {
+  takeOff(4.0);
+  Setpoint sp;
+  sp.p_W = {3.0, 1.0, 4.0};
+  ASSERT_TRUE(link->setSetpoint(sp).isOk());
+  run(std::chrono::seconds(5));
+  companion_runs = false;  // the companion dies
+  run(std::chrono::seconds(20));
+  EXPECT_EQ(ap->failsafe(), sim::Failsafe::kNone);
+  EXPECT_EQ(ap->mode(), sim::CopterMode::kGuided);
+  EXPECT_TRUE(ap->armed());
+  EXPECT_TRUE(vehicle.s.p_W_B.isApprox(sp.p_W, 1e-2)) << vehicle.s.p_W_B.transpose();  // still there
+}
+
+// Fault: the pilot switches out of GUIDED mid-trajectory and back. The link stops the
+// trajectory at once, and after the switch back sends only holds at where the vehicle is
+// until the planner (here the test) replans from there: no point of the old trajectory
+// ever reaches the autopilot again.
+TEST_F(Sil, FaultPilotLeavesGuidedMidTrajectoryAndComesBack) {
+  takeOff(4.0);
+  // The "trajectory": a straight line east at 0.5 m/s, sampled every tick.
+  const Eigen::Vector3d start = vehicle.s.p_W_B;
+  const TimePoint t0 = clock.now();
+  auto sample = [&](TimePoint t) {
+    Setpoint sp;
+    sp.p_W = start + Eigen::Vector3d(0.5 * toSeconds(t - t0), 0, 0);
+    sp.v_W = {0.5, 0, 0};
+    return sp;
+  };
+  auto fly = [&](Duration d) {
+    const TimePoint end = clock.now() + d;
+    while (clock.now() < end) {
+      (void)link->setSetpoint(sample(clock.now()));  // a planner that keeps flying its plan
+      tick();
+    }
+  };
+  fly(std::chrono::seconds(3));
+  ASSERT_GT(vehicle.s.p_W_B.x() - start.x(), 0.8);
+  ap->pilotSetMode(sim::CopterMode::kLoiter);  // the pilot takes over
+  ASSERT_TRUE(runUntil([&] { return link->state() == LinkState::kStandby; }, std::chrono::seconds(2)));
+  const std::uint64_t accepted_out = ap->stats().setpoints_accepted;
+  fly(std::chrono::seconds(4));
+  EXPECT_EQ(ap->stats().setpoints_accepted, accepted_out);  // nothing while the pilot flies
+  // The link learns the mode from the 1 Hz HEARTBEAT: until then the autopilot drops them.
+  EXPECT_LE(ap->stats().setpoints_rejected_mode, 21u);
+  const Eigen::Vector3d left_at = vehicle.s.p_W_B;
+  ap->pilotSetMode(sim::CopterMode::kGuided);  // handed back
+  ASSERT_TRUE(runUntil([&] { return link->state() == LinkState::kHolding; }, std::chrono::seconds(2)));
+  const std::uint64_t accepted_back = ap->stats().setpoints_accepted;
+  fly(std::chrono::seconds(2));  // the old plan keeps coming: refused by the link
+  EXPECT_GT(ap->stats().setpoints_accepted, accepted_back);  // holds went out
+  EXPECT_TRUE(vehicle.last.p_W.isApprox(left_at, 0.05)) << vehicle.last.p_W.transpose();
+  EXPECT_LT((vehicle.s.p_W_B - left_at).norm(), 0.1);
+  EXPECT_TRUE(vehicle.last.v_W.isZero());
+  // The planner replans from where the vehicle is, and flies on from there.
+  VehicleState here;
+  ASSERT_TRUE(link->vehicleState(here));
+  EXPECT_LT((here.p_W_B - left_at).norm(), 0.1);
+  link->resumeAfterRecovery();
+  Setpoint replanned;
+  replanned.p_W = here.p_W_B + Eigen::Vector3d(0, 1.0, 0);
+  ASSERT_TRUE(link->setSetpoint(replanned).isOk());
+  run(std::chrono::seconds(4));
+  EXPECT_TRUE(vehicle.s.p_W_B.isApprox(replanned.p_W, 1e-2));
+  EXPECT_EQ(link->stats().control_losses, 1u);
+}
+
+// Fault: the autopilot reboots mid-run (a watchdog reset in flight keeps it armed in its
+// mode: AP_HAL Util.h was_watchdog_armed()); its streams are off again (SRn_* 0), its
+// uptime restarts. The link sees the reboot, requests the streams again and flies on.
+TEST_F(Sil, FaultAutopilotRebootsMidRunAndStreamsAreRequestedAgain) {
+  takeOff(4.0);
+  Setpoint sp;
+  sp.p_W = {2.0, 0.0, 4.0};
+  ASSERT_TRUE(link->setSetpoint(sp).isOk());
+  run(std::chrono::seconds(3));
+  const std::uint64_t requests = link->stats().stream_requests_sent;
+  ap->reboot(true);
+  EXPECT_EQ(ap->streamInterval(mavlink::LocalPositionNed::kId), Duration::zero());
+  ASSERT_TRUE(runUntil([&] { return link->state() == LinkState::kDown; }, std::chrono::seconds(2)));
+  ASSERT_TRUE(runUntil([&] { return link->state() == LinkState::kHolding; }, std::chrono::seconds(3)));
+  EXPECT_GE(link->stats().stream_requests_sent, requests + 2);
+  EXPECT_GE(link->stats().autopilot_reboots + link->stats().streams_stopped, 1u);
+  EXPECT_EQ(ap->streamInterval(mavlink::LocalPositionNed::kId), std::chrono::milliseconds(50));
+  EXPECT_EQ(ap->streamInterval(mavlink::AttitudeQuaternion::kId), std::chrono::milliseconds(50));
+  link->resumeAfterRecovery();
+  Setpoint next;
+  next.p_W = {2.0, 2.0, 4.0};
+  ASSERT_TRUE(link->setSetpoint(next).isOk());
+  run(std::chrono::seconds(5));
+  EXPECT_TRUE(vehicle.s.p_W_B.isApprox(next.p_W, 1e-2)) << vehicle.s.p_W_B.transpose();
+  run(std::chrono::seconds(2));  // its NodeStatus uptime went back: counted as a reboot
+  EXPECT_EQ(link->stats().autopilot_reboots, 1u);
 }
 
 // A peer on the bus that re-sends the companion's frames corrupted, truncated,
