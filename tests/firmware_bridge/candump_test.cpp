@@ -155,6 +155,78 @@ TEST(Candump, MavlinkInsideTunnelsIsDecoded) {
   EXPECT_EQ(d.stats().mavlink, 1u);
 }
 
+// Issue 15 point 7. ArduPilot's tunnel says protocol UNDEFINED (255) (AP_DroneCAN_serial.cpp);
+// the decoder reads MAVLink from it as from protocol 1, prints every field of each message
+// it knows (SYS_STATUS extensions included) and the buffer bytes of every transfer.
+std::vector<std::string> tunnelLog(std::uint8_t protocol, const std::uint8_t* bytes, std::size_t n, std::uint8_t tid) {
+  std::vector<std::string> log;
+  dronecan::Targetted tg;
+  tg.protocol = protocol;
+  tg.target_node = 42;
+  tg.serial_id = 0;
+  tg.options = 1;
+  tg.baudrate = 115200;
+  tg.buffer_len = static_cast<std::uint8_t>(n);
+  std::copy(bytes, bytes + n, tg.buffer.begin());
+  std::uint8_t payload[dronecan::Targetted::kMaxSize];
+  const std::size_t pn = encode(tg, payload, sizeof payload);
+  CanFrame frames[32];
+  const std::size_t k = dronecan::encodeTransfer({dronecan::TransferKind::kMessage, 24, 3001, 10, 0, tid, 0},
+                                                 dronecan::Targetted::kSignature, payload, pn, frames, 32);
+  double t = 2.0 + tid;
+  for (std::size_t i = 0; i < k; ++i) log.push_back(toCandump(frames[i], t += 0.0001));
+  return log;
+}
+
+TEST(Candump, Issue15TunnelProtocol255And1EveryFieldAndTheBufferBytes) {
+  mavlink::Sender tx(1, 1);
+  mavlink::SysStatus ss;
+  ss.sensors_present = 7;
+  ss.errors_count = {11, 12, 13, 14};
+  ss.sensors_present_extended = 0x01020304u;
+  ss.sensors_enabled_extended = 5;
+  ss.sensors_health_extended = 6;
+  std::uint8_t bytes[mavlink::kMaxFrame];
+  const std::size_t n = tx.write(ss, bytes, sizeof bytes);
+  mavlink::AttitudeQuaternion aq;
+  aq.repr_offset_q = {0.5f, 0, 0, 0};
+  std::uint8_t bytes2[mavlink::kMaxFrame];
+  const std::size_t n2 = tx.write(aq, bytes2, sizeof bytes2);
+  CandumpDecoder d;
+  std::string out;
+  std::string error;
+  for (const auto& l : tunnelLog(255, bytes, n, 1)) ASSERT_TRUE(d.feed(l, out, error)) << error;
+  for (const auto& l : tunnelLog(1, bytes2, n2, 2)) ASSERT_TRUE(d.feed(l, out, error)) << error;
+  const std::uint8_t gps[] = {0xb5, 0x62, 0x01, 0x07};  // not MAVLink: bytes shown all the same
+  for (const auto& l : tunnelLog(3, gps, sizeof gps, 3)) ASSERT_TRUE(d.feed(l, out, error)) << error;
+  const auto got = lines(out);
+  ASSERT_EQ(got.size(), 5u) << out;  // 3 transfers, 2 MAVLink messages
+  for (const auto& l : got) EXPECT_TRUE(looksLikeJsonObject(l)) << l;
+  EXPECT_NE(got[0].find("\"protocol\":255"), std::string::npos) << got[0];
+  EXPECT_NE(got[0].find("\"serial_id\":0"), std::string::npos);
+  EXPECT_NE(got[0].find("\"options\":1"), std::string::npos);
+  EXPECT_NE(got[0].find("\"baudrate\":115200"), std::string::npos);
+  std::string hex;
+  for (std::size_t i = 0; i < n; ++i) {
+    char b[3];
+    std::snprintf(b, sizeof b, "%02x", bytes[i]);
+    hex += b;
+  }
+  EXPECT_NE(got[0].find("\"buffer\":\"" + hex + "\""), std::string::npos) << got[0];
+  EXPECT_NE(got[1].find("\"mavlink\":\"SYS_STATUS\""), std::string::npos) << got[1];
+  for (const char* field : {"\"errors_count1\":11", "\"errors_count2\":12", "\"errors_count3\":13",
+                            "\"errors_count4\":14", "\"sensors_present_extended\":16909060",
+                            "\"sensors_enabled_extended\":5", "\"sensors_health_extended\":6"}) {
+    EXPECT_NE(got[1].find(field), std::string::npos) << field << " in " << got[1];
+  }
+  EXPECT_NE(got[2].find("\"protocol\":1"), std::string::npos) << got[2];
+  EXPECT_NE(got[3].find("\"mavlink\":\"ATTITUDE_QUATERNION\""), std::string::npos) << got[3];
+  EXPECT_NE(got[3].find("\"repr_offset_q1\":0.5"), std::string::npos) << got[3];
+  EXPECT_NE(got[4].find("\"protocol\":3"), std::string::npos) << got[4];
+  EXPECT_NE(got[4].find("\"buffer\":\"b5620107\""), std::string::npos) << got[4];
+  EXPECT_EQ(d.stats().mavlink, 2u);
+}
+
 TEST(CandumpFuzz, RandomAndMutatedLinesNeverCrash) {
   std::mt19937 rng(77);
   const std::string base[] = {"(1700000000.100000) can0 1401552A#D20400000000EFBEC3",

@@ -29,7 +29,13 @@ double yawOf(const Eigen::Quaterniond& q) {
 struct Linked : ::testing::Test {
   ManualClock clock;
   VehicleDynamics dynamics{DynamicsConfig{}, Eigen::Vector3d(0.0, 0.0, 0.0), 0.0};
-  CanLinkedVehicleConfig config;
+  // ArduPilot has no companion-loss failsafe; these tests switch on the one a user's Lua
+  // script would add (the emulator's companion_failsafe), to fly its hold-then-land.
+  CanLinkedVehicleConfig config = [] {
+    CanLinkedVehicleConfig c;
+    c.autopilot.companion_failsafe = true;
+    return c;
+  }();
   std::unique_ptr<CanLinkedVehicle> vehicle;
   bool stream = false;  // send `goal` every tick
   Setpoint goal;
@@ -66,7 +72,7 @@ struct Linked : ::testing::Test {
   }
   const VehicleState& truth() const { return dynamics.state(); }
   void takeOff(double alt_m) {
-    ASSERT_TRUE(runUntil([&] { return vehicle->linkState() == LinkState::kUp; }, seconds(1)));
+    ASSERT_TRUE(runUntil([&] { return vehicle->linkState() == LinkState::kStandby; }, seconds(2)));
     ASSERT_TRUE(vehicle->link().setGuidedMode().isOk());
     ASSERT_TRUE(runUntil([&] { return acked(mavlink::kCmdDoSetMode); }, seconds(1)));
     ASSERT_TRUE(vehicle->link().arm(true).isOk());
