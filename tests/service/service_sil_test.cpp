@@ -285,6 +285,53 @@ TEST(ServiceSil, AStalledThreadStopsTheWatchdogAndItResumesAfter) {
   EXPECT_GT(c.watchdog_withheld, 0u);
 }
 
+// Issue 15 point 5: a companion that boots before the autopilot (bench, slow boot) is up:
+// READY=1 at once, the link's state in STATUS= and the counters, the watchdog fed. Before,
+// READY=1 waited for the autopilot and systemd restarted the service until it gave up.
+TEST(ServiceSil, Issue15ReadyWithoutTheAutopilotLinkStateInStatusAndWatchdogFed) {
+  snbv::testing::TempDir dir;
+  ASSERT_FALSE(dir.path().empty());
+  OnboardConfig cfg = silConfig();
+  cfg.service.mesh_period_s = 0.0;
+  EmulatedBusHub hub(dir.path() + "/hub");
+  ASSERT_TRUE(hub.open().isOk());
+  ASSERT_TRUE(hub.start().isOk());
+  SteadyClock clock;
+  EmulatedBusPort bus(clock, dir.path() + "/hub", dir.path() + "/companion");
+  ASSERT_TRUE(bus.open().isOk());
+  FdLogSink sink(2);
+  Logger log(clock, sink, 256, LogLevel::kError);
+  RecordingNotifier notifier(clock);
+  NullTelemetry telemetry;
+  ServiceDeps deps{&clock, &bus, &notifier, &telemetry, &log, std::chrono::duration_cast<Duration>(200ms * kScale), nullptr};
+  auto service_r = OnboardService::create(cfg, deps);
+  ASSERT_TRUE(service_r);
+  OnboardService& service = *service_r.value();
+  const double started = toSeconds(clock.now());
+  ASSERT_TRUE(service.start().isOk());
+  std::this_thread::sleep_for(1500ms * kScale);  // no autopilot on the bus at all
+  const ServiceCounters c = service.counters();
+  const MissionStatus st = service.status();
+  service.stop();
+  hub.stop();
+  double ready_at = -1.0;
+  int watchdogs = 0;
+  bool status_down = false;
+  for (const auto& [t, m] : notifier.messages()) {
+    if (m == "READY=1" && ready_at < 0) ready_at = t;
+    if (m == "WATCHDOG=1") ++watchdogs;
+    if (m.rfind("STATUS=", 0) == 0 && m.find("link down") != std::string::npos) status_down = true;
+  }
+  ASSERT_GE(ready_at, 0.0) << "READY=1 must not wait for the autopilot";
+  EXPECT_LT(ready_at - started, 0.5 * kScale);
+  EXPECT_TRUE(status_down);
+  EXPECT_GE(watchdogs, 5);
+  EXPECT_TRUE(st.ready);
+  EXPECT_EQ(st.link, LinkState::kDown);
+  EXPECT_EQ(c.link_state, LinkState::kDown);
+  EXPECT_EQ(c.watchdog_withheld, 0u);
+}
+
 TEST(FrameQueue, DropsAtAFullQueueAndRejectsOversizedFrames) {
   FrameQueue q(2, 16, 16);  // 3 slots
   std::vector<float> depth(16, 1.0f);

@@ -212,7 +212,9 @@ struct OnboardService::Impl {
         continue;
       }
       const LinkState ls = link_state.load(std::memory_order_relaxed);
-      if (ls == LinkState::kDown) continue;
+      // Paused while out of contact or while the autopilot is not armed in GUIDED (the
+      // pilot flies): back in GUIDED the link holds and the plan starts from that pose.
+      if (ls == LinkState::kDown || ls == LinkState::kStandby) continue;
       const std::uint64_t epoch = recovery_epoch.load(std::memory_order_acquire);
       const bool recovering = ls == LinkState::kHolding && epoch != planned_epoch;
       const bool trajectory_ending = !has_plan || now + lead >= plan_end;
@@ -285,6 +287,9 @@ struct OnboardService::Impl {
     bool has_hold = false;
     std::uint64_t epoch = 0;
     LinkState previous = LinkState::kDown;
+    bool failure_hold = false;
+    std::uint8_t last_mode = mode.load(std::memory_order_relaxed);
+    std::size_t last_target = target_index.load(std::memory_order_relaxed);
     TimePoint next = clock.now();
     while (!stop_all.load(std::memory_order_acquire)) {
       next += control_period;
@@ -312,12 +317,36 @@ struct OnboardService::Impl {
         state_to_planning.publish(state);
         state_to_telemetry.publish(state);
       }
+      if (ls == LinkState::kStandby) {
+        active = nullptr;  // the pilot flies: the trajectory stops here, never resumes
+        has_hold = false;
+      }
       if (plan_to_control.take()) {
         const ActivePlan& p = plan_to_control.front();
-        if (ls == LinkState::kHolding && p.epoch == epoch) link.resumeAfterRecovery();
-        active = p.trajectory.empty() ? nullptr : &p;
-        if (active == nullptr) has_hold = false;
+        if (p.epoch != epoch) {
+          stale_plans.fetch_add(1, std::memory_order_relaxed);  // made before the last hold
+        } else {
+          if (ls == LinkState::kHolding) link.resumeAfterRecovery();
+          active = p.trajectory.empty() ? nullptr : &p;
+          if (active == nullptr) has_hold = false;
+        }
       }
+      // An onboard fault (a thread stuck): the first thing sent is a hold where the vehicle
+      // is, and no trajectory is flown until every thread is alive again.
+      const bool faulty = !health.allAlive(now);
+      if (faulty && !failure_hold) {
+        failure_hold = true;
+        active = nullptr;
+        has_hold = false;
+        (void)link.holdNow();
+        link.setServiceHealth(dronecan::NodeStatus::kError);
+        link.statusText(mavlink::kSevCritical, "snbv: onboard fault, holding");
+      } else if (!faulty && failure_hold) {
+        failure_hold = false;
+        link.setServiceHealth(dronecan::NodeStatus::kOk);
+      }
+      if (failure_hold) active = nullptr;
+      announce(last_mode, last_target);
 
       const bool stopping = hold_requested.load(std::memory_order_acquire);
       if (stopping && active != nullptr) {
@@ -351,6 +380,11 @@ struct OnboardService::Impl {
       holding.store(active == nullptr, std::memory_order_relaxed);
 
       const LinkStats& l = link.stats();
+      link_control_losses.store(l.control_losses, std::memory_order_relaxed);
+      autopilot_reboots.store(l.autopilot_reboots, std::memory_order_relaxed);
+      stream_requests.store(l.stream_requests_sent, std::memory_order_relaxed);
+      streams_stopped.store(l.streams_stopped, std::memory_order_relaxed);
+      failure_holds.store(l.failure_holds, std::memory_order_relaxed);
       link_losses.store(l.link_losses, std::memory_order_relaxed);
       link_recoveries.store(l.recoveries, std::memory_order_relaxed);
       link_state_updates.store(l.state_updates, std::memory_order_relaxed);
@@ -365,6 +399,26 @@ struct OnboardService::Impl {
   }
 
   void snapshot_max_ns_store(Duration d) noexcept { storeMax(snapshot_max_ns, d.count()); }
+
+  /// STATUSTEXT for the ground station when the mission's mode or target changes (the
+  /// link rate-limits them). Control thread only; no allocation.
+  void announce(std::uint8_t& last_mode, std::size_t& last_target) noexcept {
+    const std::uint8_t m = mode.load(std::memory_order_relaxed);
+    const std::size_t k = target_index.load(std::memory_order_relaxed);
+    if (m == last_mode && k == last_target) return;
+    char text[51];
+    const auto pm = static_cast<planning::Mode>(m);
+    if (pm == planning::Mode::kDone) {
+      std::snprintf(text, sizeof text, "snbv: acquisition done, %zu targets", targets.size());
+    } else if (k != last_target) {
+      std::snprintf(text, sizeof text, "snbv: target %zu acquired", last_target + 1);
+    } else {
+      std::snprintf(text, sizeof text, "snbv: %s, target %zu", toString(pm), k + 1);
+    }
+    link.statusText(mavlink::kSevInfo, text);
+    last_mode = m;
+    last_target = k;
+  }
 
   void send(const Setpoint& sp, bool is_hold) noexcept {
     if (link.setSetpoint(sp).isOk()) {
@@ -397,10 +451,14 @@ struct OnboardService::Impl {
 
       if (state_to_telemetry.take()) sink.pose(state_to_telemetry.front());
       if (plan_to_telemetry.take()) sink.path(plan_to_telemetry.front().trajectory, plan_to_telemetry.front().since);
-      if (!ready.load(std::memory_order_relaxed) && link_state.load(std::memory_order_relaxed) != LinkState::kDown) {
-        notifier.ready();  // the maps exist since create(); the autopilot answers
+      if (!ready.load(std::memory_order_relaxed)) {
+        // READY=1: the service is up (maps since create(), every thread running). The
+        // autopilot may boot later (bench, slow boot): its state goes in STATUS= and the
+        // counters, and the watchdog is fed all the same.
+        notifier.ready();
         ready.store(true, std::memory_order_relaxed);
-        log.log(LogLevel::kInfo, kComponent, "ready: autopilot link up, maps of %zu blocks", blocks_capacity);
+        log.log(LogLevel::kInfo, kComponent, "ready: service up, maps of %zu blocks, autopilot link %s",
+                blocks_capacity, toString(link_state.load(std::memory_order_relaxed)));
       }
       const MissionStatus ms = status();
       sink.status(ms);
@@ -515,6 +573,12 @@ struct OnboardService::Impl {
     c.link_state = link_state.load(std::memory_order_relaxed);
     c.link_losses = link_losses.load(std::memory_order_relaxed);
     c.link_recoveries = link_recoveries.load(std::memory_order_relaxed);
+    c.link_control_losses = link_control_losses.load(std::memory_order_relaxed);
+    c.autopilot_reboots = autopilot_reboots.load(std::memory_order_relaxed);
+    c.stream_requests = stream_requests.load(std::memory_order_relaxed);
+    c.streams_stopped = streams_stopped.load(std::memory_order_relaxed);
+    c.failure_holds = failure_holds.load(std::memory_order_relaxed);
+    c.stale_plans = stale_plans.load(std::memory_order_relaxed);
     c.link_state_updates = link_state_updates.load(std::memory_order_relaxed);
     c.bus_tx_dropped = bus_tx_dropped.load(std::memory_order_relaxed);
     c.bus_tx_high_water = bus_tx_hw.load(std::memory_order_relaxed);
@@ -600,6 +664,8 @@ struct OnboardService::Impl {
   std::atomic<std::uint64_t> plans{0}, plans_published{0}, plans_hold{0}, plans_overrun{0};
   std::atomic<std::uint64_t> setpoints_sent{0}, hold_setpoints{0}, setpoints_refused{0}, control_missed{0};
   std::atomic<std::uint64_t> link_losses{0}, link_recoveries{0}, link_state_updates{0}, bus_tx_dropped{0};
+  std::atomic<std::uint64_t> link_control_losses{0}, autopilot_reboots{0}, stream_requests{0}, streams_stopped{0};
+  std::atomic<std::uint64_t> failure_holds{0}, stale_plans{0};
   std::atomic<std::size_t> bus_tx_hw{0}, bus_rx_hw{0};
   std::atomic<std::uint64_t> meshes{0}, meshes_skipped{0}, meshes_failed{0}, mesh_blocks_truncated{0};
   std::atomic<std::int64_t> mesh_lock_hold_max_ns{0};

@@ -1,5 +1,5 @@
 #pragma once
-/// The service manager's notification protocol (sd_notify): READY=1 once the link and
+/// The service manager's notification protocol (sd_notify): READY=1 once the service and
 /// maps are up, STATUS= with mode and target, WATCHDOG=1, STOPPING=1. `SystemdNotifier`
 /// talks to $NOTIFY_SOCKET through libsystemd; without that variable (run by hand) every
 /// call is a no-op. The formatting buffer is fixed: no allocation.

@@ -39,7 +39,7 @@ struct MissionStatus {
   bool holding = true;      ///< no trajectory being flown (start-up, planner found nothing, stop)
   bool stopping = false;    ///< SIGTERM/SIGINT received: holding, planning stopped
   LinkState link = LinkState::kDown;
-  bool ready = false;       ///< READY=1 sent (link and maps up)
+  bool ready = false;       ///< READY=1 sent (the service is up; the link may still be down)
 };
 
 /// Every counter the service keeps (README "Counters" says what each one means).
@@ -77,6 +77,12 @@ struct ServiceCounters {
   std::uint64_t link_losses = 0;
   std::uint64_t link_recoveries = 0;
   std::uint64_t link_state_updates = 0;     ///< vehicle states received
+  std::uint64_t link_control_losses = 0;    ///< the autopilot left GUIDED or disarmed while we flew
+  std::uint64_t autopilot_reboots = 0;      ///< seen by its uptime / time_boot_ms going back
+  std::uint64_t stream_requests = 0;        ///< SET_MESSAGE_INTERVAL sent (first tries and retries)
+  std::uint64_t streams_stopped = 0;        ///< acked streams that went silent (requested again)
+  std::uint64_t failure_holds = 0;          ///< holds sent first on an onboard fault (a stuck thread)
+  std::uint64_t stale_plans = 0;            ///< trajectories made before the last hold, never flown
   std::uint64_t bus_tx_dropped = 0;         ///< CAN frames the bus dropped (ring full, retry timeout, errors)
   std::size_t bus_tx_high_water = 0;        ///< deepest the CAN TX / RX rings have been [frames]
   std::size_t bus_rx_high_water = 0;
