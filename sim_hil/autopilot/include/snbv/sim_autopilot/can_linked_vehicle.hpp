@@ -70,7 +70,8 @@ class CanLinkedVehicle {
   /// stopped; kInvalidArgument for non-finite values (all counted in linkStats()).
   [[nodiscard]] Status sendSetpoint(const Setpoint& sp) noexcept;
   /// Stops the setpoint stream (the companion keeps its heartbeat): the autopilot's
-  /// setpoint-loss failsafe follows after its `companion_timeout_s`.
+  /// position target is held (velocity targets time out after 3 s); a setpoint-loss failsafe
+  /// follows only when `autopilot.companion_failsafe` is on.
   void clearSetpoint() noexcept { link_.clearSetpoint(); }
 
   /// One lockstep cycle at `now` (sets the clock): the companion's link receives the
