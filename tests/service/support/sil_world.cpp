@@ -87,8 +87,26 @@ void SilWorld::loop() {
     const TimePoint now = clock_.now();
     if (now - next > step * 4) next = now;  // a late wake-up does not run a burst of steps
     dynamics_->advanceTo(now);
+    if (const int m = requested_mode_.exchange(-1); m >= 0) {
+      autopilot_->pilotSetMode(static_cast<sim::CopterMode>(m));
+      if (static_cast<sim::CopterMode>(m) == sim::CopterMode::kGuided) {
+        std::lock_guard lock(mode_mutex_);
+        watching_ = true;
+        seen_after_guided_ = false;
+        accepted_at_guided_ = autopilot_->stats().setpoints_accepted;
+        vehicle_at_guided_p_W_ = dynamics_->state().p_W_B;
+      }
+    }
     autopilot_->spinOnce();
     setpoints_.store(autopilot_->stats().setpoints_accepted);
+    {
+      std::lock_guard lock(mode_mutex_);
+      if (watching_ && autopilot_->stats().setpoints_accepted > accepted_at_guided_) {
+        watching_ = false;
+        seen_after_guided_ = true;
+        first_after_guided_p_W_ = port_->flown().p_W;
+      }
+    }
     if (camera_ && now >= next_frame) {
       next_frame += frame_period;
       if (now - next_frame > frame_period) next_frame = now + frame_period;
@@ -99,6 +117,13 @@ void SilWorld::loop() {
       }
     }
   }
+}
+
+bool SilWorld::firstSetpointAfterGuided(Eigen::Vector3d& vehicle_p_W, Eigen::Vector3d& setpoint_p_W) const {
+  std::lock_guard lock(mode_mutex_);
+  vehicle_p_W = vehicle_at_guided_p_W_;
+  setpoint_p_W = first_after_guided_p_W_;
+  return seen_after_guided_;
 }
 
 TempDir::TempDir() {

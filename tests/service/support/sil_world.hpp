@@ -8,6 +8,7 @@
 #include <atomic>
 #include <functional>
 #include <memory>
+#include <mutex>
 #include <string>
 #include <thread>
 
@@ -44,6 +45,12 @@ class SilWorld {
   bool start(FrameCallback on_frame);
   void stop();
 
+  /// The pilot's mode switch, applied on the world thread at its next step. After a switch
+  /// to GUIDED the world records where the vehicle was and the first setpoint the autopilot
+  /// accepted after it (firstSetpointAfterGuided()).
+  void pilotSetMode(sim::CopterMode mode) noexcept { requested_mode_.store(static_cast<int>(mode)); }
+  /// False until a setpoint was accepted after the last pilotSetMode(kGuided).
+  bool firstSetpointAfterGuided(Eigen::Vector3d& vehicle_p_W, Eigen::Vector3d& setpoint_p_W) const;
   [[nodiscard]] std::uint64_t frames() const noexcept { return frames_.load(); }
   [[nodiscard]] std::uint64_t autopilotSetpoints() const noexcept { return setpoints_.load(); }
 
@@ -67,6 +74,13 @@ class SilWorld {
   std::atomic<bool> running_{false};
   std::atomic<std::uint64_t> frames_{0};
   std::atomic<std::uint64_t> setpoints_{0};
+  std::atomic<int> requested_mode_{-1};
+  mutable std::mutex mode_mutex_;
+  bool watching_ = false;
+  bool seen_after_guided_ = false;
+  std::uint64_t accepted_at_guided_ = 0;
+  Eigen::Vector3d vehicle_at_guided_p_W_ = Eigen::Vector3d::Zero();
+  Eigen::Vector3d first_after_guided_p_W_ = Eigen::Vector3d::Zero();
 };
 
 /// A fresh temporary directory, removed (with its contents) on destruction.
