@@ -59,8 +59,10 @@ AutopilotLink::AutopilotLink(const LinkConfig& config, CanBus& bus, const Clock&
       node_status_period_(periodOf(config.node_status_rate_hz)),
       heartbeat_period_(periodOf(config.heartbeat_rate_hz)) {
   node_.setNodeInfo(nodeInfo("org.snbv.companion", 0, 1));
-  streams_[0].msgid = mavlink::LocalPositionNed::kId;
-  streams_[1].msgid = mavlink::AttitudeQuaternion::kId;
+  // Attitude first: each position report then finds a fresh attitude (the state is built
+  // when the position arrives).
+  streams_[0].msgid = mavlink::AttitudeQuaternion::kId;
+  streams_[1].msgid = mavlink::LocalPositionNed::kId;
 }
 
 std::uint32_t AutopilotLink::bootMs(TimePoint now) const noexcept {
@@ -232,6 +234,7 @@ void AutopilotLink::handleMavlink(const mavlink::Frame& f, TimePoint now) noexce
     case mavlink::LocalPositionNed::kId: {
       (void)unpack(f, last_pos_);
       streamReceived(f.header.msgid, last_pos_.time_boot_ms, now);
+      if (!att_heard_) break;  // no state without an attitude (never a made-up yaw)
       const VehicleState s = ned::fromMavlink(last_pos_, last_att_);
       if (!finite(s.p_W_B) || !finite(s.v_W)) break;  // never act on a broken state
       vehicle_ = s;
@@ -252,6 +255,7 @@ void AutopilotLink::handleMavlink(const mavlink::Frame& f, TimePoint now) noexce
     case mavlink::AttitudeQuaternion::kId: {
       (void)unpack(f, last_att_);
       streamReceived(f.header.msgid, last_att_.time_boot_ms, now);
+      att_heard_ = true;
       if (has_vehicle_) {
         const VehicleState s = ned::fromMavlink(last_pos_, last_att_);
         if (s.q_W_B.coeffs().allFinite()) {

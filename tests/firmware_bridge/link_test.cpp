@@ -390,10 +390,10 @@ TEST_F(LinkFixture, Issue15RequestsStreamsChecksEachAckAndRetries) {
   EXPECT_EQ(link->state(), LinkState::kDown);  // HEARTBEAT alone is not contact
   ASSERT_TRUE(runUntil([&] { return link->state() == LinkState::kUp; }, milliseconds(2500)));
   ASSERT_GE(ap->interval_requests.size(), 4u);
-  EXPECT_EQ(static_cast<std::uint32_t>(ap->interval_requests[0].param[0]), mavlink::LocalPositionNed::kId);
+  EXPECT_EQ(static_cast<std::uint32_t>(ap->interval_requests[0].param[0]), mavlink::AttitudeQuaternion::kId);
   EXPECT_FLOAT_EQ(ap->interval_requests[0].param[1], 50000.0f);  // 20 Hz [us]
   EXPECT_EQ(ap->interval_requests[0].target_system, 1);
-  EXPECT_EQ(static_cast<std::uint32_t>(ap->interval_requests.back().param[0]), mavlink::AttitudeQuaternion::kId);
+  EXPECT_EQ(static_cast<std::uint32_t>(ap->interval_requests.back().param[0]), mavlink::LocalPositionNed::kId);
   EXPECT_EQ(link->stats().stream_requests_unanswered, 1u);
   EXPECT_EQ(link->stats().stream_requests_refused, 1u);
   EXPECT_EQ(link->stats().stream_requests_acked, 2u);
@@ -496,6 +496,19 @@ TEST_F(LinkFixture, Issue15HoldNowSendsAHoldAtOnce) {
   ap->drain(clock.now());
   ASSERT_EQ(ap->setpoints.size(), before + 1);  // at once, not at the stream's next slot
   EXPECT_TRUE(ned::fromMavlink(ap->setpoints.back()).p_W.isApprox(reported_p_W, 1e-5));
+}
+
+// Streams come one by one: a position before any attitude must not give a state with a
+// made-up (identity) attitude, which the planner would fly from (a yaw jump at start-up).
+TEST_F(LinkFixture, Issue15NoVehicleStateBeforeTheAttitudeStream) {
+  ap->ignore = 1000;  // nothing acknowledged: the test streams by hand
+  ap->stream_pos = true;
+  run(milliseconds(500));
+  VehicleState s;
+  EXPECT_FALSE(link->vehicleState(s));
+  ap->stream_att = true;
+  run(milliseconds(200));
+  EXPECT_TRUE(link->vehicleState(s));
 }
 
 // STATUSTEXT to the ground station: rate-limited, never a flood.

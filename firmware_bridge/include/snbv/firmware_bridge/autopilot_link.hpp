@@ -145,7 +145,8 @@ class AutopilotLink {
   /// The last COMMAND_ACK for `command`; false if none yet.
   [[nodiscard]] bool lastAck(std::uint16_t command, mavlink::CommandAck& out) const noexcept;
 
-  /// Latest vehicle state in W (false before the first LOCAL_POSITION_NED).
+  /// Latest vehicle state in W (false before the first LOCAL_POSITION_NED that follows an
+  /// ATTITUDE_QUATERNION).
   [[nodiscard]] bool vehicleState(VehicleState& out) const noexcept;
   [[nodiscard]] const AutopilotStatus& autopilot() const noexcept { return autopilot_; }
   [[nodiscard]] const LinkStats& stats() const noexcept { return stats_; }
@@ -227,6 +228,7 @@ class AutopilotLink {
   bool need_hold_ = false;  ///< holding, waiting for a fresh position to hold at
   VehicleState vehicle_{};
   bool has_vehicle_ = false;
+  bool att_heard_ = false;
   mavlink::LocalPositionNed last_pos_{};
   mavlink::AttitudeQuaternion last_att_{};
   std::uint8_t service_health_ = dronecan::NodeStatus::kOk;
