@@ -1,6 +1,5 @@
 #include "snbv/firmware_bridge/autopilot_link.hpp"
 
-
 #include <algorithm>
 #include <cmath>
 #include <cstring>

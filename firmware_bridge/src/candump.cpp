@@ -126,9 +126,9 @@ void appendMavlinkFields(std::string& out, const mavlink::Frame& f) {
             "\"errors_count3\":%u,\"errors_count4\":%u,\"sensors_present_extended\":%" PRIu32
             ",\"sensors_enabled_extended\":%" PRIu32 ",\"sensors_health_extended\":%" PRIu32,
             ss.sensors_present, ss.sensors_enabled, ss.sensors_health, ss.load, ss.voltage_battery_mv,
-            ss.current_battery_ca, ss.battery_remaining, ss.drop_rate_comm, ss.errors_comm, ss.errors_count[0],
-            ss.errors_count[1], ss.errors_count[2], ss.errors_count[3], ss.sensors_present_extended,
-            ss.sensors_enabled_extended, ss.sensors_health_extended);
+            ss.current_battery_ca, ss.battery_remaining, ss.drop_rate_comm, ss.errors_comm,
+            ss.errors_count[0], ss.errors_count[1], ss.errors_count[2], ss.errors_count[3],
+            ss.sensors_present_extended, ss.sensors_enabled_extended, ss.sensors_health_extended);
   } else if (unpack(f, cl)) {
     appendf(out, ",\"command\":%u,\"target_system\":%u,\"target_component\":%u,\"confirmation\":%u",
             cl.command, cl.target_system, cl.target_component, cl.confirmation);

@@ -16,7 +16,9 @@ const config::TypedSection<LinkConfig>& linkSchema() {
         .doc("The autopilot's DroneCAN node id");
     s.add("serial_id", &LinkConfig::serial_id)
         .range(0, 15)
-        .doc("uavcan.tunnel.Targetted serial_id we send on and accept: the autopilot's CAN_D1_UC_S1_IDX (int5 field)");
+        .doc(
+            "uavcan.tunnel.Targetted serial_id we send on and accept: the autopilot's CAN_D1_UC_S1_IDX (int5 "
+            "field)");
     s.add("setpoint_rate_hz", &LinkConfig::setpoint_rate_hz)
         .range(5.0, 100.0)
         .unit("Hz")
@@ -28,7 +30,9 @@ const config::TypedSection<LinkConfig>& linkSchema() {
     s.add("autopilot_timeout_s", &LinkConfig::autopilot_timeout_s)
         .range(0.1, 5.0)
         .unit("s")
-        .doc("A requested stream (LOCAL_POSITION_NED, ATTITUDE_QUATERNION) silent this long: link down, no new goals");
+        .doc(
+            "A requested stream (LOCAL_POSITION_NED, ATTITUDE_QUATERNION) silent this long: link down, no "
+            "new goals");
     s.add("heartbeat_timeout_s", &LinkConfig::heartbeat_timeout_s)
         .range(1.0, 10.0)
         .unit("s")
@@ -36,7 +40,9 @@ const config::TypedSection<LinkConfig>& linkSchema() {
     s.add("stream_rate_hz", &LinkConfig::stream_rate_hz)
         .range(5.0, 100.0)
         .unit("Hz")
-        .doc("Rate requested with MAV_CMD_SET_MESSAGE_INTERVAL for LOCAL_POSITION_NED and ATTITUDE_QUATERNION");
+        .doc(
+            "Rate requested with MAV_CMD_SET_MESSAGE_INTERVAL for LOCAL_POSITION_NED and "
+            "ATTITUDE_QUATERNION");
     s.add("command_retry_s", &LinkConfig::command_retry_s)
         .range(0.05, 5.0)
         .unit("s")

@@ -4,9 +4,9 @@
 // reordered frames, a bus flooded with foreign ids.
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
 #include <cstring>
-#include <array>
 #include <deque>
 #include <random>
 #include <string>
@@ -293,7 +293,8 @@ struct RawPeer {
   void drain(TimePoint now) {
     dronecan::Transfer t;
     while (node.poll(t)) {
-      if (t.meta.kind != dronecan::TransferKind::kMessage || t.meta.type_id != dronecan::Targetted::kTypeId) continue;
+      if (t.meta.kind != dronecan::TransferKind::kMessage || t.meta.type_id != dronecan::Targetted::kTypeId)
+        continue;
       dronecan::Targetted tg;
       dronecan::TunnelMatch match;
       match.serial_id = 0;
@@ -428,7 +429,8 @@ TEST_F(ArduPilotProfile, ArmingIsRefusedWhileTheCompanionReportsItselfUnhealthy)
   bool said = false;
   for (const auto& f : peer->frames) {
     mavlink::StatusText st;
-    if (unpack(f, st)) said = said || std::string(st.text.data(), strnlen(st.text.data(), 50)) == "PreArm: Node 42 unhealthy!";
+    if (unpack(f, st))
+      said = said || std::string(st.text.data(), strnlen(st.text.data(), 50)) == "PreArm: Node 42 unhealthy!";
   }
   EXPECT_TRUE(said);
   peer->sendStatus(dronecan::NodeStatus::kOk);
@@ -518,7 +520,7 @@ TEST_F(Sil, FaultPilotLeavesGuidedMidTrajectoryAndComesBack) {
   ap->pilotSetMode(sim::CopterMode::kGuided);  // handed back
   ASSERT_TRUE(runUntil([&] { return link->state() == LinkState::kHolding; }, std::chrono::seconds(2)));
   const std::uint64_t accepted_back = ap->stats().setpoints_accepted;
-  fly(std::chrono::seconds(2));  // the old plan keeps coming: refused by the link
+  fly(std::chrono::seconds(2));                              // the old plan keeps coming: refused by the link
   EXPECT_GT(ap->stats().setpoints_accepted, accepted_back);  // holds went out
   EXPECT_TRUE(vehicle.last.p_W.isApprox(left_at, 0.05)) << vehicle.last.p_W.transpose();
   EXPECT_LT((vehicle.s.p_W_B - left_at).norm(), 0.1);

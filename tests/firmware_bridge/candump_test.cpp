@@ -158,7 +158,8 @@ TEST(Candump, MavlinkInsideTunnelsIsDecoded) {
 // Issue 15 point 7. ArduPilot's tunnel says protocol UNDEFINED (255) (AP_DroneCAN_serial.cpp);
 // the decoder reads MAVLink from it as from protocol 1, prints every field of each message
 // it knows (SYS_STATUS extensions included) and the buffer bytes of every transfer.
-std::vector<std::string> tunnelLog(std::uint8_t protocol, const std::uint8_t* bytes, std::size_t n, std::uint8_t tid) {
+std::vector<std::string> tunnelLog(std::uint8_t protocol, const std::uint8_t* bytes, std::size_t n,
+                                   std::uint8_t tid) {
   std::vector<std::string> log;
   dronecan::Targetted tg;
   tg.protocol = protocol;

@@ -214,7 +214,9 @@ struct LinkFixture : ::testing::Test {
     }
     return false;
   }
-  void comeUp() { ASSERT_TRUE(runUntil([&] { return link->state() == LinkState::kUp; }, milliseconds(600))); }
+  void comeUp() {
+    ASSERT_TRUE(runUntil([&] { return link->state() == LinkState::kUp; }, milliseconds(600)));
+  }
 };
 
 TEST_F(LinkFixture, ComesUpAnswersNodeInfoAndSendsNodeStatus) {
@@ -393,7 +395,8 @@ TEST_F(LinkFixture, Issue15RequestsStreamsChecksEachAckAndRetries) {
   EXPECT_EQ(static_cast<std::uint32_t>(ap->interval_requests[0].param[0]), mavlink::AttitudeQuaternion::kId);
   EXPECT_FLOAT_EQ(ap->interval_requests[0].param[1], 50000.0f);  // 20 Hz [us]
   EXPECT_EQ(ap->interval_requests[0].target_system, 1);
-  EXPECT_EQ(static_cast<std::uint32_t>(ap->interval_requests.back().param[0]), mavlink::LocalPositionNed::kId);
+  EXPECT_EQ(static_cast<std::uint32_t>(ap->interval_requests.back().param[0]),
+            mavlink::LocalPositionNed::kId);
   EXPECT_EQ(link->stats().stream_requests_unanswered, 1u);
   EXPECT_EQ(link->stats().stream_requests_refused, 1u);
   EXPECT_EQ(link->stats().stream_requests_acked, 2u);
@@ -403,7 +406,8 @@ TEST_F(LinkFixture, Issue15RequestsStreamsChecksEachAckAndRetries) {
   const std::size_t asked = ap->interval_requests.size();
   ASSERT_TRUE(runUntil([&] { return link->state() == LinkState::kDown; }, milliseconds(700)));
   ASSERT_TRUE(runUntil([&] { return ap->interval_requests.size() > asked; }, milliseconds(200)));
-  EXPECT_EQ(static_cast<std::uint32_t>(ap->interval_requests.back().param[0]), mavlink::AttitudeQuaternion::kId);
+  EXPECT_EQ(static_cast<std::uint32_t>(ap->interval_requests.back().param[0]),
+            mavlink::AttitudeQuaternion::kId);
   EXPECT_EQ(link->stats().streams_stopped, 1u);
   ASSERT_TRUE(runUntil([&] { return link->state() == LinkState::kHolding; }, milliseconds(500)));
 }

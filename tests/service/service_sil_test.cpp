@@ -303,7 +303,9 @@ TEST(ServiceSil, Issue15ReadyWithoutTheAutopilotLinkStateInStatusAndWatchdogFed)
   Logger log(clock, sink, 256, LogLevel::kError);
   RecordingNotifier notifier(clock);
   NullTelemetry telemetry;
-  ServiceDeps deps{&clock, &bus, &notifier, &telemetry, &log, std::chrono::duration_cast<Duration>(200ms * kScale), nullptr};
+  ServiceDeps deps{&clock,     &bus, &notifier,
+                   &telemetry, &log, std::chrono::duration_cast<Duration>(200ms * kScale),
+                   nullptr};
   auto service_r = OnboardService::create(cfg, deps);
   ASSERT_TRUE(service_r);
   OnboardService& service = *service_r.value();
@@ -342,7 +344,8 @@ TEST(ServiceSil, Issue15PilotLeavesGuidedMidTrajectoryAndComesBackTheServiceRepl
   OnboardConfig cfg = silConfig();
   cfg.service.mesh_period_s = 0.0;
   std::string error;
-  auto world = snbv::testing::SilWorld::create({"collapsed_room", kSlowBuild ? 2.0 : 5.0, 200.0, dir.path()}, cfg, error);
+  auto world = snbv::testing::SilWorld::create({"collapsed_room", kSlowBuild ? 2.0 : 5.0, 200.0, dir.path()},
+                                               cfg, error);
   ASSERT_TRUE(world) << error;
   SteadyClock clock;
   EmulatedBusPort bus(clock, world->hubPath(), dir.path() + "/companion");
@@ -354,7 +357,8 @@ TEST(ServiceSil, Issue15PilotLeavesGuidedMidTrajectoryAndComesBackTheServiceRepl
   auto service_r = OnboardService::create(cfg, deps);
   ASSERT_TRUE(service_r) << service_r.error().message();
   OnboardService& service = *service_r.value();
-  ASSERT_TRUE(world->start([&](const DepthImage& d, const InstanceMasks& m) { (void)service.pushFrame(d, m); }));
+  ASSERT_TRUE(
+      world->start([&](const DepthImage& d, const InstanceMasks& m) { (void)service.pushFrame(d, m); }));
   ASSERT_TRUE(bus.open().isOk());
   ASSERT_TRUE(service.start().isOk());
   auto waitFor = [&](auto pred, double limit_s) {
@@ -366,14 +370,15 @@ TEST(ServiceSil, Issue15PilotLeavesGuidedMidTrajectoryAndComesBackTheServiceRepl
     return false;
   };
   // Flying a trajectory.
-  ASSERT_TRUE(waitFor([&] { return service.counters().setpoints_sent > 40 && !service.status().holding; }, 20.0));
+  ASSERT_TRUE(
+      waitFor([&] { return service.counters().setpoints_sent > 40 && !service.status().holding; }, 20.0));
   world->pilotSetMode(sim::CopterMode::kLoiter);
   ASSERT_TRUE(waitFor([&] { return service.status().link == LinkState::kStandby; }, 2.0));
   const std::uint64_t accepted_out = world->autopilotSetpoints();
   const std::uint64_t plans_out = service.counters().plans;
   std::this_thread::sleep_for(fromSeconds(1.5 * kScale));
   EXPECT_EQ(world->autopilotSetpoints(), accepted_out);  // the pilot flies
-  EXPECT_EQ(service.counters().plans, plans_out);       // planning paused
+  EXPECT_EQ(service.counters().plans, plans_out);        // planning paused
   EXPECT_EQ(service.counters().link_control_losses, 1u);
   const std::uint64_t published = service.counters().plans_published;
   world->pilotSetMode(sim::CopterMode::kGuided);
@@ -381,8 +386,8 @@ TEST(ServiceSil, Issue15PilotLeavesGuidedMidTrajectoryAndComesBackTheServiceRepl
   ASSERT_TRUE(waitFor([&] { return service.status().link == LinkState::kUp; }, 10.0));  // replanned
   Eigen::Vector3d at_return, first;
   ASSERT_TRUE(waitFor([&] { return world->firstSetpointAfterGuided(at_return, first); }, 2.0));
-  EXPECT_LT((first - at_return).norm(), 0.15) << "first setpoint " << first.transpose() << " vehicle "
-                                                << at_return.transpose();
+  EXPECT_LT((first - at_return).norm(), 0.15)
+      << "first setpoint " << first.transpose() << " vehicle " << at_return.transpose();
   ASSERT_TRUE(waitFor([&] { return service.counters().plans_published > published; }, 10.0));
   const ServiceCounters c = service.counters();
   world->stop();

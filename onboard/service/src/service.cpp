@@ -664,7 +664,8 @@ struct OnboardService::Impl {
   std::atomic<std::uint64_t> plans{0}, plans_published{0}, plans_hold{0}, plans_overrun{0};
   std::atomic<std::uint64_t> setpoints_sent{0}, hold_setpoints{0}, setpoints_refused{0}, control_missed{0};
   std::atomic<std::uint64_t> link_losses{0}, link_recoveries{0}, link_state_updates{0}, bus_tx_dropped{0};
-  std::atomic<std::uint64_t> link_control_losses{0}, autopilot_reboots{0}, stream_requests{0}, streams_stopped{0};
+  std::atomic<std::uint64_t> link_control_losses{0}, autopilot_reboots{0}, stream_requests{0},
+      streams_stopped{0};
   std::atomic<std::uint64_t> failure_holds{0}, stale_plans{0};
   std::atomic<std::size_t> bus_tx_hw{0}, bus_rx_hw{0};
   std::atomic<std::uint64_t> meshes{0}, meshes_skipped{0}, meshes_failed{0}, mesh_blocks_truncated{0};

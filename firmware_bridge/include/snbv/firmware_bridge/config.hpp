@@ -14,14 +14,14 @@ struct LinkConfig {
   std::string emulated_bus = "/run/snbv/canbus";  ///< emulated bus hub socket (AF_UNIX)
   int node_id = 42;                               ///< our DroneCAN node id
   int autopilot_node_id = 10;                     ///< the autopilot's DroneCAN node id
-  int serial_id = 0;                              ///< tunnel serial_id: the autopilot's CAN_D1_UC_S1_IDX (int5, 0-15)
+  int serial_id = 0;                              ///< tunnel serial_id = CAN_D1_UC_S1_IDX (0-15)
   double setpoint_rate_hz = 20.0;                 ///< setpoint stream while in control
   double node_status_rate_hz = 1.0;               ///< our NodeStatus heartbeat
   double autopilot_timeout_s = 0.5;               ///< a requested stream silent this long: link down
   double heartbeat_timeout_s = 3.0;               ///< no autopilot HEARTBEAT this long: link down
   double stream_rate_hz = 20.0;                   ///< LOCAL_POSITION_NED + ATTITUDE_QUATERNION, requested
-  double command_retry_s = 0.5;                   ///< an un-acked SET_MESSAGE_INTERVAL is sent again after this
-  int guided_mode = 4;                            ///< the autopilot's custom_mode that takes our setpoints (Copter GUIDED)
+  double command_retry_s = 0.5;                   ///< un-acked stream request: sent again after
+  int guided_mode = 4;                            ///< custom_mode taking setpoints (Copter GUIDED)
   double statustext_min_interval_s = 1.0;         ///< at most one STATUSTEXT of ours per this interval
   double heartbeat_rate_hz = 2.0;                 ///< our MAVLink HEARTBEAT in the tunnel
   int mavlink_sysid = 1;                          ///< our MAVLink system id (the vehicle's)

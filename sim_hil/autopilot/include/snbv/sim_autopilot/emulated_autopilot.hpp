@@ -44,11 +44,11 @@
 namespace snbv::sim {
 
 struct AutopilotConfig {
-  int node_id = 10;            ///< our DroneCAN node id
-  int companion_node_id = 42;  ///< the companion's DroneCAN node id
-  int serial_id = 0;           ///< CAN_D1_UC_S1_IDX: the tunnel serial_id it sends on and accepts
+  int node_id = 10;                 ///< our DroneCAN node id
+  int companion_node_id = 42;       ///< the companion's DroneCAN node id
+  int serial_id = 0;                ///< CAN_D1_UC_S1_IDX: the tunnel serial_id it sends on and accepts
   std::uint32_t baudrate = 115200;  ///< CAN_D1_UC_S1_BD, sent in the tunnel's baudrate field
-  int sysid = 1;               ///< our MAVLink system/component
+  int sysid = 1;                    ///< our MAVLink system/component
   int compid = 1;
   int companion_sysid = 1;  ///< the companion's MAVLink system/component
   int companion_compid = 191;
@@ -85,7 +85,7 @@ struct AutopilotStats {
   std::uint64_t telemetry_sent = 0;     ///< LOCAL_POSITION_NED sent
   std::uint64_t interval_requests = 0;  ///< SET_MESSAGE_INTERVAL commands received
   std::uint64_t arming_refused_unhealthy = 0;
-  std::uint64_t keepalives = 0;         ///< empty tunnel transfers
+  std::uint64_t keepalives = 0;  ///< empty tunnel transfers
   std::uint64_t reboots = 0;
   std::uint64_t vehicle_commands = 0;  ///< setpoints handed to the vehicle port
 };
