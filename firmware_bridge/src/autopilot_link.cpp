@@ -60,8 +60,11 @@ AutopilotLink::AutopilotLink(const LinkConfig& config, CanBus& bus, const Clock&
   node_.setNodeInfo(nodeInfo("org.snbv.companion", 0, 1));
   // Attitude first: each position report then finds a fresh attitude (the state is built
   // when the position arrives).
-  streams_[0].msgid = mavlink::AttitudeQuaternion::kId;
-  streams_[1].msgid = mavlink::LocalPositionNed::kId;
+  streams_[0] = {mavlink::AttitudeQuaternion::kId, config.stream_rate_hz, true};
+  streams_[1] = {mavlink::LocalPositionNed::kId, config.stream_rate_hz, true};
+  // ArduPilot's HEARTBEAT is 1 Hz by default; faster, a mode change is seen sooner.
+  streams_[2] = {mavlink::Heartbeat::kId, config.heartbeat_request_hz, false};
+  if (config.heartbeat_request_hz <= 0.0) streams_[2].acked = true;  // leave it at 1 Hz
 }
 
 std::uint32_t AutopilotLink::bootMs(TimePoint now) const noexcept {
@@ -120,7 +123,7 @@ void AutopilotLink::handleTransfer(const dronecan::Transfer& t, TimePoint now) n
 void AutopilotLink::autopilotRebooted() noexcept {
   ++stats_.autopilot_reboots;
   for (Stream& s : streams_) {
-    s.acked = false;
+    s.acked = s.rate_hz <= 0.0;
     s.heard = false;
   }
   pending_stream_ = -1;
@@ -154,6 +157,7 @@ void AutopilotLink::handleAck(const mavlink::CommandAck& ack, TimePoint now) noe
     next_request_ = now;
   } else {
     ++stats_.stream_requests_refused;
+    if (!s.required) s.acked = true;  // not essential: keep what the autopilot gives
     next_request_ = now + retry_;
   }
 }
@@ -161,6 +165,7 @@ void AutopilotLink::handleAck(const mavlink::CommandAck& ack, TimePoint now) noe
 void AutopilotLink::requestStreams(TimePoint now) noexcept {
   if (!heartbeatFresh(now)) return;  // nobody to ask yet (its HEARTBEAT comes unasked)
   for (Stream& s : streams_) {
+    if (!s.required) continue;  // HEARTBEAT has its own supervision
     const TimePoint since = s.heard ? std::max(s.last_rx, s.acked_at) : s.acked_at;
     if (s.acked && now - since >= timeout_) {
       ++stats_.streams_stopped;  // the autopilot stopped it (a reboot, a GCS changing rates)
@@ -179,7 +184,7 @@ void AutopilotLink::requestStreams(TimePoint now) noexcept {
     mavlink::CommandLong c;
     c.command = mavlink::kCmdSetMessageInterval;
     c.param[0] = static_cast<float>(streams_[i].msgid);
-    c.param[1] = static_cast<float>(std::round(1e6 / std::max(config_.stream_rate_hz, 1e-3)));
+    c.param[1] = static_cast<float>(std::round(1e6 / std::max(streams_[i].rate_hz, 1e-3)));
     c.target_system = static_cast<std::uint8_t>(config_.autopilot_sysid);
     c.target_component = static_cast<std::uint8_t>(config_.autopilot_compid);
     if (!sendMavlink(c).isOk()) return;
@@ -203,7 +208,7 @@ bool AutopilotLink::heartbeatFresh(TimePoint now) const noexcept {
 
 bool AutopilotLink::streamsFresh(TimePoint now) const noexcept {
   for (const Stream& s : streams_) {
-    if (!s.heard || now - s.last_rx >= timeout_) return false;
+    if (s.required && (!s.heard || now - s.last_rx >= timeout_)) return false;
   }
   return true;
 }

@@ -410,6 +410,12 @@ TEST_F(ArduPilotProfile, OnlyHeartbeatUntilStreamsAreRequestedWithSetMessageInte
   const std::size_t stopped = peer->count(mavlink::LocalPositionNed::kId);
   run(std::chrono::seconds(1));
   EXPECT_EQ(peer->count(mavlink::LocalPositionNed::kId), stopped);
+  // HEARTBEAT is one of GCS_MAVLINK's deferred messages: its interval can be set too.
+  command(mavlink::kCmdSetMessageInterval, {0, 200000, 0, 0, 0, 0, 0});
+  run(milliseconds(50));
+  const std::size_t beats = peer->count(mavlink::Heartbeat::kId);
+  run(std::chrono::seconds(2));
+  EXPECT_NEAR(static_cast<double>(peer->count(mavlink::Heartbeat::kId) - beats), 10.0, 1.0);
 }
 
 // Point 4 (pre-arm). AP_DroneCAN_DNA_Server.cpp: a NodeStatus health other than OK puts
@@ -514,8 +520,9 @@ TEST_F(Sil, FaultPilotLeavesGuidedMidTrajectoryAndComesBack) {
   const std::uint64_t accepted_out = ap->stats().setpoints_accepted;
   fly(std::chrono::seconds(4));
   EXPECT_EQ(ap->stats().setpoints_accepted, accepted_out);  // nothing while the pilot flies
-  // The link learns the mode from the 1 Hz HEARTBEAT: until then the autopilot drops them.
-  EXPECT_LE(ap->stats().setpoints_rejected_mode, 21u);
+  // The link learns the mode from the HEARTBEAT it asked for at 5 Hz: until then (<= 0.2 s)
+  // the autopilot drops them.
+  EXPECT_LE(ap->stats().setpoints_rejected_mode, 5u);
   const Eigen::Vector3d left_at = vehicle.s.p_W_B;
   ap->pilotSetMode(sim::CopterMode::kGuided);  // handed back
   ASSERT_TRUE(runUntil([&] { return link->state() == LinkState::kHolding; }, std::chrono::seconds(2)));

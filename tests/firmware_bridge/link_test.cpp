@@ -395,17 +395,25 @@ TEST_F(LinkFixture, Issue15RequestsStreamsChecksEachAckAndRetries) {
   EXPECT_EQ(static_cast<std::uint32_t>(ap->interval_requests[0].param[0]), mavlink::AttitudeQuaternion::kId);
   EXPECT_FLOAT_EQ(ap->interval_requests[0].param[1], 50000.0f);  // 20 Hz [us]
   EXPECT_EQ(ap->interval_requests[0].target_system, 1);
-  EXPECT_EQ(static_cast<std::uint32_t>(ap->interval_requests.back().param[0]),
-            mavlink::LocalPositionNed::kId);
+  auto asked = [&](std::uint32_t msgid) {
+    int n = 0;
+    for (const auto& c : ap->interval_requests) n += static_cast<std::uint32_t>(c.param[0]) == msgid ? 1 : 0;
+    return n;
+  };
+  EXPECT_EQ(asked(mavlink::AttitudeQuaternion::kId), 3);  // lost, refused, accepted
+  EXPECT_EQ(asked(mavlink::LocalPositionNed::kId), 1);
+  run(milliseconds(100));
+  EXPECT_EQ(asked(mavlink::Heartbeat::kId), 1);  // 5 Hz: the mode is seen within 0.2 s
+  EXPECT_FLOAT_EQ(ap->interval_requests.back().param[1], 200000.0f);
   EXPECT_EQ(link->stats().stream_requests_unanswered, 1u);
   EXPECT_EQ(link->stats().stream_requests_refused, 1u);
-  EXPECT_EQ(link->stats().stream_requests_acked, 2u);
+  EXPECT_EQ(link->stats().stream_requests_acked, 3u);
   EXPECT_TRUE(link->streamsAcked());
   // A stream stops (a GCS changed the rate): the link goes down after 0.5 s and asks again.
   ap->stream_att = false;
-  const std::size_t asked = ap->interval_requests.size();
+  const std::size_t requests = ap->interval_requests.size();
   ASSERT_TRUE(runUntil([&] { return link->state() == LinkState::kDown; }, milliseconds(700)));
-  ASSERT_TRUE(runUntil([&] { return ap->interval_requests.size() > asked; }, milliseconds(200)));
+  ASSERT_TRUE(runUntil([&] { return ap->interval_requests.size() > requests; }, milliseconds(200)));
   EXPECT_EQ(static_cast<std::uint32_t>(ap->interval_requests.back().param[0]),
             mavlink::AttitudeQuaternion::kId);
   EXPECT_EQ(link->stats().streams_stopped, 1u);

@@ -60,6 +60,14 @@ EmulatedAutopilot::EmulatedAutopilot(const AutopilotConfig& config, CanBus& bus,
   streams_[0].msgid = mavlink::LocalPositionNed::kId;
   streams_[1].msgid = mavlink::AttitudeQuaternion::kId;
   streams_[2].msgid = mavlink::SysStatus::kId;
+  streams_[3].msgid = mavlink::Heartbeat::kId;
+  streams_[3].interval = defaultInterval(mavlink::Heartbeat::kId);
+}
+
+// Copter's SRn_* are 0 on this port: only HEARTBEAT, one of GCS_MAVLINK's deferred
+// messages, has a default (1 Hz); SET_MESSAGE_INTERVAL can change that one too.
+Duration EmulatedAutopilot::defaultInterval(std::uint32_t msgid) const noexcept {
+  return msgid == mavlink::Heartbeat::kId ? periodOf(config_.status_rate_hz) : Duration::zero();
 }
 
 Duration EmulatedAutopilot::streamInterval(std::uint32_t msgid) const noexcept {
@@ -74,7 +82,9 @@ Duration EmulatedAutopilot::streamInterval(std::uint32_t msgid) const noexcept {
 std::uint8_t EmulatedAutopilot::setInterval(std::uint32_t msgid, float interval_us, TimePoint now) noexcept {
   for (StreamSlot& s : streams_) {
     if (s.msgid != msgid) continue;
-    if (!std::isfinite(interval_us) || interval_us == 0.0f || interval_us == -1.0f || interval_us < 0.0f) {
+    if (interval_us == 0.0f) {
+      s.interval = defaultInterval(msgid);
+    } else if (!std::isfinite(interval_us) || interval_us < 0.0f) {
       s.interval = Duration::zero();
     } else {
       const double ms = std::clamp(std::floor(static_cast<double>(interval_us) / 1000.0), 1.0, 60000.0);
@@ -90,7 +100,10 @@ void EmulatedAutopilot::reboot(bool in_flight) noexcept {
   ++stats_.reboots;
   const TimePoint now = clock_.now();
   start_ = now;
-  for (StreamSlot& s : streams_) s.interval = Duration::zero();
+  for (StreamSlot& s : streams_) {
+    s.interval = defaultInterval(s.msgid);
+    s.next = now;
+  }
   next_status_ = now;
   parser_ = mavlink::Parser{};
   has_target_ = false;
@@ -416,18 +429,6 @@ void EmulatedAutopilot::control(TimePoint now) noexcept {
 void EmulatedAutopilot::report(TimePoint now) noexcept {
   sendStreams(now);
   if (now >= next_status_) {
-    mavlink::Heartbeat hb;
-    hb.type = kMavTypeQuadrotor;
-    hb.autopilot = kMavAutopilotArdupilot;
-    hb.custom_mode = static_cast<std::uint32_t>(mode_);
-    hb.base_mode =
-        static_cast<std::uint8_t>(mavlink::kModeFlagCustomModeEnabled |
-                                  (mode_ == CopterMode::kGuided ? mavlink::kModeFlagGuidedEnabled : 0) |
-                                  (armed_ ? mavlink::kModeFlagSafetyArmed : 0));
-    hb.system_status = failsafe_ != Failsafe::kNone ? mavlink::kStateCritical
-                       : armed_                     ? mavlink::kStateActive
-                                                    : mavlink::kStateStandby;
-    send(hb);
     dronecan::NodeStatus ns;
     ns.uptime_sec =
         static_cast<std::uint32_t>(std::chrono::duration_cast<std::chrono::seconds>(now - start_).count());
@@ -457,6 +458,20 @@ void EmulatedAutopilot::sendStreams(TimePoint now) noexcept {
         auto att = ned::attitudeFromState(s);
         att.time_boot_ms = bootMs(now);
         send(att);
+        break;
+      }
+      case mavlink::Heartbeat::kId: {
+        mavlink::Heartbeat hb;
+        hb.type = kMavTypeQuadrotor;
+        hb.autopilot = kMavAutopilotArdupilot;
+        hb.custom_mode = static_cast<std::uint32_t>(mode_);
+        hb.base_mode = static_cast<std::uint8_t>(
+            mavlink::kModeFlagCustomModeEnabled | (mode_ == CopterMode::kGuided ? mavlink::kModeFlagGuidedEnabled : 0) |
+            (armed_ ? mavlink::kModeFlagSafetyArmed : 0));
+        hb.system_status = failsafe_ != Failsafe::kNone ? mavlink::kStateCritical
+                           : armed_                     ? mavlink::kStateActive
+                                                        : mavlink::kStateStandby;
+        send(hb);
         break;
       }
       case mavlink::SysStatus::kId: {

@@ -8,7 +8,8 @@
 ///  - Streams: ArduPilot sends only HEARTBEAT unasked on this port. Once its HEARTBEAT is
 ///    heard the link requests LOCAL_POSITION_NED and ATTITUDE_QUATERNION at
 ///    `stream_rate_hz` with COMMAND_LONG MAV_CMD_SET_MESSAGE_INTERVAL, one request at a
-///    time, each confirmed by its COMMAND_ACK; an un-acked or refused request is sent again
+///    time, each confirmed by its COMMAND_ACK, then HEARTBEAT at `heartbeat_request_hz` (the
+///    mode is read from it; a refusal is accepted, the 1 Hz default stays); an un-acked or refused request is sent again
 ///    after `command_retry_s`; a stream silent for `autopilot_timeout_s` after its ACK is
 ///    requested again, and so is every stream after an autopilot reboot (its NodeStatus
 ///    uptime or its messages' time_boot_ms going back).
@@ -156,12 +157,14 @@ class AutopilotLink {
  private:
   struct Stream {
     std::uint32_t msgid = 0;
+    double rate_hz = 0.0;
+    bool required = true;  ///< part of contact; a refused optional one is not asked again
     bool acked = false;
     TimePoint acked_at{};
     TimePoint last_rx{};
     bool heard = false;  ///< received since the last (re)request
   };
-  static constexpr std::size_t kStreams = 2;
+  static constexpr std::size_t kStreams = 3;
 
   void handleTransfer(const dronecan::Transfer& t, TimePoint now) noexcept;
   void handleAck(const mavlink::CommandAck& ack, TimePoint now) noexcept;

@@ -10,8 +10,9 @@
 ///    whatever its protocol or target node; the rest is dropped (counted by the node).
 ///  - Streams (Copter SRn_* defaults 0 on this port; GCS_Common.cpp set_message_interval):
 ///    only HEARTBEAT (1 Hz) unasked. COMMAND_LONG MAV_CMD_SET_MESSAGE_INTERVAL sets the
-///    interval of LOCAL_POSITION_NED, ATTITUDE_QUATERNION or SYS_STATUS (param2 [us]: > 0
-///    interval, 0 the default = off here, -1 off) and is answered ACCEPTED; other ids FAILED.
+///    interval of LOCAL_POSITION_NED, ATTITUDE_QUATERNION, SYS_STATUS or HEARTBEAT (param2
+///    [us]: > 0 interval, 0 the default = off here but 1 Hz for HEARTBEAT, -1 off) and is
+///    answered ACCEPTED; other ids FAILED.
 ///  - Arming (AP_DroneCAN_DNA_Server prearm_check): refused (FAILED, "PreArm: Node N
 ///    unhealthy!") while the companion's NodeStatus health is not OK; only in GUIDED.
 ///  - DO_SET_MODE (STABILIZE 0, GUIDED 4, LOITER 5, LAND 9, BRAKE 17), NAV_TAKEOFF (armed,
@@ -28,7 +29,7 @@
 ///  - reboot(): uptime and time_boot_ms restart, every stream is off again; after a
 ///    watchdog reset in flight ArduPilot keeps its armed state and mode (AP_HAL Util
 ///    was_watchdog_armed()), which `in_flight` models.
-///  - HEARTBEAT, NodeStatus and ArmingStatus at 1 Hz; asks the companion for GetNodeInfo
+///  - HEARTBEAT (unless re-timed), NodeStatus and ArmingStatus at 1 Hz; asks the companion for GetNodeInfo
 ///    once it sees its NodeStatus.
 /// Time from the injected Clock; single-threaded; spinOnce() is allocation-free.
 
@@ -123,7 +124,7 @@ class EmulatedAutopilot {
     Duration interval{};  ///< zero: off
     TimePoint next{};
   };
-  static constexpr std::size_t kStreamSlots = 3;
+  static constexpr std::size_t kStreamSlots = 4;
 
   struct Target {
     Setpoint sp;
@@ -138,6 +139,7 @@ class EmulatedAutopilot {
   void control(TimePoint now) noexcept;
   void report(TimePoint now) noexcept;
   void sendStreams(TimePoint now) noexcept;
+  [[nodiscard]] Duration defaultInterval(std::uint32_t msgid) const noexcept;
   [[nodiscard]] std::uint8_t setInterval(std::uint32_t msgid, float interval_us, TimePoint now) noexcept;
   void enterFailsafe(TimePoint now) noexcept;
   void setMode(CopterMode m) noexcept;
