@@ -46,8 +46,9 @@ const config::TypedSection<LinkConfig>& linkSchema() {
     s.add("heartbeat_request_hz", &LinkConfig::heartbeat_request_hz)
         .range(0.0, 10.0)
         .unit("Hz")
-        .doc("HEARTBEAT rate requested from the autopilot: its mode (GUIDED or not) is seen within one "
-             "period; 0 leaves its 1 Hz");
+        .doc(
+            "HEARTBEAT rate requested from the autopilot: its mode (GUIDED or not) is seen within one "
+            "period; 0 leaves its 1 Hz");
     s.add("command_retry_s", &LinkConfig::command_retry_s)
         .range(0.05, 5.0)
         .unit("s")

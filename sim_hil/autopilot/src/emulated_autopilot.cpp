@@ -465,9 +465,10 @@ void EmulatedAutopilot::sendStreams(TimePoint now) noexcept {
         hb.type = kMavTypeQuadrotor;
         hb.autopilot = kMavAutopilotArdupilot;
         hb.custom_mode = static_cast<std::uint32_t>(mode_);
-        hb.base_mode = static_cast<std::uint8_t>(
-            mavlink::kModeFlagCustomModeEnabled | (mode_ == CopterMode::kGuided ? mavlink::kModeFlagGuidedEnabled : 0) |
-            (armed_ ? mavlink::kModeFlagSafetyArmed : 0));
+        hb.base_mode =
+            static_cast<std::uint8_t>(mavlink::kModeFlagCustomModeEnabled |
+                                      (mode_ == CopterMode::kGuided ? mavlink::kModeFlagGuidedEnabled : 0) |
+                                      (armed_ ? mavlink::kModeFlagSafetyArmed : 0));
         hb.system_status = failsafe_ != Failsafe::kNone ? mavlink::kStateCritical
                            : armed_                     ? mavlink::kStateActive
                                                         : mavlink::kStateStandby;

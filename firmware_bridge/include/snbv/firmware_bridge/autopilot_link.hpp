@@ -6,12 +6,12 @@
 ///    transfers from `autopilot_node_id` on that serial_id, whatever their protocol field
 ///    (ArduPilot sends UNDEFINED, 255).
 ///  - Streams: ArduPilot sends only HEARTBEAT unasked on this port. Once its HEARTBEAT is
-///    heard the link requests LOCAL_POSITION_NED and ATTITUDE_QUATERNION at
-///    `stream_rate_hz` with COMMAND_LONG MAV_CMD_SET_MESSAGE_INTERVAL, one request at a
-///    time, each confirmed by its COMMAND_ACK, then HEARTBEAT at `heartbeat_request_hz` (the
-///    mode is read from it; a refusal is accepted, the 1 Hz default stays); an un-acked or refused request is sent again
-///    after `command_retry_s`; a stream silent for `autopilot_timeout_s` after its ACK is
-///    requested again, and so is every stream after an autopilot reboot (its NodeStatus
+///    heard the link requests ATTITUDE_QUATERNION and LOCAL_POSITION_NED at `stream_rate_hz`
+///    with COMMAND_LONG MAV_CMD_SET_MESSAGE_INTERVAL, one request at a time, each confirmed by
+///    its COMMAND_ACK, then HEARTBEAT at `heartbeat_request_hz` (the mode is read from it; a
+///    refusal is accepted, its 1 Hz default stays). An un-acked or refused request is sent
+///    again after `command_retry_s`; a stream silent for `autopilot_timeout_s` after its ACK
+///    is requested again, and so is every stream after an autopilot reboot (its NodeStatus
 ///    uptime or its messages' time_boot_ms going back).
 ///  - Supervision: in contact = HEARTBEAT within `heartbeat_timeout_s` and every requested
 ///    stream within `autopilot_timeout_s`. Out of contact → kDown: the listener is told,
