@@ -41,6 +41,13 @@ bool finiteTarget(const mavlink::SetPositionTargetLocalNed& m) noexcept {
   return true;
 }
 
+// A COMMAND_LONG float parameter as a non-negative whole number; NaN, negative or huge
+// values (never a valid mode or message id) map to UINT32_MAX instead of an undefined cast.
+std::uint32_t wholeParam(float v) noexcept {
+  if (!std::isfinite(v) || v < 0.0f || v > 16777215.0f) return UINT32_MAX;
+  return static_cast<std::uint32_t>(v);
+}
+
 }  // namespace
 
 EmulatedAutopilot::EmulatedAutopilot(const AutopilotConfig& config, CanBus& bus, const Clock& clock,
@@ -256,7 +263,7 @@ void EmulatedAutopilot::handleCommand(const mavlink::CommandLong& c, TimePoint n
   const VehicleState s = vehicle_.state();
   switch (c.command) {
     case mavlink::kCmdDoSetMode: {
-      const auto m = static_cast<std::uint32_t>(c.param[1]);
+      const std::uint32_t m = wholeParam(c.param[1]);
       if (m != 0 && m != 4 && m != 5 && m != 9 && m != 17) {
         ack(c, mavlink::kResultUnsupported);
         return;
@@ -267,7 +274,7 @@ void EmulatedAutopilot::handleCommand(const mavlink::CommandLong& c, TimePoint n
     }
     case mavlink::kCmdSetMessageInterval:
       ++stats_.interval_requests;
-      ack(c, setInterval(static_cast<std::uint32_t>(std::max(c.param[0], 0.0f)), c.param[1], now));
+      ack(c, setInterval(wholeParam(c.param[0]), c.param[1], now));
       return;
     case mavlink::kCmdComponentArmDisarm:
       if (c.param[0] >= 0.5f) {
