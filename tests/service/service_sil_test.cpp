@@ -396,6 +396,57 @@ TEST(ServiceSil, Issue15PilotLeavesGuidedMidTrajectoryAndComesBackTheServiceRepl
   EXPECT_EQ(c.link_losses, 0u);
 }
 
+// Issue 15: on an onboard fault (here the planning thread stuck past stall_timeout_s) the
+// control thread sends a hold at the current position first and flies nothing else until
+// every thread is alive again; ArduPilot would not stop the vehicle for us.
+TEST(ServiceSil, Issue15OnAnOnboardFaultTheFirstThingSentIsAHold) {
+  snbv::testing::TempDir dir;
+  ASSERT_FALSE(dir.path().empty());
+  OnboardConfig cfg = silConfig();
+  cfg.service.mesh_period_s = 0.0;
+  std::string error;
+  auto world = snbv::testing::SilWorld::create({"collapsed_room", kSlowBuild ? 2.0 : 5.0, 200.0, dir.path()}, cfg, error);
+  ASSERT_TRUE(world) << error;
+  SteadyClock clock;
+  EmulatedBusPort bus(clock, world->hubPath(), dir.path() + "/companion");
+  FdLogSink sink(2);
+  Logger log(clock, sink, 1024, LogLevel::kError);
+  RecordingNotifier notifier(clock);
+  NullTelemetry telemetry;
+  ServiceDeps deps{&clock, &bus, &notifier, &telemetry, &log, 1s, nullptr};
+  auto service_r = OnboardService::create(cfg, deps);
+  ASSERT_TRUE(service_r) << service_r.error().message();
+  OnboardService& service = *service_r.value();
+  ASSERT_TRUE(world->start([&](const DepthImage& d, const InstanceMasks& m) { (void)service.pushFrame(d, m); }));
+  ASSERT_TRUE(bus.open().isOk());
+  ASSERT_TRUE(service.start().isOk());
+  auto waitFor = [&](auto pred, double limit_s) {
+    const TimePoint end = clock.now() + fromSeconds(limit_s * kScale);
+    while (clock.now() < end) {
+      if (pred()) return true;
+      std::this_thread::sleep_for(10ms);
+    }
+    return false;
+  };
+  ASSERT_TRUE(waitFor([&] { return service.counters().setpoints_sent > 40 && !service.status().holding; }, 20.0));
+  EXPECT_EQ(service.counters().failure_holds, 0u);
+  const double stall_s = cfg.service.stall_timeout_s * 2.0;
+  service.injectStall(ServiceThread::kPlanning, fromSeconds(stall_s));
+  ASSERT_TRUE(waitFor([&] { return service.counters().failure_holds > 0; }, stall_s));
+  EXPECT_TRUE(waitFor([&] { return service.status().holding; }, 0.2));
+  const std::uint64_t sent = service.counters().setpoints_sent;
+  std::this_thread::sleep_for(fromSeconds(0.3 * kScale));
+  EXPECT_EQ(service.counters().setpoints_sent, sent);  // no trajectory point while faulty
+  // Alive again: it plans and flies on.
+  const std::uint64_t published = service.counters().plans_published;
+  EXPECT_TRUE(waitFor([&] { return service.counters().plans_published > published; }, stall_s + 10.0));
+  const ServiceCounters c = service.counters();
+  world->stop();
+  service.stop();
+  EXPECT_EQ(c.failure_holds, 1u);
+  EXPECT_EQ(c.link_losses, 0u);
+}
+
 TEST(FrameQueue, DropsAtAFullQueueAndRejectsOversizedFrames) {
   FrameQueue q(2, 16, 16);  // 3 slots
   std::vector<float> depth(16, 1.0f);
