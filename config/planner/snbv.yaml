@@ -16,13 +16,18 @@ rrt:                        # candidate tree b_1..b_n (RRT* in observed free spa
   turn_candidates: 3        # views at the current position with other yaws (turning in place)
   execute_m: 0.0            # receding horizon: fly the best branch b_1, b_2, .. until this much path [m] (b_1 at
                             # least), keep the rest as the next tree's seed; 0 = b_1 only
-  execute_search_m: -1.0    # the same in search plans (K = 1); < 0: execute_m
+  execute_search_m: 3.0     # the same in search plans (K = 1); < 0: execute_m. 3 m: the target found at
+                            # 34 / 78 / 8 s mean against 40 / 128 / 9 s with b_1 only, fewer search views
+                            # (3 settings x 3 seeds, docs/heading_choice.md)
   seed: 1                   # sampler seed: same seed, same tree
 
 gain:                       # Visible(M_o, b) and Semantic(M_l, b), eqs. 1-7
   ray_columns: 48           # rays across the 87 deg depth frustum per view (1.8 deg apart)
   ray_rows: 30              # rays across its 58 deg height
-  lambda_1: 1.0             # lambda_1 [1/m]: UNKNOWN voxels weigh exp(-lambda_1 c1(d)), d = distance to L_tgt
+  lambda_1: 3.0             # lambda_1 [1/m]: UNKNOWN voxels weigh exp(-lambda_1 c1(d)), d = distance to L_tgt.
+                            # With a heading per view, 1.0 let unknown space metres from the target draw
+                            # the views away (directivity from detection 0.79 / 0.68 / 0.75); 3.0: 0.90 /
+                            # 0.91 / 0.92; 5.0: 0.88 / 0.98 / 0.90 (docs/heading_choice.md)
   c_1: linear               # c1(d) = d (linear) or d^2 (quadratic)
   lambda_2: 1.0             # lambda_2 [1/m]: OCCUPIED voxels of other classes weigh exp(-lambda_2 c2(d))
   c_2: linear               # c2(d)
@@ -30,10 +35,12 @@ gain:                       # Visible(M_o, b) and Semantic(M_l, b), eqs. 1-7
   n_exp: 8.0                # N_exp: rays expected through a target voxel in f(m) (eq. 6)
   lambda_o: 1.0             # lambda_o [1/m]: f_o(delta) = 1/(lambda_o delta), search (K = 1)
   lambda_l: 1.0             # lambda_l [1/m]: f_l(delta) = 1/(lambda_l delta), acquisition (K = 0)
-  count_margin_m: -1.0      # UNKNOWN voxels gain (Visible, S_unknown) only inside the flight volume grown by
-                            # this [m] (e.g. 0.5: the room; unknown below the floor, above the ceiling, behind
+  count_margin_m: 0.5       # UNKNOWN voxels gain (Visible, S_unknown) only inside the flight volume grown by
+                            # this [m] (0.5: the room; unknown below the floor, above the ceiling, behind
                             # walls is never seen); < 0: every voxel of M_o the rays cross (the paper's eq. 2).
-                            # Collapsed room, seed 1: person seen at 67 s with -1, at 113 s with 0.5 (one run each)
+                            # With a heading per view, -1 turned search views to the walls: the kitchen's
+                            # person was missed in 1 of 3 runs and found at 192 s mean; 0.5: found in every
+                            # run (docs/heading_choice.md)
   s_unknown_margin_m: 0.5   # the same for S_unknown, i.e. in acquisition plans (K = 0); < 0: as count_margin_m.
                             # Unknown space behind the walls next to a target is never seen, yet rays reach it
                             # through unknown space: counted, it kept S_unknown at 200-1300 against S_surround
@@ -51,7 +58,10 @@ yaw:                        # the heading of each candidate view
                             # target wholly in view over 50 deg of headings is centred, not left at the edge)
 
 termination:                # Algorithm 1: search -> acquisition -> next target
-  rho: 2.0                  # "far greater": S_surround > rho (S_unknown + S_refine) ends acquisition
+  rho: 1.5                  # "far greater": S_surround > rho (S_unknown + S_refine) ends acquisition.
+                            # With a heading per view (lambda_1 3, search horizon 3 m): rho 1.5 against 2
+                            # gave directivity from detection 0.93 / 0.97 / 0.83 against 0.91 / 0.97 / 0.86
+                            # and the same surface coverage (docs/heading_choice.md)
   c_thre: 2                 # c_thre: consecutive plans the criterion must hold (plans in which L_tgt grew
                             # are not tested). Two-target kitchen, seed 1: rho 10 / c_thre 3 ended the
                             # refrigerator at 350 s, rho 3 / 3 at 340 s, rho 2 / 3 at 293 s, rho 2 / 2 at

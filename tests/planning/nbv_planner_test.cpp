@@ -111,6 +111,18 @@ TEST(NbvPlanner, FliesTheBestBranchUpToTheExecutionHorizon) {
   EXPECT_LT(before_last_m, 3.0);
   EXPECT_LE(r3.goal.p_W.cwiseAbs().maxCoeff(), 2.0);  // still inside the known free core
 
+  // A search horizon (execute_search_m) applies to search plans only: with execute_m 0
+  // and execute_search_m 3 this search plan flies like the 3 m horizon above.
+  c.rrt.execute_m = 0.0;
+  c.rrt.execute_search_m = 3.0;
+  auto search = NbvPlanner::create(c, snbv::CameraConfig{}, 0.1, targets, clock);
+  ASSERT_TRUE(search);
+  const PlanResult& rs = (*search)->plan(*map, start, snbv::Deadline::never());
+  ASSERT_TRUE(rs.status.isOk()) << rs.status.message();
+  EXPECT_TRUE(rs.search_mode);
+  EXPECT_EQ(rs.trajectory.viewpointCount(), r3.trajectory.viewpointCount());
+  EXPECT_EQ(rs.goal.p_W, r3.goal.p_W);
+
   // RH-NBV flies its first edge whatever the horizon (Bircher et al. 2016).
   c.kind = snbv::PlannerKind::kRhNbv;
   auto rh = NbvPlanner::create(c, snbv::CameraConfig{}, 0.1, targets, clock);
