@@ -196,6 +196,12 @@ TEST(HeadingChoice, WindowLimitsTheHeadingAndFullCircleFindsTheTarget) {
   EXPECT_NEAR(wrapAngle(half.yaw_rad - toward), 30.0 * kDeg, 4.0 * kDeg) << half.yaw_rad / kDeg;
   // A zero-width window is its centre.
   EXPECT_NEAR(eval.chooseHeading(ctx, p, {0.7, 0.0}).yaw_rad, 0.7, 1e-12);
+  // Nothing to gain in any direction (search: nothing unknown in the closed room): the
+  // heading stays where it is, on the whole circle as in a window.
+  GainContext search = ctx;
+  search.semantic = false;
+  EXPECT_NEAR(eval.chooseHeading(search, p, {0.7, std::numbers::pi}).yaw_rad, 0.7, 1e-9);
+  EXPECT_NEAR(eval.chooseHeading(search, p, {-2.0, 1.0}).yaw_rad, -2.0, 1e-9);
 }
 
 TEST(HeadingChoice, DoesNotAllocate) {

@@ -453,6 +453,8 @@ int GainEvaluator::middleOfBest(int headings, bool circle, int middle) const noe
   const int reach = circle ? headings - 1 : headings;
   while (hi - lo + 1 < reach && (circle || hi + 1 < headings) && at(hi + 1) >= floor) ++hi;
   while (hi - lo + 1 < reach && (circle || lo > 0) && at(lo - 1) >= floor) --lo;
+  // A plateau round the whole circle (nothing to gain anywhere, say) has no middle: the best.
+  if (circle && hi - lo + 1 >= reach) return best;
   const int mid = lo + (hi - lo) / 2;
   return ((mid % headings) + headings) % headings;
 }
