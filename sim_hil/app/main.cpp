@@ -146,6 +146,11 @@ int main(int argc, char** argv) {
   std::printf("  onboard   %s (voxel %.3f m, RRT* <= %lld nodes)\n", setup.onboard_path.c_str(),
               setup.onboard.mapping.voxel_size_m,
               static_cast<long long>(setup.onboard.planning.rrt.max_nodes));
+  // The flight volume the lockstep run gives the planner; an onboard flown against this
+  // mission's world in another process needs the same (its planning.bounds).
+  const snbv::BoundsConfig fb = snbv::sim::flightBounds(setup.scene, setup.onboard.planning.rrt.vehicle_radius_m);
+  std::printf("  flight    planning.bounds min_m [%.3f, %.3f, %.3f] max_m [%.3f, %.3f, %.3f]\n", fb.min_m[0],
+              fb.min_m[1], fb.min_m[2], fb.max_m[0], fb.max_m[1], fb.max_m[2]);
   std::printf("  results   %s/\n", out_dir.c_str());
   if (check_only) return 0;
   std::fflush(stdout);

@@ -40,6 +40,13 @@ sed -e "s|^onboard_config:.*|onboard_config: ../onboard.yaml|" "$src/config/miss
 sed -e "s|emulated_bus:.*|emulated_bus: $work/bus|" -e "s|state_dir:.*|state_dir: $work/state|" \
   "$src/config/sil_onboard.yaml" > "$work/onboard.yaml"
 printf '\ndds:\n  domain_id: %d\n  topic_prefix: snbv\n' "$domain" >> "$work/onboard.yaml"
+# The mission's flight volume, as the lockstep runner gives it (`snbv_sil mission --check`
+# prints it); without it the onboard flies its default volume, a quarter of this room.
+bounds=$("$sil" mission --mission "$work/missions/$mission.yaml" --check | sed -n 's/^  flight    planning.bounds //p')
+[ -n "$bounds" ] || { echo "two_process_mission: no flight volume from snbv_sil mission --check"; exit 1; }
+min=$(echo "$bounds" | sed -e 's/.*min_m \(\[[^]]*\]\).*/\1/')
+max=$(echo "$bounds" | sed -e 's/.*max_m \(\[[^]]*\]\).*/\1/')
+printf 'planning:\n  bounds:\n    min_m: %s\n    max_m: %s\n' "$min" "$max" >> "$work/onboard.yaml"
 "$onboard" --config "$work/onboard.yaml" --check || { echo "two_process_mission: onboard config refused"; exit 1; }
 
 "$sil" world --mission "$work/missions/$mission.yaml" --duration "$duration" --dds-domain "$domain" \
