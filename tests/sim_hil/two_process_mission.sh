@@ -35,6 +35,7 @@ domain=$((100 + $$ % 120))
 # state directory in the work folder.
 mkdir -p "$work/missions" "$work/state"
 ln -s "$src/config/scenes" "$work/scenes"
+ln -s "$src/config/planner" "$work/planner"  # beside the onboard file, as in config/
 sed -e "s|^onboard_config:.*|onboard_config: ../onboard.yaml|" "$src/config/missions/$mission.yaml" \
   > "$work/missions/$mission.yaml"
 sed -e "s|emulated_bus:.*|emulated_bus: $work/bus|" -e "s|state_dir:.*|state_dir: $work/state|" \
