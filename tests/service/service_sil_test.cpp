@@ -230,8 +230,11 @@ TEST(ServiceSil, MappingAndControlThreadsAllocateNothingAfterWarmupAndRssStaysFl
   EXPECT_LE(observer.plan_allocations_max, 64u * static_cast<std::uint64_t>(cfg.planning.rrt.max_nodes) + 4096u);
   // RSS flat: no growth beyond allocator noise once warmed up. Not under ASan: its
   // quarantine keeps every freed block (OpenCV's per-frame one, the planner's) resident for
-  // a while, so RSS grows there by design; the other builds check it.
-#if !defined(__SANITIZE_ADDRESS__)
+  // a while, so RSS grows there by design. Not under TSan: its shadow memory (several bytes
+  // per byte) appears when a page of the preallocated maps and planner buffers is first
+  // touched, as the vehicle reaches new space (0.4 MiB over the 4 MiB allowance seen
+  // there). The plain builds check it.
+#if !defined(__SANITIZE_ADDRESS__) && !defined(__SANITIZE_THREAD__)
   EXPECT_LE(rss_end, rss_warm + 4u * 1024u * 1024u);
 #endif
 }
