@@ -74,7 +74,14 @@ mavlink::SetPositionTargetLocalNed toMavlink(const Setpoint& sp, std::uint8_t ta
   setPositionVelocityNed(fromEnu(sp.p_W), fromEnu(sp.v_W), m);
   m.yaw = f(yawFromEnu(sp.yaw_rad));
   m.yaw_rate = f(yawRateFromEnu(sp.yaw_rate_radps));
-  m.type_mask = mavlink::kIgnoreAccel;
+  // Acceleration as feed-forward (bit 9, FORCE_SET, clear: afx..afz are accelerations);
+  // ArduCopter's GUIDED takes position, velocity and acceleration together
+  // (set_destination_posvelaccel), PX4's offboard likewise.
+  const Eigen::Vector3d a_ned = fromEnu(sp.a_W);
+  m.afx = f(a_ned.x());
+  m.afy = f(a_ned.y());
+  m.afz = f(a_ned.z());
+  m.type_mask = 0;
   m.coordinate_frame = mavlink::kFrameLocalNed;
   m.target_system = target_system;
   m.target_component = target_component;
@@ -86,6 +93,7 @@ Setpoint fromMavlink(const mavlink::PositionTarget& m) noexcept {
   const auto mask = m.type_mask;
   if ((mask & mavlink::kIgnorePosition) == 0) sp.p_W = toEnu({m.x, m.y, m.z});
   if ((mask & mavlink::kIgnoreVelocity) == 0) sp.v_W = toEnu({m.vx, m.vy, m.vz});
+  if ((mask & mavlink::kIgnoreAccel) == 0 && (mask & mavlink::kForceSetpoint) == 0) sp.a_W = toEnu({m.afx, m.afy, m.afz});
   if ((mask & mavlink::kIgnoreYaw) == 0) sp.yaw_rad = yawToEnu(m.yaw);
   if ((mask & mavlink::kIgnoreYawRate) == 0) sp.yaw_rate_radps = yawRateToEnu(m.yaw_rate);
   return sp;

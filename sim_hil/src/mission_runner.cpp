@@ -139,7 +139,7 @@ class OnboardAdapter final : public OnboardSide {
     last_p_ = state.p_W_B;
     has_last_ = true;
     state_ = state;
-    return pipeline_.setpoint(state.stamp);
+    return pipeline_.setpoint(state.stamp, state);
   }
   bool planDue(TimePoint now) override { return !done_ && now >= retry_at_ && pipeline_.trajectoryDone(now); }
   void plan(TimePoint now) override {
@@ -542,6 +542,9 @@ Result<MissionSummary, std::string> runMission(const MissionRunOptions& o) {
   s.limits_exceeded = vehicle.limits().exceeded();
   s.max_speed_mps = vehicle.limits().max_speed_mps;
   s.max_acceleration_mps2 = vehicle.limits().max_acceleration_mps2;
+  s.max_acceleration_at_s = toSeconds(vehicle.limits().max_acceleration_at);
+  if (vehicle.limits().exceeded()) s.first_limit_exceeded_s = toSeconds(vehicle.limits().first_exceeded);
+  s.acceleration_exceeded_runs = vehicle.limits().acceleration_exceeded_runs;
   s.max_yaw_rate_radps = vehicle.limits().max_yaw_rate_radps;
 
   if (!o.out_dir.empty()) {
@@ -598,7 +601,10 @@ std::string toJson(const MissionSummary& s) {
     << ", \"plans\": " << s.plans << ", \"planning_median_s\": " << s.planning_median_s
     << ", \"planning_p95_s\": " << s.planning_p95_s << ", \"collisions\": " << s.collisions
     << ", \"limits_exceeded\": " << (s.limits_exceeded ? "true" : "false") << ", \"max_speed_mps\": " << s.max_speed_mps
-    << ", \"max_acceleration_mps2\": " << s.max_acceleration_mps2 << ", \"max_yaw_rate_radps\": " << s.max_yaw_rate_radps
+    << ", \"max_acceleration_mps2\": " << s.max_acceleration_mps2
+    << ", \"max_acceleration_at_s\": " << s.max_acceleration_at_s
+    << ", \"first_limit_exceeded_s\": " << s.first_limit_exceeded_s
+    << ", \"acceleration_exceeded_runs\": " << s.acceleration_exceeded_runs << ", \"max_yaw_rate_radps\": " << s.max_yaw_rate_radps
     << "}";
   return j.str();
 }

@@ -48,7 +48,7 @@ VehicleDynamics::VehicleDynamics(const DynamicsConfig& config, const Eigen::Vect
 }
 
 void VehicleDynamics::setSetpoint(const Setpoint& sp) noexcept {
-  if (!finite(sp.p_W) || !finite(sp.v_W) || !std::isfinite(sp.yaw_rad) || !std::isfinite(sp.yaw_rate_radps)) {
+  if (!finite(sp.p_W) || !finite(sp.v_W) || !finite(sp.a_W) || !std::isfinite(sp.yaw_rad) || !std::isfinite(sp.yaw_rate_radps)) {
     ++rejected_;
     return;
   }
@@ -79,7 +79,7 @@ Eigen::Vector4d VehicleDynamics::control() noexcept {
                 g.max_velocity_mps);
   // Velocity → acceleration (PI, saturated; the integral only grows while unsaturated).
   const Eigen::Vector3d e_v = v_cmd - state_.v_W;
-  const Eigen::Vector3d a_raw = g.velocity_p_1ps * e_v + vel_integral_;
+  const Eigen::Vector3d a_raw = setpoint_.a_W + g.velocity_p_1ps * e_v + vel_integral_;
   if (a_raw.norm() < g.max_acceleration_mps2) {
     vel_integral_ = clampNorm(vel_integral_ + g.velocity_i_1ps2 * e_v * dt_s_, g.velocity_i_limit_mps2);
   }
@@ -169,12 +169,17 @@ void VehicleDynamics::step() noexcept {
   const double accel = accel_W_.norm();
   const double yaw_rate = std::abs((state_.q_W_B * state_.omega_B).z());
   report_.max_speed_mps = std::max(report_.max_speed_mps, speed);
-  report_.max_acceleration_mps2 = std::max(report_.max_acceleration_mps2, accel);
+  if (accel > report_.max_acceleration_mps2) {
+    report_.max_acceleration_mps2 = accel;
+    report_.max_acceleration_at = state_.stamp;
+  }
   report_.max_yaw_rate_radps = std::max(report_.max_yaw_rate_radps, yaw_rate);
   const bool over_v = speed > lim.max_velocity_mps * tol;
   const bool over_a = accel > lim.max_acceleration_mps2 * tol;
   const bool over_y = yaw_rate > lim.max_yaw_rate_radps * tol;
   report_.speed_exceeded_steps += over_v;
+  report_.acceleration_exceeded_runs += over_a && !accel_was_over_;
+  accel_was_over_ = over_a;
   report_.acceleration_exceeded_steps += over_a;
   report_.yaw_rate_exceeded_steps += over_y;
   if ((over_v || over_a || over_y) && report_.first_exceeded == TimePoint::max()) {

@@ -74,8 +74,11 @@ TEST(DdsFlood, ReaderLoopKeepsItsPeriodAndDropsAreCounted) {
   double poll_cpu_max_s = 0.0;
   int cycles = 0;
   auto next = Clock::now();
+  // At least 1.5 s and at least 300 frames written (a loaded machine, or TSan, slows the
+  // writer; the flood is in frames, not in seconds), at most 60 s.
   const auto end = next + std::chrono::milliseconds(1500);
-  while (Clock::now() < end) {
+  const auto give_up = next + std::chrono::seconds(60);
+  while ((Clock::now() < end || written.load() < 300u) && Clock::now() < give_up) {
     const auto t0 = Clock::now();
     const double c0 = threadCpuS();
     (void)net.sub->poll();
@@ -100,7 +103,8 @@ TEST(DdsFlood, ReaderLoopKeepsItsPeriodAndDropsAreCounted) {
               poll_cpu_max_s * 1e3,
               static_cast<unsigned long long>(st.mask_samples), static_cast<unsigned long long>(st.seq_gaps),
               static_cast<unsigned long long>(delivered), st.max_taken_per_poll);
-  EXPECT_GT(n, 200u) << "the writer did not flood";
+  EXPECT_GE(n, 300u) << "the writer did not flood";
+  EXPECT_GT(n, 2u * static_cast<std::uint64_t>(cycles)) << "more frames than the reader can take (2 per poll)";
   EXPECT_LE(st.max_taken_per_poll, 2u);                 // the structural bound of a poll
   // Bounded cost per call, whatever the flood (CPU time: wall-clock maxima on a loaded
   // machine include preemption, see the printed figures). A poll touching every queued

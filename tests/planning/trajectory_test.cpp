@@ -25,16 +25,25 @@ TEST(WrapAngle, IntoMinusPiPi) {
   EXPECT_NEAR(wrapAngle(0.1), 0.1, 1e-15);
 }
 
-TEST(Trajectory, TrapezoidDurationKnownAnswer) {
+TEST(Trajectory, RampCruiseRampDurationKnownAnswer) {
   Trajectory traj;
   const Viewpoint vps[] = {{{0, 0, 1}, 0.0}, {{4, 0, 1}, 0.0}};
   ASSERT_TRUE(traj.build(vps, paperLimits(), kEverywhereSafe, 0.05).isOk());
-  // 4 m at 0.8 m/s with 0.8 m/s²: 1 s up, 1 s down (0.8 m), 3.2 m cruise = 4 s → 6 s.
-  EXPECT_NEAR(traj.duration_s(), 6.0, 1e-9);
+  // 4 m at 0.8 m/s with a peak of 0.8 m/s²: each half-cosine ramp lasts π/2·v/a = π/2 s and
+  // covers v·π/4 = 0.2π m; the cruise covers 4 − 0.4π m in 5 − π/2 s → 5 + π/2 s.
+  const double ramp_s = std::numbers::pi / 2.0;
+  EXPECT_NEAR(traj.duration_s(), 5.0 + ramp_s, 1e-9);
   EXPECT_NEAR(traj.length_m(), 4.0, 1e-12);
-  const auto mid = traj.sample(3.0);
+  const auto mid = traj.sample(0.5 * traj.duration_s());
   EXPECT_NEAR(mid.p_W.x(), 2.0, 1e-9);
   EXPECT_NEAR(mid.v_W.x(), 0.8, 1e-9);
+  EXPECT_NEAR(mid.a_W.norm(), 0.0, 1e-12);
+  // Half-way up the ramp: half the speed, the full acceleration; at its start, none.
+  EXPECT_NEAR(traj.sample(0.5 * ramp_s).v_W.x(), 0.4, 1e-9);
+  EXPECT_NEAR(traj.sample(0.5 * ramp_s).a_W.x(), 0.8, 1e-9);
+  EXPECT_NEAR(traj.sample(1e-9).a_W.norm(), 0.0, 1e-6);
+  EXPECT_NEAR(traj.sample(traj.duration_s() - 0.5 * ramp_s).a_W.x(), -0.8, 1e-9);
+  EXPECT_NEAR(minTranslationTime_s(4.0, 0.8, 0.8), traj.duration_s(), 1e-9);
   const auto end = traj.sample(100.0);
   EXPECT_NEAR(end.p_W.x(), 4.0, 1e-9);
   EXPECT_NEAR(end.v_W.norm(), 0.0, 1e-12);
@@ -44,7 +53,10 @@ TEST(Trajectory, ShortSegmentIsTriangular) {
   Trajectory traj;
   const Viewpoint vps[] = {{{0, 0, 1}, 0.0}, {{0.2, 0, 1}, 0.0}};
   ASSERT_TRUE(traj.build(vps, paperLimits(), kEverywhereSafe, 0.05).isOk());
-  EXPECT_NEAR(traj.duration_s(), 2.0 * std::sqrt(0.2 / 0.8), 1e-9);
+  // Up and down without cruising: 0.2 = v·t_a with t_a = π/2·v/a → T = 2·sqrt(π/2·0.2/0.8).
+  EXPECT_NEAR(traj.duration_s(), 2.0 * std::sqrt(std::numbers::pi / 2.0 * 0.2 / 0.8), 1e-9);
+  EXPECT_NEAR(minTranslationTime_s(0.2, 0.8, 0.8), traj.duration_s(), 1e-9);
+  EXPECT_NEAR(traj.sample(0.25 * traj.duration_s()).a_W.x(), 0.8, 1e-9);
 }
 
 TEST(Trajectory, YawOnlyTurnRespectsYawRate) {
@@ -75,7 +87,9 @@ TEST(Trajectory, RejectsUnsafeSegmentsAndBadInput) {
 }
 
 // Property: over random branches, sampled finely, speed, acceleration and yaw rate stay
-// within the limits, the path is continuous and it ends at the last viewpoint.
+// within the limits, the path is continuous and it ends at the last viewpoint; the
+// acceleration in the setpoints is the speed's derivative and changes continuously (no
+// step for the autopilot: |Δa| ≤ π·a_max/t_a·dt with t_a ≥ the ramp of the slowest segment).
 TEST(Trajectory, RandomBranchesNeverExceedLimits) {
   std::mt19937 rng(7);
   std::uniform_real_distribution<double> pos(-5.0, 5.0);
@@ -96,6 +110,12 @@ TEST(Trajectory, RandomBranchesNeverExceedLimits) {
       ASSERT_LE(std::fabs(sp.yaw_rate_radps), limits.max_yaw_rate_radps + 1e-9);
       const double accel = (sp.v_W - prev.v_W).norm() / dt;
       ASSERT_LE(accel, limits.max_acceleration_mps2 + 1e-6) << "trial " << trial << " t " << t;
+      ASSERT_LE(sp.a_W.norm(), limits.max_acceleration_mps2 + 1e-9);
+      const bool corner = (sp.v_W.norm() < 1e-3 || prev.v_W.norm() < 1e-3);  // a viewpoint: direction changes
+      if (!corner) {
+        ASSERT_NEAR(((sp.v_W - prev.v_W) / dt - 0.5 * (sp.a_W + prev.a_W)).norm(), 0.0, 0.01) << "trial " << trial << " t " << t;
+        ASSERT_LE((sp.a_W - prev.a_W).norm(), 0.1) << "trial " << trial << " t " << t;  // 2 ms: a jump, not a ramp
+      }
       ASSERT_LE((sp.p_W - prev.p_W).norm(), limits.max_velocity_mps * dt + 1e-9);  // continuous
       ASSERT_LE(std::fabs(wrapAngle(sp.yaw_rad - prev.yaw_rad)), limits.max_yaw_rate_radps * dt + 1e-9);
       prev = sp;

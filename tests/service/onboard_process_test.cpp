@@ -184,7 +184,10 @@ TEST(SnbvOnboardProcess, NotifiesReadyStatusWatchdogAndStopsCleanlyOnSigterm) {
   const auto sent = Clock::now();
   int wstatus = 0;
   pid_t done = 0;
-  while (Clock::now() < sent + 10s && (done = ::waitpid(child, &wstatus, WNOHANG)) == 0) manager.poll();
+  // The unit's TimeoutStopSec (10 s); scaled like the planning budget above in sanitizer
+  // builds, since stopping waits for a plan in progress (TSan, loaded machine: 10.3 s).
+  const auto stop_timeout = std::chrono::duration_cast<Clock::duration>(10s * kScale);
+  while (Clock::now() < sent + stop_timeout && (done = ::waitpid(child, &wstatus, WNOHANG)) == 0) manager.poll();
   if (done == 0) {
     ::kill(child, SIGKILL);
     ::waitpid(child, &wstatus, 0);
@@ -193,7 +196,7 @@ TEST(SnbvOnboardProcess, NotifiesReadyStatusWatchdogAndStopsCleanlyOnSigterm) {
   for (int i = 0; i < 5; ++i) manager.poll();
   world->stop();
   std::printf("snbv_onboard stopped %.2f s after SIGTERM\n", stop_s);
-  ASSERT_NE(done, 0) << "did not exit within the unit's TimeoutStopSec (10 s)\n" << dump_log();
+  ASSERT_NE(done, 0) << "did not exit within the unit's TimeoutStopSec (10 s, x" << kScale << " here)\n" << dump_log();
   ASSERT_TRUE(WIFEXITED(wstatus)) << dump_log();
   EXPECT_EQ(WEXITSTATUS(wstatus), 0) << dump_log();
   EXPECT_TRUE(manager.has("STOPPING=1")) << dump_log();

@@ -3,8 +3,9 @@ snbv_test(sim_hil_test
   DEPS snbv::sim_hil snbv::config)
 target_compile_definitions(sim_hil_test PRIVATE SNBV_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
-# The harness's metric pieces (seeable surface, eq. 9 statistics, planner labels), fast.
-snbv_test(sim_metrics_test SOURCES metrics_test.cpp DEPS snbv::sim_mission snbv::sim_hil snbv::config)
+# The harness's metric pieces (seeable surface, eq. 9 statistics, planner labels) and the
+# planner's trajectories flown by its vehicle, fast.
+snbv_test(sim_metrics_test SOURCES metrics_test.cpp tracking_test.cpp DEPS snbv::sim_mission snbv::sim_hil snbv::config)
 
 snbv_benchmark(snbv_sim_benchmark SOURCES camera_benchmark.cpp DEPS snbv::sim_hil)
 if(TARGET snbv_sim_benchmark)

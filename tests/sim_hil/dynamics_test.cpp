@@ -100,6 +100,39 @@ TEST(VehicleDynamics, TracksACircle) {
   EXPECT_FALSE(d.limits().exceeded()) << report(d);
 }
 
+// Setpoints that jump (a replan from another state, a hold after a failure, a reversal at
+// full speed) saturate the acceleration command; the flown acceleration must still stay
+// within the autopilot's limit. ArduPilot shapes its acceleration target with a jerk limit
+// (AC_PosControl, PSC_JERK_XY / PSC_JERK_Z, default 5 m/s^3: "how quickly the aircraft
+// varies the acceleration target"), so its thrust vector is never asked to swing at once;
+// without it the tilt lags a swung command and the flown acceleration overshoots.
+TEST(VehicleDynamics, JumpingSetpointsStayWithinTheAccelerationLimit) {
+  VehicleDynamics d(DynamicsConfig{}, {0, 0, 1.2}, 0.0);
+  double t = 0.0;
+  const auto fly = [&](const snbv::Setpoint& sp, double seconds) {
+    for (const double end = t + seconds; t < end - 1e-9;) {
+      t += 0.02;
+      d.setSetpoint(sp);
+      d.advanceTo(snbv::TimePoint{} + snbv::fromSeconds(t));
+    }
+  };
+  snbv::Setpoint sp;
+  for (int i = 0; i < 3; ++i) {
+    // Cruise along +x at the speed limit, then a setpoint 2 m behind moving the other way.
+    sp.p_W = {d.state().p_W_B.x() + 6.0, 0.0, 1.2};
+    sp.v_W = {0.8, 0.0, 0.0};
+    fly(sp, 3.0);
+    sp.p_W = {d.state().p_W_B.x() - 2.0, 0.5, 0.8};
+    sp.v_W = {-0.8, 0.3, -0.2};
+    fly(sp, 1.5);
+    sp.p_W = d.state().p_W_B + Eigen::Vector3d(0.0, -1.0, 0.6);  // and a hold elsewhere
+    sp.v_W = Eigen::Vector3d::Zero();
+    fly(sp, 3.0);
+  }
+  EXPECT_FALSE(d.limits().exceeded()) << report(d);
+  EXPECT_GT(d.limits().max_acceleration_mps2, 0.7);  // the command did saturate
+}
+
 TEST(VehicleDynamics, ReportsExceededLimitsAndTiltsTheCamera) {
   DynamicsConfig c;
   c.autopilot.max_velocity_mps = 2.0;  // an autopilot allowed to go faster than the onboard limits

@@ -12,10 +12,20 @@ double wrapAngle(double a_rad) noexcept {
   return a - std::numbers::pi;
 }
 
+namespace {
+
+/// A ramp from rest to speed v with peak acceleration a lasts kRamp·v/a: the speed follows
+/// half a cosine, v/2·(1 − cos(π t/t_a)), so the acceleration a·sin(π t/t_a) rises from 0
+/// and falls back to 0 (no step for the autopilot's thrust vector to follow). It covers
+/// v·t_a/2, as a linear ramp of the same duration does.
+constexpr double kRamp = std::numbers::pi / 2.0;
+
+}  // namespace
+
 double minTranslationTime_s(double length, double v, double a) noexcept {
   if (length <= 0.0) return 0.0;
-  if (length >= v * v / a) return length / v + v / a;  // trapezoid: reaches v
-  return 2.0 * std::sqrt(length / a);                  // triangle
+  if (length >= kRamp * v * v / a) return length / v + kRamp * v / a;  // reaches v, cruises
+  return 2.0 * std::sqrt(kRamp * length / a);                           // ramps up, then down
 }
 
 Status Trajectory::build(std::span<const Viewpoint> viewpoints, const LimitsConfig& limits,
@@ -51,14 +61,15 @@ Status Trajectory::build(std::span<const Viewpoint> viewpoints, const LimitsConf
     const double t_yaw = std::fabs(s.yaw_change_rad) / yaw_rate_max;
     s.duration_s = std::max(t_translate, t_yaw);
     if (s.length_m > 0.0) {
-      // Trapezoid of duration T over length L with acceleration a: the cruise speed v
-      // solves v²/a − vT + L = 0; the smaller root keeps v ≤ v_max since T ≥ T_min.
-      // Near-equal T and T_min can make the discriminant slightly negative by rounding.
+      // Ramp up, cruise, ramp down in duration T over length L with peak acceleration a:
+      // L = v·(T − t_a), t_a = kRamp·v/a, so the cruise speed v solves (kRamp/a)·v² − T·v + L = 0;
+      // the smaller root keeps v ≤ v_max since T ≥ T_min. Near-equal T and T_min can make
+      // the discriminant slightly negative by rounding.
       const double T = s.duration_s;
-      const double disc = std::max(0.0, a_max * a_max * T * T - 4.0 * a_max * s.length_m);
-      s.v_peak_mps = std::min(v_max, (a_max * T - std::sqrt(disc)) / 2.0);
+      const double disc = std::max(0.0, T * T - 4.0 * kRamp * s.length_m / a_max);
+      s.v_peak_mps = std::min(v_max, (T - std::sqrt(disc)) * a_max / (2.0 * kRamp));
       s.a_mps2 = a_max;
-      s.accel_s = s.v_peak_mps / a_max;
+      s.accel_s = kRamp * s.v_peak_mps / a_max;
       // Rounding of v_peak may leave the profile a hair short of L; stretching the
       // cruise keeps the segment's length exact (duration changes by rounding only).
       s.duration_s = s.length_m / s.v_peak_mps + s.accel_s;
@@ -91,30 +102,34 @@ double Trajectory::length_m() const noexcept {
   return l;
 }
 
-void Trajectory::profile(const Segment& s, double t, double& dist_m, double& speed_mps) noexcept {
-  if (s.length_m <= 0.0 || t <= 0.0) {
-    dist_m = 0.0;
-    speed_mps = 0.0;
-    return;
-  }
+void Trajectory::profile(const Segment& s, double t, double& dist_m, double& speed_mps, double& accel_mps2) noexcept {
+  dist_m = 0.0;
+  speed_mps = 0.0;
+  accel_mps2 = 0.0;
+  if (s.length_m <= 0.0 || t <= 0.0) return;
   // Cruise time from the (possibly yaw-stretched) duration; the profile is symmetric.
   const double ta = s.accel_s;
   const double cruise_s = s.duration_s - 2.0 * ta;
-  const double a = s.a_mps2;
   const double v = s.v_peak_mps;
+  // The ramp u seconds from rest: distance, speed and acceleration of the half cosine.
+  const auto ramp = [&](double u, double& d, double& w, double& acc) {
+    const double phase = std::numbers::pi * u / ta;
+    d = 0.5 * v * (u - ta / std::numbers::pi * std::sin(phase));
+    w = 0.5 * v * (1.0 - std::cos(phase));
+    acc = s.a_mps2 * std::sin(phase);
+  };
   if (t < ta) {
-    dist_m = 0.5 * a * t * t;
-    speed_mps = a * t;
+    ramp(t, dist_m, speed_mps, accel_mps2);
   } else if (t < ta + cruise_s) {
-    dist_m = 0.5 * a * ta * ta + v * (t - ta);
+    dist_m = 0.5 * v * ta + v * (t - ta);
     speed_mps = v;
   } else if (t < s.duration_s) {
-    const double tr = s.duration_s - t;
-    dist_m = s.length_m - 0.5 * a * tr * tr;
-    speed_mps = a * tr;
+    double d = 0.0;
+    ramp(s.duration_s - t, d, speed_mps, accel_mps2);
+    dist_m = s.length_m - d;
+    accel_mps2 = -accel_mps2;
   } else {
     dist_m = s.length_m;
-    speed_mps = 0.0;
   }
   dist_m = std::clamp(dist_m, 0.0, s.length_m);
 }
@@ -135,9 +150,11 @@ Setpoint Trajectory::sample(double t_s, TimePoint stamp) const noexcept {
   const double local = std::clamp(t - s.start_s, 0.0, s.duration_s);
   double dist = 0.0;
   double speed = 0.0;
-  profile(s, local, dist, speed);
+  double accel = 0.0;
+  profile(s, local, dist, speed, accel);
   sp.p_W = points_[i].p_W + dist * s.dir;
   sp.v_W = speed * s.dir;
+  sp.a_W = accel * s.dir;
   const double yaw_rate = s.duration_s > 0.0 ? s.yaw_change_rad / s.duration_s : 0.0;
   const bool moving = local < s.duration_s;
   sp.yaw_rad = wrapAngle(points_[i].yaw_rad + yaw_rate * local);

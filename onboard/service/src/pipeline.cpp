@@ -59,8 +59,9 @@ struct OnboardPipeline::Impl {
   planning::Trajectory active;
   TimePoint active_since{};
   bool has_active = false;
-  Eigen::Vector3d hold_p_W = Eigen::Vector3d::Zero();
+  Eigen::Vector3d hold_p_W = Eigen::Vector3d::Zero();  ///< valid once has_hold
   double hold_yaw_rad = 0.0;
+  bool has_hold = false;
   PipelineStats stats;
 };
 
@@ -150,11 +151,18 @@ void OnboardPipeline::activate(TimePoint now) noexcept {
     const planning::Viewpoint& end = r.trajectory.viewpoint(r.trajectory.viewpointCount() - 1);
     m.hold_p_W = end.p_W;
     m.hold_yaw_rad = end.yaw_rad;
+    m.has_hold = true;
   }
 }
 
-Setpoint OnboardPipeline::setpoint(TimePoint now) const noexcept {
-  const Impl& m = *impl_;
+Setpoint OnboardPipeline::setpoint(TimePoint now, const VehicleState& state) noexcept {
+  Impl& m = *impl_;
+  if (!m.has_active && !m.has_hold) {
+    const Eigen::Vector3d x_B = state.q_W_B * Eigen::Vector3d::UnitX();
+    m.hold_p_W = state.p_W_B;
+    m.hold_yaw_rad = std::atan2(x_B.y(), x_B.x());
+    m.has_hold = true;
+  }
   if (!m.has_active) {
     Setpoint hold;
     hold.stamp = now;

@@ -359,6 +359,7 @@ struct OnboardService::Impl {
           // Flown to its end: hold at its last viewpoint (where the planner will plan from).
           hold = active->trajectory.sample(active->trajectory.duration_s(), now);
           hold.v_W.setZero();
+          hold.a_W.setZero();
           hold.yaw_rate_radps = 0.0;
           has_hold = true;
           active = nullptr;

@@ -30,12 +30,11 @@ double yawOf(const Eigen::Quaterniond& q) noexcept {
 }
 
 bool finiteTarget(const mavlink::SetPositionTargetLocalNed& m) noexcept {
-  const float v[] = {m.x, m.y, m.z, m.vx, m.vy, m.vz, m.yaw, m.yaw_rate};
-  for (std::size_t i = 0; i < 8; ++i) {
-    const bool ignored = (i < 3 && (m.type_mask & (mavlink::kIgnorePx << i)) != 0) ||
-                         (i >= 3 && i < 6 && (m.type_mask & (mavlink::kIgnoreVx << (i - 3))) != 0) ||
-                         (i == 6 && (m.type_mask & mavlink::kIgnoreYaw) != 0) ||
-                         (i == 7 && (m.type_mask & mavlink::kIgnoreYawRate) != 0);
+  const float v[] = {m.x, m.y, m.z, m.vx, m.vy, m.vz, m.afx, m.afy, m.afz, m.yaw, m.yaw_rate};
+  for (std::size_t i = 0; i < 11; ++i) {
+    const bool ignored = (i < 9 && (m.type_mask & (mavlink::kIgnorePx << i)) != 0) ||
+                         (i == 9 && (m.type_mask & mavlink::kIgnoreYaw) != 0) ||
+                         (i == 10 && (m.type_mask & mavlink::kIgnoreYawRate) != 0);
     if (!ignored && !std::isfinite(v[i])) return false;
   }
   return true;
@@ -399,6 +398,7 @@ void EmulatedAutopilot::control(TimePoint now) noexcept {
           // GUID_TIMEOUT: an old velocity target no longer drives the vehicle.
           target_.timed_out = true;
           target_.sp.v_W.setZero();
+          target_.sp.a_W.setZero();
           target_.sp.yaw_rate_radps = 0.0;
           if (!target_.use_position) target_.sp.p_W = s.p_W_B;
           ++stats_.velocity_timeouts;

@@ -69,6 +69,9 @@ struct MissionSummary {
   bool limits_exceeded = false;
   double max_speed_mps = 0.0;
   double max_acceleration_mps2 = 0.0;
+  double max_acceleration_at_s = 0.0;         ///< simulated time of max_acceleration_mps2
+  double first_limit_exceeded_s = -1.0;       ///< simulated time a limit was first exceeded; < 0: never
+  std::uint64_t acceleration_exceeded_runs = 0;  ///< separate stretches above the acceleration limit
   double max_yaw_rate_radps = 0.0;
 };
 

@@ -73,6 +73,8 @@ struct LimitReport {
   std::uint64_t acceleration_exceeded_steps = 0;
   std::uint64_t yaw_rate_exceeded_steps = 0;
   TimePoint first_exceeded{TimePoint::max()};  ///< when a limit was first exceeded
+  TimePoint max_acceleration_at{};             ///< when max_acceleration_mps2 was reached
+  std::uint64_t acceleration_exceeded_runs = 0;  ///< separate stretches of exceeded acceleration
 
   [[nodiscard]] bool exceeded() const noexcept {
     return speed_exceeded_steps + acceleration_exceeded_steps + yaw_rate_exceeded_steps > 0;
@@ -117,6 +119,7 @@ class VehicleDynamics {
   Setpoint setpoint_;
   Eigen::Vector4d thrust_ = Eigen::Vector4d::Zero();
   Eigen::Vector3d accel_W_ = Eigen::Vector3d::Zero();
+  bool accel_was_over_ = false;  ///< the previous step exceeded the acceleration limit
   Eigen::Vector3d vel_integral_ = Eigen::Vector3d::Zero();
   Eigen::Matrix4d mixer_inv_ = Eigen::Matrix4d::Identity();  // [T, τx, τy, τz] → motor thrusts
   LimitReport report_;

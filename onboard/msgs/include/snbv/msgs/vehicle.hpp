@@ -27,6 +27,7 @@ struct Setpoint {
   TimePoint stamp{};                                   ///< the trajectory time it samples
   Eigen::Vector3d p_W = Eigen::Vector3d::Zero();       ///< position target [m]
   Eigen::Vector3d v_W = Eigen::Vector3d::Zero();       ///< velocity feed-forward [m/s]
+  Eigen::Vector3d a_W = Eigen::Vector3d::Zero();       ///< acceleration feed-forward [m/s²]
   double yaw_rad = 0.0;                                ///< heading of B's x axis from W's x axis, CCW
   double yaw_rate_radps = 0.0;                         ///< yaw-rate feed-forward [rad/s]
 };

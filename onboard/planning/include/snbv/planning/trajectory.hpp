@@ -2,8 +2,10 @@
 /// Time-parameterised trajectory through viewpoints (x, y, z, yaw), within the vehicle's
 /// limits (paper, Table 1): |v| ≤ v_max, |a| ≤ a_max, |ψ̇| ≤ ψ̇_max.
 ///
-/// Each segment between two viewpoints is a straight line flown with a trapezoidal (or
-/// triangular) speed profile that starts and ends at rest, and a constant yaw rate over
+/// Each segment between two viewpoints is a straight line flown from rest to rest: the
+/// speed ramps up along half a cosine (the acceleration rises smoothly to a_max and back to
+/// 0), cruises, and ramps down the same way (a short segment only ramps up and down), with
+/// the acceleration in every setpoint as the autopilot's feed-forward; and a constant yaw rate over
 /// the same duration; a segment whose yaw change needs longer than its translation is
 /// flown more slowly, so that both finish together. Stopping at every viewpoint is what
 /// an NBV planner wants anyway (the view is taken there) and keeps every limit exact.
@@ -33,7 +35,7 @@ struct Viewpoint {
 [[nodiscard]] double wrapAngle(double a_rad) noexcept;
 
 /// Shortest time [s] to fly `length_m` from rest to rest with |v| ≤ v_mps, |a| ≤ a_mps2
-/// (the trapezoid or triangle of Trajectory's segments; 0 for length ≤ 0).
+/// (the speed profile of Trajectory's segments; 0 for length ≤ 0).
 [[nodiscard]] double minTranslationTime_s(double length_m, double v_mps, double a_mps2) noexcept;
 
 /// Answers whether the vehicle (its clearance included) may be at `p_W`: true only for
@@ -72,15 +74,15 @@ class Trajectory {
     double start_s = 0.0;     ///< time at which the segment begins
     double duration_s = 0.0;
     double length_m = 0.0;
-    double v_peak_mps = 0.0;  ///< cruise speed of the trapezoid
-    double accel_s = 0.0;     ///< duration of the acceleration (= deceleration) phase
-    double a_mps2 = 0.0;
+    double v_peak_mps = 0.0;  ///< cruise speed
+    double accel_s = 0.0;     ///< duration of the acceleration (= deceleration) ramp
+    double a_mps2 = 0.0;      ///< peak acceleration of the ramps
     double yaw_change_rad = 0.0;  ///< wrapped Δψ, flown at a constant rate
     Eigen::Vector3d dir = Eigen::Vector3d::Zero();  ///< unit direction (zero if length 0)
   };
 
-  /// Distance travelled and speed `t` seconds into segment `s`.
-  static void profile(const Segment& s, double t, double& dist_m, double& speed_mps) noexcept;
+  /// Distance travelled, speed and acceleration along the segment `t` seconds into `s`.
+  static void profile(const Segment& s, double t, double& dist_m, double& speed_mps, double& accel_mps2) noexcept;
 
   std::array<Viewpoint, kMaxViewpoints> points_{};
   std::array<Segment, kMaxViewpoints> segments_{};

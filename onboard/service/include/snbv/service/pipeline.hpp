@@ -64,8 +64,9 @@ class OnboardPipeline {
   void activate(TimePoint now) noexcept;
 
   /// Control: the setpoint to fly at `now`: the active trajectory's sample, or a hold at
-  /// the last position when there is none or it has ended.
-  [[nodiscard]] Setpoint setpoint(TimePoint now) const noexcept;
+  /// its last viewpoint when it has ended, or, before the first trajectory, a hold where
+  /// `state` first put the vehicle (never the origin of W).
+  [[nodiscard]] Setpoint setpoint(TimePoint now, const VehicleState& state) noexcept;
   /// True when the active trajectory has been flown to its end (time to plan again).
   [[nodiscard]] bool trajectoryDone(TimePoint now) const noexcept;
 
