@@ -1,3 +1,3 @@
 snbv_module(common
-  SOURCES src/status.cpp src/clock.cpp src/logger.cpp
+  SOURCES src/status.cpp src/clock.cpp src/logger.cpp src/bounded_file.cpp
   PUBLIC_DEPS Threads::Threads)

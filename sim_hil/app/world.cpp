@@ -22,6 +22,7 @@
 #include <cmath>
 #include <csignal>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <string>
@@ -56,6 +57,13 @@ constexpr int kExitUsage = 64;
 
 volatile std::sig_atomic_t g_stop = 0;
 void onSignal(int) { g_stop = 1; }
+
+/// A whole argument as a finite number (std::atof took "nan", "inf" and "5s").
+bool parseNumber(const char* text, double& out) {
+  char* end = nullptr;
+  out = std::strtod(text, &end);
+  return end != text && *end == '\0' && std::isfinite(out);
+}
 
 int usage(const std::string& what) {
   std::fprintf(stderr, "snbv_sil world: %s (try snbv_sil --help)\n", what.c_str());
@@ -103,13 +111,19 @@ int worldCommand(int argc, char** argv) {
     } else if (arg == "--out" && has_value) {
       out_dir = argv[++i];
     } else if (arg == "--dds-domain" && has_value) {
-      dds.domain_id = std::atoi(argv[++i]);
+      double v = 0.0;
+      if (!parseNumber(argv[++i], v) || v != std::floor(v) || v < 0.0 || v > 232.0) {
+        return usage("--dds-domain must be an integer in 0..232");
+      }
+      dds.domain_id = static_cast<int>(v);
     } else if (arg == "--topic-prefix" && has_value) {
       dds.topic_prefix = argv[++i];
     } else if (arg == "--camera-rate" && has_value) {
-      camera_rate_hz = std::atof(argv[++i]);
+      if (!parseNumber(argv[++i], camera_rate_hz)) return usage("--camera-rate must be a number in (0, 60] Hz");
     } else if (arg == "--wait-onboard" && has_value) {
-      wait_onboard_s = std::atof(argv[++i]);
+      if (!parseNumber(argv[++i], wait_onboard_s) || wait_onboard_s < 0.0 || wait_onboard_s > 3600.0) {
+        return usage("--wait-onboard must be a number in [0, 3600] s");
+      }
     } else {
       return usage("unknown or incomplete argument '" + std::string(arg) + "'");
     }

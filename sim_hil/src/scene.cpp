@@ -1,11 +1,12 @@
 #include "snbv/sim_hil/scene.hpp"
 
 #include <cmath>
+#include <cstring>
 #include <filesystem>
-#include <fstream>
 #include <sstream>
 
 #include "shapes.hpp"
+#include "snbv/common/bounded_file.hpp"
 #include "snbv/config/loader.hpp"
 #include "snbv/sim_hil/scene_schema.hpp"
 
@@ -93,10 +94,34 @@ std::vector<Eigen::Vector2d> capProfile(double r, double z0, double z1, int ring
   return p;
 }
 
+/// The OBJ file of a mesh part: relative to the scene folder and inside it (no absolute
+/// path, no "..", no symbolic link out of it), so a scene file can only read its own meshes.
+Result<std::string, std::string> meshPath(const std::string& base_dir, const std::string& mesh) {
+  const std::filesystem::path rel(mesh);
+  const std::filesystem::path norm = rel.lexically_normal();
+  if (rel.is_absolute() || norm.empty() || *norm.begin() == "..") {
+    return Err{"mesh '" + mesh + "' is not inside the scene folder (a relative path without '..')"};
+  }
+  const std::filesystem::path base = base_dir.empty() ? std::filesystem::path(".") : std::filesystem::path(base_dir);
+  std::error_code ec;
+  const std::filesystem::path real_base = std::filesystem::weakly_canonical(base, ec);
+  const std::filesystem::path real = std::filesystem::weakly_canonical(base / norm, ec);
+  const std::filesystem::path inside = real.lexically_relative(real_base);
+  if (ec || inside.empty() || *inside.begin() == "..") {
+    return Err{"mesh '" + mesh + "' leads out of the scene folder"};
+  }
+  return (base / norm).string();
+}
+
 Result<bool, std::string> loadObj(const std::string& path, const Eigen::Isometry3d& T, double scale,
                                   SoupBuilder& out, Scene& scene) {
-  std::ifstream in(path);
-  if (!in) return Err{"cannot open mesh '" + path + "'"};
+  auto text = readBoundedFile(path, kMaxMeshFileBytes);
+  if (!text) {
+    const FileError& e = text.error();
+    return Err{e.cannot_open ? "cannot open mesh '" + path + "' (" + std::strerror(e.error_number) + ")"
+                             : "mesh '" + path + "' " + e.problem};
+  }
+  std::istringstream in(std::move(text).value());
   std::vector<std::uint32_t> ids;
   std::string line;
   int line_no = 0;
@@ -220,9 +245,10 @@ Result<Scene, std::string> buildScene(const SceneConfig& config, const std::stri
           break;
         }
         case Shape::kMesh: {
-          const std::string path = (std::filesystem::path(base_dir) / part.mesh).string();
+          const auto path = meshPath(base_dir, part.mesh);
+          if (!path) return Err{"object '" + o.name + "': " + path.error()};
           const auto first = static_cast<std::uint32_t>(scene.triangles.size());
-          auto r = loadObj(path, T_W_P, part.scale, soup, scene);
+          auto r = loadObj(path.value(), T_W_P, part.scale, soup, scene);
           if (!r) return Err{"object '" + o.name + "': " + r.error()};
           for (auto t = first; t < scene.triangles.size(); ++t) scene.mesh_triangles.push_back(t);
           break;

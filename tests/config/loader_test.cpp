@@ -1,11 +1,15 @@
 #include "snbv/config/loader.hpp"
 
 #include <gtest/gtest.h>
+#include <sys/stat.h>
+#include <unistd.h>
 
 #include <array>
+#include <cstdio>
 #include <string>
 #include <vector>
 
+#include "snbv/common/bounded_file.hpp"
 #include "snbv/service/config_schema.hpp"
 
 namespace {
@@ -272,4 +276,76 @@ TEST(OnboardSchema, EveryLeafKeyHasAMeaning) {
     }
   }
   EXPECT_TRUE(missing.empty()) << "keys without doc: " << missing.front();
+}
+
+// ---- Inputs are bounded (issue 16): refused before parsing, with file and reason. ----
+
+namespace {
+
+std::string tempPath(const std::string& name) { return ::testing::TempDir() + "/loader_" + name; }
+
+void writeText(const std::string& path, const std::string& text) {
+  FILE* f = std::fopen(path.c_str(), "w");
+  ASSERT_NE(f, nullptr);
+  std::fwrite(text.data(), 1, text.size(), f);
+  std::fclose(f);
+}
+
+snbv::config::ConfigError fileError(const std::string& path) {
+  auto r = snbv::config::loadFile(path, sampleSchema());
+  EXPECT_FALSE(r.hasValue()) << path;
+  return r ? snbv::config::ConfigError{} : r.error();
+}
+
+}  // namespace
+
+TEST(ConfigLoader, EmptyAndCommentOnlyFilesAreErrors) {
+  writeText(tempPath("empty.yaml"), "");
+  writeText(tempPath("comments.yaml"), "# nothing here\n\n   # still nothing\n");
+  writeText(tempPath("null.yaml"), "~\n");
+  for (const char* name : {"empty.yaml", "comments.yaml", "null.yaml"}) {
+    const auto e = fileError(tempPath(name));
+    EXPECT_EQ(e.kind, ErrorKind::kEmpty) << name;
+    EXPECT_NE(e.message().find("holds no settings"), std::string::npos) << e.message();
+  }
+  // Text in memory (command-line overrides) may be empty.
+  EXPECT_TRUE(snbv::config::loadText("", "command line", sampleSchema()));
+}
+
+TEST(ConfigLoader, NonRegularFilesAreRefusedBeforeReading) {
+  EXPECT_EQ(fileError("/dev/zero").kind, ErrorKind::kBadFile);
+  EXPECT_NE(fileError("/dev/zero").message().find("not a regular file (a character device)"), std::string::npos);
+  EXPECT_EQ(fileError("/dev/null").kind, ErrorKind::kBadFile);
+  EXPECT_NE(fileError(::testing::TempDir()).message().find("a directory"), std::string::npos);
+  // A FIFO without a writer: refused at once (it used to block the loader forever).
+  const std::string fifo = tempPath("fifo.yaml");
+  ::unlink(fifo.c_str());
+  ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
+  const auto e = fileError(fifo);
+  EXPECT_EQ(e.kind, ErrorKind::kBadFile);
+  EXPECT_NE(e.message().find("a FIFO"), std::string::npos) << e.message();
+  ::unlink(fifo.c_str());
+}
+
+TEST(ConfigLoader, FilesAboveTheLimitAreRefusedBeforeParsing) {
+  const std::string path = tempPath("big.yaml");
+  std::string text = "speed_mps: 1.0\n";
+  text.resize(snbv::kMaxConfigFileBytes + 1, '#');
+  writeText(path, text);
+  const auto e = fileError(path);
+  EXPECT_EQ(e.kind, ErrorKind::kBadFile);
+  EXPECT_NE(e.message().find("above the limit of " + std::to_string(snbv::kMaxConfigFileBytes)), std::string::npos)
+      << e.message();
+  text.resize(snbv::kMaxConfigFileBytes, '#');  // at the limit: read
+  writeText(path, text);
+  EXPECT_TRUE(snbv::config::loadFile(path, sampleSchema()));
+}
+
+TEST(ConfigLoader, TaggedStringIsNoNumber) {
+  EXPECT_EQ(loadError("retries: !!str 5\n").kind, ErrorKind::kWrongType);
+  EXPECT_EQ(loadError("speed_mps: !!str 1.0\n").kind, ErrorKind::kWrongType);
+  EXPECT_EQ(loadError("enabled: !!str true\n").kind, ErrorKind::kWrongType);
+  auto r = snbv::config::loadText("retries: !!int 5\n", "t.yaml", sampleSchema());
+  ASSERT_TRUE(r) << r.error().message();
+  EXPECT_EQ(r->retries, 5);
 }

@@ -4,13 +4,13 @@
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
-#include <cerrno>
 #include <charconv>
 #include <cmath>
 #include <cstring>
-#include <fstream>
 #include <map>
 #include <sstream>
+
+#include "snbv/common/bounded_file.hpp"
 
 namespace snbv::config {
 
@@ -80,7 +80,7 @@ class Walker {
     }
     for (const auto& check : schema.checks()) {
       if (std::string problem = check.test(object); !problem.empty()) {
-        const YAML::Node at = node[check.key];
+        const YAML::Node at = find(node, check.key);
         fail(ErrorKind::kOutOfRange, at.IsDefined() ? at : node, join(path, check.key), problem,
              check.rule);
       }
@@ -90,6 +90,20 @@ class Walker {
  private:
   static std::string join(const std::string& a, const std::string& b) {
     return a.empty() ? b : a + "." + b;
+  }
+
+  /// The node of a dotted key below `node` ("link.setpoint_rate_hz"), undefined if absent.
+  static YAML::Node find(const YAML::Node& node, const std::string& dotted) {
+    YAML::Node at = node;
+    std::size_t start = 0;
+    while (start <= dotted.size()) {
+      const std::size_t end = std::min(dotted.find('.', start), dotted.size());
+      if (!at.IsMap()) return YAML::Node(YAML::NodeType::Undefined);
+      at = at[dotted.substr(start, end - start)];
+      if (!at.IsDefined()) return at;
+      start = end + 1;
+    }
+    return at;
   }
 
   static std::string shape(const YAML::Node& n) {
@@ -127,8 +141,11 @@ class Walker {
     return best;
   }
 
-  // A value YAML spells without quotes; quoted scalars are strings, never numbers.
-  static bool plain(const YAML::Node& n) { return n.IsScalar() && n.Tag() != "!"; }
+  // A value YAML spells without quotes; quoted scalars ("5", '5') and scalars tagged as
+  // strings (!!str 5) are strings, never numbers or booleans.
+  static bool plain(const YAML::Node& n) {
+    return n.IsScalar() && n.Tag() != "!" && n.Tag() != "tag:yaml.org,2002:str";
+  }
 
   static bool parseDouble(const std::string& s, double& out) {
     if (s == ".inf" || s == "+.inf" || s == ".Inf" || s == "+.Inf") { out = INFINITY; return true; }
@@ -259,18 +276,31 @@ class Walker {
 
 }  // namespace
 
-Result<Loaded, ConfigError> loadTextInto(std::string_view text, const std::string& name,
-                                         const Section& schema, void* object) {
+namespace {
+
+ConfigError fileError(ErrorKind kind, const std::string& file, std::string problem, std::string allowed) {
+  ConfigError e;
+  e.kind = kind;
+  e.file = file;
+  e.problem = std::move(problem);
+  e.allowed = std::move(allowed);
+  return e;
+}
+
+/// `need_settings`: a document that is empty, null or only comments is an error (a file
+/// meant to configure something that configures nothing is a mistake, not the defaults).
+Result<Loaded, ConfigError> loadDocument(std::string_view text, const std::string& name, const Section& schema,
+                                         void* object, bool need_settings) {
   try {
     const std::vector<YAML::Node> docs = YAML::LoadAll(std::string(text));
     if (docs.size() > 1) {
-      ConfigError e;
-      e.kind = ErrorKind::kSyntax;
-      e.file = name;
+      ConfigError e = fileError(ErrorKind::kSyntax, name, "more than one YAML document", "one document per config file");
       e.line = docs[1].Mark().line + 1;
-      e.problem = "more than one YAML document";
-      e.allowed = "one document per config file";
       return Err{std::move(e)};
+    }
+    if (need_settings && (docs.empty() || docs[0].IsNull())) {
+      return Err{fileError(ErrorKind::kEmpty, name, "holds no settings (empty, or only comments)",
+                           "a map with keys: " + schema.keyList())};
     }
     Walker walker(name);
     if (!docs.empty()) walker.section(docs[0], schema, object, "");
@@ -278,29 +308,30 @@ Result<Loaded, ConfigError> loadTextInto(std::string_view text, const std::strin
   } catch (const Failure& f) {
     return Err{f.error};
   } catch (const YAML::Exception& ex) {
-    ConfigError e;
-    e.kind = ErrorKind::kSyntax;
-    e.file = name;
+    ConfigError e = fileError(ErrorKind::kSyntax, name, "YAML syntax error: " + ex.msg, "YAML 1.2 block or flow syntax");
     e.line = ex.mark.is_null() ? 0 : ex.mark.line + 1;
-    e.problem = "YAML syntax error: " + ex.msg;
-    e.allowed = "YAML 1.2 block or flow syntax";
     return Err{std::move(e)};
   }
 }
 
+}  // namespace
+
+Result<Loaded, ConfigError> loadTextInto(std::string_view text, const std::string& name,
+                                         const Section& schema, void* object) {
+  return loadDocument(text, name, schema, object, false);
+}
+
 Result<Loaded, ConfigError> loadFileInto(const std::string& path, const Section& schema, void* object) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) {
-    ConfigError e;
-    e.kind = ErrorKind::kMissingFile;
-    e.file = path;
-    e.problem = std::string("cannot open config file (") + std::strerror(errno) + ")";
-    e.allowed = "a readable YAML file";
-    return Err{std::move(e)};
+  auto text = readBoundedFile(path, kMaxConfigFileBytes);
+  if (!text) {
+    const FileError& f = text.error();
+    return Err{f.cannot_open ? fileError(ErrorKind::kMissingFile, path, std::string("cannot open config file (") + std::strerror(f.error_number) + ")",
+                                         "a readable YAML file")
+                             : fileError(ErrorKind::kBadFile, path, "config file " + f.problem,
+                                         "a regular YAML file of at most " + std::to_string(kMaxConfigFileBytes) +
+                                             " bytes")};
   }
-  std::ostringstream text;
-  text << in.rdbuf();
-  return loadTextInto(text.str(), path, schema, object);
+  return loadDocument(text.value(), path, schema, object, true);
 }
 
 namespace {
