@@ -5,6 +5,7 @@
 
 #include "snbv/config/loader.hpp"
 #include "snbv/perception/coco.hpp"
+#include "snbv/service/budget.hpp"
 #include "snbv/service/load_config.hpp"
 #include "snbv/sim_hil/mission_runner.hpp"
 
@@ -67,6 +68,16 @@ int loadMissionSetup(const std::string& mission_path, const MissionOverrides& ov
   }
 
   snbv::sim::applyPlanner(m.planner, &onboard.value());  // what runMission flies, so the set-up shows it
+  // The run gives the planner the scene's flight volume: the memory it sizes is checked
+  // with that volume, as the service checks its own at load.
+  snbv::OnboardConfig flown = onboard.value();
+  flown.planning.bounds = snbv::sim::flightBounds(scene.value(), flown.planning.rrt.vehicle_radius_m);
+  if (auto checked = snbv::checkOnboardConfig(flown, onboard_path.string() + " with the flight volume of " +
+                                                         scene_path.string());
+      !checked) {
+    std::fprintf(stderr, "snbv_sil: invalid onboard configuration: %s\n", checked.error().message().c_str());
+    return kExitBadConfig;
+  }
   out->mission = std::move(m);
   out->onboard = std::move(onboard.value());
   out->scene = std::move(scene.value());

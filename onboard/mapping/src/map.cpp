@@ -40,6 +40,18 @@ Result<std::unique_ptr<SemanticTsdfMap>> SemanticTsdfMap::create(const MappingCo
   return std::unique_ptr<SemanticTsdfMap>(new SemanticTsdfMap(c));
 }
 
+double SemanticTsdfMap::memoryBytes(const MappingConfig& c) noexcept {
+  const double blocks = static_cast<double>(std::max<std::int64_t>(c.pool_blocks, 0));
+  const double n = c.block_voxels;
+  const double per_block = n * n * n * static_cast<double>(sizeof(TsdfVoxel) + sizeof(LabelVoxel)) +
+                           static_cast<double>(sizeof(BlockHeader) + sizeof(std::uint32_t) + sizeof(bool)) +
+                           static_cast<double>(sizeof(EvictCandidate));
+  // BlockHash: a power of two of at least 2 buckets per entry, a u64 key and a u32 slot each.
+  double buckets = 16.0;
+  while (buckets < 2.0 * blocks) buckets *= 2.0;
+  return blocks * per_block + buckets * static_cast<double>(sizeof(std::uint64_t) + sizeof(std::uint32_t));
+}
+
 SemanticTsdfMap::SemanticTsdfMap(const MappingConfig& c)
     : config_(c),
       n_(c.block_voxels),

@@ -102,6 +102,19 @@ struct NbvPlanner::Impl {
 NbvPlanner::NbvPlanner(std::unique_ptr<Impl> impl) : impl_(std::move(impl)) {}
 NbvPlanner::~NbvPlanner() = default;
 
+double NbvPlanner::gridBytes(const PlanningConfig& c, const CameraConfig& camera, double voxel_size_m) noexcept {
+  // The volume's margin as Impl sizes it: ray length + 2 voxels.
+  const double cells = PlanningVolume::cellCountFor(c.bounds, voxel_size_m, camera.max_range_m + 2.0 * voxel_size_m);
+  // Per cell: the state byte, 1/64 brick flag, the float d² of the distance field, two
+  // seen bits; the frontier planner adds a u32 label.
+  const double per_cell = 1.0 + 1.0 / 64.0 + 4.0 + 2.0 / 8.0 + (c.kind == PlannerKind::kFrontier ? 4.0 : 0.0);
+  // The clearance cache: one byte per voxel of the flight volume and its pad.
+  const double pad = 2.0 * (std::ceil(c.rrt.vehicle_radius_m / voxel_size_m) + 2.0);
+  double box = 1.0;
+  for (std::size_t i = 0; i < 3; ++i) box *= std::ceil((c.bounds.max_m[i] - c.bounds.min_m[i]) / voxel_size_m) + pad;
+  return cells * per_cell + box;
+}
+
 Result<std::unique_ptr<NbvPlanner>> NbvPlanner::create(const PlanningConfig& config,
                                                                        const CameraConfig& camera, double voxel_size_m,
                                                                        std::span<const ClassId> targets,

@@ -24,6 +24,16 @@ PlanningVolume::PlanningVolume(const BoundsConfig& bounds, double voxel_size_m, 
   brick_free_.assign(cells_.size() / 64, std::uint8_t{0});
 }
 
+double PlanningVolume::cellCountFor(const BoundsConfig& bounds, double voxel_size_m, double margin_m) noexcept {
+  double cells = 1.0;
+  for (std::size_t i = 0; i < 3; ++i) {
+    const double lo = std::floor((bounds.min_m[i] - margin_m) / voxel_size_m);
+    const double hi = std::floor((bounds.max_m[i] + margin_m) / voxel_size_m);
+    cells *= std::ceil((hi - lo + 1.0) / 4.0) * 4.0;  // whole bricks, as the constructor
+  }
+  return cells;
+}
+
 void PlanningVolume::rebuild(const mapping::SemanticTsdfMap& map, ClassId target) noexcept {
   static_assert(static_cast<int>(mapping::VoxelState::kUnknown) == 0);
   std::memset(cells_.data(), 0, cells_.size());  // UNKNOWN, background

@@ -81,8 +81,12 @@ const config::TypedSection<ServiceConfig>& serviceSchema() {
                 {{"debug", LogLevel::kDebug}, {"info", LogLevel::kInfo},
                  {"warn", LogLevel::kWarn}, {"error", LogLevel::kError}})
         .doc("Least severe level logged");
+    s.add("memory_max_mib", &ServiceConfig::memory_max_mib).range(64, 1048576).unit("MiB")
+        .doc("Memory ceiling: everything config sizes (map pool, planning grids, frames, mesh copy) plus 128 MiB "
+             "must fit below it; the unit's MemoryMax (systemd/snbv-onboard.service)");
     s.add("state_dir", &ServiceConfig::state_dir).items(1, 200)
-        .doc("Directory for map snapshots (the unit's StateDirectory)");
+        .doc("Directory for map snapshots (the unit's StateDirectory); made at start if missing, locked while "
+             "the service runs (one instance per vehicle)");
     s.add("snapshot_file", &ServiceConfig::snapshot_file).items(1, 50)
         .doc("Map snapshot file name inside state_dir (no slash)");
     s.add("load_snapshot", &ServiceConfig::load_snapshot)
@@ -108,6 +112,7 @@ const config::TypedSection<ServiceConfig>& serviceSchema() {
 }  // namespace snbv
 
 #include "snbv/firmware_bridge/config_schema.hpp"
+#include "snbv/service/budget.hpp"
 #include "snbv/mapping/config_schema.hpp"
 #include "snbv/perception/config_schema.hpp"
 #include "snbv/planning/config_schema.hpp"
@@ -123,6 +128,7 @@ const config::TypedSection<OnboardConfig>& onboardSchema() {
     s.addSection("link", &OnboardConfig::link, linkSchema());
     s.addSection("service", &OnboardConfig::service, serviceSchema());
     s.addSection("dds", &OnboardConfig::dds, dds::ddsSchema());
+    addBudgetChecks(s);
     return s;
   }();
   return schema;

@@ -122,6 +122,10 @@ class SemanticTsdfMap {
   /// Validates `config` and allocates all memory of the map (the only allocation).
   /// Error kInvalidArgument naming the bad setting.
   [[nodiscard]] static Result<std::unique_ptr<SemanticTsdfMap>> create(const MappingConfig& config);
+  /// Bytes create() allocates for `config`: voxels of both layers, block headers and pool
+  /// lists, hash buckets, eviction scratch (exact up to the allocator's rounding). For a
+  /// memory check before create(); a double, so that no configured size can overflow it.
+  [[nodiscard]] static double memoryBytes(const MappingConfig& config) noexcept;
 
   SemanticTsdfMap(const SemanticTsdfMap&) = delete;
   SemanticTsdfMap& operator=(const SemanticTsdfMap&) = delete;

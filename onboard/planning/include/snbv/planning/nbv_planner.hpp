@@ -84,6 +84,13 @@ class NbvPlanner {
       const PlanningConfig& config, const CameraConfig& camera, double voxel_size_m,
       std::span<const ClassId> targets, const Clock& clock);
   ~NbvPlanner();
+  /// Bytes of the grids create() sizes from the flight volume (config.bounds grown by the
+  /// camera's range): the PlanningVolume, the target distance field over it, the gain
+  /// evaluator's seen bits, the frontier labels (kFrontier), the clearance cache. The
+  /// per-node arrays and OMPL's tree are not counted (bounded by rrt.max_nodes, small).
+  /// For a memory check before create(); a double, so that no volume can overflow it.
+  [[nodiscard]] static double gridBytes(const PlanningConfig& config, const CameraConfig& camera,
+                                        double voxel_size_m) noexcept;
 
   /// Copies what the next plan needs from the map: the PlanningVolume (state, class
   /// flags, target weights) and L_tgt's candidates (confident OCCUPIED target-class

@@ -32,6 +32,9 @@ class PlanningVolume {
 
   /// Covers the flight volume grown by `margin_m` on every side.
   PlanningVolume(const BoundsConfig& bounds, double voxel_size_m, double margin_m);
+  /// The cell count that constructor allocates (dims rounded up to whole bricks), as a
+  /// double so that any configured volume can be checked before it is allocated.
+  [[nodiscard]] static double cellCountFor(const BoundsConfig& bounds, double voxel_size_m, double margin_m) noexcept;
 
   /// Most OCCUPIED target-class cells whose weights are kept; beyond it they count as
   /// weight 0 (and targetWeightOverflow() says how many).

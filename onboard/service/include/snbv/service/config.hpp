@@ -41,6 +41,7 @@ struct ServiceConfig {
   double mesh_slice_s = 0.003;      ///< mesh work per telemetry cycle (copy steps, then building)
   int log_queue_records = 1024;     ///< log records buffered between drains
   LogLevel log_level = LogLevel::kInfo;
+  int memory_max_mib = 1536;        ///< memory ceiling for what config sizes (the unit's MemoryMax)
   std::string state_dir = "/var/lib/snbv";      ///< map snapshots (systemd StateDirectory)
   std::string snapshot_file = "map.snbvmap";    ///< snapshot name inside state_dir
   bool load_snapshot = true;        ///< start from the snapshot in state_dir if there is one
