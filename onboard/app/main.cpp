@@ -3,7 +3,7 @@
 // Loads and validates the configuration (a bad one stops it with one message and exit
 // status 2), opens the autopilot link's CAN bus (SocketCAN, or the emulated bus for SIL),
 // builds the service (maps, planner, frame slots: all memory sized here) and runs its
-// threads until SIGTERM/SIGINT (signalfd: nothing happens in a signal handler). Then it
+// threads until SIGTERM/SIGINT/SIGHUP (signalfd: nothing happens in a signal handler). Then it
 // holds, stops planning, saves the map snapshot atomically, sends STOPPING=1 and exits 0.
 // Frames reach it through OnboardService::pushFrame (the DDS subscriber, onboard/dds).
 
@@ -23,19 +23,23 @@
 #include "snbv/config/loader.hpp"
 #include "snbv/firmware_bridge/emulated_bus.hpp"
 #include "snbv/firmware_bridge/socketcan.hpp"
-#include "snbv/service/config_schema.hpp"
 #include "snbv/planning/config_schema.hpp"
+#include "snbv/service/budget.hpp"
+#include "snbv/service/config_schema.hpp"
 #include "snbv/service/load_config.hpp"
 #include "snbv/service/notifier.hpp"
 #include "snbv/service/service.hpp"
 #include "snbv/perception/coco.hpp"
 #include "dds_bridge.hpp"
 #include "snbv/service/shutdown_signal.hpp"
+#include "snbv/service/state_dir.hpp"
 
 namespace {
 
 constexpr int kExitBadConfig = 2;
 constexpr int kExitStartFailed = 3;
+constexpr int kExitSnapshotNotSaved = 4;
+constexpr int kExitAlreadyRunning = 5;  // another instance holds the state directory
 constexpr int kExitUsage = 64;  // EX_USAGE
 
 void printHelp() {
@@ -55,13 +59,15 @@ void printHelp() {
       "\n"
       "  --print-plan        print the threads and memory it would run, and exit\n"
       "\n"
-      "Without --check/--print-*, it runs until SIGTERM or SIGINT, then holds, saves the\n"
+      "Without --check/--print-*, it runs until SIGTERM, SIGINT or SIGHUP (all three the same:\n"
+      "no reload), then holds, saves the\n"
       "map snapshot into service.state_dir and exits 0. Under systemd (Type=notify) it\n"
       "sends READY=1 once the autopilot answers, STATUS= with mode and target, WATCHDOG=1\n"
       "while every thread is alive, and STOPPING=1.\n"
       "\n"
-      "Exit status: 0 success, 2 invalid configuration, 3 start-up failed (bus, maps),\n"
-      "4 the map snapshot could not be saved, 64 bad command line.\n");
+      "Exit status: 0 success, 2 invalid configuration, 3 start-up failed (bus, maps,\n"
+      "state directory), 4 the map snapshot could not be saved, 5 another snbv_onboard holds\n"
+      "the state directory (one instance per vehicle), 64 bad command line.\n");
 }
 
 void printPlan(const snbv::OnboardConfig& c, const std::string& source) {
@@ -83,6 +89,12 @@ void printPlan(const snbv::OnboardConfig& c, const std::string& source) {
                           static_cast<double>(c.service.rgb_max_width_px) * c.service.rgb_max_height_px) / 1e6;
   std::printf("  frames: %d queued + 1 in work, %.1f MB per slot; dropped when the queue is full or older than %.2f s\n",
               c.service.frame_queue_depth, slot_mb, c.service.max_frame_age_s);
+  const snbv::MemoryBudget b = snbv::memoryBudget(c);
+  std::printf("  memory: map pool %.0f MiB, planning grids %.0f MiB, frames %.0f MiB, mesh copy %.0f MiB, "
+              "%.0f MiB unsized: %.0f of %.0f MiB (service.memory_max_mib)\n",
+              b.map_pool_bytes / 1048576.0, b.planning_grid_bytes / 1048576.0, b.frame_bytes / 1048576.0,
+              b.mesh_bytes / 1048576.0, snbv::kUnsizedHeadroomBytes / 1048576.0, b.total_bytes / 1048576.0,
+              b.ceiling_bytes / 1048576.0);
   std::printf("  targets:");
   for (const auto& t : c.service.targets) std::printf(" %s", t.c_str());
   std::printf("; map snapshot %s (load %s, save %s)\n", snbv::snapshotPath(c.service).c_str(),
@@ -135,11 +147,21 @@ std::unique_ptr<snbv::RingCanBus> openBus(const snbv::LinkConfig& link, const sn
 }
 
 int run(const snbv::OnboardConfig& cfg) {
-  // Before any thread exists, so that every thread inherits the blocked SIGTERM/SIGINT.
+  // Before any thread exists, so that every thread inherits the blocked signals.
   snbv::ShutdownSignal signals;
   if (!signals.valid()) {
     std::fprintf(stderr, "snbv_onboard: cannot set up the signal descriptor: %s\n", std::strerror(errno));
     return kExitStartFailed;
+  }
+  // Before the bus and the snapshot: a second instance stops here, touching nothing.
+  auto state_dir = snbv::StateDir::open(cfg.service);
+  if (!state_dir) {
+    std::fprintf(stderr, "snbv_onboard: %s\n", state_dir.error().message.c_str());
+    return state_dir.error().held_by_other ? kExitAlreadyRunning : kExitStartFailed;
+  }
+  if (state_dir.value().staleRemoved() > 0) {
+    std::fprintf(stderr, "snbv_onboard: removed %zu temporary snapshot file(s) of an interrupted save from %s\n",
+                 state_dir.value().staleRemoved(), cfg.service.state_dir.c_str());
   }
   snbv::SteadyClock clock;
   snbv::FdLogSink sink(2);
@@ -214,11 +236,11 @@ int run(const snbv::OnboardConfig& cfg) {
   while ((signo = signals.wait(std::chrono::milliseconds(200))) == 0) {
   }
   log.log(snbv::LogLevel::kInfo, "main", "%s: holding, stopping planning, saving the map",
-          signo == SIGTERM ? "SIGTERM" : "SIGINT");
+          signo == SIGTERM ? "SIGTERM" : signo == SIGHUP ? "SIGHUP" : "SIGINT");
   if (frames) frames->stop();  // no more frames into the service
   const snbv::Status saved = service.shutdown();
   log.drain();
-  return saved.isOk() ? 0 : 4;
+  return saved.isOk() ? 0 : kExitSnapshotNotSaved;
 }
 
 }  // namespace
@@ -281,6 +303,12 @@ int main(int argc, char** argv) {
   }
   const std::string source = (config_path.empty() ? std::string("built-in defaults") : config_path) +
                              (planner_path.empty() ? std::string() : " + " + planner_path);
+  if (config_path.empty()) {  // a config file's rules ran at load; the defaults' run here
+    if (auto checked = snbv::checkOnboardConfig(cfg, source); !checked) {
+      std::fprintf(stderr, "snbv_onboard: invalid configuration: %s\n", checked.error().message().c_str());
+      return kExitBadConfig;
+    }
+  }
 
   if (print_config) {
     std::fputs(snbv::config::dumpYaml(schema, &cfg).c_str(), stdout);

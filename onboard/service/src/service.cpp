@@ -25,6 +25,7 @@
 #include "snbv/service/latest.hpp"
 #include "snbv/service/pipeline.hpp"
 #include "snbv/service/mesh_mirror.hpp"
+#include "snbv/service/state_dir.hpp"
 #include "pi_mutex.hpp"
 
 namespace snbv {
@@ -627,6 +628,7 @@ struct OnboardService::Impl {
   std::array<std::thread, kServiceThreadCount> threads;
   std::string snapshot_path;
   std::size_t loaded_blocks = 0;
+  bool snapshot_blocked = false;  // a refused snapshot that could not be moved aside is in the way
   std::size_t blocks_capacity = 0;
   Duration stall{};
   Duration control_period{};
@@ -708,8 +710,13 @@ Result<std::unique_ptr<OnboardService>> OnboardService::create(const OnboardConf
       deps.log->log(LogLevel::kInfo, kComponent, "map snapshot %s loaded: %zu blocks", impl->snapshot_path.c_str(),
                     impl->loaded_blocks);
     } else {
-      deps.log->log(LogLevel::kWarn, kComponent, "map snapshot %s ignored: %.*s", impl->snapshot_path.c_str(),
-                    static_cast<int>(loaded.message().size()), loaded.message().data());
+      // Kept, never overwritten by the next save: moved aside under a name of its own.
+      const std::string aside = moveAside(impl->snapshot_path);
+      deps.log->log(LogLevel::kWarn, kComponent, "map snapshot %s refused (%.*s); %s%s", impl->snapshot_path.c_str(),
+                    static_cast<int>(loaded.message().size()), loaded.message().data(),
+                    aside.empty() ? "could not be moved aside: " : "moved aside to ",
+                    aside.empty() ? std::strerror(errno) : aside.c_str());
+      impl->snapshot_blocked = aside.empty();  // then no save may replace it
     }
   }
   const TimePoint now = deps.clock->now();
@@ -766,9 +773,13 @@ Status OnboardService::shutdown() noexcept {
   // 3. Snapshot (temp file + fsync + rename + directory fsync), under the map lock so that
   //    no mesh is being extracted meanwhile.
   Status saved = Status::ok();
-  if (m.config.service.save_snapshot) {
+  if (m.config.service.save_snapshot && m.snapshot_blocked) {
+    saved = Status(StatusCode::kIoError, "the refused snapshot at its path could not be moved aside: not replaced");
+    m.log.log(LogLevel::kError, kComponent, "map snapshot %s not saved: %.*s", m.snapshot_path.c_str(),
+              static_cast<int>(saved.message().size()), saved.message().data());
+  } else if (m.config.service.save_snapshot) {
     std::lock_guard<PiMutex> lock(m.map_mutex);
-    ::mkdir(m.config.service.state_dir.c_str(), 0700);  // the unit's StateDirectory exists already
+    ::mkdir(m.config.service.state_dir.c_str(), 0700);  // made at start (StateDir); kept for embedders
     saved = m.pipeline->saveMap(m.snapshot_path.c_str());
     if (saved.isOk()) {
       m.log.log(LogLevel::kInfo, kComponent, "map snapshot saved: %s (%zu blocks)", m.snapshot_path.c_str(),

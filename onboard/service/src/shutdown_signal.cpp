@@ -17,6 +17,7 @@ ShutdownSignal::ShutdownSignal() noexcept {
   sigemptyset(&set);
   sigaddset(&set, SIGTERM);
   sigaddset(&set, SIGINT);
+  sigaddset(&set, SIGHUP);
   sigset_t old;
   if (pthread_sigmask(SIG_BLOCK, &set, &old) != 0) return;
   std::memcpy(old_mask_, &old, sizeof old);

@@ -1,6 +1,8 @@
 #pragma once
-/// SIGTERM and SIGINT as a file descriptor (signalfd): no work happens in a signal
-/// handler. Construct it in main() before any thread starts: it blocks both signals in
+/// SIGTERM, SIGINT and SIGHUP as a file descriptor (signalfd): no work happens in a
+/// signal handler. SIGHUP reloads nothing: it stops the service like SIGTERM (hold, save
+/// the map, exit 0), since a terminal hang-up or a `systemctl kill -s HUP` must not
+/// lose the map. Construct it in main() before any thread starts: it blocks the signals in
 /// the calling thread, and threads created afterwards inherit the mask, so the signals
 /// stay pending for the signalfd. The main thread then waits on wait().
 
@@ -10,7 +12,7 @@ namespace snbv {
 
 class ShutdownSignal {
  public:
-  ShutdownSignal() noexcept;  ///< blocks SIGTERM/SIGINT in this thread, opens the signalfd
+  ShutdownSignal() noexcept;  ///< blocks SIGTERM/SIGINT/SIGHUP in this thread, opens the signalfd
   ~ShutdownSignal();          ///< closes it and restores the previous mask
   ShutdownSignal(const ShutdownSignal&) = delete;
   ShutdownSignal& operator=(const ShutdownSignal&) = delete;
