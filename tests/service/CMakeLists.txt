@@ -32,3 +32,11 @@ target_compile_definitions(onboard_process_test PRIVATE SNBV_SOURCE_DIR="${PROJE
 add_executable(snbv_service_benchmark service_benchmark.cpp)
 target_link_libraries(snbv_service_benchmark PRIVATE snbv_warnings snbv_service_sil_world snbv::config)
 target_compile_definitions(snbv_service_benchmark PRIVATE SNBV_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+# snbv_onboard as a process against an emulated CAN hub: every accepted config runs below
+# its memory budget, one instance per state directory and node, SIGHUP, snapshots kept.
+snbv_test(reliability_test SOURCES reliability_test.cpp DEPS snbv::service snbv::config)
+add_dependencies(reliability_test snbv_onboard)
+target_include_directories(reliability_test PRIVATE ${PROJECT_SOURCE_DIR}/tests/firmware_bridge)
+target_compile_definitions(reliability_test PRIVATE SNBV_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+                           SNBV_ONBOARD_EXE="$<TARGET_FILE:snbv_onboard>")
