@@ -2,6 +2,7 @@
 
 #include <poll.h>
 #include <sys/socket.h>
+#include <sys/stat.h>
 #include <sys/un.h>
 #include <unistd.h>
 
@@ -21,6 +22,33 @@ bool makeAddress(const std::string& path, sockaddr_un& addr, socklen_t& len) noe
   len = static_cast<socklen_t>(offsetof(sockaddr_un, sun_path) + path.size() + 1);
   return true;
 }
+
+/// True when a socket is bound and alive at `path`: a datagram connect succeeds, or is
+/// refused with EPERM because that socket is connected to another peer (a port joined to
+/// its hub). A socket file left by a dead process gives ECONNREFUSED.
+bool liveSocketAt(const std::string& path) noexcept {
+  sockaddr_un addr;
+  socklen_t len = 0;
+  if (!makeAddress(path, addr, len)) return false;
+  const int fd = ::socket(AF_UNIX, SOCK_DGRAM | SOCK_CLOEXEC, 0);
+  if (fd < 0) return false;
+  const bool live = ::connect(fd, reinterpret_cast<const sockaddr*>(&addr), len) == 0 || errno == EPERM;
+  ::close(fd);
+  return live;
+}
+
+/// Identity of the file at `path` (inode and change time: a freed inode number may be
+/// given to the next socket at once), 0 when there is none.
+std::uint64_t inodeAt(const std::string& path) noexcept {
+  struct stat st {};
+  if (::stat(path.c_str(), &st) != 0) return 0;
+  const auto ctime_ns = static_cast<std::uint64_t>(st.st_ctim.tv_sec) * 1000000000u +
+                        static_cast<std::uint64_t>(st.st_ctim.tv_nsec);
+  return (static_cast<std::uint64_t>(st.st_ino) * 0x9E3779B97F4A7C15ull) ^ ctime_ns;
+}
+
+/// The hub's socket is gone (closed, or replaced by a restarted hub's).
+bool hubGone(int e) noexcept { return e == ECONNREFUSED || e == ENOTCONN || e == ENOENT || e == ECONNRESET; }
 
 int openDatagramSocket(const std::string& path) noexcept {
   sockaddr_un addr;
@@ -176,25 +204,56 @@ EmulatedBusPort::EmulatedBusPort(const Clock& clock, std::string hub_path, std::
 EmulatedBusPort::~EmulatedBusPort() {
   if (fd_ >= 0) {
     ::close(fd_);
-    ::unlink(port_path_.c_str());
+    // Only our own socket file: a later process may have bound its own at this path.
+    struct stat st {};
+    if (::stat(port_path_.c_str(), &st) == 0 && static_cast<std::uint64_t>(st.st_dev) == bound_dev_ &&
+        static_cast<std::uint64_t>(st.st_ino) == bound_ino_) {
+      ::unlink(port_path_.c_str());
+    }
   }
+}
+
+bool EmulatedBusPort::announce() noexcept {
+  sockaddr_un hub;
+  socklen_t len = 0;
+  if (!makeAddress(hub_path_, hub, len) || ::connect(fd_, reinterpret_cast<const sockaddr*>(&hub), len) != 0 ||
+      ::send(fd_, nullptr, 0, MSG_DONTWAIT | MSG_NOSIGNAL) != 0) {
+    return false;
+  }
+  hub_ino_ = inodeAt(hub_path_);
+  return true;
 }
 
 Status EmulatedBusPort::open() noexcept {
   if (fd_ >= 0) return Status::ok();
+  if (liveSocketAt(port_path_)) {
+    return {StatusCode::kUnavailable, "emulated bus port: its socket path is in use by a live port (same node id)"};
+  }
   fd_ = openDatagramSocket(port_path_);
   if (fd_ < 0) return {StatusCode::kIoError, "emulated bus port: cannot bind its socket path"};
-  sockaddr_un hub;
-  socklen_t len = 0;
-  if (!makeAddress(hub_path_, hub, len) ||
-      ::connect(fd_, reinterpret_cast<const sockaddr*>(&hub), len) != 0 ||
-      ::send(fd_, nullptr, 0, MSG_DONTWAIT | MSG_NOSIGNAL) != 0) {
+  struct stat st {};
+  if (::stat(port_path_.c_str(), &st) == 0) {
+    bound_dev_ = static_cast<std::uint64_t>(st.st_dev);
+    bound_ino_ = static_cast<std::uint64_t>(st.st_ino);
+  }
+  if (!announce()) {
     ::close(fd_);
     ::unlink(port_path_.c_str());
     fd_ = -1;
     return {StatusCode::kUnavailable, "emulated bus port: no hub at the configured path"};
   }
+  hub_lost_ = false;
   return Status::ok();
+}
+
+bool EmulatedBusPort::rejoin() noexcept {
+  const TimePoint now = clock_.now();
+  if (last_rejoin_ != TimePoint{} && now - last_rejoin_ < kReconnectInterval) return false;
+  last_rejoin_ = now;
+  if (!announce()) return false;
+  hub_lost_ = false;
+  ++stats_.reconnects;
+  return true;
 }
 
 RingCanBus::WriteResult EmulatedBusPort::writeOne(const CanFrame& frame) noexcept {
@@ -204,9 +263,16 @@ RingCanBus::WriteResult EmulatedBusPort::writeOne(const CanFrame& frame) noexcep
   if (!fd_frames_ && f.fd()) return WriteResult::kError;  // FD not enabled on this port
   std::uint8_t wire[kWireFdSize];
   const std::size_t size = toWire(f, wire);
+  if (hub_lost_ && !rejoin()) return WriteResult::kError;
   for (int attempt = 0; attempt < 2; ++attempt) {
     const ssize_t n = ::send(fd_, wire, size, MSG_DONTWAIT | MSG_NOSIGNAL);
     if (n == static_cast<ssize_t>(size)) return WriteResult::kOk;
+    if (hubGone(errno)) {
+      // The hub restarted or went: re-join it now (once) and resend, else later.
+      hub_lost_ = true;
+      if (attempt == 0 && rejoin()) continue;
+      return WriteResult::kError;
+    }
     if (errno != EAGAIN && errno != ENOBUFS) return WriteResult::kError;
     if (lockstep_hub_ == nullptr) return WriteResult::kBusy;
     (void)lockstep_hub_->pump();  // the hub's queue is full: drain it in this thread, retry once
@@ -216,13 +282,25 @@ RingCanBus::WriteResult EmulatedBusPort::writeOne(const CanFrame& frame) noexcep
 
 void EmulatedBusPort::beforeRead() noexcept {
   if (lockstep_hub_ != nullptr) (void)lockstep_hub_->pump();
+  // A port that only listens learns of a restarted hub from its socket file: another
+  // inode at the hub path (looked at every kReconnectInterval).
+  const TimePoint now = clock_.now();
+  if (!hub_lost_ && now - last_hub_check_ >= kReconnectInterval) {
+    last_hub_check_ = now;
+    hub_lost_ = inodeAt(hub_path_) != hub_ino_;
+  }
+  if (hub_lost_) (void)rejoin();
 }
 
 RingCanBus::ReadResult EmulatedBusPort::readOne(CanFrame& out) noexcept {
   if (fd_ < 0) return ReadResult::kError;
   alignas(8) std::uint8_t buf[kWireFdSize + 8];
   const ssize_t n = ::recv(fd_, buf, sizeof buf, MSG_DONTWAIT);
-  if (n < 0) return (errno == EAGAIN || errno == EWOULDBLOCK) ? ReadResult::kNone : ReadResult::kError;
+  if (n < 0) {
+    if (errno == EAGAIN || errno == EWOULDBLOCK) return ReadResult::kNone;
+    if (hubGone(errno)) hub_lost_ = true;
+    return ReadResult::kError;
+  }
   CanFrame f;
   if (!fromWire(buf, static_cast<std::size_t>(n), f) || (f.fd() && !fd_frames_)) {
     ++stats_.rx_malformed;

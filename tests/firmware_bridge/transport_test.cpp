@@ -8,6 +8,7 @@
 #include <atomic>
 #include <cstdio>
 #include <cstring>
+#include <memory>
 #include <thread>
 
 #include "snbv/firmware_bridge/emulated_bus.hpp"
@@ -314,6 +315,99 @@ TEST(SocketCan, ReportsNoAfCanClearly) {
     EXPECT_EQ(s.message(), "no AF_CAN");
     GTEST_SKIP() << "skipped: no AF_CAN (open() reported it as above)";
   }
+}
+
+// Issue 16: the SIL world process (it runs the hub and the autopilot's port) restarts
+// mid-stream. The onboard's port re-joins the new hub on its next send, counted, as a
+// SocketCAN port carries on after its interface is down and up; frames flow both ways.
+TEST(EmulatedBusRestart, PortRejoinsARestartedHubAndFramesFlowAgain) {
+  testing::TempDir dir;
+  ASSERT_TRUE(dir.ok());
+  ManualClock clock{TimePoint{std::chrono::seconds(1)}};
+  auto hub = std::make_unique<EmulatedBusHub>(dir.file("hub"));
+  ASSERT_TRUE(hub->open().isOk());
+  EmulatedBusPort onboard{clock, dir.file("hub"), dir.file("onboard")};
+  auto world = std::make_unique<EmulatedBusPort>(clock, dir.file("hub"), dir.file("world"));
+  ASSERT_TRUE(onboard.open().isOk());
+  ASSERT_TRUE(world->open().isOk());
+  onboard.setLockstepHub(hub.get());
+  world->setLockstepHub(hub.get());
+  hub->pump();
+  CanFrame got;
+  ASSERT_TRUE(onboard.send(frame(0x10, 8)).isOk());
+  ASSERT_TRUE(world->receive(got));
+
+  // The world process goes: its port and hub close (the hub's socket file with it).
+  onboard.setLockstepHub(nullptr);
+  world.reset();
+  hub.reset();
+  (void)onboard.send(frame(0x11, 8));  // into the void: dropped and counted, never blocks
+  EXPECT_GE(onboard.stats().tx_errors, 1u);
+  EXPECT_EQ(onboard.stats().reconnects, 0u);
+
+  // A new world process: a new hub at the same path and its autopilot port.
+  clock.advance(std::chrono::milliseconds(150));
+  hub = std::make_unique<EmulatedBusHub>(dir.file("hub"));
+  ASSERT_TRUE(hub->open().isOk());
+  world = std::make_unique<EmulatedBusPort>(clock, dir.file("hub"), dir.file("world"));
+  ASSERT_TRUE(world->open().isOk());
+  onboard.setLockstepHub(hub.get());
+  world->setLockstepHub(hub.get());
+  int delivered = 0;
+  for (std::uint32_t i = 0; i < 5; ++i) {
+    ASSERT_TRUE(onboard.send(frame(0x20 + i, 8)).isOk());
+    while (world->receive(got)) delivered += got.id >= 0x20 ? 1 : 0;
+    clock.advance(std::chrono::milliseconds(20));
+  }
+  EXPECT_EQ(delivered, 5);  // the first send after the restart re-joined and went through
+  EXPECT_EQ(onboard.stats().reconnects, 1u);
+  ASSERT_TRUE(world->send(frame(0x30, 2)).isOk());
+  ASSERT_TRUE(onboard.receive(got));
+  EXPECT_EQ(got.id, 0x30u);
+}
+
+// A port that only listens finds the restarted hub by its socket file (another inode).
+TEST(EmulatedBusRestart, ListeningPortRejoinsToo) {
+  testing::TempDir dir;
+  ASSERT_TRUE(dir.ok());
+  ManualClock clock{TimePoint{std::chrono::seconds(1)}};
+  auto hub = std::make_unique<EmulatedBusHub>(dir.file("hub"));
+  ASSERT_TRUE(hub->open().isOk());
+  EmulatedBusPort talker{clock, dir.file("hub"), dir.file("talker")};
+  EmulatedBusPort listener{clock, dir.file("hub"), dir.file("listener")};
+  ASSERT_TRUE(talker.open().isOk());
+  ASSERT_TRUE(listener.open().isOk());
+  hub.reset();  // the hub alone restarts; both ports stay
+  hub = std::make_unique<EmulatedBusHub>(dir.file("hub"));
+  ASSERT_TRUE(hub->open().isOk());
+  talker.setLockstepHub(hub.get());
+  listener.setLockstepHub(hub.get());
+  CanFrame got;
+  clock.advance(std::chrono::milliseconds(150));
+  EXPECT_FALSE(listener.receive(got));  // looks at the hub path, re-joins
+  EXPECT_EQ(listener.stats().reconnects, 1u);
+  ASSERT_TRUE(talker.send(frame(0x40, 1)).isOk());
+  ASSERT_TRUE(listener.receive(got));
+  EXPECT_EQ(got.id, 0x40u);
+  EXPECT_EQ(talker.stats().reconnects, 1u);
+}
+
+// One port per node: a second process binding the same port path is refused while the
+// first lives; a port's stale socket file (its process died) is taken over.
+TEST(EmulatedBusRestart, PortPathOfALivePortIsRefused) {
+  testing::TempDir dir;
+  ASSERT_TRUE(dir.ok());
+  SteadyClock clock;
+  EmulatedBusHub hub{dir.file("hub")};
+  ASSERT_TRUE(hub.open().isOk());
+  auto first = std::make_unique<EmulatedBusPort>(clock, dir.file("hub"), dir.file("node42"));
+  ASSERT_TRUE(first->open().isOk());
+  EmulatedBusPort second{clock, dir.file("hub"), dir.file("node42")};
+  const Status s = second.open();
+  EXPECT_EQ(s.code(), StatusCode::kUnavailable);
+  EXPECT_NE(s.message().find("in use"), std::string_view::npos);
+  first.reset();  // removes its own socket file
+  EXPECT_TRUE(second.open().isOk());
 }
 
 }  // namespace

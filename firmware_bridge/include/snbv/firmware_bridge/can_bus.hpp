@@ -30,6 +30,7 @@ struct BusStats {
   std::uint64_t rx_error_frames = 0;     ///< controller error frames (counted, not delivered)
   std::uint64_t rx_kernel_dropped = 0;   ///< frames the kernel dropped (SO_RXQ_OVFL)
   std::uint64_t rx_errors = 0;           ///< read errors
+  std::uint64_t reconnects = 0;          ///< emulated bus: re-joined a restarted hub
   std::size_t tx_high_water = 0;
   std::size_t rx_high_water = 0;
 };

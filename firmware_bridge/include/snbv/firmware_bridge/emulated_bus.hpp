@@ -8,6 +8,17 @@
 /// itself with an empty datagram; the hub learns peers from the source addresses of the
 /// datagrams it receives and forgets a peer whose socket is gone.
 ///
+/// A restarted hub (the SIL world process restarted) binds a new socket at the same
+/// path: a port's send to the old one fails (ECONNREFUSED), or a reading port finds
+/// another socket file at the hub path (inode and change time, looked at every
+/// kReconnectInterval), and the
+/// port connects and announces itself again, at most every kReconnectInterval, counted in
+/// BusStats::reconnects; frames lost meanwhile are counted as tx_errors, as on a
+/// SocketCAN interface that is down, and the link's supervision sees the gap.
+/// A port's socket path is its node's: open() refuses a path where another live port is
+/// bound (a second process with the same node id), and a port removes its socket file
+/// at close only if the file is still the one it bound.
+///
 /// The hub runs either on its own thread (start()/stop(), separate processes) or, in
 /// lockstep SIL and tests, inside the caller's thread: a port given the hub with
 /// setLockstepHub() pumps it before every read and when the hub's queue is full, so
@@ -90,7 +101,11 @@ class EmulatedBusPort final : public RingCanBus {
   EmulatedBusPort(const EmulatedBusPort&) = delete;
   EmulatedBusPort& operator=(const EmulatedBusPort&) = delete;
 
-  /// Binds, connects to the hub and announces the port. kUnavailable when there is no hub.
+  /// Shortest time between two attempts to re-join the hub.
+  static constexpr Duration kReconnectInterval = std::chrono::milliseconds(100);
+
+  /// Binds, connects to the hub and announces the port. kUnavailable when there is no hub,
+  /// or when a live port is bound at port_path already (another process with this node).
   [[nodiscard]] Status open() noexcept;
   /// In-process lockstep: pump `hub` before reads and when its queue is full.
   void setLockstepHub(EmulatedBusHub* hub) noexcept { lockstep_hub_ = hub; }
@@ -104,10 +119,20 @@ class EmulatedBusPort final : public RingCanBus {
   void beforeRead() noexcept override;
 
  private:
+  /// Connects to the hub path again and announces the port; rate-limited.
+  bool rejoin() noexcept;
+  bool announce() noexcept;
+
   std::string hub_path_;
   std::string port_path_;
   bool fd_frames_;
   int fd_ = -1;
+  std::uint64_t bound_dev_ = 0;  ///< the socket file this port bound (removed at close only if still it)
+  std::uint64_t bound_ino_ = 0;
+  bool hub_lost_ = false;        ///< a send found the hub gone; rejoin() until it is back
+  TimePoint last_rejoin_{};
+  std::uint64_t hub_ino_ = 0;    ///< identity of the hub socket joined (another one: the hub restarted)
+  TimePoint last_hub_check_{};
   EmulatedBusHub* lockstep_hub_ = nullptr;
   CanFilter filters_[kMaxFilters] = {};
   std::size_t filter_count_ = 0;
