@@ -3,7 +3,9 @@
 #include <unistd.h>
 
 #include <cstdio>
+#include <cstddef>
 #include <cstring>
+#include <limits>
 #include <fstream>
 #include <iterator>
 #include <string>
@@ -156,6 +158,68 @@ TEST(Snapshot, CorruptTruncatedOrForeignFilesAreRejectedAndTheMapIsUntouched) {
   tiny.pool_blocks = 16;
   auto small = std::move(SemanticTsdfMap::create(tiny)).value();
   EXPECT_EQ(loadSnapshot(path.c_str(), *small).code(), StatusCode::kResourceExhausted);
+  std::remove(path.c_str());
+  std::remove(bad.c_str());
+}
+
+/// `bytes` (a snapshot) with its trailing FNV-1a 64 checksum recomputed, as a writer
+/// that wrote garbage would have made it.
+std::string withChecksum(std::string bytes) {
+  std::uint64_t h = 1469598103934665603ull;
+  for (std::size_t i = 0; i + 8 < bytes.size(); ++i) {
+    h = (h ^ static_cast<unsigned char>(bytes[i])) * 1099511628211ull;
+  }
+  std::memcpy(bytes.data() + bytes.size() - 8, &h, sizeof h);
+  return bytes;
+}
+
+// Issue 16: a file with a valid checksum but contents that mean nothing is not flown on.
+TEST(Snapshot, MeaningIsCheckedNotOnlyTheChecksum) {
+  auto map = roomMap(3);
+  const std::string path = tempPath("meaning.snbv");
+  ASSERT_TRUE(saveSnapshot(*map, path.c_str()).isOk());
+  const std::string good = readAll(path);
+  auto target = roomMap(2);
+  const std::size_t blocks_before = target->stats().blocks_in_use;
+  const std::string bad = tempPath("meaning_bad.snbv");
+  const auto tryLoad = [&](const std::string& bytes) {
+    writeAll(bad, withChecksum(bytes));
+    return loadSnapshot(bad.c_str(), *target);
+  };
+  ASSERT_TRUE(tryLoad(good).isOk());  // the checksum helper is the writer's
+  ASSERT_TRUE(loadSnapshot(path.c_str(), *target).isOk());
+  const std::size_t loaded_blocks = target->stats().blocks_in_use;
+  constexpr std::size_t kHeader = 64, kBlockHeader = 32;
+  const std::size_t nv = 8 * 8 * 8;
+  const std::size_t tsdf0 = kHeader + kBlockHeader;       // first block's first TsdfVoxel
+  const std::size_t labels0 = tsdf0 + nv * sizeof(TsdfVoxel);  // its first LabelVoxel
+  const auto patched = [&](std::size_t at, const void* value, std::size_t n) {
+    std::string b = good;
+    std::memcpy(b.data() + at, value, n);
+    return b;
+  };
+  const float nan = std::numeric_limits<float>::quiet_NaN();
+  const float inf = std::numeric_limits<float>::infinity();
+  const float far = 5.0f;  // 50 voxels: outside the 0.3 m truncation band
+  const float negative = -1.0f;
+  const Status s_nan = tryLoad(patched(tsdf0, &nan, 4));
+  EXPECT_EQ(s_nan.code(), StatusCode::kCorrupt);
+  EXPECT_NE(s_nan.message().find("non-finite"), std::string_view::npos) << s_nan.message();
+  EXPECT_EQ(tryLoad(patched(tsdf0 + 4, &inf, 4)).code(), StatusCode::kCorrupt);       // weight inf
+  EXPECT_EQ(tryLoad(patched(tsdf0 + 4, &negative, 4)).code(), StatusCode::kCorrupt);  // weight < 0
+  EXPECT_EQ(tryLoad(patched(tsdf0, &far, 4)).code(), StatusCode::kCorrupt);
+  const std::uint8_t class255 = 255;
+  const Status s_class = tryLoad(patched(labels0 + offsetof(LabelVoxel, class_id), &class255, 1));
+  EXPECT_EQ(s_class.code(), StatusCode::kCorrupt);
+  EXPECT_NE(s_class.message().find("unknown class"), std::string_view::npos) << s_class.message();
+  const std::uint64_t garbage_mask = ~std::uint64_t{0};
+  EXPECT_EQ(tryLoad(patched(kHeader + 24, &garbage_mask, 8)).code(), StatusCode::kCorrupt);  // classes[1]
+  // Another truncation distance (header offset 48) is another map's.
+  const double tau = 0.5;
+  EXPECT_EQ(tryLoad(patched(48, &tau, 8)).code(), StatusCode::kInvalidArgument);
+  // Every refusal left the map as it was.
+  EXPECT_EQ(target->stats().blocks_in_use, loaded_blocks);
+  EXPECT_GT(blocks_before, 0u);
   std::remove(path.c_str());
   std::remove(bad.c_str());
 }

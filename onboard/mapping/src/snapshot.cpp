@@ -5,6 +5,7 @@
 #include <unistd.h>
 
 #include <cerrno>
+#include <cmath>
 #include <cstdio>
 #include <cstring>
 
@@ -108,6 +109,45 @@ class Fd {
   int fd_;
 };
 
+/// What a block must hold to be flown on: finite TSDF values within the truncation band,
+/// non-negative finite weights, known classes in the labels and in the class masks.
+struct BlockCheck {
+  explicit BlockCheck(float tau) noexcept : tau_m(tau * 1.001f + 1e-6f) {}
+
+  bool header(const unsigned char* head) noexcept {
+    std::uint64_t classes[2];
+    std::memcpy(classes, head + 16, sizeof classes);
+    static_assert(kClassCount > 64 && kClassCount <= 128);
+    if ((classes[1] >> (kClassCount - 64)) != 0) return fail("snapshot: a block's class mask names unknown classes");
+    return true;
+  }
+  bool tsdf(const unsigned char* data, std::size_t n) noexcept {
+    for (std::size_t i = 0; i < n; ++i) {
+      TsdfVoxel v;
+      std::memcpy(&v, data + i * sizeof v, sizeof v);
+      if (!std::isfinite(v.distance_m) || !std::isfinite(v.weight) || v.weight < 0.0f)
+        return fail("snapshot: a TSDF voxel holds a non-finite value or a negative weight");
+      if (std::fabs(v.distance_m) > tau_m) return fail("snapshot: a TSDF distance lies outside the truncation band");
+    }
+    return true;
+  }
+  bool labels(const unsigned char* data, std::size_t n) noexcept {
+    for (std::size_t i = 0; i < n; ++i) {
+      LabelVoxel v;
+      std::memcpy(&v, data + i * sizeof v, sizeof v);
+      if (v.class_id >= kClassCount) return fail("snapshot: a label voxel names an unknown class");
+    }
+    return true;
+  }
+  bool fail(const char* what) noexcept {
+    problem = what;
+    return false;
+  }
+
+  float tau_m;
+  const char* problem = nullptr;
+};
+
 }  // namespace
 
 Status saveSnapshot(const SemanticTsdfMap& map, const char* path) noexcept {
@@ -198,17 +238,32 @@ Status loadSnapshot(const char* path, SemanticTsdfMap& map) noexcept {
   if (h.block_count > map.slotCapacity())
     return {StatusCode::kResourceExhausted, "snapshot: more blocks than the map's pool holds"};
 
-  // Pass 1: checksum over the whole file before anything in the map changes.
+  if (std::fabs(h.truncation_m - static_cast<double>(map.truncation())) > 1e-6 * static_cast<double>(map.truncation()))
+    return {StatusCode::kInvalidArgument, "snapshot: truncation distance differs from the map's config"};
+
+  // Pass 1: checksum and meaning of every block before anything in the map changes.
   unsigned char buf[1 << 16];
   {
     Fnv sum;
     sum.add(&h, sizeof h);
-    std::uint64_t left = file_size - sizeof h - sizeof(std::uint64_t);
-    while (left > 0) {
-      const std::size_t k = left < sizeof buf ? static_cast<std::size_t>(left) : sizeof buf;
-      if (!readFully(fd.get(), buf, k)) return {StatusCode::kIoError, "snapshot: read failed"};
-      sum.add(buf, k);
-      left -= k;
+    BlockCheck check(map.truncation());
+    for (std::uint64_t b = 0; b < h.block_count; ++b) {
+      unsigned char head[kBlockHeaderBytes];
+      if (!readFully(fd.get(), head, sizeof head)) return {StatusCode::kIoError, "snapshot: read failed"};
+      sum.add(head, sizeof head);
+      if (!check.header(head)) return {StatusCode::kCorrupt, check.problem};
+      for (int layer = 0; layer < 2; ++layer) {
+        const std::size_t voxel_bytes = layer == 0 ? sizeof(TsdfVoxel) : sizeof(LabelVoxel);
+        std::size_t left = nv * voxel_bytes;
+        while (left > 0) {
+          const std::size_t k = left < sizeof buf ? left : sizeof buf;  // whole voxels: buf is a multiple of 8
+          if (!readFully(fd.get(), buf, k)) return {StatusCode::kIoError, "snapshot: read failed"};
+          sum.add(buf, k);
+          if (!(layer == 0 ? check.tsdf(buf, k / voxel_bytes) : check.labels(buf, k / voxel_bytes)))
+            return {StatusCode::kCorrupt, check.problem};
+          left -= k;
+        }
+      }
     }
     std::uint64_t stored = 0;
     if (!readFully(fd.get(), &stored, sizeof stored)) return {StatusCode::kIoError, "snapshot: read failed"};

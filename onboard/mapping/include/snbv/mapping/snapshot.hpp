@@ -24,8 +24,10 @@ inline constexpr std::uint32_t kSnapshotVersion = 1;
 /// Replaces the contents of `map` with the snapshot at `path`. The whole file is checked
 /// first (size, magic, version, geometry equal to `map`'s config, block count within the
 /// pool, checksum); on any failure `map` is left untouched and the status says why:
-/// kNotFound / kIoError (cannot read), kCorrupt (truncated, bad magic or checksum),
-/// kInvalidArgument (other version or another voxel size / block size),
+/// kNotFound / kIoError (cannot read), kCorrupt (truncated, bad magic or checksum, or a
+/// block whose contents mean nothing: a NaN/inf TSDF value or weight, a negative weight,
+/// a distance outside the truncation band, a label or class-mask bit of no known class),
+/// kInvalidArgument (other version, another voxel size / block size / truncation distance),
 /// kResourceExhausted (more blocks than the pool holds). Only a file that passes all
 /// these checks yet holds a duplicate block (a writer bug) leaves `map` cleared (kCorrupt).
 [[nodiscard]] Status loadSnapshot(const char* path, SemanticTsdfMap& map) noexcept;
