@@ -1,12 +1,14 @@
 // snbv_candump: decode a can-utils `candump -L` log (stdin) into one JSON object per
 // DroneCAN transfer and per MAVLink message inside tunnels (stdout). Bad lines are
-// reported on stderr with their line number and counted; they never stop the tool.
+// reported on stderr with their line number and counted; they never stop the tool. Lines
+// are read into a fixed buffer: one longer than 4096 bytes is skipped and counted.
 //   candump -L can0 | snbv_candump
 //   snbv_candump < flight.log > flight.jsonl
+#include <algorithm>
 #include <cstdio>
 #include <cstring>
-#include <iostream>
 #include <string>
+#include <string_view>
 
 #include "snbv/firmware_bridge/candump.hpp"
 
@@ -27,16 +29,25 @@ int main(int argc, char** argv) {
     }
   }
   snbv::CandumpDecoder decoder;
-  std::string line;
+  snbv::LineReader reader(stdin);
+  std::string_view line;
   std::string out;
   std::string error;
   std::uint64_t number = 0;
-  while (std::getline(std::cin, line)) {
+  for (snbv::LineReader::Next r; (r = reader.next(line)) != snbv::LineReader::Next::kEnd;) {
     ++number;
+    if (r == snbv::LineReader::Next::kTooLong) {
+      decoder.skipLongLine();
+      if (!quiet) {
+        std::fprintf(stderr, "line %llu: longer than %zu bytes, skipped\n", static_cast<unsigned long long>(number),
+                     snbv::LineReader::kMaxLineBytes);
+      }
+      continue;
+    }
     out.clear();
     if (!decoder.feed(line, out, error) && !quiet) {
-      std::fprintf(stderr, "line %llu: %s: %s\n", static_cast<unsigned long long>(number), error.c_str(),
-                   line.substr(0, 120).c_str());
+      std::fprintf(stderr, "line %llu: %s: %.*s\n", static_cast<unsigned long long>(number), error.c_str(),
+                   static_cast<int>(std::min<std::size_t>(line.size(), 120)), line.data());
     }
     std::fwrite(out.data(), 1, out.size(), stdout);
   }

@@ -453,15 +453,38 @@ bool CandumpDecoder::feed(std::string_view line, std::string& out, std::string& 
   return true;
 }
 
+LineReader::Next LineReader::next(std::string_view& line) noexcept {
+  // fgets stops at '\n' or a full buffer; a line that fills it is too long (one byte of
+  // the buffer is spare so that exactly kMaxLineBytes plus '\n' still fits).
+  if (std::fgets(buf_, static_cast<int>(sizeof buf_), in_) == nullptr) return Next::kEnd;
+  std::size_t n = std::strlen(buf_);
+  if (n > 0 && buf_[n - 1] == '\n') {
+    line = std::string_view(buf_, n - 1);
+    return Next::kLine;
+  }
+  if (n <= kMaxLineBytes && std::feof(in_)) {  // the last line, without '\n'
+    line = std::string_view(buf_, n);
+    return Next::kLine;
+  }
+  // Too long: drop the rest of it in buffer-sized pieces.
+  while (std::fgets(buf_, static_cast<int>(sizeof buf_), in_) != nullptr) {
+    n = std::strlen(buf_);
+    if (n > 0 && buf_[n - 1] == '\n') break;
+  }
+  return Next::kTooLong;
+}
+
 std::string CandumpDecoder::summary() const {
   std::string s;
   const auto& r = rx_.stats();
   appendf(s,
           "{\"lines\":%" PRIu64 ",\"bad_lines\":%" PRIu64 ",\"frames\":%" PRIu64 ",\"transfers\":%" PRIu64
           ",\"mavlink\":%" PRIu64 ",\"unknown_types\":%" PRIu64 ",\"frames_dropped\":%" PRIu64
-          ",\"crc_mismatch\":%" PRIu64 ",\"duplicate\":%" PRIu64 ",\"missed_start\":%" PRIu64 "}",
+          ",\"crc_mismatch\":%" PRIu64 ",\"duplicate\":%" PRIu64 ",\"missed_start\":%" PRIu64
+          ",\"long_lines\":%" PRIu64 "}",
           stats_.lines, stats_.bad_lines, stats_.frames, stats_.transfers, stats_.mavlink,
-          stats_.unknown_types, stats_.frames_dropped, r.crc_mismatch, r.duplicate, r.missed_start);
+          stats_.unknown_types, stats_.frames_dropped, r.crc_mismatch, r.duplicate, r.missed_start,
+          stats_.long_lines);
   return s;
 }
 

@@ -99,6 +99,50 @@ TEST(Candump, ExecutableDecodesTheSampleLogAndReportsBadLines) {
   EXPECT_NE(e.find("\"bad_lines\":5"), std::string::npos) << e;  // the error frame (line 13) is no transfer
 }
 
+// Issue 16: one line of many megabytes used to be read whole (memory grew with it) and,
+// at 1 GB, the tool exited with "lines": 0 and lost every good line after it.
+TEST(Candump, OverlongLinesAreCountedSkippedAndTheRestIsDecoded) {
+  testing::TempDir dir;
+  const std::string log = dir.file("long.log");
+  const std::string sample = readFile(std::string(SNBV_SOURCE_DIR) + "/tests/firmware_bridge/data/candump_sample.log");
+  {
+    std::ofstream f(log, std::ios::binary);
+    f << std::string(64u << 20, 'A') << "\n";  // 64 MiB without an end
+    f << sample;
+    f << std::string(LineReader::kMaxLineBytes + 1, '0');  // the last line, too long, without '\n'
+  }
+  const std::string err = dir.file("stderr.txt");
+  const std::string cmd = std::string(SNBV_CANDUMP_EXE) + " < " + log + " 2> " + err;
+  FILE* p = ::popen(cmd.c_str(), "r");
+  ASSERT_NE(p, nullptr);
+  std::string out;
+  char buf[4096];
+  std::size_t n = 0;
+  while ((n = std::fread(buf, 1, sizeof buf, p)) > 0) out.append(buf, n);
+  EXPECT_EQ(::pclose(p), 0);
+  EXPECT_EQ(lines(out).size(), 4u) << out;  // every transfer of the sample, as without the long lines
+  const std::string e = readFile(err);
+  EXPECT_NE(e.find("line 1: longer than 4096 bytes, skipped"), std::string::npos) << e.substr(0, 500);
+  EXPECT_NE(e.find("\"long_lines\":2"), std::string::npos) << e.substr(0, 500);
+  EXPECT_NE(e.find("\"bad_lines\":7"), std::string::npos) << e.substr(0, 500);  // the sample's 5 + 2
+}
+
+TEST(Candump, LineReaderTakesLinesUpToTheLimit) {
+  std::string text = std::string(LineReader::kMaxLineBytes, 'x') + "\n" +
+                     std::string(LineReader::kMaxLineBytes + 1, 'y') + "\nlast";
+  FILE* f = ::fmemopen(text.data(), text.size(), "r");
+  ASSERT_NE(f, nullptr);
+  LineReader reader(f);
+  std::string_view line;
+  ASSERT_EQ(reader.next(line), LineReader::Next::kLine);
+  EXPECT_EQ(line.size(), LineReader::kMaxLineBytes);
+  EXPECT_EQ(reader.next(line), LineReader::Next::kTooLong);
+  ASSERT_EQ(reader.next(line), LineReader::Next::kLine);
+  EXPECT_EQ(line, "last");
+  EXPECT_EQ(reader.next(line), LineReader::Next::kEnd);
+  std::fclose(f);
+}
+
 std::string toCandump(const CanFrame& f, double t) {
   char head[64];
   std::snprintf(head, sizeof head, "(%.6f) can0 %08X#", t, f.id);

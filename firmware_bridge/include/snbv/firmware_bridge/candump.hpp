@@ -9,6 +9,7 @@
 
 #include <array>
 #include <cstdint>
+#include <cstdio>
 #include <memory>
 #include <string>
 #include <string_view>
@@ -27,6 +28,26 @@ struct CandumpStats {
   std::uint64_t mavlink = 0;
   std::uint64_t unknown_types = 0;   ///< start frames of DroneCAN types we cannot decode
   std::uint64_t frames_dropped = 0;  ///< by the reassembler (see dronecan::RxStats)
+  std::uint64_t long_lines = 0;      ///< lines above LineReader::kMaxLineBytes, skipped (also bad_lines)
+};
+
+/// Reads a stream line by line in one fixed buffer: a line longer than kMaxLineBytes
+/// (a candump -L line of a CAN FD frame is below 170 bytes) is skipped to its end and
+/// reported as such, so memory stays fixed whatever the input and the lines after it
+/// are read as usual. Not thread-safe; one reader per stream.
+class LineReader {
+ public:
+  static constexpr std::size_t kMaxLineBytes = 4096;
+  enum class Next : std::uint8_t { kLine, kTooLong, kEnd };
+
+  explicit LineReader(std::FILE* in) noexcept : in_(in) {}
+  /// kLine: `line` holds the next line without its '\n' (valid until the next call);
+  /// kTooLong: a line was skipped; kEnd: end of input (or a read error).
+  Next next(std::string_view& line) noexcept;
+
+ private:
+  std::FILE* in_;
+  char buf_[kMaxLineBytes + 2] = {};
 };
 
 /// Parses one candump -L line into a frame and its time stamp text; false with `error`
@@ -42,6 +63,12 @@ class CandumpDecoder {
   bool feed(std::string_view line, std::string& out, std::string& error);
   [[nodiscard]] const CandumpStats& stats() const noexcept { return stats_; }
   [[nodiscard]] const dronecan::RxStats& rxStats() const noexcept { return rx_.stats(); }
+  /// Counts a line the reader skipped as too long (a bad line).
+  void skipLongLine() noexcept {
+    ++stats_.lines;
+    ++stats_.bad_lines;
+    ++stats_.long_lines;
+  }
   /// One JSON object summing up the counters.
   [[nodiscard]] std::string summary() const;
 
