@@ -4,7 +4,9 @@
 
 #include <array>
 #include <cstdio>
+#include <cstdlib>
 #include <string>
+#include <utility>
 
 namespace {
 
@@ -190,4 +192,77 @@ TEST(SnbvSil, FliesAShortMissionAndWritesResults) {
 TEST(SnbvSil, NeedsACommand) {
   EXPECT_EQ(run(kSil).status, 64);
   EXPECT_EQ(run(kSil + " --help").status, 0);
+}
+
+// ---- Issue 16: what --check accepts, runs; empty and unbounded inputs are refused. ----
+
+TEST(SnbvOnboard, EmptyDirectoryAndDeviceConfigsAreRefused) {
+  const std::string empty = ::testing::TempDir() + "/empty_onboard.yaml";
+  const std::string comments = ::testing::TempDir() + "/comments_onboard.yaml";
+  ASSERT_TRUE(writeFile(empty, ""));
+  ASSERT_TRUE(writeFile(comments, "# a config with nothing in it\n"));
+  for (const std::string& f : {empty, comments}) {
+    const auto r = run(kOnboard + " --check --config " + f);
+    EXPECT_EQ(r.status, 2) << f << "\n" << r.out;  // was 0: ran on built-in defaults
+    EXPECT_NE(r.out.find(f + ": holds no settings"), std::string::npos) << r.out;
+  }
+  for (const std::string& f : {std::string("/dev/null"), std::string("/dev/zero"), ::testing::TempDir()}) {
+    const auto r = run(kOnboard + " --check --config " + f);
+    EXPECT_EQ(r.status, 2) << f << "\n" << r.out;
+    EXPECT_NE(r.out.find("is not a regular file"), std::string::npos) << r.out;
+  }
+  // The planner file likewise, with or without an onboard file.
+  const auto planner = run(kOnboard + " --check --planner " + empty);
+  EXPECT_EQ(planner.status, 2) << planner.out;
+  const auto both = run(kOnboard + " --check --config " + kSource + "/config/sil_onboard.yaml --planner " + comments);
+  EXPECT_EQ(both.status, 2) << both.out;
+  EXPECT_NE(both.out.find("holds no settings"), std::string::npos) << both.out;
+}
+
+TEST(SnbvOnboard, ConfigsThatCannotRunAreRefusedAtCheck) {
+  const std::string dir = ::testing::TempDir();
+  const std::pair<const char*, const char*> cases[] = {
+      {"mapping:\n  pool_blocks: 4194304\n", ":2: mapping.pool_blocks: needs"},
+      {"planning:\n  bounds: {min_m: [-1000, -1000, -1000], max_m: [1000, 1000, 1000]}\n", ":2: planning.bounds: needs"},
+      {"perception:\n  camera: {depth_width_px: 4096, depth_height_px: 4096}\n",
+       ":2: perception.camera.depth_width_px: 4096x4096 depth frames exceed"},
+      {"service:\n  stall_timeout_s: 10\n  threads:\n    control: {period_s: 5, budget_s: 0.002}\n",
+       ":4: service.threads.control.period_s: the control period 5 s is longer than the setpoint period"},
+      {"service:\n  state_dir: /dev/null/snbv\n", ":2: service.state_dir: /dev/null/snbv"},
+  };
+  int i = 0;
+  for (const auto& [text, message] : cases) {
+    const std::string f = dir + "/cannot_run" + std::to_string(i++) + ".yaml";
+    ASSERT_TRUE(writeFile(f, text));
+    const auto r = run(kOnboard + " --check --config " + f);
+    EXPECT_EQ(r.status, 2) << text << r.out;  // was 0, then bad_alloc, 9 GB, no setpoints or exit 4
+    EXPECT_NE(r.out.find(f + message), std::string::npos) << r.out;
+  }
+}
+
+TEST(SnbvSil, EmptyMissionAndOnboardFilesAreRefused) {
+  const std::string dir = ::testing::TempDir() + "/empty_mission";
+  ASSERT_EQ(std::system(("mkdir -p " + dir).c_str()), 0);
+  ASSERT_TRUE(writeFile(dir + "/empty.yaml", ""));
+  const auto empty = run(kSil + " mission --check --mission " + dir + "/empty.yaml");
+  EXPECT_EQ(empty.status, 2) << empty.out;  // was 0: the default mission
+  EXPECT_NE(empty.out.find("holds no settings"), std::string::npos) << empty.out;
+  ASSERT_TRUE(writeFile(dir + "/onboard.yaml", "# nothing\n"));
+  // The planner file beside it (loaded first) is a good one.
+  ASSERT_EQ(std::system(("mkdir -p " + dir + "/planner && cp " + kSource + "/config/planner/snbv.yaml " + dir +
+                         "/planner/").c_str()),
+            0);
+  ASSERT_TRUE(writeFile(dir + "/m.yaml", "name: x\nscene: collapsed_room\ntargets: [person]\nonboard_config: onboard.yaml\n"));
+  const auto onboard = run(kSil + " mission --check --mission " + dir + "/m.yaml");
+  EXPECT_EQ(onboard.status, 2) << onboard.out;
+  EXPECT_NE(onboard.out.find("onboard.yaml: holds no settings"), std::string::npos) << onboard.out;
+}
+
+TEST(SnbvSil, WorldRefusesANanWait) {
+  const std::string mission = kSource + "/config/missions/collapsed_room.yaml";
+  for (const char* v : {"nan", "inf", "-1", "5s"}) {
+    const auto r = run(kSil + " world --mission " + mission + " --wait-onboard " + v);
+    EXPECT_EQ(r.status, 64) << v << "\n" << r.out;
+    EXPECT_NE(r.out.find("--wait-onboard must be a number in [0, 3600] s"), std::string::npos) << r.out;
+  }
 }

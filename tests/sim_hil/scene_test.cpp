@@ -1,6 +1,8 @@
 #include "snbv/sim_hil/scene.hpp"
 
 #include <gtest/gtest.h>
+#include <sys/stat.h>
+#include <unistd.h>
 
 #include <string>
 
@@ -102,6 +104,26 @@ TEST(Scene, ObjMeshIsLoaded) {
   auto bad = snbv::sim::buildScene(cfg, dir);
   ASSERT_FALSE(bad);
   EXPECT_NE(bad.error().find("cannot open mesh"), std::string::npos);
+  // Issue 16: mesh paths stay inside the scene folder (they read /etc/passwd and /dev/zero).
+  for (const char* outside : {"../tri.obj", "/etc/passwd", "sub/../../tri.obj", "/dev/zero"}) {
+    cfg.objects[0].parts[0].mesh = outside;
+    auto out = snbv::sim::buildScene(cfg, dir);
+    ASSERT_FALSE(out) << outside;
+    EXPECT_NE(out.error().find("scene folder"), std::string::npos) << out.error();
+  }
+  const std::string link = dir + "/zero.obj";
+  ::unlink(link.c_str());
+  ASSERT_EQ(::symlink("/dev/zero", link.c_str()), 0);
+  cfg.objects[0].parts[0].mesh = "zero.obj";  // inside by name, outside by link
+  auto linked = snbv::sim::buildScene(cfg, dir);
+  ASSERT_FALSE(linked);
+  EXPECT_NE(linked.error().find("leads out of the scene folder"), std::string::npos) << linked.error();
+  ::unlink(link.c_str());
+  ASSERT_EQ(::mkfifo(link.c_str(), 0600), 0);  // inside, but no regular file: refused, never blocks
+  auto fifo = snbv::sim::buildScene(cfg, dir);
+  ASSERT_FALSE(fifo);
+  EXPECT_NE(fifo.error().find("is not a regular file (a FIFO)"), std::string::npos) << fifo.error();
+  ::unlink(link.c_str());
 }
 
 namespace {
