@@ -266,3 +266,23 @@ TEST(SnbvSil, WorldRefusesANanWait) {
     EXPECT_NE(r.out.find("--wait-onboard must be a number in [0, 3600] s"), std::string::npos) << r.out;
   }
 }
+
+TEST(SnbvSil, SceneWhoseFlightVolumeCannotBePlannedIsRefused) {
+  // A 200 m hall (the largest room a scene may have): the planning grids over its flight volume exceed the memory ceiling.
+  const std::string root = ::testing::TempDir() + "/big_scene";
+  ASSERT_EQ(std::system(("mkdir -p " + root + "/missions " + root + "/scenes && cp -r " + kSource +
+                         "/config/planner " + kSource + "/config/sil_onboard.yaml " + root + "/")
+                            .c_str()),
+            0);
+  ASSERT_TRUE(writeFile(root + "/scenes/hall.yaml",
+                        "name: hall\nroom: {size_m: [200, 200, 3]}\nstart: {position_m: [1, 1, 1.2], yaw_deg: 0}\n"
+                        "objects:\n  - {name: fridge, class: refrigerator, instance_id: 1, position_m: [3, 3, 0],\n"
+                        "     parts: [{shape: box, position_m: [0, 0, 0.9], size_m: [0.7, 0.7, 1.8]}]}\n"
+                        "targets:\n  - {class: refrigerator, instance_id: 1, position_m: [3, 3, 0.9], roi_margin_m: 0.5}\n"));
+  ASSERT_TRUE(writeFile(root + "/missions/hall.yaml",
+                        "name: hall\nscene: hall\ntargets: [refrigerator]\nonboard_config: ../sil_onboard.yaml\n"));
+  const auto r = run(kSil + " mission --check --mission " + root + "/missions/hall.yaml");
+  EXPECT_EQ(r.status, 2) << r.out;
+  EXPECT_NE(r.out.find("with the flight volume of"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("planning.bounds: needs"), std::string::npos) << r.out;
+}
