@@ -69,7 +69,8 @@ TEST(SnbvOnboard, ShippedConfigIsValidAndItSaysWhatItRuns) {
 TEST(SnbvOnboard, WithoutItsBusItStopsWithAMessage) {
   // The SIL config's emulated bus hub is not running here: start-up fails cleanly.
   const std::string cfg = ::testing::TempDir() + "/nobus.yaml";
-  ASSERT_TRUE(writeFile(cfg, "link:\n  transport: emulated\n  emulated_bus: /nonexistent-dir/snbv-canbus\n"));
+  const std::string state = "service:\n  state_dir: " + ::testing::TempDir() + "/nobus_state\n";
+  ASSERT_TRUE(writeFile(cfg, ("link:\n  transport: emulated\n  emulated_bus: /nonexistent-dir/snbv-canbus\n" + state).c_str()));
   const auto r = onboardWith(cfg);
   EXPECT_EQ(r.status, 3) << r.out;
   EXPECT_NE(r.out.find("emulated CAN bus"), std::string::npos) << r.out;

@@ -130,8 +130,8 @@ class Bench : public ::testing::Test {
 };
 
 /// Runs `args` for `run_for`, then SIGTERM; the exit status. `peak_mib`: its VmHWM.
-int runThenTerminate(const std::vector<std::string>& args, const std::string& log, std::chrono::milliseconds run_for,
-                     double* peak_mib, std::string* output) {
+int runThenTerminate(const std::vector<std::string>& args, const std::string& log,
+                     std::chrono::milliseconds run_for, double* peak_mib, std::string* output) {
   Child c = Child::start(args, log);
   const int early = c.wait(run_for);
   if (early >= 0) {
@@ -155,9 +155,11 @@ TEST_F(Bench, EveryAcceptedConfigRunsBelowItsMemoryBudget) {
     for (const auto& e : fs::recursive_directory_iterator(root)) {
       if (e.path().extension() != ".yaml") continue;
       OnboardConfig c;
-      if (config::loadFileInto(e.path().string(), onboardSchema(), &c)) runs.emplace_back(e.path().string(), "");
+      if (config::loadFileInto(e.path().string(), onboardSchema(), &c))
+        runs.emplace_back(e.path().string(), "");
       PlanningConfig p;
-      if (config::loadFileInto(e.path().string(), planningSchema(), &p)) planners.push_back(e.path().string());
+      if (config::loadFileInto(e.path().string(), planningSchema(), &p))
+        planners.push_back(e.path().string());
     }
   }
   for (const auto& p : planners) runs.emplace_back(kSource + "/config/sil_onboard.yaml", p);
@@ -170,11 +172,13 @@ TEST_F(Bench, EveryAcceptedConfigRunsBelowItsMemoryBudget) {
     OnboardConfig c = std::move(loaded).value();
     // The lowest ceiling it accepts: its own budget, rounded up to a MiB.
     c.service.memory_max_mib = static_cast<int>(std::ceil(memoryBudget(c).total_bytes / (1024.0 * 1024.0)));
-    const std::string file = writeConfig("run" + std::to_string(n) + ".yaml", dir.file("state" + std::to_string(n)), c);
+    const std::string file =
+        writeConfig("run" + std::to_string(n) + ".yaml", dir.file("state" + std::to_string(n)), c);
     std::vector<std::string> args{"--config", file};
     if (!planner.empty()) args.insert(args.end(), {"--planner", planner});
     std::string out;
-    ASSERT_EQ(runThenTerminate({"--check", "--config", file}, dir.file("check.log"), 10s, nullptr, &out), 0) << out;
+    ASSERT_EQ(runThenTerminate({"--check", "--config", file}, dir.file("check.log"), 10s, nullptr, &out), 0)
+        << out;
     double peak_mib = 0.0;
     const int status = runThenTerminate(args, dir.file("run.log"), 3s, &peak_mib, &out);
     EXPECT_EQ(status, 0) << out;
@@ -196,7 +200,8 @@ TEST_F(Bench, SighupHoldsSavesTheMapAndExitsZero) {
   ASSERT_EQ(c.wait(2s), -1) << c.output();
   ASSERT_EQ(::kill(c.pid, SIGHUP), 0);
   EXPECT_EQ(c.wait(15s), 0) << c.output();  // was 129: killed by the signal, no snapshot
-  EXPECT_NE(c.output().find("SIGHUP: holding, stopping planning, saving the map"), std::string::npos) << c.output();
+  EXPECT_NE(c.output().find("SIGHUP: holding, stopping planning, saving the map"), std::string::npos)
+      << c.output();
   EXPECT_TRUE(fs::exists(state + "/map.snbvmap")) << c.output();
 }
 

@@ -34,11 +34,14 @@ Result<std::string, FileError> readBoundedFile(const std::string& path, std::siz
   f.fd = ::open(path.c_str(), O_RDONLY | O_NONBLOCK | O_CLOEXEC | O_NOCTTY);
   if (f.fd < 0) return Err{FileError{true, errno, std::string("cannot open (") + std::strerror(errno) + ")"}};
   struct stat st {};
-  if (::fstat(f.fd, &st) != 0) return Err{FileError{true, errno, std::string("cannot stat (") + std::strerror(errno) + ")"}};
-  if (!S_ISREG(st.st_mode)) return Err{FileError{false, 0, std::string("is not a regular file (") + kindOf(st.st_mode) + ")"}};
+  if (::fstat(f.fd, &st) != 0)
+    return Err{FileError{true, errno, std::string("cannot stat (") + std::strerror(errno) + ")"}};
+  if (!S_ISREG(st.st_mode))
+    return Err{FileError{false, 0, std::string("is not a regular file (") + kindOf(st.st_mode) + ")"}};
   const auto size = static_cast<std::size_t>(st.st_size);
   if (size > max_bytes) {
-    return Err{FileError{false, 0, "is " + std::to_string(size) + " bytes, above the limit of " + std::to_string(max_bytes)}};
+    return Err{FileError{
+        false, 0, "is " + std::to_string(size) + " bytes, above the limit of " + std::to_string(max_bytes)}};
   }
   std::string text(size, '\0');
   std::size_t got = 0;

@@ -41,11 +41,12 @@ std::string hertz(double hz) {
 
 /// What the memory message says, whichever key it names.
 std::string memoryProblem(const OnboardConfig& c, const MemoryBudget& b) {
-  return "needs " + mib(b.total_bytes) + " (map pool " + mib(b.map_pool_bytes) + " from mapping.pool_blocks " +
-         std::to_string(c.mapping.pool_blocks) + ", planning grids " + mib(b.planning_grid_bytes) +
-         " from planning.bounds, frames " + mib(b.frame_bytes) + " from the camera's depth size, mesh copy " +
-         mib(b.mesh_bytes) + ", " + mib(kUnsizedHeadroomBytes) + " not sized by config), above service.memory_max_mib " +
-         std::to_string(c.service.memory_max_mib) + " MiB";
+  return "needs " + mib(b.total_bytes) + " (map pool " + mib(b.map_pool_bytes) +
+         " from mapping.pool_blocks " + std::to_string(c.mapping.pool_blocks) + ", planning grids " +
+         mib(b.planning_grid_bytes) + " from planning.bounds, frames " + mib(b.frame_bytes) +
+         " from the camera's depth size, mesh copy " + mib(b.mesh_bytes) + ", " + mib(kUnsizedHeadroomBytes) +
+         " not sized by config), above service.memory_max_mib " + std::to_string(c.service.memory_max_mib) +
+         " MiB";
 }
 
 enum class Part { kMap, kPlanning, kFrames, kMesh };
@@ -70,12 +71,13 @@ std::string controlRateCheck(const OnboardConfig& c) {
   const double period = c.service.threads.control.period_s;
   const double setpoint_s = 1.0 / c.link.setpoint_rate_hz;
   if (period > setpoint_s * (1.0 + 1e-9)) {
-    return "the control period " + seconds(period) + " is longer than the setpoint period " + seconds(setpoint_s) +
-           " (link.setpoint_rate_hz " + hertz(c.link.setpoint_rate_hz) + "): setpoints would come late";
+    return "the control period " + seconds(period) + " is longer than the setpoint period " +
+           seconds(setpoint_s) + " (link.setpoint_rate_hz " + hertz(c.link.setpoint_rate_hz) +
+           "): setpoints would come late";
   }
   if (controlInterval(c) >= kAutopilotVelocityTimeout_s) {
-    return "setpoints every " + seconds(controlInterval(c)) + ": the autopilot drops velocity targets after " +
-           seconds(kAutopilotVelocityTimeout_s);
+    return "setpoints every " + seconds(controlInterval(c)) +
+           ": the autopilot drops velocity targets after " + seconds(kAutopilotVelocityTimeout_s);
   }
   return {};
 }
@@ -96,8 +98,8 @@ std::string frameSizeCheck(const OnboardConfig& c) {
   if (k.depth_width_px > c.mapping.max_image_width_px || k.depth_height_px > c.mapping.max_image_height_px) {
     return std::to_string(k.depth_width_px) + "x" + std::to_string(k.depth_height_px) +
            " depth frames exceed mapping.max_image_width_px x max_image_height_px (" +
-           std::to_string(c.mapping.max_image_width_px) + "x" + std::to_string(c.mapping.max_image_height_px) +
-           "): the map would refuse every frame";
+           std::to_string(c.mapping.max_image_width_px) + "x" +
+           std::to_string(c.mapping.max_image_height_px) + "): the map would refuse every frame";
   }
   return {};
 }
@@ -136,7 +138,8 @@ std::string stateDirProblem(const std::string& dir) {
     if (parent.empty()) parent = ".";
     const std::string s = parent.string();
     if (::stat(s.c_str(), &st) == 0 || errno != ENOENT || parent == p) {
-      return writableDir(s, why) ? std::string() : dir + " does not exist and cannot be made: " + s + " " + why;
+      return writableDir(s, why) ? std::string()
+                                 : dir + " does not exist and cannot be made: " + s + " " + why;
     }
     p = parent;
   }
@@ -145,38 +148,47 @@ std::string stateDirProblem(const std::string& dir) {
 MemoryBudget memoryBudget(const OnboardConfig& c) noexcept {
   MemoryBudget b;
   b.map_pool_bytes = mapping::SemanticTsdfMap::memoryBytes(c.mapping);
-  b.planning_grid_bytes = planning::NbvPlanner::gridBytes(c.planning, c.perception.camera, c.mapping.voxel_size_m);
-  const double depth_px = static_cast<double>(c.perception.camera.depth_width_px) * c.perception.camera.depth_height_px;
+  b.planning_grid_bytes =
+      planning::NbvPlanner::gridBytes(c.planning, c.perception.camera, c.mapping.voxel_size_m);
+  const double depth_px =
+      static_cast<double>(c.perception.camera.depth_width_px) * c.perception.camera.depth_height_px;
   const double rgb_px = static_cast<double>(c.service.rgb_max_width_px) * c.service.rgb_max_height_px;
   const double slots = std::max(c.service.frame_queue_depth, 1) + 1.0;
   b.frame_bytes = slots * (depth_px * sizeof(float) + rgb_px) + depth_px * kPerceptionBytesPerDepthPixel;
   const double n = c.mapping.block_voxels;
-  b.mesh_bytes = static_cast<double>(c.service.mesh_period_s > 0.0 ? c.service.mesh_max_blocks : 0) * n * n * n *
-                 static_cast<double>(sizeof(mapping::TsdfVoxel) + sizeof(mapping::LabelVoxel));
-  b.total_bytes = b.map_pool_bytes + b.planning_grid_bytes + b.frame_bytes + b.mesh_bytes + kUnsizedHeadroomBytes;
+  b.mesh_bytes = static_cast<double>(c.service.mesh_period_s > 0.0 ? c.service.mesh_max_blocks : 0) * n * n *
+                 n * static_cast<double>(sizeof(mapping::TsdfVoxel) + sizeof(mapping::LabelVoxel));
+  b.total_bytes =
+      b.map_pool_bytes + b.planning_grid_bytes + b.frame_bytes + b.mesh_bytes + kUnsizedHeadroomBytes;
   b.ceiling_bytes = static_cast<double>(c.service.memory_max_mib) * kMiB;
   return b;
 }
 
 void addBudgetChecks(config::TypedSection<OnboardConfig>& s) {
-  s.addCheck("perception.camera.depth_width_px", "depth frames within mapping.max_image_width_px x max_image_height_px",
-             frameSizeCheck);
+  s.addCheck("perception.camera.depth_width_px",
+             "depth frames within mapping.max_image_width_px x max_image_height_px", frameSizeCheck);
   const std::string ceiling = "everything config sizes below service.memory_max_mib (the unit's MemoryMax)";
-  s.addCheck("mapping.pool_blocks", ceiling, [](const OnboardConfig& c) { return memoryCheck(c, Part::kMap); });
-  s.addCheck("planning.bounds", ceiling, [](const OnboardConfig& c) { return memoryCheck(c, Part::kPlanning); });
+  s.addCheck("mapping.pool_blocks", ceiling,
+             [](const OnboardConfig& c) { return memoryCheck(c, Part::kMap); });
+  s.addCheck("planning.bounds", ceiling,
+             [](const OnboardConfig& c) { return memoryCheck(c, Part::kPlanning); });
   s.addCheck("perception.camera.depth_width_px", ceiling,
              [](const OnboardConfig& c) { return memoryCheck(c, Part::kFrames); });
-  s.addCheck("service.mesh_max_blocks", ceiling, [](const OnboardConfig& c) { return memoryCheck(c, Part::kMesh); });
-  s.addCheck("service.threads.control.period_s",
-             "a control period at most 1 / link.setpoint_rate_hz (0: the setpoint rate), below the autopilot's 3 s "
-             "velocity-target timeout",
-             controlRateCheck);
+  s.addCheck("service.mesh_max_blocks", ceiling,
+             [](const OnboardConfig& c) { return memoryCheck(c, Part::kMesh); });
+  s.addCheck(
+      "service.threads.control.period_s",
+      "a control period at most 1 / link.setpoint_rate_hz (0: the setpoint rate), below the autopilot's 3 s "
+      "velocity-target timeout",
+      controlRateCheck);
   s.addCheck("link.autopilot_timeout_s", "at least two control cycles", autopilotTimeoutCheck);
-  s.addCheck("service.state_dir", "an existing writable directory, or one that can be made (its parent is writable)",
+  s.addCheck("service.state_dir",
+             "an existing writable directory, or one that can be made (its parent is writable)",
              [](const OnboardConfig& c) { return stateDirProblem(c.service.state_dir); });
 }
 
-Result<config::Loaded, config::ConfigError> checkOnboardConfig(const OnboardConfig& c, const std::string& source) {
+Result<config::Loaded, config::ConfigError> checkOnboardConfig(const OnboardConfig& c,
+                                                               const std::string& source) {
   for (const auto& check : onboardSchema().checks()) {
     if (std::string problem = check.test(&c); !problem.empty()) {
       config::ConfigError e;

@@ -6,8 +6,8 @@
 #include <unistd.h>
 
 #include <cerrno>
-#include <ctime>
 #include <cstring>
+#include <ctime>
 #include <filesystem>
 #include <system_error>
 
@@ -15,7 +15,9 @@ namespace snbv {
 
 namespace {
 
-std::string why(int e) { return std::string(" (") + std::strerror(e) + ")"; }
+std::string why(int e) {
+  return std::string(" (") + std::strerror(e) + ")";
+}
 
 /// Removes `<snapshot_file>.tmp.*` in the directory open as `dir_fd`; returns how many.
 std::size_t sweepTemporaries(int dir_fd, const std::string& snapshot_file) {
@@ -29,7 +31,8 @@ std::size_t sweepTemporaries(int dir_fd, const std::string& snapshot_file) {
   const std::string prefix = snapshot_file + ".tmp.";
   std::size_t removed = 0;
   while (const dirent* e = ::readdir(d)) {
-    if (std::strncmp(e->d_name, prefix.c_str(), prefix.size()) == 0 && ::unlinkat(dir_fd, e->d_name, 0) == 0) {
+    if (std::strncmp(e->d_name, prefix.c_str(), prefix.size()) == 0 &&
+        ::unlinkat(dir_fd, e->d_name, 0) == 0) {
       ++removed;
     }
   }
@@ -43,15 +46,16 @@ Result<StateDir, StateDirError> StateDir::open(const ServiceConfig& config) {
   const std::string& dir = config.state_dir;
   std::error_code ec;
   std::filesystem::create_directories(dir, ec);
-  if (ec) return Err{StateDirError{false, "state directory " + dir + " cannot be made (" + ec.message() + ")"}};
+  if (ec)
+    return Err{StateDirError{false, "state directory " + dir + " cannot be made (" + ec.message() + ")"}};
   const int fd = ::open(dir.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
   if (fd < 0) return Err{StateDirError{false, "state directory " + dir + " cannot be opened" + why(errno)}};
   if (::flock(fd, LOCK_EX | LOCK_NB) != 0) {
     const int e = errno;
     ::close(fd);
     if (e == EWOULDBLOCK) {
-      return Err{StateDirError{true, "state directory " + dir +
-                                         " is locked by another snbv_onboard (one instance per vehicle)"}};
+      return Err{StateDirError{
+          true, "state directory " + dir + " is locked by another snbv_onboard (one instance per vehicle)"}};
     }
     return Err{StateDirError{false, "state directory " + dir + " cannot be locked" + why(e)}};
   }

@@ -38,7 +38,7 @@ struct MemoryBudget {
 /// Runs every rule of onboardSchema() on `config`; the first broken one as the loader
 /// reports it, with `source` as the file name.
 [[nodiscard]] Result<config::Loaded, config::ConfigError> checkOnboardConfig(const OnboardConfig& config,
-                                                                            const std::string& source);
+                                                                             const std::string& source);
 
 /// Empty when `dir` is a writable directory, or missing with a writable nearest existing
 /// ancestor (the service makes it at start); else the problem, naming the path.

@@ -24,7 +24,9 @@ struct StateDirError {
 class StateDir {
  public:
   [[nodiscard]] static Result<StateDir, StateDirError> open(const ServiceConfig& config);
-  StateDir(StateDir&& other) noexcept : fd_(other.fd_), stale_removed_(other.stale_removed_) { other.fd_ = -1; }
+  StateDir(StateDir&& other) noexcept : fd_(other.fd_), stale_removed_(other.stale_removed_) {
+    other.fd_ = -1;
+  }
   StateDir& operator=(StateDir&&) = delete;
   StateDir(const StateDir&) = delete;
   ~StateDir();
