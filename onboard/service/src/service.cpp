@@ -393,6 +393,7 @@ struct OnboardService::Impl {
       bus_tx_dropped.store(b.tx_dropped_full + b.tx_dropped_timeout + b.tx_errors, std::memory_order_relaxed);
       bus_tx_hw.store(b.tx_high_water, std::memory_order_relaxed);
       bus_rx_hw.store(b.rx_high_water, std::memory_order_relaxed);
+      bus_reconnects.store(b.reconnects, std::memory_order_relaxed);
       stats.record(clock.now() - start);
       observe(ServiceThread::kControl, CycleStage::kEnd);
     }
@@ -584,6 +585,7 @@ struct OnboardService::Impl {
     c.bus_tx_dropped = bus_tx_dropped.load(std::memory_order_relaxed);
     c.bus_tx_high_water = bus_tx_hw.load(std::memory_order_relaxed);
     c.bus_rx_high_water = bus_rx_hw.load(std::memory_order_relaxed);
+    c.bus_reconnects = bus_reconnects.load(std::memory_order_relaxed);
     c.meshes = meshes.load(std::memory_order_relaxed);
     c.meshes_skipped = meshes_skipped.load(std::memory_order_relaxed);
     c.meshes_failed = meshes_failed.load(std::memory_order_relaxed);
@@ -665,7 +667,8 @@ struct OnboardService::Impl {
   std::atomic<std::uint64_t> blocks_evicted{0}, blocks_refused{0};
   std::atomic<std::uint64_t> plans{0}, plans_published{0}, plans_hold{0}, plans_overrun{0};
   std::atomic<std::uint64_t> setpoints_sent{0}, hold_setpoints{0}, setpoints_refused{0}, control_missed{0};
-  std::atomic<std::uint64_t> link_losses{0}, link_recoveries{0}, link_state_updates{0}, bus_tx_dropped{0};
+  std::atomic<std::uint64_t> link_losses{0}, link_recoveries{0}, link_state_updates{0}, bus_tx_dropped{0},
+      bus_reconnects{0};
   std::atomic<std::uint64_t> link_control_losses{0}, autopilot_reboots{0}, stream_requests{0},
       streams_stopped{0};
   std::atomic<std::uint64_t> failure_holds{0}, stale_plans{0};

@@ -86,6 +86,7 @@ struct ServiceCounters {
   std::uint64_t bus_tx_dropped = 0;         ///< CAN frames the bus dropped (ring full, retry timeout, errors)
   std::size_t bus_tx_high_water = 0;        ///< deepest the CAN TX / RX rings have been [frames]
   std::size_t bus_rx_high_water = 0;
+  std::uint64_t bus_reconnects = 0;         ///< emulated bus: times the port re-joined a restarted hub
   // Telemetry and health.
   std::uint64_t meshes = 0;
   std::uint64_t meshes_skipped = 0;         ///< mesh copy steps put off: the map was busy (retried next cycle)
