@@ -9,9 +9,11 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <cerrno>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <string>
@@ -27,6 +29,7 @@
 #include "snbv/service/config_schema.hpp"
 #include "snbv/service/load_config.hpp"
 #include "snbv/service/service.hpp"
+#include "snbv/service/state_dir.hpp"
 #include "temp_dir.hpp"
 
 namespace snbv {
@@ -268,6 +271,38 @@ TEST_F(Bench, MissingStateDirectoryIsMadeAtStart) {
   ::kill(c.pid, SIGTERM);
   EXPECT_EQ(c.wait(15s), 0) << c.output();
   EXPECT_TRUE(fs::exists(state + "/map.snbvmap"));
+}
+
+TEST(StateDir, MovingAsideNeverOverwritesAnEarlierRejectedFile) {
+  testing::TempDir dir;
+  ASSERT_TRUE(dir.ok());
+  const std::string path = dir.file("map.snbvmap");
+  std::vector<std::string> moved;
+  for (int i = 0; i < 3; ++i) {  // within one second: the same time stamp
+    std::ofstream(path) << "refused " << i;
+    moved.push_back(moveAside(path));
+    ASSERT_FALSE(moved.back().empty()) << std::strerror(errno);
+    EXPECT_FALSE(fs::exists(path));
+  }
+  EXPECT_NE(moved[0], moved[1]);
+  EXPECT_NE(moved[1], moved[2]);
+  for (int i = 0; i < 3; ++i)
+    EXPECT_EQ(readAll(moved[static_cast<std::size_t>(i)]), "refused " + std::to_string(i));
+}
+
+TEST(StateDir, SecondLockOnTheSameDirectoryIsRefused) {
+  testing::TempDir dir;
+  ServiceConfig c;
+  c.state_dir = dir.file("state");
+  auto first = StateDir::open(c);
+  ASSERT_TRUE(first) << first.error().message;
+  auto second = StateDir::open(c);
+  ASSERT_FALSE(second);
+  EXPECT_TRUE(second.error().held_by_other);
+  c.state_dir = "/dev/null/state";
+  auto bad = StateDir::open(c);
+  ASSERT_FALSE(bad);
+  EXPECT_FALSE(bad.error().held_by_other);
 }
 
 }  // namespace

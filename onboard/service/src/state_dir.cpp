@@ -6,6 +6,7 @@
 #include <unistd.h>
 
 #include <cerrno>
+#include <cstdio>
 #include <cstring>
 #include <ctime>
 #include <filesystem>
@@ -71,8 +72,10 @@ std::string moveAside(const std::string& path) {
   const std::string base = path + ".rejected-" + stamp;
   for (int i = 1; i < 100; ++i) {
     const std::string to = i == 1 ? base : base + "-" + std::to_string(i);
-    // No overwrite of an earlier rejected file: link(2) fails if `to` exists.
-    if (::link(path.c_str(), to.c_str()) == 0) {
+    // Never over an earlier rejected file: RENAME_NOREPLACE (or link(2) where the file
+    // system has no such rename) fails if `to` exists.
+    if (::renameat2(AT_FDCWD, path.c_str(), AT_FDCWD, to.c_str(), RENAME_NOREPLACE) == 0) return to;
+    if (errno == EINVAL && ::link(path.c_str(), to.c_str()) == 0) {
       ::unlink(path.c_str());
       return to;
     }
