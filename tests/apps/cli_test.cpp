@@ -287,3 +287,12 @@ TEST(SnbvSil, SceneWhoseFlightVolumeCannotBePlannedIsRefused) {
   EXPECT_NE(r.out.find("with the flight volume of"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("planning.bounds: needs"), std::string::npos) << r.out;
 }
+
+TEST(SnbvOnboard, BuiltInDefaultsWithAPlannerFileAreCheckedToo) {
+  // No onboard file: the planner file's flight bounds still meet the memory rule.
+  const std::string planner = ::testing::TempDir() + "/huge_bounds_planner.yaml";
+  ASSERT_TRUE(writeFile(planner, "bounds: {min_m: [-1000, -1000, -1000], max_m: [1000, 1000, 1000]}\n"));
+  const auto r = run(kOnboard + " --check --planner " + planner);
+  EXPECT_EQ(r.status, 2) << r.out;
+  EXPECT_NE(r.out.find("built-in defaults + " + planner + ": planning.bounds: needs"), std::string::npos) << r.out;
+}
