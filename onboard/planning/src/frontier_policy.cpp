@@ -31,6 +31,7 @@ class FrontierPolicy final : public PlannerPolicy {
     (void)search;
     Selection out;
     out.frontier_clusters = findFrontiers();
+    if (scanInPlace(s, out)) return out;
     out.best = nearestView(s, out.goal_yaw_rad, s.vehicle_W);
     // Done when no large cluster is left that has not been set aside, in a volume with
     // observed free space (before the first frames there is none: not the end of it).
@@ -50,6 +51,34 @@ class FrontierPolicy final : public PlannerPolicy {
     Eigen::Vector3d centroid_W = Eigen::Vector3d::Zero();
     std::size_t size = 0;
   };
+
+  /// A tree that cannot leave the vehicle's spot (every node within kFrontierSameM of it:
+  /// the observed free space around the vehicle is too small for its clearance, as at the
+  /// collapsed room's start, facing its corner with the unseen space behind) gives no view
+  /// of any cluster but a turn towards it, and looking at a cluster from here again is what
+  /// sets it aside: the planner would set aside every cluster in front of it and end the
+  /// mission unexplored without ever moving. Instead it flies to the tree's node farthest
+  /// from the vehicle (a few centimetres; frames from there grow the free space), or, when
+  /// even that is not away from here, to its first turn candidate (a quarter turn with 3 of
+  /// them); nothing is set aside meanwhile.
+  bool scanInPlace(PlanState& s, Selection& out) const noexcept {
+    if (s.config.rrt.turn_candidates < 1 || s.nodes.size() < 2 || frontier_free_cells_ == 0) return false;
+    std::uint32_t farthest = 1;  // the first turn candidate (the tree puts them right after the root)
+    double far_m = 0.0;
+    for (std::size_t i = 1; i < s.nodes.size(); ++i) {
+      const double d = (s.nodes[i].viewpoint.p_W - s.vehicle_W).norm();
+      if (d >= kFrontierSameM) return false;
+      if (d > far_m) {
+        far_m = d;
+        farthest = static_cast<std::uint32_t>(i);
+      }
+    }
+    out.best = far_m > 0.05 ? farthest : 1u;
+    out.goal_yaw_rad = s.nodes[out.best].viewpoint.yaw_rad;
+    out.mode = Mode::kSearch;
+    s.branch_gain[out.best] = 1.0;
+    return true;
+  }
 
   /// Frontier selection (Yoder & Scherer 2016): the tree node that reaches a large-enough
   /// frontier cluster at least cost, cost = path length + distance beyond the view
