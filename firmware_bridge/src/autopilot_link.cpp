@@ -4,8 +4,9 @@
 #include <cmath>
 #include <cstring>
 
-#include "snbv/firmware_bridge/mavlink_tunnel.hpp"
+#include "snbv/firmware_bridge/dronecan_transport.hpp"
 #include "snbv/firmware_bridge/ned.hpp"
+#include "snbv/firmware_bridge/px4_mode.hpp"
 
 namespace snbv {
 namespace {
@@ -44,10 +45,17 @@ const char* toString(LinkState s) noexcept {
   return "?";
 }
 
-AutopilotLink::AutopilotLink(const LinkConfig& config, CanBus& bus, const Clock& clock) noexcept
+AutopilotLink::AutopilotLink(const LinkConfig& config, CanBus& bus, const Clock& clock)
+    : AutopilotLink(config, *std::make_unique<DroneCanTransport>(config, bus).release(), clock) {
+  owned_transport_.reset(static_cast<DroneCanTransport*>(&transport_));
+}
+
+AutopilotLink::~AutopilotLink() = default;
+
+AutopilotLink::AutopilotLink(const LinkConfig& config, LinkTransport& transport, const Clock& clock) noexcept
     : config_(config),
       clock_(clock),
-      node_(bus, static_cast<std::uint8_t>(config.node_id)),
+      transport_(transport),
       mav_tx_(static_cast<std::uint8_t>(config.mavlink_sysid),
               static_cast<std::uint8_t>(config.mavlink_compid)),
       timeout_(fromSeconds(config.autopilot_timeout_s)),
@@ -55,9 +63,7 @@ AutopilotLink::AutopilotLink(const LinkConfig& config, CanBus& bus, const Clock&
       retry_(fromSeconds(config.command_retry_s)),
       statustext_interval_(fromSeconds(config.statustext_min_interval_s)),
       setpoint_period_(periodOf(config.setpoint_rate_hz)),
-      node_status_period_(periodOf(config.node_status_rate_hz)),
       heartbeat_period_(periodOf(config.heartbeat_rate_hz)) {
-  node_.setNodeInfo(nodeInfo("org.snbv.companion", 0, 1));
   // Attitude first: each position report then finds a fresh attitude (the state is built
   // when the position arrives).
   streams_[0] = {mavlink::AttitudeQuaternion::kId, config.stream_rate_hz, true};
@@ -77,47 +83,27 @@ void AutopilotLink::spinOnce() noexcept {
   if (!started_) {
     started_ = true;
     start_ = now;
-    next_setpoint_ = next_node_status_ = next_heartbeat_ = next_request_ = now;
+    next_setpoint_ = next_heartbeat_ = next_request_ = now;
   }
-  dronecan::Transfer t;
-  while (node_.poll(t)) handleTransfer(t, now);
-  stats_.tunnel_wrong_serial = node_.stats().tunnel_wrong_serial;
+  transport_.poll(*this, now);
+  stats_.transport_rejected = transport_.stats().rx_rejected;
   updateState(now);
   requestStreams(now);
   sendDue(now);
   sendStatusTextDue(now);
 }
 
-void AutopilotLink::handleTransfer(const dronecan::Transfer& t, TimePoint now) noexcept {
-  if (t.meta.source != config_.autopilot_node_id) return;
-  if (t.meta.kind != dronecan::TransferKind::kMessage) return;
-  switch (t.meta.type_id) {
-    case dronecan::NodeStatus::kTypeId: {
-      dronecan::NodeStatus ns;
-      if (!decode(t.payload, t.size, ns)) break;
-      autopilot_.node_health = ns.health;
-      if (uptime_known_ && ns.uptime_sec < last_uptime_s_) autopilotRebooted();
-      uptime_known_ = true;
-      last_uptime_s_ = ns.uptime_sec;
-      break;
-    }
-    case dronecan::ArmingStatus::kTypeId: {
-      dronecan::ArmingStatus as;
-      if (decode(t.payload, t.size, as)) autopilot_.armed = as.status == dronecan::ArmingStatus::kFullyArmed;
-      break;
-    }
-    case dronecan::Targetted::kTypeId: {
-      dronecan::Targetted tunnel;
-      dronecan::TunnelMatch match;
-      match.serial_id = static_cast<std::int8_t>(config_.serial_id);
-      if (!node_.tunnelFor(t, tunnel, match)) break;
-      parser_.push(tunnel.buffer.data(), tunnel.buffer_len);
-      mavlink::Frame f;
-      while (parser_.poll(f)) handleMavlink(f, std::min(t.stamp, now));
-      break;
-    }
-    default: break;
-  }
+void AutopilotLink::onPeerUptime(std::uint32_t uptime_s) noexcept {
+  if (uptime_known_ && uptime_s < last_uptime_s_) autopilotRebooted();
+  uptime_known_ = true;
+  last_uptime_s_ = uptime_s;
+}
+
+void AutopilotLink::onMavlinkBytes(const std::uint8_t* bytes, std::size_t size, TimePoint stamp) noexcept {
+  parser_.push(bytes, size);
+  const TimePoint now = clock_.now();
+  mavlink::Frame f;
+  while (parser_.poll(f)) handleMavlink(f, std::min(stamp, now));
 }
 
 void AutopilotLink::autopilotRebooted() noexcept {
@@ -214,8 +200,11 @@ bool AutopilotLink::streamsFresh(TimePoint now) const noexcept {
 }
 
 bool AutopilotLink::autopilotInControlMode() const noexcept {
-  return autopilot_.armed && autopilot_.custom_mode == static_cast<std::uint32_t>(config_.guided_mode);
+  if (!autopilot_.armed) return false;
+  if (config_.autopilot == AutopilotKind::kPx4) return px4::mainMode(autopilot_.custom_mode) == px4::kMainOffboard;
+  return autopilot_.custom_mode == static_cast<std::uint32_t>(config_.guided_mode);
 }
+
 
 void AutopilotLink::handleMavlink(const mavlink::Frame& f, TimePoint now) noexcept {
   if (f.header.sysid != config_.autopilot_sysid || f.header.compid != config_.autopilot_compid) {
@@ -246,6 +235,14 @@ void AutopilotLink::handleMavlink(const mavlink::Frame& f, TimePoint now) noexce
       vehicle_.armed = autopilot_.armed;
       has_vehicle_ = true;
       ++stats_.state_updates;
+      if (state_ == LinkState::kStandby || state_ == LinkState::kDown) {
+        // PX4's proof of life before OFFBOARD: hold where the vehicle is (frozen once in control).
+        keepalive_ = Setpoint{};
+        keepalive_.stamp = now;
+        keepalive_.p_W = vehicle_.p_W_B;
+        keepalive_.yaw_rad = yawOf(vehicle_.q_W_B);
+        has_keepalive_ = true;
+      }
       if (need_hold_) {
         hold_ = Setpoint{};
         hold_.stamp = now;
@@ -308,12 +305,16 @@ void AutopilotLink::enterState(LinkState s, TimePoint now) noexcept {
     case LinkState::kStandby:
       if (from == LinkState::kUp || from == LinkState::kHolding) {
         ++stats_.control_losses;
-        statusText(mavlink::kSevNotice, "snbv: not armed in GUIDED, paused");
+        statusText(mavlink::kSevNotice, config_.autopilot == AutopilotKind::kPx4
+                                            ? "snbv: not armed in OFFBOARD, paused"
+                                            : "snbv: not armed in GUIDED, paused");
       }
       break;
     case LinkState::kHolding:
       ++stats_.recoveries;
-      statusText(mavlink::kSevNotice, "snbv: in GUIDED, holding, replanning");
+      statusText(mavlink::kSevNotice, config_.autopilot == AutopilotKind::kPx4
+                                          ? "snbv: in OFFBOARD, holding, replanning"
+                                          : "snbv: in GUIDED, holding, replanning");
       break;
     case LinkState::kUp:
       if (!ever_up_) statusText(mavlink::kSevInfo, "snbv: companion in control");
@@ -418,8 +419,9 @@ Status AutopilotLink::setSetpoint(const Setpoint& sp) noexcept {
 
 template <typename M>
 Status AutopilotLink::sendMavlink(const M& m) noexcept {
-  const Status s = sendMavlinkTunnel(node_, mav_tx_, static_cast<std::uint8_t>(config_.autopilot_node_id),
-                                     static_cast<std::int8_t>(config_.serial_id), m);
+  std::uint8_t buf[mavlink::kMaxFrame];
+  const std::size_t n = mav_tx_.write(m, buf, sizeof buf);
+  const Status s = transport_.sendFrame(buf, n);
   if (!s.isOk()) ++stats_.send_failures;
   return s;
 }
@@ -441,18 +443,12 @@ void AutopilotLink::sendSetpoint(const Setpoint& sp, TimePoint now) noexcept {
 }
 
 void AutopilotLink::sendDue(TimePoint now) noexcept {
-  if (now >= next_node_status_) {
-    dronecan::NodeStatus ns;
-    ns.uptime_sec =
-        static_cast<std::uint32_t>(std::chrono::duration_cast<std::chrono::seconds>(now - start_).count());
-    // Our own health only: ArduPilot refuses to arm while any node is not OK
-    // (AP_DroneCAN_DNA_Server prearm_check), so a link not up yet must not show here.
-    ns.health = static_cast<std::uint8_t>(service_health_ & 3u);
-    ns.mode = dronecan::NodeStatus::kOperational;
-    ns.vendor_specific_status_code = static_cast<std::uint16_t>(state_);
-    if (!node_.sendNodeStatus(ns).isOk()) ++stats_.send_failures;
-    advance(next_node_status_, now, node_status_period_);
-  }
+  LocalReport report;
+  report.uptime_s =
+      static_cast<std::uint32_t>(std::chrono::duration_cast<std::chrono::seconds>(now - start_).count());
+  report.health = service_health_;  // our own health only, never the link's (see the header)
+  report.link_state = static_cast<std::uint16_t>(state_);
+  transport_.report(report, now);
   if (now >= next_heartbeat_) {
     mavlink::Heartbeat hb;
     hb.type = kMavTypeOnboardController;
@@ -465,6 +461,10 @@ void AutopilotLink::sendDue(TimePoint now) noexcept {
     const Setpoint* sp = nullptr;
     if (state_ == LinkState::kUp && has_goal_) sp = &goal_;
     if (state_ == LinkState::kHolding && has_hold_) sp = &hold_;
+    // PX4 leaves OFFBOARD (and refuses to enter it) without a setpoint stream above 2 Hz.
+    if (sp == nullptr && config_.autopilot == AutopilotKind::kPx4 && state_ != LinkState::kDown && has_keepalive_) {
+      sp = &keepalive_;
+    }
     if (sp == nullptr) {
       next_setpoint_ = now;  // the first setpoint goes out as soon as there is one
       stream_idle_ = true;
@@ -475,6 +475,8 @@ void AutopilotLink::sendDue(TimePoint now) noexcept {
     sendSetpoint(*sp, now);
     if (sp == &hold_) {
       ++stats_.hold_setpoints_sent;
+    } else if (sp == &keepalive_) {
+      ++stats_.keepalive_setpoints_sent;
     } else {
       ++stats_.setpoints_sent;
     }
@@ -496,6 +498,10 @@ Status AutopilotLink::arm(bool on) noexcept {
   return sendCommand(mavlink::kCmdComponentArmDisarm, {on ? 1.0f : 0.0f, 0, 0, 0, 0, 0, 0});
 }
 Status AutopilotLink::setGuidedMode() noexcept {
+  if (config_.autopilot == AutopilotKind::kPx4) {
+    return sendCommand(mavlink::kCmdDoSetMode, {static_cast<float>(mavlink::kModeFlagCustomModeEnabled),
+                                                static_cast<float>(px4::kMainOffboard), 0, 0, 0, 0, 0});
+  }
   return sendCommand(mavlink::kCmdDoSetMode, {static_cast<float>(mavlink::kModeFlagCustomModeEnabled),
                                               static_cast<float>(config_.guided_mode), 0, 0, 0, 0, 0});
 }

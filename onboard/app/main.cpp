@@ -22,7 +22,9 @@
 #include "snbv/common/logger.hpp"
 #include "snbv/config/loader.hpp"
 #include "snbv/firmware_bridge/emulated_bus.hpp"
+#include "snbv/firmware_bridge/serial_transport.hpp"
 #include "snbv/firmware_bridge/socketcan.hpp"
+#include "snbv/firmware_bridge/udp_transport.hpp"
 #include "snbv/service/config_schema.hpp"
 #include "snbv/planning/config_schema.hpp"
 #include "snbv/service/load_config.hpp"
@@ -97,16 +99,30 @@ void printPlan(const snbv::OnboardConfig& c, const std::string& source) {
               c.planning.termination.rho, c.planning.termination.c_thre,
               c.planning.limits.max_velocity_mps, c.planning.limits.max_acceleration_mps2,
               c.planning.limits.max_yaw_rate_radps);
-  std::printf("  link: %s %s, node %d -> autopilot %d, setpoints %.0f Hz, timeout %.2f s\n",
-              c.link.transport == snbv::CanTransport::kSocketCan ? "socketcan" : "emulated",
-              c.link.transport == snbv::CanTransport::kSocketCan ? c.link.interface.c_str()
-                                                                 : c.link.emulated_bus.c_str(),
-              c.link.node_id, c.link.autopilot_node_id, c.link.setpoint_rate_hz,
-              c.link.autopilot_timeout_s);
+  const char* autopilot = c.link.autopilot == snbv::AutopilotKind::kPx4 ? "px4" : "ardupilot";
+  switch (c.link.transport) {
+    case snbv::LinkTransportKind::kSerial:
+      std::printf("  link: %s over serial %s at %d baud 8N1, setpoints %.0f Hz, timeout %.2f s\n", autopilot,
+                  c.link.serial.device.c_str(), c.link.serial.baud, c.link.setpoint_rate_hz,
+                  c.link.autopilot_timeout_s);
+      break;
+    case snbv::LinkTransportKind::kUdp:
+      std::printf("  link: %s over udp, listening on %s, remote %s, setpoints %.0f Hz, timeout %.2f s\n", autopilot,
+                  c.link.udp.bind.c_str(), c.link.udp.remote.empty() ? "learnt" : c.link.udp.remote.c_str(),
+                  c.link.setpoint_rate_hz, c.link.autopilot_timeout_s);
+      break;
+    default:
+      std::printf("  link: %s over %s %s, node %d -> autopilot %d, setpoints %.0f Hz, timeout %.2f s\n", autopilot,
+                  c.link.transport == snbv::LinkTransportKind::kSocketCan ? "socketcan" : "emulated",
+                  c.link.transport == snbv::LinkTransportKind::kSocketCan ? c.link.interface.c_str()
+                                                                          : c.link.emulated_bus.c_str(),
+                  c.link.node_id, c.link.autopilot_node_id, c.link.setpoint_rate_hz, c.link.autopilot_timeout_s);
+      break;
+  }
 }
 
 std::unique_ptr<snbv::RingCanBus> openBus(const snbv::LinkConfig& link, const snbv::Clock& clock, std::string& error) {
-  if (link.transport == snbv::CanTransport::kSocketCan) {
+  if (link.transport == snbv::LinkTransportKind::kSocketCan) {
     snbv::SocketCanOptions o;
     o.tx_ring = static_cast<std::size_t>(link.tx_ring_frames);
     o.rx_ring = static_cast<std::size_t>(link.rx_ring_frames);
@@ -132,6 +148,32 @@ std::unique_ptr<snbv::RingCanBus> openBus(const snbv::LinkConfig& link, const sn
     return nullptr;
   }
   return bus;
+}
+
+// MAVLink over a byte stream (serial, UDP); nullptr with `error` set when it cannot be opened.
+std::unique_ptr<snbv::LinkTransport> openStream(const snbv::LinkConfig& link, std::string& error) {
+  if (link.transport == snbv::LinkTransportKind::kSerial) {
+    snbv::SerialOptions o;
+    o.device = link.serial.device;
+    o.baud = link.serial.baud;
+    o.tx_buffer_bytes = static_cast<std::size_t>(link.serial.tx_buffer_bytes);
+    auto serial = std::make_unique<snbv::SerialTransport>(o);
+    if (const snbv::Status s = serial->open(); !s.isOk()) {
+      error = "serial " + link.serial.device + ": " + std::string(s.message());
+      return nullptr;
+    }
+    return serial;
+  }
+  snbv::UdpOptions o;
+  o.bind = link.udp.bind;
+  o.remote = link.udp.remote;
+  o.peer_timeout = snbv::fromSeconds(link.udp.peer_timeout_s);
+  auto udp = std::make_unique<snbv::UdpTransport>(o);
+  if (const snbv::Status s = udp->open(); !s.isOk()) {
+    error = "udp " + link.udp.bind + ": " + std::string(s.message());
+    return nullptr;
+  }
+  return udp;
 }
 
 int run(const snbv::OnboardConfig& cfg) {
@@ -174,14 +216,23 @@ int run(const snbv::OnboardConfig& cfg) {
   }
 
   std::string error;
-  auto bus = openBus(cfg.link, clock, error);
-  if (!bus) {
+  std::unique_ptr<snbv::RingCanBus> bus;
+  std::unique_ptr<snbv::LinkTransport> stream;
+  const bool over_can =
+      cfg.link.transport == snbv::LinkTransportKind::kSocketCan || cfg.link.transport == snbv::LinkTransportKind::kEmulated;
+  if (over_can) {
+    bus = openBus(cfg.link, clock, error);
+  } else {
+    stream = openStream(cfg.link, error);
+  }
+  if (!bus && !stream) {
     std::fprintf(stderr, "snbv_onboard: %s\n", error.c_str());
     return kExitStartFailed;
   }
   snbv::ServiceDeps deps;
   deps.clock = &clock;
   deps.bus = bus.get();
+  deps.transport = stream.get();
   deps.notifier = &notifier;
   deps.telemetry = telemetry;
   deps.log = &log;

@@ -126,7 +126,7 @@ int worldCommand(int argc, char** argv) {
   }
   const snbv::sim::MissionConfig& m = setup.mission;
   const snbv::OnboardConfig& onboard = setup.onboard;
-  if (onboard.link.transport != snbv::CanTransport::kEmulated) {
+  if (onboard.link.transport != snbv::LinkTransportKind::kEmulated) {
     std::fprintf(stderr, "snbv_sil world: %s: link.transport must be 'emulated' (the world runs the bus)\n",
                  setup.onboard_path.c_str());
     return kExitBadConfig;

@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "snbv/firmware_bridge/autopilot_link.hpp"
+#include "snbv/firmware_bridge/dronecan_node.hpp"
 #include "snbv/firmware_bridge/dronecan.hpp"
 #include "snbv/firmware_bridge/emulated_bus.hpp"
 #include "snbv/sim_autopilot/emulated_autopilot.hpp"

@@ -9,6 +9,7 @@
 
 #include "snbv/config/loader.hpp"
 #include "snbv/firmware_bridge/autopilot_link.hpp"
+#include "snbv/firmware_bridge/dronecan_node.hpp"
 #include "snbv/firmware_bridge/config_schema.hpp"
 #include "snbv/firmware_bridge/emulated_bus.hpp"
 #include "snbv/firmware_bridge/ned.hpp"
@@ -158,7 +159,7 @@ struct LinkFixture : ::testing::Test {
   EmulatedBusPort autopilot_port{clock, dir.file("hub"), dir.file("autopilot")};
   LinkConfig config = [] {
     LinkConfig c;
-    c.transport = CanTransport::kEmulated;
+    c.transport = LinkTransportKind::kEmulated;
     return c;
   }();
   std::unique_ptr<AutopilotLink> link;
@@ -374,10 +375,10 @@ TEST_F(LinkFixture, Issue15AcceptsProtocolUndefinedAndSendsAndMatchesTheSerialId
   autopilot_talks = true;
   run(milliseconds(600));
   EXPECT_EQ(link->stats().state_updates, before);
-  EXPECT_GT(link->stats().tunnel_wrong_serial, 0u);
+  EXPECT_GT(link->stats().transport_rejected, 0u);
   EXPECT_EQ(link->state(), LinkState::kDown);  // its streams no longer reach us
   // An out-of-range serial id can never leave.
-  EXPECT_FALSE(link->node().stats().send_failures > 0);
+  EXPECT_EQ(link->stats().send_failures, 0u);
   LinkConfig defaults;
   EXPECT_EQ(defaults.serial_id, 0);
 }
@@ -556,7 +557,7 @@ TEST(LinkConfigSchema, BadValuesAreRefusedWithTheKeyNamed) {
   auto good = config::loadText("transport: emulated\nemulated_bus: /tmp/bus\nnode_id: 42\nautopilot_node_id: 10\n",
                                "link.yaml", schema);
   ASSERT_TRUE(good) << good.error().message();
-  EXPECT_EQ(good->transport, CanTransport::kEmulated);
+  EXPECT_EQ(good->transport, LinkTransportKind::kEmulated);
   struct Bad {
     const char* yaml;
     const char* key;

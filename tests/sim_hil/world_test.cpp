@@ -22,6 +22,7 @@
 #include "snbv/config/loader.hpp"
 #include "snbv/dds/frames.hpp"
 #include "snbv/firmware_bridge/autopilot_link.hpp"
+#include "snbv/firmware_bridge/dronecan_node.hpp"
 #include "snbv/firmware_bridge/emulated_bus.hpp"
 #include "snbv/dds/telemetry.hpp"
 #include "snbv/mapping/mesh.hpp"

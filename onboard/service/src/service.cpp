@@ -17,6 +17,8 @@
 #include <vector>
 
 #include "snbv/firmware_bridge/autopilot_link.hpp"
+#include "snbv/firmware_bridge/dronecan_node.hpp"
+#include "snbv/firmware_bridge/dronecan_transport.hpp"
 #include "snbv/perception/coco.hpp"
 #include "snbv/perception/depth_segmenter.hpp"
 #include "snbv/service/cycle_stats.hpp"
@@ -63,7 +65,8 @@ std::string snapshotPath(const ServiceConfig& config) {
 struct OnboardService::Impl {
   Impl(const OnboardConfig& c, const ServiceDeps& d)
       : config(c), deps(d), clock(*d.clock), log(*d.log), notifier(*d.notifier), sink(*d.telemetry),
-        link(c.link, *d.bus, *d.clock),
+        can_transport(d.transport != nullptr ? nullptr : std::make_unique<DroneCanTransport>(c.link, *d.bus)),
+        link(c.link, d.transport != nullptr ? *d.transport : *can_transport, *d.clock),
         frames(c.service.frame_queue_depth,
                static_cast<std::size_t>(c.perception.camera.depth_width_px) *
                    static_cast<std::size_t>(c.perception.camera.depth_height_px),
@@ -388,8 +391,8 @@ struct OnboardService::Impl {
       link_losses.store(l.link_losses, std::memory_order_relaxed);
       link_recoveries.store(l.recoveries, std::memory_order_relaxed);
       link_state_updates.store(l.state_updates, std::memory_order_relaxed);
-      const BusStats b = deps.bus->stats();
-      bus_tx_dropped.store(b.tx_dropped_full + b.tx_dropped_timeout + b.tx_errors, std::memory_order_relaxed);
+      const TransportStats b = link.transport().stats();
+      bus_tx_dropped.store(b.tx_dropped, std::memory_order_relaxed);
       bus_tx_hw.store(b.tx_high_water, std::memory_order_relaxed);
       bus_rx_hw.store(b.rx_high_water, std::memory_order_relaxed);
       stats.record(clock.now() - start);
@@ -615,6 +618,7 @@ struct OnboardService::Impl {
   std::vector<ClassId> targets;
   std::unique_ptr<OnboardPipeline> pipeline;
   std::unique_ptr<MeshMirror> mirror;  // telemetry thread only; null when mesh_period_s is 0
+  std::unique_ptr<DroneCanTransport> can_transport;  // when deps give a CAN bus, not a transport
   AutopilotLink link;  // control thread only
   FrameQueue frames;
   HealthMonitor health;
@@ -677,7 +681,7 @@ OnboardService::OnboardService(std::unique_ptr<Impl> impl) noexcept : impl_(std:
 OnboardService::~OnboardService() { stop(); }
 
 Result<std::unique_ptr<OnboardService>> OnboardService::create(const OnboardConfig& config, const ServiceDeps& deps) {
-  if (deps.clock == nullptr || deps.bus == nullptr || deps.notifier == nullptr || deps.telemetry == nullptr ||
+  if (deps.clock == nullptr || (deps.bus == nullptr && deps.transport == nullptr) || deps.notifier == nullptr || deps.telemetry == nullptr ||
       deps.log == nullptr) {
     return Err{Status{StatusCode::kInvalidArgument, "service: a dependency is missing"}};
   }

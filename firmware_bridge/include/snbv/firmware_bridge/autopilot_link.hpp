@@ -1,10 +1,16 @@
 #pragma once
 /// AutopilotLink: the companion's end of the autopilot link (CAN.md "Behaviour" and
-/// "What ArduPilot really does").
+/// "What ArduPilot really does"; firmware_bridge/README.md for PX4).
 ///
-///  - Tunnel: sends on `serial_id` (the autopilot's CAN_D1_UC_S1_IDX) and accepts only
-///    transfers from `autopilot_node_id` on that serial_id, whatever their protocol field
-///    (ArduPilot sends UNDEFINED, 255).
+///  - Transport: a LinkTransport moves the MAVLink 2 frames (DroneCAN tunnel, UART, UDP);
+///    everything below is the same on each. Over DroneCAN the transport sends on
+///    `serial_id` and accepts only the autopilot node on it, whatever the protocol field.
+///  - Profile (`autopilot`): ArduPilot is in control mode armed in `guided_mode` (GUIDED 4);
+///    PX4 armed in OFFBOARD (HEARTBEAT custom_mode main mode 6, px4_mode.hpp). PX4 enters
+///    and stays in OFFBOARD only while it receives setpoints above 2 Hz, so with PX4 the link
+///    also streams while in contact but not in control (kStandby, or kUp/kHolding without a
+///    goal yet): a hold at the last reported position (the one before control began, once in
+///    control), counted in keepalive_setpoints_sent. ArduPilot gets nothing outside control.
 ///  - Streams: ArduPilot sends only HEARTBEAT unasked on this port. Once its HEARTBEAT is
 ///    heard the link requests ATTITUDE_QUATERNION and LOCAL_POSITION_NED at `stream_rate_hz`
 ///    with COMMAND_LONG MAV_CMD_SET_MESSAGE_INTERVAL, one request at a time, each confirmed by
@@ -16,8 +22,8 @@
 ///  - Supervision: in contact = HEARTBEAT within `heartbeat_timeout_s` and every requested
 ///    stream within `autopilot_timeout_s`. Out of contact → kDown: the listener is told,
 ///    setSetpoint() refuses goals, nothing is streamed.
-///  - Control: setpoints are streamed only while the autopilot reports itself armed in
-///    `guided_mode` (HEARTBEAT custom_mode; ArduCopter GUIDED 4). In contact but not so →
+///  - Control: goals are streamed only while the autopilot reports itself armed in its
+///    control mode (HEARTBEAT base_mode and custom_mode, above). In contact but not so →
 ///    kStandby (the goal is dropped, nothing streamed). Entering control again (after
 ///    kStandby or kDown, once the link had been up) → kHolding: a hold setpoint at the first
 ///    position reported after it (zero velocity, current yaw), goals refused until the
@@ -25,9 +31,9 @@
 ///    entry into control goes straight to kUp (there is no old goal).
 ///  - holdNow(): the onboard side failed; the goal becomes a hold at the latest position and
 ///    goes out at once.
-///  - NodeStatus at `node_status_rate_hz`, health = the service's own (setServiceHealth),
-///    never lowered for the link (ArduPilot's pre-arm check refuses to arm while a node is
-///    not OK); GetNodeInfo answered; MAVLink HEARTBEAT at `heartbeat_rate_hz`.
+///  - The transport's report (DroneCAN: NodeStatus) carries health = the service's own
+///    (setServiceHealth), never lowered for the link (ArduPilot's pre-arm check refuses to
+///    arm while a node is not OK); MAVLink HEARTBEAT at `heartbeat_rate_hz` on every transport.
 ///  - STATUSTEXT to the ground station for link events and statusText(), at most one per
 ///    `statustext_min_interval_s`, from a queue of 4 (a text arriving at a full queue is
 ///    dropped and counted).
@@ -40,21 +46,25 @@
 #include <array>
 #include <cstdint>
 
+#include <memory>
+
 #include "snbv/common/clock.hpp"
 #include "snbv/common/status.hpp"
-#include "snbv/firmware_bridge/can_bus.hpp"
 #include "snbv/firmware_bridge/config.hpp"
-#include "snbv/firmware_bridge/dronecan_node.hpp"
+#include "snbv/firmware_bridge/link_transport.hpp"
 #include "snbv/firmware_bridge/mavlink.hpp"
 #include "snbv/msgs/vehicle.hpp"
 
 namespace snbv {
 
+class CanBus;
+class DroneCanTransport;
+
 enum class LinkState : std::uint8_t {
   kDown,     ///< out of contact: no HEARTBEAT or a requested stream silent (also before the first contact)
-  kUp,       ///< in contact, armed in GUIDED, goals accepted
+  kUp,       ///< in contact, armed in the control mode (GUIDED / OFFBOARD), goals accepted
   kHolding,  ///< in control again after a loss or a mode change: holding until the planner resumes
-  kStandby,  ///< in contact but not armed in GUIDED: no goals, nothing streamed
+  kStandby,  ///< in contact but not armed in the control mode: no goals (PX4: a hold streamed)
 };
 [[nodiscard]] const char* toString(LinkState s) noexcept;
 
@@ -68,10 +78,11 @@ class LinkListener {
 struct LinkStats {
   std::uint64_t setpoints_sent = 0;
   std::uint64_t hold_setpoints_sent = 0;
+  std::uint64_t keepalive_setpoints_sent = 0;  ///< PX4: the hold streamed while no goal (OFFBOARD proof of life)
   std::uint64_t setpoints_refused = 0;  ///< setSetpoint() while down, standby or holding, or non-finite
   std::uint64_t link_losses = 0;
   std::uint64_t recoveries = 0;      ///< entries into kHolding (after a loss or a mode change)
-  std::uint64_t control_losses = 0;  ///< the autopilot left GUIDED or disarmed while we were in control
+  std::uint64_t control_losses = 0;  ///< the autopilot left its control mode or disarmed while we were in control
   std::uint64_t failure_holds = 0;   ///< holdNow() calls
   std::uint64_t autopilot_heartbeats = 0;
   std::uint64_t autopilot_reboots = 0;      ///< its uptime (NodeStatus) or time_boot_ms went back
@@ -82,7 +93,7 @@ struct LinkStats {
   std::uint64_t streams_stopped = 0;             ///< an acked stream went silent: requested again
   std::uint64_t statustexts_sent = 0;
   std::uint64_t statustexts_dropped = 0;  ///< arrived at a full queue (rate limit)
-  std::uint64_t tunnel_wrong_serial = 0;  ///< mirrors the node's counter
+  std::uint64_t transport_rejected = 0;   ///< mirrors the transport's rx_rejected (DroneCAN: wrong serial_id, ...)
   std::uint64_t state_updates = 0;        ///< LOCAL_POSITION_NED received
   std::uint64_t acks = 0;
   std::uint64_t status_texts = 0;
@@ -96,16 +107,21 @@ struct LinkStats {
 struct AutopilotStatus {
   bool heard = false;
   bool armed = false;
-  std::uint32_t custom_mode = 0;   ///< ArduPilot copter mode (4 GUIDED, 9 LAND, 17 BRAKE)
+  std::uint32_t custom_mode = 0;   ///< ArduPilot copter mode (4 GUIDED, 9 LAND, 17 BRAKE); PX4 main/sub (px4_mode.hpp)
   std::uint8_t system_status = 0;  ///< MAV_STATE
   std::uint8_t node_health = 0;    ///< its DroneCAN NodeStatus health
   mavlink::StatusText last_text{};
 };
 
-class AutopilotLink {
+class AutopilotLink final : private TransportEvents {
  public:
-  /// `bus` and `clock` outlive the link. Nothing is sent before the first spinOnce().
-  AutopilotLink(const LinkConfig& config, CanBus& bus, const Clock& clock) noexcept;
+  /// `transport` and `clock` outlive the link. Nothing is sent before the first spinOnce().
+  AutopilotLink(const LinkConfig& config, LinkTransport& transport, const Clock& clock) noexcept;
+  /// DroneCAN over `bus` (outlives the link): builds its own DroneCanTransport (allocates once).
+  AutopilotLink(const LinkConfig& config, CanBus& bus, const Clock& clock);
+  ~AutopilotLink() override;
+  AutopilotLink(const AutopilotLink&) = delete;
+  AutopilotLink& operator=(const AutopilotLink&) = delete;
 
   /// One cycle: receive everything pending, update the link state, send what is due.
   /// Call at least at the setpoint rate.
@@ -126,7 +142,7 @@ class AutopilotLink {
   /// Queues a STATUSTEXT for the ground station (truncated to 50 characters), sent at once
   /// or when the rate limit allows; dropped and counted when 4 are waiting.
   void statusText(std::uint8_t severity, const char* text) noexcept;
-  /// True while the autopilot reports itself armed in `guided_mode`.
+  /// True while the autopilot reports itself armed in its control mode (GUIDED / OFFBOARD).
   [[nodiscard]] bool autopilotInControlMode() const noexcept;
   /// True when every requested stream has been acknowledged.
   [[nodiscard]] bool streamsAcked() const noexcept;
@@ -140,6 +156,8 @@ class AutopilotLink {
   // COMMAND_LONG to the autopilot (kUnavailable until its HEARTBEAT is heard); the answer
   // arrives as lastAck().
   [[nodiscard]] Status arm(bool arm) noexcept;
+  /// DO_SET_MODE to the control mode: GUIDED (`guided_mode`) or PX4 OFFBOARD (param2 6),
+  /// which PX4 refuses unless our setpoint stream has been running (streamed in kStandby).
   [[nodiscard]] Status setGuidedMode() noexcept;
   [[nodiscard]] Status takeoff(double altitude_m) noexcept;
   [[nodiscard]] Status land() noexcept;
@@ -151,7 +169,7 @@ class AutopilotLink {
   [[nodiscard]] bool vehicleState(VehicleState& out) const noexcept;
   [[nodiscard]] const AutopilotStatus& autopilot() const noexcept { return autopilot_; }
   [[nodiscard]] const LinkStats& stats() const noexcept { return stats_; }
-  [[nodiscard]] const dronecan::DroneCanNode& node() const noexcept { return node_; }
+  [[nodiscard]] const LinkTransport& transport() const noexcept { return transport_; }
   [[nodiscard]] const mavlink::ParserStats& parserStats() const noexcept { return parser_.stats(); }
 
  private:
@@ -166,7 +184,10 @@ class AutopilotLink {
   };
   static constexpr std::size_t kStreams = 3;
 
-  void handleTransfer(const dronecan::Transfer& t, TimePoint now) noexcept;
+  void onMavlinkBytes(const std::uint8_t* bytes, std::size_t size, TimePoint stamp) noexcept override;
+  void onPeerUptime(std::uint32_t uptime_s) noexcept override;
+  void onPeerArmed(bool armed) noexcept override { autopilot_.armed = armed; }
+  void onPeerHealth(std::uint8_t health) noexcept override { autopilot_.node_health = health; }
   void handleAck(const mavlink::CommandAck& ack, TimePoint now) noexcept;
   void streamReceived(std::uint32_t msgid, std::uint32_t time_boot_ms, TimePoint now) noexcept;
   void autopilotRebooted() noexcept;
@@ -187,7 +208,8 @@ class AutopilotLink {
 
   LinkConfig config_;
   const Clock& clock_;
-  dronecan::DroneCanNode node_;
+  std::unique_ptr<DroneCanTransport> owned_transport_;  // only with the CanBus constructor
+  LinkTransport& transport_;
   mavlink::Sender mav_tx_;
   mavlink::Parser parser_;
   LinkListener* listener_ = nullptr;
@@ -215,10 +237,8 @@ class AutopilotLink {
   bool text_sent_ = false;
   TimePoint last_text_{};
   Duration setpoint_period_;
-  Duration node_status_period_;
   Duration heartbeat_period_;
   TimePoint next_setpoint_{};
-  TimePoint next_node_status_{};
   TimePoint next_heartbeat_{};
   TimePoint last_setpoint_sent_{};
   bool sent_any_setpoint_ = false;
@@ -228,13 +248,15 @@ class AutopilotLink {
   bool has_goal_ = false;
   Setpoint hold_{};
   bool has_hold_ = false;
+  Setpoint keepalive_{};  // PX4: hold at the last position reported outside control
+  bool has_keepalive_ = false;
   bool need_hold_ = false;  ///< holding, waiting for a fresh position to hold at
   VehicleState vehicle_{};
   bool has_vehicle_ = false;
   bool att_heard_ = false;
   mavlink::LocalPositionNed last_pos_{};
   mavlink::AttitudeQuaternion last_att_{};
-  std::uint8_t service_health_ = dronecan::NodeStatus::kOk;
+  std::uint8_t service_health_ = 0;  // NodeStatus OK
   static constexpr std::size_t kAckSlots = 8;
   std::array<mavlink::CommandAck, kAckSlots> acks_{};
   std::array<bool, kAckSlots> ack_used_{};

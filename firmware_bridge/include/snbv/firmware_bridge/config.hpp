@@ -1,15 +1,36 @@
 #pragma once
-/// Autopilot link parameters (../shared CAN.md: DroneCAN carrying MAVLink 2 in
-/// uavcan.tunnel.Targetted). Plain data; schema in config_schema.hpp.
+/// Autopilot link parameters (CAN.md: DroneCAN carrying MAVLink 2 in uavcan.tunnel.Targetted;
+/// or MAVLink 2 over a UART or UDP). Plain data; schema in config_schema.hpp.
 
 #include <string>
 
 namespace snbv {
 
-enum class CanTransport { kSocketCan, kEmulated };
+/// How MAVLink reaches the autopilot: DroneCAN on SocketCAN or the emulated bus, or a byte
+/// stream (UART, UDP).
+enum class LinkTransportKind { kSocketCan, kEmulated, kSerial, kUdp };
+/// Whose rules the link follows: ArduPilot GUIDED or PX4 OFFBOARD (firmware_bridge/README.md).
+enum class AutopilotKind { kArduPilot, kPx4 };
+
+/// MAVLink over a UART (to the autopilot's TELEM2).
+struct SerialLinkConfig {
+  std::string device = "/dev/ttyTHS1";  ///< the companion's UART
+  int baud = 921600;                    ///< = the autopilot's SERIALn_BAUD / SER_TEL2_BAUD
+  int tx_buffer_bytes = 4096;           ///< output ring [bytes]
+};
+
+/// MAVLink over UDP (mavlink-router, PX4's onboard UDP link).
+struct UdpLinkConfig {
+  std::string bind = "0.0.0.0:14540";  ///< where we listen
+  std::string remote;                  ///< where the autopilot listens; empty: learnt from its first datagram
+  double peer_timeout_s = 3.0;         ///< a learnt peer silent this long is learnt again
+};
 
 struct LinkConfig {
-  CanTransport transport = CanTransport::kSocketCan;
+  LinkTransportKind transport = LinkTransportKind::kSocketCan;
+  AutopilotKind autopilot = AutopilotKind::kArduPilot;
+  SerialLinkConfig serial;
+  UdpLinkConfig udp;
   std::string interface = "can0";                 ///< SocketCAN interface
   std::string emulated_bus = "/run/snbv/canbus";  ///< emulated bus hub socket (AF_UNIX)
   int node_id = 42;                               ///< our DroneCAN node id

@@ -40,6 +40,7 @@
 #include "snbv/common/logger.hpp"
 #include "snbv/common/status.hpp"
 #include "snbv/firmware_bridge/can_bus.hpp"
+#include "snbv/firmware_bridge/link_transport.hpp"
 #include "snbv/msgs/frames.hpp"
 #include "snbv/service/notifier.hpp"
 #include "snbv/service/onboard_config.hpp"
@@ -64,12 +65,13 @@ class CycleObserver {
 struct ServiceDeps {
   Clock* clock = nullptr;                ///< time for every loop (SteadyClock on the vehicle); its waits are
                                          ///< cancelled at stop(): give the service a clock of its own
-  CanBus* bus = nullptr;                 ///< the autopilot link's bus, opened
+  CanBus* bus = nullptr;                 ///< the autopilot link's CAN bus, opened (DroneCAN), or:
   Notifier* notifier = nullptr;          ///< sd_notify (READY/STATUS/WATCHDOG/STOPPING)
   TelemetrySink* telemetry = nullptr;
   Logger* log = nullptr;
   Duration watchdog_interval{};          ///< WATCHDOG_USEC (zero: not fed)
   CycleObserver* observer = nullptr;     ///< optional
+  LinkTransport* transport = nullptr;    ///< the link's transport, opened (serial, UDP); when set `bus` is unused
 };
 
 class OnboardService {

@@ -16,6 +16,7 @@
 #include "snbv/common/clock.hpp"
 #include "snbv/common/logger.hpp"
 #include "snbv/firmware_bridge/autopilot_link.hpp"
+#include "snbv/firmware_bridge/dronecan_node.hpp"
 #include "snbv/mapping/mesh.hpp"
 #include "snbv/msgs/vehicle.hpp"
 #include "snbv/planning/adaptive_strategy.hpp"
@@ -83,8 +84,10 @@ struct ServiceCounters {
   std::uint64_t streams_stopped = 0;        ///< acked streams that went silent (requested again)
   std::uint64_t failure_holds = 0;          ///< holds sent first on an onboard fault (a stuck thread)
   std::uint64_t stale_plans = 0;            ///< trajectories made before the last hold, never flown
-  std::uint64_t bus_tx_dropped = 0;         ///< CAN frames the bus dropped (ring full, retry timeout, errors)
-  std::size_t bus_tx_high_water = 0;        ///< deepest the CAN TX / RX rings have been [frames]
+  std::uint64_t bus_tx_dropped = 0;         ///< frames the link's transport dropped (CAN: ring full, retry
+                                            ///< timeout, errors; serial: ring full; UDP: no peer, socket full)
+  std::size_t bus_tx_high_water = 0;        ///< deepest the transport's TX / RX queues have been [CAN frames;
+                                            ///< serial/UDP bytes]
   std::size_t bus_rx_high_water = 0;
   // Telemetry and health.
   std::uint64_t meshes = 0;

@@ -26,6 +26,7 @@
 #include "snbv/common/clock.hpp"
 #include "snbv/common/status.hpp"
 #include "snbv/firmware_bridge/autopilot_link.hpp"
+#include "snbv/firmware_bridge/dronecan_node.hpp"
 #include "snbv/firmware_bridge/config.hpp"
 #include "snbv/firmware_bridge/emulated_bus.hpp"
 #include "snbv/sim_autopilot/dynamics_port.hpp"
