@@ -7,6 +7,7 @@
 
 #include "snbv/firmware_bridge/mavlink_tunnel.hpp"
 #include "snbv/firmware_bridge/ned.hpp"
+#include "snbv/firmware_bridge/px4_mode.hpp"
 
 namespace snbv::sim {
 namespace {
@@ -50,31 +51,118 @@ std::uint32_t wholeParam(float v) noexcept {
 
 }  // namespace
 
-EmulatedAutopilot::EmulatedAutopilot(const AutopilotConfig& config, CanBus& bus, const Clock& clock,
+EmulatedAutopilot::EmulatedAutopilot(const AutopilotConfig& config, LinkTransport& stream, const Clock& clock,
                                      VehiclePort& vehicle) noexcept
     : config_(config),
       clock_(clock),
       vehicle_(vehicle),
-      node_(bus, static_cast<std::uint8_t>(config.node_id)),
+      stream_(&stream),
       tx_(static_cast<std::uint8_t>(config.sysid), static_cast<std::uint8_t>(config.compid)) {
-  node_.setNodeInfo(nodeInfo("org.snbv.sim.autopilot", 4, 5));
+  initStreams();
+}
+
+void EmulatedAutopilot::initStreams() noexcept {
+  streams_[0].msgid = mavlink::LocalPositionNed::kId;
+  streams_[1].msgid = mavlink::AttitudeQuaternion::kId;
+  streams_[2].msgid = mavlink::SysStatus::kId;
+  streams_[3].msgid = mavlink::Heartbeat::kId;
+  for (StreamSlot& slot : streams_) slot.interval = defaultInterval(slot.msgid);
+}
+
+EmulatedAutopilot::EmulatedAutopilot(const AutopilotConfig& config, CanBus& bus, const Clock& clock,
+                                     VehiclePort& vehicle)
+    : config_(config),
+      clock_(clock),
+      vehicle_(vehicle),
+      node_(std::make_unique<dronecan::DroneCanNode>(bus, static_cast<std::uint8_t>(config.node_id))),
+      tx_(static_cast<std::uint8_t>(config.sysid), static_cast<std::uint8_t>(config.compid)) {
+  initStreams();
+  node_->setNodeInfo(nodeInfo("org.snbv.sim.autopilot", 4, 5));
   // AP_DroneCAN_serial.cpp update(): protocol UNDEFINED, LOCK_PORT, the port's baud.
   dronecan::TunnelTx tx;
   tx.protocol = dronecan::Targetted::kProtocolUndefined;
   tx.options = dronecan::Targetted::kOptionLockPort;
   tx.baudrate = std::min<std::uint32_t>(config.baudrate, 0xFFFFFFu);
-  node_.setTunnelTx(tx);
-  streams_[0].msgid = mavlink::LocalPositionNed::kId;
-  streams_[1].msgid = mavlink::AttitudeQuaternion::kId;
-  streams_[2].msgid = mavlink::SysStatus::kId;
-  streams_[3].msgid = mavlink::Heartbeat::kId;
-  streams_[3].interval = defaultInterval(mavlink::Heartbeat::kId);
+  node_->setTunnelTx(tx);
 }
 
-// Copter's SRn_* are 0 on this port: only HEARTBEAT, one of GCS_MAVLINK's deferred
-// messages, has a default (1 Hz); SET_MESSAGE_INTERVAL can change that one too.
+EmulatedAutopilot::~EmulatedAutopilot() = default;
+
+// ArduPilot: Copter's SRn_* are 0 on this port: only HEARTBEAT, one of GCS_MAVLINK's
+// deferred messages, has a default (1 Hz); SET_MESSAGE_INTERVAL can change that one too.
+// PX4: its mavlink module's onboard mode (mavlink_main.cpp MAVLINK_MODE_ONBOARD) streams
+// LOCAL_POSITION_NED at 30 Hz, ATTITUDE_QUATERNION at 50 Hz, SYS_STATUS at 1 Hz; HEARTBEAT 1 Hz.
 Duration EmulatedAutopilot::defaultInterval(std::uint32_t msgid) const noexcept {
-  return msgid == mavlink::Heartbeat::kId ? periodOf(config_.status_rate_hz) : Duration::zero();
+  if (msgid == mavlink::Heartbeat::kId) return periodOf(config_.status_rate_hz);
+  if (!px4()) return Duration::zero();
+  switch (msgid) {
+    case mavlink::LocalPositionNed::kId: return periodOf(30.0);
+    case mavlink::AttitudeQuaternion::kId: return periodOf(50.0);
+    case mavlink::SysStatus::kId: return periodOf(1.0);
+    default: return Duration::zero();
+  }
+}
+
+std::uint32_t EmulatedAutopilot::customMode() const noexcept {
+  if (!px4()) return static_cast<std::uint32_t>(mode_);
+  switch (mode_) {
+    case CopterMode::kGuided: return px4::customMode(px4::kMainOffboard);
+    case CopterMode::kLoiter: return px4::customMode(px4::kMainPosctl);
+    case CopterMode::kBrake: return px4::customMode(px4::kMainAuto, px4::kSubAutoLoiter);
+    case CopterMode::kLand: return px4::customMode(px4::kMainAuto, px4::kSubAutoLand);
+    case CopterMode::kStabilize:
+    default: return px4::customMode(px4::kMainManual);
+  }
+}
+
+bool EmulatedAutopilot::offboardSignal(TimePoint now) const noexcept {
+  const Duration max_gap = periodOf(config_.offboard_min_rate_hz);
+  return px4_signal_ && now - px4_last_setpoint_ <= max_gap &&
+         now - px4_signal_since_ >= fromSeconds(config_.offboard_signal_s);
+}
+
+// DO_SET_MODE as PX4's commander takes it: param1 base mode with CUSTOM_MODE_ENABLED, param2
+// the main mode, param3 the sub mode. A transition it refuses is TEMPORARILY_REJECTED.
+std::uint8_t EmulatedAutopilot::setModePx4(const mavlink::CommandLong& c, TimePoint now) noexcept {
+  const std::uint32_t main = wholeParam(c.param[1]);
+  const std::uint32_t sub = wholeParam(c.param[2]);
+  CopterMode m;
+  if (main == px4::kMainOffboard) {
+    m = CopterMode::kGuided;
+  } else if (main == px4::kMainPosctl) {
+    m = CopterMode::kLoiter;
+  } else if (main == px4::kMainManual) {
+    m = CopterMode::kStabilize;
+  } else if (main == px4::kMainAuto && sub == px4::kSubAutoLoiter) {
+    m = CopterMode::kBrake;
+  } else if (main == px4::kMainAuto && sub == px4::kSubAutoLand) {
+    m = CopterMode::kLand;
+  } else {
+    return mavlink::kResultUnsupported;
+  }
+  if (m == CopterMode::kGuided && !offboardSignal(now)) {
+    ++stats_.offboard_refused;
+    text(mavlink::kSevCritical, "Switching to Offboard is currently not available");
+    return mavlink::kResultTemporarilyRejected;
+  }
+  setMode(m);
+  return mavlink::kResultAccepted;
+}
+
+// In OFFBOARD the setpoint stream is the proof of life: COM_OF_LOSS_T without one and PX4
+// fails safe (COM_OBL_RC_ACT 0: Position mode, holding where it is).
+void EmulatedAutopilot::px4Offboard(TimePoint now) noexcept {
+  if (mode_ == CopterMode::kGuided && now - px4_last_setpoint_ > fromSeconds(config_.offboard_loss_timeout_s)) {
+    ++stats_.offboard_losses;
+    ++stats_.failsafes;
+    setMode(CopterMode::kLoiter);
+    text(mavlink::kSevCritical, "Failsafe: offboard signal lost, position mode");
+  }
+  if (config_.auto_offboard_request && armed_ && mode_ != CopterMode::kGuided && mode_ != CopterMode::kLand &&
+      now >= next_offboard_request_) {
+    next_offboard_request_ = now + std::chrono::seconds(1);
+    if (offboardSignal(now)) setMode(CopterMode::kGuided);
+  }
 }
 
 Duration EmulatedAutopilot::streamInterval(std::uint32_t msgid) const noexcept {
@@ -116,6 +204,7 @@ void EmulatedAutopilot::reboot(bool in_flight) noexcept {
   has_target_ = false;
   streaming_ = false;
   companion_hb_seen_ = false;
+  px4_signal_ = false;
   node_info_requested_ = false;
   companion_identified_ = false;
   failsafe_ = Failsafe::kNone;
@@ -133,8 +222,14 @@ std::uint32_t EmulatedAutopilot::bootMs(TimePoint now) const noexcept {
 
 template <typename M>
 void EmulatedAutopilot::send(const M& m) noexcept {
-  (void)sendMavlinkTunnel(node_, tx_, static_cast<std::uint8_t>(config_.companion_node_id),
-                          static_cast<std::int8_t>(config_.serial_id), m);
+  if (node_) {
+    (void)sendMavlinkTunnel(*node_, tx_, static_cast<std::uint8_t>(config_.companion_node_id),
+                            static_cast<std::int8_t>(config_.serial_id), m);
+  } else {
+    std::uint8_t buf[mavlink::kMaxFrame];
+    const std::size_t n = tx_.write(m, buf, sizeof buf);
+    (void)stream_->sendFrame(buf, n);
+  }
   last_tunnel_tx_ = clock_.now();
 }
 
@@ -179,6 +274,7 @@ void EmulatedAutopilot::setMode(CopterMode m) noexcept {
     has_target_ = false;
     hold_ = holdHere(s);
     streaming_ = false;
+    next_offboard_request_ = clock_.now();
   }
   if (m == CopterMode::kLand) {
     hold_ = holdHere(s);
@@ -198,8 +294,26 @@ void EmulatedAutopilot::spinOnce() noexcept {
       hold_ = holdHere(vehicle_.state());
     }
   }
+  if (node_) {
+    pollCan(now);
+  } else {
+    stream_->poll(*this, now);
+  }
+  control(now);
+  report(now);
+}
+
+void EmulatedAutopilot::onMavlinkBytes(const std::uint8_t* bytes, std::size_t size, TimePoint stamp) noexcept {
+  (void)stamp;
+  parser_.push(bytes, size);
+  const TimePoint now = clock_.now();
+  mavlink::Frame f;
+  while (parser_.poll(f)) handleMavlink(f, now);
+}
+
+void EmulatedAutopilot::pollCan(TimePoint now) noexcept {
   dronecan::Transfer t;
-  while (node_.poll(t)) {
+  while (node_->poll(t)) {
     if (t.meta.source != config_.companion_node_id) continue;
     if (t.meta.kind == dronecan::TransferKind::kResponse &&
         t.meta.type_id == dronecan::GetNodeInfoResponse::kTypeId) {
@@ -212,7 +326,7 @@ void EmulatedAutopilot::spinOnce() noexcept {
       dronecan::NodeStatus ns;
       if (decode(t.payload, t.size, ns)) companion_health_ = ns.health;
       companion_seen_ = true;
-      if (!node_info_requested_) node_info_requested_ = node_.requestNodeInfo(t.meta.source).isOk();
+      if (!node_info_requested_) node_info_requested_ = node_->requestNodeInfo(t.meta.source).isOk();
       continue;
     }
     // handle_tunnel_targetted(): serial_id and source node decide, not protocol or target.
@@ -220,13 +334,9 @@ void EmulatedAutopilot::spinOnce() noexcept {
     dronecan::TunnelMatch match;
     match.serial_id = static_cast<std::int8_t>(config_.serial_id);
     match.require_target = false;
-    if (!node_.tunnelFor(t, tunnel, match)) continue;
-    parser_.push(tunnel.buffer.data(), tunnel.buffer_len);
-    mavlink::Frame f;
-    while (parser_.poll(f)) handleMavlink(f, now);
+    if (!node_->tunnelFor(t, tunnel, match)) continue;
+    onMavlinkBytes(tunnel.buffer.data(), tunnel.buffer_len, now);
   }
-  control(now);
-  report(now);
 }
 
 void EmulatedAutopilot::handleMavlink(const mavlink::Frame& f, TimePoint now) noexcept {
@@ -263,6 +373,10 @@ void EmulatedAutopilot::handleCommand(const mavlink::CommandLong& c, TimePoint n
   const VehicleState s = vehicle_.state();
   switch (c.command) {
     case mavlink::kCmdDoSetMode: {
+      if (px4()) {
+        ack(c, setModePx4(c, now));
+        return;
+      }
       const std::uint32_t m = wholeParam(c.param[1]);
       if (m != 0 && m != 4 && m != 5 && m != 9 && m != 17) {
         ack(c, mavlink::kResultUnsupported);
@@ -286,7 +400,7 @@ void EmulatedAutopilot::handleCommand(const mavlink::CommandLong& c, TimePoint n
           std::snprintf(msg, sizeof msg, "PreArm: Node %d unhealthy!", config_.companion_node_id);
           text(mavlink::kSevCritical, msg);
           ack(c, mavlink::kResultFailed);
-        } else if (mode_ != CopterMode::kGuided || !vehicle_.setArmed(true)) {
+        } else if ((px4() ? mode_ == CopterMode::kLand : mode_ != CopterMode::kGuided) || !vehicle_.setArmed(true)) {
           ack(c, mavlink::kResultDenied);
         } else {
           armed_ = true;
@@ -310,6 +424,10 @@ void EmulatedAutopilot::handleCommand(const mavlink::CommandLong& c, TimePoint n
       }
       return;
     case mavlink::kCmdNavTakeoff: {
+      if (px4()) {  // PX4 switches to AUTO_TAKEOFF: not modelled
+        ack(c, mavlink::kResultUnsupported);
+        return;
+      }
       if (!armed_ || mode_ != CopterMode::kGuided || !onGround(s) || !std::isfinite(c.param[6]) ||
           c.param[6] <= 0) {
         ack(c, mavlink::kResultTemporarilyRejected);
@@ -337,6 +455,13 @@ void EmulatedAutopilot::handleSetpoint(const mavlink::SetPositionTargetLocalNed&
       m.coordinate_frame != mavlink::kFrameLocalNed || !finiteTarget(m)) {
     ++stats_.setpoints_invalid;
     return;
+  }
+  if (px4()) {
+    // mavlink_receiver: any valid setpoint for us is the offboard signal, in every mode; a
+    // break longer than 1/offboard_min_rate_hz starts it over.
+    if (!px4_signal_ || now - px4_last_setpoint_ > periodOf(config_.offboard_min_rate_hz)) px4_signal_since_ = now;
+    px4_signal_ = true;
+    px4_last_setpoint_ = now;
   }
   if (!armed_) {
     ++stats_.setpoints_rejected_disarmed;
@@ -376,6 +501,7 @@ void EmulatedAutopilot::enterFailsafe(TimePoint now) noexcept {
 
 void EmulatedAutopilot::control(TimePoint now) noexcept {
   if (!armed_) return;
+  if (px4()) px4Offboard(now);
   const VehicleState s = vehicle_.state();
   const Duration companion_timeout = fromSeconds(config_.companion_timeout_s);
   if (config_.companion_failsafe && mode_ == CopterMode::kGuided && failsafe_ == Failsafe::kNone) {
@@ -440,10 +566,10 @@ void EmulatedAutopilot::report(TimePoint now) noexcept {
     ns.uptime_sec =
         static_cast<std::uint32_t>(std::chrono::duration_cast<std::chrono::seconds>(now - start_).count());
     ns.health = failsafe_ != Failsafe::kNone ? dronecan::NodeStatus::kWarning : dronecan::NodeStatus::kOk;
-    (void)node_.sendNodeStatus(ns);
+    if (node_) (void)node_->sendNodeStatus(ns);
     dronecan::ArmingStatus as;
     as.status = armed_ ? dronecan::ArmingStatus::kFullyArmed : dronecan::ArmingStatus::kDisarmed;
-    (void)node_.sendArmingStatus(as);
+    if (node_) (void)node_->sendArmingStatus(as);
     advance(next_status_, now, periodOf(config_.status_rate_hz));
   }
 }
@@ -470,8 +596,8 @@ void EmulatedAutopilot::sendStreams(TimePoint now) noexcept {
       case mavlink::Heartbeat::kId: {
         mavlink::Heartbeat hb;
         hb.type = kMavTypeQuadrotor;
-        hb.autopilot = kMavAutopilotArdupilot;
-        hb.custom_mode = static_cast<std::uint32_t>(mode_);
+        hb.autopilot = px4() ? px4::kMavAutopilotPx4 : kMavAutopilotArdupilot;
+        hb.custom_mode = customMode();
         hb.base_mode =
             static_cast<std::uint8_t>(mavlink::kModeFlagCustomModeEnabled |
                                       (mode_ == CopterMode::kGuided ? mavlink::kModeFlagGuidedEnabled : 0) |
@@ -495,8 +621,8 @@ void EmulatedAutopilot::sendStreams(TimePoint now) noexcept {
     }
   }
   // AP_DroneCAN_serial.cpp update(): a transfer at least every 500 ms, empty if need be.
-  if (now - last_tunnel_tx_ > std::chrono::milliseconds(500)) {
-    (void)node_.sendTunnel(static_cast<std::uint8_t>(config_.companion_node_id),
+  if (node_ && now - last_tunnel_tx_ > std::chrono::milliseconds(500)) {
+    (void)node_->sendTunnel(static_cast<std::uint8_t>(config_.companion_node_id),
                            static_cast<std::int8_t>(config_.serial_id), nullptr, 0);
     last_tunnel_tx_ = now;
     ++stats_.keepalives;

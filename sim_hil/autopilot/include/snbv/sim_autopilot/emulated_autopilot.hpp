@@ -31,20 +31,45 @@
 ///    was_watchdog_armed()), which `in_flight` models.
 ///  - HEARTBEAT (unless re-timed), NodeStatus and ArmingStatus at 1 Hz; asks the companion for GetNodeInfo
 ///    once it sees its NodeStatus.
+///
+/// The PX4 profile (`profile = kPx4`), on a MAVLink byte stream (UDP or serial: PX4 takes no
+/// companion setpoints over DroneCAN), modelled on PX4's offboard docs and source (the
+/// facts and where they come from: firmware_bridge/README.md "PX4 offboard"):
+///  - HEARTBEAT autopilot MAV_AUTOPILOT_PX4, custom_mode main/sub mode (px4_custom_mode.h):
+///    MANUAL, POSCTL (hold), AUTO_LOITER, AUTO_LAND, OFFBOARD.
+///  - Streams as PX4's mavlink module in onboard mode (mavlink_main.cpp MAVLINK_MODE_ONBOARD):
+///    LOCAL_POSITION_NED 30 Hz, ATTITUDE_QUATERNION 50 Hz, SYS_STATUS and HEARTBEAT 1 Hz
+///    unasked; SET_MESSAGE_INTERVAL re-times them (0: that default, -1: off).
+///  - Offboard signal: SET_POSITION_TARGET_LOCAL_NED for us, valid, in any mode, at more than
+///    `offboard_min_rate_hz` (2 Hz) without a break for `offboard_signal_s` (1 s). DO_SET_MODE
+///    OFFBOARD without it is refused (TEMPORARILY_REJECTED, a STATUSTEXT). Setpoints are acted
+///    on only armed in OFFBOARD.
+///  - In OFFBOARD, no setpoint for `offboard_loss_timeout_s` (COM_OF_LOSS_T, 1 s) → failsafe
+///    to POSCTL (COM_OBL_RC_ACT 0, Position mode), holding where it is, shown in HEARTBEAT.
+///  - No DroneCAN (no NodeStatus, no unhealthy-node check, no keep-alive), no GUID_TIMEOUT,
+///    no NAV_TAKEOFF (answered UNSUPPORTED; PX4 would switch to AUTO_TAKEOFF, not modelled);
+///    arming in any mode but AUTO_LAND. `auto_offboard_request` models a pilot holding the
+///    RC offboard switch: OFFBOARD is requested every second, under the same rule.
 /// Time from the injected Clock; single-threaded; spinOnce() is allocation-free.
 
 #include <array>
 #include <cstdint>
 
+#include <memory>
+
 #include "snbv/common/clock.hpp"
 #include "snbv/firmware_bridge/can_bus.hpp"
 #include "snbv/firmware_bridge/dronecan_node.hpp"
+#include "snbv/firmware_bridge/link_transport.hpp"
 #include "snbv/firmware_bridge/mavlink.hpp"
 #include "snbv/sim_autopilot/vehicle_port.hpp"
 
 namespace snbv::sim {
 
+enum class AutopilotProfile : std::uint8_t { kArduPilot, kPx4 };
+
 struct AutopilotConfig {
+  AutopilotProfile profile = AutopilotProfile::kArduPilot;
   int node_id = 10;                 ///< our DroneCAN node id
   int companion_node_id = 42;       ///< the companion's DroneCAN node id
   int serial_id = 0;                ///< CAN_D1_UC_S1_IDX: the tunnel serial_id it sends on and accepts
@@ -67,6 +92,11 @@ struct AutopilotConfig {
   /// a SITL started airborne; SIL missions begin hovering at the scene's start pose). The
   /// companion watchdog runs from that first spin.
   bool airborne_start = false;
+  // PX4 profile only.
+  double offboard_min_rate_hz = 2.0;     ///< the offboard signal: setpoints faster than this ...
+  double offboard_signal_s = 1.0;        ///< ... for this long before OFFBOARD can be entered
+  double offboard_loss_timeout_s = 1.0;  ///< COM_OF_LOSS_T: in OFFBOARD, no setpoint this long → POSCTL
+  bool auto_offboard_request = false;    ///< a pilot's RC offboard switch: OFFBOARD requested every second
 };
 
 enum class CopterMode : std::uint32_t { kStabilize = 0, kGuided = 4, kLoiter = 5, kLand = 9, kBrake = 17 };
@@ -89,13 +119,20 @@ struct AutopilotStats {
   std::uint64_t keepalives = 0;  ///< empty tunnel transfers
   std::uint64_t reboots = 0;
   std::uint64_t vehicle_commands = 0;  ///< setpoints handed to the vehicle port
+  std::uint64_t offboard_refused = 0;  ///< PX4: OFFBOARD requested without the offboard signal
+  std::uint64_t offboard_losses = 0;   ///< PX4: left OFFBOARD for POSCTL, setpoints stopped (COM_OF_LOSS_T)
 };
 
-class EmulatedAutopilot {
+class EmulatedAutopilot final : private TransportEvents {
  public:
-  /// `bus`, `clock` and `vehicle` outlive the autopilot.
-  EmulatedAutopilot(const AutopilotConfig& config, CanBus& bus, const Clock& clock,
+  /// DroneCAN (ArduPilot's CAN serial port): `bus`, `clock` and `vehicle` outlive the autopilot.
+  EmulatedAutopilot(const AutopilotConfig& config, CanBus& bus, const Clock& clock, VehiclePort& vehicle);
+  /// MAVLink on a byte stream (its TELEM port over UDP or a UART): `stream` outlives it.
+  EmulatedAutopilot(const AutopilotConfig& config, LinkTransport& stream, const Clock& clock,
                     VehiclePort& vehicle) noexcept;
+  ~EmulatedAutopilot() override;
+  EmulatedAutopilot(const EmulatedAutopilot&) = delete;
+  EmulatedAutopilot& operator=(const EmulatedAutopilot&) = delete;
 
   /// One autopilot cycle: receive, run the mode logic, command the vehicle, report.
   void spinOnce() noexcept;
@@ -109,13 +146,18 @@ class EmulatedAutopilot {
   [[nodiscard]] Duration streamInterval(std::uint32_t msgid) const noexcept;
 
   [[nodiscard]] CopterMode mode() const noexcept { return mode_; }
+  /// The mode as HEARTBEAT reports it (ArduPilot: the Copter mode; PX4: main/sub mode).
+  [[nodiscard]] std::uint32_t customMode() const noexcept;
+  /// PX4: the offboard signal is there now (OFFBOARD may be entered).
+  [[nodiscard]] bool offboardSignal(TimePoint now) const noexcept;
   [[nodiscard]] bool armed() const noexcept { return armed_; }
   [[nodiscard]] Failsafe failsafe() const noexcept { return failsafe_; }
   /// When the current failsafe began (valid while failsafe() != kNone).
   [[nodiscard]] TimePoint failsafeSince() const noexcept { return failsafe_since_; }
   [[nodiscard]] bool companionIdentified() const noexcept { return companion_identified_; }
   [[nodiscard]] const AutopilotStats& stats() const noexcept { return stats_; }
-  [[nodiscard]] const dronecan::DroneCanNode& node() const noexcept { return node_; }
+  /// DroneCAN only (the CanBus constructor).
+  [[nodiscard]] const dronecan::DroneCanNode& node() const noexcept { return *node_; }
   [[nodiscard]] const mavlink::ParserStats& parserStats() const noexcept { return parser_.stats(); }
 
  private:
@@ -133,6 +175,12 @@ class EmulatedAutopilot {
     bool use_yaw = false;
     bool timed_out = false;
   };
+  void onMavlinkBytes(const std::uint8_t* bytes, std::size_t size, TimePoint stamp) noexcept override;
+  void pollCan(TimePoint now) noexcept;
+  void initStreams() noexcept;
+  [[nodiscard]] bool px4() const noexcept { return config_.profile == AutopilotProfile::kPx4; }
+  [[nodiscard]] std::uint8_t setModePx4(const mavlink::CommandLong& c, TimePoint now) noexcept;
+  void px4Offboard(TimePoint now) noexcept;
   void handleMavlink(const mavlink::Frame& f, TimePoint now) noexcept;
   void handleCommand(const mavlink::CommandLong& c, TimePoint now) noexcept;
   void handleSetpoint(const mavlink::SetPositionTargetLocalNed& m, TimePoint now) noexcept;
@@ -154,7 +202,8 @@ class EmulatedAutopilot {
   AutopilotConfig config_;
   const Clock& clock_;
   VehiclePort& vehicle_;
-  dronecan::DroneCanNode node_;
+  std::unique_ptr<dronecan::DroneCanNode> node_;  // DroneCAN; null on a byte stream
+  LinkTransport* stream_ = nullptr;              // the byte stream; null on DroneCAN
   mavlink::Sender tx_;
   mavlink::Parser parser_;
   bool started_ = false;
@@ -179,6 +228,10 @@ class EmulatedAutopilot {
   bool companion_seen_ = false;
   bool node_info_requested_ = false;
   bool companion_identified_ = false;
+  bool px4_signal_ = false;  // PX4: setpoints arriving without a break longer than 1/offboard_min_rate_hz
+  TimePoint px4_signal_since_{};
+  TimePoint px4_last_setpoint_{};
+  TimePoint next_offboard_request_{};
   AutopilotStats stats_{};
 };
 
