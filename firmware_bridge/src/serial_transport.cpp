@@ -1,6 +1,7 @@
 #include "snbv/firmware_bridge/serial_transport.hpp"
 
 #include <fcntl.h>
+#include <poll.h>
 #include <termios.h>
 #include <unistd.h>
 
@@ -51,18 +52,11 @@ void SerialTransport::closeFd() noexcept {
   fd_ = -1;
 }
 
-Status SerialTransport::open() noexcept {
+Status SerialTransport::configure(int fd) noexcept {
   speed_t speed;
   if (!baudWord(options_.baud, speed)) return {StatusCode::kInvalidArgument, "serial: unsupported baud"};
-  closeFd();
-  const int fd = ::open(options_.device.c_str(), O_RDWR | O_NOCTTY | O_NONBLOCK | O_CLOEXEC);
-  if (fd < 0) return {StatusCode::kIoError, std::strerror(errno)};
   termios t{};
-  if (::tcgetattr(fd, &t) != 0) {
-    const int e = errno;
-    ::close(fd);
-    return {StatusCode::kIoError, std::strerror(e)};
-  }
+  if (::tcgetattr(fd, &t) != 0) return {StatusCode::kIoError, std::strerror(errno)};
   ::cfmakeraw(&t);  // no echo, no line discipline, no CR/LF mapping, 8 bits
   t.c_cflag &= ~static_cast<tcflag_t>(CSTOPB | PARENB | CRTSCTS | CSIZE);
   t.c_cflag |= CS8 | CLOCAL | CREAD;  // 8N1, ignore modem lines
@@ -70,12 +64,31 @@ Status SerialTransport::open() noexcept {
   t.c_cc[VTIME] = 0;
   ::cfsetispeed(&t, speed);
   ::cfsetospeed(&t, speed);
-  if (::tcsetattr(fd, TCSANOW, &t) != 0) {
-    const int e = errno;
+  if (::tcsetattr(fd, TCSANOW, &t) != 0) return {StatusCode::kIoError, std::strerror(errno)};
+  return Status::ok();
+}
+
+Status SerialTransport::open() noexcept {
+  if (!supportedBaud(options_.baud)) return {StatusCode::kInvalidArgument, "serial: unsupported baud"};
+  closeFd();
+  const int fd = ::open(options_.device.c_str(), O_RDWR | O_NOCTTY | O_NONBLOCK | O_CLOEXEC);
+  if (fd < 0) return {StatusCode::kIoError, std::strerror(errno)};
+  if (Status s = configure(fd); !s.isOk()) {
     ::close(fd);
-    return {StatusCode::kIoError, std::strerror(e)};
+    return s;
   }
   fd_ = fd;
+  failed_ = false;
+  return Status::ok();
+}
+
+Status SerialTransport::adopt(int fd) noexcept {
+  closeFd();
+  const int flags = ::fcntl(fd, F_GETFL);
+  if (flags < 0 || ::fcntl(fd, F_SETFL, flags | O_NONBLOCK) != 0) return {StatusCode::kIoError, std::strerror(errno)};
+  if (Status s = configure(fd); !s.isOk()) return s;
+  fd_ = fd;
+  adopted_ = true;
   failed_ = false;
   return Status::ok();
 }
@@ -120,6 +133,7 @@ void SerialTransport::flush() noexcept {
 }
 
 void SerialTransport::poll(TransportEvents& events, TimePoint now) noexcept {
+  if (failed_ && adopted_) return;  // nothing to reopen
   if (failed_) {
     // The device went away (a USB adapter unplugged, a pty closed): try again, at most once a second.
     if (now - failed_at_ < kReopenInterval) return;
@@ -144,7 +158,13 @@ void SerialTransport::poll(TransportEvents& events, TimePoint now) noexcept {
       continue;
     }
     if (n < 0 && (errno == EAGAIN || errno == EWOULDBLOCK || errno == EINTR)) return;
-    // EIO (a pty whose other end closed, a device unplugged) or end of file.
+    // With VMIN = VTIME = 0 a tty read returns 0 when nothing is there, and also once it
+    // hung up: poll(2) tells them apart.
+    if (n == 0) {
+      pollfd pfd{fd_, POLLIN, 0};
+      if (::poll(&pfd, 1, 0) <= 0 || (pfd.revents & (POLLHUP | POLLERR | POLLNVAL)) == 0) return;
+    }
+    // EIO / ENXIO / ENODEV: the device went away (a USB adapter unplugged, a pty's master closed).
     ++serial_stats_.hangups;
     ++stats_.rx_errors;
     failed_ = true;

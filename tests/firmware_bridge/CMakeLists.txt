@@ -1,5 +1,5 @@
 snbv_test(firmware_bridge_test
-  SOURCES dronecan_test.cpp mavlink_test.cpp transport_test.cpp link_test.cpp
+  SOURCES dronecan_test.cpp mavlink_test.cpp transport_test.cpp link_test.cpp stream_transport_test.cpp
   DEPS snbv::firmware_bridge)
 
 snbv_test(sim_autopilot_test

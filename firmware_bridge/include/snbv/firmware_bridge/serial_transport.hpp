@@ -29,7 +29,7 @@ struct SerialOptions {
 struct SerialStats {
   std::uint64_t write_again = 0;    ///< writes refused with EAGAIN (kept and retried)
   std::uint64_t reopens = 0;        ///< the device was opened again after an error
-  std::uint64_t hangups = 0;        ///< reads that saw the device go away (EIO, end of file)
+  std::uint64_t hangups = 0;        ///< reads that saw the device go away (EIO, ENXIO, ENODEV)
   std::uint64_t write_errors = 0;   ///< writes that failed otherwise (the device is reopened)
 };
 
@@ -47,6 +47,9 @@ class SerialTransport final : public LinkTransport {
   /// Opens and configures the device (raw 8N1, baud). kInvalidArgument for an unsupported
   /// baud; kIoError naming the device and errno otherwise.
   [[nodiscard]] Status open() noexcept;
+  /// Takes an open descriptor (a pty's master end in tests: the emulated autopilot's UART)
+  /// and configures it like open(); the transport closes it. It is not reopened on error.
+  [[nodiscard]] Status adopt(int fd) noexcept;
   [[nodiscard]] bool isOpen() const noexcept { return fd_ >= 0; }
 
   [[nodiscard]] Status sendFrame(const std::uint8_t* frame, std::size_t size) noexcept override;
@@ -60,6 +63,7 @@ class SerialTransport final : public LinkTransport {
  private:
   void flush() noexcept;
   void closeFd() noexcept;
+  [[nodiscard]] Status configure(int fd) noexcept;
 
   SerialOptions options_;
   int fd_ = -1;
@@ -67,6 +71,7 @@ class SerialTransport final : public LinkTransport {
   std::size_t tx_head_ = 0;
   std::size_t tx_size_ = 0;
   bool failed_ = false;
+  bool adopted_ = false;
   TimePoint failed_at_{};
   TransportStats stats_{};
   SerialStats serial_stats_{};
