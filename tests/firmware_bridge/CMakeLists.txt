@@ -3,7 +3,7 @@ snbv_test(firmware_bridge_test
   DEPS snbv::firmware_bridge)
 
 snbv_test(sim_autopilot_test
-  SOURCES autopilot_sil_test.cpp
+  SOURCES autopilot_sil_test.cpp px4_sil_test.cpp
   DEPS snbv::sim_autopilot snbv::firmware_bridge)
 
 snbv_test(candump_test

@@ -51,6 +51,8 @@ class SerialTransport final : public LinkTransport {
   /// and configures it like open(); the transport closes it. It is not reopened on error.
   [[nodiscard]] Status adopt(int fd) noexcept;
   [[nodiscard]] bool isOpen() const noexcept { return fd_ >= 0; }
+  /// The descriptor, for poll(2) in a runner that waits for input (-1 when closed).
+  [[nodiscard]] int fd() const noexcept { return fd_; }
 
   [[nodiscard]] Status sendFrame(const std::uint8_t* frame, std::size_t size) noexcept override;
   void poll(TransportEvents& events, TimePoint now) noexcept override;
