@@ -201,10 +201,10 @@ bool AutopilotLink::streamsFresh(TimePoint now) const noexcept {
 
 bool AutopilotLink::autopilotInControlMode() const noexcept {
   if (!autopilot_.armed) return false;
-  if (config_.autopilot == AutopilotKind::kPx4) return px4::mainMode(autopilot_.custom_mode) == px4::kMainOffboard;
+  if (config_.autopilot == AutopilotKind::kPx4)
+    return px4::mainMode(autopilot_.custom_mode) == px4::kMainOffboard;
   return autopilot_.custom_mode == static_cast<std::uint32_t>(config_.guided_mode);
 }
-
 
 void AutopilotLink::handleMavlink(const mavlink::Frame& f, TimePoint now) noexcept {
   if (f.header.sysid != config_.autopilot_sysid || f.header.compid != config_.autopilot_compid) {
@@ -462,7 +462,8 @@ void AutopilotLink::sendDue(TimePoint now) noexcept {
     if (state_ == LinkState::kUp && has_goal_) sp = &goal_;
     if (state_ == LinkState::kHolding && has_hold_) sp = &hold_;
     // PX4 leaves OFFBOARD (and refuses to enter it) without a setpoint stream above 2 Hz.
-    if (sp == nullptr && config_.autopilot == AutopilotKind::kPx4 && state_ != LinkState::kDown && has_keepalive_) {
+    if (sp == nullptr && config_.autopilot == AutopilotKind::kPx4 && state_ != LinkState::kDown &&
+        has_keepalive_) {
       sp = &keepalive_;
     }
     if (sp == nullptr) {

@@ -11,14 +11,17 @@ namespace {
 const config::TypedSection<SerialLinkConfig>& serialSchema() {
   static const auto schema = [] {
     config::TypedSection<SerialLinkConfig> s("serial", "MAVLink 2 over a UART (transport: serial)");
-    s.add("device", &SerialLinkConfig::device).items(1, 255).doc("The companion's UART device wired to TELEM2");
+    s.add("device", &SerialLinkConfig::device)
+        .items(1, 255)
+        .doc("The companion's UART device wired to TELEM2");
     s.add("baud", &SerialLinkConfig::baud)
         .range(9600, 3000000)
         .doc("Baud, 8N1, no flow control: the autopilot's SERIALn_BAUD (ArduPilot) or SER_TEL2_BAUD (PX4)");
     s.add("tx_buffer_bytes", &SerialLinkConfig::tx_buffer_bytes)
         .range(512, 65536)
         .doc("Output ring; a frame that does not fit is dropped and counted");
-    s.addCheck("baud", "a baud termios can set (9600 19200 38400 57600 115200 230400 460800 500000 576000 921600 "
+    s.addCheck("baud",
+               "a baud termios can set (9600 19200 38400 57600 115200 230400 460800 500000 576000 921600 "
                "1000000 1500000 2000000 3000000)",
                [](const SerialLinkConfig& c) {
                  return SerialTransport::supportedBaud(c.baud) ? std::string()
@@ -33,21 +36,25 @@ std::string endpointError(const std::string& text, bool allow_port_zero) {
   std::uint32_t address = 0;
   std::uint16_t port = 0;
   return parseUdpEndpoint(text, address, port, allow_port_zero) ? std::string()
-                                                                 : "'" + text + "' is not a.b.c.d:port";
+                                                                : "'" + text + "' is not a.b.c.d:port";
 }
 
 const config::TypedSection<UdpLinkConfig>& udpSchema() {
   static const auto schema = [] {
     config::TypedSection<UdpLinkConfig> s("udp", "MAVLink 2 over UDP (transport: udp)");
-    s.add("bind", &UdpLinkConfig::bind).items(9, 21).doc("Local IPv4 address:port we listen on (PX4/MAVSDK: 14540)");
+    s.add("bind", &UdpLinkConfig::bind)
+        .items(9, 21)
+        .doc("Local IPv4 address:port we listen on (PX4/MAVSDK: 14540)");
     s.add("remote", &UdpLinkConfig::remote)
         .items(0, 21)
-        .doc("The autopilot's (or mavlink-router's) IPv4 address:port; empty: learnt from its first datagram");
+        .doc(
+            "The autopilot's (or mavlink-router's) IPv4 address:port; empty: learnt from its first datagram");
     s.add("peer_timeout_s", &UdpLinkConfig::peer_timeout_s)
         .range(0.5, 60.0)
         .unit("s")
         .doc("A learnt peer silent this long is forgotten and learnt again from the next datagram");
-    s.addCheck("bind", "an IPv4 address:port", [](const UdpLinkConfig& c) { return endpointError(c.bind, true); });
+    s.addCheck("bind", "an IPv4 address:port",
+               [](const UdpLinkConfig& c) { return endpointError(c.bind, true); });
     s.addCheck("remote", "empty or an IPv4 address:port", [](const UdpLinkConfig& c) {
       return c.remote.empty() ? std::string() : endpointError(c.remote, false);
     });
@@ -60,19 +67,22 @@ const config::TypedSection<UdpLinkConfig>& udpSchema() {
 
 const config::TypedSection<LinkConfig>& linkSchema() {
   static const auto schema = [] {
-    config::TypedSection<LinkConfig> s("link", "Autopilot link: DroneCAN + MAVLink 2, or MAVLink 2 over UART/UDP");
+    config::TypedSection<LinkConfig> s("link",
+                                       "Autopilot link: DroneCAN + MAVLink 2, or MAVLink 2 over UART/UDP");
     s.addChoice("transport", &LinkConfig::transport,
                 {{"socketcan", LinkTransportKind::kSocketCan},
                  {"emulated", LinkTransportKind::kEmulated},
                  {"serial", LinkTransportKind::kSerial},
                  {"udp", LinkTransportKind::kUdp}})
         .doc(
-            "SocketCAN on the vehicle; the emulated CAN bus where the kernel has no AF_CAN; MAVLink over a UART "
+            "SocketCAN on the vehicle; the emulated CAN bus where the kernel has no AF_CAN; MAVLink over a "
+            "UART "
             "(link.serial) or UDP (link.udp)");
     s.addChoice("autopilot", &LinkConfig::autopilot,
                 {{"ardupilot", AutopilotKind::kArduPilot}, {"px4", AutopilotKind::kPx4}})
         .doc(
-            "ArduPilot: setpoints only armed in GUIDED (guided_mode); PX4: a setpoint stream whenever in contact, "
+            "ArduPilot: setpoints only armed in GUIDED (guided_mode); PX4: a setpoint stream whenever in "
+            "contact, "
             "setpoints acted on armed in OFFBOARD (main mode 6)");
     s.addSection("serial", &LinkConfig::serial, serialSchema()).doc("UART settings (transport: serial)");
     s.addSection("udp", &LinkConfig::udp, udpSchema()).doc("UDP settings (transport: udp)");
@@ -155,7 +165,8 @@ const config::TypedSection<LinkConfig>& linkSchema() {
                  : std::string("the heartbeat timeout cannot be shorter than the stream timeout");
     });
     s.addCheck("autopilot", "px4 only over serial or udp", [](const LinkConfig& c) {
-      const bool can = c.transport == LinkTransportKind::kSocketCan || c.transport == LinkTransportKind::kEmulated;
+      const bool can =
+          c.transport == LinkTransportKind::kSocketCan || c.transport == LinkTransportKind::kEmulated;
       return c.autopilot == AutopilotKind::kPx4 && can
                  ? std::string("PX4 takes no companion setpoints over DroneCAN: use transport serial or udp")
                  : std::string();

@@ -40,7 +40,8 @@ void DroneCanTransport::poll(TransportEvents& events, TimePoint now) noexcept {
       }
       case dronecan::ArmingStatus::kTypeId: {
         dronecan::ArmingStatus as;
-        if (decode(t.payload, t.size, as)) events.onPeerArmed(as.status == dronecan::ArmingStatus::kFullyArmed);
+        if (decode(t.payload, t.size, as))
+          events.onPeerArmed(as.status == dronecan::ArmingStatus::kFullyArmed);
         break;
       }
       case dronecan::Targetted::kTypeId: {

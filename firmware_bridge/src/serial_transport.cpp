@@ -45,7 +45,9 @@ bool SerialTransport::supportedBaud(int baud) noexcept {
 SerialTransport::SerialTransport(const SerialOptions& options)
     : options_(options), tx_(std::max<std::size_t>(options.tx_buffer_bytes, 512)) {}
 
-SerialTransport::~SerialTransport() { closeFd(); }
+SerialTransport::~SerialTransport() {
+  closeFd();
+}
 
 void SerialTransport::closeFd() noexcept {
   if (fd_ >= 0) ::close(fd_);
@@ -85,7 +87,8 @@ Status SerialTransport::open() noexcept {
 Status SerialTransport::adopt(int fd) noexcept {
   closeFd();
   const int flags = ::fcntl(fd, F_GETFL);
-  if (flags < 0 || ::fcntl(fd, F_SETFL, flags | O_NONBLOCK) != 0) return {StatusCode::kIoError, std::strerror(errno)};
+  if (flags < 0 || ::fcntl(fd, F_SETFL, flags | O_NONBLOCK) != 0)
+    return {StatusCode::kIoError, std::strerror(errno)};
   if (Status s = configure(fd); !s.isOk()) return s;
   fd_ = fd;
   adopted_ = true;

@@ -88,7 +88,8 @@ Status UdpTransport::sendFrame(const std::uint8_t* frame, std::size_t size) noex
     return {StatusCode::kUnavailable, "udp: no peer yet"};
   }
   const sockaddr_in to = socketAddress(peer_address_, peer_port_);
-  const ssize_t n = ::sendto(fd_, frame, size, MSG_DONTWAIT, reinterpret_cast<const sockaddr*>(&to), sizeof to);
+  const ssize_t n =
+      ::sendto(fd_, frame, size, MSG_DONTWAIT, reinterpret_cast<const sockaddr*>(&to), sizeof to);
   if (n == static_cast<ssize_t>(size)) {
     ++stats_.tx_frames;
     stats_.tx_bytes += size;
@@ -111,7 +112,8 @@ void UdpTransport::poll(TransportEvents& events, TimePoint now) noexcept {
   for (int i = 0; i < kMaxDatagramsPerPoll; ++i) {
     sockaddr_in from{};
     socklen_t len = sizeof from;
-    const ssize_t n = ::recvfrom(fd_, buf, sizeof buf, MSG_DONTWAIT | MSG_TRUNC, reinterpret_cast<sockaddr*>(&from), &len);
+    const ssize_t n =
+        ::recvfrom(fd_, buf, sizeof buf, MSG_DONTWAIT | MSG_TRUNC, reinterpret_cast<sockaddr*>(&from), &len);
     if (n < 0) {
       if (errno != EAGAIN && errno != EWOULDBLOCK && errno != EINTR) ++stats_.rx_errors;
       return;

@@ -37,14 +37,22 @@ if(snbv_libfuzzer_ok)
       ${fb}/src/dronecan_types.cpp ${fb}/src/mavlink.cpp)
   set(fuzz_flags -std=c++20 -O1 -g -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=all
       -I${fb}/include -I${PROJECT_SOURCE_DIR}/onboard/common/include)
-  foreach(name reassembler mavlink_parser candump)
+  foreach(name reassembler mavlink_parser mavlink_stream candump)
     set(extra)
+    set(extra_flags)
     if(name STREQUAL "candump")
       set(extra ${fb}/src/candump.cpp)
+    elseif(name STREQUAL "mavlink_stream")
+      # The whole receive path of the UART/UDP transports: the link on top of the parser.
+      set(extra ${fb}/src/autopilot_link.cpp ${fb}/src/dronecan_transport.cpp ${fb}/src/dronecan_node.cpp
+          ${fb}/src/ned.cpp ${PROJECT_SOURCE_DIR}/onboard/common/src/clock.cpp
+          ${PROJECT_SOURCE_DIR}/onboard/common/src/status.cpp)
+      set(extra_flags -I${PROJECT_SOURCE_DIR}/onboard/msgs/include -I${PROJECT_SOURCE_DIR}/onboard/config/include
+          -isystem /usr/include/eigen3)
     endif()
     set(exe ${CMAKE_CURRENT_BINARY_DIR}/fuzz_${name})
     add_custom_command(OUTPUT ${exe}
-      COMMAND ${SNBV_CLANGXX} ${fuzz_flags} ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/fuzz_${name}.cpp
+      COMMAND ${SNBV_CLANGXX} ${fuzz_flags} ${extra_flags} ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/fuzz_${name}.cpp
               ${fuzz_common_sources} ${extra} -o ${exe}
       DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/fuzz_${name}.cpp ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/decode_any.hpp
               ${fuzz_common_sources} ${extra}

@@ -58,7 +58,8 @@ struct StreamSil : ::testing::Test {
     }
     link_config.transport = wire == Wire::kUdp ? LinkTransportKind::kUdp : LinkTransportKind::kSerial;
     link_config.autopilot = kind;
-    ap_config.profile = kind == AutopilotKind::kPx4 ? sim::AutopilotProfile::kPx4 : sim::AutopilotProfile::kArduPilot;
+    ap_config.profile =
+        kind == AutopilotKind::kPx4 ? sim::AutopilotProfile::kPx4 : sim::AutopilotProfile::kArduPilot;
     link = std::make_unique<AutopilotLink>(link_config, *companion_end, clock);
     ap = std::make_unique<sim::EmulatedAutopilot>(ap_config, *autopilot_end, clock, vehicle);
   }
@@ -191,7 +192,8 @@ TEST_F(UdpSil, Px4StreamsLikeItsOnboardMavlinkModeUnasked) {
   mavlink::Heartbeat last{};
   mavlink::Frame f;
   for (std::size_t i = 0; i < sink.data.size(); i += 256) {
-    p.push(reinterpret_cast<const std::uint8_t*>(sink.data.data()) + i, std::min<std::size_t>(256, sink.data.size() - i));
+    p.push(reinterpret_cast<const std::uint8_t*>(sink.data.data()) + i,
+           std::min<std::size_t>(256, sink.data.size() - i));
     while (p.poll(f)) {
       pos += f.header.msgid == mavlink::LocalPositionNed::kId;
       att += f.header.msgid == mavlink::AttitudeQuaternion::kId;

@@ -38,8 +38,10 @@ std::size_t framesIn(const std::string& bytes, mavlink::ParserStats& stats) {
   mavlink::Parser p;
   std::size_t n = 0;
   mavlink::Frame f;
-  for (std::size_t pos = 0; pos < bytes.size(); pos += 256) {  // the parser holds 1 KiB: feed it as a reader would
-    p.push(reinterpret_cast<const std::uint8_t*>(bytes.data()) + pos, std::min<std::size_t>(256, bytes.size() - pos));
+  for (std::size_t pos = 0; pos < bytes.size();
+       pos += 256) {  // the parser holds 1 KiB: feed it as a reader would
+    p.push(reinterpret_cast<const std::uint8_t*>(bytes.data()) + pos,
+           std::min<std::size_t>(256, bytes.size() - pos));
     while (p.poll(f)) ++n;
   }
   stats = p.stats();
@@ -172,8 +174,9 @@ TEST(Udp, EndpointsParseStrictly) {
   EXPECT_EQ(a, 0x7F000001u);
   EXPECT_EQ(p, 14540);
   EXPECT_TRUE(parseUdpEndpoint("0.0.0.0:0", a, p, true));
-  for (const char* bad : {"127.0.0.1", "127.0.0.1:", ":14540", "127.0.0.1:0", "127.0.0.1:65536", "localhost:14540",
-                          "1.2.3:14540", "127.0.0.1:14540x", "300.0.0.1:1", "[::1]:14540"}) {
+  for (const char* bad :
+       {"127.0.0.1", "127.0.0.1:", ":14540", "127.0.0.1:0", "127.0.0.1:65536", "localhost:14540",
+        "1.2.3:14540", "127.0.0.1:14540x", "300.0.0.1:1", "[::1]:14540"}) {
     EXPECT_FALSE(parseUdpEndpoint(bad, a, p)) << bad;
   }
 }
@@ -257,8 +260,9 @@ TEST(Udp, ALearntPeerSilentForItsTimeoutIsLearntAgain) {
 
 TEST(LinkConfigSchema, StreamTransportsAndTheAutopilotProfileAreValidated) {
   const auto& schema = linkSchema();
-  auto serial = config::loadText(
-      "transport: serial\nautopilot: px4\nserial:\n  device: /dev/ttyTHS1\n  baud: 921600\n", "link.yaml", schema);
+  auto serial =
+      config::loadText("transport: serial\nautopilot: px4\nserial:\n  device: /dev/ttyTHS1\n  baud: 921600\n",
+                       "link.yaml", schema);
   ASSERT_TRUE(serial) << serial.error().message();
   EXPECT_EQ(serial->transport, LinkTransportKind::kSerial);
   EXPECT_EQ(serial->autopilot, AutopilotKind::kPx4);

@@ -152,7 +152,8 @@ std::uint8_t EmulatedAutopilot::setModePx4(const mavlink::CommandLong& c, TimePo
 // In OFFBOARD the setpoint stream is the proof of life: COM_OF_LOSS_T without one and PX4
 // fails safe (COM_OBL_RC_ACT 0: Position mode, holding where it is).
 void EmulatedAutopilot::px4Offboard(TimePoint now) noexcept {
-  if (mode_ == CopterMode::kGuided && now - px4_last_setpoint_ > fromSeconds(config_.offboard_loss_timeout_s)) {
+  if (mode_ == CopterMode::kGuided &&
+      now - px4_last_setpoint_ > fromSeconds(config_.offboard_loss_timeout_s)) {
     ++stats_.offboard_losses;
     ++stats_.failsafes;
     setMode(CopterMode::kLoiter);
@@ -303,7 +304,8 @@ void EmulatedAutopilot::spinOnce() noexcept {
   report(now);
 }
 
-void EmulatedAutopilot::onMavlinkBytes(const std::uint8_t* bytes, std::size_t size, TimePoint stamp) noexcept {
+void EmulatedAutopilot::onMavlinkBytes(const std::uint8_t* bytes, std::size_t size,
+                                       TimePoint stamp) noexcept {
   (void)stamp;
   parser_.push(bytes, size);
   const TimePoint now = clock_.now();
@@ -400,7 +402,8 @@ void EmulatedAutopilot::handleCommand(const mavlink::CommandLong& c, TimePoint n
           std::snprintf(msg, sizeof msg, "PreArm: Node %d unhealthy!", config_.companion_node_id);
           text(mavlink::kSevCritical, msg);
           ack(c, mavlink::kResultFailed);
-        } else if ((px4() ? mode_ == CopterMode::kLand : mode_ != CopterMode::kGuided) || !vehicle_.setArmed(true)) {
+        } else if ((px4() ? mode_ == CopterMode::kLand : mode_ != CopterMode::kGuided) ||
+                   !vehicle_.setArmed(true)) {
           ack(c, mavlink::kResultDenied);
         } else {
           armed_ = true;
@@ -459,7 +462,8 @@ void EmulatedAutopilot::handleSetpoint(const mavlink::SetPositionTargetLocalNed&
   if (px4()) {
     // mavlink_receiver: any valid setpoint for us is the offboard signal, in every mode; a
     // break longer than 1/offboard_min_rate_hz starts it over.
-    if (!px4_signal_ || now - px4_last_setpoint_ > periodOf(config_.offboard_min_rate_hz)) px4_signal_since_ = now;
+    if (!px4_signal_ || now - px4_last_setpoint_ > periodOf(config_.offboard_min_rate_hz))
+      px4_signal_since_ = now;
     px4_signal_ = true;
     px4_last_setpoint_ = now;
   }
@@ -623,7 +627,7 @@ void EmulatedAutopilot::sendStreams(TimePoint now) noexcept {
   // AP_DroneCAN_serial.cpp update(): a transfer at least every 500 ms, empty if need be.
   if (node_ && now - last_tunnel_tx_ > std::chrono::milliseconds(500)) {
     (void)node_->sendTunnel(static_cast<std::uint8_t>(config_.companion_node_id),
-                           static_cast<std::int8_t>(config_.serial_id), nullptr, 0);
+                            static_cast<std::int8_t>(config_.serial_id), nullptr, 0);
     last_tunnel_tx_ = now;
     ++stats_.keepalives;
   }

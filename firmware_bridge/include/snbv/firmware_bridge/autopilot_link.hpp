@@ -45,7 +45,6 @@
 
 #include <array>
 #include <cstdint>
-
 #include <memory>
 
 #include "snbv/common/clock.hpp"
@@ -78,12 +77,14 @@ class LinkListener {
 struct LinkStats {
   std::uint64_t setpoints_sent = 0;
   std::uint64_t hold_setpoints_sent = 0;
-  std::uint64_t keepalive_setpoints_sent = 0;  ///< PX4: the hold streamed while no goal (OFFBOARD proof of life)
+  std::uint64_t keepalive_setpoints_sent =
+      0;                                ///< PX4: the hold streamed while no goal (OFFBOARD proof of life)
   std::uint64_t setpoints_refused = 0;  ///< setSetpoint() while down, standby or holding, or non-finite
   std::uint64_t link_losses = 0;
-  std::uint64_t recoveries = 0;      ///< entries into kHolding (after a loss or a mode change)
-  std::uint64_t control_losses = 0;  ///< the autopilot left its control mode or disarmed while we were in control
-  std::uint64_t failure_holds = 0;   ///< holdNow() calls
+  std::uint64_t recoveries = 0;  ///< entries into kHolding (after a loss or a mode change)
+  std::uint64_t control_losses =
+      0;  ///< the autopilot left its control mode or disarmed while we were in control
+  std::uint64_t failure_holds = 0;  ///< holdNow() calls
   std::uint64_t autopilot_heartbeats = 0;
   std::uint64_t autopilot_reboots = 0;      ///< its uptime (NodeStatus) or time_boot_ms went back
   std::uint64_t stream_requests_sent = 0;   ///< SET_MESSAGE_INTERVAL commands sent (first tries and retries)
@@ -93,8 +94,9 @@ struct LinkStats {
   std::uint64_t streams_stopped = 0;             ///< an acked stream went silent: requested again
   std::uint64_t statustexts_sent = 0;
   std::uint64_t statustexts_dropped = 0;  ///< arrived at a full queue (rate limit)
-  std::uint64_t transport_rejected = 0;   ///< mirrors the transport's rx_rejected (DroneCAN: wrong serial_id, ...)
-  std::uint64_t state_updates = 0;        ///< LOCAL_POSITION_NED received
+  std::uint64_t transport_rejected =
+      0;                            ///< mirrors the transport's rx_rejected (DroneCAN: wrong serial_id, ...)
+  std::uint64_t state_updates = 0;  ///< LOCAL_POSITION_NED received
   std::uint64_t acks = 0;
   std::uint64_t status_texts = 0;
   std::uint64_t mavlink_foreign = 0;  ///< MAVLink frames from another system/component
@@ -107,7 +109,8 @@ struct LinkStats {
 struct AutopilotStatus {
   bool heard = false;
   bool armed = false;
-  std::uint32_t custom_mode = 0;   ///< ArduPilot copter mode (4 GUIDED, 9 LAND, 17 BRAKE); PX4 main/sub (px4_mode.hpp)
+  std::uint32_t custom_mode =
+      0;  ///< ArduPilot copter mode (4 GUIDED, 9 LAND, 17 BRAKE); PX4 main/sub (px4_mode.hpp)
   std::uint8_t system_status = 0;  ///< MAV_STATE
   std::uint8_t node_health = 0;    ///< its DroneCAN NodeStatus health
   mavlink::StatusText last_text{};

@@ -42,13 +42,14 @@ struct LocalReport {
 /// Counters every transport keeps (one meaning each; the medium's own detail is in its
 /// own stats, e.g. BusStats).
 struct TransportStats {
-  std::uint64_t tx_frames = 0;      ///< MAVLink frames handed to the medium
-  std::uint64_t tx_dropped = 0;     ///< frames the medium refused or that did not fit (counted, not retried)
+  std::uint64_t tx_frames = 0;   ///< MAVLink frames handed to the medium
+  std::uint64_t tx_dropped = 0;  ///< frames the medium refused or that did not fit (counted, not retried)
   std::uint64_t tx_bytes = 0;
-  std::uint64_t rx_bytes = 0;       ///< MAVLink bytes delivered to the link
-  std::uint64_t rx_rejected = 0;    ///< units refused before the parser (foreign datagram, wrong serial_id, ...)
-  std::uint64_t rx_errors = 0;      ///< read errors (the device went away, a socket error)
-  std::size_t tx_high_water = 0;    ///< queued output, in the medium's unit (frames or bytes)
+  std::uint64_t rx_bytes = 0;  ///< MAVLink bytes delivered to the link
+  std::uint64_t rx_rejected =
+      0;                        ///< units refused before the parser (foreign datagram, wrong serial_id, ...)
+  std::uint64_t rx_errors = 0;  ///< read errors (the device went away, a socket error)
+  std::size_t tx_high_water = 0;  ///< queued output, in the medium's unit (frames or bytes)
   std::size_t rx_high_water = 0;
 };
 

@@ -21,16 +21,16 @@
 namespace snbv {
 
 struct SerialOptions {
-  std::string device;                 ///< e.g. /dev/ttyTHS1, /dev/ttyUSB0, or a pty's slave
-  int baud = 921600;                  ///< one of SerialTransport::supportedBaud()
+  std::string device;                  ///< e.g. /dev/ttyTHS1, /dev/ttyUSB0, or a pty's slave
+  int baud = 921600;                   ///< one of SerialTransport::supportedBaud()
   std::size_t tx_buffer_bytes = 4096;  ///< output ring
 };
 
 struct SerialStats {
-  std::uint64_t write_again = 0;    ///< writes refused with EAGAIN (kept and retried)
-  std::uint64_t reopens = 0;        ///< the device was opened again after an error
-  std::uint64_t hangups = 0;        ///< reads that saw the device go away (EIO, ENXIO, ENODEV)
-  std::uint64_t write_errors = 0;   ///< writes that failed otherwise (the device is reopened)
+  std::uint64_t write_again = 0;   ///< writes refused with EAGAIN (kept and retried)
+  std::uint64_t reopens = 0;       ///< the device was opened again after an error
+  std::uint64_t hangups = 0;       ///< reads that saw the device go away (EIO, ENXIO, ENODEV)
+  std::uint64_t write_errors = 0;  ///< writes that failed otherwise (the device is reopened)
 };
 
 class SerialTransport final : public LinkTransport {

@@ -27,7 +27,7 @@ namespace snbv {
 
 struct UdpOptions {
   std::string bind = "0.0.0.0:14540";
-  std::string remote;                 ///< empty: learn it from the first datagram
+  std::string remote;  ///< empty: learn it from the first datagram
   Duration peer_timeout = std::chrono::seconds(3);
 };
 

@@ -54,7 +54,6 @@
 
 #include <array>
 #include <cstdint>
-
 #include <memory>
 
 #include "snbv/common/clock.hpp"
@@ -203,7 +202,7 @@ class EmulatedAutopilot final : private TransportEvents {
   const Clock& clock_;
   VehiclePort& vehicle_;
   std::unique_ptr<dronecan::DroneCanNode> node_;  // DroneCAN; null on a byte stream
-  LinkTransport* stream_ = nullptr;              // the byte stream; null on DroneCAN
+  LinkTransport* stream_ = nullptr;               // the byte stream; null on DroneCAN
   mavlink::Sender tx_;
   mavlink::Parser parser_;
   bool started_ = false;
