@@ -435,7 +435,7 @@ Result<MissionSummary, std::string> runMission(const MissionRunOptions& o) {
   vc.autopilot.airborne_start = true;  // missions start hovering at the scene's start pose
   CanLinkedVehicle linked(vc, clock, vehicle);
   if (const Status opened = linked.open(); !opened.isOk()) {
-    return Err{std::string("emulated CAN bus: ") + std::string(opened.message())};
+    return Err{std::string("autopilot link: ") + std::string(opened.message())};
   }
   CanLinkedOnboard through_can(adapter, linked);
 
@@ -539,6 +539,15 @@ Result<MissionSummary, std::string> runMission(const MissionRunOptions& o) {
   s.planning_median_s = quantile(adapter.plan_times_s_, 0.5);
   s.planning_p95_s = quantile(adapter.plan_times_s_, 0.95);
   s.collisions = collisions.eventCount();
+  s.link.transport = linked.transportName();
+  s.link.autopilot = onboard.link.autopilot == AutopilotKind::kPx4 ? "px4" : "ardupilot";
+  s.link.setpoints_sent = linked.linkStats().setpoints_sent;
+  s.link.keepalive_setpoints_sent = linked.linkStats().keepalive_setpoints_sent;
+  s.link.link_losses = linked.linkStats().link_losses;
+  s.link.control_losses = linked.linkStats().control_losses;
+  s.link.autopilot_failsafes = linked.autopilot().stats().failsafes;
+  s.link.autopilot_setpoints_accepted = linked.autopilot().stats().setpoints_accepted;
+  s.link.in_control_at_end = linked.link().autopilotInControlMode();
   s.limits_exceeded = vehicle.limits().exceeded();
   s.max_speed_mps = vehicle.limits().max_speed_mps;
   s.max_acceleration_mps2 = vehicle.limits().max_acceleration_mps2;

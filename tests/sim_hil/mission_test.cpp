@@ -306,6 +306,34 @@ INSTANTIATE_TEST_SUITE_P(Planners, CollapsedRoom,
                            return std::string(i.param.planner);
                          });
 
+// One CI mission through MAVLink over UDP (127.0.0.1) with the PX4 profile: the link
+// streams a hold from contact on, the emulated PX4 (airborne in POSCTL) takes OFFBOARD once
+// that stream has run above 2 Hz for a second (PX4 offboard docs), and the whole mission
+// then flies in OFFBOARD without the stream ever pausing long enough for PX4's
+// COM_OF_LOSS_T failsafe. 40 s simulated: a few seconds wall in the ci preset.
+TEST(Mission, Px4OffboardOverUdpFliesTheMission) {
+  auto o = shortMission("snbv", 40.0);
+  o.onboard.link.transport = snbv::LinkTransportKind::kUdp;
+  o.onboard.link.autopilot = snbv::AutopilotKind::kPx4;
+  const auto r = snbv::sim::runMission(o);
+  ASSERT_TRUE(r) << r.error();
+  const auto& s = r.value();
+  const std::string json = snbv::sim::toJson(s);
+  EXPECT_EQ(s.link.transport, "udp");
+  EXPECT_EQ(s.link.autopilot, "px4");
+  EXPECT_GT(s.link.keepalive_setpoints_sent, 20u);  // > 1 s of the hold stream before OFFBOARD
+  EXPECT_GT(s.link.setpoints_sent, 30u * 20u);       // then goals at 20 Hz for most of the mission
+  EXPECT_GE(s.link.autopilot_setpoints_accepted, s.link.setpoints_sent);
+  EXPECT_EQ(s.link.link_losses, 0u);
+  EXPECT_EQ(s.link.control_losses, 0u);
+  EXPECT_EQ(s.link.autopilot_failsafes, 0u);  // never left OFFBOARD
+  EXPECT_TRUE(s.link.in_control_at_end || s.completed);
+  EXPECT_EQ(s.collisions, 0u) << json;
+  EXPECT_FALSE(s.limits_exceeded) << json;
+  EXPECT_GT(s.plans, 3u) << json;
+  EXPECT_GT(s.path_length_m, 1.0) << json;
+}
+
 TEST(Mission, SameSeedSameMission) {
   auto o = shortMission("snbv", 15.0);
   const auto a = snbv::sim::runMission(o);

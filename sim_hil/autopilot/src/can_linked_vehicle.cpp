@@ -47,14 +47,36 @@ CanLinkedVehicle::CanLinkedVehicle(const CanLinkedVehicleConfig& config, ManualC
       hub_(dir_.file("hub")),
       companion_port_(clock, dir_.file("hub"), dir_.file("companion"), busOptions(config.link)),
       autopilot_port_(clock, dir_.file("hub"), dir_.file("autopilot"), busOptions(config.link)),
-      link_(config.link, companion_port_, clock),
-      autopilot_(config.autopilot, autopilot_port_, clock, port_),
-      T_B_C_(dynamics.config().T_B_C) {}
+      T_B_C_(dynamics.config().T_B_C) {
+  AutopilotConfig ap = config.autopilot;
+  if (config.link.autopilot == AutopilotKind::kPx4) {
+    ap.profile = AutopilotProfile::kPx4;
+    ap.auto_offboard_request = true;  // the pilot's offboard switch, under PX4's entry rule
+  }
+  if (config.link.transport == LinkTransportKind::kUdp) {
+    UdpOptions o;
+    o.bind = "127.0.0.1:0";
+    companion_udp_ = std::make_unique<UdpTransport>(o);
+    autopilot_udp_ = std::make_unique<UdpTransport>(o);  // its remote is set at open()
+    link_ = std::make_unique<AutopilotLink>(config.link, *companion_udp_, clock);
+    autopilot_ = std::make_unique<EmulatedAutopilot>(ap, *autopilot_udp_, clock, port_);
+  } else {
+    link_ = std::make_unique<AutopilotLink>(config.link, companion_port_, clock);
+    autopilot_ = std::make_unique<EmulatedAutopilot>(ap, autopilot_port_, clock, port_);
+  }
+}
 
 CanLinkedVehicle::~CanLinkedVehicle() = default;
 
 Status CanLinkedVehicle::open() noexcept {
   if (open_) return Status::ok();
+  if (companion_udp_) {
+    if (Status s = companion_udp_->open(); !s.isOk()) return s;
+    autopilot_udp_->setRemote("127.0.0.1:" + std::to_string(companion_udp_->localPort()));
+    if (Status s = autopilot_udp_->open(); !s.isOk()) return s;
+    open_ = true;
+    return Status::ok();
+  }
   if (dir_.path.empty()) return {StatusCode::kIoError, "can-linked vehicle: no socket directory"};
   if (Status s = hub_.open(); !s.isOk()) return s;
   for (EmulatedBusPort* p : {&companion_port_, &autopilot_port_}) {
@@ -68,14 +90,14 @@ Status CanLinkedVehicle::open() noexcept {
 
 Status CanLinkedVehicle::sendSetpoint(const Setpoint& sp) noexcept {
   if (!companion_running_) return {StatusCode::kUnavailable, "can-linked vehicle: companion stopped"};
-  return link_.setSetpoint(sp);
+  return link_->setSetpoint(sp);
 }
 
 void CanLinkedVehicle::step(TimePoint now) noexcept {
   clock_.advanceTo(now);
   if (!open_) return;
-  if (companion_running_) link_.spinOnce();
-  if (autopilot_running_) autopilot_.spinOnce();
+  if (companion_running_) link_->spinOnce();
+  if (autopilot_running_) autopilot_->spinOnce();
   ++cycles_;
 }
 
@@ -84,7 +106,7 @@ CanLinkedBusStats CanLinkedVehicle::busStats() const noexcept {
 }
 
 bool CanLinkedVehicle::estimatedState(TimePoint at, VehicleState& out) const noexcept {
-  if (!link_.vehicleState(out)) return false;
+  if (!link_->vehicleState(out)) return false;
   const double dt = std::clamp(toSeconds(at - out.stamp), 0.0, 0.5);
   out.p_W_B += out.v_W * dt;
   const double angle = out.omega_B.norm() * dt;

@@ -289,7 +289,8 @@ void EmulatedAutopilot::spinOnce() noexcept {
     start_ = now;
     next_status_ = next_reject_text_ = last_tunnel_tx_ = now;
     if (config_.airborne_start && vehicle_.setArmed(true)) {
-      setMode(CopterMode::kGuided);
+      // ArduPilot starts in GUIDED; PX4 in POSCTL (OFFBOARD needs the companion's stream first).
+      setMode(px4() ? CopterMode::kLoiter : CopterMode::kGuided);
       armed_ = true;
       armed_at_ = now;
       hold_ = holdHere(vehicle_.state());

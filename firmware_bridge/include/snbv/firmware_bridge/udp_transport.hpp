@@ -53,6 +53,8 @@ class UdpTransport final : public LinkTransport {
   /// Creates and binds the socket. kInvalidArgument for an address that does not parse;
   /// kIoError with errno's text when the socket cannot be created or bound.
   [[nodiscard]] Status open() noexcept;
+  /// Sets the fixed remote before open() (a peer whose port is known only once it is bound).
+  void setRemote(const std::string& remote) { options_.remote = remote; }
   /// The port we are bound to (useful with bind port 0), 0 before open().
   [[nodiscard]] std::uint16_t localPort() const noexcept;
   /// True once the peer is known (configured or learnt).

@@ -32,10 +32,24 @@ struct DirectivityStats {
   std::size_t count = 0;                      ///< values (NaNs, views on the target itself, left out)
 };
 
+/// How the mission's setpoints went through the autopilot link (not in summary.json).
+struct MissionLinkSummary {
+  std::string transport;  ///< "dronecan" or "udp"
+  std::string autopilot;  ///< "ardupilot" or "px4"
+  std::uint64_t setpoints_sent = 0;
+  std::uint64_t keepalive_setpoints_sent = 0;  ///< PX4: holds streamed before OFFBOARD / without a goal
+  std::uint64_t link_losses = 0;
+  std::uint64_t control_losses = 0;
+  std::uint64_t autopilot_failsafes = 0;
+  std::uint64_t autopilot_setpoints_accepted = 0;
+  bool in_control_at_end = false;  ///< the autopilot reported itself armed in GUIDED / OFFBOARD
+};
+
 struct MissionSummary {
   std::string mission;
   std::string planner;
   std::int64_t seed = 0;
+  MissionLinkSummary link;
   double sim_time_s = 0.0;
   bool completed = false;           ///< the planner reported every target acquired (or exploration done)
   std::size_t targets = 0;

@@ -3,6 +3,10 @@
 /// one thread. It owns the emulated CAN bus (hub + two ports, pumped from the caller's
 /// thread: no hub thread, no sleeps), the companion's `AutopilotLink` and the
 /// `EmulatedAutopilot`, which flies the caller's `VehicleDynamics` through a `DynamicsPort`.
+/// With `link.transport: udp` the two ends talk MAVLink over two UDP sockets on 127.0.0.1
+/// instead (loopback delivers within the sending call, so the lockstep stays exact), and
+/// `link.autopilot: px4` makes the autopilot the PX4 profile: airborne in POSCTL, switched
+/// to OFFBOARD by its (simulated) pilot once the companion's setpoint stream allows it.
 /// Every setpoint the onboard side gives goes ENU → MAVLink NED → DroneCAN tunnel frames →
 /// autopilot → dynamics; the state comes back the same way (LOCAL_POSITION_NED,
 /// ATTITUDE_QUATERNION, HEARTBEAT) into the link.
@@ -21,6 +25,7 @@
 /// kB); step() and sendSetpoint() allocate nothing and cost O(frames on the bus).
 
 #include <cstdint>
+#include <memory>
 #include <string>
 
 #include "snbv/common/clock.hpp"
@@ -29,6 +34,7 @@
 #include "snbv/firmware_bridge/dronecan_node.hpp"
 #include "snbv/firmware_bridge/config.hpp"
 #include "snbv/firmware_bridge/emulated_bus.hpp"
+#include "snbv/firmware_bridge/udp_transport.hpp"
 #include "snbv/sim_autopilot/dynamics_port.hpp"
 #include "snbv/sim_autopilot/emulated_autopilot.hpp"
 #include "snbv/sim_hil/lockstep.hpp"
@@ -37,8 +43,9 @@
 namespace snbv::sim {
 
 struct CanLinkedVehicleConfig {
-  /// The companion's link parameters (transport and bus path are ignored: always the
-  /// in-process emulated bus). Node ids and MAVLink ids must match `autopilot`'s.
+  /// The companion's link parameters (transport: udp → UDP on loopback, anything else the
+  /// in-process emulated bus; bus path and UDP addresses are ignored; `autopilot` picks the
+  /// emulator's profile). Node ids and MAVLink ids must match `autopilot`'s.
   LinkConfig link;
   AutopilotConfig autopilot;
   /// Directory for the bus's AF_UNIX socket files; empty: a fresh temporary directory,
@@ -73,7 +80,7 @@ class CanLinkedVehicle {
   /// Stops the setpoint stream (the companion keeps its heartbeat): the autopilot's
   /// position target is held (velocity targets time out after 3 s); a setpoint-loss failsafe
   /// follows only when `autopilot.companion_failsafe` is on.
-  void clearSetpoint() noexcept { link_.clearSetpoint(); }
+  void clearSetpoint() noexcept { link_->clearSetpoint(); }
 
   /// One lockstep cycle at `now` (sets the clock): the companion's link receives the
   /// autopilot's frames and sends what is due, then the autopilot receives, commands the
@@ -86,11 +93,13 @@ class CanLinkedVehicle {
   void setAutopilotRunning(bool running) noexcept { autopilot_running_ = running; }
 
   /// Commands (arm, GUIDED, takeoff, land), resumeAfterRecovery(), vehicleState().
-  [[nodiscard]] AutopilotLink& link() noexcept { return link_; }
-  [[nodiscard]] const AutopilotLink& link() const noexcept { return link_; }
-  [[nodiscard]] LinkState linkState() const noexcept { return link_.state(); }
-  [[nodiscard]] const LinkStats& linkStats() const noexcept { return link_.stats(); }
-  [[nodiscard]] const EmulatedAutopilot& autopilot() const noexcept { return autopilot_; }
+  [[nodiscard]] AutopilotLink& link() noexcept { return *link_; }
+  [[nodiscard]] const AutopilotLink& link() const noexcept { return *link_; }
+  [[nodiscard]] LinkState linkState() const noexcept { return link_->state(); }
+  [[nodiscard]] const LinkStats& linkStats() const noexcept { return link_->stats(); }
+  [[nodiscard]] const EmulatedAutopilot& autopilot() const noexcept { return *autopilot_; }
+  /// "dronecan" or "udp".
+  [[nodiscard]] const char* transportName() const noexcept { return link_->transport().name(); }
   [[nodiscard]] const DynamicsPort& port() const noexcept { return port_; }
   [[nodiscard]] CanLinkedBusStats busStats() const noexcept;
   [[nodiscard]] std::uint64_t cycles() const noexcept { return cycles_; }
@@ -122,8 +131,10 @@ class CanLinkedVehicle {
   EmulatedBusHub hub_;
   EmulatedBusPort companion_port_;
   EmulatedBusPort autopilot_port_;
-  AutopilotLink link_;
-  EmulatedAutopilot autopilot_;
+  std::unique_ptr<UdpTransport> companion_udp_;  // transport: udp only
+  std::unique_ptr<UdpTransport> autopilot_udp_;
+  std::unique_ptr<AutopilotLink> link_;
+  std::unique_ptr<EmulatedAutopilot> autopilot_;
   Eigen::Isometry3d T_B_C_;
   bool open_ = false;
   bool companion_running_ = true;

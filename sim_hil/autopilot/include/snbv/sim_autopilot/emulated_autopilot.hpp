@@ -87,7 +87,7 @@ struct AutopilotConfig {
   double land_flare_m = 0.3;         ///< below this height the descent rate tapers to zero at the ground
   double ground_z_m = 0.0;           ///< ground height in W
   double landed_tolerance_m = 0.1;   ///< within this of the ground and slow: landed
-  /// Start in flight: armed in GUIDED, holding where the vehicle is at the first spin (like
+  /// Start in flight: armed in GUIDED (PX4: POSCTL), holding where the vehicle is at the first spin (like
   /// a SITL started airborne; SIL missions begin hovering at the scene's start pose). The
   /// companion watchdog runs from that first spin.
   bool airborne_start = false;
