@@ -45,7 +45,7 @@ void printHelp() {
       "Usage: snbv_onboard [--config FILE] [--check] [--print-config] [--describe-config]\n"
       "\n"
       "The snbv onboard service: depth + instance masks in, semantic-aware next-best-view\n"
-      "planning, setpoints to the autopilot over CAN.\n"
+      "planning, setpoints to the autopilot over CAN (DroneCAN), a UART or UDP (MAVLink).\n"
       "\n"
       "  --config FILE       onboard configuration (YAML); without it, built-in defaults\n"
       "  --planner FILE      planner constants (config/planner/<kind>.yaml), loaded first;\n"
