@@ -15,6 +15,7 @@
 #include <thread>
 #include <vector>
 
+#include "../firmware_bridge/stream_pair.hpp"
 #include "sil_world.hpp"
 #include "snbv/config/loader.hpp"
 #include "snbv/firmware_bridge/emulated_bus.hpp"
@@ -140,31 +141,58 @@ class AllocationObserver final : public CycleObserver {
   std::uint64_t plans = 0, plan_allocations_max = 0, plan_bytes_max = 0, plan_allocations_total = 0;
 };
 
-TEST(ServiceSil, MappingAndControlThreadsAllocateNothingAfterWarmupAndRssStaysFlat) {
+enum class Wire { kDroneCan, kUdp, kSerial };
+
+// The service flying the SIL world in real time through one transport (DroneCAN on the
+// emulated bus with ArduPilot; UDP on 127.0.0.1 or a pty pair with PX4), counting the heap
+// allocations of each thread's cycles after warm-up.
+void checkAllocationsAndRss(Wire wire, double run_s) {
   ASSERT_TRUE(snbv::testing::countingActive());
-  const double run_s = envSeconds("SNBV_SERVICE_RUN_S", 20.0);
   snbv::testing::TempDir dir;
   ASSERT_FALSE(dir.path().empty());
   OnboardConfig cfg = silConfig();
   cfg.service.threads.control.period_s = 0.005;  // 200 Hz: thousands of control cycles
   cfg.service.threads.control.budget_s = 0.004;
+  std::unique_ptr<snbv::testing::UdpPair> udp;
+  std::unique_ptr<snbv::testing::SerialPair> serial;
+  LinkTransport* companion_stream = nullptr;
+  snbv::testing::SilWorldOptions wo{"collapsed_room", kSlowBuild ? 2.0 : 10.0, 200.0, dir.path()};
+  if (wire == Wire::kUdp) {
+    udp = std::make_unique<snbv::testing::UdpPair>();
+    ASSERT_TRUE(udp->opened);
+    companion_stream = udp->companion.get();
+    wo.autopilot_stream = udp->autopilot.get();
+  } else if (wire == Wire::kSerial) {
+    serial = std::make_unique<snbv::testing::SerialPair>(921600);
+    ASSERT_TRUE(serial->opened);
+    companion_stream = serial->companion.get();
+    wo.autopilot_stream = serial->autopilot.get();
+  }
+  if (companion_stream != nullptr) {
+    cfg.link.transport = wire == Wire::kUdp ? LinkTransportKind::kUdp : LinkTransportKind::kSerial;
+    cfg.link.autopilot = AutopilotKind::kPx4;
+    wo.px4 = true;
+  }
   std::string error;
-  auto world = snbv::testing::SilWorld::create({"collapsed_room", kSlowBuild ? 2.0 : 10.0, 200.0, dir.path()}, cfg, error);
+  auto world = snbv::testing::SilWorld::create(wo, cfg, error);
   ASSERT_TRUE(world) << error;
 
   SteadyClock clock;
-  EmulatedBusPort bus(clock, world->hubPath(), dir.path() + "/companion");
+  EmulatedBusPort bus(clock, companion_stream == nullptr ? world->hubPath() : dir.path() + "/unused-hub",
+                      dir.path() + "/companion");
   FdLogSink sink(2);
   Logger log(clock, sink, 1024, LogLevel::kWarn);
   RecordingNotifier notifier(clock);
   NullTelemetry telemetry;
   AllocationObserver observer;
-  ServiceDeps deps{&clock, &bus, &notifier, &telemetry, &log, 1s, &observer};
+  ServiceDeps deps{&clock, companion_stream == nullptr ? &bus : nullptr, &notifier, &telemetry, &log, 1s, &observer, companion_stream};
   auto service_r = OnboardService::create(cfg, deps);
   ASSERT_TRUE(service_r) << service_r.error().message();
   OnboardService& service = *service_r.value();
   ASSERT_TRUE(world->start([&](const DepthImage& d, const InstanceMasks& m) { (void)service.pushFrame(d, m); }));
-  ASSERT_TRUE(bus.open().isOk());
+  if (companion_stream == nullptr) {
+    ASSERT_TRUE(bus.open().isOk());
+  }
   ASSERT_TRUE(service.start().isOk());
 
   // RSS after warm-up (maps touched, planner and labeller buffers grown) and at the end.
@@ -180,9 +208,10 @@ TEST(ServiceSil, MappingAndControlThreadsAllocateNothingAfterWarmupAndRssStaysFl
   const auto& pl = c.cycles[1];
   const auto& co = c.cycles[2];
   std::printf(
-      "service SIL %.0f s: %llu frames in, %llu integrated, %llu dropped full, %llu stale, %llu rejected; "
+      "service SIL (%s) %.0f s: %llu frames in, %llu integrated, %llu dropped full, %llu stale, %llu rejected; "
       "%llu control cycles, %llu plans (%llu flown, %llu hold, %llu overrun); map %zu/%zu blocks; link %s\n",
-      run_s, static_cast<unsigned long long>(c.frames_in), static_cast<unsigned long long>(c.frames_integrated),
+      wire == Wire::kUdp ? "px4, udp" : wire == Wire::kSerial ? "px4, pty" : "ardupilot, dronecan", run_s,
+      static_cast<unsigned long long>(c.frames_in), static_cast<unsigned long long>(c.frames_integrated),
       static_cast<unsigned long long>(c.frames_dropped_full), static_cast<unsigned long long>(c.frames_dropped_stale),
       static_cast<unsigned long long>(c.frames_rejected), static_cast<unsigned long long>(co.cycles),
       static_cast<unsigned long long>(c.plans), static_cast<unsigned long long>(c.plans_published),
@@ -237,6 +266,18 @@ TEST(ServiceSil, MappingAndControlThreadsAllocateNothingAfterWarmupAndRssStaysFl
 #if !defined(__SANITIZE_ADDRESS__) && !defined(__SANITIZE_THREAD__)
   EXPECT_LE(rss_end, rss_warm + 4u * 1024u * 1024u);
 #endif
+}
+
+TEST(ServiceSil, MappingAndControlThreadsAllocateNothingAfterWarmupAndRssStaysFlat) {
+  checkAllocationsAndRss(Wire::kDroneCan, envSeconds("SNBV_SERVICE_RUN_S", 20.0));
+}
+
+// The same over MAVLink byte streams with PX4 (shorter: the transport is what differs).
+TEST(ServiceSil, NothingAllocatedPerCycleOverUdpWithPx4) {
+  checkAllocationsAndRss(Wire::kUdp, envSeconds("SNBV_SERVICE_STREAM_RUN_S", 8.0));
+}
+TEST(ServiceSil, NothingAllocatedPerCycleOverAUartWithPx4) {
+  checkAllocationsAndRss(Wire::kSerial, envSeconds("SNBV_SERVICE_STREAM_RUN_S", 8.0));
 }
 
 TEST(ServiceSil, AStalledThreadStopsTheWatchdogAndItResumesAfter) {

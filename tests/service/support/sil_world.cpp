@@ -42,16 +42,24 @@ std::unique_ptr<SilWorld> SilWorld::create(const SilWorldOptions& options, Onboa
   w->dynamics_ = std::make_unique<sim::VehicleDynamics>(dc, w->scene_.start_p_W, w->scene_.start_yaw_rad,
                                                         w->clock_.now());
   w->port_ = std::make_unique<sim::DynamicsPort>(*w->dynamics_);
+  sim::AutopilotConfig ac;
+  ac.node_id = onboard.link.autopilot_node_id;
+  ac.companion_node_id = onboard.link.node_id;
+  ac.airborne_start = true;
+  if (options.autopilot_stream != nullptr) {
+    if (options.px4) {
+      ac.profile = sim::AutopilotProfile::kPx4;
+      ac.auto_offboard_request = true;
+    }
+    w->autopilot_ = std::make_unique<sim::EmulatedAutopilot>(ac, *options.autopilot_stream, w->clock_, *w->port_);
+    return w;
+  }
   w->hub_ = std::make_unique<EmulatedBusHub>(options.socket_dir + "/hub");
   if (const Status s = w->hub_->open(); !s.isOk()) {
     error = "hub: " + std::string(s.message());
     return nullptr;
   }
   w->autopilot_port_ = std::make_unique<EmulatedBusPort>(w->clock_, w->hubPath(), options.socket_dir + "/autopilot");
-  sim::AutopilotConfig ac;
-  ac.node_id = onboard.link.autopilot_node_id;
-  ac.companion_node_id = onboard.link.node_id;
-  ac.airborne_start = true;
   w->autopilot_ = std::make_unique<sim::EmulatedAutopilot>(ac, *w->autopilot_port_, w->clock_, *w->port_);
   return w;
 }
@@ -61,8 +69,8 @@ SilWorld::~SilWorld() { stop(); }
 std::string SilWorld::hubPath() const { return options_.socket_dir + "/hub"; }
 
 bool SilWorld::start(FrameCallback on_frame) {
-  if (!hub_->start().isOk()) return false;
-  if (!autopilot_port_->open().isOk()) return false;
+  if (hub_ && !hub_->start().isOk()) return false;
+  if (autopilot_port_ && !autopilot_port_->open().isOk()) return false;
   on_frame_ = std::move(on_frame);
   running_.store(true);
   thread_ = std::thread([this] { loop(); });

@@ -28,6 +28,10 @@ struct SilWorldOptions {
   double camera_rate_hz = 5.0;   ///< 0: no camera
   double step_hz = 200.0;        ///< world loop: dynamics + autopilot
   std::string socket_dir;        ///< where the hub's socket lives (must exist)
+  /// The autopilot's end of a MAVLink byte stream (UDP, a pty; outlives the world, used by
+  /// the world thread only); null: the emulated CAN bus.
+  LinkTransport* autopilot_stream = nullptr;
+  bool px4 = false;  ///< the PX4 profile (on a stream): airborne in POSCTL, the pilot's offboard switch
 };
 
 class SilWorld {
@@ -39,7 +43,7 @@ class SilWorld {
   static std::unique_ptr<SilWorld> create(const SilWorldOptions& options, OnboardConfig& onboard, std::string& error);
   ~SilWorld();
 
-  /// The hub's socket path: the service's bus port connects there.
+  /// The hub's socket path: the service's bus port connects there (CAN only).
   [[nodiscard]] std::string hubPath() const;
   /// Starts the hub and the world thread. `on_frame` is called on the world thread.
   bool start(FrameCallback on_frame);
