@@ -24,6 +24,15 @@ double yawOf(const Eigen::Quaterniond& q_W_B) noexcept {
   return std::atan2(R(1, 0), R(0, 0));
 }
 
+// A hold where the vehicle is: its position, zero velocity, its yaw.
+Setpoint holdAt(const VehicleState& s, TimePoint now) noexcept {
+  Setpoint hold;
+  hold.stamp = now;
+  hold.p_W = s.p_W_B;
+  hold.yaw_rad = yawOf(s.q_W_B);
+  return hold;
+}
+
 // Advances a periodic deadline; after a stall it restarts from now rather than bursting.
 void advance(TimePoint& next, TimePoint now, Duration period) noexcept {
   next += period;
@@ -46,8 +55,12 @@ const char* toString(LinkState s) noexcept {
 }
 
 AutopilotLink::AutopilotLink(const LinkConfig& config, CanBus& bus, const Clock& clock)
-    : AutopilotLink(config, *std::make_unique<DroneCanTransport>(config, bus).release(), clock) {
-  owned_transport_.reset(static_cast<DroneCanTransport*>(&transport_));
+    : AutopilotLink(config, std::make_unique<DroneCanTransport>(config, bus), clock) {}
+
+AutopilotLink::AutopilotLink(const LinkConfig& config, std::unique_ptr<DroneCanTransport> owned,
+                             const Clock& clock)
+    : AutopilotLink(config, static_cast<LinkTransport&>(*owned), clock) {
+  owned_transport_ = std::move(owned);
 }
 
 AutopilotLink::~AutopilotLink() = default;
@@ -237,17 +250,11 @@ void AutopilotLink::handleMavlink(const mavlink::Frame& f, TimePoint now) noexce
       ++stats_.state_updates;
       if (state_ == LinkState::kStandby || state_ == LinkState::kDown) {
         // PX4's proof of life before OFFBOARD: hold where the vehicle is (frozen once in control).
-        keepalive_ = Setpoint{};
-        keepalive_.stamp = now;
-        keepalive_.p_W = vehicle_.p_W_B;
-        keepalive_.yaw_rad = yawOf(vehicle_.q_W_B);
+        keepalive_ = holdAt(vehicle_, now);
         has_keepalive_ = true;
       }
       if (need_hold_) {
-        hold_ = Setpoint{};
-        hold_.stamp = now;
-        hold_.p_W = vehicle_.p_W_B;
-        hold_.yaw_rad = yawOf(vehicle_.q_W_B);
+        hold_ = holdAt(vehicle_, now);
         has_hold_ = true;
         need_hold_ = false;
       }
@@ -360,11 +367,8 @@ Status AutopilotLink::holdNow() noexcept {
     has_goal_ = false;
     return {StatusCode::kUnavailable, "not in control: nothing to hold"};
   }
-  Setpoint hold;
-  hold.stamp = clock_.now();
-  hold.p_W = vehicle_.p_W_B;
-  hold.yaw_rad = yawOf(vehicle_.q_W_B);
   const TimePoint now = clock_.now();
+  const Setpoint hold = holdAt(vehicle_, now);
   if (state_ == LinkState::kHolding) {
     hold_ = hold;
     has_hold_ = true;
@@ -401,6 +405,16 @@ void AutopilotLink::sendStatusTextDue(TimePoint now) noexcept {
   text_sent_ = true;
   last_text_ = now;
   ++stats_.statustexts_sent;
+}
+
+void AutopilotLink::clearSetpoint() noexcept {
+  has_goal_ = false;
+  // PX4 keeps getting a stream (or leaves OFFBOARD): a hold where the vehicle is now, never
+  // the one from before control began.
+  if (has_vehicle_) {
+    keepalive_ = holdAt(vehicle_, clock_.now());
+    has_keepalive_ = true;
+  }
 }
 
 Status AutopilotLink::setSetpoint(const Setpoint& sp) noexcept {

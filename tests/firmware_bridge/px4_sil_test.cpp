@@ -250,6 +250,26 @@ TEST_F(UdpSil, Px4LinkStreamsAHoldBeforeOffboardThenFliesItsGoals) {
   EXPECT_EQ(link->parserStats().bad_crc, 0u);
 }
 
+// Goal dropped in OFFBOARD: PX4 still gets its stream (no failsafe) and it is a hold where
+// the vehicle is, not where control began.
+TEST_F(UdpSil, Px4GoalClearedHoldsWhereTheVehicleIsAndStaysInOffboard) {
+  open(Wire::kUdp, AutopilotKind::kPx4);
+  intoOffboard();
+  const Eigen::Vector3d start = vehicle.s.p_W_B;
+  Setpoint sp;
+  sp.p_W = start + Eigen::Vector3d(6.0, 0.0, 0.0);
+  ASSERT_TRUE(link->setSetpoint(sp).isOk());
+  run(seconds(5));
+  const Eigen::Vector3d there = vehicle.s.p_W_B;
+  ASSERT_GT((there - start).norm(), 5.0);
+  link->clearSetpoint();
+  run(seconds(3));
+  EXPECT_EQ(ap->mode(), sim::CopterMode::kGuided);  // still OFFBOARD
+  EXPECT_EQ(ap->stats().offboard_losses, 0u);
+  EXPECT_LT((vehicle.s.p_W_B - there).norm(), 0.1);  // held, not flown back to the start
+  EXPECT_GT(link->stats().keepalive_setpoints_sent, 50u);
+}
+
 // Pilot takes over (POSCTL) mid-trajectory and hands back OFFBOARD: no setpoint of the old
 // trajectory goes out after the switch back; the link holds where the vehicle is.
 TEST_F(UdpSil, Px4PilotLeavesOffboardAndComesBackNoOldSetpointAfter) {

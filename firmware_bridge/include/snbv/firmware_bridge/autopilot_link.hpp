@@ -6,11 +6,14 @@
 ///    everything below is the same on each. Over DroneCAN the transport sends on
 ///    `serial_id` and accepts only the autopilot node on it, whatever the protocol field.
 ///  - Profile (`autopilot`): ArduPilot is in control mode armed in `guided_mode` (GUIDED 4);
-///    PX4 armed in OFFBOARD (HEARTBEAT custom_mode main mode 6, px4_mode.hpp). PX4 enters
-///    and stays in OFFBOARD only while it receives setpoints above 2 Hz, so with PX4 the link
-///    also streams while in contact but not in control (kStandby, or kUp/kHolding without a
-///    goal yet): a hold at the last reported position (the one before control began, once in
-///    control), counted in keepalive_setpoints_sent. ArduPilot gets nothing outside control.
+///    PX4 armed in OFFBOARD (HEARTBEAT custom_mode main mode 6: px4_custom_mode.h). PX4
+///    enters OFFBOARD only after receiving setpoints above 2 Hz (since v1.14: for over a
+///    second) and leaves it after COM_OF_LOSS_T without one (PX4 user guide, "Offboard
+///    Mode"), so with PX4 the link also streams while in contact but not in control
+///    (kStandby, or kUp/kHolding without a goal): a hold at the last reported position
+///    (frozen once in control; re-anchored where the vehicle is by clearSetpoint()),
+///    counted in keepalive_setpoints_sent. ArduPilot gets nothing outside control.
+///    Facts and sources: firmware_bridge/README.md "How the link behaves with PX4".
 ///  - Streams: ArduPilot sends only HEARTBEAT unasked on this port. Once its HEARTBEAT is
 ///    heard the link requests ATTITUDE_QUATERNION and LOCAL_POSITION_NED at `stream_rate_hz`
 ///    with COMMAND_LONG MAV_CMD_SET_MESSAGE_INTERVAL, one request at a time, each confirmed by
@@ -133,9 +136,11 @@ class AutopilotLink final : private TransportEvents {
   /// The goal to stream from now on. kUnavailable (counted) unless kUp; kInvalidArgument
   /// for non-finite values.
   [[nodiscard]] Status setSetpoint(const Setpoint& sp) noexcept;
-  /// Stops the setpoint stream (heartbeats go on). The autopilot then applies its own
-  /// timeouts: velocity targets expire (GUID_TIMEOUT), or its setpoint-loss failsafe.
-  void clearSetpoint() noexcept { has_goal_ = false; }
+  /// Drops the goal. ArduPilot: the setpoint stream stops (heartbeats go on) and the
+  /// autopilot applies its own rules (position held, velocity targets expire after
+  /// GUID_TIMEOUT). PX4: a hold at the latest reported position is streamed instead, so
+  /// OFFBOARD is kept.
+  void clearSetpoint() noexcept;
   /// The planner has replanned from the current state: accept goals again after a recovery.
   void resumeAfterRecovery() noexcept;
   /// The onboard side failed: drop the goal and send a hold at the latest reported position
@@ -176,6 +181,7 @@ class AutopilotLink final : private TransportEvents {
   [[nodiscard]] const mavlink::ParserStats& parserStats() const noexcept { return parser_.stats(); }
 
  private:
+  AutopilotLink(const LinkConfig& config, std::unique_ptr<DroneCanTransport> owned, const Clock& clock);
   struct Stream {
     std::uint32_t msgid = 0;
     double rate_hz = 0.0;
