@@ -119,18 +119,21 @@ struct SerialSil : StreamSil {};
 
 // PX4 docs, flight_modes/offboard.md: "The vehicle must be already be receiving a stream of
 // target setpoints (>2Hz) before this mode can be engaged"; v1.14+: "PX4 enables offboard
-// control only after receiving the signal for more than a second". Commander answers a
-// refused mode change with TEMPORARILY_REJECTED.
+// control only after receiving the signal for more than a second". PX4's commander.cpp
+// (handle_command, VEHICLE_CMD_DO_SET_MODE) answers a denied transition with
+// VEHICLE_CMD_RESULT_TEMPORARILY_REJECTED.
 TEST_F(UdpSil, Px4RefusesOffboardUntilSetpointsCameAbove2HzForASecond) {
   open(Wire::kUdp, AutopilotKind::kPx4);
   ASSERT_TRUE(runUntil([&] { return link->state() == LinkState::kStandby; }, seconds(2)));
-  // The link streams from contact on, so refuse with a fresh link that has not streamed: a
-  // raw command right at the first heartbeat.
+  // The link streams from contact on: start over with an autopilot that has seen no
+  // setpoint and a link that was silent for 1.5 s, and ask for OFFBOARD as soon as the link
+  // is back in contact (its hold stream has run for well under a second).
   ap = std::make_unique<sim::EmulatedAutopilot>(ap_config, *autopilot_end, clock, vehicle);
   companion_runs = false;
-  run(milliseconds(1500));  // the link silent: no setpoints
+  run(milliseconds(1500));
   companion_runs = true;
   ASSERT_TRUE(runUntil([&] { return link->state() == LinkState::kStandby; }, seconds(2)));
+  EXPECT_FALSE(ap->offboardSignal(clock.now()));
   ASSERT_TRUE(link->setGuidedMode().isOk());
   run(milliseconds(50));
   EXPECT_TRUE(ackIs(mavlink::kCmdDoSetMode, mavlink::kResultTemporarilyRejected));
