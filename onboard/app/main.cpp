@@ -229,6 +229,9 @@ int run(const snbv::OnboardConfig& cfg) {
     std::fprintf(stderr, "snbv_onboard: %s\n", error.c_str());
     return kExitStartFailed;
   }
+  log.log(snbv::LogLevel::kInfo, "main", "autopilot link: %s over %s",
+          cfg.link.autopilot == snbv::AutopilotKind::kPx4 ? "px4" : "ardupilot",
+          stream ? stream->name() : (cfg.link.transport == snbv::LinkTransportKind::kSocketCan ? "socketcan" : "emulated CAN"));
   snbv::ServiceDeps deps;
   deps.clock = &clock;
   deps.bus = bus.get();

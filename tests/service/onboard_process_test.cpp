@@ -17,12 +17,14 @@
 #include <cstdio>
 #include <cstring>
 #include <fstream>
+#include <memory>
 #include <string>
 #include <thread>
 #include <vector>
 
 #include "sil_world.hpp"
 #include "snbv/config/loader.hpp"
+#include "snbv/firmware_bridge/udp_transport.hpp"
 #include "snbv/mapping/snapshot.hpp"
 #include "snbv/service/config_schema.hpp"
 #include "snbv/service/load_config.hpp"
@@ -114,6 +116,38 @@ std::size_t makeSnapshot(const OnboardConfig& cfg, const std::string& scene_name
   return pipeline.value()->map().stats().blocks_in_use;
 }
 
+// snbv_onboard as systemd runs it: NOTIFY_SOCKET, WATCHDOG_USEC (watchdog_s) and
+// WATCHDOG_PID set, stdout and stderr into `log_file`. The child's pid (-1: fork failed).
+pid_t startOnboard(const std::string& config_file, const std::string& notify_socket, const std::string& log_file,
+                   double watchdog_s) {
+  const pid_t child = ::fork();
+  if (child == 0) {
+    ::setenv("NOTIFY_SOCKET", notify_socket.c_str(), 1);
+    // WatchdogSec=1s (× kScale): WATCHDOG=1 every 0.5 s.
+    ::setenv("WATCHDOG_USEC", std::to_string(static_cast<long>(watchdog_s * 1e6)).c_str(), 1);
+    ::setenv("WATCHDOG_PID", std::to_string(::getpid()).c_str(), 1);
+    FILE* out = std::freopen(log_file.c_str(), "w", stderr);
+    if (out != nullptr) ::dup2(::fileno(stderr), 1);
+    ::execl(SNBV_ONBOARD_EXE, SNBV_ONBOARD_EXE, "--config", config_file.c_str(), static_cast<char*>(nullptr));
+    ::_exit(127);
+  }
+  return child;
+}
+
+// SIGTERM, then up to 10 s (the unit's TimeoutStopSec) for it to exit; SIGKILL after.
+// True with its wait status when it exited by itself.
+bool stopOnboard(pid_t child, FakeServiceManager& manager, int& wstatus) {
+  if (::kill(child, SIGTERM) != 0) return false;
+  const auto sent = Clock::now();
+  pid_t done = 0;
+  while (Clock::now() < sent + 10s && (done = ::waitpid(child, &wstatus, WNOHANG)) == 0) manager.poll();
+  if (done == 0) {
+    ::kill(child, SIGKILL);
+    ::waitpid(child, &wstatus, 0);
+  }
+  return done != 0;
+}
+
 TEST(SnbvOnboardProcess, NotifiesReadyStatusWatchdogAndStopsCleanlyOnSigterm) {
   snbv::testing::TempDir dir;
   ASSERT_FALSE(dir.path().empty());
@@ -143,18 +177,8 @@ TEST(SnbvOnboardProcess, NotifiesReadyStatusWatchdogAndStopsCleanlyOnSigterm) {
   FakeServiceManager manager(dir.path() + "/notify");
   ASSERT_TRUE(manager.bound());
   const std::string log_file = dir.path() + "/onboard.log";
-  const pid_t child = ::fork();
+  const pid_t child = startOnboard(config_file, manager.path(), log_file, watchdog_s);
   ASSERT_GE(child, 0);
-  if (child == 0) {
-    ::setenv("NOTIFY_SOCKET", manager.path().c_str(), 1);
-    // WatchdogSec=1s (× kScale): WATCHDOG=1 every 0.5 s.
-    ::setenv("WATCHDOG_USEC", std::to_string(static_cast<long>(watchdog_s * 1e6)).c_str(), 1);
-    ::setenv("WATCHDOG_PID", std::to_string(::getpid()).c_str(), 1);
-    FILE* out = std::freopen(log_file.c_str(), "w", stderr);
-    if (out != nullptr) ::dup2(::fileno(stderr), 1);
-    ::execl(SNBV_ONBOARD_EXE, SNBV_ONBOARD_EXE, "--config", config_file.c_str(), static_cast<char*>(nullptr));
-    ::_exit(127);
-  }
   const auto dump_log = [&] {
     std::ifstream f(log_file);
     return std::string(std::istreambuf_iterator<char>(f), {});
@@ -180,20 +204,14 @@ TEST(SnbvOnboardProcess, NotifiesReadyStatusWatchdogAndStopsCleanlyOnSigterm) {
     EXPECT_TRUE(flying) << dump_log();
   }
 
-  ASSERT_EQ(::kill(child, SIGTERM), 0);
   const auto sent = Clock::now();
   int wstatus = 0;
-  pid_t done = 0;
-  while (Clock::now() < sent + 10s && (done = ::waitpid(child, &wstatus, WNOHANG)) == 0) manager.poll();
-  if (done == 0) {
-    ::kill(child, SIGKILL);
-    ::waitpid(child, &wstatus, 0);
-  }
+  const bool done = stopOnboard(child, manager, wstatus);
   const double stop_s = std::chrono::duration<double>(Clock::now() - sent).count();
   for (int i = 0; i < 5; ++i) manager.poll();
   world->stop();
   std::printf("snbv_onboard stopped %.2f s after SIGTERM\n", stop_s);
-  ASSERT_NE(done, 0) << "did not exit within the unit's TimeoutStopSec (10 s)\n" << dump_log();
+  ASSERT_TRUE(done) << "did not exit within the unit's TimeoutStopSec (10 s)\n" << dump_log();
   ASSERT_TRUE(WIFEXITED(wstatus)) << dump_log();
   EXPECT_EQ(WEXITSTATUS(wstatus), 0) << dump_log();
   EXPECT_TRUE(manager.has("STOPPING=1")) << dump_log();
@@ -228,6 +246,79 @@ TEST(SnbvOnboardProcess, NotifiesReadyStatusWatchdogAndStopsCleanlyOnSigterm) {
   const std::string log = dump_log();
   EXPECT_NE(log.find("map snapshot saved"), std::string::npos) << log;
   std::printf("snbv_onboard's log:\n%s", log.c_str());
+}
+
+// The service binary over MAVLink/UDP with the PX4 profile (link.transport: udp, bind on a
+// loopback port; the SIL world's emulated PX4 sends to it from a port of its own, which the
+// service learns): it reaches OFFBOARD (the PX4 entry rule needs its setpoint stream for a
+// second first) and flies, then stops cleanly.
+TEST(SnbvOnboardProcess, FliesPx4OffboardOverUdp) {
+  snbv::testing::TempDir dir;
+  ASSERT_FALSE(dir.path().empty());
+  auto loaded = loadOnboardConfig(std::string(SNBV_SOURCE_DIR) + "/config/sil_onboard.yaml",
+                                  std::string(SNBV_SOURCE_DIR) + "/config/planner/snbv.yaml");
+  ASSERT_TRUE(loaded);
+  OnboardConfig cfg = std::move(loaded).value();
+  // A free loopback port for the service (found by binding port 0, then given to it).
+  UdpOptions probe_options;
+  probe_options.bind = "127.0.0.1:0";
+  auto probe = std::make_unique<UdpTransport>(probe_options);
+  ASSERT_TRUE(probe->open().isOk());
+  const std::string service_port = std::to_string(probe->localPort());
+  probe.reset();
+  UdpOptions ap_options;
+  ap_options.bind = "127.0.0.1:0";
+  ap_options.remote = "127.0.0.1:" + service_port;
+  UdpTransport autopilot_udp(ap_options);
+  ASSERT_TRUE(autopilot_udp.open().isOk());
+  snbv::testing::SilWorldOptions wo{"collapsed_room", 0.0, 200.0, dir.path()};
+  wo.autopilot_stream = &autopilot_udp;
+  wo.px4 = true;
+  std::string error;
+  auto world = snbv::testing::SilWorld::create(wo, cfg, error);
+  ASSERT_TRUE(world) << error;
+  cfg.link.transport = LinkTransportKind::kUdp;
+  cfg.link.autopilot = AutopilotKind::kPx4;
+  cfg.link.udp.bind = "127.0.0.1:" + service_port;
+  cfg.link.autopilot_timeout_s *= kScale;
+  cfg.service.state_dir = dir.path();
+  cfg.service.load_snapshot = false;
+  cfg.service.save_snapshot = false;
+  cfg.service.threads.planning.budget_s *= kScale;
+  cfg.service.stall_timeout_s *= kScale;
+  const std::string config_file = dir.path() + "/onboard.yaml";
+  std::ofstream(config_file) << config::dumpYaml(onboardSchema(), &cfg);
+  ASSERT_TRUE(world->start(nullptr));
+  FakeServiceManager manager(dir.path() + "/notify");
+  ASSERT_TRUE(manager.bound());
+  const std::string log_file = dir.path() + "/onboard.log";
+  const pid_t child = startOnboard(config_file, manager.path(), log_file, 1.0 * kScale);
+  ASSERT_GE(child, 0);
+  const auto dump_log = [&] {
+    std::ifstream f(log_file);
+    return std::string(std::istreambuf_iterator<char>(f), {});
+  };
+  bool up = false;
+  const auto deadline = Clock::now() + 20s * kScale;
+  while (Clock::now() < deadline && !up) {
+    manager.poll();
+    for (const auto& m : manager.messages) {
+      up = up || (m.second.rfind("STATUS=", 0) == 0 && m.second.find("link up") != std::string::npos);
+    }
+  }
+  const auto settle = Clock::now() + 1s;
+  while (Clock::now() < settle) manager.poll();
+  const std::uint64_t flown = world->autopilotSetpoints();  // acted on in OFFBOARD only
+  int wstatus = 0;
+  const bool exited = stopOnboard(child, manager, wstatus);
+  world->stop();
+  EXPECT_TRUE(up) << dump_log();
+  EXPECT_GT(flown, 10u) << dump_log();
+  ASSERT_TRUE(exited) << dump_log();
+  ASSERT_TRUE(WIFEXITED(wstatus)) << dump_log();
+  EXPECT_EQ(WEXITSTATUS(wstatus), 0) << dump_log();
+  const std::string log = dump_log();
+  EXPECT_NE(log.find("autopilot link: px4 over udp"), std::string::npos) << log;
 }
 
 }  // namespace
