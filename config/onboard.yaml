@@ -23,7 +23,8 @@ mapping:
 # keys put here under `planning:` override it for this vehicle.
 
 link:
-  transport: socketcan
+  transport: socketcan    # or serial (link.serial: device, baud) / udp (link.udp: bind, remote);
+                          # autopilot: ardupilot (default) | px4 (serial/udp only): firmware_bridge/README.md
   interface: can0
   node_id: 42
   autopilot_node_id: 10
