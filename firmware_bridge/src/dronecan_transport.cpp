@@ -86,6 +86,7 @@ TransportStats DroneCanTransport::stats() const noexcept {
   s.rx_bytes = bytes_received_;
   s.rx_rejected = n.tunnel_wrong_serial + n.tunnel_other + n.decode_errors + b.rx_malformed;
   s.rx_errors = b.rx_errors;
+  s.reconnects = b.reconnects;
   s.tx_high_water = b.tx_high_water;
   s.rx_high_water = b.rx_high_water;
   return s;

@@ -134,13 +134,15 @@ pid_t startOnboard(const std::string& config_file, const std::string& notify_soc
   return child;
 }
 
-// SIGTERM, then up to 10 s (the unit's TimeoutStopSec) for it to exit; SIGKILL after.
-// True with its wait status when it exited by itself.
+// SIGTERM, then up to the unit's TimeoutStopSec (10 s; scaled like the planning budget in
+// sanitizer builds, since stopping waits for a plan in progress: TSan, loaded machine:
+// 10.3 s) for it to exit; SIGKILL after. True with its wait status when it exited by itself.
 bool stopOnboard(pid_t child, FakeServiceManager& manager, int& wstatus) {
   if (::kill(child, SIGTERM) != 0) return false;
   const auto sent = Clock::now();
+  const auto stop_timeout = std::chrono::duration_cast<Clock::duration>(10s * kScale);
   pid_t done = 0;
-  while (Clock::now() < sent + 10s && (done = ::waitpid(child, &wstatus, WNOHANG)) == 0) manager.poll();
+  while (Clock::now() < sent + stop_timeout && (done = ::waitpid(child, &wstatus, WNOHANG)) == 0) manager.poll();
   if (done == 0) {
     ::kill(child, SIGKILL);
     ::waitpid(child, &wstatus, 0);
@@ -211,7 +213,7 @@ TEST(SnbvOnboardProcess, NotifiesReadyStatusWatchdogAndStopsCleanlyOnSigterm) {
   for (int i = 0; i < 5; ++i) manager.poll();
   world->stop();
   std::printf("snbv_onboard stopped %.2f s after SIGTERM\n", stop_s);
-  ASSERT_TRUE(done) << "did not exit within the unit's TimeoutStopSec (10 s)\n" << dump_log();
+  ASSERT_TRUE(done) << "did not exit within the unit's TimeoutStopSec (10 s, x" << kScale << " here)\n" << dump_log();
   ASSERT_TRUE(WIFEXITED(wstatus)) << dump_log();
   EXPECT_EQ(WEXITSTATUS(wstatus), 0) << dump_log();
   EXPECT_TRUE(manager.has("STOPPING=1")) << dump_log();

@@ -56,7 +56,11 @@ class SerialTransport final : public LinkTransport {
 
   [[nodiscard]] Status sendFrame(const std::uint8_t* frame, std::size_t size) noexcept override;
   void poll(TransportEvents& events, TimePoint now) noexcept override;
-  [[nodiscard]] TransportStats stats() const noexcept override { return stats_; }
+  [[nodiscard]] TransportStats stats() const noexcept override {
+    TransportStats s = stats_;
+    s.reconnects = serial_stats_.reopens;
+    return s;
+  }
   [[nodiscard]] const char* name() const noexcept override { return "serial"; }
   [[nodiscard]] const SerialStats& serialStats() const noexcept { return serial_stats_; }
   /// Bytes waiting in the output ring.

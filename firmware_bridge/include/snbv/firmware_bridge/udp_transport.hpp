@@ -62,7 +62,11 @@ class UdpTransport final : public LinkTransport {
 
   [[nodiscard]] Status sendFrame(const std::uint8_t* frame, std::size_t size) noexcept override;
   void poll(TransportEvents& events, TimePoint now) noexcept override;
-  [[nodiscard]] TransportStats stats() const noexcept override { return stats_; }
+  [[nodiscard]] TransportStats stats() const noexcept override {
+    TransportStats s = stats_;
+    s.reconnects = udp_stats_.peers_learnt > 1 ? udp_stats_.peers_learnt - 1 : 0;
+    return s;
+  }
   [[nodiscard]] const char* name() const noexcept override { return "udp"; }
   [[nodiscard]] const UdpStats& udpStats() const noexcept { return udp_stats_; }
 

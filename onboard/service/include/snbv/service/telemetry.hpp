@@ -89,6 +89,8 @@ struct ServiceCounters {
   std::size_t bus_tx_high_water = 0;        ///< deepest the transport's TX / RX queues have been [CAN frames;
                                             ///< serial/UDP bytes]
   std::size_t bus_rx_high_water = 0;
+  std::uint64_t bus_reconnects = 0;         ///< emulated bus: times the port re-joined a restarted hub (serial:
+                                            ///< the device reopened; UDP: the peer learnt again)
   // Telemetry and health.
   std::uint64_t meshes = 0;
   std::uint64_t meshes_skipped = 0;         ///< mesh copy steps put off: the map was busy (retried next cycle)
