@@ -117,7 +117,7 @@ class Bench : public ::testing::Test {
 
   /// `base` (the built-in defaults when null) on the hub, with state in `state`.
   std::string writeConfig(const std::string& name, const std::string& state, OnboardConfig c = {}) {
-    c.link.transport = CanTransport::kEmulated;
+    c.link.transport = LinkTransportKind::kEmulated;
     c.link.emulated_bus = hub->path();
     c.service.state_dir = state;
     c.service.load_snapshot = true;
