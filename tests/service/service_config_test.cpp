@@ -2,7 +2,6 @@
 #include <gtest/gtest.h>
 
 #include <fstream>
-#include <regex>
 #include <string>
 
 #include "snbv/config/loader.hpp"
@@ -122,9 +121,15 @@ TEST(ServiceBudget, CheckRunsTheRulesOnAChangedConfig) {
 TEST(ServiceBudget, DefaultCeilingIsTheUnitsMemoryMax) {
   std::ifstream unit(std::string(SNBV_SOURCE_DIR) + "/systemd/snbv-onboard.service");
   const std::string text((std::istreambuf_iterator<char>(unit)), {});
-  std::smatch m;
-  ASSERT_TRUE(std::regex_search(text, m, std::regex("\\nMemoryMax=([0-9]+)M\\n"))) << "MemoryMax=<n>M in the unit";
-  EXPECT_EQ(ServiceConfig{}.memory_max_mib, std::stoi(m[1].str()));
+  // The line "MemoryMax=<n>M" (a plain search: std::regex trips GCC 12's
+  // -Wmaybe-uninitialized in the sanitizer builds).
+  const std::string key = "\nMemoryMax=";
+  const std::size_t at = text.find(key);
+  ASSERT_NE(at, std::string::npos) << "MemoryMax=<n>M in the unit";
+  const std::size_t begin = at + key.size();
+  const std::size_t end = text.find_first_not_of("0123456789", begin);
+  ASSERT_TRUE(end != std::string::npos && end > begin && text.compare(end, 2, "M\n") == 0) << "MemoryMax=<n>M in the unit";
+  EXPECT_EQ(ServiceConfig{}.memory_max_mib, std::stoi(text.substr(begin, end - begin)));
 }
 
 }  // namespace
