@@ -102,10 +102,11 @@ TEST(VehicleDynamics, TracksACircle) {
 
 // Setpoints that jump (a replan from another state, a hold after a failure, a reversal at
 // full speed) saturate the acceleration command; the flown acceleration must still stay
-// within the autopilot's limit. ArduPilot shapes its acceleration target with a jerk limit
-// (AC_PosControl, PSC_JERK_XY / PSC_JERK_Z, default 5 m/s^3: "how quickly the aircraft
-// varies the acceleration target"), so its thrust vector is never asked to swing at once;
-// without it the tilt lags a swung command and the flown acceleration overshoots.
+// within the autopilot's limit (5 % tolerance). The simulated controller clamps its
+// acceleration command at the limit but does not shape it with a jerk limit as ArduPilot's
+// AC_PosControl does (PSC_JERK_XY / PSC_JERK_Z, default 5 m/s^3), so its transients are
+// harsher than a real Copter's, never kinder. This passed before the trajectory changes
+// too: the missions' excess came from tracking planned ramps (Tracking.*), not from jumps.
 TEST(VehicleDynamics, JumpingSetpointsStayWithinTheAccelerationLimit) {
   VehicleDynamics d(DynamicsConfig{}, {0, 0, 1.2}, 0.0);
   double t = 0.0;
