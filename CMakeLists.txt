@@ -1,4 +1,5 @@
-cmake_minimum_required(VERSION 3.25)
+# The floor is Ubuntu 22.04 / JetPack 6: CMake 3.22 and GCC 11 (README, "Building by hand").
+cmake_minimum_required(VERSION 3.22)
 project(snbv VERSION 0.1.0 LANGUAGES CXX)
 
 # The whole build: one CMake target per module, public headers under
@@ -12,6 +13,9 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 option(SNBV_WERROR "Treat warnings as errors (CI)" OFF)
 option(SNBV_BUILD_TESTS "Build the test suite" ON)
 option(SNBV_BUILD_BENCHMARKS "Build the benchmarks" ON)
+# OFF: the onboard-only build the vehicle gets (onboard/, firmware_bridge/, their tests,
+# snbv_onboard and snbv_candump), without the SIL's Embree, OpenCV imgcodecs or matplotlib.
+option(SNBV_BUILD_SIL "Build the SIL harness (sim_hil) and the tests that fly it" ON)
 set(SNBV_SANITIZE "" CACHE STRING "Sanitizers: empty, 'address,undefined' or 'thread'")
 
 find_program(SNBV_CCACHE ccache)
@@ -48,7 +52,9 @@ find_package(yaml-cpp REQUIRED)
 
 add_subdirectory(onboard)
 add_subdirectory(firmware_bridge)
-add_subdirectory(sim_hil)
+if(SNBV_BUILD_SIL)
+  add_subdirectory(sim_hil)
+endif()
 
 if(SNBV_BUILD_TESTS)
   enable_testing()

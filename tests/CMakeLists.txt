@@ -37,18 +37,27 @@ snbv_test(config_test
   DEPS snbv::config snbv::service)
 
 snbv_test(cli_test SOURCES apps/cli_test.cpp)
-add_dependencies(cli_test snbv_onboard snbv_sil)
+add_dependencies(cli_test snbv_onboard snbv_candump)
 target_compile_definitions(cli_test PRIVATE
   SNBV_ONBOARD_EXE="$<TARGET_FILE:snbv_onboard>"
-  SNBV_SIL_EXE="$<TARGET_FILE:snbv_sil>"
+  SNBV_CANDUMP_EXE="$<TARGET_FILE:snbv_candump>"
+  SNBV_VERSION="${PROJECT_VERSION}"
   SNBV_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+if(SNBV_BUILD_SIL)
+  add_dependencies(cli_test snbv_sil)
+  target_compile_definitions(cli_test PRIVATE SNBV_SIL_EXE="$<TARGET_FILE:snbv_sil>")
+endif()
 
 # Layering rules from STYLE.md, checked on every run: only the config loader includes
 # YAML, algorithms include no middleware, nobody includes another module's src/.
 add_test(NAME layering COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/check_layering.sh ${PROJECT_SOURCE_DIR})
 
 # One folder per module, each with its own CMakeLists.txt (tests mirror the modules).
-foreach(module_dir mapping perception planning service dds firmware_bridge sim_hil)
+set(snbv_test_dirs mapping perception planning service dds firmware_bridge)
+if(SNBV_BUILD_SIL)
+  list(APPEND snbv_test_dirs sim_hil)
+endif()
+foreach(module_dir ${snbv_test_dirs})
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${module_dir}/CMakeLists.txt)
     add_subdirectory(${module_dir})
   endif()

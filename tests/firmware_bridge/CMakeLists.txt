@@ -2,9 +2,11 @@ snbv_test(firmware_bridge_test
   SOURCES dronecan_test.cpp mavlink_test.cpp transport_test.cpp link_test.cpp
   DEPS snbv::firmware_bridge)
 
-snbv_test(sim_autopilot_test
-  SOURCES autopilot_sil_test.cpp
-  DEPS snbv::sim_autopilot snbv::firmware_bridge)
+if(SNBV_BUILD_SIL)  # the emulated autopilot flies the SIL dynamics
+  snbv_test(sim_autopilot_test
+    SOURCES autopilot_sil_test.cpp
+    DEPS snbv::sim_autopilot snbv::firmware_bridge)
+endif()
 
 snbv_test(candump_test
   SOURCES candump_test.cpp

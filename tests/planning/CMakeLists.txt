@@ -4,7 +4,7 @@ snbv_test(planning_test
   DEPS snbv::planning)
 target_compile_definitions(planning_test PRIVATE SNBV_PLANNING_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
 
-if(SNBV_BUILD_BENCHMARKS)
+if(SNBV_BUILD_BENCHMARKS AND SNBV_BUILD_SIL)
   # Plans on mid-mission maps recorded by flying the shipped SIL missions (so it links the
   # mission runner); the maps are cached beside the binary.
   add_executable(planning_benchmark planning_benchmark.cpp)

@@ -4,31 +4,34 @@ snbv_test(service_test
   DEPS snbv::service snbv::config)
 target_compile_definitions(service_test PRIVATE SNBV_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
-# Test and benchmark support: the SIL world (camera, dynamics, emulated autopilot on the
-# emulated CAN bus) in real time on its own thread.
-add_library(snbv_service_sil_world STATIC support/sil_world.cpp)
-target_include_directories(snbv_service_sil_world PUBLIC support)
-target_link_libraries(snbv_service_sil_world PUBLIC snbv::sim_hil snbv::sim_autopilot snbv::service PRIVATE snbv_warnings)
-target_compile_definitions(snbv_service_sil_world PRIVATE SNBV_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-
-snbv_test(service_sil_test SOURCES service_sil_test.cpp DEPS snbv_service_sil_world snbv::config)
-target_compile_definitions(service_sil_test PRIVATE SNBV_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-
 # The unit must pass `systemd-analyze verify` with no output at all (it exits 0 even on
 # errors) and keep `systemd-analyze security --offline=true` exposure at or below 3.0.
 add_test(NAME systemd_unit
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/check_systemd_unit.sh ${PROJECT_SOURCE_DIR}/systemd/snbv-onboard.service
           $<TARGET_FILE:snbv_onboard> 3.0)
 
-# snbv_onboard as a child process under a fake service manager: READY, STATUS, WATCHDOG
-# cadence, and SIGTERM mid-mission (exit 0, STOPPING=1, snapshot saved and loadable).
-snbv_test(onboard_process_test SOURCES onboard_process_test.cpp DEPS snbv_service_sil_world snbv::config)
-add_dependencies(onboard_process_test snbv_onboard)
-target_compile_definitions(onboard_process_test PRIVATE SNBV_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-                           SNBV_ONBOARD_EXE="$<TARGET_FILE:snbv_onboard>")
+# Everything below flies the SIL world (Embree camera, emulated autopilot).
+if(SNBV_BUILD_SIL)
+  # Test and benchmark support: the SIL world (camera, dynamics, emulated autopilot on the
+  # emulated CAN bus) in real time on its own thread.
+  add_library(snbv_service_sil_world STATIC support/sil_world.cpp)
+  target_include_directories(snbv_service_sil_world PUBLIC support)
+  target_link_libraries(snbv_service_sil_world PUBLIC snbv::sim_hil snbv::sim_autopilot snbv::service PRIVATE snbv_warnings)
+  target_compile_definitions(snbv_service_sil_world PRIVATE SNBV_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
-# Per-thread cycle times of a real-time SIL mission against their budgets (prints a table;
-# not a CTest test).
-add_executable(snbv_service_benchmark service_benchmark.cpp)
-target_link_libraries(snbv_service_benchmark PRIVATE snbv_warnings snbv_service_sil_world snbv::config)
-target_compile_definitions(snbv_service_benchmark PRIVATE SNBV_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  snbv_test(service_sil_test SOURCES service_sil_test.cpp DEPS snbv_service_sil_world snbv::config)
+  target_compile_definitions(service_sil_test PRIVATE SNBV_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+  # snbv_onboard as a child process under a fake service manager: READY, STATUS, WATCHDOG
+  # cadence, and SIGTERM mid-mission (exit 0, STOPPING=1, snapshot saved and loadable).
+  snbv_test(onboard_process_test SOURCES onboard_process_test.cpp DEPS snbv_service_sil_world snbv::config)
+  add_dependencies(onboard_process_test snbv_onboard)
+  target_compile_definitions(onboard_process_test PRIVATE SNBV_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+                             SNBV_ONBOARD_EXE="$<TARGET_FILE:snbv_onboard>")
+
+  # Per-thread cycle times of a real-time SIL mission against their budgets (prints a table;
+  # not a CTest test).
+  add_executable(snbv_service_benchmark service_benchmark.cpp)
+  target_link_libraries(snbv_service_benchmark PRIVATE snbv_warnings snbv_service_sil_world snbv::config)
+  target_compile_definitions(snbv_service_benchmark PRIVATE SNBV_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+endif()
