@@ -4,4 +4,4 @@ snbv_module(firmware_bridge
           src/dronecan_node.cpp src/autopilot_link.cpp src/candump.cpp
   PUBLIC_DEPS snbv::common snbv::config snbv::msgs
   PRIVATE_DEPS Threads::Threads)
-snbv_executable(snbv_candump SOURCES app/candump_main.cpp DEPS snbv::firmware_bridge)
+snbv_executable(snbv_candump SOURCES app/candump_main.cpp DEPS snbv::firmware_bridge snbv::version)

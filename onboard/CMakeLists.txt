@@ -1,4 +1,5 @@
 add_subdirectory(common)
+add_subdirectory(version)
 add_subdirectory(config)
 add_subdirectory(perception)
 add_subdirectory(msgs)

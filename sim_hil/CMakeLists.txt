@@ -55,6 +55,6 @@ if(NOT SNBV_PLOT_PYTHON)
 endif()
 
 snbv_executable(snbv_sil SOURCES app/main.cpp app/render.cpp app/world.cpp app/mission_setup.cpp app/compare.cpp app/plots.cpp app/process.cpp
-                DEPS snbv::sim_hil snbv::sim_mission snbv::service snbv::dds snbv::sim_autopilot)
+                DEPS snbv::sim_hil snbv::sim_mission snbv::service snbv::dds snbv::sim_autopilot snbv::version)
 set_source_files_properties(app/plots.cpp PROPERTIES COMPILE_DEFINITIONS
   "SNBV_PLOT_PYTHON=\"${SNBV_PLOT_PYTHON}\";SNBV_TOOLS_DIR=\"${PROJECT_SOURCE_DIR}/tools\"")

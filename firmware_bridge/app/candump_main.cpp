@@ -9,15 +9,19 @@
 #include <string>
 
 #include "snbv/firmware_bridge/candump.hpp"
+#include "snbv/version/version.hpp"
 
 int main(int argc, char** argv) {
   bool quiet = false;
   for (int i = 1; i < argc; ++i) {
     if (std::strcmp(argv[i], "--quiet") == 0) {
       quiet = true;
+    } else if (std::strcmp(argv[i], "--version") == 0) {
+      snbv::printVersion("snbv_candump");
+      return 0;
     } else if (std::strcmp(argv[i], "--help") == 0 || std::strcmp(argv[i], "-h") == 0) {
       std::printf(
-          "usage: snbv_candump [--quiet] < candump-L.log\n"
+          "usage: snbv_candump [--quiet] [--version] < candump-L.log\n"
           "Decodes DroneCAN transfers and tunnelled MAVLink 2 to JSON lines on stdout;\n"
           "bad lines go to stderr (--quiet: only the final summary).\n");
       return 0;

@@ -11,8 +11,10 @@
 
 #include <cerrno>
 #include <csignal>
+#include <cstdarg>
 
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <memory>
 #include <string>
@@ -31,12 +33,24 @@
 #include "snbv/perception/coco.hpp"
 #include "dds_bridge.hpp"
 #include "snbv/service/shutdown_signal.hpp"
+#include "snbv/version/version.hpp"
 
 namespace {
 
 constexpr int kExitBadConfig = 2;
 constexpr int kExitStartFailed = 3;
 constexpr int kExitUsage = 64;  // EX_USAGE
+
+// Error lines outside the logger (before it exists, or after it is drained): on stderr,
+// with the journal's error priority when stderr is the journal (as the logger's lines).
+__attribute__((format(printf, 1, 2))) void printError(const char* format, ...) {
+  static const bool journal = snbv::isJournalStream(2);
+  if (journal) std::fputs("<3>", stderr);
+  std::va_list args;
+  va_start(args, format);
+  std::vfprintf(stderr, format, args);
+  va_end(args);
+}
 
 void printHelp() {
   std::printf(
@@ -52,6 +66,11 @@ void printHelp() {
       "  --print-config      print the effective configuration (every key) as YAML\n"
       "  --describe-config   print every key with its type, unit, range and default\n"
       "  --help              this text\n"
+      "  --version           version and git revision\n"
+      "\n"
+      "Environment: ROS_DOMAIN_ID overrides dds.domain_id (0..232); CYCLONEDDS_URI is read\n"
+      "by Cyclone DDS (its XML configuration: interfaces, peers). The systemd unit reads\n"
+      "both from /etc/default/snbv-onboard.\n"
       "\n"
       "  --print-plan        print the threads and memory it would run, and exit\n"
       "\n"
@@ -105,6 +124,25 @@ void printPlan(const snbv::OnboardConfig& c, const std::string& source) {
               c.link.autopilot_timeout_s);
 }
 
+// ROS_DOMAIN_ID (the ROS 2 convention; under systemd from /etc/default/snbv-onboard)
+// overrides dds.domain_id, checked by the same schema as the file's key. Only decimal
+// digits are accepted, so the variable cannot smuggle in other keys.
+snbv::Result<bool, std::string> applyDomainFromEnvironment(const snbv::config::Section& schema, snbv::OnboardConfig& cfg) {
+  const char* env = std::getenv("ROS_DOMAIN_ID");
+  if (env == nullptr) return true;
+  const std::string_view value = env;
+  if (value.empty() || value.size() > 9 ||
+      value.find_first_not_of("0123456789") != std::string_view::npos) {
+    return snbv::Err{"ROS_DOMAIN_ID='" + std::string(value).substr(0, 40) +
+                     "': not a domain number (decimal digits, 0..232; it sets dds.domain_id)"};
+  }
+  const std::string yaml = "dds:\n  domain_id: " + std::string(value) + "\n";
+  if (auto loaded = snbv::config::loadTextInto(yaml, "ROS_DOMAIN_ID", schema, &cfg); !loaded) {
+    return snbv::Err{loaded.error().message()};
+  }
+  return true;
+}
+
 std::unique_ptr<snbv::RingCanBus> openBus(const snbv::LinkConfig& link, const snbv::Clock& clock, std::string& error) {
   if (link.transport == snbv::CanTransport::kSocketCan) {
     snbv::SocketCanOptions o;
@@ -138,7 +176,7 @@ int run(const snbv::OnboardConfig& cfg) {
   // Before any thread exists, so that every thread inherits the blocked SIGTERM/SIGINT.
   snbv::ShutdownSignal signals;
   if (!signals.valid()) {
-    std::fprintf(stderr, "snbv_onboard: cannot set up the signal descriptor: %s\n", std::strerror(errno));
+    printError("snbv_onboard: cannot set up the signal descriptor: %s\n", std::strerror(errno));
     return kExitStartFailed;
   }
   snbv::SteadyClock clock;
@@ -154,13 +192,13 @@ int run(const snbv::OnboardConfig& cfg) {
   if (cfg.dds.enabled) {
     auto p = snbv::dds::Participant::create(cfg.dds);
     if (!p) {
-      std::fprintf(stderr, "snbv_onboard: DDS: %s\n", p.error().c_str());
+      printError("snbv_onboard: DDS: %s\n", p.error().c_str());
       return kExitStartFailed;
     }
     participant = std::move(p).value();
     auto pub = snbv::dds::TelemetryPublisher::create(*participant);
     if (!pub) {
-      std::fprintf(stderr, "snbv_onboard: DDS telemetry: %s\n", pub.error().c_str());
+      printError("snbv_onboard: DDS telemetry: %s\n", pub.error().c_str());
       return kExitStartFailed;
     }
     publisher = std::move(pub).value();
@@ -176,7 +214,7 @@ int run(const snbv::OnboardConfig& cfg) {
   std::string error;
   auto bus = openBus(cfg.link, clock, error);
   if (!bus) {
-    std::fprintf(stderr, "snbv_onboard: %s\n", error.c_str());
+    printError("snbv_onboard: %s\n", error.c_str());
     return kExitStartFailed;
   }
   snbv::ServiceDeps deps;
@@ -188,14 +226,14 @@ int run(const snbv::OnboardConfig& cfg) {
   deps.watchdog_interval = snbv::SystemdNotifier::watchdogInterval();
   auto service_r = snbv::OnboardService::create(cfg, deps);
   if (!service_r) {
-    std::fprintf(stderr, "snbv_onboard: %.*s\n", static_cast<int>(service_r.error().message().size()),
+    printError("snbv_onboard: %.*s\n", static_cast<int>(service_r.error().message().size()),
                  service_r.error().message().data());
     return kExitStartFailed;
   }
   auto& service = *service_r.value();
   if (const snbv::Status s = service.start(); !s.isOk()) {
     log.drain();
-    std::fprintf(stderr, "snbv_onboard: %.*s\n", static_cast<int>(s.message().size()), s.message().data());
+    printError("snbv_onboard: %.*s\n", static_cast<int>(s.message().size()), s.message().data());
     return kExitStartFailed;
   }
   std::unique_ptr<snbv::app::DdsFrameThread> frames;
@@ -204,7 +242,7 @@ int run(const snbv::OnboardConfig& cfg) {
     if (!f) {
       service.stop();
       log.drain();
-      std::fprintf(stderr, "snbv_onboard: DDS frames: %s\n", f.error().c_str());
+      printError("snbv_onboard: DDS frames: %s\n", f.error().c_str());
       return kExitStartFailed;
     }
     frames = std::move(f).value();
@@ -235,6 +273,9 @@ int main(int argc, char** argv) {
     if (arg == "--help" || arg == "-h") {
       printHelp();
       return 0;
+    } else if (arg == "--version") {
+      snbv::printVersion("snbv_onboard");
+      return 0;
     } else if (arg == "--config" && i + 1 < argc) {
       config_path = argv[++i];
     } else if (arg.rfind("--config=", 0) == 0) {
@@ -252,7 +293,7 @@ int main(int argc, char** argv) {
     } else if (arg == "--describe-config") {
       describe = true;
     } else {
-      std::fprintf(stderr, "snbv_onboard: unknown argument '%s' (try --help)\n", argv[i]);
+      printError("snbv_onboard: unknown argument '%s' (try --help)\n", argv[i]);
       return kExitUsage;
     }
   }
@@ -268,19 +309,24 @@ int main(int argc, char** argv) {
   if (!config_path.empty()) {
     auto loaded = snbv::loadOnboardConfig(config_path, planner_path);
     if (!loaded) {
-      std::fprintf(stderr, "snbv_onboard: invalid configuration: %s\n", loaded.error().message().c_str());
+      printError("snbv_onboard: invalid configuration: %s\n", loaded.error().message().c_str());
       return kExitBadConfig;
     }
     cfg = std::move(loaded).value();
   } else if (!planner_path.empty()) {
     auto loaded = snbv::config::loadFileInto(planner_path, snbv::planningSchema(), &cfg.planning);
     if (!loaded) {
-      std::fprintf(stderr, "snbv_onboard: invalid configuration: %s\n", loaded.error().message().c_str());
+      printError("snbv_onboard: invalid configuration: %s\n", loaded.error().message().c_str());
       return kExitBadConfig;
     }
   }
+  if (const auto env = applyDomainFromEnvironment(schema, cfg); !env) {
+    printError("snbv_onboard: invalid configuration: %s\n", env.error().c_str());
+    return kExitBadConfig;
+  }
   const std::string source = (config_path.empty() ? std::string("built-in defaults") : config_path) +
-                             (planner_path.empty() ? std::string() : " + " + planner_path);
+                             (planner_path.empty() ? std::string() : " + " + planner_path) +
+                             (std::getenv("ROS_DOMAIN_ID") != nullptr ? " + ROS_DOMAIN_ID" : "");
 
   if (print_config) {
     std::fputs(snbv::config::dumpYaml(schema, &cfg).c_str(), stdout);

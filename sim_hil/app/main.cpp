@@ -18,6 +18,7 @@
 #include "snbv/config/loader.hpp"
 #include "snbv/sim_hil/mission_runner.hpp"
 #include "snbv/sim_hil/mission_schema.hpp"
+#include "snbv/version/version.hpp"
 #include "world.hpp"
 
 namespace {
@@ -61,6 +62,7 @@ void printHelp() {
       "                      DIR/summary.json; exit 5 if a target was not found\n"
       "  describe-mission    print every mission key with its type, range and default\n"
       "  --help              this text\n"
+      "  --version           version and git revision\n"
       "\n"
       "Exit status: 0 success, 1 set-up failure, 2 invalid mission or configuration,\n"
       "3 the vehicle collided, 64 bad command line.\n");
@@ -78,6 +80,10 @@ int main(int argc, char** argv) {
   const std::string_view command = argv[1];
   if (command == "--help" || command == "-h" || command == "help") {
     printHelp();
+    return 0;
+  }
+  if (command == "--version") {
+    snbv::printVersion("snbv_sil");
     return 0;
   }
   if (command == "describe-mission") {

@@ -1,9 +1,13 @@
 // Runs the real executables the way a user does and checks what they print and return.
 #include <gtest/gtest.h>
+#include <sys/stat.h>
 #include <sys/wait.h>
 
 #include <array>
 #include <cstdio>
+#include <fstream>
+#include <regex>
+#include <sstream>
 #include <string>
 
 namespace {
@@ -25,7 +29,10 @@ Run run(const std::string& command) {
 }
 
 const std::string kOnboard = SNBV_ONBOARD_EXE;
+const std::string kCandump = SNBV_CANDUMP_EXE;
+#if defined(SNBV_SIL_EXE)  // SNBV_BUILD_SIL=ON
 const std::string kSil = SNBV_SIL_EXE;
+#endif
 const std::string kSource = SNBV_SOURCE_DIR;
 const std::string kBad = kSource + "/tests/data/bad_config/";
 
@@ -139,6 +146,79 @@ TEST(SnbvOnboard, PrintConfigIsLoadableYaml) {
   EXPECT_EQ(run(kOnboard + " --check --config " + tmp).status, 0);
 }
 
+/// `exe --version` prints "<name> <project version> (git <12 hex digits>[-dirty])" and exits 0
+/// (or "git unknown" when built outside a git checkout).
+void expectVersion(const std::string& exe, const std::string& name) {
+  SCOPED_TRACE(name);
+  const auto r = run(exe + " --version");
+  EXPECT_EQ(r.status, 0);
+  const std::regex line("^" + name + " " + std::regex_replace(SNBV_VERSION, std::regex("\\."), "\\.") +
+                        " \\(git ([0-9a-f]{12}(-dirty)?|unknown)\\)\n$");
+  EXPECT_TRUE(std::regex_match(r.out, line)) << "'" << r.out << "'";
+}
+
+TEST(Version, EveryBinaryPrintsVersionAndRevision) {
+  expectVersion(kOnboard, "snbv_onboard");
+  expectVersion(kCandump, "snbv_candump");
+#if defined(SNBV_SIL_EXE)
+  expectVersion(kSil, "snbv_sil");
+#endif
+}
+
+/// Runs `command` with stderr appended to a fresh file; returns what it wrote there. When
+/// `journal` is set, JOURNAL_STREAM names that file's device:inode, as systemd does for a
+/// service whose stderr is the journal.
+std::string stderrOf(const std::string& command, bool journal, int* status) {
+  const std::string path = ::testing::TempDir() + "/stderr.txt";
+  std::remove(path.c_str());
+  EXPECT_TRUE(writeFile(path, ""));
+  struct stat st {};
+  EXPECT_EQ(::stat(path.c_str(), &st), 0);
+  const std::string env = journal ? "JOURNAL_STREAM=" + std::to_string(st.st_dev) + ":" + std::to_string(st.st_ino) + " "
+                                  : std::string("-u JOURNAL_STREAM ");
+  *status = run("{ env " + env + command + " 2>>" + path + "; }").status;
+  std::ifstream in(path);
+  std::stringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+TEST(SnbvOnboard, ErrorLinesCarryTheJournalPriorityOnlyWhenStderrIsTheJournal) {
+  int status = 0;
+  const std::string bad = kOnboard + " --config " + kBad + "unknown_key.yaml";
+  const std::string journal = stderrOf(bad, true, &status);
+  EXPECT_EQ(status, 2);
+  EXPECT_EQ(journal.rfind("<3>snbv_onboard: invalid configuration: ", 0), 0u) << journal;
+  const std::string plain = stderrOf(bad, false, &status);
+  EXPECT_EQ(status, 2);
+  EXPECT_EQ(plain.rfind("snbv_onboard: invalid configuration: ", 0), 0u) << plain;
+}
+
+TEST(SnbvOnboard, RosDomainIdSetsTheDdsDomain) {
+  const std::string cfg = " --print-config --config " + kSource + "/config/onboard.yaml";
+  const auto r = run("env ROS_DOMAIN_ID=42 " + kOnboard + cfg);
+  EXPECT_EQ(r.status, 0) << r.out;
+  EXPECT_NE(r.out.find("domain_id: 42"), std::string::npos) << r.out;
+  const auto plain = run("env -u ROS_DOMAIN_ID " + kOnboard + cfg);
+  EXPECT_NE(plain.out.find("domain_id: 0"), std::string::npos) << plain.out;
+}
+
+TEST(SnbvOnboard, BadRosDomainIdIsABadConfiguration) {
+  const std::string cfg = " --check --config " + kSource + "/config/onboard.yaml";
+  const auto range = run("env ROS_DOMAIN_ID=300 " + kOnboard + cfg);
+  EXPECT_EQ(range.status, 2);
+  EXPECT_NE(range.out.find("snbv_onboard: invalid configuration: ROS_DOMAIN_ID:2: dds.domain_id: 300 is out of range"),
+            std::string::npos)
+      << range.out;
+  for (const char* bad : {"''", "abc", "-1", "'1\n  enabled: true'", "1.5"}) {
+    const auto r = run(std::string("env ROS_DOMAIN_ID=") + bad + " " + kOnboard + cfg);
+    EXPECT_EQ(r.status, 2) << bad;
+    EXPECT_NE(r.out.find("not a domain number (decimal digits, 0..232; it sets dds.domain_id)"), std::string::npos)
+        << bad << ": " << r.out;
+  }
+}
+
+#if defined(SNBV_SIL_EXE)
 TEST(SnbvSil, ShippedMissionsAreValid) {
   for (const char* m : {"collapsed_room", "kitchen_dining", "kitchen_dining_multi"}) {
     const auto r = run(kSil + " mission --check --mission " + kSource + "/config/missions/" + m + ".yaml");
@@ -191,3 +271,4 @@ TEST(SnbvSil, NeedsACommand) {
   EXPECT_EQ(run(kSil).status, 64);
   EXPECT_EQ(run(kSil + " --help").status, 0);
 }
+#endif  // SNBV_SIL_EXE

@@ -1,8 +1,10 @@
 #include "snbv/common/logger.hpp"
 
 #include <gtest/gtest.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
+#include <cstdlib>
 #include <cstring>
 #include <string>
 #include <thread>
@@ -132,4 +134,133 @@ TEST(FdLogSink, WritesOneLinePerRecord) {
   ::close(fds[0]);
   ASSERT_GT(n, 0);
   EXPECT_STREQ(buf, "[    12.345678] W link: autopilot silent 0.5 s\n");
+}
+
+namespace {
+
+// Sets JOURNAL_STREAM for one test and restores what was there (CI may run under systemd).
+class JournalStreamEnv {
+ public:
+  JournalStreamEnv() {
+    if (const char* v = std::getenv("JOURNAL_STREAM")) saved_ = v, had_ = true;
+  }
+  ~JournalStreamEnv() {
+    if (had_) {
+      ::setenv("JOURNAL_STREAM", saved_.c_str(), 1);
+    } else {
+      ::unsetenv("JOURNAL_STREAM");
+    }
+  }
+  void set(const std::string& value) { ::setenv("JOURNAL_STREAM", value.c_str(), 1); }
+  void unset() { ::unsetenv("JOURNAL_STREAM"); }
+  static std::string devIno(int fd) {
+    struct stat st {};
+    EXPECT_EQ(::fstat(fd, &st), 0);
+    return std::to_string(st.st_dev) + ":" + std::to_string(st.st_ino);
+  }
+
+ private:
+  std::string saved_;
+  bool had_ = false;
+};
+
+// Logs one record per level through an FdLogSink(fd) made now, returns the lines written.
+std::string logEveryLevel() {
+  int fds[2];
+  EXPECT_EQ(::pipe(fds), 0);
+  std::string out;
+  {
+    // The sink decides at construction, from JOURNAL_STREAM and fstat of its descriptor.
+    snbv::ManualClock clock(snbv::TimePoint(1s));
+    snbv::FdLogSink sink(fds[1]);
+    snbv::Logger log(clock, sink, 8, snbv::LogLevel::kDebug);
+    log.log(snbv::LogLevel::kError, "link", "bus off");
+    log.log(snbv::LogLevel::kWarn, "link", "autopilot silent");
+    log.log(snbv::LogLevel::kInfo, "main", "ready");
+    log.log(snbv::LogLevel::kDebug, "main", "detail");
+    log.drain();
+  }
+  ::close(fds[1]);
+  char buf[512] = {};
+  const ssize_t n = ::read(fds[0], buf, sizeof buf - 1);
+  ::close(fds[0]);
+  if (n > 0) out.assign(buf, static_cast<std::size_t>(n));
+  return out;
+}
+
+}  // namespace
+
+TEST(JournalStream, PriorityPrefixesWhenStderrIsTheJournal) {
+  // A pipe stands in for journald's stream socket: what counts is that JOURNAL_STREAM
+  // names the descriptor's device and inode, as systemd sets it (systemd.exec(5),
+  // "$JOURNAL_STREAM"; priorities as in sd-daemon(3): <3> error, <4> warning, <6> info, <7> debug).
+  JournalStreamEnv env;
+  int fds[2];
+  ASSERT_EQ(::pipe(fds), 0);
+  env.set(JournalStreamEnv::devIno(fds[1]));
+  EXPECT_TRUE(snbv::isJournalStream(fds[1]));
+  {
+    snbv::ManualClock clock(snbv::TimePoint(1s));
+    snbv::FdLogSink sink(fds[1]);
+    EXPECT_TRUE(sink.priorityPrefix());
+    snbv::Logger log(clock, sink, 8, snbv::LogLevel::kDebug);
+    log.log(snbv::LogLevel::kError, "link", "bus off");
+    log.log(snbv::LogLevel::kWarn, "link", "autopilot silent");
+    log.log(snbv::LogLevel::kInfo, "main", "ready");
+    log.log(snbv::LogLevel::kDebug, "main", "detail");
+    log.drain();
+  }
+  ::close(fds[1]);
+  char buf[512] = {};
+  const ssize_t n = ::read(fds[0], buf, sizeof buf - 1);
+  ::close(fds[0]);
+  ASSERT_GT(n, 0);
+  EXPECT_STREQ(buf,
+               "<3>[     1.000000] E link: bus off\n"
+               "<4>[     1.000000] W link: autopilot silent\n"
+               "<6>[     1.000000] I main: ready\n"
+               "<7>[     1.000000] D main: detail\n");
+}
+
+TEST(JournalStream, NoPrefixWithoutTheVariableOrOnAnotherStream) {
+  JournalStreamEnv env;
+  env.unset();
+  EXPECT_EQ(logEveryLevel(),
+            "[     1.000000] E link: bus off\n"
+            "[     1.000000] W link: autopilot silent\n"
+            "[     1.000000] I main: ready\n"
+            "[     1.000000] D main: detail\n");
+  // The variable names some other stream (stderr redirected after systemd set it).
+  int other[2];
+  ASSERT_EQ(::pipe(other), 0);
+  env.set(JournalStreamEnv::devIno(other[1]));
+  EXPECT_EQ(logEveryLevel().rfind("[     1.000000] E link: bus off\n", 0), 0u);
+  ::close(other[0]);
+  ::close(other[1]);
+}
+
+TEST(JournalStream, MalformedVariableMeansNoJournal) {
+  JournalStreamEnv env;
+  int fds[2];
+  ASSERT_EQ(::pipe(fds), 0);
+  const std::string good = JournalStreamEnv::devIno(fds[1]);
+  const std::string dev = good.substr(0, good.find(':'));
+  const std::string ino = good.substr(good.find(':') + 1);
+  env.set(good);
+  EXPECT_TRUE(snbv::isJournalStream(fds[1]));
+  for (const std::string& bad : {std::string(""), std::string(":"), dev + ":", ":" + ino, dev, good + ":1",
+                                dev + ":" + ino + "x", " " + good, dev + ":-" + ino,
+                                dev + ":99999999999999999999999999" + ino}) {
+    env.set(bad);
+    EXPECT_FALSE(snbv::isJournalStream(fds[1])) << "JOURNAL_STREAM='" << bad << "'";
+  }
+  ::close(fds[0]);
+  ::close(fds[1]);
+}
+
+TEST(JournalStream, PriorityOfEachLevel) {
+  EXPECT_EQ(snbv::journalPriority(snbv::LogLevel::kError), 3);
+  EXPECT_EQ(snbv::journalPriority(snbv::LogLevel::kWarn), 4);
+  EXPECT_EQ(snbv::journalPriority(snbv::LogLevel::kInfo), 6);
+  EXPECT_EQ(snbv::journalPriority(snbv::LogLevel::kDebug), 7);
 }

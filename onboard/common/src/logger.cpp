@@ -1,9 +1,11 @@
 #include "snbv/common/logger.hpp"
 
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <algorithm>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 
 namespace snbv {
@@ -18,9 +20,54 @@ char levelLetter(LogLevel level) noexcept {
   return '?';
 }
 
+int journalPriority(LogLevel level) noexcept {
+  switch (level) {
+    case LogLevel::kDebug: return 7;
+    case LogLevel::kInfo: return 6;
+    case LogLevel::kWarn: return 4;
+    case LogLevel::kError: return 3;
+  }
+  return 6;
+}
+
+namespace {
+// Parses a decimal unsigned integer ending at `end` (exclusive); false on anything else.
+bool parseDecimal(const char* begin, const char* end, unsigned long long& out) noexcept {
+  if (begin == end) return false;
+  unsigned long long v = 0;
+  for (const char* p = begin; p != end; ++p) {
+    if (*p < '0' || *p > '9') return false;
+    const auto digit = static_cast<unsigned long long>(*p - '0');
+    if (v > (~0ULL - digit) / 10) return false;  // overflow
+    v = v * 10 + digit;
+  }
+  out = v;
+  return true;
+}
+}  // namespace
+
+bool isJournalStream(int fd) noexcept {
+  const char* env = std::getenv("JOURNAL_STREAM");
+  if (env == nullptr) return false;
+  const char* colon = std::strchr(env, ':');
+  if (colon == nullptr) return false;
+  unsigned long long dev = 0;
+  unsigned long long ino = 0;
+  if (!parseDecimal(env, colon, dev) || !parseDecimal(colon + 1, colon + std::strlen(colon), ino)) return false;
+  struct stat st {};
+  if (::fstat(fd, &st) != 0) return false;
+  return static_cast<unsigned long long>(st.st_dev) == dev && static_cast<unsigned long long>(st.st_ino) == ino;
+}
+
 void FdLogSink::write(const LogRecord& record) noexcept {
-  char line[LogRecord::kTextChars + LogRecord::kComponentChars + 48];
-  const int n = std::snprintf(line, sizeof line, "[%13.6f] %c %s: %s\n", toSeconds(record.time),
+  char line[LogRecord::kTextChars + LogRecord::kComponentChars + 52];
+  char prefix[4] = {};
+  if (priority_prefix_) {
+    prefix[0] = '<';
+    prefix[1] = static_cast<char>('0' + journalPriority(record.level));
+    prefix[2] = '>';
+  }
+  const int n = std::snprintf(line, sizeof line, "%s[%13.6f] %c %s: %s\n", prefix, toSeconds(record.time),
                               levelLetter(record.level), record.component, record.text);
   if (n <= 0) return;
   std::size_t len = std::min(static_cast<std::size_t>(n), sizeof line - 1);

@@ -40,14 +40,30 @@ class LogSink {
   virtual void write(const LogRecord& record) noexcept = 0;
 };
 
+/// sd-daemon priority of a level, as journald reads it from a line's `<N>` prefix:
+/// 3 error, 4 warning, 6 info, 7 debug (syslog(3) numbering).
+[[nodiscard]] int journalPriority(LogLevel level) noexcept;
+
+/// True when `fd` is connected to the systemd journal: JOURNAL_STREAM (set by systemd for
+/// a service whose stdout/stderr go to the journal) holds "<device>:<inode>" in decimal,
+/// and they match fstat(fd). False when the variable is absent or malformed, or `fd`
+/// has been redirected elsewhere since (a child's stderr to a file, a pipe). No allocation.
+[[nodiscard]] bool isJournalStream(int fd) noexcept;
+
 /// Writes each record as one line with write(2) on a file descriptor (stderr by default).
+/// When the descriptor is the journal's stream (isJournalStream, decided once here), every
+/// line starts with its priority, `<4>[    12.345678] W mapping: ...`, so that
+/// `journalctl -p warning` selects warnings and errors; otherwise lines carry no prefix.
 class FdLogSink final : public LogSink {
  public:
-  explicit FdLogSink(int fd = 2) noexcept : fd_(fd) {}
+  explicit FdLogSink(int fd = 2) noexcept : FdLogSink(fd, isJournalStream(fd)) {}
+  FdLogSink(int fd, bool priority_prefix) noexcept : fd_(fd), priority_prefix_(priority_prefix) {}
   void write(const LogRecord& record) noexcept override;
+  [[nodiscard]] bool priorityPrefix() const noexcept { return priority_prefix_; }
 
  private:
   int fd_;
+  bool priority_prefix_;
 };
 
 struct LoggerStats {
