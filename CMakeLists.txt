@@ -55,6 +55,7 @@ add_subdirectory(firmware_bridge)
 if(SNBV_BUILD_SIL)
   add_subdirectory(sim_hil)
 endif()
+include(SnbvPackage)  # install() rules and the Debian package snbv-onboard
 
 if(SNBV_BUILD_TESTS)
   enable_testing()

@@ -48,6 +48,11 @@ if(SNBV_BUILD_SIL)
   target_compile_definitions(cli_test PRIVATE SNBV_SIL_EXE="$<TARGET_FILE:snbv_sil>")
 endif()
 
+# The onboard-only build (SNBV_BUILD_SIL=OFF) touches none of the SIL's libraries.
+if(NOT SNBV_BUILD_SIL)
+  add_test(NAME onboard_only_dependencies COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/check_onboard_only.sh ${CMAKE_BINARY_DIR})
+endif()
+
 # Layering rules from STYLE.md, checked on every run: only the config loader includes
 # YAML, algorithms include no middleware, nobody includes another module's src/.
 add_test(NAME layering COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/check_layering.sh ${PROJECT_SOURCE_DIR})
@@ -62,3 +67,12 @@ foreach(module_dir ${snbv_test_dirs})
     add_subdirectory(${module_dir})
   endif()
 endforeach()
+
+# The Debian package (toolchain/cmake/SnbvPackage.cmake) built, unpacked into a scratch
+# root and checked: files, conffiles, Depends against the linked libraries, the installed
+# binaries and configs, `systemd-analyze verify` of the installed unit (skipped, 77,
+# without systemd-analyze).
+add_test(NAME package_install
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/packaging/check_package.sh ${CMAKE_BINARY_DIR}
+          ${CMAKE_CURRENT_BINARY_DIR}/package_install ${PROJECT_VERSION})
+set_tests_properties(package_install PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300)
