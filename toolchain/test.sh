@@ -1,9 +1,10 @@
 #!/usr/bin/env bash
 # The whole test suite, from a fresh clone: installs what is missing, builds with
-# warnings as errors, runs every test, then does the same under ASan+UBSan, then builds
-# the threaded tests (service, DDS, firmware bridge) under ThreadSanitizer and runs them.
-#   toolchain/test.sh            all three builds
-#   toolchain/test.sh --no-asan  the main build only (quicker, for local iterations)
+# warnings as errors and runs every test, builds the onboard-only configuration (no SIL)
+# and checks it and its Debian package, then builds and tests under ASan+UBSan, then
+# builds the threaded tests (service, DDS, firmware bridge) under ThreadSanitizer and runs them.
+#   toolchain/test.sh            all four builds
+#   toolchain/test.sh --no-asan  the main and onboard-only builds (quicker, for local iterations)
 set -euo pipefail
 cd "$(dirname "${BASH_SOURCE[0]}")/.."
 asan=1
@@ -22,6 +23,16 @@ for preset in "${presets[@]}"; do
   cmake --preset "$preset" >/dev/null
   cmake --build --preset "$preset" -j "$jobs"
   ctest --preset "$preset" -j "$jobs"
+  if [ "$preset" = ci ]; then
+    # What the vehicle gets (SNBV_BUILD_SIL=OFF): it configures and builds without the SIL
+    # (same compile flags as ci, so ccache serves its objects: 1 min here), links
+    # none of the SIL's libraries, and its package installs and verifies. Its module tests
+    # are the ones ci just ran, on the same objects, so only these run again.
+    echo "== onboard: configure, build, check the onboard-only build and its package"
+    cmake --preset onboard >/dev/null
+    cmake --build --preset onboard -j "$jobs"
+    ctest --preset onboard -j "$jobs" -R '^(onboard_only_dependencies|package_install|systemd_unit)$|^(SnbvOnboard|Version)\.'
+  fi
 done
 [ "$asan" -eq 1 ] || exit 0
 
