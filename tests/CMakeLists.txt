@@ -53,6 +53,9 @@ if(NOT SNBV_BUILD_SIL)
   add_test(NAME onboard_only_dependencies COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/check_onboard_only.sh ${CMAKE_BINARY_DIR})
 endif()
 
+# CMake 3.22 is the floor (Ubuntu 22.04 / JetPack 6): nothing newer in our CMake code or presets.
+add_test(NAME cmake_floor COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/check_cmake_floor.sh ${PROJECT_SOURCE_DIR})
+
 # Layering rules from STYLE.md, checked on every run: only the config loader includes
 # YAML, algorithms include no middleware, nobody includes another module's src/.
 add_test(NAME layering COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/check_layering.sh ${PROJECT_SOURCE_DIR})
