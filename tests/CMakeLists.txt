@@ -75,7 +75,18 @@ endforeach()
 # root and checked: files, conffiles, Depends against the linked libraries, the installed
 # binaries and configs, `systemd-analyze verify` of the installed unit (skipped, 77,
 # without systemd-analyze).
-add_test(NAME package_install
-  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/packaging/check_package.sh ${CMAKE_BINARY_DIR}
-          ${CMAKE_CURRENT_BINARY_DIR}/package_install ${PROJECT_VERSION})
-set_tests_properties(package_install PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300)
+# Host builds only (it runs the installed binaries and the host's dpkg on them).
+if(NOT CMAKE_CROSSCOMPILING)
+  add_test(NAME package_install
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/packaging/check_package.sh ${CMAKE_BINARY_DIR}
+            ${CMAKE_CURRENT_BINARY_DIR}/package_install ${PROJECT_VERSION})
+  set_tests_properties(package_install PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300)
+endif()
+
+# The cross build makes aarch64 binaries (as `file` reads them; not run, only inspected).
+if(CMAKE_CROSSCOMPILING AND CMAKE_SYSTEM_PROCESSOR STREQUAL "aarch64")
+  foreach(exe snbv_onboard snbv_candump)
+    add_test(NAME aarch64_${exe} COMMAND file -L $<TARGET_FILE:${exe}>)
+    set_tests_properties(aarch64_${exe} PROPERTIES PASS_REGULAR_EXPRESSION "ELF 64-bit LSB .*ARM aarch64")
+  endforeach()
+endif()

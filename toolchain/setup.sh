@@ -1,10 +1,14 @@
 #!/usr/bin/env bash
-# Installs the Debian packages snbv needs (toolchain/debian-packages.txt) on Debian 12.
+# Installs the Debian packages snbv needs (toolchain/debian-packages.txt) on Debian 12;
+# with --aarch64 also those of the aarch64 cross build (toolchain/debian-packages-aarch64.txt).
 # Idempotent: when everything is present it only checks, in well under a second.
 set -euo pipefail
 here=$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)
 
-mapfile -t wanted < <(sed -e 's/#.*//' -e 's/[[:space:]]//g' "$here/debian-packages.txt" | grep -v '^$')
+# --aarch64: also the cross build's host tools (debian-packages-aarch64.txt).
+lists=("$here/debian-packages.txt")
+[ "${1:-}" = "--aarch64" ] && lists+=("$here/debian-packages-aarch64.txt")
+mapfile -t wanted < <(sed -e 's/#.*//' -e 's/[[:space:]]//g' "${lists[@]}" | grep -v '^$')
 missing=()
 for pkg in "${wanted[@]}"; do
   if [ "$(dpkg-query -W -f='${db:Status-Status}' "$pkg" 2>/dev/null)" != "installed" ]; then

@@ -21,7 +21,7 @@ target_compile_definitions(candump_test PRIVATE
 # runs for a bounded number of inputs as a CTest test.
 find_program(SNBV_CLANGXX NAMES clang++ clang++-14)
 set(snbv_libfuzzer_ok FALSE)
-if(SNBV_CLANGXX AND NOT SNBV_SANITIZE)
+if(SNBV_CLANGXX AND NOT SNBV_SANITIZE AND NOT CMAKE_CROSSCOMPILING)  # host-only fuzzers
   # Is libFuzzer's runtime there? (clang without compiler-rt cannot link -fsanitize=fuzzer.)
   set(probe ${CMAKE_CURRENT_BINARY_DIR}/libfuzzer_probe.cpp)
   file(WRITE ${probe} "#include <cstddef>\n#include <cstdint>\nextern \"C\" int LLVMFuzzerTestOneInput(const uint8_t*, size_t) { return 0; }\n")

@@ -1,0 +1,50 @@
+#!/usr/bin/env bash
+# make_sysroot.sh [DIR]
+# Makes (once) an arm64 Debian 12 sysroot for the aarch64 cross build: the packages of
+# toolchain/sysroot-arm64-packages.txt and their dependencies, unpacked by mmdebstrap
+# (--variant=extract: no maintainer scripts, so no emulation is needed to make it), from
+# the same Debian archive the host's apt uses. Debian's arm64 -dev packages of OMPL,
+# yaml-cpp and OpenCV are not co-installable with the host's amd64 ones, hence a sysroot
+# and not multiarch.
+#
+# Idempotent and cached: DIR (default $SNBV_SYSROOT, else ~/.cache/snbv/sysroot-arm64-bookworm,
+# outside the work tree so that fresh clones reuse it) holds a stamp with the hash of the
+# package list; when it matches, the script only says so. A changed list rebuilds it.
+set -euo pipefail
+here=$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)
+dir=${1:-${SNBV_SYSROOT:-${XDG_CACHE_HOME:-$HOME/.cache}/snbv/sysroot-arm64-bookworm}}
+list="$here/sysroot-arm64-packages.txt"
+mapfile -t pkgs < <(sed -e 's/#.*//' -e 's/[[:space:]]//g' "$list" | grep -v '^$')
+hash=$(printf '%s\n' "${pkgs[@]}" | sha256sum | cut -c1-16)
+stamp="$dir/.snbv-sysroot"
+if [ -f "$stamp" ] && [ "$(cat "$stamp")" = "$hash" ]; then
+  echo "sysroot: $dir is current (${#pkgs[@]} packages, list $hash)"
+  exit 0
+fi
+command -v mmdebstrap >/dev/null || { echo "sysroot: mmdebstrap missing (toolchain/setup.sh --aarch64 installs it)" >&2; exit 1; }
+# The host's own apt sources (deb822 or one-line), so no archive is named here.
+sources=""
+for f in /etc/apt/sources.list.d/debian.sources /etc/apt/sources.list; do
+  [ -s "$f" ] && { sources=$f; break; }
+done
+[ -n "$sources" ] || { echo "sysroot: no apt sources file found on this host" >&2; exit 1; }
+echo "sysroot: making $dir (arm64 bookworm, ${#pkgs[@]} packages + dependencies; a few minutes)"
+tmp="$dir.tmp.$$"
+rm -rf "$tmp"
+mkdir -p "$(dirname "$dir")"
+trap 'rm -rf "$tmp"' EXIT
+mmdebstrap --quiet --variant=extract --architectures=arm64 \
+  --include="$(IFS=,; echo "${pkgs[*]}")" bookworm "$tmp" - < "$sources"
+# Absolute symbolic links (e.g. lib -> /usr/lib) would point into the host: make them
+# relative to the sysroot so the cross linker and qemu's -L resolve them inside it.
+while IFS= read -r -d '' link; do
+  target=$(readlink "$link")
+  case "$target" in
+    /*) ln -sfn "$(realpath -m --relative-to="$(dirname "$link")" "$tmp$target")" "$link" ;;
+  esac
+done < <(find "$tmp" -type l -print0)
+echo "$hash" > "$tmp/.snbv-sysroot"
+rm -rf "$dir"
+mv "$tmp" "$dir"
+trap - EXIT
+echo "sysroot: $dir ready ($(du -sh "$dir" | cut -f1))"
