@@ -1,5 +1,13 @@
 include(GoogleTest)
 
+# Tests that start one of our executables as a shell command put this in front of it: in
+# a cross build the emulator (qemu-aarch64-static -L <sysroot>), otherwise nothing.
+set(SNBV_EXE_RUNNER "")
+if(CMAKE_CROSSCOMPILING_EMULATOR)
+  string(JOIN " " SNBV_EXE_RUNNER ${CMAKE_CROSSCOMPILING_EMULATOR})
+  string(APPEND SNBV_EXE_RUNNER " ")
+endif()
+
 # Test-only support: the heap-allocation counter (interposes the C allocator, so it is an
 # OBJECT library: every test binary links its object file whole).
 add_library(snbv_testing OBJECT support/allocation_counter.cpp)
@@ -39,8 +47,8 @@ snbv_test(config_test
 snbv_test(cli_test SOURCES apps/cli_test.cpp)
 add_dependencies(cli_test snbv_onboard snbv_candump)
 target_compile_definitions(cli_test PRIVATE
-  SNBV_ONBOARD_EXE="$<TARGET_FILE:snbv_onboard>"
-  SNBV_CANDUMP_EXE="$<TARGET_FILE:snbv_candump>"
+  SNBV_ONBOARD_EXE="${SNBV_EXE_RUNNER}$<TARGET_FILE:snbv_onboard>"
+  SNBV_CANDUMP_EXE="${SNBV_EXE_RUNNER}$<TARGET_FILE:snbv_candump>"
   SNBV_VERSION="${PROJECT_VERSION}"
   SNBV_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 if(SNBV_BUILD_SIL)

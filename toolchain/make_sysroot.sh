@@ -9,13 +9,14 @@
 #
 # Idempotent and cached: DIR (default $SNBV_SYSROOT, else ~/.cache/snbv/sysroot-arm64-bookworm,
 # outside the work tree so that fresh clones reuse it) holds a stamp with the hash of the
-# package list; when it matches, the script only says so. A changed list rebuilds it.
+# package list and this script; when it matches, the script only says so. A change makes it anew.
 set -euo pipefail
 here=$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)
 dir=${1:-${SNBV_SYSROOT:-${XDG_CACHE_HOME:-$HOME/.cache}/snbv/sysroot-arm64-bookworm}}
 list="$here/sysroot-arm64-packages.txt"
 mapfile -t pkgs < <(sed -e 's/#.*//' -e 's/[[:space:]]//g' "$list" | grep -v '^$')
-hash=$(printf '%s\n' "${pkgs[@]}" | sha256sum | cut -c1-16)
+# The stamp covers the package list and this recipe: changing either makes it anew.
+hash=$( (printf '%s\n' "${pkgs[@]}"; cat "${BASH_SOURCE[0]}") | sha256sum | cut -c1-16)
 stamp="$dir/.snbv-sysroot"
 if [ -f "$stamp" ] && [ "$(cat "$stamp")" = "$hash" ]; then
   echo "sysroot: $dir is current (${#pkgs[@]} packages, list $hash)"
@@ -43,6 +44,14 @@ while IFS= read -r -d '' link; do
     /*) ln -sfn "$(realpath -m --relative-to="$(dirname "$link")" "$tmp$target")" "$link" ;;
   esac
 done < <(find "$tmp" -type l -print0)
+# What the packages' maintainer scripts would have done and the linker needs: the
+# update-alternatives links of the reference BLAS/LAPACK (libopencv_core links them).
+for alt in blas/libblas.so.3 lapack/liblapack.so.3; do
+  libdir="$tmp/usr/lib/aarch64-linux-gnu"
+  if [ -e "$libdir/$alt" ] && [ ! -e "$libdir/$(basename "$alt")" ]; then
+    ln -s "$alt" "$libdir/$(basename "$alt")"
+  fi
+done
 echo "$hash" > "$tmp/.snbv-sysroot"
 rm -rf "$dir"
 mv "$tmp" "$dir"

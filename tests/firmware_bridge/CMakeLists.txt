@@ -13,7 +13,7 @@ snbv_test(candump_test
   DEPS snbv::firmware_bridge)
 add_dependencies(candump_test snbv_candump)
 target_compile_definitions(candump_test PRIVATE
-  SNBV_CANDUMP_EXE="$<TARGET_FILE:snbv_candump>"
+  SNBV_CANDUMP_EXE="${SNBV_EXE_RUNNER}$<TARGET_FILE:snbv_candump>"
   SNBV_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 # libFuzzer targets for the decoders (built with clang next to the gcc build, only in the
