@@ -1,10 +1,13 @@
 // Runs the real executables the way a user does and checks what they print and return.
 #include <gtest/gtest.h>
+#include <sys/stat.h>
 #include <sys/wait.h>
 
 #include <array>
 #include <cstdio>
 #include <cstdlib>
+#include <fstream>
+#include <sstream>
 #include <string>
 #include <utility>
 
@@ -27,7 +30,10 @@ Run run(const std::string& command) {
 }
 
 const std::string kOnboard = SNBV_ONBOARD_EXE;
+const std::string kCandump = SNBV_CANDUMP_EXE;
+#if defined(SNBV_SIL_EXE)  // SNBV_BUILD_SIL=ON
 const std::string kSil = SNBV_SIL_EXE;
+#endif
 const std::string kSource = SNBV_SOURCE_DIR;
 const std::string kBad = kSource + "/tests/data/bad_config/";
 
@@ -142,6 +148,87 @@ TEST(SnbvOnboard, PrintConfigIsLoadableYaml) {
   EXPECT_EQ(run(kOnboard + " --check --config " + tmp).status, 0);
 }
 
+/// `exe --version` prints "<name> <project version> (git <12 hex digits>[-dirty])" and exits 0
+/// (or "git unknown" when built outside a git checkout).
+void expectVersion(const std::string& exe, const std::string& name) {
+  SCOPED_TRACE(name);
+  const auto r = run(exe + " --version");
+  EXPECT_EQ(r.status, 0);
+  // Parsed by hand: GCC 12's std::regex trips -Wmaybe-uninitialized in the ASan build.
+  const std::string prefix = name + " " + SNBV_VERSION + " (git ";
+  ASSERT_EQ(r.out.rfind(prefix, 0), 0u) << "'" << r.out << "'";
+  std::string rev = r.out.substr(prefix.size());
+  ASSERT_GE(rev.size(), 2u) << "'" << r.out << "'";
+  ASSERT_EQ(rev.substr(rev.size() - 2), ")\n") << "'" << r.out << "'";
+  rev.resize(rev.size() - 2);
+  if (rev == "unknown") return;
+  if (rev.size() == 18 && rev.substr(12) == "-dirty") rev.resize(12);
+  EXPECT_EQ(rev.size(), 12u) << "'" << r.out << "'";
+  EXPECT_EQ(rev.find_first_not_of("0123456789abcdef"), std::string::npos) << "'" << r.out << "'";
+}
+
+TEST(Version, EveryBinaryPrintsVersionAndRevision) {
+  expectVersion(kOnboard, "snbv_onboard");
+  expectVersion(kCandump, "snbv_candump");
+#if defined(SNBV_SIL_EXE)
+  expectVersion(kSil, "snbv_sil");
+#endif
+}
+
+/// Runs `command` with stderr appended to a fresh file; returns what it wrote there. When
+/// `journal` is set, JOURNAL_STREAM names that file's device:inode, as systemd does for a
+/// service whose stderr is the journal.
+std::string stderrOf(const std::string& command, bool journal, int* status) {
+  const std::string path = ::testing::TempDir() + "/stderr.txt";
+  std::remove(path.c_str());
+  EXPECT_TRUE(writeFile(path, ""));
+  struct stat st {};
+  EXPECT_EQ(::stat(path.c_str(), &st), 0);
+  const std::string env = journal ? "JOURNAL_STREAM=" + std::to_string(st.st_dev) + ":" + std::to_string(st.st_ino) + " "
+                                  : std::string("-u JOURNAL_STREAM ");
+  *status = run("{ env " + env + command + " 2>>" + path + "; }").status;
+  std::ifstream in(path);
+  std::stringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+TEST(SnbvOnboard, ErrorLinesCarryTheJournalPriorityOnlyWhenStderrIsTheJournal) {
+  int status = 0;
+  const std::string bad = kOnboard + " --config " + kBad + "unknown_key.yaml";
+  const std::string journal = stderrOf(bad, true, &status);
+  EXPECT_EQ(status, 2);
+  EXPECT_EQ(journal.rfind("<3>snbv_onboard: invalid configuration: ", 0), 0u) << journal;
+  const std::string plain = stderrOf(bad, false, &status);
+  EXPECT_EQ(status, 2);
+  EXPECT_EQ(plain.rfind("snbv_onboard: invalid configuration: ", 0), 0u) << plain;
+}
+
+TEST(SnbvOnboard, RosDomainIdSetsTheDdsDomain) {
+  const std::string cfg = " --print-config --config " + kSource + "/config/onboard.yaml";
+  const auto r = run("env ROS_DOMAIN_ID=42 " + kOnboard + cfg);
+  EXPECT_EQ(r.status, 0) << r.out;
+  EXPECT_NE(r.out.find("domain_id: 42"), std::string::npos) << r.out;
+  const auto plain = run("env -u ROS_DOMAIN_ID " + kOnboard + cfg);
+  EXPECT_NE(plain.out.find("domain_id: 0"), std::string::npos) << plain.out;
+}
+
+TEST(SnbvOnboard, BadRosDomainIdIsABadConfiguration) {
+  const std::string cfg = " --check --config " + kSource + "/config/onboard.yaml";
+  const auto range = run("env ROS_DOMAIN_ID=300 " + kOnboard + cfg);
+  EXPECT_EQ(range.status, 2);
+  EXPECT_NE(range.out.find("snbv_onboard: invalid configuration: ROS_DOMAIN_ID:2: dds.domain_id: 300 is out of range"),
+            std::string::npos)
+      << range.out;
+  for (const char* bad : {"''", "abc", "-1", "'1\n  enabled: true'", "1.5"}) {
+    const auto r = run(std::string("env ROS_DOMAIN_ID=") + bad + " " + kOnboard + cfg);
+    EXPECT_EQ(r.status, 2) << bad;
+    EXPECT_NE(r.out.find("not a domain number (decimal digits, 0..232; it sets dds.domain_id)"), std::string::npos)
+        << bad << ": " << r.out;
+  }
+}
+
+#if defined(SNBV_SIL_EXE)
 TEST(SnbvSil, ShippedMissionsAreValid) {
   for (const char* m : {"collapsed_room", "kitchen_dining", "kitchen_dining_multi"}) {
     const auto r = run(kSil + " mission --check --mission " + kSource + "/config/missions/" + m + ".yaml");
@@ -194,6 +281,7 @@ TEST(SnbvSil, NeedsACommand) {
   EXPECT_EQ(run(kSil).status, 64);
   EXPECT_EQ(run(kSil + " --help").status, 0);
 }
+#endif  // SNBV_SIL_EXE
 
 // ---- Issue 16: what --check accepts, runs; empty and unbounded inputs are refused. ----
 
@@ -241,6 +329,7 @@ TEST(SnbvOnboard, ConfigsThatCannotRunAreRefusedAtCheck) {
   }
 }
 
+#if defined(SNBV_SIL_EXE)
 TEST(SnbvSil, EmptyMissionAndOnboardFilesAreRefused) {
   const std::string dir = ::testing::TempDir() + "/empty_mission";
   ASSERT_EQ(std::system(("mkdir -p " + dir).c_str()), 0);
@@ -258,7 +347,9 @@ TEST(SnbvSil, EmptyMissionAndOnboardFilesAreRefused) {
   EXPECT_EQ(onboard.status, 2) << onboard.out;
   EXPECT_NE(onboard.out.find("onboard.yaml: holds no settings"), std::string::npos) << onboard.out;
 }
+#endif  // SNBV_SIL_EXE
 
+#if defined(SNBV_SIL_EXE)
 TEST(SnbvSil, WorldRefusesANanWait) {
   const std::string mission = kSource + "/config/missions/collapsed_room.yaml";
   for (const char* v : {"nan", "inf", "-1", "5s"}) {
@@ -267,7 +358,9 @@ TEST(SnbvSil, WorldRefusesANanWait) {
     EXPECT_NE(r.out.find("--wait-onboard must be a number in [0, 3600] s"), std::string::npos) << r.out;
   }
 }
+#endif  // SNBV_SIL_EXE
 
+#if defined(SNBV_SIL_EXE)
 TEST(SnbvSil, SceneWhoseFlightVolumeCannotBePlannedIsRefused) {
   // A 200 m hall (the largest room a scene may have): the planning grids over its flight volume exceed the memory ceiling.
   const std::string root = ::testing::TempDir() + "/big_scene";
@@ -287,6 +380,7 @@ TEST(SnbvSil, SceneWhoseFlightVolumeCannotBePlannedIsRefused) {
   EXPECT_NE(r.out.find("with the flight volume of"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("planning.bounds: needs"), std::string::npos) << r.out;
 }
+#endif  // SNBV_SIL_EXE
 
 TEST(SnbvOnboard, BuiltInDefaultsWithAPlannerFileAreCheckedToo) {
   // No onboard file: the planner file's flight bounds still meet the memory rule.

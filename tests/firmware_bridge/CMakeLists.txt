@@ -2,16 +2,18 @@ snbv_test(firmware_bridge_test
   SOURCES dronecan_test.cpp mavlink_test.cpp transport_test.cpp link_test.cpp stream_transport_test.cpp
   DEPS snbv::firmware_bridge)
 
-snbv_test(sim_autopilot_test
-  SOURCES autopilot_sil_test.cpp px4_sil_test.cpp
-  DEPS snbv::sim_autopilot snbv::firmware_bridge)
+if(SNBV_BUILD_SIL)  # the emulated autopilot flies the SIL dynamics
+  snbv_test(sim_autopilot_test
+    SOURCES autopilot_sil_test.cpp px4_sil_test.cpp
+    DEPS snbv::sim_autopilot snbv::firmware_bridge)
+endif()
 
 snbv_test(candump_test
   SOURCES candump_test.cpp
   DEPS snbv::firmware_bridge)
 add_dependencies(candump_test snbv_candump)
 target_compile_definitions(candump_test PRIVATE
-  SNBV_CANDUMP_EXE="$<TARGET_FILE:snbv_candump>"
+  SNBV_CANDUMP_EXE="${SNBV_EXE_RUNNER}$<TARGET_FILE:snbv_candump>"
   SNBV_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 # libFuzzer targets for the decoders (built with clang next to the gcc build, only in the
@@ -19,7 +21,7 @@ target_compile_definitions(candump_test PRIVATE
 # runs for a bounded number of inputs as a CTest test.
 find_program(SNBV_CLANGXX NAMES clang++ clang++-14)
 set(snbv_libfuzzer_ok FALSE)
-if(SNBV_CLANGXX AND NOT SNBV_SANITIZE)
+if(SNBV_CLANGXX AND NOT SNBV_SANITIZE AND NOT CMAKE_CROSSCOMPILING)  # host-only fuzzers
   # Is libFuzzer's runtime there? (clang without compiler-rt cannot link -fsanitize=fuzzer.)
   set(probe ${CMAKE_CURRENT_BINARY_DIR}/libfuzzer_probe.cpp)
   file(WRITE ${probe} "#include <cstddef>\n#include <cstdint>\nextern \"C\" int LLVMFuzzerTestOneInput(const uint8_t*, size_t) { return 0; }\n")
