@@ -138,3 +138,67 @@ TEST(Trajectory, SamplingDoesNotAllocate) {
   EXPECT_NEAR(static_cast<double>(n - 1) / 50.0, traj.duration_s(), 0.02 + 1e-9);
   EXPECT_EQ(allocations, 0u);
 }
+
+// straighten(): a branch that wanders within the tolerance of a straight line becomes one
+// segment, and is flown faster than node by node; a wall (unsafe space) between the ends,
+// or a node farther from the line than the tolerance, keeps the nodes that go round it.
+TEST(Straighten, JoinsNodesNearAStraightSafeLine) {
+  std::vector<Viewpoint> leg = {{{0, 0, 1}, 0.0}, {{1, 0.1, 1}, 0.3}, {{2, -0.1, 1}, 0.1}, {{3, 0, 1}, 0.2}};
+  const std::vector<Viewpoint> original = leg;
+  Trajectory node_by_node;
+  ASSERT_TRUE(node_by_node.build(original, paperLimits(), kEverywhereSafe, 0.05).isOk());
+
+  leg.resize(straighten(leg, 0, 0.2, kEverywhereSafe, 0.05));
+  ASSERT_EQ(leg.size(), 2u);
+  EXPECT_EQ(leg.front().p_W, original.front().p_W);
+  EXPECT_EQ(leg.back().p_W, original.back().p_W);
+  EXPECT_DOUBLE_EQ(leg.back().yaw_rad, original.back().yaw_rad);
+  Trajectory straight;
+  ASSERT_TRUE(straight.build(leg, paperLimits(), kEverywhereSafe, 0.05).isOk());
+  // 3 m at 0.8 m/s with π/2·v/a ramps: 5.32 s; node by node three ramps up and down: 7.79 s.
+  EXPECT_NEAR(straight.duration_s(), 3.0 / 0.8 + std::numbers::pi / 2.0, 1e-9);
+  EXPECT_LT(straight.duration_s(), 0.75 * node_by_node.duration_s());
+
+  // A tolerance below the nodes' 0.1 m offset keeps them all; 0 keeps them all.
+  std::vector<Viewpoint> tight = original;
+  EXPECT_EQ(straighten(tight, 0, 0.05, kEverywhereSafe, 0.05), 4u);
+  EXPECT_EQ(straighten(tight, 0, 0.0, kEverywhereSafe, 0.05), 4u);
+}
+
+TEST(Straighten, KeepsTheNodesThatGoRoundUnsafeSpaceAndThoseBeforeFirst) {
+  // An L round a block at x in [1, 2], y in [-1, 1]: the diagonal crosses it.
+  const SafetyCheck block = [](const Eigen::Vector3d& p) {
+    return !(p.x() > 1.0 && p.x() < 2.0 && p.y() > -1.0 && p.y() < 1.0);
+  };
+  std::vector<Viewpoint> leg = {{{0, 0, 1}, 0.0}, {{0.5, 1.5, 1}, 0.0}, {{2.5, 1.5, 1}, 0.0}, {{3, 0, 1}, 0.0}};
+  EXPECT_EQ(straighten(leg, 0, 10.0, block, 0.05), 4u);  // every shortcut crosses the block
+
+  // Nodes before `first` (a recovery stretch) stay even where a shortcut would be safe.
+  std::vector<Viewpoint> line = {{{0, 0, 1}, 0.0}, {{1, 0, 1}, 0.0}, {{2, 0, 1}, 0.0}, {{3, 0, 1}, 0.0},
+                                 {{4, 0, 1}, 0.0}};
+  ASSERT_EQ(straighten(line, 1, 0.1, kEverywhereSafe, 0.05), 3u);
+  EXPECT_EQ(line[0].p_W.x(), 0.0);
+  EXPECT_EQ(line[1].p_W.x(), 1.0);
+  EXPECT_EQ(line[2].p_W.x(), 4.0);
+  // Every straightened segment is itself safe and near the dropped nodes: random branches.
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  for (int trial = 0; trial < 200; ++trial) {
+    std::vector<Viewpoint> branch(8);
+    for (std::size_t i = 1; i < branch.size(); ++i) {
+      branch[i].p_W = branch[i - 1].p_W + Eigen::Vector3d(0.8 + 0.2 * u(rng), 0.6 * u(rng), 0.1 * u(rng));
+    }
+    const SafetyCheck pillar = [](const Eigen::Vector3d& p) { return (p.head<2>() - Eigen::Vector2d(3.0, 0.5)).norm() > 0.4; };
+    bool start_safe = true;
+    for (std::size_t i = 0; i + 1 < branch.size(); ++i) {
+      Trajectory t;
+      start_safe = start_safe && t.build(std::span(branch).subspan(i, 2), paperLimits(), pillar, 0.05).isOk();
+    }
+    if (!start_safe) continue;  // only branches that were safe node by node
+    std::vector<Viewpoint> s = branch;
+    s.resize(straighten(s, 0, 0.3, pillar, 0.05));
+    Trajectory t;
+    EXPECT_TRUE(t.build(s, paperLimits(), pillar, 0.05).isOk()) << trial;
+    EXPECT_EQ(s.back().p_W, branch.back().p_W);
+  }
+}

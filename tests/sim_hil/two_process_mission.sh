@@ -53,7 +53,15 @@ printf 'planning:\n  bounds:\n    min_m: %s\n    max_m: %s\n' "$min" "$max" >> "
 "$sil" world --mission "$work/missions/$mission.yaml" --duration "$duration" --dds-domain "$domain" \
   --topic-prefix snbv --wait-onboard 60 --out "$work/out" &
 world_pid=$!
-sleep 1  # the world's CAN hub must exist before the onboard's link connects
+# The world's CAN hub must exist before the onboard's link connects (the onboard refuses
+# to start without one): wait for it, up to 60 s on a loaded machine (a fixed 1 s sleep
+# was too short with two builds running beside this test).
+for _ in $(seq 600); do
+  [ -e "$work/bus" ] && break
+  kill -0 "$world_pid" 2>/dev/null || { echo "two_process_mission: the world exited before its hub existed"; exit 1; }
+  sleep 0.1
+done
+[ -e "$work/bus" ] || { echo "two_process_mission: no CAN hub at $work/bus after 60 s"; exit 1; }
 "$onboard" --config "$work/onboard.yaml" --planner "$src/config/planner/snbv.yaml" &
 onboard_pid=$!
 

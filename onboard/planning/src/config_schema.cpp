@@ -21,6 +21,9 @@ const config::TypedSection<RrtConfig>& rrtSchema() {
              "0 = first edge only (RH-NBV)");
     s.add("execute_search_m", &RrtConfig::execute_search_m).range(-1.0, 100.0).unit("m")
         .doc("As execute_m, for S-NBV's search plans (K = 1); < 0: execute_m");
+    s.add("straighten_m", &RrtConfig::straighten_m).range(0.0, 10.0).unit("m")
+        .doc("A flown branch's nodes are joined by one straight segment (no stop at the nodes between) when it "
+             "keeps the clearance and passes within this of every node it drops; 0 = stop at every node");
     s.add("seed", &RrtConfig::seed).range(0, 4294967295.0).doc("Sampler seed: same seed, same tree");
     return s;
   }();
@@ -82,6 +85,8 @@ const config::TypedSection<YawConfig>& yawSchema() {
         .doc("Ray rows of the panorama across the depth frustum's height");
     s.add("near_best", &YawConfig::near_best).range(0.0, 0.5)
         .doc("Headings within this fraction of the best gain form a plateau; its middle is taken (centres the gain in the image)");
+    s.add("face_target", &YawConfig::face_target)
+        .doc("In acquisition, the plateau's heading nearest the bearing to the target's centroid is taken, not its middle");
     return s;
   }();
   return schema;

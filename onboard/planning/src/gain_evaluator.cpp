@@ -135,6 +135,7 @@ GainEvaluator::GainEvaluator(const CameraConfig& camera, const GainConfig& gain,
   column_score_.assign(static_cast<std::size_t>(panorama_.columns), 0.0);
   heading_score_.assign(static_cast<std::size_t>(panorama_.columns), 0.0);
   near_best_ = yaw.near_best;
+  face_target_ = yaw.face_target;
   column_hits_end_.assign(static_cast<std::size_t>(panorama_.columns), 0u);
   column_hits_.reserve(panorama_.rays.dirs_B.size());
   // The panorama's ray weights in units of the exact grid's central ray.
@@ -435,12 +436,11 @@ double GainEvaluator::refineOfWindow(const PlanningVolume& vol, int first_column
   return refine;
 }
 
-// The heading of largest score; where the scores within yaw.near_best of it form a
-// plateau around it (the target wholly in view over a range of headings), the middle of
-// that plateau, which centres what the view gains on its optical axis. Ties between
-// plateaus: the one nearest `middle` (the window's centre; on the whole circle the
-// first, which is the centre too).
-int GainEvaluator::middleOfBest(int headings, bool circle, int middle) const noexcept {
+// The heading of largest score and the plateau of scores within yaw.near_best of it
+// around it (the target wholly in view over a range of headings). Ties between best
+// headings: the one nearest `middle` (the window's centre; on the whole circle the first,
+// which is the centre too).
+GainEvaluator::Plateau GainEvaluator::bestPlateau(int headings, bool circle, int middle) const noexcept {
   const auto at = [&](int j) { return heading_score_[static_cast<std::size_t>(((j % headings) + headings) % headings)]; };
   const auto offCentre = [&](int k) { return circle ? std::min(k, headings - k) : std::abs(k - middle); };
   int best = 0;
@@ -453,10 +453,7 @@ int GainEvaluator::middleOfBest(int headings, bool circle, int middle) const noe
   const int reach = circle ? headings - 1 : headings;
   while (hi - lo + 1 < reach && (circle || hi + 1 < headings) && at(hi + 1) >= floor) ++hi;
   while (hi - lo + 1 < reach && (circle || lo > 0) && at(lo - 1) >= floor) --lo;
-  // A plateau round the whole circle (nothing to gain anywhere, say) has no middle: the best.
-  if (circle && hi - lo + 1 >= reach) return best;
-  const int mid = lo + (hi - lo) / 2;
-  return ((mid % headings) + headings) % headings;
+  return {best, lo, hi, circle && hi - lo + 1 >= reach};
 }
 
 HeadingChoice GainEvaluator::chooseHeading(const GainContext& ctx, const Eigen::Vector3d& p_W,
@@ -513,7 +510,25 @@ HeadingChoice GainEvaluator::chooseHeading(const GainContext& ctx, const Eigen::
     }
     heading_score_[static_cast<std::size_t>(j)] = sum + (column_hits_.empty() ? 0.0 : refineOfWindow(*ctx.volume, j, width, columns));
   }
-  const int best_j = middleOfBest(headings, full, full ? 0 : (headings - 1) / 2);
+  // The plateau's middle centres what the view gains on its optical axis; with
+  // yaw.face_target, an acquisition view takes the plateau's heading nearest the bearing
+  // to the target instead. A plateau round the whole circle (nothing to gain anywhere,
+  // say) has no middle: the best.
+  const Plateau plateau = bestPlateau(headings, full, full ? 0 : (headings - 1) / 2);
+  int pick = plateau.whole_circle ? plateau.best : plateau.lo + (plateau.hi - plateau.lo) / 2;
+  const Eigen::Vector2d to_target = ctx.target_centre_W.head<2>() - p_W.head<2>();
+  if (face_target_ && ctx.semantic && !plateau.whole_circle && to_target.allFinite() && to_target.norm() > 1e-6) {
+    const double bearing = std::atan2(to_target.y(), to_target.x());
+    double nearest = std::numeric_limits<double>::infinity();
+    for (int j = plateau.lo; j <= plateau.hi; ++j) {
+      const double off = std::fabs(wrapAngle(heading0 + j * step - bearing));
+      if (off < nearest - 1e-12) {
+        nearest = off;
+        pick = j;
+      }
+    }
+  }
+  const int best_j = ((pick % headings) + headings) % headings;
   best.score = heading_score_[static_cast<std::size_t>(best_j)];
   best.yaw_rad = wrapAngle(heading0 + best_j * step);
   return best;

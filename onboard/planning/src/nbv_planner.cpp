@@ -367,6 +367,11 @@ void NbvPlanner::Impl::evaluateGains(ClassId target, bool search, Deadline deadl
     ctx.count_min = {key(b.min_m[0], -g), key(b.min_m[1], -g), key(b.min_m[2], -g)};
     ctx.count_max = {key(b.max_m[0], g), key(b.max_m[1], g), key(b.max_m[2], g)};
   }
+  if (!search && !target_list.empty()) {
+    Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+    for (const VoxelKey& k : target_list.voxels()) sum += (k.cast<double>().array() + 0.5).matrix();
+    ctx.target_centre_W = sum * (voxel_size / static_cast<double>(target_list.size()));
+  }
   std::fill(evaluated.begin(), evaluated.end(), std::uint8_t{0});
   evaluated[0] = 1;
   const bool scores = policy->scoresViews();
@@ -413,6 +418,12 @@ void NbvPlanner::Impl::buildTrajectory(const Selection& sel, const Viewpoint& me
   if (recovery.length_m > 0.0) leg.push_back(nodes[0].viewpoint);
   for (std::size_t i = 1; i < last; ++i) leg.push_back(nodes[path[i]].viewpoint);
   leg.push_back(r.goal);
+  // Several nodes: straight through where the clearance allows (rrt.straighten_m); the
+  // recovery stretch, when there is one, stays as it is.
+  const std::size_t first = recovery.length_m > 0.0 ? 1 : 0;
+  leg.resize(straighten(
+      leg, first, config.rrt.straighten_m, [&](const Eigen::Vector3d& p) { return clearance.isSafe(p); },
+      0.5 * voxel_size));
   LimitsConfig planned = config.limits;
   planned.max_velocity_mps *= planned.tracking_margin;
   planned.max_acceleration_mps2 *= planned.tracking_margin;

@@ -28,6 +28,50 @@ double minTranslationTime_s(double length, double v, double a) noexcept {
   return 2.0 * std::sqrt(kRamp * length / a);                           // ramps up, then down
 }
 
+namespace {
+
+/// Distance from `p` to the segment a–b.
+double distanceToSegment(const Eigen::Vector3d& p, const Eigen::Vector3d& a, const Eigen::Vector3d& b) noexcept {
+  const Eigen::Vector3d ab = b - a;
+  const double len2 = ab.squaredNorm();
+  const double f = len2 > 0.0 ? std::clamp((p - a).dot(ab) / len2, 0.0, 1.0) : 0.0;
+  return (a + f * ab - p).norm();
+}
+
+bool segmentSafe(const Eigen::Vector3d& a, const Eigen::Vector3d& b, const SafetyCheck& is_safe, double step) noexcept {
+  const Eigen::Vector3d d = b - a;
+  const auto samples = static_cast<int>(std::ceil(d.norm() / step));
+  for (int k = 0; k <= samples; ++k) {
+    const double f = samples > 0 ? static_cast<double>(k) / samples : 0.0;
+    if (!is_safe(a + f * d)) return false;
+  }
+  return true;
+}
+
+}  // namespace
+
+std::size_t straighten(std::span<Viewpoint> leg, std::size_t first, double tolerance_m, const SafetyCheck& is_safe,
+                       double check_step_m) noexcept {
+  const std::size_t n = leg.size();
+  if (tolerance_m <= 0.0 || first + 2 >= n) return n;
+  const double step = check_step_m > 0.0 ? check_step_m : 0.05;
+  std::size_t kept = first + 1;  // leg[0..first] stay where they are
+  std::size_t i = first;         // the last kept viewpoint, in the original indexing
+  while (i + 1 < n) {
+    std::size_t j = n - 1;
+    for (; j > i + 1; --j) {
+      bool near = true;
+      for (std::size_t k = i + 1; k < j && near; ++k) {
+        near = distanceToSegment(leg[k].p_W, leg[i].p_W, leg[j].p_W) <= tolerance_m;
+      }
+      if (near && segmentSafe(leg[i].p_W, leg[j].p_W, is_safe, step)) break;
+    }
+    leg[kept++] = leg[j];  // kept ≤ j: never overwrites one still to be read
+    i = j;
+  }
+  return kept;
+}
+
 Status Trajectory::build(std::span<const Viewpoint> viewpoints, const LimitsConfig& limits,
                          const SafetyCheck& is_safe, double check_step_m) noexcept {
   count_ = 0;
@@ -76,14 +120,10 @@ Status Trajectory::build(std::span<const Viewpoint> viewpoints, const LimitsConf
       s.duration_s = std::max(s.duration_s, t_yaw);
     }
     // Collision check along the straight segment, endpoints included.
-    const auto samples = static_cast<int>(std::ceil(s.length_m / step));
-    for (int k = 0; k <= samples; ++k) {
-      const double f = samples > 0 ? static_cast<double>(k) / samples : 0.0;
-      if (!is_safe(a.p_W + f * d)) {
-        count_ = 0;
-        total_s_ = 0.0;
-        return {StatusCode::kUnavailable, "trajectory passes through space not observed free"};
-      }
+    if (!segmentSafe(a.p_W, b.p_W, is_safe, step)) {
+      count_ = 0;
+      total_s_ = 0.0;
+      return {StatusCode::kUnavailable, "trajectory passes through space not observed free"};
     }
     t += s.duration_s;
   }

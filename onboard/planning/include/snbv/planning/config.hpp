@@ -22,6 +22,11 @@ struct RrtConfig {
   /// The same in search plans (K = 1) of S-NBV; < 0: execute_m. Search views point
   /// wherever the unknown is, and flying more of a branch per plan makes fewer of them.
   double execute_search_m = -1.0;
+  /// Flying a branch of several nodes, consecutive nodes are joined by one straight
+  /// segment (the nodes between dropped, so the vehicle does not stop at each of them) when
+  /// that segment keeps the clearance and passes within this of every node it drops [m].
+  /// 0: stop at every node.
+  double straighten_m = 0.0;
   std::int64_t seed = 1;             ///< sampler seed (same seed, same tree)
 };
 
@@ -64,6 +69,9 @@ struct YawConfig {
   /// Headings gaining within this fraction of the best form its plateau; the middle of
   /// the plateau is taken (it centres the gain, e.g. a target wholly in view, in the image).
   double near_best = 0.05;
+  /// In acquisition, the plateau's heading nearest the bearing to L_tgt's centroid is
+  /// taken instead of its middle: of views that gain alike, the one that looks at the target.
+  bool face_target = false;
 };
 
 struct TerminationConfig {

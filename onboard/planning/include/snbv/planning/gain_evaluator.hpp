@@ -50,6 +50,9 @@ struct GainContext {
   /// is never to be seen and must not draw views. Default: everywhere.
   mapping::GridIndex count_min{-(1 << 30), -(1 << 30), -(1 << 30)};
   mapping::GridIndex count_max{1 << 30, 1 << 30, 1 << 30};
+  /// The centroid of L_tgt in W (NaN: none). With yaw.face_target, acquisition headings
+  /// that gain alike are resolved towards it.
+  Eigen::Vector3d target_centre_W{NAN, NAN, NAN};
 };
 
 /// The ray grid shared by both evaluators: unit directions in the body frame (FLU).
@@ -139,6 +142,7 @@ class GainEvaluator {
   std::vector<double> column_score_;            ///< per panorama column: Visible or S_unknown + S_surround
   std::vector<double> heading_score_;           ///< per candidate heading: the frustum's sum
   double near_best_ = 0.05;                     ///< yaw.near_best
+  bool face_target_ = false;                    ///< yaw.face_target
   std::vector<std::uint32_t> column_hits_end_;  ///< per column: end of its entries in target_hits_
   struct ColumnHit {
     std::uint32_t cell;
@@ -167,7 +171,15 @@ class GainEvaluator {
   /// Walks rays [first, last) of w's grid.
   void walkRays(Walk& w, std::size_t first, std::size_t last) noexcept;
   double refineOfWindow(const PlanningVolume& vol, int first_column, int width, int columns) const noexcept;
-  int middleOfBest(int headings, bool circle, int middle) const noexcept;
+  /// The plateau [lo, hi] (heading indices, hi ≥ lo, may exceed `headings` on the circle)
+  /// of headings within near_best of the best, and the best itself.
+  struct Plateau {
+    int best = 0;
+    int lo = 0;
+    int hi = 0;
+    bool whole_circle = false;
+  };
+  Plateau bestPlateau(int headings, bool circle, int middle) const noexcept;
   bool startRay(Walk& w, Ray& ray) noexcept;
   bool visitCell(Walk& w, std::size_t ui, const int* c, bool rgb, std::uint8_t cell) noexcept;
   template <bool kChecked>

@@ -42,6 +42,17 @@ struct Viewpoint {
 /// observed free space. The map provides it; it must be callable from the planner thread.
 using SafetyCheck = std::function<bool(const Eigen::Vector3d& p_W)>;
 
+/// Joins the viewpoints of `leg` from index `first` on by fewer straight segments: from
+/// each kept viewpoint, the farthest later one whose straight segment to it is safe
+/// (`is_safe` every `check_step_m`, endpoints included) and passes within `tolerance_m` of
+/// every viewpoint in between is the next kept one; the viewpoints in between are dropped
+/// (their yaws too: the kept segment turns at a constant rate). The first and last
+/// viewpoints always stay, and so does every viewpoint before `first`. Returns the new
+/// count (the kept viewpoints are moved to the front, in order). tolerance_m ≤ 0 keeps all.
+/// Allocation-free.
+[[nodiscard]] std::size_t straighten(std::span<Viewpoint> leg, std::size_t first, double tolerance_m,
+                                     const SafetyCheck& is_safe, double check_step_m) noexcept;
+
 class Trajectory {
  public:
   static constexpr std::size_t kMaxViewpoints = 64;
