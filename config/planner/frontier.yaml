@@ -14,6 +14,7 @@ rrt:                        # candidate tree b_1..b_n (RRT* in observed free spa
   rewire: true              # RRT* (true); RH-NBV's plain RRT is false
   turn_candidates: 3        # views at the current position with other yaws (turning in place)
   execute_m: 0.0            # unused: the frontier planner flies the whole path to its chosen view
+  straighten_m: 0.3         # as S-NBV's: the path's nodes within this of one straight, clear segment are flown through
   seed: 1                   # sampler seed: same seed, same tree
 
 gain:                       # Visible(M_o, b) and Semantic(M_l, b), eqs. 1-7

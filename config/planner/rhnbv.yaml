@@ -15,6 +15,7 @@ rrt:                        # candidate tree b_1..b_n (RRT* in observed free spa
   rewire: false             # RH-NBV grows a plain RRT (the planner forces it too)
   turn_candidates: 3        # views at the current position with other yaws (turning in place)
   execute_m: 0.0            # receding horizon: RH-NBV flies the first edge only (the planner forces it)
+  straighten_m: 0.3         # as S-NBV's (no effect on a single edge)
   seed: 1                   # sampler seed: same seed, same tree
 
 gain:                       # Visible(M_o, b) and Semantic(M_l, b), eqs. 1-7

@@ -19,6 +19,8 @@ rrt:                        # candidate tree b_1..b_n (RRT* in observed free spa
   execute_search_m: 3.0     # the same in search plans (K = 1); < 0: execute_m. 3 m: the target found at
                             # 34 / 78 / 8 s mean against 40 / 128 / 9 s with b_1 only, fewer search views
                             # (3 settings x 3 seeds, docs/heading_choice.md)
+  straighten_m: 0.3         # nodes of a flown branch within this of one straight, clear segment are flown
+                            # through, not stopped at (0: stop at every node); docs/straighten_and_facing.md
   seed: 1                   # sampler seed: same seed, same tree
 
 gain:                       # Visible(M_o, b) and Semantic(M_l, b), eqs. 1-7
@@ -56,6 +58,8 @@ yaw:                        # the heading of each candidate view
   rows: 10                  # panorama rows across the depth frustum's 58 deg height
   near_best: 0.05           # headings within 5 % of the best gain form a plateau; its middle is flown (a
                             # target wholly in view over 50 deg of headings is centred, not left at the edge)
+  face_target: true         # acquisition: the plateau's heading nearest the bearing to L_tgt's centroid, not
+                            # its middle (docs/straighten_and_facing.md)
 
 termination:                # Algorithm 1: search -> acquisition -> next target
   rho: 1.5                  # "far greater": S_surround > rho (S_unknown + S_refine) ends acquisition.

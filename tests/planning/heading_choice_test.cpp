@@ -267,3 +267,49 @@ TEST(HeadingChoice, AcquisitionViewsFaceTheTarget) {
   EXPECT_GT(mean[0], 0.85) << "views at their chosen headings";
   EXPECT_GT(mean[0], mean[1]) << "views at the sampled (random) yaw";
 }
+
+TEST(HeadingChoice, FaceTargetTakesThePlateauHeadingNearestTheTarget) {
+  // A well observed person (weight 1) at bearing −44° and a stack of chairs (S_surround)
+  // from −15° to +10°, both about 1.5 m away, and a broad plateau (near_best 0.5) round the
+  // person. The centroid handed to the evaluator lies at −100°, outside the plateau: with
+  // yaw.face_target the plateau's heading nearest it (its edge) is taken, not its middle.
+  auto map = snbv::testing::makeMap(0.1, 16384);
+  fillBox(*map, {-30, -30, -1}, {29, 29, 23}, Fill::kOccupied);
+  fillBox(*map, {-29, -29, 0}, {28, 28, 22}, Fill::kFree);
+  std::vector<VoxelKey> person;
+  for (int x = 10; x <= 11; ++x)
+    for (int y = -11; y <= -10; ++y)
+      for (int z = 0; z <= 17; ++z) {
+        snbv::testing::setVoxel(*map, {x, y, z}, Fill::kOccupied, kPerson, 1.0f);
+        person.emplace_back(x, y, z);
+      }
+  fillBox(*map, {13, -4, 0}, {18, 2, 15}, Fill::kOccupied, kChair);
+  TargetDistanceField field({-60, -60, -5}, {60, 60, 30}, 0.1, 400);
+  field.rebuild(person);
+  const PlanningVolume vol = volumeFor(*map, kPerson);
+  snbv::YawConfig yaw;
+  yaw.near_best = 0.5;
+  GainEvaluator middle_eval(snbv::CameraConfig{}, snbv::GainConfig{}, vol.cellCount(), yaw);
+  yaw.face_target = true;
+  GainEvaluator facing_eval(snbv::CameraConfig{}, snbv::GainConfig{}, vol.cellCount(), yaw);
+  GainContext ctx{&vol, kPerson, &field, true, true};
+  const Eigen::Vector3d p(0.0, 0.0, 1.0);
+  const double toward = -100.0 * kDeg;
+  ctx.target_centre_W = p + Eigen::Vector3d(1.5 * std::cos(toward), 1.5 * std::sin(toward), -0.1);
+  const HeadingWindow window{0.0, std::numbers::pi};
+  const HeadingChoice mid = middle_eval.chooseHeading(ctx, p, window);
+  const HeadingChoice facing = facing_eval.chooseHeading(ctx, p, window);
+  std::printf("plateau middle %.1f deg, facing %.1f deg, the centroid at %.1f deg\n", mid.yaw_rad / kDeg,
+              facing.yaw_rad / kDeg, toward / kDeg);
+  EXPECT_LT(std::fabs(wrapAngle(facing.yaw_rad - toward)), std::fabs(wrapAngle(mid.yaw_rad - toward)) - 10.0 * kDeg);
+  // Still a heading of the plateau: within near_best of the best (the middle's score is too).
+  const double best = std::max(mid.score, facing.score);
+  EXPECT_GE(facing.score, 0.5 * best - 1e-9);
+  // Without a centroid, or in search, facing changes nothing.
+  GainContext no_centre = ctx;
+  no_centre.target_centre_W = Eigen::Vector3d::Constant(NAN);
+  EXPECT_DOUBLE_EQ(facing_eval.chooseHeading(no_centre, p, window).yaw_rad, mid.yaw_rad);
+  GainContext search = ctx;
+  search.semantic = false;
+  EXPECT_DOUBLE_EQ(facing_eval.chooseHeading(search, p, window).yaw_rad, middle_eval.chooseHeading(search, p, window).yaw_rad);
+}

@@ -26,7 +26,7 @@ struct RrtConfig {
   /// segment (the nodes between dropped, so the vehicle does not stop at each of them) when
   /// that segment keeps the clearance and passes within this of every node it drops [m].
   /// 0: stop at every node.
-  double straighten_m = 0.0;
+  double straighten_m = 0.3;
   std::int64_t seed = 1;             ///< sampler seed (same seed, same tree)
 };
 
@@ -71,7 +71,7 @@ struct YawConfig {
   double near_best = 0.05;
   /// In acquisition, the plateau's heading nearest the bearing to L_tgt's centroid is
   /// taken instead of its middle: of views that gain alike, the one that looks at the target.
-  bool face_target = false;
+  bool face_target = true;
 };
 
 struct TerminationConfig {
