@@ -80,21 +80,28 @@ foreach(module_dir ${snbv_test_dirs})
 endforeach()
 
 # The Debian package (toolchain/cmake/SnbvPackage.cmake) built, unpacked into a scratch
-# root and checked: files, conffiles, Depends against the linked libraries, the installed
-# binaries and configs, `systemd-analyze verify` of the installed unit (skipped, 77,
-# without systemd-analyze).
-# Host builds only (it runs the installed binaries and the host's dpkg on them).
-if(NOT CMAKE_CROSSCOMPILING)
-  add_test(NAME package_install
-    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/packaging/check_package.sh ${CMAKE_BINARY_DIR}
-            ${CMAKE_CURRENT_BINARY_DIR}/package_install ${PROJECT_VERSION})
-  set_tests_properties(package_install PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300)
+# root and checked: files, the binaries' architecture, conffiles, Depends against the linked
+# libraries, the installed binaries and configs, `systemd-analyze verify` of the installed
+# unit (skipped, 77, without systemd-analyze). In a cross build the libraries are resolved
+# and their packages found in the sysroot, and the installed binaries run under the emulator.
+set(snbv_package_check ${CMAKE_CURRENT_SOURCE_DIR}/packaging/check_package.sh ${CMAKE_BINARY_DIR}
+    ${CMAKE_CURRENT_BINARY_DIR}/package_install ${PROJECT_VERSION} ${SNBV_DEB_ARCH})
+if(CMAKE_CROSSCOMPILING)
+  if(NOT CMAKE_CROSSCOMPILING_EMULATOR)
+    message(FATAL_ERROR "the cross build's tests need CMAKE_CROSSCOMPILING_EMULATOR (qemu-user-static)")
+  endif()
+  list(APPEND snbv_package_check ${SNBV_SYSROOT} ${CMAKE_CROSSCOMPILING_EMULATOR})
 endif()
+add_test(NAME package_install COMMAND ${snbv_package_check})
+set_tests_properties(package_install PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300)
 
-# The cross build makes aarch64 binaries (as `file` reads them; not run, only inspected).
+# The cross build makes aarch64 binaries (as `file` reads them; not run, only inspected),
+# against a sysroot without the SIL's libraries (which proves the onboard-only build needs
+# none of them).
 if(CMAKE_CROSSCOMPILING AND CMAKE_SYSTEM_PROCESSOR STREQUAL "aarch64")
   foreach(exe snbv_onboard snbv_candump)
     add_test(NAME aarch64_${exe} COMMAND file -L $<TARGET_FILE:${exe}>)
     set_tests_properties(aarch64_${exe} PROPERTIES PASS_REGULAR_EXPRESSION "ELF 64-bit LSB .*ARM aarch64")
   endforeach()
+  add_test(NAME sysroot_without_sil COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/packaging/check_sysroot.sh ${SNBV_SYSROOT})
 endif()

@@ -1,5 +1,6 @@
 # What the companion computer gets: install() rules and the Debian package
-# snbv-onboard_<version>_<arch>.deb (`cmake --build --preset onboard --target package`).
+# snbv-onboard_<version>_<arch>.deb (`cmake --build --preset onboard --target package`;
+# `--preset aarch64` makes the arm64 one from the cross build).
 #
 #   <prefix>/bin                     snbv_onboard, snbv_candump
 #   /etc/snbv                        onboard.yaml, planner.yaml (conffiles)
@@ -35,7 +36,9 @@ set(CPACK_GENERATOR DEB)
 set(CPACK_PACKAGE_NAME snbv-onboard)
 set(CPACK_PACKAGE_VERSION ${PROJECT_VERSION})
 set(CPACK_PACKAGE_DESCRIPTION_SUMMARY "snbv onboard service: semantic next-best-view search and acquisition")
-set(CPACK_PACKAGE_DESCRIPTION
+# One string (string(CONCAT)): separate arguments to set() would make a list, whose ";"
+# separators end up in the control file's Description.
+string(CONCAT CPACK_PACKAGE_DESCRIPTION
     "Runs on a multirotor's companion computer as the systemd service snbv-onboard: depth and\n"
     "instance masks in (DDS), maps and the S-NBV planner, setpoints to the autopilot over CAN.\n"
     "Also snbv_candump, which decodes candump logs of the autopilot link.")
@@ -47,6 +50,55 @@ set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)  # snbv-onboard_<version>_<arch>.deb
 set(CPACK_DEBIAN_PACKAGE_SECTION misc)
 set(CPACK_DEBIAN_PACKAGE_PRIORITY optional)
 set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
+# The package's architecture in Debian's terms: the host's, or in a cross build the one
+# Debian names the target's GNU triplet by (aarch64-linux-gnu: arm64).
+if(CMAKE_CROSSCOMPILING)
+  execute_process(COMMAND dpkg-architecture -t ${CMAKE_LIBRARY_ARCHITECTURE} -qDEB_HOST_ARCH
+                  OUTPUT_VARIABLE SNBV_DEB_ARCH ERROR_QUIET OUTPUT_STRIP_TRAILING_WHITESPACE)
+else()
+  execute_process(COMMAND dpkg --print-architecture
+                  OUTPUT_VARIABLE SNBV_DEB_ARCH ERROR_QUIET OUTPUT_STRIP_TRAILING_WHITESPACE)
+endif()
+if(NOT SNBV_DEB_ARCH)
+  message(FATAL_ERROR "no Debian architecture for ${CMAKE_LIBRARY_ARCHITECTURE} (dpkg-architecture: Debian package dpkg-dev)")
+endif()
+set(CPACK_DEBIAN_PACKAGE_ARCHITECTURE ${SNBV_DEB_ARCH})
+# Cross build: Depends from the sysroot's packages. dpkg-shlibdeps maps each linked library
+# to the package that ships it (dpkg-query --search) and reads that package's symbols or
+# shlibs file for the versioned dependency, all through the dpkg database. Run as is it would
+# consult the build host's database and find no arm64 library there (CPack passes
+# --ignore-missing-info, so the Depends would silently lack them). So:
+#  - the sysroot keeps a dpkg database of its packages (toolchain/sysroot_dpkg_db.sh, made
+#    with the sysroot from the very .deb files it was unpacked from: exact versions and the
+#    packages' own symbols/shlibs files, unlike a hand-kept shlibs.local);
+#  - -l<sysroot>/{lib,usr/lib}/<triplet> make dpkg-shlibdeps find the libraries there;
+#  - DPKG_ADMINDIR (inherited by the dpkg-query it runs) points at a copy of that database
+#    whose file lists carry the sysroot's path (toolchain/sysroot_host_admindir.sh), since
+#    dpkg-query matches the host path dpkg-shlibdeps found verbatim; made at packaging time,
+#    so it always describes the sysroot as it is;
+#  - DEB_HOST_ARCH makes dpkg-shlibdeps read the arm64 entries of the symbols files and use
+#    aarch64-linux-gnu-objdump.
+# tests/packaging/check_package.sh checks the result against the libraries the sysroot's
+# loader actually resolves.
+if(CMAKE_CROSSCOMPILING)
+  if(NOT SNBV_SYSROOT)
+    message(FATAL_ERROR "cross build without SNBV_SYSROOT: the package's Depends come from the sysroot (toolchain/aarch64-linux-gnu.cmake)")
+  endif()
+  set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS_PRIVATE_DIRS
+      ${SNBV_SYSROOT}/lib/${CMAKE_LIBRARY_ARCHITECTURE} ${SNBV_SYSROOT}/usr/lib/${CMAKE_LIBRARY_ARCHITECTURE})
+  set(snbv_cpack_cross ${CMAKE_BINARY_DIR}/SnbvCPackCross.cmake)
+  set(snbv_admindir ${CMAKE_BINARY_DIR}/cpack-dpkg-admindir)
+  file(WRITE ${snbv_cpack_cross}
+    "# Written by toolchain/cmake/SnbvPackage.cmake; cpack includes it (CPACK_PROJECT_CONFIG_FILE).\n"
+    "execute_process(COMMAND ${PROJECT_SOURCE_DIR}/toolchain/sysroot_host_admindir.sh ${SNBV_SYSROOT} ${snbv_admindir}\n"
+    "                RESULT_VARIABLE snbv_rc)\n"
+    "if(NOT snbv_rc EQUAL 0)\n"
+    "  message(FATAL_ERROR \"no dpkg database of the sysroot ${SNBV_SYSROOT} for dpkg-shlibdeps\")\n"
+    "endif()\n"
+    "set(ENV{DPKG_ADMINDIR} ${snbv_admindir})\n"
+    "set(ENV{DEB_HOST_ARCH} ${SNBV_DEB_ARCH})\n")
+  set(CPACK_PROJECT_CONFIG_FILE ${snbv_cpack_cross})
+endif()
 set(CPACK_DEBIAN_PACKAGE_RECOMMENDS systemd)
 set(CPACK_DEBIAN_PACKAGE_CONTROL_STRICT_PERMISSION ON)
 set(CPACK_DEBIAN_PACKAGE_CONTROL_EXTRA ${snbv_conffiles} ${PROJECT_SOURCE_DIR}/toolchain/debian/postinst
