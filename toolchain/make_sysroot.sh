@@ -51,6 +51,10 @@ while IFS= read -r -d '' link; do
     /*) ln -sfn "$(realpath -m --relative-to="$(dirname "$link")" "$tmp$target")" "$link" ;;
   esac
 done < <(find "$tmp" -type l -print0)
+# qemu-user's -L looks every absolute path up in the sysroot first: the /dev and /tmp
+# mmdebstrap made would stand in for the host's (a ptmx without its devpts, so no pty
+# opens; a /dev/shm on disk). A sysroot needs neither.
+rm -rf "$tmp/dev" "$tmp/tmp"
 # What the packages' maintainer scripts would have done and the linker needs: the
 # update-alternatives links of the reference BLAS/LAPACK (libopencv_core links them).
 for alt in blas/libblas.so.3 lapack/liblapack.so.3; do

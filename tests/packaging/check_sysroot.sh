@@ -5,7 +5,7 @@
 # is the proof that the onboard build needs neither Embree nor OpenCV imgcodecs (nor GDAL,
 # which imgcodecs pulls in, nor matplotlib). Checked twice: by package (the sysroot's dpkg
 # database, sysroot_dpkg_db.sh) and by file (a library copied in by hand would show).
-# It also checks that the database is there and answers for the onboard libraries, which
+# It also checks that the database is there (and no /dev, /tmp or /proc, see below) and answers for the onboard libraries, which
 # the arm64 package's Depends are computed from.
 set -euo pipefail
 root=$1
@@ -28,4 +28,8 @@ if grep -E "$sil" <<< "$pkgs"; then fail "the sysroot holds the SIL packages abo
 found=$(cd "$root" && find . \( -name 'libembree*' -o -name 'libopencv_imgcodecs*' -o -name 'libgdal*' \
           -o -path '*/dist-packages/matplotlib' \) -print | head -5)
 [ -z "$found" ] || { echo "$found"; fail "the sysroot holds the SIL files above"; }
+# qemu-user (-L) would take these for the host's: a sysroot must not have them.
+for shadow in dev tmp proc; do
+  [ ! -e "$root/$shadow" ] || fail "$root/$shadow exists: under qemu-aarch64-static -L it would stand in for the host's /$shadow"
+done
 echo "sysroot: $count packages recorded, the onboard libraries owned by theirs; no Embree, imgcodecs, GDAL or matplotlib"

@@ -42,4 +42,4 @@ snbv_test(reliability_test SOURCES reliability_test.cpp DEPS snbv::service snbv:
 add_dependencies(reliability_test snbv_onboard)
 target_include_directories(reliability_test PRIVATE ${PROJECT_SOURCE_DIR}/tests/firmware_bridge)
 target_compile_definitions(reliability_test PRIVATE SNBV_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-                           SNBV_ONBOARD_EXE="$<TARGET_FILE:snbv_onboard>")
+                           SNBV_ONBOARD_EXE="${SNBV_ONBOARD_EXEC}")
