@@ -77,6 +77,7 @@ AutopilotLink::AutopilotLink(const LinkConfig& config, LinkTransport& transport,
       statustext_interval_(fromSeconds(config.statustext_min_interval_s)),
       setpoint_period_(periodOf(config.setpoint_rate_hz)),
       heartbeat_period_(periodOf(config.heartbeat_rate_hz)) {
+  timesync_period_ = config.timesync_rate_hz > 0.0 ? periodOf(config.timesync_rate_hz) : Duration::zero();
   // Attitude first: each position report then finds a fresh attitude (the state is built
   // when the position arrives).
   streams_[0] = {mavlink::AttitudeQuaternion::kId, config.stream_rate_hz, true};
@@ -96,7 +97,7 @@ void AutopilotLink::spinOnce() noexcept {
   if (!started_) {
     started_ = true;
     start_ = now;
-    next_setpoint_ = next_heartbeat_ = next_request_ = now;
+    next_setpoint_ = next_heartbeat_ = next_request_ = next_timesync_ = now;
   }
   transport_.poll(*this, now);
   stats_.transport_rejected = transport_.stats().rx_rejected;
@@ -127,6 +128,7 @@ void AutopilotLink::autopilotRebooted() noexcept {
   }
   pending_stream_ = -1;
   boot_ms_known_ = false;
+  timesync_.reset();  // its clock restarted: the old offset is wrong
   statusText(mavlink::kSevWarning, "snbv: autopilot rebooted, requesting streams");
 }
 
@@ -240,6 +242,9 @@ void AutopilotLink::handleMavlink(const mavlink::Frame& f, TimePoint now) noexce
     case mavlink::LocalPositionNed::kId: {
       (void)unpack(f, last_pos_);
       streamReceived(f.header.msgid, last_pos_.time_boot_ms, now);
+      if (TimePoint t{}; pose_sink_ != nullptr && autopilotTime(last_pos_.time_boot_ms, t)) {
+        pose_sink_->onPosition(t, ned::toEnu(Eigen::Vector3d(last_pos_.x, last_pos_.y, last_pos_.z)));
+      }
       if (!att_heard_) break;  // no state without an attitude (never a made-up yaw)
       const VehicleState s = ned::fromMavlink(last_pos_, last_att_);
       if (!finite(s.p_W_B) || !finite(s.v_W)) break;  // never act on a broken state
@@ -264,6 +269,10 @@ void AutopilotLink::handleMavlink(const mavlink::Frame& f, TimePoint now) noexce
       (void)unpack(f, last_att_);
       streamReceived(f.header.msgid, last_att_.time_boot_ms, now);
       att_heard_ = true;
+      if (TimePoint t{}; pose_sink_ != nullptr && autopilotTime(last_att_.time_boot_ms, t)) {
+        pose_sink_->onAttitude(
+            t, ned::attitudeToEnu(Eigen::Quaterniond(last_att_.q1, last_att_.q2, last_att_.q3, last_att_.q4)));
+      }
       if (has_vehicle_) {
         const VehicleState s = ned::fromMavlink(last_pos_, last_att_);
         if (s.q_W_B.coeffs().allFinite()) {
@@ -286,12 +295,41 @@ void AutopilotLink::handleMavlink(const mavlink::Frame& f, TimePoint now) noexce
       handleAck(ack, now);
       break;
     }
+    case mavlink::Timesync::kId: {
+      mavlink::Timesync ts;
+      (void)unpack(f, ts);
+      handleTimesync(ts, now);
+      break;
+    }
     case mavlink::StatusText::kId:
       (void)unpack(f, autopilot_.last_text);
       ++stats_.status_texts;
       break;
     default: break;
   }
+}
+
+void AutopilotLink::handleTimesync(const mavlink::Timesync& m, TimePoint now) noexcept {
+  if (m.tc1 != 0) {
+    (void)timesync_.onAnswer(m.tc1, m.ts1, now);  // refusals are counted by the estimator
+    return;
+  }
+  // A request of the autopilot's (ArduPilot sends them too): answered as it answers ours.
+  mavlink::Timesync answer;
+  answer.tc1 = std::max<std::int64_t>(1, now.time_since_epoch().count());
+  answer.ts1 = m.ts1;
+  answer.target_system = static_cast<std::uint8_t>(config_.autopilot_sysid);
+  answer.target_component = static_cast<std::uint8_t>(config_.autopilot_compid);
+  if (sendMavlink(answer).isOk()) ++stats_.timesync_requests_answered;
+}
+
+bool AutopilotLink::autopilotTime(std::uint32_t time_boot_ms, TimePoint& out) noexcept {
+  if (!timesync_.synced()) {
+    ++stats_.pose_samples_unsynced;
+    return false;
+  }
+  out = timesync_.toCompanion(static_cast<std::int64_t>(time_boot_ms) * 1000000);
+  return true;
 }
 
 void AutopilotLink::setState(LinkState s) noexcept {
@@ -470,6 +508,14 @@ void AutopilotLink::sendDue(TimePoint now) noexcept {
     hb.system_status = state_ == LinkState::kUp ? mavlink::kStateActive : mavlink::kStateStandby;
     (void)sendMavlink(hb);
     advance(next_heartbeat_, now, heartbeat_period_);
+  }
+  if (timesync_period_ > Duration::zero() && heartbeat_heard_ && now >= next_timesync_) {
+    mavlink::Timesync req;
+    req.ts1 = timesync_.request(now);
+    req.target_system = static_cast<std::uint8_t>(config_.autopilot_sysid);
+    req.target_component = static_cast<std::uint8_t>(config_.autopilot_compid);
+    (void)sendMavlink(req);
+    advance(next_timesync_, now, timesync_period_);
   }
   if (now >= next_setpoint_) {
     const Setpoint* sp = nullptr;

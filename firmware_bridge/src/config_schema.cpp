@@ -127,6 +127,12 @@ const config::TypedSection<LinkConfig>& linkSchema() {
         .doc(
             "HEARTBEAT rate requested from the autopilot: its mode (GUIDED or not) is seen within one "
             "period; 0 leaves its 1 Hz");
+    s.add("timesync_rate_hz", &LinkConfig::timesync_rate_hz)
+        .range(0.0, 20.0)
+        .unit("Hz")
+        .doc(
+            "TIMESYNC requests to the autopilot; its answers map the autopilot's clock (time_boot_ms) to "
+            "ours, so camera frames are posed from its LOCAL_POSITION_NED/ATTITUDE_QUATERNION; 0: none");
     s.add("command_retry_s", &LinkConfig::command_retry_s)
         .range(0.05, 5.0)
         .unit("s")

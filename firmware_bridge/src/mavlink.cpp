@@ -20,6 +20,7 @@ constexpr MessageInfo kMessages[] = {
     {77, 143, 3, 10, "COMMAND_ACK"},
     {84, 143, 53, 53, "SET_POSITION_TARGET_LOCAL_NED"},
     {85, 140, 51, 51, "POSITION_TARGET_LOCAL_NED"},
+    {111, 34, 16, 18, "TIMESYNC"},
     {253, 83, 51, 54, "STATUSTEXT"},
 };
 
@@ -244,6 +245,23 @@ bool unpack(const Frame& f, PositionTargetLocalNed& m) noexcept {
   if (f.header.msgid != PositionTargetLocalNed::kId) return false;
   getTarget(f.payload.data(), m);
   m.coordinate_frame = f.payload[50];
+  return true;
+}
+
+std::size_t pack(const Timesync& m, std::uint8_t* out) noexcept {
+  put(out, 0, m.tc1);
+  put(out, 8, m.ts1);
+  out[16] = m.target_system;
+  out[17] = m.target_component;
+  return 18;
+}
+bool unpack(const Frame& f, Timesync& m) noexcept {
+  if (f.header.msgid != Timesync::kId) return false;
+  const std::uint8_t* p = f.payload.data();
+  m.tc1 = get<std::int64_t>(p, 0);
+  m.ts1 = get<std::int64_t>(p, 8);
+  m.target_system = p[16];
+  m.target_component = p[17];
   return true;
 }
 

@@ -1,10 +1,11 @@
 snbv_test(firmware_bridge_test
   SOURCES dronecan_test.cpp mavlink_test.cpp transport_test.cpp link_test.cpp stream_transport_test.cpp
+          time_sync_test.cpp pose_history_test.cpp
   DEPS snbv::firmware_bridge)
 
 if(SNBV_BUILD_SIL)  # the emulated autopilot flies the SIL dynamics
   snbv_test(sim_autopilot_test
-    SOURCES autopilot_sil_test.cpp px4_sil_test.cpp
+    SOURCES autopilot_sil_test.cpp px4_sil_test.cpp timesync_sil_test.cpp
     DEPS snbv::sim_autopilot snbv::firmware_bridge)
 endif()
 
@@ -47,6 +48,7 @@ if(snbv_libfuzzer_ok)
     elseif(name STREQUAL "mavlink_stream")
       # The whole receive path of the UART/UDP transports: the link on top of the parser.
       set(extra ${fb}/src/autopilot_link.cpp ${fb}/src/dronecan_transport.cpp ${fb}/src/dronecan_node.cpp
+          ${fb}/src/time_sync.cpp
           ${fb}/src/ned.cpp ${PROJECT_SOURCE_DIR}/onboard/common/src/clock.cpp
           ${PROJECT_SOURCE_DIR}/onboard/common/src/status.cpp)
       set(extra_flags -I${PROJECT_SOURCE_DIR}/onboard/msgs/include -I${PROJECT_SOURCE_DIR}/onboard/config/include

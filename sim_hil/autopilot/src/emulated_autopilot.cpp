@@ -215,9 +215,14 @@ void EmulatedAutopilot::reboot(bool in_flight) noexcept {
   }
 }
 
+std::int64_t EmulatedAutopilot::bootNs(TimePoint now) const noexcept {
+  const double since_start_ns = static_cast<double>((now - start_).count());
+  const double ns = since_start_ns * (1.0 + config_.clock_drift_ppm * 1e-6) + config_.boot_clock_offset_s * 1e9;
+  return ns > 0.0 ? static_cast<std::int64_t>(ns) : 0;
+}
+
 std::uint32_t EmulatedAutopilot::bootMs(TimePoint now) const noexcept {
-  return static_cast<std::uint32_t>(
-      std::chrono::duration_cast<std::chrono::milliseconds>(now - start_).count());
+  return static_cast<std::uint32_t>(bootNs(now) / 1000000);
 }
 
 template <typename M>
@@ -364,6 +369,21 @@ void EmulatedAutopilot::handleMavlink(const mavlink::Frame& f, TimePoint now) no
       mavlink::SetPositionTargetLocalNed m;
       (void)unpack(f, m);
       handleSetpoint(m, now);
+      break;
+    }
+    case mavlink::Timesync::kId: {
+      // GCS_Common.cpp handle_timesync: answers carry tc1 != 0 and are ignored; a request is
+      // answered at once with the time since boot in ns (micros64() * 1000), ts1 echoed.
+      mavlink::Timesync m;
+      (void)unpack(f, m);
+      if (m.tc1 != 0) break;
+      mavlink::Timesync answer;
+      answer.tc1 = bootNs(now) / 1000 * 1000;  // microsecond resolution, as micros64()
+      answer.ts1 = m.ts1;
+      answer.target_system = static_cast<std::uint8_t>(config_.companion_sysid);
+      answer.target_component = static_cast<std::uint8_t>(config_.companion_compid);
+      send(answer);
+      ++stats_.timesync_answered;
       break;
     }
     default: break;

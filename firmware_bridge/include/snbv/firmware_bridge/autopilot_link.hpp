@@ -40,6 +40,11 @@
 ///  - STATUSTEXT to the ground station for link events and statusText(), at most one per
 ///    `statustext_min_interval_s`, from a queue of 4 (a text arriving at a full queue is
 ///    dropped and counted).
+///  - Clock: TIMESYNC requests at `timesync_rate_hz` (tc1 = 0, ts1 = our clock in ns); the
+///    answers (ArduPilot: tc1 = its time since boot in ns, GCS_Common.cpp handle_timesync)
+///    feed a TimeSyncEstimator (offset and drift, timeSync()). Once it is synced, every
+///    LOCAL_POSITION_NED and ATTITUDE_QUATERNION goes to the PoseSampleSink stamped with its
+///    time_boot_ms mapped to our clock (before that, counted in pose_samples_unsynced).
 ///  - Streams the latest setpoint at `setpoint_rate_hz` as SET_POSITION_TARGET_LOCAL_NED
 ///    (ENU→NED through snbv::ned, the one conversion point).
 ///
@@ -55,6 +60,7 @@
 #include "snbv/firmware_bridge/config.hpp"
 #include "snbv/firmware_bridge/link_transport.hpp"
 #include "snbv/firmware_bridge/mavlink.hpp"
+#include "snbv/firmware_bridge/time_sync.hpp"
 #include "snbv/msgs/vehicle.hpp"
 
 namespace snbv {
@@ -75,6 +81,15 @@ class LinkListener {
  public:
   virtual ~LinkListener() = default;
   virtual void onLinkState(LinkState state) noexcept = 0;
+};
+
+/// Every pose sample of the autopilot's stream, in W and stamped in the companion's clock
+/// (its time_boot_ms through the TIMESYNC estimate). From the link thread, in spinOnce().
+class PoseSampleSink {
+ public:
+  virtual ~PoseSampleSink() = default;
+  virtual void onPosition(TimePoint t, const Eigen::Vector3d& p_W_B) noexcept = 0;
+  virtual void onAttitude(TimePoint t, const Eigen::Quaterniond& q_W_B) noexcept = 0;
 };
 
 struct LinkStats {
@@ -104,6 +119,8 @@ struct LinkStats {
   std::uint64_t status_texts = 0;
   std::uint64_t mavlink_foreign = 0;  ///< MAVLink frames from another system/component
   std::uint64_t send_failures = 0;
+  std::uint64_t pose_samples_unsynced = 0;  ///< stream samples before the clock was synced (not sunk)
+  std::uint64_t timesync_requests_answered = 0;  ///< TIMESYNC requests from the autopilot answered
   double setpoint_interval_min_s = 0.0;  ///< between consecutive streamed setpoints
   double setpoint_interval_max_s = 0.0;
 };
@@ -157,6 +174,10 @@ class AutopilotLink final : private TransportEvents {
   [[nodiscard]] bool goalsAllowed() const noexcept { return state_ == LinkState::kUp; }
   [[nodiscard]] LinkState state() const noexcept { return state_; }
   void setListener(LinkListener* listener) noexcept { listener_ = listener; }
+  /// Where pose samples go (nullptr: nowhere). Set before the first spinOnce().
+  void setPoseSampleSink(PoseSampleSink* sink) noexcept { pose_sink_ = sink; }
+  /// The autopilot's clock on ours (link thread; stats() copies are safe to hand over).
+  [[nodiscard]] const TimeSyncEstimator& timeSync() const noexcept { return timesync_; }
   /// The service's own health (NodeStatus health codes), reported as is in NodeStatus (the
   /// link's state goes in vendor_specific_status_code, not in the health).
   void setServiceHealth(std::uint8_t health) noexcept { service_health_ = health; }
@@ -198,6 +219,8 @@ class AutopilotLink final : private TransportEvents {
   void onPeerArmed(bool armed) noexcept override { autopilot_.armed = armed; }
   void onPeerHealth(std::uint8_t health) noexcept override { autopilot_.node_health = health; }
   void handleAck(const mavlink::CommandAck& ack, TimePoint now) noexcept;
+  void handleTimesync(const mavlink::Timesync& m, TimePoint now) noexcept;
+  [[nodiscard]] bool autopilotTime(std::uint32_t time_boot_ms, TimePoint& out) noexcept;
   void streamReceived(std::uint32_t msgid, std::uint32_t time_boot_ms, TimePoint now) noexcept;
   void autopilotRebooted() noexcept;
   void requestStreams(TimePoint now) noexcept;
@@ -222,6 +245,10 @@ class AutopilotLink final : private TransportEvents {
   mavlink::Sender mav_tx_;
   mavlink::Parser parser_;
   LinkListener* listener_ = nullptr;
+  PoseSampleSink* pose_sink_ = nullptr;
+  TimeSyncEstimator timesync_;
+  Duration timesync_period_{};
+  TimePoint next_timesync_{};
   LinkState state_ = LinkState::kDown;
   bool ever_up_ = false;
   TimePoint start_{};

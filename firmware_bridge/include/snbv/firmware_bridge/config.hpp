@@ -42,6 +42,7 @@ struct LinkConfig {
   double heartbeat_timeout_s = 3.0;               ///< no autopilot HEARTBEAT this long: link down
   double stream_rate_hz = 20.0;                   ///< LOCAL_POSITION_NED + ATTITUDE_QUATERNION, requested
   double heartbeat_request_hz = 5.0;              ///< autopilot HEARTBEAT rate requested (0: its 1 Hz)
+  double timesync_rate_hz = 2.0;                  ///< TIMESYNC requests (the autopilot's clock on ours); 0: none
   double command_retry_s = 0.5;                   ///< un-acked stream request: sent again after
   int guided_mode = 4;                            ///< custom_mode taking setpoints (Copter GUIDED)
   double statustext_min_interval_s = 1.0;         ///< at most one STATUSTEXT of ours per this interval

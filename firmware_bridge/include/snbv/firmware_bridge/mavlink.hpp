@@ -142,6 +142,16 @@ struct AttitudeQuaternion {
   float rollspeed = 0, pitchspeed = 0, yawspeed = 0;
   std::array<float, 4> repr_offset_q{};  ///< extension
 };
+/// TIMESYNC (111): a request has tc1 = 0 and ts1 = the sender's time [ns]; the answer echoes
+/// ts1 and puts the responder's time [ns] in tc1 (ArduPilot: AP_HAL::micros64() * 1000, time
+/// since its boot; GCS_Common.cpp handle_timesync). target_* are extensions (MAVLink 2).
+struct Timesync {
+  static constexpr std::uint32_t kId = 111;
+  std::int64_t tc1 = 0;
+  std::int64_t ts1 = 0;
+  std::uint8_t target_system = 0;     ///< extension
+  std::uint8_t target_component = 0;  ///< extension
+};
 /// Type-mask bits of the position-target messages: a set bit means "ignore".
 enum PositionTargetMask : std::uint16_t {
   kIgnorePx = 1u << 0,
@@ -195,6 +205,7 @@ std::size_t pack(const AttitudeQuaternion& m, std::uint8_t* out) noexcept;
 std::size_t pack(const SetPositionTargetLocalNed& m, std::uint8_t* out) noexcept;
 std::size_t pack(const PositionTargetLocalNed& m, std::uint8_t* out) noexcept;
 std::size_t pack(const StatusText& m, std::uint8_t* out) noexcept;
+std::size_t pack(const Timesync& m, std::uint8_t* out) noexcept;
 
 /// Reads `m` from a frame; false when the frame is another message.
 [[nodiscard]] bool unpack(const Frame& f, Heartbeat& m) noexcept;
@@ -206,6 +217,7 @@ std::size_t pack(const StatusText& m, std::uint8_t* out) noexcept;
 [[nodiscard]] bool unpack(const Frame& f, SetPositionTargetLocalNed& m) noexcept;
 [[nodiscard]] bool unpack(const Frame& f, PositionTargetLocalNed& m) noexcept;
 [[nodiscard]] bool unpack(const Frame& f, StatusText& m) noexcept;
+[[nodiscard]] bool unpack(const Frame& f, Timesync& m) noexcept;
 
 /// Builds frames with this system's ids and a running sequence number.
 class Sender {

@@ -29,6 +29,11 @@
 ///  - reboot(): uptime and time_boot_ms restart, every stream is off again; after a
 ///    watchdog reset in flight ArduPilot keeps its armed state and mode (AP_HAL Util
 ///    was_watchdog_armed()), which `in_flight` models.
+///  - TIMESYNC (GCS_Common.cpp handle_timesync): a request (tc1 = 0) is answered with tc1 =
+///    its time since boot in ns (AP_HAL::micros64() * 1000) and ts1 echoed; a message with
+///    tc1 already set is ignored. Its clock is the one of time_boot_ms: the injected clock
+///    since its start, plus `boot_clock_offset_s`, running `clock_drift_ppm` fast (a real
+///    board's crystal), so the companion's clock mapping is tested against a known answer.
 ///  - HEARTBEAT (unless re-timed), NodeStatus and ArmingStatus at 1 Hz; asks the companion for GetNodeInfo
 ///    once it sees its NodeStatus.
 ///
@@ -91,6 +96,8 @@ struct AutopilotConfig {
   /// a SITL started airborne; SIL missions begin hovering at the scene's start pose). The
   /// companion watchdog runs from that first spin.
   bool airborne_start = false;
+  double boot_clock_offset_s = 0.0;  ///< its clock (time_boot_ms, TIMESYNC) reads this much more at its start
+  double clock_drift_ppm = 0.0;      ///< its clock runs this fast against the injected clock [1e-6]
   // PX4 profile only.
   double offboard_min_rate_hz = 2.0;     ///< the offboard signal: setpoints faster than this ...
   double offboard_signal_s = 1.0;        ///< ... for this long before OFFBOARD can be entered
@@ -120,6 +127,7 @@ struct AutopilotStats {
   std::uint64_t vehicle_commands = 0;  ///< setpoints handed to the vehicle port
   std::uint64_t offboard_refused = 0;  ///< PX4: OFFBOARD requested without the offboard signal
   std::uint64_t offboard_losses = 0;   ///< PX4: left OFFBOARD for POSCTL, setpoints stopped (COM_OF_LOSS_T)
+  std::uint64_t timesync_answered = 0; ///< TIMESYNC requests answered
 };
 
 class EmulatedAutopilot final : private TransportEvents {
@@ -195,6 +203,8 @@ class EmulatedAutopilot final : private TransportEvents {
   template <typename M>
   void send(const M& m) noexcept;
   [[nodiscard]] std::uint32_t bootMs(TimePoint now) const noexcept;
+  /// Its own clock (time since boot, ns) at injected time `now`.
+  [[nodiscard]] std::int64_t bootNs(TimePoint now) const noexcept;
   [[nodiscard]] Setpoint holdHere(const VehicleState& s) const noexcept;
   [[nodiscard]] bool onGround(const VehicleState& s) const noexcept;
 
