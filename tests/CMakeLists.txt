@@ -37,7 +37,7 @@ endfunction()
 
 snbv_test(common_test
   SOURCES common/allocation_counter_test.cpp common/status_test.cpp common/clock_test.cpp
-          common/fixed_pool_test.cpp common/spsc_ring_test.cpp common/logger_test.cpp
+          common/fixed_pool_test.cpp common/spsc_ring_test.cpp common/logger_test.cpp common/system_time_test.cpp
   DEPS snbv::common)
 
 snbv_test(config_test

@@ -10,8 +10,8 @@
 namespace snbv::app {
 
 DdsTelemetry::DdsTelemetry(dds::TelemetryPublisher& publisher, TelemetrySink& also, std::vector<ClassId> targets,
-                           std::size_t max_path_poses)
-    : pub_(publisher), also_(also), targets_(std::move(targets)) {
+                           std::size_t max_path_poses, const SystemTimeMap& system_time)
+    : pub_(publisher), also_(also), system_time_(system_time), targets_(std::move(targets)) {
   reports_.resize(targets_.size());
   path_p_.reserve(max_path_poses);
   path_yaw_.reserve(max_path_poses);
@@ -19,8 +19,8 @@ DdsTelemetry::DdsTelemetry(dds::TelemetryPublisher& publisher, TelemetrySink& al
 
 void DdsTelemetry::pose(const VehicleState& state) noexcept {
   also_.pose(state);
-  last_stamp_ = state.stamp;
-  (void)pub_.publishPose(state.stamp, state.p_W_B, state.q_W_B);  // failures counted by the publisher
+  last_stamp_ = system_time_.toSystem(state.stamp);
+  (void)pub_.publishPose(last_stamp_, state.p_W_B, state.q_W_B);  // failures counted by the publisher
 }
 
 void DdsTelemetry::path(const planning::Trajectory& trajectory, TimePoint since) noexcept {
@@ -34,7 +34,7 @@ void DdsTelemetry::path(const planning::Trajectory& trajectory, TimePoint since)
     path_yaw_.push_back(s.yaw_rad);
     if (t >= T) break;
   }
-  (void)pub_.publishPath(since, path_p_, path_yaw_);
+  (void)pub_.publishPath(system_time_.toSystem(since), path_p_, path_yaw_);
 }
 
 void DdsTelemetry::status(const MissionStatus& status) noexcept {
@@ -54,7 +54,8 @@ void DdsTelemetry::status(const MissionStatus& status) noexcept {
   rep.targets = reports_;
   rep.link_state = toString(status.link);
   rep.frames_integrated = last_counters_.frames_integrated;
-  rep.frames_dropped = last_counters_.frames_dropped_full + last_counters_.frames_dropped_stale;
+  rep.frames_dropped = last_counters_.frames_dropped_full + last_counters_.frames_dropped_stale +
+                       last_counters_.frames_dropped_no_pose;
   rep.plans = last_counters_.plans;
   rep.overruns = last_counters_.plans_overrun;
   (void)pub_.publishStatus(rep);
@@ -71,11 +72,16 @@ void DdsTelemetry::mesh(const mapping::Mesh& mesh) noexcept {
 }
 
 Result<std::unique_ptr<DdsFrameThread>, std::string> DdsFrameThread::create(dds::Participant& participant,
-                                                                          OnboardService& service) {
+                                                                          OnboardService& service,
+                                                                          SystemTimeMap& system_time) {
   std::unique_ptr<DdsFrameThread> t(new DdsFrameThread());
-  auto sub = dds::FrameSubscriber::create(participant, [&service](const DepthImage& depth, const InstanceMasks& masks) {
-    (void)service.pushFrame(depth, masks);  // a drop or rejection is counted by the service
-  });
+  t->system_time_ = &system_time;
+  auto sub = dds::FrameSubscriber::create(
+      participant,
+      [&service](const DepthImage& depth, const InstanceMasks& masks) {
+        (void)service.pushFrame(depth, masks);  // a drop or rejection is counted by the service
+      },
+      &system_time);
   if (!sub) return Err{sub.error()};
   t->subscriber_ = std::move(sub).value();
   return t;
@@ -86,6 +92,7 @@ void DdsFrameThread::start() {
   thread_ = std::thread([this] {
     pthread_setname_np(pthread_self(), "snbv-dds-in");
     while (running_.load(std::memory_order_relaxed)) {
+      (void)system_time_->refresh();
       if (subscriber_->waitForData(0.1)) (void)subscriber_->poll();
     }
   });

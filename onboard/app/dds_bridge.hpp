@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "snbv/common/status.hpp"
+#include "snbv/common/system_time.hpp"
 #include "snbv/dds/frames.hpp"
 #include "snbv/dds/participant.hpp"
 #include "snbv/dds/telemetry.hpp"
@@ -25,8 +26,10 @@ namespace snbv::app {
 /// link, counters) and the map mesh; forwards everything to `also` (the log) too.
 class DdsTelemetry final : public TelemetrySink {
  public:
+  /// Stamps go out in system time (`system_time`: the steady clock's stamps mapped), as ROS 2
+  /// tools (rviz2's TF, rosbag, `ros2 topic delay`) expect.
   DdsTelemetry(dds::TelemetryPublisher& publisher, TelemetrySink& also, std::vector<ClassId> targets,
-               std::size_t max_path_poses);
+               std::size_t max_path_poses, const SystemTimeMap& system_time);
   void pose(const VehicleState& state) noexcept override;
   void path(const planning::Trajectory& trajectory, TimePoint since) noexcept override;
   void status(const MissionStatus& status) noexcept override;
@@ -36,6 +39,7 @@ class DdsTelemetry final : public TelemetrySink {
  private:
   dds::TelemetryPublisher& pub_;
   TelemetrySink& also_;
+  const SystemTimeMap& system_time_;
   std::vector<ClassId> targets_;
   std::vector<dds::TargetReport> reports_;
   std::vector<Eigen::Vector3d> path_p_;
@@ -48,9 +52,12 @@ class DdsTelemetry final : public TelemetrySink {
 /// pushes each pair into the service (the service's one frame producer).
 class DdsFrameThread {
  public:
-  /// Readers created here (start-up); the thread starts at start().
+  /// Readers created here (start-up); the thread starts at start(). Camera stamps are
+  /// system time, mapped to the service's steady clock through `system_time` (which this
+  /// thread refreshes: an NTP step is followed within one poll).
   [[nodiscard]] static Result<std::unique_ptr<DdsFrameThread>, std::string> create(dds::Participant& participant,
-                                                                                  OnboardService& service);
+                                                                                  OnboardService& service,
+                                                                                  SystemTimeMap& system_time);
   ~DdsFrameThread();
   void start();
   void stop() noexcept;
@@ -59,6 +66,7 @@ class DdsFrameThread {
  private:
   DdsFrameThread() = default;
   std::unique_ptr<dds::FrameSubscriber> subscriber_;
+  SystemTimeMap* system_time_ = nullptr;
   std::atomic<bool> running_{false};
   std::thread thread_;
 };

@@ -22,6 +22,7 @@
 
 #include "snbv/common/clock.hpp"
 #include "snbv/common/logger.hpp"
+#include "snbv/common/system_time.hpp"
 #include "snbv/config/loader.hpp"
 #include "snbv/firmware_bridge/emulated_bus.hpp"
 #include "snbv/firmware_bridge/serial_transport.hpp"
@@ -244,6 +245,7 @@ int run(const snbv::OnboardConfig& cfg) {
                  state_dir.value().staleRemoved(), cfg.service.state_dir.c_str());
   }
   snbv::SteadyClock clock;
+  snbv::SystemTimeMap system_time(clock);  // camera stamps in, telemetry stamps out: system time
   snbv::FdLogSink sink(2);
   snbv::Logger log(clock, sink, static_cast<std::size_t>(cfg.service.log_queue_records), cfg.service.log_level);
   snbv::SystemdNotifier notifier;
@@ -271,7 +273,8 @@ int run(const snbv::OnboardConfig& cfg) {
       if (const auto id = snbv::classId(name)) targets.push_back(*id);
     }
     dds_telemetry = std::make_unique<snbv::app::DdsTelemetry>(*publisher, log_telemetry, std::move(targets),
-                                                              static_cast<std::size_t>(cfg.dds.max_path_poses));
+                                                              static_cast<std::size_t>(cfg.dds.max_path_poses),
+                                                              system_time);
     telemetry = dds_telemetry.get();
   }
 
@@ -314,7 +317,7 @@ int run(const snbv::OnboardConfig& cfg) {
   }
   std::unique_ptr<snbv::app::DdsFrameThread> frames;
   if (participant) {
-    auto f = snbv::app::DdsFrameThread::create(*participant, service);
+    auto f = snbv::app::DdsFrameThread::create(*participant, service, system_time);
     if (!f) {
       service.stop();
       log.drain();

@@ -3,8 +3,12 @@
 //
 //  - scene, ray-cast camera (Embree), multirotor dynamics and collision monitor, the same
 //    pieces the lockstep runner uses;
-//  - camera frames out over DDS at the camera rate (depth + camera info + instance masks;
-//    the camera pose T_W_C travels in the instance-mask message, see onboard/dds);
+//  - camera frames out over DDS at the camera rate, as a RealSense driver and a segmentation
+//    node publish them: depth (16UC1 mm by default) + camera info + instance masks on the
+//    configured topics, stamped in system time (plus --stamp-offset and a uniform
+//    --stamp-jitter), with no pose: the onboard poses each frame from the autopilot's stream;
+//  - the emulated autopilot's clock (time_boot_ms, TIMESYNC) offset by
+//    --autopilot-clock-offset and drifting --autopilot-drift-ppm from this machine's;
 //  - the emulated autopilot on the emulated CAN bus: this process runs the bus hub at the
 //    onboard configuration's `link.emulated_bus` and the autopilot's port beside it, so
 //    the onboard's link connects to it exactly as on the vehicle;
@@ -25,6 +29,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <random>
 #include <string>
 #include <string_view>
 #include <thread>
@@ -32,6 +37,7 @@
 #include <vector>
 
 #include "mission_setup.hpp"
+#include "snbv/common/system_time.hpp"
 #include "snbv/dds/frames.hpp"
 #include "snbv/dds/telemetry.hpp"
 #include "snbv/firmware_bridge/emulated_bus.hpp"
@@ -99,6 +105,11 @@ int worldCommand(int argc, char** argv) {
   double camera_rate_hz = 5.0;
   double control_rate_hz = 50.0;
   double wait_onboard_s = 30.0;
+  double stamp_offset_s = 0.0;
+  double stamp_jitter_s = 0.002;
+  double autopilot_clock_offset_s = 20.0;
+  double autopilot_drift_ppm = 30.0;
+  dds.depth_encoding = snbv::dds::DepthEncoding::k16UC1;  // as realsense2_camera
   for (int i = 2; i < argc; ++i) {
     const std::string_view arg = argv[i];
     const bool has_value = i + 1 < argc;
@@ -120,6 +131,32 @@ int worldCommand(int argc, char** argv) {
       dds.topic_prefix = argv[++i];
     } else if (arg == "--camera-rate" && has_value) {
       if (!parseNumber(argv[++i], camera_rate_hz)) return usage("--camera-rate must be a number in (0, 60] Hz");
+    } else if (arg == "--stamp-offset" && has_value) {
+      if (!parseNumber(argv[++i], stamp_offset_s) || std::fabs(stamp_offset_s) > 10.0) {
+        return usage("--stamp-offset must be a number in [-10, 10] s");
+      }
+    } else if (arg == "--stamp-jitter" && has_value) {
+      if (!parseNumber(argv[++i], stamp_jitter_s) || stamp_jitter_s < 0.0 || stamp_jitter_s > 0.1) {
+        return usage("--stamp-jitter must be a number in [0, 0.1] s");
+      }
+    } else if (arg == "--autopilot-clock-offset" && has_value) {
+      if (!parseNumber(argv[++i], autopilot_clock_offset_s) || autopilot_clock_offset_s < 0.0 ||
+          autopilot_clock_offset_s > 1e6) {
+        return usage("--autopilot-clock-offset must be a number in [0, 1e6] s (its time since boot at start)");
+      }
+    } else if (arg == "--autopilot-drift-ppm" && has_value) {
+      if (!parseNumber(argv[++i], autopilot_drift_ppm) || std::fabs(autopilot_drift_ppm) > 1000.0) {
+        return usage("--autopilot-drift-ppm must be a number in [-1000, 1000]");
+      }
+    } else if (arg == "--depth-encoding" && has_value) {
+      const std::string_view e = argv[++i];
+      if (e == "16UC1") {
+        dds.depth_encoding = snbv::dds::DepthEncoding::k16UC1;
+      } else if (e == "32FC1") {
+        dds.depth_encoding = snbv::dds::DepthEncoding::k32FC1;
+      } else {
+        return usage("--depth-encoding must be 16UC1 or 32FC1");
+      }
     } else if (arg == "--wait-onboard" && has_value) {
       if (!parseNumber(argv[++i], wait_onboard_s) || wait_onboard_s < 0.0 || wait_onboard_s > 3600.0) {
         return usage("--wait-onboard must be a number in [0, 3600] s");
@@ -221,6 +258,8 @@ int worldCommand(int argc, char** argv) {
   ac.companion_compid = onboard.link.mavlink_compid;
   ac.ground_z_m = scene.room_W.min().z();
   ac.airborne_start = true;  // missions start hovering at the scene's start pose
+  ac.boot_clock_offset_s = autopilot_clock_offset_s;
+  ac.clock_drift_ppm = autopilot_drift_ppm;
   snbv::sim::EmulatedAutopilot autopilot(ac, autopilot_port, clock, port);
 
   // DDS: frames out, the onboard's telemetry in (for the privileged metrics).
@@ -229,7 +268,10 @@ int worldCommand(int argc, char** argv) {
     std::fprintf(stderr, "snbv_sil world: %s\n", participant.error().c_str());
     return kExitSetup;
   }
-  auto frames_out = snbv::dds::FramePublisher::create(*participant.value());
+  snbv::SystemTimeMap system_time(clock);
+  auto frames_out = snbv::dds::FramePublisher::create(*participant.value(), &system_time);
+  std::mt19937 stamp_rng(static_cast<std::uint32_t>(m.seed));
+  std::uniform_real_distribution<double> jitter(-stamp_jitter_s, stamp_jitter_s);
   auto telemetry_in = snbv::dds::TelemetrySubscriber::create(*participant.value());
   if (!frames_out || !telemetry_in) {
     std::fprintf(stderr, "snbv_sil world: %s\n", (frames_out ? telemetry_in.error() : frames_out.error()).c_str());
@@ -239,9 +281,11 @@ int worldCommand(int argc, char** argv) {
   std::printf("snbv_sil world: mission '%s', scene %s (%zu objects), targets", m.name.c_str(), m.scene.c_str(),
               scene.objects.size());
   for (const auto& t : m.targets) std::printf(" %s", t.c_str());
-  std::printf("\n  real time for %.0f s; camera %dx%d at %.1f Hz on DDS domain %d (rt/%s/camera/*)\n", m.duration_s,
-              onboard.perception.camera.depth_width_px, onboard.perception.camera.depth_height_px, camera_rate_hz,
-              dds.domain_id, dds.topic_prefix.c_str());
+  std::printf("\n  real time for %.0f s; camera %dx%d at %.1f Hz on DDS domain %d (%s, %s, %s), stamps in system "
+              "time %+.3f s ± %.3f s; autopilot clock %+.1f s, %.0f ppm\n",
+              m.duration_s, onboard.perception.camera.depth_width_px, onboard.perception.camera.depth_height_px,
+              camera_rate_hz, dds.domain_id, dds.depth_topic.c_str(), dds.camera_info_topic.c_str(),
+              dds.masks_topic.c_str(), stamp_offset_s, stamp_jitter_s, autopilot_clock_offset_s, autopilot_drift_ppm);
   std::printf("  emulated CAN hub %s, autopilot node %d, companion node %d\n", hub_path.c_str(), ac.node_id,
               ac.companion_node_id);
   std::fflush(stdout);
@@ -342,8 +386,11 @@ int worldCommand(int argc, char** argv) {
       if (next_frame < now) next_frame = now + camera_period;  // late: skip, do not burst
       frame.frame_index = frames;
       if (camera.render(vehicle.T_W_C(), now, frame).isOk()) {
-        frame.depth.T_W_C = vehicle.T_W_C();
-        (void)frames_out.value()->publish(frame.depth, frame.masks);
+        // No pose on the wire: the onboard takes it from the autopilot's stream at the stamp.
+        (void)system_time.refresh();
+        const snbv::TimePoint wire =
+            system_time.toSystem(now) + snbv::fromSeconds(stamp_offset_s + jitter(stamp_rng));
+        (void)frames_out.value()->publishAt(frame.depth, frame.masks, wire, /*with_camera_pose=*/false);
         ++frames;
       }
     }

@@ -31,6 +31,12 @@ inline DdsConfig loopbackConfig() {
   const auto pid = static_cast<int>(::getpid());
   c.domain_id = 100 + pid % 120;
   c.topic_prefix = "snbvtest" + std::to_string(pid);
+  // Camera topics under the prefix too (their defaults are absolute RealSense names).
+  c.depth_topic = "camera/depth";
+  c.camera_info_topic = "camera/camera_info";
+  c.masks_topic = "camera/instance_masks";
+  c.require_camera_pose = true;  // these tests check the self-posed path's pose checks
+  c.nan_depth_is_no_reading = true;  // their frames carry a NaN pixel ("no reading", REP 117)
   return c;
 }
 

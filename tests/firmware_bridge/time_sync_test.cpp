@@ -73,10 +73,10 @@ TEST(TimeSync, DriftOfFiftyPpmIsTrackedSoTheMappingStaysWithinAMillisecondAfterT
 }
 
 TEST(TimeSync, SlowAndForeignAnswersAreRefusedAndCounted) {
-  TimeSyncEstimator est;  // max_rtt_s 0.05
+  TimeSyncEstimator est;  // max_rtt_s 0.1
   const TimePoint now{std::chrono::seconds(10)};
   const std::int64_t ts1 = est.request(now);
-  EXPECT_FALSE(est.onAnswer(5'000'000'000, ts1, now + milliseconds(80)));  // 80 ms round trip
+  EXPECT_FALSE(est.onAnswer(5'000'000'000, ts1, now + milliseconds(150)));  // 150 ms round trip
   EXPECT_EQ(est.stats(now).rejected_rtt, 1u);
   EXPECT_FALSE(est.onAnswer(5'000'000'000, ts1 + 17, now + milliseconds(2)));  // not our request
   EXPECT_EQ(est.stats(now).rejected_unmatched, 1u);

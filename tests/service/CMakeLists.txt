@@ -22,6 +22,13 @@ if(SNBV_BUILD_SIL)
   snbv_test(service_sil_test SOURCES service_sil_test.cpp DEPS snbv_service_sil_world snbv::config)
   target_compile_definitions(service_sil_test PRIVATE SNBV_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
+  # Frames as a camera stack delivers them: poses from the autopilot's stream, system-time
+  # stamps over DDS (loopback), the frame-age rule in one clock.
+  snbv_test(service_frame_pose_test SOURCES frame_pose_test.cpp ${PROJECT_SOURCE_DIR}/tests/dds/tsan_suppressions.cpp
+    DEPS snbv_service_sil_world snbv::dds snbv::config)
+  target_include_directories(service_frame_pose_test PRIVATE ${PROJECT_SOURCE_DIR}/tests/dds)
+  target_compile_definitions(service_frame_pose_test PRIVATE SNBV_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
   # snbv_onboard as a child process under a fake service manager: READY, STATUS, WATCHDOG
   # cadence, and SIGTERM mid-mission (exit 0, STOPPING=1, snapshot saved and loadable).
   snbv_test(onboard_process_test SOURCES onboard_process_test.cpp DEPS snbv_service_sil_world snbv::config)

@@ -2,6 +2,18 @@
 
 namespace snbv::dds {
 
+std::string rosTopicProblem(const std::string& name) {
+  if (name.empty() || name == "/") return "empty";
+  for (const char ch : name) {
+    const bool ok = (ch >= 'a' && ch <= 'z') || (ch >= 'A' && ch <= 'Z') || (ch >= '0' && ch <= '9') || ch == '_' ||
+                    ch == '/';
+    if (!ok) return std::string("character '") + ch + "' is not allowed";
+  }
+  if (name.find("//") != std::string::npos) return "contains '//'";
+  if (name.back() == '/') return "ends in '/'";
+  return {};
+}
+
 const config::TypedSection<DdsConfig>& ddsSchema() {
   static const auto schema = [] {
     config::TypedSection<DdsConfig> s("dds", "DDS telemetry and camera input (Cyclone DDS, ROS 2 wire types)");
@@ -11,6 +23,21 @@ const config::TypedSection<DdsConfig>& ddsSchema() {
         .doc("Topics are rt/<prefix>/<name>, seen by ROS 2 as /<prefix>/<name>");
     s.add("map_frame", &DdsConfig::map_frame).items(1, 63).doc("frame_id of pose, path and mesh (W, ENU)");
     s.add("camera_frame", &DdsConfig::camera_frame).items(1, 63).doc("frame_id of published depth images");
+    const auto topic = [&s](const char* key, std::string DdsConfig::*field, const char* what) {
+      s.add(key, field).items(1, 200).doc(what);
+      s.addCheck(key, "a ROS 2 topic name ([A-Za-z0-9_/], no '//', not ending in '/')",
+                 [field](const DdsConfig& c) { return rosTopicProblem(c.*field); });
+    };
+    topic("depth_topic", &DdsConfig::depth_topic,
+          "Depth images (sensor_msgs/Image 16UC1 mm or 32FC1 m); '/x' absolute, 'x' under the prefix");
+    topic("camera_info_topic", &DdsConfig::camera_info_topic, "The depth camera's sensor_msgs/CameraInfo");
+    topic("masks_topic", &DdsConfig::masks_topic, "Instance masks (snbv_msgs/InstanceMasks) of the segmentation node");
+    s.add("camera_reliable", &DdsConfig::camera_reliable)
+        .doc("Camera readers RELIABLE (match reliable writers only) or BEST_EFFORT (match any writer)");
+    s.add("max_stamp_future_s", &DdsConfig::max_stamp_future_s).range(0.0, 10.0).unit("s")
+        .doc("Camera samples stamped further ahead of our system time are refused (future_stamp)");
+    s.add("nan_depth_is_no_reading", &DdsConfig::nan_depth_is_no_reading)
+        .doc("32FC1 depth: NaN/Inf pixels mean no reading (REP 117) instead of refusing the image");
     s.add("reader_depth", &DdsConfig::reader_depth).range(1, 64).unit("samples")
         .doc("KEEP_LAST history depth of every reader; older samples are replaced");
     s.add("writer_depth", &DdsConfig::writer_depth).range(1, 64).unit("samples")

@@ -67,6 +67,7 @@ struct Slot {
 struct FrameSubscriber::Impl {
   DdsConfig config;
   Sink sink;
+  const SystemTimeMap* system_time = nullptr;
   dds_entity_t depth_reader = 0;
   dds_entity_t info_reader = 0;
   dds_entity_t masks_reader = 0;
@@ -253,6 +254,8 @@ struct FrameSubscriber::Impl {
       reject(stats.rejects.no_camera_info, "depth: no valid camera info yet");
       return false;
     }
+    if (!stampPlausible(im.header.stamp, "depth: stamped in the future")) return false;
+    if (f32 && !depthValuesValid(im)) return false;
     if (static_cast<int>(im.width) != info.width_px || static_cast<int>(im.height) != info.height_px) {
       reject(stats.rejects.bad_intrinsics, "depth: camera info is for another image size");
       return false;
@@ -260,7 +263,38 @@ struct FrameSubscriber::Impl {
     return true;
   }
 
+  /// False (counted: future_stamp) for a system-time stamp beyond now + max_stamp_future_s.
+  bool stampPlausible(const builtin_interfaces_msg_dds__Time_& stamp, const char* reason) noexcept {
+    if (system_time == nullptr) return true;
+    if (fromRosTime(stamp) > system_time->systemNow() + fromSeconds(config.max_stamp_future_s)) {
+      reject(stats.rejects.future_stamp, reason);
+      return false;
+    }
+    return true;
+  }
+
+  /// 32FC1 values: negative depth is refused, and NaN/Inf unless they mean "no reading"
+  /// (nan_depth_is_no_reading, REP 117). One pass over the image.
+  bool depthValuesValid(const Image& im) noexcept {
+    bool negative = false, non_finite = false;
+    for (std::uint32_t v = 0; v < im.height; ++v) {
+      const std::uint8_t* row = im.data._buffer + static_cast<std::size_t>(v) * im.step;
+      for (std::uint32_t u = 0; u < im.width; ++u) {
+        float z = 0.0f;
+        std::memcpy(&z, row + 4u * u, sizeof z);
+        negative = negative || z < 0.0f;
+        non_finite = non_finite || !std::isfinite(z);
+      }
+    }
+    if (negative || (non_finite && !config.nan_depth_is_no_reading)) {
+      reject(stats.rejects.bad_depth, negative ? "depth: negative values" : "depth: NaN or infinite values");
+      return false;
+    }
+    return true;
+  }
+
   bool masksValid(const Masks& m) noexcept {
+    if (!stampPlausible(m.header.stamp, "masks: stamped in the future")) return false;
     if (!sizeWithinLimits(m.width, m.height, "masks: zero width or height",
                           "masks: larger than max_width_px x max_height_px")) {
       return false;
@@ -328,6 +362,7 @@ struct FrameSubscriber::Impl {
       if (!valid(*slot.sample)) continue;
       slot.used = true;
       slot.stamp = fromRosTime(slot.sample->header.stamp);
+      if (system_time != nullptr) slot.stamp = system_time->toSteady(slot.stamp);
       if (!any || slot.stamp > newest) newest = slot.stamp;
       any = true;
     }
@@ -461,16 +496,18 @@ Result<CameraEndpoints, std::string> createCameraEndpoints(Participant& particip
       participant,
       {&sensor_msgs_msg_dds__Image__desc, &sensor_msgs_msg_dds__CameraInfo__desc,
        &snbv_msgs_msg_dds__InstanceMasks__desc},
-      {&t.depth, &t.camera_info, &t.instance_masks}, writer, depth, "camera");
+      {&t.depth, &t.camera_info, &t.instance_masks}, writer, depth, "camera", participant.config().camera_reliable);
 }
 
 }  // namespace
 
-Result<std::unique_ptr<FrameSubscriber>, std::string> FrameSubscriber::create(Participant& participant, Sink sink) {
+Result<std::unique_ptr<FrameSubscriber>, std::string> FrameSubscriber::create(Participant& participant, Sink sink,
+                                                                              const SystemTimeMap* system_time) {
   const DdsConfig& c = participant.config();
   auto impl = std::make_unique<Impl>();
   impl->config = c;
   impl->sink = std::move(sink);
+  impl->system_time = system_time;
   auto readers = createCameraEndpoints(participant, false, c.reader_depth);
   if (!readers) return Err{readers.error()};
   impl->depth_reader = readers.value()[kDepth];
@@ -538,6 +575,7 @@ const char* FrameSubscriber::lastRejectReason() const noexcept { return impl_->l
 
 struct FramePublisher::Impl {
   DdsConfig config;
+  const SystemTimeMap* system_time = nullptr;
   dds_entity_t depth_writer = 0;
   dds_entity_t info_writer = 0;
   dds_entity_t masks_writer = 0;
@@ -560,10 +598,12 @@ struct FramePublisher::Impl {
   }
 };
 
-Result<std::unique_ptr<FramePublisher>, std::string> FramePublisher::create(Participant& participant) {
+Result<std::unique_ptr<FramePublisher>, std::string> FramePublisher::create(Participant& participant,
+                                                                            const SystemTimeMap* system_time) {
   const DdsConfig& c = participant.config();
   auto impl = std::make_unique<Impl>();
   impl->config = c;
+  impl->system_time = system_time;
   auto writers = createCameraEndpoints(participant, true, c.writer_depth);
   if (!writers) return Err{writers.error()};
   impl->depth_writer = writers.value()[kDepth];
@@ -590,6 +630,12 @@ FramePublisher::FramePublisher(std::unique_ptr<Impl> impl) noexcept : impl_(std:
 FramePublisher::~FramePublisher() = default;
 
 Status FramePublisher::publish(const DepthImage& depth, const InstanceMasks& masks, bool with_camera_pose) noexcept {
+  const TimePoint wire = impl_->system_time != nullptr ? impl_->system_time->toSystem(depth.stamp) : depth.stamp;
+  return publishAt(depth, masks, wire, with_camera_pose);
+}
+
+Status FramePublisher::publishAt(const DepthImage& depth, const InstanceMasks& masks, TimePoint wire_stamp,
+                                 bool with_camera_pose) noexcept {
   Impl& m = *impl_;
   const PinholeIntrinsics& k = depth.intrinsics;
   const PinholeIntrinsics& kr = masks.intrinsics;
@@ -603,7 +649,7 @@ Status FramePublisher::publish(const DepthImage& depth, const InstanceMasks& mas
   const auto w = static_cast<std::uint32_t>(k.width_px);
   const auto h = static_cast<std::uint32_t>(k.height_px);
   const std::size_t px = static_cast<std::size_t>(w) * h;
-  const auto stamp = toRosTime(depth.stamp);
+  const auto stamp = toRosTime(wire_stamp);
 
   m.info.header.stamp = stamp;
   m.info.width = w;

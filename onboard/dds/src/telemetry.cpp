@@ -48,7 +48,7 @@ Result<TelemetryEndpoints, std::string> createEndpoints(Participant& participant
       participant,
       {&geometry_msgs_msg_dds__PoseStamped__desc, &nav_msgs_msg_dds__Path__desc, &snbv_msgs_msg_dds__Status__desc,
        &visualization_msgs_msg_dds__Marker__desc},
-      {&t.pose, &t.path, &t.status, &t.map_mesh}, writer, depth, "telemetry");
+      {&t.pose, &t.path, &t.status, &t.map_mesh}, writer, depth, "telemetry", participant.config().reliable);
 }
 
 }  // namespace

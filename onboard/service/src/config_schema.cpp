@@ -49,10 +49,43 @@ const config::TypedSection<ThreadsConfig>& threadsSchema() {
 
 }  // namespace
 
+namespace {
+
+const config::TypedSection<FramePoseConfig>& framePoseSchema() {
+  static const auto schema = [] {
+    config::TypedSection<FramePoseConfig> s("frame_pose", "Camera frame poses from the autopilot's stream");
+    s.addChoice("source", &FramePoseConfig::source,
+                {{"autopilot", FramePoseSource::kAutopilot}, {"frame", FramePoseSource::kFrame}})
+        .doc("autopilot: T_W_C = T_W_B at the frame's stamp (interpolated from LOCAL_POSITION_NED + "
+             "ATTITUDE_QUATERNION, clock mapped by TIMESYNC) x T_B_C; frame: the frame's own pose");
+    s.add("camera_p_B_m", &FramePoseConfig::camera_p_B_m).range(-5.0, 5.0).unit("m")
+        .doc("T_B_C translation: the depth camera's optical centre in the body frame (FLU) [x, y, z]");
+    s.add("camera_q_B_wxyz", &FramePoseConfig::camera_q_B_wxyz).range(-1.0, 1.0)
+        .doc("T_B_C rotation (unit quaternion w, x, y, z): optical frame (x right, y down, z forward) in "
+             "the body frame; [0.5, -0.5, 0.5, -0.5] looks along the body's x axis");
+    s.add("history_samples", &FramePoseConfig::history_samples).range(8, 100000).unit("samples")
+        .doc("Pose samples kept per stream (positions, attitudes); frames older than the oldest are dropped");
+    s.add("max_gap_s", &FramePoseConfig::max_gap_s).range(0.01, 5.0).unit("s")
+        .doc("A frame whose two nearest pose samples are further apart than this is dropped (stream gap)");
+    s.add("wait_s", &FramePoseConfig::wait_s).range(0.0, 2.0).unit("s")
+        .doc("A frame newer than the newest pose sample waits this long for the stream, then is dropped");
+    s.addCheck("camera_q_B_wxyz", "a unit quaternion", [](const FramePoseConfig& c) {
+      double n2 = 0.0;
+      for (const double v : c.camera_q_B_wxyz) n2 += v * v;
+      return n2 > 0.98 && n2 < 1.02 ? std::string() : std::string("its norm is not 1");
+    });
+    return s;
+  }();
+  return schema;
+}
+
+}  // namespace
+
 const config::TypedSection<ServiceConfig>& serviceSchema() {
   static const auto schema = [] {
     config::TypedSection<ServiceConfig> s("service", "Threads, queues, logging and state");
     s.addSection("threads", &ServiceConfig::threads, threadsSchema());
+    s.addSection("frame_pose", &ServiceConfig::frame_pose, framePoseSchema());
     s.add("targets", &ServiceConfig::targets).items(1, 8).oneOf(targetClasses())
         .doc("COCO classes to find and acquire, in this order");
     s.add("frame_queue_depth", &ServiceConfig::frame_queue_depth).range(1, 64).unit("frames")

@@ -19,6 +19,7 @@
 #include "snbv/firmware_bridge/autopilot_link.hpp"
 #include "snbv/firmware_bridge/dronecan_node.hpp"
 #include "snbv/firmware_bridge/dronecan_transport.hpp"
+#include "snbv/firmware_bridge/pose_history.hpp"
 #include "snbv/perception/coco.hpp"
 #include "snbv/perception/depth_segmenter.hpp"
 #include "snbv/service/cycle_stats.hpp"
@@ -63,6 +64,39 @@ std::string snapshotPath(const ServiceConfig& config) {
   return dir + "/" + config.snapshot_file;
 }
 
+/// The autopilot's pose samples (from the link, on the control thread) for the frames'
+/// poses (looked up on the ingest thread): the history under its own small lock.
+class PoseFeed final : public PoseSampleSink {
+ public:
+  PoseFeed(std::size_t samples, double max_gap_s) : history_(samples, max_gap_s) {}
+  void onPosition(TimePoint t, const Eigen::Vector3d& p_W_B) noexcept override {
+    std::lock_guard<PiMutex> lock(mutex_);
+    (void)history_.addPosition(t, p_W_B);  // refusals are counted by the history
+  }
+  void onAttitude(TimePoint t, const Eigen::Quaterniond& q_W_B) noexcept override {
+    std::lock_guard<PiMutex> lock(mutex_);
+    (void)history_.addAttitude(t, q_W_B);
+  }
+  [[nodiscard]] PoseLookup lookup(TimePoint t, Eigen::Isometry3d& T_W_B) noexcept {
+    std::lock_guard<PiMutex> lock(mutex_);
+    return history_.lookup(t, T_W_B);
+  }
+
+ private:
+  PiMutex mutex_;
+  PoseHistory history_;
+};
+
+Eigen::Isometry3d cameraInBody(const FramePoseConfig& c) noexcept {
+  Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
+  T.linear() = Eigen::Quaterniond(c.camera_q_B_wxyz[0], c.camera_q_B_wxyz[1], c.camera_q_B_wxyz[2],
+                                  c.camera_q_B_wxyz[3])
+                   .normalized()
+                   .toRotationMatrix();
+  T.translation() = Eigen::Vector3d(c.camera_p_B_m[0], c.camera_p_B_m[1], c.camera_p_B_m[2]);
+  return T;
+}
+
 struct OnboardService::Impl {
   Impl(const OnboardConfig& c, const ServiceDeps& d)
       : config(c), deps(d), clock(*d.clock), log(*d.log), notifier(*d.notifier), sink(*d.telemetry),
@@ -74,7 +108,11 @@ struct OnboardService::Impl {
                static_cast<std::size_t>(c.service.rgb_max_width_px) *
                    static_cast<std::size_t>(c.service.rgb_max_height_px)),
         watchdog(*d.notifier, health, d.watchdog_interval),
-        snapshot_path(::snbv::snapshotPath(c.service)) {
+        snapshot_path(::snbv::snapshotPath(c.service)),
+        pose_feed(static_cast<std::size_t>(c.service.frame_pose.history_samples), c.service.frame_pose.max_gap_s),
+        T_B_C(cameraInBody(c.service.frame_pose)),
+        pose_wait(fromSeconds(c.service.frame_pose.wait_s)) {
+    if (c.service.frame_pose.source == FramePoseSource::kAutopilot) link.setPoseSampleSink(&pose_feed);
     const ThreadsConfig& t = c.service.threads;
     const std::array<const ThreadConfig*, kServiceThreadCount> rows{&t.ingest, &t.planning, &t.control, &t.telemetry};
     for (std::size_t i = 0; i < kServiceThreadCount; ++i) {
@@ -157,6 +195,10 @@ struct OnboardService::Impl {
         frames.release(slot);
         continue;
       }
+      if (config.service.frame_pose.source == FramePoseSource::kAutopilot && !poseFrame(slot->depth)) {
+        frames.release(slot);  // never fused with a guessed pose (counted)
+        continue;
+      }
       observe(ServiceThread::kIngest, CycleStage::kBegin);
       Status s = pipeline->label(slot->depth, slot->masks);
       observe(ServiceThread::kIngest, CycleStage::kLabelled);
@@ -181,6 +223,25 @@ struct OnboardService::Impl {
       observe(ServiceThread::kIngest, CycleStage::kEnd);
     }
     h.ping(clock.now());
+  }
+
+  /// T_W_C of `depth` at its stamp from the autopilot's poses. A frame newer than the newest
+  /// sample waits (bounded by wait_s) for the stream to catch up. False: counted by reason.
+  bool poseFrame(DepthImage& depth) noexcept {
+    Eigen::Isometry3d T_W_B;
+    PoseLookup r = pose_feed.lookup(depth.stamp, T_W_B);
+    const TimePoint give_up = clock.now() + pose_wait;
+    while (r == PoseLookup::kAfterHistory && !stop_ingest.load(std::memory_order_relaxed)) {
+      const TimePoint now = clock.now();
+      if (now >= give_up || !clock.waitUntil(std::min(give_up, now + Duration(std::chrono::milliseconds(5))))) break;
+      r = pose_feed.lookup(depth.stamp, T_W_B);
+    }
+    if (r == PoseLookup::kOk) {
+      depth.T_W_C = T_W_B * T_B_C;
+      return true;
+    }
+    (r == PoseLookup::kGap ? pose_gap : pose_outside).fetch_add(1, std::memory_order_relaxed);
+    return false;
   }
 
   // ---- planning ---------------------------------------------------------------------
@@ -393,6 +454,12 @@ struct OnboardService::Impl {
       link_losses.store(l.link_losses, std::memory_order_relaxed);
       link_recoveries.store(l.recoveries, std::memory_order_relaxed);
       link_state_updates.store(l.state_updates, std::memory_order_relaxed);
+      const TimeSyncStats ts = link.timeSync().stats(now);
+      clock_offset_ns.store(std::llround(ts.offset_s * 1e9), std::memory_order_relaxed);
+      clock_drift_ppb.store(std::llround(ts.drift_ppm * 1e3), std::memory_order_relaxed);
+      timesync_samples.store(ts.samples, std::memory_order_relaxed);
+      timesync_rejected.store(ts.rejected_rtt + ts.rejected_unmatched, std::memory_order_relaxed);
+      timesync_resets.store(ts.resets, std::memory_order_relaxed);
       const TransportStats b = link.transport().stats();
       bus_tx_dropped.store(b.tx_dropped, std::memory_order_relaxed);
       bus_tx_hw.store(b.tx_high_water, std::memory_order_relaxed);
@@ -586,6 +653,14 @@ struct OnboardService::Impl {
     c.failure_holds = failure_holds.load(std::memory_order_relaxed);
     c.stale_plans = stale_plans.load(std::memory_order_relaxed);
     c.link_state_updates = link_state_updates.load(std::memory_order_relaxed);
+    c.frames_pose_outside = pose_outside.load(std::memory_order_relaxed);
+    c.frames_pose_gap = pose_gap.load(std::memory_order_relaxed);
+    c.frames_dropped_no_pose = c.frames_pose_outside + c.frames_pose_gap;
+    c.clock_offset_s = static_cast<double>(clock_offset_ns.load(std::memory_order_relaxed)) * 1e-9;
+    c.clock_drift_ppm = static_cast<double>(clock_drift_ppb.load(std::memory_order_relaxed)) * 1e-3;
+    c.timesync_samples = timesync_samples.load(std::memory_order_relaxed);
+    c.timesync_rejected = timesync_rejected.load(std::memory_order_relaxed);
+    c.timesync_resets = timesync_resets.load(std::memory_order_relaxed);
     c.bus_tx_dropped = bus_tx_dropped.load(std::memory_order_relaxed);
     c.bus_tx_high_water = bus_tx_hw.load(std::memory_order_relaxed);
     c.bus_rx_high_water = bus_rx_hw.load(std::memory_order_relaxed);
@@ -677,6 +752,12 @@ struct OnboardService::Impl {
   std::atomic<std::uint64_t> link_control_losses{0}, autopilot_reboots{0}, stream_requests{0},
       streams_stopped{0};
   std::atomic<std::uint64_t> failure_holds{0}, stale_plans{0};
+  PoseFeed pose_feed;
+  Eigen::Isometry3d T_B_C;
+  Duration pose_wait;
+  std::atomic<std::uint64_t> pose_outside{0}, pose_gap{0};
+  std::atomic<std::int64_t> clock_offset_ns{0}, clock_drift_ppb{0};
+  std::atomic<std::uint64_t> timesync_samples{0}, timesync_rejected{0}, timesync_resets{0};
   std::atomic<std::size_t> bus_tx_hw{0}, bus_rx_hw{0};
   std::atomic<std::uint64_t> meshes{0}, meshes_skipped{0}, meshes_failed{0}, mesh_blocks_truncated{0};
   std::atomic<std::int64_t> mesh_lock_hold_max_ns{0};

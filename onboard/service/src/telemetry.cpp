@@ -62,13 +62,15 @@ void LoggingTelemetry::counters(const ServiceCounters& c) noexcept {
   const auto& pl = c.cycles[static_cast<std::size_t>(ServiceThread::kPlanning)];
   const auto& co = c.cycles[static_cast<std::size_t>(ServiceThread::kControl)];
   log_.log(LogLevel::kInfo, "telemetry",
-           "frames %llu in, %llu integrated, %llu full, %llu stale, %llu bad; map %zu/%zu blocks; plans %llu "
-           "(%llu flown, %llu hold, %llu overrun)",
+           "frames %llu in, %llu integrated, %llu full, %llu stale, %llu bad, %llu no pose (%llu gap); map %zu/%zu "
+           "blocks; plans %llu (%llu flown, %llu hold, %llu overrun); autopilot clock %+.4f s, %.1f ppm",
            static_cast<unsigned long long>(c.frames_in), static_cast<unsigned long long>(c.frames_integrated),
            static_cast<unsigned long long>(c.frames_dropped_full), static_cast<unsigned long long>(c.frames_dropped_stale),
-           static_cast<unsigned long long>(c.frames_rejected), c.map_blocks_in_use, c.map_blocks_capacity,
+           static_cast<unsigned long long>(c.frames_rejected), static_cast<unsigned long long>(c.frames_dropped_no_pose),
+           static_cast<unsigned long long>(c.frames_pose_gap), c.map_blocks_in_use, c.map_blocks_capacity,
            static_cast<unsigned long long>(c.plans), static_cast<unsigned long long>(c.plans_published),
-           static_cast<unsigned long long>(c.plans_hold), static_cast<unsigned long long>(c.plans_overrun));
+           static_cast<unsigned long long>(c.plans_hold), static_cast<unsigned long long>(c.plans_overrun),
+           c.clock_offset_s, c.clock_drift_ppm);
   log_.log(LogLevel::kInfo, "telemetry",
            "p50/p99/max ms: ingest %.1f/%.1f/%.1f, planning %.0f/%.0f/%.0f, control %.2f/%.2f/%.2f; "
            "overruns %llu/%llu/%llu; link %s, watchdog %llu sent %llu withheld",

@@ -23,7 +23,7 @@
 namespace snbv {
 
 struct TimeSyncConfig {
-  double max_rtt_s = 0.05;          ///< answers slower than this are refused (too uncertain)
+  double max_rtt_s = 0.1;           ///< answers slower than this are refused (too uncertain)
   double bucket_s = 2.0;            ///< one sample (the fastest round trip) kept per this long
   double min_drift_span_s = 20.0;   ///< drift is estimated once the samples span this long
   double reset_jump_s = 0.5;        ///< an offset this far from the line restarts the estimate

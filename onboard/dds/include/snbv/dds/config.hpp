@@ -16,6 +16,20 @@ struct DdsConfig {
   std::string map_frame = "map";      ///< frame_id of pose, path and mesh
   std::string camera_frame = "camera_depth_optical_frame";  ///< frame_id of depth images
 
+  /// Camera input topics, as ROS 2 names: "/a/b" is absolute (DDS rt/a/b), "a/b" is under
+  /// the prefix (rt/<prefix>/a/b). Defaults: what realsense2_camera 4.x publishes with its
+  /// default namespace and name (`camera`/`camera`: depth 16UC1 in mm on
+  /// depth/image_rect_raw, its CameraInfo beside it) and a segmentation node's masks.
+  std::string depth_topic = "/camera/camera/depth/image_rect_raw";
+  std::string camera_info_topic = "/camera/camera/depth/camera_info";
+  std::string masks_topic = "/segmentation/instance_masks";
+  /// Camera readers RELIABLE (matches only reliable writers: realsense2_camera's default
+  /// SYSTEM_DEFAULT image QoS is reliable) or BEST_EFFORT (matches any writer, as ROS 2's
+  /// SENSOR_DATA profile). Telemetry follows `reliable`.
+  bool camera_reliable = true;
+  double max_stamp_future_s = 0.1;    ///< a camera stamp further ahead of our system time is refused
+  bool nan_depth_is_no_reading = false;  ///< 32FC1: NaN/Inf pixels are "no reading" (REP 117) instead of refused
+
   int reader_depth = 2;           ///< KEEP_LAST depth of every reader's history [samples]
   int writer_depth = 2;           ///< KEEP_LAST depth of every writer's history [samples]
   int max_samples_per_take = 2;   ///< samples one poll takes from one reader, at most
@@ -26,7 +40,7 @@ struct DdsConfig {
   int max_height_px = 800;
   int max_pending_frames = 3;     ///< depth images / mask sets waiting for their partner
   double match_tolerance_s = 0.001;  ///< depth and masks pair when their stamps differ by at most this
-  bool require_camera_pose = true;   ///< reject frames whose masks carry no camera pose (SIL: T_W_C)
+  bool require_camera_pose = false;  ///< reject frames whose masks carry no camera pose (old self-posed path)
   DepthEncoding depth_encoding = DepthEncoding::k32FC1;  ///< what a FramePublisher writes
 
   int max_path_poses = 512;       ///< longer paths are truncated (counted)

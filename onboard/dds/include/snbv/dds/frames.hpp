@@ -4,10 +4,12 @@
 /// paired by stamp into the project's DepthImage + InstanceMasks.
 ///
 /// FrameSubscriber is the onboard side (the frame-ingest thread); FramePublisher the
-/// camera's side (a camera driver, the SIL world). The camera pose T_W_C travels in the
-/// instance-mask message (`camera_pose`, the depth optical frame in `map` at the stamp):
-/// the SIL world knows it exactly; on a vehicle whose pose comes from odometry instead,
-/// set `require_camera_pose: false` and the service sets DepthImage::T_W_C itself.
+/// camera's side (a camera driver, the SIL world). Stamps on the wire are system time
+/// (CLOCK_REALTIME, as every ROS 2 driver stamps); given a SystemTimeMap, both ends convert
+/// to and from the steady clock the service runs on, and the subscriber refuses stamps in
+/// the future. The frame's pose is not on the wire: the service interpolates it from the
+/// autopilot's stream at the stamp (service.frame_pose). The old self-posed path (a pose in
+/// the instance-mask message, `require_camera_pose`) remains for tests only.
 
 #include <cstdint>
 #include <functional>
@@ -15,6 +17,7 @@
 #include <string>
 
 #include "snbv/common/status.hpp"
+#include "snbv/common/system_time.hpp"
 #include "snbv/dds/participant.hpp"
 #include "snbv/msgs/frames.hpp"
 
@@ -31,9 +34,11 @@ struct FrameRejects {
   std::uint64_t bad_pose = 0;         ///< no camera pose (when required), or NaN / non-unit quaternion
   std::uint64_t unmatched = 0;        ///< depth or masks whose partner never came (stamp mismatch)
   std::uint64_t overflow = 0;         ///< pending frames evicted because max_pending_frames were waiting
+  std::uint64_t bad_depth = 0;        ///< 32FC1 with negative (or, unless nan_depth_is_no_reading, NaN/Inf) depth
+  std::uint64_t future_stamp = 0;     ///< stamped more than max_stamp_future_s ahead of our system time
   [[nodiscard]] std::uint64_t total() const noexcept {
     return wrong_encoding + bad_size + too_large + bad_intrinsics + no_camera_info + bad_masks + bad_pose +
-           unmatched + overflow;
+           unmatched + overflow + bad_depth + future_stamp;
   }
 };
 
@@ -60,8 +65,10 @@ class FrameSubscriber {
 
   /// Readers on the three camera topics (KEEP_LAST reader_depth) and every buffer, sized
   /// for max_width_px × max_height_px and max_pending_frames. Start-up only (allocates).
-  [[nodiscard]] static Result<std::unique_ptr<FrameSubscriber>, std::string> create(Participant& participant,
-                                                                                    Sink sink);
+  /// `system_time` (outlives the subscriber): wire stamps are system time, delivered as
+  /// steady-clock stamps, refused when in the future; nullptr: stamps pass as they are.
+  [[nodiscard]] static Result<std::unique_ptr<FrameSubscriber>, std::string> create(
+      Participant& participant, Sink sink, const SystemTimeMap* system_time = nullptr);
   ~FrameSubscriber();
   FrameSubscriber(const FrameSubscriber&) = delete;
   FrameSubscriber& operator=(const FrameSubscriber&) = delete;
@@ -97,8 +104,10 @@ struct FramePublisherStats {
 class FramePublisher {
  public:
   /// Writers on the three camera topics; conversion buffers for 16UC1 preallocated.
-  /// Start-up only (allocates).
-  [[nodiscard]] static Result<std::unique_ptr<FramePublisher>, std::string> create(Participant& participant);
+  /// Start-up only (allocates). `system_time`: stamps are written in system time (as a ROS 2
+  /// driver's), converted from the steady clock; nullptr: written as they are.
+  [[nodiscard]] static Result<std::unique_ptr<FramePublisher>, std::string> create(
+      Participant& participant, const SystemTimeMap* system_time = nullptr);
   ~FramePublisher();
   FramePublisher(const FramePublisher&) = delete;
   FramePublisher& operator=(const FramePublisher&) = delete;
@@ -110,6 +119,10 @@ class FramePublisher {
   /// (counted); kInvalidArgument for an image larger than the configured maximum.
   [[nodiscard]] Status publish(const DepthImage& depth, const InstanceMasks& masks,
                                bool with_camera_pose = true) noexcept;
+  /// The same with the stamp given in system time on the wire as it is (a camera whose
+  /// clock is offset or jitters: the SIL world's stamp model).
+  [[nodiscard]] Status publishAt(const DepthImage& depth, const InstanceMasks& masks, TimePoint wire_stamp,
+                                 bool with_camera_pose) noexcept;
   [[nodiscard]] const FramePublisherStats& stats() const noexcept;
   /// Readers currently matched on the depth topic (for start-up waits and tests).
   [[nodiscard]] int matchedReaders() const noexcept;

@@ -19,7 +19,7 @@ namespace snbv::dds {
 
 /// Topic names on the wire (ROS 2 convention: "rt/" + the ROS topic without its '/').
 struct TopicNames {
-  std::string depth;           ///< rt/<prefix>/camera/depth         sensor_msgs/Image
+  std::string depth;           ///< dds.depth_topic (rt/<prefix>/camera/depth by prefix) sensor_msgs/Image
   std::string camera_info;     ///< rt/<prefix>/camera/camera_info   sensor_msgs/CameraInfo
   std::string instance_masks;  ///< rt/<prefix>/camera/instance_masks snbv_msgs/InstanceMasks
   std::string pose;            ///< rt/<prefix>/pose                 geometry_msgs/PoseStamped
@@ -27,7 +27,13 @@ struct TopicNames {
   std::string status;          ///< rt/<prefix>/status               snbv_msgs/Status
   std::string map_mesh;        ///< rt/<prefix>/map_mesh             visualization_msgs/Marker
 };
+/// Every topic under `prefix` (the camera topics at their relative defaults).
 [[nodiscard]] TopicNames topicNames(const std::string& prefix);
+/// The topics of `config`: telemetry under the prefix, the camera topics as configured
+/// ("/a/b" → rt/a/b; "a/b" → rt/<prefix>/a/b).
+[[nodiscard]] TopicNames topicNames(const DdsConfig& config);
+/// The DDS name of ROS 2 topic `ros_name` ("/a/b" absolute, "a/b" under the prefix).
+[[nodiscard]] std::string ddsTopicName(const std::string& prefix, const std::string& ros_name);
 
 class Participant {
  public:

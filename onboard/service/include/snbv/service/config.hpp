@@ -2,6 +2,7 @@
 /// The service's topology parameters: one row per thread (period, per-cycle budget, CPU,
 /// priority) and the queue depths between them. Plain data; schema in config_schema.hpp.
 
+#include <array>
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -25,8 +26,28 @@ struct ThreadsConfig {
   ThreadConfig telemetry{0.1, 0.010, -1, 0, 0};  ///< telemetry, status, watchdog, log drain (10 Hz)
 };
 
+/// Where a camera frame's pose T_W_C comes from.
+enum class FramePoseSource : std::uint8_t {
+  kAutopilot,  ///< T_W_B at the frame's stamp from the autopilot's pose stream, times T_B_C
+  kFrame,      ///< the frame's own T_W_C (in-process SIL that knows it; tests)
+};
+
+/// The camera frames' poses from the autopilot (link: LOCAL_POSITION_NED + ATTITUDE_QUATERNION
+/// stamped through TIMESYNC; firmware_bridge/pose_history.hpp).
+struct FramePoseConfig {
+  FramePoseSource source = FramePoseSource::kAutopilot;
+  /// T_B_C: the depth camera's optical frame (x right, y down, z forward) in the body frame
+  /// (FLU). Default: 0.1 m ahead, looking forward (the SIL vehicle's mount).
+  std::array<double, 3> camera_p_B_m{0.1, 0.0, 0.0};
+  std::array<double, 4> camera_q_B_wxyz{0.5, -0.5, 0.5, -0.5};
+  int history_samples = 256;  ///< per stream (position, attitude): 5 s at 50 Hz
+  double max_gap_s = 0.25;    ///< samples around a stamp further apart than this: no pose (counted)
+  double wait_s = 0.15;       ///< a frame newer than the newest pose waits at most this long for the stream
+};
+
 struct ServiceConfig {
   ThreadsConfig threads;
+  FramePoseConfig frame_pose;
   /// COCO classes to find and acquire, in this order (the mission).
   std::vector<std::string> targets{"person"};
   int frame_queue_depth = 4;        ///< frames waiting for the mapping thread

@@ -54,6 +54,9 @@ struct ServiceCounters {
   std::uint64_t frames_dropped_stale = 0;   ///< rule 2: older than max_frame_age_s at its turn
   std::uint64_t frames_rejected = 0;        ///< bad frames: too large, null data (queue), or refused by labeler/integrator
   std::uint64_t frames_integrated = 0;
+  std::uint64_t frames_dropped_no_pose = 0; ///< no autopilot pose at the stamp (frame_pose.source autopilot): the next two
+  std::uint64_t frames_pose_outside = 0;    ///< stamp before the pose history, or after its newest sample past wait_s
+  std::uint64_t frames_pose_gap = 0;        ///< the pose samples around the stamp are over max_gap_s apart
   std::size_t frame_queue_high_water = 0;
   std::size_t frame_queue_capacity = 0;
   double map_lock_wait_max_s = 0.0;         ///< longest the mapping thread waited for the map
@@ -80,6 +83,11 @@ struct ServiceCounters {
   std::uint64_t link_state_updates = 0;     ///< vehicle states received
   std::uint64_t link_control_losses = 0;    ///< the autopilot left GUIDED or disarmed while we flew
   std::uint64_t autopilot_reboots = 0;      ///< seen by its uptime / time_boot_ms going back
+  double clock_offset_s = 0.0;              ///< autopilot clock − ours (TIMESYNC estimate, now)
+  double clock_drift_ppm = 0.0;             ///< its drift against ours
+  std::uint64_t timesync_samples = 0;       ///< TIMESYNC answers used
+  std::uint64_t timesync_rejected = 0;      ///< answers refused (slow round trip, not ours)
+  std::uint64_t timesync_resets = 0;        ///< the offset jumped (autopilot reboot): estimate restarted
   std::uint64_t stream_requests = 0;        ///< SET_MESSAGE_INTERVAL sent (first tries and retries)
   std::uint64_t streams_stopped = 0;        ///< acked streams that went silent (requested again)
   std::uint64_t failure_holds = 0;          ///< holds sent first on an onboard fault (a stuck thread)
