@@ -24,6 +24,6 @@ target_link_libraries(snbv_dds_types PUBLIC CycloneDDS::ddsc)
 set_target_properties(snbv_dds_types PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
 snbv_module(dds
-  SOURCES src/config_schema.cpp src/participant.cpp src/frames.cpp src/telemetry.cpp
+  SOURCES src/config_schema.cpp src/participant.cpp src/frames.cpp src/telemetry.cpp src/decode.cpp
   PUBLIC_DEPS snbv::common snbv::config snbv::msgs snbv::perception Eigen3::Eigen
   PRIVATE_DEPS snbv_dds_types CycloneDDS::ddsc)

@@ -67,7 +67,7 @@ TEST(TimeSync, DriftOfFiftyPpmIsTrackedSoTheMappingStaysWithinAMillisecondAfterT
   TimePoint now = truth.t0;
   std::mt19937 rng(3);
   exchange(est, truth, now, 1200, milliseconds(500), milliseconds(2), rng);
-  EXPECT_NEAR(est.stats(now).drift_ppm, 50.0, 10.0);  // 32 buckets of 2 s: a 64 s baseline
+  EXPECT_NEAR(est.stats(now).drift_ppm, 50.0, 5.0);  // 32 buckets of 4 s: a 128 s baseline
   EXPECT_NEAR(est.stats(now).offset_s, truth.offsetAt(now), 0.001);
   EXPECT_NEAR(toSeconds(est.toCompanion(truth.at(now)) - now), 0.0, 0.001);
 }

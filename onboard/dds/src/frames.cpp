@@ -5,6 +5,7 @@
 #include <cmath>
 #include <vector>
 
+#include "decode.hpp"
 #include "internal.hpp"
 
 namespace snbv::dds {
@@ -23,16 +24,6 @@ using Pose = geometry_msgs_msg_dds__Pose_;
 constexpr std::size_t kMaxDetections = static_cast<std::size_t>(InstanceMasks::kMaxMasks);
 constexpr const char* kEncoding32F = "32FC1";
 constexpr const char* kEncoding16U = "16UC1";
-
-bool poseValid(const Pose& p) noexcept {
-  const auto& t = p.position;
-  const auto& q = p.orientation;
-  if (!finite(t.x) || !finite(t.y) || !finite(t.z) || !finite(q.x) || !finite(q.y) || !finite(q.z) || !finite(q.w)) {
-    return false;
-  }
-  const double n2 = q.x * q.x + q.y * q.y + q.z * q.z + q.w * q.w;
-  return n2 > 0.98 && n2 < 1.02;
-}
 
 Eigen::Isometry3d toIsometry(const Pose& p) noexcept {
   Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
@@ -66,6 +57,7 @@ struct Slot {
 
 struct FrameSubscriber::Impl {
   DdsConfig config;
+  detail::DecodeLimits limits;
   Sink sink;
   const SystemTimeMap* system_time = nullptr;
   dds_entity_t depth_reader = 0;
@@ -112,22 +104,6 @@ struct FrameSubscriber::Impl {
     last_reason = reason;
   }
 
-  /// False (counted: bad_size, too_large) for an image of zero size or one larger than
-  /// max_width_px x max_height_px.
-  bool sizeWithinLimits(std::uint32_t width, std::uint32_t height, const char* zero_reason,
-                        const char* large_reason) noexcept {
-    if (width == 0 || height == 0) {
-      reject(stats.rejects.bad_size, zero_reason);
-      return false;
-    }
-    if (width > static_cast<std::uint32_t>(config.max_width_px) ||
-        height > static_cast<std::uint32_t>(config.max_height_px)) {
-      reject(stats.rejects.too_large, large_reason);
-      return false;
-    }
-    return true;
-  }
-
   // ---- camera info
 
   void takeInfo() noexcept {
@@ -144,21 +120,9 @@ struct FrameSubscriber::Impl {
       if (!take_infos[i].valid_data) continue;
       ++stats.info_samples;
       const CameraInfo& ci = *static_cast<CameraInfo*>(take_buffers[i]);
-      const double fx = ci.k[0], cx = ci.k[2], fy = ci.k[4], cy = ci.k[5];
-      if (ci.width == 0 || ci.height == 0) {
-        reject(stats.rejects.bad_size, "camera info: zero width or height");
-        continue;
-      }
-      if (ci.width > static_cast<std::uint32_t>(config.max_width_px) ||
-          ci.height > static_cast<std::uint32_t>(config.max_height_px)) {
-        reject(stats.rejects.too_large, "camera info: larger than max_width_px x max_height_px");
-        continue;
-      }
-      if (!finite(fx) || !finite(fy) || !finite(cx) || !finite(cy) || fx <= 0.0 || fy <= 0.0) {
-        reject(stats.rejects.bad_intrinsics, "camera info: NaN, infinite or non-positive intrinsics");
-        continue;
-      }
-      info = {static_cast<int>(ci.width), static_cast<int>(ci.height), fx, fy, cx, cy};
+      PinholeIntrinsics k{};
+      if (!accept(detail::checkCameraInfo(ci, limits, k))) continue;
+      info = k;
       have_info = true;
     }
   }
@@ -235,32 +199,8 @@ struct FrameSubscriber::Impl {
 
   /// Validates a depth sample; true when it may wait for its masks.
   bool depthValid(const Image& im) noexcept {
-    const bool f32 = std::strcmp(im.encoding, kEncoding32F) == 0;
-    const bool u16 = std::strcmp(im.encoding, kEncoding16U) == 0;
-    if ((!f32 && !u16) || im.is_bigendian != 0) {
-      reject(stats.rejects.wrong_encoding, "depth: encoding is neither 32FC1 nor 16UC1 little-endian");
-      return false;
-    }
-    if (!sizeWithinLimits(im.width, im.height, "depth: zero width or height",
-                          "depth: larger than max_width_px x max_height_px")) {
-      return false;
-    }
-    const std::uint64_t row = static_cast<std::uint64_t>(im.width) * (f32 ? 4u : 2u);
-    if (im.step < row || static_cast<std::uint64_t>(im.data._length) != static_cast<std::uint64_t>(im.step) * im.height) {
-      reject(stats.rejects.bad_size, "depth: step, width, height and data length disagree");
-      return false;
-    }
-    if (!have_info) {
-      reject(stats.rejects.no_camera_info, "depth: no valid camera info yet");
-      return false;
-    }
-    if (!stampPlausible(im.header.stamp, "depth: stamped in the future")) return false;
-    if (f32 && !depthValuesValid(im)) return false;
-    if (static_cast<int>(im.width) != info.width_px || static_cast<int>(im.height) != info.height_px) {
-      reject(stats.rejects.bad_intrinsics, "depth: camera info is for another image size");
-      return false;
-    }
-    return true;
+    if (!accept(detail::checkDepth(im, limits, have_info ? &info : nullptr))) return false;
+    return stampPlausible(im.header.stamp, "depth: stamped in the future");
   }
 
   /// False (counted: future_stamp) for a system-time stamp beyond now + max_stamp_future_s.
@@ -273,72 +213,27 @@ struct FrameSubscriber::Impl {
     return true;
   }
 
-  /// 32FC1 values: negative depth is refused, and NaN/Inf unless they mean "no reading"
-  /// (nan_depth_is_no_reading, REP 117). One pass over the image.
-  bool depthValuesValid(const Image& im) noexcept {
-    bool negative = false, non_finite = false;
-    for (std::uint32_t v = 0; v < im.height; ++v) {
-      const std::uint8_t* row = im.data._buffer + static_cast<std::size_t>(v) * im.step;
-      for (std::uint32_t u = 0; u < im.width; ++u) {
-        float z = 0.0f;
-        std::memcpy(&z, row + 4u * u, sizeof z);
-        negative = negative || z < 0.0f;
-        non_finite = non_finite || !std::isfinite(z);
-      }
-    }
-    if (negative || (non_finite && !config.nan_depth_is_no_reading)) {
-      reject(stats.rejects.bad_depth, negative ? "depth: negative values" : "depth: NaN or infinite values");
-      return false;
-    }
-    return true;
+  bool masksValid(const Masks& m) noexcept {
+    if (!accept(detail::checkMasks(m, limits))) return false;
+    return stampPlausible(m.header.stamp, "masks: stamped in the future");
   }
 
-  bool masksValid(const Masks& m) noexcept {
-    if (!stampPlausible(m.header.stamp, "masks: stamped in the future")) return false;
-    if (!sizeWithinLimits(m.width, m.height, "masks: zero width or height",
-                          "masks: larger than max_width_px x max_height_px")) {
-      return false;
+  /// Counts a refusal under its reason; true when the verdict is ok.
+  bool accept(const detail::Verdict& v) noexcept {
+    using detail::Reject;
+    FrameRejects& r = stats.rejects;
+    switch (v.reject) {
+      case Reject::kNone: return true;
+      case Reject::kWrongEncoding: reject(r.wrong_encoding, v.reason); break;
+      case Reject::kBadSize: reject(r.bad_size, v.reason); break;
+      case Reject::kTooLarge: reject(r.too_large, v.reason); break;
+      case Reject::kBadIntrinsics: reject(r.bad_intrinsics, v.reason); break;
+      case Reject::kNoCameraInfo: reject(r.no_camera_info, v.reason); break;
+      case Reject::kBadMasks: reject(r.bad_masks, v.reason); break;
+      case Reject::kBadPose: reject(r.bad_pose, v.reason); break;
+      case Reject::kBadDepth: reject(r.bad_depth, v.reason); break;
     }
-    if (static_cast<std::uint64_t>(m.mask_index._length) != static_cast<std::uint64_t>(m.width) * m.height) {
-      reject(stats.rejects.bad_size, "masks: mask_index length is not width x height");
-      return false;
-    }
-    if (!finite(m.fx) || !finite(m.fy) || !finite(m.cx) || !finite(m.cy) || m.fx <= 0.0 || m.fy <= 0.0) {
-      reject(stats.rejects.bad_intrinsics, "masks: NaN, infinite or non-positive intrinsics");
-      return false;
-    }
-    const std::uint32_t count = m.detections._length;
-    if (count > kMaxDetections) {
-      reject(stats.rejects.bad_masks, "masks: more than 64 detections");
-      return false;
-    }
-    for (std::uint32_t i = 0; i < count; ++i) {
-      const auto& d = m.detections._buffer[i];
-      if (d.class_id >= kClassCount || !std::isfinite(d.score) || d.score < 0.0f || d.score > 1.0f) {
-        reject(stats.rejects.bad_masks, "masks: class id outside COCO or score outside [0, 1]");
-        return false;
-      }
-    }
-    // One pass over the mask image: every labelled pixel must name a listed detection.
-    const std::uint8_t* px = m.mask_index._buffer;
-    const std::size_t n = m.mask_index._length;
-    bool labelled = false;
-    std::uint8_t worst = 0;
-    for (std::size_t i = 0; i < n; ++i) {
-      if (px[i] == kNoMask) continue;
-      labelled = true;
-      worst = px[i] > worst ? px[i] : worst;
-    }
-    if (labelled && worst >= count) {
-      reject(stats.rejects.bad_masks, "masks: a pixel names a mask that is not in detections");
-      return false;
-    }
-    if ((m.has_camera_pose && !poseValid(m.camera_pose)) || (!m.has_camera_pose && config.require_camera_pose) ||
-        !poseValid(m.rgb_in_depth)) {
-      reject(stats.rejects.bad_pose, "masks: camera pose missing, NaN or not a unit quaternion");
-      return false;
-    }
-    return true;
+    return false;
   }
 
   void noteSeq(std::uint32_t seq) noexcept {
@@ -387,22 +282,7 @@ struct FrameSubscriber::Impl {
   void deliver(Slot<Image>& d, Slot<Masks>& m) noexcept {
     const Image& im = *d.sample;
     const Masks& mk = *m.sample;
-    const auto w = static_cast<std::size_t>(im.width);
-    const auto h = static_cast<std::size_t>(im.height);
-    const bool f32 = std::strcmp(im.encoding, kEncoding32F) == 0;
-    for (std::size_t v = 0; v < h; ++v) {
-      const std::uint8_t* row = im.data._buffer + v * im.step;
-      float* out = depth_m.data() + v * w;
-      if (f32) {
-        std::memcpy(out, row, w * sizeof(float));
-      } else {
-        for (std::size_t u = 0; u < w; ++u) {
-          std::uint16_t mm = 0;
-          std::memcpy(&mm, row + 2 * u, sizeof mm);
-          out[u] = static_cast<float>(mm) * 0.001f;
-        }
-      }
-    }
+    detail::convertDepth(im, depth_m.data());
     depth_out.stamp = d.stamp;
     depth_out.intrinsics = info;
     depth_out.depth_m = depth_m.data();
@@ -508,6 +388,8 @@ Result<std::unique_ptr<FrameSubscriber>, std::string> FrameSubscriber::create(Pa
   impl->config = c;
   impl->sink = std::move(sink);
   impl->system_time = system_time;
+  impl->limits = {static_cast<std::uint32_t>(c.max_width_px), static_cast<std::uint32_t>(c.max_height_px),
+                  c.require_camera_pose, c.nan_depth_is_no_reading};
   auto readers = createCameraEndpoints(participant, false, c.reader_depth);
   if (!readers) return Err{readers.error()};
   impl->depth_reader = readers.value()[kDepth];

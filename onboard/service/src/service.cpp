@@ -189,8 +189,7 @@ struct OnboardService::Impl {
         (void)frames.wait(idle_wake);
         continue;
       }
-      const TimePoint start = clock.now();
-      if (start - slot->depth.stamp > max_age) {  // rule 2: too old to be worth integrating
+      if (clock.now() - slot->depth.stamp > max_age) {  // rule 2: too old to be worth integrating
         dropped_stale.fetch_add(1, std::memory_order_relaxed);
         frames.release(slot);
         continue;
@@ -199,6 +198,7 @@ struct OnboardService::Impl {
         frames.release(slot);  // never fused with a guessed pose (counted)
         continue;
       }
+      const TimePoint start = clock.now();  // the cycle's work (a wait for the pose stream is not)
       observe(ServiceThread::kIngest, CycleStage::kBegin);
       Status s = pipeline->label(slot->depth, slot->masks);
       observe(ServiceThread::kIngest, CycleStage::kLabelled);

@@ -24,8 +24,8 @@ namespace snbv {
 
 struct TimeSyncConfig {
   double max_rtt_s = 0.1;           ///< answers slower than this are refused (too uncertain)
-  double bucket_s = 2.0;            ///< one sample (the fastest round trip) kept per this long
-  double min_drift_span_s = 20.0;   ///< drift is estimated once the samples span this long
+  double bucket_s = 4.0;            ///< one sample (the fastest round trip) kept per this long
+  double min_drift_span_s = 60.0;   ///< drift is estimated once the samples span this long
   double reset_jump_s = 0.5;        ///< an offset this far from the line restarts the estimate
   int min_samples = 3;              ///< synced() once this many samples agree
 };
