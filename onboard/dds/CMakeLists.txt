@@ -27,3 +27,9 @@ snbv_module(dds
   SOURCES src/config_schema.cpp src/participant.cpp src/frames.cpp src/telemetry.cpp src/decode.cpp
   PUBLIC_DEPS snbv::common snbv::config snbv::msgs snbv::perception Eigen3::Eigen
   PRIVATE_DEPS snbv_dds_types CycloneDDS::ddsc)
+
+# Cyclone's DDS Security plugins: Debian ships them in libddsc0debian's own directory.
+set(SNBV_DDS_SECURITY_PLUGIN_DIR "/usr/lib/${CMAKE_LIBRARY_ARCHITECTURE}/libddsc0debian" CACHE PATH
+    "Directory of libdds_security_{auth,ac,crypto}.so (dds.security.plugin_dir's default)")
+set_source_files_properties(src/participant.cpp PROPERTIES
+  COMPILE_DEFINITIONS "SNBV_DDS_SECURITY_PLUGIN_DIR=\"${SNBV_DDS_SECURITY_PLUGIN_DIR}\"")

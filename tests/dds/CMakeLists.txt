@@ -44,3 +44,9 @@ if(SNBV_CLANGXX AND NOT SNBV_SANITIZE AND NOT CMAKE_CROSSCOMPILING)
     message(STATUS "clang++ cannot link libFuzzer: fuzz_dds_samples skipped")
   endif()
 endif()
+
+# DDS Security with Cyclone's plugins: certificates made with openssl at test time.
+snbv_test(dds_security_test SOURCES security_test.cpp tsan_suppressions.cpp
+  DEPS snbv::dds snbv::config Threads::Threads)
+target_include_directories(dds_security_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_definitions(dds_security_test PRIVATE SNBV_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -115,6 +115,7 @@ TEST(FramePose, FramesOutsideThePoseHistoryAreDroppedAndCountedOthersArePosedFro
   std::string error;
   ASSERT_TRUE(rig.start(error)) << error;
   ASSERT_TRUE(rig.waitForClock());
+  std::this_thread::sleep_for(1s);  // the history fills (0.8 s of poses) once the clock is mapped
   const int w = rig.cfg.perception.camera.depth_width_px, h = rig.cfg.perception.camera.depth_height_px;
   const auto push = [&](Duration from_now) {
     auto f = dds::testing::makeFrame(w, h, 64, 48, rig.clock.now() + from_now, 0.0);
@@ -131,7 +132,9 @@ TEST(FramePose, FramesOutsideThePoseHistoryAreDroppedAndCountedOthersArePosedFro
   EXPECT_EQ(c.frames_integrated, 0u);
   ASSERT_TRUE(push(-100ms));  // inside: posed and integrated
   c = rig.settle();
-  EXPECT_EQ(c.frames_dropped_no_pose, 2u);
+  EXPECT_EQ(c.frames_dropped_no_pose, 2u) << "outside " << c.frames_pose_outside << ", gap " << c.frames_pose_gap
+                                          << ", clock offset " << c.clock_offset_s << " s, "
+                                          << c.timesync_samples << " samples";
   EXPECT_EQ(c.frames_integrated + c.frames_rejected, 1u);
   // The autopilot's clock (its time since its start) is mapped: the offset is minus our
   // steady clock's reading at the world's start, give or take the round trip.
@@ -172,7 +175,8 @@ TEST(FramePose, AFrameOlderThanMaxFrameAgeInSystemTimeIsDroppedAndOneFromTheFutu
   ASSERT_TRUE(dds::testing::waitUntil(
       [&] { const auto c = rig.service->counters(); return c.frames_integrated + c.frames_rejected == 1; }, poll));
   ASSERT_TRUE(send(5s));  // from the future: refused by the subscriber, never queued
-  ASSERT_TRUE(dds::testing::waitUntil([&] { return sub.value()->stats().rejects.future_stamp == 1; }, poll));
+  // Both the depth image and the masks carry the stamp: each is refused.
+  ASSERT_TRUE(dds::testing::waitUntil([&] { return sub.value()->stats().rejects.future_stamp == 2; }, poll));
   EXPECT_EQ(rig.service->counters().frames_in, 2u);
   EXPECT_EQ(rig.service->counters().frames_dropped_stale, 1u);
 }

@@ -247,8 +247,11 @@ void checkAllocationsAndRss(Wire wire, double run_s) {
     EXPECT_GT(world->autopilotSetpoints(), 10u);
   }
   // Every frame is accounted for: integrated, dropped by a rule, rejected, or still queued.
-  EXPECT_LE(c.frames_integrated + c.frames_dropped_stale + c.frames_rejected, c.frames_in);
-  EXPECT_GE(c.frames_integrated + c.frames_dropped_stale + c.frames_rejected + c.frame_queue_capacity, c.frames_in);
+  // (dropped_no_pose: frames before TIMESYNC mapped the autopilot's clock, poses from its stream.)
+  EXPECT_LE(c.frames_integrated + c.frames_dropped_stale + c.frames_rejected + c.frames_dropped_no_pose, c.frames_in);
+  EXPECT_GE(c.frames_integrated + c.frames_dropped_stale + c.frames_rejected + c.frames_dropped_no_pose +
+                c.frame_queue_capacity,
+            c.frames_in);
   EXPECT_EQ(world->frames(), c.frames_in + c.frames_dropped_full);
   // Fixed memory.
   EXPECT_EQ(observer.mapping_allocations, 0u);

@@ -1,7 +1,9 @@
 // The SIL world process alone (`snbv_sil world`): started as a child process, it must
-// publish camera frames over DDS at the camera rate with the configured sizes and the
-// vehicle's camera pose, and its emulated autopilot must answer a companion link on the
-// emulated CAN bus. No onboard service: the targets are not found (exit status 5) and
+// publish camera frames over DDS at the camera rate with the configured sizes, as a
+// RealSense driver and a segmentation node would (the default camera topics, system-time
+// stamps, no pose), and its emulated autopilot must answer a companion link on the
+// emulated CAN bus with a pose stream that covers the frames' stamps once TIMESYNC has
+// mapped its clock. No onboard service: the targets are not found (exit status 5) and
 // the summary says so.
 
 #include <gtest/gtest.h>
@@ -24,6 +26,8 @@
 #include "snbv/firmware_bridge/autopilot_link.hpp"
 #include "snbv/firmware_bridge/dronecan_node.hpp"
 #include "snbv/firmware_bridge/emulated_bus.hpp"
+#include "snbv/firmware_bridge/pose_history.hpp"
+#include "snbv/common/system_time.hpp"
 #include "snbv/dds/telemetry.hpp"
 #include "snbv/mapping/mesh.hpp"
 #include "snbv/service/config_schema.hpp"
@@ -98,6 +102,11 @@ struct WorldLayout {
 TEST(SilWorldProcess, FramesOverDdsAndAutopilotOnTheBus) {
   WorldLayout layout;
   dds::DdsConfig dc = dds::testing::loopbackConfig();  // also sets CYCLONEDDS_URI for the child
+  const dds::DdsConfig defaults;
+  dc.depth_topic = defaults.depth_topic;  // the world publishes on the RealSense-like defaults
+  dc.camera_info_topic = defaults.camera_info_topic;
+  dc.masks_topic = defaults.masks_topic;
+  dc.require_camera_pose = false;  // no pose on the wire any more
   auto onboard_cfg = config::loadFile(layout.onboard.string(), onboardSchema());
   ASSERT_TRUE(onboard_cfg) << onboard_cfg.error().message();
   const OnboardConfig& oc = onboard_cfg.value();
@@ -108,32 +117,41 @@ TEST(SilWorldProcess, FramesOverDdsAndAutopilotOnTheBus) {
   struct Seen {
     double t_s;
     int w, h, rgb_w, rgb_h, masks;
-    Eigen::Vector3d p_W_C;
+    bool identity_pose;
     double stamp_s;
-    Eigen::Vector3d p_W_B;  ///< the vehicle position the link reported last
-    bool have_p_W_B;
+    double arrival_s;  ///< steady clock at delivery
   };
-  VehicleState vs;
-  bool have_state = false;
   std::vector<Seen> seen;
+  SteadyClock clock;
+  SystemTimeMap system_time(clock);
   const auto t_start = std::chrono::steady_clock::now();
-  auto sub = dds::FrameSubscriber::create(*participant.value(), [&](const DepthImage& d, const InstanceMasks& m) {
-    seen.push_back({std::chrono::duration<double>(std::chrono::steady_clock::now() - t_start).count(),
-                    d.intrinsics.width_px, d.intrinsics.height_px, m.intrinsics.width_px, m.intrinsics.height_px,
-                    m.mask_count, d.T_W_C.translation(), toSeconds(d.stamp), vs.p_W_B, have_state});
-  });
+  auto sub = dds::FrameSubscriber::create(
+      *participant.value(),
+      [&](const DepthImage& d, const InstanceMasks& m) {
+        seen.push_back({std::chrono::duration<double>(std::chrono::steady_clock::now() - t_start).count(),
+                        d.intrinsics.width_px, d.intrinsics.height_px, m.intrinsics.width_px, m.intrinsics.height_px,
+                        m.mask_count, d.T_W_C.isApprox(Eigen::Isometry3d::Identity()), toSeconds(d.stamp),
+                        toSeconds(clock.now())});
+      },
+      &system_time);
   ASSERT_TRUE(sub);
 
   const std::string out = layout.out();
   const pid_t child = layout.startWorld(dc, "6");
   ASSERT_GE(child, 0);
 
-  // The companion's link on the world's bus (the hub appears once the world is set up).
-  SteadyClock clock;
+  // The companion's link on the world's bus (the hub appears once the world is set up), its
+  // pose samples into a history as the service keeps them.
   EmulatedBusPort port(clock, layout.bus.string(), layout.bus.string() + ".companion");
   const bool bus_open = openWhenTheHubIsUp(port);
   ASSERT_TRUE(bus_open) << "the world's CAN hub never appeared at " << layout.bus;
   AutopilotLink link(oc.link, port, clock);
+  struct History final : PoseSampleSink {
+    PoseHistory h{512, 0.25};
+    void onPosition(TimePoint t, const Eigen::Vector3d& p) noexcept override { (void)h.addPosition(t, p); }
+    void onAttitude(TimePoint t, const Eigen::Quaterniond& q) noexcept override { (void)h.addAttitude(t, q); }
+  } history;
+  link.setPoseSampleSink(&history);
 
   bool link_up = false;
   int status = -1;
@@ -141,7 +159,6 @@ TEST(SilWorldProcess, FramesOverDdsAndAutopilotOnTheBus) {
     link.spinOnce();
     (void)sub.value()->poll();
     link_up = link_up || link.state() == LinkState::kUp;
-    have_state = link.vehicleState(vs) || have_state;
     if (::waitpid(child, &status, WNOHANG) == child) break;
     if (std::chrono::steady_clock::now() - t_start > std::chrono::seconds(60)) {
       ::kill(child, SIGKILL);
@@ -155,21 +172,32 @@ TEST(SilWorldProcess, FramesOverDdsAndAutopilotOnTheBus) {
   ASSERT_TRUE(WIFEXITED(status));
   EXPECT_EQ(WEXITSTATUS(status), 5) << "no onboard: the world ends with 'targets not found'";
   EXPECT_TRUE(link_up) << "the emulated autopilot never answered the companion link";
-  ASSERT_TRUE(have_state);
+  ASSERT_TRUE(link.timeSync().synced()) << "no TIMESYNC answers from the emulated autopilot";
 
-  // Frames: sizes from the onboard config and the camera, ~5 Hz for ~6 s, the pose of the
-  // vehicle's camera (10 cm ahead of the body, whose position the link reports).
+  // Frames: sizes from the onboard config and the camera, ~5 Hz for ~6 s, no pose on the
+  // wire, stamps in system time that map to our steady clock just before their arrival;
+  // the autopilot's pose stream (its clock 20 s off and drifting, mapped by TIMESYNC)
+  // covers the frames' stamps once synced.
   ASSERT_GE(seen.size(), 10u) << "rejects: " << sub.value()->stats().rejects.total() << " ("
                               << sub.value()->lastRejectReason() << ")";
+  std::vector<bool> posed;
   for (const auto& s : seen) {
     EXPECT_EQ(s.w, oc.perception.camera.depth_width_px);
     EXPECT_EQ(s.h, oc.perception.camera.depth_height_px);
     EXPECT_EQ(s.rgb_w, 640);
     EXPECT_EQ(s.rgb_h, 360);
-    if (s.have_p_W_B) {
-      EXPECT_LT((s.p_W_C - s.p_W_B).norm(), 0.3);
-    }
+    EXPECT_TRUE(s.identity_pose);
+    EXPECT_GT(s.arrival_s - s.stamp_s, -0.01);  // not from the future (jitter ±2 ms)
+    EXPECT_LT(s.arrival_s - s.stamp_s, 0.5);    // and fresh: the same clock on both ends
+    Eigen::Isometry3d T_W_B;
+    posed.push_back(history.h.lookup(TimePoint{fromSeconds(s.stamp_s)}, T_W_B) == PoseLookup::kOk);
   }
+  // Frames before the clock was mapped (the first 1-3 s) have no pose; from the first posed
+  // one on, every frame is covered (the last may be newer than the last pose sample).
+  std::size_t first = 0;
+  while (first < posed.size() && !posed[first]) ++first;
+  ASSERT_LT(first + 10, posed.size()) << "fewer than 10 frames covered by the autopilot's pose stream";
+  for (std::size_t i = first; i + 1 < posed.size(); ++i) EXPECT_TRUE(posed[i]) << "frame " << i << " not covered";
   const double span_s = seen.back().stamp_s - seen.front().stamp_s;
   const double rate_hz = static_cast<double>(seen.size() - 1) / span_s;
   std::printf("world: %zu frames over %.2f s of stamps (%.2f Hz), link up %d, rejects %llu\n", seen.size(), span_s,

@@ -14,6 +14,40 @@ std::string rosTopicProblem(const std::string& name) {
   return {};
 }
 
+namespace {
+
+const config::TypedSection<DdsSecurityConfig>& securitySchema() {
+  static const auto schema = [] {
+    config::TypedSection<DdsSecurityConfig> s("security", "DDS Security: authentication, access control, encryption");
+    s.add("enabled", &DdsSecurityConfig::enabled)
+        .doc("Join the domain with DDS Security (every participant of the domain must then have it)");
+    const auto file = [&s](const char* key, std::string DdsSecurityConfig::*field, const char* what) {
+      s.add(key, field).items(0, 400).doc(what);
+    };
+    file("identity_ca", &DdsSecurityConfig::identity_ca, "PEM certificate of the identity CA");
+    file("identity_certificate", &DdsSecurityConfig::identity_certificate,
+         "PEM certificate of this participant, signed by the identity CA");
+    file("private_key", &DdsSecurityConfig::private_key, "PEM private key of the identity certificate");
+    file("permissions_ca", &DdsSecurityConfig::permissions_ca, "PEM certificate of the CA that signed governance and permissions");
+    file("governance", &DdsSecurityConfig::governance, "Signed (S/MIME) governance document (onboard/dds/security/governance.xml)");
+    file("permissions", &DdsSecurityConfig::permissions, "Signed (S/MIME) permissions document (onboard/dds/security/permissions.xml)");
+    file("plugin_dir", &DdsSecurityConfig::plugin_dir,
+         "Directory of Cyclone's security plugins (empty: Debian's libddsc0debian directory)");
+    s.addCheck("enabled", "every file given when security is enabled", [](const DdsSecurityConfig& c) {
+      if (!c.enabled) return std::string();
+      for (const std::string* f : {&c.identity_ca, &c.identity_certificate, &c.private_key, &c.permissions_ca,
+                                   &c.governance, &c.permissions}) {
+        if (f->empty()) return std::string("a certificate, key or document path is empty");
+      }
+      return std::string();
+    });
+    return s;
+  }();
+  return schema;
+}
+
+}  // namespace
+
 const config::TypedSection<DdsConfig>& ddsSchema() {
   static const auto schema = [] {
     config::TypedSection<DdsConfig> s("dds", "DDS telemetry and camera input (Cyclone DDS, ROS 2 wire types)");
@@ -60,6 +94,7 @@ const config::TypedSection<DdsConfig>& ddsSchema() {
     s.addChoice("depth_encoding", &DdsConfig::depth_encoding,
                 {{"32FC1", DepthEncoding::k32FC1}, {"16UC1", DepthEncoding::k16UC1}})
         .doc("Encoding a frame publisher writes: metres as float, or millimetres as uint16");
+    s.addSection("security", &DdsConfig::security, securitySchema());
     s.add("max_path_poses", &DdsConfig::max_path_poses).range(2, 100000).unit("poses")
         .doc("Longer planned paths are truncated (counted)");
     s.add("max_mesh_triangles", &DdsConfig::max_mesh_triangles).range(1, 2000000).unit("triangles")

@@ -1,5 +1,7 @@
 #include "snbv/dds/participant.hpp"
 
+#include <utility>
+
 #include "internal.hpp"
 #include "snbv/dds/config_schema.hpp"
 
@@ -15,6 +17,37 @@ std::string ddsTopicName(const std::string& prefix, const std::string& ros_name)
   if (!ros_name.empty() && ros_name.front() == '/') return "rt" + ros_name;
   return "rt/" + prefix + "/" + ros_name;
 }
+
+namespace {
+
+/// The participant QoS properties of Cyclone's security plugins (dds_security_api_defs.h
+/// DDS_SEC_PROP_*). Caller deletes it.
+dds_qos_t* securityQos(const DdsSecurityConfig& s) {
+  const std::string dir = s.plugin_dir.empty() ? std::string(SNBV_DDS_SECURITY_PLUGIN_DIR) : s.plugin_dir;
+  const auto file = [](const std::string& path) { return "file:" + path; };
+  dds_qos_t* q = dds_create_qos();
+  const std::pair<const char*, std::string> props[] = {
+      {"dds.sec.auth.library.path", dir + "/libdds_security_auth.so"},
+      {"dds.sec.auth.library.init", "init_authentication"},
+      {"dds.sec.auth.library.finalize", "finalize_authentication"},
+      {"dds.sec.crypto.library.path", dir + "/libdds_security_crypto.so"},
+      {"dds.sec.crypto.library.init", "init_crypto"},
+      {"dds.sec.crypto.library.finalize", "finalize_crypto"},
+      {"dds.sec.access.library.path", dir + "/libdds_security_ac.so"},
+      {"dds.sec.access.library.init", "init_access_control"},
+      {"dds.sec.access.library.finalize", "finalize_access_control"},
+      {"dds.sec.auth.identity_ca", file(s.identity_ca)},
+      {"dds.sec.auth.identity_certificate", file(s.identity_certificate)},
+      {"dds.sec.auth.private_key", file(s.private_key)},
+      {"dds.sec.access.permissions_ca", file(s.permissions_ca)},
+      {"dds.sec.access.governance", file(s.governance)},
+      {"dds.sec.access.permissions", file(s.permissions)},
+  };
+  for (const auto& [name, value] : props) dds_qset_prop(q, name, value.c_str());
+  return q;
+}
+
+}  // namespace
 
 TopicNames topicNames(const DdsConfig& config) {
   TopicNames t = topicNames(config.topic_prefix);
@@ -32,7 +65,9 @@ Result<std::unique_ptr<Participant>, std::string> Participant::create(const DdsC
     }
   }
   if (config.domain_id < 0 || config.domain_id > 232) return Err{std::string("dds.domain_id outside 0..232")};
-  const dds_entity_t pp = dds_create_participant(static_cast<dds_domainid_t>(config.domain_id), nullptr, nullptr);
+  dds_qos_t* qos = config.security.enabled ? securityQos(config.security) : nullptr;
+  const dds_entity_t pp = dds_create_participant(static_cast<dds_domainid_t>(config.domain_id), qos, nullptr);
+  if (qos != nullptr) dds_delete_qos(qos);
   if (pp < 0) {
     return Err{std::string("Cyclone DDS refused to create a participant on domain ") +
                std::to_string(config.domain_id) + ": " + dds_strretcode(pp) +

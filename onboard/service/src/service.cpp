@@ -226,12 +226,14 @@ struct OnboardService::Impl {
   }
 
   /// T_W_C of `depth` at its stamp from the autopilot's poses. A frame newer than the newest
-  /// sample waits (bounded by wait_s) for the stream to catch up. False: counted by reason.
+  /// sample (or arriving before the first one) waits, bounded by wait_s, for the stream to
+  /// catch up. False: counted by reason.
   bool poseFrame(DepthImage& depth) noexcept {
     Eigen::Isometry3d T_W_B;
     PoseLookup r = pose_feed.lookup(depth.stamp, T_W_B);
     const TimePoint give_up = clock.now() + pose_wait;
-    while (r == PoseLookup::kAfterHistory && !stop_ingest.load(std::memory_order_relaxed)) {
+    while ((r == PoseLookup::kAfterHistory || r == PoseLookup::kEmpty) &&
+           !stop_ingest.load(std::memory_order_relaxed)) {
       const TimePoint now = clock.now();
       if (now >= give_up || !clock.waitUntil(std::min(give_up, now + Duration(std::chrono::milliseconds(5))))) break;
       r = pose_feed.lookup(depth.stamp, T_W_B);

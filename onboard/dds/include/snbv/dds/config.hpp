@@ -9,6 +9,20 @@ namespace snbv::dds {
 
 enum class DepthEncoding { k32FC1, k16UC1 };
 
+/// DDS Security (OMG DDS-Security 1.1 through Cyclone's plugins: authentication with X.509
+/// certificates, access control by signed governance and permissions documents, AES-GCM
+/// encryption). Files as paths; README.md "DDS Security" says how to make them.
+struct DdsSecurityConfig {
+  bool enabled = false;
+  std::string identity_ca;           ///< PEM certificate of the identity CA
+  std::string identity_certificate;  ///< PEM certificate of this participant, signed by the identity CA
+  std::string private_key;           ///< PEM private key of that certificate
+  std::string permissions_ca;        ///< PEM certificate of the CA that signed the two documents below
+  std::string governance;            ///< signed (S/MIME) governance document
+  std::string permissions;           ///< signed (S/MIME) permissions document
+  std::string plugin_dir;            ///< where libdds_security_{auth,ac,crypto}.so are ("": Debian's libddsc0debian)
+};
+
 struct DdsConfig {
   bool enabled = true;            ///< false: the service runs without DDS
   int domain_id = 0;              ///< DDS domain (ROS_DOMAIN_ID of the ground station)
@@ -42,6 +56,8 @@ struct DdsConfig {
   double match_tolerance_s = 0.001;  ///< depth and masks pair when their stamps differ by at most this
   bool require_camera_pose = false;  ///< reject frames whose masks carry no camera pose (old self-posed path)
   DepthEncoding depth_encoding = DepthEncoding::k32FC1;  ///< what a FramePublisher writes
+
+  DdsSecurityConfig security;
 
   int max_path_poses = 512;       ///< longer paths are truncated (counted)
   int max_mesh_triangles = 60000; ///< larger meshes are truncated (counted)

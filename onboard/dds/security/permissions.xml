@@ -1,0 +1,21 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<dds xmlns:xsi="http://www.w3.org/2001/XMLSchema-instance"
+     xsi:noNamespaceSchemaLocation="http://www.omg.org/spec/DDS-SECURITY/20170901/omg_shared_ca_permissions.xsd">
+  <permissions>
+    <grant name="snbv_vehicle">
+      <subject_name>CN=snbv vehicle,O=snbv</subject_name>
+      <validity>
+        <not_before>2024-01-01T00:00:00</not_before>
+        <not_after>2099-01-01T00:00:00</not_after>
+      </validity>
+      <allow_rule>
+        <domains>
+          <id_range><min>0</min><max>230</max></id_range>
+        </domains>
+        <publish><topics><topic>*</topic></topics></publish>
+        <subscribe><topics><topic>*</topic></topics></subscribe>
+      </allow_rule>
+      <default>DENY</default>
+    </grant>
+  </permissions>
+</dds>
