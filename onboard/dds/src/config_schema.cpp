@@ -2,6 +2,52 @@
 
 namespace snbv::dds {
 
+std::string rosTopicProblem(const std::string& name) {
+  if (name.empty() || name == "/") return "empty";
+  for (const char ch : name) {
+    const bool ok = (ch >= 'a' && ch <= 'z') || (ch >= 'A' && ch <= 'Z') || (ch >= '0' && ch <= '9') || ch == '_' ||
+                    ch == '/';
+    if (!ok) return std::string("character '") + ch + "' is not allowed";
+  }
+  if (name.find("//") != std::string::npos) return "contains '//'";
+  if (name.back() == '/') return "ends in '/'";
+  return {};
+}
+
+namespace {
+
+const config::TypedSection<DdsSecurityConfig>& securitySchema() {
+  static const auto schema = [] {
+    config::TypedSection<DdsSecurityConfig> s("security", "DDS Security: authentication, access control, encryption");
+    s.add("enabled", &DdsSecurityConfig::enabled)
+        .doc("Join the domain with DDS Security (every participant of the domain must then have it)");
+    const auto file = [&s](const char* key, std::string DdsSecurityConfig::*field, const char* what) {
+      s.add(key, field).items(0, 400).doc(what);
+    };
+    file("identity_ca", &DdsSecurityConfig::identity_ca, "PEM certificate of the identity CA");
+    file("identity_certificate", &DdsSecurityConfig::identity_certificate,
+         "PEM certificate of this participant, signed by the identity CA");
+    file("private_key", &DdsSecurityConfig::private_key, "PEM private key of the identity certificate");
+    file("permissions_ca", &DdsSecurityConfig::permissions_ca, "PEM certificate of the CA that signed governance and permissions");
+    file("governance", &DdsSecurityConfig::governance, "Signed (S/MIME) governance document (onboard/dds/security/governance.xml)");
+    file("permissions", &DdsSecurityConfig::permissions, "Signed (S/MIME) permissions document (onboard/dds/security/permissions.xml)");
+    file("plugin_dir", &DdsSecurityConfig::plugin_dir,
+         "Directory of Cyclone's security plugins (empty: Debian's libddsc0debian directory)");
+    s.addCheck("enabled", "every file given when security is enabled", [](const DdsSecurityConfig& c) {
+      if (!c.enabled) return std::string();
+      for (const std::string* f : {&c.identity_ca, &c.identity_certificate, &c.private_key, &c.permissions_ca,
+                                   &c.governance, &c.permissions}) {
+        if (f->empty()) return std::string("a certificate, key or document path is empty");
+      }
+      return std::string();
+    });
+    return s;
+  }();
+  return schema;
+}
+
+}  // namespace
+
 const config::TypedSection<DdsConfig>& ddsSchema() {
   static const auto schema = [] {
     config::TypedSection<DdsConfig> s("dds", "DDS telemetry and camera input (Cyclone DDS, ROS 2 wire types)");
@@ -11,6 +57,21 @@ const config::TypedSection<DdsConfig>& ddsSchema() {
         .doc("Topics are rt/<prefix>/<name>, seen by ROS 2 as /<prefix>/<name>");
     s.add("map_frame", &DdsConfig::map_frame).items(1, 63).doc("frame_id of pose, path and mesh (W, ENU)");
     s.add("camera_frame", &DdsConfig::camera_frame).items(1, 63).doc("frame_id of published depth images");
+    const auto topic = [&s](const char* key, std::string DdsConfig::*field, const char* what) {
+      s.add(key, field).items(1, 200).doc(what);
+      s.addCheck(key, "a ROS 2 topic name ([A-Za-z0-9_/], no '//', not ending in '/')",
+                 [field](const DdsConfig& c) { return rosTopicProblem(c.*field); });
+    };
+    topic("depth_topic", &DdsConfig::depth_topic,
+          "Depth images (sensor_msgs/Image 16UC1 mm or 32FC1 m); '/x' absolute, 'x' under the prefix");
+    topic("camera_info_topic", &DdsConfig::camera_info_topic, "The depth camera's sensor_msgs/CameraInfo");
+    topic("masks_topic", &DdsConfig::masks_topic, "Instance masks (snbv_msgs/InstanceMasks) of the segmentation node");
+    s.add("camera_reliable", &DdsConfig::camera_reliable)
+        .doc("Camera readers RELIABLE (match reliable writers only) or BEST_EFFORT (match any writer)");
+    s.add("max_stamp_future_s", &DdsConfig::max_stamp_future_s).range(0.0, 10.0).unit("s")
+        .doc("Camera samples stamped further ahead of our system time are refused (future_stamp)");
+    s.add("nan_depth_is_no_reading", &DdsConfig::nan_depth_is_no_reading)
+        .doc("32FC1 depth: NaN/Inf pixels mean no reading (REP 117) instead of refusing the image");
     s.add("reader_depth", &DdsConfig::reader_depth).range(1, 64).unit("samples")
         .doc("KEEP_LAST history depth of every reader; older samples are replaced");
     s.add("writer_depth", &DdsConfig::writer_depth).range(1, 64).unit("samples")
@@ -33,6 +94,7 @@ const config::TypedSection<DdsConfig>& ddsSchema() {
     s.addChoice("depth_encoding", &DdsConfig::depth_encoding,
                 {{"32FC1", DepthEncoding::k32FC1}, {"16UC1", DepthEncoding::k16UC1}})
         .doc("Encoding a frame publisher writes: metres as float, or millimetres as uint16");
+    s.addSection("security", &DdsConfig::security, securitySchema());
     s.add("max_path_poses", &DdsConfig::max_path_poses).range(2, 100000).unit("poses")
         .doc("Longer planned paths are truncated (counted)");
     s.add("max_mesh_triangles", &DdsConfig::max_mesh_triangles).range(1, 2000000).unit("triangles")

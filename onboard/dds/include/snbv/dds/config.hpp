@@ -9,12 +9,40 @@ namespace snbv::dds {
 
 enum class DepthEncoding { k32FC1, k16UC1 };
 
+/// DDS Security (OMG DDS-Security 1.1 through Cyclone's plugins: authentication with X.509
+/// certificates, access control by signed governance and permissions documents, AES-GCM
+/// encryption). Files as paths; README.md "DDS Security" says how to make them.
+struct DdsSecurityConfig {
+  bool enabled = false;
+  std::string identity_ca;           ///< PEM certificate of the identity CA
+  std::string identity_certificate;  ///< PEM certificate of this participant, signed by the identity CA
+  std::string private_key;           ///< PEM private key of that certificate
+  std::string permissions_ca;        ///< PEM certificate of the CA that signed the two documents below
+  std::string governance;            ///< signed (S/MIME) governance document
+  std::string permissions;           ///< signed (S/MIME) permissions document
+  std::string plugin_dir;            ///< where libdds_security_{auth,ac,crypto}.so are ("": Debian's libddsc0debian)
+};
+
 struct DdsConfig {
   bool enabled = true;            ///< false: the service runs without DDS
   int domain_id = 0;              ///< DDS domain (ROS_DOMAIN_ID of the ground station)
   std::string topic_prefix = "snbv";  ///< topics are rt/<prefix>/<name> (ROS 2: /<prefix>/<name>)
   std::string map_frame = "map";      ///< frame_id of pose, path and mesh
   std::string camera_frame = "camera_depth_optical_frame";  ///< frame_id of depth images
+
+  /// Camera input topics, as ROS 2 names: "/a/b" is absolute (DDS rt/a/b), "a/b" is under
+  /// the prefix (rt/<prefix>/a/b). Defaults: what realsense2_camera 4.x publishes with its
+  /// default namespace and name (`camera`/`camera`: depth 16UC1 in mm on
+  /// depth/image_rect_raw, its CameraInfo beside it) and a segmentation node's masks.
+  std::string depth_topic = "/camera/camera/depth/image_rect_raw";
+  std::string camera_info_topic = "/camera/camera/depth/camera_info";
+  std::string masks_topic = "/segmentation/instance_masks";
+  /// Camera readers RELIABLE (matches only reliable writers: realsense2_camera's default
+  /// SYSTEM_DEFAULT image QoS is reliable) or BEST_EFFORT (matches any writer, as ROS 2's
+  /// SENSOR_DATA profile). Telemetry follows `reliable`.
+  bool camera_reliable = true;
+  double max_stamp_future_s = 0.1;    ///< a camera stamp further ahead of our system time is refused
+  bool nan_depth_is_no_reading = false;  ///< 32FC1: NaN/Inf pixels are "no reading" (REP 117) instead of refused
 
   int reader_depth = 2;           ///< KEEP_LAST depth of every reader's history [samples]
   int writer_depth = 2;           ///< KEEP_LAST depth of every writer's history [samples]
@@ -26,8 +54,10 @@ struct DdsConfig {
   int max_height_px = 800;
   int max_pending_frames = 3;     ///< depth images / mask sets waiting for their partner
   double match_tolerance_s = 0.001;  ///< depth and masks pair when their stamps differ by at most this
-  bool require_camera_pose = true;   ///< reject frames whose masks carry no camera pose (SIL: T_W_C)
+  bool require_camera_pose = false;  ///< reject frames whose masks carry no camera pose (old self-posed path)
   DepthEncoding depth_encoding = DepthEncoding::k32FC1;  ///< what a FramePublisher writes
+
+  DdsSecurityConfig security;
 
   int max_path_poses = 512;       ///< longer paths are truncated (counted)
   int max_mesh_triangles = 60000; ///< larger meshes are truncated (counted)
