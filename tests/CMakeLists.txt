@@ -68,8 +68,26 @@ add_test(NAME cmake_floor COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/check_cmake_floor.
 # YAML, algorithms include no middleware, nobody includes another module's src/.
 add_test(NAME layering COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/check_layering.sh ${PROJECT_SOURCE_DIR})
 
+# libFuzzer targets (tests/fuzz, tests/firmware_bridge/fuzz) are built with clang next to
+# the gcc build, only in the plain presets (the asan preset runs the gcc-built random and
+# mutation tests instead) and only on the host. SNBV_LIBFUZZER_OK says whether they can be.
+find_program(SNBV_CLANGXX NAMES clang++ clang++-14)
+set(SNBV_LIBFUZZER_OK FALSE)
+if(SNBV_CLANGXX AND NOT SNBV_SANITIZE AND NOT CMAKE_CROSSCOMPILING)
+  # Is libFuzzer's runtime there? (clang without compiler-rt cannot link -fsanitize=fuzzer.)
+  set(probe ${CMAKE_CURRENT_BINARY_DIR}/libfuzzer_probe.cpp)
+  file(WRITE ${probe} "#include <cstddef>\n#include <cstdint>\nextern \"C\" int LLVMFuzzerTestOneInput(const uint8_t*, size_t) { return 0; }\n")
+  execute_process(COMMAND ${SNBV_CLANGXX} -fsanitize=fuzzer ${probe} -o ${CMAKE_CURRENT_BINARY_DIR}/libfuzzer_probe
+                  RESULT_VARIABLE probe_rc OUTPUT_QUIET ERROR_QUIET)
+  if(probe_rc EQUAL 0)
+    set(SNBV_LIBFUZZER_OK TRUE)
+  else()
+    message(STATUS "clang++ cannot link libFuzzer: fuzz targets skipped")
+  endif()
+endif()
+
 # One folder per module, each with its own CMakeLists.txt (tests mirror the modules).
-set(snbv_test_dirs mapping perception planning service dds firmware_bridge)
+set(snbv_test_dirs mapping perception planning service dds firmware_bridge fuzz)
 if(SNBV_BUILD_SIL)
   list(APPEND snbv_test_dirs sim_hil)
 endif()

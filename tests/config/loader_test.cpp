@@ -252,6 +252,20 @@ TEST(ConfigLoader, DumpRoundTrips) {
   EXPECT_EQ(snbv::config::dumpYaml(sampleSchema(), &r.value()), yaml);
 }
 
+// Found by fuzz.config_mission: a string holding a quote (or a backslash, a control
+// character) was printed between quotes as it was, so --print-config's output did not load.
+TEST(ConfigLoader, DumpQuotesStringsSoTheyLoadBack) {
+  for (const std::string label : {"a\"b: c", "back\\slash", "tab\there", "\"", "x\x01\x7f", "caf\xc3\xa9"}) {
+    Sample s;
+    s.label = label;
+    const std::string yaml = snbv::config::dumpYaml(sampleSchema(), &s);
+    auto r = snbv::config::loadText(yaml, "dump.yaml", sampleSchema());
+    ASSERT_TRUE(r) << r.error().message() << "\n" << yaml;
+    EXPECT_EQ(r->label, label);
+    EXPECT_EQ(snbv::config::dumpYaml(sampleSchema(), &r.value()), yaml);
+  }
+}
+
 // The real onboard schema: its defaults round-trip, and the shipped file loads.
 TEST(OnboardSchema, DefaultsDumpAndReload) {
   const snbv::OnboardConfig defaults{};

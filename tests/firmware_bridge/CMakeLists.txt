@@ -18,22 +18,8 @@ target_compile_definitions(candump_test PRIVATE
 
 # libFuzzer targets for the decoders (built with clang next to the gcc build, only in the
 # plain presets; the asan preset runs the gcc-built random/mutation tests instead). Each
-# runs for a bounded number of inputs as a CTest test.
-find_program(SNBV_CLANGXX NAMES clang++ clang++-14)
-set(snbv_libfuzzer_ok FALSE)
-if(SNBV_CLANGXX AND NOT SNBV_SANITIZE AND NOT CMAKE_CROSSCOMPILING)  # host-only fuzzers
-  # Is libFuzzer's runtime there? (clang without compiler-rt cannot link -fsanitize=fuzzer.)
-  set(probe ${CMAKE_CURRENT_BINARY_DIR}/libfuzzer_probe.cpp)
-  file(WRITE ${probe} "#include <cstddef>\n#include <cstdint>\nextern \"C\" int LLVMFuzzerTestOneInput(const uint8_t*, size_t) { return 0; }\n")
-  execute_process(COMMAND ${SNBV_CLANGXX} -fsanitize=fuzzer ${probe} -o ${CMAKE_CURRENT_BINARY_DIR}/libfuzzer_probe
-                  RESULT_VARIABLE probe_rc OUTPUT_QUIET ERROR_QUIET)
-  if(probe_rc EQUAL 0)
-    set(snbv_libfuzzer_ok TRUE)
-  else()
-    message(STATUS "clang++ cannot link libFuzzer: fuzz targets skipped")
-  endif()
-endif()
-if(snbv_libfuzzer_ok)
+# runs for a bounded number of inputs as a CTest test. SNBV_LIBFUZZER_OK: tests/CMakeLists.txt.
+if(SNBV_LIBFUZZER_OK)
   set(fb ${PROJECT_SOURCE_DIR}/firmware_bridge)
   set(fuzz_common_sources ${fb}/src/crc.cpp ${fb}/src/can_frame.cpp ${fb}/src/dronecan.cpp
       ${fb}/src/dronecan_types.cpp ${fb}/src/mavlink.cpp)

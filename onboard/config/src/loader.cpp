@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <charconv>
 #include <cmath>
+#include <cstdio>
 #include <cstring>
 #include <map>
 #include <sstream>
@@ -347,7 +348,25 @@ std::string scalarText(const Value& v) {
       if (s.find_first_of(".eEn") == std::string::npos) s += ".0";
       return s;
     }
-    std::string operator()(const std::string& s) const { return "\"" + s + "\""; }
+    // A YAML double-quoted scalar: quote, backslash and control characters escaped, so
+    // that what --print-config prints loads back (other bytes are taken as they are).
+    std::string operator()(const std::string& s) const {
+      std::string out = "\"";
+      for (const char c : s) {
+        const auto u = static_cast<unsigned char>(c);
+        if (c == '"' || c == '\\') {
+          out += '\\';
+          out += c;
+        } else if (u < 0x20 || u == 0x7F) {
+          char esc[5];
+          std::snprintf(esc, sizeof esc, "\\x%02X", u);
+          out += esc;
+        } else {
+          out += c;
+        }
+      }
+      return out + "\"";
+    }
     std::string operator()(const std::vector<double>& v) const {
       std::string out = "[";
       for (std::size_t i = 0; i < v.size(); ++i) out += (i ? ", " : "") + (*this)(v[i]);

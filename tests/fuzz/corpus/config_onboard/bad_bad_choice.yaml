@@ -1,0 +1,2 @@
+link:
+  transport: ethernet

@@ -1,0 +1,4 @@
+link:
+  node_id: 42
+  transport: emulated
+  node_id: 43

@@ -1,0 +1,3 @@
+planning:
+  termination:
+    c_thre: 2.5

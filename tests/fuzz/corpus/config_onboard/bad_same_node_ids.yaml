@@ -1,0 +1,3 @@
+link:
+  node_id: 10
+  autopilot_node_id: 10

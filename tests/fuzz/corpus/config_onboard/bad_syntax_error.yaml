@@ -1,0 +1,3 @@
+service:
+  threads:
+    control: {period_s: 0.02, budget_s: 0.002

@@ -1,0 +1,4 @@
+# A word where a number belongs.
+planning:
+  rrt:
+    max_nodes: many
