@@ -28,6 +28,7 @@ except ImportError:  # pragma: no cover - depends on the machine
 MODE_COLOURS = {"search": "#2b7bba", "acquisition": "#e8710a", "done": "#6a6a6a"}
 PLANNER_NAMES = {"snbv": "S-NBV", "snbv_random_yaw": "S-NBV random yaw", "rhnbv": "RH-NBV", "frontier": "Frontier"}
 BIN_LABELS = ["[−1, −0.5)", "[−0.5, 0)", "[0, 0.5)", "[0.5, 1]"]
+COLLISION_COLOUR = "#ff00cc"  # used for nothing else, so a test can find it
 TARGET_COLOURS = ["#d62728", "#9467bd", "#2ca02c", "#8c564b"]
 CLASS_COLOURS = {
     "background": "#c9c3b8",
@@ -163,6 +164,19 @@ def plot_trajectory(ax, summary, scene, ts, views):
     if start:
         ax.plot([start[0]], [start[1]], marker="s", ms=9, color="white", mec="black", mew=1.5, zorder=8)
         ax.annotate("start", (start[0], start[1]), xytext=(6, -12), textcoords="offset points", fontsize=8, zorder=8)
+    # Collisions (summary.json "collision_events"): where, what was hit and how deep, with
+    # the trajectory segment that was being flown.
+    events = summary.get("collision_events", [])
+    for e in events:
+        p = e.get("p_W", [0.0, 0.0, 0.0])
+        if e.get("segment", -1) >= 0:
+            a, b = e.get("segment_from_W", p), e.get("segment_to_W", p)
+            ax.plot([a[0], b[0]], [a[1], b[1]], ls="--", color=COLLISION_COLOUR, lw=1.2, zorder=7)
+        ax.plot([p[0]], [p[1]], marker="X", ms=12, color=COLLISION_COLOUR, mec="black", mew=0.8, zorder=9)
+        ax.annotate("%s (part %d), t %.1f s, %.0f mm deep, plan %d" % (
+            e.get("object", "?"), e.get("part", -1), e.get("t_s", 0.0), 1000.0 * e.get("penetration_m", 0.0),
+            e.get("plan", -1)), (p[0], p[1]), xytext=(8, 6), textcoords="offset points", fontsize=7,
+            color=COLLISION_COLOUR, zorder=9)
     ax.set_aspect("equal")
     ax.set_xlabel("x [m] (east)")
     ax.set_ylabel("y [m] (north)")
@@ -172,4 +186,7 @@ def plot_trajectory(ax, summary, scene, ts, views):
               Line2D([0], [0], color=MODE_COLOURS["acquisition"], lw=2, label="acquisition"),
               Line2D([0], [0], marker="*", color="w", markerfacecolor=TARGET_COLOURS[0], ms=12, label="target (truth)"),
               Rectangle((0, 0), 1, 1, fill=False, ls="--", edgecolor=TARGET_COLOURS[0], label="ROI")]
+    if events:
+        legend.append(Line2D([0], [0], marker="X", color="w", markerfacecolor=COLLISION_COLOUR, mec="black", ms=11,
+                             label="collision (%d)" % summary.get("collisions", len(events))))
     ax.legend(handles=legend, loc="upper right", fontsize=8, framealpha=0.9)

@@ -10,6 +10,7 @@
 #include <unistd.h>
 
 #include <cerrno>
+#include <algorithm>
 #include <csignal>
 #include <cstdarg>
 
@@ -233,6 +234,10 @@ int run(const snbv::OnboardConfig& cfg) {
     printError("snbv_onboard: cannot set up the signal descriptor: %s\n", std::strerror(errno));
     return kExitStartFailed;
   }
+  // SIGQUIT/SIGABRT (a stuck thread, systemd's watchdog): hold first, then die of it. The
+  // handler waits for a few control cycles, at most 2 s.
+  snbv::installFatalSignalHold(std::chrono::duration_cast<snbv::Duration>(std::chrono::duration<double>(
+      std::clamp(10.0 * cfg.service.threads.control.period_s, 0.2, 2.0))));
   // Before the bus and the snapshot: a second instance stops here, touching nothing.
   auto state_dir = snbv::StateDir::open(cfg.service);
   if (!state_dir) {

@@ -335,7 +335,7 @@ int worldCommand(int argc, char** argv) {
     const snbv::VehicleState& s = vehicle.state();
     path_m += (s.p_W_B - last_p).norm();
     last_p = s.p_W_B;
-    (void)collisions.check(now, s.p_W_B);
+    (void)collisions.check(now, s.p_W_B, s.v_W);
 
     if (now >= next_frame) {
       next_frame += camera_period;

@@ -78,8 +78,31 @@ double CollisionMonitor::clearance(const Eigen::Vector3d& p_W, std::uint32_t* ob
   return best;
 }
 
-bool CollisionMonitor::check(TimePoint stamp, const Eigen::Vector3d& p_W) noexcept {
+namespace {
+
+/// The segment of `t` nearest `p_W` (the vehicle flies straight between viewpoints), −1
+/// for none.
+std::int32_t nearestSegment(const planning::Trajectory* t, const Eigen::Vector3d& p_W) noexcept {
+  if (t == nullptr || t->viewpointCount() < 2) return -1;
+  std::int32_t best = 0;
+  double best_d = std::numeric_limits<double>::infinity();
+  for (std::size_t i = 0; i + 1 < t->viewpointCount(); ++i) {
+    const Eigen::Vector3d a = t->viewpoint(i).p_W, b = t->viewpoint(i + 1).p_W;
+    const double len2 = (b - a).squaredNorm();
+    const double u = len2 > 0.0 ? std::clamp((p_W - a).dot(b - a) / len2, 0.0, 1.0) : 0.0;
+    if (const double d = (a + u * (b - a) - p_W).norm(); d < best_d) {
+      best_d = d;
+      best = static_cast<std::int32_t>(i);
+    }
+  }
+  return best;
+}
+
+}  // namespace
+
+bool CollisionMonitor::check(TimePoint stamp, const Eigen::Vector3d& p_W, const Eigen::Vector3d& v_W) noexcept {
   std::uint32_t object = 0;
+  std::int32_t part = -1;
   double d = std::numeric_limits<double>::infinity();
   for (std::size_t i = 0; i < scene_.primitives.size(); ++i) {
     if (!prim_bounds_[i].contains(p_W)) continue;
@@ -87,6 +110,7 @@ bool CollisionMonitor::check(TimePoint stamp, const Eigen::Vector3d& p_W) noexce
     if (di < d) {
       d = di;
       object = scene_.primitives[i].object;
+      part = static_cast<std::int32_t>(scene_.primitives[i].part_index);
     }
   }
   if (!scene_.mesh_triangles.empty() && d >= radius_m_) {
@@ -95,11 +119,28 @@ bool CollisionMonitor::check(TimePoint stamp, const Eigen::Vector3d& p_W) noexce
     if (dm < d) {
       d = dm;
       object = mesh_object;
+      part = -1;
     }
   }
   const bool contact = d < radius_m_;
   if (contact && (!in_contact_ || object != contact_object_)) {
-    if (event_count_ < kMaxEvents) events_[event_count_] = {stamp, p_W, object, radius_m_ - d};
+    if (event_count_ < kMaxEvents) {
+      CollisionEvent& e = events_[event_count_];
+      e = CollisionEvent{};
+      e.stamp = stamp;
+      e.p_W = p_W;
+      e.v_W = v_W;
+      e.object = object;
+      e.part = part;
+      e.penetration_m = radius_m_ - d;
+      e.plan = context_.plan;
+      e.plan_t_s = context_.plan >= 0 ? toSeconds(stamp - context_.since) : 0.0;
+      e.segment = nearestSegment(context_.trajectory, p_W);
+      if (e.segment >= 0) {
+        e.segment_from_W = context_.trajectory->viewpoint(static_cast<std::size_t>(e.segment)).p_W;
+        e.segment_to_W = context_.trajectory->viewpoint(static_cast<std::size_t>(e.segment) + 1).p_W;
+      }
+    }
     ++event_count_;
     contact_object_ = object;
   }

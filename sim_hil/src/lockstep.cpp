@@ -47,7 +47,7 @@ void LockstepLoop::runFor(OnboardSide& onboard, Duration duration) {
     if (plan_in_flight_) next = std::min(next, plan_ready_at_);
     while (vehicle_.state().stamp < next) {
       vehicle_.step();
-      collisions_.check(vehicle_.state().stamp, vehicle_.state().p_W_B);
+      collisions_.check(vehicle_.state().stamp, vehicle_.state().p_W_B, vehicle_.state().v_W);
     }
     const TimePoint now = vehicle_.state().stamp;
     clock_.advanceTo(now);

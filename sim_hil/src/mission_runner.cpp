@@ -24,6 +24,55 @@ namespace snbv::sim {
 
 namespace {
 
+std::vector<CollisionRecord> collisionRecords(const Scene& scene, const CollisionMonitor& monitor) {
+  std::vector<CollisionRecord> out;
+  const auto arr = [](const Eigen::Vector3d& v) { return std::array<double, 3>{v.x(), v.y(), v.z()}; };
+  for (std::size_t i = 0; i < monitor.storedEvents(); ++i) {
+    const CollisionEvent& e = monitor.events()[i];
+    CollisionRecord r;
+    r.t_s = toSeconds(e.stamp - TimePoint{});
+    r.p_W = arr(e.p_W);
+    r.v_W = arr(e.v_W);
+    r.speed_mps = e.v_W.norm();
+    r.object = scene.objects[e.object].name;
+    r.object_class = std::string(className(scene.objects[e.object].class_id));
+    r.part = e.part;
+    r.penetration_m = e.penetration_m;
+    r.plan = e.plan;
+    r.plan_t_s = e.plan_t_s;
+    r.segment = e.segment;
+    r.segment_from_W = arr(e.segment_from_W);
+    r.segment_to_W = arr(e.segment_to_W);
+    out.push_back(std::move(r));
+  }
+  return out;
+}
+
+std::string collisionJson(const std::vector<CollisionRecord>& events) {
+  std::ostringstream j;
+  j.precision(10);
+  const auto vec = [&](const std::array<double, 3>& v) { j << "[" << v[0] << ", " << v[1] << ", " << v[2] << "]"; };
+  j << "[";
+  for (std::size_t i = 0; i < events.size(); ++i) {
+    const CollisionRecord& e = events[i];
+    j << (i ? ", " : "") << "{\"t_s\": " << e.t_s << ", \"p_W\": ";
+    vec(e.p_W);
+    j << ", \"v_W\": ";
+    vec(e.v_W);
+    j << ", \"speed_mps\": " << e.speed_mps << ", \"object\": \"" << e.object << "\", \"object_class\": \""
+      << e.object_class << "\", \"part\": " << e.part << ", \"penetration_m\": " << e.penetration_m
+      << ", \"plan\": " << e.plan << ", \"plan_t_s\": " << e.plan_t_s << ", \"segment\": " << e.segment
+      << ", \"segment_from_W\": ";
+    vec(e.segment_from_W);
+    j << ", \"segment_to_W\": ";
+    vec(e.segment_to_W);
+    j << "}";
+  }
+  j << "]";
+  return j.str();
+}
+
+
 double yawOf(const VehicleState& s) {
   const Eigen::Vector3d x = s.q_W_B * Eigen::Vector3d::UnitX();
   return std::atan2(x.y(), x.x());
@@ -147,6 +196,7 @@ class OnboardAdapter final : public OnboardSide {
                                              : Deadline::after(steady_, fromSeconds(onboard_.planning.rrt.max_time_s));
     const planning::PlanResult& r = pipeline_.plan(state_, deadline);
     plan_times_s_.push_back(r.timings.total_s);
+    planned_ = r.trajectory;  // flown from planReady(): the collision record's context
     // A plan that found nothing to fly holds; try again a little later, not every tick.
     if (r.trajectory.duration_s() <= 0.0) retry_at_ = now + std::chrono::milliseconds(500);
     mode_ = r.mode;
@@ -177,7 +227,16 @@ class OnboardAdapter final : public OnboardSide {
       views_.push_back(v);
     }
   }
-  void planReady(TimePoint now) override { pipeline_.activate(now); }
+  void planReady(TimePoint now) override {
+    pipeline_.activate(now);
+    flying_ = planned_;
+    if (collisions_ != nullptr) {
+      collisions_->setContext({static_cast<std::int64_t>(plan_times_s_.size()) - 1, now,
+                               flying_.empty() || flying_.duration_s() <= 0.0 ? nullptr : &flying_});
+    }
+  }
+  /// Each collision event is recorded with the plan being flown (summary.json).
+  void recordCollisionsIn(CollisionMonitor* monitor) noexcept { collisions_ = monitor; }
 
   /// The target the planner is after: S-NBV's k; for a baseline, the first not yet detected.
   [[nodiscard]] std::size_t pursuedTarget() const {
@@ -197,6 +256,9 @@ class OnboardAdapter final : public OnboardSide {
   VehicleState state_;
 
  private:
+  CollisionMonitor* collisions_ = nullptr;
+  planning::Trajectory planned_;  // the last plan's trajectory
+  planning::Trajectory flying_;   // the one flown (the monitor's context points here)
   OnboardPipeline& pipeline_;
   const OnboardConfig& onboard_;
   std::vector<TargetMetrics>& targets_;
@@ -428,6 +490,7 @@ Result<MissionSummary, std::string> runMission(const MissionRunOptions& o) {
   ManualClock clock;
   LockstepLoop loop(lc, clock, vehicle, *camera_r.value(), collisions, timer);
   OnboardAdapter adapter(pipeline, onboard, metrics, deterministic, steady);
+  adapter.recordCollisionsIn(&collisions);
   // Setpoints reach the vehicle the way they do on the real one: DroneCAN + MAVLink over
   // the (emulated) bus to the emulated autopilot, which flies the dynamics.
   CanLinkedVehicleConfig vc;
@@ -539,6 +602,7 @@ Result<MissionSummary, std::string> runMission(const MissionRunOptions& o) {
   s.planning_median_s = quantile(adapter.plan_times_s_, 0.5);
   s.planning_p95_s = quantile(adapter.plan_times_s_, 0.95);
   s.collisions = collisions.eventCount();
+  s.collision_events = collisionRecords(scene, collisions);
   s.link.transport = linked.transportName();
   s.link.autopilot = onboard.link.autopilot == AutopilotKind::kPx4 ? "px4" : "ardupilot";
   s.link.setpoints_sent = linked.linkStats().setpoints_sent;
@@ -609,6 +673,7 @@ std::string toJson(const MissionSummary& s) {
     << ", \"views_acquisition\": " << s.views_acquisition << ", \"path_length_m\": " << s.path_length_m
     << ", \"plans\": " << s.plans << ", \"planning_median_s\": " << s.planning_median_s
     << ", \"planning_p95_s\": " << s.planning_p95_s << ", \"collisions\": " << s.collisions
+    << ", \"collision_events\": " << collisionJson(s.collision_events)
     << ", \"limits_exceeded\": " << (s.limits_exceeded ? "true" : "false") << ", \"max_speed_mps\": " << s.max_speed_mps
     << ", \"max_acceleration_mps2\": " << s.max_acceleration_mps2
     << ", \"max_acceleration_at_s\": " << s.max_acceleration_at_s

@@ -227,7 +227,8 @@ Result<Scene, std::string> buildScene(const SceneConfig& config, const std::stri
     const std::uint32_t index = addObject(scene, o.name, *cls, static_cast<std::uint16_t>(o.instance_id));
     SoupBuilder soup(scene, index);
     const Eigen::Isometry3d T_W_O = detail::poseOf(o.position_m, o.rpy_deg);
-    for (const auto& part : o.parts) {
+    for (std::size_t part_index = 0; part_index < o.parts.size(); ++part_index) {
+      const PartConfig& part = o.parts[part_index];
       const Eigen::Isometry3d T_W_P = T_W_O * detail::poseOf(part.position_m, part.rpy_deg);
       switch (part.shape) {
         case Shape::kBox: soup.box(T_W_P, detail::localHalfExtents(part)); break;
@@ -257,12 +258,24 @@ Result<Scene, std::string> buildScene(const SceneConfig& config, const std::stri
       if (part.shape != Shape::kMesh) {
         ScenePrimitive prim;
         prim.part = part;
+        prim.part_index = static_cast<std::uint32_t>(part_index);
         prim.T_W_P = T_W_P;
         prim.object = index;
         scene.primitives.push_back(prim);
       }
     }
     if (scene.objects[index].bounds_W.isEmpty()) return Err{"object '" + o.name + "' has no geometry"};
+  }
+
+  // A start inside an obstacle (or the target) collides at t = 0: refused here, so that
+  // --check refuses it. Primitives only: a mesh has no inside to test.
+  for (const auto& prim : scene.primitives) {
+    if (signedDistance(prim, scene.start_p_W) <= 0.0) {
+      std::ostringstream where;
+      where << "start position (" << scene.start_p_W.x() << ", " << scene.start_p_W.y() << ", " << scene.start_p_W.z()
+            << ") m is inside object '" << scene.objects[prim.object].name << "'";
+      return Err{where.str()};
+    }
   }
 
   for (const auto& t : config.targets) {

@@ -11,6 +11,7 @@
 
 #include "snbv/common/bounded_file.hpp"
 #include "snbv/service/config_schema.hpp"
+#include "snbv/service/load_config.hpp"
 
 namespace {
 
@@ -266,6 +267,20 @@ TEST(ConfigLoader, DumpQuotesStringsSoTheyLoadBack) {
   }
 }
 
+// Issue 16: 10 000 levels of "[" (or "{a: ") were reported as "bad file". No stack
+// overflow (yaml-cpp stops at 2000 levels); the message says what is wrong.
+TEST(ConfigLoader, DeepNestingIsASyntaxErrorThatSaysSo) {
+  for (const std::string open : {"[", "{a: ", "- "}) {
+    std::string text;
+    for (int i = 0; i < 10000; ++i) text += open;
+    auto r = snbv::config::loadText(text, "deep.yaml", sampleSchema());
+    ASSERT_FALSE(r) << open;
+    EXPECT_EQ(r.error().kind, ErrorKind::kSyntax) << r.error().message();
+    EXPECT_NE(r.error().message().find("nested deeper than 1999 levels of lists or maps"), std::string::npos)
+        << r.error().message();
+  }
+}
+
 // The real onboard schema: its defaults round-trip, and the shipped file loads.
 TEST(OnboardSchema, DefaultsDumpAndReload) {
   const snbv::OnboardConfig defaults{};
@@ -362,4 +377,32 @@ TEST(ConfigLoader, TaggedStringIsNoNumber) {
   auto r = snbv::config::loadText("retries: !!int 5\n", "t.yaml", sampleSchema());
   ASSERT_TRUE(r) << r.error().message();
   EXPECT_EQ(r->retries, 5);
+}
+
+// Issue 16: a planner file's `kind` was silently overridden by the onboard file's
+// `planning.kind`, flying one planner with another's constants. Now an error naming both
+// files; the same kind, or none, in the onboard file loads.
+TEST(OnboardConfigFiles, OnboardFileCannotChangeThePlannerFilesKind) {
+  const std::string planner = tempPath("planner_rhnbv.yaml");
+  writeText(planner, "kind: rhnbv\nrrt:\n  max_nodes: 100\n");
+  const std::string other = tempPath("onboard_frontier.yaml");
+  writeText(other, "planning:\n  kind: frontier\n");
+  auto r = snbv::loadOnboardConfig(other, planner);
+  ASSERT_FALSE(r);
+  EXPECT_EQ(r.error().key, "planning.kind");
+  EXPECT_EQ(r.error().kind, ErrorKind::kOutOfRange);
+  EXPECT_NE(r.error().message().find(other + ": planning.kind: differs from the kind of the planner file " + planner),
+            std::string::npos)
+      << r.error().message();
+
+  const std::string same = tempPath("onboard_rhnbv.yaml");
+  writeText(same, "planning:\n  kind: rhnbv\n  rrt:\n    max_nodes: 200\n");
+  auto s = snbv::loadOnboardConfig(same, planner);
+  ASSERT_TRUE(s) << s.error().message();
+  EXPECT_EQ(s->planning.kind, snbv::PlannerKind::kRhNbv);
+  EXPECT_EQ(s->planning.rrt.max_nodes, 200);  // other planner constants still override
+  // Without a planner file the onboard file chooses.
+  auto alone = snbv::loadOnboardConfig(other, "");
+  ASSERT_TRUE(alone) << alone.error().message();
+  EXPECT_EQ(alone->planning.kind, snbv::PlannerKind::kFrontier);
 }

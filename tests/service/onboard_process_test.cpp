@@ -6,6 +6,7 @@
 // loads. Checks READY, STATUS and the WATCHDOG cadence on the way.
 #include <gtest/gtest.h>
 #include <signal.h>
+#include <sys/resource.h>
 #include <sys/socket.h>
 #include <sys/un.h>
 #include <sys/wait.h>
@@ -248,6 +249,67 @@ TEST(SnbvOnboardProcess, NotifiesReadyStatusWatchdogAndStopsCleanlyOnSigterm) {
   const std::string log = dump_log();
   EXPECT_NE(log.find("map snapshot saved"), std::string::npos) << log;
   std::printf("snbv_onboard's log:\n%s", log.c_str());
+}
+
+// SIGQUIT or SIGABRT (a stuck thread's abort(), systemd's watchdog timeout: WatchdogSec=
+// in systemd.service(5) terminates with SIGABRT) while the control thread is alive: the
+// process still dies of the signal, but the control thread commands a hold first (the
+// handler waits for its acknowledgement; README "Reliability").
+TEST(SnbvOnboardProcess, FatalSignalCommandsAHoldBeforeTheProcessDies) {
+  const rlimit no_core{0, 0};
+  ASSERT_EQ(::setrlimit(RLIMIT_CORE, &no_core), 0);  // inherited: no core files from the child
+  for (const int signo : {SIGQUIT, SIGABRT}) {
+    SCOPED_TRACE(signo == SIGQUIT ? "SIGQUIT" : "SIGABRT");
+    snbv::testing::TempDir dir;
+    auto loaded = loadOnboardConfig(std::string(SNBV_SOURCE_DIR) + "/config/sil_onboard.yaml",
+                                    std::string(SNBV_SOURCE_DIR) + "/config/planner/snbv.yaml");
+    ASSERT_TRUE(loaded);
+    OnboardConfig cfg = std::move(loaded).value();
+    std::string error;
+    auto world = snbv::testing::SilWorld::create({"collapsed_room", 0.0, 200.0, dir.path()}, cfg, error);
+    ASSERT_TRUE(world) << error;
+    cfg.link.emulated_bus = world->hubPath();
+    cfg.service.state_dir = dir.path() + "/state";
+    cfg.service.load_snapshot = false;
+    cfg.service.save_snapshot = false;
+    cfg.service.threads.planning.budget_s *= kScale;
+    cfg.service.stall_timeout_s *= kScale;
+    cfg.link.autopilot_timeout_s *= kScale;
+    const std::string config_file = dir.path() + "/onboard.yaml";
+    std::ofstream(config_file) << config::dumpYaml(onboardSchema(), &cfg);
+    ASSERT_TRUE(world->start(nullptr));
+    FakeServiceManager manager(dir.path() + "/notify");
+    ASSERT_TRUE(manager.bound());
+    const std::string log_file = dir.path() + "/onboard.log";
+    const pid_t child = startOnboard(config_file, manager.path(), log_file, 2.0 * kScale);
+    ASSERT_GE(child, 0);
+    // Link up (READY), a vehicle state known, setpoints streaming.
+    const auto deadline = Clock::now() + 25s * kScale;
+    while (Clock::now() < deadline && !manager.has("READY=1")) manager.poll();
+    const std::uint64_t before = world->autopilotSetpoints();
+    const auto settle = Clock::now() + 1500ms * kScale;
+    while (Clock::now() < settle) manager.poll();
+    EXPECT_GT(world->autopilotSetpoints(), before) << "setpoints stream before the signal";
+
+    ASSERT_EQ(::kill(child, signo), 0);
+    int wstatus = 0;
+    pid_t done = 0;
+    const auto until = Clock::now() + 10s * kScale;
+    while (Clock::now() < until && (done = ::waitpid(child, &wstatus, WNOHANG)) == 0) manager.poll();
+    if (done == 0) {
+      ::kill(child, SIGKILL);
+      ::waitpid(child, &wstatus, 0);
+    }
+    world->stop();
+    std::ifstream f(log_file);
+    const std::string log(std::istreambuf_iterator<char>(f), {});
+    ASSERT_NE(done, 0) << "did not die of the signal within 10 s\n" << log;
+    // Still a crash to the service manager (failed unit, core dump where enabled).
+    ASSERT_TRUE(WIFSIGNALED(wstatus)) << log;
+    EXPECT_EQ(WTERMSIG(wstatus), signo) << log;
+    EXPECT_NE(log.find("commanding a hold before exiting"), std::string::npos) << log;
+    EXPECT_NE(log.find("hold sent by the control thread"), std::string::npos) << log;
+  }
 }
 
 // The service binary over MAVLink/UDP with the PX4 profile (link.transport: udp, bind on a

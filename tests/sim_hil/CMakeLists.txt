@@ -102,3 +102,12 @@ set_tests_properties(snbv_sil_compare_report PROPERTIES DEPENDS snbv_sil_compare
 add_test(NAME snbv_sil_compare_bad_planner COMMAND $<TARGET_FILE:snbv_sil> compare --planners snbv,astar)
 set_tests_properties(snbv_sil_compare_bad_planner PROPERTIES
   PASS_REGULAR_EXPRESSION "unknown planner 'astar'")
+
+# The world process restarted mid-mission: the onboard side re-joins the new hub and flies
+# on (both as child processes; also under TSan, toolchain/test.sh).
+snbv_test(world_restart_test SOURCES world_restart_test.cpp ${PROJECT_SOURCE_DIR}/tests/dds/tsan_suppressions.cpp
+  DEPS snbv::dds snbv::service snbv::config)
+add_dependencies(world_restart_test snbv_sil snbv_onboard)
+target_include_directories(world_restart_test PRIVATE ${PROJECT_SOURCE_DIR}/tests/dds)
+target_compile_definitions(world_restart_test PRIVATE SNBV_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+                           SNBV_SIL_EXE="$<TARGET_FILE:snbv_sil>" SNBV_ONBOARD_EXE="$<TARGET_FILE:snbv_onboard>")

@@ -6,7 +6,10 @@
 #include <string>
 #include <vector>
 
+#include "snbv/config/loader.hpp"
+#include "snbv/sim_hil/collision.hpp"
 #include "snbv/sim_hil/scene.hpp"
+#include "snbv/sim_hil/scene_schema.hpp"
 
 namespace {
 
@@ -171,4 +174,49 @@ TEST(CollisionMonitor, FlyingIntoAWallIsOneEventAndTheStartIsFree) {
   EXPECT_EQ(scene->objects[monitor.events()[0].object].name, "wall_west");
   EXPECT_NEAR(monitor.events()[0].p_W.x(), 0.3, 0.011);
   EXPECT_LT(monitor.events()[0].penetration_m, 0.011);
+}
+
+// Issue 16: a collision said only "collisions: 1". A vehicle flown along a planned
+// trajectory into the upper part of a shelf: the event says when, where, how fast, the
+// object and its part, how deep, and which plan and segment were being flown.
+TEST(CollisionMonitor, EventRecordsObjectPartVelocityAndThePlanFlown) {
+  const char* yaml = R"(name: shelf_room
+room: {size_m: [6, 6, 3]}
+start: {position_m: [1, 1, 1.5], yaw_deg: 0}
+objects:
+  - {name: shelf_1, class: refrigerator, instance_id: 1, position_m: [3, 3, 0],
+     parts: [{shape: box, position_m: [0, 0, 0.25], size_m: [1, 1, 0.5]},
+             {shape: box, position_m: [0, 0, 1.5], size_m: [1, 1, 0.5]}]}
+)";
+  auto cfg = snbv::config::loadText(yaml, "shelf.yaml", sceneSchema());
+  ASSERT_TRUE(cfg) << cfg.error().message();
+  auto scene = buildScene(cfg.value(), ".");
+  ASSERT_TRUE(scene) << scene.error();
+  const std::vector<snbv::planning::Viewpoint> views{{{1, 1, 1.5}, 0.0}, {{1, 3, 1.5}, 0.0}, {{5, 3, 1.5}, 0.0}};
+  snbv::planning::Trajectory t;
+  ASSERT_TRUE(t.build(views, snbv::planning::LimitsConfig{}, [](const Eigen::Vector3d&) { return true; }, 0.1).isOk());
+  const double radius_m = 0.2;
+  CollisionMonitor monitor(scene.value(), radius_m);
+  const snbv::TimePoint since = snbv::TimePoint{} + std::chrono::seconds(10);
+  monitor.setContext({7, since, &t});
+  for (double s = 0.0; s <= t.duration_s(); s += 0.005) {
+    const snbv::Setpoint sp = t.sample(s);
+    (void)monitor.check(since + snbv::fromSeconds(s), sp.p_W, sp.v_W);
+  }
+  ASSERT_EQ(monitor.eventCount(), 1u);
+  const CollisionEvent& e = monitor.events()[0];
+  EXPECT_EQ(scene->objects[e.object].name, "shelf_1");
+  EXPECT_EQ(e.part, 1);  // the upper box
+  EXPECT_NEAR(e.p_W.x(), 2.5 - radius_m, 0.01);
+  EXPECT_NEAR(e.p_W.y(), 3.0, 1e-6);
+  EXPECT_GT(e.v_W.x(), 0.1);  // flying +x into it
+  EXPECT_NEAR(e.v_W.y(), 0.0, 1e-6);
+  EXPECT_GT(e.penetration_m, 0.0);
+  EXPECT_LT(e.penetration_m, 0.01);
+  EXPECT_EQ(e.plan, 7);
+  EXPECT_NEAR(e.plan_t_s, snbv::toSeconds(e.stamp - since), 1e-9);
+  EXPECT_GT(e.plan_t_s, 0.0);
+  EXPECT_EQ(e.segment, 1);
+  EXPECT_EQ(e.segment_from_W, Eigen::Vector3d(1, 3, 1.5));
+  EXPECT_EQ(e.segment_to_W, Eigen::Vector3d(5, 3, 1.5));
 }

@@ -150,3 +150,35 @@ TEST(PlannerLabel, AnUnknownLabelIsRejected) {
 }
 
 }  // namespace
+
+// Issue 16: summary.json lists every collision with its explanation (the keys
+// tools/plot_mission.py marks on trajectory.png).
+TEST(SummaryJson, CollisionEventsAreWrittenWithTheirExplanation) {
+  snbv::sim::MissionSummary s;
+  s.collisions = 1;
+  snbv::sim::CollisionRecord r;
+  r.t_s = 12.5;
+  r.p_W = {2.3, 3.0, 1.5};
+  r.v_W = {0.4, 0.0, 0.0};
+  r.speed_mps = 0.4;
+  r.object = "shelf_1";
+  r.object_class = "refrigerator";
+  r.part = 1;
+  r.penetration_m = 0.004;
+  r.plan = 7;
+  r.plan_t_s = 2.5;
+  r.segment = 1;
+  r.segment_from_W = {1, 3, 1.5};
+  r.segment_to_W = {5, 3, 1.5};
+  s.collision_events.push_back(r);
+  const std::string j = snbv::sim::toJson(s);
+  EXPECT_NE(j.find("\"collisions\": 1, \"collision_events\": [{\"t_s\": 12.5, \"p_W\": [2.3, 3, 1.5], \"v_W\": [0.4, 0, 0], "
+                   "\"speed_mps\": 0.4, \"object\": \"shelf_1\", \"object_class\": \"refrigerator\", \"part\": 1, "
+                   "\"penetration_m\": 0.004, \"plan\": 7, \"plan_t_s\": 2.5, \"segment\": 1, "
+                   "\"segment_from_W\": [1, 3, 1.5], \"segment_to_W\": [5, 3, 1.5]}]"),
+            std::string::npos)
+      << j;
+  s.collision_events.clear();
+  s.collisions = 0;
+  EXPECT_NE(snbv::sim::toJson(s).find("\"collisions\": 0, \"collision_events\": []"), std::string::npos);
+}

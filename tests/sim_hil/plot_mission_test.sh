@@ -32,3 +32,29 @@ for name in ("mission.png", "roi.png", "directivity.png", "trajectory.png"):
         sys.exit("%s looks blank" % path)
 print("plots ok")
 PY
+
+# A collision in summary.json is marked on trajectory.png (its colour, #ff00cc, is used for
+# nothing else): none before, some after adding one at the room's centre.
+"$python" - "$out" "$src/tools/plot_mission.py" <<'PY'
+import json, os, subprocess, sys
+import matplotlib.image as mpimg
+out, tool = sys.argv[1], sys.argv[2]
+def marked():
+    img = mpimg.imread(os.path.join(out, "trajectory.png"))
+    r, g, b = img[..., 0], img[..., 1], img[..., 2]
+    return int(((abs(r - 1.0) < 0.08) & (g < 0.08) & (abs(b - 0.8) < 0.08)).sum())
+before = marked()
+path = os.path.join(out, "summary.json")
+s = json.load(open(path))
+s["collisions"] = 1
+s["collision_events"] = [{"t_s": 3.0, "p_W": [2.0, 2.0, 1.2], "v_W": [0.3, 0.0, 0.0], "speed_mps": 0.3,
+                          "object": "chair_1", "object_class": "chair", "part": 0, "penetration_m": 0.01, "plan": 2,
+                          "plan_t_s": 1.0, "segment": 0, "segment_from_W": [1.0, 2.0, 1.2], "segment_to_W": [3.0, 2.0, 1.2]}]
+json.dump(s, open(path, "w"))
+subprocess.check_call([sys.executable, tool, out])
+after = marked()
+print("collision marks: %d px before, %d px after" % (before, after))
+if before != 0 or after < 50:
+    sys.exit("trajectory.png does not mark the collision")
+print("collision marked")
+PY

@@ -68,6 +68,24 @@ TEST(SceneSchema, RejectsUnknownClassDuplicateIdsAndBadTargets) {
             std::string::npos);
 }
 
+// Issue 16: a start pose inside an obstacle passed --check and collided at t = 0. It is
+// refused when the scene is built, naming the object.
+TEST(SceneSchema, StartInsideAnObjectIsRefused) {
+  std::string y = kMinimal;
+  y.replace(y.find("position_m: [1, 1, 1]"), 21, "position_m: [2, 2, 0.3]");  // inside chair_1's box
+  auto cfg = snbv::config::loadText(y, "s.yaml", snbv::sim::sceneSchema());
+  ASSERT_TRUE(cfg) << cfg.error().message();
+  auto scene = snbv::sim::buildScene(cfg.value(), ".");
+  ASSERT_FALSE(scene);
+  EXPECT_NE(scene.error().find("start position (2, 2, 0.3) m is inside object 'chair_1'"), std::string::npos)
+      << scene.error();
+  // Just outside it: accepted.
+  y.replace(y.find("position_m: [2, 2, 0.3]"), 23, "position_m: [2, 2, 0.6]");
+  auto above = snbv::config::loadText(y, "s.yaml", snbv::sim::sceneSchema());
+  ASSERT_TRUE(above);
+  EXPECT_TRUE(snbv::sim::buildScene(above.value(), "."));
+}
+
 TEST(Scene, PrimitiveSignedDistanceIsExact) {
   snbv::sim::ScenePrimitive p;
   p.part.shape = snbv::sim::Shape::kCapsule;

@@ -1,6 +1,7 @@
 // The only translation unit in snbv that includes yaml-cpp.
 #include "snbv/config/loader.hpp"
 
+#include <yaml-cpp/depthguard.h>
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
@@ -308,6 +309,13 @@ Result<Loaded, ConfigError> loadDocument(std::string_view text, const std::strin
     return Loaded{};
   } catch (const Failure& f) {
     return Err{f.error};
+  } catch (const YAML::DeepRecursion& ex) {
+    // yaml-cpp's parser stops at 2000 levels (its DepthGuard) and calls that "bad file".
+    ConfigError e = fileError(ErrorKind::kSyntax, name,
+                              "nested deeper than " + std::to_string(ex.depth() - 1) + " levels of lists or maps",
+                              "a config nests a few levels; YAML 1.2 block or flow syntax");
+    e.line = ex.mark.is_null() ? 0 : ex.mark.line + 1;
+    return Err{std::move(e)};
   } catch (const YAML::Exception& ex) {
     ConfigError e = fileError(ErrorKind::kSyntax, name, "YAML syntax error: " + ex.msg, "YAML 1.2 block or flow syntax");
     e.line = ex.mark.is_null() ? 0 : ex.mark.line + 1;

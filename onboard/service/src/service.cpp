@@ -26,6 +26,7 @@
 #include "snbv/service/health.hpp"
 #include "snbv/service/latest.hpp"
 #include "snbv/service/pipeline.hpp"
+#include "snbv/service/shutdown_signal.hpp"
 #include "snbv/service/mesh_mirror.hpp"
 #include "snbv/service/state_dir.hpp"
 #include "pi_mutex.hpp"
@@ -282,6 +283,7 @@ struct OnboardService::Impl {
   // ---- control ----------------------------------------------------------------------
   void controlLoop() noexcept {
     configureThread(ServiceThread::kControl);
+    keepFatalSignalsOffThisThread();  // a SIGQUIT/SIGABRT is handled elsewhere while this thread holds
     ThreadHealth& h = *health_of[index(ServiceThread::kControl)];
     CycleStats& stats = *cycles[index(ServiceThread::kControl)];
     const ActivePlan* active = nullptr;
@@ -352,7 +354,8 @@ struct OnboardService::Impl {
       if (failure_hold) active = nullptr;
       announce(last_mode, last_target);
 
-      const bool stopping = hold_requested.load(std::memory_order_acquire);
+      const bool fatal = fatalSignalPending() != 0;  // dying of SIGQUIT/SIGABRT: hold first
+      const bool stopping = hold_requested.load(std::memory_order_acquire) || fatal;
       if (stopping && active != nullptr) {
         active = nullptr;
         has_hold = false;
@@ -381,6 +384,7 @@ struct OnboardService::Impl {
         hold.stamp = now;
         send(hold, true);
         if (stopping) hold_sent.store(true, std::memory_order_release);
+        if (fatal) acknowledgeFatalHold();
       }
       holding.store(active == nullptr, std::memory_order_relaxed);
 
@@ -797,6 +801,11 @@ Status OnboardService::shutdown() noexcept {
                 static_cast<int>(saved.message().size()), saved.message().data());
     }
   }
+  // What the link went through, once (the same counters are in the telemetry).
+  m.log.log(LogLevel::kInfo, kComponent, "autopilot link: lost %llu times, recovered %llu, bus re-joined %llu times",
+            static_cast<unsigned long long>(m.link_losses.load(std::memory_order_relaxed)),
+            static_cast<unsigned long long>(m.link_recoveries.load(std::memory_order_relaxed)),
+            static_cast<unsigned long long>(m.bus_reconnects.load(std::memory_order_relaxed)));
   // 4. Tell the service manager, then stop streaming.
   m.notifier.stopping();
   m.joinAll();

@@ -2,7 +2,9 @@
 /// Collision monitor: the vehicle's body, a sphere of configurable radius around B's
 /// origin, against the scene's geometry (exact distances to primitives, closest points on
 /// mesh triangles). Each new contact (entering contact with an object) is an event in the
-/// results; staying in contact is one event. A mission test fails on any event.
+/// results; staying in contact is one event. A mission test fails on any event. Each event
+/// says when, where, how fast, what (object and part), how deep, and what was being flown
+/// (the plan and the trajectory segment; summary.json "collision_events").
 ///
 /// Single-threaded; fixed memory (events beyond the capacity are counted, not stored).
 
@@ -14,15 +16,32 @@
 #include <Eigen/Core>
 
 #include "snbv/common/clock.hpp"
+#include "snbv/planning/trajectory.hpp"
 #include "snbv/sim_hil/scene.hpp"
 
 namespace snbv::sim {
 
+/// What was being flown when a contact began (set by the onboard side's adapter).
+struct FlightContext {
+  std::int64_t plan = -1;                         ///< 0-based index of the plan flown; −1 before the first
+  TimePoint since{};                              ///< when that plan's trajectory started
+  const planning::Trajectory* trajectory = nullptr;  ///< its trajectory (outlives the context); null: hold
+};
+
 struct CollisionEvent {
   TimePoint stamp{};
   Eigen::Vector3d p_W = Eigen::Vector3d::Zero();  ///< body position at contact [m]
+  Eigen::Vector3d v_W = Eigen::Vector3d::Zero();  ///< body velocity at contact [m/s]
   std::uint32_t object = 0;                       ///< index into Scene::objects
+  std::int32_t part = -1;                         ///< the object's part hit (ObjectConfig::parts); −1: a mesh
   double penetration_m = 0.0;                     ///< radius − distance at the first contact sample
+  std::int64_t plan = -1;                         ///< FlightContext::plan at contact
+  double plan_t_s = 0.0;                          ///< time since that plan's trajectory started [s]
+  /// The trajectory segment (from viewpoint `segment` to `segment` + 1) nearest the
+  /// contact; −1 when no trajectory was flown (a hold).
+  std::int32_t segment = -1;
+  Eigen::Vector3d segment_from_W = Eigen::Vector3d::Zero();  ///< its end points [m]
+  Eigen::Vector3d segment_to_W = Eigen::Vector3d::Zero();
 };
 
 class CollisionMonitor {
@@ -34,7 +53,10 @@ class CollisionMonitor {
 
   /// Checks the body at p_W at time `stamp`; true when in contact with anything.
   /// O(primitives) with bounding-box rejection; no allocation.
-  bool check(TimePoint stamp, const Eigen::Vector3d& p_W) noexcept;
+  bool check(TimePoint stamp, const Eigen::Vector3d& p_W,
+             const Eigen::Vector3d& v_W = Eigen::Vector3d::Zero()) noexcept;
+  /// What is flown from now on; copied into each new event. No allocation.
+  void setContext(const FlightContext& context) noexcept { context_ = context; }
 
   /// Distance [m] from p_W to the nearest scene surface (negative inside a solid), and the
   /// object it belongs to. No allocation.
@@ -53,6 +75,7 @@ class CollisionMonitor {
   std::size_t event_count_ = 0;
   bool in_contact_ = false;
   std::uint32_t contact_object_ = 0;
+  FlightContext context_{};
 };
 
 }  // namespace snbv::sim

@@ -45,6 +45,23 @@ struct MissionLinkSummary {
   bool in_control_at_end = false;  ///< the autopilot reported itself armed in GUIDED / OFFBOARD
 };
 
+/// One collision as summary.json "collision_events" has it (CollisionEvent with names).
+struct CollisionRecord {
+  double t_s = 0.0;                      ///< simulated time of the first contact sample [s]
+  std::array<double, 3> p_W{};           ///< body position [m]
+  std::array<double, 3> v_W{};           ///< body velocity [m/s]
+  double speed_mps = 0.0;
+  std::string object;                    ///< scene object hit (e.g. "wall_west", "chair_2")
+  std::string object_class;              ///< its COCO class
+  int part = -1;                         ///< its part (scene file's parts list); −1: a mesh
+  double penetration_m = 0.0;            ///< body radius − distance at first contact
+  std::int64_t plan = -1;                ///< 0-based plan being flown; −1 before the first
+  double plan_t_s = 0.0;                 ///< time into that plan's trajectory [s]
+  int segment = -1;                      ///< trajectory segment nearest the contact; −1: a hold
+  std::array<double, 3> segment_from_W{};  ///< the segment's viewpoints [m]
+  std::array<double, 3> segment_to_W{};
+};
+
 struct MissionSummary {
   std::string mission;
   std::string planner;
@@ -80,6 +97,7 @@ struct MissionSummary {
   double planning_p95_s = 0.0;
   std::size_t plans = 0;
   std::size_t collisions = 0;
+  std::vector<CollisionRecord> collision_events;  ///< the first CollisionMonitor::kMaxEvents of them
   bool limits_exceeded = false;
   double max_speed_mps = 0.0;
   double max_acceleration_mps2 = 0.0;

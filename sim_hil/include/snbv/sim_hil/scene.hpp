@@ -32,6 +32,7 @@ struct ScenePrimitive {
   PartConfig part;                 ///< shape and dimensions (position/rpy already in T_W_P)
   Eigen::Isometry3d T_W_P = Eigen::Isometry3d::Identity();
   std::uint32_t object = 0;        ///< index into Scene::objects
+  std::uint32_t part_index = 0;    ///< index into the object's parts (ObjectConfig::parts; 0 for the room)
 };
 
 /// Privileged ground truth of one target.
