@@ -42,7 +42,8 @@ done
 # suite names, read from the binaries, so a new suite is run without editing this file.
 echo "== tsan: configure, build and test the threaded tests"
 tsan_tests=(service/service_test service/service_sil_test service/onboard_process_test dds/dds_test
-            firmware_bridge/firmware_bridge_test firmware_bridge/sim_autopilot_test firmware_bridge/candump_test)
+            firmware_bridge/firmware_bridge_test firmware_bridge/sim_autopilot_test firmware_bridge/candump_test
+            service/reliability_test sim_hil/world_restart_test)
 cmake --preset tsan >/dev/null
 cmake --build --preset tsan -j "$jobs" --target "${tsan_tests[@]##*/}"
 suites=()

@@ -268,7 +268,7 @@ TEST(ConfigLoader, DumpQuotesStringsSoTheyLoadBack) {
 }
 
 // Issue 16: 10 000 levels of "[" (or "{a: ") were reported as "bad file". No stack
-// overflow (yaml-cpp stops at 2000 levels); the message says what is wrong.
+// overflow (yaml-cpp stops at its depth limit); the message says what is wrong.
 TEST(ConfigLoader, DeepNestingIsASyntaxErrorThatSaysSo) {
   for (const std::string open : {"[", "{a: ", "- "}) {
     std::string text;
@@ -276,8 +276,9 @@ TEST(ConfigLoader, DeepNestingIsASyntaxErrorThatSaysSo) {
     auto r = snbv::config::loadText(text, "deep.yaml", sampleSchema());
     ASSERT_FALSE(r) << open;
     EXPECT_EQ(r.error().kind, ErrorKind::kSyntax) << r.error().message();
-    EXPECT_NE(r.error().message().find("nested deeper than 1999 levels of lists or maps"), std::string::npos)
-        << r.error().message();
+    // yaml-cpp's limit (its DepthGuard; 500 levels in 0.7.0's document parser).
+    EXPECT_NE(r.error().message().find(": nested deeper than "), std::string::npos) << r.error().message();
+    EXPECT_NE(r.error().message().find(" levels of lists or maps"), std::string::npos) << r.error().message();
   }
 }
 

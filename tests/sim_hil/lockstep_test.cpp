@@ -194,7 +194,7 @@ objects:
   ASSERT_TRUE(scene) << scene.error();
   const std::vector<snbv::planning::Viewpoint> views{{{1, 1, 1.5}, 0.0}, {{1, 3, 1.5}, 0.0}, {{5, 3, 1.5}, 0.0}};
   snbv::planning::Trajectory t;
-  ASSERT_TRUE(t.build(views, snbv::planning::LimitsConfig{}, [](const Eigen::Vector3d&) { return true; }, 0.1).isOk());
+  ASSERT_TRUE(t.build(views, snbv::LimitsConfig{}, [](const Eigen::Vector3d&) { return true; }, 0.1).isOk());
   const double radius_m = 0.2;
   CollisionMonitor monitor(scene.value(), radius_m);
   const snbv::TimePoint since = snbv::TimePoint{} + std::chrono::seconds(10);

@@ -310,7 +310,7 @@ Result<Loaded, ConfigError> loadDocument(std::string_view text, const std::strin
   } catch (const Failure& f) {
     return Err{f.error};
   } catch (const YAML::DeepRecursion& ex) {
-    // yaml-cpp's parser stops at 2000 levels (its DepthGuard) and calls that "bad file".
+    // yaml-cpp's parser stops at its depth limit (DepthGuard) and calls that "bad file".
     ConfigError e = fileError(ErrorKind::kSyntax, name,
                               "nested deeper than " + std::to_string(ex.depth() - 1) + " levels of lists or maps",
                               "a config nests a few levels; YAML 1.2 block or flow syntax");
