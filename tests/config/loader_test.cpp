@@ -282,6 +282,24 @@ TEST(ConfigLoader, DeepNestingIsASyntaxErrorThatSaysSo) {
   }
 }
 
+// Found by fuzz.config_onboard: ",isst k#" (9 bytes) made `snbv_onboard --check` hang
+// for ever, allocating: yaml-cpp 0.7's LoadAll loops on a "," it never consumes
+// (jbeder/yaml-cpp#1040). Now a syntax error, and two documents are still told apart.
+TEST(ConfigLoader, StrayCommaIsASyntaxErrorNotAHang) {
+  for (const std::string text : {",isst k#\n", ",", "\n,\n", ",a: 1\n"}) {
+    auto r = snbv::config::loadText(text, "comma.yaml", sampleSchema());
+    ASSERT_FALSE(r) << text;
+    EXPECT_EQ(r.error().kind, ErrorKind::kSyntax) << r.error().message();
+    EXPECT_NE(r.error().message().find("YAML syntax error"), std::string::npos) << r.error().message();
+  }
+  auto two = snbv::config::loadText("retries: 1\n---\nretries: 2\n", "two.yaml", sampleSchema());
+  ASSERT_FALSE(two);
+  EXPECT_EQ(two.error().message(), "two.yaml:2: more than one YAML document; allowed: one document per config file");
+  auto one = snbv::config::loadText("---\nretries: 3\n...\n", "one.yaml", sampleSchema());
+  ASSERT_TRUE(one) << one.error().message();
+  EXPECT_EQ(one->retries, 3);
+}
+
 // The real onboard schema: its defaults round-trip, and the shipped file loads.
 TEST(OnboardSchema, DefaultsDumpAndReload) {
   const snbv::OnboardConfig defaults{};

@@ -115,12 +115,18 @@ pid_t spawn(const std::vector<std::string>& args, const std::string& log, const 
 }
 
 /// Waits up to `timeout` for `pid`; its exit status, 128 + signal, or -1 when still running.
-int waitExit(pid_t pid, std::chrono::duration<double> timeout) {
+/// Keeps reading `notify` meanwhile: a service manager that stops reading fills the
+/// socket's queue, and the onboard side's sd_notify() then blocks its telemetry thread.
+int waitExit(pid_t pid, std::chrono::duration<double> timeout, NotifySocket* notify = nullptr) {
   const auto until = SteadyTime::now() + timeout;
   int status = 0;
   while (SteadyTime::now() < until) {
     if (::waitpid(pid, &status, WNOHANG) == pid) return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
-    std::this_thread::sleep_for(20ms);
+    if (notify != nullptr) {
+      notify->poll();
+    } else {
+      std::this_thread::sleep_for(20ms);
+    }
   }
   return -1;
 }
@@ -211,11 +217,11 @@ TEST(SilWorldRestart, OnboardRejoinsTheRestartedWorldAndFliesOn) {
   const bool up = notify.waitStatus(linkUp, 60s * kScale);
   if (!up) cleanup();
   ASSERT_TRUE(up) << readFile(onboard_log);
-  std::this_thread::sleep_for(3s);
+  (void)notify.waitStatus([](const std::string&) { return false; }, 3s);  // flying a while
 
   // The world dies; its socket file stays behind, as after a crash.
   ASSERT_EQ(::kill(first, SIGKILL), 0);
-  ASSERT_EQ(waitExit(first, 10s), 128 + SIGKILL);
+  ASSERT_EQ(waitExit(first, 10s, &notify), 128 + SIGKILL);
   first = -1;
   const bool down = notify.waitStatus([](const std::string& s) { return !linkUp(s); }, 20s * kScale);
   if (!down) cleanup();
@@ -225,10 +231,10 @@ TEST(SilWorldRestart, OnboardRejoinsTheRestartedWorldAndFliesOn) {
   const pid_t second = world("20", "world2");
   ASSERT_GT(second, 0);
   const bool back = notify.waitStatus(linkUp, 60s * kScale);
-  const int world_status = waitExit(second, 120s * kScale);
+  const int world_status = waitExit(second, 120s * kScale, &notify);
   if (world_status < 0) ::kill(second, SIGKILL), ::waitpid(second, nullptr, 0);
   ::kill(onboard, SIGTERM);
-  const int onboard_status = waitExit(onboard, 20s * kScale);
+  const int onboard_status = waitExit(onboard, 20s * kScale, &notify);
   if (onboard_status < 0) cleanup();
   onboard = -1;
   const std::string log = readFile(onboard_log);

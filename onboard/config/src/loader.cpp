@@ -2,6 +2,7 @@
 #include "snbv/config/loader.hpp"
 
 #include <yaml-cpp/depthguard.h>
+#include <yaml-cpp/eventhandler.h>
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
@@ -289,23 +290,63 @@ ConfigError fileError(ErrorKind kind, const std::string& file, std::string probl
   return e;
 }
 
+/// Counts the documents of a stream, at most two, without building nodes.
+class DocumentCounter final : public YAML::EventHandler {
+ public:
+  void OnDocumentStart(const YAML::Mark& mark) override { starts[std::min<std::size_t>(count++, 1)] = mark; }
+  void OnDocumentEnd() override {}
+  void OnNull(const YAML::Mark&, YAML::anchor_t) override {}
+  void OnAlias(const YAML::Mark&, YAML::anchor_t) override {}
+  void OnScalar(const YAML::Mark&, const std::string&, YAML::anchor_t, const std::string&) override {}
+  void OnSequenceStart(const YAML::Mark&, const std::string&, YAML::anchor_t, YAML::EmitterStyle::value) override {}
+  void OnSequenceEnd() override {}
+  void OnMapStart(const YAML::Mark&, const std::string&, YAML::anchor_t, YAML::EmitterStyle::value) override {}
+  void OnMapEnd() override {}
+  std::size_t count = 0;
+  YAML::Mark starts[2];
+};
+
+/// The one document of `text` (a null node for an empty stream); throws YAML exceptions.
+/// Not YAML::LoadAll: yaml-cpp 0.7's LoadAll loops for ever, allocating, on a document
+/// that starts with a token its parser never consumes, e.g. a "," outside a flow
+/// collection (jbeder/yaml-cpp#1040, fixed upstream by #1319 after 0.8). Each
+/// HandleNextDocument() returns; a second document that starts where the first did is
+/// that stuck parser, reported as a syntax error. `second_line`: 1-based line of a real
+/// second document, 0 when there is none.
+YAML::Node loadOneDocument(const std::string& text, int* second_line) {
+  std::istringstream in(text);
+  YAML::Parser parser(in);
+  DocumentCounter counter;
+  for (int i = 0; i < 2 && parser.HandleNextDocument(counter); ++i) {
+  }
+  *second_line = 0;
+  if (counter.count >= 2) {
+    const YAML::Mark& a = counter.starts[0];
+    const YAML::Mark& b = counter.starts[1];
+    if (a.pos == b.pos) throw YAML::ParserException(a, "unexpected character (e.g. ',' outside [ ] or { })");
+    *second_line = b.line + 1;
+  }
+  return YAML::Load(text);
+}
+
 /// `need_settings`: a document that is empty, null or only comments is an error (a file
 /// meant to configure something that configures nothing is a mistake, not the defaults).
 Result<Loaded, ConfigError> loadDocument(std::string_view text, const std::string& name, const Section& schema,
                                          void* object, bool need_settings) {
   try {
-    const std::vector<YAML::Node> docs = YAML::LoadAll(std::string(text));
-    if (docs.size() > 1) {
+    int second_line = 0;
+    const YAML::Node doc = loadOneDocument(std::string(text), &second_line);
+    if (second_line > 0) {
       ConfigError e = fileError(ErrorKind::kSyntax, name, "more than one YAML document", "one document per config file");
-      e.line = docs[1].Mark().line + 1;
+      e.line = second_line;
       return Err{std::move(e)};
     }
-    if (need_settings && (docs.empty() || docs[0].IsNull())) {
+    if (need_settings && (!doc.IsDefined() || doc.IsNull())) {
       return Err{fileError(ErrorKind::kEmpty, name, "holds no settings (empty, or only comments)",
                            "a map with keys: " + schema.keyList())};
     }
     Walker walker(name);
-    if (!docs.empty()) walker.section(docs[0], schema, object, "");
+    if (doc.IsDefined()) walker.section(doc, schema, object, "");
     return Loaded{};
   } catch (const Failure& f) {
     return Err{f.error};
