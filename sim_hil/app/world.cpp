@@ -388,6 +388,7 @@ int worldCommand(int argc, char** argv) {
   sum.path_length_m = path_m;
   sum.plans = telemetry_in.value()->status() ? telemetry_in.value()->status()->plans : 0;
   sum.collisions = collisions.eventCount();
+  sum.collision_events = snbv::sim::collisionRecords(scene, collisions);  // no plan here: the onboard side flies it
   sum.limits_exceeded = vehicle.limits().exceeded();
   sum.max_speed_mps = vehicle.limits().max_speed_mps;
   sum.max_acceleration_mps2 = vehicle.limits().max_acceleration_mps2;

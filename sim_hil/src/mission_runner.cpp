@@ -24,30 +24,6 @@ namespace snbv::sim {
 
 namespace {
 
-std::vector<CollisionRecord> collisionRecords(const Scene& scene, const CollisionMonitor& monitor) {
-  std::vector<CollisionRecord> out;
-  const auto arr = [](const Eigen::Vector3d& v) { return std::array<double, 3>{v.x(), v.y(), v.z()}; };
-  for (std::size_t i = 0; i < monitor.storedEvents(); ++i) {
-    const CollisionEvent& e = monitor.events()[i];
-    CollisionRecord r;
-    r.t_s = toSeconds(e.stamp - TimePoint{});
-    r.p_W = arr(e.p_W);
-    r.v_W = arr(e.v_W);
-    r.speed_mps = e.v_W.norm();
-    r.object = scene.objects[e.object].name;
-    r.object_class = std::string(className(scene.objects[e.object].class_id));
-    r.part = e.part;
-    r.penetration_m = e.penetration_m;
-    r.plan = e.plan;
-    r.plan_t_s = e.plan_t_s;
-    r.segment = e.segment;
-    r.segment_from_W = arr(e.segment_from_W);
-    r.segment_to_W = arr(e.segment_to_W);
-    out.push_back(std::move(r));
-  }
-  return out;
-}
-
 std::string collisionJson(const std::vector<CollisionRecord>& events) {
   std::ostringstream j;
   j.precision(10);
@@ -630,6 +606,30 @@ Result<MissionSummary, std::string> runMission(const MissionRunOptions& o) {
     std::ofstream(o.out_dir + "/scene.json") << sceneJson(scene, truths, onboard.perception.camera) << "\n";
   }
   return s;
+}
+
+std::vector<CollisionRecord> collisionRecords(const Scene& scene, const CollisionMonitor& monitor) {
+  std::vector<CollisionRecord> out;
+  const auto arr = [](const Eigen::Vector3d& v) { return std::array<double, 3>{v.x(), v.y(), v.z()}; };
+  for (std::size_t i = 0; i < monitor.storedEvents(); ++i) {
+    const CollisionEvent& e = monitor.events()[i];
+    CollisionRecord r;
+    r.t_s = toSeconds(e.stamp - TimePoint{});
+    r.p_W = arr(e.p_W);
+    r.v_W = arr(e.v_W);
+    r.speed_mps = e.v_W.norm();
+    r.object = scene.objects[e.object].name;
+    r.object_class = std::string(className(scene.objects[e.object].class_id));
+    r.part = e.part;
+    r.penetration_m = e.penetration_m;
+    r.plan = e.plan;
+    r.plan_t_s = e.plan_t_s;
+    r.segment = e.segment;
+    r.segment_from_W = arr(e.segment_from_W);
+    r.segment_to_W = arr(e.segment_to_W);
+    out.push_back(std::move(r));
+  }
+  return out;
 }
 
 std::string toJson(const MissionSummary& s) {

@@ -146,4 +146,8 @@ void applyPlanner(PlannerKind planner, OnboardConfig* onboard) noexcept;
 /// summary as one flat JSON object.
 [[nodiscard]] std::string toJson(const MissionSummary& summary);
 
+class CollisionMonitor;
+/// The monitor's stored events with the scene's object names (MissionSummary::collision_events).
+[[nodiscard]] std::vector<CollisionRecord> collisionRecords(const Scene& scene, const CollisionMonitor& monitor);
+
 }  // namespace snbv::sim
