@@ -379,7 +379,7 @@ int worldCommand(int argc, char** argv) {
     const snbv::VehicleState& s = vehicle.state();
     path_m += (s.p_W_B - last_p).norm();
     last_p = s.p_W_B;
-    (void)collisions.check(now, s.p_W_B);
+    (void)collisions.check(now, s.p_W_B, s.v_W);
 
     if (now >= next_frame) {
       next_frame += camera_period;
@@ -435,6 +435,7 @@ int worldCommand(int argc, char** argv) {
   sum.path_length_m = path_m;
   sum.plans = telemetry_in.value()->status() ? telemetry_in.value()->status()->plans : 0;
   sum.collisions = collisions.eventCount();
+  sum.collision_events = snbv::sim::collisionRecords(scene, collisions);  // no plan here: the onboard side flies it
   sum.limits_exceeded = vehicle.limits().exceeded();
   sum.max_speed_mps = vehicle.limits().max_speed_mps;
   sum.max_acceleration_mps2 = vehicle.limits().max_acceleration_mps2;

@@ -11,6 +11,7 @@
 
 #include "snbv/common/bounded_file.hpp"
 #include "snbv/service/config_schema.hpp"
+#include "snbv/service/load_config.hpp"
 
 namespace {
 
@@ -252,6 +253,53 @@ TEST(ConfigLoader, DumpRoundTrips) {
   EXPECT_EQ(snbv::config::dumpYaml(sampleSchema(), &r.value()), yaml);
 }
 
+// Found by fuzz.config_mission: a string holding a quote (or a backslash, a control
+// character) was printed between quotes as it was, so --print-config's output did not load.
+TEST(ConfigLoader, DumpQuotesStringsSoTheyLoadBack) {
+  for (const std::string label : {"a\"b: c", "back\\slash", "tab\there", "\"", "x\x01\x7f", "caf\xc3\xa9"}) {
+    Sample s;
+    s.label = label;
+    const std::string yaml = snbv::config::dumpYaml(sampleSchema(), &s);
+    auto r = snbv::config::loadText(yaml, "dump.yaml", sampleSchema());
+    ASSERT_TRUE(r) << r.error().message() << "\n" << yaml;
+    EXPECT_EQ(r->label, label);
+    EXPECT_EQ(snbv::config::dumpYaml(sampleSchema(), &r.value()), yaml);
+  }
+}
+
+// Issue 16: 10 000 levels of "[" (or "{a: ") were reported as "bad file". No stack
+// overflow (yaml-cpp stops at its depth limit); the message says what is wrong.
+TEST(ConfigLoader, DeepNestingIsASyntaxErrorThatSaysSo) {
+  for (const std::string open : {"[", "{a: ", "- "}) {
+    std::string text;
+    for (int i = 0; i < 10000; ++i) text += open;
+    auto r = snbv::config::loadText(text, "deep.yaml", sampleSchema());
+    ASSERT_FALSE(r) << open;
+    EXPECT_EQ(r.error().kind, ErrorKind::kSyntax) << r.error().message();
+    // yaml-cpp's limit (its DepthGuard; 500 levels in 0.7.0's document parser).
+    EXPECT_NE(r.error().message().find(": nested deeper than "), std::string::npos) << r.error().message();
+    EXPECT_NE(r.error().message().find(" levels of lists or maps"), std::string::npos) << r.error().message();
+  }
+}
+
+// Found by fuzz.config_onboard: ",isst k#" (9 bytes) made `snbv_onboard --check` hang
+// for ever, allocating: yaml-cpp 0.7's LoadAll loops on a "," it never consumes
+// (jbeder/yaml-cpp#1040). Now a syntax error, and two documents are still told apart.
+TEST(ConfigLoader, StrayCommaIsASyntaxErrorNotAHang) {
+  for (const std::string text : {",isst k#\n", ",", "\n,\n", ",a: 1\n"}) {
+    auto r = snbv::config::loadText(text, "comma.yaml", sampleSchema());
+    ASSERT_FALSE(r) << text;
+    EXPECT_EQ(r.error().kind, ErrorKind::kSyntax) << r.error().message();
+    EXPECT_NE(r.error().message().find("YAML syntax error"), std::string::npos) << r.error().message();
+  }
+  auto two = snbv::config::loadText("retries: 1\n---\nretries: 2\n", "two.yaml", sampleSchema());
+  ASSERT_FALSE(two);
+  EXPECT_EQ(two.error().message(), "two.yaml:2: more than one YAML document; allowed: one document per config file");
+  auto one = snbv::config::loadText("---\nretries: 3\n...\n", "one.yaml", sampleSchema());
+  ASSERT_TRUE(one) << one.error().message();
+  EXPECT_EQ(one->retries, 3);
+}
+
 // The real onboard schema: its defaults round-trip, and the shipped file loads.
 TEST(OnboardSchema, DefaultsDumpAndReload) {
   const snbv::OnboardConfig defaults{};
@@ -348,4 +396,32 @@ TEST(ConfigLoader, TaggedStringIsNoNumber) {
   auto r = snbv::config::loadText("retries: !!int 5\n", "t.yaml", sampleSchema());
   ASSERT_TRUE(r) << r.error().message();
   EXPECT_EQ(r->retries, 5);
+}
+
+// Issue 16: a planner file's `kind` was silently overridden by the onboard file's
+// `planning.kind`, flying one planner with another's constants. Now an error naming both
+// files; the same kind, or none, in the onboard file loads.
+TEST(OnboardConfigFiles, OnboardFileCannotChangeThePlannerFilesKind) {
+  const std::string planner = tempPath("planner_rhnbv.yaml");
+  writeText(planner, "kind: rhnbv\nrrt:\n  max_nodes: 100\n");
+  const std::string other = tempPath("onboard_frontier.yaml");
+  writeText(other, "planning:\n  kind: frontier\n");
+  auto r = snbv::loadOnboardConfig(other, planner);
+  ASSERT_FALSE(r);
+  EXPECT_EQ(r.error().key, "planning.kind");
+  EXPECT_EQ(r.error().kind, ErrorKind::kOutOfRange);
+  EXPECT_NE(r.error().message().find(other + ": planning.kind: differs from the kind of the planner file " + planner),
+            std::string::npos)
+      << r.error().message();
+
+  const std::string same = tempPath("onboard_rhnbv.yaml");
+  writeText(same, "planning:\n  kind: rhnbv\n  rrt:\n    max_nodes: 200\n");
+  auto s = snbv::loadOnboardConfig(same, planner);
+  ASSERT_TRUE(s) << s.error().message();
+  EXPECT_EQ(s->planning.kind, snbv::PlannerKind::kRhNbv);
+  EXPECT_EQ(s->planning.rrt.max_nodes, 200);  // other planner constants still override
+  // Without a planner file the onboard file chooses.
+  auto alone = snbv::loadOnboardConfig(other, "");
+  ASSERT_TRUE(alone) << alone.error().message();
+  EXPECT_EQ(alone->planning.kind, snbv::PlannerKind::kFrontier);
 }
