@@ -289,6 +289,7 @@ TEST(HeadingChoice, FaceTargetTakesThePlateauHeadingNearestTheTarget) {
   const PlanningVolume vol = volumeFor(*map, kPerson);
   snbv::YawConfig yaw;
   yaw.near_best = 0.5;
+  yaw.face_target = false;
   GainEvaluator middle_eval(snbv::CameraConfig{}, snbv::GainConfig{}, vol.cellCount(), yaw);
   yaw.face_target = true;
   GainEvaluator facing_eval(snbv::CameraConfig{}, snbv::GainConfig{}, vol.cellCount(), yaw);

@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cstdio>
+
 #include <algorithm>
 
 #include "support/map_builder.hpp"
@@ -86,6 +88,7 @@ TEST(NbvPlanner, FliesTheBestBranchUpToTheExecutionHorizon) {
   snbv::ManualClock clock;
   snbv::PlanningConfig c = roomConfig();
   c.rrt.execute_m = 0.0;
+  c.rrt.straighten_m = 0.0;  // node by node (straightening: below)
   auto map = knownCore();
   auto one = NbvPlanner::create(c, snbv::CameraConfig{}, 0.1, targets, clock);
   ASSERT_TRUE(one);
@@ -122,6 +125,22 @@ TEST(NbvPlanner, FliesTheBestBranchUpToTheExecutionHorizon) {
   EXPECT_TRUE(rs.search_mode);
   EXPECT_EQ(rs.trajectory.viewpointCount(), r3.trajectory.viewpointCount());
   EXPECT_EQ(rs.goal.p_W, r3.goal.p_W);
+
+  // Straightened (rrt.straighten_m): the same branch and goal, through no more nodes, each
+  // dropped node within the tolerance of the segment that replaced it, and no longer.
+  c.rrt.straighten_m = 0.3;
+  auto straight = NbvPlanner::create(c, snbv::CameraConfig{}, 0.1, targets, clock);
+  ASSERT_TRUE(straight);
+  const PlanResult& rt = (*straight)->plan(*map, start, snbv::Deadline::never());
+  ASSERT_TRUE(rt.status.isOk()) << rt.status.message();
+  EXPECT_EQ(rt.goal.p_W, rs.goal.p_W);
+  EXPECT_LE(rt.trajectory.viewpointCount(), rs.trajectory.viewpointCount());
+  EXPECT_LE(rt.trajectory.length_m(), rs.trajectory.length_m() + 1e-9);
+  EXPECT_LE(rt.trajectory.duration_s(), rs.trajectory.duration_s() + 1e-9);
+  std::printf("search leg: %zu viewpoints, %.2f m, %.1f s node by node; %zu, %.2f m, %.1f s straightened\n",
+              rs.trajectory.viewpointCount(), rs.trajectory.length_m(), rs.trajectory.duration_s(),
+              rt.trajectory.viewpointCount(), rt.trajectory.length_m(), rt.trajectory.duration_s());
+  c.rrt.straighten_m = 0.0;
 
   // RH-NBV flies its first edge whatever the horizon (Bircher et al. 2016).
   c.kind = snbv::PlannerKind::kRhNbv;
