@@ -7,42 +7,33 @@ target_include_directories(dds_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 # libFuzzer target for the camera-sample decoders (decode.cpp), as for the firmware
 # bridge's decoders (tests/firmware_bridge/CMakeLists.txt): clang beside the gcc build,
 # plain presets only, a bounded run as a CTest test, seeds in fuzz/corpus/dds_samples/.
-find_program(SNBV_CLANGXX NAMES clang++ clang++-14)
-if(SNBV_CLANGXX AND NOT SNBV_SANITIZE AND NOT CMAKE_CROSSCOMPILING)
-  set(probe ${CMAKE_CURRENT_BINARY_DIR}/libfuzzer_probe.cpp)
-  file(WRITE ${probe} "#include <cstddef>\n#include <cstdint>\nextern \"C\" int LLVMFuzzerTestOneInput(const uint8_t*, size_t) { return 0; }\n")
-  execute_process(COMMAND ${SNBV_CLANGXX} -fsanitize=fuzzer ${probe} -o ${CMAKE_CURRENT_BINARY_DIR}/libfuzzer_probe
-                  RESULT_VARIABLE probe_rc OUTPUT_QUIET ERROR_QUIET)
-  if(probe_rc EQUAL 0)
-    set(dds ${PROJECT_SOURCE_DIR}/onboard/dds)
-    set(exe ${CMAKE_CURRENT_BINARY_DIR}/fuzz_dds_samples)
-    find_package(CycloneDDS REQUIRED)  # its imported target is local to onboard/dds
-    get_target_property(ddsc_includes CycloneDDS::ddsc INTERFACE_INCLUDE_DIRECTORIES)
-    set(ddsc_flags)
-    foreach(dir ${ddsc_includes})
-      if(NOT dir STREQUAL "/usr/include")  # already searched; -isystem on it breaks #include_next
-        list(APPEND ddsc_flags -isystem ${dir})
-      endif()
-    endforeach()
-    add_custom_command(OUTPUT ${exe}
-      COMMAND ${SNBV_CLANGXX} -std=c++20 -O1 -g -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=all
-              -I${dds}/src -isystem ${PROJECT_BINARY_DIR}/onboard/dds/generated ${ddsc_flags}
-              -I${PROJECT_SOURCE_DIR}/onboard/msgs/include -I${PROJECT_SOURCE_DIR}/onboard/common/include
-              -I${PROJECT_SOURCE_DIR}/onboard/perception/include -isystem /usr/include/eigen3
-              ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/fuzz_dds_samples.cpp ${dds}/src/decode.cpp -o ${exe}
-      DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/fuzz_dds_samples.cpp ${dds}/src/decode.cpp ${dds}/src/decode.hpp
-              snbv_dds_types
-      COMMENT "libFuzzer target fuzz_dds_samples (clang)" VERBATIM)
-    add_custom_target(fuzz_dds_samples_build ALL DEPENDS ${exe})
-    set(corpus ${CMAKE_CURRENT_BINARY_DIR}/fuzz_corpus_dds_samples)
-    file(MAKE_DIRECTORY ${corpus})
-    file(GLOB seeds ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/corpus/dds_samples/*)
-    file(COPY ${seeds} DESTINATION ${corpus})
-    add_test(NAME fuzz.dds_samples COMMAND ${exe} -runs=50000 -max_total_time=20 -seed=1 -max_len=4096 ${corpus})
-    set_tests_properties(fuzz.dds_samples PROPERTIES TIMEOUT 120)
-  else()
-    message(STATUS "clang++ cannot link libFuzzer: fuzz_dds_samples skipped")
-  endif()
+if(SNBV_LIBFUZZER_OK)  # tests/CMakeLists.txt probes clang and libFuzzer once
+  set(dds ${PROJECT_SOURCE_DIR}/onboard/dds)
+  set(exe ${CMAKE_CURRENT_BINARY_DIR}/fuzz_dds_samples)
+  find_package(CycloneDDS REQUIRED)  # its imported target is local to onboard/dds
+  get_target_property(ddsc_includes CycloneDDS::ddsc INTERFACE_INCLUDE_DIRECTORIES)
+  set(ddsc_flags)
+  foreach(dir ${ddsc_includes})
+    if(NOT dir STREQUAL "/usr/include")  # already searched; -isystem on it breaks #include_next
+      list(APPEND ddsc_flags -isystem ${dir})
+    endif()
+  endforeach()
+  add_custom_command(OUTPUT ${exe}
+    COMMAND ${SNBV_CLANGXX} -std=c++20 -O1 -g -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=all
+            -I${dds}/src -isystem ${PROJECT_BINARY_DIR}/onboard/dds/generated ${ddsc_flags}
+            -I${PROJECT_SOURCE_DIR}/onboard/msgs/include -I${PROJECT_SOURCE_DIR}/onboard/common/include
+            -I${PROJECT_SOURCE_DIR}/onboard/perception/include -isystem /usr/include/eigen3
+            ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/fuzz_dds_samples.cpp ${dds}/src/decode.cpp -o ${exe}
+    DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/fuzz_dds_samples.cpp ${dds}/src/decode.cpp ${dds}/src/decode.hpp
+            snbv_dds_types
+    COMMENT "libFuzzer target fuzz_dds_samples (clang)" VERBATIM)
+  add_custom_target(fuzz_dds_samples_build ALL DEPENDS ${exe})
+  set(corpus ${CMAKE_CURRENT_BINARY_DIR}/fuzz_corpus_dds_samples)
+  file(MAKE_DIRECTORY ${corpus})
+  file(GLOB seeds ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/corpus/dds_samples/*)
+  file(COPY ${seeds} DESTINATION ${corpus})
+  add_test(NAME fuzz.dds_samples COMMAND ${exe} -runs=50000 -max_total_time=20 -seed=1 -max_len=4096 ${corpus})
+  set_tests_properties(fuzz.dds_samples PROPERTIES TIMEOUT 120)
 endif()
 
 # DDS Security with Cyclone's plugins: certificates made with openssl at test time.
