@@ -16,9 +16,12 @@ set(src ${PROJECT_SOURCE_DIR})
 set(fuzz_flags -std=c++20 -O1 -g -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=all
     -isystem /usr/include/eigen3)
 foreach(dir onboard/common onboard/config onboard/msgs onboard/mapping onboard/perception onboard/planning
-            onboard/service onboard/dds firmware_bridge sim_hil)
+            onboard/service onboard/dds firmware_bridge)
   list(APPEND fuzz_flags -I${src}/${dir}/include)
 endforeach()
+if(SNBV_BUILD_SIL)  # the mission and scene targets; the onboard-only build names nothing of sim_hil/
+  list(APPEND fuzz_flags -I${src}/sim_hil/include)
+endif()
 set(config_sources ${src}/onboard/config/src/loader.cpp ${src}/onboard/config/src/schema.cpp
     ${src}/onboard/common/src/status.cpp ${src}/onboard/common/src/bounded_file.cpp)
 # CTest: seconds per target per run (the nine fuzz tests stay near a minute together).
