@@ -239,7 +239,10 @@ TEST(SnbvOnboardProcess, NotifiesReadyStatusWatchdogAndStopsCleanlyOnSigterm) {
   // Half the interval, rounded up to the telemetry thread's period (it feeds the watchdog).
   EXPECT_GE(median, 0.45 * watchdog_s);
   EXPECT_LE(median, 0.5 * watchdog_s + cfg.service.threads.telemetry.period_s + 0.05);
-  EXPECT_LT(gaps.back(), 0.9 * watchdog_s);
+  // Never late enough to trip it: a margin of a tenth of the interval in the plain build;
+  // under the sanitizers (ThreadSanitizer runs this process several times slower, and one
+  // gap of 3.77 s against a 4 s interval was seen) only below the interval itself.
+  EXPECT_LT(gaps.back(), (kScale > 1.0 ? 1.0 : 0.9) * watchdog_s);
 
   // The snapshot was replaced atomically and loads.
   auto map = mapping::SemanticTsdfMap::create(cfg.mapping);
