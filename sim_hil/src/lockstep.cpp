@@ -6,17 +6,15 @@
 
 namespace snbv::sim {
 
-void ThreadCpuTimer::start() noexcept {
+TimePoint ThreadCpuClock::now() const noexcept {
   timespec ts{};
   ::clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
-  start_ns_ = static_cast<std::int64_t>(ts.tv_sec) * 1'000'000'000 + ts.tv_nsec;
+  return TimePoint(Duration(static_cast<std::int64_t>(ts.tv_sec) * 1'000'000'000 + ts.tv_nsec));
 }
 
-Duration ThreadCpuTimer::stop() noexcept {
-  timespec ts{};
-  ::clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
-  return Duration(static_cast<std::int64_t>(ts.tv_sec) * 1'000'000'000 + ts.tv_nsec - start_ns_);
-}
+void ThreadCpuTimer::start() noexcept { start_ = clock_.now(); }
+
+Duration ThreadCpuTimer::stop() noexcept { return clock_.now() - start_; }
 
 LockstepLoop::LockstepLoop(const LockstepConfig& config, ManualClock& clock, VehicleDynamics& vehicle,
                            SimCamera& camera, CollisionMonitor& collisions, ComputeTimer& timer)

@@ -155,8 +155,12 @@ struct ViewRecord {
 class OnboardAdapter final : public OnboardSide {
  public:
   OnboardAdapter(OnboardPipeline& pipeline, const OnboardConfig& onboard, std::vector<TargetMetrics>& targets,
-                 bool deterministic, const SteadyClock& steady)
-      : pipeline_(pipeline), onboard_(onboard), targets_(targets), deterministic_(deterministic), steady_(steady) {}
+                 double compute_time_scale, const Clock& planner_clock)
+      : pipeline_(pipeline),
+        onboard_(onboard),
+        targets_(targets),
+        compute_time_scale_(compute_time_scale),
+        planner_clock_(planner_clock) {}
 
   void onFrame(const SimFrame& frame, const VehicleState&) override { (void)pipeline_.ingest(frame.depth, frame.masks); }
   Setpoint onControl(const VehicleState& state) override {
@@ -168,8 +172,12 @@ class OnboardAdapter final : public OnboardSide {
   }
   bool planDue(TimePoint now) override { return !done_ && now >= retry_at_ && pipeline_.trajectoryDone(now); }
   void plan(TimePoint now) override {
-    const Deadline deadline = deterministic_ ? Deadline::never()
-                                             : Deadline::after(steady_, fromSeconds(onboard_.planning.rrt.max_time_s));
+    // rrt.max_time_s bounds the charged time: CPU time × compute_time_scale (none when
+    // compute is not charged: deterministic runs evaluate every view).
+    const Deadline deadline =
+        compute_time_scale_ <= 0.0
+            ? Deadline::never()
+            : Deadline::after(planner_clock_, fromSeconds(onboard_.planning.rrt.max_time_s / compute_time_scale_));
     const planning::PlanResult& r = pipeline_.plan(state_, deadline);
     plan_times_s_.push_back(r.timings.total_s);
     planned_ = r.trajectory;  // flown from planReady(): the collision record's context
@@ -238,8 +246,8 @@ class OnboardAdapter final : public OnboardSide {
   OnboardPipeline& pipeline_;
   const OnboardConfig& onboard_;
   std::vector<TargetMetrics>& targets_;
-  bool deterministic_;
-  const SteadyClock& steady_;
+  double compute_time_scale_;
+  const Clock& planner_clock_;  // CPU time of the lockstep thread, which plans
   Eigen::Vector3d last_p_ = Eigen::Vector3d::Zero();
   bool has_last_ = false;
   TimePoint retry_at_{};
@@ -417,8 +425,10 @@ Result<MissionSummary, std::string> runMission(const MissionRunOptions& o) {
     targets.push_back(*id);
   }
 
-  SteadyClock steady;
-  auto pipeline_r = OnboardPipeline::create(onboard, targets, steady);
+  // The planner's deadline and timings in CPU time of the thread that plans (the lockstep
+  // loop's): the time that is charged to the flight, whatever else runs on the machine.
+  ThreadCpuClock planner_clock;
+  auto pipeline_r = OnboardPipeline::create(onboard, targets, planner_clock);
   if (!pipeline_r) return Err{std::string("onboard pipeline: ") + std::string(pipeline_r.error().message())};
   OnboardPipeline& pipeline = *pipeline_r.value();
 
@@ -465,7 +475,7 @@ Result<MissionSummary, std::string> runMission(const MissionRunOptions& o) {
   lc.body_radius_m = body_radius_m;
   ManualClock clock;
   LockstepLoop loop(lc, clock, vehicle, *camera_r.value(), collisions, timer);
-  OnboardAdapter adapter(pipeline, onboard, metrics, deterministic, steady);
+  OnboardAdapter adapter(pipeline, onboard, metrics, o.mission.compute_time_scale, planner_clock);
   adapter.recordCollisionsIn(&collisions);
   // Setpoints reach the vehicle the way they do on the real one: DroneCAN + MAVLink over
   // the (emulated) bus to the emulated autopilot, which flies the dynamics.

@@ -4,6 +4,7 @@
 
 #include <cstring>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include "snbv/config/loader.hpp"
@@ -155,6 +156,24 @@ TEST(Lockstep, PlannerComputeTimeIsChargedToSimulatedTime) {
   const double fast_progress = (fast.p_at_3s - scene->start_p_W).norm();
   const double slow_progress = (slow.p_at_3s - scene->start_p_W).norm();
   EXPECT_GT(fast_progress, slow_progress + 1.0);
+}
+
+// The planner's deadline in SIL runs that charge compute: it runs out after the CPU time
+// the planning thread used (what is charged), not after wall time, which a loaded machine
+// spends waiting for a core.
+TEST(Lockstep, PlannerDeadlineRunsOnTheThreadsCpuTime) {
+  ThreadCpuClock cpu;
+  const snbv::Deadline deadline = snbv::Deadline::after(cpu, std::chrono::milliseconds(20));
+  const snbv::TimePoint before_sleep = cpu.now();
+  std::this_thread::sleep_for(std::chrono::milliseconds(100));
+  EXPECT_LT(cpu.now() - before_sleep, std::chrono::milliseconds(10)) << "sleeping uses no CPU time";
+  EXPECT_FALSE(deadline.expired());
+  const auto wall0 = std::chrono::steady_clock::now();
+  volatile double sink = 0.0;
+  while (!deadline.expired()) sink = sink + 1.0;  // ends: this thread's CPU time advances
+  EXPECT_GE(std::chrono::steady_clock::now() - wall0, std::chrono::milliseconds(15))
+      << "CPU time never runs ahead of wall time";
+  EXPECT_FALSE(cpu.waitUntil(cpu.now() + std::chrono::seconds(1))) << "nothing waits on CPU time";
 }
 
 TEST(CollisionMonitor, FlyingIntoAWallIsOneEventAndTheStartIsFree) {

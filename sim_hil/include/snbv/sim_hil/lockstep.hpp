@@ -49,15 +49,32 @@ class ComputeTimer {
   [[nodiscard]] virtual Duration stop() noexcept = 0;
 };
 
-/// CPU time of the calling thread (CLOCK_THREAD_CPUTIME_ID): what the planner used,
-/// independent of other processes competing for the cores.
+/// CPU time of the calling thread (CLOCK_THREAD_CPUTIME_ID) as a Clock: the clock of the
+/// planner's anytime deadline (rrt.max_time_s) and its timings in SIL runs that charge
+/// compute, so that a plan is cut after the same CPU time that is charged to the flight,
+/// however many other processes share the cores. On a wall clock a loaded machine cut
+/// plans short (kitchen search plans at 106 of 120 views, the tree at 13 nodes) and the
+/// same seed flew differently with the load. Each thread reads its own time: for deadlines
+/// and durations measured within one thread. Nothing can wait on it: waitUntil() returns at
+/// once, true only if the time has been reached.
+class ThreadCpuClock final : public Clock {
+ public:
+  [[nodiscard]] TimePoint now() const noexcept override;
+  bool waitUntil(TimePoint t) noexcept override { return now() >= t; }
+  void cancelWaits() noexcept override {}
+  void resetCancel() noexcept override {}
+};
+
+/// CPU time of the calling thread: what the planner used, independent of other processes
+/// competing for the cores.
 class ThreadCpuTimer final : public ComputeTimer {
  public:
   void start() noexcept override;
   [[nodiscard]] Duration stop() noexcept override;
 
  private:
-  std::int64_t start_ns_ = 0;
+  ThreadCpuClock clock_;
+  TimePoint start_{};
 };
 
 /// Always the same duration: deterministic runs and tests.
