@@ -258,6 +258,7 @@ int run(const snbv::OnboardConfig& cfg) {
   snbv::TelemetrySink* telemetry = &log_telemetry;
   // DDS: telemetry out on the ROS 2-compatible topics, camera frames in (dds.enabled).
   std::unique_ptr<snbv::dds::Participant> participant;
+  std::unique_ptr<snbv::dds::Participant> camera_participant;  // camera input: local only by default
   std::unique_ptr<snbv::dds::TelemetryPublisher> publisher;
   std::unique_ptr<snbv::app::DdsTelemetry> dds_telemetry;
   if (cfg.dds.enabled) {
@@ -267,6 +268,12 @@ int run(const snbv::OnboardConfig& cfg) {
       return kExitStartFailed;
     }
     participant = std::move(p).value();
+    auto cp = snbv::dds::Participant::createCameraInput(cfg.dds);
+    if (!cp) {
+      printError("snbv_onboard: DDS camera input: %s\n", cp.error().c_str());
+      return kExitStartFailed;
+    }
+    camera_participant = std::move(cp).value();
     auto pub = snbv::dds::TelemetryPublisher::create(*participant);
     if (!pub) {
       printError("snbv_onboard: DDS telemetry: %s\n", pub.error().c_str());
@@ -321,8 +328,8 @@ int run(const snbv::OnboardConfig& cfg) {
     return kExitStartFailed;
   }
   std::unique_ptr<snbv::app::DdsFrameThread> frames;
-  if (participant) {
-    auto f = snbv::app::DdsFrameThread::create(*participant, service, system_time);
+  if (camera_participant) {
+    auto f = snbv::app::DdsFrameThread::create(*camera_participant, service, system_time);
     if (!f) {
       service.stop();
       log.drain();

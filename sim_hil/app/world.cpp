@@ -262,14 +262,19 @@ int worldCommand(int argc, char** argv) {
   ac.clock_drift_ppm = autopilot_drift_ppm;
   snbv::sim::EmulatedAutopilot autopilot(ac, autopilot_port, clock, port);
 
-  // DDS: frames out, the onboard's telemetry in (for the privileged metrics).
+  // DDS: frames out as a camera driver on the companion publishes them (on the onboard's
+  // camera domain, local only unless its dds.camera_input says otherwise), the onboard's
+  // telemetry in (for the privileged metrics).
+  dds.camera_input = onboard.dds.camera_input;
   auto participant = snbv::dds::Participant::create(dds);
-  if (!participant) {
-    std::fprintf(stderr, "snbv_sil world: %s\n", participant.error().c_str());
+  auto camera_participant = snbv::dds::Participant::createCameraInput(dds);
+  if (!participant || !camera_participant) {
+    std::fprintf(stderr, "snbv_sil world: %s\n",
+                 (participant ? camera_participant.error() : participant.error()).c_str());
     return kExitSetup;
   }
   snbv::SystemTimeMap system_time(clock);
-  auto frames_out = snbv::dds::FramePublisher::create(*participant.value(), &system_time);
+  auto frames_out = snbv::dds::FramePublisher::create(*camera_participant.value(), &system_time);
   std::mt19937 stamp_rng(static_cast<std::uint32_t>(m.seed));
   std::uniform_real_distribution<double> jitter(-stamp_jitter_s, stamp_jitter_s);
   auto telemetry_in = snbv::dds::TelemetrySubscriber::create(*participant.value());
@@ -281,10 +286,12 @@ int worldCommand(int argc, char** argv) {
   std::printf("snbv_sil world: mission '%s', scene %s (%zu objects), targets", m.name.c_str(), m.scene.c_str(),
               scene.objects.size());
   for (const auto& t : m.targets) std::printf(" %s", t.c_str());
-  std::printf("\n  real time for %.0f s; camera %dx%d at %.1f Hz on DDS domain %d (%s, %s, %s), stamps in system "
+  std::printf("\n  real time for %.0f s; camera %dx%d at %.1f Hz on DDS domain %d%s (%s, %s, %s), stamps in system "
               "time %+.3f s ± %.3f s; autopilot clock %+.1f s, %.0f ppm\n",
               m.duration_s, onboard.perception.camera.depth_width_px, onboard.perception.camera.depth_height_px,
-              camera_rate_hz, dds.domain_id, dds.depth_topic.c_str(), dds.camera_info_topic.c_str(),
+              camera_rate_hz, dds.camera_input.local_only ? dds.camera_input.domain_id : dds.domain_id,
+              dds.camera_input.local_only ? (" on " + dds.camera_input.interface + " only").c_str() : "",
+              dds.depth_topic.c_str(), dds.camera_info_topic.c_str(),
               dds.masks_topic.c_str(), stamp_offset_s, stamp_jitter_s, autopilot_clock_offset_s, autopilot_drift_ppm);
   std::printf("  emulated CAN hub %s, autopilot node %d, companion node %d\n", hub_path.c_str(), ac.node_id,
               ac.companion_node_id);

@@ -41,3 +41,8 @@ snbv_test(dds_security_test SOURCES security_test.cpp tsan_suppressions.cpp
   DEPS snbv::dds snbv::config Threads::Threads)
 target_include_directories(dds_security_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(dds_security_test PRIVATE SNBV_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+# Camera input only from the companion: publishers in forked processes, one test per process.
+snbv_test(dds_camera_input_test SOURCES camera_input_test.cpp tsan_suppressions.cpp
+  DEPS snbv::dds snbv::config Threads::Threads)
+target_include_directories(dds_camera_input_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})

@@ -30,6 +30,7 @@ inline DdsConfig loopbackConfig() {
   DdsConfig c;
   const auto pid = static_cast<int>(::getpid());
   c.domain_id = 100 + pid % 120;
+  c.camera_input.domain_id = pid % 100;  // the local-only camera domain: never the telemetry one
   c.topic_prefix = "snbvtest" + std::to_string(pid);
   // Camera topics under the prefix too (their defaults are absolute RealSense names).
   c.depth_topic = "camera/depth";

@@ -40,7 +40,10 @@ sed -e "s|^onboard_config:.*|onboard_config: ../onboard.yaml|" "$src/config/miss
   > "$work/missions/$mission.yaml"
 sed -e "s|emulated_bus:.*|emulated_bus: $work/bus|" -e "s|state_dir:.*|state_dir: $work/state|" \
   "$src/config/sil_onboard.yaml" > "$work/onboard.yaml"
-printf '\ndds:\n  domain_id: %d\n  topic_prefix: snbv\n' "$domain" >> "$work/onboard.yaml"
+# The camera domain (local only, as snbv_onboard's default): the world publishes there as a
+# camera driver on the companion would, read from this same file.
+printf '\ndds:\n  domain_id: %d\n  topic_prefix: snbv\n  camera_input:\n    domain_id: %d\n' \
+  "$domain" "$(( $$ % 100 ))" >> "$work/onboard.yaml"
 # The mission's flight volume, as the lockstep runner gives it (`snbv_sil mission --check`
 # prints it); without it the onboard flies its default volume, a quarter of this room.
 bounds=$("$sil" mission --mission "$work/missions/$mission.yaml" --check | sed -n 's/^  flight    planning.bounds //p')

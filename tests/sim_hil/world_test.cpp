@@ -52,7 +52,9 @@ struct WorldLayout {
   fs::path mission;
   fs::path onboard;
   fs::path bus;
-  WorldLayout() {
+  /// `camera_domain`: the onboard config's dds.camera_input.domain_id (the world publishes
+  /// its frames there, as a camera driver on the companion would).
+  explicit WorldLayout(int camera_domain) {
     root = fs::temp_directory_path() / ("snbv_world_test_" + std::to_string(::getpid()));
     fs::remove_all(root);
     fs::create_directories(root / "missions");
@@ -61,6 +63,7 @@ struct WorldLayout {
     std::string cfg = readFile(fs::path(SNBV_SOURCE_DIR) / "config" / "sil_onboard.yaml");
     const auto at = cfg.find("emulated_bus:");
     cfg.replace(at, cfg.find('\n', at) - at, "emulated_bus: " + bus.string());
+    cfg += "\ndds:\n  camera_input:\n    domain_id: " + std::to_string(camera_domain) + "\n";
     onboard = root / "onboard.yaml";
     std::ofstream(onboard) << cfg;
     std::string m = readFile(fs::path(SNBV_SOURCE_DIR) / "config" / "missions" / "collapsed_room.yaml");
@@ -100,8 +103,8 @@ struct WorldLayout {
 }
 
 TEST(SilWorldProcess, FramesOverDdsAndAutopilotOnTheBus) {
-  WorldLayout layout;
   dds::DdsConfig dc = dds::testing::loopbackConfig();  // also sets CYCLONEDDS_URI for the child
+  WorldLayout layout(dc.camera_input.domain_id);
   const dds::DdsConfig defaults;
   dc.depth_topic = defaults.depth_topic;  // the world publishes on the RealSense-like defaults
   dc.camera_info_topic = defaults.camera_info_topic;
@@ -111,9 +114,10 @@ TEST(SilWorldProcess, FramesOverDdsAndAutopilotOnTheBus) {
   ASSERT_TRUE(onboard_cfg) << onboard_cfg.error().message();
   const OnboardConfig& oc = onboard_cfg.value();
 
-  // The onboard side's DDS reader first, so the world starts streaming at once.
-  auto participant = dds::Participant::create(dc);
-  ASSERT_TRUE(participant);
+  // The onboard side's DDS reader first, so the world starts streaming at once; on the
+  // local-only camera domain, as snbv_onboard's.
+  auto participant = dds::Participant::createCameraInput(dc);
+  ASSERT_TRUE(participant) << participant.error();
   struct Seen {
     double t_s;
     int w, h, rgb_w, rgb_h, masks;
@@ -214,16 +218,17 @@ TEST(SilWorldProcess, JudgesTargetsFromTheOnboardMeshAgainstGroundTruth) {
   // A stand-in for the onboard's telemetry: a small mesh of person-coloured triangles at
   // the scene's ground-truth person, then mode "done". The world must count the person as
   // found (privileged check against its ROI), end early, and exit 0.
-  WorldLayout layout;
   dds::DdsConfig dc = dds::testing::loopbackConfig();
+  WorldLayout layout(dc.camera_input.domain_id);
   auto scene = sim::loadScene((fs::path(SNBV_SOURCE_DIR) / "config" / "scenes" / "collapsed_room.yaml").string());
   ASSERT_TRUE(scene) << scene.error();
   ASSERT_FALSE(scene.value().truth.empty());
   const Eigen::Vector3f p = scene.value().truth[0].p_W.cast<float>();
 
   auto participant = dds::Participant::create(dc);
-  ASSERT_TRUE(participant);
-  auto subscriber = dds::FrameSubscriber::create(*participant.value(), [](const DepthImage&, const InstanceMasks&) {});
+  auto camera = dds::Participant::createCameraInput(dc);
+  ASSERT_TRUE(participant && camera);
+  auto subscriber = dds::FrameSubscriber::create(*camera.value(), [](const DepthImage&, const InstanceMasks&) {});
   auto telemetry = dds::TelemetryPublisher::create(*participant.value());
   ASSERT_TRUE(subscriber && telemetry);
   std::vector<Eigen::Vector3f> tri;

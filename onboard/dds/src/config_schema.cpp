@@ -14,7 +14,45 @@ std::string rosTopicProblem(const std::string& name) {
   return {};
 }
 
+std::string networkNameProblem(const std::string& name) {
+  if (name.empty()) return "empty";
+  for (const char ch : name) {
+    const bool ok = (ch >= 'a' && ch <= 'z') || (ch >= 'A' && ch <= 'Z') || (ch >= '0' && ch <= '9') || ch == '_' ||
+                    ch == '-' || ch == '.' || ch == ':';
+    if (!ok) return std::string("character '") + ch + "' is not allowed";
+  }
+  return {};
+}
+
 namespace {
+
+const config::TypedSection<DdsCameraInputConfig>& cameraInputSchema() {
+  static const auto schema = [] {
+    config::TypedSection<DdsCameraInputConfig> s(
+        "camera_input", "Where camera frames are taken from: by default only from the companion itself");
+    s.add("local_only", &DdsCameraInputConfig::local_only)
+        .doc("Camera topics on a domain of their own, bound to `interface`, multicast off, unicast discovery to "
+             "`peers` only (false: on dds.domain_id, open to anyone on that domain)");
+    s.add("domain_id", &DdsCameraInputConfig::domain_id).range(0, kMaxDomainId)
+        .doc("The camera domain (ROS_DOMAIN_ID of the camera driver and segmentation node); not dds.domain_id");
+    s.add("interface", &DdsCameraInputConfig::interface).items(1, 15)
+        .doc("The camera domain's only network interface: lo (camera on the companion) or a named one (a wired "
+             "link to a separate camera computer)");
+    s.addCheck("interface", "an interface name ([A-Za-z0-9_.:-])", [](const DdsCameraInputConfig& c) {
+      return networkNameProblem(c.interface);
+    });
+    s.add("peers", &DdsCameraInputConfig::peers).items(1, 8)
+        .doc("Addresses the camera domain's discovery goes to (unicast), e.g. 127.0.0.1");
+    s.addCheck("peers", "IP addresses or host names ([A-Za-z0-9_.:-])", [](const DdsCameraInputConfig& c) {
+      for (const std::string& p : c.peers) {
+        if (std::string problem = networkNameProblem(p); !problem.empty()) return "'" + p + "': " + problem;
+      }
+      return std::string();
+    });
+    return s;
+  }();
+  return schema;
+}
 
 const config::TypedSection<DdsSecurityConfig>& securitySchema() {
   static const auto schema = [] {
@@ -48,11 +86,36 @@ const config::TypedSection<DdsSecurityConfig>& securitySchema() {
 
 }  // namespace
 
+std::string domainIdProblem(const DdsConfig& c) {
+  if (c.domain_id < 0 || c.domain_id > kMaxDomainId) {
+    return "domain_id " + std::to_string(c.domain_id) + " outside 0.." + std::to_string(kMaxDomainId);
+  }
+  if (c.security.enabled && c.domain_id > kMaxSecureDomainId) {
+    return "domain_id " + std::to_string(c.domain_id) + " with security enabled: Cyclone's access control accepts 0.." +
+           std::to_string(kMaxSecureDomainId) + " only";
+  }
+  return {};
+}
+
+std::string cameraDomainProblem(const DdsConfig& c) {
+  if (!c.camera_input.local_only) return {};
+  if (c.camera_input.domain_id < 0 || c.camera_input.domain_id > kMaxDomainId) {
+    return "camera_input.domain_id " + std::to_string(c.camera_input.domain_id) + " outside 0.." +
+           std::to_string(kMaxDomainId);
+  }
+  if (c.camera_input.domain_id == c.domain_id) {
+    return "camera_input.domain_id " + std::to_string(c.camera_input.domain_id) +
+           " is also dds.domain_id: a local-only camera needs a domain of its own";
+  }
+  return {};
+}
+
 const config::TypedSection<DdsConfig>& ddsSchema() {
   static const auto schema = [] {
     config::TypedSection<DdsConfig> s("dds", "DDS telemetry and camera input (Cyclone DDS, ROS 2 wire types)");
     s.add("enabled", &DdsConfig::enabled).doc("Run the DDS participant (false: no DDS at all)");
-    s.add("domain_id", &DdsConfig::domain_id).range(0, 232).doc("DDS domain; the ground station's ROS_DOMAIN_ID");
+    s.add("domain_id", &DdsConfig::domain_id).range(0, kMaxDomainId)
+        .doc("DDS domain of the telemetry (the ground station's ROS_DOMAIN_ID); at most 230 with security");
     s.add("topic_prefix", &DdsConfig::topic_prefix).items(1, 64)
         .doc("Topics are rt/<prefix>/<name>, seen by ROS 2 as /<prefix>/<name>");
     s.add("map_frame", &DdsConfig::map_frame).items(1, 63).doc("frame_id of pose, path and mesh (W, ENU)");
@@ -95,6 +158,11 @@ const config::TypedSection<DdsConfig>& ddsSchema() {
                 {{"32FC1", DepthEncoding::k32FC1}, {"16UC1", DepthEncoding::k16UC1}})
         .doc("Encoding a frame publisher writes: metres as float, or millimetres as uint16");
     s.addSection("security", &DdsConfig::security, securitySchema());
+    s.addCheck("domain_id", "at most 230 when security is enabled (Cyclone's access control refuses larger ids)",
+               [](const DdsConfig& c) { return domainIdProblem(c); });
+    s.addSection("camera_input", &DdsConfig::camera_input, cameraInputSchema());
+    s.addCheck("camera_input", "camera_input.domain_id differs from domain_id when camera_input.local_only",
+               [](const DdsConfig& c) { return cameraDomainProblem(c); });
     s.add("max_path_poses", &DdsConfig::max_path_poses).range(2, 100000).unit("poses")
         .doc("Longer planned paths are truncated (counted)");
     s.add("max_mesh_triangles", &DdsConfig::max_mesh_triangles).range(1, 2000000).unit("triangles")

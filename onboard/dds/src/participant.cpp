@@ -1,5 +1,7 @@
 #include "snbv/dds/participant.hpp"
 
+#include <map>
+#include <mutex>
 #include <utility>
 
 #include "internal.hpp"
@@ -47,6 +49,65 @@ dds_qos_t* securityQos(const DdsSecurityConfig& s) {
   return q;
 }
 
+/// Cyclone's configuration of the local-only camera domain: `interface` only, no multicast,
+/// SPDP by unicast to `peers` at the ports of participant indices 0..30 (ParticipantIndex
+/// auto: each participant of the domain on one host takes the next free index). Names were
+/// checked by networkNameProblem, so nothing here can break out of the XML.
+std::string cameraDomainXml(const DdsCameraInputConfig& c) {
+  std::string peers;
+  for (const std::string& p : c.peers) peers += "<Peer Address=\"" + p + "\"/>";
+  return "<CycloneDDS><Domain Id=\"any\"><General><Interfaces><NetworkInterface name=\"" + c.interface +
+         "\"/></Interfaces><AllowMulticast>false</AllowMulticast></General><Discovery>"
+         "<ParticipantIndex>auto</ParticipantIndex><MaxAutoParticipantIndex>30</MaxAutoParticipantIndex><Peers>" +
+         peers + "</Peers></Discovery></Domain></CycloneDDS>";
+}
+
+/// The explicitly created camera domains of this process (Cyclone creates a domain once per
+/// process and id): the first participant creates it, the last one deletes it.
+struct ExplicitDomain {
+  dds_entity_t handle = 0;
+  int participants = 0;
+  std::string xml;
+};
+std::mutex explicit_domains_mutex;
+std::map<int, ExplicitDomain>& explicitDomains() {
+  static std::map<int, ExplicitDomain> domains;
+  return domains;
+}
+
+Result<bool, std::string> acquireCameraDomain(const DdsCameraInputConfig& c) {
+  const std::lock_guard<std::mutex> lock(explicit_domains_mutex);
+  ExplicitDomain& d = explicitDomains()[c.domain_id];
+  const std::string xml = cameraDomainXml(c);
+  if (d.participants > 0) {
+    if (d.xml != xml) {
+      return Err{"DDS: camera domain " + std::to_string(c.domain_id) +
+                 " already joined by this process with another interface or peers"};
+    }
+    ++d.participants;
+    return true;
+  }
+  const dds_entity_t h = dds_create_domain(static_cast<dds_domainid_t>(c.domain_id), xml.c_str());
+  if (h < 0) {
+    explicitDomains().erase(c.domain_id);
+    return Err{"Cyclone DDS refused the local-only camera domain " + std::to_string(c.domain_id) + " on interface '" +
+               c.interface + "': " + dds_strretcode(h) +
+               (h == DDS_RETCODE_PRECONDITION_NOT_MET ? " (this process is on that domain already: dds.domain_id?)"
+                                                     : " (no such interface?)")};
+  }
+  d = {h, 1, xml};
+  return true;
+}
+
+void releaseCameraDomain(int domain_id) {
+  const std::lock_guard<std::mutex> lock(explicit_domains_mutex);
+  auto it = explicitDomains().find(domain_id);
+  if (it == explicitDomains().end()) return;
+  if (--it->second.participants > 0) return;
+  (void)dds_delete(it->second.handle);  // a domain created explicitly is deleted explicitly
+  explicitDomains().erase(it);
+}
+
 }  // namespace
 
 TopicNames topicNames(const DdsConfig& config) {
@@ -64,7 +125,7 @@ Result<std::unique_ptr<Participant>, std::string> Participant::create(const DdsC
       return Err{"DDS: camera topic '" + *name + "': " + problem};
     }
   }
-  if (config.domain_id < 0 || config.domain_id > 232) return Err{std::string("dds.domain_id outside 0..232")};
+  if (const std::string problem = domainIdProblem(config); !problem.empty()) return Err{"dds." + problem};
   dds_qos_t* qos = config.security.enabled ? securityQos(config.security) : nullptr;
   const dds_entity_t pp = dds_create_participant(static_cast<dds_domainid_t>(config.domain_id), qos, nullptr);
   if (qos != nullptr) dds_delete_qos(qos);
@@ -73,12 +134,45 @@ Result<std::unique_ptr<Participant>, std::string> Participant::create(const DdsC
                std::to_string(config.domain_id) + ": " + dds_strretcode(pp) +
                " (check CYCLONEDDS_URI and the network interface)"};
   }
-  return std::unique_ptr<Participant>(new Participant(config, pp));
+  return std::unique_ptr<Participant>(new Participant(config, pp, -1));
 }
 
-Participant::Participant(const DdsConfig& config, std::int32_t handle)
-    : config_(config), topics_(topicNames(config)), handle_(handle) {}
+Result<std::unique_ptr<Participant>, std::string> Participant::createCameraInput(const DdsConfig& config) {
+  if (!config.camera_input.local_only) return create(config);
+  if (!config.enabled) return Err{std::string("DDS is disabled (dds.enabled: false)")};
+  for (const std::string* name : {&config.depth_topic, &config.camera_info_topic, &config.masks_topic}) {
+    if (const std::string problem = rosTopicProblem(*name); !problem.empty()) {
+      return Err{"DDS: camera topic '" + *name + "': " + problem};
+    }
+  }
+  const DdsCameraInputConfig& c = config.camera_input;
+  if (const std::string problem = cameraDomainProblem(config); !problem.empty()) return Err{"dds." + problem};
+  if (const std::string problem = networkNameProblem(c.interface); !problem.empty()) {
+    return Err{"dds.camera_input.interface '" + c.interface + "': " + problem};
+  }
+  if (c.peers.empty()) return Err{std::string("dds.camera_input.peers: empty")};
+  for (const std::string& p : c.peers) {
+    if (const std::string problem = networkNameProblem(p); !problem.empty()) {
+      return Err{"dds.camera_input.peers '" + p + "': " + problem};
+    }
+  }
+  if (auto acquired = acquireCameraDomain(c); !acquired) return Err{acquired.error()};
+  // No security on the camera domain: nothing outside `interface` reaches it.
+  const dds_entity_t pp = dds_create_participant(static_cast<dds_domainid_t>(c.domain_id), nullptr, nullptr);
+  if (pp < 0) {
+    releaseCameraDomain(c.domain_id);
+    return Err{std::string("Cyclone DDS refused to create a participant on the camera domain ") +
+               std::to_string(c.domain_id) + ": " + dds_strretcode(pp)};
+  }
+  return std::unique_ptr<Participant>(new Participant(config, pp, c.domain_id));
+}
 
-Participant::~Participant() { (void)dds_delete(handle_); }
+Participant::Participant(const DdsConfig& config, std::int32_t handle, int explicit_domain)
+    : config_(config), topics_(topicNames(config)), handle_(handle), explicit_domain_(explicit_domain) {}
+
+Participant::~Participant() {
+  (void)dds_delete(handle_);
+  if (explicit_domain_ >= 0) releaseCameraDomain(explicit_domain_);
+}
 
 }  // namespace snbv::dds

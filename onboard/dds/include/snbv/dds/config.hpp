@@ -4,6 +4,7 @@
 /// schema in config_schema.hpp.
 
 #include <string>
+#include <vector>
 
 namespace snbv::dds {
 
@@ -21,6 +22,23 @@ struct DdsSecurityConfig {
   std::string governance;            ///< signed (S/MIME) governance document
   std::string permissions;           ///< signed (S/MIME) permissions document
   std::string plugin_dir;            ///< where libdds_security_{auth,ac,crypto}.so are ("": Debian's libddsc0debian)
+};
+
+/// Where camera input is taken from (README.md "Nobody else's frames"). By default only from
+/// the companion itself: the camera topics live on a DDS domain of their own that this
+/// process joins with a Cyclone configuration of its own (CYCLONEDDS_URI does not apply to
+/// it): bound to `interface` only, multicast off, discovery by unicast to `peers` only. A
+/// participant elsewhere on the vehicle's network is never discovered there, so its samples
+/// are dropped by Cyclone before any reader sees them. The camera driver and segmentation
+/// node join that domain (ROS 2: ROS_DOMAIN_ID = `domain_id`, CYCLONEDDS_URI as in README.md).
+struct DdsCameraInputConfig {
+  /// true: camera topics on `domain_id`, local as above. false: camera topics on
+  /// dds.domain_id beside the telemetry, where anyone on that domain can publish frames
+  /// (then use dds.security).
+  bool local_only = true;
+  int domain_id = 1;                                ///< the camera domain (must differ from dds.domain_id)
+  std::string interface = "lo";                     ///< the only network interface of the camera domain
+  std::vector<std::string> peers{"127.0.0.1"};      ///< unicast discovery goes to these addresses only
 };
 
 struct DdsConfig {
@@ -58,6 +76,7 @@ struct DdsConfig {
   DepthEncoding depth_encoding = DepthEncoding::k32FC1;  ///< what a FramePublisher writes
 
   DdsSecurityConfig security;
+  DdsCameraInputConfig camera_input;
 
   int max_path_poses = 512;       ///< longer paths are truncated (counted)
   int max_mesh_triangles = 60000; ///< larger meshes are truncated (counted)

@@ -2,8 +2,9 @@
 /// One DDS domain participant (Cyclone DDS, C API) and the topic names of snbv. Every
 /// reader and writer (FrameSubscriber, FramePublisher, TelemetryPublisher,
 /// TelemetrySubscriber) is made from a Participant and must not outlive it. Cyclone's own
-/// configuration (network interface, peers) comes from the CYCLONEDDS_URI environment
-/// variable, as for any Cyclone or ROS 2 (rmw_cyclonedds_cpp) process; see README.md.
+/// configuration (network interface, peers) of the telemetry domain comes from the
+/// CYCLONEDDS_URI environment variable, as for any Cyclone or ROS 2 (rmw_cyclonedds_cpp)
+/// process; the local-only camera domain has its own (createCameraInput); see README.md.
 ///
 /// Threads: a Participant may be shared; each reader/writer object is used from one
 /// thread at a time. Cyclone runs its own receive and send threads inside the process.
@@ -41,6 +42,15 @@ class Participant {
   /// threads and opens its sockets). Error message if Cyclone refuses (bad
   /// CYCLONEDDS_URI, no usable network interface) or the config is inconsistent.
   [[nodiscard]] static Result<std::unique_ptr<Participant>, std::string> create(const DdsConfig& config);
+  /// The participant the camera topics use (FrameSubscriber onboard, FramePublisher on the
+  /// camera's side). With `camera_input.local_only` (the default): on domain
+  /// `camera_input.domain_id`, which this process joins with a Cyclone configuration of its
+  /// own (CYCLONEDDS_URI does not apply): `camera_input.interface` only, multicast off,
+  /// unicast discovery to `camera_input.peers` only, no DDS Security. Participants of this
+  /// process on that domain share the configuration (a second one with other settings is
+  /// refused). Without local_only: the same as create(). Start-up only (allocates). Error
+  /// message if the interface does not exist, the domain is dds.domain_id, or Cyclone refuses.
+  [[nodiscard]] static Result<std::unique_ptr<Participant>, std::string> createCameraInput(const DdsConfig& config);
   ~Participant();
   Participant(const Participant&) = delete;
   Participant& operator=(const Participant&) = delete;
@@ -51,10 +61,11 @@ class Participant {
   [[nodiscard]] std::int32_t handle() const noexcept { return handle_; }
 
  private:
-  Participant(const DdsConfig& config, std::int32_t handle);
+  Participant(const DdsConfig& config, std::int32_t handle, int explicit_domain);
   DdsConfig config_;
   TopicNames topics_;
   std::int32_t handle_;
+  int explicit_domain_;  ///< the camera domain this participant holds (-1: an implicit domain)
 };
 
 }  // namespace snbv::dds
