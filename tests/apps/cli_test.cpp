@@ -390,3 +390,45 @@ TEST(SnbvOnboard, BuiltInDefaultsWithAPlannerFileAreCheckedToo) {
   EXPECT_EQ(r.status, 2) << r.out;
   EXPECT_NE(r.out.find("built-in defaults + " + planner + ": planning.bounds: needs"), std::string::npos) << r.out;
 }
+
+// Domain ids that Cyclone would refuse at run time are refused by --check: with DDS Security
+// its access control accepts 0..230 only (the OMG DDS-Security documents' domain ids;
+// DdsSecurity.CycloneRefusesADomainAbove230WithSecurity shows Cyclone refusing 231), 233 and
+// above have no RTPS ports (ROS 2 "About Domain ID": 232 at most), and the local-only camera
+// domain cannot be the telemetry domain (Cyclone makes one domain per id and process).
+TEST(SnbvOnboard, DdsDomainsCycloneWouldRefuseAreRefusedAtCheck) {
+  const std::string dir = ::testing::TempDir();
+  const auto secure = [](int domain) {
+    return "dds:\n  domain_id: " + std::to_string(domain) + "\n  security:\n    enabled: true\n    identity_ca: /etc/snbv/dds/ca.pem\n"
+      "    identity_certificate: /etc/snbv/dds/vehicle.pem\n    private_key: /etc/snbv/dds/vehicle.key\n"
+      "    permissions_ca: /etc/snbv/dds/ca.pem\n    governance: /etc/snbv/dds/governance.p7s\n"
+           "    permissions: /etc/snbv/dds/permissions.p7s\n";
+  };
+  const auto file = [&](const std::string& name, const std::string& text) {
+    const std::string f = dir + "/" + name + ".yaml";
+    EXPECT_TRUE(writeFile(f, text.c_str()));
+    return f;
+  };
+  const auto sec231 = run(kOnboard + " --check --config " + file("dds_sec231", secure(231)));
+  EXPECT_EQ(sec231.status, 2) << sec231.out;
+  EXPECT_NE(sec231.out.find("dds.domain_id: domain_id 231 with security enabled: Cyclone's access control accepts "
+                            "0..230 only"),
+            std::string::npos)
+      << sec231.out;
+  const std::string sec230 = file("dds_sec230", secure(230));
+  EXPECT_EQ(run(kOnboard + " --check --config " + sec230).status, 0);
+  const auto env231 = run("env ROS_DOMAIN_ID=231 " + kOnboard + " --check --config " + sec230);
+  EXPECT_EQ(env231.status, 2) << env231.out;
+  EXPECT_NE(env231.out.find("ROS_DOMAIN_ID:2: dds.domain_id: domain_id 231 with security enabled"), std::string::npos)
+      << env231.out;
+  // Without security Cyclone takes 232 (its ports end at 65471), not 233.
+  EXPECT_EQ(run(kOnboard + " --check --config " + file("dds232", "dds:\n  domain_id: 232\n")).status, 0);
+  EXPECT_EQ(run(kOnboard + " --check --config " + file("dds233", "dds:\n  domain_id: 233\n")).status, 2);
+  // The camera domain is not the telemetry domain, from the file or from ROS_DOMAIN_ID.
+  const auto same = run(kOnboard + " --check --config " + file("dds_same", "dds:\n  camera_input:\n    domain_id: 0\n"));
+  EXPECT_EQ(same.status, 2) << same.out;
+  EXPECT_NE(same.out.find("camera_input.domain_id 0 is also dds.domain_id"), std::string::npos) << same.out;
+  const auto env1 = run("env ROS_DOMAIN_ID=1 " + kOnboard + " --check --config " + kSource + "/config/onboard.yaml");
+  EXPECT_EQ(env1.status, 2) << env1.out;
+  EXPECT_NE(env1.out.find("camera_input.domain_id 1 is also dds.domain_id"), std::string::npos) << env1.out;
+}

@@ -37,10 +37,12 @@ if(SNBV_LIBFUZZER_OK)  # tests/CMakeLists.txt probes clang and libFuzzer once
 endif()
 
 # DDS Security with Cyclone's plugins: certificates made with openssl at test time.
+# snbv_dds_types brings Cyclone's C API: one test asks Cyclone itself which domain ids it takes.
 snbv_test(dds_security_test SOURCES security_test.cpp tsan_suppressions.cpp
-  DEPS snbv::dds snbv::config Threads::Threads)
+  DEPS snbv::dds snbv::config snbv_dds_types Threads::Threads)
 target_include_directories(dds_security_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_compile_definitions(dds_security_test PRIVATE SNBV_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_compile_definitions(dds_security_test PRIVATE SNBV_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  SNBV_DDS_SECURITY_PLUGIN_DIR="${SNBV_DDS_SECURITY_PLUGIN_DIR}")
 
 # Camera input only from the companion: publishers in forked processes, one test per process.
 snbv_test(dds_camera_input_test SOURCES camera_input_test.cpp tsan_suppressions.cpp

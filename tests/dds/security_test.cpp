@@ -5,6 +5,7 @@
 // the shipped ones (onboard/dds/security/), signed here by a test permissions CA.
 #include <gtest/gtest.h>
 
+#include <dds/dds.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -16,6 +17,7 @@
 #include <vector>
 
 #include "loopback_env.hpp"
+#include "snbv/dds/config_schema.hpp"
 #include "snbv/dds/frames.hpp"
 #include "snbv/dds/participant.hpp"
 #include "test_frame.hpp"
@@ -108,6 +110,61 @@ TEST(DdsSecurity, AnUnauthenticatedParticipantsFramesNeverReachTheService) {
   EXPECT_EQ(intruder, 0u);
   EXPECT_EQ(seen.size(), 5u);
   EXPECT_EQ(sub.value()->stats().depth_samples, 5u);  // nothing else was even taken
+  (void)run("rm -rf " + dir);
+}
+
+// Cyclone itself, past our checks: with the security plugins and the shipped documents a
+// participant on 230 is made and one on 231 refused ("Could not find domain 231 in
+// governance"; documents naming 231 or 232 do not parse at all: "Can not parse governance
+// file", tried by hand with <max>232</max>), while without security 231 and 232 are accepted. Our config check says
+// the same (kMaxSecureDomainId; snbv_onboard --check: SnbvOnboard.DdsDomainsCycloneWouldRefuseAreRefusedAtCheck).
+TEST(DdsSecurity, CycloneRefusesADomainAbove230WithSecurity) {
+  if (!run("command -v openssl")) GTEST_SKIP() << "no openssl";
+  const std::string dir = ::testing::TempDir() + "/snbv-dds-sec-dom-" + std::to_string(::getpid());
+  ASSERT_TRUE(run("mkdir -p " + dir));
+  ASSERT_TRUE(makeCredentials(dir));
+  testing::useLoopback();
+  const std::string plugins = SNBV_DDS_SECURITY_PLUGIN_DIR;
+  const std::pair<const char*, std::string> props[] = {
+      {"dds.sec.auth.library.path", plugins + "/libdds_security_auth.so"},
+      {"dds.sec.auth.library.init", "init_authentication"},
+      {"dds.sec.auth.library.finalize", "finalize_authentication"},
+      {"dds.sec.crypto.library.path", plugins + "/libdds_security_crypto.so"},
+      {"dds.sec.crypto.library.init", "init_crypto"},
+      {"dds.sec.crypto.library.finalize", "finalize_crypto"},
+      {"dds.sec.access.library.path", plugins + "/libdds_security_ac.so"},
+      {"dds.sec.access.library.init", "init_access_control"},
+      {"dds.sec.access.library.finalize", "finalize_access_control"},
+      {"dds.sec.auth.identity_ca", "file:" + dir + "/ca.pem"},
+      {"dds.sec.auth.identity_certificate", "file:" + dir + "/vehicle.pem"},
+      {"dds.sec.auth.private_key", "file:" + dir + "/vehicle.key"},
+      {"dds.sec.access.permissions_ca", "file:" + dir + "/ca.pem"},
+      {"dds.sec.access.governance", "file:" + dir + "/governance.p7s"},
+      {"dds.sec.access.permissions", "file:" + dir + "/permissions.p7s"},
+  };
+  dds_qos_t* qos = dds_create_qos();
+  for (const auto& [name, value] : props) dds_qset_prop(qos, name, value.c_str());
+  const auto accepted = [&](int domain, bool secure) {
+    const dds_entity_t pp = dds_create_participant(static_cast<dds_domainid_t>(domain), secure ? qos : nullptr, nullptr);
+    if (pp > 0) (void)dds_delete(pp);
+    return pp > 0;
+  };
+  EXPECT_TRUE(accepted(230, true));
+  EXPECT_FALSE(accepted(231, true));
+  EXPECT_TRUE(accepted(231, false));
+  EXPECT_TRUE(accepted(232, false));
+  EXPECT_FALSE(accepted(233, false));
+  dds_delete_qos(qos);
+  DdsConfig c;
+  c.security.enabled = true;
+  c.domain_id = 230;
+  EXPECT_TRUE(domainIdProblem(c).empty());
+  c.domain_id = 231;
+  EXPECT_FALSE(domainIdProblem(c).empty());
+  c.security.enabled = false;
+  EXPECT_TRUE(domainIdProblem(c).empty());
+  c.domain_id = 233;
+  EXPECT_FALSE(domainIdProblem(c).empty());
   (void)run("rm -rf " + dir);
 }
 
