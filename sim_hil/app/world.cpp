@@ -397,7 +397,7 @@ int worldCommand(int argc, char** argv) {
         (void)system_time.refresh();
         const snbv::TimePoint wire =
             system_time.toSystem(now) + snbv::fromSeconds(stamp_offset_s + jitter(stamp_rng));
-        (void)frames_out.value()->publishAt(frame.depth, frame.masks, wire, /*with_camera_pose=*/false);
+        (void)frames_out.value()->publishAt(frame.depth, frame.masks, wire);
         ++frames;
       }
     }

@@ -432,3 +432,16 @@ TEST(SnbvOnboard, DdsDomainsCycloneWouldRefuseAreRefusedAtCheck) {
   EXPECT_EQ(env1.status, 2) << env1.out;
   EXPECT_NE(env1.out.find("camera_input.domain_id 1 is also dds.domain_id"), std::string::npos) << env1.out;
 }
+
+// DDS camera frames carry no pose (snbv_msgs/InstanceMasks has none): a configuration that
+// would take each frame's own pose over DDS fuses every frame at the identity, so it is refused.
+TEST(SnbvOnboard, FramePosesFromTheFrameAreRefusedWithDdsCameraInput) {
+  const std::string f = ::testing::TempDir() + "/frame_pose_frame.yaml";
+  ASSERT_TRUE(writeFile(f, "service:\n  frame_pose:\n    source: frame\n"));
+  const auto r = run(kOnboard + " --check --config " + f);
+  EXPECT_EQ(r.status, 2) << r.out;
+  EXPECT_NE(r.out.find("service.frame_pose.source 'frame' with DDS camera input"), std::string::npos) << r.out;
+  const std::string g = ::testing::TempDir() + "/frame_pose_frame_no_dds.yaml";
+  ASSERT_TRUE(writeFile(g, "service:\n  frame_pose:\n    source: frame\ndds:\n  enabled: false\n"));
+  EXPECT_EQ(run(kOnboard + " --check --config " + g).status, 0);
+}

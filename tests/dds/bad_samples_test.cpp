@@ -94,8 +94,6 @@ struct RawMasks {
     m.mask_index._length = m.mask_index._maximum = static_cast<std::uint32_t>(px.size());
     m.detections._buffer = det;
     m.detections._length = m.detections._maximum = 2;
-    m.has_camera_pose = true;
-    m.camera_pose.orientation.w = 1.0;
     m.rgb_in_depth.orientation.w = 1.0;
   }
 };
@@ -156,7 +154,7 @@ TEST(DdsBadSamples, EachIsCountedUnderItsReasonAndGoodFramesStillFlow) {
   ASSERT_EQ(dds_write(raw.depth, &d6.im), DDS_RETCODE_OK);
   ASSERT_TRUE(waitUntil([&] { return r.bad_intrinsics == 2; }, poll));
 
-  // Masks: a pixel naming a mask that is not listed; a bad score; no pose; NaN pose.
+  // Masks: a pixel naming a mask that is not listed; a bad score; a NaN and a non-unit T_C_RGB.
   RawMasks m1(40, 30, 3.0, 1);
   m1.px[5] = 7;
   ASSERT_EQ(dds_write(raw.masks, &m1.m), DDS_RETCODE_OK);
@@ -165,10 +163,10 @@ TEST(DdsBadSamples, EachIsCountedUnderItsReasonAndGoodFramesStillFlow) {
   ASSERT_EQ(dds_write(raw.masks, &m2.m), DDS_RETCODE_OK);
   ASSERT_TRUE(waitUntil([&] { return r.bad_masks == 2; }, poll));
   RawMasks m3(40, 30, 3.2, 3);
-  m3.m.has_camera_pose = false;
+  m3.m.rgb_in_depth.orientation.w = 2.0;  // not a unit quaternion
   ASSERT_EQ(dds_write(raw.masks, &m3.m), DDS_RETCODE_OK);
   RawMasks m4(40, 30, 3.3, 4);
-  m4.m.camera_pose.position.x = std::nan("");
+  m4.m.rgb_in_depth.position.x = std::nan("");
   ASSERT_EQ(dds_write(raw.masks, &m4.m), DDS_RETCODE_OK);
   ASSERT_TRUE(waitUntil([&] { return r.bad_pose == 2; }, poll));
   RawMasks m5(40, 30, 3.4, 5);

@@ -140,7 +140,6 @@ TEST(DdsCameraInput, FramesFromOffTheCompanionOrTheTelemetryDomainNeverCountTheL
   OtherInterface other;
   if (!findOtherInterface(other)) GTEST_SKIP() << "no network interface besides loopback";
   DdsConfig c = loopbackConfig();
-  c.require_camera_pose = false;
   ASSERT_TRUE(c.camera_input.local_only) << "the default";
   ASSERT_EQ(c.camera_input.interface, "lo");
   // A machine on the vehicle's network: the camera domain, but bound to `other` and
@@ -177,7 +176,6 @@ TEST(DdsCameraInput, ControlTheSamePublishersGetInWhenTheCameraDomainIsOpenToThe
   OtherInterface other;
   if (!findOtherInterface(other)) GTEST_SKIP() << "no network interface besides loopback";
   DdsConfig c = loopbackConfig();
-  c.require_camera_pose = false;
   DdsConfig on_other = c;
   on_other.camera_input.interface = other.name;
   on_other.camera_input.peers = {other.address};

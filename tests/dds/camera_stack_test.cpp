@@ -96,7 +96,6 @@ TEST(DdsCameraStamps, FutureStampsNegativeAndNanDepthAreRefusedAndCounted) {
   SystemTimeMap map(steady, &system);
   DdsConfig c = loopbackConfig();
   c.nan_depth_is_no_reading = false;  // the default: NaN is refused
-  c.require_camera_pose = false;
   auto world = Participant::create(c);
   auto onboard = Participant::create(c);
   ASSERT_TRUE(world && onboard);

@@ -85,7 +85,10 @@ void roundTrip(DepthEncoding encoding) {
     EXPECT_EQ(r.mask_count, 2);
     EXPECT_EQ(r.det[0].class_id, 1);
     EXPECT_FLOAT_EQ(r.det[1].score, 0.6f);
-    EXPECT_TRUE(r.T_W_C.isApprox(s.depth.T_W_C, 1e-12));
+    // The camera side's pose never crosses the wire (the service poses frames from the
+    // autopilot's stream): the frame arrives unposed.
+    ASSERT_FALSE(s.depth.T_W_C.isApprox(Eigen::Isometry3d::Identity()));
+    EXPECT_TRUE(r.T_W_C.matrix() == Eigen::Matrix4d::Identity());
   }
   const auto& st = sub.value()->stats();
   EXPECT_EQ(st.frames_delivered, sent.size());

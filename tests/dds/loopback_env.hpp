@@ -36,7 +36,6 @@ inline DdsConfig loopbackConfig() {
   c.depth_topic = "camera/depth";
   c.camera_info_topic = "camera/camera_info";
   c.masks_topic = "camera/instance_masks";
-  c.require_camera_pose = true;  // these tests check the self-posed path's pose checks
   c.nan_depth_is_no_reading = true;  // their frames carry a NaN pixel ("no reading", REP 117)
   return c;
 }

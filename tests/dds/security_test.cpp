@@ -56,7 +56,6 @@ TEST(DdsSecurity, AnUnauthenticatedParticipantsFramesNeverReachTheService) {
   ASSERT_TRUE(run("mkdir -p " + dir));
   ASSERT_TRUE(makeCredentials(dir));
   DdsConfig plain = loopbackConfig();
-  plain.require_camera_pose = false;
   DdsConfig secure = plain;
   secure.security = {true, dir + "/ca.pem", dir + "/vehicle.pem", dir + "/vehicle.key", dir + "/ca.pem",
                      dir + "/governance.p7s", dir + "/permissions.p7s", ""};

@@ -149,7 +149,6 @@ TEST(FramePose, AFrameOlderThanMaxFrameAgeInSystemTimeIsDroppedAndOneFromTheFutu
   ASSERT_TRUE(rig.start(error)) << error;
   // Camera side and onboard side over DDS, both stamping in system time (CLOCK_REALTIME).
   dds::DdsConfig dc = dds::testing::loopbackConfig();
-  dc.require_camera_pose = false;
   auto pw = dds::Participant::create(dc);
   auto po = dds::Participant::create(dc);
   ASSERT_TRUE(pw && po);
@@ -163,7 +162,7 @@ TEST(FramePose, AFrameOlderThanMaxFrameAgeInSystemTimeIsDroppedAndOneFromTheFutu
   const int w = rig.cfg.perception.camera.depth_width_px, h = rig.cfg.perception.camera.depth_height_px;
   auto f = dds::testing::makeFrame(w, h, 64, 48, TimePoint{}, 0.0);
   const auto send = [&](Duration from_now) {
-    return pub.value()->publishAt(f.depth, f.masks, system_time.systemNow() + from_now, false).isOk();
+    return pub.value()->publishAt(f.depth, f.masks, system_time.systemNow() + from_now).isOk();
   };
   const auto poll = [&] { (void)sub.value()->poll(); };
 

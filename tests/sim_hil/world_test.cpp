@@ -109,7 +109,6 @@ TEST(SilWorldProcess, FramesOverDdsAndAutopilotOnTheBus) {
   dc.depth_topic = defaults.depth_topic;  // the world publishes on the RealSense-like defaults
   dc.camera_info_topic = defaults.camera_info_topic;
   dc.masks_topic = defaults.masks_topic;
-  dc.require_camera_pose = false;  // no pose on the wire any more
   auto onboard_cfg = config::loadFile(layout.onboard.string(), onboardSchema());
   ASSERT_TRUE(onboard_cfg) << onboard_cfg.error().message();
   const OnboardConfig& oc = onboard_cfg.value();

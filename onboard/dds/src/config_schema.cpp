@@ -152,8 +152,6 @@ const config::TypedSection<DdsConfig>& ddsSchema() {
         .doc("Depth images and mask sets held while waiting for their partner");
     s.add("match_tolerance_s", &DdsConfig::match_tolerance_s).range(0.0, 0.1).unit("s")
         .doc("Depth and masks pair when their stamps differ by at most this");
-    s.add("require_camera_pose", &DdsConfig::require_camera_pose)
-        .doc("Reject frames whose instance-mask message carries no camera pose T_W_C");
     s.addChoice("depth_encoding", &DdsConfig::depth_encoding,
                 {{"32FC1", DepthEncoding::k32FC1}, {"16UC1", DepthEncoding::k16UC1}})
         .doc("Encoding a frame publisher writes: metres as float, or millimetres as uint16");

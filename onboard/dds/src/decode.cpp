@@ -120,10 +120,7 @@ Verdict checkMasks(const snbv_msgs_msg_dds__InstanceMasks_& m, const DecodeLimit
     worst = px[i] > worst ? px[i] : worst;
   }
   if (labelled && worst >= count) return {Reject::kBadMasks, "masks: a pixel names a mask that is not in detections"};
-  if ((m.has_camera_pose && !poseValid(m.camera_pose)) || (!m.has_camera_pose && limits.require_camera_pose) ||
-      !poseValid(m.rgb_in_depth)) {
-    return {Reject::kBadPose, "masks: camera pose missing, NaN or not a unit quaternion"};
-  }
+  if (!poseValid(m.rgb_in_depth)) return {Reject::kBadPose, "masks: rgb_in_depth NaN or not a unit quaternion"};
   return {};
 }
 

@@ -33,7 +33,6 @@ struct Verdict {
 struct DecodeLimits {
   std::uint32_t max_width_px = 0;
   std::uint32_t max_height_px = 0;
-  bool require_camera_pose = false;
   bool nan_depth_is_no_reading = false;
 };
 
@@ -46,7 +45,7 @@ struct DecodeLimits {
 [[nodiscard]] Verdict checkDepth(const sensor_msgs_msg_dds__Image_& im, const DecodeLimits& limits,
                                  const PinholeIntrinsics* info) noexcept;
 /// Instance masks: size and length, intrinsics, ≤ 64 detections of COCO classes with
-/// scores in [0, 1], every labelled pixel naming a listed detection, poses finite and unit.
+/// scores in [0, 1], every labelled pixel naming a listed detection, T_C_RGB finite and unit.
 [[nodiscard]] Verdict checkMasks(const snbv_msgs_msg_dds__InstanceMasks_& m, const DecodeLimits& limits) noexcept;
 /// True for 32FC1 (after checkDepth accepted it, the only other encoding is 16UC1).
 [[nodiscard]] bool isFloatDepth(const sensor_msgs_msg_dds__Image_& im) noexcept;

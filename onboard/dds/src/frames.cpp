@@ -286,7 +286,7 @@ struct FrameSubscriber::Impl {
     depth_out.stamp = d.stamp;
     depth_out.intrinsics = info;
     depth_out.depth_m = depth_m.data();
-    depth_out.T_W_C = mk.has_camera_pose ? toIsometry(mk.camera_pose) : Eigen::Isometry3d::Identity();
+    depth_out.T_W_C = Eigen::Isometry3d::Identity();  // not on the wire: the service poses it (frame_pose)
 
     masks_out.stamp = m.stamp;
     masks_out.intrinsics = {static_cast<int>(mk.width), static_cast<int>(mk.height), mk.fx, mk.fy, mk.cx, mk.cy};
@@ -389,7 +389,7 @@ Result<std::unique_ptr<FrameSubscriber>, std::string> FrameSubscriber::create(Pa
   impl->sink = std::move(sink);
   impl->system_time = system_time;
   impl->limits = {static_cast<std::uint32_t>(c.max_width_px), static_cast<std::uint32_t>(c.max_height_px),
-                  c.require_camera_pose, c.nan_depth_is_no_reading};
+                  c.nan_depth_is_no_reading};
   auto readers = createCameraEndpoints(participant, false, c.reader_depth);
   if (!readers) return Err{readers.error()};
   impl->depth_reader = readers.value()[kDepth];
@@ -511,13 +511,12 @@ Result<std::unique_ptr<FramePublisher>, std::string> FramePublisher::create(Part
 FramePublisher::FramePublisher(std::unique_ptr<Impl> impl) noexcept : impl_(std::move(impl)) {}
 FramePublisher::~FramePublisher() = default;
 
-Status FramePublisher::publish(const DepthImage& depth, const InstanceMasks& masks, bool with_camera_pose) noexcept {
+Status FramePublisher::publish(const DepthImage& depth, const InstanceMasks& masks) noexcept {
   const TimePoint wire = impl_->system_time != nullptr ? impl_->system_time->toSystem(depth.stamp) : depth.stamp;
-  return publishAt(depth, masks, wire, with_camera_pose);
+  return publishAt(depth, masks, wire);
 }
 
-Status FramePublisher::publishAt(const DepthImage& depth, const InstanceMasks& masks, TimePoint wire_stamp,
-                                 bool with_camera_pose) noexcept {
+Status FramePublisher::publishAt(const DepthImage& depth, const InstanceMasks& masks, TimePoint wire_stamp) noexcept {
   Impl& m = *impl_;
   const PinholeIntrinsics& k = depth.intrinsics;
   const PinholeIntrinsics& kr = masks.intrinsics;
@@ -578,8 +577,6 @@ Status FramePublisher::publishAt(const DepthImage& depth, const InstanceMasks& m
   for (int i = 0; i < masks.mask_count; ++i) {
     m.detections[static_cast<std::size_t>(i)] = {masks.detections[i].class_id, masks.detections[i].score};
   }
-  m.masks.has_camera_pose = with_camera_pose;
-  m.masks.camera_pose = toPose(depth.T_W_C);
   m.masks.rgb_in_depth = toPose(masks.T_C_RGB);
 
   const bool ok = m.write(m.info_writer, &m.info) & m.write(m.depth_writer, &m.image) &

@@ -161,6 +161,15 @@ const config::TypedSection<OnboardConfig>& onboardSchema() {
     s.addSection("link", &OnboardConfig::link, linkSchema());
     s.addSection("service", &OnboardConfig::service, serviceSchema());
     s.addSection("dds", &OnboardConfig::dds, dds::ddsSchema());
+    // Camera frames over DDS carry no pose (a driver does not know it): "frame" would fuse
+    // every one of them at the identity.
+    s.addCheck("service", "service.frame_pose.source: autopilot while dds.enabled (DDS frames carry no pose)",
+               [](const OnboardConfig& c) {
+                 return c.dds.enabled && c.service.frame_pose.source == FramePoseSource::kFrame
+                            ? std::string("service.frame_pose.source 'frame' with DDS camera input: DDS frames carry "
+                                          "no pose, they would all be fused at the identity")
+                            : std::string();
+               });
     addBudgetChecks(s);
     return s;
   }();

@@ -38,7 +38,7 @@ char* const kEncodings[] = {kEnc32, kEnc16, kEncRgb, kEncEmpty};
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   using namespace snbv::dds::detail;
   Reader r{data, size};
-  DecodeLimits limits{r.take<std::uint8_t>() % 128u + 1u, r.take<std::uint8_t>() % 128u + 1u, (r.take<std::uint8_t>() & 1) != 0,
+  DecodeLimits limits{r.take<std::uint8_t>() % 128u + 1u, r.take<std::uint8_t>() % 128u + 1u,
                       (r.take<std::uint8_t>() & 1) != 0};
   const std::uint8_t kind = r.take<std::uint8_t>() % 3u;
   if (kind == 0) {
@@ -75,8 +75,6 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   m.fy = r.take<double>();
   m.cx = r.take<double>();
   m.cy = r.take<double>();
-  m.has_camera_pose = (r.take<std::uint8_t>() & 1) != 0;
-  m.camera_pose.orientation.w = r.take<double>();
   m.rgb_in_depth.orientation.w = r.take<double>();
   std::vector<snbv_msgs_msg_dds__Detection_> det(r.take<std::uint8_t>() % 80u);
   for (auto& d : det) {

@@ -72,7 +72,6 @@ struct DdsConfig {
   int max_height_px = 800;
   int max_pending_frames = 3;     ///< depth images / mask sets waiting for their partner
   double match_tolerance_s = 0.001;  ///< depth and masks pair when their stamps differ by at most this
-  bool require_camera_pose = false;  ///< reject frames whose masks carry no camera pose (old self-posed path)
   DepthEncoding depth_encoding = DepthEncoding::k32FC1;  ///< what a FramePublisher writes
 
   DdsSecurityConfig security;

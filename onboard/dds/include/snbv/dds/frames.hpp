@@ -8,8 +8,8 @@
 /// (CLOCK_REALTIME, as every ROS 2 driver stamps); given a SystemTimeMap, both ends convert
 /// to and from the steady clock the service runs on, and the subscriber refuses stamps in
 /// the future. The frame's pose is not on the wire: the service interpolates it from the
-/// autopilot's stream at the stamp (service.frame_pose). The old self-posed path (a pose in
-/// the instance-mask message, `require_camera_pose`) remains for tests only.
+/// autopilot's stream at the stamp (service.frame_pose); delivered frames carry an identity
+/// T_W_C.
 
 #include <cstdint>
 #include <functional>
@@ -31,7 +31,7 @@ struct FrameRejects {
   std::uint64_t bad_intrinsics = 0;   ///< NaN/Inf/non-positive focal length, or camera info of another size
   std::uint64_t no_camera_info = 0;   ///< a depth image before any valid camera info
   std::uint64_t bad_masks = 0;        ///< mask index out of range, > 64 detections, bad score or class
-  std::uint64_t bad_pose = 0;         ///< no camera pose (when required), or NaN / non-unit quaternion
+  std::uint64_t bad_pose = 0;         ///< rgb_in_depth (T_C_RGB) NaN or not a unit quaternion
   std::uint64_t unmatched = 0;        ///< depth or masks whose partner never came (stamp mismatch)
   std::uint64_t overflow = 0;         ///< pending frames evicted because max_pending_frames were waiting
   std::uint64_t bad_depth = 0;        ///< 32FC1 with negative (or, unless nan_depth_is_no_reading, NaN/Inf) depth
@@ -113,16 +113,14 @@ class FramePublisher {
   FramePublisher& operator=(const FramePublisher&) = delete;
 
   /// Writes one frame: depth (depth_encoding of the config) and camera info stamped
-  /// `depth.stamp`, then the masks with the same stamp, the next seq and, when
-  /// `with_camera_pose`, depth.T_W_C. One thread; snbv allocates nothing (Cyclone
+  /// `depth.stamp`, then the masks with the same stamp and the next seq (depth.T_W_C is not
+  /// sent: a camera driver does not know it). One thread; snbv allocates nothing (Cyclone
   /// allocates one serialised sample per write). kResourceExhausted when a write timed out
   /// (counted); kInvalidArgument for an image larger than the configured maximum.
-  [[nodiscard]] Status publish(const DepthImage& depth, const InstanceMasks& masks,
-                               bool with_camera_pose = true) noexcept;
+  [[nodiscard]] Status publish(const DepthImage& depth, const InstanceMasks& masks) noexcept;
   /// The same with the stamp given in system time on the wire as it is (a camera whose
   /// clock is offset or jitters: the SIL world's stamp model).
-  [[nodiscard]] Status publishAt(const DepthImage& depth, const InstanceMasks& masks, TimePoint wire_stamp,
-                                 bool with_camera_pose) noexcept;
+  [[nodiscard]] Status publishAt(const DepthImage& depth, const InstanceMasks& masks, TimePoint wire_stamp) noexcept;
   [[nodiscard]] const FramePublisherStats& stats() const noexcept;
   /// Readers currently matched on the depth topic (for start-up waits and tests).
   [[nodiscard]] int matchedReaders() const noexcept;

@@ -11,6 +11,4 @@ float64 cx
 float64 cy
 uint8[] mask_index
 Detection[] detections
-bool has_camera_pose
-geometry_msgs/Pose camera_pose
 geometry_msgs/Pose rgb_in_depth
