@@ -133,12 +133,18 @@ void AutopilotLink::autopilotRebooted() noexcept {
 }
 
 void AutopilotLink::streamReceived(std::uint32_t msgid, std::uint32_t time_boot_ms, TimePoint now) noexcept {
-  // A clock going back by more than a second is a reboot (small steps are reordering).
-  if (boot_ms_known_ && time_boot_ms + 1000u < last_boot_ms_) {
-    autopilotRebooted();
+  // A clock going back by more than a second is a reboot (small steps back are reordering);
+  // so is one that jumps further ahead than our own clock went (+1 s). Both in modulo-2^32
+  // arithmetic: time_boot_ms wraps every 49.7 days, and 0xFFFFFFF0 → 0x10 is 32 ms forward.
+  if (boot_ms_known_) {
+    const std::uint32_t back_ms = last_boot_ms_ - time_boot_ms;
+    const std::uint32_t ahead_ms = time_boot_ms - last_boot_ms_;
+    const double elapsed_ms = toSeconds(now - last_boot_rx_) * 1000.0;
+    if (back_ms > 1000u && static_cast<double>(ahead_ms) > elapsed_ms + 1000.0) autopilotRebooted();
   }
   boot_ms_known_ = true;
   last_boot_ms_ = time_boot_ms;
+  last_boot_rx_ = now;
   for (Stream& s : streams_) {
     if (s.msgid != msgid) continue;
     s.last_rx = now;
@@ -242,7 +248,7 @@ void AutopilotLink::handleMavlink(const mavlink::Frame& f, TimePoint now) noexce
     case mavlink::LocalPositionNed::kId: {
       (void)unpack(f, last_pos_);
       streamReceived(f.header.msgid, last_pos_.time_boot_ms, now);
-      if (TimePoint t{}; pose_sink_ != nullptr && autopilotTime(last_pos_.time_boot_ms, t)) {
+      if (TimePoint t{}; pose_sink_ != nullptr && autopilotTime(last_pos_.time_boot_ms, now, t)) {
         pose_sink_->onPosition(t, ned::toEnu(Eigen::Vector3d(last_pos_.x, last_pos_.y, last_pos_.z)));
       }
       if (!att_heard_) break;  // no state without an attitude (never a made-up yaw)
@@ -269,7 +275,7 @@ void AutopilotLink::handleMavlink(const mavlink::Frame& f, TimePoint now) noexce
       (void)unpack(f, last_att_);
       streamReceived(f.header.msgid, last_att_.time_boot_ms, now);
       att_heard_ = true;
-      if (TimePoint t{}; pose_sink_ != nullptr && autopilotTime(last_att_.time_boot_ms, t)) {
+      if (TimePoint t{}; pose_sink_ != nullptr && autopilotTime(last_att_.time_boot_ms, now, t)) {
         pose_sink_->onAttitude(
             t, ned::attitudeToEnu(Eigen::Quaterniond(last_att_.q1, last_att_.q2, last_att_.q3, last_att_.q4)));
       }
@@ -323,12 +329,12 @@ void AutopilotLink::handleTimesync(const mavlink::Timesync& m, TimePoint now) no
   if (sendMavlink(answer).isOk()) ++stats_.timesync_requests_answered;
 }
 
-bool AutopilotLink::autopilotTime(std::uint32_t time_boot_ms, TimePoint& out) noexcept {
+bool AutopilotLink::autopilotTime(std::uint32_t time_boot_ms, TimePoint now, TimePoint& out) noexcept {
   if (!timesync_.synced()) {
     ++stats_.pose_samples_unsynced;
     return false;
   }
-  out = timesync_.toCompanion(static_cast<std::int64_t>(time_boot_ms) * 1000000);
+  out = timesync_.bootMsToCompanion(time_boot_ms, now);
   return true;
 }
 

@@ -106,6 +106,16 @@ TimePoint TimeSyncEstimator::toCompanion(std::int64_t autopilot_ns) const noexce
   return TimePoint{Duration{ref_ns_ + static_cast<std::int64_t>(std::llround(t_rel * 1e9))}};
 }
 
+TimePoint TimeSyncEstimator::bootMsToCompanion(std::uint32_t time_boot_ms, TimePoint now) const noexcept {
+  constexpr std::int64_t kWrapMs = std::int64_t{1} << 32;
+  const std::int64_t autopilot_now_ms = (now.time_since_epoch().count() + offsetAt(now)) / 1000000;
+  // The number of wraps k that puts k · 2^32 + time_boot_ms nearest to the autopilot's now.
+  const std::int64_t d = autopilot_now_ms - static_cast<std::int64_t>(time_boot_ms) + kWrapMs / 2;
+  std::int64_t wraps = d >= 0 ? d / kWrapMs : -((-d + kWrapMs - 1) / kWrapMs);
+  if (wraps < 0) wraps = 0;  // no time before its boot
+  return toCompanion((wraps * kWrapMs + static_cast<std::int64_t>(time_boot_ms)) * 1000000);
+}
+
 TimeSyncStats TimeSyncEstimator::stats(TimePoint now) const noexcept {
   TimeSyncStats s = stats_;
   s.offset_s = static_cast<double>(offsetAt(now)) * 1e-9;

@@ -669,5 +669,41 @@ TEST_F(FaultySil, FloodOfForeignIdsLeavesSetpointJitterUnchanged) {
   EXPECT_GT(companion_port.stats().rx_filtered, 10000u);
 }
 
+// The autopilot's time_boot_ms wraps (uint32 ms: after 49.7 days of uptime) during the
+// run: not a reboot, and the pose samples before and after it are stamped at the times they
+// were taken (through TIMESYNC, whose 64-bit tc1 does not wrap).
+struct WrappingSil : Sil {
+  static constexpr double kWrapS = 4294967.296;  // 2^32 ms
+  struct Samples final : PoseSampleSink {
+    const Clock* clock = nullptr;
+    std::vector<double> lag_s;  // our clock at arrival − the sample's stamp
+    void onPosition(TimePoint t, const Eigen::Vector3d&) noexcept override { lag_s.push_back(toSeconds(clock->now() - t)); }
+    void onAttitude(TimePoint t, const Eigen::Quaterniond&) noexcept override {
+      lag_s.push_back(toSeconds(clock->now() - t));
+    }
+  } samples;
+  void SetUp() override {
+    ap_config.boot_clock_offset_s = kWrapS - 10.0;  // its time_boot_ms wraps 10 s into the run
+    Sil::SetUp();
+    samples.clock = &clock;
+    link->setPoseSampleSink(&samples);
+  }
+};
+
+TEST_F(WrappingSil, TimeBootMsWrapIsNotARebootAndPoseSamplesKeepTheirTimes) {
+  ASSERT_TRUE(runUntil([&] { return link->state() == LinkState::kStandby; }, std::chrono::seconds(2)));
+  run(std::chrono::seconds(6));
+  const std::size_t before_wrap = samples.lag_s.size();
+  ASSERT_GT(before_wrap, 100u) << "pose samples flow once TIMESYNC has synced";
+  run(std::chrono::seconds(10));  // through the wrap
+  EXPECT_EQ(link->stats().autopilot_reboots, 0u);
+  EXPECT_EQ(link->timeSync().stats(clock.now()).resets, 0u);
+  EXPECT_EQ(link->state(), LinkState::kStandby);
+  ASSERT_GT(samples.lag_s.size(), before_wrap + 300u) << "20 Hz of each stream after the wrap";
+  double worst = 0.0;
+  for (const double lag : samples.lag_s) worst = std::max(worst, std::fabs(lag));
+  EXPECT_LT(worst, 0.05) << "a sample stamped " << worst << " s away from when it arrived";
+}
+
 }  // namespace
 }  // namespace snbv

@@ -99,5 +99,30 @@ TEST(TimeSync, AnAutopilotRebootRestartsTheEstimate) {
   EXPECT_NEAR(est.stats(now).offset_s, truth.offsetAt(now), 0.002);
 }
 
+// MAVLink's time_boot_ms is a uint32 of milliseconds (common.xml: LOCAL_POSITION_NED,
+// ATTITUDE_QUATERNION), so it wraps after 2^32 ms = 49.7 days of autopilot uptime, while
+// TIMESYNC's tc1 (int64 ns, micros64() in ArduPilot) does not. Samples on both sides of the
+// wrap must map to the companion times they were taken at.
+TEST(TimeSync, TimeBootMsWrapAfter49DaysMapsToConsecutiveCompanionTimes) {
+  constexpr double kWrapS = 4294967.296;  // 2^32 ms
+  const TrueClock truth{kWrapS - 2.0 - 1000.0, 0.0, TimePoint{std::chrono::seconds(1000)}};  // wraps 2 s in
+  TimeSyncEstimator est;
+  TimePoint now = truth.t0;
+  std::mt19937 rng(11);
+  exchange(est, truth, now, 10, milliseconds(500), milliseconds(4), rng);  // 5 s: past the wrap
+  ASSERT_TRUE(est.synced());
+  ASSERT_GT(static_cast<double>(truth.at(now)) * 1e-9, kWrapS);
+  int wrapped = 0;
+  for (TimePoint t = truth.t0; t <= now; t += milliseconds(50)) {
+    const auto boot_ms = static_cast<std::uint32_t>(truth.at(t) / 1000000);  // as the autopilot sends it
+    wrapped += boot_ms < 5000u ? 1 : 0;
+    EXPECT_NEAR(toSeconds(est.bootMsToCompanion(boot_ms, now) - t), 0.0, 0.004) << toSeconds(t - truth.t0);
+  }
+  EXPECT_GT(wrapped, 40) << "samples after the wrap";
+  // A sample from just before the wrap, heard just after it, is still the earlier time.
+  const auto last_before = static_cast<std::uint32_t>(0xFFFFFFFFu - 20u);
+  EXPECT_LT(est.bootMsToCompanion(last_before, now), est.bootMsToCompanion(10u, now));
+}
+
 }  // namespace
 }  // namespace snbv

@@ -220,7 +220,7 @@ class AutopilotLink final : private TransportEvents {
   void onPeerHealth(std::uint8_t health) noexcept override { autopilot_.node_health = health; }
   void handleAck(const mavlink::CommandAck& ack, TimePoint now) noexcept;
   void handleTimesync(const mavlink::Timesync& m, TimePoint now) noexcept;
-  [[nodiscard]] bool autopilotTime(std::uint32_t time_boot_ms, TimePoint& out) noexcept;
+  [[nodiscard]] bool autopilotTime(std::uint32_t time_boot_ms, TimePoint now, TimePoint& out) noexcept;
   void streamReceived(std::uint32_t msgid, std::uint32_t time_boot_ms, TimePoint now) noexcept;
   void autopilotRebooted() noexcept;
   void requestStreams(TimePoint now) noexcept;
@@ -265,6 +265,7 @@ class AutopilotLink final : private TransportEvents {
   bool uptime_known_ = false;
   std::uint32_t last_uptime_s_ = 0;
   std::uint32_t last_boot_ms_ = 0;
+  TimePoint last_boot_rx_{};  ///< our clock when last_boot_ms_ was heard
   bool boot_ms_known_ = false;
   static constexpr std::size_t kTextQueue = 4;
   std::array<mavlink::StatusText, kTextQueue> texts_{};

@@ -60,6 +60,12 @@ class TimeSyncEstimator {
   [[nodiscard]] std::int64_t offsetAt(TimePoint t) const noexcept;
   /// Companion time of autopilot time `autopilot_ns` (ns since its boot). Valid when synced().
   [[nodiscard]] TimePoint toCompanion(std::int64_t autopilot_ns) const noexcept;
+  /// Companion time of a MAVLink `time_boot_ms` (uint32 ms since boot: it wraps every
+  /// 2^32 ms, 49.7 days) heard at companion time `now`. The full time is the one congruent
+  /// to it modulo 2^32 ms that lies nearest to the autopilot's time at `now` (from this
+  /// estimate, whose TIMESYNC tc1 is 64-bit and does not wrap), so samples on both sides of
+  /// a wrap map to consecutive times. Valid when synced().
+  [[nodiscard]] TimePoint bootMsToCompanion(std::uint32_t time_boot_ms, TimePoint now) const noexcept;
   /// Stats with offset_s / drift_ppm evaluated at `now`.
   [[nodiscard]] TimeSyncStats stats(TimePoint now) const noexcept;
   TimeSyncStats& counters() noexcept { return stats_; }
