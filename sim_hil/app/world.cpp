@@ -266,6 +266,7 @@ int worldCommand(int argc, char** argv) {
   // camera domain, local only unless its dds.camera_input says otherwise), the onboard's
   // telemetry in (for the privileged metrics).
   dds.camera_input = onboard.dds.camera_input;
+  dds.qos = onboard.dds.qos;  // a reader and a writer must agree (a transient_local reader needs such a writer)
   auto participant = snbv::dds::Participant::create(dds);
   auto camera_participant = snbv::dds::Participant::createCameraInput(dds);
   if (!participant || !camera_participant) {

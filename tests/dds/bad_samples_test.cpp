@@ -102,7 +102,7 @@ TEST(DdsBadSamples, EachIsCountedUnderItsReasonAndGoodFramesStillFlow) {
   DdsConfig c = loopbackConfig();
   c.max_width_px = 128;
   c.max_height_px = 96;
-  c.reader_depth = 16;
+  c.qos.depth_image.history_depth = c.qos.camera_info.history_depth = c.qos.masks.history_depth = 16;
   c.max_samples_per_take = 16;
   FrameLink net(c, false);
   ASSERT_TRUE(net.ready);

@@ -42,8 +42,7 @@ double threadCpuS() {
 
 TEST(DdsFlood, ReaderLoopKeepsItsPeriodAndDropsAreCounted) {
   DdsConfig c = loopbackConfig();
-  c.reader_depth = 2;
-  c.writer_depth = 2;
+  c.qos.depth_image.history_depth = c.qos.camera_info.history_depth = c.qos.masks.history_depth = 2;
   c.max_samples_per_take = 2;
   c.max_pending_frames = 3;
   FrameLink net(c, true);

@@ -54,6 +54,39 @@ const config::TypedSection<DdsCameraInputConfig>& cameraInputSchema() {
   return schema;
 }
 
+const config::TypedSection<TopicQos>& topicQosSchema() {
+  static const auto schema = [] {
+    config::TypedSection<TopicQos> s("qos", "Our reader's or writer's QoS on one topic");
+    s.addChoice("reliability", &TopicQos::reliability,
+                {{"reliable", Reliability::kReliable}, {"best_effort", Reliability::kBestEffort}})
+        .doc("reliable (a reader then matches reliable writers only) or best_effort (matches any writer)");
+    s.addChoice("durability", &TopicQos::durability,
+                {{"volatile", Durability::kVolatile}, {"transient_local", Durability::kTransientLocal}})
+        .doc("volatile, or transient_local: the writer keeps its last history_depth samples for late readers (a "
+             "transient_local reader matches transient_local writers only)");
+    s.add("history_depth", &TopicQos::history_depth).range(1, 64).unit("samples")
+        .doc("KEEP_LAST depth; a flood replaces the oldest samples");
+    return s;
+  }();
+  return schema;
+}
+
+const config::TypedSection<DdsQosConfig>& qosSchema() {
+  static const auto schema = [] {
+    config::TypedSection<DdsQosConfig> s("qos", "Every topic's QoS (defaults: realsense2_camera 4.x and rclcpp's)");
+    const auto& t = topicQosSchema();
+    s.addSection("depth_image", &DdsQosConfig::depth_image, t);
+    s.addSection("camera_info", &DdsQosConfig::camera_info, t);
+    s.addSection("masks", &DdsQosConfig::masks, t);
+    s.addSection("pose", &DdsQosConfig::pose, t);
+    s.addSection("path", &DdsQosConfig::path, t);
+    s.addSection("status", &DdsQosConfig::status, t);
+    s.addSection("map_mesh", &DdsQosConfig::map_mesh, t);
+    return s;
+  }();
+  return schema;
+}
+
 const config::TypedSection<DdsSecurityConfig>& securitySchema() {
   static const auto schema = [] {
     config::TypedSection<DdsSecurityConfig> s("security", "DDS Security: authentication, access control, encryption");
@@ -129,21 +162,15 @@ const config::TypedSection<DdsConfig>& ddsSchema() {
           "Depth images (sensor_msgs/Image 16UC1 mm or 32FC1 m); '/x' absolute, 'x' under the prefix");
     topic("camera_info_topic", &DdsConfig::camera_info_topic, "The depth camera's sensor_msgs/CameraInfo");
     topic("masks_topic", &DdsConfig::masks_topic, "Instance masks (snbv_msgs/InstanceMasks) of the segmentation node");
-    s.add("camera_reliable", &DdsConfig::camera_reliable)
-        .doc("Camera readers RELIABLE (match reliable writers only) or BEST_EFFORT (match any writer)");
     s.add("max_stamp_future_s", &DdsConfig::max_stamp_future_s).range(0.0, 10.0).unit("s")
         .doc("Camera samples stamped further ahead of our system time are refused (future_stamp)");
     s.add("nan_depth_is_no_reading", &DdsConfig::nan_depth_is_no_reading)
         .doc("32FC1 depth: NaN/Inf pixels mean no reading (REP 117) instead of refusing the image");
-    s.add("reader_depth", &DdsConfig::reader_depth).range(1, 64).unit("samples")
-        .doc("KEEP_LAST history depth of every reader; older samples are replaced");
-    s.add("writer_depth", &DdsConfig::writer_depth).range(1, 64).unit("samples")
-        .doc("KEEP_LAST history depth of every writer");
+    s.addSection("qos", &DdsConfig::qos, qosSchema());
     s.add("max_samples_per_take", &DdsConfig::max_samples_per_take).range(1, 64).unit("samples")
         .doc("Samples one poll takes from one reader, at most (bounds the poll's cost)");
     s.add("writer_max_blocking_s", &DdsConfig::writer_max_blocking_s).range(0.0, 0.1).unit("s")
         .doc("A reliable write waits at most this long for queue space, then fails and is counted");
-    s.add("reliable", &DdsConfig::reliable).doc("RELIABLE delivery (true) or BEST_EFFORT (false)");
     s.add("max_width_px", &DdsConfig::max_width_px).range(16, 8192).unit("px")
         .doc("Widest depth or mask image accepted (buffers are sized for it)");
     s.add("max_height_px", &DdsConfig::max_height_px).range(16, 8192).unit("px")

@@ -370,13 +370,14 @@ enum CameraTopic : std::size_t { kDepth, kInfo, kMasks, kCameraTopicCount };
 using CameraEndpoints = std::array<dds_entity_t, kCameraTopicCount>;
 
 /// The camera topics of `participant` with a writer (`writer`) or a reader on each.
-Result<CameraEndpoints, std::string> createCameraEndpoints(Participant& participant, bool writer, int depth) {
+Result<CameraEndpoints, std::string> createCameraEndpoints(Participant& participant, bool writer) {
   const TopicNames& t = participant.topics();
+  const DdsQosConfig& q = participant.config().qos;
   return detail::createEndpoints<kCameraTopicCount>(
       participant,
       {&sensor_msgs_msg_dds__Image__desc, &sensor_msgs_msg_dds__CameraInfo__desc,
        &snbv_msgs_msg_dds__InstanceMasks__desc},
-      {&t.depth, &t.camera_info, &t.instance_masks}, writer, depth, "camera", participant.config().camera_reliable);
+      {&t.depth, &t.camera_info, &t.instance_masks}, {&q.depth_image, &q.camera_info, &q.masks}, writer, "camera");
 }
 
 }  // namespace
@@ -390,7 +391,7 @@ Result<std::unique_ptr<FrameSubscriber>, std::string> FrameSubscriber::create(Pa
   impl->system_time = system_time;
   impl->limits = {static_cast<std::uint32_t>(c.max_width_px), static_cast<std::uint32_t>(c.max_height_px),
                   c.nan_depth_is_no_reading};
-  auto readers = createCameraEndpoints(participant, false, c.reader_depth);
+  auto readers = createCameraEndpoints(participant, false);
   if (!readers) return Err{readers.error()};
   impl->depth_reader = readers.value()[kDepth];
   impl->info_reader = readers.value()[kInfo];
@@ -486,7 +487,7 @@ Result<std::unique_ptr<FramePublisher>, std::string> FramePublisher::create(Part
   auto impl = std::make_unique<Impl>();
   impl->config = c;
   impl->system_time = system_time;
-  auto writers = createCameraEndpoints(participant, true, c.writer_depth);
+  auto writers = createCameraEndpoints(participant, true);
   if (!writers) return Err{writers.error()};
   impl->depth_writer = writers.value()[kDepth];
   impl->info_writer = writers.value()[kInfo];

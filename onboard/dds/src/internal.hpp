@@ -20,37 +20,40 @@
 
 namespace snbv::dds::detail {
 
-/// QoS of every snbv reader/writer: KEEP_LAST `depth`, reliable or best effort, volatile.
-/// Caller deletes it (dds_delete_qos).
-inline dds_qos_t* makeQos(const DdsConfig& c, int depth, bool reliable) {
+/// QoS of an snbv reader/writer on a topic: KEEP_LAST `t.history_depth`, `t.reliability`
+/// (a reliable write blocks at most writer_max_blocking_s), `t.durability`. Caller deletes
+/// it (dds_delete_qos).
+inline dds_qos_t* makeQos(const DdsConfig& c, const TopicQos& t) {
   dds_qos_t* q = dds_create_qos();
-  dds_qset_history(q, DDS_HISTORY_KEEP_LAST, depth);
+  dds_qset_history(q, DDS_HISTORY_KEEP_LAST, t.history_depth);
   const auto blocking_ns = static_cast<dds_duration_t>(c.writer_max_blocking_s * 1e9);
-  dds_qset_reliability(q, reliable ? DDS_RELIABILITY_RELIABLE : DDS_RELIABILITY_BEST_EFFORT, blocking_ns);
-  dds_qset_durability(q, DDS_DURABILITY_VOLATILE);
+  dds_qset_reliability(q, t.reliability == Reliability::kReliable ? DDS_RELIABILITY_RELIABLE : DDS_RELIABILITY_BEST_EFFORT,
+                       blocking_ns);
+  dds_qset_durability(q, t.durability == Durability::kTransientLocal ? DDS_DURABILITY_TRANSIENT_LOCAL
+                                                                     : DDS_DURABILITY_VOLATILE);
   return q;
 }
 
 /// Topics `names[i]` of types `types[i]` on `participant`, and a writer (`writer`) or a
-/// reader on each, QoS makeQos(config, depth, reliable), in order. The error names `what` (e.g.
+/// reader on each with QoS makeQos(config, *qos[i]), in order. The error names `what` (e.g.
 /// "camera") and Cyclone's code. Start-up only.
 template <std::size_t N>
 Result<std::array<dds_entity_t, N>, std::string> createEndpoints(Participant& participant,
                                                                  const std::array<const dds_topic_descriptor_t*, N>& types,
                                                                  const std::array<const std::string*, N>& names,
-                                                                 bool writer, int depth, const char* what,
-                                                                 bool reliable) {
+                                                                 const std::array<const TopicQos*, N>& qos, bool writer,
+                                                                 const char* what) {
   const dds_entity_t pp = participant.handle();
   std::array<dds_entity_t, N> topics{};
   for (std::size_t i = 0; i < N; ++i) topics[i] = dds_create_topic(pp, types[i], names[i]->c_str(), nullptr, nullptr);
   dds_return_t r = *std::min_element(topics.begin(), topics.end());
   std::array<dds_entity_t, N> out{};
   if (r >= 0) {
-    dds_qos_t* qos = makeQos(participant.config(), depth, reliable);
     for (std::size_t i = 0; i < N; ++i) {
-      out[i] = writer ? dds_create_writer(pp, topics[i], qos, nullptr) : dds_create_reader(pp, topics[i], qos, nullptr);
+      dds_qos_t* q = makeQos(participant.config(), *qos[i]);
+      out[i] = writer ? dds_create_writer(pp, topics[i], q, nullptr) : dds_create_reader(pp, topics[i], q, nullptr);
+      dds_delete_qos(q);
     }
-    dds_delete_qos(qos);
     r = *std::min_element(out.begin(), out.end());
   }
   if (r < 0) {

@@ -42,13 +42,14 @@ enum Topic : std::size_t { kPose, kPath, kStatus, kMesh, kTopicCount };
 using TelemetryEndpoints = std::array<dds_entity_t, kTopicCount>;
 
 /// The telemetry topics of `participant` with a writer (`writer`) or a reader on each.
-Result<TelemetryEndpoints, std::string> createEndpoints(Participant& participant, bool writer, int depth) {
+Result<TelemetryEndpoints, std::string> createEndpoints(Participant& participant, bool writer) {
   const TopicNames& t = participant.topics();
+  const DdsQosConfig& q = participant.config().qos;
   return detail::createEndpoints<kTopicCount>(
       participant,
       {&geometry_msgs_msg_dds__PoseStamped__desc, &nav_msgs_msg_dds__Path__desc, &snbv_msgs_msg_dds__Status__desc,
        &visualization_msgs_msg_dds__Marker__desc},
-      {&t.pose, &t.path, &t.status, &t.map_mesh}, writer, depth, "telemetry", participant.config().reliable);
+      {&t.pose, &t.path, &t.status, &t.map_mesh}, {&q.pose, &q.path, &q.status, &q.map_mesh}, writer, "telemetry");
 }
 
 }  // namespace
@@ -81,7 +82,7 @@ Result<std::unique_ptr<TelemetryPublisher>, std::string> TelemetryPublisher::cre
   const DdsConfig& c = participant.config();
   auto impl = std::make_unique<Impl>();
   impl->config = c;
-  auto writers = createEndpoints(participant, true, c.writer_depth);
+  auto writers = createEndpoints(participant, true);
   if (!writers) return Err{writers.error()};
   impl->writers = writers.value();
 
@@ -258,7 +259,7 @@ Result<std::unique_ptr<TelemetrySubscriber>, std::string> TelemetrySubscriber::c
   const DdsConfig& c = participant.config();
   auto impl = std::make_unique<Impl>();
   impl->config = c;
-  auto readers = createEndpoints(participant, false, c.reader_depth);
+  auto readers = createEndpoints(participant, false);
   if (!readers) return Err{readers.error()};
   impl->readers = readers.value();
   return std::unique_ptr<TelemetrySubscriber>(new TelemetrySubscriber(std::move(impl)));

@@ -9,6 +9,35 @@
 namespace snbv::dds {
 
 enum class DepthEncoding { k32FC1, k16UC1 };
+enum class Reliability { kReliable, kBestEffort };
+enum class Durability { kVolatile, kTransientLocal };
+
+/// The QoS of our reader or writer on one topic (history KEEP_LAST `history_depth`). A
+/// RELIABLE reader matches RELIABLE writers only, a BEST_EFFORT one any writer; a
+/// TRANSIENT_LOCAL reader matches TRANSIENT_LOCAL writers only, a VOLATILE one any (DDS
+/// request/offered rules, as ROS 2's QoS compatibility table).
+struct TopicQos {
+  Reliability reliability = Reliability::kReliable;
+  Durability durability = Durability::kVolatile;
+  int history_depth = 2;  ///< KEEP_LAST depth [samples]
+};
+
+/// Per topic. Camera readers: RELIABLE, VOLATILE, so they match realsense2_camera 4.x as it
+/// ships (images IMAGE_QOS = SYSTEM_DEFAULT: a DDS writer's default, RELIABLE, VOLATILE,
+/// KEEP_LAST 1; camera info DEFAULT_QOS = DEFAULT: RELIABLE, VOLATILE, KEEP_LAST 10; its
+/// constants.h) and a segmentation node publishing with rclcpp's default QoS; a driver set
+/// to SENSOR_DATA (BEST_EFFORT) needs best_effort here. Telemetry: pose and path VOLATILE;
+/// status and map mesh TRANSIENT_LOCAL depth 1 (latched, as a map server's map), so rviz2
+/// or `ros2 topic echo` started later get the latest at once.
+struct DdsQosConfig {
+  TopicQos depth_image;                                               ///< depth_topic (reader)
+  TopicQos camera_info;                                               ///< camera_info_topic (reader)
+  TopicQos masks;                                                     ///< masks_topic (reader)
+  TopicQos pose;                                                      ///< rt/<prefix>/pose
+  TopicQos path;                                                      ///< rt/<prefix>/path
+  TopicQos status{Reliability::kReliable, Durability::kTransientLocal, 1};    ///< rt/<prefix>/status
+  TopicQos map_mesh{Reliability::kReliable, Durability::kTransientLocal, 1};  ///< rt/<prefix>/map_mesh
+};
 
 /// DDS Security (OMG DDS-Security 1.1 through Cyclone's plugins: authentication with X.509
 /// certificates, access control by signed governance and permissions documents, AES-GCM
@@ -55,18 +84,12 @@ struct DdsConfig {
   std::string depth_topic = "/camera/camera/depth/image_rect_raw";
   std::string camera_info_topic = "/camera/camera/depth/camera_info";
   std::string masks_topic = "/segmentation/instance_masks";
-  /// Camera readers RELIABLE (matches only reliable writers: realsense2_camera's default
-  /// SYSTEM_DEFAULT image QoS is reliable) or BEST_EFFORT (matches any writer, as ROS 2's
-  /// SENSOR_DATA profile). Telemetry follows `reliable`.
-  bool camera_reliable = true;
   double max_stamp_future_s = 0.1;    ///< a camera stamp further ahead of our system time is refused
   bool nan_depth_is_no_reading = false;  ///< 32FC1: NaN/Inf pixels are "no reading" (REP 117) instead of refused
 
-  int reader_depth = 2;           ///< KEEP_LAST depth of every reader's history [samples]
-  int writer_depth = 2;           ///< KEEP_LAST depth of every writer's history [samples]
+  DdsQosConfig qos;               ///< every topic's reliability, durability and history depth
   int max_samples_per_take = 2;   ///< samples one poll takes from one reader, at most
   double writer_max_blocking_s = 0.002;  ///< a reliable write waits at most this long, then fails (counted)
-  bool reliable = true;           ///< RELIABLE (true) or BEST_EFFORT (false) delivery
 
   int max_width_px = 1280;        ///< larger depth or mask images are rejected
   int max_height_px = 800;
