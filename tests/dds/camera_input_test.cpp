@@ -11,9 +11,8 @@
 // Every publisher is a child process forked before the parent makes any DDS entity
 // (Cyclone makes a domain once per process and id, and a fork of a running Cyclone is
 // not usable); each TEST is its own process under ctest (gtest_discover_tests).
-#include <gtest/gtest.h>
-
 #include <arpa/inet.h>
+#include <gtest/gtest.h>
 #include <ifaddrs.h>
 #include <net/if.h>
 #include <netinet/in.h>
@@ -65,8 +64,8 @@ bool findOtherInterface(OtherInterface& out) {
 
 enum class Side { kCameraDomain, kTelemetryDomain };
 
-constexpr std::int64_t kOffCompanionStampS = 1000;  // frames of the participant on the other interface
-constexpr std::int64_t kLocalStampS = 2000;         // frames of the camera on the companion
+constexpr std::int64_t kOffCompanionStampS = 1000;     // frames of the participant on the other interface
+constexpr std::int64_t kLocalStampS = 2000;            // frames of the camera on the companion
 constexpr std::int64_t kTelemetryDomainStampS = 3000;  // frames published on the telemetry domain
 
 /// Forks a process that publishes `count` frames stamped `stamp_s`, `stamp_s` + 1, … every
@@ -80,7 +79,8 @@ pid_t forkPublisher(const DdsConfig& c, Side side, std::int64_t stamp_s, int cou
   if (!p) ::_exit(2);
   auto pub = FramePublisher::create(*p.value());
   if (!pub) ::_exit(3);
-  if (wait_for_reader && !waitUntil([&] { return pub.value()->matchedReaders() > 0; }, [] {}, 10.0)) ::_exit(4);
+  if (wait_for_reader && !waitUntil([&] { return pub.value()->matchedReaders() > 0; }, [] {}, 10.0))
+    ::_exit(4);
   auto f = makeFrame(32, 24, 32, 24, TimePoint{}, 0.0);
   bool matched = false;
   for (int i = 0; i < count; ++i) {
@@ -148,7 +148,8 @@ TEST(DdsCameraInput, FramesFromOffTheCompanionOrTheTelemetryDomainNeverCountTheL
   off.camera_input.interface = other.name;
   off.camera_input.peers = {other.address};
   const pid_t off_companion = forkPublisher(off, Side::kCameraDomain, kOffCompanionStampS, 300, 20, false);
-  const pid_t telemetry_side = forkPublisher(c, Side::kTelemetryDomain, kTelemetryDomainStampS, 300, 20, false);
+  const pid_t telemetry_side =
+      forkPublisher(c, Side::kTelemetryDomain, kTelemetryDomainStampS, 300, 20, false);
   const pid_t local = forkPublisher(c, Side::kCameraDomain, kLocalStampS, 5, 300, true);
   ASSERT_GT(off_companion, 0);
   ASSERT_GT(telemetry_side, 0);
@@ -160,11 +161,13 @@ TEST(DdsCameraInput, FramesFromOffTheCompanionOrTheTelemetryDomainNeverCountTheL
   onboard.listen(7.0);  // the intruders publish for 6 s
 
   EXPECT_EQ(exitStatus(local), 0) << "the local camera never matched the onboard reader";
-  EXPECT_EQ(exitStatus(off_companion), 0) << "the participant on " << other.name << " matched the camera reader";
+  EXPECT_EQ(exitStatus(off_companion), 0)
+      << "the participant on " << other.name << " matched the camera reader";
   EXPECT_EQ(exitStatus(telemetry_side), 0) << "a camera reader listens on the telemetry domain";
   EXPECT_EQ(onboard.countIn(kLocalStampS, kLocalStampS + 1000), 5u);
   EXPECT_EQ(onboard.countIn(kOffCompanionStampS, kOffCompanionStampS + 1000), 0u) << "from " << other.name;
-  EXPECT_EQ(onboard.countIn(kTelemetryDomainStampS, kTelemetryDomainStampS + 1000), 0u) << "from the telemetry domain";
+  EXPECT_EQ(onboard.countIn(kTelemetryDomainStampS, kTelemetryDomainStampS + 1000), 0u)
+      << "from the telemetry domain";
   EXPECT_EQ(onboard.sub->stats().depth_samples, 5u);  // nothing else was even taken
 }
 
@@ -182,7 +185,8 @@ TEST(DdsCameraInput, ControlTheSamePublishersGetInWhenTheCameraDomainIsOpenToThe
   DdsConfig open = c;
   open.camera_input.local_only = false;
   const pid_t off_companion = forkPublisher(on_other, Side::kCameraDomain, kOffCompanionStampS, 5, 300, true);
-  const pid_t telemetry_side = forkPublisher(open, Side::kTelemetryDomain, kTelemetryDomainStampS, 5, 300, true);
+  const pid_t telemetry_side =
+      forkPublisher(open, Side::kTelemetryDomain, kTelemetryDomainStampS, 5, 300, true);
   ASSERT_GT(off_companion, 0);
   ASSERT_GT(telemetry_side, 0);
 
@@ -211,8 +215,8 @@ TEST(DdsCameraInput, ConfigRefusesACameraDomainThatIsTheTelemetryDomainOrAnInter
   ASSERT_FALSE(same);
   EXPECT_NE(same.error().message().find("camera_input"), std::string::npos) << same.error().message();
   DdsConfig d;
-  EXPECT_TRUE(config::loadTextInto("domain_id: 4\ncamera_input:\n  domain_id: 4\n  local_only: false\n", "test",
-                                   ddsSchema(), &d))
+  EXPECT_TRUE(config::loadTextInto("domain_id: 4\ncamera_input:\n  domain_id: 4\n  local_only: false\n",
+                                   "test", ddsSchema(), &d))
       << "without local_only the camera topics are on dds.domain_id anyway";
   DdsConfig e;
   EXPECT_FALSE(config::loadTextInto("camera_input:\n  interface: 'lo\"/><x'\n", "test", ddsSchema(), &e));

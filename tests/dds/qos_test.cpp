@@ -37,7 +37,8 @@ TEST(DdsQos, DefaultsMatchTheRealSenseDriverAndLatchStatusAndMesh) {
   }
   DdsConfig c;
   auto ok = config::loadTextInto(
-      "qos:\n  depth_image: {reliability: best_effort, history_depth: 5}\n  map_mesh: {durability: volatile}\n",
+      "qos:\n  depth_image: {reliability: best_effort, history_depth: 5}\n  map_mesh: {durability: "
+      "volatile}\n",
       "test", ddsSchema(), &c);
   ASSERT_TRUE(ok) << ok.error().message();
   EXPECT_EQ(c.qos.depth_image.reliability, Reliability::kBestEffort);
@@ -101,8 +102,8 @@ TEST(DdsQos, ABestEffortCameraIsMatchedOnlyByBestEffortReaders) {
   auto strict_pp = Participant::create(strict);
   ASSERT_TRUE(strict_pp);
   std::size_t strict_frames = 0;
-  auto strict_sub =
-      FrameSubscriber::create(*strict_pp.value(), [&](const DepthImage&, const InstanceMasks&) { ++strict_frames; });
+  auto strict_sub = FrameSubscriber::create(
+      *strict_pp.value(), [&](const DepthImage&, const InstanceMasks&) { ++strict_frames; });
   ASSERT_TRUE(strict_sub);
   EXPECT_FALSE(waitUntil([&] { return pub.value()->matchedReaders() > 0; }, [] {}, 1.5))
       << "a reliable reader matched a best-effort writer";
@@ -110,8 +111,8 @@ TEST(DdsQos, ABestEffortCameraIsMatchedOnlyByBestEffortReaders) {
   auto lenient_pp = Participant::create(camera);
   ASSERT_TRUE(lenient_pp);
   std::size_t lenient_frames = 0;
-  auto lenient_sub =
-      FrameSubscriber::create(*lenient_pp.value(), [&](const DepthImage&, const InstanceMasks&) { ++lenient_frames; });
+  auto lenient_sub = FrameSubscriber::create(
+      *lenient_pp.value(), [&](const DepthImage&, const InstanceMasks&) { ++lenient_frames; });
   ASSERT_TRUE(lenient_sub);
   ASSERT_TRUE(waitUntil([&] { return pub.value()->matchedReaders() > 0; }, [] {}));
   auto f = makeFrame(32, 24, 32, 24, TimePoint{std::chrono::seconds(1)}, 0.0);
