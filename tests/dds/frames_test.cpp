@@ -57,7 +57,7 @@ void roundTrip(DepthEncoding encoding) {
   for (int i = 0; i < 4; ++i) sent.push_back(makeFrame(64, 48, 80, 60, TimePoint{std::chrono::milliseconds(200 * (i + 1))}, i));
   for (auto& f : sent) {
     ASSERT_TRUE(pub.value()->publish(f.depth, f.masks).isOk());
-    // One frame at a time: reader_depth 2 must not overwrite anything in this test.
+    // One frame at a time: a history depth of 2 must not overwrite anything in this test.
     const std::size_t before = got.size();
     ASSERT_TRUE(waitUntil([&] { return got.size() > before; }, [&] { (void)sub.value()->poll(); }));
   }

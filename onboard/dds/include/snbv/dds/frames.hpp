@@ -63,10 +63,12 @@ class FrameSubscriber {
   /// views valid only during the call (integrate or copy before returning). Must not throw.
   using Sink = std::function<void(const DepthImage&, const InstanceMasks&)>;
 
-  /// Readers on the three camera topics (KEEP_LAST reader_depth) and every buffer, sized
+  /// Readers on the three camera topics (QoS from config.qos) and every buffer, sized
   /// for max_width_px × max_height_px and max_pending_frames. Start-up only (allocates).
   /// `system_time` (outlives the subscriber): wire stamps are system time, delivered as
   /// steady-clock stamps, refused when in the future; nullptr: stamps pass as they are.
+  /// Onboard, `participant` is the one of Participant::createCameraInput (frames from the
+  /// companion only); on another participant it takes frames from anyone on its domain.
   [[nodiscard]] static Result<std::unique_ptr<FrameSubscriber>, std::string> create(
       Participant& participant, Sink sink, const SystemTimeMap* system_time = nullptr);
   ~FrameSubscriber();

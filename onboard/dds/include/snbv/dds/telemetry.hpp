@@ -58,7 +58,7 @@ struct TelemetryPublisherStats {
 
 class TelemetryPublisher {
  public:
-  /// Writers on the four telemetry topics (KEEP_LAST writer_depth) and every message
+  /// Writers on the four telemetry topics (QoS from config.qos) and every message
   /// buffer, sized for max_path_poses, max_mesh_triangles and max_targets. Start-up only.
   [[nodiscard]] static Result<std::unique_ptr<TelemetryPublisher>, std::string> create(Participant& participant);
   ~TelemetryPublisher();
