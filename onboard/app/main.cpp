@@ -76,9 +76,10 @@ void printHelp() {
       "  --help              this text\n"
       "  --version           version and git revision\n"
       "\n"
-      "Environment: ROS_DOMAIN_ID overrides dds.domain_id (0..232); CYCLONEDDS_URI is read\n"
-      "by Cyclone DDS (its XML configuration: interfaces, peers). The systemd unit reads\n"
-      "both from /etc/default/snbv-onboard.\n"
+      "Environment: ROS_DOMAIN_ID overrides dds.domain_id (0..232, 0..230 with DDS Security);\n"
+      "CYCLONEDDS_URI is read by Cyclone DDS for that domain (its XML configuration:\n"
+      "interfaces, peers); camera frames come from dds.camera_input (loopback only by\n"
+      "default). The systemd unit reads both from /etc/default/snbv-onboard.\n"
       "\n"
       "  --print-plan        print the threads and memory it would run, and exit\n"
       "\n"
@@ -258,6 +259,7 @@ int run(const snbv::OnboardConfig& cfg) {
   snbv::TelemetrySink* telemetry = &log_telemetry;
   // DDS: telemetry out on the ROS 2-compatible topics, camera frames in (dds.enabled).
   std::unique_ptr<snbv::dds::Participant> participant;
+  std::unique_ptr<snbv::dds::Participant> camera_participant;  // camera input: local only by default
   std::unique_ptr<snbv::dds::TelemetryPublisher> publisher;
   std::unique_ptr<snbv::app::DdsTelemetry> dds_telemetry;
   if (cfg.dds.enabled) {
@@ -267,6 +269,12 @@ int run(const snbv::OnboardConfig& cfg) {
       return kExitStartFailed;
     }
     participant = std::move(p).value();
+    auto cp = snbv::dds::Participant::createCameraInput(cfg.dds);
+    if (!cp) {
+      printError("snbv_onboard: DDS camera input: %s\n", cp.error().c_str());
+      return kExitStartFailed;
+    }
+    camera_participant = std::move(cp).value();
     auto pub = snbv::dds::TelemetryPublisher::create(*participant);
     if (!pub) {
       printError("snbv_onboard: DDS telemetry: %s\n", pub.error().c_str());
@@ -321,8 +329,8 @@ int run(const snbv::OnboardConfig& cfg) {
     return kExitStartFailed;
   }
   std::unique_ptr<snbv::app::DdsFrameThread> frames;
-  if (participant) {
-    auto f = snbv::app::DdsFrameThread::create(*participant, service, system_time);
+  if (camera_participant) {
+    auto f = snbv::app::DdsFrameThread::create(*camera_participant, service, system_time);
     if (!f) {
       service.stop();
       log.drain();
