@@ -49,6 +49,10 @@ include(SnbvModule)
 find_package(Threads REQUIRED)
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(yaml-cpp REQUIRED)
+# Header-only: every binary's command line (onboard/version) and the JSON of snbv_candump
+# and the SIL (Debian 12: CLI11 2.1, nlohmann/json 3.11).
+find_package(CLI11 2.1 CONFIG REQUIRED)
+find_package(nlohmann_json 3.10 REQUIRED)
 
 add_subdirectory(onboard)
 add_subdirectory(firmware_bridge)

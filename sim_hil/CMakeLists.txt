@@ -21,7 +21,7 @@ snbv_module(sim_hil
           src/images.cpp src/png.cpp src/vehicle_dynamics.cpp src/collision.cpp src/lockstep.cpp
           src/plot_data.cpp
   PUBLIC_DEPS snbv::common snbv::config snbv::perception snbv::msgs snbv::planning Eigen3::Eigen
-  PRIVATE_DEPS embree snbv_opencv_png)
+  PRIVATE_DEPS embree snbv_opencv_png nlohmann_json::nlohmann_json)
 
 
 # The emulated autopilot (speaks the CAN protocol of firmware_bridge to the SIL vehicle).
@@ -32,7 +32,8 @@ endif()
 # Missions: the SIL world flying the onboard pipeline (the code that flies), with metrics.
 add_library(snbv_sim_mission STATIC src/mission_runner.cpp)
 target_include_directories(snbv_sim_mission PUBLIC include)
-target_link_libraries(snbv_sim_mission PUBLIC snbv::sim_hil snbv::service PRIVATE snbv_sim_autopilot snbv_warnings)
+target_link_libraries(snbv_sim_mission PUBLIC snbv::sim_hil snbv::service
+                      PRIVATE snbv_sim_autopilot snbv_warnings nlohmann_json::nlohmann_json)
 add_library(snbv::sim_mission ALIAS snbv_sim_mission)
 
 # Plots: tools/plot_mission.py and tools/plot_compare.py need a python3 with matplotlib

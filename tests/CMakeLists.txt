@@ -137,3 +137,34 @@ if(CMAKE_CROSSCOMPILING AND CMAKE_SYSTEM_PROCESSOR STREQUAL "aarch64")
   endforeach()
   add_test(NAME sysroot_without_sil COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/packaging/check_sysroot.sh ${SNBV_SYSROOT})
 endif()
+
+# A bad number on every binary's command line is an error with a message and exit status 64
+# (CLI11, onboard/version's cli.hpp), never taken as 0 as atoi/atof did. One test a binary and
+# command; a binary that has no such flag refuses it as unknown, also with 64.
+function(snbv_usage_test name target message)
+  if(TARGET ${target})
+    add_test(NAME usage_${name}
+             COMMAND ${CMAKE_CURRENT_FUNCTION_LIST_DIR}/apps/expect_usage.sh "${message}"
+                     ${CMAKE_CROSSCOMPILING_EMULATOR} $<TARGET_FILE:${target}> ${ARGN})
+  endif()
+endfunction()
+snbv_usage_test(snbv_onboard snbv_onboard "snbv_onboard: The following arguments were not expected" --seed abc)
+snbv_usage_test(snbv_candump snbv_candump "snbv_candump: The following arguments were not expected" --seed abc)
+set(snbv_mission_file ${PROJECT_SOURCE_DIR}/config/missions/collapsed_room.yaml)
+snbv_usage_test(snbv_sil_mission snbv_sil "snbv_sil mission: Could not convert: --seed = abc"
+                mission --mission ${snbv_mission_file} --seed abc)
+snbv_usage_test(snbv_sil_mission_duration snbv_sil "snbv_sil mission: --duration: must be a number in [0, 1e+09] s"
+                mission --mission ${snbv_mission_file} --duration 5s)
+snbv_usage_test(snbv_sil_world snbv_sil "snbv_sil world: Could not convert: --seed = abc"
+                world --mission ${snbv_mission_file} --seed abc)
+snbv_usage_test(snbv_sil_render snbv_sil "snbv_sil render: --m-per-px: must be a number in [0.002, 1] m"
+                render --m-per-px abc)
+snbv_usage_test(snbv_sil_compare snbv_sil "snbv_sil compare: --seeds: Value abc not in range 1 to 1000"
+                compare --seeds abc)
+snbv_usage_test(snbv_sil_top snbv_sil "snbv_sil: unknown command" --seed abc)
+snbv_usage_test(mapping_benchmark mapping_benchmark "mapping_benchmark: --frames: Value abc not in range 1 to 100000"
+                --frames abc)
+snbv_usage_test(planning_benchmark planning_benchmark "planning_benchmark: --plans: Value abc not in range 1 to 100000"
+                --plans abc)
+snbv_usage_test(service_benchmark snbv_service_benchmark
+                "snbv_service_benchmark: --seconds: must be a number in [1, 3600] s" --seconds abc)

@@ -6,31 +6,34 @@
 //   snbv_candump < flight.log > flight.jsonl
 #include <algorithm>
 #include <cstdio>
-#include <cstring>
 #include <string>
 #include <string_view>
 
 #include "snbv/firmware_bridge/candump.hpp"
+#include "snbv/version/cli.hpp"
 #include "snbv/version/version.hpp"
 
 int main(int argc, char** argv) {
   bool quiet = false;
-  for (int i = 1; i < argc; ++i) {
-    if (std::strcmp(argv[i], "--quiet") == 0) {
-      quiet = true;
-    } else if (std::strcmp(argv[i], "--version") == 0) {
-      snbv::printVersion("snbv_candump");
-      return 0;
-    } else if (std::strcmp(argv[i], "--help") == 0 || std::strcmp(argv[i], "-h") == 0) {
-      std::printf(
-          "usage: snbv_candump [--quiet] [--version] < candump-L.log\n"
-          "Decodes DroneCAN transfers and tunnelled MAVLink 2 to JSON lines on stdout;\n"
-          "bad lines go to stderr (--quiet: only the final summary).\n");
-      return 0;
-    } else {
-      std::fprintf(stderr, "snbv_candump: unknown argument '%s' (try --help)\n", argv[i]);
-      return 2;
-    }
+  bool help = false;
+  bool version = false;
+  CLI::App app{"candump -L log to JSON lines", "snbv_candump"};
+  app.set_help_flag();
+  app.add_flag("-h,--help", help);
+  app.add_flag("--version", version);
+  app.add_flag("--quiet", quiet);
+  if (const auto status = snbv::cli::parse(app, argc, argv)) return *status;
+  if (version) {
+    snbv::printVersion("snbv_candump");
+    return 0;
+  }
+  if (help) {
+    std::printf(
+        "usage: snbv_candump [--quiet] [--version] < candump-L.log\n"
+        "Decodes DroneCAN transfers and tunnelled MAVLink 2 to JSON lines on stdout;\n"
+        "bad lines go to stderr (--quiet: only the final summary).\n"
+        "Exit status: 0 (bad lines are counted, not fatal), 64 bad command line.\n");
+    return 0;
   }
   snbv::CandumpDecoder decoder;
   snbv::LineReader reader(stdin);

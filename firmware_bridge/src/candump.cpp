@@ -1,11 +1,11 @@
 #include "snbv/firmware_bridge/candump.hpp"
 
-#include <cinttypes>
-#include <cmath>
-#include <cstdarg>
+#include <cstdint>
 #include <cstdio>
 #include <cstring>
-#include <initializer_list>
+#include <vector>
+
+#include <nlohmann/json.hpp>
 
 #include "snbv/firmware_bridge/dronecan_types.hpp"
 
@@ -29,60 +29,48 @@ std::string_view nextToken(std::string_view& s) {
   return tok;
 }
 
-void appendf(std::string& out, const char* fmt, ...) __attribute__((format(printf, 2, 3)));
-void appendf(std::string& out, const char* fmt, ...) {
-  char buf[512];
-  va_list ap;
-  va_start(ap, fmt);
-  const int n = std::vsnprintf(buf, sizeof buf, fmt, ap);
-  va_end(ap);
-  if (n > 0) out.append(buf, std::min<std::size_t>(static_cast<std::size_t>(n), sizeof buf - 1));
+// The JSON of every line: nlohmann/json keeps the keys in the order written, escapes the
+// strings (bytes that are not UTF-8 become U+FFFD) and writes NaN and infinities as null.
+// Numbers of MAVLink's float fields are floats (number_float_t = float): they are printed
+// as the shortest text that reads back as the same float, not with double's 17 digits.
+using Json = nlohmann::basic_json<nlohmann::ordered_map, std::vector, std::string, bool, std::int64_t,
+                                  std::uint64_t, float>;
+
+std::string dumpJson(const Json& j) { return j.dump(-1, ' ', true, Json::error_handler_t::replace); }
+
+// One output line: the time stamp as candump wrote it (exact to the nanosecond, trailing zeros
+// kept, which a binary float cannot carry), then `object`'s members.
+void appendLine(std::string& out, const std::string& stamp, const Json& object) {
+  out += "{\"t\":";
+  out += stamp;
+  out += ',';
+  out += dumpJson(object).substr(1);
+  out += '\n';
 }
 
-void appendFloat(std::string& out, const char* key, double v) {
-  if (std::isfinite(v)) {
-    appendf(out, ",\"%s\":%.9g", key, v);
-  } else {
-    appendf(out, ",\"%s\":null", key);
+std::string hexText(const std::uint8_t* d, std::size_t n) {
+  static constexpr char kDigits[] = "0123456789abcdef";
+  std::string s;
+  s.reserve(2 * n);
+  for (std::size_t i = 0; i < n; ++i) {
+    s.push_back(kDigits[d[i] >> 4]);
+    s.push_back(kDigits[d[i] & 0xF]);
   }
+  return s;
 }
 
-struct FloatField {
-  const char* key;
-  double value;
-};
-
-void appendFloats(std::string& out, std::initializer_list<FloatField> fields) {
-  for (const FloatField& field : fields) appendFloat(out, field.key, field.value);
-}
+std::string fixedText(const char* s, std::size_t n) { return std::string(s, ::strnlen(s, n)); }
 
 // time_boot_ms and the local position x, y, z and velocity vx, vy, vz of a MAVLink message.
 template <typename Message>
-void appendTimePositionVelocity(std::string& out, const Message& m) {
-  appendf(out, ",\"time_boot_ms\":%" PRIu32, m.time_boot_ms);
-  appendFloats(out, {{"x", m.x}, {"y", m.y}, {"z", m.z}, {"vx", m.vx}, {"vy", m.vy}, {"vz", m.vz}});
-}
-
-void appendString(std::string& out, const char* key, const char* s, std::size_t n) {
-  appendf(out, ",\"%s\":\"", key);
-  for (std::size_t i = 0; i < n && s[i] != '\0'; ++i) {
-    const auto c = static_cast<unsigned char>(s[i]);
-    if (c == '"' || c == '\\') {
-      out.push_back('\\');
-      out.push_back(static_cast<char>(c));
-    } else if (c < 0x20 || c >= 0x7F) {
-      appendf(out, "\\u%04x", c);
-    } else {
-      out.push_back(static_cast<char>(c));
-    }
-  }
-  out.push_back('"');
-}
-
-void appendHex(std::string& out, const char* key, const std::uint8_t* d, std::size_t n) {
-  appendf(out, ",\"%s\":\"", key);
-  for (std::size_t i = 0; i < n; ++i) appendf(out, "%02x", d[i]);
-  out.push_back('"');
+void addTimePositionVelocity(Json& j, const Message& m) {
+  j["time_boot_ms"] = m.time_boot_ms;
+  j["x"] = m.x;
+  j["y"] = m.y;
+  j["z"] = m.z;
+  j["vx"] = m.vx;
+  j["vy"] = m.vy;
+  j["vz"] = m.vz;
 }
 
 const char* kindName(dronecan::TransferKind k) {
@@ -95,7 +83,46 @@ const char* kindName(dronecan::TransferKind k) {
   return "?";
 }
 
-void appendMavlinkFields(std::string& out, const mavlink::Frame& f) {
+void addPositionTarget(Json& j, const mavlink::PositionTarget& t) {
+  addTimePositionVelocity(j, t);
+  j["afx"] = t.afx;
+  j["afy"] = t.afy;
+  j["afz"] = t.afz;
+  j["yaw"] = t.yaw;
+  j["yaw_rate"] = t.yaw_rate;
+  j["type_mask"] = t.type_mask;
+  j["coordinate_frame"] = t.coordinate_frame;
+}
+
+void addSysStatus(Json& j, const mavlink::SysStatus& ss) {
+  j["sensors_present"] = ss.sensors_present;
+  j["sensors_enabled"] = ss.sensors_enabled;
+  j["sensors_health"] = ss.sensors_health;
+  j["load"] = ss.load;
+  j["voltage_battery"] = ss.voltage_battery_mv;
+  j["current_battery"] = ss.current_battery_ca;
+  j["battery_remaining"] = ss.battery_remaining;
+  j["drop_rate_comm"] = ss.drop_rate_comm;
+  j["errors_comm"] = ss.errors_comm;
+  for (std::size_t i = 0; i < 4; ++i) j["errors_count" + std::to_string(i + 1)] = ss.errors_count[i];
+  j["sensors_present_extended"] = ss.sensors_present_extended;
+  j["sensors_enabled_extended"] = ss.sensors_enabled_extended;
+  j["sensors_health_extended"] = ss.sensors_health_extended;
+}
+
+void addAttitude(Json& j, const mavlink::AttitudeQuaternion& aq) {
+  j["time_boot_ms"] = aq.time_boot_ms;
+  j["q1"] = aq.q1;
+  j["q2"] = aq.q2;
+  j["q3"] = aq.q3;
+  j["q4"] = aq.q4;
+  j["rollspeed"] = aq.rollspeed;
+  j["pitchspeed"] = aq.pitchspeed;
+  j["yawspeed"] = aq.yawspeed;
+  for (std::size_t i = 0; i < 4; ++i) j["repr_offset_q" + std::to_string(i + 1)] = aq.repr_offset_q[i];
+}
+
+void addMavlinkFields(Json& j, const mavlink::Frame& f) {
   using namespace mavlink;
   Heartbeat hb;
   SysStatus ss;
@@ -106,66 +133,43 @@ void appendMavlinkFields(std::string& out, const mavlink::Frame& f) {
   SetPositionTargetLocalNed sp;
   PositionTargetLocalNed pt;
   StatusText st;
-  auto target = [&](const PositionTarget& t) {
-    appendTimePositionVelocity(out, t);
-    appendFloats(out,
-                 {{"afx", t.afx}, {"afy", t.afy}, {"afz", t.afz}, {"yaw", t.yaw}, {"yaw_rate", t.yaw_rate}});
-    appendf(out, ",\"type_mask\":%u,\"coordinate_frame\":%u", t.type_mask, t.coordinate_frame);
-  };
   if (unpack(f, hb)) {
-    appendf(out,
-            ",\"custom_mode\":%" PRIu32
-            ",\"type\":%u,\"autopilot\":%u,\"base_mode\":%u,\"system_status\":%u,"
-            "\"mavlink_version\":%u",
-            hb.custom_mode, hb.type, hb.autopilot, hb.base_mode, hb.system_status, hb.mavlink_version);
+    j["custom_mode"] = hb.custom_mode;
+    j["type"] = hb.type;
+    j["autopilot"] = hb.autopilot;
+    j["base_mode"] = hb.base_mode;
+    j["system_status"] = hb.system_status;
+    j["mavlink_version"] = hb.mavlink_version;
   } else if (unpack(f, ss)) {
-    appendf(out,
-            ",\"sensors_present\":%" PRIu32 ",\"sensors_enabled\":%" PRIu32 ",\"sensors_health\":%" PRIu32
-            ",\"load\":%u,\"voltage_battery\":%u,\"current_battery\":%d,\"battery_remaining\":%d,"
-            "\"drop_rate_comm\":%u,\"errors_comm\":%u,\"errors_count1\":%u,\"errors_count2\":%u,"
-            "\"errors_count3\":%u,\"errors_count4\":%u,\"sensors_present_extended\":%" PRIu32
-            ",\"sensors_enabled_extended\":%" PRIu32 ",\"sensors_health_extended\":%" PRIu32,
-            ss.sensors_present, ss.sensors_enabled, ss.sensors_health, ss.load, ss.voltage_battery_mv,
-            ss.current_battery_ca, ss.battery_remaining, ss.drop_rate_comm, ss.errors_comm,
-            ss.errors_count[0], ss.errors_count[1], ss.errors_count[2], ss.errors_count[3],
-            ss.sensors_present_extended, ss.sensors_enabled_extended, ss.sensors_health_extended);
+    addSysStatus(j, ss);
   } else if (unpack(f, cl)) {
-    appendf(out, ",\"command\":%u,\"target_system\":%u,\"target_component\":%u,\"confirmation\":%u",
-            cl.command, cl.target_system, cl.target_component, cl.confirmation);
-    for (std::size_t i = 0; i < 7; ++i) {
-      char key[8];
-      std::snprintf(key, sizeof key, "param%zu", i + 1);
-      appendFloat(out, key, cl.param[i]);
-    }
+    j["command"] = cl.command;
+    j["target_system"] = cl.target_system;
+    j["target_component"] = cl.target_component;
+    j["confirmation"] = cl.confirmation;
+    for (std::size_t i = 0; i < 7; ++i) j["param" + std::to_string(i + 1)] = cl.param[i];
   } else if (unpack(f, ca)) {
-    appendf(out,
-            ",\"command\":%u,\"result\":%u,\"progress\":%u,\"result_param2\":%d,\"target_system\":%u,"
-            "\"target_component\":%u",
-            ca.command, ca.result, ca.progress, ca.result_param2, ca.target_system, ca.target_component);
+    j["command"] = ca.command;
+    j["result"] = ca.result;
+    j["progress"] = ca.progress;
+    j["result_param2"] = ca.result_param2;
+    j["target_system"] = ca.target_system;
+    j["target_component"] = ca.target_component;
   } else if (unpack(f, lp)) {
-    appendTimePositionVelocity(out, lp);
+    addTimePositionVelocity(j, lp);
   } else if (unpack(f, aq)) {
-    appendf(out, ",\"time_boot_ms\":%" PRIu32, aq.time_boot_ms);
-    appendFloats(out, {{"q1", aq.q1},
-                       {"q2", aq.q2},
-                       {"q3", aq.q3},
-                       {"q4", aq.q4},
-                       {"rollspeed", aq.rollspeed},
-                       {"pitchspeed", aq.pitchspeed},
-                       {"yawspeed", aq.yawspeed},
-                       {"repr_offset_q1", aq.repr_offset_q[0]},
-                       {"repr_offset_q2", aq.repr_offset_q[1]},
-                       {"repr_offset_q3", aq.repr_offset_q[2]},
-                       {"repr_offset_q4", aq.repr_offset_q[3]}});
+    addAttitude(j, aq);
   } else if (unpack(f, sp)) {
-    target(sp);
-    appendf(out, ",\"target_system\":%u,\"target_component\":%u", sp.target_system, sp.target_component);
+    addPositionTarget(j, sp);
+    j["target_system"] = sp.target_system;
+    j["target_component"] = sp.target_component;
   } else if (unpack(f, pt)) {
-    target(pt);
+    addPositionTarget(j, pt);
   } else if (unpack(f, st)) {
-    appendf(out, ",\"severity\":%u", st.severity);
-    appendString(out, "text", st.text.data(), st.text.size());
-    appendf(out, ",\"id\":%u,\"chunk_seq\":%u", st.id, st.chunk_seq);
+    j["severity"] = st.severity;
+    j["text"] = fixedText(st.text.data(), st.text.size());
+    j["id"] = st.id;
+    j["chunk_seq"] = st.chunk_seq;
   }
 }
 
@@ -333,10 +337,9 @@ bool CandumpDecoder::feed(std::string_view line, std::string& out, std::string& 
     return false;
   }
   ++stats_.frames;
-  // `"t":<stamp>,"iface":"<escaped name>"`, shared by every object of this line.
-  std::string head;
-  appendf(head, "\"t\":%s", stamp.c_str());
-  appendString(head, "iface", iface.data(), iface.size());
+  // The members every object of this line starts with (after "t").
+  Json head;
+  head["iface"] = iface;
   const auto unknown_before = rx_.stats().unknown_type;
   const auto dropped_before = rx_.stats().dropped();
   dronecan::Transfer t;
@@ -344,10 +347,13 @@ bool CandumpDecoder::feed(std::string_view line, std::string& out, std::string& 
   if (rx_.stats().unknown_type != unknown_before && f.len > 0 && (f.data[f.len - 1] & 0x80u) != 0) {
     ++stats_.unknown_types;
     const auto m = dronecan::parseFrameId(f.id);
-    appendf(out, "{%s,\"kind\":\"%s\",\"type\":null,\"type_id\":%u,\"source\":%u", head.c_str(),
-            kindName(m.kind), m.type_id, m.source);
-    appendHex(out, "first_frame", f.data.data(), f.len);
-    out += "}\n";
+    Json j = head;
+    j["kind"] = kindName(m.kind);
+    j["type"] = nullptr;
+    j["type_id"] = m.type_id;
+    j["source"] = m.source;
+    j["first_frame"] = hexText(f.data.data(), f.len);
+    appendLine(out, stamp, j);
   }
   if (outcome != dronecan::Reassembler::Outcome::kComplete) {
     stats_.frames_dropped += rx_.stats().dropped() - dropped_before;
@@ -356,7 +362,7 @@ bool CandumpDecoder::feed(std::string_view line, std::string& out, std::string& 
   ++stats_.transfers;
   const auto& m = t.meta;
   const char* type = "?";
-  std::string fields;
+  Json fields = Json::object();
   using namespace dronecan;
   bool ok = true;
   if (m.kind == TransferKind::kMessage && m.type_id == NodeStatus::kTypeId) {
@@ -364,17 +370,17 @@ bool CandumpDecoder::feed(std::string_view line, std::string& out, std::string& 
     NodeStatus ns;
     ok = decode(t.payload, t.size, ns);
     if (ok) {
-      appendf(fields,
-              ",\"uptime_sec\":%" PRIu32
-              ",\"health\":%u,\"mode\":%u,\"sub_mode\":%u,"
-              "\"vendor_specific_status_code\":%u",
-              ns.uptime_sec, ns.health, ns.mode, ns.sub_mode, ns.vendor_specific_status_code);
+      fields["uptime_sec"] = ns.uptime_sec;
+      fields["health"] = ns.health;
+      fields["mode"] = ns.mode;
+      fields["sub_mode"] = ns.sub_mode;
+      fields["vendor_specific_status_code"] = ns.vendor_specific_status_code;
     }
   } else if (m.kind == TransferKind::kMessage && m.type_id == ArmingStatus::kTypeId) {
     type = "uavcan.equipment.safety.ArmingStatus";
     ArmingStatus as;
     ok = decode(t.payload, t.size, as);
-    if (ok) appendf(fields, ",\"status\":%u", as.status);
+    if (ok) fields["status"] = as.status;
   } else if (m.type_id == GetNodeInfoResponse::kTypeId && m.kind == TransferKind::kRequest) {
     type = "uavcan.protocol.GetNodeInfo";
     ok = t.size == 0;
@@ -383,29 +389,32 @@ bool CandumpDecoder::feed(std::string_view line, std::string& out, std::string& 
     auto info = std::make_unique<GetNodeInfoResponse>();
     ok = decode(t.payload, t.size, *info);
     if (ok) {
-      appendf(fields,
-              ",\"uptime_sec\":%" PRIu32
-              ",\"health\":%u,\"mode\":%u,\"sub_mode\":%u,\"vendor_specific_status_code\":%u,"
-              "\"sw_version\":\"%u.%u\",\"sw_optional_field_flags\":%u,\"vcs_commit\":%" PRIu32
-              ",\"image_crc\":%" PRIu64 ",\"hw_version\":\"%u.%u\"",
-              info->status.uptime_sec, info->status.health, info->status.mode, info->status.sub_mode,
-              info->status.vendor_specific_status_code, info->software.major, info->software.minor,
-              info->software.optional_field_flags, info->software.vcs_commit, info->software.image_crc,
-              info->hardware.major, info->hardware.minor);
-      appendHex(fields, "unique_id", info->hardware.unique_id.data(), info->hardware.unique_id.size());
-      appendHex(fields, "certificate_of_authenticity", info->hardware.coa.data(), info->hardware.coa_len);
-      appendString(fields, "name", info->name.data(), info->name_len);
+      fields["uptime_sec"] = info->status.uptime_sec;
+      fields["health"] = info->status.health;
+      fields["mode"] = info->status.mode;
+      fields["sub_mode"] = info->status.sub_mode;
+      fields["vendor_specific_status_code"] = info->status.vendor_specific_status_code;
+      fields["sw_version"] = std::to_string(info->software.major) + "." + std::to_string(info->software.minor);
+      fields["sw_optional_field_flags"] = info->software.optional_field_flags;
+      fields["vcs_commit"] = info->software.vcs_commit;
+      fields["image_crc"] = info->software.image_crc;
+      fields["hw_version"] = std::to_string(info->hardware.major) + "." + std::to_string(info->hardware.minor);
+      fields["unique_id"] = hexText(info->hardware.unique_id.data(), info->hardware.unique_id.size());
+      fields["certificate_of_authenticity"] = hexText(info->hardware.coa.data(), info->hardware.coa_len);
+      fields["name"] = fixedText(info->name.data(), info->name_len);
     }
   } else if (m.kind == TransferKind::kMessage && m.type_id == Targetted::kTypeId) {
     type = "uavcan.tunnel.Targetted";
     Targetted tg;
     ok = decode(t.payload, t.size, tg);
     if (ok) {
-      appendf(fields,
-              ",\"protocol\":%u,\"target_node\":%u,\"serial_id\":%d,\"options\":%u,\"baudrate\":%" PRIu32
-              ",\"buffer_len\":%u",
-              tg.protocol, tg.target_node, tg.serial_id, tg.options, tg.baudrate, tg.buffer_len);
-      appendHex(fields, "buffer", tg.buffer.data(), tg.buffer_len);
+      fields["protocol"] = tg.protocol;
+      fields["target_node"] = tg.target_node;
+      fields["serial_id"] = tg.serial_id;
+      fields["options"] = tg.options;
+      fields["baudrate"] = tg.baudrate;
+      fields["buffer_len"] = tg.buffer_len;
+      fields["buffer"] = hexText(tg.buffer.data(), tg.buffer_len);
     }
     // ArduPilot marks its tunnel UNDEFINED (255); MAVLink (0) and MAVLINK2 (1) are parsed too.
     const bool mavlink_stream = tg.protocol == Targetted::kProtocolMavlink2 ||
@@ -413,43 +422,52 @@ bool CandumpDecoder::feed(std::string_view line, std::string& out, std::string& 
                                 tg.protocol == Targetted::kProtocolUndefined;
     if (ok && mavlink_stream) {
       // The transfer line first, then the MAVLink messages it completed.
-      appendf(out,
-              "{%s,\"kind\":\"message\",\"type\":\"%s\",\"type_id\":%u,\"priority\":%u,"
-              "\"source\":%u,\"transfer_id\":%u,\"fields\":{",
-              head.c_str(), type, m.type_id, m.priority, m.source, m.transfer_id);
-      out.append(fields.size() > 0 ? fields.substr(1) : fields);
-      out += "}}\n";
+      Json j = head;
+      j["kind"] = "message";
+      j["type"] = type;
+      j["type_id"] = m.type_id;
+      j["priority"] = m.priority;
+      j["source"] = m.source;
+      j["transfer_id"] = m.transfer_id;
+      j["fields"] = std::move(fields);
+      appendLine(out, stamp, j);
       mavlink::Parser& p = streamFor(m.source, tg.target_node);
       p.push(tg.buffer.data(), tg.buffer_len);
       mavlink::Frame mf;
       while (p.poll(mf)) {
         ++stats_.mavlink;
         const mavlink::MessageInfo* info = mavlink::messageInfo(mf.header.msgid);
-        appendf(out,
-                "{%s,\"from_node\":%u,\"to_node\":%u,\"mavlink\":\"%s\",\"msgid\":%" PRIu32
-                ",\"sysid\":%u,\"compid\":%u,\"seq\":%u,\"fields\":{\"len\":%u",
-                head.c_str(), m.source, tg.target_node, info != nullptr ? info->name : "?", mf.header.msgid,
-                mf.header.sysid, mf.header.compid, mf.header.seq, mf.len);
-        appendMavlinkFields(out, mf);
-        out += "}}\n";
+        Json message = head;
+        message["from_node"] = m.source;
+        message["to_node"] = tg.target_node;
+        message["mavlink"] = info != nullptr ? info->name : "?";
+        message["msgid"] = mf.header.msgid;
+        message["sysid"] = mf.header.sysid;
+        message["compid"] = mf.header.compid;
+        message["seq"] = mf.header.seq;
+        Json message_fields;
+        message_fields["len"] = mf.len;
+        addMavlinkFields(message_fields, mf);
+        message["fields"] = std::move(message_fields);
+        appendLine(out, stamp, message);
       }
       return true;
     }
   }
-  appendf(out, "{%s,\"kind\":\"%s\",\"type\":\"%s\",\"type_id\":%u,\"priority\":%u,\"source\":%u",
-          head.c_str(), kindName(m.kind), type, m.type_id, m.priority, m.source);
-  if (m.kind == TransferKind::kRequest || m.kind == TransferKind::kResponse) {
-    appendf(out, ",\"destination\":%u", m.destination);
-  }
-  appendf(out, ",\"transfer_id\":%u,\"fields\":{", m.transfer_id);
+  Json j = head;
+  j["kind"] = kindName(m.kind);
+  j["type"] = type;
+  j["type_id"] = m.type_id;
+  j["priority"] = m.priority;
+  j["source"] = m.source;
+  if (m.kind == TransferKind::kRequest || m.kind == TransferKind::kResponse) j["destination"] = m.destination;
+  j["transfer_id"] = m.transfer_id;
   if (ok) {
-    out.append(fields.size() > 0 ? fields.substr(1) : fields);
+    j["fields"] = std::move(fields);
   } else {
-    std::string hex;
-    appendHex(hex, "undecodable_payload", t.payload, t.size);
-    out.append(hex.substr(1));
+    j["fields"] = Json{{"undecodable_payload", hexText(t.payload, t.size)}};
   }
-  out += "}}\n";
+  appendLine(out, stamp, j);
   return true;
 }
 
@@ -475,17 +493,20 @@ LineReader::Next LineReader::next(std::string_view& line) noexcept {
 }
 
 std::string CandumpDecoder::summary() const {
-  std::string s;
   const auto& r = rx_.stats();
-  appendf(s,
-          "{\"lines\":%" PRIu64 ",\"bad_lines\":%" PRIu64 ",\"frames\":%" PRIu64 ",\"transfers\":%" PRIu64
-          ",\"mavlink\":%" PRIu64 ",\"unknown_types\":%" PRIu64 ",\"frames_dropped\":%" PRIu64
-          ",\"crc_mismatch\":%" PRIu64 ",\"duplicate\":%" PRIu64 ",\"missed_start\":%" PRIu64
-          ",\"long_lines\":%" PRIu64 "}",
-          stats_.lines, stats_.bad_lines, stats_.frames, stats_.transfers, stats_.mavlink,
-          stats_.unknown_types, stats_.frames_dropped, r.crc_mismatch, r.duplicate, r.missed_start,
-          stats_.long_lines);
-  return s;
+  Json j;
+  j["lines"] = stats_.lines;
+  j["bad_lines"] = stats_.bad_lines;
+  j["frames"] = stats_.frames;
+  j["transfers"] = stats_.transfers;
+  j["mavlink"] = stats_.mavlink;
+  j["unknown_types"] = stats_.unknown_types;
+  j["frames_dropped"] = stats_.frames_dropped;
+  j["crc_mismatch"] = r.crc_mismatch;
+  j["duplicate"] = r.duplicate;
+  j["missed_start"] = r.missed_start;
+  j["long_lines"] = stats_.long_lines;
+  return dumpJson(j);
 }
 
 }  // namespace snbv

@@ -39,6 +39,7 @@
 #include "dds_bridge.hpp"
 #include "snbv/service/shutdown_signal.hpp"
 #include "snbv/service/state_dir.hpp"
+#include "snbv/version/cli.hpp"
 #include "snbv/version/version.hpp"
 
 namespace {
@@ -47,7 +48,6 @@ constexpr int kExitBadConfig = 2;
 constexpr int kExitStartFailed = 3;
 constexpr int kExitSnapshotNotSaved = 4;
 constexpr int kExitAlreadyRunning = 5;  // another instance holds the state directory
-constexpr int kExitUsage = 64;  // EX_USAGE
 
 // Error lines outside the logger (before it exists, or after it is drained): on stderr,
 // with the journal's error priority when stderr is the journal (as the logger's lines).
@@ -352,34 +352,26 @@ int main(int argc, char** argv) {
   bool print_config = false;
   bool describe = false;
   bool print_plan = false;
-  for (int i = 1; i < argc; ++i) {
-    const std::string_view arg = argv[i];
-    if (arg == "--help" || arg == "-h") {
-      printHelp();
-      return 0;
-    } else if (arg == "--version") {
-      snbv::printVersion("snbv_onboard");
-      return 0;
-    } else if (arg == "--config" && i + 1 < argc) {
-      config_path = argv[++i];
-    } else if (arg.rfind("--config=", 0) == 0) {
-      config_path = std::string(arg.substr(9));
-    } else if (arg == "--planner" && i + 1 < argc) {
-      planner_path = argv[++i];
-    } else if (arg.rfind("--planner=", 0) == 0) {
-      planner_path = std::string(arg.substr(10));
-    } else if (arg == "--check") {
-      check_only = true;
-    } else if (arg == "--print-config") {
-      print_config = true;
-    } else if (arg == "--print-plan") {
-      print_plan = true;
-    } else if (arg == "--describe-config") {
-      describe = true;
-    } else {
-      printError("snbv_onboard: unknown argument '%s' (try --help)\n", argv[i]);
-      return kExitUsage;
-    }
+  bool help = false;
+  bool version = false;
+  CLI::App app{"snbv onboard service", "snbv_onboard"};
+  app.set_help_flag();  // printHelp() is the help text
+  app.add_flag("-h,--help", help);
+  app.add_flag("--version", version);
+  app.add_option("--config", config_path);
+  app.add_option("--planner", planner_path);
+  app.add_flag("--check", check_only);
+  app.add_flag("--print-config", print_config);
+  app.add_flag("--print-plan", print_plan);
+  app.add_flag("--describe-config", describe);
+  if (const auto status = snbv::cli::parse(app, argc, argv)) return *status;
+  if (help) {
+    printHelp();
+    return 0;
+  }
+  if (version) {
+    snbv::printVersion("snbv_onboard");
+    return 0;
   }
 
   const auto& schema = snbv::onboardSchema();

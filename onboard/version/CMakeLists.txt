@@ -8,5 +8,6 @@ add_custom_target(snbv_build_info
   BYPRODUCTS ${snbv_build_info}
   VERBATIM)
 
-snbv_module(version SOURCES src/version.cpp ${snbv_build_info})
+# cli.hpp: every binary's command line (CLI11, header-only; only executables link this module).
+snbv_module(version SOURCES src/version.cpp src/cli.cpp ${snbv_build_info} PUBLIC_DEPS CLI11::CLI11)
 add_dependencies(snbv_version snbv_build_info)

@@ -28,12 +28,13 @@
 
 #include "plots.hpp"
 #include "process.hpp"
+#include "snbv/sim_hil/mission_runner.hpp"
+#include "snbv/version/cli.hpp"
 
 namespace {
 
 namespace fs = std::filesystem;
 
-constexpr int kExitUsage = 64;
 constexpr int kExitCollided = 3;  // `snbv_sil mission`: ran to the end, but the vehicle collided
 
 // ---------------------------------------------------------------------------------------
@@ -116,93 +117,8 @@ const char* displayName(const std::string& planner) {
   return p ? p->display : planner.c_str();
 }
 
-// ---------------------------------------------------------------------------------------
-// summary.json: one flat object of numbers, booleans, strings and arrays of numbers.
-struct JsonValue {
-  std::vector<double> numbers;  // a number or bool is a one-element list
-  std::string text;
-};
-using JsonObject = std::map<std::string, JsonValue>;
-
-std::optional<JsonObject> parseFlatJson(const std::string& s) {
-  JsonObject out;
-  std::size_t i = 0;
-  const auto skip = [&] {
-    while (i < s.size() && (s[i] == ' ' || s[i] == '\n' || s[i] == '\t' || s[i] == '\r')) ++i;
-  };
-  const auto str = [&](std::string* v) {
-    if (i >= s.size() || s[i] != '"') return false;
-    ++i;
-    v->clear();
-    while (i < s.size() && s[i] != '"') {
-      if (s[i] == '\\' && i + 1 < s.size()) ++i;
-      *v += s[i++];
-    }
-    if (i >= s.size()) return false;
-    ++i;
-    return true;
-  };
-  const auto number = [&](double* v) {
-    if (s.compare(i, 4, "true") == 0) {
-      *v = 1.0;
-      i += 4;
-      return true;
-    }
-    if (s.compare(i, 5, "false") == 0) {
-      *v = 0.0;
-      i += 5;
-      return true;
-    }
-    const char* begin = s.c_str() + i;
-    char* end = nullptr;
-    *v = std::strtod(begin, &end);
-    if (end == begin) return false;
-    i += static_cast<std::size_t>(end - begin);
-    return true;
-  };
-  skip();
-  if (i >= s.size() || s[i++] != '{') return std::nullopt;
-  for (;;) {
-    skip();
-    if (i < s.size() && s[i] == '}') return out;
-    std::string key;
-    if (!str(&key)) return std::nullopt;
-    skip();
-    if (i >= s.size() || s[i++] != ':') return std::nullopt;
-    skip();
-    JsonValue v;
-    if (i < s.size() && s[i] == '"') {
-      if (!str(&v.text)) return std::nullopt;
-    } else if (i < s.size() && s[i] == '[') {
-      ++i;
-      for (;;) {
-        skip();
-        if (i < s.size() && s[i] == ']') {
-          ++i;
-          break;
-        }
-        double x = 0.0;
-        if (!number(&x)) return std::nullopt;
-        v.numbers.push_back(x);
-        skip();
-        if (i < s.size() && s[i] == ',') ++i;
-      }
-    } else {
-      double x = 0.0;
-      if (!number(&x)) return std::nullopt;
-      v.numbers.push_back(x);
-    }
-    out[key] = v;
-    skip();
-    if (i < s.size() && s[i] == ',') {
-      ++i;
-    } else if (i < s.size() && s[i] == '}') {
-      return out;
-    } else {
-      return std::nullopt;
-    }
-  }
-}
+// summary.json, as snbv::sim::readSummaryJson reads it.
+using JsonObject = snbv::sim::SummaryFields;
 
 // ---------------------------------------------------------------------------------------
 struct Run {
@@ -316,10 +232,7 @@ void printHelp() {
       "line.\n");
 }
 
-int usage(const std::string& what) {
-  std::fprintf(stderr, "snbv_sil compare: %s (try snbv_sil compare --help)\n", what.c_str());
-  return kExitUsage;
-}
+int usage(const std::string& what) { return snbv::cli::usage("snbv_sil compare", what); }
 
 // ---------------------------------------------------------------------------------------
 // The report.
@@ -781,44 +694,30 @@ int compareCommand(int argc, char** argv) {
   std::string duration;
   std::string out_dir = "results/compare";
   std::string missions_dir = "config/missions";
-  bool plots = true;
   std::string command = "snbv_sil compare";
   for (int i = 2; i < argc; ++i) command += " " + quoteArg(argv[i]);
 
-  for (int i = 2; i < argc; ++i) {
-    const std::string_view arg = argv[i];
-    const bool has_value = i + 1 < argc;
-    const auto positive = [&](int* v) {
-      const std::string s = argv[++i];
-      char* end = nullptr;
-      const long n = std::strtol(s.c_str(), &end, 10);
-      if (end == s.c_str() || *end != '\0' || n < 1 || n > 1000) return false;
-      *v = static_cast<int>(n);
-      return true;
-    };
-    if (arg == "--help" || arg == "-h") {
-      printHelp();
-      return 0;
-    } else if (arg == "--missions" && has_value) {
-      missions = splitList(argv[++i]);
-    } else if (arg == "--planners" && has_value) {
-      planners = splitList(argv[++i]);
-    } else if (arg == "--seeds" && has_value) {
-      if (!positive(&seeds)) return usage("--seeds needs a whole number 1..1000");
-    } else if (arg == "--jobs" && has_value) {
-      if (!positive(&jobs)) return usage("--jobs needs a whole number 1..1000");
-    } else if (arg == "--duration" && has_value) {
-      duration = argv[++i];
-    } else if (arg == "--out" && has_value) {
-      out_dir = argv[++i];
-    } else if (arg == "--missions-dir" && has_value) {
-      missions_dir = argv[++i];
-    } else if (arg == "--no-plots") {
-      plots = false;
-    } else {
-      return usage("unknown or incomplete argument '" + std::string(arg) + "'");
-    }
+  std::string missions_list, planners_list;
+  bool help = false, no_plots = false;
+  CLI::App app{"S-NBV against the baselines", "snbv_sil compare"};
+  app.set_help_flag();
+  app.add_flag("-h,--help", help);
+  app.add_option("--missions", missions_list);
+  app.add_option("--planners", planners_list);
+  app.add_option("--seeds", seeds)->check(CLI::Range(1, 1000));
+  app.add_option("--jobs", jobs)->check(CLI::Range(1, 1000));
+  app.add_option("--duration", duration)->check(snbv::cli::finiteIn(0.0, 1e9, "s"));
+  app.add_option("--out", out_dir);
+  app.add_option("--missions-dir", missions_dir);
+  app.add_flag("--no-plots", no_plots);
+  if (const auto status = snbv::cli::parse(app, argc - 1, argv + 1)) return *status;
+  if (help) {
+    printHelp();
+    return 0;
   }
+  if (app.count("--missions") > 0) missions = splitList(missions_list);
+  if (app.count("--planners") > 0) planners = splitList(planners_list);
+  const bool plots = !no_plots;
   if (missions.empty() || planners.empty()) return usage("empty --missions or --planners");
   for (const auto& p : planners) {
     if (plannerLabel(p) == nullptr) {
@@ -908,7 +807,7 @@ int compareCommand(int argc, char** argv) {
     std::ifstream in(r.dir / "summary.json");
     std::stringstream text;
     text << in.rdbuf();
-    auto parsed = (code == 0 || code == kExitCollided) ? parseFlatJson(text.str()) : std::nullopt;
+    auto parsed = (code == 0 || code == kExitCollided) ? snbv::sim::readSummaryJson(text.str()) : std::nullopt;
     if (parsed) {
       r.ok = true;
       r.summary = std::move(*parsed);

@@ -7,7 +7,9 @@
 // status 2.
 // `snbv_sil render` writes PNG pictures of scenes (overview and camera frames).
 
+#include <cstdint>
 #include <cstdio>
+#include <optional>
 #include <string>
 #include <string_view>
 
@@ -18,13 +20,13 @@
 #include "snbv/config/loader.hpp"
 #include "snbv/sim_hil/mission_runner.hpp"
 #include "snbv/sim_hil/mission_schema.hpp"
+#include "snbv/version/cli.hpp"
 #include "snbv/version/version.hpp"
 #include "world.hpp"
 
 namespace {
 
 constexpr int kExitBadConfig = 2;
-constexpr int kExitUsage = 64;  // EX_USAGE
 
 void printHelp() {
   std::printf(
@@ -71,10 +73,7 @@ void printHelp() {
       "3 the vehicle collided, 64 bad command line.\n");
 }
 
-int usage(const char* what) {
-  std::fprintf(stderr, "snbv_sil: %s (try --help)\n", what);
-  return kExitUsage;
-}
+int usage(const char* what) { return snbv::cli::usage("snbv_sil", what); }
 
 }  // namespace
 
@@ -101,40 +100,33 @@ int main(int argc, char** argv) {
 
   std::string mission_path;
   std::string planner;
-  std::string seed;
+  std::optional<std::int64_t> seed;
   std::string duration;
   bool check_only = false;
-  bool plots = true;
+  bool no_plots = false;
+  bool help = false;
   std::string out_dir = "results";
-  for (int i = 2; i < argc; ++i) {
-    const std::string_view arg = argv[i];
-    const bool has_value = i + 1 < argc;
-    if (arg == "--help" || arg == "-h") {
-      printHelp();
-      return 0;
-    } else if (arg == "--mission" && has_value) {
-      mission_path = argv[++i];
-    } else if (arg == "--planner" && has_value) {
-      planner = argv[++i];
-    } else if (arg == "--seed" && has_value) {
-      seed = argv[++i];
-    } else if (arg == "--check") {
-      check_only = true;
-    } else if (arg == "--no-plots") {
-      plots = false;
-    } else if (arg == "--duration" && has_value) {
-      duration = argv[++i];
-    } else if (arg == "--out" && has_value) {
-      out_dir = argv[++i];
-    } else {
-      return usage(("unknown or incomplete argument '" + std::string(arg) + "'").c_str());
-    }
+  CLI::App app{"fly a mission in lockstep SIL", "snbv_sil mission"};
+  app.set_help_flag();
+  app.add_flag("-h,--help", help);
+  app.add_option("--mission", mission_path);
+  app.add_option("--planner", planner);  // its choices are the mission schema's (checked below)
+  app.add_option("--seed", seed);
+  app.add_option("--duration", duration)->check(snbv::cli::finiteIn(0.0, 1e9, "s"));
+  app.add_option("--out", out_dir);
+  app.add_flag("--check", check_only);
+  app.add_flag("--no-plots", no_plots);
+  if (const auto status = snbv::cli::parse(app, argc - 1, argv + 1)) return *status;
+  if (help) {
+    printHelp();
+    return 0;
   }
+  const bool plots = !no_plots;
   if (mission_path.empty()) return usage("mission needs --mission FILE");
 
   MissionSetup setup;
   if (const int status =
-          loadMissionSetup(mission_path, {planner, seed, duration}, /*planner_file=*/true, &setup);
+          loadMissionSetup(mission_path, {planner, seed ? std::to_string(*seed) : std::string(), duration}, /*planner_file=*/true, &setup);
       status != 0) {
     return status;
   }

@@ -11,6 +11,7 @@
 #include "snbv/sim_hil/camera.hpp"
 #include "snbv/sim_hil/images.hpp"
 #include "snbv/sim_hil/scene.hpp"
+#include "snbv/version/cli.hpp"
 
 namespace {
 
@@ -107,27 +108,12 @@ int renderCommand(int argc, char** argv) {
   std::string scenes_dir = "config/scenes";
   std::string out_dir = "renders";
   double m_per_px = 0.02;
-  for (int i = 2; i < argc; ++i) {
-    const std::string_view arg = argv[i];
-    const bool has_value = i + 1 < argc;
-    if (arg == "--scene" && has_value) scene = argv[++i];
-    else if (arg == "--scenes" && has_value) scenes_dir = argv[++i];
-    else if (arg == "--out" && has_value) out_dir = argv[++i];
-    else if (arg == "--m-per-px" && has_value) {
-      try {
-        m_per_px = std::stod(argv[++i]);
-      } catch (...) {
-        m_per_px = 0.0;
-      }
-      if (!(m_per_px >= 0.002 && m_per_px <= 1.0)) {
-        std::fprintf(stderr, "snbv_sil: --m-per-px must be in [0.002, 1]\n");
-        return 64;
-      }
-    } else {
-      std::fprintf(stderr, "snbv_sil: unknown or incomplete argument '%s' (try --help)\n", argv[i]);
-      return 64;
-    }
-  }
+  CLI::App app{"PNG pictures of scenes", "snbv_sil render"};
+  app.add_option("--scene", scene);
+  app.add_option("--scenes", scenes_dir);
+  app.add_option("--out", out_dir);
+  app.add_option("--m-per-px", m_per_px)->check(snbv::cli::finiteIn(0.002, 1.0, "m"));
+  if (const auto status = snbv::cli::parse(app, argc - 1, argv + 1)) return *status;
   std::vector<std::string> paths;
   if (scene == "all") {
     std::error_code ec;

@@ -23,12 +23,14 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cstdint>
 #include <cmath>
 #include <csignal>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <optional>
 #include <random>
 #include <string>
 #include <string_view>
@@ -52,6 +54,7 @@
 #include "snbv/sim_hil/mission_schema.hpp"
 #include "snbv/sim_hil/scene.hpp"
 #include "snbv/sim_hil/vehicle_dynamics.hpp"
+#include "snbv/version/cli.hpp"
 
 namespace {
 
@@ -59,22 +62,11 @@ constexpr int kExitSetup = 1;
 constexpr int kExitBadConfig = 2;
 constexpr int kExitCollided = 3;
 constexpr int kExitNotFound = 5;
-constexpr int kExitUsage = 64;
 
 volatile std::sig_atomic_t g_stop = 0;
 void onSignal(int) { g_stop = 1; }
 
-/// A whole argument as a finite number (std::atof took "nan", "inf" and "5s").
-bool parseNumber(const char* text, double& out) {
-  char* end = nullptr;
-  out = std::strtod(text, &end);
-  return end != text && *end == '\0' && std::isfinite(out);
-}
-
-int usage(const std::string& what) {
-  std::fprintf(stderr, "snbv_sil world: %s (try snbv_sil --help)\n", what.c_str());
-  return kExitUsage;
-}
+int usage(const std::string& what) { return snbv::cli::usage("snbv_sil world", what); }
 
 /// Privileged bookkeeping of one target.
 struct TargetTrack {
@@ -110,61 +102,26 @@ int worldCommand(int argc, char** argv) {
   double autopilot_clock_offset_s = 20.0;
   double autopilot_drift_ppm = 30.0;
   dds.depth_encoding = snbv::dds::DepthEncoding::k16UC1;  // as realsense2_camera
-  for (int i = 2; i < argc; ++i) {
-    const std::string_view arg = argv[i];
-    const bool has_value = i + 1 < argc;
-    if (arg == "--mission" && has_value) {
-      mission_path = argv[++i];
-    } else if (arg == "--seed" && has_value) {
-      seed = argv[++i];
-    } else if (arg == "--duration" && has_value) {
-      duration = argv[++i];
-    } else if (arg == "--out" && has_value) {
-      out_dir = argv[++i];
-    } else if (arg == "--dds-domain" && has_value) {
-      double v = 0.0;
-      if (!parseNumber(argv[++i], v) || v != std::floor(v) || v < 0.0 || v > 232.0) {
-        return usage("--dds-domain must be an integer in 0..232");
-      }
-      dds.domain_id = static_cast<int>(v);
-    } else if (arg == "--topic-prefix" && has_value) {
-      dds.topic_prefix = argv[++i];
-    } else if (arg == "--camera-rate" && has_value) {
-      if (!parseNumber(argv[++i], camera_rate_hz)) return usage("--camera-rate must be a number in (0, 60] Hz");
-    } else if (arg == "--stamp-offset" && has_value) {
-      if (!parseNumber(argv[++i], stamp_offset_s) || std::fabs(stamp_offset_s) > 10.0) {
-        return usage("--stamp-offset must be a number in [-10, 10] s");
-      }
-    } else if (arg == "--stamp-jitter" && has_value) {
-      if (!parseNumber(argv[++i], stamp_jitter_s) || stamp_jitter_s < 0.0 || stamp_jitter_s > 0.1) {
-        return usage("--stamp-jitter must be a number in [0, 0.1] s");
-      }
-    } else if (arg == "--autopilot-clock-offset" && has_value) {
-      if (!parseNumber(argv[++i], autopilot_clock_offset_s) || autopilot_clock_offset_s < 0.0 ||
-          autopilot_clock_offset_s > 1e6) {
-        return usage("--autopilot-clock-offset must be a number in [0, 1e6] s (its time since boot at start)");
-      }
-    } else if (arg == "--autopilot-drift-ppm" && has_value) {
-      if (!parseNumber(argv[++i], autopilot_drift_ppm) || std::fabs(autopilot_drift_ppm) > 1000.0) {
-        return usage("--autopilot-drift-ppm must be a number in [-1000, 1000]");
-      }
-    } else if (arg == "--depth-encoding" && has_value) {
-      const std::string_view e = argv[++i];
-      if (e == "16UC1") {
-        dds.depth_encoding = snbv::dds::DepthEncoding::k16UC1;
-      } else if (e == "32FC1") {
-        dds.depth_encoding = snbv::dds::DepthEncoding::k32FC1;
-      } else {
-        return usage("--depth-encoding must be 16UC1 or 32FC1");
-      }
-    } else if (arg == "--wait-onboard" && has_value) {
-      if (!parseNumber(argv[++i], wait_onboard_s) || wait_onboard_s < 0.0 || wait_onboard_s > 3600.0) {
-        return usage("--wait-onboard must be a number in [0, 3600] s");
-      }
-    } else {
-      return usage("unknown or incomplete argument '" + std::string(arg) + "'");
-    }
-  }
+  std::optional<std::int64_t> seed_n;
+  std::string depth_encoding = "16UC1";
+  CLI::App app{"the SIL world as its own process", "snbv_sil world"};
+  app.add_option("--mission", mission_path);
+  app.add_option("--seed", seed_n);
+  app.add_option("--duration", duration)->check(snbv::cli::finiteIn(0.0, 1e9, "s"));
+  app.add_option("--out", out_dir);
+  app.add_option("--dds-domain", dds.domain_id)->check(CLI::Range(0, 232));
+  app.add_option("--topic-prefix", dds.topic_prefix);
+  app.add_option("--camera-rate", camera_rate_hz)->check(snbv::cli::finiteIn(0.0, 60.0, "Hz"));
+  app.add_option("--stamp-offset", stamp_offset_s)->check(snbv::cli::finiteIn(-10.0, 10.0, "s"));
+  app.add_option("--stamp-jitter", stamp_jitter_s)->check(snbv::cli::finiteIn(0.0, 0.1, "s"));
+  app.add_option("--autopilot-clock-offset", autopilot_clock_offset_s, "its time since boot at start")
+      ->check(snbv::cli::finiteIn(0.0, 1e6, "s"));
+  app.add_option("--autopilot-drift-ppm", autopilot_drift_ppm)->check(snbv::cli::finiteIn(-1000.0, 1000.0));
+  app.add_option("--depth-encoding", depth_encoding)->check(CLI::IsMember({"16UC1", "32FC1"}));
+  app.add_option("--wait-onboard", wait_onboard_s)->check(snbv::cli::finiteIn(0.0, 3600.0, "s"));
+  if (const auto status = snbv::cli::parse(app, argc - 1, argv + 1)) return *status;
+  if (seed_n) seed = std::to_string(*seed_n);
+  dds.depth_encoding = depth_encoding == "32FC1" ? snbv::dds::DepthEncoding::k32FC1 : snbv::dds::DepthEncoding::k16UC1;
   if (mission_path.empty()) return usage("world needs --mission FILE");
   if (!(camera_rate_hz > 0.0 && camera_rate_hz <= 60.0)) return usage("--camera-rate must be in (0, 60] Hz");
   if (dds.domain_id < 0 || dds.domain_id > 232) return usage("--dds-domain must be in 0..232");

@@ -9,6 +9,8 @@
 #include <numeric>
 #include <sstream>
 
+#include <nlohmann/json.hpp>
+
 #include "snbv/mapping/mesh.hpp"
 #include "snbv/perception/coco.hpp"
 #include "snbv/service/pipeline.hpp"
@@ -24,30 +26,25 @@ namespace snbv::sim {
 
 namespace {
 
-std::string collisionJson(const std::vector<CollisionRecord>& events) {
-  std::ostringstream j;
-  j.precision(10);
-  const auto vec = [&](const std::array<double, 3>& v) { j << "[" << v[0] << ", " << v[1] << ", " << v[2] << "]"; };
-  j << "[";
-  for (std::size_t i = 0; i < events.size(); ++i) {
-    const CollisionRecord& e = events[i];
-    j << (i ? ", " : "") << "{\"t_s\": " << e.t_s << ", \"p_W\": ";
-    vec(e.p_W);
-    j << ", \"v_W\": ";
-    vec(e.v_W);
-    j << ", \"speed_mps\": " << e.speed_mps << ", \"object\": \"" << e.object << "\", \"object_class\": \""
-      << e.object_class << "\", \"part\": " << e.part << ", \"penetration_m\": " << e.penetration_m
-      << ", \"plan\": " << e.plan << ", \"plan_t_s\": " << e.plan_t_s << ", \"segment\": " << e.segment
-      << ", \"segment_from_W\": ";
-    vec(e.segment_from_W);
-    j << ", \"segment_to_W\": ";
-    vec(e.segment_to_W);
-    j << "}";
+nlohmann::ordered_json collisionJson(const std::vector<CollisionRecord>& events) {
+  nlohmann::ordered_json out = nlohmann::ordered_json::array();
+  for (const CollisionRecord& e : events) {
+    out.push_back({{"t_s", e.t_s},
+                   {"p_W", e.p_W},
+                   {"v_W", e.v_W},
+                   {"speed_mps", e.speed_mps},
+                   {"object", e.object},
+                   {"object_class", e.object_class},
+                   {"part", e.part},
+                   {"penetration_m", e.penetration_m},
+                   {"plan", e.plan},
+                   {"plan_t_s", e.plan_t_s},
+                   {"segment", e.segment},
+                   {"segment_from_W", e.segment_from_W},
+                   {"segment_to_W", e.segment_to_W}});
   }
-  j << "]";
-  return j.str();
+  return out;
 }
-
 
 double yawOf(const VehicleState& s) {
   const Eigen::Vector3d x = s.q_W_B * Eigen::Vector3d::UnitX();
@@ -632,55 +629,77 @@ std::vector<CollisionRecord> collisionRecords(const Scene& scene, const Collisio
   return out;
 }
 
+// nlohmann/json writes the keys in this order, escapes the strings and writes NaN as null.
 std::string toJson(const MissionSummary& s) {
-  std::ostringstream j;
-  j.precision(6);
-  const auto list = [&](const std::vector<double>& v) {
-    std::ostringstream l;
-    l.precision(6);
-    l << "[";
-    for (std::size_t i = 0; i < v.size(); ++i) l << (i ? ", " : "") << v[i];
-    l << "]";
-    return l.str();
+  nlohmann::ordered_json j;
+  j["mission"] = s.mission;
+  j["planner"] = s.planner;
+  j["seed"] = s.seed;
+  j["sim_time_s"] = s.sim_time_s;
+  j["completed"] = s.completed;
+  j["targets"] = s.targets;
+  j["targets_found"] = s.targets_found;
+  j["time_to_detection_s"] = s.time_to_detection_s;
+  j["time_to_acquisition_s"] = s.time_to_acquisition_s;
+  j["time_to_termination_s"] = s.time_to_termination_s;
+  j["final_roi_progress"] = s.final_roi_progress;
+  j["final_roi_volume"] = s.final_roi_volume;
+  j["final_roi_surface_coverage"] = s.final_roi_surface_coverage;
+  j["roi_surface_voxels"] = s.roi_surface_voxels;
+  j["roi_seeable_voxels"] = s.roi_seeable_voxels;
+  j["roi_volume_60s_after_detection"] = s.roi_volume_60s_after_detection;
+  j["roi_surface_coverage_60s_after_detection"] = s.roi_surface_coverage_60s_after_detection;
+  j["final_roi_to_full_volume"] = s.final_roi_to_full_volume;
+  j["mean_roi_to_full_volume"] = s.mean_roi_to_full_volume;
+  j["final_roi_to_full_surface"] = s.final_roi_to_full_surface;
+  j["mean_roi_to_full_surface"] = s.mean_roi_to_full_surface;
+  const auto stats = [&](const std::string& prefix, const DirectivityStats& d) {
+    j[prefix + "_mean"] = d.mean;
+    j[prefix + "_std"] = d.std;
+    j[prefix + "_histogram"] = d.histogram;
+    j[prefix + "_count"] = d.count;
   };
-  const auto stats = [&](const char* prefix, const DirectivityStats& d) {
-    std::ostringstream l;
-    l.precision(6);
-    const std::string p = std::string(", \"") + prefix;
-    l << p << "_mean\": " << d.mean << p << "_std\": " << d.std << p << "_histogram\": [" << d.histogram[0] << ", "
-      << d.histogram[1] << ", " << d.histogram[2] << ", " << d.histogram[3] << "]" << p << "_count\": " << d.count;
-    return l.str();
+  stats("directivity", s.directivity);
+  stats("directivity_from_detection", s.directivity_from_detection);
+  stats("path_directivity", s.path_directivity);
+  j["views"] = s.views;
+  j["views_acquisition"] = s.views_acquisition;
+  j["path_length_m"] = s.path_length_m;
+  j["plans"] = s.plans;
+  j["planning_median_s"] = s.planning_median_s;
+  j["planning_p95_s"] = s.planning_p95_s;
+  j["collisions"] = s.collisions;
+  j["collision_events"] = collisionJson(s.collision_events);
+  j["limits_exceeded"] = s.limits_exceeded;
+  j["max_speed_mps"] = s.max_speed_mps;
+  j["max_acceleration_mps2"] = s.max_acceleration_mps2;
+  j["max_acceleration_at_s"] = s.max_acceleration_at_s;
+  j["first_limit_exceeded_s"] = s.first_limit_exceeded_s;
+  j["acceleration_exceeded_runs"] = s.acceleration_exceeded_runs;
+  j["max_yaw_rate_radps"] = s.max_yaw_rate_radps;
+  return j.dump(2, ' ', false, nlohmann::ordered_json::error_handler_t::replace);
+}
+
+std::optional<SummaryFields> readSummaryJson(std::string_view text) {
+  const nlohmann::json j = nlohmann::json::parse(text.begin(), text.end(), nullptr, /*allow_exceptions=*/false);
+  if (!j.is_object()) return std::nullopt;
+  const auto number = [](const nlohmann::json& v, std::vector<double>* out) {
+    if (v.is_number()) out->push_back(v.get<double>());
+    if (v.is_boolean()) out->push_back(v.get<bool>() ? 1.0 : 0.0);
+    if (v.is_null()) out->push_back(std::numeric_limits<double>::quiet_NaN());  // NaN was written as null
   };
-  j << "{\"mission\": \"" << s.mission << "\", \"planner\": \"" << s.planner << "\", \"seed\": " << s.seed
-    << ", \"sim_time_s\": " << s.sim_time_s << ", \"completed\": " << (s.completed ? "true" : "false")
-    << ", \"targets\": " << s.targets << ", \"targets_found\": " << s.targets_found
-    << ", \"time_to_detection_s\": " << list(s.time_to_detection_s)
-    << ", \"time_to_acquisition_s\": " << list(s.time_to_acquisition_s)
-    << ", \"time_to_termination_s\": " << list(s.time_to_termination_s)
-    << ", \"final_roi_progress\": " << list(s.final_roi_progress)
-    << ", \"final_roi_volume\": " << list(s.final_roi_volume)
-    << ", \"final_roi_surface_coverage\": " << list(s.final_roi_surface_coverage)
-    << ", \"roi_surface_voxels\": " << list(s.roi_surface_voxels)
-    << ", \"roi_seeable_voxels\": " << list(s.roi_seeable_voxels)
-    << ", \"roi_volume_60s_after_detection\": " << list(s.roi_volume_60s_after_detection)
-    << ", \"roi_surface_coverage_60s_after_detection\": " << list(s.roi_surface_coverage_60s_after_detection)
-    << ", \"final_roi_to_full_volume\": " << list(s.final_roi_to_full_volume)
-    << ", \"mean_roi_to_full_volume\": " << list(s.mean_roi_to_full_volume)
-    << ", \"final_roi_to_full_surface\": " << list(s.final_roi_to_full_surface)
-    << ", \"mean_roi_to_full_surface\": " << list(s.mean_roi_to_full_surface) << stats("directivity", s.directivity)
-    << stats("directivity_from_detection", s.directivity_from_detection)
-    << stats("path_directivity", s.path_directivity) << ", \"views\": " << s.views
-    << ", \"views_acquisition\": " << s.views_acquisition << ", \"path_length_m\": " << s.path_length_m
-    << ", \"plans\": " << s.plans << ", \"planning_median_s\": " << s.planning_median_s
-    << ", \"planning_p95_s\": " << s.planning_p95_s << ", \"collisions\": " << s.collisions
-    << ", \"collision_events\": " << collisionJson(s.collision_events)
-    << ", \"limits_exceeded\": " << (s.limits_exceeded ? "true" : "false") << ", \"max_speed_mps\": " << s.max_speed_mps
-    << ", \"max_acceleration_mps2\": " << s.max_acceleration_mps2
-    << ", \"max_acceleration_at_s\": " << s.max_acceleration_at_s
-    << ", \"first_limit_exceeded_s\": " << s.first_limit_exceeded_s
-    << ", \"acceleration_exceeded_runs\": " << s.acceleration_exceeded_runs << ", \"max_yaw_rate_radps\": " << s.max_yaw_rate_radps
-    << "}";
-  return j.str();
+  SummaryFields out;
+  for (const auto& [key, v] : j.items()) {
+    SummaryValue& field = out[key];
+    if (v.is_string()) {
+      field.text = v.get<std::string>();
+    } else if (v.is_array()) {
+      for (const auto& e : v) number(e, &field.numbers);  // objects (collision_events) are left out
+    } else {
+      number(v, &field.numbers);
+    }
+  }
+  return out;
 }
 
 }  // namespace snbv::sim

@@ -3,7 +3,8 @@
 #include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
-#include <sstream>
+
+#include <nlohmann/json.hpp>
 
 #include "shapes.hpp"
 #include "snbv/perception/coco.hpp"
@@ -36,24 +37,14 @@ void addLocalCircle(std::vector<Eigen::Vector2d>& out, const Eigen::Isometry3d& 
   }
 }
 
-std::string escaped(const std::string& s) {
-  std::string out;
-  for (const char c : s) {
-    if (c == '"' || c == '\\') out += '\\';
-    if (static_cast<unsigned char>(c) >= 0x20) out += c;
-  }
+using Json = nlohmann::ordered_json;
+
+Json vec3(const Eigen::Vector3d& v) { return Json::array({v.x(), v.y(), v.z()}); }
+
+Json polygon(const std::vector<Eigen::Vector2d>& hull) {
+  Json out = Json::array();
+  for (const auto& p : hull) out.push_back(Json::array({p.x(), p.y()}));
   return out;
-}
-
-void vec3(std::ostringstream& j, const Eigen::Vector3d& v) {
-  j << "[" << v.x() << ", " << v.y() << ", " << v.z() << "]";
-}
-
-void polygon(std::ostringstream& j, const std::vector<Eigen::Vector2d>& hull) {
-  j << "[";
-  for (std::size_t i = 0; i < hull.size(); ++i)
-    j << (i ? ", " : "") << "[" << hull[i].x() << ", " << hull[i].y() << "]";
-  j << "]";
 }
 
 bool isFloorOrCeiling(const SceneObject& o) {
@@ -142,49 +133,45 @@ std::string sceneJson(const Scene& scene, std::span<const TargetTruth> targets, 
     }
   }
 
-  std::ostringstream j;
-  j.precision(5);
-  j << "{\"name\": \"" << escaped(scene.name) << "\", \"room\": {\"min\": ";
-  vec3(j, scene.room_W.min());
-  j << ", \"max\": ";
-  vec3(j, scene.room_W.max());
-  j << "}, \"start\": {\"p\": ";
-  vec3(j, scene.start_p_W);
-  j << ", \"yaw_rad\": " << scene.start_yaw_rad << "}, \"camera\": {\"rgb_hfov_deg\": " << camera.rgb_hfov_deg
-    << ", \"rgb_vfov_deg\": " << camera.rgb_vfov_deg << ", \"depth_hfov_deg\": " << camera.depth_hfov_deg
-    << ", \"depth_vfov_deg\": " << camera.depth_vfov_deg << ", \"max_range_m\": " << camera.max_range_m
-    << "}, \"objects\": [";
-  bool first = true;
+  // nlohmann/json: keys in this order, strings escaped, NaN (none expected) as null.
+  Json j;
+  j["name"] = scene.name;
+  j["room"] = {{"min", vec3(scene.room_W.min())}, {"max", vec3(scene.room_W.max())}};
+  j["start"] = {{"p", vec3(scene.start_p_W)}, {"yaw_rad", scene.start_yaw_rad}};
+  j["camera"] = {{"rgb_hfov_deg", camera.rgb_hfov_deg},
+                 {"rgb_vfov_deg", camera.rgb_vfov_deg},
+                 {"depth_hfov_deg", camera.depth_hfov_deg},
+                 {"depth_vfov_deg", camera.depth_vfov_deg},
+                 {"max_range_m", camera.max_range_m}};
+  Json objects = Json::array();
   for (std::size_t o = 0; o < scene.objects.size(); ++o) {
     const SceneObject& obj = scene.objects[o];
     if (isFloorOrCeiling(obj) || parts[o].empty()) continue;
-    j << (first ? "" : ", ") << "{\"name\": \"" << escaped(obj.name) << "\", \"class\": \""
-      << escaped(std::string(className(obj.class_id))) << "\", \"instance\": " << obj.instance_id
-      << ", \"shell\": " << (isWall(obj) ? "true" : "false") << ", \"z_min\": " << obj.bounds_W.min().z()
-      << ", \"z_max\": " << obj.bounds_W.max().z() << ", \"parts\": [";
-    first = false;
-    for (std::size_t i = 0; i < parts[o].size(); ++i) {
-      j << (i ? ", " : "") << "{\"z\": [" << parts[o][i].z_min << ", " << parts[o][i].z_max << "], \"xy\": ";
-      polygon(j, parts[o][i].xy);
-      j << "}";
+    Json object_parts = Json::array();
+    for (const Part& part : parts[o]) {
+      object_parts.push_back({{"z", Json::array({part.z_min, part.z_max})}, {"xy", polygon(part.xy)}});
     }
-    j << "]}";
+    objects.push_back({{"name", obj.name},
+                       {"class", std::string(className(obj.class_id))},
+                       {"instance", obj.instance_id},
+                       {"shell", isWall(obj)},
+                       {"z_min", obj.bounds_W.min().z()},
+                       {"z_max", obj.bounds_W.max().z()},
+                       {"parts", std::move(object_parts)}});
   }
-  j << "], \"targets\": [";
-  for (std::size_t k = 0; k < targets.size(); ++k) {
-    const TargetTruth& t = targets[k];
+  j["objects"] = std::move(objects);
+  Json target_list = Json::array();
+  for (const TargetTruth& t : targets) {
     const std::string object = t.object < scene.objects.size() ? scene.objects[t.object].name : std::string();
-    j << (k ? ", " : "") << "{\"class\": \"" << escaped(std::string(className(t.class_id)))
-      << "\", \"instance\": " << t.instance_id << ", \"object\": \"" << escaped(object) << "\", \"p\": ";
-    vec3(j, t.p_W);
-    j << ", \"roi_min\": ";
-    vec3(j, t.roi_W.min());
-    j << ", \"roi_max\": ";
-    vec3(j, t.roi_W.max());
-    j << "}";
+    target_list.push_back({{"class", std::string(className(t.class_id))},
+                           {"instance", t.instance_id},
+                           {"object", object},
+                           {"p", vec3(t.p_W)},
+                           {"roi_min", vec3(t.roi_W.min())},
+                           {"roi_max", vec3(t.roi_W.max())}});
   }
-  j << "]}";
-  return j.str();
+  j["targets"] = std::move(target_list);
+  return j.dump(-1, ' ', false, Json::error_handler_t::replace);
 }
 
 }  // namespace snbv::sim

@@ -355,7 +355,7 @@ TEST(SnbvSil, WorldRefusesANanWait) {
   for (const char* v : {"nan", "inf", "-1", "5s"}) {
     const auto r = run(kSil + " world --mission " + mission + " --wait-onboard " + v);
     EXPECT_EQ(r.status, 64) << v << "\n" << r.out;
-    EXPECT_NE(r.out.find("--wait-onboard must be a number in [0, 3600] s"), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find("--wait-onboard: must be a number in [0, 3600] s"), std::string::npos) << r.out;
   }
 }
 #endif  // SNBV_SIL_EXE

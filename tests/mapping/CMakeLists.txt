@@ -21,6 +21,6 @@ if(SNBV_BUILD_BENCHMARKS)
   find_package(octomap REQUIRED)
   snbv_benchmark(mapping_benchmark
     SOURCES mapping_benchmark.cpp
-    DEPS snbv::mapping snbv_mapping_testsupport ${OCTOMAP_LIBRARIES})
+    DEPS snbv::mapping snbv_mapping_testsupport snbv::version ${OCTOMAP_LIBRARIES})
   target_include_directories(mapping_benchmark SYSTEM PRIVATE ${OCTOMAP_INCLUDE_DIRS})
 endif()

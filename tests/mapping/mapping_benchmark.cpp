@@ -19,6 +19,7 @@
 #include <vector>
 
 #include "snbv/mapping/integrator.hpp"
+#include "snbv/version/cli.hpp"
 #include "synthetic_scene.hpp"
 
 namespace {
@@ -76,16 +77,10 @@ octomap::Pointcloud toCloud(const RenderedFrame& f, float max_range_m) {
   return cloud;
 }
 
-std::vector<std::string> split(const std::string& s) {
-  std::vector<std::string> out;
-  std::size_t start = 0;
-  while (start <= s.size()) {
-    const std::size_t comma = s.find(',', start);
-    out.push_back(s.substr(start, comma == std::string::npos ? std::string::npos : comma - start));
-    if (comma == std::string::npos) break;
-    start = comma + 1;
-  }
-  return out;
+/// "WxH" with 16 <= W, H <= 4096: a depth image size.
+bool parseSize(const std::string& text, int* w, int* h) {
+  char tail = 0;
+  return std::sscanf(text.c_str(), "%dx%d%c", w, h, &tail) == 2 && *w >= 16 && *w <= 4096 && *h >= 16 && *h <= 4096;
 }
 
 }  // namespace
@@ -96,29 +91,26 @@ int main(int argc, char** argv) {
   int block = 8;
   bool octomap_on = true;
   int repeat = 3;
-  std::string sizes = "848x480,424x240";
-  std::string voxels = "0.10,0.05";
-  for (int i = 1; i + 1 < argc; i += 2) {
-    const std::string a = argv[i];
-    if (a == "--frames")
-      frames_n = std::atoi(argv[i + 1]);
-    else if (a == "--octomap-raw-frames")
-      raw_frames = std::atoi(argv[i + 1]);
-    else if (a == "--sizes")
-      sizes = argv[i + 1];
-    else if (a == "--voxels")
-      voxels = argv[i + 1];
-    else if (a == "--block")
-      block = std::atoi(argv[i + 1]);
-    else if (a == "--repeat")
-      repeat = std::max(1, std::atoi(argv[i + 1]));
-    else if (a == "--octomap")
-      octomap_on = std::atoi(argv[i + 1]) != 0;
-    else {
-      std::fprintf(stderr, "unknown option %s\n", a.c_str());
-      return 2;
-    }
-  }
+  std::vector<std::string> sizes{"848x480", "424x240"};
+  std::vector<double> voxels{0.10, 0.05};
+  CLI::App app{"mapping benchmark against OctoMap", "mapping_benchmark"};
+  app.add_option("--frames", frames_n)->check(CLI::Range(1, 100000));
+  app.add_option("--octomap-raw-frames", raw_frames)->check(CLI::Range(0, 100000));
+  app.add_option("--sizes", sizes, "image sizes WxH, comma-separated")
+      ->delimiter(',')
+      ->check(CLI::Validator(
+          [](std::string& t) {
+            int w = 0, h = 0;
+            return parseSize(t, &w, &h) ? std::string() : "'" + t + "' is no image size WxH (16..4096 px)";
+          },
+          "WxH"));
+  app.add_option("--voxels", voxels, "voxel sizes [m], comma-separated")
+      ->delimiter(',')
+      ->check(snbv::cli::finiteIn(0.01, 1.0, "m"));
+  app.add_option("--block", block)->check(CLI::IsMember({8, 16}));
+  app.add_option("--repeat", repeat)->check(CLI::Range(1, 1000));
+  app.add_option("--octomap", octomap_on, "1: run OctoMap too, 0: ours only");
+  if (const auto status = snbv::cli::parse(app, argc, argv)) return *status;
   const Scene scene = furnishedRoom();
   const auto poses = roomPath(frames_n);
   std::printf(
@@ -134,15 +126,14 @@ int main(int argc, char** argv) {
   std::printf("%-8s %-7s | %-17s | %-17s | %-22s | %-9s %-9s\n", "image", "voxel", "ours med/p95 ms",
               "octo-disc med/p95", "octo-raw med/p95 (n)", "ours/disc", "ours/raw");
 
-  for (const std::string& size : split(sizes)) {
-    const int w = std::atoi(size.c_str());
-    const int h = std::atoi(size.c_str() + size.find('x') + 1);
+  for (const std::string& size : sizes) {
+    int w = 0, h = 0;
+    (void)parseSize(size, &w, &h);  // checked by the command line
     const PinholeIntrinsics k = d435Intrinsics(w, h);
     std::vector<RenderedFrame> frames;
     frames.reserve(poses.size());
     for (const auto& T : poses) frames.push_back(render(scene, k, T));
-    for (const std::string& vs : split(voxels)) {
-      const double voxel_m = std::atof(vs.c_str());
+    for (const double voxel_m : voxels) {
       MappingConfig c;
       c.voxel_size_m = voxel_m;
       c.block_voxels = block;

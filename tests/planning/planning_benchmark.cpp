@@ -40,6 +40,7 @@
 #include "snbv/sim_hil/mission_runner.hpp"
 #include "snbv/sim_hil/mission_schema.hpp"
 #include "snbv/sim_hil/scene.hpp"
+#include "snbv/version/cli.hpp"
 
 namespace {
 
@@ -79,21 +80,12 @@ int main(int argc, char** argv) {
   double at_s = 20.0;
   bool record = false;
   std::vector<std::string> missions;
-  for (int i = 1; i < argc; ++i) {
-    const std::string a = argv[i];
-    if (a == "--plans" && i + 1 < argc) {
-      plans = std::atoi(argv[++i]);
-    } else if (a == "--at" && i + 1 < argc) {
-      at_s = std::atof(argv[++i]);
-    } else if (a == "--record") {
-      record = true;
-    } else if (!a.empty() && a[0] != '-') {
-      missions.push_back(a);
-    } else {
-      std::fprintf(stderr, "usage: planning_benchmark [--plans N] [--at S] [--record] [mission ...]\n");
-      return 2;
-    }
-  }
+  CLI::App app{"planning benchmark: recorded maps, timed plans", "planning_benchmark"};
+  app.add_option("--plans", plans)->check(CLI::Range(1, 100000));
+  app.add_option("--at", at_s, "simulated time of the recorded map [s]")->check(snbv::cli::finiteIn(0.0, 1e6, "s"));
+  app.add_flag("--record", record);
+  app.add_option("missions", missions, "mission names (default: all three)");
+  if (const auto status = snbv::cli::parse(app, argc, argv)) return *status;
   if (missions.empty()) missions = {"collapsed_room", "kitchen_dining", "kitchen_dining_multi"};
   const std::filesystem::path map_dir = std::filesystem::path(SNBV_BENCH_MAP_DIR);
   std::filesystem::create_directories(map_dir);

@@ -39,7 +39,7 @@ if(SNBV_BUILD_SIL)
   # Per-thread cycle times of a real-time SIL mission against their budgets (prints a table;
   # not a CTest test).
   add_executable(snbv_service_benchmark service_benchmark.cpp)
-  target_link_libraries(snbv_service_benchmark PRIVATE snbv_warnings snbv_service_sil_world snbv::config)
+  target_link_libraries(snbv_service_benchmark PRIVATE snbv_warnings snbv_service_sil_world snbv::config snbv::version)
   target_compile_definitions(snbv_service_benchmark PRIVATE SNBV_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 endif()
 

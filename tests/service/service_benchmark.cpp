@@ -18,6 +18,7 @@
 #include "snbv/service/config_schema.hpp"
 #include "snbv/service/load_config.hpp"
 #include "snbv/service/service.hpp"
+#include "snbv/version/cli.hpp"
 
 using namespace snbv;
 
@@ -27,18 +28,13 @@ int main(int argc, char** argv) {
   std::string scene = "collapsed_room";
   std::string config_path = std::string(SNBV_SOURCE_DIR) + "/config/sil_onboard.yaml";
   std::string planner_path = std::string(SNBV_SOURCE_DIR) + "/config/planner/snbv.yaml";
-  for (int i = 1; i + 1 < argc; i += 2) {
-    const std::string a = argv[i];
-    if (a == "--seconds") seconds = std::atof(argv[i + 1]);
-    else if (a == "--scene") scene = argv[i + 1];
-    else if (a == "--camera-hz") camera_hz = std::atof(argv[i + 1]);
-    else if (a == "--config") config_path = argv[i + 1];
-    else if (a == "--planner") planner_path = argv[i + 1];
-    else {
-      std::fprintf(stderr, "unknown argument %s\n", argv[i]);
-      return 64;
-    }
-  }
+  CLI::App app{"the onboard service in real time against the SIL world", "snbv_service_benchmark"};
+  app.add_option("--seconds", seconds)->check(snbv::cli::finiteIn(1.0, 3600.0, "s"));
+  app.add_option("--scene", scene);
+  app.add_option("--camera-hz", camera_hz)->check(snbv::cli::finiteIn(0.1, 60.0, "Hz"));
+  app.add_option("--config", config_path);
+  app.add_option("--planner", planner_path);
+  if (const auto status = snbv::cli::parse(app, argc, argv)) return *status;
   auto loaded = loadOnboardConfig(config_path, planner_path);
   if (!loaded) {
     std::fprintf(stderr, "%s\n", std::string(loaded.error().message()).c_str());

@@ -5,7 +5,8 @@ target_compile_definitions(sim_hil_test PRIVATE SNBV_SOURCE_DIR="${PROJECT_SOURC
 
 # The harness's metric pieces (seeable surface, eq. 9 statistics, planner labels) and the
 # planner's trajectories flown by its vehicle, fast.
-snbv_test(sim_metrics_test SOURCES metrics_test.cpp tracking_test.cpp DEPS snbv::sim_mission snbv::sim_hil snbv::config)
+snbv_test(sim_metrics_test SOURCES metrics_test.cpp tracking_test.cpp
+  DEPS snbv::sim_mission snbv::sim_hil snbv::config nlohmann_json::nlohmann_json)
 
 snbv_benchmark(snbv_sim_benchmark SOURCES camera_benchmark.cpp DEPS snbv::sim_hil)
 if(TARGET snbv_sim_benchmark)
@@ -16,7 +17,7 @@ endif()
 # the sanitizers on a loaded one, so a longer CTest timeout than snbv_test's 300 s.
 add_executable(sim_mission_test mission_test.cpp)
 target_link_libraries(sim_mission_test PRIVATE snbv_warnings snbv::testing snbv::sim_mission snbv::config
-                      GTest::gtest GTest::gtest_main)
+                      nlohmann_json::nlohmann_json GTest::gtest GTest::gtest_main)
 gtest_discover_tests(sim_mission_test DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 1500)
 target_compile_definitions(sim_mission_test PRIVATE SNBV_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 

@@ -8,6 +8,8 @@
 #include <numbers>
 #include <vector>
 
+#include <nlohmann/json.hpp>
+
 #include "snbv/config/loader.hpp"
 #include "snbv/sim_hil/ground_truth.hpp"
 #include "snbv/sim_hil/mission_runner.hpp"
@@ -171,14 +173,51 @@ TEST(SummaryJson, CollisionEventsAreWrittenWithTheirExplanation) {
   r.segment_from_W = {1, 3, 1.5};
   r.segment_to_W = {5, 3, 1.5};
   s.collision_events.push_back(r);
-  const std::string j = snbv::sim::toJson(s);
-  EXPECT_NE(j.find("\"collisions\": 1, \"collision_events\": [{\"t_s\": 12.5, \"p_W\": [2.3, 3, 1.5], \"v_W\": [0.4, 0, 0], "
-                   "\"speed_mps\": 0.4, \"object\": \"shelf_1\", \"object_class\": \"refrigerator\", \"part\": 1, "
-                   "\"penetration_m\": 0.004, \"plan\": 7, \"plan_t_s\": 2.5, \"segment\": 1, "
-                   "\"segment_from_W\": [1, 3, 1.5], \"segment_to_W\": [5, 3, 1.5]}]"),
-            std::string::npos)
-      << j;
+  const nlohmann::json j = nlohmann::json::parse(snbv::sim::toJson(s));
+  EXPECT_EQ(j.at("collisions"), 1);
+  const nlohmann::json expected = nlohmann::json::parse(
+      R"([{"t_s": 12.5, "p_W": [2.3, 3, 1.5], "v_W": [0.4, 0, 0], "speed_mps": 0.4, "object": "shelf_1",
+           "object_class": "refrigerator", "part": 1, "penetration_m": 0.004, "plan": 7, "plan_t_s": 2.5,
+           "segment": 1, "segment_from_W": [1, 3, 1.5], "segment_to_W": [5, 3, 1.5]}])");
+  EXPECT_EQ(j.at("collision_events"), expected) << j.dump();
   s.collision_events.clear();
   s.collisions = 0;
-  EXPECT_NE(snbv::sim::toJson(s).find("\"collisions\": 0, \"collision_events\": []"), std::string::npos);
+  const nlohmann::json none = nlohmann::json::parse(snbv::sim::toJson(s));
+  EXPECT_EQ(none.at("collisions"), 0);
+  EXPECT_EQ(none.at("collision_events"), nlohmann::json::array());
+}
+
+// Issue 20: summary.json is JSON whatever the run gives it: a directivity without views
+// (NaN) is null, not the "nan" no JSON reader takes, and names are escaped. Read back by the
+// comparison's reader (null as NaN), collision events and all (its old hand-written parser
+// gave up at the first object inside an array).
+TEST(SummaryJson, IsValidJsonWithNanAndQuotesAndReadsBack) {
+  snbv::sim::MissionSummary s;
+  s.mission = "room \"7\"\\east";
+  s.planner = "snbv";
+  s.targets = 1;
+  s.time_to_detection_s = {-1.0};
+  s.final_roi_volume = {0.25};
+  s.directivity.mean = std::numeric_limits<double>::quiet_NaN();
+  s.collisions = 1;
+  s.collision_events.emplace_back();
+  s.collision_events.back().object = "tab\tle";
+  const std::string text = snbv::sim::toJson(s);
+  const nlohmann::json j = nlohmann::json::parse(text, nullptr, /*allow_exceptions=*/false);
+  ASSERT_FALSE(j.is_discarded()) << text;
+  EXPECT_EQ(j.at("mission"), "room \"7\"\\east");
+  EXPECT_TRUE(j.at("directivity_mean").is_null());
+  EXPECT_EQ(j.at("collision_events").at(0).at("object"), "tab\tle");
+
+  const auto read = snbv::sim::readSummaryJson(text);
+  ASSERT_TRUE(read.has_value());
+  EXPECT_EQ(read->at("mission").text, "room \"7\"\\east");
+  ASSERT_EQ(read->at("directivity_mean").numbers.size(), 1u);
+  EXPECT_TRUE(std::isnan(read->at("directivity_mean").numbers[0]));
+  EXPECT_EQ(read->at("final_roi_volume").numbers, std::vector<double>{0.25});
+  EXPECT_EQ(read->at("collisions").numbers, std::vector<double>{1.0});
+  EXPECT_EQ(read->at("limits_exceeded").numbers, std::vector<double>{0.0});
+  EXPECT_EQ(read->at("directivity_histogram").numbers.size(), 4u);
+  EXPECT_FALSE(snbv::sim::readSummaryJson("{\"mission\": ").has_value());
+  EXPECT_FALSE(snbv::sim::readSummaryJson("[1, 2]").has_value());
 }

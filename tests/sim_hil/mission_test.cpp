@@ -9,6 +9,8 @@
 #include <ostream>
 #include <sstream>
 
+#include <nlohmann/json.hpp>
+
 #include "snbv/config/loader.hpp"
 #include "snbv/service/load_config.hpp"
 #include "snbv/sim_hil/mission_runner.hpp"
@@ -281,9 +283,13 @@ TEST_P(CollapsedRoom, FliesSafelyWithinLimitsAndReportsEveryMetricInRange) {
             0u);
   EXPECT_EQ(static_cast<std::size_t>(std::count(views.begin(), views.end(), '\n')), s.views + 1);
   expectFromDetectionConsistent(s, ts, views);
-  const std::string scene = readFile(out / "scene.json");
-  EXPECT_NE(scene.find("\"targets\": [{\"class\": \"person\""), std::string::npos) << scene.substr(0, 200);
-  EXPECT_NE(scene.find("\"shell\": true"), std::string::npos);
+  const std::string scene_text = readFile(out / "scene.json");
+  const nlohmann::json scene = nlohmann::json::parse(scene_text, nullptr, /*allow_exceptions=*/false);
+  ASSERT_TRUE(scene.is_object()) << scene_text.substr(0, 200);
+  ASSERT_FALSE(scene.at("targets").empty());
+  EXPECT_EQ(scene.at("targets").at(0).at("class"), "person") << scene_text.substr(0, 200);
+  const auto& objects = scene.at("objects");
+  EXPECT_TRUE(std::any_of(objects.begin(), objects.end(), [](const nlohmann::json& o) { return o.at("shell") == true; }));
   EXPECT_GT(std::filesystem::file_size(out / "mesh.ply"), 1000u);
 
   if (std::string(c.planner) == "snbv") {

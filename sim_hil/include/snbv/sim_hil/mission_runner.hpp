@@ -12,7 +12,10 @@
 #include <array>
 #include <cstdint>
 #include <functional>
+#include <map>
+#include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "snbv/mapping/map.hpp"
@@ -143,8 +146,21 @@ void applyPlanner(PlannerKind planner, OnboardConfig* onboard) noexcept;
 /// Statistics of `values` (NaNs left out). Pure.
 [[nodiscard]] DirectivityStats directivityStats(const std::vector<double>& values);
 
-/// summary as one flat JSON object.
+/// summary as one JSON object (summary.json; keys in the README), indented, strings escaped,
+/// NaN written as null.
 [[nodiscard]] std::string toJson(const MissionSummary& summary);
+
+/// One member of summary.json as the comparison reads it: a number, a boolean (0/1), null
+/// (NaN) or an array of those in `numbers`; a string in `text`. Objects inside arrays
+/// (collision_events) are left out.
+struct SummaryValue {
+  std::vector<double> numbers;
+  std::string text;
+};
+using SummaryFields = std::map<std::string, SummaryValue, std::less<>>;
+
+/// Reads a summary.json text; std::nullopt when it is not one JSON object. Allocates.
+[[nodiscard]] std::optional<SummaryFields> readSummaryJson(std::string_view text);
 
 class CollisionMonitor;
 /// The monitor's stored events with the scene's object names (MissionSummary::collision_events).
