@@ -289,7 +289,7 @@ TEST_P(CollapsedRoom, FliesSafelyWithinLimitsAndReportsEveryMetricInRange) {
   ASSERT_FALSE(scene.at("targets").empty());
   EXPECT_EQ(scene.at("targets").at(0).at("class"), "person") << scene_text.substr(0, 200);
   const auto& objects = scene.at("objects");
-  EXPECT_TRUE(std::any_of(objects.begin(), objects.end(), [](const nlohmann::json& o) { return o.at("shell") == true; }));
+  EXPECT_TRUE(std::any_of(objects.begin(), objects.end(), [](const nlohmann::json& object) { return object.at("shell") == true; }));
   EXPECT_GT(std::filesystem::file_size(out / "mesh.ply"), 1000u);
 
   if (std::string(c.planner) == "snbv") {
