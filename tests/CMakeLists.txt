@@ -81,6 +81,10 @@ add_test(NAME cmake_floor COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/check_cmake_floor.
 # Layering rules from STYLE.md, checked on every run: only the config loader includes
 # YAML, algorithms include no middleware, nobody includes another module's src/.
 add_test(NAME layering COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/check_layering.sh ${PROJECT_SOURCE_DIR})
+# The check itself: it fails on an injected back edge and on a cycle in docs/modules.md.
+add_test(NAME layering_back_edge COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/check_layering_test.sh ${PROJECT_SOURCE_DIR}
+                                          ${CMAKE_CURRENT_BINARY_DIR}/layering_test)
+set_tests_properties(layering_back_edge PROPERTIES TIMEOUT 300)
 
 # libFuzzer targets (tests/fuzz, tests/firmware_bridge/fuzz) are built with clang next to
 # the gcc build, only in the plain presets (the asan preset runs the gcc-built random and

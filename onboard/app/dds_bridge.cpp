@@ -5,7 +5,7 @@
 
 #include <pthread.h>
 
-#include "snbv/perception/coco.hpp"
+#include "snbv/msgs/coco.hpp"
 
 namespace snbv::app {
 

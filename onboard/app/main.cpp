@@ -35,7 +35,7 @@
 #include "snbv/service/load_config.hpp"
 #include "snbv/service/notifier.hpp"
 #include "snbv/service/service.hpp"
-#include "snbv/perception/coco.hpp"
+#include "snbv/msgs/coco.hpp"
 #include "dds_bridge.hpp"
 #include "snbv/service/shutdown_signal.hpp"
 #include "snbv/service/state_dir.hpp"

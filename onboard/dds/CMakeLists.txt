@@ -25,7 +25,7 @@ set_target_properties(snbv_dds_types PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
 snbv_module(dds
   SOURCES src/config_schema.cpp src/participant.cpp src/frames.cpp src/telemetry.cpp src/decode.cpp
-  PUBLIC_DEPS snbv::common snbv::config snbv::msgs snbv::perception Eigen3::Eigen
+  PUBLIC_DEPS snbv::common snbv::config snbv::msgs Eigen3::Eigen
   PRIVATE_DEPS snbv_dds_types CycloneDDS::ddsc)
 
 # Cyclone's DDS Security plugins: Debian ships them in libddsc0debian's own directory.

@@ -27,7 +27,7 @@ else()
 endif()
 
 snbv_module(perception
-  SOURCES src/coco.cpp src/config_schema.cpp src/frame_checks.cpp src/instance_table.cpp
+  SOURCES src/config_schema.cpp src/frame_checks.cpp src/instance_table.cpp
           src/depth_segmenter.cpp src/semantic_labeler.cpp
   PUBLIC_DEPS snbv::common snbv::config snbv::msgs
   PRIVATE_DEPS ${SNBV_OPENCV_LIBS})

@@ -4,7 +4,7 @@
 #include <utility>
 
 #include "snbv/config/loader.hpp"
-#include "snbv/perception/coco.hpp"
+#include "snbv/msgs/coco.hpp"
 #include "snbv/service/budget.hpp"
 #include "snbv/service/load_config.hpp"
 #include "snbv/sim_hil/mission_runner.hpp"

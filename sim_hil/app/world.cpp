@@ -151,9 +151,7 @@ int worldCommand(int argc, char** argv) {
   snbv::sim::SimFrame frame = camera.makeFrame();
   snbv::SteadyClock clock;
   const snbv::TimePoint t0 = clock.now();
-  snbv::sim::DynamicsConfig dc;
-  dc.limits = onboard.planning.limits;
-  snbv::sim::VehicleDynamics vehicle(dc, scene.start_p_W, scene.start_yaw_rad, t0);
+  snbv::sim::VehicleDynamics vehicle(snbv::sim::dynamicsFor(onboard), scene.start_p_W, scene.start_yaw_rad, t0);
   snbv::sim::CollisionMonitor collisions(scene, onboard.planning.rrt.vehicle_radius_m * 0.5);
   const double vs = onboard.mapping.voxel_size_m;
   auto gt_r = snbv::sim::voxelise(scene, vs);

@@ -12,7 +12,7 @@
 #include <nlohmann/json.hpp>
 
 #include "snbv/mapping/mesh.hpp"
-#include "snbv/perception/coco.hpp"
+#include "snbv/msgs/coco.hpp"
 #include "snbv/service/pipeline.hpp"
 #include "snbv/sim_autopilot/can_linked_vehicle.hpp"
 #include "snbv/sim_hil/camera.hpp"
@@ -426,9 +426,7 @@ Result<MissionSummary, std::string> runMission(const MissionRunOptions& o) {
   auto camera_r = SimCamera::create(scene, cc);
   if (!camera_r) return Err{"camera: " + camera_r.error()};
 
-  DynamicsConfig dc;
-  dc.limits = onboard.planning.limits;
-  VehicleDynamics vehicle(dc, scene.start_p_W, scene.start_yaw_rad);
+  VehicleDynamics vehicle(dynamicsFor(onboard), scene.start_p_W, scene.start_yaw_rad);
   const double body_radius_m = onboard.planning.rrt.vehicle_radius_m * 0.5;
   CollisionMonitor collisions(scene, body_radius_m);
 
@@ -627,6 +625,14 @@ std::vector<CollisionRecord> collisionRecords(const Scene& scene, const Collisio
     out.push_back(std::move(r));
   }
   return out;
+}
+
+DynamicsConfig dynamicsFor(const OnboardConfig& onboard) noexcept {
+  DynamicsConfig dc;
+  dc.limits.max_velocity_mps = onboard.planning.limits.max_velocity_mps;
+  dc.limits.max_acceleration_mps2 = onboard.planning.limits.max_acceleration_mps2;
+  dc.limits.max_yaw_rate_radps = onboard.planning.limits.max_yaw_rate_radps;
+  return dc;
 }
 
 // nlohmann/json writes the keys in this order, escapes the strings and writes NaN as null.

@@ -1,6 +1,6 @@
 #include "snbv/sim_hil/mission_schema.hpp"
 
-#include "snbv/perception/coco.hpp"
+#include "snbv/msgs/coco.hpp"
 
 namespace snbv::sim {
 

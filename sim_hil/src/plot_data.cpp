@@ -7,7 +7,7 @@
 #include <nlohmann/json.hpp>
 
 #include "shapes.hpp"
-#include "snbv/perception/coco.hpp"
+#include "snbv/msgs/coco.hpp"
 
 namespace snbv::sim {
 

@@ -3,7 +3,7 @@
 #include <set>
 
 #include "shapes.hpp"
-#include "snbv/perception/coco.hpp"
+#include "snbv/msgs/coco.hpp"
 
 namespace snbv::sim {
 

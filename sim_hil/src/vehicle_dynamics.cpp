@@ -163,7 +163,7 @@ void VehicleDynamics::step() noexcept {
   state_.stamp += step_;
 
   // Limits of the onboard side (Table 1) against the flown state.
-  const LimitsConfig& lim = config_.limits;
+  const CheckedLimits& lim = config_.limits;
   const double tol = 1.0 + config_.limit_tolerance;
   const double speed = state_.v_W.norm();
   const double accel = accel_W_.norm();

@@ -54,7 +54,7 @@ find_package(yaml-cpp REQUIRED)
 snbv_fuzz(config_onboard MAX_LEN 16384
   SOURCES ${config_sources} ${src}/onboard/service/src/config_schema.cpp ${src}/onboard/service/src/budget.cpp
           ${src}/onboard/mapping/src/config_schema.cpp ${src}/onboard/perception/src/config_schema.cpp
-          ${src}/onboard/perception/src/coco.cpp ${src}/onboard/planning/src/config_schema.cpp
+          ${src}/onboard/msgs/src/coco.cpp ${src}/onboard/planning/src/config_schema.cpp
           ${src}/firmware_bridge/src/config_schema.cpp ${src}/onboard/dds/src/config_schema.cpp
   LINK $<TARGET_FILE:snbv_planning> $<TARGET_FILE:snbv_mapping> $<TARGET_FILE:snbv_perception>
        $<TARGET_FILE:snbv_firmware_bridge> $<TARGET_FILE:snbv_common> ${OMPL_LIBRARIES} -lopencv_imgproc
@@ -77,10 +77,10 @@ snbv_fuzz(emulated_bus MAX_LEN 4096
 
 if(SNBV_BUILD_SIL)
   snbv_fuzz(config_mission MAX_LEN 4096
-    SOURCES ${config_sources} ${src}/sim_hil/src/mission_schema.cpp ${src}/onboard/perception/src/coco.cpp
+    SOURCES ${config_sources} ${src}/sim_hil/src/mission_schema.cpp ${src}/onboard/msgs/src/coco.cpp
     LINK -lyaml-cpp -lpthread)
   snbv_fuzz(config_scene MAX_LEN 65536
     SOURCES ${config_sources} ${src}/sim_hil/src/scene_schema.cpp ${src}/sim_hil/src/scene.cpp
-            ${src}/onboard/perception/src/coco.cpp
+            ${src}/onboard/msgs/src/coco.cpp
     LINK -lyaml-cpp -lpthread)
 endif()

@@ -34,7 +34,7 @@
 #include "snbv/common/clock.hpp"
 #include "snbv/mapping/map.hpp"
 #include "snbv/mapping/snapshot.hpp"
-#include "snbv/perception/coco.hpp"
+#include "snbv/msgs/coco.hpp"
 #include "snbv/planning/nbv_planner.hpp"
 #include "snbv/service/load_config.hpp"
 #include "snbv/sim_hil/mission_runner.hpp"
@@ -82,7 +82,7 @@ int main(int argc, char** argv) {
   std::vector<std::string> missions;
   CLI::App app{"planning benchmark: recorded maps, timed plans", "planning_benchmark"};
   app.add_option("--plans", plans)->check(CLI::Range(1, 100000));
-  app.add_option("--at", at_s, "simulated time of the recorded map [s]")->check(snbv::cli::finiteIn(0.0, 1e6, "s"));
+  app.add_option("--at", at_s, "record the map this long after acquisition began [s]")->check(snbv::cli::finiteIn(0.0, 1e6, "s"));
   app.add_flag("--record", record);
   app.add_option("missions", missions, "mission names (default: all three)");
   if (const auto status = snbv::cli::parse(app, argc, argv)) return *status;

@@ -16,7 +16,8 @@ if(SNBV_BUILD_SIL)
   # emulated CAN bus) in real time on its own thread.
   add_library(snbv_service_sil_world STATIC support/sil_world.cpp)
   target_include_directories(snbv_service_sil_world PUBLIC support)
-  target_link_libraries(snbv_service_sil_world PUBLIC snbv::sim_hil snbv::sim_autopilot snbv::service PRIVATE snbv_warnings)
+  target_link_libraries(snbv_service_sil_world PUBLIC snbv::sim_hil snbv::sim_autopilot snbv::service
+                      PRIVATE snbv::sim_mission snbv_warnings)
   target_compile_definitions(snbv_service_sil_world PRIVATE SNBV_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
   snbv_test(service_sil_test SOURCES service_sil_test.cpp DEPS snbv_service_sil_world snbv::config)

@@ -5,7 +5,7 @@
 #include <cmath>
 #include <vector>
 
-#include "snbv/perception/coco.hpp"
+#include "snbv/msgs/coco.hpp"
 
 // Before its first trajectory the pipeline holds where the vehicle was when control began,
 // not at the origin of W: the lockstep SIL flew there for the 0.2 s before its first plan

@@ -221,3 +221,17 @@ TEST(SummaryJson, IsValidJsonWithNanAndQuotesAndReadsBack) {
   EXPECT_FALSE(snbv::sim::readSummaryJson("{\"mission\": ").has_value());
   EXPECT_FALSE(snbv::sim::readSummaryJson("[1, 2]").has_value());
 }
+
+// Issue 20: the vehicle model checks the flown state against the planner's limits, handed
+// to it by the run's set-up (it no longer includes the planner's configuration).
+TEST(DynamicsFor, ChecksTheFlownStateAgainstThePlannersLimits) {
+  snbv::OnboardConfig onboard;
+  onboard.planning.limits.max_velocity_mps = 1.3;
+  onboard.planning.limits.max_acceleration_mps2 = 2.1;
+  onboard.planning.limits.max_yaw_rate_radps = 0.4;
+  const snbv::sim::DynamicsConfig dc = snbv::sim::dynamicsFor(onboard);
+  EXPECT_EQ(dc.limits.max_velocity_mps, 1.3);
+  EXPECT_EQ(dc.limits.max_acceleration_mps2, 2.1);
+  EXPECT_EQ(dc.limits.max_yaw_rate_radps, 0.4);
+  EXPECT_EQ(dc.rate_hz, snbv::sim::DynamicsConfig{}.rate_hz);
+}

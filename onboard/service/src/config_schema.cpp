@@ -2,7 +2,7 @@
 
 #include "snbv/dds/config_schema.hpp"
 
-#include "snbv/perception/coco.hpp"
+#include "snbv/msgs/coco.hpp"
 
 namespace snbv {
 

@@ -20,7 +20,7 @@
 #include "snbv/firmware_bridge/dronecan_node.hpp"
 #include "snbv/firmware_bridge/dronecan_transport.hpp"
 #include "snbv/firmware_bridge/pose_history.hpp"
-#include "snbv/perception/coco.hpp"
+#include "snbv/msgs/coco.hpp"
 #include "snbv/perception/depth_segmenter.hpp"
 #include "snbv/service/cycle_stats.hpp"
 #include "snbv/service/frame_queue.hpp"

@@ -1,5 +1,7 @@
 #include "sil_world.hpp"
 
+#include "snbv/sim_hil/mission_runner.hpp"
+
 #include <stdlib.h>
 #include <unistd.h>
 
@@ -37,9 +39,7 @@ std::unique_ptr<SilWorld> SilWorld::create(const SilWorldOptions& options, Onboa
     w->camera_ = std::move(camera).value();
     w->frame_ = w->camera_->makeFrame();
   }
-  sim::DynamicsConfig dc;
-  dc.limits = onboard.planning.limits;
-  w->dynamics_ = std::make_unique<sim::VehicleDynamics>(dc, w->scene_.start_p_W, w->scene_.start_yaw_rad,
+  w->dynamics_ = std::make_unique<sim::VehicleDynamics>(sim::dynamicsFor(onboard), w->scene_.start_p_W, w->scene_.start_yaw_rad,
                                                         w->clock_.now());
   w->port_ = std::make_unique<sim::DynamicsPort>(*w->dynamics_);
   sim::AutopilotConfig ac;

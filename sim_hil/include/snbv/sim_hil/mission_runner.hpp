@@ -23,6 +23,7 @@
 #include "snbv/service/onboard_config.hpp"
 #include "snbv/sim_hil/mission_config.hpp"
 #include "snbv/sim_hil/scene.hpp"
+#include "snbv/sim_hil/vehicle_dynamics.hpp"
 
 namespace snbv::sim {
 
@@ -132,6 +133,10 @@ struct MissionRunOptions {
 /// The flight volume the onboard side is told for a scene: the room less the body radius
 /// and a margin, and at least 0.5 m above the floor.
 [[nodiscard]] BoundsConfig flightBounds(const Scene& scene, double vehicle_radius_m);
+
+/// The SIL vehicle for `onboard`: default dynamics, its flown state checked against the
+/// planner's limits (planning.limits: speed, acceleration, yaw rate). Pure.
+[[nodiscard]] DynamicsConfig dynamicsFor(const OnboardConfig& onboard) noexcept;
 
 /// What flying `planner` means for the onboard configuration: its planning kind, and for
 /// the ablation snbv_random_yaw S-NBV with planning.yaw.choose off (the uniformly random

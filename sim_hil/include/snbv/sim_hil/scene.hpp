@@ -15,7 +15,7 @@
 #include <Eigen/Geometry>
 
 #include "snbv/common/status.hpp"
-#include "snbv/perception/coco.hpp"
+#include "snbv/msgs/coco.hpp"
 #include "snbv/sim_hil/scene_config.hpp"
 
 namespace snbv::sim {

@@ -20,7 +20,6 @@
 
 #include "snbv/common/clock.hpp"
 #include "snbv/msgs/vehicle.hpp"
-#include "snbv/planning/config.hpp"
 #include "snbv/sim_hil/camera_mount.hpp"
 
 namespace snbv::sim {
@@ -54,13 +53,22 @@ struct AutopilotGains {
   double max_yaw_rate_radps = 0.7853981633974483;  ///< autopilot's yaw-rate limit (Table 1)
 };
 
+/// The limits the flown state is checked against: the onboard side's (paper, Table 1). The
+/// vehicle model does not know the planner; whoever sets up a run copies them from the
+/// onboard configuration (snbv::sim::dynamicsFor, mission_runner.hpp).
+struct CheckedLimits {
+  double max_velocity_mps = 0.8;
+  double max_acceleration_mps2 = 0.8;
+  double max_yaw_rate_radps = 0.7853981633974483;  ///< π/4
+};
+
 struct DynamicsConfig {
   MultirotorParams vehicle;
   AutopilotGains autopilot;
   double rate_hz = 500.0;  ///< integration and control rate (≥ 200 Hz)
   /// Camera optical frame C in the body frame B (default: 10 cm ahead, level).
   Eigen::Isometry3d T_B_C = cameraMount(Eigen::Vector3d(0.1, 0.0, 0.0), 0.0);
-  LimitsConfig limits;      ///< the onboard side's limits (Table 1), checked on the flown state
+  CheckedLimits limits;     ///< the onboard side's limits (Table 1), checked on the flown state
   double limit_tolerance = 0.05;  ///< exceedance is reported above limit × (1 + tolerance)
 };
 

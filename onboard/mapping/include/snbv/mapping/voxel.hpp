@@ -8,7 +8,7 @@
 
 #include <cstdint>
 
-#include "snbv/perception/coco.hpp"
+#include "snbv/msgs/coco.hpp"
 
 namespace snbv::mapping {
 

@@ -8,7 +8,7 @@
 #include <Eigen/Geometry>
 
 #include "snbv/common/clock.hpp"
-#include "snbv/perception/coco.hpp"
+#include "snbv/msgs/coco.hpp"
 
 namespace snbv {
 

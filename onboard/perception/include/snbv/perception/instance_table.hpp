@@ -12,7 +12,7 @@
 #include <vector>
 
 #include "snbv/common/status.hpp"
-#include "snbv/perception/coco.hpp"
+#include "snbv/msgs/coco.hpp"
 
 namespace snbv {
 

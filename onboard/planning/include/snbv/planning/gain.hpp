@@ -8,7 +8,7 @@
 #include <limits>
 #include <span>
 
-#include "snbv/perception/coco.hpp"
+#include "snbv/msgs/coco.hpp"
 #include "snbv/planning/config.hpp"
 
 namespace snbv::planning {

@@ -1,4 +1,4 @@
-#include "snbv/perception/coco.hpp"
+#include "snbv/msgs/coco.hpp"
 
 #include <array>
 
