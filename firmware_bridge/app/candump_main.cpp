@@ -13,28 +13,23 @@
 #include "snbv/version/cli.hpp"
 #include "snbv/version/version.hpp"
 
+namespace {
+
+void printHelp() {
+  std::printf(
+      "usage: snbv_candump [--quiet] [--version] < candump-L.log\n"
+      "Decodes DroneCAN transfers and tunnelled MAVLink 2 to JSON lines on stdout;\n"
+      "bad lines go to stderr (--quiet: only the final summary).\n"
+      "Exit status: 0 (bad lines are counted, not fatal), 64 bad command line.\n");
+}
+
+}  // namespace
+
 int main(int argc, char** argv) {
   bool quiet = false;
-  bool help = false;
-  bool version = false;
   CLI::App app{"candump -L log to JSON lines", "snbv_candump"};
-  app.set_help_flag();
-  app.add_flag("-h,--help", help);
-  app.add_flag("--version", version);
   app.add_flag("--quiet", quiet);
-  if (const auto status = snbv::cli::parse(app, argc, argv)) return *status;
-  if (version) {
-    snbv::printVersion("snbv_candump");
-    return 0;
-  }
-  if (help) {
-    std::printf(
-        "usage: snbv_candump [--quiet] [--version] < candump-L.log\n"
-        "Decodes DroneCAN transfers and tunnelled MAVLink 2 to JSON lines on stdout;\n"
-        "bad lines go to stderr (--quiet: only the final summary).\n"
-        "Exit status: 0 (bad lines are counted, not fatal), 64 bad command line.\n");
-    return 0;
-  }
+  if (const auto status = snbv::cli::parse(app, argc, argv, printHelp, "snbv_candump")) return *status;
   snbv::CandumpDecoder decoder;
   snbv::LineReader reader(stdin);
   std::string_view line;

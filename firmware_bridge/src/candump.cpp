@@ -112,10 +112,8 @@ void addSysStatus(Json& j, const mavlink::SysStatus& ss) {
 
 void addAttitude(Json& j, const mavlink::AttitudeQuaternion& aq) {
   j["time_boot_ms"] = aq.time_boot_ms;
-  j["q1"] = aq.q1;
-  j["q2"] = aq.q2;
-  j["q3"] = aq.q3;
-  j["q4"] = aq.q4;
+  const float q[] = {aq.q1, aq.q2, aq.q3, aq.q4};
+  for (std::size_t i = 0; i < 4; ++i) j["q" + std::to_string(i + 1)] = q[i];
   j["rollspeed"] = aq.rollspeed;
   j["pitchspeed"] = aq.pitchspeed;
   j["yawspeed"] = aq.yawspeed;

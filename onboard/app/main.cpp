@@ -352,27 +352,14 @@ int main(int argc, char** argv) {
   bool print_config = false;
   bool describe = false;
   bool print_plan = false;
-  bool help = false;
-  bool version = false;
   CLI::App app{"snbv onboard service", "snbv_onboard"};
-  app.set_help_flag();  // printHelp() is the help text
-  app.add_flag("-h,--help", help);
-  app.add_flag("--version", version);
   app.add_option("--config", config_path);
   app.add_option("--planner", planner_path);
   app.add_flag("--check", check_only);
   app.add_flag("--print-config", print_config);
   app.add_flag("--print-plan", print_plan);
   app.add_flag("--describe-config", describe);
-  if (const auto status = snbv::cli::parse(app, argc, argv)) return *status;
-  if (help) {
-    printHelp();
-    return 0;
-  }
-  if (version) {
-    snbv::printVersion("snbv_onboard");
-    return 0;
-  }
+  if (const auto status = snbv::cli::parse(app, argc, argv, printHelp, "snbv_onboard")) return *status;
 
   const auto& schema = snbv::onboardSchema();
   if (describe) {

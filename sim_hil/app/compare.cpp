@@ -698,10 +698,8 @@ int compareCommand(int argc, char** argv) {
   for (int i = 2; i < argc; ++i) command += " " + quoteArg(argv[i]);
 
   std::string missions_list, planners_list;
-  bool help = false, no_plots = false;
+  bool no_plots = false;
   CLI::App app{"S-NBV against the baselines", "snbv_sil compare"};
-  app.set_help_flag();
-  app.add_flag("-h,--help", help);
   app.add_option("--missions", missions_list);
   app.add_option("--planners", planners_list);
   app.add_option("--seeds", seeds)->check(CLI::Range(1, 1000));
@@ -710,11 +708,7 @@ int compareCommand(int argc, char** argv) {
   app.add_option("--out", out_dir);
   app.add_option("--missions-dir", missions_dir);
   app.add_flag("--no-plots", no_plots);
-  if (const auto status = snbv::cli::parse(app, argc - 1, argv + 1)) return *status;
-  if (help) {
-    printHelp();
-    return 0;
-  }
+  if (const auto status = snbv::cli::parse(app, argc - 1, argv + 1, printHelp)) return *status;
   if (app.count("--missions") > 0) missions = splitList(missions_list);
   if (app.count("--planners") > 0) planners = splitList(planners_list);
   const bool plots = !no_plots;

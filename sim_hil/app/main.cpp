@@ -104,11 +104,8 @@ int main(int argc, char** argv) {
   std::string duration;
   bool check_only = false;
   bool no_plots = false;
-  bool help = false;
   std::string out_dir = "results";
   CLI::App app{"fly a mission in lockstep SIL", "snbv_sil mission"};
-  app.set_help_flag();
-  app.add_flag("-h,--help", help);
   app.add_option("--mission", mission_path);
   app.add_option("--planner", planner);  // its choices are the mission schema's (checked below)
   app.add_option("--seed", seed);
@@ -116,11 +113,7 @@ int main(int argc, char** argv) {
   app.add_option("--out", out_dir);
   app.add_flag("--check", check_only);
   app.add_flag("--no-plots", no_plots);
-  if (const auto status = snbv::cli::parse(app, argc - 1, argv + 1)) return *status;
-  if (help) {
-    printHelp();
-    return 0;
-  }
+  if (const auto status = snbv::cli::parse(app, argc - 1, argv + 1, printHelp)) return *status;
   const bool plots = !no_plots;
   if (mission_path.empty()) return usage("mission needs --mission FILE");
 

@@ -1,5 +1,7 @@
 #include "snbv/version/cli.hpp"
 
+#include "snbv/version/version.hpp"
+
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -37,6 +39,25 @@ std::optional<int> parse(CLI::App& app, int argc, const char* const* argv) {
     return 0;
   } catch (const CLI::ParseError& e) {
     return usage(app.get_name(), e.what());
+  }
+  return std::nullopt;
+}
+
+std::optional<int> parse(CLI::App& app, int argc, const char* const* argv, void (*print_help)(),
+                         const char* version_of) {
+  bool help = false;
+  bool version = false;
+  app.set_help_flag();
+  app.add_flag("-h,--help", help);
+  if (version_of != nullptr) app.add_flag("--version", version);
+  if (auto status = parse(app, argc, argv)) return status;
+  if (help) {
+    print_help();
+    return 0;
+  }
+  if (version) {
+    printVersion(version_of);
+    return 0;
   }
   return std::nullopt;
 }

@@ -25,6 +25,12 @@ inline constexpr int kExitUsage = 64;  ///< EX_USAGE of sysexits.h
 /// that flag (set_help_flag()) and print theirs.
 [[nodiscard]] std::optional<int> parse(CLI::App& app, int argc, const char* const* argv);
 
+/// The same for a binary with its own help text: CLI11's help flag is replaced by
+/// -h/--help, which calls `print_help` (stdout) and gives 0; with `version_of`, --version
+/// prints printVersion(version_of) and gives 0.
+[[nodiscard]] std::optional<int> parse(CLI::App& app, int argc, const char* const* argv, void (*print_help)(),
+                                       const char* version_of = nullptr);
+
 /// Prints "<program>: <what> (try --help)" on stderr; returns kExitUsage.
 int usage(const std::string& program, const std::string& what);
 
