@@ -16,8 +16,13 @@ graph=${2:-docs/modules.md}
 fail=0
 report() { echo "layering: $1"; fail=1; }
 
-sources=$(git ls-files -co --exclude-standard -- '*.hpp' '*.cpp' '*.h' 2>/dev/null) ||
+# The files git knows when SOURCE_DIR is a checkout's top (a copy inside a build tree is not:
+# git would answer for the checkout around it), else every source file below it.
+if [ "$(git rev-parse --show-toplevel 2>/dev/null)" = "$(pwd -P)" ]; then
+  sources=$(git ls-files -co --exclude-standard -- '*.hpp' '*.cpp' '*.h')
+else
   sources=$(find . -path ./build -prune -o \( -name '*.[ch]pp' -o -name '*.h' \) -print | sed 's|^\./||')
+fi
 
 while IFS= read -r f; do
   [ -f "$f" ] || continue  # (an index entry deleted in the work tree)
