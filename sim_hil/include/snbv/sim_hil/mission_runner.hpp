@@ -12,7 +12,10 @@
 #include <array>
 #include <cstdint>
 #include <functional>
+#include <map>
+#include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "snbv/mapping/map.hpp"
@@ -20,6 +23,7 @@
 #include "snbv/service/onboard_config.hpp"
 #include "snbv/sim_hil/mission_config.hpp"
 #include "snbv/sim_hil/scene.hpp"
+#include "snbv/sim_hil/vehicle_dynamics.hpp"
 
 namespace snbv::sim {
 
@@ -130,6 +134,10 @@ struct MissionRunOptions {
 /// and a margin, and at least 0.5 m above the floor.
 [[nodiscard]] BoundsConfig flightBounds(const Scene& scene, double vehicle_radius_m);
 
+/// The SIL vehicle for `onboard`: default dynamics, its flown state checked against the
+/// planner's limits (planning.limits: speed, acceleration, yaw rate). Pure.
+[[nodiscard]] DynamicsConfig dynamicsFor(const OnboardConfig& onboard) noexcept;
+
 /// What flying `planner` means for the onboard configuration: its planning kind, and for
 /// the ablation snbv_random_yaw S-NBV with planning.yaw.choose off (the uniformly random
 /// yaw of each tree node). Pure; start-up only.
@@ -143,8 +151,21 @@ void applyPlanner(PlannerKind planner, OnboardConfig* onboard) noexcept;
 /// Statistics of `values` (NaNs left out). Pure.
 [[nodiscard]] DirectivityStats directivityStats(const std::vector<double>& values);
 
-/// summary as one flat JSON object.
+/// summary as one JSON object (summary.json; keys in the README), indented, strings escaped,
+/// NaN written as null.
 [[nodiscard]] std::string toJson(const MissionSummary& summary);
+
+/// One member of summary.json as the comparison reads it: a number, a boolean (0/1), null
+/// (NaN) or an array of those in `numbers`; a string in `text`. Objects inside arrays
+/// (collision_events) are left out.
+struct SummaryValue {
+  std::vector<double> numbers;
+  std::string text;
+};
+using SummaryFields = std::map<std::string, SummaryValue, std::less<>>;
+
+/// Reads a summary.json text; std::nullopt when it is not one JSON object. Allocates.
+[[nodiscard]] std::optional<SummaryFields> readSummaryJson(std::string_view text);
 
 class CollisionMonitor;
 /// The monitor's stored events with the scene's object names (MissionSummary::collision_events).
