@@ -109,6 +109,11 @@ TEST(SilWorldProcess, FramesOverDdsAndAutopilotOnTheBus) {
   dc.depth_topic = defaults.depth_topic;  // the world publishes on the RealSense-like defaults
   dc.camera_info_topic = defaults.camera_info_topic;
   dc.masks_topic = defaults.masks_topic;
+  // This test asserts that no frame is rejected: the readers keep 3 s of frames, so that a
+  // test process descheduled for a few hundred ms on a loaded machine loses none to its
+  // own history (a depth image pushed out of a KEEP_LAST 2 history while its masks wait
+  // is rejected as unmatched, once seen at load 6). What is tested is the world's stream.
+  for (dds::TopicQos* q : {&dc.qos.depth_image, &dc.qos.camera_info, &dc.qos.masks}) q->history_depth = 16;
   auto onboard_cfg = config::loadFile(layout.onboard.string(), onboardSchema());
   ASSERT_TRUE(onboard_cfg) << onboard_cfg.error().message();
   const OnboardConfig& oc = onboard_cfg.value();
