@@ -72,7 +72,14 @@ TEST(DdsCameraStamps, SystemTimeOnTheWireSteadyClockOnBothSides) {
       pp, dds_create_topic(pp, &sensor_msgs_msg_dds__Image__desc, world.value()->topics().depth.c_str(), nullptr, nullptr),
       nullptr, nullptr);
   ASSERT_TRUE(sub && pub && raw > 0);
-  ASSERT_TRUE(waitUntil([&] { return pub.value()->matchedReaders() > 1; }, [] {}));
+  // The subscriber on all three topics, the raw reader on depth alone.
+  ASSERT_TRUE(waitUntil(
+      [&] {
+        dds_subscription_matched_status_t st{};
+        return pub.value()->matchedReaders() > 0 && dds_get_subscription_matched_status(raw, &st) == DDS_RETCODE_OK &&
+               st.current_count > 0;
+      },
+      [] {}));
   auto f = makeFrame(32, 24, 32, 24, steady.now() - 40ms, 0.0);  // taken 40 ms ago
   ASSERT_TRUE(pub.value()->publish(f.depth, f.masks).isOk());
   ASSERT_TRUE(waitUntil([&] { return !got.empty(); }, [&] { (void)sub.value()->poll(); }));

@@ -593,9 +593,17 @@ Status FramePublisher::publishAt(const DepthImage& depth, const InstanceMasks& m
 const FramePublisherStats& FramePublisher::stats() const noexcept { return impl_->stats; }
 
 int FramePublisher::matchedReaders() const noexcept {
-  dds_publication_matched_status_t st{};
-  if (dds_get_publication_matched_status(impl_->depth_writer, &st) != DDS_RETCODE_OK) return 0;
-  return static_cast<int>(st.current_count);
+  // A frame is three samples: it reaches whole only the readers matched on every topic.
+  // Discovery matches the three writers one by one (seconds apart under qemu), so the
+  // depth writer's count alone let a first frame go out before its masks had a reader.
+  int fewest = -1;
+  for (const dds_entity_t w : {impl_->depth_writer, impl_->info_writer, impl_->masks_writer}) {
+    dds_publication_matched_status_t st{};
+    if (dds_get_publication_matched_status(w, &st) != DDS_RETCODE_OK) return 0;
+    const int n = static_cast<int>(st.current_count);
+    fewest = fewest < 0 ? n : std::min(fewest, n);
+  }
+  return std::max(fewest, 0);
 }
 
 }  // namespace snbv::dds

@@ -124,7 +124,8 @@ class FramePublisher {
   /// clock is offset or jitters: the SIL world's stamp model).
   [[nodiscard]] Status publishAt(const DepthImage& depth, const InstanceMasks& masks, TimePoint wire_stamp) noexcept;
   [[nodiscard]] const FramePublisherStats& stats() const noexcept;
-  /// Readers currently matched on the depth topic (for start-up waits and tests).
+  /// Readers currently matched on all three topics, depth, camera info and masks (the
+  /// fewest of the three): those a frame published now reaches whole. For start-up waits.
   [[nodiscard]] int matchedReaders() const noexcept;
 
  private:
