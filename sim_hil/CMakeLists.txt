@@ -19,7 +19,7 @@ endif()
 snbv_module(sim_hil
   SOURCES src/mission_schema.cpp src/scene_schema.cpp src/scene.cpp src/ground_truth.cpp src/camera.cpp
           src/images.cpp src/png.cpp src/vehicle_dynamics.cpp src/collision.cpp src/lockstep.cpp
-          src/plot_data.cpp
+          src/plot_data.cpp src/bootstrap.cpp
   PUBLIC_DEPS snbv::common snbv::config snbv::perception snbv::msgs snbv::planning Eigen3::Eigen
   PRIVATE_DEPS embree snbv_opencv_png nlohmann_json::nlohmann_json)
 

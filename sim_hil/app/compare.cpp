@@ -28,6 +28,7 @@
 
 #include "plots.hpp"
 #include "process.hpp"
+#include "snbv/sim_hil/bootstrap.hpp"
 #include "snbv/sim_hil/mission_runner.hpp"
 #include "snbv/version/cli.hpp"
 
@@ -211,6 +212,7 @@ void printHelp() {
   std::printf(
       "Usage: snbv_sil compare [--missions a,b,c] [--planners snbv,snbv_random_yaw,rhnbv,frontier] [--seeds N]\n"
       "                        [--jobs J] [--duration S] [--out DIR] [--missions-dir DIR] [--no-plots]\n"
+      "                        [--write-jobs FILE | --collect]\n"
       "\n"
       "Flies every mission with every planner and seeds 1..N (the same seeds for every planner),\n"
       "J runs at a time as child processes of `snbv_sil mission`, each into\n"
@@ -227,6 +229,14 @@ void printHelp() {
       "  --out DIR           default results/compare\n"
       "  --missions-dir DIR  default config/missions\n"
       "  --no-plots          no figures (neither per run nor of the comparison)\n"
+      "  --write-jobs FILE   run nothing: write one shell line per run to FILE for GNU parallel\n"
+      "                      (`parallel < FILE`; --sshlogin spreads them over hosts that share DIR and\n"
+      "                      have this binary at the same path); each run leaves DIR/.../exit_status\n"
+      "  --collect           run nothing: read the finished runs of the same flags from DIR (a run\n"
+      "                      without exit_status is reported failed) and write the same report\n"
+      "\n"
+      "The report gives each difference of S-NBV against a baseline with its 90 %% bootstrap interval over\n"
+      "the seeds; a claim of being ahead holds only when the interval excludes 0.\n"
       "\n"
       "Exit status: 0 every run succeeded, 1 some run failed (the report says which), 64 bad command "
       "line.\n");
@@ -246,6 +256,7 @@ struct Cell {  // one (mission, planner): the values over its successful seeds
   std::vector<double> mean_ratio_surface, mean_ratio_volume;         // ROI-to-full, mean of the 1 Hz samples
   std::size_t runs = 0, ok = 0, found_all = 0, collisions = 0, limit_runs = 0;
   std::vector<std::vector<double>> detection;  // per target: times of the seeds that found it
+  std::vector<double> first_detection;         // target 1's (the first pursued) detection times
 };
 
 // A directivity key's mean, or NaN when the run has no value counted in it.
@@ -290,13 +301,18 @@ Cell cellOf(const std::vector<Run>& runs, const std::string& mission, const std:
     c.limit_runs += meanOf(s, "limits_exceeded") > 0.5 ? 1u : 0u;
     addDetections(s, &c);
   }
+  if (!c.detection.empty()) c.first_detection = c.detection[0];
   return c;
 }
 
 using PaperRow = const double (PaperFigures::*)[3];
 
-// A claim of the paper, checked as S-NBV's mean against each baseline's (`at_least` allows
-// equality); `paper` (may be null) is the paper's own figure of it, `paper_note` says which.
+// A claim of the paper, checked as S-NBV's mean against each baseline's: "ahead" claims
+// (`at_least` false) hold only where the 90 % bootstrap interval of the difference over the
+// seeds lies wholly on S-NBV's side of 0, so a difference the seeds' spread could produce is
+// not called a win; "at least" claims (`at_least` true) hold when S-NBV's mean is no worse.
+// `lower_better`: smaller is better (times). `paper` (may be null) is the paper's own figure
+// of it, `paper_note` says which.
 struct ClaimSpec {
   const char* what;
   std::vector<double> Cell::*field;
@@ -304,7 +320,16 @@ struct ClaimSpec {
   int digits;
   PaperRow paper;
   const char* paper_note;
+  bool lower_better = false;
 };
+
+constexpr double kIntervalLevel = 0.9;  // of every difference's bootstrap interval in the report
+
+// "Δ d (90 %: lo … hi)" of S-NBV's values against another planner's.
+std::string differenceText(const snbv::sim::DifferenceInterval& d, int digits) {
+  return "Δ " + fmt(d.difference, digits) + " (" + fmt(100.0 * kIntervalLevel, 0) + " %: " + fmt(d.low, digits) +
+         " … " + fmt(d.high, digits) + ")";
+}
 
 struct Claim {
   std::string setting, what, ours, paper, verdict;
@@ -334,9 +359,10 @@ Claim claimOf(const std::string& setting, const ClaimSpec& spec, const std::map<
     c.verdict = "not checked";
     return c;
   }
-  const double ours = mean(s->second.*spec.field);
+  const std::vector<double>& our_values = s->second.*spec.field;
+  const double ours = mean(our_values);
   c.ours = "S-NBV " + fmt(ours, spec.digits);
-  bool holds = true, any = false;
+  bool holds = true, ahead_on_means = true, any = false;
   std::string missing;
   for (const char* b : kBaselines) {
     const auto it = cells.find(b);
@@ -346,13 +372,24 @@ Claim claimOf(const std::string& setting, const ClaimSpec& spec, const std::map<
       continue;
     }
     any = true;
-    const double theirs = mean(it->second.*spec.field);
-    c.ours += std::string(", ") + displayName(b) + " " + fmt(theirs, spec.digits);
-    holds = holds && (spec.at_least ? ours >= theirs : ours > theirs);
+    const std::vector<double>& their_values = it->second.*spec.field;
+    const double theirs = mean(their_values);
+    const auto d = snbv::sim::bootstrapDifference(our_values, their_values, kIntervalLevel);
+    c.ours += std::string(", ") + displayName(b) + " " + fmt(theirs, spec.digits) + " [" +
+              differenceText(d, spec.digits) + "]";
+    // Signed so that > 0 is S-NBV's advantage.
+    const double gain = spec.lower_better ? -d.difference : d.difference;
+    const double worst = spec.lower_better ? -d.high : d.low;
+    const bool ahead = spec.at_least ? gain >= 0.0 : gain > 0.0;
+    ahead_on_means = ahead_on_means && ahead;
+    holds = holds && ahead && (spec.at_least || worst > 0.0);
   }
   c.checked = any;
   c.holds = any && holds;
-  c.verdict = !any ? "not checked (no baseline data)" : holds ? "**holds**" : "**does not hold**";
+  c.verdict = !any              ? "not checked (no baseline data)"
+              : holds           ? "**holds**"
+              : ahead_on_means  ? "**not shown**: ahead on the means, but an interval spans 0"
+                                : "**does not hold**";
   if (any && !missing.empty()) c.verdict += " (not checked against " + missing + ")";
   return c;
 }
@@ -371,6 +408,8 @@ const std::vector<ClaimSpec>& claimSpecs() {
        nullptr, "at 60 s of flight, not after detection: 7–40 % ahead of RH-NBV, 3–12 % of Frontier (§4.3 text)"},
       {"S-NBV ahead of both baselines 60 s after first detection: ROI surface coverage", &Cell::coverage_60s, false,
        4, nullptr, ""},
+      {"S-NBV's first detection of target 1 no later than the baselines' [s]", &Cell::first_detection, true, 0,
+       nullptr, "(the paper gives no times)", true},
   };
   return specs;
 }
@@ -518,7 +557,8 @@ std::string writeReport(const std::vector<Run>& runs, const std::vector<std::str
   md << "Made by\n\n```\n" << command << "\n```\n\n";
   md << when << "; " << runs.size() << " runs (" << missions.size() << " missions × " << planners.size()
      << " planners × seeds 1.." << seeds << ", the same seeds for every planner), " << failed << " failed; "
-     << fmt(wall_s / 60.0, 1) << " min wall. "
+     << (wall_s >= 0.0 ? fmt(wall_s / 60.0, 1) + " min wall. "
+                       : std::string("collected from a campaign's finished runs (`--collect`). "))
      << (duration.empty()
              ? std::string("Each mission's own simulated duration.")
              : "Simulated duration overridden to " + duration + " s (a quick run, not the paper's).")
@@ -541,8 +581,13 @@ std::string writeReport(const std::vector<Run>& runs, const std::vector<std::str
   const ClaimTable earlier = checkClaims(runs, missions, planners, earlierClaimSpecs());
   md << "## The paper's claims on our scenes\n\n";
   md << "On the paper's metric forms, against RH-NBV and Frontier (the ablation is not a baseline), from the runs "
-        "below (means over seeds; no significance test): **"
-     << claims.held << " of " << claims.checked << "** checked claims hold. Each planner's \"60 s after first "
+        "below, seeds 1.."
+     << seeds << " of every planner: **" << claims.held << " of " << claims.checked
+     << "** checked claims hold. Each difference Δ (S-NBV − baseline, of the means over the seeds) comes with its "
+        "90 % percentile bootstrap interval (10,000 resamples of each side's seeds); a claim that S-NBV is "
+        "*ahead* holds only when every such interval lies on S-NBV's side of 0, and is \"not shown\" when it is "
+        "ahead on the means alone. Claims of *at least* (no later) hold when S-NBV's mean is no worse. Each "
+        "planner's \"60 s after first "
      << "detection\" is 60 s after its own first detection of the target (the final value when the planner "
         "ended the mission earlier; runs that never got there are left out).\n\n";
   md << "Runs in which S-NBV found every target: " << found_note
@@ -684,6 +729,123 @@ void writeRunsCsv(const std::vector<Run>& runs, const fs::path& out_dir) {
   }
 }
 
+// A finished run's record in its folder: "<exit code> <wall ms>", written by compare's own
+// loop and by each line of a job list (--write-jobs), and read back by --collect.
+constexpr const char* kExitStatusFile = "exit_status";
+
+void writeExitStatus(const Run& r) {
+  std::ofstream(r.dir / kExitStatusFile) << r.exit_code << " " << std::llround(r.wall_s * 1000.0) << "\n";
+}
+
+// The mission command line of a run, as compare starts it and a job list spells it.
+std::vector<std::string> missionArgs(const std::string& self, const Run& r, const std::string& duration,
+                                     bool plots) {
+  std::vector<std::string> args{self,        "mission", "--mission", r.mission_path, "--planner",
+                                r.planner,   "--seed",  std::to_string(r.seed),      "--out",
+                                r.dir.string()};
+  if (!duration.empty()) {
+    args.push_back("--duration");
+    args.push_back(duration);
+  }
+  if (!plots) args.push_back("--no-plots");
+  return args;
+}
+
+// A run that ended with `code` after `wall_s`: its summary read, or why not.
+void finishRun(Run* r, int code, double wall_s) {
+  r->exit_code = code;
+  r->wall_s = wall_s;
+  std::ifstream in(r->dir / "summary.json");
+  std::stringstream text;
+  text << in.rdbuf();
+  auto parsed = (code == 0 || code == kExitCollided) ? snbv::sim::readSummaryJson(text.str()) : std::nullopt;
+  if (parsed) {
+    r->ok = true;
+    r->summary = std::move(*parsed);
+    if (code == kExitCollided) r->problem = "collided";
+  } else {
+    r->problem = code != 0 && code != kExitCollided
+                     ? "exit " + std::to_string(code) + ", see " + (r->dir / "run.log").string()
+                     : "no readable summary.json";
+  }
+}
+
+// One shell line per run for GNU parallel (`parallel < FILE`, with `--sshlogin` for other
+// hosts that share the results folder and have the binary at the same path): absolute paths,
+// the run's folder made afresh, its log and its exit status written into it.
+bool writeJobList(const std::string& file, const std::string& self, const std::vector<Run>& runs,
+                  const std::string& duration, bool plots) {
+  std::ofstream out(file);
+  for (const Run& r : runs) {
+    const std::string dir = quoteArg(r.dir.string());
+    std::string cmd;
+    for (const auto& a : missionArgs(self, r, duration, plots)) cmd += (cmd.empty() ? "" : " ") + quoteArg(a);
+    out << "rm -rf " << dir << " && mkdir -p " << dir << " && s=$(date +%s%N) && { " << cmd << " > "
+        << quoteArg((r.dir / "run.log").string()) << " 2>&1; rc=$?; e=$(date +%s%N); echo \"$rc $(((e - s) / 1000000))\" > "
+        << quoteArg((r.dir / kExitStatusFile).string()) << "; exit $rc; }\n";
+  }
+  out.flush();
+  return static_cast<bool>(out);
+}
+
+// --collect: a run's exit status and summary from its folder; a run without a status has not
+// finished (or never ran) and is reported failed.
+void collectRun(Run* r) {
+  std::ifstream in(r->dir / kExitStatusFile);
+  long long code = -1, wall_ms = -1;
+  if (!(in >> code >> wall_ms) || wall_ms < 0) {
+    r->problem = "no " + std::string(kExitStatusFile) + " in " + r->dir.string() + ": not run or not finished";
+    return;
+  }
+  finishRun(r, static_cast<int>(code), static_cast<double>(wall_ms) / 1000.0);
+}
+
+// Every run as a child process, `jobs` at a time; returns the wall time [s].
+double runChildren(const std::string& self, std::vector<Run>* runs, std::size_t missions, std::size_t planners,
+                   int seeds, int jobs, const std::string& duration, bool plots, const std::string& out_dir) {
+  std::printf("compare: %zu runs (%zu missions x %zu planners x %d seeds), %d at a time, into %s/\n",
+              runs->size(), missions, planners, seeds, jobs, out_dir.c_str());
+  std::fflush(stdout);
+  const auto t0 = std::chrono::steady_clock::now();
+  std::map<pid_t, std::size_t> running;
+  std::vector<std::chrono::steady_clock::time_point> started(runs->size());
+  std::size_t next = 0, finished = 0;
+  while (next < runs->size() || !running.empty()) {
+    while (next < runs->size() && static_cast<int>(running.size()) < jobs) {
+      Run& r = (*runs)[next];
+      std::error_code ec;
+      fs::remove_all(r.dir, ec);
+      fs::create_directories(r.dir, ec);
+      std::string error;
+      const pid_t pid = spawnChild(missionArgs(self, r, duration, plots), (r.dir / "run.log").string(), &error);
+      started[next] = std::chrono::steady_clock::now();
+      if (pid < 0) {
+        r.problem = "not started: " + error;
+        ++finished;
+      } else {
+        running[pid] = next;
+      }
+      ++next;
+    }
+    if (running.empty()) continue;
+    int code = -1;
+    const pid_t done = waitChild(-1, &code);
+    const auto it = running.find(done);
+    if (done < 0 || it == running.end()) break;
+    const std::size_t index = it->second;
+    Run& r = (*runs)[index];
+    running.erase(it);
+    finishRun(&r, code, std::chrono::duration<double>(std::chrono::steady_clock::now() - started[index]).count());
+    writeExitStatus(r);
+    ++finished;
+    std::printf("  [%zu/%zu] %-22s %-15s seed %d: %s (%.0f s wall)\n", finished, runs->size(),
+                r.mission.c_str(), r.planner.c_str(), r.seed,
+                r.ok ? (code == 0 ? "ok" : "ok, collided") : ("FAILED: " + r.problem).c_str(), r.wall_s);
+    std::fflush(stdout);
+  }
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
 }  // namespace
 
 int compareCommand(int argc, char** argv) {
@@ -697,8 +859,8 @@ int compareCommand(int argc, char** argv) {
   std::string command = "snbv_sil compare";
   for (int i = 2; i < argc; ++i) command += " " + quoteArg(argv[i]);
 
-  std::string missions_list, planners_list;
-  bool no_plots = false;
+  std::string missions_list, planners_list, jobs_file;
+  bool no_plots = false, collect = false;
   CLI::App app{"S-NBV against the baselines", "snbv_sil compare"};
   app.add_option("--missions", missions_list);
   app.add_option("--planners", planners_list);
@@ -708,6 +870,8 @@ int compareCommand(int argc, char** argv) {
   app.add_option("--out", out_dir);
   app.add_option("--missions-dir", missions_dir);
   app.add_flag("--no-plots", no_plots);
+  auto* write_jobs_opt = app.add_option("--write-jobs", jobs_file);
+  app.add_flag("--collect", collect)->excludes(write_jobs_opt);
   if (const auto status = snbv::cli::parse(app, argc - 1, argv + 1, printHelp)) return *status;
   if (app.count("--missions") > 0) missions = splitList(missions_list);
   if (app.count("--planners") > 0) planners = splitList(planners_list);
@@ -724,7 +888,7 @@ int compareCommand(int argc, char** argv) {
   std::vector<Run> runs;
   for (const auto& m : missions) {
     const bool is_file = m.find('/') != std::string::npos || m.ends_with(".yaml");
-    const fs::path path = is_file ? fs::path(m) : fs::path(missions_dir) / (m + ".yaml");
+    const fs::path path = fs::absolute(is_file ? fs::path(m) : fs::path(missions_dir) / (m + ".yaml"));
     const std::string name = path.stem().string();
     std::string error;
     const pid_t pid =
@@ -744,7 +908,7 @@ int compareCommand(int argc, char** argv) {
         r.mission_path = path.string();
         r.planner = p;
         r.seed = k;
-        r.dir = fs::path(out_dir) / name / p / ("seed" + std::to_string(k));
+        r.dir = fs::absolute(fs::path(out_dir) / name / p / ("seed" + std::to_string(k)));
         runs.push_back(r);
       }
     }
@@ -756,68 +920,24 @@ int compareCommand(int argc, char** argv) {
     }
   }
 
-  std::printf("compare: %zu runs (%zu missions x %zu planners x %d seeds), %d at a time, into %s/\n",
-              runs.size(), mission_names.size(), planners.size(), seeds, jobs, out_dir.c_str());
-  std::fflush(stdout);
-  const auto t0 = std::chrono::steady_clock::now();
-  std::map<pid_t, std::size_t> running;
-  std::vector<std::chrono::steady_clock::time_point> started(runs.size());
-  std::size_t next = 0, finished = 0;
-  while (next < runs.size() || !running.empty()) {
-    while (next < runs.size() && static_cast<int>(running.size()) < jobs) {
-      Run& r = runs[next];
-      std::error_code ec;
-      fs::remove_all(r.dir, ec);
-      fs::create_directories(r.dir, ec);
-      std::vector<std::string> args{self,        "mission",     "--mission", r.mission_path,
-                                    "--planner", r.planner,     "--seed",    std::to_string(r.seed),
-                                    "--out",     r.dir.string()};
-      if (!duration.empty()) {
-        args.push_back("--duration");
-        args.push_back(duration);
-      }
-      if (!plots) args.push_back("--no-plots");
-      std::string error;
-      const pid_t pid = spawnChild(args, (r.dir / "run.log").string(), &error);
-      started[next] = std::chrono::steady_clock::now();
-      if (pid < 0) {
-        r.problem = "not started: " + error;
-        ++finished;
-      } else {
-        running[pid] = next;
-      }
-      ++next;
+  if (!jobs_file.empty()) {
+    if (!writeJobList(jobs_file, self, runs, duration, plots)) {
+      std::fprintf(stderr, "snbv_sil compare: cannot write the job list %s\n", jobs_file.c_str());
+      return 2;
     }
-    if (running.empty()) continue;
-    int code = -1;
-    const pid_t done = waitChild(-1, &code);
-    const auto it = running.find(done);
-    if (done < 0 || it == running.end()) break;
-    const std::size_t index = it->second;
-    Run& r = runs[index];
-    running.erase(it);
-    r.exit_code = code;
-    r.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - started[index]).count();
-    std::ifstream in(r.dir / "summary.json");
-    std::stringstream text;
-    text << in.rdbuf();
-    auto parsed = (code == 0 || code == kExitCollided) ? snbv::sim::readSummaryJson(text.str()) : std::nullopt;
-    if (parsed) {
-      r.ok = true;
-      r.summary = std::move(*parsed);
-      if (code == kExitCollided) r.problem = "collided";
-    } else {
-      r.problem = code != 0 && code != kExitCollided
-                      ? "exit " + std::to_string(code) + ", see " + (r.dir / "run.log").string()
-                      : "no readable summary.json";
-    }
-    ++finished;
-    std::printf("  [%zu/%zu] %-22s %-15s seed %d: %s (%.0f s wall)\n", finished, runs.size(),
-                r.mission.c_str(), r.planner.c_str(), r.seed,
-                r.ok ? (code == 0 ? "ok" : "ok, collided") : ("FAILED: " + r.problem).c_str(), r.wall_s);
-    std::fflush(stdout);
+    std::printf("compare: %zu jobs (%zu missions x %zu planners x %d seeds) written to %s\n"
+                "run them with GNU parallel, e.g. `parallel --joblog %s/joblog < %s` (add --sshlogin for other "
+                "hosts that share %s/), then collect them with the same flags and --collect\n",
+                runs.size(), mission_names.size(), planners.size(), seeds, jobs_file.c_str(), out_dir.c_str(),
+                jobs_file.c_str(), out_dir.c_str());
+    return 0;
   }
-  const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  double wall_s = -1.0;  // collected campaigns have no wall time of their own
+  if (collect) {
+    for (Run& r : runs) collectRun(&r);
+  } else {
+    wall_s = runChildren(self, &runs, mission_names.size(), planners.size(), seeds, jobs, duration, plots, out_dir);
+  }
 
   writeRunsCsv(runs, fs::path(out_dir));
   bool figures = false;
@@ -830,7 +950,9 @@ int compareCommand(int argc, char** argv) {
 
   std::size_t failed = 0;
   for (const Run& r : runs) failed += r.ok ? 0u : 1u;
-  std::printf("\ncompare: %zu runs, %zu failed, %.1f min wall\n", runs.size(), failed, wall_s / 60.0);
+  std::printf("\ncompare: %zu runs, %zu failed", runs.size(), failed);
+  if (wall_s >= 0.0) std::printf(", %.1f min wall", wall_s / 60.0);
+  std::printf("\n");
   // The claims' section, so the verdict shows without opening the report.
   const std::size_t a = report.find("## The paper's claims");
   const std::size_t b = report.find("## Table 2");

@@ -100,6 +100,11 @@ add_test(NAME snbv_sil_compare_report
          COMMAND ${CMAKE_COMMAND} -E cat ${CMAKE_CURRENT_BINARY_DIR}/compare_tiny/report.md)
 set_tests_properties(snbv_sil_compare_report PROPERTIES DEPENDS snbv_sil_compare_tiny
   PASS_REGULAR_EXPRESSION "snbv_sil compare --missions collapsed_room.*Table 2 shape.*0\\.905 ± 0\\.04.*Final normalised ROI reconstruction volume.*99\\.03.*Mean ROI-to-full.*0\\.3268.*What the yaw choice alone does.*\\| collapsed_room \\| S-NBV \\| 1/1 \\|")
+# A campaign as GNU parallel's job list, collected into the same report as compare's own loop.
+add_test(NAME snbv_sil_compare_campaign
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/campaign_test.sh $<TARGET_FILE:snbv_sil> ${PROJECT_SOURCE_DIR}
+                 ${CMAKE_CURRENT_BINARY_DIR}/compare_campaign)
+set_tests_properties(snbv_sil_compare_campaign PROPERTIES PASS_REGULAR_EXPRESSION "campaign ok" TIMEOUT 900)
 add_test(NAME snbv_sil_compare_bad_planner COMMAND $<TARGET_FILE:snbv_sil> compare --planners snbv,astar)
 set_tests_properties(snbv_sil_compare_bad_planner PROPERTIES
   PASS_REGULAR_EXPRESSION "unknown planner 'astar'")

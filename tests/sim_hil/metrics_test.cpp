@@ -6,11 +6,13 @@
 #include <cmath>
 #include <limits>
 #include <numbers>
+#include <stdexcept>
 #include <vector>
 
 #include <nlohmann/json.hpp>
 
 #include "snbv/config/loader.hpp"
+#include "snbv/sim_hil/bootstrap.hpp"
 #include "snbv/sim_hil/ground_truth.hpp"
 #include "snbv/sim_hil/mission_runner.hpp"
 #include "snbv/sim_hil/mission_schema.hpp"
@@ -234,4 +236,39 @@ TEST(DynamicsFor, ChecksTheFlownStateAgainstThePlannersLimits) {
   EXPECT_EQ(dc.limits.max_acceleration_mps2, 2.1);
   EXPECT_EQ(dc.limits.max_yaw_rate_radps, 0.4);
   EXPECT_EQ(dc.rate_hz, snbv::sim::DynamicsConfig{}.rate_hz);
+}
+
+// The bootstrap interval of a difference of means (the comparison report's confidence).
+TEST(BootstrapDifference, SeparatedSeedsExcludeZeroAndOverlappingOnesDoNot) {
+  using snbv::sim::bootstrapDifference;
+  // Five seeds each, far apart: every resample keeps the sign, the interval lies above 0 and
+  // holds the difference of the means (40 − 20 = 20).
+  const auto apart = bootstrapDifference({40, 41, 39, 42, 38}, {20, 21, 19, 22, 18});
+  EXPECT_DOUBLE_EQ(apart.difference, 20.0);
+  EXPECT_GT(apart.low, 15.0);
+  EXPECT_LT(apart.high, 25.0);
+  EXPECT_LE(apart.low, apart.difference);
+  EXPECT_GE(apart.high, apart.difference);
+  EXPECT_TRUE(apart.excludesZero());
+  // The same means but a seed spread larger than the gap (the search-time case: one seed at
+  // 11 s, another at 141 s): ahead on the mean, yet the interval spans 0.
+  const auto spread = bootstrapDifference({50, 41, 32, 47, 32}, {127, 11, 141, 12, 128});
+  EXPECT_LT(spread.difference, 0.0);
+  EXPECT_LT(spread.low, 0.0);
+  EXPECT_GT(spread.high, 0.0);
+  EXPECT_FALSE(spread.excludesZero());
+  // Fixed generator: the same figures give the same interval (a report made twice is the same).
+  const auto again = bootstrapDifference({50, 41, 32, 47, 32}, {127, 11, 141, 12, 128});
+  EXPECT_EQ(again.low, spread.low);
+  EXPECT_EQ(again.high, spread.high);
+  // A wider level gives a wider interval.
+  const auto wide = bootstrapDifference({50, 41, 32, 47, 32}, {127, 11, 141, 12, 128}, 0.99);
+  EXPECT_LE(wide.low, spread.low);
+  EXPECT_GE(wide.high, spread.high);
+  // One seed a side: no spread to resample, the interval is the difference itself.
+  const auto single = bootstrapDifference({3.0}, {1.0});
+  EXPECT_DOUBLE_EQ(single.low, 2.0);
+  EXPECT_DOUBLE_EQ(single.high, 2.0);
+  EXPECT_THROW(bootstrapDifference({}, {1.0}), std::invalid_argument);
+  EXPECT_THROW(bootstrapDifference({1.0}, {1.0}, 1.0), std::invalid_argument);
 }
