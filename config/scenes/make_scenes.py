@@ -487,8 +487,87 @@ def apartment_rooms():
     s.write()
 
 
+def corridor_offices():
+    """Own (issue 19): a 22 m corridor, 1.5 m wide, with five offices on each side behind
+    doors narrower than a metre (0.8 m to the north except the target's, 0.9 m to the
+    south); the person lies on the floor of the fourth north office, half behind a desk."""
+    s = Scene("corridor_offices",
+              "Own: 22 x 8 x 2.7 m office floor, a 22 m long corridor 1.5 m wide with five offices on each side "
+              "behind 0.8-0.9 m doors; target: a person lying on the floor of the fourth office to the north.",
+              (22, 8, 2.7), (1.0, 4.25, 1.2), 0)
+    xs = [2.2 + 4.4 * k for k in range(5)]
+    s.add("wall_corridor_south", "background", (0, 0, 0), 0, door_wall("x", 3.5, 0.0, 22.0, 2.7, [(x, 0.9) for x in xs]))
+    s.add("wall_corridor_north", "background", (0, 0, 0), 0,
+          door_wall("x", 5.0, 0.0, 22.0, 2.7, [(x, 0.9 if k == 3 else 0.8) for k, x in enumerate(xs)]))
+    for k in range(1, 5):
+        s.add(f"wall_offices_south_{k}", "background", (0, 0, 0), 0, door_wall("y", 4.4 * k, 0.0, 3.5, 2.7, []))
+        s.add(f"wall_offices_north_{k}", "background", (0, 0, 0), 0, door_wall("y", 4.4 * k, 5.0, 8.0, 2.7, []))
+    rng = random.Random(13)
+    for k, x in enumerate(xs):
+        # South office: a desk against the south wall, its chair, a shelf on the west wall.
+        s.add(f"desk_s{k + 1}", "dining table", (x + 0.6, 0.75, 0), 0, table(1.6, 0.8))
+        s.add(f"chair_s{k + 1}", "chair", (x + 0.6, 1.45, 0), -90 + rng.uniform(-30, 30), chair())
+        s.add(f"shelf_s{k + 1}", "background", (x - 1.9, 1.6, 0), 0, shelf(2.0, 0.4, 2.0, 4, rng))
+        # North office: a desk against the north wall, its chair, a cabinet in the east corner.
+        s.add(f"desk_n{k + 1}", "dining table", (x - 0.3, 7.25, 0), 0, table(1.6, 0.8))
+        if k != 3:
+            s.add(f"chair_n{k + 1}", "chair", (x - 0.3, 6.55, 0), 90 + rng.uniform(-30, 30), chair())
+        s.add(f"cabinet_n{k + 1}", "background", (x + 1.75, 7.55, 0), 0, [box((0, 0, 0.65), (0.8, 0.8, 1.3))])
+    # The target: lying on the floor beside its desk, the chair knocked over.
+    # On its back (pitch -90: the body's up axis along the floor), head toward the east-south-east.
+    pe = s.add("person_1", "person", (xs[3] - 0.8, 6.4, 0.16), 0, person(1.75), rpy=(0, -90, 160))
+    s.add("chair_n4", "chair", (xs[3] - 1.8, 6.6, 0.22), 0, chair(), rpy=(85, 0, 20))
+    s.add("potted_plant_1", "potted plant", (11.0, 3.8, 0), 0, potted_plant(1.1))
+    s.add("potted_plant_2", "potted plant", (21.6, 4.7, 0), 0, potted_plant(1.3))
+    s.target(pe, (xs[3], 6.1, 0.2), 0.8)
+    s.write()
+
+
+def small_rooms():
+    """Own (issue 19): six rooms of 4 x 4.5 m joined by 0.8-0.9 m doors so that the way from
+    the start to the refrigerator runs through four of them (the rooms beside the start lead
+    nowhere); a sink on the way as another class."""
+    s = Scene("small_rooms",
+              "Own: 12 x 9 x 2.6 m, six rooms of 4 x 4.5 m joined by 0.8-0.9 m doors; the way to the target "
+              "refrigerator in the south-east room runs west, north, east and south through four rooms.",
+              (12, 9, 2.6), (2.0, 2.0, 1.2), 0)
+    s.add("wall_x4", "background", (0, 0, 0), 0, door_wall("y", 4.0, 0.0, 9.0, 2.6, [(2.25, 0.85), (6.75, 0.9)]))
+    s.add("wall_x8", "background", (0, 0, 0), 0, door_wall("y", 8.0, 0.0, 9.0, 2.6, [(6.75, 0.8)]))
+    s.add("wall_y45", "background", (0, 0, 0), 0, door_wall("x", 4.5, 0.0, 12.0, 2.6, [(2.0, 0.9), (10.0, 0.85)]))
+    rng = random.Random(17)
+    # South-west (start): living room.
+    s.add("couch_1", "couch", (0.6, 2.6, 0), 0, couch(1.8))
+    s.add("tv_1", "tv", (3.6, 2.6, 0), 180, tv_stand() + tv())
+    # South-middle: a bedroom reached from the start, a dead end.
+    s.add("bed_1", "bed", (6.0, 1.2, 0), 90, bed())
+    s.add("wardrobe_1", "background", (7.55, 3.4, 0), 0, [box((0, 0, 1.0), (0.6, 1.6, 2.0))])
+    # North-west: a kitchenette with a sink (another class).
+    s.add("counter_nw", "background", (0.3, 6.75, 0), 0, counter(2.4, hole=(-0.3, 0.3)))
+    s.add("sink_1", "sink", (0.3, 6.75, 0), 0, sink())
+    s.add("dining_table_1", "dining table", (2.6, 6.6, 0), 90, table(1.2, 0.8))
+    for i, (x, y, yaw) in enumerate(((2.2, 6.0, 90), (3.0, 7.2, -90))):
+        s.add(f"chair_{i + 1}", "chair", (x, y, 0), yaw, chair())
+    # North-middle: storage.
+    s.add("shelf_1", "background", (6.0, 8.7, 0), 90, shelf(3.0, 0.4, 2.2, 5, rng))
+    s.add("shelf_2", "background", (5.0, 5.2, 0), 90, shelf(1.6, 0.4, 1.6, 3, rng))
+    # North-east: an office.
+    s.add("desk_1", "dining table", (10.5, 8.2, 0), 0, table(1.6, 0.8))
+    s.add("office_chair", "chair", (10.5, 7.5, 0), 90, chair())
+    s.add("potted_plant_1", "potted plant", (11.6, 5.0, 0), 0, potted_plant(1.2))
+    # South-east: the target refrigerator in the far corner beside a counter.
+    fr = s.add("refrigerator_1", "refrigerator", (11.6, 0.5, 0), 180, refrigerator())
+    s.add("counter_se", "background", (11.7, 2.2, 0), 180, counter(1.8))
+    s.add("table_se", "dining table", (9.2, 2.0, 0), 0, table(1.0, 0.7))
+    s.target(fr, (11.6, 0.5, 0.95), 0.8)
+    s.write()
+
+
+SCENES = {"collapsed_room": collapsed_room, "kitchen": kitchen_scenes, "warehouse_aisles": warehouse_aisles,
+          "apartment_rooms": apartment_rooms, "corridor_offices": corridor_offices, "small_rooms": small_rooms}
+
 if __name__ == "__main__":
-    collapsed_room()
-    kitchen_scenes()
-    warehouse_aisles()
-    apartment_rooms()
+    # `make_scenes.py [name ...]`: those scenes only (the kitchen and dining files were edited by
+    # hand after they were written, see their comments; writing them again drops those edits).
+    import sys
+    for name in sys.argv[1:] or SCENES:
+        SCENES[name]()

@@ -29,7 +29,7 @@ set_tests_properties(snbv_sil_render_collapsed_room PROPERTIES
   PASS_REGULAR_EXPRESSION "wrote .*collapsed_room_overview.png.*wrote .*collapsed_room_start_depth.png.*collapsed_room_target_masks.png")
 
 # `snbv_sil mission` loads the mission's scene and checks its targets.
-foreach(m collapsed_room kitchen_dining kitchen_dining_multi)
+foreach(m collapsed_room kitchen_dining kitchen_dining_multi corridor_offices small_rooms)
   add_test(NAME snbv_sil_mission_scene_${m}
            COMMAND $<TARGET_FILE:snbv_sil> mission --check --mission ${PROJECT_SOURCE_DIR}/config/missions/${m}.yaml)
   set_tests_properties(snbv_sil_mission_scene_${m} PROPERTIES
