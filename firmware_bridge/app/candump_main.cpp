@@ -41,8 +41,8 @@ int main(int argc, char** argv) {
     if (r == snbv::LineReader::Next::kTooLong) {
       decoder.skipLongLine();
       if (!quiet) {
-        std::fprintf(stderr, "line %llu: longer than %zu bytes, skipped\n", static_cast<unsigned long long>(number),
-                     snbv::LineReader::kMaxLineBytes);
+        std::fprintf(stderr, "line %llu: longer than %zu bytes, skipped\n",
+                     static_cast<unsigned long long>(number), snbv::LineReader::kMaxLineBytes);
       }
       continue;
     }

@@ -276,8 +276,8 @@ void AutopilotLink::handleMavlink(const mavlink::Frame& f, TimePoint now) noexce
       streamReceived(f.header.msgid, last_att_.time_boot_ms, now);
       att_heard_ = true;
       if (TimePoint t{}; pose_sink_ != nullptr && autopilotTime(last_att_.time_boot_ms, now, t)) {
-        pose_sink_->onAttitude(
-            t, ned::attitudeToEnu(Eigen::Quaterniond(last_att_.q1, last_att_.q2, last_att_.q3, last_att_.q4)));
+        pose_sink_->onAttitude(t, ned::attitudeToEnu(Eigen::Quaterniond(last_att_.q1, last_att_.q2,
+                                                                        last_att_.q3, last_att_.q4)));
       }
       if (has_vehicle_) {
         const VehicleState s = ned::fromMavlink(last_pos_, last_att_);

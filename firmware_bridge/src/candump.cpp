@@ -3,9 +3,8 @@
 #include <cstdint>
 #include <cstdio>
 #include <cstring>
-#include <vector>
-
 #include <nlohmann/json.hpp>
+#include <vector>
 
 #include "snbv/firmware_bridge/dronecan_types.hpp"
 
@@ -36,7 +35,9 @@ std::string_view nextToken(std::string_view& s) {
 using Json = nlohmann::basic_json<nlohmann::ordered_map, std::vector, std::string, bool, std::int64_t,
                                   std::uint64_t, float>;
 
-std::string dumpJson(const Json& j) { return j.dump(-1, ' ', true, Json::error_handler_t::replace); }
+std::string dumpJson(const Json& j) {
+  return j.dump(-1, ' ', true, Json::error_handler_t::replace);
+}
 
 // One output line: the time stamp as candump wrote it (exact to the nanosecond, trailing zeros
 // kept, which a binary float cannot carry), then `object`'s members.
@@ -59,7 +60,9 @@ std::string hexText(const std::uint8_t* d, std::size_t n) {
   return s;
 }
 
-std::string fixedText(const char* s, std::size_t n) { return std::string(s, ::strnlen(s, n)); }
+std::string fixedText(const char* s, std::size_t n) {
+  return std::string(s, ::strnlen(s, n));
+}
 
 // time_boot_ms and the local position x, y, z and velocity vx, vy, vz of a MAVLink message.
 template <typename Message>
@@ -392,11 +395,13 @@ bool CandumpDecoder::feed(std::string_view line, std::string& out, std::string& 
       fields["mode"] = info->status.mode;
       fields["sub_mode"] = info->status.sub_mode;
       fields["vendor_specific_status_code"] = info->status.vendor_specific_status_code;
-      fields["sw_version"] = std::to_string(info->software.major) + "." + std::to_string(info->software.minor);
+      fields["sw_version"] =
+          std::to_string(info->software.major) + "." + std::to_string(info->software.minor);
       fields["sw_optional_field_flags"] = info->software.optional_field_flags;
       fields["vcs_commit"] = info->software.vcs_commit;
       fields["image_crc"] = info->software.image_crc;
-      fields["hw_version"] = std::to_string(info->hardware.major) + "." + std::to_string(info->hardware.minor);
+      fields["hw_version"] =
+          std::to_string(info->hardware.major) + "." + std::to_string(info->hardware.minor);
       fields["unique_id"] = hexText(info->hardware.unique_id.data(), info->hardware.unique_id.size());
       fields["certificate_of_authenticity"] = hexText(info->hardware.coa.data(), info->hardware.coa_len);
       fields["name"] = fixedText(info->name.data(), info->name_len);

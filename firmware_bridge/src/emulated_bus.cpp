@@ -48,7 +48,9 @@ std::uint64_t inodeAt(const std::string& path) noexcept {
 }
 
 /// The hub's socket is gone (closed, or replaced by a restarted hub's).
-bool hubGone(int e) noexcept { return e == ECONNREFUSED || e == ENOTCONN || e == ENOENT || e == ECONNRESET; }
+bool hubGone(int e) noexcept {
+  return e == ECONNREFUSED || e == ENOTCONN || e == ENOENT || e == ECONNRESET;
+}
 
 int openDatagramSocket(const std::string& path) noexcept {
   sockaddr_un addr;
@@ -216,7 +218,8 @@ EmulatedBusPort::~EmulatedBusPort() {
 bool EmulatedBusPort::announce() noexcept {
   sockaddr_un hub;
   socklen_t len = 0;
-  if (!makeAddress(hub_path_, hub, len) || ::connect(fd_, reinterpret_cast<const sockaddr*>(&hub), len) != 0 ||
+  if (!makeAddress(hub_path_, hub, len) ||
+      ::connect(fd_, reinterpret_cast<const sockaddr*>(&hub), len) != 0 ||
       ::send(fd_, nullptr, 0, MSG_DONTWAIT | MSG_NOSIGNAL) != 0) {
     return false;
   }
@@ -227,7 +230,8 @@ bool EmulatedBusPort::announce() noexcept {
 Status EmulatedBusPort::open() noexcept {
   if (fd_ >= 0) return Status::ok();
   if (liveSocketAt(port_path_)) {
-    return {StatusCode::kUnavailable, "emulated bus port: its socket path is in use by a live port (same node id)"};
+    return {StatusCode::kUnavailable,
+            "emulated bus port: its socket path is in use by a live port (same node id)"};
   }
   fd_ = openDatagramSocket(port_path_);
   if (fd_ < 0) return {StatusCode::kIoError, "emulated bus port: cannot bind its socket path"};

@@ -93,7 +93,8 @@ Setpoint fromMavlink(const mavlink::PositionTarget& m) noexcept {
   const auto mask = m.type_mask;
   if ((mask & mavlink::kIgnorePosition) == 0) sp.p_W = toEnu({m.x, m.y, m.z});
   if ((mask & mavlink::kIgnoreVelocity) == 0) sp.v_W = toEnu({m.vx, m.vy, m.vz});
-  if ((mask & mavlink::kIgnoreAccel) == 0 && (mask & mavlink::kForceSetpoint) == 0) sp.a_W = toEnu({m.afx, m.afy, m.afz});
+  if ((mask & mavlink::kIgnoreAccel) == 0 && (mask & mavlink::kForceSetpoint) == 0)
+    sp.a_W = toEnu({m.afx, m.afy, m.afz});
   if ((mask & mavlink::kIgnoreYaw) == 0) sp.yaw_rad = yawToEnu(m.yaw);
   if ((mask & mavlink::kIgnoreYawRate) == 0) sp.yaw_rate_radps = yawRateToEnu(m.yaw_rate);
   return sp;

@@ -113,7 +113,8 @@ PoseLookup PoseHistory::lookup(TimePoint t, Eigen::Isometry3d& T_W_B) const noex
 
 TimePoint PoseHistory::newest() const noexcept {
   if (positions_.size == 0 || attitudes_.size == 0) return TimePoint{};
-  return std::min(positions_.t[positions_.at(positions_.size - 1)], attitudes_.t[attitudes_.at(attitudes_.size - 1)]);
+  return std::min(positions_.t[positions_.at(positions_.size - 1)],
+                  attitudes_.t[attitudes_.at(attitudes_.size - 1)]);
 }
 
 void PoseHistory::clear() noexcept {

@@ -49,7 +49,8 @@ bool TimeSyncEstimator::onAnswer(std::int64_t tc1_ns, std::int64_t ts1_ns, TimeP
     ref_offset_ns_ = offset_ns;
   }
   const Sample sample{static_cast<double>(mid_ns - ref_ns_) * 1e-9,
-                      static_cast<double>(offset_ns - ref_offset_ns_) * 1e-9, static_cast<double>(rtt_ns) * 1e-9};
+                      static_cast<double>(offset_ns - ref_offset_ns_) * 1e-9,
+                      static_cast<double>(rtt_ns) * 1e-9};
   const auto bucket = static_cast<std::int64_t>(config_.bucket_s * 1e9);
   if (count_ > 0 && mid_ns - bucket_start_ns_ < bucket) {
     Sample& newest = window_[(head_ + kWindow - 1) % kWindow];

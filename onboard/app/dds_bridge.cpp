@@ -1,16 +1,17 @@
 #include "dds_bridge.hpp"
 
+#include <pthread.h>
+
 #include <algorithm>
 #include <cmath>
-
-#include <pthread.h>
 
 #include "snbv/msgs/coco.hpp"
 
 namespace snbv::app {
 
-DdsTelemetry::DdsTelemetry(dds::TelemetryPublisher& publisher, TelemetrySink& also, std::vector<ClassId> targets,
-                           std::size_t max_path_poses, const SystemTimeMap& system_time)
+DdsTelemetry::DdsTelemetry(dds::TelemetryPublisher& publisher, TelemetrySink& also,
+                           std::vector<ClassId> targets, std::size_t max_path_poses,
+                           const SystemTimeMap& system_time)
     : pub_(publisher), also_(also), system_time_(system_time), targets_(std::move(targets)) {
   reports_.resize(targets_.size());
   path_p_.reserve(max_path_poses);
@@ -42,10 +43,11 @@ void DdsTelemetry::status(const MissionStatus& status) noexcept {
   for (std::size_t k = 0; k < targets_.size(); ++k) {
     dds::TargetReport& r = reports_[k];
     r.class_name = className(targets_[k]);
-    r.state = k < status.target_index                            ? dds::TargetState::kAcquired
-              : k == status.target_index && status.mode == planning::Mode::kAcquisition ? dds::TargetState::kFound
-              : k == status.target_index                         ? dds::TargetState::kSearching
-                                                                  : dds::TargetState::kPending;
+    r.state = k < status.target_index ? dds::TargetState::kAcquired
+              : k == status.target_index && status.mode == planning::Mode::kAcquisition
+                  ? dds::TargetState::kFound
+              : k == status.target_index ? dds::TargetState::kSearching
+                                         : dds::TargetState::kPending;
   }
   dds::StatusReport rep;
   rep.stamp = last_stamp_;
@@ -72,8 +74,8 @@ void DdsTelemetry::mesh(const mapping::Mesh& mesh) noexcept {
 }
 
 Result<std::unique_ptr<DdsFrameThread>, std::string> DdsFrameThread::create(dds::Participant& participant,
-                                                                          OnboardService& service,
-                                                                          SystemTimeMap& system_time) {
+                                                                            OnboardService& service,
+                                                                            SystemTimeMap& system_time) {
   std::unique_ptr<DdsFrameThread> t(new DdsFrameThread());
   t->system_time_ = &system_time;
   auto sub = dds::FrameSubscriber::create(
@@ -103,6 +105,8 @@ void DdsFrameThread::stop() noexcept {
   if (thread_.joinable()) thread_.join();
 }
 
-DdsFrameThread::~DdsFrameThread() { stop(); }
+DdsFrameThread::~DdsFrameThread() {
+  stop();
+}
 
 }  // namespace snbv::app

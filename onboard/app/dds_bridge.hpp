@@ -55,9 +55,8 @@ class DdsFrameThread {
   /// Readers created here (start-up); the thread starts at start(). Camera stamps are
   /// system time, mapped to the service's steady clock through `system_time` (which this
   /// thread refreshes: an NTP step is followed within one poll).
-  [[nodiscard]] static Result<std::unique_ptr<DdsFrameThread>, std::string> create(dds::Participant& participant,
-                                                                                  OnboardService& service,
-                                                                                  SystemTimeMap& system_time);
+  [[nodiscard]] static Result<std::unique_ptr<DdsFrameThread>, std::string> create(
+      dds::Participant& participant, OnboardService& service, SystemTimeMap& system_time);
   ~DdsFrameThread();
   void start();
   void stop() noexcept;

@@ -9,11 +9,10 @@
 
 #include <unistd.h>
 
-#include <cerrno>
 #include <algorithm>
+#include <cerrno>
 #include <csignal>
 #include <cstdarg>
-
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
@@ -21,6 +20,7 @@
 #include <string>
 #include <string_view>
 
+#include "dds_bridge.hpp"
 #include "snbv/common/clock.hpp"
 #include "snbv/common/logger.hpp"
 #include "snbv/common/system_time.hpp"
@@ -29,14 +29,13 @@
 #include "snbv/firmware_bridge/serial_transport.hpp"
 #include "snbv/firmware_bridge/socketcan.hpp"
 #include "snbv/firmware_bridge/udp_transport.hpp"
+#include "snbv/msgs/coco.hpp"
 #include "snbv/planning/config_schema.hpp"
 #include "snbv/service/budget.hpp"
 #include "snbv/service/config_schema.hpp"
 #include "snbv/service/load_config.hpp"
 #include "snbv/service/notifier.hpp"
 #include "snbv/service/service.hpp"
-#include "snbv/msgs/coco.hpp"
-#include "dds_bridge.hpp"
 #include "snbv/service/shutdown_signal.hpp"
 #include "snbv/service/state_dir.hpp"
 #include "snbv/version/cli.hpp"
@@ -109,16 +108,21 @@ void printPlan(const snbv::OnboardConfig& c, const std::string& source) {
   row("telemetry", c.service.threads.telemetry);
   std::printf("  maps: voxel %.3f m, blocks of %d^3 voxels, pool of %lld blocks (%.1f M voxels)\n",
               m.voxel_size_m, m.block_voxels, static_cast<long long>(m.pool_blocks), voxels / 1e6);
-  const double slot_mb = (static_cast<double>(c.perception.camera.depth_width_px) * c.perception.camera.depth_height_px * 4.0 +
-                          static_cast<double>(c.service.rgb_max_width_px) * c.service.rgb_max_height_px) / 1e6;
-  std::printf("  frames: %d queued + 1 in work, %.1f MB per slot; dropped when the queue is full or older than %.2f s\n",
-              c.service.frame_queue_depth, slot_mb, c.service.max_frame_age_s);
+  const double slot_mb =
+      (static_cast<double>(c.perception.camera.depth_width_px) * c.perception.camera.depth_height_px * 4.0 +
+       static_cast<double>(c.service.rgb_max_width_px) * c.service.rgb_max_height_px) /
+      1e6;
+  std::printf(
+      "  frames: %d queued + 1 in work, %.1f MB per slot; dropped when the queue is full or older than %.2f "
+      "s\n",
+      c.service.frame_queue_depth, slot_mb, c.service.max_frame_age_s);
   const snbv::MemoryBudget b = snbv::memoryBudget(c);
-  std::printf("  memory: map pool %.0f MiB, planning grids %.0f MiB, frames %.0f MiB, mesh copy %.0f MiB, "
-              "%.0f MiB unsized: %.0f of %.0f MiB (service.memory_max_mib)\n",
-              b.map_pool_bytes / 1048576.0, b.planning_grid_bytes / 1048576.0, b.frame_bytes / 1048576.0,
-              b.mesh_bytes / 1048576.0, snbv::kUnsizedHeadroomBytes / 1048576.0, b.total_bytes / 1048576.0,
-              b.ceiling_bytes / 1048576.0);
+  std::printf(
+      "  memory: map pool %.0f MiB, planning grids %.0f MiB, frames %.0f MiB, mesh copy %.0f MiB, "
+      "%.0f MiB unsized: %.0f of %.0f MiB (service.memory_max_mib)\n",
+      b.map_pool_bytes / 1048576.0, b.planning_grid_bytes / 1048576.0, b.frame_bytes / 1048576.0,
+      b.mesh_bytes / 1048576.0, snbv::kUnsizedHeadroomBytes / 1048576.0, b.total_bytes / 1048576.0,
+      b.ceiling_bytes / 1048576.0);
   std::printf("  targets:");
   for (const auto& t : c.service.targets) std::printf(" %s", t.c_str());
   std::printf("; map snapshot %s (load %s, save %s)\n", snbv::snapshotPath(c.service).c_str(),
@@ -128,11 +132,12 @@ void printPlan(const snbv::OnboardConfig& c, const std::string& source) {
               c.perception.camera.depth_hfov_deg, c.perception.camera.depth_vfov_deg,
               c.perception.camera.rgb_hfov_deg, c.perception.camera.rgb_vfov_deg,
               c.perception.camera.min_range_m, c.perception.camera.max_range_m);
-  std::printf("  planner: RRT* <= %lld nodes / %.2f s, rho %.1f, c_thre %d; limits %.2f m/s, %.2f m/s^2, %.3f rad/s\n",
-              static_cast<long long>(c.planning.rrt.max_nodes), c.planning.rrt.max_time_s,
-              c.planning.termination.rho, c.planning.termination.c_thre,
-              c.planning.limits.max_velocity_mps, c.planning.limits.max_acceleration_mps2,
-              c.planning.limits.max_yaw_rate_radps);
+  std::printf(
+      "  planner: RRT* <= %lld nodes / %.2f s, rho %.1f, c_thre %d; limits %.2f m/s, %.2f m/s^2, %.3f "
+      "rad/s\n",
+      static_cast<long long>(c.planning.rrt.max_nodes), c.planning.rrt.max_time_s, c.planning.termination.rho,
+      c.planning.termination.c_thre, c.planning.limits.max_velocity_mps,
+      c.planning.limits.max_acceleration_mps2, c.planning.limits.max_yaw_rate_radps);
   const char* autopilot = c.link.autopilot == snbv::AutopilotKind::kPx4 ? "px4" : "ardupilot";
   switch (c.link.transport) {
     case snbv::LinkTransportKind::kSerial:
@@ -141,16 +146,18 @@ void printPlan(const snbv::OnboardConfig& c, const std::string& source) {
                   c.link.autopilot_timeout_s);
       break;
     case snbv::LinkTransportKind::kUdp:
-      std::printf("  link: %s over udp, listening on %s, remote %s, setpoints %.0f Hz, timeout %.2f s\n", autopilot,
-                  c.link.udp.bind.c_str(), c.link.udp.remote.empty() ? "learnt" : c.link.udp.remote.c_str(),
-                  c.link.setpoint_rate_hz, c.link.autopilot_timeout_s);
+      std::printf("  link: %s over udp, listening on %s, remote %s, setpoints %.0f Hz, timeout %.2f s\n",
+                  autopilot, c.link.udp.bind.c_str(),
+                  c.link.udp.remote.empty() ? "learnt" : c.link.udp.remote.c_str(), c.link.setpoint_rate_hz,
+                  c.link.autopilot_timeout_s);
       break;
     default:
-      std::printf("  link: %s over %s %s, node %d -> autopilot %d, setpoints %.0f Hz, timeout %.2f s\n", autopilot,
-                  c.link.transport == snbv::LinkTransportKind::kSocketCan ? "socketcan" : "emulated",
-                  c.link.transport == snbv::LinkTransportKind::kSocketCan ? c.link.interface.c_str()
-                                                                          : c.link.emulated_bus.c_str(),
-                  c.link.node_id, c.link.autopilot_node_id, c.link.setpoint_rate_hz, c.link.autopilot_timeout_s);
+      std::printf(
+          "  link: %s over %s %s, node %d -> autopilot %d, setpoints %.0f Hz, timeout %.2f s\n", autopilot,
+          c.link.transport == snbv::LinkTransportKind::kSocketCan ? "socketcan" : "emulated",
+          c.link.transport == snbv::LinkTransportKind::kSocketCan ? c.link.interface.c_str()
+                                                                  : c.link.emulated_bus.c_str(),
+          c.link.node_id, c.link.autopilot_node_id, c.link.setpoint_rate_hz, c.link.autopilot_timeout_s);
       break;
   }
 }
@@ -158,12 +165,12 @@ void printPlan(const snbv::OnboardConfig& c, const std::string& source) {
 // ROS_DOMAIN_ID (the ROS 2 convention; under systemd from /etc/default/snbv-onboard)
 // overrides dds.domain_id, checked by the same schema as the file's key. Only decimal
 // digits are accepted, so the variable cannot smuggle in other keys.
-snbv::Result<bool, std::string> applyDomainFromEnvironment(const snbv::config::Section& schema, snbv::OnboardConfig& cfg) {
+snbv::Result<bool, std::string> applyDomainFromEnvironment(const snbv::config::Section& schema,
+                                                           snbv::OnboardConfig& cfg) {
   const char* env = std::getenv("ROS_DOMAIN_ID");
   if (env == nullptr) return true;
   const std::string_view value = env;
-  if (value.empty() || value.size() > 9 ||
-      value.find_first_not_of("0123456789") != std::string_view::npos) {
+  if (value.empty() || value.size() > 9 || value.find_first_not_of("0123456789") != std::string_view::npos) {
     return snbv::Err{"ROS_DOMAIN_ID='" + std::string(value).substr(0, 40) +
                      "': not a domain number (decimal digits, 0..232; it sets dds.domain_id)"};
   }
@@ -174,7 +181,8 @@ snbv::Result<bool, std::string> applyDomainFromEnvironment(const snbv::config::S
   return true;
 }
 
-std::unique_ptr<snbv::RingCanBus> openBus(const snbv::LinkConfig& link, const snbv::Clock& clock, std::string& error) {
+std::unique_ptr<snbv::RingCanBus> openBus(const snbv::LinkConfig& link, const snbv::Clock& clock,
+                                          std::string& error) {
   if (link.transport == snbv::LinkTransportKind::kSocketCan) {
     snbv::SocketCanOptions o;
     o.tx_ring = static_cast<std::size_t>(link.tx_ring_frames);
@@ -238,8 +246,8 @@ int run(const snbv::OnboardConfig& cfg) {
   }
   // SIGQUIT/SIGABRT (a stuck thread, systemd's watchdog): hold first, then die of it. The
   // handler waits for a few control cycles, at most 2 s.
-  snbv::installFatalSignalHold(std::chrono::duration_cast<snbv::Duration>(std::chrono::duration<double>(
-      std::clamp(10.0 * cfg.service.threads.control.period_s, 0.2, 2.0))));
+  snbv::installFatalSignalHold(std::chrono::duration_cast<snbv::Duration>(
+      std::chrono::duration<double>(std::clamp(10.0 * cfg.service.threads.control.period_s, 0.2, 2.0))));
   // Before the bus and the snapshot: a second instance stops here, touching nothing.
   auto state_dir = snbv::StateDir::open(cfg.service);
   if (!state_dir) {
@@ -247,13 +255,15 @@ int run(const snbv::OnboardConfig& cfg) {
     return state_dir.error().held_by_other ? kExitAlreadyRunning : kExitStartFailed;
   }
   if (state_dir.value().staleRemoved() > 0) {
-    std::fprintf(stderr, "snbv_onboard: removed %zu temporary snapshot file(s) of an interrupted save from %s\n",
+    std::fprintf(stderr,
+                 "snbv_onboard: removed %zu temporary snapshot file(s) of an interrupted save from %s\n",
                  state_dir.value().staleRemoved(), cfg.service.state_dir.c_str());
   }
   snbv::SteadyClock clock;
   snbv::SystemTimeMap system_time(clock);  // camera stamps in, telemetry stamps out: system time
   snbv::FdLogSink sink(2);
-  snbv::Logger log(clock, sink, static_cast<std::size_t>(cfg.service.log_queue_records), cfg.service.log_level);
+  snbv::Logger log(clock, sink, static_cast<std::size_t>(cfg.service.log_queue_records),
+                   cfg.service.log_level);
   snbv::SystemdNotifier notifier;
   snbv::LoggingTelemetry log_telemetry(log, clock);
   snbv::TelemetrySink* telemetry = &log_telemetry;
@@ -285,17 +295,17 @@ int run(const snbv::OnboardConfig& cfg) {
     for (const auto& name : cfg.service.targets) {
       if (const auto id = snbv::classId(name)) targets.push_back(*id);
     }
-    dds_telemetry = std::make_unique<snbv::app::DdsTelemetry>(*publisher, log_telemetry, std::move(targets),
-                                                              static_cast<std::size_t>(cfg.dds.max_path_poses),
-                                                              system_time);
+    dds_telemetry = std::make_unique<snbv::app::DdsTelemetry>(
+        *publisher, log_telemetry, std::move(targets), static_cast<std::size_t>(cfg.dds.max_path_poses),
+        system_time);
     telemetry = dds_telemetry.get();
   }
 
   std::string error;
   std::unique_ptr<snbv::RingCanBus> bus;
   std::unique_ptr<snbv::LinkTransport> stream;
-  const bool over_can =
-      cfg.link.transport == snbv::LinkTransportKind::kSocketCan || cfg.link.transport == snbv::LinkTransportKind::kEmulated;
+  const bool over_can = cfg.link.transport == snbv::LinkTransportKind::kSocketCan ||
+                        cfg.link.transport == snbv::LinkTransportKind::kEmulated;
   if (over_can) {
     bus = openBus(cfg.link, clock, error);
   } else {
@@ -307,7 +317,9 @@ int run(const snbv::OnboardConfig& cfg) {
   }
   log.log(snbv::LogLevel::kInfo, "main", "autopilot link: %s over %s",
           cfg.link.autopilot == snbv::AutopilotKind::kPx4 ? "px4" : "ardupilot",
-          stream ? stream->name() : (cfg.link.transport == snbv::LinkTransportKind::kSocketCan ? "socketcan" : "emulated CAN"));
+          stream
+              ? stream->name()
+              : (cfg.link.transport == snbv::LinkTransportKind::kSocketCan ? "socketcan" : "emulated CAN"));
   snbv::ServiceDeps deps;
   deps.clock = &clock;
   deps.bus = bus.get();
@@ -319,7 +331,7 @@ int run(const snbv::OnboardConfig& cfg) {
   auto service_r = snbv::OnboardService::create(cfg, deps);
   if (!service_r) {
     printError("snbv_onboard: %.*s\n", static_cast<int>(service_r.error().message().size()),
-                 service_r.error().message().data());
+               service_r.error().message().data());
     return kExitStartFailed;
   }
   auto& service = *service_r.value();
@@ -344,7 +356,9 @@ int run(const snbv::OnboardConfig& cfg) {
   while ((signo = signals.wait(std::chrono::milliseconds(200))) == 0) {
   }
   log.log(snbv::LogLevel::kInfo, "main", "%s: holding, stopping planning, saving the map",
-          signo == SIGTERM ? "SIGTERM" : signo == SIGHUP ? "SIGHUP" : "SIGINT");
+          signo == SIGTERM  ? "SIGTERM"
+          : signo == SIGHUP ? "SIGHUP"
+                            : "SIGINT");
   if (frames) frames->stop();  // no more frames into the service
   const snbv::Status saved = service.shutdown();
   log.drain();

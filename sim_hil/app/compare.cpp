@@ -210,7 +210,8 @@ std::string quoteArg(const std::string& a) {
 
 void printHelp() {
   std::printf(
-      "Usage: snbv_sil compare [--missions a,b,c] [--planners snbv,snbv_random_yaw,rhnbv,frontier] [--seeds N]\n"
+      "Usage: snbv_sil compare [--missions a,b,c] [--planners snbv,snbv_random_yaw,rhnbv,frontier] [--seeds "
+      "N]\n"
       "                        [--jobs J] [--duration S] [--out DIR] [--missions-dir DIR] [--no-plots]\n"
       "                        [--write-jobs FILE | --collect]\n"
       "\n"
@@ -242,7 +243,9 @@ void printHelp() {
       "line.\n");
 }
 
-int usage(const std::string& what) { return snbv::cli::usage("snbv_sil compare", what); }
+int usage(const std::string& what) {
+  return snbv::cli::usage("snbv_sil compare", what);
+}
 
 // ---------------------------------------------------------------------------------------
 // The report.
@@ -327,8 +330,8 @@ constexpr double kIntervalLevel = 0.9;  // of every difference's bootstrap inter
 
 // "Δ d (90 %: lo … hi)" of S-NBV's values against another planner's.
 std::string differenceText(const snbv::sim::DifferenceInterval& d, int digits) {
-  return "Δ " + fmt(d.difference, digits) + " (" + fmt(100.0 * kIntervalLevel, 0) + " %: " + fmt(d.low, digits) +
-         " … " + fmt(d.high, digits) + ")";
+  return "Δ " + fmt(d.difference, digits) + " (" + fmt(100.0 * kIntervalLevel, 0) +
+         " %: " + fmt(d.low, digits) + " … " + fmt(d.high, digits) + ")";
 }
 
 struct Claim {
@@ -342,7 +345,8 @@ std::string paperClaimText(const PaperFigures* pf, const ClaimSpec& spec) {
   std::string numbers;
   for (const char* p : {"snbv", "rhnbv", "frontier"}) {
     const double v = (pf->*spec.paper)[paperColumn(p)];
-    if (!std::isnan(v)) numbers += std::string(numbers.empty() ? "" : ", ") + displayName(p) + " " + fmt(v, spec.digits);
+    if (!std::isnan(v))
+      numbers += std::string(numbers.empty() ? "" : ", ") + displayName(p) + " " + fmt(v, spec.digits);
   }
   if (numbers.empty()) return t.empty() ? "—" : t;
   return numbers + (t.empty() ? "" : " " + t);
@@ -386,10 +390,10 @@ Claim claimOf(const std::string& setting, const ClaimSpec& spec, const std::map<
   }
   c.checked = any;
   c.holds = any && holds;
-  c.verdict = !any              ? "not checked (no baseline data)"
-              : holds           ? "**holds**"
-              : ahead_on_means  ? "**not shown**: ahead on the means, but an interval spans 0"
-                                : "**does not hold**";
+  c.verdict = !any             ? "not checked (no baseline data)"
+              : holds          ? "**holds**"
+              : ahead_on_means ? "**not shown**: ahead on the means, but an interval spans 0"
+                               : "**does not hold**";
   if (any && !missing.empty()) c.verdict += " (not checked against " + missing + ")";
   return c;
 }
@@ -397,19 +401,21 @@ Claim claimOf(const std::string& setting, const ClaimSpec& spec, const std::map<
 // The claims on the paper's metric forms (issue 14), then the same claims on our earlier forms.
 const std::vector<ClaimSpec>& claimSpecs() {
   static const std::vector<ClaimSpec> specs{
-      {"S-NBV ahead of both baselines in directivity from first detection", &Cell::directivity_detected, false, 3,
-       &PaperFigures::directivity_mean, "(Table 2, \"during the acquisition stage\")"},
-      {"S-NBV ahead of both baselines in mean ROI-to-full ratio (surfaces)", &Cell::mean_ratio_surface, false, 4,
-       &PaperFigures::mean_roi_to_full_volume, "(the paper's ratio is of volumes)"},
+      {"S-NBV ahead of both baselines in directivity from first detection", &Cell::directivity_detected,
+       false, 3, &PaperFigures::directivity_mean, "(Table 2, \"during the acquisition stage\")"},
+      {"S-NBV ahead of both baselines in mean ROI-to-full ratio (surfaces)", &Cell::mean_ratio_surface, false,
+       4, &PaperFigures::mean_roi_to_full_volume, "(the paper's ratio is of volumes)"},
       {"S-NBV's final normalised ROI volume at least the baselines'", &Cell::final_volume, true, 4,
        &PaperFigures::final_roi_volume, "(§4.3 text, end of Fig. 3 a/d)"},
-      {"S-NBV's final ROI surface coverage at least the baselines'", &Cell::final_coverage, true, 4, nullptr, ""},
-      {"S-NBV ahead of both baselines 60 s after first detection: normalised ROI volume", &Cell::volume_60s, false, 4,
-       nullptr, "at 60 s of flight, not after detection: 7–40 % ahead of RH-NBV, 3–12 % of Frontier (§4.3 text)"},
-      {"S-NBV ahead of both baselines 60 s after first detection: ROI surface coverage", &Cell::coverage_60s, false,
-       4, nullptr, ""},
-      {"S-NBV's first detection of target 1 no later than the baselines' [s]", &Cell::first_detection, true, 0,
-       nullptr, "(the paper gives no times)", true},
+      {"S-NBV's final ROI surface coverage at least the baselines'", &Cell::final_coverage, true, 4, nullptr,
+       ""},
+      {"S-NBV ahead of both baselines 60 s after first detection: normalised ROI volume", &Cell::volume_60s,
+       false, 4, nullptr,
+       "at 60 s of flight, not after detection: 7–40 % ahead of RH-NBV, 3–12 % of Frontier (§4.3 text)"},
+      {"S-NBV ahead of both baselines 60 s after first detection: ROI surface coverage", &Cell::coverage_60s,
+       false, 4, nullptr, ""},
+      {"S-NBV's first detection of target 1 no later than the baselines' [s]", &Cell::first_detection, true,
+       0, nullptr, "(the paper gives no times)", true},
   };
   return specs;
 }
@@ -449,7 +455,8 @@ ClaimTable checkClaims(const std::vector<Run>& runs, const std::vector<std::stri
 void writeClaims(std::ostringstream& md, const ClaimTable& t) {
   md << "| setting | claim | ours (mean over seeds) | the paper | verdict |\n|---|---|---|---|---|\n";
   for (const auto& c : t.claims) {
-    md << "| " << c.setting << " | " << c.what << " | " << c.ours << " | " << c.paper << " | " << c.verdict << " |\n";
+    md << "| " << c.setting << " | " << c.what << " | " << c.ours << " | " << c.paper << " | " << c.verdict
+       << " |\n";
   }
   md << "\n";
 }
@@ -462,9 +469,10 @@ struct Column {
 
 // A table with a row per (setting, planner): each column's mean ± std over the seeds (times
 // `scale`), then the paper's figure of the planner when `paper` is given.
-void writeTable(std::ostringstream& md, const std::vector<Run>& runs, const std::vector<std::string>& missions,
-                const std::vector<std::string>& planners, const char* title, const char* note,
-                const std::vector<Column>& columns, int digits, double scale, PaperRow paper, PaperRow paper_std) {
+void writeTable(std::ostringstream& md, const std::vector<Run>& runs,
+                const std::vector<std::string>& missions, const std::vector<std::string>& planners,
+                const char* title, const char* note, const std::vector<Column>& columns, int digits,
+                double scale, PaperRow paper, PaperRow paper_std) {
   md << "## " << title << "\n\n" << note << "\n\n| setting | planner |";
   for (const auto& c : columns) md << " " << c.label << " |";
   if (paper) md << " the paper |";
@@ -475,8 +483,8 @@ void writeTable(std::ostringstream& md, const std::vector<Run>& runs, const std:
     const PaperFigures* pf = paperFor(m);
     for (const auto& p : planners) {
       const Cell cell = cellOf(runs, m, p);
-      md << "| " << m << (pf ? std::string(" (") + pf->setting + ")" : std::string()) << " | " << displayName(p)
-         << " |";
+      md << "| " << m << (pf ? std::string(" (") + pf->setting + ")" : std::string()) << " | "
+         << displayName(p) << " |";
       for (const auto& c : columns) {
         std::vector<double> v = cell.*(c.field);
         for (double& x : v) x *= scale;
@@ -500,7 +508,8 @@ void writeTable(std::ostringstream& md, const std::vector<Run>& runs, const std:
 }
 
 // S-NBV against its ablation (the yaw choice off), per setting: both means and their difference.
-void writeAblation(std::ostringstream& md, const std::vector<Run>& runs, const std::vector<std::string>& missions) {
+void writeAblation(std::ostringstream& md, const std::vector<Run>& runs,
+                   const std::vector<std::string>& missions) {
   struct Row {
     const char* what;
     std::vector<double> Cell::*field;
@@ -517,8 +526,10 @@ void writeAblation(std::ostringstream& md, const std::vector<Run>& runs, const s
                       {"ROI surface coverage 60 s after detection [%]", &Cell::coverage_60s, 2, 100.0},
                       {"mean ROI-to-full ratio (surfaces)", &Cell::mean_ratio_surface, 4, 1.0}};
   md << "## What the yaw choice alone does: S-NBV against " << displayName(kAblation) << "\n\n"
-     << "`" << kAblation << "` is S-NBV with `planning.yaw.choose = false` (every tree node keeps its uniformly "
-     << "random yaw), everything else the same: planner file, missions, seeds. Not a planner of the paper, so "
+     << "`" << kAblation
+     << "` is S-NBV with `planning.yaw.choose = false` (every tree node keeps its uniformly "
+     << "random yaw), everything else the same: planner file, missions, seeds. Not a planner of the paper, "
+        "so "
      << "no paper numbers and not part of the claims. Mean ± std over the seeds; difference of the means.\n\n"
      << "| setting | figure | S-NBV | " << displayName(kAblation) << " | S-NBV − " << displayName(kAblation)
      << " |\n|---|---|---|---|---|\n";
@@ -534,7 +545,9 @@ void writeAblation(std::ostringstream& md, const std::vector<Run>& runs, const s
       md << "| " << m << " | " << r.what << " | " << pm(va, r.digits) << " | " << pm(vb, r.digits) << " | "
          << (va.empty() || vb.empty() ? "—" : fmt(mean(va) - mean(vb), r.digits)) << " |\n";
     }
-    const auto first = [](const Cell& c) { return c.detection.empty() ? std::vector<double>{} : c.detection[0]; };
+    const auto first = [](const Cell& c) {
+      return c.detection.empty() ? std::vector<double>{} : c.detection[0];
+    };
     const auto da = first(a), db = first(b);
     md << "| " << m << " | first detection of target 1 [s] (found/seeds) | " << pm(da, 0) << " (" << da.size()
        << "/" << a.ok << ") | " << pm(db, 0) << " (" << db.size() << "/" << b.ok << ") | "
@@ -564,8 +577,10 @@ std::string writeReport(const std::vector<Run>& runs, const std::vector<std::str
              : "Simulated duration overridden to " + duration + " s (a quick run, not the paper's).")
      << "\n\n";
   md << "Ours: mean ± std over the seeds of each run's figure (a multi-target mission's per-target figures "
-        "are averaged over its targets first). The paper's: its Table 2 and the numbers in its §4.3 text, one "
-        "run each, in Gazebo; they are printed beside ours for reference, not as our results. The metrics are "
+        "are averaged over its targets first). The paper's: its Table 2 and the numbers in its §4.3 text, "
+        "one "
+        "run each, in Gazebo; they are printed beside ours for reference, not as our results. The metrics "
+        "are "
         "defined in the README (\"Keys of summary.json\").\n\n";
 
   // Claims.
@@ -580,12 +595,15 @@ std::string writeReport(const std::vector<Run>& runs, const std::vector<std::str
   const ClaimTable claims = checkClaims(runs, missions, planners, claimSpecs());
   const ClaimTable earlier = checkClaims(runs, missions, planners, earlierClaimSpecs());
   md << "## The paper's claims on our scenes\n\n";
-  md << "On the paper's metric forms, against RH-NBV and Frontier (the ablation is not a baseline), from the runs "
+  md << "On the paper's metric forms, against RH-NBV and Frontier (the ablation is not a baseline), from the "
+        "runs "
         "below, seeds 1.."
      << seeds << " of every planner: **" << claims.held << " of " << claims.checked
-     << "** checked claims hold. Each difference Δ (S-NBV − baseline, of the means over the seeds) comes with its "
+     << "** checked claims hold. Each difference Δ (S-NBV − baseline, of the means over the seeds) comes "
+        "with its "
         "90 % percentile bootstrap interval (10,000 resamples of each side's seeds); a claim that S-NBV is "
-        "*ahead* holds only when every such interval lies on S-NBV's side of 0, and is \"not shown\" when it is "
+        "*ahead* holds only when every such interval lies on S-NBV's side of 0, and is \"not shown\" when it "
+        "is "
         "ahead on the means alone. Claims of *at least* (no later) hold when S-NBV's mean is no worse. Each "
         "planner's \"60 s after first "
      << "detection\" is 60 s after its own first detection of the target (the final value when the planner "
@@ -597,44 +615,50 @@ std::string writeReport(const std::vector<Run>& runs, const std::vector<std::str
      << "** hold.\n\n";
   writeClaims(md, earlier);
 
-  writeTable(md, runs, missions, planners, "Table 2 shape: average perspective directivity",
-             "Eq. 9 against the pursued target's ground truth; each run's mean over the views selected after that "
-             "target's first detection (the paper measures \"during the acquisition stage\"; its Table 2 is "
-             "printed beside this column), over all its selected views, and over the flown camera axis at 1 Hz "
-             "after the detection.",
-             {{"from first detection", &Cell::directivity_detected},
-              {"all views", &Cell::directivity},
-              {"path, 1 Hz", &Cell::path_directivity}},
-             3, 1.0, &PaperFigures::directivity_mean, &PaperFigures::directivity_std);
-  writeTable(md, runs, missions, planners, "Views with directivity in [0.5, 1] [%]",
-             "Share of each run's selected views; the paper reports S-NBV's over its whole manoeuvre (90 % in "
-             "Collapsed Room, 83.871 % in Kitchen and Dining).",
-             {{"from first detection", &Cell::upper_bin_detected}, {"all views", &Cell::upper_bin}}, 1, 100.0,
-             &PaperFigures::upper_bin_fraction, nullptr);
-  writeTable(md, runs, missions, planners, "Final normalised ROI reconstruction volume [%]",
-             "Observed (FREE or OCCUPIED) voxels of the ROI over the ROI's voxels, at the end (the paper's Fig. 3 "
-             "a/d/g; its final values from the §4.3 text). The paper does not give the multi-object figures as "
-             "numbers.",
-             {{"normalised ROI volume", &Cell::final_volume}}, 2, 100.0, &PaperFigures::final_roi_volume, nullptr);
-  writeTable(md, runs, missions, planners, "Final ROI surface coverage and ROI progress [%]",
-             "Surface coverage: OCCUPIED voxels among the ROI's ground-truth surface voxels that a level camera "
-             "somewhere in the flight volume could see at all (5 m, the depth camera's vertical field of view), "
-             "over those. Progress (our earlier form): OCCUPIED share of all the ROI's ground-truth surface voxels. "
-             "The paper has neither.",
-             {{"surface coverage", &Cell::final_coverage}, {"ROI progress", &Cell::final_progress}}, 2, 100.0,
-             nullptr, nullptr);
-  writeTable(md, runs, missions, planners, "60 s after first detection [%]",
-             "Normalised ROI volume and ROI surface coverage 60 s after the planner's own first detection of the "
-             "target (the final value when the planner ended the mission earlier).",
-             {{"normalised ROI volume", &Cell::volume_60s}, {"surface coverage", &Cell::coverage_60s}}, 2, 100.0,
-             nullptr, nullptr);
-  writeTable(md, runs, missions, planners, "Mean ROI-to-full reconstruction ratio",
-             "Averaged over the mission's 1 Hz samples. Surfaces: OCCUPIED voxels in the ROI over OCCUPIED voxels "
-             "in the map. Volume: observed voxels in the ROI over observed voxels in the map, the paper's form; "
-             "its sentence lists RH-NBV and Frontier as \"0.2174, 0.2333 and 0.2228, 0.3586, respectively\", read "
-             "here as RH-NBV (Collapsed Room, Kitchen) = 0.2174, 0.2333 and Frontier = 0.2228, 0.3586.",
-             {{"surfaces", &Cell::mean_ratio_surface}, {"volume", &Cell::mean_ratio_volume}}, 4, 1.0,
-             &PaperFigures::mean_roi_to_full_volume, nullptr);
+  writeTable(
+      md, runs, missions, planners, "Table 2 shape: average perspective directivity",
+      "Eq. 9 against the pursued target's ground truth; each run's mean over the views selected after that "
+      "target's first detection (the paper measures \"during the acquisition stage\"; its Table 2 is "
+      "printed beside this column), over all its selected views, and over the flown camera axis at 1 Hz "
+      "after the detection.",
+      {{"from first detection", &Cell::directivity_detected},
+       {"all views", &Cell::directivity},
+       {"path, 1 Hz", &Cell::path_directivity}},
+      3, 1.0, &PaperFigures::directivity_mean, &PaperFigures::directivity_std);
+  writeTable(
+      md, runs, missions, planners, "Views with directivity in [0.5, 1] [%]",
+      "Share of each run's selected views; the paper reports S-NBV's over its whole manoeuvre (90 % in "
+      "Collapsed Room, 83.871 % in Kitchen and Dining).",
+      {{"from first detection", &Cell::upper_bin_detected}, {"all views", &Cell::upper_bin}}, 1, 100.0,
+      &PaperFigures::upper_bin_fraction, nullptr);
+  writeTable(
+      md, runs, missions, planners, "Final normalised ROI reconstruction volume [%]",
+      "Observed (FREE or OCCUPIED) voxels of the ROI over the ROI's voxels, at the end (the paper's Fig. 3 "
+      "a/d/g; its final values from the §4.3 text). The paper does not give the multi-object figures as "
+      "numbers.",
+      {{"normalised ROI volume", &Cell::final_volume}}, 2, 100.0, &PaperFigures::final_roi_volume, nullptr);
+  writeTable(
+      md, runs, missions, planners, "Final ROI surface coverage and ROI progress [%]",
+      "Surface coverage: OCCUPIED voxels among the ROI's ground-truth surface voxels that a level camera "
+      "somewhere in the flight volume could see at all (5 m, the depth camera's vertical field of view), "
+      "over those. Progress (our earlier form): OCCUPIED share of all the ROI's ground-truth surface voxels. "
+      "The paper has neither.",
+      {{"surface coverage", &Cell::final_coverage}, {"ROI progress", &Cell::final_progress}}, 2, 100.0,
+      nullptr, nullptr);
+  writeTable(
+      md, runs, missions, planners, "60 s after first detection [%]",
+      "Normalised ROI volume and ROI surface coverage 60 s after the planner's own first detection of the "
+      "target (the final value when the planner ended the mission earlier).",
+      {{"normalised ROI volume", &Cell::volume_60s}, {"surface coverage", &Cell::coverage_60s}}, 2, 100.0,
+      nullptr, nullptr);
+  writeTable(
+      md, runs, missions, planners, "Mean ROI-to-full reconstruction ratio",
+      "Averaged over the mission's 1 Hz samples. Surfaces: OCCUPIED voxels in the ROI over OCCUPIED voxels "
+      "in the map. Volume: observed voxels in the ROI over observed voxels in the map, the paper's form; "
+      "its sentence lists RH-NBV and Frontier as \"0.2174, 0.2333 and 0.2228, 0.3586, respectively\", read "
+      "here as RH-NBV (Collapsed Room, Kitchen) = 0.2174, 0.2333 and Frontier = 0.2228, 0.3586.",
+      {{"surfaces", &Cell::mean_ratio_surface}, {"volume", &Cell::mean_ratio_volume}}, 4, 1.0,
+      &PaperFigures::mean_roi_to_full_volume, nullptr);
 
   if (std::find(planners.begin(), planners.end(), "snbv") != planners.end() &&
       std::find(planners.begin(), planners.end(), kAblation) != planners.end()) {
@@ -699,11 +723,13 @@ void writeRunsCsv(const std::vector<Run>& runs, const fs::path& out_dir) {
     double (*of)(const JsonObject&);
   };
   static const Figure figures[] = {
-      {"directivity_from_detection_mean", [](const JsonObject& s) { return directivityOf(s, "directivity_from_detection"); }},
+      {"directivity_from_detection_mean",
+       [](const JsonObject& s) { return directivityOf(s, "directivity_from_detection"); }},
       {"directivity_mean", [](const JsonObject& s) { return directivityOf(s, "directivity"); }},
       {"path_directivity_mean", [](const JsonObject& s) { return directivityOf(s, "path_directivity"); }},
       {"final_roi_volume", [](const JsonObject& s) { return meanOf(s, "final_roi_volume"); }},
-      {"final_roi_surface_coverage", [](const JsonObject& s) { return meanOf(s, "final_roi_surface_coverage"); }},
+      {"final_roi_surface_coverage",
+       [](const JsonObject& s) { return meanOf(s, "final_roi_surface_coverage"); }},
       {"final_roi_progress", [](const JsonObject& s) { return meanOf(s, "final_roi_progress"); }},
       {"roi_volume_60s_after_detection",
        [](const JsonObject& s) { return meanOfMeasured(s, "roi_volume_60s_after_detection"); }},
@@ -718,8 +744,8 @@ void writeRunsCsv(const std::vector<Run>& runs, const fs::path& out_dir) {
   for (const auto& f : figures) csv << "," << f.column;
   csv << "\n";
   for (const Run& r : runs) {
-    csv << r.mission << "," << r.planner << "," << r.seed << "," << (r.ok ? 1 : 0) << "," << r.exit_code << ","
-        << fmt(r.wall_s, 1) << "," << fs::relative(r.dir, out_dir).string();
+    csv << r.mission << "," << r.planner << "," << r.seed << "," << (r.ok ? 1 : 0) << "," << r.exit_code
+        << "," << fmt(r.wall_s, 1) << "," << fs::relative(r.dir, out_dir).string();
     for (const auto& f : figures) {
       const double v = r.ok ? f.of(r.summary) : kNone;
       csv << ",";
@@ -740,9 +766,9 @@ void writeExitStatus(const Run& r) {
 // The mission command line of a run, as compare starts it and a job list spells it.
 std::vector<std::string> missionArgs(const std::string& self, const Run& r, const std::string& duration,
                                      bool plots) {
-  std::vector<std::string> args{self,        "mission", "--mission", r.mission_path, "--planner",
-                                r.planner,   "--seed",  std::to_string(r.seed),      "--out",
-                                r.dir.string()};
+  std::vector<std::string> args{self,        "mission",     "--mission", r.mission_path,
+                                "--planner", r.planner,     "--seed",    std::to_string(r.seed),
+                                "--out",     r.dir.string()};
   if (!duration.empty()) {
     args.push_back("--duration");
     args.push_back(duration);
@@ -781,7 +807,8 @@ bool writeJobList(const std::string& file, const std::string& self, const std::v
     std::string cmd;
     for (const auto& a : missionArgs(self, r, duration, plots)) cmd += (cmd.empty() ? "" : " ") + quoteArg(a);
     out << "rm -rf " << dir << " && mkdir -p " << dir << " && s=$(date +%s%N) && { " << cmd << " > "
-        << quoteArg((r.dir / "run.log").string()) << " 2>&1; rc=$?; e=$(date +%s%N); echo \"$rc $(((e - s) / 1000000))\" > "
+        << quoteArg((r.dir / "run.log").string())
+        << " 2>&1; rc=$?; e=$(date +%s%N); echo \"$rc $(((e - s) / 1000000))\" > "
         << quoteArg((r.dir / kExitStatusFile).string()) << "; exit $rc; }\n";
   }
   out.flush();
@@ -794,15 +821,17 @@ void collectRun(Run* r) {
   std::ifstream in(r->dir / kExitStatusFile);
   long long code = -1, wall_ms = -1;
   if (!(in >> code >> wall_ms) || wall_ms < 0) {
-    r->problem = "no " + std::string(kExitStatusFile) + " in " + r->dir.string() + ": not run or not finished";
+    r->problem =
+        "no " + std::string(kExitStatusFile) + " in " + r->dir.string() + ": not run or not finished";
     return;
   }
   finishRun(r, static_cast<int>(code), static_cast<double>(wall_ms) / 1000.0);
 }
 
 // Every run as a child process, `jobs` at a time; returns the wall time [s].
-double runChildren(const std::string& self, std::vector<Run>* runs, std::size_t missions, std::size_t planners,
-                   int seeds, int jobs, const std::string& duration, bool plots, const std::string& out_dir) {
+double runChildren(const std::string& self, std::vector<Run>* runs, std::size_t missions,
+                   std::size_t planners, int seeds, int jobs, const std::string& duration, bool plots,
+                   const std::string& out_dir) {
   std::printf("compare: %zu runs (%zu missions x %zu planners x %d seeds), %d at a time, into %s/\n",
               runs->size(), missions, planners, seeds, jobs, out_dir.c_str());
   std::fflush(stdout);
@@ -817,7 +846,8 @@ double runChildren(const std::string& self, std::vector<Run>* runs, std::size_t 
       fs::remove_all(r.dir, ec);
       fs::create_directories(r.dir, ec);
       std::string error;
-      const pid_t pid = spawnChild(missionArgs(self, r, duration, plots), (r.dir / "run.log").string(), &error);
+      const pid_t pid =
+          spawnChild(missionArgs(self, r, duration, plots), (r.dir / "run.log").string(), &error);
       started[next] = std::chrono::steady_clock::now();
       if (pid < 0) {
         r.problem = "not started: " + error;
@@ -835,7 +865,8 @@ double runChildren(const std::string& self, std::vector<Run>* runs, std::size_t 
     const std::size_t index = it->second;
     Run& r = (*runs)[index];
     running.erase(it);
-    finishRun(&r, code, std::chrono::duration<double>(std::chrono::steady_clock::now() - started[index]).count());
+    finishRun(&r, code,
+              std::chrono::duration<double>(std::chrono::steady_clock::now() - started[index]).count());
     writeExitStatus(r);
     ++finished;
     std::printf("  [%zu/%zu] %-22s %-15s seed %d: %s (%.0f s wall)\n", finished, runs->size(),
@@ -925,18 +956,20 @@ int compareCommand(int argc, char** argv) {
       std::fprintf(stderr, "snbv_sil compare: cannot write the job list %s\n", jobs_file.c_str());
       return 2;
     }
-    std::printf("compare: %zu jobs (%zu missions x %zu planners x %d seeds) written to %s\n"
-                "run them with GNU parallel, e.g. `parallel --joblog %s/joblog < %s` (add --sshlogin for other "
-                "hosts that share %s/), then collect them with the same flags and --collect\n",
-                runs.size(), mission_names.size(), planners.size(), seeds, jobs_file.c_str(), out_dir.c_str(),
-                jobs_file.c_str(), out_dir.c_str());
+    std::printf(
+        "compare: %zu jobs (%zu missions x %zu planners x %d seeds) written to %s\n"
+        "run them with GNU parallel, e.g. `parallel --joblog %s/joblog < %s` (add --sshlogin for other "
+        "hosts that share %s/), then collect them with the same flags and --collect\n",
+        runs.size(), mission_names.size(), planners.size(), seeds, jobs_file.c_str(), out_dir.c_str(),
+        jobs_file.c_str(), out_dir.c_str());
     return 0;
   }
   double wall_s = -1.0;  // collected campaigns have no wall time of their own
   if (collect) {
     for (Run& r : runs) collectRun(&r);
   } else {
-    wall_s = runChildren(self, &runs, mission_names.size(), planners.size(), seeds, jobs, duration, plots, out_dir);
+    wall_s = runChildren(self, &runs, mission_names.size(), planners.size(), seeds, jobs, duration, plots,
+                         out_dir);
   }
 
   writeRunsCsv(runs, fs::path(out_dir));

@@ -37,7 +37,8 @@ void printHelp() {
       "                      [--topic-prefix P] [--camera-rate HZ] [--wait-onboard S]\n"
       "                      [--depth-encoding 16UC1|32FC1] [--stamp-offset S] [--stamp-jitter S]\n"
       "                      [--autopilot-clock-offset S] [--autopilot-drift-ppm PPM]\n"
-      "       snbv_sil compare [--missions a,b,c] [--planners ...] [--seeds N] [--jobs J] [--out DIR] (see compare --help)\n"
+      "       snbv_sil compare [--missions a,b,c] [--planners ...] [--seeds N] [--jobs J] [--out DIR] (see "
+      "compare --help)\n"
       "       snbv_sil describe-mission\n"
       "\n"
       "Software-in-the-loop runs of the snbv onboard stack.\n"
@@ -73,7 +74,9 @@ void printHelp() {
       "3 the vehicle collided, 64 bad command line.\n");
 }
 
-int usage(const char* what) { return snbv::cli::usage("snbv_sil", what); }
+int usage(const char* what) {
+  return snbv::cli::usage("snbv_sil", what);
+}
 
 }  // namespace
 
@@ -119,7 +122,8 @@ int main(int argc, char** argv) {
 
   MissionSetup setup;
   if (const int status =
-          loadMissionSetup(mission_path, {planner, seed ? std::to_string(*seed) : std::string(), duration}, /*planner_file=*/true, &setup);
+          loadMissionSetup(mission_path, {planner, seed ? std::to_string(*seed) : std::string(), duration},
+                           /*planner_file=*/true, &setup);
       status != 0) {
     return status;
   }
@@ -142,7 +146,8 @@ int main(int argc, char** argv) {
               static_cast<long long>(setup.onboard.planning.rrt.max_nodes));
   // The flight volume the lockstep run gives the planner; an onboard flown against this
   // mission's world in another process needs the same (its planning.bounds).
-  const snbv::BoundsConfig fb = snbv::sim::flightBounds(setup.scene, setup.onboard.planning.rrt.vehicle_radius_m);
+  const snbv::BoundsConfig fb =
+      snbv::sim::flightBounds(setup.scene, setup.onboard.planning.rrt.vehicle_radius_m);
   std::printf("  flight    planning.bounds min_m [%.3f, %.3f, %.3f] max_m [%.3f, %.3f, %.3f]\n", fb.min_m[0],
               fb.min_m[1], fb.min_m[2], fb.max_m[0], fb.max_m[1], fb.max_m[2]);
   std::printf("  results   %s/\n", out_dir.c_str());
@@ -164,25 +169,30 @@ int main(int argc, char** argv) {
     return 1;
   }
   const auto& r = result.value();
-  std::printf("\nmission %s after %.0f s simulated: %zu/%zu targets found, %zu plans (median %.3f s), path %.1f m, "
-              "%zu collisions%s\n",
-              r.completed ? "completed" : "ended", r.sim_time_s, r.targets_found, r.targets, r.plans,
-              r.planning_median_s, r.path_length_m, r.collisions, r.limits_exceeded ? ", limits exceeded" : "");
+  std::printf(
+      "\nmission %s after %.0f s simulated: %zu/%zu targets found, %zu plans (median %.3f s), path %.1f m, "
+      "%zu collisions%s\n",
+      r.completed ? "completed" : "ended", r.sim_time_s, r.targets_found, r.targets, r.plans,
+      r.planning_median_s, r.path_length_m, r.collisions, r.limits_exceeded ? ", limits exceeded" : "");
   for (std::size_t k = 0; k < r.targets; ++k) {
-    std::printf("  target %zu (%s): detected at %.0f s, ROI progress %.3f, normalised ROI volume %.3f, ROI surface "
-                "coverage %.3f, ROI-to-full %.3f (volume) %.3f (surfaces)\n",
-                k + 1, m.targets[k].c_str(), r.time_to_detection_s[k], r.final_roi_progress[k], r.final_roi_volume[k],
-                r.final_roi_surface_coverage[k], r.final_roi_to_full_volume[k], r.final_roi_to_full_surface[k]);
+    std::printf(
+        "  target %zu (%s): detected at %.0f s, ROI progress %.3f, normalised ROI volume %.3f, ROI surface "
+        "coverage %.3f, ROI-to-full %.3f (volume) %.3f (surfaces)\n",
+        k + 1, m.targets[k].c_str(), r.time_to_detection_s[k], r.final_roi_progress[k], r.final_roi_volume[k],
+        r.final_roi_surface_coverage[k], r.final_roi_to_full_volume[k], r.final_roi_to_full_surface[k]);
   }
-  std::printf("  directivity %.3f +- %.3f over %zu views; from first detection %.3f +- %.3f over %zu views, "
-              "along the path %.3f over %zu s\n",
-              r.directivity.mean, r.directivity.std, r.views, r.directivity_from_detection.mean,
-              r.directivity_from_detection.std, r.directivity_from_detection.count, r.path_directivity.mean,
-              r.path_directivity.count);
-  std::printf("results in %s/ (summary.json, timeseries.csv, views.csv, scene.json, mesh.ply)\n", out_dir.c_str());
+  std::printf(
+      "  directivity %.3f +- %.3f over %zu views; from first detection %.3f +- %.3f over %zu views, "
+      "along the path %.3f over %zu s\n",
+      r.directivity.mean, r.directivity.std, r.views, r.directivity_from_detection.mean,
+      r.directivity_from_detection.std, r.directivity_from_detection.count, r.path_directivity.mean,
+      r.path_directivity.count);
+  std::printf("results in %s/ (summary.json, timeseries.csv, views.csv, scene.json, mesh.ply)\n",
+              out_dir.c_str());
   std::fflush(stdout);
   if (plots && runPlotScript("plot_mission.py", {out_dir}, out_dir + "/plots.log")) {
-    std::printf("plots in %s/: mission.png (all in one), roi.png, directivity.png, trajectory.png\n", out_dir.c_str());
+    std::printf("plots in %s/: mission.png (all in one), roi.png, directivity.png, trajectory.png\n",
+                out_dir.c_str());
   }
   return r.collisions == 0 ? 0 : 3;
 }

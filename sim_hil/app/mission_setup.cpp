@@ -38,9 +38,9 @@ int loadMissionSetup(const std::string& mission_path, const MissionOverrides& ov
 
   const std::filesystem::path mission_dir = std::filesystem::path(mission_path).parent_path();
   const std::filesystem::path onboard_path = (mission_dir / m.onboard_config).lexically_normal();
-  const std::filesystem::path planner_path =
-      (onboard_path.parent_path() / "planner" / (std::string(snbv::sim::plannerFileName(m.planner)) + ".yaml"))
-          .lexically_normal();
+  const std::filesystem::path planner_path = (onboard_path.parent_path() / "planner" /
+                                              (std::string(snbv::sim::plannerFileName(m.planner)) + ".yaml"))
+                                                 .lexically_normal();
   auto onboard = snbv::loadOnboardConfig(onboard_path.string(), planner_file ? planner_path.string() : "");
   if (!onboard) {
     std::fprintf(stderr, "snbv_sil: invalid onboard configuration: %s\n", onboard.error().message().c_str());
@@ -72,8 +72,8 @@ int loadMissionSetup(const std::string& mission_path, const MissionOverrides& ov
   // with that volume, as the service checks its own at load.
   snbv::OnboardConfig flown = onboard.value();
   flown.planning.bounds = snbv::sim::flightBounds(scene.value(), flown.planning.rrt.vehicle_radius_m);
-  if (auto checked = snbv::checkOnboardConfig(flown, onboard_path.string() + " with the flight volume of " +
-                                                         scene_path.string());
+  if (auto checked = snbv::checkOnboardConfig(
+          flown, onboard_path.string() + " with the flight volume of " + scene_path.string());
       !checked) {
     std::fprintf(stderr, "snbv_sil: invalid onboard configuration: %s\n", checked.error().message().c_str());
     return kExitBadConfig;

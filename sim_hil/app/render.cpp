@@ -27,8 +27,11 @@ Eigen::Isometry3d bodyPose(const Eigen::Vector3d& p, double yaw_rad) {
 
 bool save(const std::string& path, const snbv::sim::RgbImage& img) {
   const snbv::Status s = snbv::sim::writePng(path, img);
-  if (!s) std::fprintf(stderr, "snbv_sil: %s: %.*s\n", path.c_str(), static_cast<int>(s.message().size()), s.message().data());
-  else std::printf("  wrote %s (%dx%d)\n", path.c_str(), img.width_px, img.height_px);
+  if (!s)
+    std::fprintf(stderr, "snbv_sil: %s: %.*s\n", path.c_str(), static_cast<int>(s.message().size()),
+                 s.message().data());
+  else
+    std::printf("  wrote %s (%dx%d)\n", path.c_str(), img.width_px, img.height_px);
   return s.isOk();
 }
 
@@ -51,7 +54,8 @@ Eigen::Isometry3d targetView(const Scene& scene, SimCamera& camera, snbv::sim::S
     const Eigen::Isometry3d T_W_C = bodyPose(pos, std::atan2(d.y(), d.x())) * T_B_C;
     if (!camera.render(T_W_C, snbv::TimePoint{}, frame)) continue;
     std::size_t px = 0;
-    for (const auto o : frame.rgb_object) px += (o != 0 && scene.objects[o - 1u].instance_id == t.instance_id);
+    for (const auto o : frame.rgb_object)
+      px += (o != 0 && scene.objects[o - 1u].instance_id == t.instance_id);
     if (px > best_px) {
       best_px = px;
       best = T_W_C;
@@ -92,9 +96,12 @@ bool renderScene(const std::string& path, const std::string& out_dir, double m_p
     const auto& dk = cam.depthIntrinsics();
     const auto& rk = cam.rgbIntrinsics();
     ok = save(base + "_" + v.name + "_depth.png",
-              snbv::sim::colourDepth(frame.depth_m.data(), dk.width_px, dk.height_px, cc.geometry.max_range_m)) && ok;
+              snbv::sim::colourDepth(frame.depth_m.data(), dk.width_px, dk.height_px,
+                                     cc.geometry.max_range_m)) &&
+         ok;
     ok = save(base + "_" + v.name + "_labels.png",
-              snbv::sim::colourObjects(s, frame.rgb_object.data(), rk.width_px, rk.height_px)) && ok;
+              snbv::sim::colourObjects(s, frame.rgb_object.data(), rk.width_px, rk.height_px)) &&
+         ok;
     ok = save(base + "_" + v.name + "_masks.png", snbv::sim::colourMasks(frame.masks)) && ok;
     std::printf("  %s view: %d instance masks\n", v.name, frame.masks.mask_count);
   }

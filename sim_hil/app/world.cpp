@@ -23,9 +23,9 @@
 
 #include <algorithm>
 #include <chrono>
-#include <cstdint>
 #include <cmath>
 #include <csignal>
+#include <cstdint>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -64,9 +64,13 @@ constexpr int kExitCollided = 3;
 constexpr int kExitNotFound = 5;
 
 volatile std::sig_atomic_t g_stop = 0;
-void onSignal(int) { g_stop = 1; }
+void onSignal(int) {
+  g_stop = 1;
+}
 
-int usage(const std::string& what) { return snbv::cli::usage("snbv_sil world", what); }
+int usage(const std::string& what) {
+  return snbv::cli::usage("snbv_sil world", what);
+}
 
 /// Privileged bookkeeping of one target.
 struct TargetTrack {
@@ -121,7 +125,8 @@ int worldCommand(int argc, char** argv) {
   app.add_option("--wait-onboard", wait_onboard_s)->check(snbv::cli::finiteIn(0.0, 3600.0, "s"));
   if (const auto status = snbv::cli::parse(app, argc - 1, argv + 1)) return *status;
   if (seed_n) seed = std::to_string(*seed_n);
-  dds.depth_encoding = depth_encoding == "32FC1" ? snbv::dds::DepthEncoding::k32FC1 : snbv::dds::DepthEncoding::k16UC1;
+  dds.depth_encoding =
+      depth_encoding == "32FC1" ? snbv::dds::DepthEncoding::k32FC1 : snbv::dds::DepthEncoding::k16UC1;
   if (mission_path.empty()) return usage("world needs --mission FILE");
   if (!(camera_rate_hz > 0.0 && camera_rate_hz <= 60.0)) return usage("--camera-rate must be in (0, 60] Hz");
   if (dds.domain_id < 0 || dds.domain_id > 232) return usage("--dds-domain must be in 0..232");
@@ -142,7 +147,8 @@ int worldCommand(int argc, char** argv) {
   const snbv::sim::Scene& scene = setup.scene;
 
   // The world: camera, dynamics, collisions, ground truth.
-  auto camera_r = snbv::sim::SimCamera::create(scene, snbv::sim::cameraConfigFor(m, onboard.perception.camera));
+  auto camera_r =
+      snbv::sim::SimCamera::create(scene, snbv::sim::cameraConfigFor(m, onboard.perception.camera));
   if (!camera_r) {
     std::fprintf(stderr, "snbv_sil world: camera: %s\n", camera_r.error().c_str());
     return kExitSetup;
@@ -151,7 +157,8 @@ int worldCommand(int argc, char** argv) {
   snbv::sim::SimFrame frame = camera.makeFrame();
   snbv::SteadyClock clock;
   const snbv::TimePoint t0 = clock.now();
-  snbv::sim::VehicleDynamics vehicle(snbv::sim::dynamicsFor(onboard), scene.start_p_W, scene.start_yaw_rad, t0);
+  snbv::sim::VehicleDynamics vehicle(snbv::sim::dynamicsFor(onboard), scene.start_p_W, scene.start_yaw_rad,
+                                     t0);
   snbv::sim::CollisionMonitor collisions(scene, onboard.planning.rrt.vehicle_radius_m * 0.5);
   const double vs = onboard.mapping.voxel_size_m;
   auto gt_r = snbv::sim::voxelise(scene, vs);
@@ -182,7 +189,8 @@ int worldCommand(int argc, char** argv) {
       for (int y = 0; y < gt.dims.y(); ++y)
         for (int x = 0; x < gt.dims.x(); ++x) {
           const std::size_t i = gt.index(x, y, z);
-          if (gt.state[i] == snbv::sim::VoxelTruth::kSurface && ((static_cast<unsigned>(gt.roi_bits[i]) >> bit) & 1u) != 0) {
+          if (gt.state[i] == snbv::sim::VoxelTruth::kSurface &&
+              ((static_cast<unsigned>(gt.roi_bits[i]) >> bit) & 1u) != 0) {
             tt.roi_surface.push_back(voxelOf(gt.centre(x, y, z), vs));
           }
         }
@@ -194,7 +202,8 @@ int worldCommand(int argc, char** argv) {
   snbv::EmulatedBusHub hub(hub_path);
   snbv::EmulatedBusPort autopilot_port(clock, hub_path, hub_path + ".autopilot");
   if (const auto s = hub.open(); !s.isOk()) {
-    std::fprintf(stderr, "snbv_sil world: emulated CAN hub at %s: %s\n", hub_path.c_str(), std::string(s.message()).c_str());
+    std::fprintf(stderr, "snbv_sil world: emulated CAN hub at %s: %s\n", hub_path.c_str(),
+                 std::string(s.message()).c_str());
     return kExitSetup;
   }
   if (const auto s = autopilot_port.open(); !s.isOk()) {
@@ -221,7 +230,8 @@ int worldCommand(int argc, char** argv) {
   // camera domain, local only unless its dds.camera_input says otherwise), the onboard's
   // telemetry in (for the privileged metrics).
   dds.camera_input = onboard.dds.camera_input;
-  dds.qos = onboard.dds.qos;  // a reader and a writer must agree (a transient_local reader needs such a writer)
+  dds.qos =
+      onboard.dds.qos;  // a reader and a writer must agree (a transient_local reader needs such a writer)
   auto participant = snbv::dds::Participant::create(dds);
   auto camera_participant = snbv::dds::Participant::createCameraInput(dds);
   if (!participant || !camera_participant) {
@@ -235,20 +245,22 @@ int worldCommand(int argc, char** argv) {
   std::uniform_real_distribution<double> jitter(-stamp_jitter_s, stamp_jitter_s);
   auto telemetry_in = snbv::dds::TelemetrySubscriber::create(*participant.value());
   if (!frames_out || !telemetry_in) {
-    std::fprintf(stderr, "snbv_sil world: %s\n", (frames_out ? telemetry_in.error() : frames_out.error()).c_str());
+    std::fprintf(stderr, "snbv_sil world: %s\n",
+                 (frames_out ? telemetry_in.error() : frames_out.error()).c_str());
     return kExitSetup;
   }
 
-  std::printf("snbv_sil world: mission '%s', scene %s (%zu objects), targets", m.name.c_str(), m.scene.c_str(),
-              scene.objects.size());
+  std::printf("snbv_sil world: mission '%s', scene %s (%zu objects), targets", m.name.c_str(),
+              m.scene.c_str(), scene.objects.size());
   for (const auto& t : m.targets) std::printf(" %s", t.c_str());
-  std::printf("\n  real time for %.0f s; camera %dx%d at %.1f Hz on DDS domain %d%s (%s, %s, %s), stamps in system "
-              "time %+.3f s ± %.3f s; autopilot clock %+.1f s, %.0f ppm\n",
-              m.duration_s, onboard.perception.camera.depth_width_px, onboard.perception.camera.depth_height_px,
-              camera_rate_hz, dds.camera_input.local_only ? dds.camera_input.domain_id : dds.domain_id,
-              dds.camera_input.local_only ? (" on " + dds.camera_input.interface + " only").c_str() : "",
-              dds.depth_topic.c_str(), dds.camera_info_topic.c_str(),
-              dds.masks_topic.c_str(), stamp_offset_s, stamp_jitter_s, autopilot_clock_offset_s, autopilot_drift_ppm);
+  std::printf(
+      "\n  real time for %.0f s; camera %dx%d at %.1f Hz on DDS domain %d%s (%s, %s, %s), stamps in system "
+      "time %+.3f s ± %.3f s; autopilot clock %+.1f s, %.0f ppm\n",
+      m.duration_s, onboard.perception.camera.depth_width_px, onboard.perception.camera.depth_height_px,
+      camera_rate_hz, dds.camera_input.local_only ? dds.camera_input.domain_id : dds.domain_id,
+      dds.camera_input.local_only ? (" on " + dds.camera_input.interface + " only").c_str() : "",
+      dds.depth_topic.c_str(), dds.camera_info_topic.c_str(), dds.masks_topic.c_str(), stamp_offset_s,
+      stamp_jitter_s, autopilot_clock_offset_s, autopilot_drift_ppm);
   std::printf("  emulated CAN hub %s, autopilot node %d, companion node %d\n", hub_path.c_str(), ac.node_id,
               ac.companion_node_id);
   std::fflush(stdout);
@@ -257,8 +269,10 @@ int worldCommand(int argc, char** argv) {
 
   // Wait (bounded) for the onboard side to subscribe, so its first frames are not lost;
   // the autopilot and the bus run meanwhile (the vehicle hovers).
-  const auto control_period = std::chrono::duration_cast<snbv::Duration>(std::chrono::duration<double>(1.0 / control_rate_hz));
-  const auto camera_period = std::chrono::duration_cast<snbv::Duration>(std::chrono::duration<double>(1.0 / camera_rate_hz));
+  const auto control_period =
+      std::chrono::duration_cast<snbv::Duration>(std::chrono::duration<double>(1.0 / control_rate_hz));
+  const auto camera_period =
+      std::chrono::duration_cast<snbv::Duration>(std::chrono::duration<double>(1.0 / camera_rate_hz));
   const auto spin = [&](snbv::TimePoint now) {
     (void)hub.pump();
     autopilot.spinOnce();
@@ -327,10 +341,13 @@ int worldCommand(int argc, char** argv) {
         bool near = false;
         for (int dz = -1; dz <= 1 && !near; ++dz)
           for (int dy = -1; dy <= 1 && !near; ++dy)
-            for (int dx = -1; dx <= 1 && !near; ++dx) near = surface.count(v + Eigen::Vector3i(dx, dy, dz)) > 0;
+            for (int dx = -1; dx <= 1 && !near; ++dx)
+              near = surface.count(v + Eigen::Vector3i(dx, dy, dz)) > 0;
         seen += near ? 1u : 0u;
       }
-      tt.roi_progress = tt.roi_surface.empty() ? 0.0 : static_cast<double>(seen) / static_cast<double>(tt.roi_surface.size());
+      tt.roi_progress = tt.roi_surface.empty()
+                            ? 0.0
+                            : static_cast<double>(seen) / static_cast<double>(tt.roi_surface.size());
     }
   };
 
@@ -360,10 +377,12 @@ int worldCommand(int argc, char** argv) {
     if (telemetry_in.value()->poll() > 0) judge(t);
     if (t >= next_progress_s) {
       next_progress_s += 5.0;
-      std::printf("  t %6.1f s  pos (%.2f %.2f %.2f)  onboard mode %-11s frames %llu  link %s  found", t, s.p_W_B.x(),
-                  s.p_W_B.y(), s.p_W_B.z(), last_mode.c_str(), static_cast<unsigned long long>(frames),
+      std::printf("  t %6.1f s  pos (%.2f %.2f %.2f)  onboard mode %-11s frames %llu  link %s  found", t,
+                  s.p_W_B.x(), s.p_W_B.y(), s.p_W_B.z(), last_mode.c_str(),
+                  static_cast<unsigned long long>(frames),
                   autopilot.companionIdentified() ? "up" : "waiting");
-      for (const auto& tt : targets) std::printf(" %s", tt.found_mesh_s >= 0.0 || tt.found_claim_s >= 0.0 ? "yes" : "no");
+      for (const auto& tt : targets)
+        std::printf(" %s", tt.found_mesh_s >= 0.0 || tt.found_claim_s >= 0.0 ? "yes" : "no");
       std::printf("\n");
       std::fflush(stdout);
     }
@@ -398,7 +417,8 @@ int worldCommand(int argc, char** argv) {
   sum.path_length_m = path_m;
   sum.plans = telemetry_in.value()->status() ? telemetry_in.value()->status()->plans : 0;
   sum.collisions = collisions.eventCount();
-  sum.collision_events = snbv::sim::collisionRecords(scene, collisions);  // no plan here: the onboard side flies it
+  sum.collision_events =
+      snbv::sim::collisionRecords(scene, collisions);  // no plan here: the onboard side flies it
   sum.limits_exceeded = vehicle.limits().exceeded();
   sum.max_speed_mps = vehicle.limits().max_speed_mps;
   sum.max_acceleration_mps2 = vehicle.limits().max_acceleration_mps2;
@@ -410,19 +430,24 @@ int worldCommand(int argc, char** argv) {
   const auto& ps = frames_out.value()->stats();
   const auto& ts = telemetry_in.value()->stats();
   std::printf("\nworld %s after %.1f s: %zu/%zu targets found, path %.1f m, %zu collisions%s\n",
-              g_stop != 0 ? "stopped" : (sum.completed ? "completed" : "ended"), t_end, sum.targets_found, sum.targets,
-              sum.path_length_m, sum.collisions, sum.limits_exceeded ? ", limits exceeded" : "");
+              g_stop != 0 ? "stopped" : (sum.completed ? "completed" : "ended"), t_end, sum.targets_found,
+              sum.targets, sum.path_length_m, sum.collisions, sum.limits_exceeded ? ", limits exceeded" : "");
   for (std::size_t k = 0; k < targets.size(); ++k) {
-    std::printf("  target %zu (%s): found in the map mesh at %.1f s, claimed by the onboard at %.1f s, ROI progress %.3f\n",
-                k + 1, m.targets[k].c_str(), targets[k].found_mesh_s, targets[k].found_claim_s, targets[k].roi_progress);
+    std::printf(
+        "  target %zu (%s): found in the map mesh at %.1f s, claimed by the onboard at %.1f s, ROI progress "
+        "%.3f\n",
+        k + 1, m.targets[k].c_str(), targets[k].found_mesh_s, targets[k].found_claim_s,
+        targets[k].roi_progress);
   }
-  std::printf("  frames %llu published (%llu write failures), control ticks late %llu; onboard telemetry: %llu status, "
-              "%llu mesh, %llu pose; autopilot: %llu setpoints accepted, companion %s\n",
-              static_cast<unsigned long long>(ps.frames), static_cast<unsigned long long>(ps.write_failures),
-              static_cast<unsigned long long>(late_ticks), static_cast<unsigned long long>(ts.statuses),
-              static_cast<unsigned long long>(ts.meshes), static_cast<unsigned long long>(ts.poses),
-              static_cast<unsigned long long>(autopilot.stats().setpoints_accepted),
-              autopilot.companionIdentified() ? "identified" : "never heard");
+  std::printf(
+      "  frames %llu published (%llu write failures), control ticks late %llu; onboard telemetry: %llu "
+      "status, "
+      "%llu mesh, %llu pose; autopilot: %llu setpoints accepted, companion %s\n",
+      static_cast<unsigned long long>(ps.frames), static_cast<unsigned long long>(ps.write_failures),
+      static_cast<unsigned long long>(late_ticks), static_cast<unsigned long long>(ts.statuses),
+      static_cast<unsigned long long>(ts.meshes), static_cast<unsigned long long>(ts.poses),
+      static_cast<unsigned long long>(autopilot.stats().setpoints_accepted),
+      autopilot.companionIdentified() ? "identified" : "never heard");
   if (!out_dir.empty()) std::printf("results in %s/summary.json\n", out_dir.c_str());
   if (sum.collisions > 0) return kExitCollided;
   return sum.targets_found == sum.targets ? 0 : kExitNotFound;

@@ -10,7 +10,9 @@ namespace snbv::sim {
 
 namespace {
 
-double meanOf(const std::vector<double>& v) { return std::accumulate(v.begin(), v.end(), 0.0) / static_cast<double>(v.size()); }
+double meanOf(const std::vector<double>& v) {
+  return std::accumulate(v.begin(), v.end(), 0.0) / static_cast<double>(v.size());
+}
 
 double resampledMean(const std::vector<double>& v, std::mt19937_64* rng) {
   std::uniform_int_distribution<std::size_t> pick(0, v.size() - 1);
@@ -29,10 +31,11 @@ double quantile(const std::vector<double>& sorted, double q) {
 
 }  // namespace
 
-DifferenceInterval bootstrapDifference(const std::vector<double>& a, const std::vector<double>& b, double level,
-                                       std::size_t resamples) {
+DifferenceInterval bootstrapDifference(const std::vector<double>& a, const std::vector<double>& b,
+                                       double level, std::size_t resamples) {
   if (a.empty() || b.empty()) throw std::invalid_argument("bootstrapDifference: a side without values");
-  if (!(level > 0.0 && level < 1.0) || resamples == 0) throw std::invalid_argument("bootstrapDifference: level or resamples");
+  if (!(level > 0.0 && level < 1.0) || resamples == 0)
+    throw std::invalid_argument("bootstrapDifference: level or resamples");
   std::mt19937_64 rng(0x5eed'b007u);  // fixed: the same runs give the same report
   std::vector<double> d(resamples);
   for (double& x : d) x = resampledMean(a, &rng) - resampledMean(b, &rng);

@@ -20,11 +20,12 @@ constexpr double kPi = 3.14159265358979323846;
 // One packet = a tile of kTileW × kTileH pixels.
 constexpr int kTileW = 4, kTileH = 4, kLanes = kTileW * kTileH;
 using RayHitPacket = RTCRayHit16;
-inline void intersectPacket(const int* valid, RTCScene scene, RTCIntersectContext* context, RayHitPacket* rh) {
+inline void intersectPacket(const int* valid, RTCScene scene, RTCIntersectContext* context,
+                            RayHitPacket* rh) {
   rtcIntersect16(valid, scene, context, rh);
 }
-constexpr std::uint64_t kStreamDepthNoise = 1, kStreamMiss = 3, kStreamFlip = 4,
-                        kStreamScore = 5, kStreamBorder = 6, kStreamFlipClass = 7;
+constexpr std::uint64_t kStreamDepthNoise = 1, kStreamMiss = 3, kStreamFlip = 4, kStreamScore = 5,
+                        kStreamBorder = 6, kStreamFlipClass = 7;
 
 std::uint64_t splitmix(std::uint64_t x) noexcept {
   x += 0x9E3779B97F4A7C15ull;
@@ -63,8 +64,12 @@ double hashNormal(std::uint64_t seed, std::uint64_t stream, std::uint64_t index)
 using F4 = float __attribute__((vector_size(16)));
 using I4 = std::int32_t __attribute__((vector_size(16)));
 using U4 = std::uint32_t __attribute__((vector_size(16)));
-inline F4 splat4(float v) noexcept { return F4{v, v, v, v}; }
-inline I4 splatI4(std::int32_t v) noexcept { return I4{v, v, v, v}; }
+inline F4 splat4(float v) noexcept {
+  return F4{v, v, v, v};
+}
+inline I4 splatI4(std::int32_t v) noexcept {
+  return I4{v, v, v, v};
+}
 inline F4 load4(const float* p) noexcept {
   F4 v;
   std::memcpy(&v, p, sizeof v);
@@ -77,7 +82,9 @@ inline I4 loadI4(const T* p) noexcept {
   std::memcpy(&v, p, sizeof v);
   return v;
 }
-inline void store4(float* p, F4 v) noexcept { std::memcpy(p, &v, sizeof v); }
+inline void store4(float* p, F4 v) noexcept {
+  std::memcpy(p, &v, sizeof v);
+}
 template <typename T>
 inline void storeI4(T* p, I4 v) noexcept {
   static_assert(sizeof(T) == 4);
@@ -86,7 +93,9 @@ inline void storeI4(T* p, I4 v) noexcept {
 inline F4 select4(I4 mask, F4 a, F4 b) noexcept {
   return std::bit_cast<F4>((std::bit_cast<I4>(a) & mask) | (std::bit_cast<I4>(b) & ~mask));
 }
-inline I4 selectI4(I4 mask, I4 a, I4 b) noexcept { return (a & mask) | (b & ~mask); }
+inline I4 selectI4(I4 mask, I4 a, I4 b) noexcept {
+  return (a & mask) | (b & ~mask);
+}
 inline bool any4(I4 mask) noexcept {
   std::uint64_t half[2];
   std::memcpy(half, &mask, sizeof half);
@@ -127,7 +136,8 @@ struct DepthNoiseModel {
     const F4 zero = splat4(0.0f);
     const U4 i = U4{first_pixel, first_pixel + 1, first_pixel + 2, first_pixel + 3};
     const U4 ha = fmix32(i * 0x9E3779B1u + key_a), hb = fmix32(i * 0x9E3779B1u + key_b);
-    const U4 sum = ((ha >> 16) & 0xFFFu) + (hb & 0xFFFu) + ((hb >> 12) & 0xFFFu) + ((hb >> 24) | ((ha >> 28) << 8));
+    const U4 sum =
+        ((ha >> 16) & 0xFFFu) + (hb & 0xFFFu) + ((hb >> 12) & 0xFFFu) + ((hb >> 24) | ((ha >> 28) << 8));
     const F4 normal = (__builtin_convertvector(std::bit_cast<I4>(sum), F4) - 8190.0f) * (1.0f / 2364.8331f);
     // Dropouts: isolated ones everywhere, and more the more grazing the incidence (cos²
     // compared first, so the square root is taken only near grazing).
@@ -159,20 +169,22 @@ struct DepthNoiseModel {
 /// Writes one packet's lanes (a kTileW × kTileH tile in lane order) into a row-major image of
 /// w × h pixels at (u0, v0); lanes past the image's edge are dropped.
 template <typename T>
-[[gnu::always_inline]] inline void storeTile(const T* lanes, T* image, int w, int h, int u0, int v0) noexcept {
+[[gnu::always_inline]] inline void storeTile(const T* lanes, T* image, int w, int h, int u0,
+                                             int v0) noexcept {
   const int rows = std::min(kTileH, h - v0);
-  const std::size_t row0 = static_cast<std::size_t>(v0) * static_cast<std::size_t>(w) + static_cast<std::size_t>(u0);
+  const std::size_t row0 =
+      static_cast<std::size_t>(v0) * static_cast<std::size_t>(w) + static_cast<std::size_t>(u0);
   if (u0 + kTileW <= w) {
     for (int r = 0; r < rows; ++r) {
-      std::memcpy(image + row0 + static_cast<std::size_t>(r) * static_cast<std::size_t>(w), lanes + r * kTileW,
-                  sizeof(T) * kTileW);
+      std::memcpy(image + row0 + static_cast<std::size_t>(r) * static_cast<std::size_t>(w),
+                  lanes + r * kTileW, sizeof(T) * kTileW);
     }
     return;
   }
   for (int r = 0; r < rows; ++r) {
     for (int col = 0; col < w - u0; ++col) {
-      image[row0 + static_cast<std::size_t>(r) * static_cast<std::size_t>(w) + static_cast<std::size_t>(col)] =
-          lanes[r * kTileW + col];
+      image[row0 + static_cast<std::size_t>(r) * static_cast<std::size_t>(w) +
+            static_cast<std::size_t>(col)] = lanes[r * kTileW + col];
     }
   }
 }
@@ -212,7 +224,8 @@ Eigen::Isometry3d cameraMount(const Eigen::Vector3d& p_B_C, double pitch_down_de
   Eigen::Matrix3d R0;  // columns: C's x (right) = −y_B, C's y (down) = −z_B, C's z (forward) = x_B
   R0 << 0, 0, 1, -1, 0, 0, 0, -1, 0;
   Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
-  T.linear() = Eigen::AngleAxisd(pitch_down_deg * kPi / 180.0, Eigen::Vector3d::UnitY()).toRotationMatrix() * R0;
+  T.linear() =
+      Eigen::AngleAxisd(pitch_down_deg * kPi / 180.0, Eigen::Vector3d::UnitY()).toRotationMatrix() * R0;
   T.translation() = p_B_C;
   return T;
 }
@@ -231,8 +244,8 @@ struct SimCamera::Impl {
   RTCScene object_scene = nullptr;
   std::vector<std::uint32_t> full_object, object_object;  // per Embree primitive: scene object
   bool analytic_room = false;
-  std::array<float, 3> room_lo{}, room_hi{};              // inner box of the room [m]
-  std::array<std::uint16_t, 6> face_label{};              // object + 1 per inner face; 0: open
+  std::array<float, 3> room_lo{}, room_hi{};  // inner box of the room [m]
+  std::array<std::uint16_t, 6> face_label{};  // object + 1 per inner face; 0: open
   // Rays in packet order (tiles of 4×4 pixels, lanes past the image edge masked off):
   // directions in the camera frame with z = 1, so the hit distance t is z-depth.
   struct TileRays {
@@ -250,8 +263,8 @@ struct SimCamera::Impl {
     alignas(64) float norm2[kLanes];  // |direction|² · |normal|² (with kIncidence only)
     std::uint16_t label[kLanes];      // object + 1; 0: nothing
   };
-  bool rgb_from_depth = false;           // co-located RGB inside the depth frustum: reuse depth hits
-  std::vector<std::uint32_t> rgb_lut;    // RGB pixel → depth pixel (or kNoPixel)
+  bool rgb_from_depth = false;         // co-located RGB inside the depth frustum: reuse depth hits
+  std::vector<std::uint32_t> rgb_lut;  // RGB pixel → depth pixel (or kNoPixel)
   static constexpr std::uint32_t kNoPixel = 0xFFFFFFFFu;
   std::vector<std::uint32_t> object_pixels;  // per object + 1: RGB pixel count (scratch)
   std::vector<std::uint8_t> object_mask;     // per object + 1: mask index (scratch)
@@ -267,7 +280,8 @@ struct SimCamera::Impl {
 
   static void directions(const PinholeIntrinsics& k, double min_range_m, double max_range_m, TileRays& r) {
     const int tiles_u = (k.width_px + kTileW - 1) / kTileW, tiles_v = (k.height_px + kTileH - 1) / kTileH;
-    const auto n = static_cast<std::size_t>(tiles_u) * static_cast<std::size_t>(tiles_v) * static_cast<std::size_t>(kLanes);
+    const auto n = static_cast<std::size_t>(tiles_u) * static_cast<std::size_t>(tiles_v) *
+                   static_cast<std::size_t>(kLanes);
     r.pixels = static_cast<std::size_t>(k.width_px) * static_cast<std::size_t>(k.height_px);
     r.tiles_u = static_cast<std::size_t>(tiles_u);
     r.width_px = k.width_px;
@@ -292,7 +306,8 @@ struct SimCamera::Impl {
   }
 
   // Builds one BVH of the triangles `keep` selects (every scene triangle when null).
-  [[nodiscard]] RTCScene buildBvh(const std::vector<std::uint32_t>* keep, std::vector<std::uint32_t>& prim_object) {
+  [[nodiscard]] RTCScene buildBvh(const std::vector<std::uint32_t>* keep,
+                                  std::vector<std::uint32_t>& prim_object) {
     const Scene& s = *scene;
     RTCScene bvh = rtcNewScene(device);
     if (bvh == nullptr) return nullptr;
@@ -302,8 +317,8 @@ struct SimCamera::Impl {
     prim_object.resize(n);
     if (n > 0) {
       RTCGeometry geom = rtcNewGeometry(device, RTC_GEOMETRY_TYPE_TRIANGLE);
-      auto* vertices = static_cast<float*>(rtcSetNewGeometryBuffer(geom, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3,
-                                                                   3 * sizeof(float), s.vertices_W.size()));
+      auto* vertices = static_cast<float*>(rtcSetNewGeometryBuffer(
+          geom, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3, 3 * sizeof(float), s.vertices_W.size()));
       auto* indices = static_cast<unsigned*>(
           rtcSetNewGeometryBuffer(geom, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3, 3 * sizeof(unsigned), n));
       if (vertices == nullptr || indices == nullptr) {
@@ -380,7 +395,8 @@ struct SimCamera::Impl {
       std::memcpy(valid, r.valid.data() + base, sizeof valid);
       for (int q = 0; q < kLanes; q += 4) {
         const F4 xq = load4(x + q), yq = load4(y + q);
-        const F4 dx = r00 * xq + r01 * yq + r02, dy = r10 * xq + r11 * yq + r12, dz = r20 * xq + r21 * yq + r22;
+        const F4 dx = r00 * xq + r01 * yq + r02, dy = r10 * xq + r11 * yq + r12,
+                 dz = r20 * xq + r21 * yq + r22;
         store4(rh.ray.dir_x + q, dx);
         store4(rh.ray.dir_y + q, dy);
         store4(rh.ray.dir_z + q, dz);
@@ -400,8 +416,9 @@ struct SimCamera::Impl {
                                  select4(yf, select4(py, splat4(open[3]), splat4(open[2])),
                                          select4(pz, splat4(open[5]), splat4(open[4]))));
           const F4 t = select4(xf, tx, select4(yf, ty, tz)) + pen;
-          const I4 f = selectI4(xf, selectI4(px, splatI4(1), splatI4(0)),
-                                selectI4(yf, selectI4(py, splatI4(3), splatI4(2)), selectI4(pz, splatI4(5), splatI4(4))));
+          const I4 f = selectI4(
+              xf, selectI4(px, splatI4(1), splatI4(0)),
+              selectI4(yf, selectI4(py, splatI4(3), splatI4(2)), selectI4(pz, splatI4(5), splatI4(4))));
           storeI4(face + q, f);
           store4(t_room + q, t);
           store4(nx_room + q, select4(xf, one4, zero4));
@@ -429,7 +446,8 @@ struct SimCamera::Impl {
       for (int j = 0; j < kLanes; ++j) {
         const bool hit = rh.hit.geomID[j] != RTC_INVALID_GEOMETRY_ID;
         hits.label[j] = hit ? static_cast<std::uint16_t>(prim_object[rh.hit.primID[j]] + 1)
-                            : t_room[j] <= range[j] ? face_label[static_cast<std::size_t>(face[j])] : std::uint16_t{0};
+                        : t_room[j] <= range[j] ? face_label[static_cast<std::size_t>(face[j])]
+                                                : std::uint16_t{0};
       }
       const auto tu = static_cast<int>(tile % r.tiles_u), tv = static_cast<int>(tile / r.tiles_u);
       sink(base, tu * kTileW, tv * kTileH, static_cast<const TileHits&>(hits));
@@ -442,7 +460,8 @@ struct SimCamera::Impl {
 SimCamera::SimCamera(std::unique_ptr<Impl> impl) noexcept : impl_(std::move(impl)) {}
 SimCamera::~SimCamera() = default;
 
-Result<std::unique_ptr<SimCamera>, std::string> SimCamera::create(const Scene& scene, const SimCameraConfig& config) {
+Result<std::unique_ptr<SimCamera>, std::string> SimCamera::create(const Scene& scene,
+                                                                  const SimCameraConfig& config) {
   const CameraConfig& g = config.geometry;
   if (g.depth_width_px < 1 || g.depth_height_px < 1 || config.rgb_width_px < 1 || config.rgb_height_px < 1) {
     return Err{std::string("camera resolution must be positive")};
@@ -464,13 +483,15 @@ Result<std::unique_ptr<SimCamera>, std::string> SimCamera::create(const Scene& s
   if (impl->rgb_from_depth) {
     const PinholeIntrinsics& rk = impl->rgb_k;
     const PinholeIntrinsics& dk = impl->depth_k;
-    impl->rgb_lut.assign(static_cast<std::size_t>(rk.width_px) * static_cast<std::size_t>(rk.height_px), Impl::kNoPixel);
+    impl->rgb_lut.assign(static_cast<std::size_t>(rk.width_px) * static_cast<std::size_t>(rk.height_px),
+                         Impl::kNoPixel);
     for (int v = 0; v < rk.height_px; ++v) {
       for (int u = 0; u < rk.width_px; ++u) {
         const double x = (u - rk.cx_px) / rk.fx_px, y = (v - rk.cy_px) / rk.fy_px;
         const long du = std::lround(dk.fx_px * x + dk.cx_px), dv = std::lround(dk.fy_px * y + dk.cy_px);
         if (du < 0 || dv < 0 || du >= dk.width_px || dv >= dk.height_px) continue;
-        impl->rgb_lut[static_cast<std::size_t>(v * rk.width_px + u)] = static_cast<std::uint32_t>(dv * dk.width_px + du);
+        impl->rgb_lut[static_cast<std::size_t>(v * rk.width_px + u)] =
+            static_cast<std::uint32_t>(dv * dk.width_px + du);
       }
     }
   } else {
@@ -486,10 +507,10 @@ Result<std::unique_ptr<SimCamera>, std::string> SimCamera::create(const Scene& s
   if (impl->full_scene == nullptr || !impl->error.empty()) return Err{"Embree: " + impl->error};
   // The analytic room needs the shell scene.cpp builds: objects [0, room_shell_objects) with
   // one object per inner face of room_W.
-  const bool shell = scene.room_shell_objects > 0 && scene.room_shell_objects <= scene.objects.size() &&
-                     std::all_of(scene.room_face_object.begin(), scene.room_face_object.end(), [&](std::uint32_t o) {
-                       return o == Scene::kNoObject || o < scene.room_shell_objects;
-                     });
+  const bool shell =
+      scene.room_shell_objects > 0 && scene.room_shell_objects <= scene.objects.size() &&
+      std::all_of(scene.room_face_object.begin(), scene.room_face_object.end(),
+                  [&](std::uint32_t o) { return o == Scene::kNoObject || o < scene.room_shell_objects; });
   if (config.analytic_room && shell) {
     std::vector<std::uint32_t> keep;
     keep.reserve(scene.triangles.size());
@@ -512,15 +533,17 @@ Result<std::unique_ptr<SimCamera>, std::string> SimCamera::create(const Scene& s
   impl->object_pixels.assign(scene.objects.size() + 1, 0);
   impl->object_mask.assign(scene.objects.size() + 1, kNoMask);
   impl->candidates.reserve(scene.objects.size());
-  impl->scratch_mask.assign(static_cast<std::size_t>(config.rgb_width_px) * static_cast<std::size_t>(config.rgb_height_px),
-                            kNoMask);
+  impl->scratch_mask.assign(
+      static_cast<std::size_t>(config.rgb_width_px) * static_cast<std::size_t>(config.rgb_height_px),
+      kNoMask);
   return std::unique_ptr<SimCamera>(new SimCamera(std::move(impl)));
 }
 
 SimFrame SimCamera::makeFrame() const {
   SimFrame f;
   const std::size_t nd = impl_->depth_rays.pixels;
-  const auto nr = static_cast<std::size_t>(impl_->rgb_k.width_px) * static_cast<std::size_t>(impl_->rgb_k.height_px);
+  const auto nr =
+      static_cast<std::size_t>(impl_->rgb_k.width_px) * static_cast<std::size_t>(impl_->rgb_k.height_px);
   f.depth_m.assign(nd, 0.0f);
   f.depth_true_m.assign(nd, 0.0f);
   f.depth_object.assign(nd, 0);
@@ -537,7 +560,8 @@ SimFrame SimCamera::makeFrame() const {
 Status SimCamera::render(const Eigen::Isometry3d& T_W_C, TimePoint stamp, SimFrame& frame) noexcept {
   Impl& m = *impl_;
   const std::size_t nd = m.depth_rays.pixels;
-  const std::size_t nr = static_cast<std::size_t>(m.rgb_k.width_px) * static_cast<std::size_t>(m.rgb_k.height_px);
+  const std::size_t nr =
+      static_cast<std::size_t>(m.rgb_k.width_px) * static_cast<std::size_t>(m.rgb_k.height_px);
   if (frame.depth_m.size() != nd || frame.depth_true_m.size() != nd || frame.depth_object.size() != nd ||
       frame.rgb_object.size() != nr || frame.mask_index.size() != nr) {
     return {StatusCode::kInvalidArgument, "frame not made by this camera"};
@@ -571,12 +595,14 @@ Status SimCamera::render(const Eigen::Isometry3d& T_W_C, TimePoint stamp, SimFra
   };
   if (c.noise.depth == DepthNoise::kRealSense) {
     const DepthNoiseModel noise(c.depth_noise, streamKey(c.seed, kStreamDepthNoise, frame.frame_index));
-    m.cast<true>(dr, o_W, R_W_C,
-                 depthSink([&noise](F4 t, F4 min_t, const Impl::TileHits& hits, int q, std::uint32_t first) noexcept {
-                   return noise.apply(t, min_t, load4(hits.dot + q), load4(hits.norm2 + q), first);
-                 }));
+    m.cast<true>(
+        dr, o_W, R_W_C,
+        depthSink([&noise](F4 t, F4 min_t, const Impl::TileHits& hits, int q, std::uint32_t first) noexcept {
+          return noise.apply(t, min_t, load4(hits.dot + q), load4(hits.norm2 + q), first);
+        }));
   } else {
-    m.cast<false>(dr, o_W, R_W_C, depthSink([](F4 t, F4 min_t, const Impl::TileHits&, int, std::uint32_t) noexcept {
+    m.cast<false>(dr, o_W, R_W_C,
+                  depthSink([](F4 t, F4 min_t, const Impl::TileHits&, int, std::uint32_t) noexcept {
                     return select4(t >= min_t, t, splat4(0.0f));
                   }));
   }
@@ -584,7 +610,8 @@ Status SimCamera::render(const Eigen::Isometry3d& T_W_C, TimePoint stamp, SimFra
   std::uint16_t* rgb = frame.rgb_object.data();
   if (m.rgb_from_depth) {
     const std::uint32_t* lut = m.rgb_lut.data();
-    for (std::size_t i = 0; i < nr; ++i) rgb[i] = lut[i] == Impl::kNoPixel ? std::uint16_t{0} : objects[lut[i]];
+    for (std::size_t i = 0; i < nr; ++i)
+      rgb[i] = lut[i] == Impl::kNoPixel ? std::uint16_t{0} : objects[lut[i]];
   } else {
     const Eigen::Isometry3d T_W_RGB = T_W_C * c.T_C_RGB;
     const Impl::TileRays& rr = m.rgb_rays;
@@ -659,13 +686,15 @@ void SimCamera::Impl::buildMasks(SimFrame& frame) noexcept {
       const std::uint64_t key = f * 65536u + o;
       if (hashUniform(c.seed, kStreamFlip, key) < sn.flip_probability) {
         // Any other COCO class, uniformly.
-        const auto other = 1 + static_cast<int>(hashUniform(c.seed, kStreamFlipClass, key) * (kClassCount - 2));
+        const auto other =
+            1 + static_cast<int>(hashUniform(c.seed, kStreamFlipClass, key) * (kClassCount - 2));
         det.class_id = static_cast<ClassId>(other >= obj.class_id ? other + 1 : other);
       }
       det.score = static_cast<float>(
           std::clamp(sn.score_mean + sn.score_sigma * hashNormal(c.seed, kStreamScore, key), 0.05, 1.0));
       const int span = 2 * sn.border_px + 1;
-      border[k] = std::min(sn.border_px, static_cast<int>(hashUniform(c.seed, kStreamBorder, key) * span) - sn.border_px);
+      border[k] = std::min(sn.border_px,
+                           static_cast<int>(hashUniform(c.seed, kStreamBorder, key) * span) - sn.border_px);
       max_border = std::max(max_border, std::abs(border[k]));
     }
   }
@@ -743,8 +772,8 @@ void SimCamera::Impl::buildMasks(SimFrame& frame) noexcept {
   }
 }
 
-void SimCamera::renderTopDown(double m_per_px, std::vector<float>& height_m, std::vector<std::uint16_t>& object,
-                              int& width_px, int& height_px) const {
+void SimCamera::renderTopDown(double m_per_px, std::vector<float>& height_m,
+                              std::vector<std::uint16_t>& object, int& width_px, int& height_px) const {
   const Impl& m = *impl_;
   const Eigen::AlignedBox3d& room = m.scene->room_W;
   width_px = std::max(1, static_cast<int>(std::ceil(room.sizes().x() / m_per_px)));
@@ -776,7 +805,8 @@ void SimCamera::renderTopDown(double m_per_px, std::vector<float>& height_m, std
           tnear = rh.ray.tfar + 1e-4f;
           continue;
         }
-        const auto i = static_cast<std::size_t>(r) * static_cast<std::size_t>(width_px) + static_cast<std::size_t>(col);
+        const auto i =
+            static_cast<std::size_t>(r) * static_cast<std::size_t>(width_px) + static_cast<std::size_t>(col);
         height_m[i] = top - rh.ray.tfar;
         object[i] = static_cast<std::uint16_t>(hit_object + 1);
         break;
@@ -785,9 +815,17 @@ void SimCamera::renderTopDown(double m_per_px, std::vector<float>& height_m, std
   }
 }
 
-const PinholeIntrinsics& SimCamera::depthIntrinsics() const noexcept { return impl_->depth_k; }
-const PinholeIntrinsics& SimCamera::rgbIntrinsics() const noexcept { return impl_->rgb_k; }
-const SimCameraConfig& SimCamera::config() const noexcept { return impl_->config; }
-const SimCameraStats& SimCamera::stats() const noexcept { return impl_->stats; }
+const PinholeIntrinsics& SimCamera::depthIntrinsics() const noexcept {
+  return impl_->depth_k;
+}
+const PinholeIntrinsics& SimCamera::rgbIntrinsics() const noexcept {
+  return impl_->rgb_k;
+}
+const SimCameraConfig& SimCamera::config() const noexcept {
+  return impl_->config;
+}
+const SimCameraStats& SimCamera::stats() const noexcept {
+  return impl_->stats;
+}
 
 }  // namespace snbv::sim

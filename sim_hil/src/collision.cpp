@@ -10,8 +10,8 @@ namespace snbv::sim {
 namespace {
 
 // Closest point on triangle (a, b, c) to p (Ericson, Real-Time Collision Detection, 5.1.5).
-Eigen::Vector3d closestOnTriangle(const Eigen::Vector3d& p, const Eigen::Vector3d& a, const Eigen::Vector3d& b,
-                                  const Eigen::Vector3d& c) {
+Eigen::Vector3d closestOnTriangle(const Eigen::Vector3d& p, const Eigen::Vector3d& a,
+                                  const Eigen::Vector3d& b, const Eigen::Vector3d& c) {
   const Eigen::Vector3d ab = b - a, ac = c - a, ap = p - a;
   const double d1 = ab.dot(ap), d2 = ac.dot(ap);
   if (d1 <= 0 && d2 <= 0) return a;
@@ -35,7 +35,8 @@ double meshDistance(const Scene& scene, const Eigen::Vector3d& p_W, std::uint32_
   double best = std::numeric_limits<double>::infinity();
   for (const std::uint32_t t : scene.mesh_triangles) {
     const auto& tri = scene.triangles[t];
-    const Eigen::Vector3d a = scene.vertices_W[tri[0]].cast<double>(), b = scene.vertices_W[tri[1]].cast<double>(),
+    const Eigen::Vector3d a = scene.vertices_W[tri[0]].cast<double>(),
+                          b = scene.vertices_W[tri[1]].cast<double>(),
                           c = scene.vertices_W[tri[2]].cast<double>();
     const double d = (closestOnTriangle(p_W, a, b, c) - p_W).norm();
     if (d < best) {
@@ -100,7 +101,8 @@ std::int32_t nearestSegment(const planning::Trajectory* t, const Eigen::Vector3d
 
 }  // namespace
 
-bool CollisionMonitor::check(TimePoint stamp, const Eigen::Vector3d& p_W, const Eigen::Vector3d& v_W) noexcept {
+bool CollisionMonitor::check(TimePoint stamp, const Eigen::Vector3d& p_W,
+                             const Eigen::Vector3d& v_W) noexcept {
   std::uint32_t object = 0;
   std::int32_t part = -1;
   double d = std::numeric_limits<double>::infinity();

@@ -98,8 +98,9 @@ std::vector<std::uint8_t> dilatedOccupancy(const GroundTruthVoxels& g, int r) {
 }
 
 /// The ray of seeableVoxels from voxel `start` along unit `dir`.
-bool rayReachesFlightVolume(const GroundTruthVoxels& g, const Eigen::Vector3i& start, const Eigen::Vector3d& dir,
-                            const SightConfig& sight, const std::vector<std::uint8_t>& too_close) {
+bool rayReachesFlightVolume(const GroundTruthVoxels& g, const Eigen::Vector3i& start,
+                            const Eigen::Vector3d& dir, const SightConfig& sight,
+                            const std::vector<std::uint8_t>& too_close) {
   const Eigen::Vector3d c = g.centre(start.x(), start.y(), start.z());
   const double step_m = 0.5 * g.voxel_size_m;
   for (double t_m = step_m; t_m <= sight.max_range_m; t_m += step_m) {
@@ -150,14 +151,16 @@ bool GroundTruthVoxels::voxelOf(const Eigen::Vector3d& p_W, Eigen::Vector3i* v) 
   return true;
 }
 
-Result<GroundTruthVoxels, std::string> voxelise(const Scene& scene, double voxel_size_m, std::size_t max_voxels) {
+Result<GroundTruthVoxels, std::string> voxelise(const Scene& scene, double voxel_size_m,
+                                                std::size_t max_voxels) {
   if (!(voxel_size_m > 0.0)) return Err{std::string("voxel size must be > 0")};
   if (scene.truth.size() > GroundTruthVoxels::kMaxTargets) return Err{std::string("more than 8 targets")};
   GroundTruthVoxels g;
   g.voxel_size_m = voxel_size_m;
   g.origin_W = scene.room_W.min();
   const Eigen::Vector3d n = (scene.room_W.sizes() / voxel_size_m).array().ceil();
-  if (n.prod() > static_cast<double>(max_voxels)) return Err{std::string("grid too large for the voxel size")};
+  if (n.prod() > static_cast<double>(max_voxels))
+    return Err{std::string("grid too large for the voxel size")};
   g.dims = n.cast<int>().cwiseMax(1);
   const auto count = static_cast<std::size_t>(g.dims.prod());
   g.state.assign(count, VoxelTruth::kFree);
@@ -168,11 +171,13 @@ Result<GroundTruthVoxels, std::string> voxelise(const Scene& scene, double voxel
 
   const Eigen::Vector3d half = Eigen::Vector3d::Constant(0.5 * voxel_size_m * (1.0 + 1e-6));
   auto clampIndex = [&](double w, int axis) {
-    return std::clamp(static_cast<int>(std::floor((w - g.origin_W[axis]) / voxel_size_m)), 0, g.dims[axis] - 1);
+    return std::clamp(static_cast<int>(std::floor((w - g.origin_W[axis]) / voxel_size_m)), 0,
+                      g.dims[axis] - 1);
   };
   auto inGrid = [&](const Eigen::AlignedBox3d& box) {
     for (int i = 0; i < 3; ++i) {
-      if (box.max()[i] < g.origin_W[i] - voxel_size_m || box.min()[i] > g.origin_W[i] + (g.dims[i] + 1) * voxel_size_m) {
+      if (box.max()[i] < g.origin_W[i] - voxel_size_m ||
+          box.min()[i] > g.origin_W[i] + (g.dims[i] + 1) * voxel_size_m) {
         return false;
       }
     }
@@ -213,11 +218,12 @@ Result<GroundTruthVoxels, std::string> voxelise(const Scene& scene, double voxel
 
   // Interiors of primitives.
   for (const auto& prim : scene.primitives) {
-    const Eigen::Vector3d e = prim.T_W_P.linear().cwiseAbs() *
-                              (prim.part.shape == Shape::kBox
-                                   ? 0.5 * Eigen::Vector3d(prim.part.size_m[0], prim.part.size_m[1], prim.part.size_m[2])
-                                   : Eigen::Vector3d(prim.part.radius_m, prim.part.radius_m,
-                                                     0.5 * prim.part.length_m + prim.part.radius_m));
+    const Eigen::Vector3d e =
+        prim.T_W_P.linear().cwiseAbs() *
+        (prim.part.shape == Shape::kBox
+             ? 0.5 * Eigen::Vector3d(prim.part.size_m[0], prim.part.size_m[1], prim.part.size_m[2])
+             : Eigen::Vector3d(prim.part.radius_m, prim.part.radius_m,
+                               0.5 * prim.part.length_m + prim.part.radius_m));
     const Eigen::AlignedBox3d box(prim.T_W_P.translation() - e, prim.T_W_P.translation() + e);
     if (!inGrid(box)) continue;
     const Eigen::Isometry3d T_P_W = prim.T_W_P.inverse();

@@ -1,13 +1,15 @@
+#include "snbv/sim_hil/images.hpp"
+
 #include <algorithm>
 #include <cmath>
-
-#include "snbv/sim_hil/images.hpp"
 
 namespace snbv::sim {
 
 namespace {
 
-std::uint8_t u8(double x) { return static_cast<std::uint8_t>(std::clamp(x, 0.0, 1.0) * 255.0 + 0.5); }
+std::uint8_t u8(double x) {
+  return static_cast<std::uint8_t>(std::clamp(x, 0.0, 1.0) * 255.0 + 0.5);
+}
 
 void hsv(double h, double s, double v, std::uint8_t out[3]) {
   h = std::fmod(h, 1.0) * 6.0;
@@ -15,12 +17,36 @@ void hsv(double h, double s, double v, std::uint8_t out[3]) {
   const double f = h - i, p = v * (1 - s), q = v * (1 - s * f), t = v * (1 - s * (1 - f));
   double r = v, g = t, b = p;
   switch (i) {
-    case 0: r = v; g = t; b = p; break;
-    case 1: r = q; g = v; b = p; break;
-    case 2: r = p; g = v; b = t; break;
-    case 3: r = p; g = q; b = v; break;
-    case 4: r = t; g = p; b = v; break;
-    default: r = v; g = p; b = q; break;
+    case 0:
+      r = v;
+      g = t;
+      b = p;
+      break;
+    case 1:
+      r = q;
+      g = v;
+      b = p;
+      break;
+    case 2:
+      r = p;
+      g = v;
+      b = t;
+      break;
+    case 3:
+      r = p;
+      g = q;
+      b = v;
+      break;
+    case 4:
+      r = t;
+      g = p;
+      b = v;
+      break;
+    default:
+      r = v;
+      g = p;
+      b = q;
+      break;
   }
   out[0] = u8(r);
   out[1] = u8(g);
@@ -37,7 +63,8 @@ RgbImage blank(int w, int h) {
 
 void put(RgbImage& img, int x, int y, const std::uint8_t c[3]) {
   if (x < 0 || y < 0 || x >= img.width_px || y >= img.height_px) return;
-  const auto i = 3u * (static_cast<std::size_t>(y) * static_cast<std::size_t>(img.width_px) + static_cast<std::size_t>(x));
+  const auto i = 3u * (static_cast<std::size_t>(y) * static_cast<std::size_t>(img.width_px) +
+                       static_cast<std::size_t>(x));
   img.rgb[i] = c[0];
   img.rgb[i + 1] = c[1];
   img.rgb[i + 2] = c[2];
@@ -63,7 +90,8 @@ RgbImage colourDepth(const float* depth_m, int w, int h, double max_m) {
   RgbImage img = blank(w, h);
   for (int y = 0; y < h; ++y) {
     for (int x = 0; x < w; ++x) {
-      const float d = depth_m[static_cast<std::size_t>(y) * static_cast<std::size_t>(w) + static_cast<std::size_t>(x)];
+      const float d =
+          depth_m[static_cast<std::size_t>(y) * static_cast<std::size_t>(w) + static_cast<std::size_t>(x)];
       if (!(d > 0.0f) || !std::isfinite(d)) continue;
       std::uint8_t c[3];
       // Near red → yellow → green → cyan → far blue.
@@ -78,7 +106,8 @@ RgbImage colourObjects(const Scene& scene, const std::uint16_t* object, int w, i
   RgbImage img = blank(w, h);
   for (int y = 0; y < h; ++y) {
     for (int x = 0; x < w; ++x) {
-      const std::uint16_t o = object[static_cast<std::size_t>(y) * static_cast<std::size_t>(w) + static_cast<std::size_t>(x)];
+      const std::uint16_t o =
+          object[static_cast<std::size_t>(y) * static_cast<std::size_t>(w) + static_cast<std::size_t>(x)];
       if (o == 0) continue;
       const SceneObject& obj = scene.objects[o - 1u];
       std::uint8_t c[3];
@@ -101,7 +130,8 @@ RgbImage colourMasks(const InstanceMasks& masks) {
   RgbImage img = blank(w, h);
   for (int y = 0; y < h; ++y) {
     for (int x = 0; x < w; ++x) {
-      const std::uint8_t m = masks.mask_index[static_cast<std::size_t>(y) * static_cast<std::size_t>(w) + static_cast<std::size_t>(x)];
+      const std::uint8_t m = masks.mask_index[static_cast<std::size_t>(y) * static_cast<std::size_t>(w) +
+                                              static_cast<std::size_t>(x)];
       if (m == kNoMask || m >= masks.mask_count) continue;
       std::uint8_t c[3];
       classColour(masks.detections[m].class_id, c);
@@ -122,8 +152,10 @@ RgbImage topDownOverview(const Scene& scene, const SimCamera& camera, double m_p
   const double top = scene.room_W.max().z();
   for (std::size_t i = 0; i < height.size(); ++i) {
     if (std::isnan(height[i])) continue;
-    const double shade = 0.45 + 0.55 * std::clamp(static_cast<double>(height[i]) / std::min(top, 2.5), 0.0, 1.0);
-    for (std::size_t k = 0; k < 3; ++k) img.rgb[3 * i + k] = static_cast<std::uint8_t>(img.rgb[3 * i + k] * shade);
+    const double shade =
+        0.45 + 0.55 * std::clamp(static_cast<double>(height[i]) / std::min(top, 2.5), 0.0, 1.0);
+    for (std::size_t k = 0; k < 3; ++k)
+      img.rgb[3 * i + k] = static_cast<std::uint8_t>(img.rgb[3 * i + k] * shade);
   }
   auto toPx = [&](const Eigen::Vector3d& p) {
     return Eigen::Vector2i(static_cast<int>((p.x() - scene.room_W.min().x()) / m_per_px),

@@ -12,9 +12,13 @@ TimePoint ThreadCpuClock::now() const noexcept {
   return TimePoint(Duration(static_cast<std::int64_t>(ts.tv_sec) * 1'000'000'000 + ts.tv_nsec));
 }
 
-void ThreadCpuTimer::start() noexcept { start_ = clock_.now(); }
+void ThreadCpuTimer::start() noexcept {
+  start_ = clock_.now();
+}
 
-Duration ThreadCpuTimer::stop() noexcept { return clock_.now() - start_; }
+Duration ThreadCpuTimer::stop() noexcept {
+  return clock_.now() - start_;
+}
 
 LockstepLoop::LockstepLoop(const LockstepConfig& config, ManualClock& clock, VehicleDynamics& vehicle,
                            SimCamera& camera, CollisionMonitor& collisions, ComputeTimer& timer)
@@ -73,8 +77,8 @@ void LockstepLoop::runFor(OnboardSide& onboard, Duration duration) {
         timer_.start();
         onboard.plan(now);
         const Duration measured = timer_.stop();
-        const auto charged = std::chrono::duration_cast<Duration>(
-            std::chrono::duration<double, std::nano>(static_cast<double>(measured.count()) * config_.compute_time_scale));
+        const auto charged = std::chrono::duration_cast<Duration>(std::chrono::duration<double, std::nano>(
+            static_cast<double>(measured.count()) * config_.compute_time_scale));
         stats_.compute_measured += measured;
         stats_.compute_charged += charged;
         ++stats_.plans;

@@ -6,10 +6,9 @@
 #include <filesystem>
 #include <fstream>
 #include <limits>
+#include <nlohmann/json.hpp>
 #include <numeric>
 #include <sstream>
-
-#include <nlohmann/json.hpp>
 
 #include "snbv/mapping/mesh.hpp"
 #include "snbv/msgs/coco.hpp"
@@ -72,9 +71,9 @@ struct TargetMetrics {
   double detected_at_s = -1.0;
   double acquisition_at_s = -1.0;
   double terminated_at_s = -1.0;
-  RoiFigures now;                       ///< at the latest sample
-  RoiFigures sum;                       ///< over the samples, for the means
-  RoiFigures after_detection_60s;       ///< the first sample ≥ 60 s after detection
+  RoiFigures now;                  ///< at the latest sample
+  RoiFigures sum;                  ///< over the samples, for the means
+  RoiFigures after_detection_60s;  ///< the first sample ≥ 60 s after detection
   bool has_after_detection_60s = false;
 };
 
@@ -96,14 +95,16 @@ std::size_t surfaceAmong(const mapping::SemanticTsdfMap& map, const std::vector<
   std::size_t n = 0;
   for (const auto& p : points_W) {
     bool held = false;
-    for (const Eigen::Vector3f& d : kSteps) held = held || map.stateAt(p + v * d) == mapping::VoxelState::kOccupied;
+    for (const Eigen::Vector3f& d : kSteps)
+      held = held || map.stateAt(p + v * d) == mapping::VoxelState::kOccupied;
     n += held ? 1u : 0u;
   }
   return n;
 }
 
 /// The figures of `tm` on the current map; `all` is the whole map's state counts.
-RoiFigures roiFigures(const mapping::SemanticTsdfMap& map, const mapping::StateCounts& all, const TargetMetrics& tm) {
+RoiFigures roiFigures(const mapping::SemanticTsdfMap& map, const mapping::StateCounts& all,
+                      const TargetMetrics& tm) {
   const mapping::Aabb roi{tm.truth.roi_W.min().cast<float>(), tm.truth.roi_W.max().cast<float>()};
   const mapping::StateCounts in_roi = map.countStates(roi);
   RoiFigures f;
@@ -127,10 +128,11 @@ void accumulate(RoiFigures* sum, const RoiFigures& f) {
 bool detectedInMap(const mapping::SemanticTsdfMap& map, const TargetTruth& truth) {
   std::size_t hits = 0;
   const Eigen::AlignedBox3f box = truth.roi_W.cast<float>();
-  map.forEachVoxelOfClass(truth.class_id, 0.5f, [&](const mapping::GridIndex& v, const mapping::TsdfVoxel& tsdf,
-                                                     const mapping::LabelVoxel&) {
-    if (map.stateOf(tsdf) == mapping::VoxelState::kOccupied && box.contains(map.voxelCenter(v))) ++hits;
-  });
+  map.forEachVoxelOfClass(
+      truth.class_id, 0.5f,
+      [&](const mapping::GridIndex& v, const mapping::TsdfVoxel& tsdf, const mapping::LabelVoxel&) {
+        if (map.stateOf(tsdf) == mapping::VoxelState::kOccupied && box.contains(map.voxelCenter(v))) ++hits;
+      });
   return hits >= 5;
 }
 
@@ -139,12 +141,12 @@ struct ViewRecord {
   double t_s = 0.0;
   Eigen::Vector3d p_W = Eigen::Vector3d::Zero();
   double yaw_rad = 0.0;
-  bool acquisition = false;  ///< chosen with K = 0
-  std::size_t target = 0;    ///< the target the directivity is measured against
-  double directivity = 0.0;  ///< eq. 9; NaN when the view is on the target's position
-  bool after_detection = false;  ///< selected after the target was first detected
-  std::size_t target_voxels = 0;    ///< |L_tgt| after the plan
-  planning::SemanticTerms terms;    ///< S_unknown, S_refine, S_surround of the chosen branch
+  bool acquisition = false;       ///< chosen with K = 0
+  std::size_t target = 0;         ///< the target the directivity is measured against
+  double directivity = 0.0;       ///< eq. 9; NaN when the view is on the target's position
+  bool after_detection = false;   ///< selected after the target was first detected
+  std::size_t target_voxels = 0;  ///< |L_tgt| after the plan
+  planning::SemanticTerms terms;  ///< S_unknown, S_refine, S_surround of the chosen branch
 };
 
 /// The onboard pipeline as the lockstep loop sees it, plus the bookkeeping of the metrics
@@ -159,7 +161,9 @@ class OnboardAdapter final : public OnboardSide {
         compute_time_scale_(compute_time_scale),
         planner_clock_(planner_clock) {}
 
-  void onFrame(const SimFrame& frame, const VehicleState&) override { (void)pipeline_.ingest(frame.depth, frame.masks); }
+  void onFrame(const SimFrame& frame, const VehicleState&) override {
+    (void)pipeline_.ingest(frame.depth, frame.masks);
+  }
   Setpoint onControl(const VehicleState& state) override {
     if (has_last_) path_m_ += (state.p_W_B - last_p_).norm();
     last_p_ = state.p_W_B;
@@ -174,7 +178,8 @@ class OnboardAdapter final : public OnboardSide {
     const Deadline deadline =
         compute_time_scale_ <= 0.0
             ? Deadline::never()
-            : Deadline::after(planner_clock_, fromSeconds(onboard_.planning.rrt.max_time_s / compute_time_scale_));
+            : Deadline::after(planner_clock_,
+                              fromSeconds(onboard_.planning.rrt.max_time_s / compute_time_scale_));
     const planning::PlanResult& r = pipeline_.plan(state_, deadline);
     plan_times_s_.push_back(r.timings.total_s);
     planned_ = r.trajectory;  // flown from planReady(): the collision record's context
@@ -183,7 +188,8 @@ class OnboardAdapter final : public OnboardSide {
     mode_ = r.mode;
     target_index_ = r.target_index;
     const double t = toSeconds(now);
-    if ((r.event == planning::StrategyEvent::kTargetAcquired || r.event == planning::StrategyEvent::kMissionDone) &&
+    if ((r.event == planning::StrategyEvent::kTargetAcquired ||
+         r.event == planning::StrategyEvent::kMissionDone) &&
         r.target_index > 0 && r.target_index - 1 < targets_.size()) {
       targets_[r.target_index - 1].terminated_at_s = t;
     }
@@ -337,7 +343,8 @@ void roiSurfaceOf(const GroundTruthVoxels& gt, std::size_t bit, const SightConfi
     for (int y = 0; y < gt.dims.y(); ++y)
       for (int x = 0; x < gt.dims.x(); ++x) {
         const std::size_t i = gt.index(x, y, z);
-        if (gt.state[i] == VoxelTruth::kSurface && ((static_cast<unsigned>(gt.roi_bits[i]) >> bit) & 1u) != 0) {
+        if (gt.state[i] == VoxelTruth::kSurface &&
+            ((static_cast<unsigned>(gt.roi_bits[i]) >> bit) & 1u) != 0) {
           voxels.emplace_back(x, y, z);
         }
       }
@@ -350,29 +357,32 @@ void roiSurfaceOf(const GroundTruthVoxels& gt, std::size_t bit, const SightConfi
 }
 
 Eigen::AlignedBox3d boxOf(const BoundsConfig& b) {
-  return {Eigen::Vector3d(b.min_m[0], b.min_m[1], b.min_m[2]), Eigen::Vector3d(b.max_m[0], b.max_m[1], b.max_m[2])};
+  return {Eigen::Vector3d(b.min_m[0], b.min_m[1], b.min_m[2]),
+          Eigen::Vector3d(b.max_m[0], b.max_m[1], b.max_m[2])};
 }
 
 std::string timeseriesHeader(std::size_t targets) {
   std::string h = "t_s,x_m,y_m,z_m,yaw_rad,mode,target_index,observed_voxels,plans,path_directivity";
   for (std::size_t k = 0; k < targets; ++k) {
     const std::string n = std::to_string(k);
-    h += ",roi_progress_" + n + ",roi_volume_" + n + ",roi_surface_coverage_" + n + ",roi_to_full_volume_" + n +
-         ",roi_to_full_surface_" + n;
+    h += ",roi_progress_" + n + ",roi_volume_" + n + ",roi_surface_coverage_" + n + ",roi_to_full_volume_" +
+         n + ",roi_to_full_surface_" + n;
   }
   return h + "\n";
 }
 
 void writeViews(const std::string& path, const std::vector<ViewRecord>& views) {
   std::ofstream out(path);
-  out << "t_s,x_m,y_m,z_m,yaw_rad,mode,target_index,after_detection,directivity,target_voxels,s_unknown,s_refine,"
+  out << "t_s,x_m,y_m,z_m,yaw_rad,mode,target_index,after_detection,directivity,target_voxels,s_unknown,s_"
+         "refine,"
          "s_surround\n";
   for (const auto& v : views) {
     out << v.t_s << "," << v.p_W.x() << "," << v.p_W.y() << "," << v.p_W.z() << "," << v.yaw_rad << ","
-        << (v.acquisition ? "acquisition" : "search") << "," << v.target << "," << (v.after_detection ? 1 : 0) << ",";
+        << (v.acquisition ? "acquisition" : "search") << "," << v.target << "," << (v.after_detection ? 1 : 0)
+        << ",";
     if (std::isfinite(v.directivity)) out << v.directivity;
-    out << "," << v.target_voxels << "," << v.terms.unknown << "," << v.terms.refine << "," << v.terms.surround
-        << "\n";
+    out << "," << v.target_voxels << "," << v.terms.unknown << "," << v.terms.refine << ","
+        << v.terms.surround << "\n";
   }
 }
 
@@ -389,7 +399,8 @@ void summariseTargets(const std::vector<TargetMetrics>& metrics, std::size_t sam
     s->final_roi_surface_coverage.push_back(tm.now.surface_coverage);
     s->roi_surface_voxels.push_back(static_cast<double>(tm.roi_surface_W.size()));
     s->roi_seeable_voxels.push_back(static_cast<double>(tm.roi_seeable_W.size()));
-    s->roi_volume_60s_after_detection.push_back(tm.has_after_detection_60s ? tm.after_detection_60s.volume : -1.0);
+    s->roi_volume_60s_after_detection.push_back(tm.has_after_detection_60s ? tm.after_detection_60s.volume
+                                                                           : -1.0);
     s->roi_surface_coverage_60s_after_detection.push_back(
         tm.has_after_detection_60s ? tm.after_detection_60s.surface_coverage : -1.0);
     s->final_roi_to_full_volume.push_back(tm.now.to_full_volume);
@@ -461,7 +472,8 @@ Result<MissionSummary, std::string> runMission(const MissionRunOptions& o) {
   const bool deterministic = o.mission.compute_time_scale == 0.0;
   ThreadCpuTimer cpu_timer;
   FixedCostTimer no_cost(Duration::zero());
-  ComputeTimer& timer = deterministic ? static_cast<ComputeTimer&>(no_cost) : static_cast<ComputeTimer&>(cpu_timer);
+  ComputeTimer& timer =
+      deterministic ? static_cast<ComputeTimer&>(no_cost) : static_cast<ComputeTimer&>(cpu_timer);
   LockstepConfig lc;
   lc.camera_rate_hz = 5.0;
   lc.control_rate_hz = 50.0;
@@ -498,7 +510,8 @@ Result<MissionSummary, std::string> runMission(const MissionRunOptions& o) {
       tm.now = roiFigures(map, all, tm);
       accumulate(&tm.sum, tm.now);
       if (tm.detected_at_s < 0.0 && detectedInMap(map, tm.truth)) tm.detected_at_s = t;
-      if (tm.detected_at_s >= 0.0 && !tm.has_after_detection_60s && t >= tm.detected_at_s + kAfterDetectionSample_s) {
+      if (tm.detected_at_s >= 0.0 && !tm.has_after_detection_60s &&
+          t >= tm.detected_at_s + kAfterDetectionSample_s) {
         tm.after_detection_60s = tm.now;
         tm.has_after_detection_60s = true;
       }
@@ -542,10 +555,11 @@ Result<MissionSummary, std::string> runMission(const MissionRunOptions& o) {
     if (o.progress && o.progress_every_s > 0.0 && t >= next_progress) {
       next_progress += o.progress_every_s;
       char line[256];
-      std::snprintf(line, sizeof line, "t %6.1f s  mode %-11s target %zu/%zu  roi %.2f  plans %zu", t,
-                    modeName(adapter.mode_), std::min(adapter.target_index_ + 1, metrics.size()), metrics.size(),
-                    metrics.empty() ? 0.0 : metrics[std::min(adapter.target_index_, metrics.size() - 1)].now.progress,
-                    adapter.plan_times_s_.size());
+      std::snprintf(
+          line, sizeof line, "t %6.1f s  mode %-11s target %zu/%zu  roi %.2f  plans %zu", t,
+          modeName(adapter.mode_), std::min(adapter.target_index_ + 1, metrics.size()), metrics.size(),
+          metrics.empty() ? 0.0 : metrics[std::min(adapter.target_index_, metrics.size() - 1)].now.progress,
+          adapter.plan_times_s_.size());
       o.progress(line);
     }
   }
@@ -697,7 +711,8 @@ std::string toJson(const MissionSummary& s) {
 }
 
 std::optional<SummaryFields> readSummaryJson(std::string_view text) {
-  const nlohmann::json j = nlohmann::json::parse(text.begin(), text.end(), nullptr, /*allow_exceptions=*/false);
+  const nlohmann::json j =
+      nlohmann::json::parse(text.begin(), text.end(), nullptr, /*allow_exceptions=*/false);
   if (!j.is_object()) return std::nullopt;
   const auto number = [](const nlohmann::json& v, std::vector<double>* out) {
     if (v.is_number()) out->push_back(v.get<double>());

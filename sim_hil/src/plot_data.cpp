@@ -3,7 +3,6 @@
 #include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
-
 #include <nlohmann/json.hpp>
 
 #include "shapes.hpp"
@@ -39,7 +38,9 @@ void addLocalCircle(std::vector<Eigen::Vector2d>& out, const Eigen::Isometry3d& 
 
 using Json = nlohmann::ordered_json;
 
-Json vec3(const Eigen::Vector3d& v) { return Json::array({v.x(), v.y(), v.z()}); }
+Json vec3(const Eigen::Vector3d& v) {
+  return Json::array({v.x(), v.y(), v.z()});
+}
 
 Json polygon(const std::vector<Eigen::Vector2d>& hull) {
   Json out = Json::array();

@@ -37,7 +37,8 @@ class SoupBuilder {
       v[i] = vertex(T, {(i & 1) ? h.x() : -h.x(), (i & 2) ? h.y() : -h.y(), (i & 4) ? h.z() : -h.z()});
     }
     // Faces CCW seen from outside: -x, +x, -y, +y, -z, +z.
-    const int faces[6][4] = {{0, 4, 6, 2}, {1, 3, 7, 5}, {0, 1, 5, 4}, {2, 6, 7, 3}, {0, 2, 3, 1}, {4, 5, 7, 6}};
+    const int faces[6][4] = {{0, 4, 6, 2}, {1, 3, 7, 5}, {0, 1, 5, 4},
+                             {2, 6, 7, 3}, {0, 2, 3, 1}, {4, 5, 7, 6}};
     for (const auto& f : faces) {
       triangle(v[f[0]], v[f[1]], v[f[2]]);
       triangle(v[f[0]], v[f[2]], v[f[3]]);
@@ -102,7 +103,8 @@ Result<std::string, std::string> meshPath(const std::string& base_dir, const std
   if (rel.is_absolute() || norm.empty() || *norm.begin() == "..") {
     return Err{"mesh '" + mesh + "' is not inside the scene folder (a relative path without '..')"};
   }
-  const std::filesystem::path base = base_dir.empty() ? std::filesystem::path(".") : std::filesystem::path(base_dir);
+  const std::filesystem::path base =
+      base_dir.empty() ? std::filesystem::path(".") : std::filesystem::path(base_dir);
   std::error_code ec;
   const std::filesystem::path real_base = std::filesystem::weakly_canonical(base, ec);
   const std::filesystem::path real = std::filesystem::weakly_canonical(base / norm, ec);
@@ -164,7 +166,8 @@ std::uint32_t addObject(Scene& scene, std::string name, ClassId cls, std::uint16
   return static_cast<std::uint32_t>(scene.objects.size() - 1);
 }
 
-void addBoxPrimitive(Scene& scene, std::uint32_t object, const Eigen::Vector3d& lo, const Eigen::Vector3d& hi) {
+void addBoxPrimitive(Scene& scene, std::uint32_t object, const Eigen::Vector3d& lo,
+                     const Eigen::Vector3d& hi) {
   ScenePrimitive p;
   p.part.shape = Shape::kBox;
   const Eigen::Vector3d size = hi - lo;
@@ -191,7 +194,8 @@ void addRoom(Scene& scene, const RoomConfig& room) {
   face[0] = addObject(scene, "wall_west", kBackgroundClass, 0);
   addBoxPrimitive(scene, face[0], Eigen::Vector3d(-t, -t, 0.0), Eigen::Vector3d(0.0, s.y() + t, s.z()));
   face[1] = addObject(scene, "wall_east", kBackgroundClass, 0);
-  addBoxPrimitive(scene, face[1], Eigen::Vector3d(s.x(), -t, 0.0), Eigen::Vector3d(s.x() + t, s.y() + t, s.z()));
+  addBoxPrimitive(scene, face[1], Eigen::Vector3d(s.x(), -t, 0.0),
+                  Eigen::Vector3d(s.x() + t, s.y() + t, s.z()));
   face[2] = addObject(scene, "wall_south", kBackgroundClass, 0);
   addBoxPrimitive(scene, face[2], Eigen::Vector3d(0.0, -t, 0.0), Eigen::Vector3d(s.x(), 0.0, s.z()));
   face[3] = addObject(scene, "wall_north", kBackgroundClass, 0);
@@ -215,9 +219,11 @@ Result<Scene, std::string> buildScene(const SceneConfig& config, const std::stri
   Scene scene;
   scene.name = config.name;
   scene.description = config.description;
-  scene.room_W = Eigen::AlignedBox3d(Eigen::Vector3d::Zero(),
-                                     Eigen::Vector3d(config.room.size_m[0], config.room.size_m[1], config.room.size_m[2]));
-  scene.start_p_W = Eigen::Vector3d(config.start.position_m[0], config.start.position_m[1], config.start.position_m[2]);
+  scene.room_W = Eigen::AlignedBox3d(
+      Eigen::Vector3d::Zero(),
+      Eigen::Vector3d(config.room.size_m[0], config.room.size_m[1], config.room.size_m[2]));
+  scene.start_p_W =
+      Eigen::Vector3d(config.start.position_m[0], config.start.position_m[1], config.start.position_m[2]);
   scene.start_yaw_rad = config.start.yaw_deg * detail::kDegToRad;
   addRoom(scene, config.room);
 
@@ -237,8 +243,10 @@ Result<Scene, std::string> buildScene(const SceneConfig& config, const std::stri
           soup.revolve(T_W_P, {{r, -h}, {r, h}}, -h, h, tess.segments);
           break;
         }
-        case Shape::kSphere: soup.revolve(T_W_P, capProfile(part.radius_m, 0.0, 0.0, tess.rings), -part.radius_m, part.radius_m,
-                       tess.segments); break;
+        case Shape::kSphere:
+          soup.revolve(T_W_P, capProfile(part.radius_m, 0.0, 0.0, tess.rings), -part.radius_m, part.radius_m,
+                       tess.segments);
+          break;
         case Shape::kCapsule: {
           const double h = 0.5 * part.length_m;
           soup.revolve(T_W_P, capProfile(part.radius_m, -h, h, tess.rings), -h - part.radius_m,
@@ -272,8 +280,8 @@ Result<Scene, std::string> buildScene(const SceneConfig& config, const std::stri
   for (const auto& prim : scene.primitives) {
     if (signedDistance(prim, scene.start_p_W) <= 0.0) {
       std::ostringstream where;
-      where << "start position (" << scene.start_p_W.x() << ", " << scene.start_p_W.y() << ", " << scene.start_p_W.z()
-            << ") m is inside object '" << scene.objects[prim.object].name << "'";
+      where << "start position (" << scene.start_p_W.x() << ", " << scene.start_p_W.y() << ", "
+            << scene.start_p_W.z() << ") m is inside object '" << scene.objects[prim.object].name << "'";
       return Err{where.str()};
     }
   }

@@ -25,28 +25,40 @@ const config::TypedSection<PartConfig>& partSchema() {
                  {"capsule", Shape::kCapsule},
                  {"mesh", Shape::kMesh}})
         .doc("Primitive kind");
-    s.add("position_m", &PartConfig::position_m).range(-100.0, 100.0).unit("m").doc("Part origin in the object frame");
-    s.add("rpy_deg", &PartConfig::rpy_deg).range(-360.0, 360.0).unit("deg")
+    s.add("position_m", &PartConfig::position_m)
+        .range(-100.0, 100.0)
+        .unit("m")
+        .doc("Part origin in the object frame");
+    s.add("rpy_deg", &PartConfig::rpy_deg)
+        .range(-360.0, 360.0)
+        .unit("deg")
         .doc("Roll, pitch, yaw of the part in the object frame (R = Rz·Ry·Rx)");
     s.add("size_m", &PartConfig::size_m).range(0.0, 100.0).unit("m").doc("Box: edge lengths along x, y, z");
-    s.add("radius_m", &PartConfig::radius_m).range(0.0, 50.0).unit("m").doc("Cylinder, sphere, capsule radius");
-    s.add("length_m", &PartConfig::length_m).range(0.0, 100.0).unit("m")
+    s.add("radius_m", &PartConfig::radius_m)
+        .range(0.0, 50.0)
+        .unit("m")
+        .doc("Cylinder, sphere, capsule radius");
+    s.add("length_m", &PartConfig::length_m)
+        .range(0.0, 100.0)
+        .unit("m")
         .doc("Cylinder height; capsule distance between cap centres (along z)");
     s.add("mesh", &PartConfig::mesh).items(0, 255).doc("Mesh part: OBJ file relative to the scene file");
     s.add("scale", &PartConfig::scale).range(1e-4, 1e4).doc("Mesh part: vertex scale");
-    s.addCheck("shape", "box: size_m > 0; cylinder: radius_m, length_m > 0; sphere, capsule: radius_m > 0; mesh: a file",
-               [](const PartConfig& p) -> std::string {
-                 switch (p.shape) {
-                   case Shape::kBox:
-                     return p.size_m[0] > 0 && p.size_m[1] > 0 && p.size_m[2] > 0 ? "" : "a box needs size_m > 0";
-                   case Shape::kCylinder:
-                     return p.radius_m > 0 && p.length_m > 0 ? "" : "a cylinder needs radius_m and length_m > 0";
-                   case Shape::kSphere:
-                   case Shape::kCapsule: return p.radius_m > 0 ? "" : "a sphere or capsule needs radius_m > 0";
-                   case Shape::kMesh: return p.mesh.empty() ? "a mesh part needs mesh: FILE.obj" : "";
-                 }
-                 return "";
-               });
+    s.addCheck(
+        "shape",
+        "box: size_m > 0; cylinder: radius_m, length_m > 0; sphere, capsule: radius_m > 0; mesh: a file",
+        [](const PartConfig& p) -> std::string {
+          switch (p.shape) {
+            case Shape::kBox:
+              return p.size_m[0] > 0 && p.size_m[1] > 0 && p.size_m[2] > 0 ? "" : "a box needs size_m > 0";
+            case Shape::kCylinder:
+              return p.radius_m > 0 && p.length_m > 0 ? "" : "a cylinder needs radius_m and length_m > 0";
+            case Shape::kSphere:
+            case Shape::kCapsule: return p.radius_m > 0 ? "" : "a sphere or capsule needs radius_m > 0";
+            case Shape::kMesh: return p.mesh.empty() ? "a mesh part needs mesh: FILE.obj" : "";
+          }
+          return "";
+        });
     return s;
   }();
   return schema;
@@ -57,17 +69,22 @@ const config::TypedSection<ObjectConfig>& objectSchema() {
     config::TypedSection<ObjectConfig> s("object", "An object: COCO class, instance id, parts");
     s.add("name", &ObjectConfig::name).items(1, 64).doc("Object name, for people and logs");
     s.add("class", &ObjectConfig::class_name).oneOf(allClassNames()).doc("COCO class name, or background");
-    s.add("instance_id", &ObjectConfig::instance_id).range(0, 65534)
+    s.add("instance_id", &ObjectConfig::instance_id)
+        .range(0, 65534)
         .doc("Instance id, unique in the scene; 0 only for background");
     s.add("position_m", &ObjectConfig::position_m).range(-1000.0, 1000.0).unit("m").doc("Object origin in W");
-    s.add("rpy_deg", &ObjectConfig::rpy_deg).range(-360.0, 360.0).unit("deg")
+    s.add("rpy_deg", &ObjectConfig::rpy_deg)
+        .range(-360.0, 360.0)
+        .unit("deg")
         .doc("Roll, pitch, yaw of the object in W (R = Rz·Ry·Rx)");
     s.addSectionList("parts", &ObjectConfig::parts, partSchema()).items(1, 256);
-    s.addCheck("instance_id", "instance_id >= 1 for a COCO class, 0 for background", [](const ObjectConfig& o) {
-      const bool background = o.class_name == "background";
-      if (!background && o.instance_id == 0) return std::string("an object of a COCO class needs instance_id >= 1");
-      return std::string();
-    });
+    s.addCheck("instance_id", "instance_id >= 1 for a COCO class, 0 for background",
+               [](const ObjectConfig& o) {
+                 const bool background = o.class_name == "background";
+                 if (!background && o.instance_id == 0)
+                   return std::string("an object of a COCO class needs instance_id >= 1");
+                 return std::string();
+               });
     return s;
   }();
   return schema;
@@ -75,9 +92,15 @@ const config::TypedSection<ObjectConfig>& objectSchema() {
 
 const config::TypedSection<RoomConfig>& roomSchema() {
   static const auto schema = [] {
-    config::TypedSection<RoomConfig> s("room", "Room interior; walls, floor and ceiling surround it (background)");
-    s.add("size_m", &RoomConfig::size_m).range(1.0, 200.0).unit("m").doc("Interior extent along x, y, z from the origin");
-    s.add("wall_thickness_m", &RoomConfig::wall_thickness_m).range(0.01, 2.0).unit("m")
+    config::TypedSection<RoomConfig> s("room",
+                                       "Room interior; walls, floor and ceiling surround it (background)");
+    s.add("size_m", &RoomConfig::size_m)
+        .range(1.0, 200.0)
+        .unit("m")
+        .doc("Interior extent along x, y, z from the origin");
+    s.add("wall_thickness_m", &RoomConfig::wall_thickness_m)
+        .range(0.01, 2.0)
+        .unit("m")
         .doc("Thickness of walls, floor and ceiling");
     s.add("ceiling", &RoomConfig::ceiling).doc("Whether the room has a ceiling");
     return s;
@@ -100,9 +123,13 @@ const config::TypedSection<TargetConfig>& targetSchema() {
     config::TypedSection<TargetConfig> s("target", "A mission target and its privileged ground truth");
     s.add("class", &TargetConfig::class_name).oneOf(allClassNames()).doc("COCO class of the target");
     s.add("instance_id", &TargetConfig::instance_id).range(1, 65534).doc("Instance id of the target object");
-    s.add("position_m", &TargetConfig::position_m).range(-1000.0, 1000.0).unit("m")
+    s.add("position_m", &TargetConfig::position_m)
+        .range(-1000.0, 1000.0)
+        .unit("m")
         .doc("Privileged: ground-truth target position p_tgt-k (eq. 9)");
-    s.add("roi_margin_m", &TargetConfig::roi_margin_m).range(0.0, 10.0).unit("m")
+    s.add("roi_margin_m", &TargetConfig::roi_margin_m)
+        .range(0.0, 10.0)
+        .unit("m")
         .doc("Privileged: ROI = target bounds grown by this margin (target + nearest surroundings)");
     return s;
   }();
@@ -147,16 +174,19 @@ const config::TypedSection<SceneConfig>& sceneSchema() {
       }
       return std::string();
     });
-    s.addCheck("objects", "every object's primitives inside the room (5 cm tolerance)", [](const SceneConfig& c) {
-      const Eigen::AlignedBox3d room(Eigen::Vector3d::Constant(-0.05),
-                                     Eigen::Vector3d(c.room.size_m[0], c.room.size_m[1], c.room.size_m[2]) +
-                                         Eigen::Vector3d::Constant(0.05));
-      for (const auto& o : c.objects) {
-        const Eigen::AlignedBox3d b = objectBounds(o);
-        if (!b.isEmpty() && !room.contains(b)) return "object '" + o.name + "' reaches outside the room";
-      }
-      return std::string();
-    });
+    s.addCheck("objects", "every object's primitives inside the room (5 cm tolerance)",
+               [](const SceneConfig& c) {
+                 const Eigen::AlignedBox3d room(
+                     Eigen::Vector3d::Constant(-0.05),
+                     Eigen::Vector3d(c.room.size_m[0], c.room.size_m[1], c.room.size_m[2]) +
+                         Eigen::Vector3d::Constant(0.05));
+                 for (const auto& o : c.objects) {
+                   const Eigen::AlignedBox3d b = objectBounds(o);
+                   if (!b.isEmpty() && !room.contains(b))
+                     return "object '" + o.name + "' reaches outside the room";
+                 }
+                 return std::string();
+               });
     s.addCheck("start", "start position inside the room", [](const SceneConfig& c) {
       for (int i = 0; i < 3; ++i) {
         const auto k = static_cast<std::size_t>(i);

@@ -9,22 +9,24 @@ namespace {
 
 constexpr double kGravity_mps2 = 9.80665;
 
-Eigen::Vector3d vee(const Eigen::Matrix3d& S) { return {S(2, 1), S(0, 2), S(1, 0)}; }
+Eigen::Vector3d vee(const Eigen::Matrix3d& S) {
+  return {S(2, 1), S(0, 2), S(1, 0)};
+}
 
 Eigen::Vector3d clampNorm(const Eigen::Vector3d& v, double max) {
   const double n = v.norm();
   return n > max && n > 0.0 ? Eigen::Vector3d(v * (max / n)) : v;
 }
 
-bool finite(const Eigen::Vector3d& v) { return v.allFinite(); }
+bool finite(const Eigen::Vector3d& v) {
+  return v.allFinite();
+}
 
 }  // namespace
 
 VehicleDynamics::VehicleDynamics(const DynamicsConfig& config, const Eigen::Vector3d& p_W, double yaw_rad,
                                  TimePoint start) noexcept
-    : config_(config),
-      step_(fromSeconds(1.0 / std::max(config.rate_hz, 1.0))),
-      dt_s_(toSeconds(step_)) {
+    : config_(config), step_(fromSeconds(1.0 / std::max(config.rate_hz, 1.0))), dt_s_(toSeconds(step_)) {
   state_.stamp = start;
   state_.p_W_B = p_W;
   state_.q_W_B = Eigen::Quaterniond(Eigen::AngleAxisd(yaw_rad, Eigen::Vector3d::UnitZ()));
@@ -40,15 +42,16 @@ VehicleDynamics::VehicleDynamics(const DynamicsConfig& config, const Eigen::Vect
   Eigen::Matrix4d mixer;
   for (int i = 0; i < 4; ++i) {
     mixer(0, i) = 1.0;
-    mixer(1, i) = y[i];    // roll torque about x
-    mixer(2, i) = -x[i];   // pitch torque about y
+    mixer(1, i) = y[i];   // roll torque about x
+    mixer(2, i) = -x[i];  // pitch torque about y
     mixer(3, i) = spin[i] * v.yaw_moment_per_thrust_m;
   }
   mixer_inv_ = mixer.inverse();
 }
 
 void VehicleDynamics::setSetpoint(const Setpoint& sp) noexcept {
-  if (!finite(sp.p_W) || !finite(sp.v_W) || !finite(sp.a_W) || !std::isfinite(sp.yaw_rad) || !std::isfinite(sp.yaw_rate_radps)) {
+  if (!finite(sp.p_W) || !finite(sp.v_W) || !finite(sp.a_W) || !std::isfinite(sp.yaw_rad) ||
+      !std::isfinite(sp.yaw_rate_radps)) {
     ++rejected_;
     return;
   }
@@ -86,8 +89,8 @@ Eigen::Vector4d VehicleDynamics::control() noexcept {
   const Eigen::Vector3d a_cmd = clampNorm(a_raw, g.max_acceleration_mps2);
 
   // Acceleration → thrust direction and collective thrust (drag compensated).
-  Eigen::Vector3d f_des = veh.mass_kg * (a_cmd + Eigen::Vector3d(0, 0, kGravity_mps2)) +
-                          veh.linear_drag_n_per_mps * state_.v_W;
+  Eigen::Vector3d f_des =
+      veh.mass_kg * (a_cmd + Eigen::Vector3d(0, 0, kGravity_mps2)) + veh.linear_drag_n_per_mps * state_.v_W;
   f_des.z() = std::max(f_des.z(), 0.1 * veh.mass_kg * kGravity_mps2);
   const double tilt_max_tan = std::tan(g.max_tilt_rad);
   const double horizontal = f_des.head<2>().norm();
@@ -107,8 +110,8 @@ Eigen::Vector4d VehicleDynamics::control() noexcept {
 
   // Attitude → body rates (geometric attitude error), yaw rate saturated.
   const Eigen::Vector3d e_R = 0.5 * vee(R_des.transpose() * R - R.transpose() * R_des);
-  Eigen::Vector3d omega_cmd = -g.attitude_p_1ps * e_R +
-                              R.transpose() * Eigen::Vector3d(0, 0, setpoint_.yaw_rate_radps);
+  Eigen::Vector3d omega_cmd =
+      -g.attitude_p_1ps * e_R + R.transpose() * Eigen::Vector3d(0, 0, setpoint_.yaw_rate_radps);
   // Yaw rate in W is ω's world z component: limit it there.
   Eigen::Vector3d omega_W = R * omega_cmd;
   omega_W.z() = std::clamp(omega_W.z(), -g.max_yaw_rate_radps, g.max_yaw_rate_radps);
@@ -122,7 +125,8 @@ Eigen::Vector4d VehicleDynamics::control() noexcept {
   // Mixer with yaw last (as autopilots do): thrust, roll and pitch first, then as much of the
   // yaw torque as the motors' range leaves.
   Eigen::Vector4d cmd = mixer_inv_ * Eigen::Vector4d(collective, torque.x(), torque.y(), 0.0);
-  for (int i = 0; i < 4; ++i) cmd[i] = std::clamp(cmd[i], veh.min_thrust_per_motor_n, veh.max_thrust_per_motor_n);
+  for (int i = 0; i < 4; ++i)
+    cmd[i] = std::clamp(cmd[i], veh.min_thrust_per_motor_n, veh.max_thrust_per_motor_n);
   const Eigen::Vector4d yaw = mixer_inv_.col(3) * torque.z();
   double scale = 1.0;
   for (int i = 0; i < 4; ++i) {

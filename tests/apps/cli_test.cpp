@@ -37,7 +37,9 @@ const std::string kSil = SNBV_SIL_EXE;
 const std::string kSource = SNBV_SOURCE_DIR;
 const std::string kBad = kSource + "/tests/data/bad_config/";
 
-Run onboardWith(const std::string& file) { return run(kOnboard + " --config " + file); }
+Run onboardWith(const std::string& file) {
+  return run(kOnboard + " --config " + file);
+}
 
 /// snbv_onboard given tests/data/bad_config/`file` stops with status 2 and prints `message`.
 void expectBadConfig(const std::string& file, const std::string& message) {
@@ -76,7 +78,8 @@ TEST(SnbvOnboard, WithoutItsBusItStopsWithAMessage) {
   // The SIL config's emulated bus hub is not running here: start-up fails cleanly.
   const std::string cfg = ::testing::TempDir() + "/nobus.yaml";
   const std::string state = "service:\n  state_dir: " + ::testing::TempDir() + "/nobus_state\n";
-  ASSERT_TRUE(writeFile(cfg, ("link:\n  transport: emulated\n  emulated_bus: /nonexistent-dir/snbv-canbus\n" + state).c_str()));
+  ASSERT_TRUE(writeFile(
+      cfg, ("link:\n  transport: emulated\n  emulated_bus: /nonexistent-dir/snbv-canbus\n" + state).c_str()));
   const auto r = onboardWith(cfg);
   EXPECT_EQ(r.status, 3) << r.out;
   EXPECT_NE(r.out.find("emulated CAN bus"), std::string::npos) << r.out;
@@ -86,7 +89,9 @@ TEST(SnbvOnboard, SilConfigIsValid) {
   EXPECT_EQ(run(kOnboard + " --check --config " + kSource + "/config/sil_onboard.yaml").status, 0);
 }
 
-TEST(SnbvOnboard, BadCommandLine) { EXPECT_EQ(run(kOnboard + " --frobnicate").status, 64); }
+TEST(SnbvOnboard, BadCommandLine) {
+  EXPECT_EQ(run(kOnboard + " --frobnicate").status, 64);
+}
 
 TEST(SnbvOnboard, UnknownKey) {
   expectBadConfig("unknown_key.yaml",
@@ -184,8 +189,9 @@ std::string stderrOf(const std::string& command, bool journal, int* status) {
   EXPECT_TRUE(writeFile(path, ""));
   struct stat st {};
   EXPECT_EQ(::stat(path.c_str(), &st), 0);
-  const std::string env = journal ? "JOURNAL_STREAM=" + std::to_string(st.st_dev) + ":" + std::to_string(st.st_ino) + " "
-                                  : std::string("-u JOURNAL_STREAM ");
+  const std::string env =
+      journal ? "JOURNAL_STREAM=" + std::to_string(st.st_dev) + ":" + std::to_string(st.st_ino) + " "
+              : std::string("-u JOURNAL_STREAM ");
   *status = run("{ env " + env + command + " 2>>" + path + "; }").status;
   std::ifstream in(path);
   std::stringstream text;
@@ -217,13 +223,15 @@ TEST(SnbvOnboard, BadRosDomainIdIsABadConfiguration) {
   const std::string cfg = " --check --config " + kSource + "/config/onboard.yaml";
   const auto range = run("env ROS_DOMAIN_ID=300 " + kOnboard + cfg);
   EXPECT_EQ(range.status, 2);
-  EXPECT_NE(range.out.find("snbv_onboard: invalid configuration: ROS_DOMAIN_ID:2: dds.domain_id: 300 is out of range"),
+  EXPECT_NE(range.out.find(
+                "snbv_onboard: invalid configuration: ROS_DOMAIN_ID:2: dds.domain_id: 300 is out of range"),
             std::string::npos)
       << range.out;
   for (const char* bad : {"''", "abc", "-1", "'1\n  enabled: true'", "1.5"}) {
     const auto r = run(std::string("env ROS_DOMAIN_ID=") + bad + " " + kOnboard + cfg);
     EXPECT_EQ(r.status, 2) << bad;
-    EXPECT_NE(r.out.find("not a domain number (decimal digits, 0..232; it sets dds.domain_id)"), std::string::npos)
+    EXPECT_NE(r.out.find("not a domain number (decimal digits, 0..232; it sets dds.domain_id)"),
+              std::string::npos)
         << bad << ": " << r.out;
   }
 }
@@ -244,8 +252,10 @@ TEST(SnbvSil, OverridesAreValidatedLikeTheFile) {
   EXPECT_NE(ok.out.find("planner   rhnbv"), std::string::npos) << ok.out;
   const auto bad = run(kSil + " mission --check --mission " + mission + " --planner random");
   EXPECT_EQ(bad.status, 64);
-  EXPECT_NE(bad.out.find("planner: 'random' is not a known choice; allowed: one of: snbv, snbv_random_yaw, rhnbv, frontier"),
-            std::string::npos)
+  EXPECT_NE(
+      bad.out.find(
+          "planner: 'random' is not a known choice; allowed: one of: snbv, snbv_random_yaw, rhnbv, frontier"),
+      std::string::npos)
       << bad.out;
 }
 
@@ -260,7 +270,8 @@ TEST(SnbvSil, TargetMustBeACocoClass) {
 
 TEST(SnbvSil, FliesAShortMissionAndWritesResults) {
   const std::string out = ::testing::TempDir() + "/sil_results";
-  const auto r = run(kSil + " mission --mission " + kSource + "/config/missions/collapsed_room.yaml --duration 20 --out " + out);
+  const auto r = run(kSil + " mission --mission " + kSource +
+                     "/config/missions/collapsed_room.yaml --duration 20 --out " + out);
   EXPECT_EQ(r.status, 0) << r.out;
   EXPECT_NE(r.out.find("running:"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("after 20 s simulated"), std::string::npos) << r.out;
@@ -303,7 +314,8 @@ TEST(SnbvOnboard, EmptyDirectoryAndDeviceConfigsAreRefused) {
   // The planner file likewise, with or without an onboard file.
   const auto planner = run(kOnboard + " --check --planner " + empty);
   EXPECT_EQ(planner.status, 2) << planner.out;
-  const auto both = run(kOnboard + " --check --config " + kSource + "/config/sil_onboard.yaml --planner " + comments);
+  const auto both =
+      run(kOnboard + " --check --config " + kSource + "/config/sil_onboard.yaml --planner " + comments);
   EXPECT_EQ(both.status, 2) << both.out;
   EXPECT_NE(both.out.find("holds no settings"), std::string::npos) << both.out;
 }
@@ -312,7 +324,8 @@ TEST(SnbvOnboard, ConfigsThatCannotRunAreRefusedAtCheck) {
   const std::string dir = ::testing::TempDir();
   const std::pair<const char*, const char*> cases[] = {
       {"mapping:\n  pool_blocks: 4194304\n", ":2: mapping.pool_blocks: needs"},
-      {"planning:\n  bounds: {min_m: [-1000, -1000, -1000], max_m: [1000, 1000, 1000]}\n", ":2: planning.bounds: needs"},
+      {"planning:\n  bounds: {min_m: [-1000, -1000, -1000], max_m: [1000, 1000, 1000]}\n",
+       ":2: planning.bounds: needs"},
       {"perception:\n  camera: {depth_width_px: 4096, depth_height_px: 4096}\n",
        ":2: perception.camera.depth_width_px: 4096x4096 depth frames exceed"},
       {"service:\n  stall_timeout_s: 10\n  threads:\n    control: {period_s: 5, budget_s: 0.002}\n",
@@ -339,10 +352,12 @@ TEST(SnbvSil, EmptyMissionAndOnboardFilesAreRefused) {
   EXPECT_NE(empty.out.find("holds no settings"), std::string::npos) << empty.out;
   ASSERT_TRUE(writeFile(dir + "/onboard.yaml", "# nothing\n"));
   // The planner file beside it (loaded first) is a good one.
-  ASSERT_EQ(std::system(("mkdir -p " + dir + "/planner && cp " + kSource + "/config/planner/snbv.yaml " + dir +
-                         "/planner/").c_str()),
+  ASSERT_EQ(std::system(("mkdir -p " + dir + "/planner && cp " + kSource + "/config/planner/snbv.yaml " +
+                         dir + "/planner/")
+                            .c_str()),
             0);
-  ASSERT_TRUE(writeFile(dir + "/m.yaml", "name: x\nscene: collapsed_room\ntargets: [person]\nonboard_config: onboard.yaml\n"));
+  ASSERT_TRUE(writeFile(dir + "/m.yaml",
+                        "name: x\nscene: collapsed_room\ntargets: [person]\nonboard_config: onboard.yaml\n"));
   const auto onboard = run(kSil + " mission --check --mission " + dir + "/m.yaml");
   EXPECT_EQ(onboard.status, 2) << onboard.out;
   EXPECT_NE(onboard.out.find("onboard.yaml: holds no settings"), std::string::npos) << onboard.out;
@@ -362,19 +377,22 @@ TEST(SnbvSil, WorldRefusesANanWait) {
 
 #if defined(SNBV_SIL_EXE)
 TEST(SnbvSil, SceneWhoseFlightVolumeCannotBePlannedIsRefused) {
-  // A 200 m hall (the largest room a scene may have): the planning grids over its flight volume exceed the memory ceiling.
+  // A 200 m hall (the largest room a scene may have): the planning grids over its flight volume exceed the
+  // memory ceiling.
   const std::string root = ::testing::TempDir() + "/big_scene";
   ASSERT_EQ(std::system(("mkdir -p " + root + "/missions " + root + "/scenes && cp -r " + kSource +
                          "/config/planner " + kSource + "/config/sil_onboard.yaml " + root + "/")
                             .c_str()),
             0);
-  ASSERT_TRUE(writeFile(root + "/scenes/hall.yaml",
-                        "name: hall\nroom: {size_m: [200, 200, 3]}\nstart: {position_m: [1, 1, 1.2], yaw_deg: 0}\n"
-                        "objects:\n  - {name: fridge, class: refrigerator, instance_id: 1, position_m: [3, 3, 0],\n"
-                        "     parts: [{shape: box, position_m: [0, 0, 0.9], size_m: [0.7, 0.7, 1.8]}]}\n"
-                        "targets:\n  - {class: refrigerator, instance_id: 1, position_m: [3, 3, 0.9], roi_margin_m: 0.5}\n"));
-  ASSERT_TRUE(writeFile(root + "/missions/hall.yaml",
-                        "name: hall\nscene: hall\ntargets: [refrigerator]\nonboard_config: ../sil_onboard.yaml\n"));
+  ASSERT_TRUE(writeFile(
+      root + "/scenes/hall.yaml",
+      "name: hall\nroom: {size_m: [200, 200, 3]}\nstart: {position_m: [1, 1, 1.2], yaw_deg: 0}\n"
+      "objects:\n  - {name: fridge, class: refrigerator, instance_id: 1, position_m: [3, 3, 0],\n"
+      "     parts: [{shape: box, position_m: [0, 0, 0.9], size_m: [0.7, 0.7, 1.8]}]}\n"
+      "targets:\n  - {class: refrigerator, instance_id: 1, position_m: [3, 3, 0.9], roi_margin_m: 0.5}\n"));
+  ASSERT_TRUE(
+      writeFile(root + "/missions/hall.yaml",
+                "name: hall\nscene: hall\ntargets: [refrigerator]\nonboard_config: ../sil_onboard.yaml\n"));
   const auto r = run(kSil + " mission --check --mission " + root + "/missions/hall.yaml");
   EXPECT_EQ(r.status, 2) << r.out;
   EXPECT_NE(r.out.find("with the flight volume of"), std::string::npos) << r.out;
@@ -388,7 +406,8 @@ TEST(SnbvOnboard, BuiltInDefaultsWithAPlannerFileAreCheckedToo) {
   ASSERT_TRUE(writeFile(planner, "bounds: {min_m: [-1000, -1000, -1000], max_m: [1000, 1000, 1000]}\n"));
   const auto r = run(kOnboard + " --check --planner " + planner);
   EXPECT_EQ(r.status, 2) << r.out;
-  EXPECT_NE(r.out.find("built-in defaults + " + planner + ": planning.bounds: needs"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("built-in defaults + " + planner + ": planning.bounds: needs"), std::string::npos)
+      << r.out;
 }
 
 // Domain ids that Cyclone would refuse at run time are refused by --check: with DDS Security
@@ -399,9 +418,10 @@ TEST(SnbvOnboard, BuiltInDefaultsWithAPlannerFileAreCheckedToo) {
 TEST(SnbvOnboard, DdsDomainsCycloneWouldRefuseAreRefusedAtCheck) {
   const std::string dir = ::testing::TempDir();
   const auto secure = [](int domain) {
-    return "dds:\n  domain_id: " + std::to_string(domain) + "\n  security:\n    enabled: true\n    identity_ca: /etc/snbv/dds/ca.pem\n"
-      "    identity_certificate: /etc/snbv/dds/vehicle.pem\n    private_key: /etc/snbv/dds/vehicle.key\n"
-      "    permissions_ca: /etc/snbv/dds/ca.pem\n    governance: /etc/snbv/dds/governance.p7s\n"
+    return "dds:\n  domain_id: " + std::to_string(domain) +
+           "\n  security:\n    enabled: true\n    identity_ca: /etc/snbv/dds/ca.pem\n"
+           "    identity_certificate: /etc/snbv/dds/vehicle.pem\n    private_key: /etc/snbv/dds/vehicle.key\n"
+           "    permissions_ca: /etc/snbv/dds/ca.pem\n    governance: /etc/snbv/dds/governance.p7s\n"
            "    permissions: /etc/snbv/dds/permissions.p7s\n";
   };
   const auto file = [&](const std::string& name, const std::string& text) {
@@ -411,24 +431,28 @@ TEST(SnbvOnboard, DdsDomainsCycloneWouldRefuseAreRefusedAtCheck) {
   };
   const auto sec231 = run(kOnboard + " --check --config " + file("dds_sec231", secure(231)));
   EXPECT_EQ(sec231.status, 2) << sec231.out;
-  EXPECT_NE(sec231.out.find("dds.domain_id: domain_id 231 with security enabled: Cyclone's access control accepts "
-                            "0..230 only"),
-            std::string::npos)
+  EXPECT_NE(
+      sec231.out.find("dds.domain_id: domain_id 231 with security enabled: Cyclone's access control accepts "
+                      "0..230 only"),
+      std::string::npos)
       << sec231.out;
   const std::string sec230 = file("dds_sec230", secure(230));
   EXPECT_EQ(run(kOnboard + " --check --config " + sec230).status, 0);
   const auto env231 = run("env ROS_DOMAIN_ID=231 " + kOnboard + " --check --config " + sec230);
   EXPECT_EQ(env231.status, 2) << env231.out;
-  EXPECT_NE(env231.out.find("ROS_DOMAIN_ID:2: dds.domain_id: domain_id 231 with security enabled"), std::string::npos)
+  EXPECT_NE(env231.out.find("ROS_DOMAIN_ID:2: dds.domain_id: domain_id 231 with security enabled"),
+            std::string::npos)
       << env231.out;
   // Without security Cyclone takes 232 (its ports end at 65471), not 233.
   EXPECT_EQ(run(kOnboard + " --check --config " + file("dds232", "dds:\n  domain_id: 232\n")).status, 0);
   EXPECT_EQ(run(kOnboard + " --check --config " + file("dds233", "dds:\n  domain_id: 233\n")).status, 2);
   // The camera domain is not the telemetry domain, from the file or from ROS_DOMAIN_ID.
-  const auto same = run(kOnboard + " --check --config " + file("dds_same", "dds:\n  camera_input:\n    domain_id: 0\n"));
+  const auto same =
+      run(kOnboard + " --check --config " + file("dds_same", "dds:\n  camera_input:\n    domain_id: 0\n"));
   EXPECT_EQ(same.status, 2) << same.out;
   EXPECT_NE(same.out.find("camera_input.domain_id 0 is also dds.domain_id"), std::string::npos) << same.out;
-  const auto env1 = run("env ROS_DOMAIN_ID=1 " + kOnboard + " --check --config " + kSource + "/config/onboard.yaml");
+  const auto env1 =
+      run("env ROS_DOMAIN_ID=1 " + kOnboard + " --check --config " + kSource + "/config/onboard.yaml");
   EXPECT_EQ(env1.status, 2) << env1.out;
   EXPECT_NE(env1.out.find("camera_input.domain_id 1 is also dds.domain_id"), std::string::npos) << env1.out;
 }
@@ -440,7 +464,8 @@ TEST(SnbvOnboard, FramePosesFromTheFrameAreRefusedWithDdsCameraInput) {
   ASSERT_TRUE(writeFile(f, "service:\n  frame_pose:\n    source: frame\n"));
   const auto r = run(kOnboard + " --check --config " + f);
   EXPECT_EQ(r.status, 2) << r.out;
-  EXPECT_NE(r.out.find("service.frame_pose.source 'frame' with DDS camera input"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("service.frame_pose.source 'frame' with DDS camera input"), std::string::npos)
+      << r.out;
   const std::string g = ::testing::TempDir() + "/frame_pose_frame_no_dds.yaml";
   ASSERT_TRUE(writeFile(g, "service:\n  frame_pose:\n    source: frame\ndds:\n  enabled: false\n"));
   EXPECT_EQ(run(kOnboard + " --check --config " + g).status, 0);

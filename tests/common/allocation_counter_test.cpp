@@ -15,7 +15,9 @@ namespace {
 void* volatile g_sink = nullptr;
 }  // namespace
 
-TEST(AllocationCounter, IsActive) { EXPECT_TRUE(snbv::testing::countingActive()); }
+TEST(AllocationCounter, IsActive) {
+  EXPECT_TRUE(snbv::testing::countingActive());
+}
 
 TEST(AllocationCounter, SeesNew) {
   AllocationCounter heap;
@@ -40,7 +42,7 @@ TEST(AllocationCounter, SeesVectorGrowth) {
   AllocationCounter heap;
   for (int i = 0; i < 4; ++i) v.push_back(i);  // within capacity: no allocation
   EXPECT_EQ(heap.count(), 0u);
-  v.push_back(4);                              // growth past capacity
+  v.push_back(4);  // growth past capacity
   g_sink = v.data();
   EXPECT_EQ(heap.count(), 1u);
 }

@@ -78,8 +78,8 @@ TEST(Logger, TruncatesLongTextAndCounts) {
   EXPECT_EQ(log.stats().truncated, 1u);
   log.drain();
   ASSERT_EQ(sink.lines.size(), 1u);
-  EXPECT_EQ(sink.lines[0].size(), 2 + (snbv::LogRecord::kComponentChars - 1) + 2 +
-                                       (snbv::LogRecord::kTextChars - 1));
+  EXPECT_EQ(sink.lines[0].size(),
+            2 + (snbv::LogRecord::kComponentChars - 1) + 2 + (snbv::LogRecord::kTextChars - 1));
 }
 
 TEST(Logger, ThresholdFilters) {
@@ -248,9 +248,9 @@ TEST(JournalStream, MalformedVariableMeansNoJournal) {
   const std::string ino = good.substr(good.find(':') + 1);
   env.set(good);
   EXPECT_TRUE(snbv::isJournalStream(fds[1]));
-  for (const std::string& bad : {std::string(""), std::string(":"), dev + ":", ":" + ino, dev, good + ":1",
-                                dev + ":" + ino + "x", " " + good, dev + ":-" + ino,
-                                dev + ":99999999999999999999999999" + ino}) {
+  for (const std::string& bad :
+       {std::string(""), std::string(":"), dev + ":", ":" + ino, dev, good + ":1", dev + ":" + ino + "x",
+        " " + good, dev + ":-" + ino, dev + ":99999999999999999999999999" + ino}) {
     env.set(bad);
     EXPECT_FALSE(snbv::isJournalStream(fds[1])) << "JOURNAL_STREAM='" << bad << "'";
   }

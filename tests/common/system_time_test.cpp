@@ -1,10 +1,10 @@
 // SystemTimeMap: system-time stamps (ROS 2 headers, camera drivers) on the steady clock and
 // back, with injected clocks and with the real ones.
+#include "snbv/common/system_time.hpp"
+
 #include <gtest/gtest.h>
 
 #include <chrono>
-
-#include "snbv/common/system_time.hpp"
 
 namespace snbv {
 namespace {
@@ -36,7 +36,8 @@ TEST(SystemTimeMap, TheRealClocksAgreeWithinAMillisecond) {
   const auto sys = std::chrono::system_clock::now().time_since_epoch();
   const TimePoint mapped = map.toSteady(TimePoint{std::chrono::duration_cast<Duration>(sys)});
   EXPECT_NEAR(toSeconds(mapped - steady.now()), 0.0, 1e-3);
-  EXPECT_NEAR(toSeconds(map.systemNow().time_since_epoch()), toSeconds(std::chrono::duration_cast<Duration>(sys)), 1.0);
+  EXPECT_NEAR(toSeconds(map.systemNow().time_since_epoch()),
+              toSeconds(std::chrono::duration_cast<Duration>(sys)), 1.0);
 }
 
 }  // namespace

@@ -125,8 +125,9 @@ TEST(ConfigLoader, UnknownKeyNamesLineKeyAndAllowedKeys) {
   EXPECT_EQ(e.kind, ErrorKind::kUnknownKey);
   EXPECT_EQ(e.line, 4);
   EXPECT_EQ(e.key, "inner.gian");
-  EXPECT_EQ(e.message(),
-            "test.yaml:4: inner.gian: unknown key (did you mean 'gain'?); allowed: keys of 'inner': gain, count");
+  EXPECT_EQ(
+      e.message(),
+      "test.yaml:4: inner.gian: unknown key (did you mean 'gain'?); allowed: keys of 'inner': gain, count");
 }
 
 TEST(ConfigLoader, WrongTypeIsReported) {
@@ -165,7 +166,8 @@ TEST(ConfigLoader, DuplicateKeyNamesBothLines) {
   const auto e = loadError("retries: 1\nspeed_mps: 1\nretries: 3\n");
   EXPECT_EQ(e.kind, ErrorKind::kDuplicateKey);
   EXPECT_EQ(e.line, 3);
-  EXPECT_EQ(e.message(), "test.yaml:3: retries: duplicate key (first given at line 1); allowed: each key at most once");
+  EXPECT_EQ(e.message(),
+            "test.yaml:3: retries: duplicate key (first given at line 1); allowed: each key at most once");
 }
 
 TEST(ConfigLoader, DuplicateKeyInNestedSection) {
@@ -222,7 +224,8 @@ TEST(ConfigLoader, CrossKeyCheck) {
   const auto e = loadError("enabled: true\nretries: 7\n");
   EXPECT_EQ(e.kind, ErrorKind::kOutOfRange);
   EXPECT_EQ(e.line, 2);
-  EXPECT_EQ(e.message(), "test.yaml:2: retries: too many retries while enabled; allowed: retries at most 5 when enabled");
+  EXPECT_EQ(e.message(),
+            "test.yaml:2: retries: too many retries while enabled; allowed: retries at most 5 when enabled");
 }
 
 TEST(ConfigLoader, MissingFile) {
@@ -230,7 +233,8 @@ TEST(ConfigLoader, MissingFile) {
   ASSERT_FALSE(r);
   EXPECT_EQ(r.error().kind, ErrorKind::kMissingFile);
   EXPECT_EQ(r.error().message(),
-            "no/such/file.yaml: cannot open config file (No such file or directory); allowed: a readable YAML file");
+            "no/such/file.yaml: cannot open config file (No such file or directory); allowed: a readable "
+            "YAML file");
 }
 
 TEST(ConfigLoader, FailedLoadLeavesDefaultsOfTypedFrontEnd) {
@@ -294,7 +298,8 @@ TEST(ConfigLoader, StrayCommaIsASyntaxErrorNotAHang) {
   }
   auto two = snbv::config::loadText("retries: 1\n---\nretries: 2\n", "two.yaml", sampleSchema());
   ASSERT_FALSE(two);
-  EXPECT_EQ(two.error().message(), "two.yaml:2: more than one YAML document; allowed: one document per config file");
+  EXPECT_EQ(two.error().message(),
+            "two.yaml:2: more than one YAML document; allowed: one document per config file");
   auto one = snbv::config::loadText("---\nretries: 3\n...\n", "one.yaml", sampleSchema());
   ASSERT_TRUE(one) << one.error().message();
   EXPECT_EQ(one->retries, 3);
@@ -330,7 +335,9 @@ TEST(OnboardSchema, EveryLeafKeyHasAMeaning) {
 
 namespace {
 
-std::string tempPath(const std::string& name) { return ::testing::TempDir() + "/loader_" + name; }
+std::string tempPath(const std::string& name) {
+  return ::testing::TempDir() + "/loader_" + name;
+}
 
 void writeText(const std::string& path, const std::string& text) {
   FILE* f = std::fopen(path.c_str(), "w");
@@ -362,7 +369,8 @@ TEST(ConfigLoader, EmptyAndCommentOnlyFilesAreErrors) {
 
 TEST(ConfigLoader, NonRegularFilesAreRefusedBeforeReading) {
   EXPECT_EQ(fileError("/dev/zero").kind, ErrorKind::kBadFile);
-  EXPECT_NE(fileError("/dev/zero").message().find("not a regular file (a character device)"), std::string::npos);
+  EXPECT_NE(fileError("/dev/zero").message().find("not a regular file (a character device)"),
+            std::string::npos);
   EXPECT_EQ(fileError("/dev/null").kind, ErrorKind::kBadFile);
   EXPECT_NE(fileError(::testing::TempDir()).message().find("a directory"), std::string::npos);
   // A FIFO without a writer: refused at once (it used to block the loader forever).
@@ -382,7 +390,8 @@ TEST(ConfigLoader, FilesAboveTheLimitAreRefusedBeforeParsing) {
   writeText(path, text);
   const auto e = fileError(path);
   EXPECT_EQ(e.kind, ErrorKind::kBadFile);
-  EXPECT_NE(e.message().find("above the limit of " + std::to_string(snbv::kMaxConfigFileBytes)), std::string::npos)
+  EXPECT_NE(e.message().find("above the limit of " + std::to_string(snbv::kMaxConfigFileBytes)),
+            std::string::npos)
       << e.message();
   text.resize(snbv::kMaxConfigFileBytes, '#');  // at the limit: read
   writeText(path, text);
@@ -410,7 +419,8 @@ TEST(OnboardConfigFiles, OnboardFileCannotChangeThePlannerFilesKind) {
   ASSERT_FALSE(r);
   EXPECT_EQ(r.error().key, "planning.kind");
   EXPECT_EQ(r.error().kind, ErrorKind::kOutOfRange);
-  EXPECT_NE(r.error().message().find(other + ": planning.kind: differs from the kind of the planner file " + planner),
+  EXPECT_NE(r.error().message().find(other + ": planning.kind: differs from the kind of the planner file " +
+                                     planner),
             std::string::npos)
       << r.error().message();
 

@@ -1,9 +1,8 @@
 // Malformed camera samples written with the raw wire types: each is refused, counted
 // under its reason, and the subscriber keeps delivering good frames.
 
-#include <gtest/gtest.h>
-
 #include <dds/dds.h>
+#include <gtest/gtest.h>
 
 #include <cmath>
 #include <cstring>
@@ -29,14 +28,17 @@ struct RawCamera {
   explicit RawCamera(const Participant& p) {
     const auto& t = p.topics();
     const dds_entity_t pp = p.handle();
-    depth = dds_create_writer(pp, dds_create_topic(pp, &sensor_msgs_msg_dds__Image__desc, t.depth.c_str(), nullptr, nullptr),
-                              nullptr, nullptr);
+    depth = dds_create_writer(
+        pp, dds_create_topic(pp, &sensor_msgs_msg_dds__Image__desc, t.depth.c_str(), nullptr, nullptr),
+        nullptr, nullptr);
     info = dds_create_writer(
-        pp, dds_create_topic(pp, &sensor_msgs_msg_dds__CameraInfo__desc, t.camera_info.c_str(), nullptr, nullptr),
+        pp,
+        dds_create_topic(pp, &sensor_msgs_msg_dds__CameraInfo__desc, t.camera_info.c_str(), nullptr, nullptr),
         nullptr, nullptr);
-    masks = dds_create_writer(
-        pp, dds_create_topic(pp, &snbv_msgs_msg_dds__InstanceMasks__desc, t.instance_masks.c_str(), nullptr, nullptr),
-        nullptr, nullptr);
+    masks = dds_create_writer(pp,
+                              dds_create_topic(pp, &snbv_msgs_msg_dds__InstanceMasks__desc,
+                                               t.instance_masks.c_str(), nullptr, nullptr),
+                              nullptr, nullptr);
   }
 };
 
@@ -64,7 +66,8 @@ struct RawDepth {
   RawDepth(std::uint32_t w, std::uint32_t h, double t_s, char* encoding = k32F) {
     bytes.assign(static_cast<std::size_t>(w) * h * 4, 0);
     im.header.frame_id = kFrame;
-    im.header.stamp = {static_cast<std::int32_t>(t_s), static_cast<std::uint32_t>((t_s - std::floor(t_s)) * 1e9 + 0.5)};
+    im.header.stamp = {static_cast<std::int32_t>(t_s),
+                       static_cast<std::uint32_t>((t_s - std::floor(t_s)) * 1e9 + 0.5)};
     im.width = w;
     im.height = h;
     im.encoding = encoding;
@@ -83,7 +86,8 @@ struct RawMasks {
     px[0] = 0;
     px[1] = 1;
     m.header.frame_id = kFrame;
-    m.header.stamp = {static_cast<std::int32_t>(t_s), static_cast<std::uint32_t>((t_s - std::floor(t_s)) * 1e9 + 0.5)};
+    m.header.stamp = {static_cast<std::int32_t>(t_s),
+                      static_cast<std::uint32_t>((t_s - std::floor(t_s)) * 1e9 + 0.5)};
     m.seq = seq;
     m.width = w;
     m.height = h;

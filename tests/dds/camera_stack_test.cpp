@@ -2,9 +2,8 @@
 // realsense2_camera 4.x defaults), system-time stamps, 16UC1 millimetres or 32FC1 metres
 // (realsense2_camera publishes 16UC1 with a depth scale of 1 mm: ROS_DEPTH_SCALE 0.001 in
 // its constants.h), and the samples a driver must never get into the map.
-#include <gtest/gtest.h>
-
 #include <dds/dds.h>
+#include <gtest/gtest.h>
 
 #include <cmath>
 #include <cstring>
@@ -36,7 +35,8 @@ using testing::waitUntil;
 TEST(DdsCameraTopics, DefaultsAreTheRealSenseDriversAndRelativeNamesGoUnderThePrefix) {
   DdsConfig c;
   const TopicNames t = topicNames(c);
-  EXPECT_EQ(t.depth, "rt/camera/camera/depth/image_rect_raw");  // ros2 topic: /camera/camera/depth/image_rect_raw
+  EXPECT_EQ(t.depth,
+            "rt/camera/camera/depth/image_rect_raw");  // ros2 topic: /camera/camera/depth/image_rect_raw
   EXPECT_EQ(t.camera_info, "rt/camera/camera/depth/camera_info");
   EXPECT_EQ(t.instance_masks, "rt/segmentation/instance_masks");
   EXPECT_EQ(t.pose, "rt/snbv/pose");  // telemetry stays under the prefix
@@ -62,22 +62,23 @@ TEST(DdsCameraStamps, SystemTimeOnTheWireSteadyClockOnBothSides) {
   auto onboard = Participant::create(c);
   ASSERT_TRUE(world && onboard);
   std::vector<TimePoint> got;
-  auto sub = FrameSubscriber::create(*onboard.value(), [&](const DepthImage& d, const InstanceMasks&) {
-    got.push_back(d.stamp);
-  }, &map);
+  auto sub = FrameSubscriber::create(
+      *onboard.value(), [&](const DepthImage& d, const InstanceMasks&) { got.push_back(d.stamp); }, &map);
   auto pub = FramePublisher::create(*world.value(), &map);
   // A raw reader sees what is on the wire.
   const dds_entity_t pp = world.value()->handle();
-  const dds_entity_t raw = dds_create_reader(
-      pp, dds_create_topic(pp, &sensor_msgs_msg_dds__Image__desc, world.value()->topics().depth.c_str(), nullptr, nullptr),
-      nullptr, nullptr);
+  const dds_entity_t raw =
+      dds_create_reader(pp,
+                        dds_create_topic(pp, &sensor_msgs_msg_dds__Image__desc,
+                                         world.value()->topics().depth.c_str(), nullptr, nullptr),
+                        nullptr, nullptr);
   ASSERT_TRUE(sub && pub && raw > 0);
   // The subscriber on all three topics, the raw reader on depth alone.
   ASSERT_TRUE(waitUntil(
       [&] {
         dds_subscription_matched_status_t st{};
-        return pub.value()->matchedReaders() > 0 && dds_get_subscription_matched_status(raw, &st) == DDS_RETCODE_OK &&
-               st.current_count > 0;
+        return pub.value()->matchedReaders() > 0 &&
+               dds_get_subscription_matched_status(raw, &st) == DDS_RETCODE_OK && st.current_count > 0;
       },
       [] {}));
   auto f = makeFrame(32, 24, 32, 24, steady.now() - 40ms, 0.0);  // taken 40 ms ago
@@ -107,22 +108,26 @@ TEST(DdsCameraStamps, FutureStampsNegativeAndNanDepthAreRefusedAndCounted) {
   auto onboard = Participant::create(c);
   ASSERT_TRUE(world && onboard);
   std::uint64_t delivered = 0;
-  auto sub = FrameSubscriber::create(*onboard.value(), [&](const DepthImage&, const InstanceMasks&) { ++delivered; },
-                                     &map);
+  auto sub = FrameSubscriber::create(
+      *onboard.value(), [&](const DepthImage&, const InstanceMasks&) { ++delivered; }, &map);
   ASSERT_TRUE(sub);
   const dds_entity_t pp = world.value()->handle();
   const auto& t = world.value()->topics();
   const dds_entity_t wd = dds_create_writer(
-      pp, dds_create_topic(pp, &sensor_msgs_msg_dds__Image__desc, t.depth.c_str(), nullptr, nullptr), nullptr, nullptr);
-  const dds_entity_t wi = dds_create_writer(
-      pp, dds_create_topic(pp, &sensor_msgs_msg_dds__CameraInfo__desc, t.camera_info.c_str(), nullptr, nullptr), nullptr,
+      pp, dds_create_topic(pp, &sensor_msgs_msg_dds__Image__desc, t.depth.c_str(), nullptr, nullptr), nullptr,
       nullptr);
+  const dds_entity_t wi = dds_create_writer(
+      pp,
+      dds_create_topic(pp, &sensor_msgs_msg_dds__CameraInfo__desc, t.camera_info.c_str(), nullptr, nullptr),
+      nullptr, nullptr);
   ASSERT_TRUE(wd > 0 && wi > 0);
-  ASSERT_TRUE(waitUntil([&] {
-    dds_publication_matched_status_t st{};
-    (void)dds_get_publication_matched_status(wd, &st);
-    return st.current_count > 0;
-  }, [] {}));
+  ASSERT_TRUE(waitUntil(
+      [&] {
+        dds_publication_matched_status_t st{};
+        (void)dds_get_publication_matched_status(wd, &st);
+        return st.current_count > 0;
+      },
+      [] {}));
   sensor_msgs_msg_dds__CameraInfo_ ci{};
   ci.header.frame_id = kFrameId;
   ci.distortion_model = kPlumb;
@@ -133,7 +138,8 @@ TEST(DdsCameraStamps, FutureStampsNegativeAndNanDepthAreRefusedAndCounted) {
   ci.k[5] = 4.0;
   ci.k[8] = 1.0;
   ASSERT_EQ(dds_write(wi, &ci), DDS_RETCODE_OK);
-  ASSERT_TRUE(waitUntil([&] { return sub.value()->stats().info_samples == 1; }, [&] { (void)sub.value()->poll(); }));
+  ASSERT_TRUE(
+      waitUntil([&] { return sub.value()->stats().info_samples == 1; }, [&] { (void)sub.value()->poll(); }));
   std::vector<float> px(16 * 8, 1.0f);
   sensor_msgs_msg_dds__Image_ im{};
   im.header.frame_id = kFrameId;
@@ -166,7 +172,8 @@ TEST(DdsCameraStamps, FutureStampsNegativeAndNanDepthAreRefusedAndCounted) {
 
 /// Integrates every frame the subscriber delivers into a map of its own; returns the
 /// map's snapshot bytes.
-std::string mapOf(DepthEncoding encoding, const std::vector<testing::TestFrame>& frames, const std::string& path) {
+std::string mapOf(DepthEncoding encoding, const std::vector<testing::TestFrame>& frames,
+                  const std::string& path) {
   DdsConfig c = loopbackConfig();
   c.depth_encoding = encoding;
   auto world = Participant::create(c);
@@ -225,8 +232,8 @@ TEST(DdsCameraDepth, PollAllocatesNothingAfterWarmUpWithSystemTimeAndMillimetres
   auto onboard = Participant::create(c);
   ASSERT_TRUE(world && onboard);
   std::uint64_t delivered = 0;
-  auto sub = FrameSubscriber::create(*onboard.value(), [&](const DepthImage&, const InstanceMasks&) { ++delivered; },
-                                     &map);
+  auto sub = FrameSubscriber::create(
+      *onboard.value(), [&](const DepthImage&, const InstanceMasks&) { ++delivered; }, &map);
   auto pub = FramePublisher::create(*world.value(), &map);
   ASSERT_TRUE(sub && pub);
   ASSERT_TRUE(waitUntil([&] { return pub.value()->matchedReaders() > 0; }, [] {}));
@@ -236,12 +243,13 @@ TEST(DdsCameraDepth, PollAllocatesNothingAfterWarmUpWithSystemTimeAndMillimetres
     f.depth.stamp = f.masks.stamp = steady.now();
     ASSERT_TRUE(pub.value()->publish(f.depth, f.masks).isOk());
     const std::uint64_t before = delivered;
-    ASSERT_TRUE(waitUntil([&] { return delivered > before; }, [&] {
-      snbv::testing::AllocationCounter heap;
-      (void)map.refresh();
-      (void)sub.value()->poll();
-      if (i >= 5) poll_allocations += heap.count();
-    }));
+    ASSERT_TRUE(waitUntil([&] { return delivered > before; },
+                          [&] {
+                            snbv::testing::AllocationCounter heap;
+                            (void)map.refresh();
+                            (void)sub.value()->poll();
+                            if (i >= 5) poll_allocations += heap.count();
+                          }));
   }
   EXPECT_EQ(poll_allocations, 0u) << "heap allocations per frame on the system-time, 16UC1 path";
   EXPECT_EQ(sub.value()->stats().rejects.total(), 0u) << sub.value()->lastRejectReason();

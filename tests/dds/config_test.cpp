@@ -8,8 +8,9 @@ namespace {
 
 TEST(DdsConfig, LoadsAndRejectsOutOfRange) {
   DdsConfig c;
-  auto ok = config::loadTextInto("domain_id: 7\nqos:\n  depth_image: {history_depth: 3}\ndepth_encoding: 16UC1\n",
-                                 "test", ddsSchema(), &c);
+  auto ok =
+      config::loadTextInto("domain_id: 7\nqos:\n  depth_image: {history_depth: 3}\ndepth_encoding: 16UC1\n",
+                           "test", ddsSchema(), &c);
   ASSERT_TRUE(ok) << ok.error().message();
   EXPECT_EQ(c.domain_id, 7);
   EXPECT_EQ(c.qos.depth_image.history_depth, 3);

@@ -3,14 +3,13 @@
 // bounded however fast the writer goes; what the KEEP_LAST queues drop is counted.
 
 #include <gtest/gtest.h>
+#include <time.h>
 
 #include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <cstdio>
 #include <thread>
-
-#include <time.h>
 
 #include "frame_link.hpp"
 #include "loopback_env.hpp"
@@ -91,28 +90,33 @@ TEST(DdsFlood, ReaderLoopKeepsItsPeriodAndDropsAreCounted) {
   writer.join();
   // Drain what is left in the (bounded) reader queues.
   const FrameSubscriberStats& st = net.sub->stats();
-  (void)waitUntil([&] { return st.first_seq > 0 && st.mask_samples + st.seq_gaps + st.first_seq - 1u >= written.load(); }, [&] { (void)net.sub->poll(); },
-                  2.0);
+  (void)waitUntil(
+      [&] { return st.first_seq > 0 && st.mask_samples + st.seq_gaps + st.first_seq - 1u >= written.load(); },
+      [&] { (void)net.sub->poll(); }, 2.0);
 
   const std::uint64_t n = written.load();
-  std::printf("flood: %llu frames written (writer max %.2f ms per frame, %.2f ms CPU), %d reader cycles of 20 ms,\n"
-              "       poll max %.2f ms (%.2f ms CPU),\n"
-              "       %llu masks taken, %llu dropped by KEEP_LAST (seq gaps), %llu frames delivered, max %u samples/take\n",
-              static_cast<unsigned long long>(n), writer_max_s * 1e3, writer_cpu_max_s * 1e3, cycles, poll_max_s * 1e3,
-              poll_cpu_max_s * 1e3,
-              static_cast<unsigned long long>(st.mask_samples), static_cast<unsigned long long>(st.seq_gaps),
-              static_cast<unsigned long long>(delivered), st.max_taken_per_poll);
+  std::printf(
+      "flood: %llu frames written (writer max %.2f ms per frame, %.2f ms CPU), %d reader cycles of 20 ms,\n"
+      "       poll max %.2f ms (%.2f ms CPU),\n"
+      "       %llu masks taken, %llu dropped by KEEP_LAST (seq gaps), %llu frames delivered, max %u "
+      "samples/take\n",
+      static_cast<unsigned long long>(n), writer_max_s * 1e3, writer_cpu_max_s * 1e3, cycles,
+      poll_max_s * 1e3, poll_cpu_max_s * 1e3, static_cast<unsigned long long>(st.mask_samples),
+      static_cast<unsigned long long>(st.seq_gaps), static_cast<unsigned long long>(delivered),
+      st.max_taken_per_poll);
   EXPECT_GE(n, 300u) << "the writer did not flood";
-  EXPECT_GT(n, 2u * static_cast<std::uint64_t>(cycles)) << "more frames than the reader can take (2 per poll)";
-  EXPECT_LE(st.max_taken_per_poll, 2u);                 // the structural bound of a poll
+  EXPECT_GT(n, 2u * static_cast<std::uint64_t>(cycles))
+      << "more frames than the reader can take (2 per poll)";
+  EXPECT_LE(st.max_taken_per_poll, 2u);  // the structural bound of a poll
   // Bounded cost per call, whatever the flood (CPU time: wall-clock maxima on a loaded
   // machine include preemption, see the printed figures). A poll touching every queued
   // sample of the flood would cost seconds.
   EXPECT_LT(poll_cpu_max_s, 0.05 * kCpuScale);
-  EXPECT_LT(writer_cpu_max_s, 0.05 * kCpuScale);                    // the writer never stalls on the reader either
-  EXPECT_GE(cycles, 20);                                // the loop kept running at its period
-  EXPECT_GT(st.seq_gaps, 0u);                           // the flood overflowed the queues...
-  EXPECT_EQ(st.mask_samples + st.seq_gaps, n - (st.first_seq - 1u));  // ...and every masks message is accounted for
+  EXPECT_LT(writer_cpu_max_s, 0.05 * kCpuScale);  // the writer never stalls on the reader either
+  EXPECT_GE(cycles, 20);                          // the loop kept running at its period
+  EXPECT_GT(st.seq_gaps, 0u);                     // the flood overflowed the queues...
+  EXPECT_EQ(st.mask_samples + st.seq_gaps,
+            n - (st.first_seq - 1u));  // ...and every masks message is accounted for
   EXPECT_GT(delivered, 0u);
   EXPECT_LE(delivered, st.mask_samples);
 }

@@ -21,7 +21,8 @@ struct FrameLink {
     if (!w || !o) return;
     world = std::move(w).value();
     onboard = std::move(o).value();
-    auto s = FrameSubscriber::create(*onboard, [this](const DepthImage&, const InstanceMasks&) { ++delivered; });
+    auto s =
+        FrameSubscriber::create(*onboard, [this](const DepthImage&, const InstanceMasks&) { ++delivered; });
     if (!s) return;
     sub = std::move(s).value();
     if (with_publisher) {

@@ -1,3 +1,5 @@
+#include "snbv/dds/frames.hpp"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -6,7 +8,6 @@
 
 #include "frame_link.hpp"
 #include "loopback_env.hpp"
-#include "snbv/dds/frames.hpp"
 #include "snbv/testing/allocation_counter.hpp"
 #include "test_frame.hpp"
 
@@ -54,7 +55,8 @@ void roundTrip(DepthEncoding encoding) {
   ASSERT_TRUE(waitUntil([&] { return pub.value()->matchedReaders() > 0; }, [] {}));
 
   std::vector<testing::TestFrame> sent;
-  for (int i = 0; i < 4; ++i) sent.push_back(makeFrame(64, 48, 80, 60, TimePoint{std::chrono::milliseconds(200 * (i + 1))}, i));
+  for (int i = 0; i < 4; ++i)
+    sent.push_back(makeFrame(64, 48, 80, 60, TimePoint{std::chrono::milliseconds(200 * (i + 1))}, i));
   for (auto& f : sent) {
     ASSERT_TRUE(pub.value()->publish(f.depth, f.masks).isOk());
     // One frame at a time: a history depth of 2 must not overwrite anything in this test.
@@ -96,8 +98,12 @@ void roundTrip(DepthEncoding encoding) {
   EXPECT_EQ(st.seq_gaps, 0u);
 }
 
-TEST(DdsFrames, LoopbackFloatDepth) { roundTrip(DepthEncoding::k32FC1); }
-TEST(DdsFrames, LoopbackMillimetreDepth) { roundTrip(DepthEncoding::k16UC1); }
+TEST(DdsFrames, LoopbackFloatDepth) {
+  roundTrip(DepthEncoding::k32FC1);
+}
+TEST(DdsFrames, LoopbackMillimetreDepth) {
+  roundTrip(DepthEncoding::k16UC1);
+}
 
 TEST(DdsFrames, PollAllocatesNothingAfterWarmUp) {
   DdsConfig c = loopbackConfig();
@@ -110,11 +116,12 @@ TEST(DdsFrames, PollAllocatesNothingAfterWarmUp) {
     f.depth.stamp = f.masks.stamp = TimePoint{std::chrono::milliseconds(100 * (i + 1))};
     ASSERT_TRUE(net.pub->publish(f.depth, f.masks).isOk());
     const std::uint64_t before = delivered;
-    ASSERT_TRUE(waitUntil([&] { return delivered > before; }, [&] {
-      snbv::testing::AllocationCounter heap;
-      (void)net.sub->poll();
-      if (i >= 5) poll_allocations += heap.count();  // after warm-up
-    }));
+    ASSERT_TRUE(waitUntil([&] { return delivered > before; },
+                          [&] {
+                            snbv::testing::AllocationCounter heap;
+                            (void)net.sub->poll();
+                            if (i >= 5) poll_allocations += heap.count();  // after warm-up
+                          }));
   }
   const std::uint64_t counted = poll_allocations;
   EXPECT_EQ(counted, 0u) << "heap allocations in FrameSubscriber::poll() after warm-up";
@@ -128,7 +135,8 @@ TEST(DdsFrames, SurvivesAWriterGoingAwayAndANewOneComing) {
   auto onboard = Participant::create(c);
   ASSERT_TRUE(onboard);
   std::size_t delivered = 0;
-  auto sub = FrameSubscriber::create(*onboard.value(), [&](const DepthImage&, const InstanceMasks&) { ++delivered; });
+  auto sub = FrameSubscriber::create(*onboard.value(),
+                                     [&](const DepthImage&, const InstanceMasks&) { ++delivered; });
   ASSERT_TRUE(sub);
   auto f = makeFrame(64, 48, 64, 48, TimePoint{std::chrono::seconds(1)}, 0.0);
   for (int round = 0; round < 3; ++round) {
@@ -136,7 +144,8 @@ TEST(DdsFrames, SurvivesAWriterGoingAwayAndANewOneComing) {
     ASSERT_TRUE(world);
     auto pub = FramePublisher::create(*world.value());
     ASSERT_TRUE(pub);
-    ASSERT_TRUE(waitUntil([&] { return pub.value()->matchedReaders() > 0; }, [&] { (void)sub.value()->poll(); }));
+    ASSERT_TRUE(
+        waitUntil([&] { return pub.value()->matchedReaders() > 0; }, [&] { (void)sub.value()->poll(); }));
     f.depth.stamp = f.masks.stamp = TimePoint{std::chrono::seconds(round + 1)};
     ASSERT_TRUE(pub.value()->publish(f.depth, f.masks).isOk());
     ASSERT_TRUE(waitUntil([&] { return delivered == static_cast<std::size_t>(round + 1); },

@@ -18,11 +18,14 @@ namespace snbv::dds::testing {
 inline constexpr const char* kLoopbackUri =
     "<CycloneDDS><Domain Id=\"any\"><General><Interfaces><NetworkInterface name=\"lo\"/></Interfaces>"
     "<AllowMulticast>false</AllowMulticast></General>"
-    "<Discovery><ParticipantIndex>auto</ParticipantIndex><MaxAutoParticipantIndex>30</MaxAutoParticipantIndex>"
+    "<Discovery><ParticipantIndex>auto</ParticipantIndex><MaxAutoParticipantIndex>30</"
+    "MaxAutoParticipantIndex>"
     "<Peers><Peer Address=\"127.0.0.1\"/></Peers></Discovery></Domain></CycloneDDS>";
 
 /// Points Cyclone at the loopback interface (before the first participant is made).
-inline void useLoopback() { ::setenv("CYCLONEDDS_URI", kLoopbackUri, 1); }
+inline void useLoopback() {
+  ::setenv("CYCLONEDDS_URI", kLoopbackUri, 1);
+}
 
 /// A config on a domain and with a topic prefix derived from this process.
 inline DdsConfig loopbackConfig() {
@@ -41,7 +44,8 @@ inline DdsConfig loopbackConfig() {
 }
 
 /// Calls `step` every 2 ms until `done` holds or `timeout_s` passes. True if done.
-inline bool waitUntil(const std::function<bool()>& done, const std::function<void()>& step, double timeout_s = 5.0) {
+inline bool waitUntil(const std::function<bool()>& done, const std::function<void()>& step,
+                      double timeout_s = 5.0) {
   const auto end = std::chrono::steady_clock::now() + std::chrono::duration<double>(timeout_s);
   while (std::chrono::steady_clock::now() < end) {
     step();

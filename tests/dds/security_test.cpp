@@ -3,9 +3,8 @@
 // subscriber, while a participant holding the vehicle's certificate gets through.
 // Certificates are made here with openssl; the governance and permissions documents are
 // the shipped ones (onboard/dds/security/), signed here by a test permissions CA.
-#include <gtest/gtest.h>
-
 #include <dds/dds.h>
+#include <gtest/gtest.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -29,7 +28,9 @@ using testing::loopbackConfig;
 using testing::makeFrame;
 using testing::waitUntil;
 
-bool run(const std::string& command) { return std::system((command + " >/dev/null 2>&1").c_str()) == 0; }
+bool run(const std::string& command) {
+  return std::system((command + " >/dev/null 2>&1").c_str()) == 0;
+}
 
 /// An identity/permissions CA, the vehicle's certificate and the signed documents in `dir`.
 bool makeCredentials(const std::string& dir) {
@@ -41,10 +42,10 @@ bool makeCredentials(const std::string& dir) {
              "/vehicle.csr -subj '/CN=snbv vehicle/O=snbv'") &&
          run("openssl x509 -req -in " + dir + "/vehicle.csr -CA " + dir + "/ca.pem -CAkey " + dir +
              "/ca.key -CAcreateserial -days 2 -out " + dir + "/vehicle.pem") &&
-         run("openssl smime -sign -text -in " + src + "/governance.xml -out " + dir + "/governance.p7s -signer " + dir +
-             "/ca.pem -inkey " + dir + "/ca.key") &&
-         run("openssl smime -sign -text -in " + src + "/permissions.xml -out " + dir + "/permissions.p7s -signer " +
-             dir + "/ca.pem -inkey " + dir + "/ca.key");
+         run("openssl smime -sign -text -in " + src + "/governance.xml -out " + dir +
+             "/governance.p7s -signer " + dir + "/ca.pem -inkey " + dir + "/ca.key") &&
+         run("openssl smime -sign -text -in " + src + "/permissions.xml -out " + dir +
+             "/permissions.p7s -signer " + dir + "/ca.pem -inkey " + dir + "/ca.key");
 }
 
 constexpr std::int64_t kIntruderStampS = 1000;  // the unauthenticated participant's frames
@@ -57,8 +58,14 @@ TEST(DdsSecurity, AnUnauthenticatedParticipantsFramesNeverReachTheService) {
   ASSERT_TRUE(makeCredentials(dir));
   DdsConfig plain = loopbackConfig();
   DdsConfig secure = plain;
-  secure.security = {true, dir + "/ca.pem", dir + "/vehicle.pem", dir + "/vehicle.key", dir + "/ca.pem",
-                     dir + "/governance.p7s", dir + "/permissions.p7s", ""};
+  secure.security = {true,
+                     dir + "/ca.pem",
+                     dir + "/vehicle.pem",
+                     dir + "/vehicle.key",
+                     dir + "/ca.pem",
+                     dir + "/governance.p7s",
+                     dir + "/permissions.p7s",
+                     ""};
 
   // The intruder: another process on the domain, no security (the same topics, QoS, types).
   const pid_t child = ::fork();
@@ -115,8 +122,9 @@ TEST(DdsSecurity, AnUnauthenticatedParticipantsFramesNeverReachTheService) {
 // Cyclone itself, past our checks: with the security plugins and the shipped documents a
 // participant on 230 is made and one on 231 refused ("Could not find domain 231 in
 // governance"; documents naming 231 or 232 do not parse at all: "Can not parse governance
-// file", tried by hand with <max>232</max>), while without security 231 and 232 are accepted. Our config check says
-// the same (kMaxSecureDomainId; snbv_onboard --check: SnbvOnboard.DdsDomainsCycloneWouldRefuseAreRefusedAtCheck).
+// file", tried by hand with <max>232</max>), while without security 231 and 232 are accepted. Our config
+// check says the same (kMaxSecureDomainId; snbv_onboard --check:
+// SnbvOnboard.DdsDomainsCycloneWouldRefuseAreRefusedAtCheck).
 TEST(DdsSecurity, CycloneRefusesADomainAbove230WithSecurity) {
   if (!run("command -v openssl")) GTEST_SKIP() << "no openssl";
   const std::string dir = ::testing::TempDir() + "/snbv-dds-sec-dom-" + std::to_string(::getpid());
@@ -144,7 +152,8 @@ TEST(DdsSecurity, CycloneRefusesADomainAbove230WithSecurity) {
   dds_qos_t* qos = dds_create_qos();
   for (const auto& [name, value] : props) dds_qset_prop(qos, name, value.c_str());
   const auto accepted = [&](int domain, bool secure) {
-    const dds_entity_t pp = dds_create_participant(static_cast<dds_domainid_t>(domain), secure ? qos : nullptr, nullptr);
+    const dds_entity_t pp =
+        dds_create_participant(static_cast<dds_domainid_t>(domain), secure ? qos : nullptr, nullptr);
     if (pp > 0) (void)dds_delete(pp);
     return pp > 0;
   };

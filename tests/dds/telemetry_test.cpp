@@ -1,3 +1,5 @@
+#include "snbv/dds/telemetry.hpp"
+
 #include <gtest/gtest.h>
 
 #include <array>
@@ -5,7 +7,6 @@
 #include <vector>
 
 #include "loopback_env.hpp"
-#include "snbv/dds/telemetry.hpp"
 #include "snbv/testing/allocation_counter.hpp"
 
 namespace snbv::dds {
@@ -30,7 +31,7 @@ TEST(DdsTelemetry, LoopbackOfEveryTopic) {
   const std::vector<Eigen::Vector3d> path{{0, 0, 1}, {1, 0, 1}, {1, 1, 1.2}};
   const std::vector<double> yaw{0.0, 0.5, 1.0};
   const std::array<TargetReport, 2> targets{TargetReport{"person", TargetState::kFound, {3.0, 4.0, 0.9}},
-                                             TargetReport{"sink", TargetState::kPending}};
+                                            TargetReport{"sink", TargetState::kPending}};
   StatusReport st;
   st.stamp = t;
   st.mode = "acquisition";
@@ -45,13 +46,14 @@ TEST(DdsTelemetry, LoopbackOfEveryTopic) {
   const std::vector<std::array<std::uint8_t, 3>> rgb(6, {255, 0, 51});
 
   // Discovery takes a moment: publish until everything has arrived once.
-  ASSERT_TRUE(waitUntil([&] { return s.pose() && s.path() && s.status() && s.mesh(); }, [&] {
-    (void)p.publishPose(t, {1.0, 2.0, 1.5}, q);
-    (void)p.publishPath(t, path, yaw);
-    (void)p.publishStatus(st);
-    (void)p.publishMesh(t, tri, rgb);
-    (void)s.poll();
-  }));
+  ASSERT_TRUE(waitUntil([&] { return s.pose() && s.path() && s.status() && s.mesh(); },
+                        [&] {
+                          (void)p.publishPose(t, {1.0, 2.0, 1.5}, q);
+                          (void)p.publishPath(t, path, yaw);
+                          (void)p.publishStatus(st);
+                          (void)p.publishMesh(t, tri, rgb);
+                          (void)s.poll();
+                        }));
 
   const PoseSample& pose = *s.pose();
   EXPECT_EQ(pose.stamp, t);
@@ -102,16 +104,17 @@ TEST(DdsTelemetry, OversizedPathAndMeshAreCutAndCounted) {
   const std::vector<Eigen::Vector3d> path(10, Eigen::Vector3d::Ones());
   const std::vector<Eigen::Vector3f> tri(30, Eigen::Vector3f::Ones());
   const std::array<TargetReport, 2> targets{TargetReport{"person", TargetState::kSearching},
-                                             TargetReport{"sink", TargetState::kPending}};
+                                            TargetReport{"sink", TargetState::kPending}};
   StatusReport st;
   st.mode = "search";
   st.targets = targets;
-  ASSERT_TRUE(waitUntil([&] { return sub.value()->path() && sub.value()->mesh() && sub.value()->status(); }, [&] {
-    (void)pub.value()->publishPath(TimePoint{}, path, {});
-    (void)pub.value()->publishMesh(TimePoint{}, tri, {});
-    (void)pub.value()->publishStatus(st);
-    (void)sub.value()->poll();
-  }));
+  ASSERT_TRUE(waitUntil([&] { return sub.value()->path() && sub.value()->mesh() && sub.value()->status(); },
+                        [&] {
+                          (void)pub.value()->publishPath(TimePoint{}, path, {});
+                          (void)pub.value()->publishMesh(TimePoint{}, tri, {});
+                          (void)pub.value()->publishStatus(st);
+                          (void)sub.value()->poll();
+                        }));
   EXPECT_EQ(sub.value()->path()->p_W.size(), 4u);
   EXPECT_EQ(sub.value()->mesh()->vertices_W.size(), 6u);
   EXPECT_TRUE(sub.value()->mesh()->colours.empty());
@@ -145,8 +148,11 @@ TEST(DdsTelemetry, PublishAllocationsAreBounded) {
     (void)pub.value()->publishPose(TimePoint{}, Eigen::Vector3d::Zero(), Eigen::Quaterniond::Identity());
   }
   const std::uint64_t n_pose = heap.count();
-  std::printf("telemetry: heap allocations per write (Cyclone's serdata): mesh 30 tri %.1f, mesh 3000 tri %.1f, pose %.1f\n",
-              static_cast<double>(n_small) / 10.0, static_cast<double>(n_large) / 10.0, static_cast<double>(n_pose) / 10.0);
+  std::printf(
+      "telemetry: heap allocations per write (Cyclone's serdata): mesh 30 tri %.1f, mesh 3000 tri %.1f, pose "
+      "%.1f\n",
+      static_cast<double>(n_small) / 10.0, static_cast<double>(n_large) / 10.0,
+      static_cast<double>(n_pose) / 10.0);
   // Bounded per write: a few fixed ones plus about one per 4 kB of serialised data.
   EXPECT_LE(n_small, 10u * 8u);
   EXPECT_LE(n_large, 10u * (8u + 9000u * 24u / 2048u));

@@ -20,7 +20,8 @@ inline TestFrame makeFrame(int w, int h, int rgb_w, int rgb_h, TimePoint stamp, 
   TestFrame f;
   f.depth_m.resize(static_cast<std::size_t>(w * h));
   for (int v = 0; v < h; ++v)
-    for (int u = 0; u < w; ++u) f.depth_m[static_cast<std::size_t>(v * w + u)] = 0.5f + 0.001f * static_cast<float>(u + v);
+    for (int u = 0; u < w; ++u)
+      f.depth_m[static_cast<std::size_t>(v * w + u)] = 0.5f + 0.001f * static_cast<float>(u + v);
   f.depth_m[0] = std::nanf("");  // "no reading" survives the trip
   f.mask_index.assign(static_cast<std::size_t>(rgb_w * rgb_h), kNoMask);
   for (int v = 0; v < rgb_h / 2; ++v)

@@ -4,4 +4,6 @@
 // tsan test preset passes to every process). Only TSan calls this hook; link it
 // into every test binary that runs a DDS participant (the service's TSan run too).
 extern "C" const char* __tsan_default_suppressions();
-extern "C" const char* __tsan_default_suppressions() { return "race:libddsc.so\n"; }
+extern "C" const char* __tsan_default_suppressions() {
+  return "race:libddsc.so\n";
+}

@@ -12,13 +12,13 @@
 #include <string>
 #include <vector>
 
+#include "fake_vehicle.hpp"
 #include "snbv/firmware_bridge/autopilot_link.hpp"
-#include "snbv/firmware_bridge/dronecan_node.hpp"
 #include "snbv/firmware_bridge/dronecan.hpp"
+#include "snbv/firmware_bridge/dronecan_node.hpp"
 #include "snbv/firmware_bridge/emulated_bus.hpp"
 #include "snbv/sim_autopilot/emulated_autopilot.hpp"
 #include "snbv/testing/allocation_counter.hpp"
-#include "fake_vehicle.hpp"
 #include "temp_dir.hpp"
 
 namespace snbv {
@@ -677,7 +677,9 @@ struct WrappingSil : Sil {
   struct Samples final : PoseSampleSink {
     const Clock* clock = nullptr;
     std::vector<double> lag_s;  // our clock at arrival − the sample's stamp
-    void onPosition(TimePoint t, const Eigen::Vector3d&) noexcept override { lag_s.push_back(toSeconds(clock->now() - t)); }
+    void onPosition(TimePoint t, const Eigen::Vector3d&) noexcept override {
+      lag_s.push_back(toSeconds(clock->now() - t));
+    }
     void onAttitude(TimePoint t, const Eigen::Quaterniond&) noexcept override {
       lag_s.push_back(toSeconds(clock->now() - t));
     }

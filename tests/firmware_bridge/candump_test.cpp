@@ -104,7 +104,8 @@ TEST(Candump, ExecutableDecodesTheSampleLogAndReportsBadLines) {
 TEST(Candump, OverlongLinesAreCountedSkippedAndTheRestIsDecoded) {
   testing::TempDir dir;
   const std::string log = dir.file("long.log");
-  const std::string sample = readFile(std::string(SNBV_SOURCE_DIR) + "/tests/firmware_bridge/data/candump_sample.log");
+  const std::string sample =
+      readFile(std::string(SNBV_SOURCE_DIR) + "/tests/firmware_bridge/data/candump_sample.log");
   {
     std::ofstream f(log, std::ios::binary);
     f << std::string(64u << 20, 'A') << "\n";  // 64 MiB without an end

@@ -9,8 +9,8 @@
 
 #include "snbv/config/loader.hpp"
 #include "snbv/firmware_bridge/autopilot_link.hpp"
-#include "snbv/firmware_bridge/dronecan_node.hpp"
 #include "snbv/firmware_bridge/config_schema.hpp"
+#include "snbv/firmware_bridge/dronecan_node.hpp"
 #include "snbv/firmware_bridge/emulated_bus.hpp"
 #include "snbv/firmware_bridge/ned.hpp"
 #include "snbv/testing/allocation_counter.hpp"
@@ -554,8 +554,9 @@ TEST(LinkConfigSchema, NewKeysAreDescribed) {
 // The link section is strict: every bad value is refused with a message naming the key.
 TEST(LinkConfigSchema, BadValuesAreRefusedWithTheKeyNamed) {
   const auto& schema = linkSchema();
-  auto good = config::loadText("transport: emulated\nemulated_bus: /tmp/bus\nnode_id: 42\nautopilot_node_id: 10\n",
-                               "link.yaml", schema);
+  auto good =
+      config::loadText("transport: emulated\nemulated_bus: /tmp/bus\nnode_id: 42\nautopilot_node_id: 10\n",
+                       "link.yaml", schema);
   ASSERT_TRUE(good) << good.error().message();
   EXPECT_EQ(good->transport, LinkTransportKind::kEmulated);
   struct Bad {

@@ -2,11 +2,12 @@
 // between two stream samples, with the error bounds linear interpolation allows
 // (a · h² / 8 for position, the same for the attitude's angle), and the refusals: before the
 // history, after its newest sample, across a gap, samples out of order or NaN.
+#include "snbv/firmware_bridge/pose_history.hpp"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
 
-#include "snbv/firmware_bridge/pose_history.hpp"
 #include "snbv/testing/allocation_counter.hpp"
 
 namespace snbv {
@@ -14,7 +15,9 @@ namespace {
 
 using std::chrono::milliseconds;
 
-TimePoint at(double s) { return TimePoint{fromSeconds(s)}; }
+TimePoint at(double s) {
+  return TimePoint{fromSeconds(s)};
+}
 
 // A circle of radius 2 m at 0.4 rad/s (0.8 m/s, the vehicle's limit; 0.32 m/s² inward), a
 // vertical wave of 0.3 m at 1 rad/s (0.3 m/s²), yaw along the path, roll wobbling 0.1 rad at
@@ -22,7 +25,9 @@ TimePoint at(double s) { return TimePoint{fromSeconds(s)}; }
 Eigen::Vector3d position(double t) {
   return {2.0 * std::cos(0.4 * t), 2.0 * std::sin(0.4 * t), 1.5 + 0.3 * std::sin(t)};
 }
-double yawOf(double t) { return 0.4 * t + M_PI / 2; }
+double yawOf(double t) {
+  return 0.4 * t + M_PI / 2;
+}
 Eigen::Quaterniond attitude(double t) {
   return Eigen::Quaterniond(Eigen::AngleAxisd(yawOf(t), Eigen::Vector3d::UnitZ()) *
                             Eigen::AngleAxisd(0.1 * std::sin(2.0 * t), Eigen::Vector3d::UnitX()));
@@ -35,7 +40,9 @@ void fill(PoseHistory& h, double t0, double t1) {
   for (double t = t0 + 0.007; t <= t1 + 1e-9; t += 0.02) ASSERT_TRUE(h.addAttitude(at(t), attitude(t)));
 }
 
-double yawFrom(const Eigen::Matrix3d& R) { return std::atan2(R(1, 0), R(0, 0)); }
+double yawFrom(const Eigen::Matrix3d& R) {
+  return std::atan2(R(1, 0), R(0, 0));
+}
 
 TEST(PoseHistory, InterpolatesAnAnalyticTrajectoryWithinTheLinearInterpolationBounds) {
   PoseHistory h(600, 0.2);  // 10 s of attitudes at 50 Hz
@@ -48,7 +55,8 @@ TEST(PoseHistory, InterpolatesAnAnalyticTrajectoryWithinTheLinearInterpolationBo
     Eigen::Isometry3d T;
     ASSERT_EQ(h.lookup(at(t), T), PoseLookup::kOk) << t;
     worst_p = std::max(worst_p, (T.translation() - position(t)).norm());
-    const double dyaw = std::remainder(yawFrom(T.rotation()) - yawFrom(attitude(t).toRotationMatrix()), 2 * M_PI);
+    const double dyaw =
+        std::remainder(yawFrom(T.rotation()) - yawFrom(attitude(t).toRotationMatrix()), 2 * M_PI);
     worst_yaw = std::max(worst_yaw, std::fabs(dyaw));
     worst_angle = std::max(worst_angle, Eigen::Quaterniond(T.rotation()).angularDistance(attitude(t)));
   }
@@ -61,7 +69,9 @@ TEST(PoseHistory, InterpolatesAnAnalyticTrajectoryWithinTheLinearInterpolationBo
 
 TEST(PoseHistory, YawAcrossTheWrapIsInterpolatedTheShortWay) {
   PoseHistory h(8, 0.2);
-  const auto yaw = [](double a) { return Eigen::Quaterniond(Eigen::AngleAxisd(a, Eigen::Vector3d::UnitZ())); };
+  const auto yaw = [](double a) {
+    return Eigen::Quaterniond(Eigen::AngleAxisd(a, Eigen::Vector3d::UnitZ()));
+  };
   ASSERT_TRUE(h.addPosition(at(1.0), Eigen::Vector3d::Zero()));
   ASSERT_TRUE(h.addPosition(at(1.1), Eigen::Vector3d::Zero()));
   ASSERT_TRUE(h.addAttitude(at(1.0), yaw(M_PI - 0.05)));

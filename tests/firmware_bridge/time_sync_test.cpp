@@ -2,13 +2,13 @@
 // delayed and unanswered requests, an autopilot reboot. The protocol is MAVLink TIMESYNC as
 // ArduPilot answers it (GCS_Common.cpp handle_timesync: tc1 = AP_HAL::micros64() * 1000,
 // ts1 echoed); here the answers are computed from the stated "true" autopilot clock.
+#include "snbv/firmware_bridge/time_sync.hpp"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <cstdint>
 #include <random>
-
-#include "snbv/firmware_bridge/time_sync.hpp"
 
 namespace snbv {
 namespace {
@@ -22,9 +22,12 @@ struct TrueClock {
   TimePoint t0;
   [[nodiscard]] std::int64_t at(TimePoint t) const {
     const double dt = toSeconds(t - t0);
-    return static_cast<std::int64_t>(std::llround((toSeconds(t0) + offset_s + dt * (1.0 + drift_ppm * 1e-6)) * 1e9));
+    return static_cast<std::int64_t>(
+        std::llround((toSeconds(t0) + offset_s + dt * (1.0 + drift_ppm * 1e-6)) * 1e9));
   }
-  [[nodiscard]] double offsetAt(TimePoint t) const { return static_cast<double>(at(t)) * 1e-9 - toSeconds(t); }
+  [[nodiscard]] double offsetAt(TimePoint t) const {
+    return static_cast<double>(at(t)) * 1e-9 - toSeconds(t);
+  }
 };
 
 /// Runs `n` request/answer rounds every `period`, each with a random uplink and downlink delay
@@ -104,7 +107,7 @@ TEST(TimeSync, AnAutopilotRebootRestartsTheEstimate) {
 // TIMESYNC's tc1 (int64 ns, micros64() in ArduPilot) does not. Samples on both sides of the
 // wrap must map to the companion times they were taken at.
 TEST(TimeSync, TimeBootMsWrapAfter49DaysMapsToConsecutiveCompanionTimes) {
-  constexpr double kWrapS = 4294967.296;  // 2^32 ms
+  constexpr double kWrapS = 4294967.296;                                                     // 2^32 ms
   const TrueClock truth{kWrapS - 2.0 - 1000.0, 0.0, TimePoint{std::chrono::seconds(1000)}};  // wraps 2 s in
   TimeSyncEstimator est;
   TimePoint now = truth.t0;

@@ -9,11 +9,11 @@
 #include <cmath>
 #include <vector>
 
+#include "fake_vehicle.hpp"
 #include "snbv/firmware_bridge/autopilot_link.hpp"
 #include "snbv/firmware_bridge/emulated_bus.hpp"
 #include "snbv/firmware_bridge/pose_history.hpp"
 #include "snbv/sim_autopilot/emulated_autopilot.hpp"
-#include "fake_vehicle.hpp"
 #include "temp_dir.hpp"
 
 namespace snbv {
@@ -84,7 +84,8 @@ TEST_P(TimesyncSil, AutopilotClockTenSecondsOffIsMappedWithinFiveMillisecondsAnd
   EXPECT_GT(samples.attitudes, 100);
   EXPECT_GT(link.stats().pose_samples_unsynced, 0u);  // the first ones, before the first answers
   double worst = 0.0;
-  for (const auto& s : samples.positions) worst = std::max(worst, std::fabs(toSeconds(s.t) - 100.0 - s.p.x()));
+  for (const auto& s : samples.positions)
+    worst = std::max(worst, std::fabs(toSeconds(s.t) - 100.0 - s.p.x()));
   EXPECT_LT(worst, 0.005);
 }
 

@@ -53,7 +53,8 @@ Fixture& fixture() {
     x->port->setLockstepHub(x->hub.get());
     x->sender = ::socket(AF_UNIX, SOCK_DGRAM | SOCK_CLOEXEC | SOCK_NONBLOCK, 0);
     const sockaddr_un self = address(x->dir + "/sender");
-    if (x->sender < 0 || ::bind(x->sender, reinterpret_cast<const sockaddr*>(&self), sizeof self) != 0) std::abort();
+    if (x->sender < 0 || ::bind(x->sender, reinterpret_cast<const sockaddr*>(&self), sizeof self) != 0)
+      std::abort();
     x->hub_addr = address(x->dir + "/hub");
     x->port_addr = address(x->dir + "/port");
     return x;

@@ -218,7 +218,8 @@ TEST(Integrate, ReadingsBeyondRangeClearFreeSpaceOnly) {
     EXPECT_EQ(r.label_updates, 0u);
   }
   for (const SemanticTsdfMap* m : {map.get(), ref_map.get()}) {
-    for (float x = 0.35f; x < 4.9f; x += 0.1f) EXPECT_EQ(m->stateAt({x, 0.05f, 1.05f}), VoxelState::kFree) << x;
+    for (float x = 0.35f; x < 4.9f; x += 0.1f)
+      EXPECT_EQ(m->stateAt({x, 0.05f, 1.05f}), VoxelState::kFree) << x;
     EXPECT_EQ(m->stateAt({5.15f, 0.05f, 1.05f}), VoxelState::kUnknown);
     EXPECT_EQ(m->stateAt({7.95f, 0.05f, 1.05f}), VoxelState::kUnknown);  // no surface at the reading
     const auto counts = m->countStates();
@@ -388,9 +389,11 @@ TEST(Integrate, OccupiedBehindSurfaceClosesGrazingHoles) {
         free_inside += scene.insideSolid(map->voxelCenter(v).cast<double>());
       }
     });
-    std::printf("occupied_behind_surface=%d: floor columns %d, without OCCUPIED %d; FREE voxels %llu, inside solids %llu\n",
-                behind, columns, holes, static_cast<unsigned long long>(free_total),
-                static_cast<unsigned long long>(free_inside));
+    std::printf(
+        "occupied_behind_surface=%d: floor columns %d, without OCCUPIED %d; FREE voxels %llu, inside solids "
+        "%llu\n",
+        behind, columns, holes, static_cast<unsigned long long>(free_total),
+        static_cast<unsigned long long>(free_inside));
     ASSERT_GT(columns, 1000);
     if (behind) {
       EXPECT_LE(holes, columns / 50);

@@ -80,7 +80,8 @@ octomap::Pointcloud toCloud(const RenderedFrame& f, float max_range_m) {
 /// "WxH" with 16 <= W, H <= 4096: a depth image size.
 bool parseSize(const std::string& text, int* w, int* h) {
   char tail = 0;
-  return std::sscanf(text.c_str(), "%dx%d%c", w, h, &tail) == 2 && *w >= 16 && *w <= 4096 && *h >= 16 && *h <= 4096;
+  return std::sscanf(text.c_str(), "%dx%d%c", w, h, &tail) == 2 && *w >= 16 && *w <= 4096 && *h >= 16 &&
+         *h <= 4096;
 }
 
 }  // namespace

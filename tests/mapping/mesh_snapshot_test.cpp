@@ -2,12 +2,12 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
-#include <cstdio>
 #include <cstddef>
+#include <cstdio>
 #include <cstring>
-#include <limits>
 #include <fstream>
 #include <iterator>
+#include <limits>
 #include <string>
 
 #include "snbv/mapping/integrator.hpp"
@@ -191,7 +191,7 @@ TEST(Snapshot, MeaningIsCheckedNotOnlyTheChecksum) {
   const std::size_t loaded_blocks = target->stats().blocks_in_use;
   constexpr std::size_t kHeader = 64, kBlockHeader = 32;
   const std::size_t nv = 8 * 8 * 8;
-  const std::size_t tsdf0 = kHeader + kBlockHeader;       // first block's first TsdfVoxel
+  const std::size_t tsdf0 = kHeader + kBlockHeader;            // first block's first TsdfVoxel
   const std::size_t labels0 = tsdf0 + nv * sizeof(TsdfVoxel);  // its first LabelVoxel
   const auto patched = [&](std::size_t at, const void* value, std::size_t n) {
     std::string b = good;

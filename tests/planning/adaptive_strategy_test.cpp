@@ -13,7 +13,7 @@ snbv::TerminationConfig config(double rho, int c_thre) {
   return c;
 }
 
-const SemanticTerms kTargetStillRich{5.0, 5.0, 20.0};  // 20 < 10·(5+5)
+const SemanticTerms kTargetStillRich{5.0, 5.0, 20.0};    // 20 < 10·(5+5)
 const SemanticTerms kSurroundDominates{0.1, 0.1, 50.0};  // 50 > 10·0.2
 
 }  // namespace
@@ -101,5 +101,5 @@ TEST(AdaptiveStrategy, FullMissionOverTwoTargets) {
 TEST(AdaptiveStrategy, CriterionIsStrictAndScaledByRho) {
   EXPECT_FALSE(AdaptiveStrategy::surroundDominates({1.0, 1.0, 20.0}, 10.0));  // equal: not ≫
   EXPECT_TRUE(AdaptiveStrategy::surroundDominates({1.0, 1.0, 20.1}, 10.0));
-  EXPECT_FALSE(AdaptiveStrategy::surroundDominates({0.0, 0.0, 0.0}, 10.0));   // nothing to see
+  EXPECT_FALSE(AdaptiveStrategy::surroundDominates({0.0, 0.0, 0.0}, 10.0));  // nothing to see
 }

@@ -32,9 +32,11 @@ struct Brute {
   double body2;
   bool blocked(int x, int y, int z) const {
     const snbv::mapping::GridIndex v{x, y, z};
-    const auto s = vol.contains(v) ? PlanningVolume::stateOf(vol.cell(vol.index(v))) : snbv::mapping::VoxelState::kUnknown;
+    const auto s = vol.contains(v) ? PlanningVolume::stateOf(vol.cell(vol.index(v)))
+                                   : snbv::mapping::VoxelState::kUnknown;
     if (s == snbv::mapping::VoxelState::kFree) return false;
-    if (s == snbv::mapping::VoxelState::kUnknown) return (Eigen::Vector3d(x, y, z) - body).squaredNorm() > body2;
+    if (s == snbv::mapping::VoxelState::kUnknown)
+      return (Eigen::Vector3d(x, y, z) - body).squaredNorm() > body2;
     return true;
   }
   int nearest2(const Eigen::Vector3i& k, int cap) const {
@@ -66,7 +68,8 @@ TEST(ClearanceMap, AgreesWithTheDefinitionEverywhere) {
   for (int i = 0; i < 25; ++i) {
     const snbv::mapping::GridIndex v{coord(rng), coord(rng), height(rng)};
     snbv::testing::setVoxel(*map, v, Fill::kOccupied, 57);
-    snbv::testing::setVoxel(*map, {v.x + 2, v.y, v.z}, Fill::kFree, snbv::kBackgroundClass, 0.0f);  // unknown pocket
+    snbv::testing::setVoxel(*map, {v.x + 2, v.y, v.z}, Fill::kFree, snbv::kBackgroundClass,
+                            0.0f);  // unknown pocket
   }
   PlanningVolume vol(bounds(), kVoxel, 5.2);
   vol.rebuild(*map, 1);
@@ -74,7 +77,8 @@ TEST(ClearanceMap, AgreesWithTheDefinitionEverywhere) {
   const Eigen::Vector3d vehicle(1.38, 0.1, 1.2);  // near the unknown edge: the body ball matters
   const double body_clear = kRadius + 2.0 * kVoxel;
   clearance.rebuild(vol, vehicle, body_clear);
-  const Brute brute{vol, vehicle / kVoxel - Eigen::Vector3d::Constant(0.5), std::pow(body_clear / kVoxel, 2.0)};
+  const Brute brute{vol, vehicle / kVoxel - Eigen::Vector3d::Constant(0.5),
+                    std::pow(body_clear / kVoxel, 2.0)};
   const double threshold2 = std::pow(kRadius / kVoxel + 0.5, 2.0);
   std::uniform_real_distribution<double> u(-1.6, 1.6);
   std::uniform_real_distribution<double> h(-0.1, 1.6);

@@ -83,7 +83,7 @@ TEST(GainEvaluator, TargetVoxelsAreRefinedAndSurroundingsDiscounted) {
   ASSERT_NE(map, nullptr);
   fillBox(*map, {-5, -30, -20}, {19, 30, 30}, Fill::kFree);
   fillBox(*map, {20, -30, -20}, {20, 30, 30}, Fill::kOccupied, kChair);  // wall of chairs
-  fillBox(*map, {20, -2, 3}, {20, 2, 7}, Fill::kOccupied, kPerson);     // a person patch on it
+  fillBox(*map, {20, -2, 3}, {20, 2, 7}, Fill::kOccupied, kPerson);      // a person patch on it
   TargetDistanceField field({0, -40, -20}, {40, 40, 40}, 0.1, 100);
   std::vector<VoxelKey> targets;
   for (int y = -2; y <= 2; ++y)
@@ -243,8 +243,8 @@ TEST(PlanningVolume, TheBrickWalkStopsAtTheFirstBrickThatIsNotAllFree) {
     if (std::fabs(t_run - t_brute) > 0.002f) ++disagree;
     EXPECT_LE(t_run, t_brute + 0.002f) << "ray " << k << " skipped a brick that is not all FREE";
   }
-  EXPECT_GT(stopped, rays / 4);   // the scene stops many rays...
-  EXPECT_LT(stopped, rays);       // ...but not all
+  EXPECT_GT(stopped, rays / 4);     // the scene stops many rays...
+  EXPECT_LT(stopped, rays);         // ...but not all
   EXPECT_LE(disagree, rays / 200);  // corner grazes only
 }
 

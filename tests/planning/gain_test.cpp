@@ -70,7 +70,7 @@ TEST(AddSemanticGain, EmptyTargetListGivesNoDistanceTerms) {
 
 TEST(EdgeFactor, ReciprocalWithGuard) {
   EXPECT_DOUBLE_EQ(edgeFactor(2.0, 0.5, 0.1), 1.0);
-  EXPECT_DOUBLE_EQ(edgeFactor(1.0, 0.0, 0.1), 10.0);   // δ → 0 is clamped
+  EXPECT_DOUBLE_EQ(edgeFactor(1.0, 0.0, 0.1), 10.0);  // δ → 0 is clamped
   EXPECT_DOUBLE_EQ(edgeFactor(1.0, 0.05, 0.1), 10.0);
   EXPECT_TRUE(std::isfinite(edgeFactor(1.0, 0.0, 0.001)));
 }

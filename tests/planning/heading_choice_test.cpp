@@ -6,9 +6,9 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
-#include <utility>
 #include <numbers>
 #include <random>
+#include <utility>
 #include <vector>
 
 #include "snbv/planning/gain_evaluator.hpp"
@@ -35,17 +35,19 @@ PlanningVolume volumeFor(const snbv::mapping::SemanticTsdfMap& map, snbv::ClassI
   return v;
 }
 
-double score(const NodeGain& g, bool semantic) { return semantic ? g.semantic.total() : g.visible; }
+double score(const NodeGain& g, bool semantic) {
+  return semantic ? g.semantic.total() : g.visible;
+}
 
 struct BruteForce {
-  double yaw_rad = 0.0;   ///< the choice rule on exact gains: the middle of the best's plateau
-  double gain = -1.0;     ///< the largest exact gain
+  double yaw_rad = 0.0;  ///< the choice rule on exact gains: the middle of the best's plateau
+  double gain = -1.0;    ///< the largest exact gain
 };
 
 // The exact gain at every whole degree of the window, and the same rule as the panorama's
 // (the middle of the headings within near_best of the largest, around it).
-BruteForce bruteForce(GainEvaluator& eval, const GainContext& ctx, const Eigen::Vector3d& p, const HeadingWindow& w,
-                      double near_best) {
+BruteForce bruteForce(GainEvaluator& eval, const GainContext& ctx, const Eigen::Vector3d& p,
+                      const HeadingWindow& w, double near_best) {
   const int half = std::min(180, static_cast<int>(std::floor(w.half_width_rad / kDeg + 1e-9)));
   std::vector<double> g;
   for (int k = -half; k <= half; ++k) {
@@ -75,7 +77,8 @@ std::unique_ptr<snbv::mapping::SemanticTsdfMap> room(std::mt19937& rng, int clut
   std::uniform_int_distribution<int> c(-35, 12);
   for (int i = 0; i < clutter; ++i) {
     const int x = c(rng), y = c(rng), h = 2 + (c(rng) & 7);
-    fillBox(*map, {x, y, 0}, {x + 2, y + 2, h}, Fill::kOccupied, (i & 1) != 0 ? kChair : snbv::kBackgroundClass);
+    fillBox(*map, {x, y, 0}, {x + 2, y + 2, h}, Fill::kOccupied,
+            (i & 1) != 0 ? kChair : snbv::kBackgroundClass);
   }
   fillBox(*map, {10, -12, 0}, {11, -9, 17}, Fill::kOccupied, kPerson);
   return map;
@@ -88,9 +91,9 @@ struct Case {
 
 struct Agreement {
   int cases = 0;
-  int near_heading = 0;       ///< within one heading step of the brute-force choice
-  int near_or_close = 0;      ///< that, or within near_best + 5 % of the largest gain
-  double worst_ratio = 1.0;   ///< exact gain at the chosen heading over the largest
+  int near_heading = 0;      ///< within one heading step of the brute-force choice
+  int near_or_close = 0;     ///< that, or within near_best + 5 % of the largest gain
+  double worst_ratio = 1.0;  ///< exact gain at the chosen heading over the largest
   double ratio_sum = 0.0;
 };
 
@@ -151,16 +154,18 @@ TEST(HeadingChoice, PanoramaAgreesWithBruteForceAtOneDegree) {
 }
 
 TEST(HeadingChoice, ResolutionSweep) {
-  if (std::getenv("SNBV_HEADING_SWEEP") == nullptr) GTEST_SKIP() << "set SNBV_HEADING_SWEEP=1 to print the sweep";
-  std::printf("| step_deg | rows | cases | within a step | within a step or 5 %% | mean gain ratio | worst |\n");
+  if (std::getenv("SNBV_HEADING_SWEEP") == nullptr)
+    GTEST_SKIP() << "set SNBV_HEADING_SWEEP=1 to print the sweep";
+  std::printf(
+      "| step_deg | rows | cases | within a step | within a step or 5 %% | mean gain ratio | worst |\n");
   std::printf("|---|---|---|---|---|---|---|\n");
   for (const auto& [step, rows] : {std::pair{2.0, 30}, {3.6, 15}, {4.0, 12}, {5.0, 10}, {6.0, 8}}) {
     snbv::YawConfig yaw;
     yaw.step_deg = step;
     yaw.rows = rows;
     const Agreement a = agreement(yaw);
-    std::printf("| %.1f | %d | %d | %d | %d | %.3f | %.3f |\n", step, rows, a.cases, a.near_heading, a.near_or_close,
-                a.ratio_sum / a.cases, a.worst_ratio);
+    std::printf("| %.1f | %d | %d | %d | %d | %.3f | %.3f |\n", step, rows, a.cases, a.near_heading,
+                a.near_or_close, a.ratio_sum / a.cases, a.worst_ratio);
   }
 }
 
@@ -234,7 +239,8 @@ TEST(HeadingChoice, AcquisitionViewsFaceTheTarget) {
   fillBox(*map, {17, -12, 0}, {28, 12, 22}, Fill::kFree);
   for (int z = 0; z <= 22; ++z)
     for (int y = -12; y <= 12; ++y)
-      for (int x = 25; x <= 28; ++x) snbv::testing::setVoxel(*map, {x, y, z}, Fill::kFree, snbv::kBackgroundClass, 0.0f);
+      for (int x = 25; x <= 28; ++x)
+        snbv::testing::setVoxel(*map, {x, y, z}, Fill::kFree, snbv::kBackgroundClass, 0.0f);
   snbv::PlanningConfig c;
   c.bounds.min_m = {-2.4, -2.4, 0.5};
   c.bounds.max_m = {2.4, 2.4, 2.0};
@@ -254,9 +260,11 @@ TEST(HeadingChoice, AcquisitionViewsFaceTheTarget) {
       const PlanResult& r = planner.value()->plan(*map, at, snbv::Deadline::never());
       if (!r.status.isOk() || r.mode != Mode::kAcquisition) break;
       const Eigen::Vector3d d = person - r.goal.p_W;
-      const double dir = std::cos(r.goal.yaw_rad) * d.x() / d.norm() + std::sin(r.goal.yaw_rad) * d.y() / d.norm();
-      std::printf("choose %d view %d at (%.2f %.2f %.2f) yaw %.1f deg: directivity %.2f, nodes %zu\n", choose, i,
-                  r.goal.p_W.x(), r.goal.p_W.y(), r.goal.p_W.z(), r.goal.yaw_rad / kDeg, dir, r.tree_nodes);
+      const double dir =
+          std::cos(r.goal.yaw_rad) * d.x() / d.norm() + std::sin(r.goal.yaw_rad) * d.y() / d.norm();
+      std::printf("choose %d view %d at (%.2f %.2f %.2f) yaw %.1f deg: directivity %.2f, nodes %zu\n", choose,
+                  i, r.goal.p_W.x(), r.goal.p_W.y(), r.goal.p_W.z(), r.goal.yaw_rad / kDeg, dir,
+                  r.tree_nodes);
       sum += dir;
       ++views;
       at = r.goal;
@@ -302,7 +310,8 @@ TEST(HeadingChoice, FaceTargetTakesThePlateauHeadingNearestTheTarget) {
   const HeadingChoice facing = facing_eval.chooseHeading(ctx, p, window);
   std::printf("plateau middle %.1f deg, facing %.1f deg, the centroid at %.1f deg\n", mid.yaw_rad / kDeg,
               facing.yaw_rad / kDeg, toward / kDeg);
-  EXPECT_LT(std::fabs(wrapAngle(facing.yaw_rad - toward)), std::fabs(wrapAngle(mid.yaw_rad - toward)) - 10.0 * kDeg);
+  EXPECT_LT(std::fabs(wrapAngle(facing.yaw_rad - toward)),
+            std::fabs(wrapAngle(mid.yaw_rad - toward)) - 10.0 * kDeg);
   // Still a heading of the plateau: within near_best of the best (the middle's score is too).
   const double best = std::max(mid.score, facing.score);
   EXPECT_GE(facing.score, 0.5 * best - 1e-9);
@@ -312,5 +321,6 @@ TEST(HeadingChoice, FaceTargetTakesThePlateauHeadingNearestTheTarget) {
   EXPECT_DOUBLE_EQ(facing_eval.chooseHeading(no_centre, p, window).yaw_rad, mid.yaw_rad);
   GainContext search = ctx;
   search.semantic = false;
-  EXPECT_DOUBLE_EQ(facing_eval.chooseHeading(search, p, window).yaw_rad, middle_eval.chooseHeading(search, p, window).yaw_rad);
+  EXPECT_DOUBLE_EQ(facing_eval.chooseHeading(search, p, window).yaw_rad,
+                   middle_eval.chooseHeading(search, p, window).yaw_rad);
 }

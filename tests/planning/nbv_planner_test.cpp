@@ -2,9 +2,8 @@
 
 #include <gtest/gtest.h>
 
-#include <cstdio>
-
 #include <algorithm>
+#include <cstdio>
 
 #include "support/map_builder.hpp"
 
@@ -44,11 +43,13 @@ std::unique_ptr<snbv::mapping::SemanticTsdfMap> acquiredTargetRoom(int half_voxe
   fillBox(*map, {-h + 1, -h + 1, 0}, {h - 2, h - 2, 22}, Fill::kFree);
   if (open_wall) {
     for (int z = 0; z <= 22; ++z)
-      for (int y = -h + 1; y <= h - 2; ++y) snbv::testing::setVoxel(*map, {h - 1, y, z}, Fill::kFree, snbv::kBackgroundClass, 0.0f);
+      for (int y = -h + 1; y <= h - 2; ++y)
+        snbv::testing::setVoxel(*map, {h - 1, y, z}, Fill::kFree, snbv::kBackgroundClass, 0.0f);
   }
   for (int z = 0; z <= 17; ++z)
     for (int y = -2; y <= 2; ++y)
-      for (int x = 15; x <= 16; ++x) snbv::testing::setVoxel(*map, {x, y, z}, Fill::kOccupied, kPerson, 1000.0f);
+      for (int x = 15; x <= 16; ++x)
+        snbv::testing::setVoxel(*map, {x, y, z}, Fill::kOccupied, kPerson, 1000.0f);
   fillBox(*map, {10, -15, 0}, {25, -3, 10}, Fill::kOccupied, kChair);
   fillBox(*map, {10, 3, 0}, {25, 15, 10}, Fill::kOccupied, kChair);
   return map;
@@ -95,7 +96,8 @@ TEST(NbvPlanner, FliesTheBestBranchUpToTheExecutionHorizon) {
   const PlanResult& r1 = (*one)->plan(*map, start, snbv::Deadline::never());
   ASSERT_TRUE(r1.status.isOk()) << r1.status.message();
   EXPECT_EQ(r1.trajectory.viewpointCount(), 2u);
-  EXPECT_LE(r1.trajectory.length_m(), std::max(c.rrt.max_edge_m, c.rrt.rewire_radius_m) + 1e-9);  // RRT* parents
+  EXPECT_LE(r1.trajectory.length_m(),
+            std::max(c.rrt.max_edge_m, c.rrt.rewire_radius_m) + 1e-9);  // RRT* parents
   const Eigen::Vector3d b1 = r1.goal.p_W;
 
   c.rrt.execute_m = 3.0;
@@ -186,7 +188,8 @@ TEST(NbvPlanner, StartsFromANearbySafePointWhenTooCloseToAWall) {
   ASSERT_GT(r.trajectory.duration_s(), 0.0);
   EXPECT_NEAR(r.trajectory.sample(0.0).p_W.x(), 0.05, 1e-9);
   // It never flies closer to the wall (x = 0.3 m) than it started.
-  for (double tt = 0.0; tt <= r.trajectory.duration_s(); tt += 0.05) EXPECT_LE(r.trajectory.sample(tt).p_W.x(), 0.05 + 0.051);
+  for (double tt = 0.0; tt <= r.trajectory.duration_s(); tt += 0.05)
+    EXPECT_LE(r.trajectory.sample(tt).p_W.x(), 0.05 + 0.051);
 }
 
 TEST(NbvPlanner, FindsTheTargetThenAcquires) {
@@ -337,8 +340,8 @@ TEST(RhNbvBaseline, IgnoresTheTarget) {
   auto map = knownCore();
   fillBox(*map, {15, -2, 0}, {16, 2, 17}, Fill::kOccupied, kPerson);
   const PlanResult& r = planner->plan(*map, {{0.0, 0.0, 1.0}, 0.0}, snbv::Deadline::never());
-  EXPECT_GT(r.target_voxels, 0u);          // tracked for the record
-  EXPECT_TRUE(r.search_mode);              // but it never switches to acquisition
+  EXPECT_GT(r.target_voxels, 0u);  // tracked for the record
+  EXPECT_TRUE(r.search_mode);      // but it never switches to acquisition
   EXPECT_EQ(r.event, StrategyEvent::kNone);
 }
 

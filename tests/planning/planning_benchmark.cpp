@@ -62,7 +62,9 @@ struct Series {
   void add(double x) { v.push_back(x); }
   double q(double p) {
     std::sort(v.begin(), v.end());
-    return v.empty() ? 0.0 : v[std::min(v.size() - 1, static_cast<std::size_t>(p * static_cast<double>(v.size() - 1) + 0.5))];
+    return v.empty() ? 0.0
+                     : v[std::min(v.size() - 1,
+                                  static_cast<std::size_t>(p * static_cast<double>(v.size() - 1) + 0.5))];
   }
 };
 
@@ -71,7 +73,9 @@ struct Recorded {
   double t_s = 0.0;  ///< simulated time of the recording
 };
 
-std::string source(const std::string& rel) { return std::string(SNBV_SOURCE_DIR) + "/" + rel; }
+std::string source(const std::string& rel) {
+  return std::string(SNBV_SOURCE_DIR) + "/" + rel;
+}
 
 }  // namespace
 
@@ -82,7 +86,8 @@ int main(int argc, char** argv) {
   std::vector<std::string> missions;
   CLI::App app{"planning benchmark: recorded maps, timed plans", "planning_benchmark"};
   app.add_option("--plans", plans)->check(CLI::Range(1, 100000));
-  app.add_option("--at", at_s, "record the map this long after acquisition began [s]")->check(snbv::cli::finiteIn(0.0, 1e6, "s"));
+  app.add_option("--at", at_s, "record the map this long after acquisition began [s]")
+      ->check(snbv::cli::finiteIn(0.0, 1e6, "s"));
   app.add_flag("--record", record);
   app.add_option("missions", missions, "mission names (default: all three)");
   if (const auto status = snbv::cli::parse(app, argc, argv)) return *status;
@@ -93,12 +98,14 @@ int main(int argc, char** argv) {
   Series all_total;
   std::size_t min_views = SIZE_MAX;
   for (const std::string& name : missions) {
-    auto mission = snbv::config::loadFile(source("config/missions/" + name + ".yaml"), snbv::sim::missionSchema());
+    auto mission =
+        snbv::config::loadFile(source("config/missions/" + name + ".yaml"), snbv::sim::missionSchema());
     if (!mission) {
       std::fprintf(stderr, "%s\n", mission.error().message().c_str());
       return 1;
     }
-    auto onboard = snbv::loadOnboardConfig(source("config/sil_onboard.yaml"), source("config/planner/snbv.yaml"));
+    auto onboard =
+        snbv::loadOnboardConfig(source("config/sil_onboard.yaml"), source("config/planner/snbv.yaml"));
     if (!onboard) {
       std::fprintf(stderr, "%s\n", onboard.error().message().c_str());
       return 1;
@@ -114,8 +121,8 @@ int main(int argc, char** argv) {
     const std::filesystem::path pose_path = map_dir / (std::string(stem) + ".pose");
 
     if (record || !std::filesystem::exists(map_path) || !std::filesystem::exists(pose_path)) {
-      std::printf("recording %s: flying the mission (S-NBV, lockstep) to %.0f s into acquisition ...\n", name.c_str(),
-                  at_s);
+      std::printf("recording %s: flying the mission (S-NBV, lockstep) to %.0f s into acquisition ...\n",
+                  name.c_str(), at_s);
       std::fflush(stdout);
       snbv::sim::MissionRunOptions o;
       o.mission = mission.value();
@@ -129,12 +136,14 @@ int main(int argc, char** argv) {
         saved = snbv::mapping::saveSnapshot(map, map_path.c_str()).isOk();
         const Eigen::Vector3d x = s.q_W_B * Eigen::Vector3d::UnitX();
         std::ofstream(pose_path) << s.p_W_B.x() << " " << s.p_W_B.y() << " " << s.p_W_B.z() << " "
-                                 << std::atan2(x.y(), x.x()) << " " << snbv::toSeconds(s.stamp.time_since_epoch()) << "\n";
+                                 << std::atan2(x.y(), x.x()) << " "
+                                 << snbv::toSeconds(s.stamp.time_since_epoch()) << "\n";
       };
       const auto r = snbv::sim::runMission(o);
       if (r) std::printf("  recorded at %.0f s simulated\n", r.value().sim_time_s);
       if (!r || !saved) {
-        std::fprintf(stderr, "recording %s failed: %s\n", name.c_str(), r ? "snapshot not written" : r.error().c_str());
+        std::fprintf(stderr, "recording %s failed: %s\n", name.c_str(),
+                     r ? "snapshot not written" : r.error().c_str());
         return 1;
       }
     }
@@ -149,7 +158,8 @@ int main(int argc, char** argv) {
     {
       std::ifstream in(pose_path);
       // x y z yaw [t]: all four pose values must be there (a truncated file is refused).
-      const bool read = static_cast<bool>(in >> rec.pose.p_W.x() >> rec.pose.p_W.y() >> rec.pose.p_W.z() >> rec.pose.yaw_rad);
+      const bool read = static_cast<bool>(in >> rec.pose.p_W.x() >> rec.pose.p_W.y() >> rec.pose.p_W.z() >>
+                                          rec.pose.yaw_rad);
       if (read && !(in >> rec.t_s)) rec.t_s = -1.0;  // older recordings have no time
       if (!read || !rec.pose.p_W.allFinite() || !std::isfinite(rec.pose.yaw_rad)) {
         std::fprintf(stderr, "%s: bad pose file\n", pose_path.c_str());
@@ -166,14 +176,15 @@ int main(int argc, char** argv) {
     ThreadCpuClock cpu;
     snbv::SteadyClock wall;
 
-    Series total, wall_total, snapshot, targets_s, clearance, tree, gains, headings, view_gains, selection, trajectory, evaluated;
+    Series total, wall_total, snapshot, targets_s, clearance, tree, gains, headings, view_gains, selection,
+        trajectory, evaluated;
     int acquisition = 0;
     // One planner, `plans` iterations from the recorded pose, as in flight: each grows a
     // new tree (reseeded with the previous best branch), evaluates every node and builds
     // the trajectory. The first also builds L_tgt and its distance field d (in flight that
     // happens again only when L_tgt grows enough; see NbvPlanner); it is printed apart.
     auto planner = snbv::planning::NbvPlanner::create(pc, onboard.value().perception.camera,
-                                                       onboard.value().mapping.voxel_size_m, targets, cpu);
+                                                      onboard.value().mapping.voxel_size_m, targets, cpu);
     if (!planner) return 1;
     double first_ms = 0.0, first_targets_ms = 0.0;
     for (int i = 0; i < plans; ++i) {
@@ -203,14 +214,18 @@ int main(int argc, char** argv) {
       min_views = std::min(min_views, r.evaluated_nodes);
       acquisition += r.search_mode ? 0 : 1;
     }
-    std::printf("\n%s, map recorded at %.0f s: %llu free, %llu occupied voxels (%.2f m); pose (%.2f, %.2f, %.2f) yaw %.2f\n",
-                name.c_str(), rec.t_s, static_cast<unsigned long long>(counts.free),
-                static_cast<unsigned long long>(counts.occupied), onboard.value().mapping.voxel_size_m,
-                rec.pose.p_W.x(), rec.pose.p_W.y(), rec.pose.p_W.z(), rec.pose.yaw_rad);
+    std::printf(
+        "\n%s, map recorded at %.0f s: %llu free, %llu occupied voxels (%.2f m); pose (%.2f, %.2f, %.2f) yaw "
+        "%.2f\n",
+        name.c_str(), rec.t_s, static_cast<unsigned long long>(counts.free),
+        static_cast<unsigned long long>(counts.occupied), onboard.value().mapping.voxel_size_m,
+        rec.pose.p_W.x(), rec.pose.p_W.y(), rec.pose.p_W.z(), rec.pose.yaw_rad);
     std::printf("%d plans, max_nodes %lld, %dx%d rays per view, %d in acquisition mode (K = 0)\n", plans,
                 static_cast<long long>(pc.rrt.max_nodes), pc.gain.ray_columns, pc.gain.ray_rows, acquisition);
     std::printf("%-12s %10s %10s   (CPU time of the planning thread)\n", "part", "median ms", "p95 ms");
-    const auto row = [](const char* part, Series& s) { std::printf("%-12s %10.2f %10.2f\n", part, s.q(0.5), s.q(0.95)); };
+    const auto row = [](const char* part, Series& s) {
+      std::printf("%-12s %10.2f %10.2f\n", part, s.q(0.5), s.q(0.95));
+    };
     row("snapshot", snapshot);
     row("L_tgt + d", targets_s);
     row("free space", clearance);
@@ -223,10 +238,12 @@ int main(int argc, char** argv) {
     row("total", total);
     row("total wall", wall_total);
     std::printf("evaluated viewpoints per plan: median %.0f, min %.0f\n", evaluated.q(0.5), evaluated.q(0.0));
-    std::printf("first plan (builds L_tgt and d): %.2f ms, of which L_tgt + d %.2f ms\n", first_ms, first_targets_ms);
+    std::printf("first plan (builds L_tgt and d): %.2f ms, of which L_tgt + d %.2f ms\n", first_ms,
+                first_targets_ms);
   }
-  std::printf("\nall maps: total median %.2f ms, p95 %.2f ms, at least %zu evaluated viewpoints per plan "
-              "(target: <= 100 ms median, <= 200 ms p95, >= 100 views)\n",
-              all_total.q(0.5), all_total.q(0.95), min_views);
+  std::printf(
+      "\nall maps: total median %.2f ms, p95 %.2f ms, at least %zu evaluated viewpoints per plan "
+      "(target: <= 100 ms median, <= 200 ms p95, >= 100 views)\n",
+      all_total.q(0.5), all_total.q(0.95), min_views);
   return 0;
 }

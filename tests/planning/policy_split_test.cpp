@@ -56,8 +56,9 @@ std::string flySequence(snbv::PlannerKind kind, bool choose_yaw) {
   for (int i = 0; i < 6; ++i) {
     const PlanResult& r = planner.value()->plan(*map, at, snbv::Deadline::never());
     char line[200];
-    std::snprintf(line, sizeof line, "%d %d %.4f %.4f %.4f %.4f %.6g\n", static_cast<int>(r.mode), r.status.isOk() ? 1 : 0,
-                  r.goal.p_W.x(), r.goal.p_W.y(), r.goal.p_W.z(), r.goal.yaw_rad, r.best_gain);
+    std::snprintf(line, sizeof line, "%d %d %.4f %.4f %.4f %.4f %.6g\n", static_cast<int>(r.mode),
+                  r.status.isOk() ? 1 : 0, r.goal.p_W.x(), r.goal.p_W.y(), r.goal.p_W.z(), r.goal.yaw_rad,
+                  r.best_gain);
     out << line;
     at = r.goal;
   }

@@ -13,7 +13,9 @@ using namespace snbv::planning;
 
 namespace {
 
-snbv::LimitsConfig paperLimits() { return {}; }  // 0.8 m/s, 0.8 m/s², π/4 rad/s
+snbv::LimitsConfig paperLimits() {
+  return {};
+}  // 0.8 m/s, 0.8 m/s², π/4 rad/s
 
 const SafetyCheck kEverywhereSafe = [](const Eigen::Vector3d&) { return true; };
 
@@ -113,8 +115,10 @@ TEST(Trajectory, RandomBranchesNeverExceedLimits) {
       ASSERT_LE(sp.a_W.norm(), limits.max_acceleration_mps2 + 1e-9);
       const bool corner = (sp.v_W.norm() < 1e-3 || prev.v_W.norm() < 1e-3);  // a viewpoint: direction changes
       if (!corner) {
-        ASSERT_NEAR(((sp.v_W - prev.v_W) / dt - 0.5 * (sp.a_W + prev.a_W)).norm(), 0.0, 0.01) << "trial " << trial << " t " << t;
-        ASSERT_LE((sp.a_W - prev.a_W).norm(), 0.1) << "trial " << trial << " t " << t;  // 2 ms: a jump, not a ramp
+        ASSERT_NEAR(((sp.v_W - prev.v_W) / dt - 0.5 * (sp.a_W + prev.a_W)).norm(), 0.0, 0.01)
+            << "trial " << trial << " t " << t;
+        ASSERT_LE((sp.a_W - prev.a_W).norm(), 0.1)
+            << "trial " << trial << " t " << t;  // 2 ms: a jump, not a ramp
       }
       ASSERT_LE((sp.p_W - prev.p_W).norm(), limits.max_velocity_mps * dt + 1e-9);  // continuous
       ASSERT_LE(std::fabs(wrapAngle(sp.yaw_rad - prev.yaw_rad)), limits.max_yaw_rate_radps * dt + 1e-9);
@@ -170,12 +174,13 @@ TEST(Straighten, KeepsTheNodesThatGoRoundUnsafeSpaceAndThoseBeforeFirst) {
   const SafetyCheck block = [](const Eigen::Vector3d& p) {
     return !(p.x() > 1.0 && p.x() < 2.0 && p.y() > -1.0 && p.y() < 1.0);
   };
-  std::vector<Viewpoint> leg = {{{0, 0, 1}, 0.0}, {{0.5, 1.5, 1}, 0.0}, {{2.5, 1.5, 1}, 0.0}, {{3, 0, 1}, 0.0}};
+  std::vector<Viewpoint> leg = {
+      {{0, 0, 1}, 0.0}, {{0.5, 1.5, 1}, 0.0}, {{2.5, 1.5, 1}, 0.0}, {{3, 0, 1}, 0.0}};
   EXPECT_EQ(straighten(leg, 0, 10.0, block, 0.05), 4u);  // every shortcut crosses the block
 
   // Nodes before `first` (a recovery stretch) stay even where a shortcut would be safe.
-  std::vector<Viewpoint> line = {{{0, 0, 1}, 0.0}, {{1, 0, 1}, 0.0}, {{2, 0, 1}, 0.0}, {{3, 0, 1}, 0.0},
-                                 {{4, 0, 1}, 0.0}};
+  std::vector<Viewpoint> line = {
+      {{0, 0, 1}, 0.0}, {{1, 0, 1}, 0.0}, {{2, 0, 1}, 0.0}, {{3, 0, 1}, 0.0}, {{4, 0, 1}, 0.0}};
   ASSERT_EQ(straighten(line, 1, 0.1, kEverywhereSafe, 0.05), 3u);
   EXPECT_EQ(line[0].p_W.x(), 0.0);
   EXPECT_EQ(line[1].p_W.x(), 1.0);
@@ -188,7 +193,9 @@ TEST(Straighten, KeepsTheNodesThatGoRoundUnsafeSpaceAndThoseBeforeFirst) {
     for (std::size_t i = 1; i < branch.size(); ++i) {
       branch[i].p_W = branch[i - 1].p_W + Eigen::Vector3d(0.8 + 0.2 * u(rng), 0.6 * u(rng), 0.1 * u(rng));
     }
-    const SafetyCheck pillar = [](const Eigen::Vector3d& p) { return (p.head<2>() - Eigen::Vector2d(3.0, 0.5)).norm() > 0.4; };
+    const SafetyCheck pillar = [](const Eigen::Vector3d& p) {
+      return (p.head<2>() - Eigen::Vector2d(3.0, 0.5)).norm() > 0.4;
+    };
     bool start_safe = true;
     for (std::size_t i = 0; i + 1 < branch.size(); ++i) {
       Trajectory t;

@@ -28,7 +28,9 @@ snbv::BoundsConfig box() {
 }
 
 // A wall at x ∈ [1, 1.5] with a door at |y| < 0.8, everything else free.
-bool inWall(const Eigen::Vector3d& p) { return p.x() > 1.0 && p.x() < 1.5 && std::fabs(p.y()) > 0.8; }
+bool inWall(const Eigen::Vector3d& p) {
+  return p.x() > 1.0 && p.x() < 1.5 && std::fabs(p.y()) > 0.8;
+}
 
 FreeSpace wallWorld() {
   FreeSpace fs;
@@ -94,7 +96,8 @@ TEST(ViewpointTree, SameSeedSameTreeOtherSeedOtherTree) {
   auto b = ViewpointTree::create(treeConfig(80, true, 5), box());
   auto c = ViewpointTree::create(treeConfig(80, true, 6), box());
   ASSERT_TRUE(a && b && c);
-  for (auto* t : {&a, &b, &c}) ASSERT_TRUE((**t)->grow(kRoot, {}, wallWorld(), snbv::Deadline::never()).isOk());
+  for (auto* t : {&a, &b, &c})
+    ASSERT_TRUE((**t)->grow(kRoot, {}, wallWorld(), snbv::Deadline::never()).isOk());
   bool all_same = true;
   bool any_diff = false;
   for (std::size_t i = 0; i < 80; ++i) {
@@ -172,7 +175,8 @@ TEST(ViewpointTree, TurnCandidatesAtTheRoot) {
   for (std::size_t k = 1; k <= 3; ++k) {
     EXPECT_EQ(nodes[k].viewpoint.p_W, kRoot.p_W);
     EXPECT_EQ(nodes[k].parent, 0u);
-    EXPECT_NEAR(std::fabs(wrapAngle(nodes[k].viewpoint.yaw_rad - kRoot.yaw_rad)), k == 2 ? 3.14159265 : 1.5707963, 1e-6);
+    EXPECT_NEAR(std::fabs(wrapAngle(nodes[k].viewpoint.yaw_rad - kRoot.yaw_rad)),
+                k == 2 ? 3.14159265 : 1.5707963, 1e-6);
   }
 }
 

@@ -93,7 +93,8 @@ struct Rig {
     ServiceCounters c{};
     for (int i = 0; i < 300; ++i) {
       c = service->counters();
-      if (c.frames_integrated + c.frames_rejected + c.frames_dropped_stale + c.frames_dropped_no_pose >= c.frames_in) {
+      if (c.frames_integrated + c.frames_rejected + c.frames_dropped_stale + c.frames_dropped_no_pose >=
+          c.frames_in) {
         break;
       }
       std::this_thread::sleep_for(10ms);
@@ -132,9 +133,9 @@ TEST(FramePose, FramesOutsideThePoseHistoryAreDroppedAndCountedOthersArePosedFro
   EXPECT_EQ(c.frames_integrated, 0u);
   ASSERT_TRUE(push(-100ms));  // inside: posed and integrated
   c = rig.settle();
-  EXPECT_EQ(c.frames_dropped_no_pose, 2u) << "outside " << c.frames_pose_outside << ", gap " << c.frames_pose_gap
-                                          << ", clock offset " << c.clock_offset_s << " s, "
-                                          << c.timesync_samples << " samples";
+  EXPECT_EQ(c.frames_dropped_no_pose, 2u)
+      << "outside " << c.frames_pose_outside << ", gap " << c.frames_pose_gap << ", clock offset "
+      << c.clock_offset_s << " s, " << c.timesync_samples << " samples";
   EXPECT_EQ(c.frames_integrated + c.frames_rejected, 1u);
   // The autopilot's clock (its time since its start) is mapped: the offset is minus our
   // steady clock's reading at the world's start, give or take the round trip.
@@ -169,10 +170,15 @@ TEST(FramePose, AFrameOlderThanMaxFrameAgeInSystemTimeIsDroppedAndOneFromTheFutu
   ASSERT_GT(rig.cfg.service.max_frame_age_s, 0.2);
   ASSERT_LT(rig.cfg.service.max_frame_age_s, 1.0);
   ASSERT_TRUE(send(-1s));  // a second old in system time: older than max_frame_age_s
-  ASSERT_TRUE(dds::testing::waitUntil([&] { return rig.service->counters().frames_dropped_stale == 1; }, poll));
+  ASSERT_TRUE(
+      dds::testing::waitUntil([&] { return rig.service->counters().frames_dropped_stale == 1; }, poll));
   ASSERT_TRUE(send(-50ms));  // fresh: integrated
   ASSERT_TRUE(dds::testing::waitUntil(
-      [&] { const auto c = rig.service->counters(); return c.frames_integrated + c.frames_rejected == 1; }, poll));
+      [&] {
+        const auto c = rig.service->counters();
+        return c.frames_integrated + c.frames_rejected == 1;
+      },
+      poll));
   ASSERT_TRUE(send(5s));  // from the future: refused by the subscriber, never queued
   // Both the depth image and the masks carry the stamp: each is refused.
   ASSERT_TRUE(dds::testing::waitUntil([&] { return sub.value()->stats().rejects.future_stamp == 2; }, poll));

@@ -80,7 +80,8 @@ class FakeServiceManager {
     }
   }
   [[nodiscard]] bool has(const std::string& prefix) const {
-    return std::any_of(messages.begin(), messages.end(), [&](const auto& m) { return m.second.rfind(prefix, 0) == 0; });
+    return std::any_of(messages.begin(), messages.end(),
+                       [&](const auto& m) { return m.second.rfind(prefix, 0) == 0; });
   }
   std::vector<std::pair<double, std::string>> messages;
 
@@ -107,7 +108,8 @@ std::size_t makeSnapshot(const OnboardConfig& cfg, const std::string& scene_name
   const sim::Scene& s = scene.value();
   for (int i = 0; i < 8; ++i) {
     const double yaw = s.start_yaw_rad + 0.8 * i;
-    const Eigen::Isometry3d T_W_B = Eigen::Translation3d(s.start_p_W) * Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ());
+    const Eigen::Isometry3d T_W_B =
+        Eigen::Translation3d(s.start_p_W) * Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ());
     const Eigen::Isometry3d T_W_C = T_W_B * sim::cameraMount(Eigen::Vector3d(0.1, 0.0, 0.0), 0.0);
     frame.frame_index = static_cast<std::uint64_t>(i);
     if (!camera.value()->render(T_W_C, clock.now(), frame).isOk()) return 0;
@@ -119,8 +121,8 @@ std::size_t makeSnapshot(const OnboardConfig& cfg, const std::string& scene_name
 
 // snbv_onboard as systemd runs it: NOTIFY_SOCKET, WATCHDOG_USEC (watchdog_s) and
 // WATCHDOG_PID set, stdout and stderr into `log_file`. The child's pid (-1: fork failed).
-pid_t startOnboard(const std::string& config_file, const std::string& notify_socket, const std::string& log_file,
-                   double watchdog_s) {
+pid_t startOnboard(const std::string& config_file, const std::string& notify_socket,
+                   const std::string& log_file, double watchdog_s) {
   const pid_t child = ::fork();
   if (child == 0) {
     ::setenv("NOTIFY_SOCKET", notify_socket.c_str(), 1);
@@ -143,7 +145,8 @@ bool stopOnboard(pid_t child, FakeServiceManager& manager, int& wstatus) {
   const auto sent = Clock::now();
   const auto stop_timeout = std::chrono::duration_cast<Clock::duration>(10s * kScale);
   pid_t done = 0;
-  while (Clock::now() < sent + stop_timeout && (done = ::waitpid(child, &wstatus, WNOHANG)) == 0) manager.poll();
+  while (Clock::now() < sent + stop_timeout && (done = ::waitpid(child, &wstatus, WNOHANG)) == 0)
+    manager.poll();
   if (done == 0) {
     ::kill(child, SIGKILL);
     ::waitpid(child, &wstatus, 0);
@@ -196,8 +199,9 @@ TEST(SnbvOnboardProcess, NotifiesReadyStatusWatchdogAndStopsCleanlyOnSigterm) {
   while (Clock::now() < deadline && !flying && !(kScale > 1.0 && manager.has("READY=1"))) {
     manager.poll();
     for (const auto& m : manager.messages) {
-      flying = flying || (m.second.rfind("STATUS=", 0) == 0 && m.second.find("link up") != std::string::npos &&
-                          m.second.find("holding") == std::string::npos);
+      flying =
+          flying || (m.second.rfind("STATUS=", 0) == 0 && m.second.find("link up") != std::string::npos &&
+                     m.second.find("holding") == std::string::npos);
     }
   }
   const auto settle = Clock::now() + 2500ms * kScale;
@@ -214,7 +218,8 @@ TEST(SnbvOnboardProcess, NotifiesReadyStatusWatchdogAndStopsCleanlyOnSigterm) {
   for (int i = 0; i < 5; ++i) manager.poll();
   world->stop();
   std::printf("snbv_onboard stopped %.2f s after SIGTERM\n", stop_s);
-  ASSERT_TRUE(done) << "did not exit within the unit's TimeoutStopSec (10 s, x" << kScale << " here)\n" << dump_log();
+  ASSERT_TRUE(done) << "did not exit within the unit's TimeoutStopSec (10 s, x" << kScale << " here)\n"
+                    << dump_log();
   ASSERT_TRUE(WIFEXITED(wstatus)) << dump_log();
   EXPECT_EQ(WEXITSTATUS(wstatus), 0) << dump_log();
   EXPECT_TRUE(manager.has("STOPPING=1")) << dump_log();

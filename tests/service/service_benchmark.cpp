@@ -70,7 +70,8 @@ int main(int argc, char** argv) {
   }
   const auto start = std::chrono::steady_clock::now();
   double found_at_s = -1.0;
-  while (std::chrono::steady_clock::now() - start < std::chrono::duration<double>(seconds) && !service.missionDone()) {
+  while (std::chrono::steady_clock::now() - start < std::chrono::duration<double>(seconds) &&
+         !service.missionDone()) {
     std::this_thread::sleep_for(std::chrono::milliseconds(100));
     if (found_at_s < 0.0 && service.status().mode != planning::Mode::kSearch) {
       found_at_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
@@ -84,45 +85,57 @@ int main(int argc, char** argv) {
   service.stop();
   log.drain();
 
-  std::printf("SIL mission '%s', %.1f s real time, camera %.0f Hz, %u CPUs; %s\n", scene.c_str(), ran_s, camera_hz,
-              std::thread::hardware_concurrency(),
+  std::printf("SIL mission '%s', %.1f s real time, camera %.0f Hz, %u CPUs; %s\n", scene.c_str(), ran_s,
+              camera_hz, std::thread::hardware_concurrency(),
               found_at_s >= 0.0 ? "target found" : "target not found");
-  if (found_at_s >= 0.0) std::printf("target found (acquisition began) after %.1f s; final mode %s\n", found_at_s, toString(st.mode));
-  std::printf("\n%-10s %-22s %9s %8s %9s %9s %9s %9s\n", "thread", "trigger", "budget_ms", "cycles", "p50_ms", "p99_ms",
-              "max_ms", "overruns");
+  if (found_at_s >= 0.0)
+    std::printf("target found (acquisition began) after %.1f s; final mode %s\n", found_at_s,
+                toString(st.mode));
+  std::printf("\n%-10s %-22s %9s %8s %9s %9s %9s %9s\n", "thread", "trigger", "budget_ms", "cycles", "p50_ms",
+              "p99_ms", "max_ms", "overruns");
   const ThreadsConfig& t = cfg.service.threads;
   const ThreadConfig* rows[] = {&t.ingest, &t.planning, &t.control, &t.telemetry};
   const char* triggers[] = {"frame arrives", "trajectory end", "period", "period"};
   for (std::size_t i = 0; i < kServiceThreadCount; ++i) {
     const CycleSnapshot& s = c.cycles[i];
     char trig[32];
-    if (rows[i]->period_s > 0.0) std::snprintf(trig, sizeof trig, "every %.0f ms", rows[i]->period_s * 1e3);
-    else std::snprintf(trig, sizeof trig, "%s", triggers[i]);
-    std::printf("%-10s %-22s %9.1f %8llu %9.3f %9.3f %9.3f %5llu (%.1f%%)\n", toString(static_cast<ServiceThread>(i)), trig,
-                rows[i]->budget_s * 1e3, static_cast<unsigned long long>(s.cycles), s.p50_s * 1e3, s.p99_s * 1e3,
-                s.max_s * 1e3, static_cast<unsigned long long>(s.overruns),
+    if (rows[i]->period_s > 0.0)
+      std::snprintf(trig, sizeof trig, "every %.0f ms", rows[i]->period_s * 1e3);
+    else
+      std::snprintf(trig, sizeof trig, "%s", triggers[i]);
+    std::printf("%-10s %-22s %9.1f %8llu %9.3f %9.3f %9.3f %5llu (%.1f%%)\n",
+                toString(static_cast<ServiceThread>(i)), trig, rows[i]->budget_s * 1e3,
+                static_cast<unsigned long long>(s.cycles), s.p50_s * 1e3, s.p99_s * 1e3, s.max_s * 1e3,
+                static_cast<unsigned long long>(s.overruns),
                 s.cycles ? 100.0 * static_cast<double>(s.overruns) / static_cast<double>(s.cycles) : 0.0);
   }
-  std::printf("\nframes: %llu rendered, %llu in, %llu integrated, %llu dropped (queue full), %llu dropped (stale), "
-              "%llu rejected; queue high-water %zu of %zu\n",
-              static_cast<unsigned long long>(world->frames()), static_cast<unsigned long long>(c.frames_in),
-              static_cast<unsigned long long>(c.frames_integrated), static_cast<unsigned long long>(c.frames_dropped_full),
-              static_cast<unsigned long long>(c.frames_dropped_stale), static_cast<unsigned long long>(c.frames_rejected),
-              c.frame_queue_high_water, c.frame_queue_capacity);
-  std::printf("map: %zu of %zu blocks (high-water %zu); map lock: longest wait %.1f ms, longest planner snapshot %.1f ms\n",
-              c.map_blocks_in_use, c.map_blocks_capacity, c.map_blocks_high_water, c.map_lock_wait_max_s * 1e3,
-              c.plan_snapshot_max_s * 1e3);
-  std::printf("plans: %llu (%llu flown, %llu hold, %llu overrun, previous kept); setpoints %llu + %llu holds, %llu refused; "
-              "control periods missed %llu; link %s, %llu losses; CAN rings high-water tx %zu rx %zu\n",
-              static_cast<unsigned long long>(c.plans), static_cast<unsigned long long>(c.plans_published),
-              static_cast<unsigned long long>(c.plans_hold), static_cast<unsigned long long>(c.plans_overrun),
-              static_cast<unsigned long long>(c.setpoints_sent), static_cast<unsigned long long>(c.hold_setpoints),
-              static_cast<unsigned long long>(c.setpoints_refused), static_cast<unsigned long long>(c.control_missed_periods),
-              toString(c.link_state), static_cast<unsigned long long>(c.link_losses), c.bus_tx_high_water,
-              c.bus_rx_high_water);
-  std::printf("mesh: %llu published, %llu copy steps put off (map busy), %llu blocks left out; longest map lock hold "
-              "of a mesh copy step %.2f ms\n",
-              static_cast<unsigned long long>(c.meshes), static_cast<unsigned long long>(c.meshes_skipped),
-              static_cast<unsigned long long>(c.mesh_blocks_truncated), c.mesh_lock_hold_max_s * 1e3);
+  std::printf(
+      "\nframes: %llu rendered, %llu in, %llu integrated, %llu dropped (queue full), %llu dropped (stale), "
+      "%llu rejected; queue high-water %zu of %zu\n",
+      static_cast<unsigned long long>(world->frames()), static_cast<unsigned long long>(c.frames_in),
+      static_cast<unsigned long long>(c.frames_integrated),
+      static_cast<unsigned long long>(c.frames_dropped_full),
+      static_cast<unsigned long long>(c.frames_dropped_stale),
+      static_cast<unsigned long long>(c.frames_rejected), c.frame_queue_high_water, c.frame_queue_capacity);
+  std::printf(
+      "map: %zu of %zu blocks (high-water %zu); map lock: longest wait %.1f ms, longest planner snapshot "
+      "%.1f ms\n",
+      c.map_blocks_in_use, c.map_blocks_capacity, c.map_blocks_high_water, c.map_lock_wait_max_s * 1e3,
+      c.plan_snapshot_max_s * 1e3);
+  std::printf(
+      "plans: %llu (%llu flown, %llu hold, %llu overrun, previous kept); setpoints %llu + %llu holds, %llu "
+      "refused; "
+      "control periods missed %llu; link %s, %llu losses; CAN rings high-water tx %zu rx %zu\n",
+      static_cast<unsigned long long>(c.plans), static_cast<unsigned long long>(c.plans_published),
+      static_cast<unsigned long long>(c.plans_hold), static_cast<unsigned long long>(c.plans_overrun),
+      static_cast<unsigned long long>(c.setpoints_sent), static_cast<unsigned long long>(c.hold_setpoints),
+      static_cast<unsigned long long>(c.setpoints_refused),
+      static_cast<unsigned long long>(c.control_missed_periods), toString(c.link_state),
+      static_cast<unsigned long long>(c.link_losses), c.bus_tx_high_water, c.bus_rx_high_water);
+  std::printf(
+      "mesh: %llu published, %llu copy steps put off (map busy), %llu blocks left out; longest map lock hold "
+      "of a mesh copy step %.2f ms\n",
+      static_cast<unsigned long long>(c.meshes), static_cast<unsigned long long>(c.meshes_skipped),
+      static_cast<unsigned long long>(c.mesh_blocks_truncated), c.mesh_lock_hold_max_s * 1e3);
   return 0;
 }

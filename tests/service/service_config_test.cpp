@@ -25,11 +25,16 @@ TEST(ServiceConfig, ShippedFilesAreValid) {
 }
 
 TEST(ServiceConfig, RangesAndRulesAreEnforcedWithTheKeyNamed) {
-  EXPECT_EQ(load("service:\n  targets: [person, chair]\n  threads:\n    control: {period_s: 0.01, budget_s: 0.002, cpu: 1, nice: -5}\n"), "");
+  EXPECT_EQ(load("service:\n  targets: [person, chair]\n  threads:\n    control: {period_s: 0.01, budget_s: "
+                 "0.002, cpu: 1, nice: -5}\n"),
+            "");
   EXPECT_NE(load("service:\n  targets: [unicorn]\n").find("service.targets"), std::string::npos);
-  EXPECT_NE(load("service:\n  threads:\n    ingest: {nice: 40}\n").find("service.threads.ingest.nice"), std::string::npos);
-  EXPECT_NE(load("service:\n  threads:\n    control: {period_s: 0.01, budget_s: 0.02}\n").find("budget"), std::string::npos);
-  EXPECT_NE(load("service:\n  stall_timeout_s: 0.2\n").find("stall_timeout_s"), std::string::npos);  // planning budget 0.5 s
+  EXPECT_NE(load("service:\n  threads:\n    ingest: {nice: 40}\n").find("service.threads.ingest.nice"),
+            std::string::npos);
+  EXPECT_NE(load("service:\n  threads:\n    control: {period_s: 0.01, budget_s: 0.02}\n").find("budget"),
+            std::string::npos);
+  EXPECT_NE(load("service:\n  stall_timeout_s: 0.2\n").find("stall_timeout_s"),
+            std::string::npos);  // planning budget 0.5 s
   EXPECT_NE(load("service:\n  snapshot_file: a/b\n").find("snapshot_file"), std::string::npos);
   EXPECT_NE(load("service:\n  max_frame_age_s: 0\n").find("max_frame_age_s"), std::string::npos);
 }
@@ -44,7 +49,9 @@ TEST(ServiceConfig, SnapshotPathJoinsStateDirAndFile) {
 // ---- What --check accepts, runs (issue 16): derived sizes, rates and paths at load. ----
 
 /// The error of `text` as the loader reports it (empty when valid).
-std::string problemOf(const std::string& text) { return load(text); }
+std::string problemOf(const std::string& text) {
+  return load(text);
+}
 
 TEST(ServiceBudget, MemoryAboveTheCeilingIsRefusedNamingTheLargestPart) {
   // std::bad_alloc at start before: 4 Mi blocks of 8^3 voxels are 33 GB.
@@ -80,17 +87,20 @@ TEST(ServiceBudget, DepthFramesLargerThanTheMapTakesAreRefused) {
 }
 
 TEST(ServiceBudget, ControlPeriodAboveTheSetpointPeriodIsRefused) {
-  const std::string slow = problemOf(
-      "service:\n  stall_timeout_s: 10\n  threads:\n    control: {period_s: 5, budget_s: 0.002}\n");
-  EXPECT_NE(slow.find("test.yaml:4: service.threads.control.period_s: the control period 5 s is longer than the "
-                      "setpoint period 0.05 s"),
-            std::string::npos)
+  const std::string slow =
+      problemOf("service:\n  stall_timeout_s: 10\n  threads:\n    control: {period_s: 5, budget_s: 0.002}\n");
+  EXPECT_NE(
+      slow.find("test.yaml:4: service.threads.control.period_s: the control period 5 s is longer than the "
+                "setpoint period 0.05 s"),
+      std::string::npos)
       << slow;
-  const std::string rate = problemOf("link:\n  setpoint_rate_hz: 100\n");  // control at 50 Hz, setpoints at 100
+  const std::string rate =
+      problemOf("link:\n  setpoint_rate_hz: 100\n");  // control at 50 Hz, setpoints at 100
   EXPECT_NE(rate.find("service.threads.control.period_s"), std::string::npos) << rate;
   EXPECT_EQ(problemOf("link:\n  setpoint_rate_hz: 50\n"), "");
-  const std::string timeout = problemOf("link:\n  autopilot_timeout_s: 0.1\n  setpoint_rate_hz: 5\n"
-                                        "service:\n  threads:\n    control: {period_s: 0.2, budget_s: 0.002}\n");
+  const std::string timeout = problemOf(
+      "link:\n  autopilot_timeout_s: 0.1\n  setpoint_rate_hz: 5\n"
+      "service:\n  threads:\n    control: {period_s: 0.2, budget_s: 0.002}\n");
   EXPECT_NE(timeout.find("test.yaml:2: link.autopilot_timeout_s:"), std::string::npos) << timeout;
 }
 
@@ -98,7 +108,8 @@ TEST(ServiceBudget, StateDirectoryMustBeUsableAtLoad) {
   const std::string file = ::testing::TempDir() + "/budget_state_file";
   std::ofstream(file) << "x";
   const std::string not_dir = problemOf("service:\n  state_dir: " + file + "\n");
-  EXPECT_NE(not_dir.find("test.yaml:2: service.state_dir: " + file + " is not a directory"), std::string::npos)
+  EXPECT_NE(not_dir.find("test.yaml:2: service.state_dir: " + file + " is not a directory"),
+            std::string::npos)
       << not_dir;
   const std::string below_file = problemOf("service:\n  state_dir: " + file + "/state\n");
   EXPECT_NE(below_file.find("service.state_dir"), std::string::npos) << below_file;
@@ -128,7 +139,8 @@ TEST(ServiceBudget, DefaultCeilingIsTheUnitsMemoryMax) {
   ASSERT_NE(at, std::string::npos) << "MemoryMax=<n>M in the unit";
   const std::size_t begin = at + key.size();
   const std::size_t end = text.find_first_not_of("0123456789", begin);
-  ASSERT_TRUE(end != std::string::npos && end > begin && text.compare(end, 2, "M\n") == 0) << "MemoryMax=<n>M in the unit";
+  ASSERT_TRUE(end != std::string::npos && end > begin && text.compare(end, 2, "M\n") == 0)
+      << "MemoryMax=<n>M in the unit";
   EXPECT_EQ(ServiceConfig{}.memory_max_mib, std::stoi(text.substr(begin, end - begin)));
 }
 

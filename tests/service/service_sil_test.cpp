@@ -20,8 +20,8 @@
 #include "snbv/config/loader.hpp"
 #include "snbv/firmware_bridge/emulated_bus.hpp"
 #include "snbv/service/config_schema.hpp"
-#include "snbv/service/load_config.hpp"
 #include "snbv/service/frame_queue.hpp"
+#include "snbv/service/load_config.hpp"
 #include "snbv/service/service.hpp"
 #include "snbv/testing/allocation_counter.hpp"
 
@@ -185,11 +185,15 @@ void checkAllocationsAndRss(Wire wire, double run_s) {
   RecordingNotifier notifier(clock);
   NullTelemetry telemetry;
   AllocationObserver observer;
-  ServiceDeps deps{&clock, companion_stream == nullptr ? &bus : nullptr, &notifier, &telemetry, &log, 1s, &observer, companion_stream};
+  ServiceDeps deps{&clock,    companion_stream == nullptr ? &bus : nullptr,
+                   &notifier, &telemetry,
+                   &log,      1s,
+                   &observer, companion_stream};
   auto service_r = OnboardService::create(cfg, deps);
   ASSERT_TRUE(service_r) << service_r.error().message();
   OnboardService& service = *service_r.value();
-  ASSERT_TRUE(world->start([&](const DepthImage& d, const InstanceMasks& m) { (void)service.pushFrame(d, m); }));
+  ASSERT_TRUE(
+      world->start([&](const DepthImage& d, const InstanceMasks& m) { (void)service.pushFrame(d, m); }));
   if (companion_stream == nullptr) {
     ASSERT_TRUE(bus.open().isOk());
   }
@@ -208,34 +212,45 @@ void checkAllocationsAndRss(Wire wire, double run_s) {
   const auto& pl = c.cycles[1];
   const auto& co = c.cycles[2];
   std::printf(
-      "service SIL (%s) %.0f s: %llu frames in, %llu integrated, %llu dropped full, %llu stale, %llu rejected; "
+      "service SIL (%s) %.0f s: %llu frames in, %llu integrated, %llu dropped full, %llu stale, %llu "
+      "rejected; "
       "%llu control cycles, %llu plans (%llu flown, %llu hold, %llu overrun); map %zu/%zu blocks; link %s\n",
-      wire == Wire::kUdp ? "px4, udp" : wire == Wire::kSerial ? "px4, pty" : "ardupilot, dronecan", run_s,
-      static_cast<unsigned long long>(c.frames_in), static_cast<unsigned long long>(c.frames_integrated),
-      static_cast<unsigned long long>(c.frames_dropped_full), static_cast<unsigned long long>(c.frames_dropped_stale),
+      wire == Wire::kUdp      ? "px4, udp"
+      : wire == Wire::kSerial ? "px4, pty"
+                              : "ardupilot, dronecan",
+      run_s, static_cast<unsigned long long>(c.frames_in),
+      static_cast<unsigned long long>(c.frames_integrated),
+      static_cast<unsigned long long>(c.frames_dropped_full),
+      static_cast<unsigned long long>(c.frames_dropped_stale),
       static_cast<unsigned long long>(c.frames_rejected), static_cast<unsigned long long>(co.cycles),
       static_cast<unsigned long long>(c.plans), static_cast<unsigned long long>(c.plans_published),
       static_cast<unsigned long long>(c.plans_hold), static_cast<unsigned long long>(c.plans_overrun),
       c.map_blocks_in_use, c.map_blocks_capacity, toString(c.link_state));
   std::printf(
       "heap after warm-up: mapping stage %llu over %llu frames, between frames %llu, control %llu over %llu "
-      "cycles; labelling (OpenCV) %.1f per frame; planner max %llu allocations / %.0f kB per plan (%llu plans, "
+      "cycles; labelling (OpenCV) %.1f per frame; planner max %llu allocations / %.0f kB per plan (%llu "
+      "plans, "
       "mean %.0f)\n",
       static_cast<unsigned long long>(observer.mapping_allocations),
       static_cast<unsigned long long>(observer.ingest_measured),
       static_cast<unsigned long long>(observer.ingest_between),
       static_cast<unsigned long long>(observer.control_allocations),
       static_cast<unsigned long long>(observer.control_cycles - AllocationObserver::kWarmupControl - 1),
-      observer.ingest_measured ? static_cast<double>(observer.label_allocations) / static_cast<double>(observer.ingest_measured) : 0.0,
-      static_cast<unsigned long long>(observer.plan_allocations_max), static_cast<double>(observer.plan_bytes_max) / 1024.0,
-      static_cast<unsigned long long>(observer.plans),
-      observer.plans ? static_cast<double>(observer.plan_allocations_total) / static_cast<double>(observer.plans) : 0.0);
-  std::printf("RSS after warm-up %.1f MiB, at the end %.1f MiB (%+.2f MiB)\n", static_cast<double>(rss_warm) / 1048576.0,
-              static_cast<double>(rss_end) / 1048576.0,
+      observer.ingest_measured
+          ? static_cast<double>(observer.label_allocations) / static_cast<double>(observer.ingest_measured)
+          : 0.0,
+      static_cast<unsigned long long>(observer.plan_allocations_max),
+      static_cast<double>(observer.plan_bytes_max) / 1024.0, static_cast<unsigned long long>(observer.plans),
+      observer.plans
+          ? static_cast<double>(observer.plan_allocations_total) / static_cast<double>(observer.plans)
+          : 0.0);
+  std::printf("RSS after warm-up %.1f MiB, at the end %.1f MiB (%+.2f MiB)\n",
+              static_cast<double>(rss_warm) / 1048576.0, static_cast<double>(rss_end) / 1048576.0,
               (static_cast<double>(rss_end) - static_cast<double>(rss_warm)) / 1048576.0);
-  std::printf("cycle p50/p99/max ms: ingest %.2f/%.2f/%.2f, planning %.1f/%.1f/%.1f, control %.3f/%.3f/%.3f\n",
-              in.p50_s * 1e3, in.p99_s * 1e3, in.max_s * 1e3, pl.p50_s * 1e3, pl.p99_s * 1e3, pl.max_s * 1e3,
-              co.p50_s * 1e3, co.p99_s * 1e3, co.max_s * 1e3);
+  std::printf(
+      "cycle p50/p99/max ms: ingest %.2f/%.2f/%.2f, planning %.1f/%.1f/%.1f, control %.3f/%.3f/%.3f\n",
+      in.p50_s * 1e3, in.p99_s * 1e3, in.max_s * 1e3, pl.p50_s * 1e3, pl.p99_s * 1e3, pl.max_s * 1e3,
+      co.p50_s * 1e3, co.p99_s * 1e3, co.max_s * 1e3);
 
   // It flew: frames mapped, plans made, setpoints through the link to the autopilot.
   EXPECT_GT(observer.ingest_measured, kSlowBuild ? 3u : 20u);
@@ -248,7 +263,8 @@ void checkAllocationsAndRss(Wire wire, double run_s) {
   }
   // Every frame is accounted for: integrated, dropped by a rule, rejected, or still queued.
   // (dropped_no_pose: frames before TIMESYNC mapped the autopilot's clock, poses from its stream.)
-  EXPECT_LE(c.frames_integrated + c.frames_dropped_stale + c.frames_rejected + c.frames_dropped_no_pose, c.frames_in);
+  EXPECT_LE(c.frames_integrated + c.frames_dropped_stale + c.frames_rejected + c.frames_dropped_no_pose,
+            c.frames_in);
   EXPECT_GE(c.frames_integrated + c.frames_dropped_stale + c.frames_rejected + c.frames_dropped_no_pose +
                 c.frame_queue_capacity,
             c.frames_in);
@@ -259,7 +275,8 @@ void checkAllocationsAndRss(Wire wire, double run_s) {
   EXPECT_EQ(observer.control_allocations, 0u);
   // OpenCV's connected components (perception's own bound) and OMPL's tree, bounded.
   EXPECT_LE(observer.label_allocations, 8u * observer.ingest_measured);
-  EXPECT_LE(observer.plan_allocations_max, 64u * static_cast<std::uint64_t>(cfg.planning.rrt.max_nodes) + 4096u);
+  EXPECT_LE(observer.plan_allocations_max,
+            64u * static_cast<std::uint64_t>(cfg.planning.rrt.max_nodes) + 4096u);
   // RSS flat: no growth beyond allocator noise once warmed up. Not under ASan: its
   // quarantine keeps every freed block (OpenCV's per-frame one, the planner's) resident for
   // a while, so RSS grows there by design. Not under TSan: its shadow memory (several bytes
@@ -303,7 +320,9 @@ TEST(ServiceSil, AStalledThreadStopsTheWatchdogAndItResumesAfter) {
   RecordingNotifier notifier(clock);
   NullTelemetry telemetry;
   // WATCHDOG=1 every 100 ms (× kScale).
-  ServiceDeps deps{&clock, &bus, &notifier, &telemetry, &log, std::chrono::duration_cast<Duration>(200ms * kScale), nullptr};
+  ServiceDeps deps{&clock,     &bus, &notifier,
+                   &telemetry, &log, std::chrono::duration_cast<Duration>(200ms * kScale),
+                   nullptr};
   auto service_r = OnboardService::create(cfg, deps);
   ASSERT_TRUE(service_r);
   OnboardService& service = *service_r.value();
@@ -452,7 +471,8 @@ TEST(ServiceSil, Issue15OnAnOnboardFaultTheFirstThingSentIsAHold) {
   OnboardConfig cfg = silConfig();
   cfg.service.mesh_period_s = 0.0;
   std::string error;
-  auto world = snbv::testing::SilWorld::create({"collapsed_room", kSlowBuild ? 2.0 : 5.0, 200.0, dir.path()}, cfg, error);
+  auto world = snbv::testing::SilWorld::create({"collapsed_room", kSlowBuild ? 2.0 : 5.0, 200.0, dir.path()},
+                                               cfg, error);
   ASSERT_TRUE(world) << error;
   SteadyClock clock;
   EmulatedBusPort bus(clock, world->hubPath(), dir.path() + "/companion");
@@ -464,7 +484,8 @@ TEST(ServiceSil, Issue15OnAnOnboardFaultTheFirstThingSentIsAHold) {
   auto service_r = OnboardService::create(cfg, deps);
   ASSERT_TRUE(service_r) << service_r.error().message();
   OnboardService& service = *service_r.value();
-  ASSERT_TRUE(world->start([&](const DepthImage& d, const InstanceMasks& m) { (void)service.pushFrame(d, m); }));
+  ASSERT_TRUE(
+      world->start([&](const DepthImage& d, const InstanceMasks& m) { (void)service.pushFrame(d, m); }));
   ASSERT_TRUE(bus.open().isOk());
   ASSERT_TRUE(service.start().isOk());
   auto waitFor = [&](auto pred, double limit_s) {
@@ -475,7 +496,8 @@ TEST(ServiceSil, Issue15OnAnOnboardFaultTheFirstThingSentIsAHold) {
     }
     return false;
   };
-  ASSERT_TRUE(waitFor([&] { return service.counters().setpoints_sent > 40 && !service.status().holding; }, 20.0));
+  ASSERT_TRUE(
+      waitFor([&] { return service.counters().setpoints_sent > 40 && !service.status().holding; }, 20.0));
   EXPECT_EQ(service.counters().failure_holds, 0u);
   const double stall_s = cfg.service.stall_timeout_s * 2.0;
   service.injectStall(ServiceThread::kPlanning, fromSeconds(stall_s));

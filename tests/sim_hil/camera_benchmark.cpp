@@ -14,14 +14,16 @@ void cameraFrame(benchmark::State& state, const char* scene_name, bool noisy, in
   snbv::sim::TessellationConfig tess;
   tess.segments = segments;
   tess.rings = segments / 2;
-  auto scene = snbv::sim::loadScene(snbv::sim::scenePath(std::string(SNBV_SOURCE_DIR) + "/config/scenes", scene_name), tess);
+  auto scene = snbv::sim::loadScene(
+      snbv::sim::scenePath(std::string(SNBV_SOURCE_DIR) + "/config/scenes", scene_name), tess);
   if (!scene) {
     state.SkipWithError(scene.error().c_str());
     return;
   }
   snbv::sim::SimCameraConfig cc;
   cc.noise.depth = noisy ? snbv::sim::DepthNoise::kRealSense : snbv::sim::DepthNoise::kNone;
-  cc.noise.segmentation = noisy ? snbv::sim::SegmentationNoise::kRealistic : snbv::sim::SegmentationNoise::kClean;
+  cc.noise.segmentation =
+      noisy ? snbv::sim::SegmentationNoise::kRealistic : snbv::sim::SegmentationNoise::kClean;
   auto camera = snbv::sim::SimCamera::create(scene.value(), cc);
   if (!camera) {
     state.SkipWithError(camera.error().c_str());
@@ -35,7 +37,8 @@ void cameraFrame(benchmark::State& state, const char* scene_name, bool noisy, in
   for (auto _ : state) {
     Eigen::Isometry3d T_W_B = Eigen::Isometry3d::Identity();
     T_W_B.translation() = s.start_p_W;
-    T_W_B.linear() = Eigen::AngleAxisd(s.start_yaw_rad + 0.2618 * k++, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+    T_W_B.linear() =
+        Eigen::AngleAxisd(s.start_yaw_rad + 0.2618 * k++, Eigen::Vector3d::UnitZ()).toRotationMatrix();
     frame.frame_index = static_cast<std::uint64_t>(k);
     const snbv::Status st = camera.value()->render(T_W_B * T_B_C, snbv::TimePoint{}, frame);
     benchmark::DoNotOptimize(st);
@@ -49,8 +52,8 @@ void cameraFrame(benchmark::State& state, const char* scene_name, bool noisy, in
 
 }  // namespace
 
-#define SCENE_BENCH(NAME)                                                                          \
-  BENCHMARK_CAPTURE(cameraFrame, NAME##_clean, #NAME, false)->Unit(benchmark::kMillisecond);     \
+#define SCENE_BENCH(NAME)                                                                    \
+  BENCHMARK_CAPTURE(cameraFrame, NAME##_clean, #NAME, false)->Unit(benchmark::kMillisecond); \
   BENCHMARK_CAPTURE(cameraFrame, NAME##_noisy, #NAME, true)->Unit(benchmark::kMillisecond);
 
 SCENE_BENCH(collapsed_room)
@@ -59,7 +62,9 @@ SCENE_BENCH(kitchen_dining_multi)
 SCENE_BENCH(warehouse_aisles)
 SCENE_BENCH(apartment_rooms)
 // Coarser tessellation of curved primitives (16 segments instead of 24): what it buys.
-BENCHMARK_CAPTURE(cameraFrame, collapsed_room_clean_16seg, "collapsed_room", false, 16)->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(cameraFrame, apartment_rooms_clean_16seg, "apartment_rooms", false, 16)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(cameraFrame, collapsed_room_clean_16seg, "collapsed_room", false, 16)
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(cameraFrame, apartment_rooms_clean_16seg, "apartment_rooms", false, 16)
+    ->Unit(benchmark::kMillisecond);
 
 BENCHMARK_MAIN();

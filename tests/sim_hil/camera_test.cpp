@@ -59,9 +59,10 @@ TEST(SimCamera, WallAtTwoMetresIsExactWithoutNoise) {
 
 TEST(SimCamera, BoxCornerDepthMatchesAnalyticRayCast) {
   // A 1 m cube turned 45° about z and tilted so a corner points at the camera.
-  const Scene scene = sceneFrom(std::string(kEmptyRoom) +
-                                "objects:\n  - {name: cube, class: suitcase, instance_id: 1, position_m: [6, 5, 1.5],"
-                                " rpy_deg: [35.26, 0, 45], parts: [{shape: box, size_m: [1, 1, 1]}]}\n");
+  const Scene scene =
+      sceneFrom(std::string(kEmptyRoom) +
+                "objects:\n  - {name: cube, class: suitcase, instance_id: 1, position_m: [6, 5, 1.5],"
+                " rpy_deg: [35.26, 0, 45], parts: [{shape: box, size_m: [1, 1, 1]}]}\n");
   auto cam = SimCamera::create(scene, cleanConfig());
   ASSERT_TRUE(cam);
   SimFrame f = cam.value()->makeFrame();
@@ -101,7 +102,8 @@ TEST(SimCamera, BoxCornerDepthMatchesAnalyticRayCast) {
   // The nearest reading is the nearest corner, to within a pixel's footprint.
   double corner = 1e9;
   for (int c = 0; c < 8; ++c) {
-    const Eigen::Vector3d p_W = cube.T_W_P * Eigen::Vector3d(c & 1 ? 0.5 : -0.5, c & 2 ? 0.5 : -0.5, c & 4 ? 0.5 : -0.5);
+    const Eigen::Vector3d p_W =
+        cube.T_W_P * Eigen::Vector3d(c & 1 ? 0.5 : -0.5, c & 2 ? 0.5 : -0.5, c & 4 ? 0.5 : -0.5);
     corner = std::min(corner, p_W.x() - 3.5);
   }
   float nearest = 1e9f;
@@ -179,7 +181,8 @@ TEST(SimCamera, DropoutsAtRandomAtGrazingAnglesAndBeyondRange) {
         continue;
       }
       const Eigen::Vector3d d((u - k.cx_px) / k.fx_px, (v - k.cy_px) / k.fy_px, 1.0);
-      const double incidence_deg = std::acos(std::abs(d.y()) / d.norm()) * 180.0 / 3.14159265358979;  // floor normal = −y_C
+      const double incidence_deg =
+          std::acos(std::abs(d.y()) / d.norm()) * 180.0 / 3.14159265358979;  // floor normal = −y_C
       if (incidence_deg < 69.0) {
         ++steep;
         steep_kept += g.depth_m[i] > 0.0f;
@@ -198,7 +201,8 @@ TEST(SimCamera, DropoutsAtRandomAtGrazingAnglesAndBeyondRange) {
   // along such readings), ...
   ASSERT_TRUE(cam2.value()->render(lookingEast({4.0, 5.0, 1.5}), snbv::TimePoint{}, g).isOk());
   std::size_t far_wall = 0;
-  for (const std::uint16_t o : g.depth_object) far_wall += o != 0 && scene.objects[o - 1u].name == "wall_east";
+  for (const std::uint16_t o : g.depth_object)
+    far_wall += o != 0 && scene.objects[o - 1u].name == "wall_east";
   EXPECT_GT(far_wall, 1000u);
   // ... and beyond a 5 m sensor range there is no reading of it; floor and ceiling are
   // seen only up to 5 m.
@@ -240,12 +244,13 @@ TEST(SimCamera, SameSeedSameFrameOtherSeedOtherNoise) {
 }
 
 TEST(SimCamera, CleanMasksAreTheGroundTruthAndRenderingDoesNotAllocate) {
-  const Scene scene = sceneFrom(std::string(kEmptyRoom) +
-                                "objects:\n"
-                                "  - {name: ball, class: sports ball, instance_id: 7, position_m: [7, 5.3, 1.5],"
-                                " parts: [{shape: sphere, radius_m: 0.3}]}\n"
-                                "  - {name: crate, class: background, position_m: [7, 4.5, 1.0],"
-                                " parts: [{shape: box, size_m: [0.5, 0.5, 0.5]}]}\n");
+  const Scene scene =
+      sceneFrom(std::string(kEmptyRoom) +
+                "objects:\n"
+                "  - {name: ball, class: sports ball, instance_id: 7, position_m: [7, 5.3, 1.5],"
+                " parts: [{shape: sphere, radius_m: 0.3}]}\n"
+                "  - {name: crate, class: background, position_m: [7, 4.5, 1.0],"
+                " parts: [{shape: box, size_m: [0.5, 0.5, 0.5]}]}\n");
   auto cam = SimCamera::create(scene, cleanConfig());
   ASSERT_TRUE(cam);
   SimFrame f = cam.value()->makeFrame();
@@ -288,8 +293,9 @@ TEST(SimCamera, SegmentationNoiseRatesMatchTheirParameters) {
   // A row of 40 balls, all in view.
   std::string yaml = std::string(kEmptyRoom) + "objects:\n";
   for (int i = 0; i < 40; ++i) {
-    yaml += "  - {name: b" + std::to_string(i) + ", class: sports ball, instance_id: " + std::to_string(i + 1) +
-            ", position_m: [7.5, " + std::to_string(4.55 + 0.1 * (i % 10)) + ", " + std::to_string(1.2 + 0.15 * (i / 10)) +
+    yaml += "  - {name: b" + std::to_string(i) +
+            ", class: sports ball, instance_id: " + std::to_string(i + 1) + ", position_m: [7.5, " +
+            std::to_string(4.55 + 0.1 * (i % 10)) + ", " + std::to_string(1.2 + 0.15 * (i / 10)) +
             "], parts: [{shape: sphere, radius_m: 0.04}]}\n";
   }
   const Scene scene = sceneFrom(yaml);
@@ -313,7 +319,8 @@ TEST(SimCamera, SegmentationNoiseRatesMatchTheirParameters) {
   }
   const double miss = 1.0 - static_cast<double>(detected) / static_cast<double>(visible);
   EXPECT_NEAR(miss, c.segmentation_noise.miss_probability, 0.015);
-  EXPECT_NEAR(static_cast<double>(flipped) / static_cast<double>(detected), c.segmentation_noise.flip_probability, 0.012);
+  EXPECT_NEAR(static_cast<double>(flipped) / static_cast<double>(detected),
+              c.segmentation_noise.flip_probability, 0.012);
   EXPECT_NEAR(score_sum / static_cast<double>(detected), c.segmentation_noise.score_mean, 0.01);
 }
 
@@ -337,8 +344,8 @@ TEST(SimCamera, AnalyticRoomShellGivesTheImageOfTheFullBvh) {
       // pitched between 40° down and 30° up.
       const double s = (k + 0.5) / 8.0;
       Eigen::Isometry3d T_W_B = Eigen::Isometry3d::Identity();
-      T_W_B.translation() = room.min() + Eigen::Vector3d(0.3, 0.3, 0.3) +
-                            s * (room.sizes() - Eigen::Vector3d(0.6, 0.6, 0.6));
+      T_W_B.translation() =
+          room.min() + Eigen::Vector3d(0.3, 0.3, 0.3) + s * (room.sizes() - Eigen::Vector3d(0.6, 0.6, 0.6));
       T_W_B.linear() = Eigen::AngleAxisd(1.745 * k, Eigen::Vector3d::UnitZ()).toRotationMatrix();
       const Eigen::Isometry3d T_W_C = T_W_B * snbv::sim::cameraMount({0.1, 0, 0}, 40.0 - 10.0 * k);
       ASSERT_TRUE(a.value()->render(T_W_C, snbv::TimePoint{}, fa).isOk());
@@ -375,7 +382,8 @@ TEST(SimCamera, FromOutsideTheRoomTheOuterFaceOfTheWallIsSeen) {
 }
 
 TEST(SimCamera, AnOpenRoomShowsNothingAboveItsWalls) {
-  const Scene scene = sceneFrom("name: open\nroom: {size_m: [10, 10, 3], ceiling: false}\nstart: {position_m: [5, 5, 1.5]}\n");
+  const Scene scene = sceneFrom(
+      "name: open\nroom: {size_m: [10, 10, 3], ceiling: false}\nstart: {position_m: [5, 5, 1.5]}\n");
   SimCameraConfig bvh = cleanConfig();
   bvh.analytic_room = false;
   auto a = SimCamera::create(scene, cleanConfig());
@@ -398,8 +406,8 @@ TEST(SimCamera, AnOpenRoomShowsNothingAboveItsWalls) {
 }
 
 TEST(ShippedScenes, VoxeliseAndRenderWithTheTargetOutOfViewAtTheStart) {
-  for (const char* name : {"collapsed_room", "kitchen_dining", "kitchen_dining_multi", "warehouse_aisles",
-                           "apartment_rooms"}) {
+  for (const char* name :
+       {"collapsed_room", "kitchen_dining", "kitchen_dining_multi", "warehouse_aisles", "apartment_rooms"}) {
     auto scene = snbv::sim::loadScene(snbv::sim::scenePath(kScenes, name));
     ASSERT_TRUE(scene) << scene.error();
     auto voxels = snbv::sim::voxelise(scene.value(), 0.1);
@@ -416,7 +424,8 @@ TEST(ShippedScenes, VoxeliseAndRenderWithTheTargetOutOfViewAtTheStart) {
     Eigen::Isometry3d T_W_B = Eigen::Isometry3d::Identity();
     T_W_B.translation() = scene->start_p_W;
     T_W_B.linear() = Eigen::AngleAxisd(scene->start_yaw_rad, Eigen::Vector3d::UnitZ()).toRotationMatrix();
-    ASSERT_TRUE(cam.value()->render(T_W_B * snbv::sim::cameraMount({0.1, 0, 0}, 10.0), snbv::TimePoint{}, f).isOk());
+    ASSERT_TRUE(
+        cam.value()->render(T_W_B * snbv::sim::cameraMount({0.1, 0, 0}, 10.0), snbv::TimePoint{}, f).isOk());
     std::size_t readings = 0;
     for (const float d : f.depth_m) readings += d > 0.0f;
     EXPECT_GT(readings, f.depth_m.size() / 3) << name;
@@ -429,9 +438,10 @@ TEST(ShippedScenes, VoxeliseAndRenderWithTheTargetOutOfViewAtTheStart) {
 }
 
 TEST(GroundTruth, AlignedBoxVoxelisesToItsShellAndInterior) {
-  const Scene scene = sceneFrom(std::string(kEmptyRoom) +
-                                "objects:\n  - {name: cube, class: suitcase, instance_id: 1, position_m: [2.55, 2.55, 1.55],"
-                                " parts: [{shape: box, size_m: [1, 1, 1]}]}\n");
+  const Scene scene =
+      sceneFrom(std::string(kEmptyRoom) +
+                "objects:\n  - {name: cube, class: suitcase, instance_id: 1, position_m: [2.55, 2.55, 1.55],"
+                " parts: [{shape: box, size_m: [1, 1, 1]}]}\n");
   auto g = snbv::sim::voxelise(scene, 0.1);
   ASSERT_TRUE(g) << g.error();
   // Faces at 2.05 and 3.05 cut voxels 20 and 30: an 11³ shell around a 9³ interior.
@@ -455,13 +465,14 @@ TEST(GroundTruth, AlignedBoxVoxelisesToItsShellAndInterior) {
 TEST(GroundTruth, FastOverlapAgreesWithThePlainSeparatingAxisTest) {
   // The voxeliser's per-triangle tester against triangleBoxOverlap (the reference), on a
   // scene with every primitive kind, turned at odd angles.
-  const Scene scene = sceneFrom(std::string(kEmptyRoom) +
-                                "objects:\n  - {name: mix, class: chair, instance_id: 1, position_m: [3, 3, 1],"
-                                " rpy_deg: [13, 27, 41], parts: [{shape: box, size_m: [0.7, 0.3, 0.5]},"
-                                " {shape: cylinder, position_m: [0.8, 0, 0], radius_m: 0.2, length_m: 0.6},"
-                                " {shape: sphere, position_m: [0, 0.9, 0], radius_m: 0.25},"
-                                " {shape: capsule, position_m: [0, -0.9, 0.2], rpy_deg: [40, 10, 0], radius_m: 0.1,"
-                                " length_m: 0.5}]}\n");
+  const Scene scene =
+      sceneFrom(std::string(kEmptyRoom) +
+                "objects:\n  - {name: mix, class: chair, instance_id: 1, position_m: [3, 3, 1],"
+                " rpy_deg: [13, 27, 41], parts: [{shape: box, size_m: [0.7, 0.3, 0.5]},"
+                " {shape: cylinder, position_m: [0.8, 0, 0], radius_m: 0.2, length_m: 0.6},"
+                " {shape: sphere, position_m: [0, 0.9, 0], radius_m: 0.25},"
+                " {shape: capsule, position_m: [0, -0.9, 0.2], rpy_deg: [40, 10, 0], radius_m: 0.1,"
+                " length_m: 0.5}]}\n");
   const double vs = 0.07;
   auto g = snbv::sim::voxelise(scene, vs);
   ASSERT_TRUE(g);
@@ -484,9 +495,9 @@ TEST(GroundTruth, FastOverlapAgreesWithThePlainSeparatingAxisTest) {
         for (std::size_t m = 0; m < mix.size() && !ref; ++m) {
           if (!voxel.intersects(bounds[m])) continue;
           const auto& tri = scene.triangles[mix[m]];
-          ref = snbv::sim::triangleBoxOverlap(g->centre(x, y, z), half, scene.vertices_W[tri[0]].cast<double>(),
-                                              scene.vertices_W[tri[1]].cast<double>(),
-                                              scene.vertices_W[tri[2]].cast<double>());
+          ref = snbv::sim::triangleBoxOverlap(
+              g->centre(x, y, z), half, scene.vertices_W[tri[0]].cast<double>(),
+              scene.vertices_W[tri[1]].cast<double>(), scene.vertices_W[tri[2]].cast<double>());
         }
         const std::size_t i = g->index(x, y, z);
         const bool fast = g->state[i] == snbv::sim::VoxelTruth::kSurface && g->instance[i] == 1;

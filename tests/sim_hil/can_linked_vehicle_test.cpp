@@ -306,10 +306,11 @@ class Recorder final : public OnboardSide {
     Eigen::Isometry3d T_W_B = Eigen::Isometry3d::Identity();
     T_W_B.linear() = s.q_W_B.toRotationMatrix();
     T_W_B.translation() = s.p_W_B;
-    max_frame_pose_vs_state_m = std::max(
-        max_frame_pose_vs_state_m, (frame.depth.T_W_C.translation() - (T_W_B * vehicle_.T_B_C()).translation()).norm());
-    max_frame_vs_true_camera_m =
-        std::max(max_frame_vs_true_camera_m, (frame.depth.T_W_C.translation() - truth_.T_W_C().translation()).norm());
+    max_frame_pose_vs_state_m =
+        std::max(max_frame_pose_vs_state_m,
+                 (frame.depth.T_W_C.translation() - (T_W_B * vehicle_.T_B_C()).translation()).norm());
+    max_frame_vs_true_camera_m = std::max(
+        max_frame_vs_true_camera_m, (frame.depth.T_W_C.translation() - truth_.T_W_C().translation()).norm());
     frame_stamp_mismatch += s.stamp != frame.depth.stamp;
     privileged_buffers += frame.depth_true_m.size() + frame.depth_object.size() + frame.rgb_object.size();
     depth_view_ok += frame.depth.depth_m != nullptr && frame.masks.mask_index != nullptr;
@@ -334,10 +335,12 @@ class Recorder final : public OnboardSide {
   void plan(TimePoint) override { planned_ = true; }
   void planReady(TimePoint) override { ready_ = true; }
 
-  int frames = 0, ticks = 0, link_mismatch = 0, equal_to_truth = 0, stamp_mismatch = 0, frame_stamp_mismatch = 0;
+  int frames = 0, ticks = 0, link_mismatch = 0, equal_to_truth = 0, stamp_mismatch = 0,
+      frame_stamp_mismatch = 0;
   int depth_view_ok = 0;
   std::size_t privileged_buffers = 0;
-  double max_error_m = 0.0, last_error_m = 0.0, max_frame_pose_vs_state_m = 0.0, max_frame_vs_true_camera_m = 0.0;
+  double max_error_m = 0.0, last_error_m = 0.0, max_frame_pose_vs_state_m = 0.0,
+         max_frame_vs_true_camera_m = 0.0;
 
  private:
   const VehicleDynamics& truth_;
@@ -392,8 +395,9 @@ TEST(LinkedLockstep, OnboardSideFliesOnTheStateTheLinkReports) {
   const double reporting_error_m = recorder.max_error_m;
   vehicle.setAutopilotRunning(false);
   loop.runFor(onboard, milliseconds(1500));
-  std::printf("onboard vs true position: at most %.4f m while reporting, %.3f m after 1.5 s without reports\n",
-              reporting_error_m, recorder.last_error_m);
+  std::printf(
+      "onboard vs true position: at most %.4f m while reporting, %.3f m after 1.5 s without reports\n",
+      reporting_error_m, recorder.last_error_m);
   EXPECT_GT(recorder.last_error_m, 0.1);
 }
 

@@ -1,10 +1,9 @@
-#include "snbv/sim_hil/vehicle_dynamics.hpp"
-
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <string>
 
+#include "snbv/sim_hil/vehicle_dynamics.hpp"
 #include "snbv/testing/allocation_counter.hpp"
 
 namespace {
@@ -19,7 +18,9 @@ double yawOf(const Eigen::Quaterniond& q) {
   return std::atan2(x.y(), x.x());
 }
 
-double wrap(double a) { return std::atan2(std::sin(a), std::cos(a)); }
+double wrap(double a) {
+  return std::atan2(std::sin(a), std::cos(a));
+}
 
 std::string report(const VehicleDynamics& d) {
   const auto& l = d.limits();

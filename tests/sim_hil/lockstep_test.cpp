@@ -84,7 +84,7 @@ struct Flight {
 };
 
 Flight fly(const Scene& scene, std::uint64_t seed, snbv::Duration plan_cost, double scale,
-        std::vector<Eigen::Vector3d> waypoints, double seconds) {
+           std::vector<Eigen::Vector3d> waypoints, double seconds) {
   SimCameraConfig cc;
   cc.seed = seed;
   cc.noise.segmentation = SegmentationNoise::kRealistic;
@@ -128,7 +128,8 @@ TEST(Lockstep, SameSeedGivesBitIdenticalRunsOtherSeedDoesNot) {
   const Flight c = fly(scene.value(), 8, std::chrono::milliseconds(300), 1.0, wps, 8.0);
   EXPECT_EQ(a.hash, b.hash);
   EXPECT_EQ(std::memcmp(a.final_state.p_W_B.data(), b.final_state.p_W_B.data(), 3 * sizeof(double)), 0);
-  EXPECT_EQ(std::memcmp(a.final_state.q_W_B.coeffs().data(), b.final_state.q_W_B.coeffs().data(), 4 * sizeof(double)),
+  EXPECT_EQ(std::memcmp(a.final_state.q_W_B.coeffs().data(), b.final_state.q_W_B.coeffs().data(),
+                        4 * sizeof(double)),
             0);
   EXPECT_EQ(a.ready_times, b.ready_times);
   EXPECT_NE(a.hash, c.hash);  // other noise
@@ -211,9 +212,12 @@ objects:
   ASSERT_TRUE(cfg) << cfg.error().message();
   auto scene = buildScene(cfg.value(), ".");
   ASSERT_TRUE(scene) << scene.error();
-  const std::vector<snbv::planning::Viewpoint> views{{{1, 1, 1.5}, 0.0}, {{1, 3, 1.5}, 0.0}, {{5, 3, 1.5}, 0.0}};
+  const std::vector<snbv::planning::Viewpoint> views{
+      {{1, 1, 1.5}, 0.0}, {{1, 3, 1.5}, 0.0}, {{5, 3, 1.5}, 0.0}};
   snbv::planning::Trajectory t;
-  ASSERT_TRUE(t.build(views, snbv::LimitsConfig{}, [](const Eigen::Vector3d&) { return true; }, 0.1).isOk());
+  ASSERT_TRUE(t.build(
+                   views, snbv::LimitsConfig{}, [](const Eigen::Vector3d&) { return true; }, 0.1)
+                  .isOk());
   const double radius_m = 0.2;
   CollisionMonitor monitor(scene.value(), radius_m);
   const snbv::TimePoint since = snbv::TimePoint{} + std::chrono::seconds(10);

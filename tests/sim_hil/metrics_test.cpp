@@ -5,11 +5,10 @@
 
 #include <cmath>
 #include <limits>
+#include <nlohmann/json.hpp>
 #include <numbers>
 #include <stdexcept>
 #include <vector>
-
-#include <nlohmann/json.hpp>
 
 #include "snbv/config/loader.hpp"
 #include "snbv/sim_hil/bootstrap.hpp"
@@ -83,7 +82,7 @@ TEST(SeeableVoxels, ALevelCameraDoesNotSeeStraightDown) {
   // The only place to fly is a thin column straight above the floor voxel (0.55, 0.55).
   sight.flight_W = Eigen::AlignedBox3d(Eigen::Vector3d(0.5, 0.5, 1.0), Eigen::Vector3d(0.6, 0.6, 1.9));
   EXPECT_FALSE(seeable(g, {5, 5, 0}, sight));  // 90° below the camera's axis: outside ±29°
-  sight.vfov_deg = 180.0;                       // a camera that could look straight down
+  sight.vfov_deg = 180.0;                      // a camera that could look straight down
   EXPECT_TRUE(seeable(g, {5, 5, 0}, sight));
 }
 
@@ -101,7 +100,7 @@ TEST(SeeableVoxels, ClearanceKeepsTheCameraAwayFromSurfaces) {
 TEST(Directivity, CosineOfTheLevelCameraAxisToTheTarget) {
   const Eigen::Vector3d p(1.0, 1.0, 1.0);
   const Eigen::Vector3d target(3.0, 1.0, 1.0);
-  EXPECT_NEAR(snbv::sim::directivity(p, 0.0, target), 1.0, 1e-12);         // facing it
+  EXPECT_NEAR(snbv::sim::directivity(p, 0.0, target), 1.0, 1e-12);                     // facing it
   EXPECT_NEAR(snbv::sim::directivity(p, std::numbers::pi, target), -1.0, 1e-12);       // behind the camera
   EXPECT_NEAR(snbv::sim::directivity(p, std::numbers::pi / 2.0, target), 0.0, 1e-12);  // beside it
   // The camera is level: a target 2 m ahead and 2 m below is at 45°.
@@ -125,7 +124,8 @@ TEST(Directivity, StatisticsOnThePapersBinsLeaveOutNaN) {
 
 TEST(PlannerLabel, SnbvRandomYawIsSnbvWithTheYawChoiceOff) {
   snbv::sim::MissionConfig m;
-  ASSERT_TRUE(snbv::config::loadTextInto("planner: snbv_random_yaw\n", "test", snbv::sim::missionSchema(), &m));
+  ASSERT_TRUE(
+      snbv::config::loadTextInto("planner: snbv_random_yaw\n", "test", snbv::sim::missionSchema(), &m));
   EXPECT_EQ(m.planner, snbv::sim::PlannerKind::kSnbvRandomYaw);
   EXPECT_STREQ(snbv::sim::toString(m.planner), "snbv_random_yaw");
   EXPECT_STREQ(snbv::sim::plannerFileName(m.planner), "snbv");  // flies S-NBV's planner file
@@ -137,9 +137,10 @@ TEST(PlannerLabel, SnbvRandomYawIsSnbvWithTheYawChoiceOff) {
   EXPECT_FALSE(onboard.planning.yaw.choose);
 
   // The others keep the yaw switch as configured.
-  for (const auto& [kind, planning] : {std::pair{snbv::sim::PlannerKind::kSnbv, snbv::PlannerKind::kSnbv},
-                                      std::pair{snbv::sim::PlannerKind::kRhNbv, snbv::PlannerKind::kRhNbv},
-                                      std::pair{snbv::sim::PlannerKind::kFrontier, snbv::PlannerKind::kFrontier}}) {
+  for (const auto& [kind, planning] :
+       {std::pair{snbv::sim::PlannerKind::kSnbv, snbv::PlannerKind::kSnbv},
+        std::pair{snbv::sim::PlannerKind::kRhNbv, snbv::PlannerKind::kRhNbv},
+        std::pair{snbv::sim::PlannerKind::kFrontier, snbv::PlannerKind::kFrontier}}) {
     snbv::OnboardConfig o;
     snbv::sim::applyPlanner(kind, &o);
     EXPECT_EQ(o.planning.kind, planning) << snbv::sim::toString(kind);

@@ -6,10 +6,9 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <nlohmann/json.hpp>
 #include <ostream>
 #include <sstream>
-
-#include <nlohmann/json.hpp>
 
 #include "snbv/config/loader.hpp"
 #include "snbv/service/load_config.hpp"
@@ -27,7 +26,8 @@ namespace {
 /// in the ci preset.
 snbv::sim::MissionRunOptions shortMission(const char* planner, double duration_s) {
   const std::string root = SNBV_SOURCE_DIR;
-  auto mission = snbv::config::loadFile(root + "/config/missions/collapsed_room.yaml", snbv::sim::missionSchema());
+  auto mission =
+      snbv::config::loadFile(root + "/config/missions/collapsed_room.yaml", snbv::sim::missionSchema());
   EXPECT_TRUE(mission);
   snbv::sim::MissionRunOptions o;
   o.mission = mission.value();
@@ -222,7 +222,8 @@ void expectFromDetectionConsistent(const snbv::sim::MissionSummary& s, const std
 
   const auto ts = csvRows(ts_csv);
   const std::size_t tt = column(ts[0], "t_s"), path = column(ts[0], "path_directivity"),
-                    volume = column(ts[0], "roi_volume_0"), coverage = column(ts[0], "roi_surface_coverage_0");
+                    volume = column(ts[0], "roi_volume_0"),
+                    coverage = column(ts[0], "roi_surface_coverage_0");
   std::size_t with_path = 0;
   bool sampled_60s = false;
   for (std::size_t i = 1; i < ts.size(); ++i) {
@@ -271,10 +272,12 @@ TEST_P(CollapsedRoom, FliesSafelyWithinLimitsAndReportsEveryMetricInRange) {
   // sample / per selected view; scene.json names the target.
   EXPECT_EQ(readFile(out / "summary.json"), json + "\n");
   const std::string ts = readFile(out / "timeseries.csv");
-  EXPECT_EQ(ts.rfind("t_s,x_m,y_m,z_m,yaw_rad,mode,target_index,observed_voxels,plans,path_directivity,"
-                     "roi_progress_0,roi_volume_0,roi_surface_coverage_0,roi_to_full_volume_0,roi_to_full_surface_0\n",
-                     0),
-            0u);
+  EXPECT_EQ(
+      ts.rfind(
+          "t_s,x_m,y_m,z_m,yaw_rad,mode,target_index,observed_voxels,plans,path_directivity,"
+          "roi_progress_0,roi_volume_0,roi_surface_coverage_0,roi_to_full_volume_0,roi_to_full_surface_0\n",
+          0),
+      0u);
   EXPECT_GE(static_cast<double>(std::count(ts.begin(), ts.end(), '\n')), s.sim_time_s);
   const std::string views = readFile(out / "views.csv");
   EXPECT_EQ(views.rfind("t_s,x_m,y_m,z_m,yaw_rad,mode,target_index,after_detection,directivity,target_voxels,"
@@ -289,7 +292,8 @@ TEST_P(CollapsedRoom, FliesSafelyWithinLimitsAndReportsEveryMetricInRange) {
   ASSERT_FALSE(scene.at("targets").empty());
   EXPECT_EQ(scene.at("targets").at(0).at("class"), "person") << scene_text.substr(0, 200);
   const auto& objects = scene.at("objects");
-  EXPECT_TRUE(std::any_of(objects.begin(), objects.end(), [](const nlohmann::json& object) { return object.at("shell") == true; }));
+  EXPECT_TRUE(std::any_of(objects.begin(), objects.end(),
+                          [](const nlohmann::json& object) { return object.at("shell") == true; }));
   EXPECT_GT(std::filesystem::file_size(out / "mesh.ply"), 1000u);
 
   if (std::string(c.planner) == "snbv") {
@@ -328,7 +332,7 @@ TEST(Mission, Px4OffboardOverUdpFliesTheMission) {
   EXPECT_EQ(s.link.transport, "udp");
   EXPECT_EQ(s.link.autopilot, "px4");
   EXPECT_GT(s.link.keepalive_setpoints_sent, 20u);  // > 1 s of the hold stream before OFFBOARD
-  EXPECT_GT(s.link.setpoints_sent, 30u * 20u);       // then goals at 20 Hz for most of the mission
+  EXPECT_GT(s.link.setpoints_sent, 30u * 20u);      // then goals at 20 Hz for most of the mission
   EXPECT_GE(s.link.autopilot_setpoints_accepted, s.link.setpoints_sent);
   EXPECT_EQ(s.link.link_losses, 0u);
   EXPECT_EQ(s.link.control_losses, 0u);

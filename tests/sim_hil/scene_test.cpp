@@ -43,9 +43,10 @@ TEST(SceneSchema, MinimalSceneBuildsRoomAndObject) {
 
 TEST(SceneSchema, RejectsUnknownClassDuplicateIdsAndBadTargets) {
   std::string y = kMinimal;
-  EXPECT_NE(loadError(y + "  - {name: x, class: sofa, instance_id: 4, parts: [{shape: sphere, radius_m: 0.1}]}\n")
-                .find("not a known choice"),
-            std::string::npos);
+  EXPECT_NE(
+      loadError(y + "  - {name: x, class: sofa, instance_id: 4, parts: [{shape: sphere, radius_m: 0.1}]}\n")
+          .find("not a known choice"),
+      std::string::npos);
   EXPECT_NE(loadError(y + "  - {name: x, class: chair, instance_id: 3, position_m: [1,1,0], "
                           "parts: [{shape: sphere, radius_m: 0.1}]}\n")
                 .find("is used twice"),
@@ -145,8 +146,8 @@ TEST(Scene, ObjMeshIsLoaded) {
 }
 
 namespace {
-const char* const kShipped[] = {"collapsed_room", "kitchen_dining", "kitchen_dining_multi", "warehouse_aisles",
-                                "apartment_rooms"};
+const char* const kShipped[] = {"collapsed_room", "kitchen_dining", "kitchen_dining_multi",
+                                "warehouse_aisles", "apartment_rooms"};
 }
 
 TEST(ShippedScenes, LoadWithTargetsAndAFreeStartPose) {
@@ -180,7 +181,7 @@ TEST(ShippedScenes, PaperScenesHaveThePapersRoomsAndTargets) {
   EXPECT_TRUE(kd->room_W.sizes().isApprox(Eigen::Vector3d(16, 10, 3.5)));
   EXPECT_EQ(cr->target_classes, std::vector<snbv::ClassId>{snbv::classId("person").value()});
   EXPECT_EQ(kd->target_classes, std::vector<snbv::ClassId>{snbv::classId("person").value()});
-  EXPECT_EQ(km->target_classes,
-            (std::vector<snbv::ClassId>{snbv::classId("refrigerator").value(), snbv::classId("sink").value()}));
+  EXPECT_EQ(km->target_classes, (std::vector<snbv::ClassId>{snbv::classId("refrigerator").value(),
+                                                            snbv::classId("sink").value()}));
   EXPECT_EQ(kd->objects.size(), km->objects.size());  // the same room
 }

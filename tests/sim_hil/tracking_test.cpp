@@ -32,7 +32,9 @@ Flown fly(const std::vector<Viewpoint>& vps, bool feed_forward) {
   traj_limits.max_acceleration_mps2 *= paper.tracking_margin;
   traj_limits.max_yaw_rate_radps *= paper.tracking_margin;
   Trajectory traj;
-  EXPECT_TRUE(traj.build(vps, traj_limits, [](const Eigen::Vector3d&) { return true; }, 0.05).isOk());
+  EXPECT_TRUE(traj.build(
+                      vps, traj_limits, [](const Eigen::Vector3d&) { return true; }, 0.05)
+                  .isOk());
   snbv::sim::VehicleDynamics vehicle(snbv::sim::DynamicsConfig{}, vps.front().p_W, vps.front().yaw_rad);
   Flown f;
   for (double t = 0.0; t < traj.duration_s() + 2.0; t += 0.02) {
@@ -49,7 +51,8 @@ Flown fly(const std::vector<Viewpoint>& vps, bool feed_forward) {
 std::string describe(const Flown& f) {
   return "max v " + std::to_string(f.limits.max_speed_mps) + " m/s, a " +
          std::to_string(f.limits.max_acceleration_mps2) + " m/s2, yaw rate " +
-         std::to_string(f.limits.max_yaw_rate_radps) + " rad/s, tracking error " + std::to_string(f.max_error_m) + " m";
+         std::to_string(f.limits.max_yaw_rate_radps) + " rad/s, tracking error " +
+         std::to_string(f.max_error_m) + " m";
 }
 
 }  // namespace

@@ -80,7 +80,8 @@ class NotifySocket {
     }
   }
   /// Polls until the latest STATUS satisfies `pred` or `timeout` passes.
-  bool waitStatus(const std::function<bool(const std::string&)>& pred, std::chrono::duration<double> timeout) {
+  bool waitStatus(const std::function<bool(const std::string&)>& pred,
+                  std::chrono::duration<double> timeout) {
     const auto until = SteadyTime::now() + timeout;
     while (SteadyTime::now() < until) {
       poll();
@@ -96,7 +97,9 @@ class NotifySocket {
   bool bound_ = false;
 };
 
-bool linkUp(const std::string& status) { return status.find("link up") != std::string::npos; }
+bool linkUp(const std::string& status) {
+  return status.find("link up") != std::string::npos;
+}
 
 /// A child process with stdout and stderr in `log`.
 pid_t spawn(const std::vector<std::string>& args, const std::string& log, const std::string& notify = "") {
@@ -121,7 +124,8 @@ int waitExit(pid_t pid, std::chrono::duration<double> timeout, NotifySocket* not
   const auto until = SteadyTime::now() + timeout;
   int status = 0;
   while (SteadyTime::now() < until) {
-    if (::waitpid(pid, &status, WNOHANG) == pid) return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+    if (::waitpid(pid, &status, WNOHANG) == pid)
+      return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
     if (notify != nullptr) {
       notify->poll();
     } else {
@@ -186,9 +190,9 @@ TEST(SilWorldRestart, OnboardRejoinsTheRestartedWorldAndFliesOn) {
   std::ofstream(l.mission) << m;
 
   const auto world = [&](const char* duration_s, const std::string& name) {
-    return spawn({SNBV_SIL_EXE, "world", "--mission", l.mission.string(), "--duration", duration_s, "--dds-domain",
-                  std::to_string(dc.domain_id), "--topic-prefix", dc.topic_prefix, "--wait-onboard", "60", "--out",
-                  (l.root / name).string()},
+    return spawn({SNBV_SIL_EXE, "world", "--mission", l.mission.string(), "--duration", duration_s,
+                  "--dds-domain", std::to_string(dc.domain_id), "--topic-prefix", dc.topic_prefix,
+                  "--wait-onboard", "60", "--out", (l.root / name).string()},
                  (l.root / (name + ".log")).string());
   };
   const auto waitForHub = [&] {
@@ -242,7 +246,8 @@ TEST(SilWorldRestart, OnboardRejoinsTheRestartedWorldAndFliesOn) {
   std::printf("second world's output:\n%s\nonboard log:\n%s", world2.c_str(), log.c_str());
 
   EXPECT_TRUE(back) << "the link never came back after the world restarted";
-  EXPECT_TRUE(world_status == 0 || world_status == 5) << "second world exit " << world_status;  // 5: targets not found in 20 s
+  EXPECT_TRUE(world_status == 0 || world_status == 5)
+      << "second world exit " << world_status;  // 5: targets not found in 20 s
   EXPECT_GT(setpointsAccepted(world2), 0) << "the second world's autopilot accepted no setpoint";
   EXPECT_EQ(onboard_status, 0);
   EXPECT_GE(countAfter(log, "bus re-joined "), 1) << "the port's re-join is counted";

@@ -21,14 +21,14 @@
 #include <vector>
 
 #include "loopback_env.hpp"
+#include "snbv/common/system_time.hpp"
 #include "snbv/config/loader.hpp"
 #include "snbv/dds/frames.hpp"
+#include "snbv/dds/telemetry.hpp"
 #include "snbv/firmware_bridge/autopilot_link.hpp"
 #include "snbv/firmware_bridge/dronecan_node.hpp"
 #include "snbv/firmware_bridge/emulated_bus.hpp"
 #include "snbv/firmware_bridge/pose_history.hpp"
-#include "snbv/common/system_time.hpp"
-#include "snbv/dds/telemetry.hpp"
 #include "snbv/mapping/mesh.hpp"
 #include "snbv/service/config_schema.hpp"
 #include "snbv/sim_hil/scene.hpp"
@@ -137,9 +137,9 @@ TEST(SilWorldProcess, FramesOverDdsAndAutopilotOnTheBus) {
       *participant.value(),
       [&](const DepthImage& d, const InstanceMasks& m) {
         seen.push_back({std::chrono::duration<double>(std::chrono::steady_clock::now() - t_start).count(),
-                        d.intrinsics.width_px, d.intrinsics.height_px, m.intrinsics.width_px, m.intrinsics.height_px,
-                        m.mask_count, d.T_W_C.isApprox(Eigen::Isometry3d::Identity()), toSeconds(d.stamp),
-                        toSeconds(clock.now())});
+                        d.intrinsics.width_px, d.intrinsics.height_px, m.intrinsics.width_px,
+                        m.intrinsics.height_px, m.mask_count, d.T_W_C.isApprox(Eigen::Isometry3d::Identity()),
+                        toSeconds(d.stamp), toSeconds(clock.now())});
       },
       &system_time);
   ASSERT_TRUE(sub);
@@ -205,11 +205,13 @@ TEST(SilWorldProcess, FramesOverDdsAndAutopilotOnTheBus) {
   std::size_t first = 0;
   while (first < posed.size() && !posed[first]) ++first;
   ASSERT_LT(first + 10, posed.size()) << "fewer than 10 frames covered by the autopilot's pose stream";
-  for (std::size_t i = first; i + 1 < posed.size(); ++i) EXPECT_TRUE(posed[i]) << "frame " << i << " not covered";
+  for (std::size_t i = first; i + 1 < posed.size(); ++i)
+    EXPECT_TRUE(posed[i]) << "frame " << i << " not covered";
   const double span_s = seen.back().stamp_s - seen.front().stamp_s;
   const double rate_hz = static_cast<double>(seen.size() - 1) / span_s;
-  std::printf("world: %zu frames over %.2f s of stamps (%.2f Hz), link up %d, rejects %llu\n", seen.size(), span_s,
-              rate_hz, link_up ? 1 : 0, static_cast<unsigned long long>(sub.value()->stats().rejects.total()));
+  std::printf("world: %zu frames over %.2f s of stamps (%.2f Hz), link up %d, rejects %llu\n", seen.size(),
+              span_s, rate_hz, link_up ? 1 : 0,
+              static_cast<unsigned long long>(sub.value()->stats().rejects.total()));
   EXPECT_NEAR(rate_hz, 5.0, 1.0);  // the camera rate (stamps, not arrival times)
   EXPECT_EQ(sub.value()->stats().rejects.total(), 0u) << sub.value()->lastRejectReason();
 
@@ -224,7 +226,8 @@ TEST(SilWorldProcess, JudgesTargetsFromTheOnboardMeshAgainstGroundTruth) {
   // found (privileged check against its ROI), end early, and exit 0.
   dds::DdsConfig dc = dds::testing::loopbackConfig();
   WorldLayout layout(dc.camera_input.domain_id);
-  auto scene = sim::loadScene((fs::path(SNBV_SOURCE_DIR) / "config" / "scenes" / "collapsed_room.yaml").string());
+  auto scene =
+      sim::loadScene((fs::path(SNBV_SOURCE_DIR) / "config" / "scenes" / "collapsed_room.yaml").string());
   ASSERT_TRUE(scene) << scene.error();
   ASSERT_FALSE(scene.value().truth.empty());
   const Eigen::Vector3f p = scene.value().truth[0].p_W.cast<float>();
@@ -232,7 +235,8 @@ TEST(SilWorldProcess, JudgesTargetsFromTheOnboardMeshAgainstGroundTruth) {
   auto participant = dds::Participant::create(dc);
   auto camera = dds::Participant::createCameraInput(dc);
   ASSERT_TRUE(participant && camera);
-  auto subscriber = dds::FrameSubscriber::create(*camera.value(), [](const DepthImage&, const InstanceMasks&) {});
+  auto subscriber =
+      dds::FrameSubscriber::create(*camera.value(), [](const DepthImage&, const InstanceMasks&) {});
   auto telemetry = dds::TelemetryPublisher::create(*participant.value());
   ASSERT_TRUE(subscriber && telemetry);
   std::vector<Eigen::Vector3f> tri;

@@ -9,8 +9,9 @@
 #define SNBV_SANITIZER_HOOKS 1
 // Part of the sanitizer runtimes' public allocator interface (GCC ships the runtime but
 // not this header).
-extern "C" int __sanitizer_install_malloc_and_free_hooks(
-    void (*malloc_hook)(const volatile void*, std::size_t), void (*free_hook)(const volatile void*));
+extern "C" int __sanitizer_install_malloc_and_free_hooks(void (*malloc_hook)(const volatile void*,
+                                                                             std::size_t),
+                                                         void (*free_hook)(const volatile void*));
 #else
 #define SNBV_SANITIZER_HOOKS 0
 #endif
@@ -31,14 +32,18 @@ inline void noteAllocation(std::size_t size) noexcept {
   g_bytes.fetch_add(size, std::memory_order_relaxed);
 }
 
-std::uint64_t threadBytes() noexcept { return *static_cast<volatile std::uint64_t*>(&t_bytes); }
+std::uint64_t threadBytes() noexcept {
+  return *static_cast<volatile std::uint64_t*>(&t_bytes);
+}
 
 }  // namespace
 
 #if SNBV_SANITIZER_HOOKS
 
 namespace {
-void onMalloc(const volatile void* /*ptr*/, std::size_t size) { noteAllocation(size); }
+void onMalloc(const volatile void* /*ptr*/, std::size_t size) {
+  noteAllocation(size);
+}
 void onFree(const volatile void* /*ptr*/) {}
 const int g_installed = __sanitizer_install_malloc_and_free_hooks(onMalloc, onFree);
 }  // namespace
@@ -65,7 +70,9 @@ void* realloc(void* ptr, std::size_t size) {
   if (size != 0) noteAllocation(size);
   return __libc_realloc(ptr, size);
 }
-void free(void* ptr) { __libc_free(ptr); }
+void free(void* ptr) {
+  __libc_free(ptr);
+}
 void* memalign(std::size_t alignment, std::size_t size) {
   noteAllocation(size);
   return __libc_memalign(alignment, size);
@@ -95,14 +102,16 @@ namespace snbv::testing {
 AllocationCounter::AllocationCounter(CountScope scope) noexcept
     : scope_(scope),
       start_count_(scope == CountScope::kThisThread ? threadAllocations() : processAllocations()),
-      start_bytes_(scope == CountScope::kThisThread ? threadBytes() : g_bytes.load(std::memory_order_relaxed)) {}
+      start_bytes_(scope == CountScope::kThisThread ? threadBytes()
+                                                    : g_bytes.load(std::memory_order_relaxed)) {}
 
 std::uint64_t AllocationCounter::count() const noexcept {
   return (scope_ == CountScope::kThisThread ? threadAllocations() : processAllocations()) - start_count_;
 }
 
 std::uint64_t AllocationCounter::bytes() const noexcept {
-  return (scope_ == CountScope::kThisThread ? threadBytes() : g_bytes.load(std::memory_order_relaxed)) - start_bytes_;
+  return (scope_ == CountScope::kThisThread ? threadBytes() : g_bytes.load(std::memory_order_relaxed)) -
+         start_bytes_;
 }
 
 void AllocationCounter::reset() noexcept {
@@ -112,8 +121,12 @@ void AllocationCounter::reset() noexcept {
 
 // Volatile reads: compilers assume malloc touches no user memory, and would otherwise fold
 // a count read before and after an allocation in the same function into one value.
-std::uint64_t threadAllocations() noexcept { return *static_cast<volatile std::uint64_t*>(&t_count); }
-std::uint64_t processAllocations() noexcept { return g_count.load(std::memory_order_relaxed); }
+std::uint64_t threadAllocations() noexcept {
+  return *static_cast<volatile std::uint64_t*>(&t_count);
+}
+std::uint64_t processAllocations() noexcept {
+  return g_count.load(std::memory_order_relaxed);
+}
 
 bool countingActive() noexcept {
   const std::uint64_t before = threadAllocations();

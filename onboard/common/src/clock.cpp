@@ -3,8 +3,7 @@
 namespace snbv {
 
 TimePoint SteadyClock::now() const noexcept {
-  return TimePoint(std::chrono::duration_cast<Duration>(
-      std::chrono::steady_clock::now().time_since_epoch()));
+  return TimePoint(std::chrono::duration_cast<Duration>(std::chrono::steady_clock::now().time_since_epoch()));
 }
 
 bool SteadyClock::waitUntil(TimePoint t) noexcept {

@@ -53,10 +53,12 @@ bool isJournalStream(int fd) noexcept {
   if (colon == nullptr) return false;
   unsigned long long dev = 0;
   unsigned long long ino = 0;
-  if (!parseDecimal(env, colon, dev) || !parseDecimal(colon + 1, colon + std::strlen(colon), ino)) return false;
+  if (!parseDecimal(env, colon, dev) || !parseDecimal(colon + 1, colon + std::strlen(colon), ino))
+    return false;
   struct stat st {};
   if (::fstat(fd, &st) != 0) return false;
-  return static_cast<unsigned long long>(st.st_dev) == dev && static_cast<unsigned long long>(st.st_ino) == ino;
+  return static_cast<unsigned long long>(st.st_dev) == dev &&
+         static_cast<unsigned long long>(st.st_ino) == ino;
 }
 
 void FdLogSink::write(const LogRecord& record) noexcept {
@@ -89,12 +91,18 @@ std::size_t roundUpPow2(std::size_t n) {
 }  // namespace
 
 Logger::Logger(const Clock& clock, LogSink& sink, std::size_t capacity, LogLevel threshold)
-    : clock_(clock), sink_(sink), capacity_(roundUpPow2(capacity)), mask_(capacity_ - 1),
-      cells_(std::make_unique<Cell[]>(capacity_)), threshold_(threshold) {
+    : clock_(clock),
+      sink_(sink),
+      capacity_(roundUpPow2(capacity)),
+      mask_(capacity_ - 1),
+      cells_(std::make_unique<Cell[]>(capacity_)),
+      threshold_(threshold) {
   for (std::size_t i = 0; i < capacity_; ++i) cells_[i].sequence.store(i, std::memory_order_relaxed);
 }
 
-Logger::~Logger() { drain(); }
+Logger::~Logger() {
+  drain();
+}
 
 void Logger::log(LogLevel level, std::string_view component, const char* format, ...) noexcept {
   std::va_list args;

@@ -37,8 +37,8 @@ class Walker {
  public:
   explicit Walker(std::string file) : file_(std::move(file)) {}
 
-  [[noreturn]] void fail(ErrorKind kind, const YAML::Node& at, const std::string& key,
-                         std::string problem, std::string allowed) const {
+  [[noreturn]] void fail(ErrorKind kind, const YAML::Node& at, const std::string& key, std::string problem,
+                         std::string allowed) const {
     ConfigError e;
     e.kind = kind;
     e.file = file_;
@@ -84,16 +84,13 @@ class Walker {
     for (const auto& check : schema.checks()) {
       if (std::string problem = check.test(object); !problem.empty()) {
         const YAML::Node at = find(node, check.key);
-        fail(ErrorKind::kOutOfRange, at.IsDefined() ? at : node, join(path, check.key), problem,
-             check.rule);
+        fail(ErrorKind::kOutOfRange, at.IsDefined() ? at : node, join(path, check.key), problem, check.rule);
       }
     }
   }
 
  private:
-  static std::string join(const std::string& a, const std::string& b) {
-    return a.empty() ? b : a + "." + b;
-  }
+  static std::string join(const std::string& a, const std::string& b) { return a.empty() ? b : a + "." + b; }
 
   /// The node of a dotted key below `node` ("link.setpoint_rate_hz"), undefined if absent.
   static YAML::Node find(const YAML::Node& node, const std::string& dotted) {
@@ -151,9 +148,18 @@ class Walker {
   }
 
   static bool parseDouble(const std::string& s, double& out) {
-    if (s == ".inf" || s == "+.inf" || s == ".Inf" || s == "+.Inf") { out = INFINITY; return true; }
-    if (s == "-.inf" || s == "-.Inf") { out = -INFINITY; return true; }
-    if (s == ".nan" || s == ".NaN" || s == ".NAN") { out = NAN; return true; }
+    if (s == ".inf" || s == "+.inf" || s == ".Inf" || s == "+.Inf") {
+      out = INFINITY;
+      return true;
+    }
+    if (s == "-.inf" || s == "-.Inf") {
+      out = -INFINITY;
+      return true;
+    }
+    if (s == ".nan" || s == ".NaN" || s == ".NAN") {
+      out = NAN;
+      return true;
+    }
     const char* b = s.data();
     const char* e = s.data() + s.size();
     if (b != e && *b == '+') ++b;
@@ -227,7 +233,8 @@ class Walker {
         bool v = false;
         if (std::any_of(std::begin(kTrue), std::end(kTrue), [&](const char* w) { return s == w; })) {
           v = true;
-        } else if (!std::any_of(std::begin(kFalse), std::end(kFalse), [&](const char* w) { return s == w; })) {
+        } else if (!std::any_of(std::begin(kFalse), std::end(kFalse),
+                                [&](const char* w) { return s == w; })) {
           fail(ErrorKind::kWrongType, n, path, shape(n) + " is not a boolean", entry.allowed());
         }
         entry.assign(object, Value(v));
@@ -236,12 +243,8 @@ class Walker {
       case Kind::kInt:
         entry.assign(object, Value(static_cast<std::int64_t>(number(n, entry, path, true))));
         return;
-      case Kind::kFloat:
-        entry.assign(object, Value(number(n, entry, path, false)));
-        return;
-      case Kind::kString:
-        entry.assign(object, Value(word(n, entry, path)));
-        return;
+      case Kind::kFloat: entry.assign(object, Value(number(n, entry, path, false))); return;
+      case Kind::kString: entry.assign(object, Value(word(n, entry, path))); return;
       case Kind::kFloatArray: {
         listLength(n, entry, path);
         std::vector<double> v;
@@ -260,9 +263,7 @@ class Walker {
         entry.assign(object, Value(std::move(v)));
         return;
       }
-      case Kind::kSection:
-        section(n, *entry.child, entry.member(object), path);
-        return;
+      case Kind::kSection: section(n, *entry.child, entry.member(object), path); return;
       case Kind::kSectionList: {
         listLength(n, entry, path);
         auto* items = static_cast<unsigned char*>(entry.resize_list(object, n.size()));
@@ -298,9 +299,11 @@ class DocumentCounter final : public YAML::EventHandler {
   void OnNull(const YAML::Mark&, YAML::anchor_t) override {}
   void OnAlias(const YAML::Mark&, YAML::anchor_t) override {}
   void OnScalar(const YAML::Mark&, const std::string&, YAML::anchor_t, const std::string&) override {}
-  void OnSequenceStart(const YAML::Mark&, const std::string&, YAML::anchor_t, YAML::EmitterStyle::value) override {}
+  void OnSequenceStart(const YAML::Mark&, const std::string&, YAML::anchor_t,
+                       YAML::EmitterStyle::value) override {}
   void OnSequenceEnd() override {}
-  void OnMapStart(const YAML::Mark&, const std::string&, YAML::anchor_t, YAML::EmitterStyle::value) override {}
+  void OnMapStart(const YAML::Mark&, const std::string&, YAML::anchor_t, YAML::EmitterStyle::value) override {
+  }
   void OnMapEnd() override {}
   std::size_t count = 0;
   YAML::Mark starts[2];
@@ -331,13 +334,14 @@ YAML::Node loadOneDocument(const std::string& text, int* second_line) {
 
 /// `need_settings`: a document that is empty, null or only comments is an error (a file
 /// meant to configure something that configures nothing is a mistake, not the defaults).
-Result<Loaded, ConfigError> loadDocument(std::string_view text, const std::string& name, const Section& schema,
-                                         void* object, bool need_settings) {
+Result<Loaded, ConfigError> loadDocument(std::string_view text, const std::string& name,
+                                         const Section& schema, void* object, bool need_settings) {
   try {
     int second_line = 0;
     const YAML::Node doc = loadOneDocument(std::string(text), &second_line);
     if (second_line > 0) {
-      ConfigError e = fileError(ErrorKind::kSyntax, name, "more than one YAML document", "one document per config file");
+      ConfigError e =
+          fileError(ErrorKind::kSyntax, name, "more than one YAML document", "one document per config file");
       e.line = second_line;
       return Err{std::move(e)};
     }
@@ -352,13 +356,15 @@ Result<Loaded, ConfigError> loadDocument(std::string_view text, const std::strin
     return Err{f.error};
   } catch (const YAML::DeepRecursion& ex) {
     // yaml-cpp's parser stops at its depth limit (DepthGuard) and calls that "bad file".
-    ConfigError e = fileError(ErrorKind::kSyntax, name,
-                              "nested deeper than " + std::to_string(ex.depth() - 1) + " levels of lists or maps",
-                              "a config nests a few levels; YAML 1.2 block or flow syntax");
+    ConfigError e =
+        fileError(ErrorKind::kSyntax, name,
+                  "nested deeper than " + std::to_string(ex.depth() - 1) + " levels of lists or maps",
+                  "a config nests a few levels; YAML 1.2 block or flow syntax");
     e.line = ex.mark.is_null() ? 0 : ex.mark.line + 1;
     return Err{std::move(e)};
   } catch (const YAML::Exception& ex) {
-    ConfigError e = fileError(ErrorKind::kSyntax, name, "YAML syntax error: " + ex.msg, "YAML 1.2 block or flow syntax");
+    ConfigError e =
+        fileError(ErrorKind::kSyntax, name, "YAML syntax error: " + ex.msg, "YAML 1.2 block or flow syntax");
     e.line = ex.mark.is_null() ? 0 : ex.mark.line + 1;
     return Err{std::move(e)};
   }
@@ -375,11 +381,13 @@ Result<Loaded, ConfigError> loadFileInto(const std::string& path, const Section&
   auto text = readBoundedFile(path, kMaxConfigFileBytes);
   if (!text) {
     const FileError& f = text.error();
-    return Err{f.cannot_open ? fileError(ErrorKind::kMissingFile, path, std::string("cannot open config file (") + std::strerror(f.error_number) + ")",
-                                         "a readable YAML file")
-                             : fileError(ErrorKind::kBadFile, path, "config file " + f.problem,
-                                         "a regular YAML file of at most " + std::to_string(kMaxConfigFileBytes) +
-                                             " bytes")};
+    return Err{
+        f.cannot_open
+            ? fileError(ErrorKind::kMissingFile, path,
+                        std::string("cannot open config file (") + std::strerror(f.error_number) + ")",
+                        "a readable YAML file")
+            : fileError(ErrorKind::kBadFile, path, "config file " + f.problem,
+                        "a regular YAML file of at most " + std::to_string(kMaxConfigFileBytes) + " bytes")};
   }
   return loadDocument(text.value(), path, schema, object, true);
 }
@@ -457,8 +465,7 @@ void dumpSection(const Section& schema, const void* object, int indent, std::str
   }
 }
 
-void describeSection(const Section& schema, const void* defaults, const std::string& path,
-                     std::string& out) {
+void describeSection(const Section& schema, const void* defaults, const std::string& path, std::string& out) {
   for (const auto& e : schema.entries()) {
     const std::string key = path.empty() ? e.key : path + "." + e.key;
     if (e.kind == Kind::kSection) {

@@ -24,7 +24,9 @@ std::string rangeText(const Entry& e) {
   return "";
 }
 
-std::string unitText(const Entry& e) { return e.units.empty() ? "" : " " + e.units; }
+std::string unitText(const Entry& e) {
+  return e.units.empty() ? "" : " " + e.units;
+}
 
 std::string joined(const std::vector<std::string>& words) {
   std::string out;

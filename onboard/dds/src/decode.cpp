@@ -11,11 +11,13 @@ constexpr std::size_t kMaxDetections = static_cast<std::size_t>(InstanceMasks::k
 constexpr const char* kEncoding32F = "32FC1";
 constexpr const char* kEncoding16U = "16UC1";
 
-bool finite(double x) noexcept { return std::isfinite(x); }
+bool finite(double x) noexcept {
+  return std::isfinite(x);
+}
 
 /// kBadSize for a zero size, kTooLarge beyond the limits.
-Verdict sizeWithinLimits(std::uint32_t width, std::uint32_t height, const DecodeLimits& limits, const char* zero_reason,
-                         const char* large_reason) noexcept {
+Verdict sizeWithinLimits(std::uint32_t width, std::uint32_t height, const DecodeLimits& limits,
+                         const char* zero_reason, const char* large_reason) noexcept {
   if (width == 0 || height == 0) return {Reject::kBadSize, zero_reason};
   if (width > limits.max_width_px || height > limits.max_height_px) return {Reject::kTooLarge, large_reason};
   return {};
@@ -32,7 +34,8 @@ bool encodingIs(const char* encoding, const char* want) noexcept {
 bool poseValid(const geometry_msgs_msg_dds__Pose_& p) noexcept {
   const auto& t = p.position;
   const auto& q = p.orientation;
-  if (!finite(t.x) || !finite(t.y) || !finite(t.z) || !finite(q.x) || !finite(q.y) || !finite(q.z) || !finite(q.w)) {
+  if (!finite(t.x) || !finite(t.y) || !finite(t.z) || !finite(q.x) || !finite(q.y) || !finite(q.z) ||
+      !finite(q.w)) {
     return false;
   }
   const double n2 = q.x * q.x + q.y * q.y + q.z * q.z + q.w * q.w;
@@ -52,7 +55,9 @@ Verdict checkCameraInfo(const sensor_msgs_msg_dds__CameraInfo_& ci, const Decode
   return {};
 }
 
-bool isFloatDepth(const sensor_msgs_msg_dds__Image_& im) noexcept { return encodingIs(im.encoding, kEncoding32F); }
+bool isFloatDepth(const sensor_msgs_msg_dds__Image_& im) noexcept {
+  return encodingIs(im.encoding, kEncoding32F);
+}
 
 Verdict checkDepth(const sensor_msgs_msg_dds__Image_& im, const DecodeLimits& limits,
                    const PinholeIntrinsics* info) noexcept {
@@ -85,7 +90,8 @@ Verdict checkDepth(const sensor_msgs_msg_dds__Image_& im, const DecodeLimits& li
     }
   }
   if (negative) return {Reject::kBadDepth, "depth: negative values"};
-  if (non_finite && !limits.nan_depth_is_no_reading) return {Reject::kBadDepth, "depth: NaN or infinite values"};
+  if (non_finite && !limits.nan_depth_is_no_reading)
+    return {Reject::kBadDepth, "depth: NaN or infinite values"};
   return {};
 }
 
@@ -102,7 +108,8 @@ Verdict checkMasks(const snbv_msgs_msg_dds__InstanceMasks_& m, const DecodeLimit
   }
   const std::uint32_t count = m.detections._length;
   if (count > kMaxDetections) return {Reject::kBadMasks, "masks: more than 64 detections"};
-  if (count > 0 && m.detections._buffer == nullptr) return {Reject::kBadSize, "masks: detections without data"};
+  if (count > 0 && m.detections._buffer == nullptr)
+    return {Reject::kBadSize, "masks: detections without data"};
   for (std::uint32_t i = 0; i < count; ++i) {
     const auto& d = m.detections._buffer[i];
     if (d.class_id >= kClassCount || !std::isfinite(d.score) || d.score < 0.0f || d.score > 1.0f) {
@@ -119,8 +126,10 @@ Verdict checkMasks(const snbv_msgs_msg_dds__InstanceMasks_& m, const DecodeLimit
     labelled = true;
     worst = px[i] > worst ? px[i] : worst;
   }
-  if (labelled && worst >= count) return {Reject::kBadMasks, "masks: a pixel names a mask that is not in detections"};
-  if (!poseValid(m.rgb_in_depth)) return {Reject::kBadPose, "masks: rgb_in_depth NaN or not a unit quaternion"};
+  if (labelled && worst >= count)
+    return {Reject::kBadMasks, "masks: a pixel names a mask that is not in detections"};
+  if (!poseValid(m.rgb_in_depth))
+    return {Reject::kBadPose, "masks: rgb_in_depth NaN or not a unit quaternion"};
   return {};
 }
 

@@ -46,7 +46,8 @@ struct DecodeLimits {
                                  const PinholeIntrinsics* info) noexcept;
 /// Instance masks: size and length, intrinsics, ≤ 64 detections of COCO classes with
 /// scores in [0, 1], every labelled pixel naming a listed detection, T_C_RGB finite and unit.
-[[nodiscard]] Verdict checkMasks(const snbv_msgs_msg_dds__InstanceMasks_& m, const DecodeLimits& limits) noexcept;
+[[nodiscard]] Verdict checkMasks(const snbv_msgs_msg_dds__InstanceMasks_& m,
+                                 const DecodeLimits& limits) noexcept;
 /// True for 32FC1 (after checkDepth accepted it, the only other encoding is 16UC1).
 [[nodiscard]] bool isFloatDepth(const sensor_msgs_msg_dds__Image_& im) noexcept;
 /// Depth in metres into `out_m` (width × height), from an image checkDepth accepted.

@@ -68,11 +68,11 @@ struct FrameSubscriber::Impl {
   std::vector<Slot<Image>> depth_slots;
   std::vector<Slot<Masks>> mask_slots;
   std::vector<CameraInfo*> info_samples;
-  std::vector<void*> take_buffers;             // pointers handed to dds_take
+  std::vector<void*> take_buffers;  // pointers handed to dds_take
   std::vector<dds_sample_info_t> take_infos;
   std::vector<std::size_t> take_slot_index;
 
-  std::vector<float> depth_m;                  // converted depth of the frame being delivered
+  std::vector<float> depth_m;  // converted depth of the frame being delivered
   bool have_info = false;
   PinholeIntrinsics info{};
   bool have_seq = false;
@@ -92,7 +92,8 @@ struct FrameSubscriber::Impl {
       if (s.sample != nullptr) dds_sample_free(s.sample, &sensor_msgs_msg_dds__Image__desc, DDS_FREE_ALL);
     }
     for (auto& s : mask_slots) {
-      if (s.sample != nullptr) dds_sample_free(s.sample, &snbv_msgs_msg_dds__InstanceMasks__desc, DDS_FREE_ALL);
+      if (s.sample != nullptr)
+        dds_sample_free(s.sample, &snbv_msgs_msg_dds__InstanceMasks__desc, DDS_FREE_ALL);
     }
     for (auto* s : info_samples) {
       if (s != nullptr) dds_sample_free(s, &sensor_msgs_msg_dds__CameraInfo__desc, DDS_FREE_ALL);
@@ -289,7 +290,8 @@ struct FrameSubscriber::Impl {
     depth_out.T_W_C = Eigen::Isometry3d::Identity();  // not on the wire: the service poses it (frame_pose)
 
     masks_out.stamp = m.stamp;
-    masks_out.intrinsics = {static_cast<int>(mk.width), static_cast<int>(mk.height), mk.fx, mk.fy, mk.cx, mk.cy};
+    masks_out.intrinsics = {
+        static_cast<int>(mk.width), static_cast<int>(mk.height), mk.fx, mk.fy, mk.cx, mk.cy};
     masks_out.mask_index = mk.mask_index._buffer;
     masks_out.mask_count = static_cast<int>(mk.detections._length);
     for (std::uint32_t i = 0; i < mk.detections._length; ++i) {
@@ -377,13 +379,14 @@ Result<CameraEndpoints, std::string> createCameraEndpoints(Participant& particip
       participant,
       {&sensor_msgs_msg_dds__Image__desc, &sensor_msgs_msg_dds__CameraInfo__desc,
        &snbv_msgs_msg_dds__InstanceMasks__desc},
-      {&t.depth, &t.camera_info, &t.instance_masks}, {&q.depth_image, &q.camera_info, &q.masks}, writer, "camera");
+      {&t.depth, &t.camera_info, &t.instance_masks}, {&q.depth_image, &q.camera_info, &q.masks}, writer,
+      "camera");
 }
 
 }  // namespace
 
-Result<std::unique_ptr<FrameSubscriber>, std::string> FrameSubscriber::create(Participant& participant, Sink sink,
-                                                                              const SystemTimeMap* system_time) {
+Result<std::unique_ptr<FrameSubscriber>, std::string> FrameSubscriber::create(
+    Participant& participant, Sink sink, const SystemTimeMap* system_time) {
   const DdsConfig& c = participant.config();
   auto impl = std::make_unique<Impl>();
   impl->config = c;
@@ -405,7 +408,8 @@ Result<std::unique_ptr<FrameSubscriber>, std::string> FrameSubscriber::create(Pa
     }
   }
 
-  const std::size_t max_px = static_cast<std::size_t>(c.max_width_px) * static_cast<std::size_t>(c.max_height_px);
+  const std::size_t max_px =
+      static_cast<std::size_t>(c.max_width_px) * static_cast<std::size_t>(c.max_height_px);
   const auto pending = static_cast<std::size_t>(c.max_pending_frames);
   const auto per_take = static_cast<std::size_t>(c.max_samples_per_take);
   impl->depth_slots.resize(pending);
@@ -446,12 +450,17 @@ std::size_t FrameSubscriber::poll() noexcept {
 }
 
 bool FrameSubscriber::waitForData(double timeout_s) noexcept {
-  const dds_return_t n = dds_waitset_wait(impl_->waitset, nullptr, 0, static_cast<dds_duration_t>(timeout_s * 1e9));
+  const dds_return_t n =
+      dds_waitset_wait(impl_->waitset, nullptr, 0, static_cast<dds_duration_t>(timeout_s * 1e9));
   return n > 0;
 }
 
-const FrameSubscriberStats& FrameSubscriber::stats() const noexcept { return impl_->stats; }
-const char* FrameSubscriber::lastRejectReason() const noexcept { return impl_->last_reason; }
+const FrameSubscriberStats& FrameSubscriber::stats() const noexcept {
+  return impl_->stats;
+}
+const char* FrameSubscriber::lastRejectReason() const noexcept {
+  return impl_->last_reason;
+}
 
 // ---------------------------------------------------------------------------------------
 // FramePublisher
@@ -481,8 +490,8 @@ struct FramePublisher::Impl {
   }
 };
 
-Result<std::unique_ptr<FramePublisher>, std::string> FramePublisher::create(Participant& participant,
-                                                                            const SystemTimeMap* system_time) {
+Result<std::unique_ptr<FramePublisher>, std::string> FramePublisher::create(
+    Participant& participant, const SystemTimeMap* system_time) {
   const DdsConfig& c = participant.config();
   auto impl = std::make_unique<Impl>();
   impl->config = c;
@@ -495,7 +504,8 @@ Result<std::unique_ptr<FramePublisher>, std::string> FramePublisher::create(Part
   // Message templates: every buffer points at storage we own or at the caller's images.
   char* frame = const_cast<char*>(impl->config.camera_frame.c_str());
   impl->image.header.frame_id = frame;
-  impl->image.encoding = const_cast<char*>(c.depth_encoding == DepthEncoding::k32FC1 ? kEncoding32F : kEncoding16U);
+  impl->image.encoding =
+      const_cast<char*>(c.depth_encoding == DepthEncoding::k32FC1 ? kEncoding32F : kEncoding16U);
   impl->info.header.frame_id = frame;
   impl->info.distortion_model = const_cast<char*>("plumb_bob");
   impl->info.d._buffer = impl->distortion.data();
@@ -504,7 +514,8 @@ Result<std::unique_ptr<FramePublisher>, std::string> FramePublisher::create(Part
   impl->masks.detections._buffer = impl->detections.data();
   impl->masks.detections._maximum = static_cast<std::uint32_t>(kMaxDetections);
   if (c.depth_encoding == DepthEncoding::k16UC1) {
-    impl->depth_mm.resize(static_cast<std::size_t>(c.max_width_px) * static_cast<std::size_t>(c.max_height_px));
+    impl->depth_mm.resize(static_cast<std::size_t>(c.max_width_px) *
+                          static_cast<std::size_t>(c.max_height_px));
   }
   return std::unique_ptr<FramePublisher>(new FramePublisher(std::move(impl)));
 }
@@ -513,20 +524,24 @@ FramePublisher::FramePublisher(std::unique_ptr<Impl> impl) noexcept : impl_(std:
 FramePublisher::~FramePublisher() = default;
 
 Status FramePublisher::publish(const DepthImage& depth, const InstanceMasks& masks) noexcept {
-  const TimePoint wire = impl_->system_time != nullptr ? impl_->system_time->toSystem(depth.stamp) : depth.stamp;
+  const TimePoint wire =
+      impl_->system_time != nullptr ? impl_->system_time->toSystem(depth.stamp) : depth.stamp;
   return publishAt(depth, masks, wire);
 }
 
-Status FramePublisher::publishAt(const DepthImage& depth, const InstanceMasks& masks, TimePoint wire_stamp) noexcept {
+Status FramePublisher::publishAt(const DepthImage& depth, const InstanceMasks& masks,
+                                 TimePoint wire_stamp) noexcept {
   Impl& m = *impl_;
   const PinholeIntrinsics& k = depth.intrinsics;
   const PinholeIntrinsics& kr = masks.intrinsics;
   if (k.width_px <= 0 || k.height_px <= 0 || k.width_px > m.config.max_width_px ||
       k.height_px > m.config.max_height_px || kr.width_px <= 0 || kr.height_px <= 0 ||
-      kr.width_px > m.config.max_width_px || kr.height_px > m.config.max_height_px || depth.depth_m == nullptr ||
-      masks.mask_index == nullptr || masks.mask_count < 0 || masks.mask_count > InstanceMasks::kMaxMasks) {
+      kr.width_px > m.config.max_width_px || kr.height_px > m.config.max_height_px ||
+      depth.depth_m == nullptr || masks.mask_index == nullptr || masks.mask_count < 0 ||
+      masks.mask_count > InstanceMasks::kMaxMasks) {
     ++m.stats.too_large;
-    return {StatusCode::kInvalidArgument, "frame publisher: image empty or larger than the configured maximum"};
+    return {StatusCode::kInvalidArgument,
+            "frame publisher: image empty or larger than the configured maximum"};
   }
   const auto w = static_cast<std::uint32_t>(k.width_px);
   const auto h = static_cast<std::uint32_t>(k.height_px);
@@ -572,16 +587,16 @@ Status FramePublisher::publishAt(const DepthImage& depth, const InstanceMasks& m
   m.masks.cx = kr.cx_px;
   m.masks.cy = kr.cy_px;
   m.masks.mask_index._buffer = const_cast<std::uint8_t*>(masks.mask_index);
-  m.masks.mask_index._length = m.masks.mask_index._maximum =
-      static_cast<std::uint32_t>(static_cast<std::size_t>(kr.width_px) * static_cast<std::size_t>(kr.height_px));
+  m.masks.mask_index._length = m.masks.mask_index._maximum = static_cast<std::uint32_t>(
+      static_cast<std::size_t>(kr.width_px) * static_cast<std::size_t>(kr.height_px));
   m.masks.detections._length = static_cast<std::uint32_t>(masks.mask_count);
   for (int i = 0; i < masks.mask_count; ++i) {
     m.detections[static_cast<std::size_t>(i)] = {masks.detections[i].class_id, masks.detections[i].score};
   }
   m.masks.rgb_in_depth = toPose(masks.T_C_RGB);
 
-  const bool ok = m.write(m.info_writer, &m.info) & m.write(m.depth_writer, &m.image) &
-                  m.write(m.masks_writer, &m.masks);
+  const bool ok =
+      m.write(m.info_writer, &m.info) & m.write(m.depth_writer, &m.image) & m.write(m.masks_writer, &m.masks);
   // Borrowed buffers must not outlive the call in the template.
   m.image.data._buffer = nullptr;
   m.masks.mask_index._buffer = nullptr;
@@ -590,7 +605,9 @@ Status FramePublisher::publishAt(const DepthImage& depth, const InstanceMasks& m
   return Status::ok();
 }
 
-const FramePublisherStats& FramePublisher::stats() const noexcept { return impl_->stats; }
+const FramePublisherStats& FramePublisher::stats() const noexcept {
+  return impl_->stats;
+}
 
 int FramePublisher::matchedReaders() const noexcept {
   // A frame is three samples: it reaches whole only the readers matched on every topic.

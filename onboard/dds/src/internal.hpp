@@ -2,6 +2,8 @@
 // Inside of the DDS module: Cyclone's C API, the generated types and small helpers.
 // Never included by a public header.
 
+#include <dds/dds.h>
+
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -9,8 +11,6 @@
 #include <cstring>
 #include <string>
 #include <string_view>
-
-#include <dds/dds.h>
 
 #include "snbv/common/clock.hpp"
 #include "snbv/common/status.hpp"
@@ -27,8 +27,9 @@ inline dds_qos_t* makeQos(const DdsConfig& c, const TopicQos& t) {
   dds_qos_t* q = dds_create_qos();
   dds_qset_history(q, DDS_HISTORY_KEEP_LAST, t.history_depth);
   const auto blocking_ns = static_cast<dds_duration_t>(c.writer_max_blocking_s * 1e9);
-  dds_qset_reliability(q, t.reliability == Reliability::kReliable ? DDS_RELIABILITY_RELIABLE : DDS_RELIABILITY_BEST_EFFORT,
-                       blocking_ns);
+  dds_qset_reliability(
+      q, t.reliability == Reliability::kReliable ? DDS_RELIABILITY_RELIABLE : DDS_RELIABILITY_BEST_EFFORT,
+      blocking_ns);
   dds_qset_durability(q, t.durability == Durability::kTransientLocal ? DDS_DURABILITY_TRANSIENT_LOCAL
                                                                      : DDS_DURABILITY_VOLATILE);
   return q;
@@ -38,27 +39,28 @@ inline dds_qos_t* makeQos(const DdsConfig& c, const TopicQos& t) {
 /// reader on each with QoS makeQos(config, *qos[i]), in order. The error names `what` (e.g.
 /// "camera") and Cyclone's code. Start-up only.
 template <std::size_t N>
-Result<std::array<dds_entity_t, N>, std::string> createEndpoints(Participant& participant,
-                                                                 const std::array<const dds_topic_descriptor_t*, N>& types,
-                                                                 const std::array<const std::string*, N>& names,
-                                                                 const std::array<const TopicQos*, N>& qos, bool writer,
-                                                                 const char* what) {
+Result<std::array<dds_entity_t, N>, std::string> createEndpoints(
+    Participant& participant, const std::array<const dds_topic_descriptor_t*, N>& types,
+    const std::array<const std::string*, N>& names, const std::array<const TopicQos*, N>& qos, bool writer,
+    const char* what) {
   const dds_entity_t pp = participant.handle();
   std::array<dds_entity_t, N> topics{};
-  for (std::size_t i = 0; i < N; ++i) topics[i] = dds_create_topic(pp, types[i], names[i]->c_str(), nullptr, nullptr);
+  for (std::size_t i = 0; i < N; ++i)
+    topics[i] = dds_create_topic(pp, types[i], names[i]->c_str(), nullptr, nullptr);
   dds_return_t r = *std::min_element(topics.begin(), topics.end());
   std::array<dds_entity_t, N> out{};
   if (r >= 0) {
     for (std::size_t i = 0; i < N; ++i) {
       dds_qos_t* q = makeQos(participant.config(), *qos[i]);
-      out[i] = writer ? dds_create_writer(pp, topics[i], q, nullptr) : dds_create_reader(pp, topics[i], q, nullptr);
+      out[i] = writer ? dds_create_writer(pp, topics[i], q, nullptr)
+                      : dds_create_reader(pp, topics[i], q, nullptr);
       dds_delete_qos(q);
     }
     r = *std::min_element(out.begin(), out.end());
   }
   if (r < 0) {
-    return Err{std::string("DDS: cannot create the ") + what + (writer ? " topics or writers: " : " topics or readers: ") +
-               dds_strretcode(r)};
+    return Err{std::string("DDS: cannot create the ") + what +
+               (writer ? " topics or writers: " : " topics or readers: ") + dds_strretcode(r)};
   }
   return out;
 }
@@ -75,7 +77,8 @@ inline builtin_interfaces_msg_dds__Time_ toRosTime(TimePoint t) noexcept {
 }
 
 inline TimePoint fromRosTime(const builtin_interfaces_msg_dds__Time_& t) noexcept {
-  return TimePoint{Duration{static_cast<std::int64_t>(t.sec) * 1000000000 + static_cast<std::int64_t>(t.nanosec)}};
+  return TimePoint{
+      Duration{static_cast<std::int64_t>(t.sec) * 1000000000 + static_cast<std::int64_t>(t.nanosec)}};
 }
 
 /// A string field preallocated for reads: Cyclone reuses it when the incoming string is
@@ -110,6 +113,8 @@ void reserveSeq(Seq& s, std::size_t n) {
   s._release = true;
 }
 
-inline bool finite(double x) noexcept { return std::isfinite(x); }
+inline bool finite(double x) noexcept {
+  return std::isfinite(x);
+}
 
 }  // namespace snbv::dds::detail

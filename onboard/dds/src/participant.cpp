@@ -11,8 +11,13 @@ namespace snbv::dds {
 
 TopicNames topicNames(const std::string& prefix) {
   const std::string p = "rt/" + prefix + "/";
-  return {p + "camera/depth", p + "camera/camera_info", p + "camera/instance_masks", p + "pose",
-          p + "path",         p + "status",             p + "map_mesh"};
+  return {p + "camera/depth",
+          p + "camera/camera_info",
+          p + "camera/instance_masks",
+          p + "pose",
+          p + "path",
+          p + "status",
+          p + "map_mesh"};
 }
 
 std::string ddsTopicName(const std::string& prefix, const std::string& ros_name) {
@@ -58,7 +63,8 @@ std::string cameraDomainXml(const DdsCameraInputConfig& c) {
   for (const std::string& p : c.peers) peers += "<Peer Address=\"" + p + "\"/>";
   return "<CycloneDDS><Domain Id=\"any\"><General><Interfaces><NetworkInterface name=\"" + c.interface +
          "\"/></Interfaces><AllowMulticast>false</AllowMulticast></General><Discovery>"
-         "<ParticipantIndex>auto</ParticipantIndex><MaxAutoParticipantIndex>30</MaxAutoParticipantIndex><Peers>" +
+         "<ParticipantIndex>auto</ParticipantIndex><MaxAutoParticipantIndex>30</"
+         "MaxAutoParticipantIndex><Peers>" +
          peers + "</Peers></Discovery></Domain></CycloneDDS>";
 }
 
@@ -90,10 +96,11 @@ Result<bool, std::string> acquireCameraDomain(const DdsCameraInputConfig& c) {
   const dds_entity_t h = dds_create_domain(static_cast<dds_domainid_t>(c.domain_id), xml.c_str());
   if (h < 0) {
     explicitDomains().erase(c.domain_id);
-    return Err{"Cyclone DDS refused the local-only camera domain " + std::to_string(c.domain_id) + " on interface '" +
-               c.interface + "': " + dds_strretcode(h) +
-               (h == DDS_RETCODE_PRECONDITION_NOT_MET ? " (this process is on that domain already: dds.domain_id?)"
-                                                     : " (no such interface?)")};
+    return Err{"Cyclone DDS refused the local-only camera domain " + std::to_string(c.domain_id) +
+               " on interface '" + c.interface + "': " + dds_strretcode(h) +
+               (h == DDS_RETCODE_PRECONDITION_NOT_MET
+                    ? " (this process is on that domain already: dds.domain_id?)"
+                    : " (no such interface?)")};
   }
   d = {h, 1, xml};
   return true;

@@ -27,7 +27,8 @@ constexpr std::size_t kLinkChars = 16;
 constexpr std::size_t kClassChars = 32;
 char kEmpty[] = "";
 
-Status writeStatus(dds_entity_t w, const void* sample, std::uint64_t& failures, std::uint64_t& written) noexcept {
+Status writeStatus(dds_entity_t w, const void* sample, std::uint64_t& failures,
+                   std::uint64_t& written) noexcept {
   const dds_return_t r = dds_write(w, sample);
   if (r != DDS_RETCODE_OK) {
     ++failures;
@@ -47,9 +48,10 @@ Result<TelemetryEndpoints, std::string> createEndpoints(Participant& participant
   const DdsQosConfig& q = participant.config().qos;
   return detail::createEndpoints<kTopicCount>(
       participant,
-      {&geometry_msgs_msg_dds__PoseStamped__desc, &nav_msgs_msg_dds__Path__desc, &snbv_msgs_msg_dds__Status__desc,
-       &visualization_msgs_msg_dds__Marker__desc},
-      {&t.pose, &t.path, &t.status, &t.map_mesh}, {&q.pose, &q.path, &q.status, &q.map_mesh}, writer, "telemetry");
+      {&geometry_msgs_msg_dds__PoseStamped__desc, &nav_msgs_msg_dds__Path__desc,
+       &snbv_msgs_msg_dds__Status__desc, &visualization_msgs_msg_dds__Marker__desc},
+      {&t.pose, &t.path, &t.status, &t.map_mesh}, {&q.pose, &q.path, &q.status, &q.map_mesh}, writer,
+      "telemetry");
 }
 
 }  // namespace
@@ -78,7 +80,8 @@ struct TelemetryPublisher::Impl {
   TelemetryPublisherStats stats;
 };
 
-Result<std::unique_ptr<TelemetryPublisher>, std::string> TelemetryPublisher::create(Participant& participant) {
+Result<std::unique_ptr<TelemetryPublisher>, std::string> TelemetryPublisher::create(
+    Participant& participant) {
   const DdsConfig& c = participant.config();
   auto impl = std::make_unique<Impl>();
   impl->config = c;
@@ -213,7 +216,8 @@ Status TelemetryPublisher::publishMesh(TimePoint stamp, std::span<const Eigen::V
   }
   const bool coloured = colours.size() >= n && n > 0;
   for (std::size_t i = 0; coloured && i < n; ++i) {
-    m.mesh_colours[i] = {static_cast<float>(colours[i][0]) / 255.0f, static_cast<float>(colours[i][1]) / 255.0f,
+    m.mesh_colours[i] = {static_cast<float>(colours[i][0]) / 255.0f,
+                         static_cast<float>(colours[i][1]) / 255.0f,
                          static_cast<float>(colours[i][2]) / 255.0f, 1.0f};
   }
   m.mesh.header.stamp = toRosTime(stamp);
@@ -222,7 +226,9 @@ Status TelemetryPublisher::publishMesh(TimePoint stamp, std::span<const Eigen::V
   return writeStatus(m.writers[kMesh], &m.mesh, m.stats.write_failures, m.stats.meshes);
 }
 
-const TelemetryPublisherStats& TelemetryPublisher::stats() const noexcept { return impl_->stats; }
+const TelemetryPublisherStats& TelemetryPublisher::stats() const noexcept {
+  return impl_->stats;
+}
 
 // ---------------------------------------------------------------------------------------
 // TelemetrySubscriber (ground side: Cyclone's loaned samples, copied out)
@@ -255,7 +261,8 @@ struct TelemetrySubscriber::Impl {
   }
 };
 
-Result<std::unique_ptr<TelemetrySubscriber>, std::string> TelemetrySubscriber::create(Participant& participant) {
+Result<std::unique_ptr<TelemetrySubscriber>, std::string> TelemetrySubscriber::create(
+    Participant& participant) {
   const DdsConfig& c = participant.config();
   auto impl = std::make_unique<Impl>();
   impl->config = c;
@@ -276,7 +283,8 @@ std::size_t TelemetrySubscriber::poll() {
     p.stamp = fromRosTime(s.header.stamp);
     p.frame_id = s.header.frame_id != nullptr ? s.header.frame_id : "";
     p.p_W = {s.pose.position.x, s.pose.position.y, s.pose.position.z};
-    p.q_W = Eigen::Quaterniond(s.pose.orientation.w, s.pose.orientation.x, s.pose.orientation.y, s.pose.orientation.z);
+    p.q_W = Eigen::Quaterniond(s.pose.orientation.w, s.pose.orientation.x, s.pose.orientation.y,
+                               s.pose.orientation.z);
     m.pose = std::move(p);
     ++m.stats.poses;
   });
@@ -301,9 +309,11 @@ std::size_t TelemetrySubscriber::poll() {
     m.last_seq = s.seq;
     p.mode = s.mode != nullptr ? s.mode : "";
     p.target_index = s.target_index;
-    for (std::uint32_t i = 0; i < s.target_classes._length; ++i) p.target_classes.emplace_back(s.target_classes._buffer[i]);
+    for (std::uint32_t i = 0; i < s.target_classes._length; ++i)
+      p.target_classes.emplace_back(s.target_classes._buffer[i]);
     for (std::uint32_t i = 0; i < s.target_state._length; ++i) {
-      p.target_state.push_back(static_cast<TargetState>(std::min<std::uint8_t>(s.target_state._buffer[i], 3)));
+      p.target_state.push_back(
+          static_cast<TargetState>(std::min<std::uint8_t>(s.target_state._buffer[i], 3)));
     }
     for (std::uint32_t i = 0; i < s.target_position._length; ++i) {
       const auto& q = s.target_position._buffer[i];
@@ -337,10 +347,20 @@ std::size_t TelemetrySubscriber::poll() {
   return taken;
 }
 
-const std::optional<PoseSample>& TelemetrySubscriber::pose() const noexcept { return impl_->pose; }
-const std::optional<PathSample>& TelemetrySubscriber::path() const noexcept { return impl_->path; }
-const std::optional<StatusSample>& TelemetrySubscriber::status() const noexcept { return impl_->status; }
-const std::optional<MeshSample>& TelemetrySubscriber::mesh() const noexcept { return impl_->mesh; }
-const TelemetrySubscriberStats& TelemetrySubscriber::stats() const noexcept { return impl_->stats; }
+const std::optional<PoseSample>& TelemetrySubscriber::pose() const noexcept {
+  return impl_->pose;
+}
+const std::optional<PathSample>& TelemetrySubscriber::path() const noexcept {
+  return impl_->path;
+}
+const std::optional<StatusSample>& TelemetrySubscriber::status() const noexcept {
+  return impl_->status;
+}
+const std::optional<MeshSample>& TelemetrySubscriber::mesh() const noexcept {
+  return impl_->mesh;
+}
+const TelemetrySubscriberStats& TelemetrySubscriber::stats() const noexcept {
+  return impl_->stats;
+}
 
 }  // namespace snbv::dds

@@ -27,8 +27,9 @@ const config::TypedSection<MappingConfig>& mappingSchema() {
         .unit("voxels")
         .doc("A voxel with |d| below this band is OCCUPIED");
     s.add("occupied_behind_surface", &MappingConfig::occupied_behind_surface)
-        .doc("Also classify observed voxels behind the surface (d <= -band) as OCCUPIED; off = the paper's "
-             "|d| < band rule");
+        .doc(
+            "Also classify observed voxels behind the surface (d <= -band) as OCCUPIED; off = the paper's "
+            "|d| < band rule");
     s.add("min_weight", &MappingConfig::min_weight)
         .range(0.0, 1.0)
         .doc("w_min: a voxel whose weight is below it is UNKNOWN");
@@ -50,10 +51,14 @@ const config::TypedSection<MappingConfig>& mappingSchema() {
     s.add("max_range_m", &MappingConfig::max_range_m)
         .range(0.1, 100.0)
         .unit("m")
-        .doc("Depth readings farther than this place no surface and are counted (the paper's ray length, 5 m)");
+        .doc(
+            "Depth readings farther than this place no surface and are counted (the paper's ray length, 5 "
+            "m)");
     s.add("clear_beyond_range", &MappingConfig::clear_beyond_range)
-        .doc("A finite reading beyond max_range_m clears the voxels in front of max_range_m along its pixel to "
-             "FREE (voxblox allow_clear); false: such readings are skipped");
+        .doc(
+            "A finite reading beyond max_range_m clears the voxels in front of max_range_m along its pixel "
+            "to "
+            "FREE (voxblox allow_clear); false: such readings are skipped");
     s.add("use_weight_dropoff", &MappingConfig::use_weight_dropoff)
         .doc("voxblox weight drop-off behind the surface (linear from -1 voxel to -tau)");
     s.add("max_image_width_px", &MappingConfig::max_image_width_px)

@@ -61,8 +61,8 @@ SemanticTsdfMap::SemanticTsdfMap(const MappingConfig& c)
       inv_voxel_size_(static_cast<float>(1.0 / c.voxel_size_m)),
       block_size_m_(static_cast<float>(c.voxel_size_m * c.block_voxels)),
       truncation_m_(static_cast<float>(c.truncation_voxels * c.voxel_size_m)),
-      thresholds_{static_cast<float>(c.min_weight), static_cast<float>(c.occupied_band_voxels * c.voxel_size_m),
-                  c.occupied_behind_surface},
+      thresholds_{static_cast<float>(c.min_weight),
+                  static_cast<float>(c.occupied_band_voxels * c.voxel_size_m), c.occupied_behind_surface},
       pool_(static_cast<std::size_t>(c.pool_blocks)),
       hash_(static_cast<std::size_t>(c.pool_blocks)),
       // Value-initialised: every page is touched now, so memory use is fixed from start-up.

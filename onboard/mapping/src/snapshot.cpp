@@ -118,7 +118,8 @@ struct BlockCheck {
     std::uint64_t classes[2];
     std::memcpy(classes, head + 16, sizeof classes);
     static_assert(kClassCount > 64 && kClassCount <= 128);
-    if ((classes[1] >> (kClassCount - 64)) != 0) return fail("snapshot: a block's class mask names unknown classes");
+    if ((classes[1] >> (kClassCount - 64)) != 0)
+      return fail("snapshot: a block's class mask names unknown classes");
     return true;
   }
   bool tsdf(const unsigned char* data, std::size_t n) noexcept {
@@ -127,7 +128,8 @@ struct BlockCheck {
       std::memcpy(&v, data + i * sizeof v, sizeof v);
       if (!std::isfinite(v.distance_m) || !std::isfinite(v.weight) || v.weight < 0.0f)
         return fail("snapshot: a TSDF voxel holds a non-finite value or a negative weight");
-      if (std::fabs(v.distance_m) > tau_m) return fail("snapshot: a TSDF distance lies outside the truncation band");
+      if (std::fabs(v.distance_m) > tau_m)
+        return fail("snapshot: a TSDF distance lies outside the truncation band");
     }
     return true;
   }
@@ -238,7 +240,8 @@ Status loadSnapshot(const char* path, SemanticTsdfMap& map) noexcept {
   if (h.block_count > map.slotCapacity())
     return {StatusCode::kResourceExhausted, "snapshot: more blocks than the map's pool holds"};
 
-  if (std::fabs(h.truncation_m - static_cast<double>(map.truncation())) > 1e-6 * static_cast<double>(map.truncation()))
+  if (std::fabs(h.truncation_m - static_cast<double>(map.truncation())) >
+      1e-6 * static_cast<double>(map.truncation()))
     return {StatusCode::kInvalidArgument, "snapshot: truncation distance differs from the map's config"};
 
   // Pass 1: checksum and meaning of every block before anything in the map changes.
@@ -256,7 +259,8 @@ Status loadSnapshot(const char* path, SemanticTsdfMap& map) noexcept {
         const std::size_t voxel_bytes = layer == 0 ? sizeof(TsdfVoxel) : sizeof(LabelVoxel);
         std::size_t left = nv * voxel_bytes;
         while (left > 0) {
-          const std::size_t k = left < sizeof buf ? left : sizeof buf;  // whole voxels: buf is a multiple of 8
+          const std::size_t k =
+              left < sizeof buf ? left : sizeof buf;  // whole voxels: buf is a multiple of 8
           if (!readFully(fd.get(), buf, k)) return {StatusCode::kIoError, "snapshot: read failed"};
           sum.add(buf, k);
           if (!(layer == 0 ? check.tsdf(buf, k / voxel_bytes) : check.labels(buf, k / voxel_bytes)))

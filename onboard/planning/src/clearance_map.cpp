@@ -28,7 +28,8 @@ ClearanceMap::ClearanceMap(const BoundsConfig& bounds, double voxel_size_m, doub
   // outside the volume still count.
   const int pad = static_cast<int>(std::ceil(vehicle_radius_m / voxel_size_m)) + 1;
   box_min_ = floorKey(min_W_, voxel_size_m) - Eigen::Vector3i::Constant(pad);
-  box_dims_ = floorKey(max_W_, voxel_size_m) + Eigen::Vector3i::Constant(pad) - box_min_ + Eigen::Vector3i::Ones();
+  box_dims_ =
+      floorKey(max_W_, voxel_size_m) + Eigen::Vector3i::Constant(pad) - box_min_ + Eigen::Vector3i::Ones();
   answer_.assign(static_cast<std::size_t>(box_dims_.x()) * static_cast<std::size_t>(box_dims_.y()) *
                      static_cast<std::size_t>(box_dims_.z()),
                  std::uint8_t{0});
@@ -47,7 +48,8 @@ ClearanceMap::ClearanceMap(const BoundsConfig& bounds, double voxel_size_m, doub
     for (int y = -c; y <= c; ++y)
       for (int x = -c; x <= c; ++x)
         if (x * x + y * y + z * z <= c * c) rings_.emplace_back(x, y, z, x * x + y * y + z * z);
-  std::stable_sort(rings_.begin(), rings_.end(), [](const Eigen::Vector4i& a, const Eigen::Vector4i& b) { return a.w() < b.w(); });
+  std::stable_sort(rings_.begin(), rings_.end(),
+                   [](const Eigen::Vector4i& a, const Eigen::Vector4i& b) { return a.w() < b.w(); });
 }
 
 void ClearanceMap::rebuild(const PlanningVolume& volume, const Eigen::Vector3d& vehicle_W,
@@ -64,8 +66,9 @@ void ClearanceMap::rebuild(const PlanningVolume& volume, const Eigen::Vector3d& 
 
 bool ClearanceMap::blocked(int x, int y, int z) const noexcept {
   const mapping::GridIndex v{x, y, z};
-  const mapping::VoxelState state =
-      volume_->contains(v) ? PlanningVolume::stateOf(volume_->cell(volume_->index(v))) : mapping::VoxelState::kUnknown;
+  const mapping::VoxelState state = volume_->contains(v)
+                                        ? PlanningVolume::stateOf(volume_->cell(volume_->index(v)))
+                                        : mapping::VoxelState::kUnknown;
   if (state == mapping::VoxelState::kFree) return false;
   if (state == mapping::VoxelState::kUnknown) {
     return (Eigen::Vector3d(x, y, z) - body_).squaredNorm() > body2_;
@@ -73,7 +76,9 @@ bool ClearanceMap::blocked(int x, int y, int z) const noexcept {
   return true;  // OCCUPIED
 }
 
-Eigen::Vector3i ClearanceMap::keyOf(const Eigen::Vector3d& p_W) const noexcept { return floorKey(p_W, voxel_size_m_); }
+Eigen::Vector3i ClearanceMap::keyOf(const Eigen::Vector3d& p_W) const noexcept {
+  return floorKey(p_W, voxel_size_m_);
+}
 
 bool ClearanceMap::isSafe(const Eigen::Vector3d& p_W) const noexcept {
   if (volume_ == nullptr || !p_W.allFinite() || (p_W.array() < min_W_.array()).any() ||

@@ -5,7 +5,8 @@
 
 namespace snbv::planning {
 
-DenseDistanceField::DenseDistanceField(const Eigen::Vector3i& min_key, const Eigen::Vector3i& max_key, Layout layout)
+DenseDistanceField::DenseDistanceField(const Eigen::Vector3i& min_key, const Eigen::Vector3i& max_key,
+                                       Layout layout)
     : layout_(layout), min_key_(min_key), dims_((max_key - min_key).array() + 1) {
   dims_ = dims_.cwiseMax(1);
   if (layout_ == Layout::kBricks) {
@@ -42,7 +43,8 @@ bool DenseDistanceField::markSeed(const Eigen::Vector3i& key) noexcept {
 void DenseDistanceField::transform() noexcept {
   for (int z = 0; z < dims_.z(); ++z) {
     for (int y = 0; y < dims_.y(); ++y) {
-      if (row_seeded_[static_cast<std::size_t>(z) * static_cast<std::size_t>(dims_.y()) + static_cast<std::size_t>(y)] != 0) {
+      if (row_seeded_[static_cast<std::size_t>(z) * static_cast<std::size_t>(dims_.y()) +
+                      static_cast<std::size_t>(y)] != 0) {
         transformLine(0, 0, y, z);
       }
     }
@@ -60,17 +62,16 @@ void DenseDistanceField::transformLine(int axis, int x, int y, int z) noexcept {
   const int n = dims_[axis];
   std::size_t* line = line_.data();
   if (layout_ == Layout::kLinear) {
-    const std::size_t stride = axis == 0   ? 1
-                               : axis == 1 ? static_cast<std::size_t>(dims_.x())
-                                           : static_cast<std::size_t>(dims_.x()) * static_cast<std::size_t>(dims_.y());
+    const std::size_t stride =
+        axis == 0   ? 1
+        : axis == 1 ? static_cast<std::size_t>(dims_.x())
+                    : static_cast<std::size_t>(dims_.x()) * static_cast<std::size_t>(dims_.y());
     const std::size_t start = index(x, y, z);
     for (int q = 0; q < n; ++q) line[q] = start + static_cast<std::size_t>(q) * stride;
   } else {
     // Bricks: coordinate q along the axis is (q >> 2) bricks plus (q & 3) cells.
     const std::size_t inner = axis == 0 ? 1 : axis == 1 ? 4 : 16;
-    const std::size_t brick = axis == 0   ? 64
-                              : axis == 1 ? 64 * bricks_x_
-                                          : 64 * bricks_x_ * bricks_y_;
+    const std::size_t brick = axis == 0 ? 64 : axis == 1 ? 64 * bricks_x_ : 64 * bricks_x_ * bricks_y_;
     const std::size_t start = index(x, y, z);
     for (int q = 0; q < n; ++q) {
       line[q] = start + static_cast<std::size_t>(q >> 2) * brick + static_cast<std::size_t>(q & 3) * inner;

@@ -17,7 +17,8 @@ constexpr double kFrontierSameM = 0.3;  ///< frontier clusters whose centroids a
 
 class FrontierPolicy final : public PlannerPolicy {
  public:
-  FrontierPolicy(const PlanningConfig& config, double voxel_size_m, const PlanningVolume& volume, PlannerStats& stats)
+  FrontierPolicy(const PlanningConfig& config, double voxel_size_m, const PlanningVolume& volume,
+                 PlannerStats& stats)
       : config_(config), voxel_size_(voxel_size_m), volume_(volume), stats_(stats) {
     frontier_label_.resize(volume.cellCount());
     frontier_queue_.reserve(1 << 16);
@@ -35,7 +36,8 @@ class FrontierPolicy final : public PlannerPolicy {
     out.best = nearestView(s, out.goal_yaw_rad, s.vehicle_W);
     // Done when no large cluster is left that has not been set aside, in a volume with
     // observed free space (before the first frames there is none: not the end of it).
-    out.mode = frontier_free_cells_ > 0 && frontier_eligible_ == 0 && s.tree_complete ? Mode::kDone : Mode::kSearch;
+    out.mode =
+        frontier_free_cells_ > 0 && frontier_eligible_ == 0 && s.tree_complete ? Mode::kDone : Mode::kSearch;
     return out;
   }
 
@@ -108,19 +110,22 @@ class FrontierPolicy final : public PlannerPolicy {
     // would always tie and the vehicle would never leave its start.
     bool any_view = false;
     for (const Cluster& c : clusters_) {
-      if (c.size < static_cast<std::size_t>(config_.frontier.min_cluster_voxels) || setAside(c.centroid_W)) continue;
+      if (c.size < static_cast<std::size_t>(config_.frontier.min_cluster_voxels) || setAside(c.centroid_W))
+        continue;
       for (std::size_t i = 1; i < nodes.size() && !any_view; ++i) {
         any_view = (nodes[i].viewpoint.p_W - c.centroid_W).norm() <= config_.frontier.view_distance_m;
       }
     }
     for (const Cluster& c : clusters_) {
-      if (c.size < static_cast<std::size_t>(config_.frontier.min_cluster_voxels) || setAside(c.centroid_W)) continue;
+      if (c.size < static_cast<std::size_t>(config_.frontier.min_cluster_voxels) || setAside(c.centroid_W))
+        continue;
       ++frontier_eligible_;
       for (std::size_t i = 1; i < nodes.size(); ++i) {
         const double dist = (nodes[i].viewpoint.p_W - c.centroid_W).norm();
         const bool sees = dist <= config_.frontier.view_distance_m;
         if (any_view && !sees) continue;
-        const double cost = any_view ? nodes[i].cost_m : (dist - config_.frontier.view_distance_m) + 1e-3 * nodes[i].cost_m;
+        const double cost =
+            any_view ? nodes[i].cost_m : (dist - config_.frontier.view_distance_m) + 1e-3 * nodes[i].cost_m;
         if (cost < best_cost) {
           best_cost = cost;
           best = static_cast<std::uint32_t>(i);
@@ -154,11 +159,14 @@ class FrontierPolicy final : public PlannerPolicy {
     const auto toKey = [&](const std::array<double, 3>& p, int k) {
       return static_cast<int>(std::floor(p[static_cast<std::size_t>(k)] / voxel_size_));
     };
-    const mapping::GridIndex a{toKey(config_.bounds.min_m, 0), toKey(config_.bounds.min_m, 1), toKey(config_.bounds.min_m, 2)};
-    const mapping::GridIndex b{toKey(config_.bounds.max_m, 0), toKey(config_.bounds.max_m, 1), toKey(config_.bounds.max_m, 2)};
+    const mapping::GridIndex a{toKey(config_.bounds.min_m, 0), toKey(config_.bounds.min_m, 1),
+                               toKey(config_.bounds.min_m, 2)};
+    const mapping::GridIndex b{toKey(config_.bounds.max_m, 0), toKey(config_.bounds.max_m, 1),
+                               toKey(config_.bounds.max_m, 2)};
     const auto state = [&](int x, int y, int z) {
       const mapping::GridIndex v{x, y, z};
-      return volume_.contains(v) ? PlanningVolume::stateOf(volume_.cell(volume_.index(v))) : mapping::VoxelState::kUnknown;
+      return volume_.contains(v) ? PlanningVolume::stateOf(volume_.cell(volume_.index(v)))
+                                 : mapping::VoxelState::kUnknown;
     };
     for (int z = a.z; z <= b.z; ++z)
       for (int y = a.y; y <= b.y; ++y)
@@ -203,7 +211,8 @@ class FrontierPolicy final : public PlannerPolicy {
                   const std::size_t j = volume_.index(nb);
                   if (frontier_label_[j] != kFrontier) continue;
                   frontier_label_[j] = id;
-                  if (frontier_queue_.size() < frontier_queue_.capacity()) frontier_queue_.push_back(static_cast<std::uint32_t>(j));
+                  if (frontier_queue_.size() < frontier_queue_.capacity())
+                    frontier_queue_.push_back(static_cast<std::uint32_t>(j));
                 }
           }
           cluster.centroid_W /= static_cast<double>(cluster.size);
@@ -224,7 +233,7 @@ class FrontierPolicy final : public PlannerPolicy {
   std::vector<Eigen::Vector3d> frontier_done_;  ///< clusters set aside (see nearestView)
   Eigen::Vector3d last_frontier_W_ = Eigen::Vector3d::Constant(1e9);
   Eigen::Vector3d last_frontier_from_W_ = Eigen::Vector3d::Constant(1e9);  ///< where that plan started
-  std::size_t frontier_eligible_ = 0;  ///< large clusters not set aside, at the last selection
+  std::size_t frontier_eligible_ = 0;    ///< large clusters not set aside, at the last selection
   std::size_t frontier_free_cells_ = 0;  ///< observed FREE cells of the flight volume, last search
 };
 

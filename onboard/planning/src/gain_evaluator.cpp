@@ -17,7 +17,9 @@ Eigen::Vector3f rotateYaw(const Eigen::Vector3f& d_B, float c, float s) noexcept
   return {c * d_B.x() - s * d_B.y(), s * d_B.x() + c * d_B.y(), d_B.z()};
 }
 
-VoxelKey toKey(const mapping::GridIndex& g) noexcept { return {g.x, g.y, g.z}; }
+VoxelKey toKey(const mapping::GridIndex& g) noexcept {
+  return {g.x, g.y, g.z};
+}
 
 SemanticCase caseOf(const mapping::VoxelView& view, ClassId target) noexcept {
   const bool unknown = view.state == mapping::VoxelState::kUnknown;
@@ -27,7 +29,8 @@ SemanticCase caseOf(const mapping::VoxelView& view, ClassId target) noexcept {
 }
 
 double distanceOf(const GainContext& ctx, const mapping::GridIndex& key) noexcept {
-  return ctx.distance != nullptr ? ctx.distance->distance_m(toKey(key)) : std::numeric_limits<double>::infinity();
+  return ctx.distance != nullptr ? ctx.distance->distance_m(toKey(key))
+                                 : std::numeric_limits<double>::infinity();
 }
 
 }  // namespace
@@ -36,8 +39,9 @@ double distanceOf(const GainContext& ctx, const mapping::GridIndex& key) noexcep
 // it per d² (a pure function of d², so the table stays valid when L_tgt changes). The
 // memo hit is inline on the ray walk's path; the rest is out of line.
 [[gnu::always_inline]] inline double GainEvaluator::discountAt(const GainContext& ctx, std::size_t cell,
-                                                               const mapping::GridIndex& key, DiscountCost cost,
-                                                               double lambda, std::vector<double>& memo) const noexcept {
+                                                               const mapping::GridIndex& key,
+                                                               DiscountCost cost, double lambda,
+                                                               std::vector<double>& memo) const noexcept {
   if (indexed_distance_) {
     const float d2 = ctx.distance->distance2AtIndex(cell);
     const auto k = static_cast<std::size_t>(d2);
@@ -47,11 +51,13 @@ double distanceOf(const GainContext& ctx, const mapping::GridIndex& key) noexcep
 }
 
 double GainEvaluator::discountMiss(const GainContext& ctx, std::size_t cell, const mapping::GridIndex& key,
-                                   DiscountCost cost, double lambda, std::vector<double>& memo) const noexcept {
+                                   DiscountCost cost, double lambda,
+                                   std::vector<double>& memo) const noexcept {
   if (ctx.distance == nullptr || ctx.distance->empty()) return 0.0;  // d = ∞
   // d² from the field at the cell's own index when it shares the volume's layout (the
   // planner's does), else by key.
-  const float d2 = indexed_distance_ ? ctx.distance->distance2AtIndex(cell) : ctx.distance->distance2Voxels(toKey(key));
+  const float d2 =
+      indexed_distance_ ? ctx.distance->distance2AtIndex(cell) : ctx.distance->distance2Voxels(toKey(key));
   const auto k = static_cast<std::size_t>(d2);
   if (d2 >= 0.0f && k < memo.size() && static_cast<float>(k) == d2) {
     if (std::isnan(memo[k])) memo[k] = discount(cost, lambda, ctx.distance->distance_m(toKey(key)));
@@ -126,8 +132,11 @@ PanoramaGrid PanoramaGrid::make(const CameraConfig& camera, const YawConfig& yaw
 
 GainEvaluator::GainEvaluator(const CameraConfig& camera, const GainConfig& gain, std::size_t volume_cells,
                              const YawConfig& yaw)
-    : rays_(RayGrid::make(camera, gain)), panorama_(PanoramaGrid::make(camera, yaw)), gain_(gain),
-      depth_hfov_rad_(camera.depth_hfov_deg * kDegToRad), rgb_hfov_rad_(camera.rgb_hfov_deg * kDegToRad) {
+    : rays_(RayGrid::make(camera, gain)),
+      panorama_(PanoramaGrid::make(camera, yaw)),
+      gain_(gain),
+      depth_hfov_rad_(camera.depth_hfov_deg * kDegToRad),
+      rgb_hfov_rad_(camera.rgb_hfov_deg * kDegToRad) {
   // The exact grid spaces its columns depth_hfov / ray_columns apart (at the centre) and
   // its rows over the same height as the panorama's.
   refine_ray_scale_ = (panorama_.step_rad / (depth_hfov_rad_ / gain.ray_columns)) *
@@ -164,7 +173,7 @@ struct GainEvaluator::Ray {
   int c[3];  ///< local voxel coordinates
   int step[3];
   const std::ptrdiff_t* d_index[3];  ///< Walk::d_index for the axis and its direction
-  std::ptrdiff_t i;  ///< cell index
+  std::ptrdiff_t i;                  ///< cell index
   bool rgb;
 };
 
@@ -179,10 +188,10 @@ struct GainEvaluator::Walk {
   float range = 0.0f;
   bool unchecked = false;
   bool skip = false;
-  std::size_t next = 0;  ///< next ray of the grid to start
-  std::size_t end = 0;   ///< one past the last ray to start
+  std::size_t next = 0;                    ///< next ray of the grid to start
+  std::size_t end = 0;                     ///< one past the last ray to start
   int count_lo[3] = {}, count_hi[3] = {};  ///< V in local coordinates
-  bool all_in_v = false;                    ///< V holds the whole snapshot
+  bool all_in_v = false;                   ///< V holds the whole snapshot
   /// Index change of a step along axis a, in direction s (0: −, 1: +), from a cell with
   /// c[a] & 3 = k: inside the brick ±1, ±4, ±16; out of it a brick stride less the
   /// in-brick wrap. A table, not a branch: which step leaves the brick follows no
@@ -207,8 +216,9 @@ bool GainEvaluator::startRay(Walk& w, Ray& ray) noexcept {
     const Eigen::Vector3f dir = rotateYaw(w.grid->dirs_B[r], w.cos_yaw, w.sin_yaw);
     float t0 = 0.0f;
     if (w.skip) {
-      const float t_run = w.t_free > 0.0f ? vol.freeRunEnd(w.origin + w.t_free * dir, dir, w.range - w.t_free) + w.t_free
-                                          : vol.freeRunEnd(w.origin, dir, w.range);
+      const float t_run = w.t_free > 0.0f
+                              ? vol.freeRunEnd(w.origin + w.t_free * dir, dir, w.range - w.t_free) + w.t_free
+                              : vol.freeRunEnd(w.origin, dir, w.range);
       if (!(t_run <= w.range)) continue;  // all FREE to the end of the ray
       t0 = std::max(0.0f, t_run - 0.01f * vol.voxelSize());
     }
@@ -240,7 +250,8 @@ bool GainEvaluator::startRay(Walk& w, Ray& ray) noexcept {
 // The bookkeeping of a cell that is not FREE (FREE cells add nothing to any gain:
 // Visible counts UNKNOWN, eq. 5 is 0 for FREE), at local coordinates c. The seen-bitsets
 // dedupe per view; an OCCUPIED cell is seen and ends the ray (false).
-[[gnu::always_inline]] inline bool GainEvaluator::visitCell(Walk& w, std::size_t ui, const int* c, bool rgb, std::uint8_t cell) noexcept {
+[[gnu::always_inline]] inline bool GainEvaluator::visitCell(Walk& w, std::size_t ui, const int* c, bool rgb,
+                                                            std::uint8_t cell) noexcept {
   const std::uint64_t bit = std::uint64_t{1} << (ui & 63);
   const std::size_t word_index = ui >> 6;
   // The first RGB ray of this view to reach the cell marks it: true.
@@ -326,7 +337,8 @@ void GainEvaluator::walkToEnd(Walk& w, const Ray& ray) noexcept {
   w.visited += n;
 }
 
-bool GainEvaluator::beginView(Walk& w, const RayGrid& grid, const Eigen::Vector3f& origin, double yaw_rad) noexcept {
+bool GainEvaluator::beginView(Walk& w, const RayGrid& grid, const Eigen::Vector3f& origin,
+                              double yaw_rad) noexcept {
   const PlanningVolume& vol = w.vol;
   const GainContext& ctx = w.ctx;
   // Forget the previous view's marks: only the words it touched are non-zero.
@@ -361,8 +373,9 @@ bool GainEvaluator::beginView(Walk& w, const RayGrid& grid, const Eigen::Vector3
     w.count_lo[a] = std::max(count_min[a] - lo[a], -1);
     w.count_hi[a] = std::min(count_max[a] - lo[a], dims[a]);
   }
-  w.all_in_v = w.count_lo[0] <= 0 && w.count_lo[1] <= 0 && w.count_lo[2] <= 0 && w.count_hi[0] >= dims.x() - 1 &&
-               w.count_hi[1] >= dims.y() - 1 && w.count_hi[2] >= dims.z() - 1;
+  w.all_in_v = w.count_lo[0] <= 0 && w.count_lo[1] <= 0 && w.count_lo[2] <= 0 &&
+               w.count_hi[0] >= dims.x() - 1 && w.count_hi[1] >= dims.y() - 1 &&
+               w.count_hi[2] >= dims.z() - 1;
   // Index deltas: inside a brick the cell offset changes by 1, 4, 16 (x, y, z); leaving
   // it adds a brick (64, 64·bricks_x, 64·bricks_x·bricks_y) and wraps the in-brick offset.
   const auto bx = static_cast<std::ptrdiff_t>(dims.x() / 4);
@@ -403,13 +416,15 @@ NodeGain GainEvaluator::evaluate(const GainContext& ctx, const Viewpoint& vp) no
   // S_refine: η_tgt·f(m) per target voxel, with N_rays(m) = the (weighted) RGB rays that
   // ended in it.
   hit_order_.clear();
-  for (std::size_t h = 0; h < target_hits_.size(); ++h) hit_order_.push_back(std::uint64_t{target_hits_[h]} << 32 | h);
+  for (std::size_t h = 0; h < target_hits_.size(); ++h)
+    hit_order_.push_back(std::uint64_t{target_hits_[h]} << 32 | h);
   std::sort(hit_order_.begin(), hit_order_.end());
   for (std::size_t a = 0; a < hit_order_.size();) {
     const std::uint64_t cell = hit_order_[a] >> 32;
     double n_rays = 0.0;
     std::size_t b = a;
-    for (; b < hit_order_.size() && (hit_order_[b] >> 32) == cell; ++b) n_rays += target_hit_weight_[hit_order_[b] & 0xFFFFFFFFu];
+    for (; b < hit_order_.size() && (hit_order_[b] >> 32) == cell; ++b)
+      n_rays += target_hit_weight_[hit_order_[b] & 0xFFFFFFFFu];
     const double weight = vol.targetWeight(static_cast<std::size_t>(cell));
     out.semantic.refine += gain_.eta_tgt * refineFactor(n_rays, gain_.n_exp, weight);
     a = b;
@@ -420,7 +435,8 @@ NodeGain GainEvaluator::evaluate(const GainContext& ctx, const Viewpoint& vp) no
 // S_refine of the window of `width` panorama columns from `first_column` (mod `columns`):
 // N_rays(m) sums the weights of the window's RGB rays that ended in m (already in the
 // exact grid's units). column_hits_ is sorted by cell.
-double GainEvaluator::refineOfWindow(const PlanningVolume& vol, int first_column, int width, int columns) const noexcept {
+double GainEvaluator::refineOfWindow(const PlanningVolume& vol, int first_column, int width,
+                                     int columns) const noexcept {
   double refine = 0.0;
   const auto inWindow = [&](int c) { return ((c - first_column) % columns + columns) % columns < width; };
   for (std::size_t a = 0; a < column_hits_.size();) {
@@ -441,7 +457,9 @@ double GainEvaluator::refineOfWindow(const PlanningVolume& vol, int first_column
 // headings: the one nearest `middle` (the window's centre; on the whole circle the first,
 // which is the centre too).
 GainEvaluator::Plateau GainEvaluator::bestPlateau(int headings, bool circle, int middle) const noexcept {
-  const auto at = [&](int j) { return heading_score_[static_cast<std::size_t>(((j % headings) + headings) % headings)]; };
+  const auto at = [&](int j) {
+    return heading_score_[static_cast<std::size_t>(((j % headings) + headings) % headings)];
+  };
   const auto offCentre = [&](int k) { return circle ? std::min(k, headings - k) : std::abs(k - middle); };
   int best = 0;
   for (int j = 1; j < headings; ++j) {
@@ -480,10 +498,12 @@ HeadingChoice GainEvaluator::chooseHeading(const GainContext& ctx, const Eigen::
   const int row_begin = ctx.semantic ? pano.rgb_row_begin : 0;
   const int row_end = ctx.semantic ? pano.rgb_row_end : pano.rows;
   for (int c = 0; c < columns; ++c) {
-    const double before = ctx.semantic ? w.out.semantic.unknown + w.out.semantic.surround : static_cast<double>(w.visible);
+    const double before =
+        ctx.semantic ? w.out.semantic.unknown + w.out.semantic.surround : static_cast<double>(w.visible);
     const auto base = static_cast<std::size_t>(c) * static_cast<std::size_t>(pano.rows);
     walkRays(w, base + static_cast<std::size_t>(row_begin), base + static_cast<std::size_t>(row_end));
-    const double after = ctx.semantic ? w.out.semantic.unknown + w.out.semantic.surround : static_cast<double>(w.visible);
+    const double after =
+        ctx.semantic ? w.out.semantic.unknown + w.out.semantic.surround : static_cast<double>(w.visible);
     column_score_[static_cast<std::size_t>(c)] = after - before;
     column_hits_end_[static_cast<std::size_t>(c)] = static_cast<std::uint32_t>(target_hits_.size());
   }
@@ -498,17 +518,20 @@ HeadingChoice GainEvaluator::chooseHeading(const GainContext& ctx, const Eigen::
       }
       from = to;
     }
-    std::sort(column_hits_.begin(), column_hits_.end(),
-              [](const ColumnHit& a, const ColumnHit& b) { return a.cell < b.cell || (a.cell == b.cell && a.column < b.column); });
+    std::sort(column_hits_.begin(), column_hits_.end(), [](const ColumnHit& a, const ColumnHit& b) {
+      return a.cell < b.cell || (a.cell == b.cell && a.column < b.column);
+    });
   }
   // Slide the frustum's width over the column sums.
   double sum = 0.0;
   for (int c = 0; c < width; ++c) sum += column_score_[static_cast<std::size_t>(c % columns)];
   for (int j = 0; j < headings; ++j) {
     if (j > 0) {
-      sum += column_score_[static_cast<std::size_t>((j + width - 1) % columns)] - column_score_[static_cast<std::size_t>(j - 1)];
+      sum += column_score_[static_cast<std::size_t>((j + width - 1) % columns)] -
+             column_score_[static_cast<std::size_t>(j - 1)];
     }
-    heading_score_[static_cast<std::size_t>(j)] = sum + (column_hits_.empty() ? 0.0 : refineOfWindow(*ctx.volume, j, width, columns));
+    heading_score_[static_cast<std::size_t>(j)] =
+        sum + (column_hits_.empty() ? 0.0 : refineOfWindow(*ctx.volume, j, width, columns));
   }
   // The plateau's middle centres what the view gains on its optical axis; with
   // yaw.face_target, an acquisition view takes the plateau's heading nearest the bearing
@@ -517,7 +540,8 @@ HeadingChoice GainEvaluator::chooseHeading(const GainContext& ctx, const Eigen::
   const Plateau plateau = bestPlateau(headings, full, full ? 0 : (headings - 1) / 2);
   int pick = plateau.whole_circle ? plateau.best : plateau.lo + (plateau.hi - plateau.lo) / 2;
   const Eigen::Vector2d to_target = ctx.target_centre_W.head<2>() - p_W.head<2>();
-  if (face_target_ && ctx.semantic && !plateau.whole_circle && to_target.allFinite() && to_target.norm() > 1e-6) {
+  if (face_target_ && ctx.semantic && !plateau.whole_circle && to_target.allFinite() &&
+      to_target.norm() > 1e-6) {
     const double bearing = std::atan2(to_target.y(), to_target.x());
     double nearest = std::numeric_limits<double>::infinity();
     for (int j = plateau.lo; j <= plateau.hi; ++j) {
@@ -550,12 +574,12 @@ NodeGain referenceGain(const mapping::SemanticTsdfMap& map, const GainContext& c
   for (std::size_t r = 0; r < rays.dirs_B.size(); ++r) {
     const bool rgb = ctx.semantic && rays.in_rgb[r] != 0;
     map.castRay(origin, rotateYaw(rays.dirs_B[r], c, s), rays.max_range_m,
-                     [&](const mapping::GridIndex& v, const mapping::VoxelView& view) {
-                       Entry& e = seen[v];
-                       e.view = view;
-                       if (rgb) e.rgb_rays += rays.ray_weight[r];
-                       return true;
-                     });
+                [&](const mapping::GridIndex& v, const mapping::VoxelView& view) {
+                  Entry& e = seen[v];
+                  e.view = view;
+                  if (rgb) e.rgb_rays += rays.ray_weight[r];
+                  return true;
+                });
   }
   NodeGain out;
   for (const auto& [key, e] : seen) {

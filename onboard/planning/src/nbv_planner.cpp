@@ -28,7 +28,11 @@ struct Recovery {
 struct NbvPlanner::Impl {
   Impl(const PlanningConfig& c, const CameraConfig& camera, double voxel_size_m, std::span<const ClassId> t,
        const Clock& clk)
-      : config(c), voxel_size(voxel_size_m), targets(t.begin(), t.end()), clock(clk), strategy(c.termination, t.size()),
+      : config(c),
+        voxel_size(voxel_size_m),
+        targets(t.begin(), t.end()),
+        clock(clk),
+        strategy(c.termination, t.size()),
         target_list(kTargetCapacity, voxel_size_m, c.termination.max_target_extent_m),
         // Rays from anywhere in the flight volume stay inside: margin = ray length + 2 voxels.
         volume(c.bounds, voxel_size_m, camera.max_range_m + 2.0 * voxel_size_m),
@@ -62,11 +66,13 @@ struct NbvPlanner::Impl {
   bool maintainTargets(PlanResult& r);
   /// Step 2: free space around `current` (moved to a nearby safe point when it is too close
   /// to an obstacle) and the tree from it.
-  Status growTree(const Viewpoint& measured, Viewpoint& current, Recovery& recovery, Deadline deadline, PlanResult& r);
+  Status growTree(const Viewpoint& measured, Viewpoint& current, Recovery& recovery, Deadline deadline,
+                  PlanResult& r);
   /// Step 3: gains of every node, each at its chosen heading when the policy chooses them.
   void evaluateGains(ClassId target, bool search, Deadline deadline, PlanResult& r);
   /// Step 5: the trajectory through the branch's first nodes; the rest seeds the next tree.
-  void buildTrajectory(const Selection& sel, const Viewpoint& measured, const Recovery& recovery, PlanResult& r);
+  void buildTrajectory(const Selection& sel, const Viewpoint& measured, const Recovery& recovery,
+                       PlanResult& r);
   /// The heading window of node i: within reach of its parent's heading on its edge.
   HeadingWindow headingWindow(std::uint32_t i) const;
 
@@ -90,7 +96,7 @@ struct NbvPlanner::Impl {
   std::vector<std::uint8_t> evaluated;
   std::vector<std::uint32_t> path;
   std::vector<Viewpoint> seed_branch;
-  std::vector<Viewpoint> leg;  ///< measured pose, then the nodes flown this plan
+  std::vector<Viewpoint> leg;    ///< measured pose, then the nodes flown this plan
   std::size_t field_voxels = 0;  ///< |L_tgt| when the distance field was last built
   bool has_snapshot = false;
   ClassId snapshot_target = kBackgroundClass;
@@ -102,24 +108,27 @@ struct NbvPlanner::Impl {
 NbvPlanner::NbvPlanner(std::unique_ptr<Impl> impl) : impl_(std::move(impl)) {}
 NbvPlanner::~NbvPlanner() = default;
 
-double NbvPlanner::gridBytes(const PlanningConfig& c, const CameraConfig& camera, double voxel_size_m) noexcept {
+double NbvPlanner::gridBytes(const PlanningConfig& c, const CameraConfig& camera,
+                             double voxel_size_m) noexcept {
   // The volume's margin as Impl sizes it: ray length + 2 voxels.
-  const double cells = PlanningVolume::cellCountFor(c.bounds, voxel_size_m, camera.max_range_m + 2.0 * voxel_size_m);
+  const double cells =
+      PlanningVolume::cellCountFor(c.bounds, voxel_size_m, camera.max_range_m + 2.0 * voxel_size_m);
   // Per cell: the state byte, 1/64 brick flag, the float d² of the distance field, two
   // seen bits; the frontier planner adds a u32 label.
   const double per_cell = 1.0 + 1.0 / 64.0 + 4.0 + 2.0 / 8.0 + (c.kind == PlannerKind::kFrontier ? 4.0 : 0.0);
   // The clearance cache: one byte per voxel of the flight volume and its pad.
   const double pad = 2.0 * (std::ceil(c.rrt.vehicle_radius_m / voxel_size_m) + 2.0);
   double box = 1.0;
-  for (std::size_t i = 0; i < 3; ++i) box *= std::ceil((c.bounds.max_m[i] - c.bounds.min_m[i]) / voxel_size_m) + pad;
+  for (std::size_t i = 0; i < 3; ++i)
+    box *= std::ceil((c.bounds.max_m[i] - c.bounds.min_m[i]) / voxel_size_m) + pad;
   return cells * per_cell + box;
 }
 
 Result<std::unique_ptr<NbvPlanner>> NbvPlanner::create(const PlanningConfig& config,
-                                                                       const CameraConfig& camera, double voxel_size_m,
-                                                                       std::span<const ClassId> targets,
-                                                                       const Clock& clock) {
-  if (targets.empty()) return Err{Status(StatusCode::kInvalidArgument, "the planner needs at least one target")};
+                                                       const CameraConfig& camera, double voxel_size_m,
+                                                       std::span<const ClassId> targets, const Clock& clock) {
+  if (targets.empty())
+    return Err{Status(StatusCode::kInvalidArgument, "the planner needs at least one target")};
   if (!(voxel_size_m > 0.0)) return Err{Status(StatusCode::kInvalidArgument, "voxel size must be positive")};
   auto impl = std::make_unique<Impl>(config, camera, voxel_size_m, targets, clock);
   auto tree = ViewpointTree::create(impl->policy->treeConfig(config.rrt), config.bounds);
@@ -128,10 +137,18 @@ Result<std::unique_ptr<NbvPlanner>> NbvPlanner::create(const PlanningConfig& con
   return std::unique_ptr<NbvPlanner>(new NbvPlanner(std::move(impl)));
 }
 
-const PlanResult& NbvPlanner::last() const noexcept { return impl_->result; }
-const PlannerStats& NbvPlanner::stats() const noexcept { return impl_->stats; }
-const AdaptiveStrategy& NbvPlanner::strategy() const noexcept { return impl_->strategy; }
-std::span<const Eigen::Vector3i> NbvPlanner::targetVoxels() const noexcept { return impl_->target_list.voxels(); }
+const PlanResult& NbvPlanner::last() const noexcept {
+  return impl_->result;
+}
+const PlannerStats& NbvPlanner::stats() const noexcept {
+  return impl_->stats;
+}
+const AdaptiveStrategy& NbvPlanner::strategy() const noexcept {
+  return impl_->strategy;
+}
+std::span<const Eigen::Vector3i> NbvPlanner::targetVoxels() const noexcept {
+  return impl_->target_list.voxels();
+}
 
 void NbvPlanner::snapshot(const mapping::SemanticTsdfMap& map) noexcept {
   Impl& m = *impl_;
@@ -139,12 +156,14 @@ void NbvPlanner::snapshot(const mapping::SemanticTsdfMap& map) noexcept {
   const ClassId target = m.targets[std::min(m.strategy.targetIndex(), m.targets.size() - 1)];
   m.candidates.clear();
   const auto min_conf = static_cast<float>(m.config.termination.min_label_confidence);
-  map.forEachVoxelOfClass(target, min_conf, [&](const mapping::GridIndex& v, const mapping::TsdfVoxel& tsdf,
-                                                 const mapping::LabelVoxel&) {
-    if (m.candidates.size() < m.candidates.capacity() && map.stateOf(tsdf) == mapping::VoxelState::kOccupied) {
-      m.candidates.emplace_back(v.x, v.y, v.z);
-    }
-  });
+  map.forEachVoxelOfClass(
+      target, min_conf,
+      [&](const mapping::GridIndex& v, const mapping::TsdfVoxel& tsdf, const mapping::LabelVoxel&) {
+        if (m.candidates.size() < m.candidates.capacity() &&
+            map.stateOf(tsdf) == mapping::VoxelState::kOccupied) {
+          m.candidates.emplace_back(v.x, v.y, v.z);
+        }
+      });
   m.volume.rebuild(map, target);
   m.snapshot_target = target;
   m.has_snapshot = true;
@@ -167,7 +186,8 @@ const PlanResult& NbvPlanner::plan(const Viewpoint& measured, Deadline deadline)
   Viewpoint current = measured;
   for (int a = 0; a < 3; ++a) {
     const auto i = static_cast<std::size_t>(a);
-    current.p_W[a] = std::clamp(current.p_W[a], m.config.bounds.min_m[i] + 1e-3, m.config.bounds.max_m[i] - 1e-3);
+    current.p_W[a] =
+        std::clamp(current.p_W[a], m.config.bounds.min_m[i] + 1e-3, m.config.bounds.max_m[i] - 1e-3);
   }
   Recovery recovery{(current.p_W - measured.p_W).norm(), -1.0};
   PlanResult& r = m.result;
@@ -182,7 +202,8 @@ const PlanResult& NbvPlanner::plan(const Viewpoint& measured, Deadline deadline)
   r.best_terms = {};
   r.frontier_clusters = 0;
   r.goal = current;
-  (void)r.trajectory.build(std::span(&current, 1), m.config.limits, [](const Eigen::Vector3d&) { return true; }, 1.0);
+  (void)r.trajectory.build(
+      std::span(&current, 1), m.config.limits, [](const Eigen::Vector3d&) { return true; }, 1.0);
 
   r.timings.snapshot_s = m.snapshot_s;
   if (m.policy->mode() == Mode::kDone) {
@@ -201,9 +222,9 @@ const PlanResult& NbvPlanner::plan(const Viewpoint& measured, Deadline deadline)
     return r;
   }
 
-  const bool search = m.maintainTargets(r);                          // 1. L_tgt and K
+  const bool search = m.maintainTargets(r);                                   // 1. L_tgt and K
   const Status grown = m.growTree(measured, current, recovery, deadline, r);  // 2. free space, tree
-  m.evaluateGains(target, search, deadline, r);                      // 3. gains (and headings)
+  m.evaluateGains(target, search, deadline, r);                               // 3. gains (and headings)
 
   // 4. The policy's choice.
   TimePoint t = m.clock.now();
@@ -232,7 +253,8 @@ const PlanResult& NbvPlanner::plan(const Viewpoint& measured, Deadline deadline)
   if (!r.status.isOk() || sel.best == kNoParent) {
     ++m.stats.holds;
     r.goal = current;
-    (void)r.trajectory.build(std::span(&current, 1), m.config.limits, [](const Eigen::Vector3d&) { return true; }, 1.0);
+    (void)r.trajectory.build(
+        std::span(&current, 1), m.config.limits, [](const Eigen::Vector3d&) { return true; }, 1.0);
   }
   r.timings.trajectory_s = m.elapsed(t);
   r.timings.total_s = m.elapsed(t0);
@@ -279,8 +301,8 @@ bool NbvPlanner::Impl::maintainTargets(PlanResult& r) {
   return search;
 }
 
-Status NbvPlanner::Impl::growTree(const Viewpoint& measured, Viewpoint& current, Recovery& recovery, Deadline deadline,
-                                  PlanResult& r) {
+Status NbvPlanner::Impl::growTree(const Viewpoint& measured, Viewpoint& current, Recovery& recovery,
+                                  Deadline deadline, PlanResult& r) {
   TimePoint t = clock.now();
   // The body's own space counts as free: radius plus two voxels, so the start is safe.
   clearance.rebuild(volume, current.p_W, config.rrt.vehicle_radius_m + 2.0 * voxel_size);
@@ -303,7 +325,8 @@ Status NbvPlanner::Impl::growTree(const Viewpoint& measured, Viewpoint& current,
           bool keeps = true;
           const int n = static_cast<int>(std::ceil(d / (0.5 * voxel_size)));
           for (int j = 1; keeps && j < n; ++j) {
-            keeps = clearance.clearance_m(current.p_W + (p - current.p_W) * (static_cast<double>(j) / n)) >= floor_m;
+            keeps = clearance.clearance_m(current.p_W + (p - current.p_W) * (static_cast<double>(j) / n)) >=
+                    floor_m;
           }
           if (!keeps) continue;
           best_d = d;
@@ -320,9 +343,12 @@ Status NbvPlanner::Impl::growTree(const Viewpoint& measured, Viewpoint& current,
   t = clock.now();
   FreeSpace fs;
   fs.point_free = [&](const Eigen::Vector3d& p) { return clearance.isSafe(p); };
-  fs.segment_free = [&](const Eigen::Vector3d& a, const Eigen::Vector3d& b) { return clearance.segmentSafe(a, b); };
+  fs.segment_free = [&](const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
+    return clearance.segmentSafe(a, b);
+  };
   // The tree may use 40 % of the time left, the rest is for the gains.
-  const Deadline tree_deadline = deadline.isNever() ? deadline : Deadline(clock, t + (deadline.at() - t) * 2 / 5);
+  const Deadline tree_deadline =
+      deadline.isNever() ? deadline : Deadline(clock, t + (deadline.at() - t) * 2 / 5);
   const Status grown = tree->grow(current, seed_branch, fs, tree_deadline);
   r.timings.tree_s = elapsed(t);
   const auto nodes = tree->nodes();
@@ -361,7 +387,9 @@ void NbvPlanner::Impl::evaluateGains(ClassId target, bool search, Deadline deadl
   const double margin_m = !search && config.gain.s_unknown_margin_m >= 0.0 ? config.gain.s_unknown_margin_m
                                                                            : config.gain.count_margin_m;
   if (margin_m >= 0.0) {
-    const auto key = [&](double v_m, double grow_m) { return static_cast<int>(std::floor((v_m + grow_m) / voxel_size)); };
+    const auto key = [&](double v_m, double grow_m) {
+      return static_cast<int>(std::floor((v_m + grow_m) / voxel_size));
+    };
     const double g = margin_m;
     const auto& b = config.bounds;
     ctx.count_min = {key(b.min_m[0], -g), key(b.min_m[1], -g), key(b.min_m[2], -g)};
@@ -399,14 +427,14 @@ void NbvPlanner::Impl::evaluateGains(ClassId target, bool search, Deadline deadl
   r.timings.gains_s = elapsed(t);
 }
 
-void NbvPlanner::Impl::buildTrajectory(const Selection& sel, const Viewpoint& measured, const Recovery& recovery,
-                                       PlanResult& r) {
+void NbvPlanner::Impl::buildTrajectory(const Selection& sel, const Viewpoint& measured,
+                                       const Recovery& recovery, PlanResult& r) {
   const auto nodes = tree->nodes();
   const std::size_t len = tree->branch(sel.best, path);
   r.best_gain = branch_gain[sel.best];
   r.best_terms = branch_terms[sel.best];
-  const std::size_t last =
-      std::min(policy->lastFlown(std::span(path).first(len), nodes, sel.search), Trajectory::kMaxViewpoints - 2);
+  const std::size_t last = std::min(policy->lastFlown(std::span(path).first(len), nodes, sel.search),
+                                    Trajectory::kMaxViewpoints - 2);
   r.goal = nodes[path[last]].viewpoint;
   if (!std::isnan(sel.goal_yaw_rad)) r.goal.yaw_rad = sel.goal_yaw_rad;
   for (std::size_t i = last + 1; i < len; ++i) seed_branch.push_back(nodes[path[i]].viewpoint);

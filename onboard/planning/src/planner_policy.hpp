@@ -25,23 +25,23 @@ namespace snbv::planning {
 struct PlanState {
   const PlanningConfig& config;
   std::span<const TreeNode> nodes;
-  std::span<const NodeGain> gains;        ///< per node, where evaluated
-  std::span<std::uint8_t> evaluated;      ///< 1: the node's gains were computed (cleared for unusable branches)
+  std::span<const NodeGain> gains;    ///< per node, where evaluated
+  std::span<std::uint8_t> evaluated;  ///< 1: the node's gains were computed (cleared for unusable branches)
   std::span<const std::uint32_t> order;   ///< every node, parents before children
   std::span<double> branch_gain;          ///< written by the choice: the policy's branch gain to each node
   std::span<SemanticTerms> branch_terms;  ///< written by S-NBV's choice: S terms summed along the branch
   Eigen::Vector3d vehicle_W = Eigen::Vector3d::Zero();  ///< where the tree grew from
-  bool tree_complete = false;             ///< the tree grew without error
-  std::size_t evaluated_nodes = 0;        ///< views whose gains were computed
+  bool tree_complete = false;                           ///< the tree grew without error
+  std::size_t evaluated_nodes = 0;                      ///< views whose gains were computed
 };
 
 /// The policy's answer for one plan.
 struct Selection {
-  std::uint32_t best = kNoParent;  ///< the node whose branch is flown; kNoParent: hold
-  Mode mode = Mode::kSearch;       ///< after this plan
-  bool search = true;              ///< K of the chosen branch
+  std::uint32_t best = kNoParent;              ///< the node whose branch is flown; kNoParent: hold
+  Mode mode = Mode::kSearch;                   ///< after this plan
+  bool search = true;                          ///< K of the chosen branch
   StrategyEvent event = StrategyEvent::kNone;  ///< raised by the choice (termination)
-  double goal_yaw_rad = NAN;       ///< the goal's yaw when the policy sets it (frontier), else NaN
+  double goal_yaw_rad = NAN;  ///< the goal's yaw when the policy sets it (frontier), else NaN
   std::size_t frontier_clusters = 0;
 };
 
@@ -69,20 +69,23 @@ class PlannerPolicy {
   [[nodiscard]] virtual Selection select(PlanState& state, bool search) noexcept = 0;
   /// Step 5: the index in `path` (the chosen branch, root first, `path.size()` ≥ 2) of the
   /// last node flown before the next plan; the rest seeds the next tree.
-  [[nodiscard]] virtual std::size_t lastFlown(std::span<const std::uint32_t> path, std::span<const TreeNode> nodes,
-                                              bool search) const noexcept {
+  [[nodiscard]] virtual std::size_t lastFlown(std::span<const std::uint32_t> path,
+                                              std::span<const TreeNode> nodes, bool search) const noexcept {
     (void)path, (void)nodes, (void)search;
     return 1;
   }
 };
 
 /// S-NBV: Algorithm 1 on `strategy` (which the planner owns), eq. 7 branches.
-[[nodiscard]] std::unique_ptr<PlannerPolicy> makeSnbvPolicy(const PlanningConfig& config, AdaptiveStrategy& strategy);
+[[nodiscard]] std::unique_ptr<PlannerPolicy> makeSnbvPolicy(const PlanningConfig& config,
+                                                            AdaptiveStrategy& strategy);
 /// RH-NBV: a plain RRT, Σ Visible·exp(−λ·path length), first edge flown.
 [[nodiscard]] std::unique_ptr<PlannerPolicy> makeRhNbvPolicy(const PlanningConfig& config);
 /// Frontier: the nearest view of a large-enough frontier cluster of `volume`, the whole
 /// path to it flown; clusters that cannot be cleared are counted in `stats`.
-[[nodiscard]] std::unique_ptr<PlannerPolicy> makeFrontierPolicy(const PlanningConfig& config, double voxel_size_m,
-                                                                const PlanningVolume& volume, PlannerStats& stats);
+[[nodiscard]] std::unique_ptr<PlannerPolicy> makeFrontierPolicy(const PlanningConfig& config,
+                                                                double voxel_size_m,
+                                                                const PlanningVolume& volume,
+                                                                PlannerStats& stats);
 
 }  // namespace snbv::planning

@@ -7,7 +7,8 @@
 namespace snbv::planning {
 
 PlanningVolume::PlanningVolume(const BoundsConfig& bounds, double voxel_size_m, double margin_m)
-    : voxel_size_m_(static_cast<float>(voxel_size_m)), inv_voxel_size_(static_cast<float>(1.0 / voxel_size_m)) {
+    : voxel_size_m_(static_cast<float>(voxel_size_m)),
+      inv_voxel_size_(static_cast<float>(1.0 / voxel_size_m)) {
   target_weights_.reserve(kMaxTargetCells);
   for (int a = 0; a < 3; ++a) {
     const auto i = static_cast<std::size_t>(a);
@@ -24,7 +25,8 @@ PlanningVolume::PlanningVolume(const BoundsConfig& bounds, double voxel_size_m, 
   brick_free_.assign(cells_.size() / 64, std::uint8_t{0});
 }
 
-double PlanningVolume::cellCountFor(const BoundsConfig& bounds, double voxel_size_m, double margin_m) noexcept {
+double PlanningVolume::cellCountFor(const BoundsConfig& bounds, double voxel_size_m,
+                                    double margin_m) noexcept {
   double cells = 1.0;
   for (std::size_t i = 0; i < 3; ++i) {
     const double lo = std::floor((bounds.min_m[i] - margin_m) / voxel_size_m);
@@ -61,7 +63,8 @@ void PlanningVolume::rebuild(const mapping::SemanticTsdfMap& map, ClassId target
               const mapping::VoxelState state = map.stateOf(tsdf[i]);
               auto c = static_cast<std::uint8_t>(state);
               const ClassId cls = labels[i].class_id;
-              const std::size_t cell = localIndex(bx * n + x - min_.x(), by * n + y - min_.y(), bz * n + z - min_.z());
+              const std::size_t cell =
+                  localIndex(bx * n + x - min_.x(), by * n + y - min_.y(), bz * n + z - min_.z());
               if (cls == target) {
                 c |= kTargetClass;
                 if (state == mapping::VoxelState::kOccupied) {
@@ -145,7 +148,8 @@ float PlanningVolume::freeRunEnd(const Eigen::Vector3f& p_W, const Eigen::Vector
       d_index[a] = 0;
     }
   }
-  auto i = (static_cast<std::ptrdiff_t>(b[2]) * stride[2]) + (static_cast<std::ptrdiff_t>(b[1]) * stride[1]) + b[0];
+  auto i = (static_cast<std::ptrdiff_t>(b[2]) * stride[2]) + (static_cast<std::ptrdiff_t>(b[1]) * stride[1]) +
+           b[0];
   float t = 0.0f;
   const std::uint8_t* free = brick_free_.data();
   for (;;) {
@@ -166,7 +170,8 @@ float PlanningVolume::targetWeight(std::size_t index) const noexcept {
 
 mapping::GridIndex PlanningVolume::voxelIndexOf(const Eigen::Vector3f& p_W) const noexcept {
   // The map's rule (SemanticTsdfMap::voxelIndexOf), so views index the same voxels.
-  return {static_cast<int>(std::floor(p_W.x() * inv_voxel_size_)), static_cast<int>(std::floor(p_W.y() * inv_voxel_size_)),
+  return {static_cast<int>(std::floor(p_W.x() * inv_voxel_size_)),
+          static_cast<int>(std::floor(p_W.y() * inv_voxel_size_)),
           static_cast<int>(std::floor(p_W.z() * inv_voxel_size_))};
 }
 

@@ -48,7 +48,8 @@ class RhNbvPolicy final : public PlannerPolicy {
         s.evaluated[i] = 0;
         continue;
       }
-      s.branch_gain[i] = s.branch_gain[n.parent] + s.gains[i].visible * std::exp(-config_.rhnbv.lambda * n.cost_m);
+      s.branch_gain[i] =
+          s.branch_gain[n.parent] + s.gains[i].visible * std::exp(-config_.rhnbv.lambda * n.cost_m);
       s.branch_terms[i] = {};
       if (s.branch_gain[i] > best_gain) {
         best_gain = s.branch_gain[i];

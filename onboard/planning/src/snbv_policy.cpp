@@ -12,7 +12,8 @@ namespace {
 
 class SnbvPolicy final : public PlannerPolicy {
  public:
-  SnbvPolicy(const PlanningConfig& config, AdaptiveStrategy& strategy) : config_(config), strategy_(strategy) {}
+  SnbvPolicy(const PlanningConfig& config, AdaptiveStrategy& strategy)
+      : config_(config), strategy_(strategy) {}
 
   Mode mode() const noexcept override { return strategy_.mode(); }
   std::size_t targetIndex() const noexcept override { return strategy_.targetIndex(); }

@@ -25,20 +25,22 @@ constexpr double kRamp = std::numbers::pi / 2.0;
 double minTranslationTime_s(double length, double v, double a) noexcept {
   if (length <= 0.0) return 0.0;
   if (length >= kRamp * v * v / a) return length / v + kRamp * v / a;  // reaches v, cruises
-  return 2.0 * std::sqrt(kRamp * length / a);                           // ramps up, then down
+  return 2.0 * std::sqrt(kRamp * length / a);                          // ramps up, then down
 }
 
 namespace {
 
 /// Distance from `p` to the segment a–b.
-double distanceToSegment(const Eigen::Vector3d& p, const Eigen::Vector3d& a, const Eigen::Vector3d& b) noexcept {
+double distanceToSegment(const Eigen::Vector3d& p, const Eigen::Vector3d& a,
+                         const Eigen::Vector3d& b) noexcept {
   const Eigen::Vector3d ab = b - a;
   const double len2 = ab.squaredNorm();
   const double f = len2 > 0.0 ? std::clamp((p - a).dot(ab) / len2, 0.0, 1.0) : 0.0;
   return (a + f * ab - p).norm();
 }
 
-bool segmentSafe(const Eigen::Vector3d& a, const Eigen::Vector3d& b, const SafetyCheck& is_safe, double step) noexcept {
+bool segmentSafe(const Eigen::Vector3d& a, const Eigen::Vector3d& b, const SafetyCheck& is_safe,
+                 double step) noexcept {
   const Eigen::Vector3d d = b - a;
   const auto samples = static_cast<int>(std::ceil(d.norm() / step));
   for (int k = 0; k <= samples; ++k) {
@@ -50,8 +52,8 @@ bool segmentSafe(const Eigen::Vector3d& a, const Eigen::Vector3d& b, const Safet
 
 }  // namespace
 
-std::size_t straighten(std::span<Viewpoint> leg, std::size_t first, double tolerance_m, const SafetyCheck& is_safe,
-                       double check_step_m) noexcept {
+std::size_t straighten(std::span<Viewpoint> leg, std::size_t first, double tolerance_m,
+                       const SafetyCheck& is_safe, double check_step_m) noexcept {
   const std::size_t n = leg.size();
   if (tolerance_m <= 0.0 || first + 2 >= n) return n;
   const double step = check_step_m > 0.0 ? check_step_m : 0.05;
@@ -142,7 +144,8 @@ double Trajectory::length_m() const noexcept {
   return l;
 }
 
-void Trajectory::profile(const Segment& s, double t, double& dist_m, double& speed_mps, double& accel_mps2) noexcept {
+void Trajectory::profile(const Segment& s, double t, double& dist_m, double& speed_mps,
+                         double& accel_mps2) noexcept {
   dist_m = 0.0;
   speed_mps = 0.0;
   accel_mps2 = 0.0;

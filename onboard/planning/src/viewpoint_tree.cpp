@@ -30,11 +30,13 @@ class ViewpointSampler final : public ob::StateSampler {
     const auto& bounds = cspace->getSubspace(0)->as<ob::RealVectorStateSpace>()->getBounds();
     auto* pos = compound->as<ob::RealVectorStateSpace::StateType>(0);
     for (unsigned i = 0; i < 3; ++i) pos->values[i] = rng_.uniformReal(bounds.low[i], bounds.high[i]);
-    compound->as<ob::SO2StateSpace::StateType>(1)->value = rng_.uniformReal(-std::numbers::pi, std::numbers::pi);
+    compound->as<ob::SO2StateSpace::StateType>(1)->value =
+        rng_.uniformReal(-std::numbers::pi, std::numbers::pi);
   }
   void sampleUniformNear(ob::State* state, const ob::State* near, double distance) override {
     sampleUniform(state);
-    space_->interpolate(near, state, std::min(1.0, distance / std::max(1e-9, space_->distance(near, state))), state);
+    space_->interpolate(near, state, std::min(1.0, distance / std::max(1e-9, space_->distance(near, state))),
+                        state);
   }
   void sampleGaussian(ob::State* state, const ob::State* mean, double std_dev) override {
     sampleUniformNear(state, mean, std_dev);
@@ -48,11 +50,11 @@ struct ViewpointTree::Impl {
   std::shared_ptr<ob::CompoundStateSpace> space;
   std::unique_ptr<ViewpointSampler> sampler;
   ob::State* sample_state = nullptr;
-  std::vector<TreeNode> nodes;          // capacity max_nodes + 1 (one scratch slot for queries)
+  std::vector<TreeNode> nodes;  // capacity max_nodes + 1 (one scratch slot for queries)
   std::vector<std::uint32_t> first_child;
   std::vector<std::uint32_t> next_sibling;
-  std::vector<std::uint32_t> near;      // scratch: RRT* neighbourhood
-  std::vector<std::uint32_t> stack;     // scratch: cost propagation
+  std::vector<std::uint32_t> near;   // scratch: RRT* neighbourhood
+  std::vector<std::uint32_t> stack;  // scratch: cost propagation
   ompl::NearestNeighborsGNATNoThreadSafety<std::uint32_t> nn;
 
   ~Impl() {
@@ -137,8 +139,8 @@ Result<std::unique_ptr<ViewpointTree>> ViewpointTree::create(const RrtConfig& co
     impl->space->addSubspace(position, 1.0);
     impl->space->addSubspace(std::make_shared<ob::SO2StateSpace>(), 0.1);
     impl->space->lock();
-    impl->sampler = std::make_unique<ViewpointSampler>(impl->space.get(),
-                                                       static_cast<std::uint_fast32_t>(config.seed));
+    impl->sampler =
+        std::make_unique<ViewpointSampler>(impl->space.get(), static_cast<std::uint_fast32_t>(config.seed));
     impl->sample_state = impl->space->allocState();
     const auto capacity = static_cast<std::size_t>(config.max_nodes) + 1;
     impl->nodes.reserve(capacity);
@@ -147,14 +149,17 @@ Result<std::unique_ptr<ViewpointTree>> ViewpointTree::create(const RrtConfig& co
     impl->near.reserve(capacity);
     impl->stack.reserve(capacity);
     Impl* raw = impl.get();
-    impl->nn.setDistanceFunction([raw](const std::uint32_t& x, const std::uint32_t& y) { return raw->distance(x, y); });
+    impl->nn.setDistanceFunction(
+        [raw](const std::uint32_t& x, const std::uint32_t& y) { return raw->distance(x, y); });
     return std::unique_ptr<ViewpointTree>(new ViewpointTree(std::move(impl)));
   } catch (const std::exception&) {
     return Err{Status(StatusCode::kInternal, "OMPL state space set-up failed")};
   }
 }
 
-std::span<const TreeNode> ViewpointTree::nodes() const noexcept { return impl_->nodes; }
+std::span<const TreeNode> ViewpointTree::nodes() const noexcept {
+  return impl_->nodes;
+}
 
 void ViewpointTree::setYaw(std::uint32_t node, double yaw_rad) noexcept {
   if (node < impl_->nodes.size()) impl_->nodes[node].viewpoint.yaw_rad = yaw_rad;
@@ -202,7 +207,8 @@ Status ViewpointTree::grow(const Viewpoint& root, std::span<const Viewpoint> see
     std::uint32_t last = 0;  // the chain starts at the root
     for (const Viewpoint& vp : seed_branch) {
       if (m.nodes.size() >= max_nodes) break;
-      if (!free_space.point_free(vp.p_W) || !free_space.segment_free(m.nodes[last].viewpoint.p_W, vp.p_W)) break;
+      if (!free_space.point_free(vp.p_W) || !free_space.segment_free(m.nodes[last].viewpoint.p_W, vp.p_W))
+        break;
       last = m.add(vp, last);
       ++stats_.seeded;
     }
@@ -261,7 +267,8 @@ Status ViewpointTree::grow(const Viewpoint& root, std::span<const Viewpoint> see
       for (const std::uint32_t n : m.near) {
         if (n == parent || n == 0) continue;
         const double c = m.nodes[id].cost_m + m.distance(id, n);
-        if (c + 1e-12 < m.nodes[n].cost_m && free_space.segment_free(candidate.p_W, m.nodes[n].viewpoint.p_W)) {
+        if (c + 1e-12 < m.nodes[n].cost_m &&
+            free_space.segment_free(candidate.p_W, m.nodes[n].viewpoint.p_W)) {
           m.unlink(n);
           m.link(n, id);
           m.nodes[n].edge_m = m.distance(id, n);

@@ -13,7 +13,9 @@ ThreadHealth* HealthMonitor::add(const char* name, Duration allowance, TimePoint
   return &t;
 }
 
-bool HealthMonitor::allAlive(TimePoint now) const noexcept { return firstStuck(now) == nullptr; }
+bool HealthMonitor::allAlive(TimePoint now) const noexcept {
+  return firstStuck(now) == nullptr;
+}
 
 const char* HealthMonitor::firstStuck(TimePoint now) const noexcept {
   for (std::size_t i = 0; i < count_; ++i) {

@@ -6,7 +6,7 @@
 namespace snbv {
 
 Result<OnboardConfig, config::ConfigError> loadOnboardConfig(const std::string& onboard_path,
-                                                            const std::string& planner_path) {
+                                                             const std::string& planner_path) {
   OnboardConfig c;
   if (!planner_path.empty()) {
     auto p = config::loadFileInto(planner_path, planningSchema(), &c.planning);

@@ -10,7 +10,10 @@
 namespace snbv {
 
 struct OnboardPipeline::Impl {
-  Impl(const OnboardConfig& c, const Clock& clk) : config(c), clock(clk), labeler(c.perception),
+  Impl(const OnboardConfig& c, const Clock& clk)
+      : config(c),
+        clock(clk),
+        labeler(c.perception),
         labels(c.perception.camera.depth_width_px, c.perception.camera.depth_height_px) {
     predicted.resize(static_cast<std::size_t>(c.perception.camera.depth_width_px) *
                      static_cast<std::size_t>(c.perception.camera.depth_height_px));
@@ -25,7 +28,8 @@ struct OnboardPipeline::Impl {
     std::uint32_t cached_slot = mapping::kNoSlot;
     for (int v = 0; v < k.height_px; ++v) {
       for (int u = 0; u < k.width_px; ++u) {
-        const auto i = static_cast<std::size_t>(v) * static_cast<std::size_t>(k.width_px) + static_cast<std::size_t>(u);
+        const auto i =
+            static_cast<std::size_t>(v) * static_cast<std::size_t>(k.width_px) + static_cast<std::size_t>(u);
         const float z = depth.depth_m[i];
         std::uint16_t id = kNoInstance;
         if (z > 0.0f && std::isfinite(z)) {
@@ -39,8 +43,9 @@ struct OnboardPipeline::Impl {
             cached_block = b;
             cached_slot = map->findBlock(b);
           }
-          id = cached_slot != mapping::kNoSlot ? map->labelBlock(cached_slot)[map->linearInBlock(v_W)].instance
-                                               : mapping::LabelVoxel{}.instance;
+          id = cached_slot != mapping::kNoSlot
+                   ? map->labelBlock(cached_slot)[map->linearInBlock(v_W)].instance
+                   : mapping::LabelVoxel{}.instance;
         }
         predicted[i] = id;
       }
@@ -69,7 +74,8 @@ OnboardPipeline::OnboardPipeline(std::unique_ptr<Impl> impl) : impl_(std::move(i
 OnboardPipeline::~OnboardPipeline() = default;
 
 Result<std::unique_ptr<OnboardPipeline>> OnboardPipeline::create(const OnboardConfig& config,
-                                                                 std::span<const ClassId> targets, const Clock& clock) {
+                                                                 std::span<const ClassId> targets,
+                                                                 const Clock& clock) {
   auto impl = std::make_unique<Impl>(config, clock);
   auto map = mapping::SemanticTsdfMap::create(config.mapping);
   if (!map) return Err{map.error()};
@@ -77,8 +83,8 @@ Result<std::unique_ptr<OnboardPipeline>> OnboardPipeline::create(const OnboardCo
   auto integrator = mapping::DepthIntegrator::create(*impl->map);
   if (!integrator) return Err{integrator.error()};
   impl->integrator = std::move(integrator).value();
-  auto planner = planning::NbvPlanner::create(config.planning, config.perception.camera, config.mapping.voxel_size_m,
-                                              targets, clock);
+  auto planner = planning::NbvPlanner::create(config.planning, config.perception.camera,
+                                              config.mapping.voxel_size_m, targets, clock);
   if (!planner) return Err{planner.error()};
   impl->planner = std::move(planner).value();
   return std::unique_ptr<OnboardPipeline>(new OnboardPipeline(std::move(impl)));
@@ -129,9 +135,12 @@ const planning::PlanResult& OnboardPipeline::plan(const VehicleState& state, Dea
   return r;
 }
 
-void OnboardPipeline::snapshot() noexcept { impl_->planner->snapshot(*impl_->map); }
+void OnboardPipeline::snapshot() noexcept {
+  impl_->planner->snapshot(*impl_->map);
+}
 
-const planning::PlanResult& OnboardPipeline::planOnSnapshot(const VehicleState& state, Deadline deadline) noexcept {
+const planning::PlanResult& OnboardPipeline::planOnSnapshot(const VehicleState& state,
+                                                            Deadline deadline) noexcept {
   Impl& m = *impl_;
   ++m.stats.plans;
   const Eigen::Vector3d x_B = state.q_W_B * Eigen::Vector3d::UnitX();
@@ -178,11 +187,21 @@ bool OnboardPipeline::trajectoryDone(TimePoint now) const noexcept {
   return !m.has_active || toSeconds(now - m.active_since) >= m.active.duration_s();
 }
 
-Status OnboardPipeline::loadMap(const char* path) noexcept { return mapping::loadSnapshot(path, *impl_->map); }
-Status OnboardPipeline::saveMap(const char* path) const noexcept { return mapping::saveSnapshot(*impl_->map, path); }
+Status OnboardPipeline::loadMap(const char* path) noexcept {
+  return mapping::loadSnapshot(path, *impl_->map);
+}
+Status OnboardPipeline::saveMap(const char* path) const noexcept {
+  return mapping::saveSnapshot(*impl_->map, path);
+}
 
-const mapping::SemanticTsdfMap& OnboardPipeline::map() const noexcept { return *impl_->map; }
-const planning::NbvPlanner& OnboardPipeline::planner() const noexcept { return *impl_->planner; }
-const PipelineStats& OnboardPipeline::stats() const noexcept { return impl_->stats; }
+const mapping::SemanticTsdfMap& OnboardPipeline::map() const noexcept {
+  return *impl_->map;
+}
+const planning::NbvPlanner& OnboardPipeline::planner() const noexcept {
+  return *impl_->planner;
+}
+const PipelineStats& OnboardPipeline::stats() const noexcept {
+  return impl_->stats;
+}
 
 }  // namespace snbv

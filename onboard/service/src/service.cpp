@@ -8,14 +8,15 @@
 #include <unistd.h>
 
 #include <cerrno>
-#include <cstdio>
 #include <cmath>
+#include <cstdio>
 #include <cstring>
 #include <mutex>
 #include <new>
 #include <thread>
 #include <vector>
 
+#include "pi_mutex.hpp"
 #include "snbv/firmware_bridge/autopilot_link.hpp"
 #include "snbv/firmware_bridge/dronecan_node.hpp"
 #include "snbv/firmware_bridge/dronecan_transport.hpp"
@@ -26,11 +27,10 @@
 #include "snbv/service/frame_queue.hpp"
 #include "snbv/service/health.hpp"
 #include "snbv/service/latest.hpp"
+#include "snbv/service/mesh_mirror.hpp"
 #include "snbv/service/pipeline.hpp"
 #include "snbv/service/shutdown_signal.hpp"
-#include "snbv/service/mesh_mirror.hpp"
 #include "snbv/service/state_dir.hpp"
-#include "pi_mutex.hpp"
 
 namespace snbv {
 
@@ -41,11 +41,13 @@ constexpr const char* kComponent = "service";
 /// The trajectory handed from planning to control (and telemetry).
 struct ActivePlan {
   planning::Trajectory trajectory;
-  TimePoint since{};            ///< the control thread flies sample(now − since)
-  std::uint64_t epoch = 0;      ///< link recovery epoch the plan was made in
+  TimePoint since{};        ///< the control thread flies sample(now − since)
+  std::uint64_t epoch = 0;  ///< link recovery epoch the plan was made in
 };
 
-std::size_t index(ServiceThread t) noexcept { return static_cast<std::size_t>(t); }
+std::size_t index(ServiceThread t) noexcept {
+  return static_cast<std::size_t>(t);
+}
 
 double yawOf(const VehicleState& s) noexcept {
   const Eigen::Vector3d x_B = s.q_W_B * Eigen::Vector3d::UnitX();
@@ -100,7 +102,12 @@ Eigen::Isometry3d cameraInBody(const FramePoseConfig& c) noexcept {
 
 struct OnboardService::Impl {
   Impl(const OnboardConfig& c, const ServiceDeps& d)
-      : config(c), deps(d), clock(*d.clock), log(*d.log), notifier(*d.notifier), sink(*d.telemetry),
+      : config(c),
+        deps(d),
+        clock(*d.clock),
+        log(*d.log),
+        notifier(*d.notifier),
+        sink(*d.telemetry),
         can_transport(d.transport != nullptr ? nullptr : std::make_unique<DroneCanTransport>(c.link, *d.bus)),
         link(c.link, d.transport != nullptr ? *d.transport : *can_transport, *d.clock),
         frames(c.service.frame_queue_depth,
@@ -110,18 +117,21 @@ struct OnboardService::Impl {
                    static_cast<std::size_t>(c.service.rgb_max_height_px)),
         watchdog(*d.notifier, health, d.watchdog_interval),
         snapshot_path(::snbv::snapshotPath(c.service)),
-        pose_feed(static_cast<std::size_t>(c.service.frame_pose.history_samples), c.service.frame_pose.max_gap_s),
+        pose_feed(static_cast<std::size_t>(c.service.frame_pose.history_samples),
+                  c.service.frame_pose.max_gap_s),
         T_B_C(cameraInBody(c.service.frame_pose)),
         pose_wait(fromSeconds(c.service.frame_pose.wait_s)) {
     if (c.service.frame_pose.source == FramePoseSource::kAutopilot) link.setPoseSampleSink(&pose_feed);
     const ThreadsConfig& t = c.service.threads;
-    const std::array<const ThreadConfig*, kServiceThreadCount> rows{&t.ingest, &t.planning, &t.control, &t.telemetry};
+    const std::array<const ThreadConfig*, kServiceThreadCount> rows{&t.ingest, &t.planning, &t.control,
+                                                                    &t.telemetry};
     for (std::size_t i = 0; i < kServiceThreadCount; ++i) {
       thread_config[i] = *rows[i];
       cycles[i] = std::make_unique<CycleStats>(fromSeconds(rows[i]->budget_s));
     }
     stall = fromSeconds(c.service.stall_timeout_s);
-    control_period = fromSeconds(t.control.period_s > 0.0 ? t.control.period_s : 1.0 / c.link.setpoint_rate_hz);
+    control_period =
+        fromSeconds(t.control.period_s > 0.0 ? t.control.period_s : 1.0 / c.link.setpoint_rate_hz);
     telemetry_period = fromSeconds(t.telemetry.period_s > 0.0 ? t.telemetry.period_s : 0.1);
     // The trigger-driven threads wake at least this often to ping and look at their flags.
     idle_wake = std::min(stall / 4, Duration(std::chrono::milliseconds(100)));
@@ -144,7 +154,8 @@ struct OnboardService::Impl {
       CPU_ZERO(&set);
       CPU_SET(static_cast<std::size_t>(t.cpu), &set);
       if (const int e = pthread_setaffinity_np(pthread_self(), sizeof set, &set); e != 0) {
-        log.log(LogLevel::kWarn, kComponent, "%s: CPU %d refused (%s); any CPU", name, t.cpu, std::strerror(e));
+        log.log(LogLevel::kWarn, kComponent, "%s: CPU %d refused (%s); any CPU", name, t.cpu,
+                std::strerror(e));
         granted = false;
       }
     }
@@ -236,7 +247,8 @@ struct OnboardService::Impl {
     while ((r == PoseLookup::kAfterHistory || r == PoseLookup::kEmpty) &&
            !stop_ingest.load(std::memory_order_relaxed)) {
       const TimePoint now = clock.now();
-      if (now >= give_up || !clock.waitUntil(std::min(give_up, now + Duration(std::chrono::milliseconds(5))))) break;
+      if (now >= give_up || !clock.waitUntil(std::min(give_up, now + Duration(std::chrono::milliseconds(5)))))
+        break;
       r = pose_feed.lookup(depth.stamp, T_W_B);
     }
     if (r == PoseLookup::kOk) {
@@ -276,7 +288,8 @@ struct OnboardService::Impl {
         state = state_to_planning.front();
         has_state = true;
       }
-      if (!has_state || done.load(std::memory_order_relaxed) || hold_requested.load(std::memory_order_relaxed)) {
+      if (!has_state || done.load(std::memory_order_relaxed) ||
+          hold_requested.load(std::memory_order_relaxed)) {
         continue;
       }
       const LinkState ls = link_state.load(std::memory_order_relaxed);
@@ -365,7 +378,8 @@ struct OnboardService::Impl {
       if (!clock.waitUntil(next)) break;
       const TimePoint now = clock.now();
       if (now - next > control_period) {
-        control_missed.fetch_add(static_cast<std::uint64_t>((now - next) / control_period), std::memory_order_relaxed);
+        control_missed.fetch_add(static_cast<std::uint64_t>((now - next) / control_period),
+                                 std::memory_order_relaxed);
         next = now;
       }
       h.ping(now);
@@ -529,7 +543,8 @@ struct OnboardService::Impl {
       const TimePoint start = clock.now();
 
       if (state_to_telemetry.take()) sink.pose(state_to_telemetry.front());
-      if (plan_to_telemetry.take()) sink.path(plan_to_telemetry.front().trajectory, plan_to_telemetry.front().since);
+      if (plan_to_telemetry.take())
+        sink.path(plan_to_telemetry.front().trajectory, plan_to_telemetry.front().since);
       if (!ready.load(std::memory_order_relaxed)) {
         // READY=1: the service is up (maps since create(), every thread running). The
         // autopilot may boot later (bench, slow boot): its state goes in STATUS= and the
@@ -569,7 +584,7 @@ struct OnboardService::Impl {
   /// map is retried next cycle, counted), then the marching cubes on the mirror without
   /// the lock, kMeshBuildBlocks per step, then the sink. Telemetry thread only.
   void meshStep(TimePoint slice_end, bool& copying, bool& meshing) noexcept {
-    constexpr int kMeshCopyBlocks = 64;   // ~0.5 MB copied per hold (n = 8)
+    constexpr int kMeshCopyBlocks = 64;  // ~0.5 MB copied per hold (n = 8)
     constexpr int kMeshBuildBlocks = 8;
     do {
       if (copying) {
@@ -702,9 +717,9 @@ struct OnboardService::Impl {
   TelemetrySink& sink;
   std::vector<ClassId> targets;
   std::unique_ptr<OnboardPipeline> pipeline;
-  std::unique_ptr<MeshMirror> mirror;  // telemetry thread only; null when mesh_period_s is 0
+  std::unique_ptr<MeshMirror> mirror;                // telemetry thread only; null when mesh_period_s is 0
   std::unique_ptr<DroneCanTransport> can_transport;  // when deps give a CAN bus, not a transport
-  AutopilotLink link;  // control thread only
+  AutopilotLink link;                                // control thread only
   FrameQueue frames;
   HealthMonitor health;
   WatchdogFeeder watchdog;  // telemetry thread only
@@ -771,11 +786,14 @@ struct OnboardService::Impl {
 };
 
 OnboardService::OnboardService(std::unique_ptr<Impl> impl) noexcept : impl_(std::move(impl)) {}
-OnboardService::~OnboardService() { stop(); }
+OnboardService::~OnboardService() {
+  stop();
+}
 
-Result<std::unique_ptr<OnboardService>> OnboardService::create(const OnboardConfig& config, const ServiceDeps& deps) {
-  if (deps.clock == nullptr || (deps.bus == nullptr && deps.transport == nullptr) || deps.notifier == nullptr || deps.telemetry == nullptr ||
-      deps.log == nullptr) {
+Result<std::unique_ptr<OnboardService>> OnboardService::create(const OnboardConfig& config,
+                                                               const ServiceDeps& deps) {
+  if (deps.clock == nullptr || (deps.bus == nullptr && deps.transport == nullptr) ||
+      deps.notifier == nullptr || deps.telemetry == nullptr || deps.log == nullptr) {
     return Err{Status{StatusCode::kInvalidArgument, "service: a dependency is missing"}};
   }
   std::vector<ClassId> targets;
@@ -802,14 +820,14 @@ Result<std::unique_ptr<OnboardService>> OnboardService::create(const OnboardConf
     if (loaded.isOk()) {
       impl->loaded_blocks = impl->pipeline->map().stats().blocks_in_use;
       impl->blocks_in_use.store(impl->loaded_blocks);
-      deps.log->log(LogLevel::kInfo, kComponent, "map snapshot %s loaded: %zu blocks", impl->snapshot_path.c_str(),
-                    impl->loaded_blocks);
+      deps.log->log(LogLevel::kInfo, kComponent, "map snapshot %s loaded: %zu blocks",
+                    impl->snapshot_path.c_str(), impl->loaded_blocks);
     } else {
       // Kept, never overwritten by the next save: moved aside under a name of its own.
       const std::string aside = moveAside(impl->snapshot_path);
-      deps.log->log(LogLevel::kWarn, kComponent, "map snapshot %s refused (%.*s); %s%s", impl->snapshot_path.c_str(),
-                    static_cast<int>(loaded.message().size()), loaded.message().data(),
-                    aside.empty() ? "could not be moved aside: " : "moved aside to ",
+      deps.log->log(LogLevel::kWarn, kComponent, "map snapshot %s refused (%.*s); %s%s",
+                    impl->snapshot_path.c_str(), static_cast<int>(loaded.message().size()),
+                    loaded.message().data(), aside.empty() ? "could not be moved aside: " : "moved aside to ",
                     aside.empty() ? std::strerror(errno) : aside.c_str());
       impl->snapshot_blocked = aside.empty();  // then no save may replace it
     }
@@ -841,7 +859,8 @@ Status OnboardService::start() {
   }
   const ThreadsConfig& t = m.config.service.threads;
   m.log.log(LogLevel::kInfo, kComponent,
-            "started: ingest %.0f ms budget, planning %.0f ms, control %.1f ms every %.1f ms, telemetry every %.0f ms",
+            "started: ingest %.0f ms budget, planning %.0f ms, control %.1f ms every %.1f ms, telemetry "
+            "every %.0f ms",
             t.ingest.budget_s * 1e3, t.planning.budget_s * 1e3, t.control.budget_s * 1e3,
             toSeconds(m.control_period) * 1e3, toSeconds(m.telemetry_period) * 1e3);
   return Status::ok();
@@ -861,7 +880,8 @@ Status OnboardService::shutdown() noexcept {
   }
   // 2. Stop planning, then ingest: the map stops changing.
   m.stop_planning.store(true, std::memory_order_release);
-  if (m.threads[index(ServiceThread::kPlanning)].joinable()) m.threads[index(ServiceThread::kPlanning)].join();
+  if (m.threads[index(ServiceThread::kPlanning)].joinable())
+    m.threads[index(ServiceThread::kPlanning)].join();
   m.stop_ingest.store(true, std::memory_order_release);
   m.frames.wake();
   if (m.threads[index(ServiceThread::kIngest)].joinable()) m.threads[index(ServiceThread::kIngest)].join();
@@ -869,7 +889,8 @@ Status OnboardService::shutdown() noexcept {
   //    no mesh is being extracted meanwhile.
   Status saved = Status::ok();
   if (m.config.service.save_snapshot && m.snapshot_blocked) {
-    saved = Status(StatusCode::kIoError, "the refused snapshot at its path could not be moved aside: not replaced");
+    saved = Status(StatusCode::kIoError,
+                   "the refused snapshot at its path could not be moved aside: not replaced");
     m.log.log(LogLevel::kError, kComponent, "map snapshot %s not saved: %.*s", m.snapshot_path.c_str(),
               static_cast<int>(saved.message().size()), saved.message().data());
   } else if (m.config.service.save_snapshot) {
@@ -885,7 +906,8 @@ Status OnboardService::shutdown() noexcept {
     }
   }
   // What the link went through, once (the same counters are in the telemetry).
-  m.log.log(LogLevel::kInfo, kComponent, "autopilot link: lost %llu times, recovered %llu, bus re-joined %llu times",
+  m.log.log(LogLevel::kInfo, kComponent,
+            "autopilot link: lost %llu times, recovered %llu, bus re-joined %llu times",
             static_cast<unsigned long long>(m.link_losses.load(std::memory_order_relaxed)),
             static_cast<unsigned long long>(m.link_recoveries.load(std::memory_order_relaxed)),
             static_cast<unsigned long long>(m.bus_reconnects.load(std::memory_order_relaxed)));
@@ -900,11 +922,21 @@ void OnboardService::stop() noexcept {
   if (impl_ && impl_->started) impl_->joinAll();
 }
 
-ServiceCounters OnboardService::counters() const noexcept { return impl_->counters(); }
-MissionStatus OnboardService::status() const noexcept { return impl_->status(); }
-bool OnboardService::missionDone() const noexcept { return impl_->done.load(std::memory_order_relaxed); }
-const std::string& OnboardService::snapshotPath() const noexcept { return impl_->snapshot_path; }
-std::size_t OnboardService::loadedBlocks() const noexcept { return impl_->loaded_blocks; }
+ServiceCounters OnboardService::counters() const noexcept {
+  return impl_->counters();
+}
+MissionStatus OnboardService::status() const noexcept {
+  return impl_->status();
+}
+bool OnboardService::missionDone() const noexcept {
+  return impl_->done.load(std::memory_order_relaxed);
+}
+const std::string& OnboardService::snapshotPath() const noexcept {
+  return impl_->snapshot_path;
+}
+std::size_t OnboardService::loadedBlocks() const noexcept {
+  return impl_->loaded_blocks;
+}
 
 void OnboardService::injectStall(ServiceThread thread, Duration duration) noexcept {
   impl_->stall_ns[index(thread)].store(duration.count(), std::memory_order_relaxed);

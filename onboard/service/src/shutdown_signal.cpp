@@ -71,8 +71,9 @@ extern "C" void onFatalSignal(int signo) {
     for (long long waited = 0; waited < wait_ns && !g_fatal_hold_sent.load(); waited += step.tv_nsec) {
       ::nanosleep(&step, nullptr);
     }
-    say(g_fatal_hold_sent.load() ? "snbv_onboard: hold sent by the control thread\n"
-                                 : "snbv_onboard: no hold from the control thread (stuck or no vehicle state)\n");
+    say(g_fatal_hold_sent.load()
+            ? "snbv_onboard: hold sent by the control thread\n"
+            : "snbv_onboard: no hold from the control thread (stuck or no vehicle state)\n");
   }
   // Blocked while this handler runs: delivered, with the default action, when it returns.
   ::raise(signo);
@@ -90,9 +91,13 @@ void installFatalSignalHold(Duration wait) noexcept {
   ::sigaction(SIGABRT, &sa, nullptr);
 }
 
-int fatalSignalPending() noexcept { return g_fatal_signal.load(std::memory_order_acquire); }
+int fatalSignalPending() noexcept {
+  return g_fatal_signal.load(std::memory_order_acquire);
+}
 
-void acknowledgeFatalHold() noexcept { g_fatal_hold_sent.store(true, std::memory_order_release); }
+void acknowledgeFatalHold() noexcept {
+  g_fatal_hold_sent.store(true, std::memory_order_release);
+}
 
 void keepFatalSignalsOffThisThread() noexcept {
   sigset_t set;

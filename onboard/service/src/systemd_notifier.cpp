@@ -12,9 +12,15 @@ void SystemdNotifier::send(const char* message) noexcept {
   if (::sd_notify(0, message) < 0) failures_.fetch_add(1, std::memory_order_relaxed);
 }
 
-void SystemdNotifier::ready() noexcept { send("READY=1"); }
-void SystemdNotifier::watchdog() noexcept { send("WATCHDOG=1"); }
-void SystemdNotifier::stopping() noexcept { send("STOPPING=1"); }
+void SystemdNotifier::ready() noexcept {
+  send("READY=1");
+}
+void SystemdNotifier::watchdog() noexcept {
+  send("WATCHDOG=1");
+}
+void SystemdNotifier::stopping() noexcept {
+  send("STOPPING=1");
+}
 
 void SystemdNotifier::status(std::string_view text) noexcept {
   char buf[256] = "STATUS=";

@@ -26,19 +26,21 @@ const char* toString(planning::Mode m) noexcept {
 std::size_t formatStatus(const MissionStatus& s, char* out, std::size_t size) noexcept {
   if (size == 0) return 0;
   const std::string_view target = className(s.target_class);
-  const int n = std::snprintf(out, size, "mode %s, target %.*s (%zu/%zu), link %s%s%s", toString(s.mode),
-                              static_cast<int>(target.size()), target.data(),
-                              s.target_count == 0 ? 0 : std::min(s.target_index + 1, s.target_count), s.target_count,
-                              toString(s.link), s.holding ? ", holding" : "", s.stopping ? ", stopping" : "");
+  const int n =
+      std::snprintf(out, size, "mode %s, target %.*s (%zu/%zu), link %s%s%s", toString(s.mode),
+                    static_cast<int>(target.size()), target.data(),
+                    s.target_count == 0 ? 0 : std::min(s.target_index + 1, s.target_count), s.target_count,
+                    toString(s.link), s.holding ? ", holding" : "", s.stopping ? ", stopping" : "");
   return n < 0 ? 0 : std::min(static_cast<std::size_t>(n), size - 1);
 }
 
 void LoggingTelemetry::path(const planning::Trajectory& trajectory, TimePoint) noexcept {
   if (trajectory.empty()) return;
   const planning::Viewpoint& goal = trajectory.viewpoint(trajectory.viewpointCount() - 1);
-  log_.log(LogLevel::kDebug, "telemetry", "path: %zu viewpoints, %.1f m, %.1f s to (%.2f, %.2f, %.2f) yaw %.2f",
-           trajectory.viewpointCount(), trajectory.length_m(), trajectory.duration_s(), goal.p_W.x(), goal.p_W.y(),
-           goal.p_W.z(), goal.yaw_rad);
+  log_.log(LogLevel::kDebug, "telemetry",
+           "path: %zu viewpoints, %.1f m, %.1f s to (%.2f, %.2f, %.2f) yaw %.2f", trajectory.viewpointCount(),
+           trajectory.length_m(), trajectory.duration_s(), goal.p_W.x(), goal.p_W.y(), goal.p_W.z(),
+           goal.yaw_rad);
 }
 
 void LoggingTelemetry::status(const MissionStatus& s) noexcept {
@@ -62,11 +64,14 @@ void LoggingTelemetry::counters(const ServiceCounters& c) noexcept {
   const auto& pl = c.cycles[static_cast<std::size_t>(ServiceThread::kPlanning)];
   const auto& co = c.cycles[static_cast<std::size_t>(ServiceThread::kControl)];
   log_.log(LogLevel::kInfo, "telemetry",
-           "frames %llu in, %llu integrated, %llu full, %llu stale, %llu bad, %llu no pose (%llu gap); map %zu/%zu "
+           "frames %llu in, %llu integrated, %llu full, %llu stale, %llu bad, %llu no pose (%llu gap); map "
+           "%zu/%zu "
            "blocks; plans %llu (%llu flown, %llu hold, %llu overrun); autopilot clock %+.4f s, %.1f ppm",
            static_cast<unsigned long long>(c.frames_in), static_cast<unsigned long long>(c.frames_integrated),
-           static_cast<unsigned long long>(c.frames_dropped_full), static_cast<unsigned long long>(c.frames_dropped_stale),
-           static_cast<unsigned long long>(c.frames_rejected), static_cast<unsigned long long>(c.frames_dropped_no_pose),
+           static_cast<unsigned long long>(c.frames_dropped_full),
+           static_cast<unsigned long long>(c.frames_dropped_stale),
+           static_cast<unsigned long long>(c.frames_rejected),
+           static_cast<unsigned long long>(c.frames_dropped_no_pose),
            static_cast<unsigned long long>(c.frames_pose_gap), c.map_blocks_in_use, c.map_blocks_capacity,
            static_cast<unsigned long long>(c.plans), static_cast<unsigned long long>(c.plans_published),
            static_cast<unsigned long long>(c.plans_hold), static_cast<unsigned long long>(c.plans_overrun),

@@ -1,11 +1,11 @@
 #include "snbv/version/cli.hpp"
 
-#include "snbv/version/version.hpp"
-
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <sstream>
+
+#include "snbv/version/version.hpp"
 
 namespace snbv::cli {
 namespace {

@@ -111,7 +111,8 @@ bool CanLinkedVehicle::estimatedState(TimePoint at, VehicleState& out) const noe
   out.p_W_B += out.v_W * dt;
   const double angle = out.omega_B.norm() * dt;
   if (angle > 0.0) {
-    out.q_W_B = (out.q_W_B * Eigen::Quaterniond(Eigen::AngleAxisd(angle, out.omega_B.normalized()))).normalized();
+    out.q_W_B =
+        (out.q_W_B * Eigen::Quaterniond(Eigen::AngleAxisd(angle, out.omega_B.normalized()))).normalized();
   }
   out.stamp = at;
   return true;

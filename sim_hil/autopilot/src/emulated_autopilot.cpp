@@ -217,7 +217,8 @@ void EmulatedAutopilot::reboot(bool in_flight) noexcept {
 
 std::int64_t EmulatedAutopilot::bootNs(TimePoint now) const noexcept {
   const double since_start_ns = static_cast<double>((now - start_).count());
-  const double ns = since_start_ns * (1.0 + config_.clock_drift_ppm * 1e-6) + config_.boot_clock_offset_s * 1e9;
+  const double ns =
+      since_start_ns * (1.0 + config_.clock_drift_ppm * 1e-6) + config_.boot_clock_offset_s * 1e9;
   return ns > 0.0 ? static_cast<std::int64_t>(ns) : 0;
 }
 

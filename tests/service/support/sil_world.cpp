@@ -1,7 +1,5 @@
 #include "sil_world.hpp"
 
-#include "snbv/sim_hil/mission_runner.hpp"
-
 #include <stdlib.h>
 #include <unistd.h>
 
@@ -9,9 +7,12 @@
 #include <cstdio>
 #include <filesystem>
 
+#include "snbv/sim_hil/mission_runner.hpp"
+
 namespace snbv::testing {
 
-std::unique_ptr<SilWorld> SilWorld::create(const SilWorldOptions& options, OnboardConfig& onboard, std::string& error) {
+std::unique_ptr<SilWorld> SilWorld::create(const SilWorldOptions& options, OnboardConfig& onboard,
+                                           std::string& error) {
   std::unique_ptr<SilWorld> w(new SilWorld());
   w->options_ = options;
   auto scene = sim::loadScene(sim::scenePath(std::string(SNBV_SOURCE_DIR) + "/config/scenes", options.scene));
@@ -26,7 +27,8 @@ std::unique_ptr<SilWorld> SilWorld::create(const SilWorldOptions& options, Onboa
     onboard.planning.bounds.min_m[i] = w->scene_.room_W.min()[a] + margin;
     onboard.planning.bounds.max_m[i] = w->scene_.room_W.max()[a] - margin;
   }
-  onboard.planning.bounds.min_m[2] = std::max(onboard.planning.bounds.min_m[2], w->scene_.room_W.min().z() + 0.5);
+  onboard.planning.bounds.min_m[2] =
+      std::max(onboard.planning.bounds.min_m[2], w->scene_.room_W.min().z() + 0.5);
   w->onboard_ = onboard;
   if (options.camera_rate_hz > 0.0) {
     sim::SimCameraConfig cc;
@@ -39,8 +41,8 @@ std::unique_ptr<SilWorld> SilWorld::create(const SilWorldOptions& options, Onboa
     w->camera_ = std::move(camera).value();
     w->frame_ = w->camera_->makeFrame();
   }
-  w->dynamics_ = std::make_unique<sim::VehicleDynamics>(sim::dynamicsFor(onboard), w->scene_.start_p_W, w->scene_.start_yaw_rad,
-                                                        w->clock_.now());
+  w->dynamics_ = std::make_unique<sim::VehicleDynamics>(sim::dynamicsFor(onboard), w->scene_.start_p_W,
+                                                        w->scene_.start_yaw_rad, w->clock_.now());
   w->port_ = std::make_unique<sim::DynamicsPort>(*w->dynamics_);
   sim::AutopilotConfig ac;
   ac.node_id = onboard.link.autopilot_node_id;
@@ -51,7 +53,8 @@ std::unique_ptr<SilWorld> SilWorld::create(const SilWorldOptions& options, Onboa
       ac.profile = sim::AutopilotProfile::kPx4;
       ac.auto_offboard_request = true;
     }
-    w->autopilot_ = std::make_unique<sim::EmulatedAutopilot>(ac, *options.autopilot_stream, w->clock_, *w->port_);
+    w->autopilot_ =
+        std::make_unique<sim::EmulatedAutopilot>(ac, *options.autopilot_stream, w->clock_, *w->port_);
     return w;
   }
   w->hub_ = std::make_unique<EmulatedBusHub>(options.socket_dir + "/hub");
@@ -59,14 +62,19 @@ std::unique_ptr<SilWorld> SilWorld::create(const SilWorldOptions& options, Onboa
     error = "hub: " + std::string(s.message());
     return nullptr;
   }
-  w->autopilot_port_ = std::make_unique<EmulatedBusPort>(w->clock_, w->hubPath(), options.socket_dir + "/autopilot");
+  w->autopilot_port_ =
+      std::make_unique<EmulatedBusPort>(w->clock_, w->hubPath(), options.socket_dir + "/autopilot");
   w->autopilot_ = std::make_unique<sim::EmulatedAutopilot>(ac, *w->autopilot_port_, w->clock_, *w->port_);
   return w;
 }
 
-SilWorld::~SilWorld() { stop(); }
+SilWorld::~SilWorld() {
+  stop();
+}
 
-std::string SilWorld::hubPath() const { return options_.socket_dir + "/hub"; }
+std::string SilWorld::hubPath() const {
+  return options_.socket_dir + "/hub";
+}
 
 bool SilWorld::start(FrameCallback on_frame) {
   if (hub_ && !hub_->start().isOk()) return false;
@@ -86,7 +94,8 @@ void SilWorld::stop() {
 
 void SilWorld::loop() {
   const Duration step = fromSeconds(1.0 / options_.step_hz);
-  const Duration frame_period = options_.camera_rate_hz > 0.0 ? fromSeconds(1.0 / options_.camera_rate_hz) : Duration::max();
+  const Duration frame_period =
+      options_.camera_rate_hz > 0.0 ? fromSeconds(1.0 / options_.camera_rate_hz) : Duration::max();
   TimePoint next = clock_.now();
   TimePoint next_frame = next + std::chrono::milliseconds(200);
   while (running_.load()) {

@@ -24,10 +24,10 @@
 namespace snbv::testing {
 
 struct SilWorldOptions {
-  std::string scene;             ///< scene name under config/scenes
-  double camera_rate_hz = 5.0;   ///< 0: no camera
-  double step_hz = 200.0;        ///< world loop: dynamics + autopilot
-  std::string socket_dir;        ///< where the hub's socket lives (must exist)
+  std::string scene;            ///< scene name under config/scenes
+  double camera_rate_hz = 5.0;  ///< 0: no camera
+  double step_hz = 200.0;       ///< world loop: dynamics + autopilot
+  std::string socket_dir;       ///< where the hub's socket lives (must exist)
   /// The autopilot's end of a MAVLink byte stream (UDP, a pty; outlives the world, used by
   /// the world thread only); null: the emulated CAN bus.
   LinkTransport* autopilot_stream = nullptr;
@@ -40,7 +40,8 @@ class SilWorld {
 
   /// Loads the scene, builds camera, dynamics and autopilot; sets `onboard`'s planning
   /// bounds from the room (as the mission runner does). Returns nullptr with `error` set.
-  static std::unique_ptr<SilWorld> create(const SilWorldOptions& options, OnboardConfig& onboard, std::string& error);
+  static std::unique_ptr<SilWorld> create(const SilWorldOptions& options, OnboardConfig& onboard,
+                                          std::string& error);
   ~SilWorld();
 
   /// The hub's socket path: the service's bus port connects there (CAN only).

@@ -119,9 +119,9 @@ struct LinkStats {
   std::uint64_t status_texts = 0;
   std::uint64_t mavlink_foreign = 0;  ///< MAVLink frames from another system/component
   std::uint64_t send_failures = 0;
-  std::uint64_t pose_samples_unsynced = 0;  ///< stream samples before the clock was synced (not sunk)
+  std::uint64_t pose_samples_unsynced = 0;       ///< stream samples before the clock was synced (not sunk)
   std::uint64_t timesync_requests_answered = 0;  ///< TIMESYNC requests from the autopilot answered
-  double setpoint_interval_min_s = 0.0;  ///< between consecutive streamed setpoints
+  double setpoint_interval_min_s = 0.0;          ///< between consecutive streamed setpoints
   double setpoint_interval_max_s = 0.0;
 };
 

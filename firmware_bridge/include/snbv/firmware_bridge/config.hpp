@@ -42,19 +42,19 @@ struct LinkConfig {
   double heartbeat_timeout_s = 3.0;               ///< no autopilot HEARTBEAT this long: link down
   double stream_rate_hz = 20.0;                   ///< LOCAL_POSITION_NED + ATTITUDE_QUATERNION, requested
   double heartbeat_request_hz = 5.0;              ///< autopilot HEARTBEAT rate requested (0: its 1 Hz)
-  double timesync_rate_hz = 2.0;                  ///< TIMESYNC requests (the autopilot's clock on ours); 0: none
-  double command_retry_s = 0.5;                   ///< un-acked stream request: sent again after
-  int guided_mode = 4;                            ///< custom_mode taking setpoints (Copter GUIDED)
-  double statustext_min_interval_s = 1.0;         ///< at most one STATUSTEXT of ours per this interval
-  double heartbeat_rate_hz = 2.0;                 ///< our MAVLink HEARTBEAT in the tunnel
-  int mavlink_sysid = 1;                          ///< our MAVLink system id (the vehicle's)
-  int mavlink_compid = 191;                       ///< our MAVLink component (onboard computer)
-  int autopilot_sysid = 1;                        ///< the autopilot's MAVLink system id
-  int autopilot_compid = 1;                       ///< the autopilot's MAVLink component id
-  bool can_fd = false;                            ///< open the bus for CAN FD frames
-  double tx_retry_timeout_s = 0.010;              ///< ENOBUFS: retry a frame this long, then drop it
-  int tx_ring_frames = 256;                       ///< TX ring capacity [frames]
-  int rx_ring_frames = 256;                       ///< RX ring capacity [frames]
+  double timesync_rate_hz = 2.0;           ///< TIMESYNC requests (the autopilot's clock on ours); 0: none
+  double command_retry_s = 0.5;            ///< un-acked stream request: sent again after
+  int guided_mode = 4;                     ///< custom_mode taking setpoints (Copter GUIDED)
+  double statustext_min_interval_s = 1.0;  ///< at most one STATUSTEXT of ours per this interval
+  double heartbeat_rate_hz = 2.0;          ///< our MAVLink HEARTBEAT in the tunnel
+  int mavlink_sysid = 1;                   ///< our MAVLink system id (the vehicle's)
+  int mavlink_compid = 191;                ///< our MAVLink component (onboard computer)
+  int autopilot_sysid = 1;                 ///< the autopilot's MAVLink system id
+  int autopilot_compid = 1;                ///< the autopilot's MAVLink component id
+  bool can_fd = false;                     ///< open the bus for CAN FD frames
+  double tx_retry_timeout_s = 0.010;       ///< ENOBUFS: retry a frame this long, then drop it
+  int tx_ring_frames = 256;                ///< TX ring capacity [frames]
+  int rx_ring_frames = 256;                ///< RX ring capacity [frames]
 };
 
 }  // namespace snbv

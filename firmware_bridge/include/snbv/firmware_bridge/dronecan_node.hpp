@@ -42,7 +42,7 @@ struct NodeStats {
   std::uint64_t tunnel_rx = 0;            ///< tunnel transfers for us
   std::uint64_t tunnel_other = 0;         ///< tunnel transfers for another node
   std::uint64_t tunnel_wrong_serial = 0;  ///< tunnel transfers for us on another serial_id (dropped)
-  std::uint64_t decode_errors = 0;  ///< complete transfers whose payload did not decode
+  std::uint64_t decode_errors = 0;        ///< complete transfers whose payload did not decode
 };
 
 class DroneCanNode {

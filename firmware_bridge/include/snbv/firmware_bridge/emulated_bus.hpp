@@ -129,9 +129,9 @@ class EmulatedBusPort final : public RingCanBus {
   int fd_ = -1;
   std::uint64_t bound_dev_ = 0;  ///< the socket file this port bound (removed at close only if still it)
   std::uint64_t bound_ino_ = 0;
-  bool hub_lost_ = false;        ///< a send found the hub gone; rejoin() until it is back
+  bool hub_lost_ = false;  ///< a send found the hub gone; rejoin() until it is back
   TimePoint last_rejoin_{};
-  std::uint64_t hub_ino_ = 0;    ///< identity of the hub socket joined (another one: the hub restarted)
+  std::uint64_t hub_ino_ = 0;  ///< identity of the hub socket joined (another one: the hub restarted)
   TimePoint last_hub_check_{};
   EmulatedBusHub* lockstep_hub_ = nullptr;
   CanFilter filters_[kMaxFilters] = {};

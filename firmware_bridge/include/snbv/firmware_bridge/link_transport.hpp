@@ -49,7 +49,8 @@ struct TransportStats {
   std::uint64_t rx_rejected =
       0;                        ///< units refused before the parser (foreign datagram, wrong serial_id, ...)
   std::uint64_t rx_errors = 0;  ///< read errors (the device went away, a socket error)
-  std::uint64_t reconnects = 0;  ///< joined again: emulated bus re-joined a restarted hub, UART reopened, UDP peer re-learnt
+  std::uint64_t reconnects =
+      0;  ///< joined again: emulated bus re-joined a restarted hub, UART reopened, UDP peer re-learnt
   std::size_t tx_high_water = 0;  ///< queued output, in the medium's unit (frames or bytes)
   std::size_t rx_high_water = 0;
 };

@@ -104,7 +104,7 @@ struct SysStatus {
   std::uint16_t drop_rate_comm = 0;      ///< [0.01 %]
   std::uint16_t errors_comm = 0;
   std::array<std::uint16_t, 4> errors_count{};
-  std::int8_t battery_remaining = -1;  ///< [%], -1: unknown
+  std::int8_t battery_remaining = -1;          ///< [%], -1: unknown
   std::uint32_t sensors_present_extended = 0;  ///< extension (MAV_SYS_STATUS_SENSOR_EXTENDED)
   std::uint32_t sensors_enabled_extended = 0;  ///< extension
   std::uint32_t sensors_health_extended = 0;   ///< extension

@@ -17,8 +17,8 @@ namespace snbv {
 /// it in Targetted transfers to `target_node` on `serial_id`. The node's status (a bus that
 /// refuses the frames) is returned. Allocation-free, O(frame size); the caller's thread.
 template <typename M>
-[[nodiscard]] Status sendMavlinkTunnel(dronecan::DroneCanNode& node, mavlink::Sender& sender, std::uint8_t target_node,
-                                       std::int8_t serial_id, const M& m) noexcept {
+[[nodiscard]] Status sendMavlinkTunnel(dronecan::DroneCanNode& node, mavlink::Sender& sender,
+                                       std::uint8_t target_node, std::int8_t serial_id, const M& m) noexcept {
   std::uint8_t buf[mavlink::kMaxFrame];
   const std::size_t n = sender.write(m, buf, sizeof buf);
   return node.sendTunnel(target_node, serial_id, buf, n);

@@ -13,10 +13,9 @@
 /// Memory: both rings sized at construction; add*() and lookup() never allocate. Not
 /// thread-safe: the owner serialises (the service holds it under a mutex).
 
+#include <Eigen/Geometry>
 #include <cstdint>
 #include <vector>
-
-#include <Eigen/Geometry>
 
 #include "snbv/common/clock.hpp"
 
@@ -65,7 +64,8 @@ class PoseHistory {
     [[nodiscard]] std::size_t at(std::size_t i) const noexcept { return (head + i) % t.size(); }
     void push(TimePoint when, const V& value) noexcept;
     /// Indices (logical) of the samples around `when`; false when outside.
-    [[nodiscard]] PoseLookup bracket(TimePoint when, Duration max_gap, std::size_t& lo, std::size_t& hi) const noexcept;
+    [[nodiscard]] PoseLookup bracket(TimePoint when, Duration max_gap, std::size_t& lo,
+                                     std::size_t& hi) const noexcept;
   };
   Ring<Eigen::Vector3d> positions_;
   Ring<Eigen::Quaterniond> attitudes_;

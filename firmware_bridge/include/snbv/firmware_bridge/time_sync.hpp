@@ -9,8 +9,8 @@
 /// `bucket_s`; each bucket keeps its sample of the smallest round trip (the most certain,
 /// as NTP's clock filter). The estimate is a least-squares line offset(t) = offset_ref +
 /// drift · (t − t_ref) through the last `kWindow` buckets (the plain mean until they span
-/// `min_drift_span_s`), so a crystal's drift (tens of ppm) does not pile up between answers. An offset that jumps by more than
-/// `reset_jump_s` from the line (an autopilot reboot restarts its clock) empties the
+/// `min_drift_span_s`), so a crystal's drift (tens of ppm) does not pile up between answers. An offset that
+/// jumps by more than `reset_jump_s` from the line (an autopilot reboot restarts its clock) empties the
 /// window (counted) and the estimate starts again.
 ///
 /// Plain data and arithmetic: no allocation, no clock of its own, one thread (the link's).
@@ -23,23 +23,23 @@
 namespace snbv {
 
 struct TimeSyncConfig {
-  double max_rtt_s = 0.1;           ///< answers slower than this are refused (too uncertain)
-  double bucket_s = 4.0;            ///< one sample (the fastest round trip) kept per this long
-  double min_drift_span_s = 60.0;   ///< drift is estimated once the samples span this long
-  double reset_jump_s = 0.5;        ///< an offset this far from the line restarts the estimate
-  int min_samples = 3;              ///< synced() once this many samples agree
+  double max_rtt_s = 0.1;          ///< answers slower than this are refused (too uncertain)
+  double bucket_s = 4.0;           ///< one sample (the fastest round trip) kept per this long
+  double min_drift_span_s = 60.0;  ///< drift is estimated once the samples span this long
+  double reset_jump_s = 0.5;       ///< an offset this far from the line restarts the estimate
+  int min_samples = 3;             ///< synced() once this many samples agree
 };
 
 struct TimeSyncStats {
-  std::uint64_t requests = 0;           ///< TIMESYNC requests sent
-  std::uint64_t samples = 0;            ///< answers used
-  std::uint64_t rejected_rtt = 0;       ///< answers whose round trip exceeded max_rtt_s (or was negative)
-  std::uint64_t rejected_unmatched = 0; ///< answers to no request of ours (another ts1)
-  std::uint64_t resets = 0;             ///< the offset jumped (autopilot reboot): estimate restarted
-  double offset_s = 0.0;                ///< autopilot time − companion time, now
-  double drift_ppm = 0.0;               ///< d(offset)/dt [1e-6]: the autopilot's clock runs fast when > 0
+  std::uint64_t requests = 0;            ///< TIMESYNC requests sent
+  std::uint64_t samples = 0;             ///< answers used
+  std::uint64_t rejected_rtt = 0;        ///< answers whose round trip exceeded max_rtt_s (or was negative)
+  std::uint64_t rejected_unmatched = 0;  ///< answers to no request of ours (another ts1)
+  std::uint64_t resets = 0;              ///< the offset jumped (autopilot reboot): estimate restarted
+  double offset_s = 0.0;                 ///< autopilot time − companion time, now
+  double drift_ppm = 0.0;                ///< d(offset)/dt [1e-6]: the autopilot's clock runs fast when > 0
   double last_rtt_s = 0.0;
-  double min_rtt_s = 0.0;               ///< smallest round trip in the window
+  double min_rtt_s = 0.0;  ///< smallest round trip in the window
 };
 
 class TimeSyncEstimator {
@@ -55,7 +55,9 @@ class TimeSyncEstimator {
   bool onAnswer(std::int64_t tc1_ns, std::int64_t ts1_ns, TimePoint now) noexcept;
 
   /// True once min_samples answers were used since the start (or the last reset).
-  [[nodiscard]] bool synced() const noexcept { return used_ >= static_cast<std::uint64_t>(config_.min_samples); }
+  [[nodiscard]] bool synced() const noexcept {
+    return used_ >= static_cast<std::uint64_t>(config_.min_samples);
+  }
   /// Autopilot time − companion time at companion time `t` [ns] (0 before synced()).
   [[nodiscard]] std::int64_t offsetAt(TimePoint t) const noexcept;
   /// Companion time of autopilot time `autopilot_ns` (ns since its boot). Valid when synced().
@@ -83,13 +85,13 @@ class TimeSyncEstimator {
   std::array<std::int64_t, 4> pending_{};  ///< ts1 of the latest requests
   std::size_t pending_next_ = 0;
   std::array<Sample, kWindow> window_{};
-  std::size_t head_ = 0;   ///< next slot to write
-  std::size_t count_ = 0;  ///< buckets in the window
-  std::uint64_t used_ = 0;  ///< answers used since the last reset
+  std::size_t head_ = 0;              ///< next slot to write
+  std::size_t count_ = 0;             ///< buckets in the window
+  std::uint64_t used_ = 0;            ///< answers used since the last reset
   std::int64_t bucket_start_ns_ = 0;  ///< companion time the newest bucket opened
-  std::int64_t ref_ns_ = 0;         ///< companion time origin of the window's samples
-  std::int64_t ref_offset_ns_ = 0;  ///< offset origin (keeps the doubles small and exact)
-  double fit_offset_s_ = 0.0;       ///< line at t = fit_t_s_ (relative to the refs)
+  std::int64_t ref_ns_ = 0;           ///< companion time origin of the window's samples
+  std::int64_t ref_offset_ns_ = 0;    ///< offset origin (keeps the doubles small and exact)
+  double fit_offset_s_ = 0.0;         ///< line at t = fit_t_s_ (relative to the refs)
   double fit_t_s_ = 0.0;
   double fit_drift_ = 0.0;
   TimeSyncStats stats_{};

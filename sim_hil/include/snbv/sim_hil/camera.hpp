@@ -11,13 +11,12 @@
 /// Noise is seeded and counter-based: the value at a pixel depends only on (seed, frame
 /// index, pixel), so the same inputs give bit-identical frames in any order.
 
+#include <Eigen/Geometry>
 #include <array>
 #include <cstdint>
 #include <memory>
 #include <string>
 #include <vector>
-
-#include <Eigen/Geometry>
 
 #include "snbv/common/status.hpp"
 #include "snbv/msgs/frames.hpp"
@@ -30,11 +29,11 @@ namespace snbv::sim {
 
 /// RealSense D4xx-like depth noise (Intel's depth-RMS model: σ_z = z²·s / (f·B)).
 struct DepthNoiseParams {
-  double sigma0_m = 0.0005;            ///< range-independent part of σ_z [m]
-  double sigma_per_z2_1pm = 0.0037;    ///< σ_z grows as this × z² (s = 0.08 px, f = 430 px, B = 50 mm) [1/m]
-  double quantum_m = 0.001;            ///< depth unit of the output (z16 in mm) [m]
-  double grazing_start_deg = 70.0;     ///< incidence angle where dropouts start
-  double grazing_end_deg = 86.0;       ///< incidence angle where every reading drops
+  double sigma0_m = 0.0005;          ///< range-independent part of σ_z [m]
+  double sigma_per_z2_1pm = 0.0037;  ///< σ_z grows as this × z² (s = 0.08 px, f = 430 px, B = 50 mm) [1/m]
+  double quantum_m = 0.001;          ///< depth unit of the output (z16 in mm) [m]
+  double grazing_start_deg = 70.0;   ///< incidence angle where dropouts start
+  double grazing_end_deg = 86.0;     ///< incidence angle where every reading drops
   double dropout_probability = 0.002;  ///< random isolated dropouts at any angle
 };
 
@@ -46,20 +45,20 @@ struct SegmentationNoiseParams {
   int border_px = 2;               ///< each mask is eroded or dilated by up to this many pixels
   double score_mean = 0.85;        ///< detection score ~ N(mean, sigma), clipped to [0.05, 1]
   double score_sigma = 0.08;
-  int min_area_px = 40;            ///< smaller masks are not detected
+  int min_area_px = 40;  ///< smaller masks are not detected
 };
 
 struct SimCameraConfig {
-  CameraConfig geometry;           ///< resolution, FOVs, ranges (shared with the onboard side)
-  int rgb_width_px = 640;          ///< instance-mask image (RealSense colour 640×360 at 68°×42°)
+  CameraConfig geometry;   ///< resolution, FOVs, ranges (shared with the onboard side)
+  int rgb_width_px = 640;  ///< instance-mask image (RealSense colour 640×360 at 68°×42°)
   int rgb_height_px = 360;
   Eigen::Isometry3d T_C_RGB = Eigen::Isometry3d::Identity();
   /// Farthest return the depth sensor gives [m] (a D435 sees walls well beyond the 5 m the
   /// onboard side integrates; the mapper clears free space along those longer readings).
   /// Depth is rendered to max(sensor_range_m, geometry.max_range_m); beyond it, no return.
   double sensor_range_m = 10.0;
-  double label_range_m = 10.0;     ///< instances farther than this are not labelled
-  NoiseConfig noise;               ///< which models are on (from the mission)
+  double label_range_m = 10.0;  ///< instances farther than this are not labelled
+  NoiseConfig noise;            ///< which models are on (from the mission)
   DepthNoiseParams depth_noise;
   SegmentationNoiseParams segmentation_noise;
   std::uint64_t seed = 1;
@@ -72,14 +71,14 @@ struct SimCameraConfig {
 /// One rendered frame: owned buffers (sized once by SimCamera::makeFrame) and the views
 /// the onboard side consumes. The ground-truth images are privileged (harness only).
 struct SimFrame {
-  std::vector<float> depth_m;                 ///< depth image, noisy when depth noise is on
-  std::vector<float> depth_true_m;            ///< the same without noise, dropouts or range limits
-  std::vector<std::uint16_t> depth_object;    ///< per depth pixel: scene object index + 1 (0: no hit)
-  std::vector<std::uint16_t> rgb_object;      ///< per RGB pixel: object index + 1 (0: no hit / too far)
-  std::vector<std::uint8_t> mask_index;       ///< RGB instance masks (what the detector outputs)
+  std::vector<float> depth_m;               ///< depth image, noisy when depth noise is on
+  std::vector<float> depth_true_m;          ///< the same without noise, dropouts or range limits
+  std::vector<std::uint16_t> depth_object;  ///< per depth pixel: scene object index + 1 (0: no hit)
+  std::vector<std::uint16_t> rgb_object;    ///< per RGB pixel: object index + 1 (0: no hit / too far)
+  std::vector<std::uint8_t> mask_index;     ///< RGB instance masks (what the detector outputs)
   std::array<std::uint16_t, InstanceMasks::kMaxMasks> mask_instance{};  ///< true instance id per mask
-  DepthImage depth;                           ///< view of depth_m
-  InstanceMasks masks;                        ///< view of mask_index
+  DepthImage depth;                                                     ///< view of depth_m
+  InstanceMasks masks;                                                  ///< view of mask_index
   std::uint64_t frame_index = 0;
 };
 
@@ -130,7 +129,8 @@ class SimCamera {
 
 /// The camera a mission flies: the onboard camera geometry, the mission's noise settings and
 /// seed (MissionConfig::noise, MissionConfig::seed), default noise parameters.
-[[nodiscard]] SimCameraConfig cameraConfigFor(const MissionConfig& mission, const CameraConfig& geometry) noexcept;
+[[nodiscard]] SimCameraConfig cameraConfigFor(const MissionConfig& mission,
+                                              const CameraConfig& geometry) noexcept;
 
 /// Intrinsics of an undistorted pinhole camera of `width`×`height` pixels with the given
 /// full fields of view (degrees).

@@ -8,12 +8,11 @@
 ///
 /// Single-threaded; fixed memory (events beyond the capacity are counted, not stored).
 
+#include <Eigen/Core>
 #include <array>
 #include <cstddef>
 #include <cstdint>
 #include <vector>
-
-#include <Eigen/Core>
 
 #include "snbv/common/clock.hpp"
 #include "snbv/planning/trajectory.hpp"
@@ -23,8 +22,8 @@ namespace snbv::sim {
 
 /// What was being flown when a contact began (set by the onboard side's adapter).
 struct FlightContext {
-  std::int64_t plan = -1;                         ///< 0-based index of the plan flown; −1 before the first
-  TimePoint since{};                              ///< when that plan's trajectory started
+  std::int64_t plan = -1;  ///< 0-based index of the plan flown; −1 before the first
+  TimePoint since{};       ///< when that plan's trajectory started
   const planning::Trajectory* trajectory = nullptr;  ///< its trajectory (outlives the context); null: hold
 };
 
@@ -33,10 +32,10 @@ struct CollisionEvent {
   Eigen::Vector3d p_W = Eigen::Vector3d::Zero();  ///< body position at contact [m]
   Eigen::Vector3d v_W = Eigen::Vector3d::Zero();  ///< body velocity at contact [m/s]
   std::uint32_t object = 0;                       ///< index into Scene::objects
-  std::int32_t part = -1;                         ///< the object's part hit (ObjectConfig::parts); −1: a mesh
-  double penetration_m = 0.0;                     ///< radius − distance at the first contact sample
-  std::int64_t plan = -1;                         ///< FlightContext::plan at contact
-  double plan_t_s = 0.0;                          ///< time since that plan's trajectory started [s]
+  std::int32_t part = -1;      ///< the object's part hit (ObjectConfig::parts); −1: a mesh
+  double penetration_m = 0.0;  ///< radius − distance at the first contact sample
+  std::int64_t plan = -1;      ///< FlightContext::plan at contact
+  double plan_t_s = 0.0;       ///< time since that plan's trajectory started [s]
   /// The trajectory segment (from viewpoint `segment` to `segment` + 1) nearest the
   /// contact; −1 when no trajectory was flown (a hold).
   std::int32_t segment = -1;

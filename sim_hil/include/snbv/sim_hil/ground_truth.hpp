@@ -7,14 +7,13 @@
 ///
 /// Built at start-up (allocates the grid: 1 + 2 + 1 + 1 bytes per voxel); read-only after.
 
+#include <Eigen/Core>
+#include <Eigen/Geometry>
 #include <cstddef>
 #include <cstdint>
 #include <span>
 #include <string>
 #include <vector>
-
-#include <Eigen/Core>
-#include <Eigen/Geometry>
 
 #include "snbv/common/status.hpp"
 #include "snbv/sim_hil/scene.hpp"
@@ -36,17 +35,18 @@ struct GroundTruthVoxels {
   double voxel_size_m = 0.0;
   Eigen::Vector3d origin_W = Eigen::Vector3d::Zero();  ///< min corner of voxel (0, 0, 0) [m]
   Eigen::Vector3i dims = Eigen::Vector3i::Zero();      ///< voxels along x, y, z
-  std::vector<VoxelTruth> state;        ///< x fastest, then y, then z
-  std::vector<std::uint16_t> instance;  ///< surface voxels: instance id (0: background)
-  std::vector<ClassId> class_id;        ///< surface voxels: class (kBackgroundClass elsewhere)
-  std::vector<std::uint8_t> roi_bits;   ///< bit k: centre inside ROI of target k
-  std::vector<RoiVoxelCounts> roi;      ///< per target
+  std::vector<VoxelTruth> state;                       ///< x fastest, then y, then z
+  std::vector<std::uint16_t> instance;                 ///< surface voxels: instance id (0: background)
+  std::vector<ClassId> class_id;                       ///< surface voxels: class (kBackgroundClass elsewhere)
+  std::vector<std::uint8_t> roi_bits;                  ///< bit k: centre inside ROI of target k
+  std::vector<RoiVoxelCounts> roi;                     ///< per target
   std::size_t surface_count = 0, free_count = 0, interior_count = 0;
 
   [[nodiscard]] std::size_t index(int x, int y, int z) const noexcept {
     return static_cast<std::size_t>(x) +
-           static_cast<std::size_t>(dims.x()) * (static_cast<std::size_t>(y) +
-                                                 static_cast<std::size_t>(dims.y()) * static_cast<std::size_t>(z));
+           static_cast<std::size_t>(dims.x()) *
+               (static_cast<std::size_t>(y) +
+                static_cast<std::size_t>(dims.y()) * static_cast<std::size_t>(z));
   }
   [[nodiscard]] Eigen::Vector3d centre(int x, int y, int z) const noexcept {
     return origin_W + voxel_size_m * (Eigen::Vector3d(x, y, z) + Eigen::Vector3d::Constant(0.5));
@@ -65,9 +65,10 @@ struct SightConfig {
   Eigen::AlignedBox3d flight_W;  ///< positions the camera can take (e.g. flightBounds) [m, world]
   double max_range_m = 5.0;      ///< the depth camera's range [m]
   double vfov_deg = 58.0;        ///< the level camera's vertical field of view [deg]
-  double clearance_m = 0.0;      ///< a camera position is at least this far (per axis) from any occupied voxel [m]
-  int azimuths = 36;             ///< ray directions around the vertical, evenly spaced
-  int elevations = 7;            ///< ray elevations, evenly spaced across ±vfov/2 (≥ 2: both edges)
+  double clearance_m =
+      0.0;             ///< a camera position is at least this far (per axis) from any occupied voxel [m]
+  int azimuths = 36;   ///< ray directions around the vertical, evenly spaced
+  int elevations = 7;  ///< ray elevations, evenly spaced across ±vfov/2 (≥ 2: both edges)
 };
 
 /// Which of `voxels` (grid indices, normally surface voxels) can be seen at all by a level
@@ -80,7 +81,8 @@ struct SightConfig {
 /// voxel boundary it is voxelised two voxels thick, and both are the one surface the camera
 /// sees. Rays step half a voxel. Allocates one byte per grid voxel for the clearance;
 /// O(voxels × directions × range / voxel size); harness start-up only, once per mission.
-[[nodiscard]] std::vector<bool> seeableVoxels(const GroundTruthVoxels& g, std::span<const Eigen::Vector3i> voxels,
+[[nodiscard]] std::vector<bool> seeableVoxels(const GroundTruthVoxels& g,
+                                              std::span<const Eigen::Vector3i> voxels,
                                               const SightConfig& sight);
 
 /// Voxelises `scene` over its room at `voxel_size_m` (any size > 0). Fails when the grid

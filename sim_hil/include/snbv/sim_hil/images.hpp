@@ -24,7 +24,8 @@ struct RgbImage {
 [[nodiscard]] RgbImage colourDepth(const float* depth_m, int width_px, int height_px, double max_m);
 /// Object index + 1 per pixel → a colour per class, shaded per instance (background grey,
 /// no hit black).
-[[nodiscard]] RgbImage colourObjects(const Scene& scene, const std::uint16_t* object, int width_px, int height_px);
+[[nodiscard]] RgbImage colourObjects(const Scene& scene, const std::uint16_t* object, int width_px,
+                                     int height_px);
 /// Instance masks → a colour per mask (no mask: black).
 [[nodiscard]] RgbImage colourMasks(const InstanceMasks& masks);
 /// Top-down overview (see SimCamera::renderTopDown), classes coloured and shaded by height,

@@ -100,8 +100,8 @@ struct LockstepStats {
   std::uint64_t frames = 0;
   std::uint64_t control_ticks = 0;
   std::uint64_t plans = 0;
-  Duration compute_measured{0};     ///< total of the timer's measurements
-  Duration compute_charged{0};      ///< total charged to simulated time
+  Duration compute_measured{0};  ///< total of the timer's measurements
+  Duration compute_charged{0};   ///< total charged to simulated time
   std::uint64_t render_failures = 0;
 };
 

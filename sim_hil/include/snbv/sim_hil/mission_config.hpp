@@ -24,9 +24,9 @@ struct MissionConfig {
   std::string scene = "collapsed_room";        ///< config/scenes/<scene>.yaml
   std::vector<std::string> targets{"person"};  ///< COCO classes, acquired in this order
   PlannerKind planner = PlannerKind::kSnbv;
-  double duration_s = 300.0;                   ///< simulated time limit
-  std::int64_t seed = 1;                       ///< all randomness derives from it
-  double compute_time_scale = 1.0;             ///< planner compute time charged to sim time
+  double duration_s = 300.0;        ///< simulated time limit
+  std::int64_t seed = 1;            ///< all randomness derives from it
+  double compute_time_scale = 1.0;  ///< planner compute time charged to sim time
   NoiseConfig noise;
   std::string onboard_config = "../onboard.yaml";  ///< relative to the mission file
 };

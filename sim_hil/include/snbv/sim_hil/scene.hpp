@@ -7,12 +7,11 @@
 /// `truth` member is privileged and is read only by the harness's metrics.
 /// Built once at start-up (allocates); read-only afterwards, safe to share across threads.
 
+#include <Eigen/Geometry>
 #include <array>
 #include <cstdint>
 #include <string>
 #include <vector>
-
-#include <Eigen/Geometry>
 
 #include "snbv/common/status.hpp"
 #include "snbv/msgs/coco.hpp"
@@ -23,40 +22,40 @@ namespace snbv::sim {
 struct SceneObject {
   std::string name;
   ClassId class_id = kBackgroundClass;
-  std::uint16_t instance_id = 0;   ///< 0: background (walls, rubble, tools)
-  Eigen::AlignedBox3d bounds_W;    ///< world bounds of its triangles [m]
+  std::uint16_t instance_id = 0;  ///< 0: background (walls, rubble, tools)
+  Eigen::AlignedBox3d bounds_W;   ///< world bounds of its triangles [m]
 };
 
 /// One primitive posed in W (mesh parts have none: they only have triangles).
 struct ScenePrimitive {
-  PartConfig part;                 ///< shape and dimensions (position/rpy already in T_W_P)
+  PartConfig part;  ///< shape and dimensions (position/rpy already in T_W_P)
   Eigen::Isometry3d T_W_P = Eigen::Isometry3d::Identity();
-  std::uint32_t object = 0;        ///< index into Scene::objects
-  std::uint32_t part_index = 0;    ///< index into the object's parts (ObjectConfig::parts; 0 for the room)
+  std::uint32_t object = 0;      ///< index into Scene::objects
+  std::uint32_t part_index = 0;  ///< index into the object's parts (ObjectConfig::parts; 0 for the room)
 };
 
 /// Privileged ground truth of one target.
 struct TargetTruth {
   ClassId class_id = kBackgroundClass;
   std::uint16_t instance_id = 0;
-  std::uint32_t object = 0;        ///< index into Scene::objects
+  std::uint32_t object = 0;                       ///< index into Scene::objects
   Eigen::Vector3d p_W = Eigen::Vector3d::Zero();  ///< p_tgt-k [m]
-  Eigen::AlignedBox3d roi_W;       ///< ROI: target bounds grown by the margin, clipped to the room
+  Eigen::AlignedBox3d roi_W;  ///< ROI: target bounds grown by the margin, clipped to the room
 };
 
 struct Scene {
   std::string name;
   std::string description;
-  Eigen::AlignedBox3d room_W;      ///< interior of the room [m]
+  Eigen::AlignedBox3d room_W;  ///< interior of the room [m]
   Eigen::Vector3d start_p_W = Eigen::Vector3d::Zero();
   double start_yaw_rad = 0.0;
   std::vector<ClassId> target_classes;  ///< public: what the mission searches for, in order
 
   std::vector<SceneObject> objects;
   std::vector<ScenePrimitive> primitives;
-  std::vector<Eigen::Vector3f> vertices_W;                ///< [m]
-  std::vector<std::array<std::uint32_t, 3>> triangles;    ///< CCW seen from outside
-  std::vector<std::uint32_t> triangle_object;             ///< index into objects, per triangle
+  std::vector<Eigen::Vector3f> vertices_W;              ///< [m]
+  std::vector<std::array<std::uint32_t, 3>> triangles;  ///< CCW seen from outside
+  std::vector<std::uint32_t> triangle_object;           ///< index into objects, per triangle
   std::vector<std::uint32_t> mesh_triangles;  ///< triangles of mesh parts (no primitive covers them)
 
   std::vector<TargetTruth> truth;  ///< privileged: never handed to the onboard side
@@ -67,7 +66,8 @@ struct Scene {
   /// −y (south), +y (north), −z (floor), +z (ceiling); kNoObject where the room is open.
   static constexpr std::uint32_t kNoObject = 0xFFFFFFFFu;
   std::uint32_t room_shell_objects = 0;
-  std::array<std::uint32_t, 6> room_face_object{kNoObject, kNoObject, kNoObject, kNoObject, kNoObject, kNoObject};
+  std::array<std::uint32_t, 6> room_face_object{kNoObject, kNoObject, kNoObject,
+                                                kNoObject, kNoObject, kNoObject};
 };
 
 /// Tessellation of curved primitives for ray casting (boxes are exact).
@@ -83,7 +83,8 @@ struct TessellationConfig {
 
 /// Loads and validates a scene file with the strict loader, then builds it.
 /// The message names file, line and key on a config error.
-[[nodiscard]] Result<Scene, std::string> loadScene(const std::string& path, const TessellationConfig& tess = {});
+[[nodiscard]] Result<Scene, std::string> loadScene(const std::string& path,
+                                                   const TessellationConfig& tess = {});
 
 /// Path of a named scene under a scenes directory: `<dir>/<name>.yaml`.
 [[nodiscard]] std::string scenePath(const std::string& scenes_dir, const std::string& name);

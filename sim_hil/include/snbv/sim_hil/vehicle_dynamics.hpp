@@ -13,10 +13,9 @@
 ///
 /// Single-threaded, deterministic (no randomness, fixed step), no heap allocation.
 
-#include <cstdint>
-
 #include <Eigen/Core>
 #include <Eigen/Geometry>
+#include <cstdint>
 
 #include "snbv/common/clock.hpp"
 #include "snbv/msgs/vehicle.hpp"
@@ -28,28 +27,28 @@ namespace snbv::sim {
 struct MultirotorParams {
   double mass_kg = 1.5;
   Eigen::Vector3d inertia_kgm2{0.029, 0.029, 0.055};  ///< principal moments about B's x, y, z
-  double arm_length_m = 0.225;                         ///< centre to rotor
-  double motor_time_constant_s = 0.03;                 ///< first-order thrust lag
-  double max_thrust_per_motor_n = 9.0;                 ///< 4 × 9 N ≈ 2.4 × weight
-  double min_thrust_per_motor_n = 0.3;                 ///< idle
-  double yaw_moment_per_thrust_m = 0.016;              ///< rotor drag torque / thrust
-  double linear_drag_n_per_mps = 0.3;                  ///< F_drag = −c·v
-  double angular_drag_nm_per_radps = 0.003;            ///< τ_drag = −c·ω
+  double arm_length_m = 0.225;                        ///< centre to rotor
+  double motor_time_constant_s = 0.03;                ///< first-order thrust lag
+  double max_thrust_per_motor_n = 9.0;                ///< 4 × 9 N ≈ 2.4 × weight
+  double min_thrust_per_motor_n = 0.3;                ///< idle
+  double yaw_moment_per_thrust_m = 0.016;             ///< rotor drag torque / thrust
+  double linear_drag_n_per_mps = 0.3;                 ///< F_drag = −c·v
+  double angular_drag_nm_per_radps = 0.003;           ///< τ_drag = −c·ω
 };
 
 /// Autopilot-like cascaded controller. The saturations play the role of an autopilot's
 /// own speed/acceleration/yaw-rate parameters; by default they are the paper's Table 1.
 struct AutopilotGains {
-  double position_p_1ps = 2.0;       ///< v_cmd = v_ff + K_p·(p_sp − p) near the target (sqrt law far)
-  double brake_fraction = 0.75;      ///< far from the target, brake at this × max_acceleration
-  double velocity_p_1ps = 5.0;       ///< a_cmd = K_v·(v_cmd − v) + K_i·∫(v_cmd − v)
+  double position_p_1ps = 2.0;   ///< v_cmd = v_ff + K_p·(p_sp − p) near the target (sqrt law far)
+  double brake_fraction = 0.75;  ///< far from the target, brake at this × max_acceleration
+  double velocity_p_1ps = 5.0;   ///< a_cmd = K_v·(v_cmd − v) + K_i·∫(v_cmd − v)
   double velocity_i_1ps2 = 0.4;
   double velocity_i_limit_mps2 = 0.5;
-  double attitude_p_1ps = 9.0;       ///< ω_cmd = −K_R·e_R + feed-forward
-  double rate_p_1ps = 25.0;          ///< α_cmd = K_ω·(ω_cmd − ω)
+  double attitude_p_1ps = 9.0;  ///< ω_cmd = −K_R·e_R + feed-forward
+  double rate_p_1ps = 25.0;     ///< α_cmd = K_ω·(ω_cmd − ω)
   double max_tilt_rad = 0.6;
-  double max_velocity_mps = 0.8;     ///< autopilot's speed limit (Table 1)
-  double max_acceleration_mps2 = 0.8;  ///< autopilot's acceleration limit (Table 1)
+  double max_velocity_mps = 0.8;                   ///< autopilot's speed limit (Table 1)
+  double max_acceleration_mps2 = 0.8;              ///< autopilot's acceleration limit (Table 1)
   double max_yaw_rate_radps = 0.7853981633974483;  ///< autopilot's yaw-rate limit (Table 1)
 };
 
@@ -68,20 +67,20 @@ struct DynamicsConfig {
   double rate_hz = 500.0;  ///< integration and control rate (≥ 200 Hz)
   /// Camera optical frame C in the body frame B (default: 10 cm ahead, level).
   Eigen::Isometry3d T_B_C = cameraMount(Eigen::Vector3d(0.1, 0.0, 0.0), 0.0);
-  CheckedLimits limits;     ///< the onboard side's limits (Table 1), checked on the flown state
+  CheckedLimits limits;           ///< the onboard side's limits (Table 1), checked on the flown state
   double limit_tolerance = 0.05;  ///< exceedance is reported above limit × (1 + tolerance)
 };
 
 /// What the flown state did against `DynamicsConfig::limits`.
 struct LimitReport {
   double max_speed_mps = 0.0;
-  double max_acceleration_mps2 = 0.0;   ///< |dv/dt| of the body (gravity excluded)
+  double max_acceleration_mps2 = 0.0;  ///< |dv/dt| of the body (gravity excluded)
   double max_yaw_rate_radps = 0.0;
   std::uint64_t speed_exceeded_steps = 0;
   std::uint64_t acceleration_exceeded_steps = 0;
   std::uint64_t yaw_rate_exceeded_steps = 0;
-  TimePoint first_exceeded{TimePoint::max()};  ///< when a limit was first exceeded
-  TimePoint max_acceleration_at{};             ///< when max_acceleration_mps2 was reached
+  TimePoint first_exceeded{TimePoint::max()};    ///< when a limit was first exceeded
+  TimePoint max_acceleration_at{};               ///< when max_acceleration_mps2 was reached
   std::uint64_t acceleration_exceeded_runs = 0;  ///< separate stretches of exceeded acceleration
 
   [[nodiscard]] bool exceeded() const noexcept {

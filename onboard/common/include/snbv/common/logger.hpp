@@ -85,8 +85,7 @@ class Logger {
   /// Any thread. Never allocates, never blocks. Drops (and counts) when full.
   void log(LogLevel level, std::string_view component, const char* format, ...) noexcept
       __attribute__((format(printf, 4, 5)));
-  void vlog(LogLevel level, std::string_view component, const char* format,
-            std::va_list args) noexcept;
+  void vlog(LogLevel level, std::string_view component, const char* format, std::va_list args) noexcept;
 
   /// Writes up to `max_records` queued records to the sink; returns how many.
   /// One draining thread at a time.

@@ -27,7 +27,8 @@ class SpscRing {
 
  public:
   explicit SpscRing(std::size_t min_capacity)
-      : capacity_(roundUpPow2(min_capacity)), mask_(capacity_ - 1),
+      : capacity_(roundUpPow2(min_capacity)),
+        mask_(capacity_ - 1),
         items_(std::make_unique<T[]>(capacity_)) {}
 
   SpscRing(const SpscRing&) = delete;
@@ -70,13 +71,9 @@ class SpscRing {
   }
   [[nodiscard]] std::size_t capacity() const noexcept { return capacity_; }
   /// Pushes refused because the ring was full, since construction.
-  [[nodiscard]] std::uint64_t rejected() const noexcept {
-    return rejected_.load(std::memory_order_relaxed);
-  }
+  [[nodiscard]] std::uint64_t rejected() const noexcept { return rejected_.load(std::memory_order_relaxed); }
   /// Deepest the ring has been, as seen by the producer (may lag by the consumer's pops).
-  [[nodiscard]] std::size_t highWater() const noexcept {
-    return high_water_.load(std::memory_order_relaxed);
-  }
+  [[nodiscard]] std::size_t highWater() const noexcept { return high_water_.load(std::memory_order_relaxed); }
 
  private:
   static std::size_t roundUpPow2(std::size_t n) noexcept {

@@ -18,15 +18,15 @@ namespace snbv {
 
 enum class StatusCode : std::uint8_t {
   kOk = 0,
-  kInvalidArgument,   ///< input from outside failed validation
-  kOutOfRange,        ///< a value outside its allowed range
-  kResourceExhausted, ///< a fixed-capacity structure is full (counted by the owner)
-  kDeadlineExceeded,  ///< the cycle's deadline passed; state stays consistent
-  kUnavailable,       ///< a peer or resource is not there (link down, no data)
+  kInvalidArgument,    ///< input from outside failed validation
+  kOutOfRange,         ///< a value outside its allowed range
+  kResourceExhausted,  ///< a fixed-capacity structure is full (counted by the owner)
+  kDeadlineExceeded,   ///< the cycle's deadline passed; state stays consistent
+  kUnavailable,        ///< a peer or resource is not there (link down, no data)
   kNotFound,
-  kCorrupt,           ///< checksum or format error in stored or received data
+  kCorrupt,  ///< checksum or format error in stored or received data
   kIoError,
-  kInternal,          ///< a programmer error that was caught rather than asserted
+  kInternal,  ///< a programmer error that was caught rather than asserted
 };
 
 /// Stable lower-case name of a code, e.g. "resource_exhausted".
@@ -36,8 +36,7 @@ class [[nodiscard]] Status {
  public:
   constexpr Status() noexcept = default;
   /// `message` must outlive the Status (a string literal in practice).
-  constexpr Status(StatusCode code, const char* message) noexcept
-      : code_(code), message_(message) {}
+  constexpr Status(StatusCode code, const char* message) noexcept : code_(code), message_(message) {}
 
   static constexpr Status ok() noexcept { return {}; }
 
@@ -48,9 +47,7 @@ class [[nodiscard]] Status {
     return message_ != nullptr ? std::string_view(message_) : std::string_view();
   }
 
-  friend constexpr bool operator==(const Status& a, const Status& b) noexcept {
-    return a.code_ == b.code_;
-  }
+  friend constexpr bool operator==(const Status& a, const Status& b) noexcept { return a.code_ == b.code_; }
 
  private:
   StatusCode code_ = StatusCode::kOk;

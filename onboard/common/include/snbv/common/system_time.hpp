@@ -31,11 +31,15 @@ class SystemTimeMap {
   /// Measures the offset again; adopts it if it moved by more than the hysteresis. True then.
   bool refresh() noexcept;
   /// system − steady, as last adopted.
-  [[nodiscard]] Duration offset() const noexcept { return Duration{offset_ns_.load(std::memory_order_relaxed)}; }
+  [[nodiscard]] Duration offset() const noexcept {
+    return Duration{offset_ns_.load(std::memory_order_relaxed)};
+  }
   [[nodiscard]] TimePoint toSteady(TimePoint system_stamp) const noexcept { return system_stamp - offset(); }
   [[nodiscard]] TimePoint toSystem(TimePoint steady_stamp) const noexcept { return steady_stamp + offset(); }
   /// Times the offset changed (NTP steps, slews beyond the hysteresis).
-  [[nodiscard]] std::uint64_t adjustments() const noexcept { return adjustments_.load(std::memory_order_relaxed); }
+  [[nodiscard]] std::uint64_t adjustments() const noexcept {
+    return adjustments_.load(std::memory_order_relaxed);
+  }
 
  private:
   [[nodiscard]] Duration measure() const noexcept;

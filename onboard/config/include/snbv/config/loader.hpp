@@ -43,8 +43,8 @@ struct Loaded {};  ///< success marker; the values went into the caller's struct
 /// Reads `path` into `*object`, which must be of the struct type `schema` describes.
 /// Refused before parsing: anything but a regular file, and files above
 /// kMaxConfigFileBytes (common/bounded_file.hpp); after parsing: a file with no settings.
-[[nodiscard]] Result<Loaded, ConfigError> loadFileInto(const std::string& path,
-                                                       const Section& schema, void* object);
+[[nodiscard]] Result<Loaded, ConfigError> loadFileInto(const std::string& path, const Section& schema,
+                                                       void* object);
 /// Same, from text in memory; `name` stands for the file name in messages. Empty text is
 /// no error here (command-line overrides may be empty).
 [[nodiscard]] Result<Loaded, ConfigError> loadTextInto(std::string_view text, const std::string& name,

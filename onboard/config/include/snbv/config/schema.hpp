@@ -34,16 +34,16 @@ enum class Kind : std::uint8_t {
   kBool,
   kInt,
   kFloat,
-  kString,      ///< free text (length-bounded), or one of `choices` when those are given
-  kFloatArray,  ///< a YAML sequence of numbers, between min_items and max_items long
-  kStringList,  ///< a YAML sequence of strings (each one of `choices` when given)
-  kSection,     ///< a nested map described by `child`
-  kSectionList, ///< a YAML sequence of maps, each described by `child`
+  kString,       ///< free text (length-bounded), or one of `choices` when those are given
+  kFloatArray,   ///< a YAML sequence of numbers, between min_items and max_items long
+  kStringList,   ///< a YAML sequence of strings (each one of `choices` when given)
+  kSection,      ///< a nested map described by `child`
+  kSectionList,  ///< a YAML sequence of maps, each described by `child`
 };
 
 /// A parsed, validated leaf value on its way into (or out of) a struct member.
-using Value = std::variant<bool, std::int64_t, double, std::string, std::vector<double>,
-                           std::vector<std::string>>;
+using Value =
+    std::variant<bool, std::int64_t, double, std::string, std::vector<double>, std::vector<std::string>>;
 
 class Section;
 
@@ -56,13 +56,13 @@ struct Entry {
   std::size_t min_items = 0;  ///< arrays and lists: allowed length
   std::size_t max_items = std::numeric_limits<std::size_t>::max();
   std::vector<std::string> choices;  ///< strings: the allowed words (empty: any)
-  std::string help;  ///< what the key means, in the paper's symbols where it has one
-  const Section* child = nullptr;  ///< kSection / kSectionList
+  std::string help;                  ///< what the key means, in the paper's symbols where it has one
+  const Section* child = nullptr;    ///< kSection / kSectionList
 
   // Access to the bound member of the object the owning section describes.
   std::function<void(void* object, const Value& value)> assign;
   std::function<Value(const void* object)> read;
-  std::function<void*(void* object)> member;              ///< kSection: the nested struct
+  std::function<void*(void* object)> member;  ///< kSection: the nested struct
   std::function<const void*(const void* object)> cmember;
   std::function<void*(void* object, std::size_t n)> resize_list;  ///< kSectionList: n elements, returns data
   std::function<std::size_t(const void* object)> list_size;
@@ -70,11 +70,28 @@ struct Entry {
   std::size_t item_stride = 0;
 
   // Chainable refinements.
-  Entry& unit(std::string u) { units = std::move(u); return *this; }
-  Entry& range(double lo, double hi) { min = lo; max = hi; return *this; }
-  Entry& items(std::size_t lo, std::size_t hi) { min_items = lo; max_items = hi; return *this; }
-  Entry& oneOf(std::vector<std::string> words) { choices = std::move(words); return *this; }
-  Entry& doc(std::string text) { help = std::move(text); return *this; }
+  Entry& unit(std::string u) {
+    units = std::move(u);
+    return *this;
+  }
+  Entry& range(double lo, double hi) {
+    min = lo;
+    max = hi;
+    return *this;
+  }
+  Entry& items(std::size_t lo, std::size_t hi) {
+    min_items = lo;
+    max_items = hi;
+    return *this;
+  }
+  Entry& oneOf(std::vector<std::string> words) {
+    choices = std::move(words);
+    return *this;
+  }
+  Entry& doc(std::string text) {
+    help = std::move(text);
+    return *this;
+  }
 
   /// Plain-words description of what this entry accepts, used in every error message,
   /// e.g. "a number in [0.01, 1] m".
@@ -183,7 +200,9 @@ class TypedSection : public Section {
       };
     } else if constexpr (std::is_same_v<M, std::vector<double>>) {
       e.kind = Kind::kFloatArray;
-      e.assign = [field](void* o, const Value& v) { static_cast<T*>(o)->*field = std::get<std::vector<double>>(v); };
+      e.assign = [field](void* o, const Value& v) {
+        static_cast<T*>(o)->*field = std::get<std::vector<double>>(v);
+      };
       e.read = [field](const void* o) { return Value(static_cast<const T*>(o)->*field); };
     } else if constexpr (std::is_same_v<M, std::vector<std::string>>) {
       e.kind = Kind::kStringList;

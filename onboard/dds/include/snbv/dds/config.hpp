@@ -30,11 +30,11 @@ struct TopicQos {
 /// status and map mesh TRANSIENT_LOCAL depth 1 (latched, as a map server's map), so rviz2
 /// or `ros2 topic echo` started later get the latest at once.
 struct DdsQosConfig {
-  TopicQos depth_image;                                               ///< depth_topic (reader)
-  TopicQos camera_info;                                               ///< camera_info_topic (reader)
-  TopicQos masks;                                                     ///< masks_topic (reader)
-  TopicQos pose;                                                      ///< rt/<prefix>/pose
-  TopicQos path;                                                      ///< rt/<prefix>/path
+  TopicQos depth_image;                                                       ///< depth_topic (reader)
+  TopicQos camera_info;                                                       ///< camera_info_topic (reader)
+  TopicQos masks;                                                             ///< masks_topic (reader)
+  TopicQos pose;                                                              ///< rt/<prefix>/pose
+  TopicQos path;                                                              ///< rt/<prefix>/path
   TopicQos status{Reliability::kReliable, Durability::kTransientLocal, 1};    ///< rt/<prefix>/status
   TopicQos map_mesh{Reliability::kReliable, Durability::kTransientLocal, 1};  ///< rt/<prefix>/map_mesh
 };
@@ -50,7 +50,7 @@ struct DdsSecurityConfig {
   std::string permissions_ca;        ///< PEM certificate of the CA that signed the two documents below
   std::string governance;            ///< signed (S/MIME) governance document
   std::string permissions;           ///< signed (S/MIME) permissions document
-  std::string plugin_dir;            ///< where libdds_security_{auth,ac,crypto}.so are ("": Debian's libddsc0debian)
+  std::string plugin_dir;  ///< where libdds_security_{auth,ac,crypto}.so are ("": Debian's libddsc0debian)
 };
 
 /// Where camera input is taken from (README.md "Nobody else's frames"). By default only from
@@ -65,14 +65,14 @@ struct DdsCameraInputConfig {
   /// dds.domain_id beside the telemetry, where anyone on that domain can publish frames
   /// (then use dds.security).
   bool local_only = true;
-  int domain_id = 1;                                ///< the camera domain (must differ from dds.domain_id)
-  std::string interface = "lo";                     ///< the only network interface of the camera domain
-  std::vector<std::string> peers{"127.0.0.1"};      ///< unicast discovery goes to these addresses only
+  int domain_id = 1;                            ///< the camera domain (must differ from dds.domain_id)
+  std::string interface = "lo";                 ///< the only network interface of the camera domain
+  std::vector<std::string> peers{"127.0.0.1"};  ///< unicast discovery goes to these addresses only
 };
 
 struct DdsConfig {
-  bool enabled = true;            ///< false: the service runs without DDS
-  int domain_id = 0;              ///< DDS domain (ROS_DOMAIN_ID of the ground station)
+  bool enabled = true;                ///< false: the service runs without DDS
+  int domain_id = 0;                  ///< DDS domain (ROS_DOMAIN_ID of the ground station)
   std::string topic_prefix = "snbv";  ///< topics are rt/<prefix>/<name> (ROS 2: /<prefix>/<name>)
   std::string map_frame = "map";      ///< frame_id of pose, path and mesh
   std::string camera_frame = "camera_depth_optical_frame";  ///< frame_id of depth images
@@ -84,25 +84,26 @@ struct DdsConfig {
   std::string depth_topic = "/camera/camera/depth/image_rect_raw";
   std::string camera_info_topic = "/camera/camera/depth/camera_info";
   std::string masks_topic = "/segmentation/instance_masks";
-  double max_stamp_future_s = 0.1;    ///< a camera stamp further ahead of our system time is refused
-  bool nan_depth_is_no_reading = false;  ///< 32FC1: NaN/Inf pixels are "no reading" (REP 117) instead of refused
+  double max_stamp_future_s = 0.1;  ///< a camera stamp further ahead of our system time is refused
+  bool nan_depth_is_no_reading =
+      false;  ///< 32FC1: NaN/Inf pixels are "no reading" (REP 117) instead of refused
 
-  DdsQosConfig qos;               ///< every topic's reliability, durability and history depth
-  int max_samples_per_take = 2;   ///< samples one poll takes from one reader, at most
+  DdsQosConfig qos;                      ///< every topic's reliability, durability and history depth
+  int max_samples_per_take = 2;          ///< samples one poll takes from one reader, at most
   double writer_max_blocking_s = 0.002;  ///< a reliable write waits at most this long, then fails (counted)
 
-  int max_width_px = 1280;        ///< larger depth or mask images are rejected
+  int max_width_px = 1280;  ///< larger depth or mask images are rejected
   int max_height_px = 800;
-  int max_pending_frames = 3;     ///< depth images / mask sets waiting for their partner
+  int max_pending_frames = 3;        ///< depth images / mask sets waiting for their partner
   double match_tolerance_s = 0.001;  ///< depth and masks pair when their stamps differ by at most this
   DepthEncoding depth_encoding = DepthEncoding::k32FC1;  ///< what a FramePublisher writes
 
   DdsSecurityConfig security;
   DdsCameraInputConfig camera_input;
 
-  int max_path_poses = 512;       ///< longer paths are truncated (counted)
-  int max_mesh_triangles = 60000; ///< larger meshes are truncated (counted)
-  int max_targets = 8;            ///< targets in one status message
+  int max_path_poses = 512;        ///< longer paths are truncated (counted)
+  int max_mesh_triangles = 60000;  ///< larger meshes are truncated (counted)
+  int max_targets = 8;             ///< targets in one status message
 };
 
 }  // namespace snbv::dds

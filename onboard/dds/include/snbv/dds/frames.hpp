@@ -25,17 +25,17 @@ namespace snbv::dds {
 
 /// Why samples were refused, one counter per reason (each sample counts once).
 struct FrameRejects {
-  std::uint64_t wrong_encoding = 0;   ///< depth encoding not 32FC1/16UC1, or big-endian
-  std::uint64_t bad_size = 0;         ///< width/height/step/data length disagree, or zero
-  std::uint64_t too_large = 0;        ///< beyond max_width_px × max_height_px
-  std::uint64_t bad_intrinsics = 0;   ///< NaN/Inf/non-positive focal length, or camera info of another size
-  std::uint64_t no_camera_info = 0;   ///< a depth image before any valid camera info
-  std::uint64_t bad_masks = 0;        ///< mask index out of range, > 64 detections, bad score or class
-  std::uint64_t bad_pose = 0;         ///< rgb_in_depth (T_C_RGB) NaN or not a unit quaternion
-  std::uint64_t unmatched = 0;        ///< depth or masks whose partner never came (stamp mismatch)
-  std::uint64_t overflow = 0;         ///< pending frames evicted because max_pending_frames were waiting
-  std::uint64_t bad_depth = 0;        ///< 32FC1 with negative (or, unless nan_depth_is_no_reading, NaN/Inf) depth
-  std::uint64_t future_stamp = 0;     ///< stamped more than max_stamp_future_s ahead of our system time
+  std::uint64_t wrong_encoding = 0;  ///< depth encoding not 32FC1/16UC1, or big-endian
+  std::uint64_t bad_size = 0;        ///< width/height/step/data length disagree, or zero
+  std::uint64_t too_large = 0;       ///< beyond max_width_px × max_height_px
+  std::uint64_t bad_intrinsics = 0;  ///< NaN/Inf/non-positive focal length, or camera info of another size
+  std::uint64_t no_camera_info = 0;  ///< a depth image before any valid camera info
+  std::uint64_t bad_masks = 0;       ///< mask index out of range, > 64 detections, bad score or class
+  std::uint64_t bad_pose = 0;        ///< rgb_in_depth (T_C_RGB) NaN or not a unit quaternion
+  std::uint64_t unmatched = 0;       ///< depth or masks whose partner never came (stamp mismatch)
+  std::uint64_t overflow = 0;        ///< pending frames evicted because max_pending_frames were waiting
+  std::uint64_t bad_depth = 0;  ///< 32FC1 with negative (or, unless nan_depth_is_no_reading, NaN/Inf) depth
+  std::uint64_t future_stamp = 0;  ///< stamped more than max_stamp_future_s ahead of our system time
   [[nodiscard]] std::uint64_t total() const noexcept {
     return wrong_encoding + bad_size + too_large + bad_intrinsics + no_camera_info + bad_masks + bad_pose +
            unmatched + overflow + bad_depth + future_stamp;
@@ -44,7 +44,7 @@ struct FrameRejects {
 
 struct FrameSubscriberStats {
   std::uint64_t polls = 0;
-  std::uint64_t depth_samples = 0;     ///< taken from the reader
+  std::uint64_t depth_samples = 0;  ///< taken from the reader
   std::uint64_t info_samples = 0;
   std::uint64_t mask_samples = 0;
   std::uint64_t frames_delivered = 0;  ///< pairs handed to the sink
@@ -122,7 +122,8 @@ class FramePublisher {
   [[nodiscard]] Status publish(const DepthImage& depth, const InstanceMasks& masks) noexcept;
   /// The same with the stamp given in system time on the wire as it is (a camera whose
   /// clock is offset or jitters: the SIL world's stamp model).
-  [[nodiscard]] Status publishAt(const DepthImage& depth, const InstanceMasks& masks, TimePoint wire_stamp) noexcept;
+  [[nodiscard]] Status publishAt(const DepthImage& depth, const InstanceMasks& masks,
+                                 TimePoint wire_stamp) noexcept;
   [[nodiscard]] const FramePublisherStats& stats() const noexcept;
   /// Readers currently matched on all three topics, depth, camera info and masks (the
   /// fewest of the three): those a frame published now reaches whole. For start-up waits.

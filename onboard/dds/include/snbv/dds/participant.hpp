@@ -50,7 +50,8 @@ class Participant {
   /// process on that domain share the configuration (a second one with other settings is
   /// refused). Without local_only: the same as create(). Start-up only (allocates). Error
   /// message if the interface does not exist, the domain is dds.domain_id, or Cyclone refuses.
-  [[nodiscard]] static Result<std::unique_ptr<Participant>, std::string> createCameraInput(const DdsConfig& config);
+  [[nodiscard]] static Result<std::unique_ptr<Participant>, std::string> createCameraInput(
+      const DdsConfig& config);
   ~Participant();
   Participant(const Participant&) = delete;
   Participant& operator=(const Participant&) = delete;

@@ -5,6 +5,8 @@
 /// frame `map_frame` (W, ENU). TelemetryPublisher is the onboard side (the telemetry
 /// thread); TelemetrySubscriber the ground side (tests, the SIL world's metrics).
 
+#include <Eigen/Core>
+#include <Eigen/Geometry>
 #include <array>
 #include <cstdint>
 #include <limits>
@@ -14,9 +16,6 @@
 #include <string>
 #include <string_view>
 #include <vector>
-
-#include <Eigen/Core>
-#include <Eigen/Geometry>
 
 #include "snbv/common/clock.hpp"
 #include "snbv/common/status.hpp"
@@ -30,15 +29,16 @@ enum class TargetState : std::uint8_t { kPending = 0, kSearching = 1, kFound = 2
 struct TargetReport {
   std::string_view class_name;  ///< COCO name (at most 31 characters are sent)
   TargetState state = TargetState::kPending;
-  Eigen::Vector3d p_W = Eigen::Vector3d::Constant(std::numeric_limits<double>::quiet_NaN());  ///< estimate [m], NaN: none
+  Eigen::Vector3d p_W =
+      Eigen::Vector3d::Constant(std::numeric_limits<double>::quiet_NaN());  ///< estimate [m], NaN: none
 };
 
 struct StatusReport {
   TimePoint stamp{};
-  std::string_view mode;        ///< idle | search | acquisition | done | hold (≤ 31 characters)
+  std::string_view mode;  ///< idle | search | acquisition | done | hold (≤ 31 characters)
   std::uint32_t target_index = 0;
   std::span<const TargetReport> targets;  ///< at most max_targets are sent (more: counted)
-  std::string_view link_state;  ///< up | down | lost (≤ 15 characters)
+  std::string_view link_state;            ///< up | down | lost (≤ 15 characters)
   std::uint64_t frames_integrated = 0;
   std::uint64_t frames_dropped = 0;
   std::uint64_t plans = 0;
@@ -50,9 +50,9 @@ struct TelemetryPublisherStats {
   std::uint64_t paths = 0;
   std::uint64_t statuses = 0;
   std::uint64_t meshes = 0;
-  std::uint64_t write_failures = 0;   ///< writes that timed out or failed
-  std::uint64_t path_truncated = 0;   ///< paths longer than max_path_poses
-  std::uint64_t mesh_truncated = 0;   ///< meshes larger than max_mesh_triangles
+  std::uint64_t write_failures = 0;  ///< writes that timed out or failed
+  std::uint64_t path_truncated = 0;  ///< paths longer than max_path_poses
+  std::uint64_t mesh_truncated = 0;  ///< meshes larger than max_mesh_triangles
   std::uint64_t targets_truncated = 0;
 };
 
@@ -60,7 +60,8 @@ class TelemetryPublisher {
  public:
   /// Writers on the four telemetry topics (QoS from config.qos) and every message
   /// buffer, sized for max_path_poses, max_mesh_triangles and max_targets. Start-up only.
-  [[nodiscard]] static Result<std::unique_ptr<TelemetryPublisher>, std::string> create(Participant& participant);
+  [[nodiscard]] static Result<std::unique_ptr<TelemetryPublisher>, std::string> create(
+      Participant& participant);
   ~TelemetryPublisher();
   TelemetryPublisher(const TelemetryPublisher&) = delete;
   TelemetryPublisher& operator=(const TelemetryPublisher&) = delete;
@@ -120,9 +121,9 @@ struct StatusSample {
 struct MeshSample {
   TimePoint stamp{};
   std::string frame_id;
-  std::int32_t marker_type = 0;                ///< 11: TRIANGLE_LIST
-  std::vector<Eigen::Vector3f> vertices_W;     ///< 3 per triangle
-  std::vector<std::array<float, 4>> colours;   ///< RGBA per vertex, or empty
+  std::int32_t marker_type = 0;               ///< 11: TRIANGLE_LIST
+  std::vector<Eigen::Vector3f> vertices_W;    ///< 3 per triangle
+  std::vector<std::array<float, 4>> colours;  ///< RGBA per vertex, or empty
 };
 
 struct TelemetrySubscriberStats {
@@ -136,7 +137,8 @@ struct TelemetrySubscriberStats {
 class TelemetrySubscriber {
  public:
   /// Readers on the four telemetry topics. Ground side: allocates (copies every sample).
-  [[nodiscard]] static Result<std::unique_ptr<TelemetrySubscriber>, std::string> create(Participant& participant);
+  [[nodiscard]] static Result<std::unique_ptr<TelemetrySubscriber>, std::string> create(
+      Participant& participant);
   ~TelemetrySubscriber();
   TelemetrySubscriber(const TelemetrySubscriber&) = delete;
   TelemetrySubscriber& operator=(const TelemetrySubscriber&) = delete;

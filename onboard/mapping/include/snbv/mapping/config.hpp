@@ -23,9 +23,9 @@ struct MappingConfig {
   /// along its pixel to FREE (voxblox's allow_clear with max_ray_length): a wall 8 m away
   /// shows the first 5 m are empty. false: such readings are skipped.
   bool clear_beyond_range = true;
-  bool use_weight_dropoff = true;        ///< voxblox: weight falls linearly behind the surface
-  int max_image_width_px = 1280;         ///< larger depth frames are rejected (scratch sized for this)
-  int max_image_height_px = 800;         ///< larger depth frames are rejected
+  bool use_weight_dropoff = true;  ///< voxblox: weight falls linearly behind the surface
+  int max_image_width_px = 1280;   ///< larger depth frames are rejected (scratch sized for this)
+  int max_image_height_px = 800;   ///< larger depth frames are rejected
 };
 
 }  // namespace snbv

@@ -93,8 +93,8 @@ struct RaySteps {
   int step[3];
   float t_max[3];
   float t_delta[3];
-  [[nodiscard]] static RaySteps start(const Eigen::Vector3f& origin_W, const Eigen::Vector3f& dir_W, const GridIndex& v,
-                                      float voxel_m) noexcept {
+  [[nodiscard]] static RaySteps start(const Eigen::Vector3f& origin_W, const Eigen::Vector3f& dir_W,
+                                      const GridIndex& v, float voxel_m) noexcept {
     RaySteps r{};
     const int idx[3] = {v.x, v.y, v.z};
     for (int a = 0; a < 3; ++a) {

@@ -39,8 +39,8 @@ enum class VoxelState : std::uint8_t { kUnknown = 0, kFree = 1, kOccupied = 2 };
 /// The two numbers the state depends on (from MappingConfig: min_weight, and
 /// occupied_band_voxels × voxel_size_m).
 struct StateThresholds {
-  float min_weight = 1e-4f;      ///< w_min
-  float occupied_band_m = 0.1f;  ///< |d| below this is OCCUPIED
+  float min_weight = 1e-4f;         ///< w_min
+  float occupied_band_m = 0.1f;     ///< |d| below this is OCCUPIED
   bool behind_is_occupied = false;  ///< also d ≤ −band is OCCUPIED (MappingConfig::occupied_behind_surface)
 };
 
@@ -49,7 +49,8 @@ struct StateThresholds {
 /// OCCUPIED, i.e. the observed layer behind the surface too); otherwise FREE. O(1).
 [[nodiscard]] inline constexpr VoxelState voxelState(const TsdfVoxel& v, const StateThresholds& t) noexcept {
   if (!(v.weight >= t.min_weight)) return VoxelState::kUnknown;
-  if (t.behind_is_occupied) return v.distance_m < t.occupied_band_m ? VoxelState::kOccupied : VoxelState::kFree;
+  if (t.behind_is_occupied)
+    return v.distance_m < t.occupied_band_m ? VoxelState::kOccupied : VoxelState::kFree;
   const float d = v.distance_m < 0.0f ? -v.distance_m : v.distance_m;
   return d < t.occupied_band_m ? VoxelState::kOccupied : VoxelState::kFree;
 }

@@ -3,9 +3,8 @@
 /// of memory the caller owns; nothing here allocates. Frames: C is the depth camera's
 /// optical frame (x right, y down, z forward, metres); T_W_C maps points of C into W.
 
-#include <cstdint>
-
 #include <Eigen/Geometry>
+#include <cstdint>
 
 #include "snbv/common/clock.hpp"
 #include "snbv/msgs/coco.hpp"
@@ -28,17 +27,18 @@ struct PinholeIntrinsics {
 struct DepthImage {
   TimePoint stamp{};
   PinholeIntrinsics intrinsics;
-  const float* depth_m = nullptr;  ///< width × height values, row-major
+  const float* depth_m = nullptr;                           ///< width × height values, row-major
   Eigen::Isometry3d T_W_C = Eigen::Isometry3d::Identity();  ///< camera pose at `stamp`
 };
 
 /// Instance label per depth pixel, produced by perception from the RGB frame's instance
 /// masks and the depth segments (already registered to the depth image).
-inline constexpr std::uint16_t kNoInstance = 0;       ///< seen by RGB, no instance (background)
-inline constexpr std::uint16_t kNotSeenByRgb = 0xFFFF; ///< no label evidence: outside the RGB frustum, or no depth segment (invalid depth)
+inline constexpr std::uint16_t kNoInstance = 0;  ///< seen by RGB, no instance (background)
+inline constexpr std::uint16_t kNotSeenByRgb =
+    0xFFFF;  ///< no label evidence: outside the RGB frustum, or no depth segment (invalid depth)
 
 struct LabelImage {
-  int width_px = 0;                        ///< same as the depth image
+  int width_px = 0;  ///< same as the depth image
   int height_px = 0;
   const std::uint16_t* instance = nullptr;  ///< global instance id per pixel, or the two values above
   const ClassId* class_id = nullptr;        ///< semantic class per pixel (kBackgroundClass where none)
@@ -57,9 +57,9 @@ struct InstanceDetection {
 struct InstanceMasks {
   static constexpr int kMaxMasks = 64;
   TimePoint stamp{};
-  PinholeIntrinsics intrinsics;               ///< of the RGB image
-  const std::uint8_t* mask_index = nullptr;   ///< width × height mask indices, kNoMask for none
-  int mask_count = 0;                         ///< ≤ kMaxMasks
+  PinholeIntrinsics intrinsics;              ///< of the RGB image
+  const std::uint8_t* mask_index = nullptr;  ///< width × height mask indices, kNoMask for none
+  int mask_count = 0;                        ///< ≤ kMaxMasks
   InstanceDetection detections[kMaxMasks];
   Eigen::Isometry3d T_C_RGB = Eigen::Isometry3d::Identity();  ///< RGB camera in the depth camera frame
 };

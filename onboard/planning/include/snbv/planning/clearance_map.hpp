@@ -14,10 +14,9 @@
 /// Planner thread only (the cache makes the const queries non-reentrant). Allocates
 /// once at construction.
 
+#include <Eigen/Core>
 #include <cstdint>
 #include <vector>
-
-#include <Eigen/Core>
 
 #include "snbv/planning/config.hpp"
 #include "snbv/planning/planning_volume.hpp"
@@ -61,7 +60,7 @@ class ClearanceMap {
   Eigen::Vector3d min_W_;
   Eigen::Vector3d max_W_;
   double voxel_size_m_;
-  Eigen::Vector3i box_min_;   ///< voxel keys of the flight volume plus the radius
+  Eigen::Vector3i box_min_;  ///< voxel keys of the flight volume plus the radius
   Eigen::Vector3i box_dims_;
   std::vector<Eigen::Vector3i> ball_;   ///< offsets within radius + half a voxel
   std::vector<Eigen::Vector4i> rings_;  ///< offsets within kMaxClearance_m, (x, y, z, d²) by d²

@@ -4,11 +4,10 @@
 /// the distance from any cell to the nearest seed, between voxel centres. O(cells) per
 /// transform; storage allocated once for the box. Planner thread.
 
+#include <Eigen/Core>
 #include <cstddef>
 #include <cstdint>
 #include <vector>
-
-#include <Eigen/Core>
 
 namespace snbv::planning {
 
@@ -21,7 +20,8 @@ class DenseDistanceField {
   enum class Layout { kLinear, kBricks };
 
   /// Cells for voxel keys in [min_key, max_key] (inclusive).
-  DenseDistanceField(const Eigen::Vector3i& min_key, const Eigen::Vector3i& max_key, Layout layout = Layout::kLinear);
+  DenseDistanceField(const Eigen::Vector3i& min_key, const Eigen::Vector3i& max_key,
+                     Layout layout = Layout::kLinear);
 
   /// Every cell infinitely far (no seeds).
   void reset() noexcept;
@@ -30,7 +30,8 @@ class DenseDistanceField {
   /// Marks a seed by cell coordinates relative to min_key (caller checks the range).
   void markSeedLocal(int x, int y, int z) noexcept {
     dist2_[index(x, y, z)] = 0.0f;
-    row_seeded_[static_cast<std::size_t>(z) * static_cast<std::size_t>(dims_.y()) + static_cast<std::size_t>(y)] = 1;
+    row_seeded_[static_cast<std::size_t>(z) * static_cast<std::size_t>(dims_.y()) +
+                static_cast<std::size_t>(y)] = 1;
     slice_seeded_[static_cast<std::size_t>(z)] = 1;
   }
   /// Turns the marked seeds into squared distances (once per reset()). Allocation-free.
@@ -60,8 +61,9 @@ class DenseDistanceField {
  private:
   [[nodiscard]] std::size_t index(int x, int y, int z) const noexcept {
     if (layout_ == Layout::kBricks) {
-      const auto brick = (static_cast<std::size_t>(z >> 2) * bricks_y_ + static_cast<std::size_t>(y >> 2)) * bricks_x_ +
-                         static_cast<std::size_t>(x >> 2);
+      const auto brick =
+          (static_cast<std::size_t>(z >> 2) * bricks_y_ + static_cast<std::size_t>(y >> 2)) * bricks_x_ +
+          static_cast<std::size_t>(x >> 2);
       return (brick << 6) | static_cast<std::size_t>(((z & 3) << 4) | ((y & 3) << 2) | (x & 3));
     }
     return (static_cast<std::size_t>(z) * static_cast<std::size_t>(dims_.y()) + static_cast<std::size_t>(y)) *
@@ -77,8 +79,8 @@ class DenseDistanceField {
   std::size_t bricks_y_ = 0;
   std::vector<std::uint8_t> row_seeded_;    ///< per x-row (y, z): holds a seed
   std::vector<std::uint8_t> slice_seeded_;  ///< per z-slice: holds a seed
-  std::vector<std::size_t> line_;  ///< cell indices of the line being transformed
-  std::vector<float> fv_;          ///< f at the envelope's roots
+  std::vector<std::size_t> line_;           ///< cell indices of the line being transformed
+  std::vector<float> fv_;                   ///< f at the envelope's roots
 
   Eigen::Vector3i min_key_;
   Eigen::Vector3i dims_;

@@ -36,10 +36,10 @@ namespace snbv::planning {
 
 /// The case of eq. 5 a visible voxel falls in.
 enum class SemanticCase {
-  kUnknown,    ///< con1: s = UNKNOWN → exp(−λ1·c1(d))
-  kRefine,     ///< con2: s = OCCUPIED and c = c_tgt-k → η_tgt·f(m)
-  kSurround,   ///< con3: s = OCCUPIED, c ≠ c_tgt-k, c ≠ background → exp(−λ2·c2(d))
-  kNone,       ///< otherwise (FREE, or OCCUPIED background) → 0
+  kUnknown,   ///< con1: s = UNKNOWN → exp(−λ1·c1(d))
+  kRefine,    ///< con2: s = OCCUPIED and c = c_tgt-k → η_tgt·f(m)
+  kSurround,  ///< con3: s = OCCUPIED, c ≠ c_tgt-k, c ≠ background → exp(−λ2·c2(d))
+  kNone,      ///< otherwise (FREE, or OCCUPIED background) → 0
 };
 
 [[nodiscard]] inline SemanticCase semanticCase(bool unknown, bool occupied, ClassId voxel_class,
@@ -68,8 +68,8 @@ struct SemanticTerms {
 /// Adds S_gain(M_l, m_l) of one visible voxel (eq. 5) to `terms`.
 /// `d_m`: shortest distance from the voxel to L_tgt (+∞ when L_tgt is empty);
 /// `n_rays`: rays from the viewpoint that hit the voxel; `weight`: its TSDF weight.
-inline void addSemanticGain(SemanticCase kind, double d_m, double n_rays, double weight,
-                            const GainConfig& g, SemanticTerms& terms) noexcept {
+inline void addSemanticGain(SemanticCase kind, double d_m, double n_rays, double weight, const GainConfig& g,
+                            SemanticTerms& terms) noexcept {
   switch (kind) {
     case SemanticCase::kUnknown: terms.unknown += discount(g.c_1, g.lambda_1, d_m); break;
     case SemanticCase::kRefine: terms.refine += g.eta_tgt * refineFactor(n_rays, g.n_exp, weight); break;
@@ -87,9 +87,9 @@ inline void addSemanticGain(SemanticCase kind, double d_m, double n_rays, double
 
 /// Gains of one node b_j of a branch, with the edge δ from its parent b_{j−1}.
 struct NodeGain {
-  double visible = 0.0;  ///< Visible(M_o, b_j): UNKNOWN voxels seen in the depth frustum
+  double visible = 0.0;    ///< Visible(M_o, b_j): UNKNOWN voxels seen in the depth frustum
   SemanticTerms semantic;  ///< Semantic(M_l, b_j), split
-  double edge_m = 0.0;   ///< δ_{b_{j−1}}^{b_j}
+  double edge_m = 0.0;     ///< δ_{b_{j−1}}^{b_j}
 };
 
 /// Eq. 7 over the nodes b_1..b_n of a branch: K·Σ Visible·f_o(δ) + (1−K)·Σ Semantic·f_l(δ).

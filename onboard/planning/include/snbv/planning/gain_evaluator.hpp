@@ -14,11 +14,10 @@
 /// casts the same rays through the map itself and keeps a std::map of what it saw; the
 /// tests prove the two equal.
 
+#include <Eigen/Core>
 #include <cstdint>
 #include <memory>
 #include <vector>
-
-#include <Eigen/Core>
 
 #include "snbv/mapping/map.hpp"
 #include "snbv/perception/config.hpp"
@@ -138,7 +137,7 @@ class GainEvaluator {
   GainConfig gain_;
   double depth_hfov_rad_ = 0.0;
   double rgb_hfov_rad_ = 0.0;
-  double refine_ray_scale_ = 1.0;  ///< exact grid's rays per solid angle over the panorama's
+  double refine_ray_scale_ = 1.0;               ///< exact grid's rays per solid angle over the panorama's
   std::vector<double> column_score_;            ///< per panorama column: Visible or S_unknown + S_surround
   std::vector<double> heading_score_;           ///< per candidate heading: the frustum's sum
   double near_best_ = 0.05;                     ///< yaw.near_best
@@ -149,9 +148,9 @@ class GainEvaluator {
     std::uint32_t column;
     float weight;
   };
-  std::vector<ColumnHit> column_hits_;  ///< RGB rays of the panorama ending on target voxels, by cell
-  std::vector<std::uint64_t> seen_;      ///< bit per volume cell: reached by any ray
-  std::vector<std::uint64_t> seen_rgb_;  ///< bit per volume cell: reached by an RGB ray
+  std::vector<ColumnHit> column_hits_;      ///< RGB rays of the panorama ending on target voxels, by cell
+  std::vector<std::uint64_t> seen_;         ///< bit per volume cell: reached by any ray
+  std::vector<std::uint64_t> seen_rgb_;     ///< bit per volume cell: reached by an RGB ray
   std::vector<std::uint32_t> touched_;      ///< words of seen_ set non-zero by this view
   std::vector<std::uint32_t> touched_rgb_;  ///< words of seen_rgb_ set non-zero by this view
   std::vector<std::uint32_t> target_hits_;  ///< volume cells of target voxels where RGB rays ended
@@ -159,8 +158,8 @@ class GainEvaluator {
   std::vector<std::uint64_t> hit_order_;    ///< scratch: (cell << 32 | hit index), sorted
   float ray_weight_ = 1.0f;                 ///< weight of the ray being walked
   bool indexed_distance_ = false;           ///< d² read at the volume's cell index
-  std::vector<double> discount_1_;  ///< exp(−λ1·c1(d)) memoised by d² (voxel²); NaN = not yet
-  std::vector<double> discount_2_;  ///< exp(−λ2·c2(d))
+  std::vector<double> discount_1_;          ///< exp(−λ1·c1(d)) memoised by d² (voxel²); NaN = not yet
+  std::vector<double> discount_2_;          ///< exp(−λ2·c2(d))
   std::uint64_t voxels_visited_ = 0;
 
   struct Ray;   ///< one ray's walk state (gain_evaluator.cpp)
@@ -184,10 +183,10 @@ class GainEvaluator {
   bool visitCell(Walk& w, std::size_t ui, const int* c, bool rgb, std::uint8_t cell) noexcept;
   template <bool kChecked>
   void walkToEnd(Walk& w, const Ray& ray) noexcept;
-  double discountAt(const GainContext& ctx, std::size_t cell, const mapping::GridIndex& key, DiscountCost cost,
-                    double lambda, std::vector<double>& memo) const noexcept;
-  double discountMiss(const GainContext& ctx, std::size_t cell, const mapping::GridIndex& key, DiscountCost cost,
-                    double lambda, std::vector<double>& memo) const noexcept;
+  double discountAt(const GainContext& ctx, std::size_t cell, const mapping::GridIndex& key,
+                    DiscountCost cost, double lambda, std::vector<double>& memo) const noexcept;
+  double discountMiss(const GainContext& ctx, std::size_t cell, const mapping::GridIndex& key,
+                      DiscountCost cost, double lambda, std::vector<double>& memo) const noexcept;
 };
 
 /// Plain reference of GainEvaluator::evaluate: the same rays cast through the map itself

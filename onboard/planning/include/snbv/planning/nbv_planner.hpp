@@ -39,50 +39,53 @@
 namespace snbv::planning {
 
 struct PlanTimings {
-  double snapshot_s = 0.0;    ///< the snapshot this plan used (map → PlanningVolume, candidates)
-  double targets_s = 0.0;     ///< L_tgt maintenance + distance field
-  double clearance_s = 0.0;   ///< free-space field
+  double snapshot_s = 0.0;   ///< the snapshot this plan used (map → PlanningVolume, candidates)
+  double targets_s = 0.0;    ///< L_tgt maintenance + distance field
+  double clearance_s = 0.0;  ///< free-space field
   double tree_s = 0.0;
-  double gains_s = 0.0;       ///< every view's gains, its heading choice included
-  double headings_s = 0.0;    ///< of gains_s: the heading choice on the ray panorama
+  double gains_s = 0.0;     ///< every view's gains, its heading choice included
+  double headings_s = 0.0;  ///< of gains_s: the heading choice on the ray panorama
   double selection_s = 0.0;
   double trajectory_s = 0.0;
   double total_s = 0.0;
 };
 
 struct PlanResult {
-  Status status;                   ///< kUnavailable: no informative reachable view (hold)
-  Mode mode = Mode::kSearch;       ///< after this plan
-  bool search_mode = true;         ///< K used for the chosen branch
-  std::size_t target_index = 0;    ///< k of the target being pursued (after this plan)
+  Status status;                 ///< kUnavailable: no informative reachable view (hold)
+  Mode mode = Mode::kSearch;     ///< after this plan
+  bool search_mode = true;       ///< K used for the chosen branch
+  std::size_t target_index = 0;  ///< k of the target being pursued (after this plan)
   StrategyEvent event = StrategyEvent::kNone;
-  Viewpoint goal;                  ///< last node flown of the best branch (b_1 unless rrt.execute_m > 0)
-  double best_gain = 0.0;          ///< eq. 7 of the best branch
-  SemanticTerms best_terms;        ///< its S_unknown, S_refine, S_surround
+  Viewpoint goal;            ///< last node flown of the best branch (b_1 unless rrt.execute_m > 0)
+  double best_gain = 0.0;    ///< eq. 7 of the best branch
+  SemanticTerms best_terms;  ///< its S_unknown, S_refine, S_surround
   std::size_t tree_nodes = 0;
-  std::size_t evaluated_nodes = 0; ///< views whose gains were computed
-  std::size_t target_voxels = 0;   ///< |L_tgt| (tracked by every planner, used by S-NBV)
+  std::size_t evaluated_nodes = 0;    ///< views whose gains were computed
+  std::size_t target_voxels = 0;      ///< |L_tgt| (tracked by every planner, used by S-NBV)
   std::size_t frontier_clusters = 0;  ///< frontier planner: clusters large enough to visit
-  bool overrun = false;            ///< the deadline passed during this plan
+  bool overrun = false;               ///< the deadline passed during this plan
   PlanTimings timings;
-  Trajectory trajectory;           ///< current pose → b_1 → … → goal (empty when holding)
+  Trajectory trajectory;  ///< current pose → b_1 → … → goal (empty when holding)
 };
 
 struct PlannerStats {
   std::uint64_t plans = 0;
   std::uint64_t overruns = 0;
-  std::uint64_t holds = 0;  ///< plans that found nothing worth flying to
-  std::uint64_t distance_rebuilds = 0;  ///< exact rebuilds of d (the field of L_tgt)
+  std::uint64_t holds = 0;                ///< plans that found nothing worth flying to
+  std::uint64_t distance_rebuilds = 0;    ///< exact rebuilds of d (the field of L_tgt)
   std::uint64_t frontiers_set_aside = 0;  ///< frontier planner: clusters that could not be cleared
-  std::uint64_t escapes = 0;  ///< plans that started from a nearby safe point (start too close to an obstacle)
+  std::uint64_t escapes =
+      0;  ///< plans that started from a nearby safe point (start too close to an obstacle)
 };
 
 class NbvPlanner {
  public:
   /// `targets`: COCO classes to acquire, in order (at least one). `clock` times the plan.
-  [[nodiscard]] static Result<std::unique_ptr<NbvPlanner>> create(
-      const PlanningConfig& config, const CameraConfig& camera, double voxel_size_m,
-      std::span<const ClassId> targets, const Clock& clock);
+  [[nodiscard]] static Result<std::unique_ptr<NbvPlanner>> create(const PlanningConfig& config,
+                                                                  const CameraConfig& camera,
+                                                                  double voxel_size_m,
+                                                                  std::span<const ClassId> targets,
+                                                                  const Clock& clock);
   ~NbvPlanner();
   /// Bytes of the grids create() sizes from the flight volume (config.bounds grown by the
   /// camera's range): the PlanningVolume, the target distance field over it, the gain
@@ -106,7 +109,8 @@ class NbvPlanner {
   const PlanResult& plan(const Viewpoint& current, Deadline deadline) noexcept;
 
   /// snapshot(map) then plan(current, deadline): for callers that own the map (lockstep SIL).
-  const PlanResult& plan(const mapping::SemanticTsdfMap& map, const Viewpoint& current, Deadline deadline) noexcept;
+  const PlanResult& plan(const mapping::SemanticTsdfMap& map, const Viewpoint& current,
+                         Deadline deadline) noexcept;
 
   [[nodiscard]] const PlanResult& last() const noexcept;
   [[nodiscard]] const PlannerStats& stats() const noexcept;

@@ -13,11 +13,10 @@
 /// a ray stays in one cache line for several steps whatever its direction, and a bitset
 /// over the cells has exactly one 64-bit word per brick.
 
+#include <Eigen/Core>
 #include <cstddef>
 #include <cstdint>
 #include <vector>
-
-#include <Eigen/Core>
 
 #include "snbv/mapping/map.hpp"
 #include "snbv/planning/config.hpp"
@@ -34,7 +33,8 @@ class PlanningVolume {
   PlanningVolume(const BoundsConfig& bounds, double voxel_size_m, double margin_m);
   /// The cell count that constructor allocates (dims rounded up to whole bricks), as a
   /// double so that any configured volume can be checked before it is allocated.
-  [[nodiscard]] static double cellCountFor(const BoundsConfig& bounds, double voxel_size_m, double margin_m) noexcept;
+  [[nodiscard]] static double cellCountFor(const BoundsConfig& bounds, double voxel_size_m,
+                                           double margin_m) noexcept;
 
   /// Most OCCUPIED target-class cells whose weights are kept; beyond it they count as
   /// weight 0 (and targetWeightOverflow() says how many).
@@ -58,8 +58,9 @@ class PlanningVolume {
   }
   /// Cell index of volume-local coordinates (x, y, z ≥ 0, below dims()).
   [[nodiscard]] std::size_t localIndex(int x, int y, int z) const noexcept {
-    const auto brick = (static_cast<std::size_t>(z >> 2) * bricks_y_ + static_cast<std::size_t>(y >> 2)) * bricks_x_ +
-                       static_cast<std::size_t>(x >> 2);
+    const auto brick =
+        (static_cast<std::size_t>(z >> 2) * bricks_y_ + static_cast<std::size_t>(y >> 2)) * bricks_x_ +
+        static_cast<std::size_t>(x >> 2);
     return (brick << 6) | static_cast<std::size_t>(((z & 3) << 4) | ((y & 3) << 2) | (x & 3));
   }
   /// Precondition: contains(v).
@@ -73,14 +74,16 @@ class PlanningVolume {
     const auto bx = static_cast<int>(brick % bricks_x_);
     const auto by = static_cast<int>((brick / bricks_x_) % bricks_y_);
     const auto bz = static_cast<int>(brick / (bricks_x_ * bricks_y_));
-    return {min_.x() + bx * 4 + (local & 3), min_.y() + by * 4 + ((local >> 2) & 3), min_.z() + bz * 4 + (local >> 4)};
+    return {min_.x() + bx * 4 + (local & 3), min_.y() + by * 4 + ((local >> 2) & 3),
+            min_.z() + bz * 4 + (local >> 4)};
   }
   [[nodiscard]] std::uint8_t cell(std::size_t index) const noexcept { return cells_[index]; }
   [[nodiscard]] const std::uint8_t* cellData() const noexcept { return cells_.data(); }
   /// True when every cell of the brick holding local cell (x, y, z) is FREE (no gain can
   /// come from it). Local coordinates must lie inside dims().
   [[nodiscard]] bool brickFree(int x, int y, int z) const noexcept {
-    return brick_free_[(static_cast<std::size_t>(z >> 2) * bricks_y_ + static_cast<std::size_t>(y >> 2)) * bricks_x_ +
+    return brick_free_[(static_cast<std::size_t>(z >> 2) * bricks_y_ + static_cast<std::size_t>(y >> 2)) *
+                           bricks_x_ +
                        static_cast<std::size_t>(x >> 2)] != 0;
   }
   /// Radius [m] of the largest cube around `p_W`, among 0.4, 0.8, … `max_m`, whose cells are
@@ -92,7 +95,8 @@ class PlanningVolume {
   /// voxel within `range_m` + 1 voxel of p_W lies inside the volume. The brick walk uses
   /// the same boundaries as the voxel walk, so the two agree up to float tie-breaking
   /// where a ray grazes a brick corner.
-  [[nodiscard]] float freeRunEnd(const Eigen::Vector3f& p_W, const Eigen::Vector3f& dir_W, float range_m) const noexcept;
+  [[nodiscard]] float freeRunEnd(const Eigen::Vector3f& p_W, const Eigen::Vector3f& dir_W,
+                                 float range_m) const noexcept;
   [[nodiscard]] static mapping::VoxelState stateOf(std::uint8_t cell) noexcept {
     return static_cast<mapping::VoxelState>(cell & kStateMask);
   }

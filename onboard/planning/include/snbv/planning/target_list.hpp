@@ -11,12 +11,11 @@
 /// instance of the same class elsewhere in the room never merges into the one being
 /// acquired. Capacity fixed at construction; overflow is counted.
 
+#include <Eigen/Core>
 #include <cstddef>
 #include <cstdint>
 #include <span>
 #include <vector>
-
-#include <Eigen/Core>
 
 #include "snbv/planning/distance_field.hpp"
 
@@ -54,8 +53,8 @@ class TargetList {
   std::size_t capacity_;
   double voxel_size_m_;
   double max_extent_m_;
-  std::vector<VoxelKey> voxels_;      ///< L_tgt, sorted
-  std::vector<VoxelKey> candidates_;  ///< scratch: sorted candidates
+  std::vector<VoxelKey> voxels_;          ///< L_tgt, sorted
+  std::vector<VoxelKey> candidates_;      ///< scratch: sorted candidates
   std::vector<std::uint32_t> component_;  ///< scratch: component id per candidate
   std::vector<std::uint32_t> queue_;      ///< scratch: BFS queue
   std::vector<VoxelKey> merged_;          ///< scratch: next L_tgt
@@ -91,8 +90,8 @@ class TargetDistanceField {
   /// minKey() and dims()) and answers exactly everywhere in it: then distance2AtIndex()
   /// takes the volume's cell index.
   [[nodiscard]] bool indexedLike(const Eigen::Vector3i& min_key, const Eigen::Vector3i& dims) const noexcept {
-    return field_.layout() == DenseDistanceField::Layout::kBricks && all_inside_ && field_.minKey() == min_key &&
-           field_.dims() == dims;
+    return field_.layout() == DenseDistanceField::Layout::kBricks && all_inside_ &&
+           field_.minKey() == min_key && field_.dims() == dims;
   }
   /// d² in voxel² of the cell with the volume index `i`; precondition indexedLike(…).
   [[nodiscard]] float distance2AtIndex(std::size_t i) const noexcept { return field_.distance2AtIndex(i); }

@@ -11,12 +11,11 @@
 /// an NBV planner wants anyway (the view is taken there) and keeps every limit exact.
 /// Sampling is allocation-free; building copies the waypoints into fixed storage.
 
+#include <Eigen/Core>
 #include <array>
 #include <cstddef>
 #include <functional>
 #include <span>
-
-#include <Eigen/Core>
 
 #include "snbv/common/clock.hpp"
 #include "snbv/common/status.hpp"
@@ -82,18 +81,19 @@ class Trajectory {
 
  private:
   struct Segment {
-    double start_s = 0.0;     ///< time at which the segment begins
+    double start_s = 0.0;  ///< time at which the segment begins
     double duration_s = 0.0;
     double length_m = 0.0;
-    double v_peak_mps = 0.0;  ///< cruise speed
-    double accel_s = 0.0;     ///< duration of the acceleration (= deceleration) ramp
-    double a_mps2 = 0.0;      ///< peak acceleration of the ramps
-    double yaw_change_rad = 0.0;  ///< wrapped Δψ, flown at a constant rate
+    double v_peak_mps = 0.0;                        ///< cruise speed
+    double accel_s = 0.0;                           ///< duration of the acceleration (= deceleration) ramp
+    double a_mps2 = 0.0;                            ///< peak acceleration of the ramps
+    double yaw_change_rad = 0.0;                    ///< wrapped Δψ, flown at a constant rate
     Eigen::Vector3d dir = Eigen::Vector3d::Zero();  ///< unit direction (zero if length 0)
   };
 
   /// Distance travelled, speed and acceleration along the segment `t` seconds into `s`.
-  static void profile(const Segment& s, double t, double& dist_m, double& speed_mps, double& accel_mps2) noexcept;
+  static void profile(const Segment& s, double t, double& dist_m, double& speed_mps,
+                      double& accel_mps2) noexcept;
 
   std::array<Viewpoint, kMaxViewpoints> points_{};
   std::array<Segment, kMaxViewpoints> segments_{};

@@ -41,18 +41,18 @@ struct FreeSpace {
 };
 
 struct TreeStats {
-  std::uint64_t samples = 0;          ///< states drawn
-  std::uint64_t rejected = 0;         ///< samples or edges not in free space
-  std::uint64_t rewires = 0;          ///< RRT* parent changes
-  std::uint64_t seeded = 0;           ///< nodes taken over from the previous best branch
-  bool deadline_hit = false;          ///< growth stopped by the deadline, not by max_nodes
+  std::uint64_t samples = 0;   ///< states drawn
+  std::uint64_t rejected = 0;  ///< samples or edges not in free space
+  std::uint64_t rewires = 0;   ///< RRT* parent changes
+  std::uint64_t seeded = 0;    ///< nodes taken over from the previous best branch
+  bool deadline_hit = false;   ///< growth stopped by the deadline, not by max_nodes
 };
 
 class ViewpointTree {
  public:
   /// Validates `config` and `bounds`; allocates node storage for rrt.max_nodes.
   [[nodiscard]] static Result<std::unique_ptr<ViewpointTree>> create(const RrtConfig& config,
-                                                                    const BoundsConfig& bounds);
+                                                                     const BoundsConfig& bounds);
   ~ViewpointTree();
   ViewpointTree(const ViewpointTree&) = delete;
   ViewpointTree& operator=(const ViewpointTree&) = delete;

@@ -50,23 +50,23 @@ struct ServiceConfig {
   FramePoseConfig frame_pose;
   /// COCO classes to find and acquire, in this order (the mission).
   std::vector<std::string> targets{"person"};
-  int frame_queue_depth = 4;        ///< frames waiting for the mapping thread
-  int rgb_max_width_px = 640;       ///< largest instance-mask image a frame slot holds
+  int frame_queue_depth = 4;   ///< frames waiting for the mapping thread
+  int rgb_max_width_px = 640;  ///< largest instance-mask image a frame slot holds
   int rgb_max_height_px = 480;
-  double max_frame_age_s = 0.5;     ///< a frame older than this when its turn comes is dropped
-  double replan_lead_s = 0.0;       ///< plan when this little of the trajectory is left
-  double hold_retry_s = 0.5;        ///< after a plan that found nothing, wait this long
-  double stall_timeout_s = 1.0;     ///< a thread silent this long is stuck (watchdog withheld)
-  double mesh_period_s = 5.0;       ///< map mesh to telemetry this often (0: never)
-  int mesh_max_blocks = 4096;       ///< blocks the mesh's copy of the map holds (n³ · 16 B each)
-  double mesh_slice_s = 0.003;      ///< mesh work per telemetry cycle (copy steps, then building)
-  int log_queue_records = 1024;     ///< log records buffered between drains
+  double max_frame_age_s = 0.5;  ///< a frame older than this when its turn comes is dropped
+  double replan_lead_s = 0.0;    ///< plan when this little of the trajectory is left
+  double hold_retry_s = 0.5;     ///< after a plan that found nothing, wait this long
+  double stall_timeout_s = 1.0;  ///< a thread silent this long is stuck (watchdog withheld)
+  double mesh_period_s = 5.0;    ///< map mesh to telemetry this often (0: never)
+  int mesh_max_blocks = 4096;    ///< blocks the mesh's copy of the map holds (n³ · 16 B each)
+  double mesh_slice_s = 0.003;   ///< mesh work per telemetry cycle (copy steps, then building)
+  int log_queue_records = 1024;  ///< log records buffered between drains
   LogLevel log_level = LogLevel::kInfo;
-  int memory_max_mib = 1536;        ///< memory ceiling for what config sizes (the unit's MemoryMax)
-  std::string state_dir = "/var/lib/snbv";      ///< map snapshots (systemd StateDirectory)
-  std::string snapshot_file = "map.snbvmap";    ///< snapshot name inside state_dir
-  bool load_snapshot = true;        ///< start from the snapshot in state_dir if there is one
-  bool save_snapshot = true;        ///< save the map there on SIGTERM/SIGINT
+  int memory_max_mib = 1536;                  ///< memory ceiling for what config sizes (the unit's MemoryMax)
+  std::string state_dir = "/var/lib/snbv";    ///< map snapshots (systemd StateDirectory)
+  std::string snapshot_file = "map.snbvmap";  ///< snapshot name inside state_dir
+  bool load_snapshot = true;                  ///< start from the snapshot in state_dir if there is one
+  bool save_snapshot = true;                  ///< save the map there on SIGTERM/SIGINT
 };
 
 }  // namespace snbv

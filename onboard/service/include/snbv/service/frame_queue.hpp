@@ -39,7 +39,7 @@ class FrameQueue {
   struct Slot {
     DepthImage depth;
     InstanceMasks masks;
-    std::vector<float> depth_m;          // sized at construction, never resized
+    std::vector<float> depth_m;  // sized at construction, never resized
     std::vector<std::uint8_t> mask_index;
   };
 

@@ -23,7 +23,9 @@ struct ThreadHealth {
   Duration allowance{};  ///< silence longer than this means the thread is stuck
   std::atomic<std::int64_t> last_ping_ns{0};
 
-  void ping(TimePoint now) noexcept { last_ping_ns.store(now.time_since_epoch().count(), std::memory_order_relaxed); }
+  void ping(TimePoint now) noexcept {
+    last_ping_ns.store(now.time_since_epoch().count(), std::memory_order_relaxed);
+  }
   [[nodiscard]] bool alive(TimePoint now) const noexcept {
     return now.time_since_epoch().count() - last_ping_ns.load(std::memory_order_relaxed) <= allowance.count();
   }

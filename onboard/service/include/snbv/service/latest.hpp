@@ -26,7 +26,8 @@ class Latest {
   [[nodiscard]] T& back() noexcept { return slots_[back_]; }
   /// Writer thread: makes back() the newest value; the writer gets a fresh back slot.
   void publish() noexcept {
-    const std::uint8_t old = middle_.exchange(static_cast<std::uint8_t>(back_ | kFresh), std::memory_order_acq_rel);
+    const std::uint8_t old =
+        middle_.exchange(static_cast<std::uint8_t>(back_ | kFresh), std::memory_order_acq_rel);
     back_ = old & kIndex;
     ++published_;
   }
@@ -55,9 +56,9 @@ class Latest {
   static constexpr std::uint8_t kIndex = 0x3;
   static constexpr std::uint8_t kFresh = 0x4;
   std::array<T, 3> slots_{};
-  std::uint8_t back_ = 0;                 // writer's
-  std::atomic<std::uint8_t> middle_{1};   // shared: index | fresh bit
-  std::uint8_t front_ = 2;                // reader's
+  std::uint8_t back_ = 0;                // writer's
+  std::atomic<std::uint8_t> middle_{1};  // shared: index | fresh bit
+  std::uint8_t front_ = 2;               // reader's
   bool has_front_ = false;
   std::uint64_t published_ = 0;
 };

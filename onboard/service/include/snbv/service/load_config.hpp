@@ -15,6 +15,6 @@ namespace snbv {
 
 /// `planner_path` empty: the onboard file alone. Errors name the file, line and key.
 [[nodiscard]] Result<OnboardConfig, config::ConfigError> loadOnboardConfig(const std::string& onboard_path,
-                                                                          const std::string& planner_path);
+                                                                           const std::string& planner_path);
 
 }  // namespace snbv

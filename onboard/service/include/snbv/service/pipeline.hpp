@@ -26,7 +26,7 @@ struct PipelineStats {
   std::uint64_t frames = 0;
   std::uint64_t frames_rejected = 0;  ///< labeler or integrator refused the frame (counted there too)
   std::uint64_t plans = 0;
-  std::uint64_t trajectories = 0;     ///< plans that gave a trajectory to fly
+  std::uint64_t trajectories = 0;  ///< plans that gave a trajectory to fly
 };
 
 class OnboardPipeline {

@@ -63,15 +63,16 @@ class CycleObserver {
 
 /// What the service needs from outside; every reference outlives the service.
 struct ServiceDeps {
-  Clock* clock = nullptr;                ///< time for every loop (SteadyClock on the vehicle); its waits are
-                                         ///< cancelled at stop(): give the service a clock of its own
-  CanBus* bus = nullptr;                 ///< the autopilot link's CAN bus, opened (DroneCAN), or:
-  Notifier* notifier = nullptr;          ///< sd_notify (READY/STATUS/WATCHDOG/STOPPING)
+  Clock* clock = nullptr;        ///< time for every loop (SteadyClock on the vehicle); its waits are
+                                 ///< cancelled at stop(): give the service a clock of its own
+  CanBus* bus = nullptr;         ///< the autopilot link's CAN bus, opened (DroneCAN), or:
+  Notifier* notifier = nullptr;  ///< sd_notify (READY/STATUS/WATCHDOG/STOPPING)
   TelemetrySink* telemetry = nullptr;
   Logger* log = nullptr;
-  Duration watchdog_interval{};          ///< WATCHDOG_USEC (zero: not fed)
-  CycleObserver* observer = nullptr;     ///< optional
-  LinkTransport* transport = nullptr;    ///< the link's transport, opened (serial, UDP); when set `bus` is unused
+  Duration watchdog_interval{};       ///< WATCHDOG_USEC (zero: not fed)
+  CycleObserver* observer = nullptr;  ///< optional
+  LinkTransport* transport =
+      nullptr;  ///< the link's transport, opened (serial, UDP); when set `bus` is unused
 };
 
 class OnboardService {

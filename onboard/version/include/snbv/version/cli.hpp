@@ -5,10 +5,9 @@
 ///   <program>: <what is wrong> (try --help)        on stderr, exit status 64 (EX_USAGE)
 /// Only executables include this (CLI11 is a heavy header; no library does).
 
+#include <CLI/CLI.hpp>
 #include <optional>
 #include <string>
-
-#include <CLI/CLI.hpp>
 
 namespace snbv::cli {
 

@@ -124,10 +124,10 @@ struct AutopilotStats {
   std::uint64_t arming_refused_unhealthy = 0;
   std::uint64_t keepalives = 0;  ///< empty tunnel transfers
   std::uint64_t reboots = 0;
-  std::uint64_t vehicle_commands = 0;  ///< setpoints handed to the vehicle port
-  std::uint64_t offboard_refused = 0;  ///< PX4: OFFBOARD requested without the offboard signal
-  std::uint64_t offboard_losses = 0;   ///< PX4: left OFFBOARD for POSCTL, setpoints stopped (COM_OF_LOSS_T)
-  std::uint64_t timesync_answered = 0; ///< TIMESYNC requests answered
+  std::uint64_t vehicle_commands = 0;   ///< setpoints handed to the vehicle port
+  std::uint64_t offboard_refused = 0;   ///< PX4: OFFBOARD requested without the offboard signal
+  std::uint64_t offboard_losses = 0;    ///< PX4: left OFFBOARD for POSCTL, setpoints stopped (COM_OF_LOSS_T)
+  std::uint64_t timesync_answered = 0;  ///< TIMESYNC requests answered
 };
 
 class EmulatedAutopilot final : private TransportEvents {
