@@ -52,6 +52,7 @@ endfunction()
 snbv_test(common_test
   SOURCES common/allocation_counter_test.cpp common/status_test.cpp common/clock_test.cpp
           common/fixed_pool_test.cpp common/spsc_ring_test.cpp common/logger_test.cpp common/system_time_test.cpp
+          common/colour_test.cpp
   DEPS snbv::common)
 
 snbv_test(config_test
@@ -85,6 +86,14 @@ add_test(NAME layering COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/check_layering.sh ${P
 add_test(NAME layering_back_edge COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/check_layering_test.sh ${PROJECT_SOURCE_DIR}
                                           ${CMAKE_CURRENT_BINARY_DIR}/layering_test)
 set_tests_properties(layering_back_edge PROPERTIES TIMEOUT 300)
+
+# Formatting (issue 20): every C++ file as .clang-format says, with Debian 12's clang-format 14;
+# and the check itself reports an unformatted file.
+add_test(NAME format COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/check_format.sh ${PROJECT_SOURCE_DIR})
+add_test(NAME format_detects_unformatted
+         COMMAND bash -c "rm -rf \"$1\" && mkdir -p \"$1\" && cp \"$2/.clang-format\" \"$1/\" && printf 'int  main( ){return 0;}\\n' > \"$1/bad.cpp\" && \"$2/tests/check_format.sh\" \"$1\" bad.cpp"
+                 _ ${CMAKE_CURRENT_BINARY_DIR}/format_test ${PROJECT_SOURCE_DIR})
+set_tests_properties(format_detects_unformatted PROPERTIES PASS_REGULAR_EXPRESSION "format: bad.cpp is not formatted.*1 of 1 files not formatted")
 
 # libFuzzer targets (tests/fuzz, tests/firmware_bridge/fuzz) are built with clang next to
 # the gcc build, only in the plain presets (the asan preset runs the gcc-built random and

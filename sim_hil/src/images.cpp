@@ -3,54 +3,15 @@
 #include <algorithm>
 #include <cmath>
 
+#include "snbv/common/colour.hpp"
+
 namespace snbv::sim {
 
 namespace {
 
-std::uint8_t u8(double x) {
-  return static_cast<std::uint8_t>(std::clamp(x, 0.0, 1.0) * 255.0 + 0.5);
-}
-
 void hsv(double h, double s, double v, std::uint8_t out[3]) {
-  h = std::fmod(h, 1.0) * 6.0;
-  const int i = static_cast<int>(h);
-  const double f = h - i, p = v * (1 - s), q = v * (1 - s * f), t = v * (1 - s * (1 - f));
-  double r = v, g = t, b = p;
-  switch (i) {
-    case 0:
-      r = v;
-      g = t;
-      b = p;
-      break;
-    case 1:
-      r = q;
-      g = v;
-      b = p;
-      break;
-    case 2:
-      r = p;
-      g = v;
-      b = t;
-      break;
-    case 3:
-      r = p;
-      g = q;
-      b = v;
-      break;
-    case 4:
-      r = t;
-      g = p;
-      b = v;
-      break;
-    default:
-      r = v;
-      g = p;
-      b = q;
-      break;
-  }
-  out[0] = u8(r);
-  out[1] = u8(g);
-  out[2] = u8(b);
+  const auto c = hsvToRgb(h, s, v);
+  std::copy(c.begin(), c.end(), out);
 }
 
 RgbImage blank(int w, int h) {

@@ -17,10 +17,7 @@
 namespace snbv::dds {
 namespace {
 
-using testing::FrameLink;
-using testing::loopbackConfig;
-using testing::makeFrame;
-using testing::waitUntil;
+using namespace snbv::testing;  // FrameLink, loopbackConfig, makeFrame, waitUntil
 
 /// Raw writers on the camera topics, bypassing FramePublisher's checks.
 struct RawCamera {

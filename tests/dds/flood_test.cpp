@@ -19,10 +19,7 @@
 namespace snbv::dds {
 namespace {
 
-using testing::FrameLink;
-using testing::loopbackConfig;
-using testing::makeFrame;
-using testing::waitUntil;
+using namespace snbv::testing;  // FrameLink, loopbackConfig, makeFrame, waitUntil
 using Clock = std::chrono::steady_clock;
 
 #if defined(__SANITIZE_THREAD__)

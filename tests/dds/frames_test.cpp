@@ -14,10 +14,7 @@
 namespace snbv::dds {
 namespace {
 
-using testing::FrameLink;
-using testing::loopbackConfig;
-using testing::makeFrame;
-using testing::waitUntil;
+using namespace snbv::testing;  // FrameLink, loopbackConfig, makeFrame, waitUntil
 
 struct Received {
   TimePoint stamp{};

@@ -19,6 +19,7 @@
 #include "snbv/firmware_bridge/emulated_bus.hpp"
 #include "snbv/sim_autopilot/emulated_autopilot.hpp"
 #include "snbv/testing/allocation_counter.hpp"
+#include "snbv/testing/tick_runner.hpp"
 #include "temp_dir.hpp"
 
 namespace snbv {
@@ -29,7 +30,7 @@ constexpr Duration kTick = milliseconds(10);
 
 using testing::FakeVehicle;
 
-struct Sil : ::testing::Test {
+struct Sil : ::testing::Test, snbv::testing::TickRunner<Sil> {
   testing::TempDir dir;
   ManualClock clock{TimePoint{std::chrono::seconds(100)}};
   EmulatedBusHub hub{dir.file("hub")};
@@ -73,19 +74,6 @@ struct Sil : ::testing::Test {
     }
     vehicle.step(toSeconds(kTick));
     clock.advance(kTick);
-  }
-  void run(Duration d) {
-    const TimePoint end = clock.now() + d;
-    while (clock.now() < end) tick();
-  }
-  template <typename Pred>
-  bool runUntil(Pred pred, Duration limit) {
-    const TimePoint end = clock.now() + limit;
-    while (clock.now() < end) {
-      tick();
-      if (pred()) return true;
-    }
-    return false;
   }
   bool acked(std::uint16_t command) {
     mavlink::CommandAck a;

@@ -14,6 +14,7 @@
 #include "snbv/firmware_bridge/emulated_bus.hpp"
 #include "snbv/firmware_bridge/ned.hpp"
 #include "snbv/testing/allocation_counter.hpp"
+#include "snbv/testing/tick_runner.hpp"
 #include "temp_dir.hpp"
 
 namespace snbv {
@@ -151,7 +152,7 @@ struct ScriptedAutopilot {
   }
 };
 
-struct LinkFixture : ::testing::Test {
+struct LinkFixture : ::testing::Test, snbv::testing::TickRunner<LinkFixture> {
   testing::TempDir dir;
   ManualClock clock{TimePoint{std::chrono::seconds(10)}};
   EmulatedBusHub hub{dir.file("hub")};
@@ -201,19 +202,6 @@ struct LinkFixture : ::testing::Test {
     link->spinOnce();
     ap->drain(clock.now());
     clock.advance(milliseconds(10));
-  }
-  void run(Duration d) {
-    const TimePoint end = clock.now() + d;
-    while (clock.now() < end) tick();
-  }
-  template <typename Pred>
-  bool runUntil(Pred pred, Duration limit) {
-    const TimePoint end = clock.now() + limit;
-    while (clock.now() < end) {
-      tick();
-      if (pred()) return true;
-    }
-    return false;
   }
   void comeUp() {
     ASSERT_TRUE(runUntil([&] { return link->state() == LinkState::kUp; }, milliseconds(600)));

@@ -16,6 +16,7 @@
 #include "snbv/firmware_bridge/px4_mode.hpp"
 #include "snbv/sim_autopilot/emulated_autopilot.hpp"
 #include "snbv/testing/allocation_counter.hpp"
+#include "snbv/testing/tick_runner.hpp"
 #include "stream_pair.hpp"
 
 namespace snbv {
@@ -31,7 +32,7 @@ enum class Wire { kUdp, kSerial };
 // Lockstep over a real byte stream. Over the pty the kernel hands bytes to the other end
 // in its own time: after a side has written, the tick waits (poll(2), at most 20 ms real
 // time) until the other end is readable, so the lockstep does not outrun the kernel.
-struct StreamSil : ::testing::Test {
+struct StreamSil : ::testing::Test, snbv::testing::TickRunner<StreamSil> {
   ManualClock clock{TimePoint{seconds(100)}};
   std::unique_ptr<testing::UdpPair> udp;
   std::unique_ptr<testing::SerialPair> serial;
@@ -80,19 +81,6 @@ struct StreamSil : ::testing::Test {
     waitDelivered(before, *autopilot_end, serial ? serial->companion->fd() : -1);
     vehicle.step(toSeconds(kTick));
     clock.advance(kTick);
-  }
-  void run(Duration d) {
-    const TimePoint end = clock.now() + d;
-    while (clock.now() < end) tick();
-  }
-  template <typename Pred>
-  bool runUntil(Pred pred, Duration limit) {
-    const TimePoint end = clock.now() + limit;
-    while (clock.now() < end) {
-      tick();
-      if (pred()) return true;
-    }
-    return false;
   }
   bool ackIs(std::uint16_t command, std::uint8_t result) {
     mavlink::CommandAck a;

@@ -8,8 +8,7 @@
 #include "support/map_builder.hpp"
 
 using namespace snbv::planning;
-using snbv::testing::Fill;
-using snbv::testing::fillBox;
+using namespace snbv::testing;
 
 namespace {
 

@@ -17,13 +17,10 @@
 #include "support/map_builder.hpp"
 
 using namespace snbv::planning;
-using snbv::testing::Fill;
-using snbv::testing::fillBox;
+using namespace snbv::testing;
 
 namespace {
 
-constexpr snbv::ClassId kPerson = 1;
-constexpr snbv::ClassId kChair = 57;
 constexpr double kDeg = std::numbers::pi / 180.0;
 
 PlanningVolume volumeFor(const snbv::mapping::SemanticTsdfMap& map, snbv::ClassId target) {

@@ -8,13 +8,9 @@
 #include "support/map_builder.hpp"
 
 using namespace snbv::planning;
-using snbv::testing::Fill;
-using snbv::testing::fillBox;
+using namespace snbv::testing;
 
 namespace {
-
-constexpr snbv::ClassId kPerson = 1;
-constexpr snbv::ClassId kChair = 57;
 
 snbv::PlanningConfig roomConfig() {
   snbv::PlanningConfig c;

@@ -17,13 +17,9 @@
 #include "support/map_builder.hpp"
 
 using namespace snbv::planning;
-using snbv::testing::Fill;
-using snbv::testing::fillBox;
+using namespace snbv::testing;
 
 namespace {
-
-constexpr snbv::ClassId kPerson = 1;
-constexpr snbv::ClassId kChair = 57;
 
 // A half-explored room: walls and floor observed around the start, the far half unknown,
 // a person partly seen behind a chair.

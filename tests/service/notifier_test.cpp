@@ -3,46 +3,25 @@
 #include "snbv/service/notifier.hpp"
 
 #include <gtest/gtest.h>
-#include <sys/socket.h>
-#include <sys/un.h>
 #include <unistd.h>
 
+#include <chrono>
 #include <cstdlib>
-#include <cstring>
 #include <string>
+
+#include "snbv/testing/notify_socket.hpp"
 
 namespace {
 
-class FakeNotifySocket {
+// The fake manager's socket, named in NOTIFY_SOCKET for the notifier under test.
+class FakeNotifySocket : public snbv::testing::NotifySocket {
  public:
-  FakeNotifySocket() {
-    path_ = ::testing::TempDir() + "/snbv-notify-" + std::to_string(::getpid());
-    ::unlink(path_.c_str());
-    fd_ = ::socket(AF_UNIX, SOCK_DGRAM | SOCK_CLOEXEC, 0);
-    sockaddr_un addr{};
-    addr.sun_family = AF_UNIX;
-    std::strncpy(addr.sun_path, path_.c_str(), sizeof addr.sun_path - 1);
-    bound_ = ::bind(fd_, reinterpret_cast<sockaddr*>(&addr), sizeof addr) == 0;
-    ::setenv("NOTIFY_SOCKET", path_.c_str(), 1);
+  FakeNotifySocket()
+      : NotifySocket(::testing::TempDir() + "/snbv-notify-" + std::to_string(::getpid()),
+                     std::chrono::seconds(1)) {
+    ::setenv("NOTIFY_SOCKET", path().c_str(), 1);
   }
-  ~FakeNotifySocket() {
-    ::unsetenv("NOTIFY_SOCKET");
-    ::close(fd_);
-    ::unlink(path_.c_str());
-  }
-  [[nodiscard]] bool bound() const { return bound_; }
-  std::string receive() {
-    char buf[512];
-    timeval tv{1, 0};
-    ::setsockopt(fd_, SOL_SOCKET, SO_RCVTIMEO, &tv, sizeof tv);
-    const ssize_t n = ::recv(fd_, buf, sizeof buf, 0);
-    return n > 0 ? std::string(buf, static_cast<std::size_t>(n)) : std::string();
-  }
-
- private:
-  std::string path_;
-  int fd_ = -1;
-  bool bound_ = false;
+  ~FakeNotifySocket() { ::unsetenv("NOTIFY_SOCKET"); }
 };
 
 }  // namespace

@@ -31,6 +31,8 @@
 #include "snbv/service/load_config.hpp"
 #include "snbv/service/pipeline.hpp"
 #include "snbv/service/service.hpp"
+#include "snbv/testing/notify_socket.hpp"
+#include "snbv/testing/slow_build.hpp"
 
 namespace snbv {
 namespace {
@@ -39,57 +41,24 @@ using namespace std::chrono_literals;
 using Clock = std::chrono::steady_clock;
 
 // Sanitizer builds: budgets, the watchdog interval and waits scaled (a slower machine).
-#if defined(__SANITIZE_THREAD__)
-constexpr double kScale = 4.0;
-#elif defined(__SANITIZE_ADDRESS__)
-constexpr double kScale = 2.0;
-#else
-constexpr double kScale = 1.0;
-#endif
+constexpr double kScale = testing::slowdown(4.0, 2.0);
 
-class FakeServiceManager {
- public:
-  explicit FakeServiceManager(std::string path) : path_(std::move(path)) {
-    ::unlink(path_.c_str());
-    fd_ = ::socket(AF_UNIX, SOCK_DGRAM | SOCK_CLOEXEC, 0);
-    sockaddr_un addr{};
-    addr.sun_family = AF_UNIX;
-    std::strncpy(addr.sun_path, path_.c_str(), sizeof addr.sun_path - 1);
-    bound_ = ::bind(fd_, reinterpret_cast<sockaddr*>(&addr), sizeof addr) == 0;
-    timeval tv{0, 50000};
-    ::setsockopt(fd_, SOL_SOCKET, SO_RCVTIMEO, &tv, sizeof tv);
-  }
-  ~FakeServiceManager() {
-    ::close(fd_);
-    ::unlink(path_.c_str());
-  }
-  [[nodiscard]] bool bound() const { return bound_; }
-  [[nodiscard]] const std::string& path() const { return path_; }
-  /// Receives what arrives within ~50 ms; each datagram may hold several lines.
-  void poll() {
-    char buf[1024];
-    const ssize_t n = ::recv(fd_, buf, sizeof buf, 0);
-    if (n <= 0) return;
-    const double t = std::chrono::duration<double>(Clock::now().time_since_epoch()).count();
-    std::string text(buf, static_cast<std::size_t>(n));
-    std::size_t start = 0;
-    while (start < text.size()) {
-      const std::size_t end = std::min(text.find('\n', start), text.size());
-      messages.emplace_back(t, text.substr(start, end - start));
-      start = end + 1;
-    }
-  }
-  [[nodiscard]] bool has(const std::string& prefix) const {
-    return std::any_of(messages.begin(), messages.end(),
-                       [&](const auto& m) { return m.second.rfind(prefix, 0) == 0; });
-  }
-  std::vector<std::pair<double, std::string>> messages;
+/// The shipped SIL onboard config with S-NBV's planner file, as snbv_onboard loads them.
+auto shippedConfig() {
+  return loadOnboardConfig(std::string(SNBV_SOURCE_DIR) + "/config/sil_onboard.yaml",
+                           std::string(SNBV_SOURCE_DIR) + "/config/planner/snbv.yaml");
+}
 
- private:
-  std::string path_;
-  int fd_ = -1;
-  bool bound_ = false;
-};
+/// For a child snbv_onboard: its state in `state_dir`, snapshots loaded and saved or not,
+/// the planning budget and the stall and autopilot timeouts scaled for the build.
+void forChild(OnboardConfig& cfg, const std::string& state_dir, bool snapshots) {
+  cfg.service.state_dir = state_dir;
+  cfg.service.load_snapshot = snapshots;
+  cfg.service.save_snapshot = snapshots;
+  cfg.service.threads.planning.budget_s *= kScale;
+  cfg.service.stall_timeout_s *= kScale;
+  cfg.link.autopilot_timeout_s *= kScale;
+}
 
 /// A map snapshot of a few frames seen from the scene's start, so that the service starts
 /// mid-mission with something to plan on.
@@ -140,7 +109,7 @@ pid_t startOnboard(const std::string& config_file, const std::string& notify_soc
 // SIGTERM, then up to the unit's TimeoutStopSec (10 s; scaled like the planning budget in
 // sanitizer builds, since stopping waits for a plan in progress: TSan, loaded machine:
 // 10.3 s) for it to exit; SIGKILL after. True with its wait status when it exited by itself.
-bool stopOnboard(pid_t child, FakeServiceManager& manager, int& wstatus) {
+bool stopOnboard(pid_t child, testing::NotifySocket& manager, int& wstatus) {
   if (::kill(child, SIGTERM) != 0) return false;
   const auto sent = Clock::now();
   const auto stop_timeout = std::chrono::duration_cast<Clock::duration>(10s * kScale);
@@ -157,20 +126,14 @@ bool stopOnboard(pid_t child, FakeServiceManager& manager, int& wstatus) {
 TEST(SnbvOnboardProcess, NotifiesReadyStatusWatchdogAndStopsCleanlyOnSigterm) {
   snbv::testing::TempDir dir;
   ASSERT_FALSE(dir.path().empty());
-  auto loaded = loadOnboardConfig(std::string(SNBV_SOURCE_DIR) + "/config/sil_onboard.yaml",
-                                  std::string(SNBV_SOURCE_DIR) + "/config/planner/snbv.yaml");
+  auto loaded = shippedConfig();
   ASSERT_TRUE(loaded);
   OnboardConfig cfg = std::move(loaded).value();
   std::string error;
   auto world = snbv::testing::SilWorld::create({"collapsed_room", 0.0, 200.0, dir.path()}, cfg, error);
   ASSERT_TRUE(world) << error;
   cfg.link.emulated_bus = world->hubPath();
-  cfg.service.state_dir = dir.path() + "/state";
-  cfg.service.load_snapshot = true;
-  cfg.service.save_snapshot = true;
-  cfg.service.threads.planning.budget_s *= kScale;
-  cfg.service.stall_timeout_s *= kScale;
-  cfg.link.autopilot_timeout_s *= kScale;
+  forChild(cfg, dir.path() + "/state", true);
   const double watchdog_s = 1.0 * kScale;
   ASSERT_EQ(::mkdir(cfg.service.state_dir.c_str(), 0700), 0);
   const std::string snapshot = snapshotPath(cfg.service);
@@ -180,7 +143,7 @@ TEST(SnbvOnboardProcess, NotifiesReadyStatusWatchdogAndStopsCleanlyOnSigterm) {
   std::ofstream(config_file) << config::dumpYaml(onboardSchema(), &cfg);
   ASSERT_TRUE(world->start(nullptr));
 
-  FakeServiceManager manager(dir.path() + "/notify");
+  testing::NotifySocket manager(dir.path() + "/notify");
   ASSERT_TRUE(manager.bound());
   const std::string log_file = dir.path() + "/onboard.log";
   const pid_t child = startOnboard(config_file, manager.path(), log_file, watchdog_s);
@@ -198,7 +161,7 @@ TEST(SnbvOnboardProcess, NotifiesReadyStatusWatchdogAndStopsCleanlyOnSigterm) {
   // planning running) is mid-mission enough there.
   while (Clock::now() < deadline && !flying && !(kScale > 1.0 && manager.has("READY=1"))) {
     manager.poll();
-    for (const auto& m : manager.messages) {
+    for (const auto& m : manager.lines) {
       flying =
           flying || (m.second.rfind("STATUS=", 0) == 0 && m.second.find("link up") != std::string::npos &&
                      m.second.find("holding") == std::string::npos);
@@ -226,13 +189,13 @@ TEST(SnbvOnboardProcess, NotifiesReadyStatusWatchdogAndStopsCleanlyOnSigterm) {
 
   // STATUS names mode and target.
   bool status_ok = false;
-  for (const auto& m : manager.messages) {
+  for (const auto& m : manager.lines) {
     status_ok = status_ok || m.second.rfind("STATUS=mode search, target person (1/1), link up", 0) == 0;
   }
   EXPECT_TRUE(status_ok);
   // WATCHDOG=1 at half of WATCHDOG_USEC, never late enough to trip it.
   std::vector<double> dogs;
-  for (const auto& m : manager.messages) {
+  for (const auto& m : manager.lines) {
     if (m.second == "WATCHDOG=1") dogs.push_back(m.first);
   }
   ASSERT_GE(dogs.size(), 4u);
@@ -269,24 +232,18 @@ TEST(SnbvOnboardProcess, FatalSignalCommandsAHoldBeforeTheProcessDies) {
   for (const int signo : {SIGQUIT, SIGABRT}) {
     SCOPED_TRACE(signo == SIGQUIT ? "SIGQUIT" : "SIGABRT");
     snbv::testing::TempDir dir;
-    auto loaded = loadOnboardConfig(std::string(SNBV_SOURCE_DIR) + "/config/sil_onboard.yaml",
-                                    std::string(SNBV_SOURCE_DIR) + "/config/planner/snbv.yaml");
+    auto loaded = shippedConfig();
     ASSERT_TRUE(loaded);
     OnboardConfig cfg = std::move(loaded).value();
     std::string error;
     auto world = snbv::testing::SilWorld::create({"collapsed_room", 0.0, 200.0, dir.path()}, cfg, error);
     ASSERT_TRUE(world) << error;
     cfg.link.emulated_bus = world->hubPath();
-    cfg.service.state_dir = dir.path() + "/state";
-    cfg.service.load_snapshot = false;
-    cfg.service.save_snapshot = false;
-    cfg.service.threads.planning.budget_s *= kScale;
-    cfg.service.stall_timeout_s *= kScale;
-    cfg.link.autopilot_timeout_s *= kScale;
+    forChild(cfg, dir.path() + "/state", false);
     const std::string config_file = dir.path() + "/onboard.yaml";
     std::ofstream(config_file) << config::dumpYaml(onboardSchema(), &cfg);
     ASSERT_TRUE(world->start(nullptr));
-    FakeServiceManager manager(dir.path() + "/notify");
+    testing::NotifySocket manager(dir.path() + "/notify");
     ASSERT_TRUE(manager.bound());
     const std::string log_file = dir.path() + "/onboard.log";
     const pid_t child = startOnboard(config_file, manager.path(), log_file, 2.0 * kScale);
@@ -327,8 +284,7 @@ TEST(SnbvOnboardProcess, FatalSignalCommandsAHoldBeforeTheProcessDies) {
 TEST(SnbvOnboardProcess, FliesPx4OffboardOverUdp) {
   snbv::testing::TempDir dir;
   ASSERT_FALSE(dir.path().empty());
-  auto loaded = loadOnboardConfig(std::string(SNBV_SOURCE_DIR) + "/config/sil_onboard.yaml",
-                                  std::string(SNBV_SOURCE_DIR) + "/config/planner/snbv.yaml");
+  auto loaded = shippedConfig();
   ASSERT_TRUE(loaded);
   OnboardConfig cfg = std::move(loaded).value();
   // A free loopback port for the service (found by binding port 0, then given to it).
@@ -352,16 +308,11 @@ TEST(SnbvOnboardProcess, FliesPx4OffboardOverUdp) {
   cfg.link.transport = LinkTransportKind::kUdp;
   cfg.link.autopilot = AutopilotKind::kPx4;
   cfg.link.udp.bind = "127.0.0.1:" + service_port;
-  cfg.link.autopilot_timeout_s *= kScale;
-  cfg.service.state_dir = dir.path();
-  cfg.service.load_snapshot = false;
-  cfg.service.save_snapshot = false;
-  cfg.service.threads.planning.budget_s *= kScale;
-  cfg.service.stall_timeout_s *= kScale;
+  forChild(cfg, dir.path(), false);
   const std::string config_file = dir.path() + "/onboard.yaml";
   std::ofstream(config_file) << config::dumpYaml(onboardSchema(), &cfg);
   ASSERT_TRUE(world->start(nullptr));
-  FakeServiceManager manager(dir.path() + "/notify");
+  testing::NotifySocket manager(dir.path() + "/notify");
   ASSERT_TRUE(manager.bound());
   const std::string log_file = dir.path() + "/onboard.log";
   const pid_t child = startOnboard(config_file, manager.path(), log_file, 1.0 * kScale);
@@ -374,7 +325,7 @@ TEST(SnbvOnboardProcess, FliesPx4OffboardOverUdp) {
   const auto deadline = Clock::now() + 20s * kScale;
   while (Clock::now() < deadline && !up) {
     manager.poll();
-    for (const auto& m : manager.messages) {
+    for (const auto& m : manager.lines) {
       up = up || (m.second.rfind("STATUS=", 0) == 0 && m.second.find("link up") != std::string::npos);
     }
   }

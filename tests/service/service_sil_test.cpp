@@ -9,6 +9,7 @@
 #include <atomic>
 #include <cstdio>
 #include <cstdlib>
+#include <memory>
 #include <mutex>
 #include <optional>
 #include <string>
@@ -24,6 +25,7 @@
 #include "snbv/service/load_config.hpp"
 #include "snbv/service/service.hpp"
 #include "snbv/testing/allocation_counter.hpp"
+#include "snbv/testing/slow_build.hpp"
 
 namespace snbv {
 namespace {
@@ -33,13 +35,7 @@ using snbv::testing::threadAllocations;
 
 // Sanitizer builds run the same checks on a slower machine: budgets and timeouts scaled,
 // a slower camera, fewer cycles expected. The allocation and race checks are unchanged.
-#if defined(__SANITIZE_THREAD__)
-constexpr double kScale = 5.0;
-#elif defined(__SANITIZE_ADDRESS__)
-constexpr double kScale = 2.0;
-#else
-constexpr double kScale = 1.0;
-#endif
+constexpr double kScale = snbv::testing::slowdown(5.0, 2.0);
 constexpr bool kSlowBuild = kScale > 1.0;
 
 double envSeconds(const char* name, double fallback) {
@@ -400,41 +396,71 @@ TEST(ServiceSil, Issue15ReadyWithoutTheAutopilotLinkStateInStatusAndWatchdogFed)
   EXPECT_EQ(c.watchdog_withheld, 0u);
 }
 
+// The service flying the collapsed room in the SIL world over the emulated bus (mesh off),
+// as the Issue 15 fault tests start it, with a wait on its own clock scaled for the build.
+struct FlyingService {
+  snbv::testing::TempDir dir;
+  OnboardConfig cfg = silConfig();
+  std::string error;
+  std::unique_ptr<snbv::testing::SilWorld> world;
+  SteadyClock clock;
+  std::optional<EmulatedBusPort> bus;
+  FdLogSink sink{2};
+  std::optional<Logger> log;
+  std::optional<RecordingNotifier> notifier;
+  NullTelemetry telemetry;
+  std::unique_ptr<OnboardService> service;
+
+  /// World, bus and service up and flying; false with `error` saying what did not start.
+  bool start() {
+    if (dir.path().empty()) return fail("no temporary folder");
+    cfg.service.mesh_period_s = 0.0;
+    world = snbv::testing::SilWorld::create({"collapsed_room", kSlowBuild ? 2.0 : 5.0, 200.0, dir.path()},
+                                            cfg, error);
+    if (!world) return false;
+    bus.emplace(clock, world->hubPath(), dir.path() + "/companion");
+    log.emplace(clock, sink, 1024, LogLevel::kError);
+    notifier.emplace(clock);
+    ServiceDeps deps{&clock, &*bus, &*notifier, &telemetry, &*log, 1s, nullptr};
+    auto created = OnboardService::create(cfg, deps);
+    if (!created) return fail(created.error().message());
+    service = std::move(created).value();
+    if (!world->start(
+            [this](const DepthImage& d, const InstanceMasks& m) { (void)service->pushFrame(d, m); })) {
+      return fail("the SIL world did not start");
+    }
+    if (!bus->open().isOk()) return fail("the bus did not open");
+    return service->start().isOk() || fail("the service did not start");
+  }
+  /// Polls `pred` every `period` until it holds or limit_s (scaled for the build) passes.
+  template <class Pred>
+  bool waitFor(Pred pred, double limit_s, std::chrono::milliseconds period) {
+    const TimePoint end = clock.now() + fromSeconds(limit_s * kScale);
+    while (clock.now() < end) {
+      if (pred()) return true;
+      std::this_thread::sleep_for(period);
+    }
+    return false;
+  }
+
+ private:
+  bool fail(std::string what) {
+    error = std::move(what);
+    return false;
+  }
+};
+
 // Issue 15 fault test: the pilot switches out of GUIDED mid-trajectory (LOITER) and back.
 // While out the service flies nothing and plans nothing; back in GUIDED the first setpoint
 // the autopilot takes is a hold where the vehicle is (no point of the old trajectory), and
 // the planner replans from there before the service flies again.
 TEST(ServiceSil, Issue15PilotLeavesGuidedMidTrajectoryAndComesBackTheServiceReplans) {
-  snbv::testing::TempDir dir;
-  ASSERT_FALSE(dir.path().empty());
-  OnboardConfig cfg = silConfig();
-  cfg.service.mesh_period_s = 0.0;
-  std::string error;
-  auto world = snbv::testing::SilWorld::create({"collapsed_room", kSlowBuild ? 2.0 : 5.0, 200.0, dir.path()},
-                                               cfg, error);
-  ASSERT_TRUE(world) << error;
-  SteadyClock clock;
-  EmulatedBusPort bus(clock, world->hubPath(), dir.path() + "/companion");
-  FdLogSink sink(2);
-  Logger log(clock, sink, 1024, LogLevel::kError);
-  RecordingNotifier notifier(clock);
-  NullTelemetry telemetry;
-  ServiceDeps deps{&clock, &bus, &notifier, &telemetry, &log, 1s, nullptr};
-  auto service_r = OnboardService::create(cfg, deps);
-  ASSERT_TRUE(service_r) << service_r.error().message();
-  OnboardService& service = *service_r.value();
-  ASSERT_TRUE(
-      world->start([&](const DepthImage& d, const InstanceMasks& m) { (void)service.pushFrame(d, m); }));
-  ASSERT_TRUE(bus.open().isOk());
-  ASSERT_TRUE(service.start().isOk());
-  auto waitFor = [&](auto pred, double limit_s) {
-    const TimePoint end = clock.now() + fromSeconds(limit_s * kScale);
-    while (clock.now() < end) {
-      if (pred()) return true;
-      std::this_thread::sleep_for(20ms);
-    }
-    return false;
-  };
+  FlyingService f;
+  ASSERT_TRUE(f.start()) << f.error;
+  OnboardService& service = *f.service;
+  auto& world = f.world;
+  const OnboardConfig& cfg = f.cfg;
+  auto waitFor = [&](auto pred, double limit_s) { return f.waitFor(pred, limit_s, 20ms); };
   // Flying a trajectory.
   ASSERT_TRUE(
       waitFor([&] { return service.counters().setpoints_sent > 40 && !service.status().holding; }, 20.0));
@@ -466,36 +492,12 @@ TEST(ServiceSil, Issue15PilotLeavesGuidedMidTrajectoryAndComesBackTheServiceRepl
 // control thread sends a hold at the current position first and flies nothing else until
 // every thread is alive again; ArduPilot would not stop the vehicle for us.
 TEST(ServiceSil, Issue15OnAnOnboardFaultTheFirstThingSentIsAHold) {
-  snbv::testing::TempDir dir;
-  ASSERT_FALSE(dir.path().empty());
-  OnboardConfig cfg = silConfig();
-  cfg.service.mesh_period_s = 0.0;
-  std::string error;
-  auto world = snbv::testing::SilWorld::create({"collapsed_room", kSlowBuild ? 2.0 : 5.0, 200.0, dir.path()},
-                                               cfg, error);
-  ASSERT_TRUE(world) << error;
-  SteadyClock clock;
-  EmulatedBusPort bus(clock, world->hubPath(), dir.path() + "/companion");
-  FdLogSink sink(2);
-  Logger log(clock, sink, 1024, LogLevel::kError);
-  RecordingNotifier notifier(clock);
-  NullTelemetry telemetry;
-  ServiceDeps deps{&clock, &bus, &notifier, &telemetry, &log, 1s, nullptr};
-  auto service_r = OnboardService::create(cfg, deps);
-  ASSERT_TRUE(service_r) << service_r.error().message();
-  OnboardService& service = *service_r.value();
-  ASSERT_TRUE(
-      world->start([&](const DepthImage& d, const InstanceMasks& m) { (void)service.pushFrame(d, m); }));
-  ASSERT_TRUE(bus.open().isOk());
-  ASSERT_TRUE(service.start().isOk());
-  auto waitFor = [&](auto pred, double limit_s) {
-    const TimePoint end = clock.now() + fromSeconds(limit_s * kScale);
-    while (clock.now() < end) {
-      if (pred()) return true;
-      std::this_thread::sleep_for(10ms);
-    }
-    return false;
-  };
+  FlyingService f;
+  ASSERT_TRUE(f.start()) << f.error;
+  OnboardService& service = *f.service;
+  auto& world = f.world;
+  const OnboardConfig& cfg = f.cfg;
+  auto waitFor = [&](auto pred, double limit_s) { return f.waitFor(pred, limit_s, 10ms); };
   ASSERT_TRUE(
       waitFor([&] { return service.counters().setpoints_sent > 40 && !service.status().holding; }, 20.0));
   EXPECT_EQ(service.counters().failure_holds, 0u);

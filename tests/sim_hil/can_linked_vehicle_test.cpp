@@ -13,6 +13,7 @@
 
 #include "snbv/sim_hil/scene.hpp"
 #include "snbv/testing/allocation_counter.hpp"
+#include "snbv/testing/tick_runner.hpp"
 
 namespace snbv::sim {
 namespace {
@@ -26,7 +27,7 @@ double yawOf(const Eigen::Quaterniond& q) {
   return std::atan2(R(1, 0), R(0, 0));
 }
 
-struct Linked : ::testing::Test {
+struct Linked : ::testing::Test, snbv::testing::TickRunner<Linked> {
   ManualClock clock;
   VehicleDynamics dynamics{DynamicsConfig{}, Eigen::Vector3d(0.0, 0.0, 0.0), 0.0};
   // ArduPilot has no companion-loss failsafe; these tests switch on the one a user's Lua
@@ -53,19 +54,6 @@ struct Linked : ::testing::Test {
     if (vehicle->linkStats().setpoints_sent != sent) last_setpoint_tx = t;
   }
   TimePoint last_setpoint_tx{};  // when the link last streamed a setpoint
-  template <typename Pred>
-  bool runUntil(Pred pred, Duration limit) {
-    const TimePoint end = clock.now() + limit;
-    while (clock.now() < end) {
-      tick();
-      if (pred()) return true;
-    }
-    return false;
-  }
-  void run(Duration d) {
-    const TimePoint end = clock.now() + d;
-    while (clock.now() < end) tick();
-  }
   bool acked(std::uint16_t command) {
     mavlink::CommandAck a;
     return vehicle->link().lastAck(command, a) && a.result == mavlink::kResultAccepted;

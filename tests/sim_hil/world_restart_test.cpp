@@ -27,6 +27,8 @@
 #include "snbv/config/loader.hpp"
 #include "snbv/service/config_schema.hpp"
 #include "snbv/service/load_config.hpp"
+#include "snbv/testing/notify_socket.hpp"
+#include "snbv/testing/slow_build.hpp"
 
 namespace snbv {
 namespace {
@@ -36,66 +38,10 @@ using namespace std::chrono_literals;
 using SteadyTime = std::chrono::steady_clock;
 
 // Sanitizer builds run the onboard side several times slower: waits scaled.
-#if defined(__SANITIZE_THREAD__)
-constexpr double kScale = 4.0;
-#elif defined(__SANITIZE_ADDRESS__)
-constexpr double kScale = 2.0;
-#else
-constexpr double kScale = 1.0;
-#endif
+constexpr double kScale = testing::slowdown(4.0, 2.0);
 
-std::string readFile(const fs::path& p) {
-  std::ifstream in(p);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-/// The service manager's end of NOTIFY_SOCKET: collects the STATUS= lines.
-class NotifySocket {
- public:
-  explicit NotifySocket(std::string path) : path_(std::move(path)) {
-    fd_ = ::socket(AF_UNIX, SOCK_DGRAM | SOCK_CLOEXEC, 0);
-    sockaddr_un addr{};
-    addr.sun_family = AF_UNIX;
-    std::strncpy(addr.sun_path, path_.c_str(), sizeof addr.sun_path - 1);
-    bound_ = ::bind(fd_, reinterpret_cast<sockaddr*>(&addr), sizeof addr) == 0;
-    timeval tv{0, 20000};
-    ::setsockopt(fd_, SOL_SOCKET, SO_RCVTIMEO, &tv, sizeof tv);
-  }
-  ~NotifySocket() {
-    ::close(fd_);
-    ::unlink(path_.c_str());
-  }
-  [[nodiscard]] bool bound() const { return bound_; }
-  [[nodiscard]] const std::string& path() const { return path_; }
-  /// Reads what came; the latest STATUS text ("" before the first).
-  void poll() {
-    char buf[512];
-    while (true) {
-      const ssize_t n = ::recv(fd_, buf, sizeof buf - 1, 0);
-      if (n <= 0) return;
-      const std::string m(buf, static_cast<std::size_t>(n));
-      if (m.rfind("STATUS=", 0) == 0) statuses.push_back(m.substr(7));
-    }
-  }
-  /// Polls until the latest STATUS satisfies `pred` or `timeout` passes.
-  bool waitStatus(const std::function<bool(const std::string&)>& pred,
-                  std::chrono::duration<double> timeout) {
-    const auto until = SteadyTime::now() + timeout;
-    while (SteadyTime::now() < until) {
-      poll();
-      if (!statuses.empty() && pred(statuses.back())) return true;
-    }
-    return false;
-  }
-  std::vector<std::string> statuses;
-
- private:
-  std::string path_;
-  int fd_ = -1;
-  bool bound_ = false;
-};
+using testing::NotifySocket;
+using testing::readFile;
 
 bool linkUp(const std::string& status) {
   return status.find("link up") != std::string::npos;
@@ -203,7 +149,7 @@ TEST(SilWorldRestart, OnboardRejoinsTheRestartedWorldAndFliesOn) {
   pid_t first = world("600", "world1");
   ASSERT_GT(first, 0);
   ASSERT_TRUE(waitForHub()) << readFile(l.root / "world1.log");
-  NotifySocket notify((l.root / "notify").string());
+  NotifySocket notify((l.root / "notify").string(), 20ms);
   ASSERT_TRUE(notify.bound());
   const std::string onboard_log = (l.root / "onboard.log").string();
   pid_t onboard = spawn({SNBV_ONBOARD_EXE, "--config", l.onboard.string()}, onboard_log, notify.path());

@@ -32,18 +32,14 @@
 #include "snbv/mapping/mesh.hpp"
 #include "snbv/service/config_schema.hpp"
 #include "snbv/sim_hil/scene.hpp"
+#include "snbv/testing/slow_build.hpp"
 
 namespace snbv {
 namespace {
 
 namespace fs = std::filesystem;
 
-std::string readFile(const fs::path& p) {
-  std::ifstream in(p);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+using testing::readFile;
 
 /// A mission folder layout of its own (missions/, scenes/ → the shipped scenes, the onboard
 /// config with a bus path unique to this test) so parallel runs do not share a bus.

@@ -6,6 +6,7 @@
 #include <cstring>
 
 #include "marching_cubes_tables.hpp"
+#include "snbv/common/colour.hpp"
 
 namespace snbv::mapping {
 
@@ -14,46 +15,7 @@ static_assert(std::endian::native == std::endian::little, "PLY and snapshot writ
 std::array<std::uint8_t, 3> classColour(ClassId id) noexcept {
   if (id == kBackgroundClass) return {160, 160, 160};
   // Golden-ratio hue steps: neighbouring ids get distinct colours.
-  const float h = std::fmod(static_cast<float>(id) * 0.618034f, 1.0f) * 6.0f;
-  const int sector = static_cast<int>(h);
-  const float f = h - static_cast<float>(sector);
-  const float v = 0.95f, s = 0.8f;
-  const float p = v * (1.0f - s), q = v * (1.0f - s * f), t = v * (1.0f - s * (1.0f - f));
-  float r = v, g = t, b = p;
-  switch (sector % 6) {
-    case 0:
-      r = v;
-      g = t;
-      b = p;
-      break;
-    case 1:
-      r = q;
-      g = v;
-      b = p;
-      break;
-    case 2:
-      r = p;
-      g = v;
-      b = t;
-      break;
-    case 3:
-      r = p;
-      g = q;
-      b = v;
-      break;
-    case 4:
-      r = t;
-      g = p;
-      b = v;
-      break;
-    default:
-      r = v;
-      g = p;
-      b = q;
-      break;
-  }
-  const auto byte = [](float x) { return static_cast<std::uint8_t>(std::lround(x * 255.0f)); };
-  return {byte(r), byte(g), byte(b)};
+  return hsvToRgb(static_cast<double>(id) * 0.618034, 0.8, 0.95);
 }
 
 void appendBlockMesh(const SemanticTsdfMap& map, std::uint32_t slot, Mesh& mesh) {

@@ -6,6 +6,10 @@
 
 namespace snbv::testing {
 
+/// The COCO classes the planning tests place: the target (person) and a chair around it.
+inline constexpr ClassId kPerson = 1;
+inline constexpr ClassId kChair = 57;
+
 inline std::unique_ptr<mapping::SemanticTsdfMap> makeMap(double voxel_m = 0.1, std::int64_t blocks = 4096) {
   MappingConfig c;
   c.voxel_size_m = voxel_m;
