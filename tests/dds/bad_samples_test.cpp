@@ -17,7 +17,7 @@
 namespace snbv::dds {
 namespace {
 
-using namespace snbv::testing;  // FrameLink, loopbackConfig, makeFrame, waitUntil
+using namespace snbv::dds::testing;  // FrameLink, loopbackConfig, makeFrame, waitUntil
 
 /// Raw writers on the camera topics, bypassing FramePublisher's checks.
 struct RawCamera {

@@ -19,7 +19,7 @@
 namespace snbv::dds {
 namespace {
 
-using namespace snbv::testing;  // FrameLink, loopbackConfig, makeFrame, waitUntil
+using namespace snbv::dds::testing;  // FrameLink, loopbackConfig, makeFrame, waitUntil
 using Clock = std::chrono::steady_clock;
 
 #if defined(__SANITIZE_THREAD__)

@@ -14,7 +14,7 @@
 namespace snbv::dds {
 namespace {
 
-using namespace snbv::testing;  // FrameLink, loopbackConfig, makeFrame, waitUntil
+using namespace snbv::dds::testing;  // FrameLink, loopbackConfig, makeFrame, waitUntil
 
 struct Received {
   TimePoint stamp{};

@@ -423,7 +423,7 @@ struct FlyingService {
     notifier.emplace(clock);
     ServiceDeps deps{&clock, &*bus, &*notifier, &telemetry, &*log, 1s, nullptr};
     auto created = OnboardService::create(cfg, deps);
-    if (!created) return fail(created.error().message());
+    if (!created) return fail(std::string(created.error().message()));
     service = std::move(created).value();
     if (!world->start(
             [this](const DepthImage& d, const InstanceMasks& m) { (void)service->pushFrame(d, m); })) {
@@ -459,7 +459,6 @@ TEST(ServiceSil, Issue15PilotLeavesGuidedMidTrajectoryAndComesBackTheServiceRepl
   ASSERT_TRUE(f.start()) << f.error;
   OnboardService& service = *f.service;
   auto& world = f.world;
-  const OnboardConfig& cfg = f.cfg;
   auto waitFor = [&](auto pred, double limit_s) { return f.waitFor(pred, limit_s, 20ms); };
   // Flying a trajectory.
   ASSERT_TRUE(
