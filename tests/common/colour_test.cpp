@@ -4,7 +4,9 @@
 #include <gtest/gtest.h>
 
 #include <array>
+#include <cmath>
 #include <cstdint>
+#include <limits>
 
 namespace {
 
@@ -22,6 +24,10 @@ TEST(HsvToRgb, PrimariesSecondariesGreysAndWrap) {
   EXPECT_EQ(snbv::hsvToRgb(1.0 + 2.0 / 6.0, 1.0, 1.0), snbv::hsvToRgb(2.0 / 6.0, 1.0, 1.0));  // wraps
   EXPECT_EQ(snbv::hsvToRgb(-1.0 / 6.0, 1.0, 1.0), snbv::hsvToRgb(5.0 / 6.0, 1.0, 1.0));
   EXPECT_EQ(snbv::hsvToRgb(0.0, 2.0, 7.0), (Rgb{255, 0, 0}));  // clamped
+  // Not finite (a depth pixel without a return): a colour, not a read outside the table.
+  EXPECT_EQ(snbv::hsvToRgb(std::nan(""), 1.0, 1.0), (Rgb{255, 0, 0}));
+  EXPECT_EQ(snbv::hsvToRgb(std::numeric_limits<double>::infinity(), 1.0, 1.0), (Rgb{255, 0, 0}));
+  EXPECT_EQ(snbv::hsvToRgb(0.5, std::nan(""), std::nan("")), (Rgb{0, 0, 0}));
   // Halfway through the first sector: green at half.
   EXPECT_EQ(snbv::hsvToRgb(1.0 / 12.0, 1.0, 1.0), (Rgb{255, 128, 0}));
 }

@@ -6,10 +6,10 @@
 namespace snbv {
 
 std::array<std::uint8_t, 3> hsvToRgb(double h, double s, double v) noexcept {
-  s = std::clamp(s, 0.0, 1.0);
-  v = std::clamp(v, 0.0, 1.0);
-  h = (h - std::floor(h)) * 6.0;  // [0, 6): the sector of the hue circle and the place in it
-  const int sector = std::min(static_cast<int>(h), 5);
+  s = std::isfinite(s) ? std::clamp(s, 0.0, 1.0) : 0.0;
+  v = std::isfinite(v) ? std::clamp(v, 0.0, 1.0) : 0.0;
+  h = std::isfinite(h) ? (h - std::floor(h)) * 6.0 : 0.0;  // [0, 6): the hue circle's sector and place in it
+  const int sector = std::clamp(static_cast<int>(h), 0, 5);
   const double f = h - sector;
   const double p = v * (1.0 - s), q = v * (1.0 - s * f), t = v * (1.0 - s * (1.0 - f));
   const std::array<std::array<double, 3>, 6> rgb{
