@@ -124,6 +124,7 @@ struct IsStdArray<std::array<U, N>> : std::true_type {};
 template <typename T>
 class TypedSection : public Section {
  public:
+  using Struct = T;  ///< the struct this section describes
   using Section::Section;
 
   /// A rule across keys (see Section::Check). `test` returns "" when `object` is valid.
@@ -255,3 +256,16 @@ class TypedSection : public Section {
 };
 
 }  // namespace snbv::config
+
+// The schema entries of a key table (keys.hpp), in its order, added to TypedSection `s`.
+#define SNBV_CONFIG_ENTRY_KEY_(type, name, init, allowed, meaning) \
+  snbv_section_.add(#name, &SnbvStruct_::name) allowed.doc(meaning);
+#define SNBV_CONFIG_ENTRY_CHOICE_(type, name, init, words, meaning) \
+  snbv_section_.addChoice(#name, &SnbvStruct_::name, std::vector<std::pair<std::string, type>> words).doc(meaning);
+#define SNBV_CONFIG_ENTRY_SECTION_(type, name, init, schema) snbv_section_.addSection(#name, &SnbvStruct_::name, schema);
+#define SNBV_CONFIG_ENTRIES(s, TABLE)                                                    \
+  do {                                                                                 \
+    auto& snbv_section_ = (s);                                                         \
+    using SnbvStruct_ = typename std::remove_reference_t<decltype(snbv_section_)>::Struct; \
+    TABLE(SNBV_CONFIG_ENTRY_KEY_, SNBV_CONFIG_ENTRY_CHOICE_, SNBV_CONFIG_ENTRY_SECTION_)  \
+  } while (false)
