@@ -1,6 +1,8 @@
 # snbv onboard service. Every key has a default in code; this file states the ones a
-# deployment is expected to look at. `snbv_onboard --describe-config` lists every key
-# with its unit and range; `snbv_onboard --config FILE --print-config` shows the result.
+# deployment is expected to look at. A value here that differs from the code's default is
+# marked `# override:` with its reason (README.md "Configuration"; a test checks it).
+# `snbv_onboard --describe-config` lists every key with its meaning, unit, range and
+# default; `snbv_onboard --config FILE --print-config` shows the result.
 
 perception:
   camera:                 # RealSense D435-like (paper, Table 1)
@@ -33,12 +35,11 @@ link:
 
 service:
   targets: [person]       # COCO classes to find and acquire, in order
-  threads:                # 2-core companion: ingest on CPU 0 at SCHED_FIFO 20, control on CPU 1 at 50;
-                          # planning and telemetry (nice 5) take what is left on either CPU
-    ingest:    {period_s: 0.0,  budget_s: 0.030, cpu: 0, priority: 20}
-    planning:  {period_s: 0.0,  budget_s: 0.500, nice: 5}
-    control:   {period_s: 0.02, budget_s: 0.002, cpu: 1, priority: 50}
-    telemetry: {period_s: 0.1,  budget_s: 0.010, nice: 5}
+  threads:                # the code pins nothing; a 2-core companion:
+    ingest:    {period_s: 0.0,  budget_s: 0.030, cpu: 0, priority: 20}  # override: CPU 0 at SCHED_FIFO 20
+    planning:  {period_s: 0.0,  budget_s: 0.500, nice: 5}               # override: nice 5, takes what is left
+    control:   {period_s: 0.02, budget_s: 0.002, cpu: 1, priority: 50}  # override: CPU 1 at SCHED_FIFO 50
+    telemetry: {period_s: 0.1,  budget_s: 0.010, nice: 5}               # override: nice 5, takes what is left
   frame_queue_depth: 4
   max_frame_age_s: 0.5
   stall_timeout_s: 1.0    # below the unit's WatchdogSec=2s

@@ -55,8 +55,9 @@ snbv_test(common_test
   DEPS snbv::common)
 
 snbv_test(config_test
-  SOURCES config/loader_test.cpp
+  SOURCES config/loader_test.cpp config/shipped_files_test.cpp
   DEPS snbv::config snbv::service)
+target_compile_definitions(config_test PRIVATE SNBV_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 snbv_test(cli_test SOURCES apps/cli_test.cpp)
 add_dependencies(cli_test snbv_onboard snbv_candump)

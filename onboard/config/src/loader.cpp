@@ -35,7 +35,8 @@ struct Failure {
 
 class Walker {
  public:
-  explicit Walker(std::string file) : file_(std::move(file)) {}
+  explicit Walker(std::string file, std::vector<Setting>* settings = nullptr)
+      : file_(std::move(file)), settings_(settings) {}
 
   [[noreturn]] void fail(ErrorKind kind, const YAML::Node& at, const std::string& key,
                          std::string problem, std::string allowed) const {
@@ -219,6 +220,9 @@ class Walker {
     if (n.IsNull() && entry.kind != Kind::kSection) {
       fail(ErrorKind::kWrongType, key_node, path, "has no value", entry.allowed());
     }
+    if (settings_ != nullptr && entry.kind != Kind::kSection && entry.kind != Kind::kSectionList) {
+      settings_->push_back({path, key_node.Mark().line + 1});
+    }
     switch (entry.kind) {
       case Kind::kBool: {
         static const char* const kTrue[] = {"true", "True", "TRUE"};
@@ -275,6 +279,7 @@ class Walker {
   }
 
   std::string file_;
+  std::vector<Setting>* settings_;
 };
 
 }  // namespace
@@ -332,7 +337,7 @@ YAML::Node loadOneDocument(const std::string& text, int* second_line) {
 /// `need_settings`: a document that is empty, null or only comments is an error (a file
 /// meant to configure something that configures nothing is a mistake, not the defaults).
 Result<Loaded, ConfigError> loadDocument(std::string_view text, const std::string& name, const Section& schema,
-                                         void* object, bool need_settings) {
+                                         void* object, bool need_settings, std::vector<Setting>* settings = nullptr) {
   try {
     int second_line = 0;
     const YAML::Node doc = loadOneDocument(std::string(text), &second_line);
@@ -345,7 +350,7 @@ Result<Loaded, ConfigError> loadDocument(std::string_view text, const std::strin
       return Err{fileError(ErrorKind::kEmpty, name, "holds no settings (empty, or only comments)",
                            "a map with keys: " + schema.keyList())};
     }
-    Walker walker(name);
+    Walker walker(name, settings);
     if (doc.IsDefined()) walker.section(doc, schema, object, "");
     return Loaded{};
   } catch (const Failure& f) {
@@ -371,7 +376,12 @@ Result<Loaded, ConfigError> loadTextInto(std::string_view text, const std::strin
   return loadDocument(text, name, schema, object, false);
 }
 
-Result<Loaded, ConfigError> loadFileInto(const std::string& path, const Section& schema, void* object) {
+namespace {
+
+std::string scalarText(const Value& v);
+
+Result<Loaded, ConfigError> loadFile(const std::string& path, const Section& schema, void* object,
+                                     std::vector<Setting>* settings) {
   auto text = readBoundedFile(path, kMaxConfigFileBytes);
   if (!text) {
     const FileError& f = text.error();
@@ -381,7 +391,67 @@ Result<Loaded, ConfigError> loadFileInto(const std::string& path, const Section&
                                          "a regular YAML file of at most " + std::to_string(kMaxConfigFileBytes) +
                                              " bytes")};
   }
-  return loadDocument(text.value(), path, schema, object, true);
+  return loadDocument(text.value(), path, schema, object, true, settings);
+}
+
+/// The reason after "# override:" on `line`; empty when the line has no such mark.
+std::string overrideReason(const std::string& line) {
+  static constexpr std::string_view kMark = "# override:";
+  const std::size_t at = line.find(kMark);
+  if (at == std::string::npos) return {};
+  const std::size_t start = line.find_first_not_of(' ', at + kMark.size());
+  return start == std::string::npos ? std::string() : line.substr(start);
+}
+
+}  // namespace
+
+Result<Loaded, ConfigError> loadFileInto(const std::string& path, const Section& schema, void* object) {
+  return loadFile(path, schema, object, nullptr);
+}
+
+Result<Loaded, ConfigError> loadFileRecording(const std::string& path, const Section& schema, void* object,
+                                              std::vector<Setting>& settings) {
+  settings.clear();
+  return loadFile(path, schema, object, &settings);
+}
+
+std::vector<std::string> overrideProblemsOf(const std::string& path, const Section& schema, const void* loaded,
+                                            const void* defaults, const std::vector<Setting>& settings,
+                                            bool overrides_only, const std::vector<std::string>& exempt) {
+  std::vector<std::string> lines;
+  if (auto text = readBoundedFile(path, kMaxConfigFileBytes)) {
+    std::istringstream in(text.value());
+    for (std::string line; std::getline(in, line);) lines.push_back(line);
+  }
+  const auto reasonAt = [&lines](int line) {
+    return line >= 1 && static_cast<std::size_t>(line) <= lines.size() ? overrideReason(lines[static_cast<std::size_t>(line) - 1])
+                                                                        : std::string();
+  };
+  std::vector<std::string> problems;
+  std::map<int, bool> line_changes;  // line -> some key on it differs from its default
+  for (const Setting& s : settings) {
+    const KeyValue now = readKey(schema, loaded, s.key);
+    const KeyValue code = readKey(schema, defaults, s.key);
+    const bool differs = now.entry == nullptr || code.entry == nullptr || !(now.value == code.value);
+    line_changes[s.line] = line_changes[s.line] || differs;
+    const bool marked = !reasonAt(s.line).empty();
+    const std::string where = path + ":" + std::to_string(s.line) + ": " + s.key + ": ";
+    if (differs && !marked) {
+      problems.push_back(where + scalarText(now.value) + " differs from the code default " + scalarText(code.value) +
+                         " without '# override: <reason>' on its line");
+    } else if (!differs && overrides_only && !marked &&
+               std::find(exempt.begin(), exempt.end(), s.key) == exempt.end()) {
+      problems.push_back(where + "restates the code default " + scalarText(code.value) +
+                         " in a file of overrides only (remove it)");
+    }
+  }
+  for (const auto& [line, changes] : line_changes) {
+    if (!changes && !reasonAt(line).empty()) {
+      problems.push_back(path + ":" + std::to_string(line) + ": marked '# override:' but every key on the line has "
+                         "its code default (remove the mark, or the line)");
+    }
+  }
+  return problems;
 }
 
 namespace {

@@ -84,6 +84,18 @@ std::string Section::keyList() const {
   return out;
 }
 
+KeyValue readKey(const Section& schema, const void* object, std::string_view dotted) {
+  const std::size_t dot = dotted.find('.');
+  const Entry* e = schema.find(dotted.substr(0, dot));
+  if (e == nullptr) return {};
+  if (dot == std::string_view::npos) {
+    if (e->kind == Kind::kSection || e->kind == Kind::kSectionList) return {};
+    return {e, e->read(object)};
+  }
+  if (e->kind != Kind::kSection) return {};
+  return readKey(*e->child, e->cmember(object), dotted.substr(dot + 1));
+}
+
 Entry& Section::push(Entry e) {
   entries_.push_back(std::move(e));
   return entries_.back();

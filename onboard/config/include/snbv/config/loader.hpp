@@ -10,6 +10,7 @@
 
 #include <string>
 #include <string_view>
+#include <vector>
 
 #include "snbv/common/status.hpp"
 #include "snbv/config/schema.hpp"
@@ -65,6 +66,40 @@ template <typename T>
   auto r = loadTextInto(text, name, schema, &object);
   if (!r) return Err{std::move(r).error()};
   return object;
+}
+
+/// One value a config file sets: its dotted key ("rrt.seed") and the 1-based line of the key.
+struct Setting {
+  std::string key;
+  int line = 0;
+};
+
+/// loadFileInto that also lists the leaf values the file sets, in file order.
+[[nodiscard]] Result<Loaded, ConfigError> loadFileRecording(const std::string& path, const Section& schema,
+                                                            void* object, std::vector<Setting>& settings);
+
+/// The problems of `settings` (read from `path` into `loaded`) against `defaults`; see
+/// overrideProblems below, which calls it.
+[[nodiscard]] std::vector<std::string> overrideProblemsOf(const std::string& path, const Section& schema,
+                                                          const void* loaded, const void* defaults,
+                                                          const std::vector<Setting>& settings, bool overrides_only,
+                                                          const std::vector<std::string>& exempt);
+
+/// A shipped config file's values against the code defaults. A key whose value differs
+/// from its default must say so on its line with a comment `# override: <reason>`; a line
+/// so marked must change at least one default there (a stale mark is as wrong as a silent
+/// override). `overrides_only`: the file holds nothing but overrides (every key but those in
+/// `exempt` is marked), as the planner files do. Returns one message per problem, each
+/// naming file, line and key; empty when the file and the code agree. A file that does not
+/// load is one problem. For tests and tools; allocates freely.
+template <typename T>
+[[nodiscard]] std::vector<std::string> overrideProblems(const std::string& path, const TypedSection<T>& schema,
+                                                        const T& defaults, bool overrides_only,
+                                                        const std::vector<std::string>& exempt = {}) {
+  T loaded = defaults;
+  std::vector<Setting> settings;
+  if (auto r = loadFileRecording(path, schema, &loaded, settings); !r) return {r.error().message()};
+  return overrideProblemsOf(path, schema, &loaded, &defaults, settings, overrides_only, exempt);
 }
 
 /// The effective configuration as YAML (every key, defaults included, with units and

@@ -23,6 +23,7 @@
 #include <functional>
 #include <limits>
 #include <string>
+#include <string_view>
 #include <type_traits>
 #include <utility>
 #include <variant>
@@ -112,6 +113,14 @@ class Section {
   std::vector<Entry> entries_;
   std::vector<Check> checks_;
 };
+
+/// The value of leaf key `dotted` ("rrt.seed") of `object` described by `schema`; nullptr
+/// entry when there is no such leaf (or it lies inside a list of sections).
+struct KeyValue {
+  const Entry* entry = nullptr;
+  Value value;
+};
+[[nodiscard]] KeyValue readKey(const Section& schema, const void* object, std::string_view dotted);
 
 namespace detail {
 template <typename M>
