@@ -7,9 +7,11 @@
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
+#include <map>
 #include <sstream>
 #include <string>
 #include <utility>
+#include <vector>
 
 namespace {
 
@@ -84,6 +86,69 @@ TEST(SnbvOnboard, WithoutItsBusItStopsWithAMessage) {
 
 TEST(SnbvOnboard, SilConfigIsValid) {
   EXPECT_EQ(run(kOnboard + " --check --config " + kSource + "/config/sil_onboard.yaml").status, 0);
+}
+
+/// `--describe-config` rows: dotted key -> default as printed ("| `key` | allowed | default | meaning |").
+std::map<std::string, std::string> describedDefaults(const std::string& text) {
+  std::map<std::string, std::string> out;
+  std::istringstream in(text);
+  for (std::string line; std::getline(in, line);) {
+    if (line.rfind("| `", 0) != 0) continue;
+    const std::size_t key_end = line.find('`', 3);
+    const std::size_t allowed_end = line.find(" | ", key_end + 4);
+    const std::size_t default_end = line.find(" | ", allowed_end + 3);
+    if (key_end == std::string::npos || allowed_end == std::string::npos || default_end == std::string::npos) continue;
+    out[line.substr(3, key_end - 3)] = line.substr(allowed_end + 3, default_end - allowed_end - 3);
+  }
+  return out;
+}
+
+/// `--print-config` leaves: dotted key -> value as printed ("  key: value  # allowed").
+std::map<std::string, std::string> printedValues(const std::string& text) {
+  std::map<std::string, std::string> out;
+  std::vector<std::string> path;
+  std::istringstream in(text);
+  for (std::string line; std::getline(in, line);) {
+    const std::size_t indent = line.find_first_not_of(' ');
+    const std::size_t colon = line.find(':', indent);
+    if (indent == std::string::npos || colon == std::string::npos) continue;
+    path.resize(indent / 2);
+    const std::string key = line.substr(indent, colon - indent);
+    const std::size_t comment = line.find("  # ", colon);
+    const std::string value = line.substr(colon + 1, comment == std::string::npos ? std::string::npos : comment - colon - 1);
+    if (value.empty()) {  // a section: its keys follow, indented
+      path.push_back(key);
+      continue;
+    }
+    std::string dotted;
+    for (const auto& p : path) dotted += p + ".";
+    out[dotted + key] = value.substr(value.find_first_not_of(' '));
+  }
+  return out;
+}
+
+// Issue 20: what --describe-config calls a key's default is what a key no file sets
+// gets: every key, with an onboard file that sets one key and a planner file that sets
+// only its kind (the planner files hold overrides only).
+TEST(SnbvOnboard, DescribeConfigShowsTheValueAMissingKeyGets) {
+  const auto described = run(kOnboard + " --describe-config");
+  ASSERT_EQ(described.status, 0) << described.out;
+  const std::string file = ::testing::TempDir() + "snbv_one_key.yaml";
+  ASSERT_TRUE(writeFile(file, "mapping:\n  voxel_size_m: 0.10\n"));
+  const auto printed =
+      run(kOnboard + " --config " + file + " --planner " + kSource + "/config/planner/frontier.yaml --print-config");
+  ASSERT_EQ(printed.status, 0) << printed.out;
+  const auto defaults = describedDefaults(described.out);
+  auto values = printedValues(printed.out);
+  ASSERT_GT(defaults.size(), 150u);  // every leaf of the onboard schema
+  EXPECT_EQ(values.size(), defaults.size());
+  EXPECT_EQ(values.at("planning.kind"), "\"frontier\"");  // the one key the files set otherwise
+  values["planning.kind"] = defaults.at("planning.kind");
+  for (const auto& [key, value] : defaults) {
+    ASSERT_TRUE(values.count(key)) << key << " is described but not printed";
+    EXPECT_EQ(values.at(key), value) << key;
+  }
+  std::remove(file.c_str());
 }
 
 TEST(SnbvOnboard, BadCommandLine) { EXPECT_EQ(run(kOnboard + " --frobnicate").status, 64); }

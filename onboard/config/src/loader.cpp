@@ -430,6 +430,7 @@ std::vector<std::string> overrideProblemsOf(const std::string& path, const Secti
   std::vector<std::string> problems;
   std::map<int, bool> line_changes;  // line -> some key on it differs from its default
   for (const Setting& s : settings) {
+    if (std::find(exempt.begin(), exempt.end(), s.key) != exempt.end()) continue;
     const KeyValue now = readKey(schema, loaded, s.key);
     const KeyValue code = readKey(schema, defaults, s.key);
     const bool differs = now.entry == nullptr || code.entry == nullptr || !(now.value == code.value);
@@ -439,8 +440,7 @@ std::vector<std::string> overrideProblemsOf(const std::string& path, const Secti
     if (differs && !marked) {
       problems.push_back(where + scalarText(now.value) + " differs from the code default " + scalarText(code.value) +
                          " without '# override: <reason>' on its line");
-    } else if (!differs && overrides_only && !marked &&
-               std::find(exempt.begin(), exempt.end(), s.key) == exempt.end()) {
+    } else if (!differs && overrides_only && !marked) {
       problems.push_back(where + "restates the code default " + scalarText(code.value) +
                          " in a file of overrides only (remove it)");
     }

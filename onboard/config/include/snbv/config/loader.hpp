@@ -88,8 +88,8 @@ struct Setting {
 /// A shipped config file's values against the code defaults. A key whose value differs
 /// from its default must say so on its line with a comment `# override: <reason>`; a line
 /// so marked must change at least one default there (a stale mark is as wrong as a silent
-/// override). `overrides_only`: the file holds nothing but overrides (every key but those in
-/// `exempt` is marked), as the planner files do. Returns one message per problem, each
+/// override). `overrides_only`: the file holds nothing but overrides, as the planner files
+/// do. Keys in `exempt` are not checked (a planner file's `kind` names the file's planner). Returns one message per problem, each
 /// naming file, line and key; empty when the file and the code agree. A file that does not
 /// load is one problem. For tests and tools; allocates freely.
 template <typename T>
