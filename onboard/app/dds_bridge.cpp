@@ -53,11 +53,12 @@ void DdsTelemetry::status(const MissionStatus& status) noexcept {
   rep.target_index = static_cast<std::uint32_t>(status.target_index);
   rep.targets = reports_;
   rep.link_state = toString(status.link);
-  rep.frames_integrated = last_counters_.frames_integrated;
-  rep.frames_dropped = last_counters_.frames_dropped_full + last_counters_.frames_dropped_stale +
-                       last_counters_.frames_dropped_no_pose;
-  rep.plans = last_counters_.plans;
-  rep.overruns = last_counters_.plans_overrun;
+  // The counter rows that name a status field (snbv/service/counters.hpp), summed.
+  const StatusCounters sc = statusCounters(last_counters_);
+  rep.frames_integrated = sc.frames_integrated;
+  rep.frames_dropped = sc.frames_dropped;
+  rep.plans = sc.plans;
+  rep.overruns = sc.overruns;
   (void)pub_.publishStatus(rep);
 }
 

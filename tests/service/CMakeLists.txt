@@ -1,5 +1,5 @@
 snbv_test(service_test
-  SOURCES cycle_stats_test.cpp health_test.cpp notifier_test.cpp latest_test.cpp service_config_test.cpp
+  SOURCES cycle_stats_test.cpp counters_test.cpp health_test.cpp notifier_test.cpp latest_test.cpp service_config_test.cpp
           mesh_mirror_test.cpp pipeline_test.cpp
   DEPS snbv::service snbv::config)
 target_compile_definitions(service_test PRIVATE SNBV_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

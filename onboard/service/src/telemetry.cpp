@@ -1,6 +1,10 @@
 #include "snbv/service/telemetry.hpp"
 
+#include <algorithm>
 #include <cstdio>
+#include <cstring>
+#include <iterator>
+#include <type_traits>
 
 namespace snbv {
 
@@ -58,27 +62,82 @@ void LoggingTelemetry::counters(const ServiceCounters& c) noexcept {
   if (!first_ && now < next_) return;
   first_ = false;
   next_ = now + period_;
+  char line[LogRecord::kTextChars];
+  std::size_t next_row = 0;
+  while (formatCounters(c, &next_row, line, sizeof line) > 0) log_.log(LogLevel::kInfo, "counters", "%s", line);
   const auto& in = c.cycles[static_cast<std::size_t>(ServiceThread::kIngest)];
   const auto& pl = c.cycles[static_cast<std::size_t>(ServiceThread::kPlanning)];
   const auto& co = c.cycles[static_cast<std::size_t>(ServiceThread::kControl)];
   log_.log(LogLevel::kInfo, "telemetry",
-           "frames %llu in, %llu integrated, %llu full, %llu stale, %llu bad, %llu no pose (%llu gap); map %zu/%zu "
-           "blocks; plans %llu (%llu flown, %llu hold, %llu overrun); autopilot clock %+.4f s, %.1f ppm",
-           static_cast<unsigned long long>(c.frames_in), static_cast<unsigned long long>(c.frames_integrated),
-           static_cast<unsigned long long>(c.frames_dropped_full), static_cast<unsigned long long>(c.frames_dropped_stale),
-           static_cast<unsigned long long>(c.frames_rejected), static_cast<unsigned long long>(c.frames_dropped_no_pose),
-           static_cast<unsigned long long>(c.frames_pose_gap), c.map_blocks_in_use, c.map_blocks_capacity,
-           static_cast<unsigned long long>(c.plans), static_cast<unsigned long long>(c.plans_published),
-           static_cast<unsigned long long>(c.plans_hold), static_cast<unsigned long long>(c.plans_overrun),
-           c.clock_offset_s, c.clock_drift_ppm);
-  log_.log(LogLevel::kInfo, "telemetry",
            "p50/p99/max ms: ingest %.1f/%.1f/%.1f, planning %.0f/%.0f/%.0f, control %.2f/%.2f/%.2f; "
-           "overruns %llu/%llu/%llu; link %s, watchdog %llu sent %llu withheld",
+           "overruns %llu/%llu/%llu",
            in.p50_s * 1e3, in.p99_s * 1e3, in.max_s * 1e3, pl.p50_s * 1e3, pl.p99_s * 1e3, pl.max_s * 1e3,
            co.p50_s * 1e3, co.p99_s * 1e3, co.max_s * 1e3, static_cast<unsigned long long>(in.overruns),
-           static_cast<unsigned long long>(pl.overruns), static_cast<unsigned long long>(co.overruns),
-           toString(c.link_state), static_cast<unsigned long long>(c.watchdog_sent),
-           static_cast<unsigned long long>(c.watchdog_withheld));
+           static_cast<unsigned long long>(pl.overruns), static_cast<unsigned long long>(co.overruns));
+}
+
+StatusCounters statusCounters(const ServiceCounterValues& c) noexcept {
+  StatusCounters s;
+#define SNBV_COUNTER_TO_STATUS_(type, name, status, meaning) s.status += c.name;
+  SNBV_SERVICE_COUNTERS(SNBV_COUNTER_TO_STATUS_)
+#undef SNBV_COUNTER_TO_STATUS_
+  return s;
+}
+
+namespace {
+
+int formatValue(char* out, std::size_t size, const char* name, std::uint64_t v) noexcept {
+  return std::snprintf(out, size, "%s %llu", name, static_cast<unsigned long long>(v));
+}
+int formatValue(char* out, std::size_t size, const char* name, double v) noexcept {
+  return std::snprintf(out, size, "%s %.4g", name, v);
+}
+int formatValue(char* out, std::size_t size, const char* name, LinkState v) noexcept {
+  return std::snprintf(out, size, "%s %s", name, toString(v));
+}
+template <typename T>
+int formatValue(char* out, std::size_t size, const char* name, T v) noexcept
+  requires(std::is_integral_v<T> && !std::is_same_v<T, std::uint64_t>)
+{
+  return formatValue(out, size, name, static_cast<std::uint64_t>(v));
+}
+
+/// Row `i`'s "name value" into `out`; the characters it needs.
+int formatRow(const ServiceCounterValues& c, std::size_t i, char* out, std::size_t size) noexcept {
+  std::size_t row = 0;
+#define SNBV_COUNTER_FORMAT_(type, name, status, meaning) \
+  if (row++ == i) return formatValue(out, size, #name, c.name);
+  SNBV_SERVICE_COUNTERS(SNBV_COUNTER_FORMAT_)
+#undef SNBV_COUNTER_FORMAT_
+  return 0;
+}
+
+}  // namespace
+
+std::size_t formatCounters(const ServiceCounterValues& c, std::size_t* next, char* out, std::size_t size) noexcept {
+  constexpr std::size_t kRows = std::size(kServiceCounterRows);
+  if (size == 0) return 0;
+  out[0] = '\0';
+  std::size_t used = 0;
+  char pair[96];
+  while (*next < kRows) {
+    const int n = formatRow(c, *next, pair, sizeof pair);
+    if (n <= 0) break;
+    const std::size_t len = std::min(static_cast<std::size_t>(n), sizeof pair - 1);
+    const std::size_t sep = used == 0 ? 0 : 2;
+    if (used + sep + len + 1 > size) {
+      if (used > 0) break;  // the next record takes it
+      // A pair longer than a whole record: cut, so that the lines still advance.
+    }
+    const std::size_t room = size - 1 - used;
+    const std::size_t take = std::min(sep + len, room);
+    std::memcpy(out + used, ", ", std::min<std::size_t>(sep, take));
+    if (take > sep) std::memcpy(out + used + sep, pair, take - sep);
+    used += take;
+    out[used] = '\0';
+    ++*next;
+  }
+  return used;
 }
 
 void LoggingTelemetry::mesh(const mapping::Mesh& mesh) noexcept {
