@@ -32,7 +32,7 @@ endif()
 # Missions: the SIL world flying the onboard pipeline (the code that flies), with metrics.
 add_library(snbv_sim_mission STATIC src/mission_runner.cpp)
 target_include_directories(snbv_sim_mission PUBLIC include)
-target_link_libraries(snbv_sim_mission PUBLIC snbv::sim_hil snbv::service
+target_link_libraries(snbv_sim_mission PUBLIC snbv::sim_hil snbv::onboard_config
                       PRIVATE snbv_sim_autopilot snbv_warnings nlohmann_json::nlohmann_json)
 add_library(snbv::sim_mission ALIAS snbv_sim_mission)
 
@@ -56,6 +56,6 @@ if(NOT SNBV_PLOT_PYTHON)
 endif()
 
 snbv_executable(snbv_sil SOURCES app/main.cpp app/render.cpp app/world.cpp app/mission_setup.cpp app/compare.cpp app/plots.cpp app/process.cpp
-                DEPS snbv::sim_hil snbv::sim_mission snbv::service snbv::dds snbv::sim_autopilot snbv::version)
+                DEPS snbv::sim_hil snbv::sim_mission snbv::onboard_config snbv::dds snbv::sim_autopilot snbv::version)
 set_source_files_properties(app/plots.cpp PROPERTIES COMPILE_DEFINITIONS
   "SNBV_PLOT_PYTHON=\"${SNBV_PLOT_PYTHON}\";SNBV_TOOLS_DIR=\"${PROJECT_SOURCE_DIR}/tools\"")

@@ -56,7 +56,7 @@ snbv_test(common_test
 
 snbv_test(config_test
   SOURCES config/loader_test.cpp config/shipped_files_test.cpp
-  DEPS snbv::config snbv::service)
+  DEPS snbv::config snbv::onboard_config)
 target_compile_definitions(config_test PRIVATE SNBV_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 snbv_test(cli_test SOURCES apps/cli_test.cpp)

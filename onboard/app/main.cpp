@@ -32,7 +32,7 @@
 #include "snbv/planning/config_schema.hpp"
 #include "snbv/service/budget.hpp"
 #include "snbv/service/config_schema.hpp"
-#include "snbv/service/load_config.hpp"
+#include "snbv/onboard_config/onboard_config.hpp"
 #include "snbv/service/notifier.hpp"
 #include "snbv/service/service.hpp"
 #include "snbv/msgs/coco.hpp"

@@ -6,7 +6,7 @@
 #include "snbv/config/loader.hpp"
 #include "snbv/msgs/coco.hpp"
 #include "snbv/service/budget.hpp"
-#include "snbv/service/load_config.hpp"
+#include "snbv/onboard_config/onboard_config.hpp"
 #include "snbv/sim_hil/mission_runner.hpp"
 
 namespace {

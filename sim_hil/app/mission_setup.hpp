@@ -6,7 +6,7 @@
 #include <filesystem>
 #include <string>
 
-#include "snbv/service/onboard_config.hpp"
+#include "snbv/onboard_config/onboard_config.hpp"
 #include "snbv/sim_hil/mission_schema.hpp"
 #include "snbv/sim_hil/scene.hpp"
 

@@ -11,7 +11,7 @@
 
 #include "snbv/common/bounded_file.hpp"
 #include "snbv/service/config_schema.hpp"
-#include "snbv/service/load_config.hpp"
+#include "snbv/onboard_config/onboard_config.hpp"
 
 namespace {
 

@@ -11,6 +11,7 @@
 
 #include "snbv/config/loader.hpp"
 #include "snbv/planning/config_schema.hpp"
+#include "snbv/onboard_config/onboard_config.hpp"
 #include "snbv/service/config_schema.hpp"
 
 namespace snbv {

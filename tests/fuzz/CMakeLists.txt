@@ -16,7 +16,7 @@ set(src ${PROJECT_SOURCE_DIR})
 set(fuzz_flags -std=c++20 -O1 -g -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=all
     -isystem /usr/include/eigen3)
 foreach(dir onboard/common onboard/config onboard/msgs onboard/mapping onboard/perception onboard/planning
-            onboard/service onboard/dds firmware_bridge)
+            onboard/service onboard/dds onboard/app firmware_bridge)
   list(APPEND fuzz_flags -I${src}/${dir}/include)
 endforeach()
 if(SNBV_BUILD_SIL)  # the mission and scene targets; the onboard-only build names nothing of sim_hil/
@@ -49,10 +49,11 @@ function(snbv_fuzz name)
 endfunction()
 
 find_package(yaml-cpp REQUIRED)
-# The onboard file: every module's schema and the service's load-time rules, as the
-# service links them; the planner's and map's size arithmetic from the gcc libraries.
+# The onboard file: every module's schema and the service's load-time rules, as
+# snbv_onboard links them; the planner's and map's size arithmetic from the gcc libraries.
 snbv_fuzz(config_onboard MAX_LEN 16384
-  SOURCES ${config_sources} ${src}/onboard/service/src/config_schema.cpp ${src}/onboard/service/src/budget.cpp
+  SOURCES ${config_sources} ${src}/onboard/app/src/onboard_config.cpp
+          ${src}/onboard/service/src/config_schema.cpp ${src}/onboard/service/src/budget.cpp
           ${src}/onboard/mapping/src/config_schema.cpp ${src}/onboard/perception/src/config_schema.cpp
           ${src}/onboard/msgs/src/coco.cpp ${src}/onboard/planning/src/config_schema.cpp
           ${src}/firmware_bridge/src/config_schema.cpp ${src}/onboard/dds/src/config_schema.cpp

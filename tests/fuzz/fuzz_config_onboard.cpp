@@ -13,6 +13,7 @@
 #include "snbv/config/loader.hpp"
 #include "snbv/planning/config_schema.hpp"
 #include "snbv/service/budget.hpp"
+#include "snbv/onboard_config/onboard_config.hpp"
 #include "snbv/service/config_schema.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {

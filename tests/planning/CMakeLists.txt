@@ -9,7 +9,7 @@ if(SNBV_BUILD_BENCHMARKS AND SNBV_BUILD_SIL)
   # mission runner); the maps are cached beside the binary.
   add_executable(planning_benchmark planning_benchmark.cpp)
   target_link_libraries(planning_benchmark PRIVATE snbv_warnings snbv::planning snbv::mapping snbv::sim_mission
-                        snbv::service snbv::config snbv::version)
+                        snbv::onboard_config snbv::config snbv::version)
   target_compile_definitions(planning_benchmark PRIVATE SNBV_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                              SNBV_BENCH_MAP_DIR="${CMAKE_CURRENT_BINARY_DIR}/planning_maps")
 endif()

@@ -36,7 +36,7 @@
 #include "snbv/mapping/snapshot.hpp"
 #include "snbv/msgs/coco.hpp"
 #include "snbv/planning/nbv_planner.hpp"
-#include "snbv/service/load_config.hpp"
+#include "snbv/onboard_config/onboard_config.hpp"
 #include "snbv/sim_hil/mission_runner.hpp"
 #include "snbv/sim_hil/mission_schema.hpp"
 #include "snbv/sim_hil/scene.hpp"

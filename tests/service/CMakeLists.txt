@@ -1,7 +1,7 @@
 snbv_test(service_test
   SOURCES cycle_stats_test.cpp counters_test.cpp health_test.cpp notifier_test.cpp latest_test.cpp service_config_test.cpp
           mesh_mirror_test.cpp pipeline_test.cpp
-  DEPS snbv::service snbv::config)
+  DEPS snbv::onboard_config snbv::config)
 target_compile_definitions(service_test PRIVATE SNBV_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 # The unit must pass `systemd-analyze verify` with no output at all (it exits 0 even on
@@ -16,7 +16,7 @@ if(SNBV_BUILD_SIL)
   # emulated CAN bus) in real time on its own thread.
   add_library(snbv_service_sil_world STATIC support/sil_world.cpp)
   target_include_directories(snbv_service_sil_world PUBLIC support)
-  target_link_libraries(snbv_service_sil_world PUBLIC snbv::sim_hil snbv::sim_autopilot snbv::service
+  target_link_libraries(snbv_service_sil_world PUBLIC snbv::sim_hil snbv::sim_autopilot snbv::onboard_config
                       PRIVATE snbv::sim_mission snbv_warnings)
   target_compile_definitions(snbv_service_sil_world PRIVATE SNBV_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
@@ -46,7 +46,7 @@ endif()
 
 # snbv_onboard as a process against an emulated CAN hub: every accepted config runs below
 # its memory budget, one instance per state directory and node, SIGHUP, snapshots kept.
-snbv_test(reliability_test SOURCES reliability_test.cpp DEPS snbv::service snbv::config)
+snbv_test(reliability_test SOURCES reliability_test.cpp DEPS snbv::onboard_config snbv::config)
 add_dependencies(reliability_test snbv_onboard)
 target_include_directories(reliability_test PRIVATE ${PROJECT_SOURCE_DIR}/tests/firmware_bridge)
 target_compile_definitions(reliability_test PRIVATE SNBV_SOURCE_DIR="${PROJECT_SOURCE_DIR}"

@@ -17,7 +17,7 @@
 #include "snbv/dds/frames.hpp"
 #include "snbv/dds/participant.hpp"
 #include "snbv/firmware_bridge/emulated_bus.hpp"
-#include "snbv/service/load_config.hpp"
+#include "snbv/onboard_config/onboard_config.hpp"
 #include "snbv/service/service.hpp"
 #include "snbv/service/telemetry.hpp"
 #include "test_frame.hpp"

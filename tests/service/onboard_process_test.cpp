@@ -28,7 +28,7 @@
 #include "snbv/firmware_bridge/udp_transport.hpp"
 #include "snbv/mapping/snapshot.hpp"
 #include "snbv/service/config_schema.hpp"
-#include "snbv/service/load_config.hpp"
+#include "snbv/onboard_config/onboard_config.hpp"
 #include "snbv/service/pipeline.hpp"
 #include "snbv/service/service.hpp"
 

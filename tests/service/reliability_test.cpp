@@ -27,7 +27,7 @@
 #include "snbv/planning/config_schema.hpp"
 #include "snbv/service/budget.hpp"
 #include "snbv/service/config_schema.hpp"
-#include "snbv/service/load_config.hpp"
+#include "snbv/onboard_config/onboard_config.hpp"
 #include "snbv/service/service.hpp"
 #include "snbv/service/state_dir.hpp"
 #include "temp_dir.hpp"

@@ -16,7 +16,7 @@
 #include "snbv/config/loader.hpp"
 #include "snbv/firmware_bridge/emulated_bus.hpp"
 #include "snbv/service/config_schema.hpp"
-#include "snbv/service/load_config.hpp"
+#include "snbv/onboard_config/onboard_config.hpp"
 #include "snbv/service/service.hpp"
 #include "snbv/version/cli.hpp"
 

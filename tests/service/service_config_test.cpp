@@ -6,6 +6,7 @@
 
 #include "snbv/config/loader.hpp"
 #include "snbv/service/budget.hpp"
+#include "snbv/onboard_config/onboard_config.hpp"
 #include "snbv/service/config_schema.hpp"
 #include "snbv/service/service.hpp"
 

@@ -20,7 +20,7 @@
 #include "snbv/config/loader.hpp"
 #include "snbv/firmware_bridge/emulated_bus.hpp"
 #include "snbv/service/config_schema.hpp"
-#include "snbv/service/load_config.hpp"
+#include "snbv/onboard_config/onboard_config.hpp"
 #include "snbv/service/frame_queue.hpp"
 #include "snbv/service/service.hpp"
 #include "snbv/testing/allocation_counter.hpp"

@@ -62,7 +62,7 @@ endif()
 
 # The SIL world as its own process (snbv_sil world): frames over DDS, autopilot on the bus.
 snbv_test(sim_world_test SOURCES world_test.cpp ${PROJECT_SOURCE_DIR}/tests/dds/tsan_suppressions.cpp
-  DEPS snbv::dds snbv::firmware_bridge snbv::service snbv::config snbv::sim_hil snbv::mapping)
+  DEPS snbv::dds snbv::firmware_bridge snbv::onboard_config snbv::config snbv::sim_hil snbv::mapping)
 add_dependencies(sim_world_test snbv_sil)
 target_include_directories(sim_world_test PRIVATE ${PROJECT_SOURCE_DIR}/tests/dds)
 target_compile_definitions(sim_world_test PRIVATE SNBV_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
@@ -107,7 +107,7 @@ set_tests_properties(snbv_sil_compare_bad_planner PROPERTIES
 # The world process restarted mid-mission: the onboard side re-joins the new hub and flies
 # on (both as child processes; also under TSan, toolchain/test.sh).
 snbv_test(world_restart_test SOURCES world_restart_test.cpp ${PROJECT_SOURCE_DIR}/tests/dds/tsan_suppressions.cpp
-  DEPS snbv::dds snbv::service snbv::config)
+  DEPS snbv::dds snbv::onboard_config snbv::config)
 add_dependencies(world_restart_test snbv_sil snbv_onboard)
 target_include_directories(world_restart_test PRIVATE ${PROJECT_SOURCE_DIR}/tests/dds)
 target_compile_definitions(world_restart_test PRIVATE SNBV_SOURCE_DIR="${PROJECT_SOURCE_DIR}"

@@ -12,7 +12,7 @@
 #include <nlohmann/json.hpp>
 
 #include "snbv/config/loader.hpp"
-#include "snbv/service/load_config.hpp"
+#include "snbv/onboard_config/onboard_config.hpp"
 #include "snbv/sim_hil/mission_runner.hpp"
 #include "snbv/sim_hil/mission_schema.hpp"
 

@@ -26,7 +26,7 @@
 #include "loopback_env.hpp"
 #include "snbv/config/loader.hpp"
 #include "snbv/service/config_schema.hpp"
-#include "snbv/service/load_config.hpp"
+#include "snbv/onboard_config/onboard_config.hpp"
 
 namespace snbv {
 namespace {

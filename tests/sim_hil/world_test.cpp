@@ -30,6 +30,7 @@
 #include "snbv/common/system_time.hpp"
 #include "snbv/dds/telemetry.hpp"
 #include "snbv/mapping/mesh.hpp"
+#include "snbv/onboard_config/onboard_config.hpp"
 #include "snbv/service/config_schema.hpp"
 #include "snbv/sim_hil/scene.hpp"
 

@@ -45,23 +45,9 @@ const config::TypedSection<DdsCameraInputConfig>& cameraInputSchema() {
   return schema;
 }
 
-const config::TypedSection<TopicQos>& topicQosSchema() {
-  static const auto schema = [] {
-    config::TypedSection<TopicQos> s("qos", "Our reader's or writer's QoS on one topic");
-    SNBV_CONFIG_ENTRIES(s, SNBV_TOPIC_QOS_KEYS);
-    return s;
-  }();
-  return schema;
-}
+SNBV_CONFIG_SCHEMA(topicQosSchema, TopicQos, SNBV_TOPIC_QOS_KEYS, "qos", "Our reader's or writer's QoS on one topic")
 
-const config::TypedSection<DdsQosConfig>& qosSchema() {
-  static const auto schema = [] {
-    config::TypedSection<DdsQosConfig> s("qos", "Every topic's QoS (defaults: realsense2_camera 4.x and rclcpp's)");
-    SNBV_CONFIG_ENTRIES(s, SNBV_DDS_QOS_KEYS);
-    return s;
-  }();
-  return schema;
-}
+SNBV_CONFIG_SCHEMA(qosSchema, DdsQosConfig, SNBV_DDS_QOS_KEYS, "qos", "Every topic's QoS (defaults: realsense2_camera 4.x and rclcpp's)")
 
 const config::TypedSection<DdsSecurityConfig>& securitySchema() {
   static const auto schema = [] {

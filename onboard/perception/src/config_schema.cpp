@@ -33,23 +33,8 @@ const config::TypedSection<DepthSegmentationConfig>& depthSegmentationSchema() {
   return schema;
 }
 
-const config::TypedSection<SemanticAssociationConfig>& semanticAssociationSchema() {
-  static const auto schema = [] {
-    using C = SemanticAssociationConfig;
-    config::TypedSection<C> s("association", "Mask/segment association and the global instance table");
-    SNBV_CONFIG_ENTRIES(s, SNBV_SEMANTIC_ASSOCIATION_KEYS);
-    return s;
-  }();
-  return schema;
-}
+SNBV_CONFIG_SCHEMA(semanticAssociationSchema, SemanticAssociationConfig, SNBV_SEMANTIC_ASSOCIATION_KEYS, "association", "Mask/segment association and the global instance table")
 
-const config::TypedSection<PerceptionConfig>& perceptionSchema() {
-  static const auto schema = [] {
-    config::TypedSection<PerceptionConfig> s("perception", "Camera model and instance-mask intake");
-    SNBV_CONFIG_ENTRIES(s, SNBV_PERCEPTION_KEYS);
-    return s;
-  }();
-  return schema;
-}
+SNBV_CONFIG_SCHEMA(perceptionSchema, PerceptionConfig, SNBV_PERCEPTION_KEYS, "perception", "Camera model and instance-mask intake")
 
 }  // namespace snbv

@@ -7,14 +7,7 @@ namespace snbv {
 
 namespace {
 
-const config::TypedSection<RrtConfig>& rrtSchema() {
-  static const auto schema = [] {
-    config::TypedSection<RrtConfig> s("rrt", "RRT* candidate tree in observed free space");
-    SNBV_CONFIG_ENTRIES(s, SNBV_RRT_KEYS);
-    return s;
-  }();
-  return schema;
-}
+SNBV_CONFIG_SCHEMA(rrtSchema, RrtConfig, SNBV_RRT_KEYS, "rrt", "RRT* candidate tree in observed free space")
 
 const config::TypedSection<BoundsConfig>& boundsSchema() {
   static const auto schema = [] {
@@ -31,69 +24,20 @@ const config::TypedSection<BoundsConfig>& boundsSchema() {
   return schema;
 }
 
-const config::TypedSection<GainConfig>& gainSchema() {
-  static const auto schema = [] {
-    config::TypedSection<GainConfig> s("gain", "Visibility and semantic gains (paper eqs. 1-7)");
-    SNBV_CONFIG_ENTRIES(s, SNBV_GAIN_KEYS);
-    return s;
-  }();
-  return schema;
-}
+SNBV_CONFIG_SCHEMA(gainSchema, GainConfig, SNBV_GAIN_KEYS, "gain", "Visibility and semantic gains (paper eqs. 1-7)")
 
-const config::TypedSection<YawConfig>& yawSchema() {
-  static const auto schema = [] {
-    config::TypedSection<YawConfig> s("yaw", "Heading of each candidate view");
-    SNBV_CONFIG_ENTRIES(s, SNBV_YAW_KEYS);
-    return s;
-  }();
-  return schema;
-}
+SNBV_CONFIG_SCHEMA(yawSchema, YawConfig, SNBV_YAW_KEYS, "yaw", "Heading of each candidate view")
 
-const config::TypedSection<TerminationConfig>& terminationSchema() {
-  static const auto schema = [] {
-    config::TypedSection<TerminationConfig> s("termination", "Acquisition termination (Algorithm 1)");
-    SNBV_CONFIG_ENTRIES(s, SNBV_TERMINATION_KEYS);
-    return s;
-  }();
-  return schema;
-}
+SNBV_CONFIG_SCHEMA(terminationSchema, TerminationConfig, SNBV_TERMINATION_KEYS, "termination", "Acquisition termination (Algorithm 1)")
 
-const config::TypedSection<LimitsConfig>& limitsSchema() {
-  static const auto schema = [] {
-    config::TypedSection<LimitsConfig> s("limits", "Vehicle limits (paper, Table 1)");
-    SNBV_CONFIG_ENTRIES(s, SNBV_LIMITS_KEYS);
-    return s;
-  }();
-  return schema;
-}
+SNBV_CONFIG_SCHEMA(limitsSchema, LimitsConfig, SNBV_LIMITS_KEYS, "limits", "Vehicle limits (paper, Table 1)")
 
-const config::TypedSection<RhNbvConfig>& rhnbvSchema() {
-  static const auto schema = [] {
-    config::TypedSection<RhNbvConfig> s("rhnbv", "RH-NBV baseline (Bircher et al. 2016)");
-    SNBV_CONFIG_ENTRIES(s, SNBV_RHNBV_KEYS);
-    return s;
-  }();
-  return schema;
-}
+SNBV_CONFIG_SCHEMA(rhnbvSchema, RhNbvConfig, SNBV_RHNBV_KEYS, "rhnbv", "RH-NBV baseline (Bircher et al. 2016)")
 
-const config::TypedSection<FrontierConfig>& frontierSchema() {
-  static const auto schema = [] {
-    config::TypedSection<FrontierConfig> s("frontier", "Frontier baseline (Yoder & Scherer 2016)");
-    SNBV_CONFIG_ENTRIES(s, SNBV_FRONTIER_KEYS);
-    return s;
-  }();
-  return schema;
-}
+SNBV_CONFIG_SCHEMA(frontierSchema, FrontierConfig, SNBV_FRONTIER_KEYS, "frontier", "Frontier baseline (Yoder & Scherer 2016)")
 
 }  // namespace
 
-const config::TypedSection<PlanningConfig>& planningSchema() {
-  static const auto schema = [] {
-    config::TypedSection<PlanningConfig> s("planning", "Semantic-aware NBV planner");
-    SNBV_CONFIG_ENTRIES(s, SNBV_PLANNING_KEYS);
-    return s;
-  }();
-  return schema;
-}
+SNBV_CONFIG_SCHEMA(planningSchema, PlanningConfig, SNBV_PLANNING_KEYS, "planning", "Semantic-aware NBV planner")
 
 }  // namespace snbv

@@ -13,7 +13,6 @@
 
 #include "snbv/mapping/map.hpp"
 #include "snbv/planning/nbv_planner.hpp"
-#include "snbv/service/config_schema.hpp"
 
 namespace snbv {
 
@@ -40,7 +39,7 @@ std::string hertz(double hz) {
 }
 
 /// What the memory message says, whichever key it names.
-std::string memoryProblem(const OnboardConfig& c, const MemoryBudget& b) {
+std::string memoryProblem(const OnboardServiceConfig& c, const MemoryBudget& b) {
   return "needs " + mib(b.total_bytes) + " (map pool " + mib(b.map_pool_bytes) +
          " from mapping.pool_blocks " + std::to_string(c.mapping.pool_blocks) + ", planning grids " +
          mib(b.planning_grid_bytes) + " from planning.bounds, frames " + mib(b.frame_bytes) +
@@ -53,7 +52,7 @@ enum class Part { kMap, kPlanning, kFrames, kMesh };
 
 /// The check for one part: fails when the total is above the ceiling and this part is
 /// the largest (so that the message names the key most worth changing).
-std::string memoryCheck(const OnboardConfig& c, Part part) {
+std::string memoryCheck(const OnboardServiceConfig& c, Part part) {
   const MemoryBudget b = memoryBudget(c);
   if (b.total_bytes <= b.ceiling_bytes) return {};
   const std::array<double, 4> parts{b.map_pool_bytes, b.planning_grid_bytes, b.frame_bytes, b.mesh_bytes};
@@ -62,12 +61,12 @@ std::string memoryCheck(const OnboardConfig& c, Part part) {
 }
 
 /// The interval of the setpoint stream: the control thread's period when it has one.
-double controlInterval(const OnboardConfig& c) {
+double controlInterval(const OnboardServiceConfig& c) {
   const double period = c.service.threads.control.period_s;
   return period > 0.0 ? period : 1.0 / c.link.setpoint_rate_hz;
 }
 
-std::string controlRateCheck(const OnboardConfig& c) {
+std::string controlRateCheck(const OnboardServiceConfig& c) {
   const double period = c.service.threads.control.period_s;
   const double setpoint_s = 1.0 / c.link.setpoint_rate_hz;
   if (period > setpoint_s * (1.0 + 1e-9)) {
@@ -82,7 +81,7 @@ std::string controlRateCheck(const OnboardConfig& c) {
   return {};
 }
 
-std::string autopilotTimeoutCheck(const OnboardConfig& c) {
+std::string autopilotTimeoutCheck(const OnboardServiceConfig& c) {
   // The link is serviced once per control cycle: a stream timeout shorter than two
   // cycles would call the link lost between two reads of a healthy stream.
   const double interval = controlInterval(c);
@@ -93,7 +92,7 @@ std::string autopilotTimeoutCheck(const OnboardConfig& c) {
   return {};
 }
 
-std::string frameSizeCheck(const OnboardConfig& c) {
+std::string frameSizeCheck(const OnboardServiceConfig& c) {
   const CameraConfig& k = c.perception.camera;
   if (k.depth_width_px > c.mapping.max_image_width_px || k.depth_height_px > c.mapping.max_image_height_px) {
     return std::to_string(k.depth_width_px) + "x" + std::to_string(k.depth_height_px) +
@@ -145,7 +144,7 @@ std::string stateDirProblem(const std::string& dir) {
   }
 }
 
-MemoryBudget memoryBudget(const OnboardConfig& c) noexcept {
+MemoryBudget memoryBudget(const OnboardServiceConfig& c) noexcept {
   MemoryBudget b;
   b.map_pool_bytes = mapping::SemanticTsdfMap::memoryBytes(c.mapping);
   b.planning_grid_bytes =
@@ -164,43 +163,27 @@ MemoryBudget memoryBudget(const OnboardConfig& c) noexcept {
   return b;
 }
 
-void addBudgetChecks(config::TypedSection<OnboardConfig>& s) {
-  s.addCheck("perception.camera.depth_width_px",
-             "depth frames within mapping.max_image_width_px x max_image_height_px", frameSizeCheck);
-  const std::string ceiling = "everything config sizes below service.memory_max_mib (the unit's MemoryMax)";
-  s.addCheck("mapping.pool_blocks", ceiling,
-             [](const OnboardConfig& c) { return memoryCheck(c, Part::kMap); });
-  s.addCheck("planning.bounds", ceiling,
-             [](const OnboardConfig& c) { return memoryCheck(c, Part::kPlanning); });
-  s.addCheck("perception.camera.depth_width_px", ceiling,
-             [](const OnboardConfig& c) { return memoryCheck(c, Part::kFrames); });
-  s.addCheck("service.mesh_max_blocks", ceiling,
-             [](const OnboardConfig& c) { return memoryCheck(c, Part::kMesh); });
-  s.addCheck(
-      "service.threads.control.period_s",
-      "a control period at most 1 / link.setpoint_rate_hz (0: the setpoint rate), below the autopilot's 3 s "
-      "velocity-target timeout",
-      controlRateCheck);
-  s.addCheck("link.autopilot_timeout_s", "at least two control cycles", autopilotTimeoutCheck);
-  s.addCheck("service.state_dir",
-             "an existing writable directory, or one that can be made (its parent is writable)",
-             [](const OnboardConfig& c) { return stateDirProblem(c.service.state_dir); });
-}
-
-Result<config::Loaded, config::ConfigError> checkOnboardConfig(const OnboardConfig& c,
-                                                               const std::string& source) {
-  for (const auto& check : onboardSchema().checks()) {
-    if (std::string problem = check.test(&c); !problem.empty()) {
-      config::ConfigError e;
-      e.kind = config::ErrorKind::kOutOfRange;
-      e.file = source;
-      e.key = check.key;
-      e.problem = std::move(problem);
-      e.allowed = check.rule;
-      return Err{std::move(e)};
-    }
-  }
-  return config::Loaded{};
+const std::vector<BudgetRule>& budgetRules() {
+  static const std::vector<BudgetRule> rules = [] {
+    const std::string ceiling = "everything config sizes below service.memory_max_mib (the unit's MemoryMax)";
+    using C = OnboardServiceConfig;
+    return std::vector<BudgetRule>{
+        {"perception.camera.depth_width_px", "depth frames within mapping.max_image_width_px x max_image_height_px",
+         frameSizeCheck},
+        {"mapping.pool_blocks", ceiling, [](const C& c) { return memoryCheck(c, Part::kMap); }},
+        {"planning.bounds", ceiling, [](const C& c) { return memoryCheck(c, Part::kPlanning); }},
+        {"perception.camera.depth_width_px", ceiling, [](const C& c) { return memoryCheck(c, Part::kFrames); }},
+        {"service.mesh_max_blocks", ceiling, [](const C& c) { return memoryCheck(c, Part::kMesh); }},
+        {"service.threads.control.period_s",
+         "a control period at most 1 / link.setpoint_rate_hz (0: the setpoint rate), below the autopilot's 3 s "
+         "velocity-target timeout",
+         controlRateCheck},
+        {"link.autopilot_timeout_s", "at least two control cycles", autopilotTimeoutCheck},
+        {"service.state_dir", "an existing writable directory, or one that can be made (its parent is writable)",
+         [](const C& c) { return stateDirProblem(c.service.state_dir); }},
+    };
+  }();
+  return rules;
 }
 
 }  // namespace snbv

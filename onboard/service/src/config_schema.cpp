@@ -1,7 +1,5 @@
 #include "snbv/service/config_schema.hpp"
 
-#include "snbv/dds/config_schema.hpp"
-
 #include "snbv/msgs/coco.hpp"
 
 namespace snbv {
@@ -27,14 +25,7 @@ const config::TypedSection<ThreadConfig>& threadSchema() {
   return schema;
 }
 
-const config::TypedSection<ThreadsConfig>& threadsSchema() {
-  static const auto schema = [] {
-    config::TypedSection<ThreadsConfig> s("threads", "The service's threads, one row each");
-    SNBV_CONFIG_ENTRIES(s, SNBV_THREADS_KEYS);
-    return s;
-  }();
-  return schema;
-}
+SNBV_CONFIG_SCHEMA(threadsSchema, ThreadsConfig, SNBV_THREADS_KEYS, "threads", "The service's threads, one row each")
 
 }  // namespace
 
@@ -78,36 +69,3 @@ const config::TypedSection<ServiceConfig>& serviceSchema() {
 
 }  // namespace snbv
 
-#include "snbv/firmware_bridge/config_schema.hpp"
-#include "snbv/service/budget.hpp"
-#include "snbv/mapping/config_schema.hpp"
-#include "snbv/perception/config_schema.hpp"
-#include "snbv/planning/config_schema.hpp"
-
-namespace snbv {
-
-const config::TypedSection<OnboardConfig>& onboardSchema() {
-  static const auto schema = [] {
-    config::TypedSection<OnboardConfig> s("onboard", "The onboard service");
-    s.addSection("perception", &OnboardConfig::perception, perceptionSchema());
-    s.addSection("mapping", &OnboardConfig::mapping, mappingSchema());
-    s.addSection("planning", &OnboardConfig::planning, planningSchema());
-    s.addSection("link", &OnboardConfig::link, linkSchema());
-    s.addSection("service", &OnboardConfig::service, serviceSchema());
-    s.addSection("dds", &OnboardConfig::dds, dds::ddsSchema());
-    // Camera frames over DDS carry no pose (a driver does not know it): "frame" would fuse
-    // every one of them at the identity.
-    s.addCheck("service", "service.frame_pose.source: autopilot while dds.enabled (DDS frames carry no pose)",
-               [](const OnboardConfig& c) {
-                 return c.dds.enabled && c.service.frame_pose.source == FramePoseSource::kFrame
-                            ? std::string("service.frame_pose.source 'frame' with DDS camera input: DDS frames carry "
-                                          "no pose, they would all be fused at the identity")
-                            : std::string();
-               });
-    addBudgetChecks(s);
-    return s;
-  }();
-  return schema;
-}
-
-}  // namespace snbv

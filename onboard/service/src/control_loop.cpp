@@ -35,17 +35,9 @@ void ControlLoop::run() noexcept {
   last_target_ = s_.target_index.load(std::memory_order_relaxed);
   const Duration period = s_.control_period;
   TimePoint next = s_.clock.now();
-  while (!s_.stop_all.load(std::memory_order_acquire)) {
-    next += period;
-    if (!s_.clock.waitUntil(next)) break;
-    const TimePoint now = s_.clock.now();
-    if (now - next > period) {
-      s_.cells.control_missed_periods.fetch_add(static_cast<std::uint64_t>((now - next) / period),
-                                                std::memory_order_relaxed);
-      next = now;
-    }
-    h.ping(now);
-    s_.maybeStall(ServiceThread::kControl);
+  TimePoint now{};
+  while (!s_.stop_all.load(std::memory_order_acquire) &&
+         s_.nextCycle(ServiceThread::kControl, next, period, now, &s_.cells.control_missed_periods)) {
     s_.observe(ServiceThread::kControl, CycleStage::kBegin);
     const TimePoint start = s_.clock.now();
     const LinkState ls = spinLink();

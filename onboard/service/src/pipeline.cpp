@@ -10,7 +10,7 @@
 namespace snbv {
 
 struct OnboardPipeline::Impl {
-  Impl(const OnboardConfig& c, const Clock& clk) : config(c), clock(clk), labeler(c.perception),
+  Impl(const OnboardServiceConfig& c, const Clock& clk) : config(c), clock(clk), labeler(c.perception),
         labels(c.perception.camera.depth_width_px, c.perception.camera.depth_height_px) {
     predicted.resize(static_cast<std::size_t>(c.perception.camera.depth_width_px) *
                      static_cast<std::size_t>(c.perception.camera.depth_height_px));
@@ -47,7 +47,7 @@ struct OnboardPipeline::Impl {
     }
   }
 
-  OnboardConfig config;
+  OnboardServiceConfig config;
   const Clock& clock;
   std::unique_ptr<mapping::SemanticTsdfMap> map;
   std::unique_ptr<mapping::DepthIntegrator> integrator;
@@ -68,7 +68,7 @@ struct OnboardPipeline::Impl {
 OnboardPipeline::OnboardPipeline(std::unique_ptr<Impl> impl) : impl_(std::move(impl)) {}
 OnboardPipeline::~OnboardPipeline() = default;
 
-Result<std::unique_ptr<OnboardPipeline>> OnboardPipeline::create(const OnboardConfig& config,
+Result<std::unique_ptr<OnboardPipeline>> OnboardPipeline::create(const OnboardServiceConfig& config,
                                                                  std::span<const ClassId> targets, const Clock& clock) {
   auto impl = std::make_unique<Impl>(config, clock);
   auto map = mapping::SemanticTsdfMap::create(config.mapping);

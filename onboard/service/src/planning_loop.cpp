@@ -17,13 +17,8 @@ void PlanningLoop::run() noexcept {
   s_.configureThread(ServiceThread::kPlanning);
   ThreadHealth& h = s_.healthOf(ServiceThread::kPlanning);
   TimePoint next = s_.clock.now();
-  while (!s_.stop_planning.load(std::memory_order_acquire)) {
-    next += poll_;
-    if (!s_.clock.waitUntil(next)) break;
-    const TimePoint now = s_.clock.now();
-    if (now - next > poll_) next = now;
-    h.ping(now);
-    s_.maybeStall(ServiceThread::kPlanning);
+  TimePoint now{};
+  while (!s_.stop_planning.load(std::memory_order_acquire) && s_.nextCycle(ServiceThread::kPlanning, next, poll_, now)) {
     if (s_.state_to_planning.take()) {
       state_ = s_.state_to_planning.front();
       has_state_ = true;

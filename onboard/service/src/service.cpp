@@ -39,7 +39,7 @@ std::string snapshotPath(const ServiceConfig& config) {
 
 namespace service_detail {
 
-ServiceState::ServiceState(const OnboardConfig& c, const ServiceDeps& d)
+ServiceState::ServiceState(const OnboardServiceConfig& c, const ServiceDeps& d)
     : config(c), deps(d), clock(*d.clock), log(*d.log),
       frames(c.service.frame_queue_depth,
              static_cast<std::size_t>(c.perception.camera.depth_width_px) *
@@ -98,6 +98,20 @@ void ServiceState::maybeStall(ServiceThread t) noexcept {
   if (ns > 0) std::this_thread::sleep_for(Duration(ns));
 }
 
+bool ServiceState::nextCycle(ServiceThread t, TimePoint& next, Duration period, TimePoint& now,
+                             std::atomic<std::uint64_t>* missed) noexcept {
+  next += period;
+  if (!clock.waitUntil(next)) return false;
+  now = clock.now();
+  if (now - next > period) {
+    if (missed != nullptr) missed->fetch_add(static_cast<std::uint64_t>((now - next) / period), std::memory_order_relaxed);
+    next = now;
+  }
+  healthOf(t).ping(now);
+  maybeStall(t);
+  return true;
+}
+
 MissionStatus ServiceState::status() const noexcept {
   MissionStatus s;
   s.mode = static_cast<planning::Mode>(mode.load(std::memory_order_relaxed));
@@ -139,7 +153,7 @@ ServiceCounters ServiceState::counters() const noexcept {
 }  // namespace service_detail
 
 struct OnboardService::Impl {
-  Impl(const OnboardConfig& c, const ServiceDeps& d)
+  Impl(const OnboardServiceConfig& c, const ServiceDeps& d)
       : s(c, d),
         snapshot_path(::snbv::snapshotPath(c.service)),
         ingest(s),
@@ -204,7 +218,7 @@ struct OnboardService::Impl {
 OnboardService::OnboardService(std::unique_ptr<Impl> impl) noexcept : impl_(std::move(impl)) {}
 OnboardService::~OnboardService() { stop(); }
 
-Result<std::unique_ptr<OnboardService>> OnboardService::create(const OnboardConfig& config, const ServiceDeps& deps) {
+Result<std::unique_ptr<OnboardService>> OnboardService::create(const OnboardServiceConfig& config, const ServiceDeps& deps) {
   if (deps.clock == nullptr || (deps.bus == nullptr && deps.transport == nullptr) || deps.notifier == nullptr || deps.telemetry == nullptr ||
       deps.log == nullptr) {
     return Err{Status{StatusCode::kInvalidArgument, "service: a dependency is missing"}};

@@ -41,7 +41,7 @@ void storeMax(std::atomic<T>& a, T v) noexcept {
 }
 
 struct ServiceState {
-  ServiceState(const OnboardConfig& c, const ServiceDeps& d);
+  ServiceState(const OnboardServiceConfig& c, const ServiceDeps& d);
 
   /// Name, CPU and priority of the calling thread from its row. Refusals are logged.
   bool configureThread(ServiceThread which) noexcept;
@@ -50,12 +50,18 @@ struct ServiceState {
   }
   /// Fault injection: sleep (no pings) when a stall was requested for this thread.
   void maybeStall(ServiceThread t) noexcept;
+  /// A periodic loop's wait: `next` advanced by `period` and waited for (false: the wait
+  /// was cancelled, stop). A wake-up more than a period late restarts the schedule from
+  /// `now`, adding the periods missed to `*missed` when given. Then the thread's ping and
+  /// the fault-injection stall.
+  [[nodiscard]] bool nextCycle(ServiceThread t, TimePoint& next, Duration period, TimePoint& now,
+                               std::atomic<std::uint64_t>* missed = nullptr) noexcept;
   [[nodiscard]] ThreadHealth& healthOf(ServiceThread t) noexcept { return *health_of[index(t)]; }
   [[nodiscard]] CycleStats& cyclesOf(ServiceThread t) noexcept { return *cycles[index(t)]; }
   [[nodiscard]] MissionStatus status() const noexcept;
   [[nodiscard]] ServiceCounters counters() const noexcept;
 
-  OnboardConfig config;
+  OnboardServiceConfig config;
   ServiceDeps deps;
   Clock& clock;
   Logger& log;

@@ -21,13 +21,8 @@ void TelemetryLoop::run() noexcept {
   const Duration period = s_.telemetry_period;
   TimePoint next = s_.clock.now();
   next_mesh_ = next + mesh_period_;
-  while (!s_.stop_all.load(std::memory_order_acquire)) {
-    next += period;
-    if (!s_.clock.waitUntil(next)) break;
-    const TimePoint now = s_.clock.now();
-    if (now - next > period) next = now;
-    h.ping(now);
-    s_.maybeStall(ServiceThread::kTelemetry);
+  TimePoint now{};
+  while (!s_.stop_all.load(std::memory_order_acquire) && s_.nextCycle(ServiceThread::kTelemetry, next, period, now)) {
     s_.observe(ServiceThread::kTelemetry, CycleStage::kBegin);
     const TimePoint start = s_.clock.now();
 

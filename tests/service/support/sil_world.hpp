@@ -14,7 +14,7 @@
 
 #include "snbv/common/clock.hpp"
 #include "snbv/firmware_bridge/emulated_bus.hpp"
-#include "snbv/service/onboard_config.hpp"
+#include "snbv/onboard_config/onboard_config.hpp"
 #include "snbv/sim_autopilot/dynamics_port.hpp"
 #include "snbv/sim_autopilot/emulated_autopilot.hpp"
 #include "snbv/sim_hil/camera.hpp"

@@ -20,7 +20,7 @@
 
 #include "snbv/mapping/map.hpp"
 #include "snbv/msgs/vehicle.hpp"
-#include "snbv/service/onboard_config.hpp"
+#include "snbv/onboard_config/onboard_config.hpp"
 #include "snbv/sim_hil/mission_config.hpp"
 #include "snbv/sim_hil/scene.hpp"
 #include "snbv/sim_hil/vehicle_dynamics.hpp"

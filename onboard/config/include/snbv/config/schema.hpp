@@ -229,9 +229,11 @@ class TypedSection : public Section {
     return push(std::move(e));
   }
 
-  /// A nested map bound to a struct member described by `schema`.
-  template <typename U>
-  Entry& addSection(std::string key, U T::*field, const TypedSection<U>& schema) {
+  /// A nested map bound to a struct member described by `schema` (a member of T or of a
+  /// base of T).
+  template <typename U, typename B>
+    requires std::is_base_of_v<B, T>
+  Entry& addSection(std::string key, U B::*field, const TypedSection<U>& schema) {
     Entry e;
     e.key = std::move(key);
     e.kind = Kind::kSection;
@@ -278,3 +280,15 @@ class TypedSection : public Section {
     using SnbvStruct_ = typename std::remove_reference_t<decltype(snbv_section_)>::Struct; \
     TABLE(SNBV_CONFIG_ENTRY_KEY_, SNBV_CONFIG_ENTRY_CHOICE_, SNBV_CONFIG_ENTRY_SECTION_)  \
   } while (false)
+
+// A schema function `fn()` for struct `T` from its key table, for a section with no rules
+// across its keys: built once, on first use.
+#define SNBV_CONFIG_SCHEMA(fn, T, TABLE, name, doc)             \
+  const ::snbv::config::TypedSection<T>& fn() {                 \
+    static const auto schema = [] {                             \
+      ::snbv::config::TypedSection<T> s(name, doc);             \
+      SNBV_CONFIG_ENTRIES(s, TABLE);                            \
+      return s;                                                 \
+    }();                                                        \
+    return schema;                                              \
+  }

@@ -3,11 +3,14 @@
 /// from config takes, and the checks that make "--check says valid" mean "it runs":
 /// memory below the ceiling (service.memory_max_mib, the unit's MemoryMax), control and
 /// setpoint rates that the autopilot accepts, a state directory that is there or can be
-/// made. The checks are rules of onboardSchema() (run at load, exit 2 with file and key);
-/// checkOnboardConfig() runs them again on a configuration changed after loading (the SIL
-/// sets the flight volume from its scene). Start-up only.
+/// made. The checks are rules of the onboard file's schema (onboardSchema(), onboard/app:
+/// run at load, exit 2 with file and key; checkOnboardConfig() runs them again on a
+/// configuration changed after loading). Start-up only.
 
+#include <functional>
 #include <string>
+#include <type_traits>
+#include <vector>
 
 #include "snbv/config/loader.hpp"
 #include "snbv/service/onboard_config.hpp"
@@ -33,18 +36,27 @@ struct MemoryBudget {
   double ceiling_bytes = 0.0;        ///< service.memory_max_mib
 };
 
-[[nodiscard]] MemoryBudget memoryBudget(const OnboardConfig& config) noexcept;
-
-/// Runs every rule of onboardSchema() on `config`; the first broken one as the loader
-/// reports it, with `source` as the file name.
-[[nodiscard]] Result<config::Loaded, config::ConfigError> checkOnboardConfig(const OnboardConfig& config,
-                                                                             const std::string& source);
+[[nodiscard]] MemoryBudget memoryBudget(const OnboardServiceConfig& config) noexcept;
 
 /// Empty when `dir` is a writable directory, or missing with a writable nearest existing
 /// ancestor (the service makes it at start); else the problem, naming the path.
 [[nodiscard]] std::string stateDirProblem(const std::string& dir);
 
-/// Adds the budget rules above to the root schema (called by onboardSchema()).
-void addBudgetChecks(config::TypedSection<OnboardConfig>& schema);
+/// One budget rule: the key it points at, what is allowed, the test ("" when valid).
+struct BudgetRule {
+  std::string key;
+  std::string rule;
+  std::function<std::string(const OnboardServiceConfig&)> test;
+};
+[[nodiscard]] const std::vector<BudgetRule>& budgetRules();
+
+/// Adds the budget rules to a root schema whose struct holds an OnboardServiceConfig.
+template <typename T>
+  requires std::is_base_of_v<OnboardServiceConfig, T>
+void addBudgetChecks(config::TypedSection<T>& schema) {
+  for (const BudgetRule& r : budgetRules()) {
+    schema.addCheck(r.key, r.rule, [test = r.test](const T& c) { return test(c); });
+  }
+}
 
 }  // namespace snbv

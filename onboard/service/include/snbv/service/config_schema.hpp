@@ -6,9 +6,3 @@ namespace snbv {
 [[nodiscard]] const config::TypedSection<ServiceConfig>& serviceSchema();
 }  // namespace snbv
 
-#include "snbv/service/onboard_config.hpp"
-
-namespace snbv {
-/// Root schema of config/onboard.yaml.
-[[nodiscard]] const config::TypedSection<OnboardConfig>& onboardSchema();
-}  // namespace snbv

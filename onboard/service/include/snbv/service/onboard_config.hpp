@@ -1,7 +1,8 @@
 #pragma once
-/// The whole onboard configuration: one section per module, as in config/onboard.yaml.
+/// What the onboard service runs: one section per module, as in config/onboard.yaml. The
+/// whole file's configuration, with the DDS edge's settings, is OnboardConfig
+/// (onboard/app: snbv/onboard_config/onboard_config.hpp), which derives from this.
 
-#include "snbv/dds/config.hpp"
 #include "snbv/firmware_bridge/config.hpp"
 #include "snbv/mapping/config.hpp"
 #include "snbv/perception/config.hpp"
@@ -10,13 +11,12 @@
 
 namespace snbv {
 
-struct OnboardConfig {
+struct OnboardServiceConfig {
   PerceptionConfig perception;
   MappingConfig mapping;
   PlanningConfig planning;
   LinkConfig link;
   ServiceConfig service;
-  dds::DdsConfig dds;  ///< camera frames in, telemetry out (Cyclone DDS, ROS 2 wire types)
 };
 
 }  // namespace snbv

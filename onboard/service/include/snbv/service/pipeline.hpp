@@ -32,7 +32,7 @@ struct PipelineStats {
 class OnboardPipeline {
  public:
   /// `targets`: COCO classes, in order. Allocates every buffer (maps, planner, labeler).
-  [[nodiscard]] static Result<std::unique_ptr<OnboardPipeline>> create(const OnboardConfig& config,
+  [[nodiscard]] static Result<std::unique_ptr<OnboardPipeline>> create(const OnboardServiceConfig& config,
                                                                        std::span<const ClassId> targets,
                                                                        const Clock& clock);
   ~OnboardPipeline();

@@ -80,7 +80,7 @@ class OnboardService {
   /// loads the map snapshot from state_dir when load_snapshot is set and one exists
   /// (a snapshot that fails its checks is logged and ignored). Start-up only (allocates).
   /// kInvalidArgument for missing dependencies or unknown targets; the pipeline's errors.
-  [[nodiscard]] static Result<std::unique_ptr<OnboardService>> create(const OnboardConfig& config,
+  [[nodiscard]] static Result<std::unique_ptr<OnboardService>> create(const OnboardServiceConfig& config,
                                                                       const ServiceDeps& deps);
   ~OnboardService();  ///< stops and joins the threads (no snapshot)
   OnboardService(const OnboardService&) = delete;
