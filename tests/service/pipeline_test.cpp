@@ -13,7 +13,7 @@
 TEST(OnboardPipeline, HoldsWhereTheVehicleIsBeforeItsFirstTrajectory) {
   snbv::SteadyClock clock;
   const std::vector<snbv::ClassId> targets{*snbv::classId("person")};
-  auto pipeline = snbv::OnboardPipeline::create(snbv::OnboardConfig{}, targets, clock);
+  auto pipeline = snbv::OnboardPipeline::create(snbv::OnboardServiceConfig{}, targets, clock);
   ASSERT_TRUE(pipeline) << pipeline.error().message();
   snbv::VehicleState state;
   state.p_W_B = {3.0, 4.0, 1.5};
