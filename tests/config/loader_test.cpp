@@ -10,8 +10,8 @@
 #include <vector>
 
 #include "snbv/common/bounded_file.hpp"
+#include "snbv/onboard_config/onboard_config.hpp"
 #include "snbv/service/config_schema.hpp"
-#include "snbv/service/load_config.hpp"
 
 namespace {
 

@@ -11,6 +11,7 @@
 
 #include "round_trip.hpp"
 #include "snbv/config/loader.hpp"
+#include "snbv/onboard_config/onboard_config.hpp"
 #include "snbv/planning/config_schema.hpp"
 #include "snbv/service/budget.hpp"
 #include "snbv/service/config_schema.hpp"

@@ -5,6 +5,7 @@
 #include <string>
 
 #include "snbv/config/loader.hpp"
+#include "snbv/onboard_config/onboard_config.hpp"
 #include "snbv/service/budget.hpp"
 #include "snbv/service/config_schema.hpp"
 #include "snbv/service/service.hpp"

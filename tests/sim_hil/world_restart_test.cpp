@@ -25,8 +25,8 @@
 
 #include "loopback_env.hpp"
 #include "snbv/config/loader.hpp"
+#include "snbv/onboard_config/onboard_config.hpp"
 #include "snbv/service/config_schema.hpp"
-#include "snbv/service/load_config.hpp"
 #include "snbv/testing/notify_socket.hpp"
 #include "snbv/testing/slow_build.hpp"
 

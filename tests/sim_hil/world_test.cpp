@@ -30,6 +30,7 @@
 #include "snbv/firmware_bridge/emulated_bus.hpp"
 #include "snbv/firmware_bridge/pose_history.hpp"
 #include "snbv/mapping/mesh.hpp"
+#include "snbv/onboard_config/onboard_config.hpp"
 #include "snbv/service/config_schema.hpp"
 #include "snbv/sim_hil/scene.hpp"
 #include "snbv/testing/slow_build.hpp"

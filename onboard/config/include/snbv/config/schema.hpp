@@ -23,6 +23,7 @@
 #include <functional>
 #include <limits>
 #include <string>
+#include <string_view>
 #include <type_traits>
 #include <utility>
 #include <variant>
@@ -130,6 +131,14 @@ class Section {
   std::vector<Check> checks_;
 };
 
+/// The value of leaf key `dotted` ("rrt.seed") of `object` described by `schema`; nullptr
+/// entry when there is no such leaf (or it lies inside a list of sections).
+struct KeyValue {
+  const Entry* entry = nullptr;
+  Value value;
+};
+[[nodiscard]] KeyValue readKey(const Section& schema, const void* object, std::string_view dotted);
+
 namespace detail {
 template <typename M>
 struct IsStdArray : std::false_type {};
@@ -141,6 +150,7 @@ struct IsStdArray<std::array<U, N>> : std::true_type {};
 template <typename T>
 class TypedSection : public Section {
  public:
+  using Struct = T;  ///< the struct this section describes
   using Section::Section;
 
   /// A rule across keys (see Section::Check). `test` returns "" when `object` is valid.
@@ -238,9 +248,11 @@ class TypedSection : public Section {
     return push(std::move(e));
   }
 
-  /// A nested map bound to a struct member described by `schema`.
-  template <typename U>
-  Entry& addSection(std::string key, U T::*field, const TypedSection<U>& schema) {
+  /// A nested map bound to a struct member described by `schema` (a member of T or of a
+  /// base of T).
+  template <typename U, typename B>
+  requires std::is_base_of_v<B, T> Entry& addSection(std::string key, U B::*field,
+                                                     const TypedSection<U>& schema) {
     Entry e;
     e.key = std::move(key);
     e.kind = Kind::kSection;
@@ -274,3 +286,30 @@ class TypedSection : public Section {
 };
 
 }  // namespace snbv::config
+
+// The schema entries of a key table (keys.hpp), in its order, added to TypedSection `s`.
+#define SNBV_CONFIG_ENTRY_KEY_(type, name, init, allowed, meaning) \
+  snbv_section_.add(#name, &SnbvStruct_::name) allowed.doc(meaning);
+#define SNBV_CONFIG_ENTRY_CHOICE_(type, name, init, words, meaning)                                   \
+  snbv_section_.addChoice(#name, &SnbvStruct_::name, std::vector<std::pair<std::string, type>> words) \
+      .doc(meaning);
+#define SNBV_CONFIG_ENTRY_SECTION_(type, name, init, schema) \
+  snbv_section_.addSection(#name, &SnbvStruct_::name, schema);
+#define SNBV_CONFIG_ENTRIES(s, TABLE)                                                      \
+  do {                                                                                     \
+    auto& snbv_section_ = (s);                                                             \
+    using SnbvStruct_ = typename std::remove_reference_t<decltype(snbv_section_)>::Struct; \
+    TABLE(SNBV_CONFIG_ENTRY_KEY_, SNBV_CONFIG_ENTRY_CHOICE_, SNBV_CONFIG_ENTRY_SECTION_)   \
+  } while (false)
+
+// A schema function `fn()` for struct `T` from its key table, for a section with no rules
+// across its keys: built once, on first use.
+#define SNBV_CONFIG_SCHEMA(fn, T, TABLE, name, doc) \
+  const ::snbv::config::TypedSection<T>& fn() {     \
+    static const auto schema = [] {                 \
+      ::snbv::config::TypedSection<T> s(name, doc); \
+      SNBV_CONFIG_ENTRIES(s, TABLE);                \
+      return s;                                     \
+    }();                                            \
+    return schema;                                  \
+  }
