@@ -1,6 +1,7 @@
 // Short, deterministic missions through the whole onboard pipeline in lockstep: one per
 // planner in the collapsed room, asserting what must hold whatever the tuning.
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <cmath>
@@ -253,9 +254,18 @@ class CollapsedRoom : public ::testing::TestWithParam<PlannerCase> {};
 TEST_P(CollapsedRoom, FliesSafelyWithinLimitsAndReportsEveryMetricInRange) {
   const PlannerCase c = GetParam();
   auto o = shortMission(c.planner, c.duration_s);
-  const std::filesystem::path out =
-      std::filesystem::path(::testing::TempDir()) / (std::string("mission_") + c.planner);
+  // The output folder is this process's own: gtest's TempDir() is shared by every run on the
+  // machine, and another run writing the same folder meanwhile corrupts what this one reads.
+  const std::filesystem::path out = std::filesystem::path(::testing::TempDir()) /
+                                    (std::string("mission_") + c.planner + "_" + std::to_string(::getpid()));
   std::filesystem::remove_all(out);
+  struct KeptOnFailure {  // removed when the test passed, left to look at when it failed
+    std::filesystem::path dir;
+    ~KeptOnFailure() {
+      std::error_code ec;
+      if (!::testing::Test::HasFailure()) std::filesystem::remove_all(dir, ec);
+    }
+  } cleanup{out};
   o.out_dir = out.string();
   const auto r = snbv::sim::runMission(o);
   ASSERT_TRUE(r) << r.error();
